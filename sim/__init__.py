@@ -1,0 +1,1 @@
+"""The world: ground contact, integrators, the run loop, recording, CLI and benchmarks."""
