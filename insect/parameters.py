@@ -61,7 +61,8 @@ class Segment:
         A solid cylinder with its axis along x: I_xx = m r^2 / 2 and
         I_yy = I_zz = m (3 r^2 + l^2) / 12. The thesis's MACSYMA code takes I_xx = 0 for
         the leg segments (thin rods); the cylinder keeps M positive definite for any
-        configuration and differs from the rod by under 0.2 % in I_yy.
+        configuration. Its I_yy exceeds the rod's m l^2 / 12 by the factor 1 + 3 r^2 / l^2:
+        0.14 % for the tibia, 0.50 % for the femur and 58 % for the short, thick coxa.
         """
         m, r, length = self.mass, self.radius, self.length
         axial = 0.5 * m * r**2

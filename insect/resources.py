@@ -31,9 +31,12 @@ def urdf_directory() -> Path:
     the ``insect`` package.
     """
     try:
-        return Path(str(resources.files("insect.urdf_files")))
+        # A folder without __init__.py is a namespace package: files() then returns a
+        # MultiplexedPath whose str() is not a path, but its children are real paths.
+        located = resources.files("insect.urdf_files").joinpath(STICK_INSECT_URDF_NAME)
     except ModuleNotFoundError:
         return Path(__file__).resolve().parent.parent / "urdf"
+    return Path(str(located)).parent
 
 
 def stick_insect_urdf() -> Path:
