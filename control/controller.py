@@ -1,0 +1,407 @@
+"""The walking controller of chapter 4.2: pattern generator -> foot paths -> leg and body
+control -> joint torques (4.1-4.12), one call per simulation step.
+
+:class:`WalkingController.step` takes the model terms at the current state and the
+contact set the simulation reports, and returns the joint torques
+
+    tau_i = tau_l_i + tau_B_i                                                        (4.12)
+
+with ``tau_l`` the leg controller's PD plus gravity (4.2-4.4) towards the foot path (4.1)
+at the current phase, and ``tau_B = -J_l^T f`` (4.11) for the ground forces ``f`` that the
+body controller distributes (4.7) to produce its desired wrench (4.9, 4.10). It then
+advances the pattern generator by ``dt``.
+
+Every gain and choice is a field of :class:`ControllerConfig`; ``docs/control.md`` gives
+the reasons for the defaults. :meth:`ControllerConfig.thesis` is the thesis's literal
+reading (body mass and inertia, weight feed-forward, gravity compensation in swing only).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, field, fields, replace
+
+import numpy as np
+
+from control.body import BodyController, BodyGains
+from control.cpg import PatternGenerator
+from control.footpath import DEFAULT_LIFT_HEIGHT, DEFAULT_STRIDE_LENGTH, FootPath
+from control.forces import (
+    DEFAULT_LENGTH_SCALE,
+    Distribution,
+    QPForceDistributor,
+    QPSettings,
+    SVDForceDistributor,
+)
+from control.legs import LegController
+from insect.errors import InvalidInputError, NonFiniteError, SolverError
+from insect.robot import ModelTerms
+
+
+@dataclass(frozen=True)
+class ControllerConfig:
+    """Every parameter of the walking controller (SI units).
+
+    Pattern generator (chapter 2)
+        ``r`` swing/stance time ratio, ``t_swing`` (s), ``cpg_gain`` (1/s, None: the
+        generator's default 0.25 r / t_swing), ``cpg_sigma_max`` (None: (1 + r)/4).
+        ``phase_rate``: ``"cpg"`` takes dtheta/dt for the foot velocity from the
+        generator (2.12 plus coupling), ``"nominal"`` from (2.12) alone.
+    Foot path (4.1)
+        ``stride_length`` L = 12 mm, ``lift_height`` H = 4 mm, ``stance_width`` W and
+        ``body_height`` H_B (None: the insect's parameters, 14 mm and 8 mm).
+    Leg control (4.2-4.4)
+        ``leg_kp`` = 1e4 1/s^2, ``leg_kd`` = 100 1/s, ``leg_gravity_compensation`` in
+        ``"always"`` (default), ``"air"``, ``"swing"`` (the thesis's).
+    Body control (4.9, 4.10)
+        ``height_kp`` = 400 1/s^2, ``height_kd`` = 40 1/s, ``height_ki`` = 2000 1/s^3,
+        ``height_integral_limit`` = 2.5e-3 m s, ``attitude_kp`` = 400 1/s^2,
+        ``attitude_kd`` = 40 1/s; ``body_feedforward`` ``"model"``/``"thesis"``,
+        ``body_mass`` ``"total"``/``"body"``, ``body_inertia`` ``"composite"``/``"body"``.
+    Force distribution (4.7)
+        ``method`` ``"svd"`` (the thesis's) or ``"qp"``; ``svd_drop``; ``length_scale``;
+        ``mu`` (None: no friction pyramid), ``max_normal_force`` (N, None: none),
+        ``qp_wrench_weights``, ``qp_force_regularisation``, ``qp_backend``
+        (``"osqp"`` direct or ``"qpsolvers"``); ``fallback_to_svd``: on a QP failure use
+        the SVD answer (counted) instead of raising :class:`SolverError`.
+    """
+
+    r: float = 1.0 / 3.0
+    t_swing: float = 0.25
+    cpg_gain: float | None = None
+    cpg_sigma_max: float | None = None
+    phase_rate: str = "cpg"
+    stride_length: float = DEFAULT_STRIDE_LENGTH
+    lift_height: float = DEFAULT_LIFT_HEIGHT
+    stance_width: float | None = None
+    body_height: float | None = None
+    leg_kp: float = 1.0e4
+    leg_kd: float = 100.0
+    leg_gravity_compensation: str = "always"
+    height_kp: float = 400.0
+    height_kd: float = 40.0
+    height_ki: float = 2000.0
+    height_integral_limit: float = 2.5e-3
+    attitude_kp: float = 400.0
+    attitude_kd: float = 40.0
+    body_feedforward: str = "model"
+    body_mass: str = "total"
+    body_inertia: str = "composite"
+    method: str = "svd"
+    svd_drop: str = "most_negative"
+    length_scale: float = DEFAULT_LENGTH_SCALE
+    mu: float | None = None
+    max_normal_force: float | None = None
+    qp_wrench_weights: tuple[float, float, float, float, float, float] = (1.0, 1.0, 1.0, 1.0, 1.0, 1.0)
+    qp_force_regularisation: float = 1e-5
+    qp_backend: str = "osqp"
+    fallback_to_svd: bool = False
+
+    def __post_init__(self) -> None:
+        if self.method not in ("svd", "qp"):
+            raise InvalidInputError(f"method must be 'svd' or 'qp', got {self.method!r}")
+        if self.phase_rate not in ("cpg", "nominal"):
+            raise InvalidInputError(f"phase_rate must be 'cpg' or 'nominal', got {self.phase_rate!r}")
+        for name in ("leg_kp", "leg_kd", "stride_length", "lift_height"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value >= 0.0):
+                raise InvalidInputError(f"{name} must be a finite number >= 0, got {value!r}")
+        object.__setattr__(self, "qp_wrench_weights", tuple(float(w) for w in self.qp_wrench_weights))
+        # The sub-objects validate the rest when the controller builds them.
+        self.body_gains()
+        self.qp_settings(None)
+
+    @classmethod
+    def thesis(cls, **changes) -> "ControllerConfig":
+        """The thesis's literal reading of 4.2: m_B and I_cB of the body alone, the weight
+        term of (4.9) as feed-forward, leg gravity compensation in swing only (4.3)."""
+        base = dict(body_feedforward="thesis", body_mass="body", body_inertia="body", leg_gravity_compensation="swing")
+        base.update(changes)
+        return cls(**base)
+
+    def with_changes(self, **changes) -> "ControllerConfig":
+        """A copy with some fields replaced."""
+        unknown = set(changes) - {f.name for f in fields(self)}
+        if unknown:
+            raise InvalidInputError(f"unknown ControllerConfig fields: {sorted(unknown)}")
+        return replace(self, **changes)
+
+    def to_dict(self) -> dict:
+        """``dataclasses.asdict(self)``: plain, JSON-serialisable values."""
+        data = asdict(self)
+        data["qp_wrench_weights"] = list(self.qp_wrench_weights)
+        return data
+
+    def body_gains(self) -> BodyGains:
+        return BodyGains(
+            kp_height=self.height_kp,
+            kd_height=self.height_kd,
+            ki_height=self.height_ki,
+            kp_attitude=self.attitude_kp,
+            kd_attitude=self.attitude_kd,
+            integral_limit=self.height_integral_limit,
+        )
+
+    def qp_settings(self, force_scale: float | None) -> QPSettings:
+        return QPSettings(
+            mu=self.mu,
+            max_normal_force=self.max_normal_force,
+            wrench_weights=self.qp_wrench_weights,
+            force_regularisation=self.qp_force_regularisation,
+            length_scale=self.length_scale,
+            force_scale=force_scale,
+            backend=self.qp_backend,
+        )
+
+
+@dataclass
+class ControlOutput:
+    """What one controller step computed.
+
+    Attributes
+    ----------
+    tau : ndarray, shape (nv,)
+        Generalized forces; the six body entries are zero (the body has no actuators).
+    leg_torques, body_torques : ndarray, shape (6, 3)
+        ``tau_l`` (4.3) and ``tau_B`` (4.11) per leg.
+    desired_feet_body, desired_feet_velocity_body : ndarray, shape (6, 3)
+        The foot path (4.1): positions relative to the body frame's origin, body axes.
+    wrench : ndarray, shape (6,)
+        Desired (force, torque) on the body, body coordinates (4.9, 4.10).
+    forces : ndarray, shape (6, 3)
+        Planned ground forces on the feet, body coordinates (4.7).
+    legs_dropped : int
+        Legs the SVD dropped this step (4.2.3).
+    fallback_used : bool
+        The QP failed and the SVD answer was used.
+    phases : ndarray, shape (6,)
+        The pattern generator's period-2 phases at which the torques were computed.
+    in_stance : ndarray of bool, shape (6,)
+        Legs in the generator's stance phase.
+    distribution : Distribution
+        The force distribution's diagnostics.
+    """
+
+    tau: np.ndarray
+    leg_torques: np.ndarray
+    body_torques: np.ndarray
+    desired_feet_body: np.ndarray
+    desired_feet_velocity_body: np.ndarray
+    wrench: np.ndarray
+    forces: np.ndarray
+    legs_dropped: int
+    fallback_used: bool
+    phases: np.ndarray
+    in_stance: np.ndarray
+    distribution: Distribution
+
+
+class WalkingController:
+    """Chapter 4.2's controller for the stick insect.
+
+    Parameters
+    ----------
+    robot : insect.StickInsect
+        The model (its ``parameters`` give the attachment points, W and H_B).
+    config : ControllerConfig, optional
+        Defaults to ``ControllerConfig()``.
+
+    Attributes
+    ----------
+    pattern_generator : control.cpg.PatternGenerator
+    total_legs_dropped, total_fallbacks, steps : int
+        Counters since construction or :meth:`reset`.
+    """
+
+    def __init__(self, robot, config: ControllerConfig | None = None, theta0=None) -> None:
+        if not hasattr(robot, "parameters"):
+            raise InvalidInputError("WalkingController needs a StickInsect (a robot with .parameters)")
+        if robot.n_feet != 6:
+            raise InvalidInputError(f"WalkingController drives six legs, the robot has {robot.n_feet}")
+        self.robot = robot
+        self.config = config if config is not None else ControllerConfig()
+        parameters = robot.parameters
+        self.total_mass = robot.total_mass
+        self.body_mass = robot.body_mass
+        self.leg_mass = (self.total_mass - self.body_mass) / robot.n_feet
+        self.gravity = robot.gravity_magnitude
+        self.weight = self.total_mass * self.gravity
+        self._leg_indices = robot.leg_velocity_indices
+        self._leg_indices_flat = robot.leg_velocity_indices.ravel()
+        self._body_inertia = np.array(robot.model.inertias[1].inertia)
+        self.pattern_generator = PatternGenerator(
+            r=self.config.r,
+            t_swing=self.config.t_swing,
+            gains=self.config.cpg_gain,
+            sigma_max=self.config.cpg_sigma_max,
+            theta0=theta0,
+        )
+        self.body_controller: BodyController
+        self._build(parameters)
+        self.total_legs_dropped = 0
+        self.total_fallbacks = 0
+        self.steps = 0
+
+    # ------------------------------------------------------------------ set-up
+    def _build(self, parameters) -> None:
+        """(Re)build the parts from ``self.config``; keeps the CPG and the height integral."""
+        c = self.config
+        self.foot_path = FootPath.from_parameters(
+            parameters, c.stride_length, c.lift_height, c.stance_width, c.body_height
+        )
+        self.leg_controller = LegController(c.leg_kp, c.leg_kd, self.leg_mass, self.body_mass, c.leg_gravity_compensation)
+        integral = getattr(self, "body_controller", None)
+        self.body_controller = BodyController(
+            body_height=self.foot_path.body_height,
+            body_mass=self.body_mass,
+            total_mass=self.total_mass,
+            body_inertia=self._body_inertia,
+            gravity=self.gravity,
+            gains=c.body_gains(),
+            feedforward=c.body_feedforward,
+            mass=c.body_mass,
+            inertia=c.body_inertia,
+        )
+        if integral is not None:
+            self.body_controller.height_integral = integral.height_integral
+        self.svd = SVDForceDistributor(c.length_scale, c.svd_drop)
+        self.qp = QPForceDistributor(6, c.qp_settings(self.weight)) if c.method == "qp" else None
+
+    def reset(self, theta0=None) -> None:
+        """Restart: phases to ``theta0`` (default the generator's), integral and counters to 0."""
+        self.pattern_generator.reset(theta0)
+        self.body_controller.reset()
+        if self.config.method == "qp":
+            self.qp = QPForceDistributor(6, self.config.qp_settings(self.weight))
+        self.total_legs_dropped = 0
+        self.total_fallbacks = 0
+        self.steps = 0
+
+    def set_r(self, r: float) -> None:
+        """Change the speed ratio r; the phases (hence the desired feet) do not jump."""
+        self.pattern_generator.r = r
+        self.config = replace(self.config, r=float(r))
+
+    def set_gains(self, **changes) -> None:
+        """Change any :class:`ControllerConfig` fields between or during runs.
+
+        The phases and the height integral are kept; a changed ``r``, ``t_swing`` or CPG
+        gain goes to the pattern generator.
+        """
+        config = self.config.with_changes(**changes)
+        generator = self.pattern_generator
+        if config.r != self.config.r:
+            generator.r = config.r
+        if config.t_swing != self.config.t_swing:
+            generator.t_swing = config.t_swing
+        if config.cpg_gain != self.config.cpg_gain:
+            generator.gains = config.cpg_gain
+        if config.cpg_sigma_max != self.config.cpg_sigma_max:
+            raise InvalidInputError("cpg_sigma_max cannot change during a run; build a new controller")
+        self.config = config
+        self._build(self.robot.parameters)
+
+    # ------------------------------------------------------------------ the step
+    def _distribute(self, feet, in_contact, wrench, ground_frame) -> tuple[Distribution, bool]:
+        if self.qp is None:
+            return self.svd._distribute(feet, in_contact, wrench, ground_frame[:, 2]), False
+        try:
+            return self.qp._distribute(feet, in_contact, wrench, ground_frame), False
+        except SolverError:
+            if not self.config.fallback_to_svd:
+                raise
+            return self.svd._distribute(feet, in_contact, wrench, ground_frame[:, 2]), True
+
+    def _phases_and_rates(self) -> tuple[list[float], list[float]]:
+        """Period-2 phases theta (2.12) and their rates, from the generator's transformed
+        phases: ``theta = theta~`` and ``theta' = theta~'`` in stance, ``1 + (theta~ - 1)/r``
+        and ``theta~'/r`` in swing (what ``PatternGenerator.theta`` / ``.derivative`` give,
+        in plain floats)."""
+        generator = self.pattern_generator
+        tilde = generator.transformed_phase
+        r = generator.r
+        if self.config.phase_rate == "cpg":
+            rates = generator.transformed_derivative(tilde).tolist()
+        else:
+            rates = [generator.omega] * 6
+        theta, theta_rate = [], []
+        for t, rate in zip(tilde.tolist(), rates):
+            if t < 1.0:
+                theta.append(t)
+                theta_rate.append(rate)
+            else:
+                theta.append(min(1.0 + (t - 1.0) / r, 1.9999999999999998))
+                theta_rate.append(rate / r)
+        return theta, theta_rate
+
+    def step(self, terms: ModelTerms, in_contact, dt: float) -> ControlOutput:
+        """Torques for the state of ``terms`` at the current phase; then advance the CPG.
+
+        Parameters
+        ----------
+        terms : insect.ModelTerms
+            The model terms at the current state (``robot.compute_terms(q, v)``).
+        in_contact : array_like of bool, shape (6,)
+            Feet on the ground now (from the simulation).
+        dt : float
+            Time step (s) by which the pattern generator then advances.
+
+        Raises
+        ------
+        SolverError
+            If the QP fails and ``fallback_to_svd`` is off.
+        NonFiniteError
+            If the torques come out non-finite.
+        """
+        in_contact = np.asarray(in_contact, dtype=bool)
+        if in_contact.shape != (6,):
+            raise InvalidInputError(f"in_contact must have shape (6,), got {in_contact.shape}")
+        if not (dt > 0.0 and math.isfinite(dt)):
+            raise InvalidInputError(f"dt must be a finite number > 0, got {dt!r}")
+        generator = self.pattern_generator
+        theta_list, rate_list = self._phases_and_rates()
+        theta = np.array(theta_list)
+        in_stance = theta < 1.0
+        desired, desired_velocity = self.foot_path.desired_scalar(theta_list, rate_list)
+
+        rotation = terms.body_rotation
+        feet = (terms.foot_positions - terms.body_position) @ rotation
+        jacobians = rotation.T @ terms.leg_jacobians  # J_l (4.3)
+        leg_rates = terms.v[self._leg_indices]
+        feet_velocity = np.einsum("kij,kj->ki", jacobians, leg_rates)
+        gravity_legs = terms.gravity[self._leg_indices]
+        leg_torques = self.leg_controller.torques(
+            desired, desired_velocity, feet, feet_velocity, jacobians, gravity_legs, in_contact, in_stance
+        )
+
+        wrench = self.body_controller.wrench(terms, dt)
+        distribution, fallback = self._distribute(feet, in_contact, wrench, rotation.T)
+        forces = distribution.forces
+        body_torques = -np.einsum("kij,ki->kj", jacobians, forces)  # (4.11)
+
+        tau = np.zeros(self.robot.nv)
+        leg_total = leg_torques + body_torques  # (4.12)
+        tau[self._leg_indices_flat] = leg_total.ravel()
+        if not math.isfinite(float(tau @ tau)):
+            raise NonFiniteError(f"controller torques are not finite: {tau.tolist()}")
+
+        generator.step(dt)
+        self.steps += 1
+        self.total_legs_dropped += distribution.legs_dropped
+        if fallback:
+            self.total_fallbacks += 1
+            distribution.fallback_used = True
+        return ControlOutput(
+            tau=tau,
+            leg_torques=leg_torques,
+            body_torques=body_torques,
+            desired_feet_body=desired,
+            desired_feet_velocity_body=desired_velocity,
+            wrench=wrench,
+            forces=forces,
+            legs_dropped=distribution.legs_dropped,
+            fallback_used=fallback,
+            phases=theta,
+            in_stance=in_stance,
+            distribution=distribution,
+        )

@@ -1,0 +1,193 @@
+"""The desired foot path (4.1): foot position and velocity in body coordinates from the phase.
+
+(4.1) gives the foot relative to the leg's attachment point, in body axes. Its vector
+reads (forward, vertical, lateral) (SPEC):
+
+    stance (0 <= theta < 1):  x = L (1/2 - theta),            z = -H_B,
+    swing  (1 <= theta < 2):  x = -L/2 cos(pi (theta - 1)),   z = H sin(pi (theta - 1)) - H_B,
+    lateral, both:            y = +W for a left leg (L1..L3), -W for a right leg (R1..R3).
+
+The path is continuous in position at both changes: at theta = 1 stance ends at
+x = -L/2 and swing starts at -L/2 cos 0 = -L/2; at theta = 2 swing ends at L/2, where
+stance starts; z = -H_B at both ends of the swing. Its velocity jumps there (the stance
+moves the foot back at constant speed, the swing starts and ends at rest along x). Because
+it depends on theta alone, changing r (which the pattern generator does without moving
+theta) never moves the desired foot.
+
+The velocity is ``dx/dtheta * dtheta/dt`` with ``dtheta/dt`` from the pattern generator
+(its rate (2.12) plus coupling), or the nominal rate (2.12) if none is given.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from insect.errors import InvalidInputError, NonFiniteError
+from insect.parameters import DEFAULT_PARAMETERS, InsectParameters
+
+#: Default stride L (m): neighbouring coxae are 14 mm apart, so 12 mm strides keep the
+#: feet of neighbouring legs 2 mm apart at the closest, and keep the legs' joints inside
+#: their limits (joint 1 about +-23 deg).
+DEFAULT_STRIDE_LENGTH = 12.0e-3
+#: Default lift H (m): half the body height H_B = 8 mm clears small obstacles while the
+#: swing stays well inside the leg's workspace (the knee does not straighten).
+DEFAULT_LIFT_HEIGHT = 4.0e-3
+
+
+def nominal_phase_rates(theta: np.ndarray, r: float, t_swing: float) -> np.ndarray:
+    """``dtheta/dt`` of the uncoupled oscillators (2.12): r/t_swing in stance, 1/t_swing in swing."""
+    theta = np.mod(np.asarray(theta, dtype=float), 2.0)
+    return np.where(theta < 1.0, r / t_swing, 1.0 / t_swing)
+
+
+@dataclass(frozen=True)
+class FootPath:
+    """The path (4.1) of every foot.
+
+    Attributes
+    ----------
+    stride_length : float
+        L (m).
+    lift_height : float
+        H (m).
+    stance_width : float
+        W (m), lateral distance of the foot out from its attachment point.
+    body_height : float
+        H_B (m), the foot's depth below its attachment point during stance.
+    attachment_points : ndarray, shape (6, 3)
+        ``^B p_0`` of each leg (body coordinates, relative to the body's centre of mass).
+    sides : ndarray, shape (6,)
+        +1 for left legs, -1 for right legs.
+    """
+
+    stride_length: float
+    lift_height: float
+    stance_width: float
+    body_height: float
+    attachment_points: np.ndarray
+    sides: np.ndarray
+
+    def __post_init__(self) -> None:
+        for name in ("stride_length", "lift_height", "stance_width", "body_height"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value >= 0.0):
+                raise InvalidInputError(f"{name} must be a finite length >= 0 m, got {value!r}")
+        if self.body_height <= 0.0:
+            raise InvalidInputError(f"body_height must be > 0, got {self.body_height!r}")
+
+    @classmethod
+    def from_parameters(
+        cls,
+        parameters: InsectParameters = DEFAULT_PARAMETERS,
+        stride_length: float = DEFAULT_STRIDE_LENGTH,
+        lift_height: float = DEFAULT_LIFT_HEIGHT,
+        stance_width: float | None = None,
+        body_height: float | None = None,
+    ) -> "FootPath":
+        """The path for the insect's attachment points; W and H_B default to the parameters'."""
+        legs = range(6)
+        return cls(
+            stride_length=float(stride_length),
+            lift_height=float(lift_height),
+            stance_width=float(parameters.stance_width if stance_width is None else stance_width),
+            body_height=float(parameters.body_height if body_height is None else body_height),
+            attachment_points=np.array([parameters.attachment_point(leg) for leg in legs]),
+            sides=np.array([parameters.side_sign(leg) for leg in legs]),
+        )
+
+    def relative(self, theta) -> tuple[np.ndarray, np.ndarray]:
+        """(4.1): the foot relative to its attachment point, and its derivative in theta.
+
+        Parameters
+        ----------
+        theta : array_like, shape (6,)
+            Period-2 phases; wrapped into [0, 2).
+
+        Returns
+        -------
+        position : ndarray, shape (6, 3)
+            ``x_d(theta)``, body axes (forward x, lateral y, vertical z).
+        derivative : ndarray, shape (6, 3)
+            ``dx_d/dtheta``.
+        """
+        theta = np.mod(np.asarray(theta, dtype=float), 2.0)
+        if theta.shape != (6,):
+            raise InvalidInputError(f"theta must have shape (6,), got {theta.shape}")
+        if not np.isfinite(theta).all():
+            raise NonFiniteError(f"theta holds non-finite values: {theta.tolist()}")
+        L, H = self.stride_length, self.lift_height
+        swing = theta >= 1.0
+        angle = math.pi * (theta - 1.0)
+        cos_a, sin_a = np.cos(angle), np.sin(angle)
+        position = np.empty((6, 3))
+        derivative = np.zeros((6, 3))
+        position[:, 0] = np.where(swing, -0.5 * L * cos_a, L * (0.5 - theta))
+        position[:, 1] = self.sides * self.stance_width
+        position[:, 2] = np.where(swing, H * sin_a, 0.0) - self.body_height
+        derivative[:, 0] = np.where(swing, 0.5 * math.pi * L * sin_a, -L)
+        derivative[:, 2] = np.where(swing, math.pi * H * cos_a, 0.0)
+        return position, derivative
+
+    def desired(self, theta, theta_rate) -> tuple[np.ndarray, np.ndarray]:
+        """Desired feet in body coordinates relative to the centre of mass, and their velocity.
+
+        Parameters
+        ----------
+        theta : array_like, shape (6,)
+            Period-2 phases.
+        theta_rate : array_like, shape (6,)
+            ``dtheta/dt`` (1/s), e.g. :meth:`control.cpg.PatternGenerator.derivative` or
+            :func:`nominal_phase_rates`.
+
+        Returns
+        -------
+        position : ndarray, shape (6, 3)
+            ``^B p_0 + x_d(theta)`` (4.1).
+        velocity : ndarray, shape (6, 3)
+            ``dx_d/dtheta * dtheta/dt``, the rate of change of the body-coordinate position.
+        """
+        relative, derivative = self.relative(theta)
+        rate = np.asarray(theta_rate, dtype=float)
+        if rate.shape != (6,):
+            raise InvalidInputError(f"theta_rate must have shape (6,), got {rate.shape}")
+        return self.attachment_points + relative, derivative * rate[:, None]
+
+    def desired_scalar(self, theta: list[float], theta_rate: list[float]) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`desired` in plain floats for six legs (about 3x faster on six legs).
+
+        ``theta`` must already lie in [0, 2); no checks: the controller's hot path.
+        """
+        L, H, HB, W = self.stride_length, self.lift_height, self.body_height, self.stance_width
+        attach = self._attachment_list
+        half_pi_L = 0.5 * math.pi * L
+        pi_H = math.pi * H
+        cos, sin, pi = math.cos, math.sin, math.pi
+        position = []
+        velocity = []
+        for i in range(6):
+            th, rate = theta[i], theta_rate[i]
+            ax, ay, az = attach[i]
+            if th < 1.0:
+                position.append((ax + L * (0.5 - th), ay, az - HB))
+                velocity.append((-L * rate, 0.0, 0.0))
+            else:
+                angle = pi * (th - 1.0)
+                c, s = cos(angle), sin(angle)
+                position.append((ax - 0.5 * L * c, ay, az + H * s - HB))
+                velocity.append((half_pi_L * s * rate, 0.0, pi_H * c * rate))
+        return np.array(position), np.array(velocity)
+
+    @property
+    def _attachment_list(self) -> list[tuple[float, float, float]]:
+        cached = self.__dict__.get("_attachment_cache")
+        if cached is None:
+            cached = [
+                (float(p[0]), float(p[1] + side * self.stance_width), float(p[2]))
+                for p, side in zip(self.attachment_points, self.sides)
+            ]
+            object.__setattr__(self, "_attachment_cache", cached)
+        return cached
+

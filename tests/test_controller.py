@@ -1,0 +1,135 @@
+"""The walking controller: CPG -> foot paths -> leg and body control -> torques (4.1-4.12)."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import insect
+from control.controller import ControllerConfig, WalkingController
+from control.forces import QPForceDistributor, QPSettings
+from insect.errors import InvalidInputError, SolverError
+
+ROBOT = insect.load()
+ALL = np.ones(6, bool)
+
+
+def _constraint_models(contact):
+    model = ROBOT.model
+    models = pin.StdVec_RigidConstraintModel()
+    for k, frame_id in enumerate(ROBOT.foot_frame_ids):
+        if contact[k]:
+            frame = model.frames[frame_id]
+            models.append(pin.RigidConstraintModel(
+                pin.ContactType.CONTACT_3D, model, frame.parentJoint, frame.placement,
+                0, pin.SE3.Identity(), pin.ReferenceFrame.LOCAL_WORLD_ALIGNED))
+    datas = pin.StdVec_RigidConstraintData()
+    for constraint in models:
+        datas.append(constraint.createData())
+    data = model.createData()
+    pin.initConstraintDynamics(model, data, models, datas)
+    return data, models, datas
+
+
+def test_config_is_serialisable_and_validated():
+    config = ControllerConfig()
+    assert json.loads(json.dumps(dataclasses.asdict(config)))["leg_kp"] == config.leg_kp
+    assert ControllerConfig.thesis().leg_gravity_compensation == "swing"
+    with pytest.raises(InvalidInputError):
+        ControllerConfig(method="lp")
+    with pytest.raises(InvalidInputError):
+        ControllerConfig(mu=-1.0)
+    with pytest.raises(InvalidInputError):
+        config.with_changes(nonsense=1)
+
+
+@pytest.mark.parametrize("method", ["svd", "qp"])
+def test_standing_controller_holds_the_insect_still(method):
+    """With a zero stride (standing), the default controller's torques at the nominal stance
+    give zero acceleration under Pinocchio's contact dynamics."""
+    controller = WalkingController(ROBOT, ControllerConfig(method=method, stride_length=0.0, lift_height=0.0))
+    q = ROBOT.initial_configuration()
+    terms = ROBOT.compute_terms(q, np.zeros(ROBOT.nv))
+    out = controller.step(terms, ALL, 1e-4)
+    assert not out.tau[:6].any()
+    data, models, datas = _constraint_models(ALL)
+    a = pin.constraintDynamics(ROBOT.model, data, q, np.zeros(ROBOT.nv), out.tau, models, datas)
+    assert np.abs(a).max() < (1e-8 if method == "svd" else 0.2)
+    assert np.abs(data.lambda_c.reshape(6, 3) - out.forces).max() < 1e-6 * ROBOT.total_mass * 9.81
+
+
+def test_standing_from_a_low_body_recovers_height():
+    """0.1 s of contact dynamics (semi-implicit Euler, dt = 1e-4) from 1 mm too low."""
+    config = ControllerConfig(stride_length=0.0, lift_height=0.0)
+    controller = WalkingController(ROBOT, config)
+    q = ROBOT.configuration_for_feet(
+        [ROBOT.parameters.nominal_foot_position(k) + [0, 0, 1e-3] for k in range(6)],
+        ROBOT.parameters.body_height - 1e-3,
+    )
+    v = np.zeros(ROBOT.nv)
+    data, models, datas = _constraint_models(ALL)
+    dt = 1e-4
+    for _ in range(1000):
+        terms = ROBOT.compute_terms(q, v)
+        out = controller.step(terms, ALL, dt)
+        a = pin.constraintDynamics(ROBOT.model, data, q, v, out.tau, models, datas)
+        v = v + dt * a
+        q = pin.integrate(ROBOT.model, q, dt * v)
+    assert np.isfinite(q).all()
+    assert abs(q[2] - ROBOT.parameters.body_height) < 0.1e-3
+    assert np.abs(ROBOT.body_euler_angles(q)).max() < 0.02
+
+
+def test_step_output_and_phase_advance():
+    controller = WalkingController(ROBOT)
+    terms = ROBOT.compute_terms(ROBOT.initial_configuration(), np.zeros(ROBOT.nv))
+    theta0 = controller.pattern_generator.theta
+    out = controller.step(terms, ALL, 1e-3)
+    assert out.tau.shape == (ROBOT.nv,) and not out.tau[:6].any()
+    assert out.desired_feet_body.shape == out.desired_feet_velocity_body.shape == out.forces.shape == (6, 3)
+    assert out.wrench.shape == (6,)
+    assert np.allclose(out.phases, theta0)
+    assert (controller.pattern_generator.theta != theta0).any()
+    assert controller.steps == 1 and out.legs_dropped == 0 and not out.fallback_used
+    assert np.allclose(out.tau[ROBOT.leg_velocity_indices], out.leg_torques + out.body_torques)
+
+
+def test_set_r_keeps_the_desired_feet_continuous():
+    controller = WalkingController(ROBOT, ControllerConfig(r=0.5))
+    terms = ROBOT.compute_terms(ROBOT.initial_configuration(), np.zeros(ROBOT.nv))
+    for _ in range(300):
+        controller.step(terms, ALL, 1e-3)
+    theta = controller.pattern_generator.theta
+    before = controller.foot_path.desired(theta, np.zeros(6))[0]
+    controller.set_r(0.1)
+    after = controller.step(terms, ALL, 1e-3).desired_feet_body
+    assert np.abs(after - before).max() < 1e-12
+    controller.set_gains(leg_kp=5e3, r=0.2)
+    assert controller.config.leg_kp == 5e3 and controller.pattern_generator.r == 0.2
+
+
+def test_qp_failure_raises_or_falls_back_counted():
+    terms = ROBOT.compute_terms(ROBOT.initial_configuration(), np.zeros(ROBOT.nv))
+    failing = QPSettings(max_iter=1, polishing=False)
+    controller = WalkingController(ROBOT, ControllerConfig(method="qp"))
+    controller.qp = QPForceDistributor(6, failing)
+    with pytest.raises(SolverError):
+        controller.step(terms, ALL, 1e-4)
+    controller = WalkingController(ROBOT, ControllerConfig(method="qp", fallback_to_svd=True))
+    controller.qp = QPForceDistributor(6, failing)
+    out = controller.step(terms, ALL, 1e-4)
+    assert out.fallback_used and controller.total_fallbacks == 1
+    assert np.isfinite(out.forces).all() and (out.forces[:, 2] >= 0).all()
+
+
+def test_svd_drops_are_counted_on_one_side():
+    controller = WalkingController(ROBOT)
+    q = ROBOT.initial_configuration()
+    terms = ROBOT.compute_terms(q, np.zeros(ROBOT.nv))
+    terms.foot_positions[1, 1] += 1e-3  # L2 1 mm further out: the left feet not in a line
+    out = controller.step(terms, np.array([1, 1, 1, 0, 0, 0], bool), 1e-4)
+    assert out.legs_dropped == 1 and controller.total_legs_dropped == 1

@@ -1,0 +1,83 @@
+"""The foot path (4.1): shape, continuity at stance/swing changes and under changes of r."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+
+from control.cpg import PatternGenerator
+from control.footpath import FootPath, nominal_phase_rates
+from insect.errors import InvalidInputError
+from insect.parameters import DEFAULT_PARAMETERS
+
+PATH = FootPath.from_parameters(DEFAULT_PARAMETERS)
+L, H, W, HB = PATH.stride_length, PATH.lift_height, PATH.stance_width, PATH.body_height
+
+
+def test_stance_is_flat_and_swing_is_a_half_ellipse():
+    theta = np.array([0.0, 0.5, 0.999, 1.0, 1.5, 1.999])
+    relative, _ = PATH.relative(theta)
+    assert np.allclose(relative[:3, 2], -HB)
+    assert np.allclose(relative[:3, 0], L * (0.5 - theta[:3]))
+    assert relative[4, 2] == pytest.approx(H - HB)  # top of the swing
+    assert relative[4, 0] == pytest.approx(0.0, abs=1e-15)
+    assert np.allclose(relative[:3, 1], W) and np.allclose(relative[3:, 1], -W)  # L1-L3 left, R1-R3 right
+
+
+@pytest.mark.parametrize("change", [1.0, 2.0])
+def test_position_continuous_at_phase_changes(change):
+    eps = 1e-9
+    before, _ = PATH.relative(np.full(6, change - eps))
+    after, _ = PATH.relative(np.full(6, change % 2.0 + eps))
+    assert np.abs(before - after).max() < 1e-6 * L
+
+
+def test_desired_is_attachment_plus_path_and_scalar_form_agrees():
+    rng = np.random.default_rng(3)
+    theta = rng.uniform(0, 2, 6)
+    rate = rng.uniform(0.1, 4, 6)
+    position, velocity = PATH.desired(theta, rate)
+    fast_position, fast_velocity = PATH.desired_scalar(theta.tolist(), rate.tolist())
+    assert np.allclose(position, fast_position, atol=1e-15)
+    assert np.allclose(velocity, fast_velocity, atol=1e-15)
+    relative, _ = PATH.relative(theta)
+    assert np.allclose(position - PATH.attachment_points, relative)
+
+
+@settings(max_examples=60, derandomize=True, deadline=None)
+@given(st.floats(0.0, 1.999), st.floats(0.05, 5.0))
+def test_velocity_is_the_chain_rule_derivative(theta0, rate):
+    theta = np.full(6, theta0)
+    h = 1e-7
+    if int(theta0) != int(theta0 + h * rate):
+        return
+    p0, v0 = PATH.desired(theta, np.full(6, rate))
+    p1, _ = PATH.desired(theta + h * rate, np.full(6, rate))
+    assert np.allclose((p1 - p0) / h, v0, atol=1e-6 * L * (1 + rate))
+
+
+def test_position_continuous_when_r_changes_during_a_walk():
+    generator = PatternGenerator(r=0.5)
+    dt = 1e-3
+    for step in range(2000):
+        before, _ = PATH.desired(generator.theta, np.zeros(6))
+        if step % 97 == 0:
+            generator.r = [0.1, 1 / 3, 0.5, 0.9][step // 97 % 4]
+            after, _ = PATH.desired(generator.theta, np.zeros(6))
+            assert np.abs(after - before).max() < 1e-12
+        generator.step(dt)
+        later, _ = PATH.desired(generator.theta, np.zeros(6))
+        # One step moves a foot by at most its top speed times dt (plus coupling).
+        assert np.abs(later - before).max() < 2.0 * 0.5 * np.pi * L / 0.25 * dt + 1e-12
+
+
+def test_nominal_rates_are_2_12():
+    assert np.allclose(nominal_phase_rates(np.array([0.2, 1.2]), 0.5, 0.25), [2.0, 4.0])
+
+
+def test_rejects_bad_input():
+    with pytest.raises(InvalidInputError):
+        PATH.relative(np.zeros(5))
+    with pytest.raises(InvalidInputError):
+        FootPath.from_parameters(DEFAULT_PARAMETERS, stride_length=-1.0)
