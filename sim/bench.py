@@ -7,6 +7,7 @@ a busy machine inflates the figures less).
 
 from __future__ import annotations
 
+import importlib
 import time
 from dataclasses import dataclass
 from typing import Callable
@@ -51,8 +52,27 @@ def bench_model(calls: int) -> list[BenchRow]:
     return rows
 
 
-#: Stage name -> function(calls) -> rows. Later stages register here.
-STAGES: dict[str, Callable[[int], list[BenchRow]]] = {"model": bench_model}
+def bench_cpg(calls: int) -> list[BenchRow]:
+    """One pattern-generator step (RK4 of the six oscillators)."""
+    from control.cpg import bench_step
+
+    return [BenchRow("cpg", "PatternGenerator.step", bench_step(max(calls, 1000)), "target <= 10")]
+
+
+#: Stage name -> "module:function"; the function takes the number of calls and returns
+#: rows. Imported only when run, so a stage's heavy imports cost the others nothing.
+STAGES: dict[str, str] = {
+    "model": "sim.bench:bench_model",
+    "cpg": "sim.bench:bench_cpg",
+    "control": "sim.bench_control:bench_control",
+    "dynamics": "sim.bench_dynamics:bench_dynamics",
+    "recording": "sim.recording:bench_recording",
+}
+
+
+def _stage_function(name: str) -> Callable[[int], list[BenchRow]]:
+    module_name, function_name = STAGES[name].split(":")
+    return getattr(importlib.import_module(module_name), function_name)
 
 
 def format_table(rows: list[BenchRow]) -> str:
@@ -65,5 +85,5 @@ def format_table(rows: list[BenchRow]) -> str:
 def run(stages: list[str] | None = None, calls: int = 2000) -> list[BenchRow]:
     rows: list[BenchRow] = []
     for name in stages or list(STAGES):
-        rows.extend(STAGES[name](calls))
+        rows.extend(_stage_function(name)(calls))
     return rows
