@@ -1,0 +1,672 @@
+"""Constrained-coordinate contact dynamics and impacts (thesis 3.2.1, Eqs. 3.4-3.8).
+
+The cartesian coordinates of 3.2.1 are ``x = (body pose, 6; the N feet in I, 3N)``, with
+``xdot = J v`` (3.5) and ``xddot = J vdot + Jdot v`` (3.6). The body block of ``J`` is the
+identity on Pinocchio's free-flyer velocity (the body twist), so
+
+    J = [[I, 0], [J_b, D]],   J^-1 = [[I, 0], [-D^-1 J_b, D^-1]],
+
+applied through the 3x3 leg blocks (``insect.robot``). A foot on the ground is a constant
+coordinate (3.4); its rows of ``x`` are the *constrained* rows ``c``, every other row
+(body, feet in the air) is *free*, ``f``.
+
+Two modes share these terms:
+
+``"thesis"``
+    Eq. 3.7 and the three-step scheme of 3.2.1 literally:
+    ``xddot0 = J M^-1 (tau - V - G) + Jdot v`` for all coordinates; the rows of grounded
+    feet are set to zero unless their vertical component is upward (then the foot lifts);
+    ``vdot = J^-1 (xddot - Jdot v)``. Impact (3.8) zeroes the touching feet's ``xdot``.
+    The thesis computes no contact force; :func:`contact_dynamics` returns the force the
+    zeroed rows imply, ``(J^-T (M vdot + V + G - tau))_c``, and the same expression on the
+    free rows, which a consistent model makes zero, as ``unbalanced_force``: the force the
+    thesis's scheme injects into the free coordinates by dropping their coupling to the
+    constrained ones.
+
+``"exact"``
+    The same coordinates done right. Multiplying ``M vdot + V + G = tau + J_c^T f`` by
+    ``J^-T`` and using ``J_c = S_c J`` gives the dynamics in ``x``,
+
+        Lambda xddot = g + S_c^T f,   Lambda = J^-T M J^-1,
+        g = J^-T (tau - V - G + M J^-1 Jdot v)   (= J^-T tau - mu),
+
+    in which the ground's force acts on the constrained rows only. With ``xddot_c = 0``:
+    ``Lambda_ff xddot_f = g_f`` (free rows) and ``f = Lambda_cf xddot_f - g_c``
+    (constrained rows). This is Pinocchio's KKT contact dynamics for 3D point contacts at
+    the feet, written in ``x``. Contact is unilateral: an active-set loop releases the
+    foot whose normal force would pull and re-admits a released foot that would
+    penetrate, until neither happens. The impact is the matching inelastic impulse,
+    ``Lambda (xdot+ - xdot-) = S_c^T p`` with ``xdot+_c = 0``.
+
+``forward_dynamics`` is the fixed entry point used by other tools; ``contact_dynamics``
+is the fast one for the simulation loop, taking precomputed :class:`insect.ModelTerms`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from functools import lru_cache
+from typing import Iterable, Sequence
+
+import numpy as np
+from scipy.linalg.lapack import dpotrf, dpotrs
+
+from insect.errors import InvalidInputError, NonFiniteError, SolverError
+from insect.robot import LeggedRobot, ModelTerms
+
+MODES = ("exact", "thesis")
+
+#: Normal forces below ``-FORCE_TOLERANCE * m g`` count as pulling (exact mode).
+FORCE_TOLERANCE = 1e-9
+#: Normal accelerations below ``-ACCELERATION_TOLERANCE * g`` count as penetrating.
+ACCELERATION_TOLERANCE = 1e-9
+#: Post-impact normal velocities below this (m/s) count as penetrating.
+VELOCITY_TOLERANCE = 1e-9
+
+_UP = np.array([0.0, 0.0, 1.0])
+_layout_up: dict[int, np.ndarray] = {}  # the default (+z) normals array per foot count
+
+
+# ---------------------------------------------------------------------------- results
+@dataclass
+class ContactDynamicsResult:
+    """The outcome of one contact-dynamics evaluation.
+
+    Attributes
+    ----------
+    a : ndarray, shape (nv,)
+        Generalized acceleration ``vdot`` (body twist rate, then joint accelerations).
+    forces : ndarray, shape (N, 3)
+        The ground's force on each foot, inertial frame; zero for feet not in contact.
+    in_contact : ndarray of bool, shape (N,)
+        The contact set actually used (the input minus released feet).
+    released : ndarray of bool, shape (N,)
+        Feet that were given as in contact and were released (exact: the force would
+        pull; thesis: the vertical acceleration pointed up).
+    cartesian_acceleration : ndarray, shape (nv,)
+        ``xddot`` of (3.6): body twist rate, then the feet's accelerations in I.
+    unbalanced_force : ndarray, shape (nv,)
+        ``J^-T (M a + V + G - tau)`` on the free rows of ``x`` (zero on constrained
+        rows): identically zero in exact mode, the thesis scheme's inconsistency in
+        thesis mode.
+    system : CartesianSystem
+        ``J^-1`` and (exact mode) ``Lambda`` with its factorisations, reusable by
+        :func:`project_velocity` at the same state.
+    """
+
+    a: np.ndarray
+    forces: np.ndarray
+    in_contact: np.ndarray
+    released: np.ndarray
+    cartesian_acceleration: np.ndarray
+    unbalanced_force: np.ndarray
+    system: "CartesianSystem" = field(repr=False)
+
+
+@dataclass
+class ImpactResult:
+    """The outcome of an impact (3.8).
+
+    Attributes
+    ----------
+    v : ndarray, shape (nv,)
+        Post-impact generalized velocity.
+    impulses : ndarray, shape (N, 3)
+        The ground's impulse on each foot (N s, inertial frame); zero for free feet.
+        In thesis mode, the impulse the velocity jump implies, ``(J^-T M (v+ - v-))_c``.
+    in_contact : ndarray of bool, shape (N,)
+        Feet held after the impact.
+    released : ndarray of bool, shape (N,)
+        Feet of the requested set that were let go (exact, unilateral: the impulse would
+        pull and the foot leaves the ground without penetrating).
+    """
+
+    v: np.ndarray
+    impulses: np.ndarray
+    in_contact: np.ndarray
+    released: np.ndarray
+
+
+# ---------------------------------------------------------------------------- index layout
+class _Layout:
+    """Index arrays of one robot's ``x`` and ``J^-1`` (computed once per robot)."""
+
+    def __init__(self, robot: LeggedRobot) -> None:
+        n, nv = robot.n_feet, robot.nv
+        self.n_feet, self.nv = n, nv
+        legs = robot.leg_velocity_indices
+        self.leg_rows = legs.ravel()
+        x_columns = (6 + 3 * np.arange(n)[:, None] + np.arange(3)[None, :])  # (N, 3)
+        self.block_rows = legs[:, :, None]
+        self.block_columns = x_columns[:, None, :]
+        self.foot_rows = x_columns  # rows of x holding foot k
+        # Flat indices of the diagonal blocks D^-1 in J^-1 (row-major nv x nv).
+        self.block_flat = (self.block_rows * nv + self.block_columns).ravel()
+        self.legs_contiguous = bool(np.array_equal(self.leg_rows, np.arange(6, nv)))
+        self.template = np.zeros((nv, nv))
+        self.template[:6, :6] = np.eye(6)
+        self.up = _layout_up.setdefault(n, np.broadcast_to(_UP, (n, 3)))
+        self._partitions: dict[bytes, tuple] = {}
+
+    def partition(self, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(free rows, constrained rows) of ``x`` for a contact mask."""
+        return self.blocks(mask)[:2]
+
+    def blocks(self, mask: np.ndarray) -> tuple[np.ndarray, ...]:
+        """(free, constrained, and broadcast index pairs of the ff, cf, fc, cc blocks)."""
+        key = mask.tobytes()
+        found = self._partitions.get(key)
+        if found is None:
+            constrained = self.foot_rows[mask].ravel()
+            free = np.setdiff1d(np.arange(self.nv), constrained)
+            found = (
+                free,
+                constrained,
+                (free[:, None], free[None, :]),
+                (constrained[:, None], free[None, :]),
+                (free[:, None], constrained[None, :]),
+                (constrained[:, None], constrained[None, :]),
+            )
+            self._partitions[key] = found
+        return found
+
+
+@lru_cache(maxsize=16)
+def _layout(robot: LeggedRobot) -> _Layout:
+    return _Layout(robot)
+
+
+# ---------------------------------------------------------------------------- J^-1 and Lambda
+def inverse_cartesian_jacobian(robot: LeggedRobot, terms: ModelTerms) -> np.ndarray:
+    """``J^-1`` (nv x nv) of (3.5) from the 3x3 leg blocks: ``[[I, 0], [-D^-1 J_b, D^-1]]``.
+
+    Rows are generalized velocities, columns the entries of ``xdot``.
+
+    Raises
+    ------
+    SingularJacobianError
+        If a leg's 3x3 Jacobian is singular.
+    """
+    layout = _layout(robot)
+    D_inverse = robot.leg_jacobian_inverses(terms)
+    P = layout.template.copy()
+    np.put(P, layout.block_flat, D_inverse)
+    body_columns = -(D_inverse @ terms.foot_jacobians[:, :, :6]).reshape(-1, 6)
+    if layout.legs_contiguous:
+        P[6:, :6] = body_columns
+    else:
+        P[layout.leg_rows, :6] = body_columns
+    return P
+
+
+class CartesianSystem:
+    """``J^-1``, ``Lambda = J^-T M J^-1`` and the free-row factorisations at one state.
+
+    Parameters
+    ----------
+    robot, terms
+        The model and its terms at (q, v).
+    with_inertia : bool
+        Compute ``Lambda`` (exact mode); the thesis mode needs only ``J^-1``.
+    """
+
+    def __init__(self, robot: LeggedRobot, terms: ModelTerms, with_inertia: bool = True) -> None:
+        self.layout = _layout(robot)
+        self.terms = terms
+        self.J_inverse = inverse_cartesian_jacobian(robot, terms)
+        self.Lambda = self.J_inverse.T @ terms.M @ self.J_inverse if with_inertia else None
+        self._factors: dict[bytes, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+
+    def free_factor(self, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(free rows, constrained rows, Cholesky factor of ``Lambda_ff``) for a mask."""
+        key = mask.tobytes()
+        found = self._factors.get(key)
+        if found is None:
+            free, constrained, ff, *_ = self.layout.blocks(mask)
+            factor, info = dpotrf(self.Lambda[ff], lower=1, clean=0)
+            if info != 0:
+                raise SolverError(f"Lambda_ff is not positive definite (LAPACK dpotrf info {info})")
+            found = (free, constrained, factor)
+            self._factors[key] = found
+        return found
+
+    def solve_free(self, factor: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+        """``Lambda_ff^-1 rhs`` from the factor of :meth:`free_factor`."""
+        solution, _ = dpotrs(factor, rhs, lower=1)
+        return solution
+
+    def cartesian_velocity(self, v: np.ndarray) -> np.ndarray:
+        """``xdot = J v`` (3.5)."""
+        xdot = np.empty(self.layout.nv)
+        xdot[:6] = v[:6]
+        xdot[6:] = (self.terms.foot_jacobians @ v).ravel()
+        return xdot
+
+
+# ---------------------------------------------------------------------------- input checks
+def contact_mask(robot: LeggedRobot, in_contact) -> np.ndarray:
+    """The contact set as a boolean array in leg order.
+
+    Accepts a boolean array of length N, or an iterable of leg indices and/or leg names.
+
+    Raises
+    ------
+    InvalidInputError
+        A boolean array of the wrong length, or a foot index or name that does not exist.
+    """
+    n = robot.n_feet
+    if isinstance(in_contact, np.ndarray) and in_contact.dtype == bool:
+        if in_contact.shape != (n,):
+            raise InvalidInputError(
+                f"in_contact must be a boolean array of shape ({n},) in leg order, got shape {in_contact.shape}"
+            )
+        return in_contact
+    items = list(in_contact)
+    if items and all(isinstance(item, (bool, np.bool_)) for item in items):
+        return contact_mask(robot, np.array(items, dtype=bool))
+    mask = np.zeros(n, dtype=bool)
+    for item in items:
+        if isinstance(item, str):
+            if item not in robot.leg_names:
+                raise InvalidInputError(f"contact set names foot {item!r}; the feet are {list(robot.leg_names)}")
+            mask[robot.leg_names.index(item)] = True
+        elif isinstance(item, (int, np.integer)) and not isinstance(item, (bool, np.bool_)):
+            if not 0 <= int(item) < n:
+                raise InvalidInputError(f"contact set names foot index {int(item)}; valid indices are 0..{n - 1}")
+            mask[int(item)] = True
+        else:
+            raise InvalidInputError(f"contact set entry {item!r} is neither a leg index nor a leg name")
+    return mask
+
+
+def check_torque(robot: LeggedRobot, tau) -> np.ndarray:
+    """``tau`` as a float array of length nv, finite, with zero body entries.
+
+    Raises
+    ------
+    InvalidInputError
+        Wrong length, or a nonzero entry among the first six (the body has no actuator).
+    NonFiniteError
+        NaN or infinity in ``tau``.
+    """
+    tau = np.asarray(tau, dtype=float)
+    if tau.shape != (robot.nv,):
+        raise InvalidInputError(f"tau must have shape ({robot.nv},), got {tau.shape}")
+    if not math.isfinite(float(tau @ tau)):
+        bad = np.flatnonzero(~np.isfinite(tau))
+        if bad.size:
+            raise NonFiniteError(f"tau holds non-finite values at indices {bad.tolist()}")
+    if tau[:6].any():
+        raise InvalidInputError(f"tau[:6] must be zero (the body has no actuator), got {tau[:6].tolist()}")
+    return tau
+
+
+def _check_mode(mode: str) -> None:
+    if mode not in MODES:
+        raise InvalidInputError(f"mode must be one of {MODES}, got {mode!r}")
+
+
+def _normals(robot: LeggedRobot, normals) -> np.ndarray:
+    if normals is None:
+        return _layout(robot).up
+    normals = np.asarray(normals, dtype=float)
+    if normals.shape != (robot.n_feet, 3):
+        raise InvalidInputError(f"normals must have shape ({robot.n_feet}, 3), got {normals.shape}")
+    return normals
+
+
+# ---------------------------------------------------------------------------- exact mode
+def _exact_solve(system: CartesianSystem, g: np.ndarray, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``xddot`` and the constrained rows' forces for one contact set.
+
+    Free rows: ``Lambda_ff xddot_f = g_f``; constrained rows: ``xddot_c = 0`` and
+    ``f = Lambda_cf xddot_f - g_c``.
+    """
+    free, constrained, factor = system.free_factor(mask)
+    xddot = np.zeros(system.layout.nv)
+    xddot_free = system.solve_free(factor, g[free])
+    xddot[free] = xddot_free
+    cf = system.layout.blocks(mask)[3]
+    forces = system.Lambda[cf] @ xddot_free - g[constrained]
+    return xddot, forces
+
+
+def _scatter_feet(mask: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    """An (N, 3) array holding ``rows`` (3 per foot in ``mask``) and zeros elsewhere."""
+    out = np.zeros((mask.size, 3))
+    out[mask] = rows.reshape(-1, 3)
+    return out
+
+
+def _violation(active, candidates, per_foot_force, per_foot_motion, normals, force_scale, motion_scale):
+    """(pulling mask, penetrating mask, scaled total violation) of one contact set."""
+    normal_force = np.einsum("ki,ki->k", per_foot_force, normals)
+    normal_motion = np.einsum("ki,ki->k", per_foot_motion, normals)
+    pulling = active & (normal_force < -force_scale)
+    penetrating = candidates & ~active & (normal_motion < -motion_scale)
+    total = float(
+        np.sum(-normal_force[pulling]) / max(force_scale, 1e-300)
+        + np.sum(-normal_motion[penetrating]) / max(motion_scale, 1e-300)
+    )
+    return normal_force, normal_motion, pulling, penetrating, total
+
+
+def _active_set(candidates, solve, normals, force_tolerance, motion_tolerance):
+    """Unilateral contact set: no held foot pulls, no released foot penetrates.
+
+    ``solve(mask) -> (per_foot_force (N,3), per_foot_motion (N,3), payload)``. The loop
+    drops the held foot with the most negative normal force, else re-admits the released
+    candidate with the most negative normal motion (acceleration or velocity), until
+    neither exists.
+
+    Held feet keep their full 3D (no-slip) constraint, so this is not a P-matrix LCP: a
+    foot can pull when held yet accelerate into the ground when released (its tangential
+    constraint force is what pulls it up). Then the loop revisits a set; it stops and
+    returns, of the sets it has solved, the one with the least pulling, then the least
+    penetration: the ground never pulls, and a foot that starts to sink from rest is
+    caught by the next touchdown test of the integrator.
+    """
+    active = candidates.copy()
+    up = _layout_up.get(candidates.size)
+    seen: dict[bytes, tuple] = {}
+    while active.tobytes() not in seen:
+        per_foot_force, per_foot_motion, payload = solve(active)
+        if normals is up:
+            normal_force, normal_motion = per_foot_force[:, 2], per_foot_motion[:, 2]
+        else:
+            normal_force = np.einsum("ki,ki->k", per_foot_force, normals)
+            normal_motion = np.einsum("ki,ki->k", per_foot_motion, normals)
+        pulling = active & (normal_force < -force_tolerance)
+        penetrating = candidates & ~active & (normal_motion < -motion_tolerance)
+        if not (pulling.any() or penetrating.any()):
+            return active, payload
+        merit = (float(-normal_force[pulling].sum()), float(-normal_motion[penetrating].sum()))
+        seen[active.tobytes()] = (merit, active, payload)
+        active = active.copy()
+        if pulling.any():
+            active[int(np.argmin(np.where(pulling, normal_force, np.inf)))] = False
+        else:
+            active[int(np.argmin(np.where(penetrating, normal_motion, np.inf)))] = True
+    _, active, payload = min(seen.values(), key=lambda entry: entry[0])
+    return active, payload
+
+
+def _exact_dynamics(robot, terms, tau, mask, unilateral, normals) -> ContactDynamicsResult:
+    system = CartesianSystem(robot, terms, with_inertia=True)
+    P = system.J_inverse
+    drift = np.zeros(robot.nv)
+    drift[6:] = terms.foot_drift.ravel()
+    g = P.T @ (tau - terms.nonlinear_effects + terms.M @ (P @ drift))
+
+    def solve(active):
+        xddot, constrained_forces = _exact_solve(system, g, active)
+        forces = _scatter_feet(active, constrained_forces)
+        return forces, xddot[6:].reshape(-1, 3), (xddot, forces)
+
+    if unilateral and mask.any():
+        weight = robot.total_mass * robot.gravity_magnitude
+        final, (xddot, forces) = _active_set(
+            mask, solve, normals, FORCE_TOLERANCE * weight, ACCELERATION_TOLERANCE * robot.gravity_magnitude
+        )
+    else:
+        final = mask
+        forces, _, (xddot, _) = solve(final)
+    a = P @ (xddot - drift)
+    return ContactDynamicsResult(
+        a=a,
+        forces=forces,
+        in_contact=final,
+        released=mask & ~final,
+        cartesian_acceleration=xddot,
+        unbalanced_force=np.zeros(robot.nv),
+        system=system,
+    )
+
+
+# ---------------------------------------------------------------------------- thesis mode
+def _solve_mass_matrix(M: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    """``M^-1 rhs`` by Cholesky."""
+    factor, info = dpotrf(M, lower=1, clean=0)
+    if info != 0:
+        raise SolverError(f"mass matrix is not positive definite (LAPACK dpotrf info {info})")
+    return dpotrs(factor, rhs, lower=1)[0]
+
+
+def _thesis_dynamics(robot, terms, tau, mask, normals) -> ContactDynamicsResult:
+    """Eq. 3.7 with step 3 of the scheme in 3.2.1."""
+    system = CartesianSystem(robot, terms, with_inertia=False)
+    P = system.J_inverse
+    drift = np.zeros(robot.nv)
+    drift[6:] = terms.foot_drift.ravel()
+    a_unconstrained = _solve_mass_matrix(terms.M, tau - terms.nonlinear_effects)
+    xddot = system.cartesian_velocity(a_unconstrained) + drift  # J M^-1 (tau - V - G) + Jdot v
+    foot_accelerations = xddot[6:].reshape(-1, 3)
+    lifting = mask & (np.einsum("ki,ki->k", foot_accelerations, normals) > 0.0)
+    final = mask & ~lifting
+    free, constrained = system.layout.partition(final)
+    xddot[constrained] = 0.0
+    a = P @ (xddot - drift)
+    residual = P.T @ (terms.M @ a + terms.nonlinear_effects - tau)  # J^-T (M a + V + G - tau)
+    forces = _scatter_feet(final, residual[constrained])
+    unbalanced = np.zeros(robot.nv)
+    unbalanced[free] = residual[free]
+    return ContactDynamicsResult(
+        a=a,
+        forces=forces,
+        in_contact=final,
+        released=lifting,
+        cartesian_acceleration=xddot,
+        unbalanced_force=unbalanced,
+        system=system,
+    )
+
+
+# ---------------------------------------------------------------------------- public API
+def contact_dynamics(
+    robot: LeggedRobot,
+    terms: ModelTerms,
+    tau,
+    in_contact,
+    mode: str = "exact",
+    *,
+    unilateral: bool = True,
+    normals=None,
+) -> ContactDynamicsResult:
+    """Generalized acceleration and contact forces from precomputed model terms.
+
+    Parameters
+    ----------
+    robot : LeggedRobot
+        The model (``insect.load()`` or ``insect.load_quadruped()``).
+    terms : ModelTerms
+        ``robot.compute_terms(q, v)``: M, V + G, the feet's J and Jdot v (3.5, 3.6).
+    tau : array_like, shape (nv,)
+        Generalized force; the first six entries (body) must be zero.
+    in_contact : array_like of bool, shape (N,), or iterable of leg indices / names
+        Feet held on the ground (3.4), taken as given.
+    mode : {"exact", "thesis"}
+        See the module docstring.
+    unilateral : bool
+        Exact mode: release feet whose normal force would pull (active-set loop). With
+        False every listed foot is a bilateral 3D point contact (the KKT problem of
+        ``pinocchio.constraintDynamics``). Thesis mode always applies its own rule.
+    normals : array_like, shape (N, 3), optional
+        Ground normals at the feet for the unilateral tests (default +z).
+
+    Returns
+    -------
+    ContactDynamicsResult
+
+    Raises
+    ------
+    InvalidInputError, NonFiniteError
+        Bad ``tau``, contact set or mode.
+    SingularJacobianError
+        A leg Jacobian is singular, so ``J^-1`` does not exist.
+    SolverError
+        A factorisation failed (``Lambda_ff`` or ``M`` not positive definite).
+    """
+    _check_mode(mode)
+    tau = check_torque(robot, tau)
+    mask = contact_mask(robot, in_contact)
+    normals = _normals(robot, normals)
+    if mode == "exact":
+        return _exact_dynamics(robot, terms, tau, mask, unilateral, normals)
+    return _thesis_dynamics(robot, terms, tau, mask, normals)
+
+
+def forward_dynamics(
+    robot: LeggedRobot,
+    q,
+    v,
+    tau,
+    in_contact,
+    mode: str = "exact",
+    *,
+    terms: ModelTerms | None = None,
+    unilateral: bool = True,
+) -> tuple[np.ndarray, np.ndarray]:
+    """``(a, forces)``: generalized acceleration (nv) and the ground's force on each foot
+    (N x 3, inertial frame, zero for feet not in contact), in ``mode`` "exact" or "thesis".
+
+    ``q``, ``v`` are checked (size, finiteness, unit quaternion) by
+    ``robot.compute_terms``; pass ``terms`` to reuse terms already computed at (q, v).
+    See :func:`contact_dynamics` for the other arguments and the errors raised.
+    """
+    if terms is None:
+        terms = robot.compute_terms(q, v)
+    result = contact_dynamics(robot, terms, tau, in_contact, mode, unilateral=unilateral)
+    return result.a, result.forces
+
+
+# ---------------------------------------------------------------------------- impacts
+def _exact_velocity_jump(
+    system: CartesianSystem, xdot: np.ndarray, mask: np.ndarray, target: np.ndarray | None
+) -> tuple[np.ndarray, np.ndarray]:
+    """Post-impact ``xdot`` and impulses of ``Lambda (xdot+ - xdot-) = S_c^T p``.
+
+    With ``xdot+_c = target`` (zero for an inelastic impact):
+    ``Delta_f = -Lambda_ff^-1 Lambda_fc Delta_c`` and ``p = Lambda_cf Delta_f + Lambda_cc Delta_c``.
+    """
+    free, constrained, factor = system.free_factor(mask)
+    _, _, _, cf, fc, cc = system.layout.blocks(mask)
+    Lambda = system.Lambda
+    delta_constrained = -xdot[constrained] if target is None else target - xdot[constrained]
+    delta_free = -system.solve_free(factor, Lambda[fc] @ delta_constrained)
+    impulses = Lambda[cf] @ delta_free + Lambda[cc] @ delta_constrained
+    xdot_after = xdot.copy()
+    xdot_after[free] += delta_free
+    xdot_after[constrained] += delta_constrained
+    return xdot_after, impulses
+
+
+def impact(
+    robot: LeggedRobot,
+    q,
+    v,
+    in_contact,
+    mode: str = "exact",
+    *,
+    terms: ModelTerms | None = None,
+    unilateral: bool = True,
+    normals=None,
+) -> ImpactResult:
+    """Post-impact velocity when the feet ``in_contact`` are held on the ground (3.8).
+
+    Parameters
+    ----------
+    in_contact
+        Every foot held after the impact: the feet touching down now *and* those already
+        on the ground (boolean array in leg order, or leg indices / names).
+    mode : {"exact", "thesis"}
+        ``"thesis"``: (3.8) literally, ``v+ = J^-1 xdot`` with the held feet's rows of
+        ``xdot = J v`` zeroed. ``"exact"``: the inelastic impulse
+        ``M (v+ - v-) = J_c^T p``, ``J_c v+ = 0`` (``pinocchio.impulseDynamics`` with
+        zero restitution), in ``x``.
+    unilateral : bool
+        Exact mode: release held feet whose impulse would pull, provided they then move
+        off the ground rather than into it (active-set loop).
+    terms : ModelTerms, optional
+        Terms at (q, v) (only M and the feet's Jacobians are used).
+
+    Raises
+    ------
+    InvalidInputError, NonFiniteError, SingularJacobianError, SolverError
+    """
+    _check_mode(mode)
+    if terms is None:
+        terms = robot.compute_terms(q, v)
+    mask = contact_mask(robot, in_contact)
+    normals = _normals(robot, normals)
+    v = terms.v
+    system = CartesianSystem(robot, terms, with_inertia=(mode == "exact"))
+    xdot = system.cartesian_velocity(v)
+    if mode == "thesis":
+        free, constrained = system.layout.partition(mask)
+        xdot_after = xdot.copy()
+        xdot_after[constrained] = 0.0
+        v_after = system.J_inverse @ xdot_after
+        implied = system.J_inverse.T @ (terms.M @ (v_after - v))
+        return ImpactResult(v_after, _scatter_feet(mask, implied[constrained]), mask, np.zeros_like(mask))
+
+    def solve(active):
+        xdot_after, constrained_impulses = _exact_velocity_jump(system, xdot, active, None)
+        impulses = _scatter_feet(active, constrained_impulses)
+        return impulses, xdot_after[6:].reshape(-1, 3), (xdot_after, impulses)
+
+    if unilateral and mask.any():
+        weight = robot.total_mass * robot.gravity_magnitude
+        # Impulse tolerance: FORCE_TOLERANCE of the body weight acting for one second.
+        final, (xdot_after, impulses) = _active_set(mask, solve, normals, FORCE_TOLERANCE * weight, VELOCITY_TOLERANCE)
+    else:
+        final = mask
+        _, _, (xdot_after, impulses) = solve(final)
+    return ImpactResult(system.J_inverse @ xdot_after, impulses, final, mask & ~final)
+
+
+def project_velocity(
+    system: CartesianSystem,
+    v: np.ndarray,
+    in_contact: np.ndarray,
+    target_foot_velocities: np.ndarray,
+    mode: str = "exact",
+) -> np.ndarray:
+    """``v`` with the grounded feet's velocities set to targets, at the state of ``system``.
+
+    The velocity-level projection of the semi-implicit integrator: exact mode by the
+    inertia-weighted jump ``Lambda (xdot+ - xdot) = S_c^T p`` (an impact whose target
+    is not zero), thesis mode by overwriting the rows of ``xdot`` (3.8).
+
+    Parameters
+    ----------
+    system : CartesianSystem
+        From :func:`contact_dynamics` at the current state (its factorisations are reused).
+    target_foot_velocities : ndarray, shape (N, 3)
+        Wanted velocities; only the rows of grounded feet are used.
+    """
+    if not in_contact.any():
+        return v
+    xdot = system.cartesian_velocity(v)
+    target = target_foot_velocities[in_contact].ravel()
+    if mode == "thesis" or system.Lambda is None:
+        _, constrained = system.layout.partition(in_contact)
+        xdot[constrained] = target
+        return system.J_inverse @ xdot
+    xdot_after, _ = _exact_velocity_jump(system, xdot, in_contact, target)
+    return system.J_inverse @ xdot_after
+
+
+__all__: Sequence[str] = (
+    "MODES",
+    "CartesianSystem",
+    "ContactDynamicsResult",
+    "ImpactResult",
+    "check_torque",
+    "contact_dynamics",
+    "contact_mask",
+    "forward_dynamics",
+    "impact",
+    "inverse_cartesian_jacobian",
+    "project_velocity",
+)

@@ -1,0 +1,488 @@
+"""Time stepping of the non-smooth walking dynamics (thesis 3.4 and future work 5.2.1).
+
+One :meth:`Integrator.step` advances (q, v) by ``dt`` with the torque held constant
+(zero-order hold), and owns the contact bookkeeping (:class:`ContactState`: which feet
+are down and where they were put down). Within a step:
+
+1. Touchdown (3.2.1, step 1): a free foot at or below the ground and moving down, or
+   one located to reach the ground at this instant, gets the impact (3.8).
+2. Contact dynamics (3.7, or the exact form) at the current contact set; feet the
+   dynamics release (exact: the normal force would pull; thesis: upward acceleration)
+   lift off.
+3. Touchdown location: each free foot's clearance over the step is predicted by the
+   scheme's own quadratic in time; if one would reach the ground before the step ends,
+   the step is split there (so feet land on the ground rather than in it), the impact
+   applied at that instant, and the rest of the step taken with the new contact set.
+
+Schemes:
+
+``"euler"``
+    Explicit Euler as in 3.4: ``q+ = q (+) dt v``, ``v+ = v + dt vdot``.
+``"semi_implicit"``
+    Symplectic (semi-implicit) Euler with projection of the grounded feet:
+    ``v* = v + dt vdot``; then ``v+`` is ``v*`` projected so that each grounded foot's
+    velocity is ``(anchor - p) / dt`` (exact mode: the inertia-weighted projection, an
+    impact with that target velocity; thesis mode: the rows of ``xdot`` overwritten),
+    and ``q+ = q (+) dt v+``. The foot returns to its anchor every step, so grounded
+    feet cannot drift; the free-flight part is symplectic Euler (bounded energy error).
+
+``(+)`` is ``pinocchio.integrate`` (the quaternion stays unit).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import pinocchio as pin
+
+from insect.errors import InvalidInputError, NonFiniteError, SolverError
+from insect.robot import LeggedRobot, ModelTerms
+from sim.dynamics import (
+    ContactDynamicsResult,
+    _check_mode,
+    check_torque,
+    contact_dynamics,
+    contact_mask,
+    impact,
+    project_velocity,
+)
+from sim.ground import FlatGround, Terrain
+
+SCHEMES = ("euler", "semi_implicit")
+
+
+# ---------------------------------------------------------------------------- state
+@dataclass
+class ContactState:
+    """Which feet are on the ground and where they were put down.
+
+    Attributes
+    ----------
+    in_contact : ndarray of bool, shape (N,)
+    anchors : ndarray, shape (N, 3)
+        Ground point of each grounded foot, fixed at touchdown (NaN for free feet).
+    """
+
+    in_contact: np.ndarray
+    anchors: np.ndarray
+
+    @classmethod
+    def airborne(cls, n_feet: int) -> "ContactState":
+        """No foot on the ground."""
+        return cls(np.zeros(n_feet, dtype=bool), np.full((n_feet, 3), np.nan))
+
+    @classmethod
+    def from_feet(
+        cls, foot_positions: np.ndarray, ground: Terrain | None = None, tolerance: float = 1e-6
+    ) -> "ContactState":
+        """Feet within ``tolerance`` (m) of the ground are grounded, anchored below themselves."""
+        ground = FlatGround() if ground is None else ground
+        foot_positions = np.asarray(foot_positions, dtype=float)
+        down = np.abs(ground.clearances(foot_positions)) <= tolerance
+        anchors = np.full(foot_positions.shape, np.nan)
+        anchors[down] = ground.surface_points(foot_positions[down]) if down.any() else anchors[down]
+        return cls(down, anchors)
+
+    def copy(self) -> "ContactState":
+        return ContactState(self.in_contact.copy(), self.anchors.copy())
+
+    def put_down(self, feet: np.ndarray, points: np.ndarray) -> None:
+        """Ground ``feet`` (mask) at ``points`` (N, 3; rows of other feet ignored)."""
+        self.in_contact = self.in_contact | feet
+        self.anchors[feet] = points[feet]
+
+    def lift(self, feet: np.ndarray) -> None:
+        """Free ``feet`` (mask)."""
+        self.in_contact = self.in_contact & ~feet
+        self.anchors[feet] = np.nan
+
+
+@dataclass
+class StepResult:
+    """The state after one step and what happened during it.
+
+    Attributes
+    ----------
+    q, v : ndarray
+        State at the end of the step.
+    state : ContactState
+        Contact bookkeeping at the end of the step.
+    forces : ndarray, shape (N, 3)
+        The ground's force on each foot, averaged over the step (impulses excluded).
+    impulses : ndarray, shape (N, 3)
+        Impact impulses applied during the step (N s).
+    touchdowns, liftoffs : ndarray of bool, shape (N,)
+        Feet that touched down / lifted off during the step.
+    substeps : int
+        Dynamics evaluations in the step (1 unless a touchdown split it).
+    terms : ModelTerms
+        ``robot.compute_terms(q, v)`` at the end of the step: pass it to the controller
+        and to the next :meth:`Integrator.step` (one model evaluation per step).
+    dynamics : ContactDynamicsResult
+        The last dynamics evaluation of the step.
+    """
+
+    q: np.ndarray
+    v: np.ndarray
+    state: ContactState
+    forces: np.ndarray
+    impulses: np.ndarray
+    touchdowns: np.ndarray
+    liftoffs: np.ndarray
+    substeps: int
+    terms: ModelTerms | None = field(default=None, repr=False)
+    dynamics: ContactDynamicsResult | None = field(default=None, repr=False)
+
+
+# ---------------------------------------------------------------------------- energy
+def mechanical_energy(robot: LeggedRobot, q, v) -> float:
+    """Kinetic plus gravitational potential energy (J), ``1/2 v^T M v + sum m g z_c``."""
+    model, data = robot.model, robot.data
+    kinetic = pin.computeKineticEnergy(model, data, q, v)
+    potential = pin.computePotentialEnergy(model, data, q)
+    return float(kinetic + potential)
+
+
+def check_time_step(dt) -> float:
+    """``dt`` as a float, after checking it is finite and positive.
+
+    Raises
+    ------
+    InvalidInputError
+        ``dt <= 0``.
+    NonFiniteError
+        ``dt`` is NaN or infinite.
+    """
+    try:
+        dt = float(dt)
+    except (TypeError, ValueError) as error:
+        raise InvalidInputError(f"time step must be a number, got {dt!r}") from error
+    if not math.isfinite(dt):
+        raise NonFiniteError(f"time step must be finite, got {dt}")
+    if dt <= 0.0:
+        raise InvalidInputError(f"time step must be positive, got {dt}")
+    return dt
+
+
+def _first_root(c0: float, c1: float, c2: float, horizon: float) -> float:
+    """Smallest s in (0, horizon] with ``c0 + c1 s + c2 s^2 = 0`` (c0 > 0), else inf."""
+    if c0 + horizon * (c1 + horizon * c2) > 0.0:
+        # No sign change at the end; a double crossing inside needs a minimum below zero.
+        if c2 <= 0.0:
+            return math.inf
+        vertex = -c1 / (2.0 * c2)
+        if not (0.0 < vertex < horizon) or c0 + vertex * (c1 + vertex * c2) > 0.0:
+            return math.inf
+        horizon = vertex
+    if abs(c2) < 1e-300:
+        return -c0 / c1 if c1 < 0.0 else math.inf
+    discriminant = max(c1 * c1 - 4.0 * c2 * c0, 0.0)
+    root_disc = math.sqrt(discriminant)
+    # Numerically stable roots: q = -(c1 + sign(c1) sqrt(D)) / 2.
+    qq = -0.5 * (c1 + math.copysign(root_disc, c1))
+    roots = [r for r in ((qq / c2) if c2 != 0.0 else math.inf, (c0 / qq) if qq != 0.0 else math.inf) if r > 0.0]
+    inside = [r for r in roots if r <= horizon * (1.0 + 1e-12)]
+    return min(inside) if inside else horizon
+
+
+# ---------------------------------------------------------------------------- integrator
+class Integrator:
+    """Deterministic stepper of the contact dynamics.
+
+    Parameters
+    ----------
+    robot : LeggedRobot
+    scheme : {"euler", "semi_implicit"}
+        See the module docstring. ``"euler"`` is the thesis's (3.4).
+    mode : {"exact", "thesis"}
+        Contact dynamics and impact model (:mod:`sim.dynamics`).
+    ground : Terrain, optional
+        Default :class:`FlatGround` at z = 0.
+    locate_touchdown : bool
+        Split steps at touchdown (default). False notices a touchdown only at the start
+        of the next step, as the thesis's scheme does (3.2.1, step 1).
+    contact_tolerance : float
+        A free foot within this clearance (m) of the ground and moving down touches down.
+    """
+
+    def __init__(
+        self,
+        robot: LeggedRobot,
+        scheme: str = "semi_implicit",
+        mode: str = "exact",
+        ground: Terrain | None = None,
+        locate_touchdown: bool = True,
+        contact_tolerance: float = 1e-9,
+    ) -> None:
+        if scheme not in SCHEMES:
+            raise InvalidInputError(f"scheme must be one of {SCHEMES}, got {scheme!r}")
+        _check_mode(mode)
+        if not (math.isfinite(contact_tolerance) and contact_tolerance >= 0.0):
+            raise InvalidInputError(f"contact_tolerance must be finite and >= 0, got {contact_tolerance}")
+        self.robot = robot
+        self.scheme = scheme
+        self.mode = mode
+        self.ground = FlatGround() if ground is None else ground
+        self.locate_touchdown = bool(locate_touchdown)
+        self.contact_tolerance = float(contact_tolerance)
+        self.max_substeps = 2 * robot.n_feet + 4
+
+    # ------------------------------------------------------------------ helpers
+    def initial_state(self, q, tolerance: float = 1e-6) -> ContactState:
+        """Feet within ``tolerance`` of the ground at ``q`` start grounded."""
+        return ContactState.from_feet(self.robot.foot_positions(q), self.ground, tolerance)
+
+    def _normals(self, feet: np.ndarray) -> np.ndarray | None:
+        return None if self.ground.is_flat else self.ground.normals(feet)
+
+    def _touchdown(self, terms: ModelTerms, state: ContactState, due: np.ndarray):
+        """Step 1 of 3.2.1: impact for free feet at the ground moving down. Returns
+        (v, terms, touched mask, impulses, released mask)."""
+        feet = terms.foot_positions
+        clearance = self.ground.clearances(feet)
+        normals = self.ground.normals(feet)
+        approach = np.einsum("ki,ki->k", terms.foot_velocities, normals)
+        touching = ~state.in_contact & (due | (clearance <= self.contact_tolerance)) & (approach < 0.0)
+        if not touching.any():
+            return terms, touching, None, np.zeros_like(touching)
+        held = state.in_contact | touching
+        result = impact(
+            self.robot, terms.q, terms.v, held, self.mode, terms=terms, normals=self._normals(feet)
+        )
+        state.put_down(touching & result.in_contact, self.ground.surface_points(feet))
+        state.lift(result.released)
+        terms = self.robot.compute_terms(terms.q, result.v)
+        return terms, touching & result.in_contact, result.impulses, result.released & ~touching
+
+    def _locate_touchdown(self, terms: ModelTerms, dynamics: ContactDynamicsResult, free: np.ndarray, horizon: float):
+        """Earliest time in (0, horizon] at which a free foot reaches the ground, and which.
+
+        The clearance follows the scheme's own discrete motion to second order:
+        ``c(s) = c0 + s cdot + s^2 k`` with ``k = 1/2 (Jdot v)_n`` (Euler, positions move
+        with the old velocity) or ``k = (J vdot)_n + 1/2 (Jdot v)_n`` (semi-implicit).
+        """
+        if not free.any():
+            return horizon, None
+        feet = terms.foot_positions
+        clearance = self.ground.clearances(feet)
+        normals = self.ground.normals(feet)
+        scale = normals[:, 2]
+        velocity = np.einsum("ki,ki->k", terms.foot_velocities, normals) / scale
+        drift = np.einsum("ki,ki->k", terms.foot_drift, normals) / scale
+        total = np.einsum("ki,ki->k", dynamics.cartesian_acceleration[6:].reshape(-1, 3), normals) / scale
+        curvature = 0.5 * drift if self.scheme == "euler" else total - 0.5 * drift
+        best, which = horizon, None
+        for k in np.flatnonzero(free & (clearance > self.contact_tolerance)):
+            s = _first_root(float(clearance[k]), float(velocity[k]), float(curvature[k]), horizon)
+            if s < best or (s == best and which is not None):
+                if s < best:
+                    which = np.zeros(free.size, dtype=bool)
+                best = s
+                which[k] = True
+        if which is None and best == horizon:
+            return horizon, None
+        return best, which
+
+    def _advance(self, terms: ModelTerms, dynamics: ContactDynamicsResult, state: ContactState, h: float):
+        """One scheme update over ``h`` with the dynamics evaluated at the start."""
+        model = self.robot.model
+        q, v = terms.q, terms.v
+        if self.scheme == "euler":
+            return pin.integrate(model, q, v * h), v + h * dynamics.a
+        v_new = v + h * dynamics.a
+        grounded = state.in_contact
+        if grounded.any():
+            target = np.zeros_like(terms.foot_positions)
+            target[grounded] = (state.anchors[grounded] - terms.foot_positions[grounded]) / h
+            v_new = project_velocity(dynamics.system, v_new, grounded, target, self.mode)
+        return pin.integrate(model, q, v_new * h), v_new
+
+    # ------------------------------------------------------------------ step
+    def step(self, q, v, tau, state: ContactState, dt: float, terms: ModelTerms | None = None) -> StepResult:
+        """Advance (q, v) by ``dt`` with ``tau`` held constant.
+
+        Parameters
+        ----------
+        q, v : array_like
+            State at the start; checked (size, finiteness, unit quaternion).
+        tau : array_like, shape (nv,)
+            Generalized force, first six entries zero.
+        state : ContactState
+            Contact bookkeeping at the start (not modified; the new one is returned).
+        dt : float
+            Step (s), > 0.
+        terms : ModelTerms, optional
+            ``robot.compute_terms(q, v)`` if the caller already has it.
+
+        Raises
+        ------
+        InvalidInputError, NonFiniteError
+            ``dt <= 0`` or not finite; bad q, v, tau or contact state.
+        SingularJacobianError
+            A leg Jacobian became singular.
+        SolverError
+            More than ``2 N + 4`` sub-steps in one step.
+        """
+        dt = check_time_step(dt)
+        robot = self.robot
+        tau = check_torque(robot, tau)
+        state = state.copy()
+        state.in_contact = contact_mask(robot, state.in_contact).copy()
+        if terms is None:
+            terms = robot.compute_terms(q, v)
+        n = robot.n_feet
+        forces = np.zeros((n, 3))
+        impulses = np.zeros((n, 3))
+        touchdowns = np.zeros(n, dtype=bool)
+        liftoffs = np.zeros(n, dtype=bool)
+        due = np.zeros(n, dtype=bool)
+        remaining = dt
+        dynamics = None
+        for substep in range(self.max_substeps):
+            if self.locate_touchdown or substep == 0:
+                terms, touched, step_impulses, released = self._touchdown(terms, state, due)
+                if step_impulses is not None:
+                    touchdowns |= touched
+                    liftoffs |= released
+                    impulses += step_impulses
+            due[:] = False
+            if remaining <= 1e-12 * dt:
+                break
+            normals = self._normals(terms.foot_positions)
+            dynamics = contact_dynamics(robot, terms, tau, state.in_contact, self.mode, normals=normals)
+            if dynamics.released.any():
+                state.lift(dynamics.released)
+                liftoffs |= dynamics.released
+            h = remaining
+            if self.locate_touchdown:
+                h, which = self._locate_touchdown(terms, dynamics, ~state.in_contact, remaining)
+                if which is not None:
+                    due = which
+            q_new, v_new = self._advance(terms, dynamics, state, h)
+            forces += h * dynamics.forces
+            remaining -= h
+            terms = robot.compute_terms(q_new, v_new)
+            if remaining <= 1e-12 * dt and not due.any():
+                break
+        else:
+            raise SolverError(f"step of {dt} s needed more than {self.max_substeps} sub-steps")
+        return StepResult(
+            q=terms.q,
+            v=terms.v,
+            state=state,
+            forces=forces / dt,
+            impulses=impulses,
+            touchdowns=touchdowns,
+            liftoffs=liftoffs,
+            substeps=substep + 1,
+            terms=terms,
+            dynamics=dynamics,
+        )
+
+
+# ---------------------------------------------------------------------------- standing
+@dataclass
+class StandingDrift:
+    """Grounded-foot drift over a standing run.
+
+    Attributes
+    ----------
+    max_drift : float
+        Largest distance (m) of any grounded foot from its anchor over the run.
+    final_drift : ndarray, shape (N,)
+        Each foot's distance from its anchor at the end (NaN if it lifted off).
+    body_height_change : float
+        Final minus initial body height (m).
+    steps : int
+    liftoffs : int
+        Lift-off events during the run (zero for a good stand).
+    """
+
+    max_drift: float
+    final_drift: np.ndarray
+    body_height_change: float
+    steps: int
+    liftoffs: int
+
+
+def holding_torque(
+    robot: LeggedRobot, terms: ModelTerms, joint_reference: np.ndarray, in_contact: np.ndarray, kp: float, kd: float
+) -> np.ndarray:
+    """A simple standing controller: joint PD to a reference plus static feed-forward.
+
+    The feed-forward is ``G - J_c^T f`` on the legs, with ``f`` the minimum-norm force
+    that carries the body (``J_c,body^T f = G_body``), so that at rest with the feet
+    down the torque is a static equilibrium. Not the walking controller (``control``).
+    """
+    legs = robot.leg_velocity_indices.ravel()
+    J_c = terms.foot_jacobians[in_contact].reshape(-1, robot.nv)
+    f = np.linalg.lstsq(J_c[:, :6].T, terms.gravity[:6], rcond=None)[0]
+    tau = np.zeros(robot.nv)
+    tau[legs] = (terms.gravity - J_c.T @ f)[legs]
+    joint_error = joint_reference - terms.q[robot.leg_configuration_indices.ravel()]
+    tau[legs] += kp * joint_error - kd * terms.v[legs]
+    return tau
+
+
+def standing_drift(
+    robot: LeggedRobot,
+    q0,
+    duration: float = 10.0,
+    dt: float = 1e-4,
+    scheme: str = "semi_implicit",
+    mode: str = "exact",
+    body_velocity=None,
+    kp: float | None = None,
+    kd: float | None = None,
+) -> StandingDrift:
+    """Stand with all feet down for ``duration`` s and measure how far the feet drift.
+
+    The run starts at ``q0`` (feet on the ground) with the body pushed by
+    ``body_velocity`` (body twist, default a small sway: 2 % of a leg length per
+    second sideways and 0.2 rad/s of roll) and the legs moving so that the feet stay
+    put (``v = J^-1 xdot`` with zero foot rows). The torque is :func:`holding_torque`
+    (recomputed every step, held over it); gains default to ``kp = 0.5 m g L``
+    per rad and ``kd = 0.02 kp`` s, with L the mean body-to-foot distance.
+    """
+    q0 = robot.check_configuration(q0)
+    integrator = Integrator(robot, scheme=scheme, mode=mode)
+    state = integrator.initial_state(q0)
+    terms = robot.compute_terms(q0, np.zeros(robot.nv))
+    reach = float(np.mean(np.linalg.norm(terms.foot_positions - terms.body_position, axis=1)))
+    weight = robot.total_mass * robot.gravity_magnitude
+    kp = 0.5 * weight * reach if kp is None else kp
+    kd = 0.02 * kp if kd is None else kd
+    if body_velocity is None:
+        body_velocity = np.array([0.0, 0.02 * reach, 0.0, 0.2, 0.0, 0.0])
+    xdot = np.zeros(robot.nv)
+    xdot[:6] = body_velocity
+    from sim.dynamics import inverse_cartesian_jacobian
+
+    v = inverse_cartesian_jacobian(robot, terms) @ xdot
+    q = q0
+    joint_reference = q0[robot.leg_configuration_indices.ravel()]
+    steps = int(round(duration / dt))
+    max_drift = 0.0
+    liftoffs = 0
+    anchors = state.anchors.copy()
+    terms = robot.compute_terms(q, v)
+    for _ in range(steps):
+        tau = holding_torque(robot, terms, joint_reference, state.in_contact, kp, kd)
+        result = integrator.step(q, v, tau, state, dt, terms=terms)
+        q, v, state, terms = result.q, result.v, result.state, result.terms
+        liftoffs += int(result.liftoffs.sum())
+        grounded = state.in_contact
+        if grounded.any():
+            drift = np.linalg.norm(terms.foot_positions[grounded] - anchors[grounded], axis=1)
+            max_drift = max(max_drift, float(drift.max()))
+    final = np.linalg.norm(terms.foot_positions - anchors, axis=1)
+    final[~state.in_contact] = np.nan
+    return StandingDrift(
+        max_drift=max_drift,
+        final_drift=final,
+        body_height_change=float(q[2] - q0[2]),
+        steps=steps,
+        liftoffs=liftoffs,
+    )
