@@ -37,7 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from insect.errors import InvalidInputError
-from insect.robot import ModelTerms, zyx_euler_angles, zyx_euler_rates
+from insect.robot import ModelTerms
 
 FEEDFORWARD_MODES = ("model", "thesis")
 MASS_MODES = ("total", "body")
@@ -134,31 +134,58 @@ class BodyController:
         Uses the height integral so far, then adds ``(H_B - q3) dt`` to it (so a call with
         ``dt = 0`` does not change the state).
         """
+        # Plain floats throughout: numpy's per-call overhead dominates on 3-vectors.
         k = self.gains
-        R = terms.body_rotation  # ^I R_B
-        v = terms.v
-        height_error = self.body_height - terms.body_position[2]
-        height_rate = R[2] @ v[:3]  # q3' = (R v_lin)_z
-        angles = zyx_euler_angles(R)
-        rates = zyx_euler_rates(angles, v[3:6])
+        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = terms.body_rotation.tolist()  # ^I R_B
+        vx, vy, vz, wx, wy, wz = terms.v[:6].tolist()
+        height_error = self.body_height - float(terms.body_position[2])
+        height_rate = r20 * vx + r21 * vy + r22 * vz  # q3' = (R v_lin)_z
+        # ZYX angles and their rates: insect.robot.zyx_euler_angles / zyx_euler_rates.
+        yaw = math.atan2(r10, r00)
+        pitch = -math.asin(max(-1.0, min(1.0, r20)))
+        roll = math.atan2(r21, r22)
+        cos_pitch = math.cos(pitch)
+        if abs(cos_pitch) < 1e-9:
+            raise InvalidInputError(f"ZYX Euler rates are singular at pitch {pitch} rad (+-pi/2)")
+        sin_roll, cos_roll = math.sin(roll), math.cos(roll)
+        yaw_rate = (sin_roll * wy + cos_roll * wz) / cos_pitch
+        pitch_rate = cos_roll * wy - sin_roll * wz
+        roll_rate = wx + math.sin(pitch) * yaw_rate
         vertical = (
             k.kp_height * height_error
             - k.kd_height * height_rate
             + k.ki_height * self.height_integral
         )
         # alpha in inertial axes: roll about x, pitch about y, yaw about z (4.10).
-        alpha = -k.kp_attitude * angles[::-1] - k.kd_attitude * rates[::-1]
+        kp, kd = -k.kp_attitude, k.kd_attitude
+        a0 = kp * roll - kd * roll_rate
+        a1 = kp * pitch - kd * pitch_rate
+        a2 = kp * yaw - kd * yaw_rate
+        # ^B R_I alpha = R^T alpha
+        b0 = r00 * a0 + r10 * a1 + r20 * a2
+        b1 = r01 * a0 + r11 * a1 + r21 * a2
+        b2 = r02 * a0 + r12 * a1 + r22 * a2
         inertia = terms.M[3:6, 3:6] if self.inertia_mode == "composite" else self.body_inertia
-        m = self.mass
-        wrench = np.empty(6)
+        (i00, i01, i02), (i10, i11, i12), (i20, i21, i22) = inertia.tolist()
         # ^B R_I [0, 0, a] = a * (row 2 of ^I R_B).
-        wrench[:3] = (m * vertical) * R[2]
-        wrench[3:] = inertia @ (R.T @ alpha)
+        f = self.mass * vertical
+        wrench = [
+            f * r20,
+            f * r21,
+            f * r22,
+            i00 * b0 + i01 * b1 + i02 * b2,
+            i10 * b0 + i11 * b1 + i12 * b2,
+            i20 * b0 + i21 * b1 + i22 * b2,
+        ]
         if self.feedforward == "model":
-            wrench += terms.gravity[:6]
+            g0, g1, g2, g3, g4, g5 = terms.gravity[:6].tolist()
+            wrench = [wrench[0] + g0, wrench[1] + g1, wrench[2] + g2, wrench[3] + g3, wrench[4] + g4, wrench[5] + g5]
         else:
-            wrench[:3] += (m * self.gravity) * R[2]
+            weight = self.mass * self.gravity
+            wrench[0] += weight * r20
+            wrench[1] += weight * r21
+            wrench[2] += weight * r22
         if dt:
             limit = k.integral_limit
             self.height_integral = min(limit, max(-limit, self.height_integral + height_error * dt))
-        return wrench
+        return np.array(wrench)

@@ -24,7 +24,7 @@ from dataclasses import asdict, dataclass, field, fields, replace
 import numpy as np
 
 from control.body import BodyController, BodyGains
-from control.cpg import PatternGenerator
+from control.cpg import PatternGenerator, steady_state_phases
 from control.footpath import DEFAULT_LIFT_HEIGHT, DEFAULT_STRIDE_LENGTH, FootPath
 from control.forces import (
     DEFAULT_LENGTH_SCALE,
@@ -37,6 +37,13 @@ from control.legs import LegController
 from insect.errors import InvalidInputError, NonFiniteError, SolverError
 from insect.robot import ModelTerms
 
+_ZEROS6 = np.zeros(6)
+#: Which feet carry the body (4.7): "stance", on the ground and in the generator's stance
+#: phase; "contact", every foot on the ground (the thesis's 4.2.3 literally).
+SUPPORT_LEGS = ("stance", "contact")
+#: Where the oscillators start (see ControllerConfig).
+START_PHASES = ("steady", "generator")
+
 
 @dataclass(frozen=True)
 class ControllerConfig:
@@ -47,6 +54,12 @@ class ControllerConfig:
         generator's default 0.25 r / t_swing), ``cpg_sigma_max`` (None: (1 + r)/4).
         ``phase_rate``: ``"cpg"`` takes dtheta/dt for the foot velocity from the
         generator (2.12 plus coupling), ``"nominal"`` from (2.12) alone.
+        ``start_phases``: ``"steady"`` (default) starts the oscillators on the steady
+        pattern (phi = phi_d), at the point of its cycle whose desired feet lie nearest
+        the thesis's initial feet (all on the ground, level with their attachment
+        points), so a walk starts without the CPG's own convergence transient, in which
+        neighbouring legs can swing together; ``"generator"`` uses the generator's
+        default phases (``control.cpg.DEFAULT_THETA0``).
     Foot path (4.1)
         ``stride_length`` L = 12 mm, ``lift_height`` H = 4 mm, ``stance_width`` W and
         ``body_height`` H_B (None: the insect's parameters, 14 mm and 8 mm).
@@ -64,6 +77,11 @@ class ControllerConfig:
         ``qp_wrench_weights``, ``qp_force_regularisation``, ``qp_backend``
         (``"osqp"`` direct or ``"qpsolvers"``); ``fallback_to_svd``: on a QP failure use
         the SVD answer (counted) instead of raising :class:`SolverError`.
+        ``support_legs``: ``"stance"`` (default) distributes over the feet that are on the
+        ground *and* in the generator's stance phase; ``"contact"`` over every foot on the
+        ground, as 4.2.3 reads literally. With ``"contact"`` a leg whose swing begins is
+        still loaded by the body controller while its foot is down, so (with unilateral
+        contact) it can only lift once its own PD pull beats that share of the weight.
     """
 
     r: float = 1.0 / 3.0
@@ -96,12 +114,18 @@ class ControllerConfig:
     qp_force_regularisation: float = 1e-5
     qp_backend: str = "osqp"
     fallback_to_svd: bool = False
+    support_legs: str = "stance"
+    start_phases: str = "steady"
 
     def __post_init__(self) -> None:
         if self.method not in ("svd", "qp"):
             raise InvalidInputError(f"method must be 'svd' or 'qp', got {self.method!r}")
         if self.phase_rate not in ("cpg", "nominal"):
             raise InvalidInputError(f"phase_rate must be 'cpg' or 'nominal', got {self.phase_rate!r}")
+        if self.support_legs not in SUPPORT_LEGS:
+            raise InvalidInputError(f"support_legs must be one of {SUPPORT_LEGS}, got {self.support_legs!r}")
+        if self.start_phases not in START_PHASES:
+            raise InvalidInputError(f"start_phases must be one of {START_PHASES}, got {self.start_phases!r}")
         for name in ("leg_kp", "leg_kd", "stride_length", "lift_height"):
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0.0):
@@ -228,19 +252,22 @@ class WalkingController:
         self.weight = self.total_mass * self.gravity
         self._leg_indices = robot.leg_velocity_indices
         self._leg_indices_flat = robot.leg_velocity_indices.ravel()
+        self._nv = int(robot.nv)
+        # The legs' velocities are usually v[6:] in leg order: then slices, not fancy indexing.
+        self._legs_are_tail = bool(
+            np.array_equal(self._leg_indices_flat, np.arange(6, 6 + self._leg_indices_flat.size))
+            and 6 + self._leg_indices_flat.size == self._nv
+        )
         self._body_inertia = np.array(robot.model.inertias[1].inertia)
         self.pattern_generator = PatternGenerator(
             r=self.config.r,
             t_swing=self.config.t_swing,
             gains=self.config.cpg_gain,
             sigma_max=self.config.cpg_sigma_max,
-            theta0=theta0,
         )
         self.body_controller: BodyController
         self._build(parameters)
-        self.total_legs_dropped = 0
-        self.total_fallbacks = 0
-        self.steps = 0
+        self.reset(theta0)
 
     # ------------------------------------------------------------------ set-up
     def _build(self, parameters) -> None:
@@ -267,9 +294,26 @@ class WalkingController:
         self.svd = SVDForceDistributor(c.length_scale, c.svd_drop)
         self.qp = QPForceDistributor(6, c.qp_settings(self.weight)) if c.method == "qp" else None
 
+    def start_phases(self) -> np.ndarray | None:
+        """The period-2 phases a walk starts from when none are given (``config.start_phases``).
+
+        ``"steady"``: the point of the steady pattern's cycle that minimises the summed
+        squared distance of the desired feet (4.1) from the thesis's initial feet, which
+        sit on the ground level with their attachment points (forward 0, vertical 0
+        relative to the stance line), searched on a fixed grid of 2000 cycle points.
+        """
+        if self.config.start_phases == "generator":
+            return None
+        c = self.config
+        theta = steady_state_phases(c.r, np.arange(2000) / 2000.0)
+        swing = theta >= 1.0
+        forward = np.where(swing, -0.5 * c.stride_length * np.cos(np.pi * (theta - 1.0)), c.stride_length * (0.5 - theta))
+        lift = np.where(swing, c.lift_height * np.sin(np.pi * (theta - 1.0)), 0.0)
+        return theta[int(np.argmin((forward**2 + lift**2).sum(axis=1)))]
+
     def reset(self, theta0=None) -> None:
-        """Restart: phases to ``theta0`` (default the generator's), integral and counters to 0."""
-        self.pattern_generator.reset(theta0)
+        """Restart: phases to ``theta0`` (default :meth:`start_phases`), integral and counters to 0."""
+        self.pattern_generator.reset(self.start_phases() if theta0 is None else theta0)
         self.body_controller.reset()
         if self.config.method == "qp":
             self.qp = QPForceDistributor(6, self.config.qp_settings(self.weight))
@@ -302,37 +346,41 @@ class WalkingController:
         self._build(self.robot.parameters)
 
     # ------------------------------------------------------------------ the step
-    def _distribute(self, feet, in_contact, wrench, ground_frame) -> tuple[Distribution, bool]:
+    def _distribute(self, feet, in_contact, wrench, rotation) -> tuple[Distribution, bool]:
+        """The force distribution (4.7); ``rotation`` is ``^I R_B``: the ground frame
+        ``^B R_I`` is its transpose, the ground normal in body axes its last row."""
         if self.qp is None:
-            return self.svd._distribute(feet, in_contact, wrench, ground_frame[:, 2]), False
+            return self.svd._distribute(feet, in_contact, wrench, rotation[2]), False
         try:
-            return self.qp._distribute(feet, in_contact, wrench, ground_frame), False
+            return self.qp._distribute(feet, in_contact, wrench, rotation.T), False
         except SolverError:
             if not self.config.fallback_to_svd:
                 raise
-            return self.svd._distribute(feet, in_contact, wrench, ground_frame[:, 2]), True
+            return self.svd._distribute(feet, in_contact, wrench, rotation[2]), True
 
-    def _phases_and_rates(self) -> tuple[list[float], list[float]]:
+    def _phases_and_rates(self) -> tuple[list[float], list[float], tuple[float, ...] | None]:
         """Period-2 phases theta (2.12) and their rates, from the generator's transformed
         phases: ``theta = theta~`` and ``theta' = theta~'`` in stance, ``1 + (theta~ - 1)/r``
         and ``theta~'/r`` in swing (what ``PatternGenerator.theta`` / ``.derivative`` give,
-        in plain floats)."""
+        in plain floats). The third item is ``d theta~/dt`` from (2.2) (None for
+        ``phase_rate="nominal"``), the first RK4 stage of the generator's next step."""
         generator = self.pattern_generator
-        tilde = generator.transformed_phase
         r = generator.r
         if self.config.phase_rate == "cpg":
-            rates = generator.transformed_derivative(tilde).tolist()
+            first_stage = generator._current_rates()
+            rates = first_stage
         else:
-            rates = [generator.omega] * 6
+            first_stage = None
+            rates = (generator.omega,) * 6
         theta, theta_rate = [], []
-        for t, rate in zip(tilde.tolist(), rates):
+        for t, rate in zip(generator._tilde, rates):
             if t < 1.0:
                 theta.append(t)
                 theta_rate.append(rate)
             else:
                 theta.append(min(1.0 + (t - 1.0) / r, 1.9999999999999998))
                 theta_rate.append(rate / r)
-        return theta, theta_rate
+        return theta, theta_rate, first_stage
 
     def step(self, terms: ModelTerms, in_contact, dt: float) -> ControlOutput:
         """Torques for the state of ``terms`` at the current phase; then advance the CPG.
@@ -359,7 +407,7 @@ class WalkingController:
         if not (dt > 0.0 and math.isfinite(dt)):
             raise InvalidInputError(f"dt must be a finite number > 0, got {dt!r}")
         generator = self.pattern_generator
-        theta_list, rate_list = self._phases_and_rates()
+        theta_list, rate_list, first_stage = self._phases_and_rates()
         theta = np.array(theta_list)
         in_stance = theta < 1.0
         desired, desired_velocity = self.foot_path.desired_scalar(theta_list, rate_list)
@@ -367,25 +415,37 @@ class WalkingController:
         rotation = terms.body_rotation
         feet = (terms.foot_positions - terms.body_position) @ rotation
         jacobians = rotation.T @ terms.leg_jacobians  # J_l (4.3)
-        leg_rates = terms.v[self._leg_indices]
-        feet_velocity = np.einsum("kij,kj->ki", jacobians, leg_rates)
-        gravity_legs = terms.gravity[self._leg_indices]
+        if self._legs_are_tail:
+            leg_rates = terms.v[6:].reshape(6, 3)
+            gravity_legs = terms.gravity[6:].reshape(6, 3)
+        else:
+            leg_rates = terms.v[self._leg_indices]
+            gravity_legs = terms.gravity[self._leg_indices]
+        feet_velocity = (jacobians @ leg_rates[:, :, None])[:, :, 0]  # J_l qdot_l
         leg_torques = self.leg_controller.torques(
             desired, desired_velocity, feet, feet_velocity, jacobians, gravity_legs, in_contact, in_stance
         )
 
         wrench = self.body_controller.wrench(terms, dt)
-        distribution, fallback = self._distribute(feet, in_contact, wrench, rotation.T)
+        support = in_contact & in_stance if self.config.support_legs == "stance" else in_contact
+        distribution, fallback = self._distribute(feet, support, wrench, rotation)
         forces = distribution.forces
-        body_torques = -np.einsum("kij,ki->kj", jacobians, forces)  # (4.11)
+        body_torques = (forces[:, None, :] @ jacobians)[:, 0, :]
+        body_torques *= -1.0  # -J_l^T f (4.11)
 
-        tau = np.zeros(self.robot.nv)
         leg_total = leg_torques + body_torques  # (4.12)
-        tau[self._leg_indices_flat] = leg_total.ravel()
+        if self._legs_are_tail:
+            tau = np.concatenate((_ZEROS6, leg_total.ravel()))
+        else:
+            tau = np.zeros(self._nv)
+            tau[self._leg_indices_flat] = leg_total.ravel()
         if not math.isfinite(float(tau @ tau)):
             raise NonFiniteError(f"controller torques are not finite: {tau.tolist()}")
 
-        generator.step(dt)
+        if first_stage is None:
+            generator.step(dt)
+        else:
+            generator._step_from(dt, first_stage)
         self.steps += 1
         self.total_legs_dropped += distribution.legs_dropped
         if fallback:

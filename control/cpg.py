@@ -56,6 +56,7 @@ __all__ = [
     "ipsilateral_difference",
     "transformed_phase",
     "period2_phase",
+    "steady_state_phases",
     "wrap_difference",
     "oscillator_rates",
     "lyapunov_function",
@@ -388,6 +389,17 @@ def wrap_difference(x, period: float, lower: float = 0.0):
 # ---------------------------------------------------------------------------------------
 # The oscillator equations (2.2), reference implementation
 # ---------------------------------------------------------------------------------------
+def steady_state_phases(r: float, cycle_fraction) -> np.ndarray:
+    """Period-2 phases of the ideal steady pattern (phi = phi_d, 2.10, 2.11) at cycle
+    fractions ``s`` in [0, 1); leg 1 touches down at s = 0. Returns shape ``(len(s), 6)``."""
+    phid = desired_phase_differences(r)
+    d21, d32, d54, d65, d41 = phid[:5]
+    offsets = np.array([0.0, d21, d21 + d32, d41, d41 + d54, d41 + d54 + d65])
+    s = np.atleast_1d(np.asarray(cycle_fraction, dtype=float))
+    tilde = np.mod(s[:, None] * (1.0 + r) + offsets[None, :], 1.0 + r)
+    return period2_phase(tilde, r)
+
+
 def oscillator_rates(
     phi,
     r: float,
@@ -479,10 +491,11 @@ def _make_rk4(period: float, omega: float, sigma: float, g: Mapping[tuple[int, i
             w + g65 * h65 + g63 * h63,
         )
 
-    def step(t, dt, P=period, f=rates):
+    def step(t, dt, first_stage=None, P=period, f=rates):
+        # first_stage: f(*t) if the caller has it already (the controller does).
         t1, t2, t3, t4, t5, t6 = t
         h2 = 0.5 * dt
-        a1, a2, a3, a4, a5, a6 = f(t1, t2, t3, t4, t5, t6)
+        a1, a2, a3, a4, a5, a6 = f(t1, t2, t3, t4, t5, t6) if first_stage is None else first_stage
         b1, b2, b3, b4, b5, b6 = f(t1 + h2 * a1, t2 + h2 * a2, t3 + h2 * a3, t4 + h2 * a4, t5 + h2 * a5, t6 + h2 * a6)
         c1, c2, c3, c4, c5, c6 = f(t1 + h2 * b1, t2 + h2 * b2, t3 + h2 * b3, t4 + h2 * b4, t5 + h2 * b5, t6 + h2 * b6)
         d1, d2, d3, d4, d5, d6 = f(t1 + dt * c1, t2 + dt * c2, t3 + dt * c3, t4 + dt * c4, t5 + dt * c5, t6 + dt * c6)
@@ -714,6 +727,19 @@ class PatternGenerator:
         if not 0.0 < dt < math.inf:  # also rejects NaN
             raise InvalidInputError(f"dt must be a finite number > 0, got {dt!r}")
         self._tilde = self._step(self._tilde, dt)
+        self._time += dt
+
+    def _current_rates(self) -> tuple[float, ...]:
+        """d theta~/dt at the current phases, in plain floats (what
+        :meth:`transformed_derivative` gives for :attr:`transformed_phase`)."""
+        return self._rates(*self._tilde)
+
+    def _step_from(self, dt: float, first_stage: tuple[float, ...]) -> None:
+        """:meth:`step`, given ``first_stage = self._current_rates()`` computed since the
+        last change of the state or the parameters (RK4's first stage: no recomputation)."""
+        if not 0.0 < dt < math.inf:  # also rejects NaN
+            raise InvalidInputError(f"dt must be a finite number > 0, got {dt!r}")
+        self._tilde = self._step(self._tilde, dt, first_stage)
         self._time += dt
 
     def record(self, duration: float, dt: float) -> tuple[np.ndarray, np.ndarray]:

@@ -24,15 +24,15 @@ import numpy as np
 
 from insect.errors import InvalidInputError
 
-from .cpg import LEG_NAMES, PatternGenerator, desired_phase_differences, period2_phase
+from .cpg import LEG_NAMES, PatternGenerator, period2_phase, steady_state_phases
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.figure import Figure
 
 __all__ = [
     "THESIS_RATIOS",
+    "new_figure",
     "foot_position",
-    "ideal_phases",
     "simulate_oscillators",
     "phase_plane_figure",
     "phase_plane_grid",
@@ -59,19 +59,6 @@ def foot_position(theta, L: float = 1.0, swing_profile: str = "cosine") -> np.nd
     return np.where(th < 1.0, stance, swing)
 
 
-def ideal_phases(r: float, cycle_fraction) -> np.ndarray:
-    """Period-2 phases of the ideal steady pattern (phi = phi_d) at cycle fractions ``s``.
-
-    Leg 1 touches down at s = 0. Returns shape ``(len(s), 6)``.
-    """
-    phid = desired_phase_differences(r)
-    d21, d32, d54, d65, d41 = phid[:5]
-    offsets = np.array([0.0, d21, d21 + d32, d41, d41 + d54, d41 + d54 + d65])
-    s = np.atleast_1d(np.asarray(cycle_fraction, dtype=float))
-    tilde = np.mod(s[:, None] * (1.0 + r) + offsets[None, :], 1.0 + r)
-    return period2_phase(tilde, r)
-
-
 def simulate_oscillators(
     r: float,
     n_cycles: float = 8.0,
@@ -88,7 +75,8 @@ def simulate_oscillators(
     return pg.record(n_cycles * pg.cycle_time, dt)
 
 
-def _new_figure(figsize) -> "Figure":
+def new_figure(figsize) -> "Figure":
+    """A pyplot-free figure on the Agg canvas (no global state, no GUI backend)."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
@@ -103,7 +91,7 @@ def _draw_phase_plane(ax, r, pair, n_cycles, steps_per_cycle, theta0, swing_prof
         raise InvalidInputError(f"pair must be two different legs in 1..6, got {pair}")
     _, theta = simulate_oscillators(r, n_cycles, steps_per_cycle, theta0=theta0, **generator_kwargs)
     s = np.linspace(0.0, 1.0, 2001)
-    ideal = ideal_phases(r, s)
+    ideal = steady_state_phases(r, s)
     x_ideal = foot_position(ideal[:, i - 1], L, swing_profile)
     y_ideal = foot_position(ideal[:, j - 1], L, swing_profile)
     x = foot_position(theta[:, i - 1], L, swing_profile)
@@ -156,7 +144,7 @@ def phase_plane_figure(
         if kind not in _PAIRS:
             raise InvalidInputError(f"kind must be 'ipsilateral' or 'contralateral', got {kind!r}")
         pair = _PAIRS[kind]
-    fig = _new_figure((4.0, 4.0))
+    fig = new_figure((4.0, 4.0))
     ax = fig.add_subplot()
     _draw_phase_plane(ax, r, pair, n_cycles, steps_per_cycle, theta0, swing_profile, L, generator_kwargs)
     return fig
@@ -173,7 +161,7 @@ def phase_plane_grid(
     """Phase-plane diagrams at several r side by side: Fig. 2.3 (ipsilateral) or 2.4."""
     if kind not in _PAIRS:
         raise InvalidInputError(f"kind must be 'ipsilateral' or 'contralateral', got {kind!r}")
-    fig = _new_figure((3.2 * len(ratios), 3.4))
+    fig = new_figure((3.2 * len(ratios), 3.4))
     axes = fig.subplots(1, len(ratios), squeeze=False)[0]
     for ax, r in zip(axes, ratios):
         _draw_phase_plane(ax, r, _PAIRS[kind], n_cycles, 200, theta0, swing_profile, 1.0, generator_kwargs)
@@ -216,7 +204,7 @@ def gait_figure(
     Top: each foot's horizontal position against time; bottom: the gait diagram, a black
     bar while a leg swings.
     """
-    fig = _new_figure((7.0, 6.0 if show_positions else 2.8))
+    fig = new_figure((7.0, 6.0 if show_positions else 2.8))
     if show_positions:
         ax_pos, ax_bar = fig.subplots(2, 1, sharex=True, height_ratios=(2, 1))
     else:
@@ -232,7 +220,7 @@ def gait_grid(
     **generator_kwargs,
 ) -> "Figure":
     """Gait diagrams at several speeds, one row each (Fig. 2.5)."""
-    fig = _new_figure((7.0, 2.0 * len(ratios)))
+    fig = new_figure((7.0, 2.0 * len(ratios)))
     axes = fig.subplots(len(ratios), 1, squeeze=False)[:, 0]
     for ax, r in zip(axes, ratios):
         _draw_gait(None, ax, r, n_cycles, theta0, "cosine", generator_kwargs)

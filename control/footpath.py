@@ -160,25 +160,24 @@ class FootPath:
 
         ``theta`` must already lie in [0, 2); no checks: the controller's hot path.
         """
-        L, H, HB, W = self.stride_length, self.lift_height, self.body_height, self.stance_width
+        L, H, HB = self.stride_length, self.lift_height, self.body_height
         attach = self._attachment_list
+        half_L = 0.5 * L
         half_pi_L = 0.5 * math.pi * L
         pi_H = math.pi * H
         cos, sin, pi = math.cos, math.sin, math.pi
-        position = []
-        velocity = []
-        for i in range(6):
-            th, rate = theta[i], theta_rate[i]
-            ax, ay, az = attach[i]
+        position: list[float] = []
+        velocity: list[float] = []
+        for (ax, ay, az), th, rate in zip(attach, theta, theta_rate):
             if th < 1.0:
-                position.append((ax + L * (0.5 - th), ay, az - HB))
-                velocity.append((-L * rate, 0.0, 0.0))
+                position += (ax + L * (0.5 - th), ay, az - HB)
+                velocity += (-L * rate, 0.0, 0.0)
             else:
                 angle = pi * (th - 1.0)
                 c, s = cos(angle), sin(angle)
-                position.append((ax - 0.5 * L * c, ay, az + H * s - HB))
-                velocity.append((half_pi_L * s * rate, 0.0, pi_H * c * rate))
-        return np.array(position), np.array(velocity)
+                position += (ax - half_L * c, ay, az + H * s - HB)
+                velocity += (half_pi_L * s * rate, 0.0, pi_H * c * rate)
+        return np.array(position).reshape(6, 3), np.array(velocity).reshape(6, 3)
 
     @property
     def _attachment_list(self) -> list[tuple[float, float, float]]:

@@ -60,6 +60,10 @@ for _a, _b, _j in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):
     _MINUS_LEVI_CIVITA[_a, _b, _j] = -1.0
     _MINUS_LEVI_CIVITA[_b, _a, _j] = 1.0
 _IDENTITY_ROWS = np.eye(3)[:, None, :]
+_UNIT_Z = np.array([0.0, 0.0, 1.0])
+_IDENTITY_FRAME = np.eye(3)  # the default ground frame (level body); read-only
+_IDENTITY_FRAME.flags.writeable = False
+_UNIT_Z.flags.writeable = False
 
 
 # ---------------------------------------------------------------------- results
@@ -121,7 +125,7 @@ def _check_inputs(feet, in_contact, wrench) -> tuple[np.ndarray, np.ndarray, np.
 
 def _check_ground_frame(ground_frame) -> np.ndarray:
     if ground_frame is None:
-        return np.eye(3)
+        return _IDENTITY_FRAME
     frame = np.asarray(ground_frame, dtype=float)
     if frame.shape != (3, 3) or not np.isfinite(frame).all():
         raise InvalidInputError(f"ground_frame must be a finite 3x3 rotation, got {frame!r}")
@@ -213,28 +217,42 @@ class SVDForceDistributor:
         if drop not in ("most_negative", "all_negative"):
             raise InvalidInputError(f"drop must be 'most_negative' or 'all_negative', got {drop!r}")
         self.drop = drop
-        self._workspace: dict[int, tuple[np.ndarray, np.ndarray, int, int]] = {}
+        self._workspace: dict[int, tuple] = {}
 
-    def _solve(self, scaled_feet: np.ndarray, scaled_wrench: np.ndarray) -> np.ndarray:
-        """Minimum-norm least-squares ``x`` (3k,) of ``A x = w`` for the scaled feet (k, 3)."""
-        k = scaled_feet.shape[0]
+    def _workspace_for(self, k: int) -> tuple:
+        """(matrix, rhs, lwork, liwork, flat view, index of +p, index of -p) for k feet.
+
+        ``matrix`` (6, 3k, Fortran order) holds (4.7) with its constant identity rows and
+        zeros written once; each solve writes only the six cross-product entries of each
+        foot, through the flat view: ``flat[plus] = p`` and ``flat[minus] = -p`` for the
+        scaled feet ``p`` flattened (x1, y1, z1, x2, ...).
+        """
         workspace = self._workspace.get(k)
         if workspace is None:
             lwork, liwork, _ = lapack.dgelsd_lwork(6, 3 * k, 1)
+            matrix = np.zeros((6, 3 * k), order="F")
+            matrix[:3] = np.tile(np.eye(3), k)
+            flat = matrix.T.reshape(-1)  # a view: entry (a, c) at 6 c + a
+            if not np.shares_memory(flat, matrix):  # pragma: no cover - numpy always gives a view here
+                raise AssertionError("grasp workspace view")
+            plus, minus = [], []
+            for i in range(3 * k):
+                c = i - i % 3  # first column of the foot
+                # p^ = [[0, -z, y], [z, 0, -x], [-y, x, 0]] in rows 3..5:
+                # +x at (5, c+1), +y at (3, c+2), +z at (4, c); -x at (4, c+2), -y at (5, c), -z at (3, c+1)
+                plus.append((6 * (c + 1) + 5, 6 * (c + 2) + 3, 6 * c + 4)[i % 3])
+                minus.append((6 * (c + 2) + 4, 6 * c + 5, 6 * (c + 1) + 3)[i % 3])
             workspace = (
-                np.zeros((6, 3 * k), order="F"),
+                matrix,
                 np.zeros((max(6, 3 * k), 1), order="F"),
                 int(lwork),
                 int(liwork),
+                flat,
+                np.array(plus, dtype=np.intp),
+                np.array(minus, dtype=np.intp),
             )
             self._workspace[k] = workspace
-        matrix, rhs, lwork, liwork = workspace
-        _fill_grasp(matrix, scaled_feet)
-        rhs[:6, 0] = scaled_wrench
-        x, _, _, info = lapack.dgelsd(matrix, rhs, lwork, liwork, SVD_RCOND)
-        if info != 0:
-            raise SolverError(f"LAPACK dgelsd failed (info = {info}) on feet {scaled_feet.tolist()}")
-        return x[: 3 * k, 0]
+        return workspace
 
     def distribute(self, feet, in_contact, wrench, ground_frame=None) -> Distribution:
         """Ground forces (N, 3) for the feet in contact that best produce ``wrench``.
@@ -251,49 +269,79 @@ class SVDForceDistributor:
             ``^B R_I``; its last column is the ground normal in body coordinates.
         """
         feet, in_contact, wrench = _check_inputs(feet, in_contact, wrench)
-        normal = _check_ground_frame(ground_frame)[:, 2]
+        normal = _UNIT_Z if ground_frame is None else _check_ground_frame(ground_frame)[:, 2]
         return self._distribute(feet, in_contact, wrench, normal)
 
     def _distribute(self, feet, in_contact, wrench, normal) -> Distribution:
+        """The distribution for checked inputs: ``feet`` (N, 3), ``in_contact`` (N,) bool,
+        ``wrench`` (6,), ``normal`` (3,) the ground normal in body coordinates.
+
+        The bookkeeping (scaling, drops) is in plain floats; the (4.7) matrix of each
+        number of feet is kept and only its cross-product entries are rewritten.
+        """
         n_feet = feet.shape[0]
         ell = self.length_scale
-        scaled_wrench = wrench.copy()
-        scaled_wrench[3:] /= ell
-        force_scale = float(np.abs(scaled_wrench).max())
+        w = wrench.tolist()
+        scaled_wrench = w[:3] + [w[3] / ell, w[4] / ell, w[5] / ell]
+        force_scale = max(map(abs, scaled_wrench))
         threshold = -NEGATIVE_TOLERANCE * force_scale
-        active = np.flatnonzero(in_contact)
-        dropped = np.zeros(n_feet, dtype=bool)
-        forces = np.zeros((n_feet, 3))
+        active = [i for i, c in enumerate(in_contact.tolist()) if c]
+        drop_all = self.drop == "all_negative"
+        dropped: list[int] = []
+        forces = None
         rounds = 0
         residual = None
-        while active.size:
+        tiny = False
+        while active:
             rounds += 1
-            x = self._solve(feet[active] / ell, scaled_wrench)
-            normals = x.reshape(-1, 3) @ normal
-            negative = normals < threshold
-            if not negative.any():
-                forces[active] = x.reshape(-1, 3)
-                if normals.min() >= 0.0:
-                    matrix = self._workspace[active.size][0]
-                    residual = float(np.linalg.norm(matrix @ x - scaled_wrench))
+            k = len(active)
+            matrix, rhs, lwork, liwork, flat, plus, minus = self._workspace_for(k)
+            scaled = (feet / ell if k == n_feet else feet[active] / ell).ravel()
+            flat[plus] = scaled
+            flat[minus] = -scaled
+            rhs[:6, 0] = scaled_wrench
+            solution, _, _, info = lapack.dgelsd(matrix, rhs, lwork, liwork, SVD_RCOND)
+            if info != 0:
+                raise SolverError(f"LAPACK dgelsd failed (info = {info}) on feet {scaled.reshape(k, 3).tolist()}")
+            x = solution[: 3 * k, 0]
+            per_foot = x.reshape(k, 3)
+            normals = (per_foot @ normal).tolist()
+            lowest = min(normals)
+            if lowest >= threshold:
+                if k == n_feet:
+                    forces = per_foot
+                else:
+                    forces = np.zeros((n_feet, 3))
+                    forces[active] = per_foot
+                if lowest >= 0.0:
+                    error = matrix @ x
+                    error -= rhs[:6, 0]
+                    residual = math.sqrt(float(error @ error))
+                else:
+                    tiny = True
                 break
-            if self.drop == "all_negative":
-                gone = active[negative]
+            if drop_all:
+                gone = [i for i, n in zip(active, normals) if n < threshold]
             else:
-                gone = active[[int(np.argmin(normals))]]
-            dropped[gone] = True
-            active = active[~np.isin(active, gone)]
-        # Exact zeros for round-off negatives above the threshold.
-        normals = forces @ normal
-        tiny = normals < 0.0
-        if tiny.any():
-            forces[tiny] -= np.outer(normals[tiny], normal)
+                gone = [active[normals.index(lowest)]]
+            dropped += gone
+            active = [i for i in active if i not in gone]
+        if forces is None:
+            forces = np.zeros((n_feet, 3))
+        elif tiny:
+            # Exact zeros for round-off negatives above the threshold.
+            normals = forces @ normal
+            negative = normals < 0.0
+            forces[negative] -= np.outer(normals[negative], normal)
         if residual is None:
             residual = wrench_residual(feet, forces, wrench, ell)
+        dropped_mask = np.zeros(n_feet, dtype=bool)
+        if dropped:
+            dropped_mask[dropped] = True
         return Distribution(
             forces=forces,
-            legs_dropped=int(dropped.sum()),
-            dropped_mask=dropped,
+            legs_dropped=len(dropped),
+            dropped_mask=dropped_mask,
             residual=residual,
             method="svd",
             iterations=rounds,
@@ -425,7 +473,12 @@ class QPForceDistributor:
         self._previous = np.zeros(3 * self.n_feet)  # scaled forces of the last answer
         self._previous_dual: np.ndarray | None = None
         self._solver = None
+        self._ext = None  # OSQP's extension solver object, called directly when available
         self._ground_frame: np.ndarray | None = None
+        self._bounds_key: tuple | None = None  # (in_contact bytes, force scale) of _bounds_value
+        self._bounds_value: tuple[np.ndarray, np.ndarray] | None = None
+        self._clipped_from: tuple[np.ndarray, np.ndarray] | None = None  # bounds that _clipped is of
+        self._clipped: tuple[np.ndarray, np.ndarray] | None = None  # them, clipped to +-OSQP_INFTY
         self.solves = 0
 
     # ------------------------------------------------------------------ problem data
@@ -456,6 +509,18 @@ class QPForceDistributor:
         return np.array([n, mu * n - t1, mu * n + t1, mu * n - t2, mu * n + t2])
 
     def _bounds(self, in_contact: np.ndarray, force_scale: float) -> tuple[np.ndarray, np.ndarray]:
+        """(lower, upper) of the constraints; the same (read-only) arrays while the
+        contact set and the force scale stay the same."""
+        key = (in_contact.tobytes(), force_scale)
+        if key == self._bounds_key:
+            return self._bounds_value
+        lower, upper = self._compute_bounds(in_contact, force_scale)
+        lower.flags.writeable = False
+        upper.flags.writeable = False
+        self._bounds_key, self._bounds_value = key, (lower, upper)
+        return lower, upper
+
+    def _compute_bounds(self, in_contact: np.ndarray, force_scale: float) -> tuple[np.ndarray, np.ndarray]:
         s = self.settings
         N = self.n_feet
         lower = np.empty(8 * N)
@@ -497,6 +562,14 @@ class QPForceDistributor:
             warm_starting=True,
         )
         self._ground_frame = frame.copy()
+        # The Python wrapper's update() and solve() cost about as much as OSQP's own work on
+        # this small problem; call its extension object directly when it has the usual
+        # methods (osqp 1.x), doing what the wrapper does (bounds clipped to OSQP_INFTY).
+        ext = getattr(self._solver, "_solver", None)
+        methods = ("update_data_vec", "update_data_mat", "warm_start", "solve", "info", "solution")
+        self._ext = ext if ext is not None and all(hasattr(ext, name) for name in methods) else None
+        if self._ext is not None:
+            self._osqp_infinity = float(self._solver.constant("OSQP_INFTY"))
 
     def _constraint_matrix(self, frame: np.ndarray) -> sparse.csc_matrix:
         """Rows: identity (3N, box), normals (N), friction (4N); fixed pattern."""
@@ -522,6 +595,8 @@ class QPForceDistributor:
         if self._solver is None:
             self._setup_osqp(P, q, frame, lower, upper)
         else:
+            # The bounds are sent even when unchanged: OSQP's bound update also resets
+            # internal state (its rho vector), and the answers must not depend on that.
             kwargs = {"q": q, "l": lower, "u": upper, "Px": P[self._P_rows, self._P_cols]}
             if not np.array_equal(frame, self._ground_frame):
                 N = self.n_feet
@@ -533,19 +608,36 @@ class QPForceDistributor:
                     dense[4 * N + 4 * i : 4 * N + 4 * i + 4, 3 * i : 3 * i + 3] = per_foot[1:]
                 kwargs["Ax"] = dense[self._A_rows, self._A_cols]
                 self._ground_frame = frame.copy()
-            self._solver.update(**kwargs)
-        if self._previous_dual is not None:
-            self._solver.warm_start(x=self._previous, y=self._previous_dual)
+            if self._ext is None:
+                self._solver.update(**kwargs)
+            else:
+                ext = self._ext
+                source = self._clipped_from
+                if source is None or source[0] is not lower or source[1] is not upper:
+                    infinity = self._osqp_infinity  # what the wrapper's update() does
+                    self._clipped = (np.maximum(lower, -infinity), np.minimum(upper, infinity))
+                    self._clipped_from = (lower, upper)
+                ext.update_data_vec(q=q, l=self._clipped[0], u=self._clipped[1])
+                ext.update_data_mat(P_x=kwargs["Px"], P_i=None, A_x=kwargs.get("Ax"), A_i=None)
+        if self._ext is None:
+            if self._previous_dual is not None:
+                self._solver.warm_start(x=self._previous, y=self._previous_dual)
+            else:
+                self._solver.warm_start(x=self._previous)
+            result = self._solver.solve(raise_error=False)  # status checked below
+            info, x, y = result.info, result.x, result.y
         else:
-            self._solver.warm_start(x=self._previous)
-        result = self._solver.solve(raise_error=False)  # status checked below
-        status = str(result.info.status)
-        iterations = int(result.info.iter)
-        x = result.x
+            ext = self._ext
+            ext.warm_start(self._previous, self._previous_dual)
+            ext.solve()
+            info, solution = ext.info, ext.solution
+            x, y = solution.x, solution.y
+        status = str(info.status)
+        iterations = int(info.iter)
         if status != "solved" or x is None or not np.isfinite(x).all():
             self._previous_dual = None
             return np.full(3 * self.n_feet, np.nan), status, iterations
-        self._previous_dual = np.array(result.y, dtype=float)
+        self._previous_dual = np.array(y, dtype=float)
         return np.array(x, dtype=float), status, iterations
 
     # ------------------------------------------------------------------ qpsolvers
@@ -653,6 +745,9 @@ class QPForceDistributor:
 
 
 _QP_CACHE: dict[tuple, QPForceDistributor] = {}
+#: (number of feet, mu, max_normal_force) -> the _QP_CACHE entry of the default settings
+#: with those two, so that repeated calls need not build and validate a QPSettings.
+_QP_DEFAULT_CACHE: dict[tuple, QPForceDistributor] = {}
 
 
 def distribute_qp_detailed(
@@ -672,12 +767,19 @@ def distribute_qp_detailed(
     ``settings``, if given, overrides ``mu`` and ``max_normal_force``.
     """
     feet, in_contact, wrench = _check_inputs(feet, in_contact, wrench)
+    distributor = None
     if settings is None:
-        settings = QPSettings(mu=mu, max_normal_force=max_normal_force)
-    key = (feet.shape[0], settings)
-    distributor = _QP_CACHE.get(key)
+        default_key = (feet.shape[0], mu, max_normal_force)
+        distributor = _QP_DEFAULT_CACHE.get(default_key)
+        if distributor is None:
+            settings = QPSettings(mu=mu, max_normal_force=max_normal_force)
     if distributor is None:
-        distributor = _QP_CACHE[key] = QPForceDistributor(feet.shape[0], settings)
+        key = (feet.shape[0], settings)
+        distributor = _QP_CACHE.get(key)
+        if distributor is None:
+            distributor = _QP_CACHE[key] = QPForceDistributor(feet.shape[0], settings)
+        if settings == QPSettings(mu=settings.mu, max_normal_force=settings.max_normal_force):
+            _QP_DEFAULT_CACHE[(feet.shape[0], settings.mu, settings.max_normal_force)] = distributor
     return distributor._distribute(feet, in_contact, wrench, _check_ground_frame(ground_frame))
 
 

@@ -39,7 +39,7 @@ def effective_masses(in_contact: np.ndarray, leg_mass: float, body_mass: float) 
 
 def foot_velocities_body(leg_jacobians_body: np.ndarray, v: np.ndarray, leg_velocity_indices: np.ndarray) -> np.ndarray:
     """``xdot_i = J_l_i qdot_i`` (6, 3): each foot's velocity relative to the body, body axes."""
-    return np.einsum("kij,kj->ki", leg_jacobians_body, v[leg_velocity_indices])
+    return (leg_jacobians_body @ v[leg_velocity_indices][:, :, None])[:, :, 0]
 
 
 def leg_pd_forces(
@@ -57,7 +57,7 @@ def leg_pd_forces(
 
 def leg_torques(leg_jacobians_body: np.ndarray, forces: np.ndarray, gravity_legs: np.ndarray, compensate: np.ndarray) -> np.ndarray:
     """``tau_l_i`` of (4.3), shape (6, 3): ``J_l_i^T F_i`` plus ``G_l_i`` where ``compensate``."""
-    torques = np.einsum("kij,ki->kj", leg_jacobians_body, forces)
+    torques = (forces[:, None, :] @ leg_jacobians_body)[:, 0, :]
     return torques + np.where(compensate[:, None], gravity_legs, 0.0)
 
 
@@ -87,6 +87,20 @@ class LegController:
         self.leg_mass = float(leg_mass)
         self.body_mass = float(body_mass)
         self.gravity_compensation = gravity_compensation
+
+    def _effective_mass_column(self, in_contact: np.ndarray) -> np.ndarray:
+        """``effective_masses(...)[:, None]``, kept per contact set (do not modify it)."""
+        if in_contact.dtype != np.bool_:
+            return effective_masses(in_contact, self.leg_mass, self.body_mass)[:, None]
+        key = (in_contact.tobytes(), self.leg_mass, self.body_mass)
+        cache = self.__dict__.setdefault("_mass_cache", {})
+        mass = cache.get(key)
+        if mass is None:
+            if len(cache) >= 256:
+                cache.clear()
+            mass = cache[key] = effective_masses(in_contact, self.leg_mass, self.body_mass)[:, None]
+            mass.flags.writeable = False
+        return mass
 
     def compensated(self, in_contact: np.ndarray, in_stance: np.ndarray) -> np.ndarray:
         """Which legs get ``G_l`` (6 bool)."""
@@ -124,6 +138,9 @@ class LegController:
         in_stance : ndarray of bool, shape (6,)
             Legs in the pattern generator's stance phase.
         """
-        mass = effective_masses(in_contact, self.leg_mass, self.body_mass)
-        forces = leg_pd_forces(desired, desired_velocity, actual, actual_velocity, mass, self.kp, self.kd)
-        return leg_torques(leg_jacobians_body, forces, gravity_legs, self.compensated(in_contact, in_stance))
+        mass = self._effective_mass_column(in_contact)  # (4.4)
+        forces = mass * (self.kp * (desired - actual) + self.kd * (desired_velocity - actual_velocity))  # (4.2)
+        torques = (forces[:, None, :] @ leg_jacobians_body)[:, 0, :]  # J_l^T F (4.3)
+        if self.gravity_compensation == "always":
+            return torques + gravity_legs
+        return torques + np.where(self.compensated(in_contact, in_stance)[:, None], gravity_legs, 0.0)

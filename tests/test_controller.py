@@ -133,3 +133,41 @@ def test_svd_drops_are_counted_on_one_side():
     terms.foot_positions[1, 1] += 1e-3  # L2 1 mm further out: the left feet not in a line
     out = controller.step(terms, np.array([1, 1, 1, 0, 0, 0], bool), 1e-4)
     assert out.legs_dropped == 1 and controller.total_legs_dropped == 1
+
+
+def test_support_legs_stance_leaves_a_swinging_foot_on_the_ground_unloaded():
+    """support_legs="stance": a foot still down when its swing begins gets no planned force;
+    "contact" (4.2.3 literally) loads it like the others."""
+    terms = ROBOT.compute_terms(ROBOT.initial_configuration(), np.zeros(ROBOT.nv))
+    forces = {}
+    for support in ("stance", "contact"):
+        controller = WalkingController(ROBOT, ControllerConfig(support_legs=support))
+        swinging = ~controller.pattern_generator.in_stance
+        assert swinging.any()
+        forces[support] = controller.step(terms, ALL, 1e-4).forces
+    assert not forces["stance"][swinging].any()
+    assert (forces["contact"][swinging][:, 2] > 0).all()
+    assert forces["stance"][~swinging, 2].sum() == pytest.approx(forces["contact"][:, 2].sum(), rel=1e-9)
+
+
+@pytest.mark.parametrize("r", [0.1, 1 / 3, 0.5, 1.0])
+def test_steady_start_phases_are_on_the_steady_pattern_nearest_the_initial_feet(r):
+    """start_phases="steady": the phase differences are the desired ones (2.10, 2.11), and no
+    point of the steady cycle puts the desired feet nearer the thesis's initial feet."""
+    from control.cpg import desired_phase_differences, steady_state_phases
+
+    config = ControllerConfig(r=r)
+    controller = WalkingController(ROBOT, config)
+    generator = controller.pattern_generator
+    period = 1.0 + r
+    error = (generator.phase_differences - desired_phase_differences(r)) % period
+    assert np.minimum(error, period - error).max() < 1e-12
+
+    def distance(theta):
+        swing = theta >= 1.0
+        forward = np.where(swing, -0.5 * config.stride_length * np.cos(np.pi * (theta - 1)), config.stride_length * (0.5 - theta))
+        lift = np.where(swing, config.lift_height * np.sin(np.pi * (theta - 1)), 0.0)
+        return (forward**2 + lift**2).sum(axis=-1)
+
+    cycle = steady_state_phases(r, np.linspace(0.0, 1.0, 997, endpoint=False))
+    assert distance(generator.theta) <= distance(cycle).min() + 1e-3 * config.stride_length**2

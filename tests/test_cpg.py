@@ -396,3 +396,13 @@ def test_errors_are_value_errors_naming_the_value():
         PatternGenerator(r=1.5)
     with pytest.raises(InvalidInputError, match="g_25"):
         coupling_matrix({**default_gains(1.0), (2, 5): 0.0})
+
+
+def test_steady_state_phases_reproduce_the_desired_differences():
+    """The ideal steady pattern has phase differences phi = phi_d (2.10, 2.11), wrapped."""
+    from control.cpg import difference_matrix, steady_state_phases, transformed_phase
+
+    r = 0.3
+    tilde = transformed_phase(steady_state_phases(r, [0.0, 0.37]), r)
+    phi = (tilde @ difference_matrix().T) % (1 + r)
+    np.testing.assert_allclose(phi, np.tile(desired_phase_differences(r), (2, 1)), atol=1e-12)

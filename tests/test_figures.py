@@ -66,15 +66,6 @@ def test_foot_position_profiles():
         figures.foot_position(theta, swing_profile="square")
 
 
-def test_ideal_phases_reproduce_desired_differences():
-    from control.cpg import desired_phase_differences, difference_matrix, transformed_phase
-
-    r = 0.3
-    tilde = transformed_phase(figures.ideal_phases(r, [0.0, 0.37]), r)
-    phi = (tilde @ difference_matrix().T) % (1 + r)
-    np.testing.assert_allclose(phi, np.tile(desired_phase_differences(r), (2, 1)), atol=1e-12)
-
-
 def test_gait_figure_bars_are_the_swings():
     r = 1 / 3
     fig = figures.gait_figure(r, n_cycles=6)

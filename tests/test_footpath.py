@@ -81,3 +81,40 @@ def test_rejects_bad_input():
         PATH.relative(np.zeros(5))
     with pytest.raises(InvalidInputError):
         FootPath.from_parameters(DEFAULT_PARAMETERS, stride_length=-1.0)
+
+
+@pytest.mark.parametrize("r_before, r_after", [(0.5, 0.1), (0.1, 0.9), (1 / 3, 1.0)])
+def test_desired_feet_continuous_when_r_changes_at_a_stance_swing_change(r_before, r_after):
+    """r changes while L1 is at the very end of its stance (theta just below 1) and L2 at
+    the very end of its swing (just below 2), through ``WalkingController.set_r``: the
+    desired feet the controller uses do not move at the change, and the next step, which
+    carries L1 into swing and L2 into stance at the new r, moves every foot by O(dt)."""
+    import insect
+    from control.controller import ControllerConfig, WalkingController
+
+    robot = insect.load()
+    terms = robot.compute_terms(robot.initial_configuration(), np.zeros(robot.nv))
+    contact = np.ones(6, bool)
+    eps, dt = 1e-6, 1e-4
+    theta0 = [1.0 - eps, 2.0 - eps, 0.5, 1.5, 0.0, 1.0]
+    controller = WalkingController(robot, ControllerConfig(r=r_before), theta0=theta0)
+    path = controller.foot_path
+    generator = controller.pattern_generator
+    before = path.desired(generator.theta, np.zeros(6))[0]
+    controller.set_r(r_after)
+    assert generator.r == r_after
+    assert np.abs(generator.theta - theta0).max() < 1e-12  # the phases do not move
+    at_change = controller.step(terms, contact, dt)  # the feet at the phases before this step
+    assert np.abs(at_change.desired_feet_body - before).max() < 1e-12
+    assert np.abs(path.desired(at_change.phases, np.zeros(6))[0] - before).max() < 1e-12
+    assert list(at_change.in_stance[:2]) == [True, False]
+    later = controller.step(terms, contact, dt)
+    assert list(later.in_stance[:2]) == [False, True]  # L1 lifted off, L2 touched down
+    # A foot moves at most pi max(L, H) times dtheta/dt <= 1.75 / t_swing (coupling
+    # changes the oscillator's speed by at most 75 %) in swing, less in stance.
+    bound = np.pi * max(L, H) * 1.75 / controller.config.t_swing * dt
+    step_change = np.abs(later.desired_feet_body - at_change.desired_feet_body).max()
+    assert 0.0 < step_change <= bound
+    # ... and the same holds with the path evaluated directly at the generator's phases.
+    direct = path.desired(generator.theta, np.zeros(6))[0]
+    assert np.abs(direct - later.desired_feet_body).max() <= bound
