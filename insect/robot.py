@@ -201,6 +201,8 @@ class LeggedRobot:
             )
         # Configuration indices of the leg joints (revolute: one per velocity).
         self.leg_configuration_indices = self.leg_velocity_indices + 1
+        # -m g (a row vector): G(q) = -m g^T J_com(q).
+        self._minus_weight = -pin.computeTotalMass(self.model) * np.array(self.model.gravity.linear)
         # Fancy index that cuts the (N, 3, 3) diagonal blocks J_ii out of (N, 3, nv).
         feet = np.arange(self.n_feet)[:, None, None]
         rows = np.arange(3)[None, :, None]
@@ -299,16 +301,17 @@ class LeggedRobot:
     def compute_terms(self, q, v) -> ModelTerms:
         """All the model terms at (q, v) from one pass of Pinocchio's algorithms.
 
-        ``computeAllTerms`` gives M, the nonlinear effects, the joint Jacobians and the
-        spatial accelerations at zero ``vdot``, from which each foot's classical
-        acceleration is ``Jdot v`` (3.6).
+        ``computeAllTerms`` gives M, the nonlinear effects, the joint Jacobians, the
+        centre-of-mass Jacobian and the spatial accelerations at zero ``vdot``, from which
+        each foot's classical acceleration is ``Jdot v`` (3.6) and the generalized
+        gravity is ``G = -m J_com^T g`` (3.31 summed over the links), with no second pass.
         """
         q = self.check_configuration(q)
         v = self.check_velocity(v)
         model, data = self.model, self.data
         pin.computeAllTerms(model, data, q, v)
         pin.updateFramePlacements(model, data)
-        gravity = pin.computeGeneralizedGravity(model, data, q).copy()
+        gravity = self._minus_weight @ data.Jcom
         jacobians = np.empty((self.n_feet, 3, self.nv))
         positions = np.empty((self.n_feet, 3))
         drift = np.empty((self.n_feet, 3))

@@ -1,0 +1,458 @@
+"""The walk: a simulation object with the thesis's command set (Table 4.3).
+
+:class:`Simulation` ties the model (``insect``), the controller (``control``) and the
+contact integrator (``sim.integrators``) into the run loop of 4.3. Its methods are the
+commands the thesis's graphics client sent to the number-crunching server:
+
+========  ==========================================================
+RESET     :meth:`Simulation.reset` - back to the thesis's initial condition (4.4)
+SIM       :meth:`Simulation.run` - integrate for a duration, or until stopped
+STOP      :meth:`Simulation.stop` - end a run at the next step
+STATE     :meth:`Simulation.set_state`, :meth:`Simulation.set_parameters`
+EXIT      (the caller's; nothing to release here)
+========  ==========================================================
+
+A run returns a :class:`SimulationResult` with the time histories and the metrics of
+the summary JSON. A fall is a result, not a crash: the run stops with the reason.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import sys
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable
+
+import numpy as np
+
+from control.controller import ControllerConfig, WalkingController
+from insect import StickInsect, load
+from insect.errors import (
+    InvalidInputError,
+    NonFiniteError,
+    SingularJacobianError,
+    SolverError,
+    StickInsectError,
+)
+from sim.integrators import ContactState, Integrator
+
+DYNAMICS_MODES = ("exact", "thesis")
+
+
+@dataclass(frozen=True)
+class SimulationConfig:
+    """Everything that defines a run; with the same configuration a run is the same, bit
+    for bit.
+
+    Attributes
+    ----------
+    controller : ControllerConfig
+        Gait, foot path, gains and force-distribution method.
+    dynamics : str
+        ``"exact"`` (KKT-equivalent cartesian dynamics) or ``"thesis"`` (Eq. 3.7 literally).
+    integrator : str
+        Integration scheme of :mod:`sim.integrators`.
+    dt : float
+        Time step (s). 1e-4 s as in the thesis's explicit Euler.
+    duration : float
+        Default run length (s) of :meth:`Simulation.run`.
+    record_interval : float
+        Time between recorded samples (s); 5 ms keeps histories small and recording cheap.
+    seed : int or None
+        None starts the oscillators at the controller's default phases; an integer draws
+        the initial phases at random from that seed.
+    fall_height : float
+        The body counts as fallen below this height (m): its underside (radius 2.5 mm)
+        is then about to touch the ground.
+    fall_tilt : float
+        The body counts as fallen when |roll| or |pitch| exceeds this (rad).
+    """
+
+    controller: ControllerConfig = field(default_factory=ControllerConfig)
+    dynamics: str = "exact"
+    integrator: str = "semi_implicit"
+    dt: float = 1e-4
+    duration: float = 10.0
+    record_interval: float = 5e-3
+    seed: int | None = None
+    fall_height: float = 3.0e-3
+    fall_tilt: float = math.radians(45.0)
+
+    def __post_init__(self) -> None:
+        if self.dynamics not in DYNAMICS_MODES:
+            raise InvalidInputError(f"dynamics must be one of {DYNAMICS_MODES}, got {self.dynamics!r}")
+        for name in ("dt", "duration", "record_interval", "fall_height", "fall_tilt"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0.0):
+                raise InvalidInputError(f"{name} must be a finite positive number, got {value!r}")
+        if self.record_interval < self.dt:
+            raise InvalidInputError(
+                f"record_interval {self.record_interval} must be at least dt {self.dt}"
+            )
+
+    def replace(self, **changes: Any) -> "SimulationConfig":
+        """A copy with some fields replaced; controller fields may be given flat."""
+        controller_fields = {f.name for f in dataclasses.fields(ControllerConfig)}
+        controller_changes = {k: changes.pop(k) for k in list(changes) if k in controller_fields}
+        controller = dataclasses.replace(self.controller, **controller_changes)
+        return dataclasses.replace(self, controller=controller, **changes)
+
+    def to_dict(self) -> dict[str, Any]:
+        """Every parameter of the run, flat (controller fields at the top level)."""
+        flat = dataclasses.asdict(self.controller)
+        flat.update({f.name: getattr(self, f.name) for f in dataclasses.fields(self) if f.name != "controller"})
+        return flat
+
+    @classmethod
+    def from_dict(cls, values: dict[str, Any]) -> "SimulationConfig":
+        """The inverse of :meth:`to_dict`."""
+        return cls().replace(**dict(values))
+
+    @property
+    def record_every(self) -> int:
+        """Steps between recorded samples."""
+        return max(1, int(round(self.record_interval / self.dt)))
+
+
+@dataclass
+class SimulationResult:
+    """Time histories of a run and its metrics.
+
+    Arrays have a leading time axis, sampled every ``config.record_interval``. Forces
+    and feet are in the inertial frame unless named ``_body``.
+    """
+
+    config: SimulationConfig
+    time: np.ndarray
+    q: np.ndarray
+    v: np.ndarray
+    phases: np.ndarray
+    in_stance: np.ndarray
+    in_contact: np.ndarray
+    contact_forces: np.ndarray
+    foot_positions: np.ndarray
+    foot_positions_body: np.ndarray
+    desired_foot_positions_body: np.ndarray
+    body_height: np.ndarray
+    euler_zyx: np.ndarray
+    desired_body_height: float
+    path_speed: float
+    attachment_points: np.ndarray
+    fell: bool
+    fall_reason: str | None
+    steps: int
+    wall_time_s: float
+    legs_dropped: int
+    fallbacks: int
+    min_legs_down: int
+    metrics: dict[str, Any] = field(default_factory=dict)
+
+    def summary(self) -> dict[str, Any]:
+        """The summary JSON's content (fixed keys, used by other tools)."""
+        return {"config": self.config.to_dict(), **self.metrics}
+
+    def write_summary(self, path) -> None:
+        with open(path, "w", encoding="utf-8") as file:
+            json.dump(self.summary(), file, indent=2, sort_keys=True)
+            file.write("\n")
+
+
+class _History:
+    """Preallocated buffers of the recorded samples of one run."""
+
+    def __init__(self, capacity: int, nq: int, nv: int, n_feet: int) -> None:
+        self.count = 0
+        self.time = np.empty(capacity)
+        self.q = np.empty((capacity, nq))
+        self.v = np.empty((capacity, nv))
+        self.phases = np.empty((capacity, n_feet))
+        self.in_stance = np.empty((capacity, n_feet), dtype=bool)
+        self.in_contact = np.empty((capacity, n_feet), dtype=bool)
+        self.contact_forces = np.empty((capacity, n_feet, 3))
+        self.foot_positions = np.empty((capacity, n_feet, 3))
+        self.foot_positions_body = np.empty((capacity, n_feet, 3))
+        self.desired_foot_positions_body = np.empty((capacity, n_feet, 3))
+        self.euler_zyx = np.empty((capacity, 3))
+
+    def append(self, t, terms, output, in_contact, forces, euler) -> None:
+        k = self.count
+        self.time[k] = t
+        self.q[k] = terms.q
+        self.v[k] = terms.v
+        self.phases[k] = output.phases
+        self.in_stance[k] = output.in_stance
+        self.in_contact[k] = in_contact
+        self.contact_forces[k] = forces
+        self.foot_positions[k] = terms.foot_positions
+        self.foot_positions_body[k] = terms.foot_positions_body
+        self.desired_foot_positions_body[k] = output.desired_feet_body
+        self.euler_zyx[k] = euler
+        self.count += 1
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        n = self.count
+        names = (
+            "time", "q", "v", "phases", "in_stance", "in_contact", "contact_forces",
+            "foot_positions", "foot_positions_body", "desired_foot_positions_body", "euler_zyx",
+        )
+        return {name: getattr(self, name)[:n].copy() for name in names}
+
+
+class Simulation:
+    """A stick insect walking on the ground under the thesis's controller.
+
+    Parameters
+    ----------
+    config : SimulationConfig, optional
+    robot : StickInsect, optional
+        Defaults to ``insect.load()``.
+    recorder : object, optional
+        Anything with ``append(**sample)`` and ``flush()`` (e.g.
+        :class:`sim.recording.RerunRecorder`): receives every recorded sample, and a
+        flush about every half second of simulated time so live viewers follow the run.
+    """
+
+    def __init__(
+        self,
+        config: SimulationConfig | None = None,
+        robot: StickInsect | None = None,
+        recorder=None,
+    ) -> None:
+        self.robot = robot if robot is not None else load()
+        config = config if config is not None else SimulationConfig()
+        # The foot path's W and H_B default to the insect's own; name them, so that the
+        # summary and the recording state every parameter of the run.
+        parameters = self.robot.parameters
+        self.config = config.replace(
+            body_height=config.controller.body_height or parameters.body_height,
+            stance_width=config.controller.stance_width or parameters.stance_width,
+        )
+        self.recorder = recorder
+        self._stop_requested = False
+        self.reset()
+
+    # ------------------------------------------------------------------ Table 4.3
+    def reset(self) -> None:
+        """RESET: the thesis's initial condition (4.4), oscillators at their start phases."""
+        self.controller = WalkingController(self.robot, self.config.controller)
+        self.integrator = Integrator(self.robot, scheme=self.config.integrator, mode=self.config.dynamics)
+        self.q = self.robot.initial_configuration()
+        self.v = np.zeros(self.robot.nv)
+        self.time = 0.0
+        self.contact = self.integrator.initial_state(self.q)
+        theta0 = None
+        if self.config.seed is not None:
+            theta0 = np.random.default_rng(self.config.seed).uniform(0.0, 2.0, self.robot.n_feet)
+        self.controller.reset(theta0)
+
+    def stop(self) -> None:
+        """STOP: end the current run after the step in progress."""
+        self._stop_requested = True
+
+    def set_state(self, q, v=None) -> None:
+        """STATE: put the insect in configuration ``q`` (and velocity ``v``, default zero).
+
+        Feet within the ground's contact tolerance start on the ground.
+        """
+        q = self.robot.check_configuration(q).copy()
+        v = np.zeros(self.robot.nv) if v is None else self.robot.check_velocity(v).copy()
+        self.robot.compute_terms(q, v)  # rejects a singular leg now, not mid-run
+        self.q, self.v = q, v
+        self.contact = self.integrator.initial_state(self.q)
+
+    def set_parameters(self, **changes: Any) -> None:
+        """STATE: change parameters between or during runs (r, gains, method, dt, ...).
+
+        Controller fields (``r``, ``method``, gains) act from the next step without
+        resetting the oscillators' phases; ``dynamics`` and ``integrator`` swap the
+        integrator; ``dt`` applies from the next step.
+        """
+        new_config = self.config.replace(**changes)
+        if new_config.controller != self.config.controller:
+            controller_changes = {
+                name: value
+                for name, value in new_config.controller.to_dict().items()
+                if value != self.config.controller.to_dict()[name]
+            }
+            self.controller.set_gains(**controller_changes)
+        if (new_config.dynamics, new_config.integrator) != (self.config.dynamics, self.config.integrator):
+            self.integrator = Integrator(self.robot, scheme=new_config.integrator, mode=new_config.dynamics)
+        self.config = new_config
+
+    def run(
+        self,
+        duration: float | None = None,
+        progress: bool = False,
+        callback: Callable[["Simulation"], None] | None = None,
+    ) -> SimulationResult:
+        """SIM: integrate for ``duration`` seconds (default ``config.duration``) or until
+        :meth:`stop`, a fall, or a failure of the numerics.
+
+        Parameters
+        ----------
+        duration : float, optional
+        progress : bool
+            Show a progress bar on standard error (only on a terminal).
+        callback : callable, optional
+            Called with the simulation after every recorded sample (a GUI's hook).
+        """
+        duration = self.config.duration if duration is None else float(duration)
+        if not (math.isfinite(duration) and duration > 0.0):
+            raise InvalidInputError(f"duration must be a finite positive number, got {duration!r}")
+        self._stop_requested = False
+        config = self.config
+        n_steps = int(round(duration / config.dt))
+        every = config.record_every
+        history = _History(n_steps // every + 2, self.robot.nq, self.robot.nv, self.robot.n_feet)
+        flush_every = max(1, int(round(0.5 / config.record_interval)))
+        bar = _progress_bar(n_steps, enabled=progress)
+        fall_reason = None
+        legs_dropped = 0
+        fallbacks = 0
+        min_legs_down = self.robot.n_feet
+        forces = np.zeros((self.robot.n_feet, 3))
+        start_wall = time.perf_counter()
+        step = 0
+        try:
+            terms = self.robot.compute_terms(self.q, self.v)
+            for step in range(n_steps + 1):
+                output = self.controller.step(terms, self.contact.in_contact, config.dt)
+                legs_dropped += output.legs_dropped
+                fallbacks += int(output.fallback_used)
+                min_legs_down = min(min_legs_down, int(self.contact.in_contact.sum()))
+                if step % every == 0:
+                    euler = self.robot.body_euler_angles(self.q)
+                    history.append(self.time, terms, output, self.contact.in_contact, forces, euler)
+                    fall_reason = self._fall_reason(terms.body_position[2], euler)
+                    if self.recorder is not None:
+                        self._record(history)
+                        if history.count % flush_every == 0:
+                            self.recorder.flush()
+                    if callback is not None:
+                        callback(self)
+                    if bar is not None:
+                        bar.update(every)
+                if fall_reason is not None or self._stop_requested or step == n_steps:
+                    break
+                result = self.integrator.step(self.q, self.v, output.tau, self.contact, config.dt, terms=terms)
+                self.q, self.v, self.contact, forces = result.q, result.v, result.state, result.forces
+                terms = result.terms
+                self.time += config.dt
+        except SingularJacobianError as error:
+            fall_reason = f"leg {error.leg} singular: {error}"
+        except NonFiniteError as error:
+            fall_reason = f"state not finite: {error}"
+        except SolverError as error:
+            fall_reason = f"force distribution failed: {error}"
+        finally:
+            if bar is not None:
+                bar.close()
+            if self.recorder is not None:
+                self.recorder.flush()
+        wall = time.perf_counter() - start_wall
+        arrays = history.arrays()
+        result = SimulationResult(
+            config=config,
+            **arrays,
+            body_height=arrays["q"][:, 2].copy(),
+            desired_body_height=self.controller.foot_path.body_height,
+            path_speed=self.controller.foot_path.stride_length * self.controller.config.r / self.controller.config.t_swing,
+            attachment_points=np.array([self.robot.parameters.attachment_point(leg) for leg in range(self.robot.n_feet)]),
+            fell=fall_reason is not None,
+            fall_reason=fall_reason,
+            steps=step,
+            wall_time_s=wall,
+            legs_dropped=legs_dropped,
+            fallbacks=fallbacks,
+            min_legs_down=min_legs_down,
+        )
+        result.metrics = run_metrics(result)
+        return result
+
+    # ------------------------------------------------------------------ helpers
+    def _fall_reason(self, height: float, euler: np.ndarray) -> str | None:
+        config = self.config
+        if height < config.fall_height:
+            return f"body too low: height {height * 1e3:.2f} mm below {config.fall_height * 1e3:.2f} mm"
+        tilt = max(abs(euler[1]), abs(euler[2]))
+        if tilt > config.fall_tilt:
+            return (
+                f"body too tilted: |pitch| or |roll| {math.degrees(tilt):.1f} deg above "
+                f"{math.degrees(config.fall_tilt):.1f} deg"
+            )
+        return None
+
+    def _record(self, history: _History) -> None:
+        k = history.count - 1
+        rotation_q = history.q[k]
+        self.recorder.append(
+            time=history.time[k],
+            q=rotation_q,
+            foot_positions=history.foot_positions[k],
+            desired_foot_positions_body=history.desired_foot_positions_body[k],
+            contact_forces=history.contact_forces[k],
+            in_contact=history.in_contact[k],
+            in_stance=history.in_stance[k],
+            phases=history.phases[k],
+            euler_zyx=history.euler_zyx[k],
+        )
+
+
+def run_metrics(result: SimulationResult) -> dict[str, Any]:
+    """The summary's metrics, over the second half of the run where the issue says so."""
+    t = result.time
+    half = t >= 0.5 * t[-1] if t.size else np.zeros(0, dtype=bool)
+    metrics: dict[str, Any] = {
+        "fell": result.fell,
+        "fall_reason": result.fall_reason,
+        "duration_s": float(t[-1]) if t.size else 0.0,
+        "path_speed": float(result.path_speed),
+        "min_legs_down": int(result.min_legs_down),
+        "legs_dropped": int(result.legs_dropped),
+        "fallbacks": int(result.fallbacks),
+        "steps": int(result.steps),
+        "wall_time_s": float(result.wall_time_s),
+        "steps_per_second": float(result.steps / result.wall_time_s) if result.wall_time_s > 0 else 0.0,
+    }
+    if half.sum() >= 2:
+        x = result.q[half, 0]
+        th = t[half]
+        metrics["mean_forward_speed"] = float((x[-1] - x[0]) / (th[-1] - th[0]))
+        height_error = result.body_height[half] - result.desired_body_height
+        metrics["height_rms_error"] = float(np.sqrt(np.mean(height_error**2)))
+        angles = np.abs(result.euler_zyx[half])
+        metrics["max_abs_yaw"], metrics["max_abs_pitch"], metrics["max_abs_roll"] = (
+            float(value) for value in angles.max(axis=0)
+        )
+    else:
+        for key in ("mean_forward_speed", "height_rms_error", "max_abs_yaw", "max_abs_pitch", "max_abs_roll"):
+            metrics[key] = float("nan")
+    return metrics
+
+
+def _progress_bar(total: int, enabled: bool):
+    """A tqdm bar on standard error when asked for and standard error is a terminal."""
+    if not enabled or not sys.stderr.isatty():
+        return None
+    from tqdm import tqdm
+
+    return tqdm(total=total, unit="step", unit_scale=True, file=sys.stderr, leave=False)
+
+
+def simulate(config: SimulationConfig | None = None, duration: float | None = None, **kwargs) -> SimulationResult:
+    """One run from the initial condition: ``Simulation(config).run(duration)``."""
+    return Simulation(config, **kwargs).run(duration)
+
+
+__all__ = [
+    "ContactState",
+    "Simulation",
+    "SimulationConfig",
+    "SimulationResult",
+    "StickInsectError",
+    "run_metrics",
+    "simulate",
+]
