@@ -710,6 +710,10 @@ class QPForceDistributor:
                 wrench_residual(feet, np.zeros((N, 3)), wrench, self.settings.length_scale), "qp",
             )
         P, q, force_scale = self._scaled_problem(feet, in_contact, wrench)
+        x = self._unconstrained_optimum(P, q, in_contact, frame, force_scale)
+        if x is not None:
+            self._previous_dual = np.zeros(8 * N)  # no constraint active: zero multipliers
+            return self._result(x, feet, in_contact, wrench, frame, force_scale, "solved", 0)  # 0 iterations: closed form
         if self.settings.backend == "osqp":
             lower, upper = self._bounds(in_contact, force_scale)
             x, status, iterations = self._solve_osqp(P, q, frame, lower, upper)
@@ -723,6 +727,38 @@ class QPForceDistributor:
                 f"feet {feet.tolist()}, in_contact {in_contact.tolist()}, wrench {wrench.tolist()}, "
                 f"settings {self.settings}"
             )
+        return self._result(x, feet, in_contact, wrench, frame, force_scale, status, iterations)
+
+    def _unconstrained_optimum(self, P, q, in_contact, frame, force_scale) -> np.ndarray | None:
+        """The minimiser of the QP's objective without its inequalities, if it meets them.
+
+        The objective is strictly convex (the force regularisation makes P positive
+        definite), so a feasible unconstrained minimiser is *the* QP optimum, exactly: in
+        most walking steps no normal-force, friction or load bound is active and one
+        Cholesky solve replaces the iterative solver.
+        """
+        # Feet in the air have zero grasp columns, so their rows of P are the
+        # regularisation alone and their q entries zero: the full solve gives them x = 0.
+        _, x, info = lapack.dposv(P, -q)
+        if info != 0:
+            return None
+        forces = x.reshape(self.n_feet, 3)[in_contact]
+        normal = frame[:, 2]
+        normal_forces = forces @ normal
+        s = self.settings
+        if normal_forces.min() < 0.0:
+            return None
+        if s.max_normal_force is not None and normal_forces.max() > s.max_normal_force / force_scale:
+            return None
+        if s.mu is not None:
+            tangential = np.abs(forces @ frame[:, :2])  # pyramid: |t_k . f| <= mu n . f
+            if (tangential > s.mu * normal_forces[:, None]).any():
+                return None
+        return x
+
+    def _result(self, x, feet, in_contact, wrench, frame, force_scale, status, iterations) -> Distribution:
+        """The distribution of the scaled solution ``x``; it becomes the next warm start."""
+        N = self.n_feet
         self._previous[:] = x
         forces = x.reshape(N, 3) * force_scale
         forces[~in_contact] = 0.0

@@ -59,6 +59,42 @@ def bench_cpg(calls: int) -> list[BenchRow]:
     return [BenchRow("cpg", "PatternGenerator.step", bench_step(max(calls, 1000)), "target <= 10")]
 
 
+def bench_loop(calls: int) -> list[BenchRow]:
+    """Whole simulation loop: steps per second and real-time factor for {svd, qp} x
+    {exact, thesis}, and the cost of recording to Rerun (exact + svd, to a temporary file)."""
+    import tempfile
+    from pathlib import Path
+
+    from sim.recording import RerunRecorder
+    from sim.simulation import Simulation, SimulationConfig
+
+    duration = max(0.2, calls * 1e-4)  # 2000 calls -> 0.2 s = 2000 steps
+    rows = []
+    rates = {}
+    for dynamics in ("exact", "thesis"):
+        for method in ("svd", "qp"):
+            config = SimulationConfig(duration=duration, dynamics=dynamics).replace(method=method)
+            best = max(Simulation(config).run().metrics["steps_per_second"] for _ in range(3))
+            rates[dynamics, method] = best
+            rows.append(BenchRow("loop", f"{dynamics} + {method}: one step", 1e6 / best,
+                                 f"{best:.0f} steps/s, real-time factor {best * config.dt:.2f}"))
+    with tempfile.TemporaryDirectory() as directory:
+        simulation = Simulation(SimulationConfig(duration=duration))
+        recorded = []
+        for _ in range(3):
+            simulation.reset()
+            recorder = RerunRecorder(simulation.robot, simulation.config.to_dict(), save_path=Path(directory) / "bench.rrd")
+            simulation.recorder = recorder
+            result = simulation.run()
+            recorder.close()
+            recorded.append(result.steps / result.wall_time_s)
+    with_recording = max(recorded)
+    slowdown = rates["exact", "svd"] / with_recording - 1.0
+    rows.append(BenchRow("loop", "exact + svd, recorded to .rrd: one step", 1e6 / with_recording,
+                         f"{with_recording:.0f} steps/s, {100 * slowdown:+.1f} % vs unrecorded (target <= 10 %)"))
+    return rows
+
+
 #: Stage name -> "module:function"; the function takes the number of calls and returns
 #: rows. Imported only when run, so a stage's heavy imports cost the others nothing.
 STAGES: dict[str, str] = {
@@ -67,6 +103,7 @@ STAGES: dict[str, str] = {
     "control": "sim.bench_control:bench_control",
     "dynamics": "sim.bench_dynamics:bench_dynamics",
     "recording": "sim.recording:bench_recording",
+    "loop": "sim.bench:bench_loop",
 }
 
 

@@ -31,11 +31,18 @@ def bench_control(calls: int) -> list[BenchRow]:
     for n, contact in CONTACT_SETS.items():
         rows.append(BenchRow("control", f"distribute_svd, {n} feet", time_call(lambda: distribute_svd(feet, contact, wrench), calls), "target <= 30"))
     for n, contact in CONTACT_SETS.items():
-        rows.append(BenchRow("control", f"distribute_qp (direct OSQP), {n} feet", time_call(lambda: distribute_qp(feet, contact, wrench), calls), "target <= 150"))
+        rows.append(BenchRow("control", f"distribute_qp, {n} feet (closed form: nothing binds)", time_call(lambda: distribute_qp(feet, contact, wrench), calls), "target <= 150"))
+    # One side down with the body held level needs a pulling foot: the normal-force
+    # constraints bind, so OSQP iterates (the cases above are solved in closed form).
+    left_side = np.array([1, 1, 1, 0, 0, 0], bool)
+    left_feet = feet.copy()
+    left_feet[1, 1] += 1e-3  # the middle foot 1 mm out: the least-squares answer pulls
+    rows.append(BenchRow("control", "distribute_qp, 3 feet on one side (constraints bind)", time_call(lambda: distribute_qp(left_feet, left_side, wrench), calls), "target <= 150"))
     slow = QPForceDistributor(6, QPSettings(backend="qpsolvers"))
     for n in (3, 6):
         contact = CONTACT_SETS[n]
-        rows.append(BenchRow("control", f"QP via qpsolvers.solve_problem, {n} feet", time_call(lambda: slow.distribute(feet, contact, wrench), max(50, calls // 10)), "rebuilds OSQP each call"))
+        rows.append(BenchRow("control", f"QP via qpsolvers.solve_problem, {n} feet", time_call(lambda: slow.distribute(feet, contact, wrench), max(50, calls // 10)), "closed form when nothing binds"))
+    rows.append(BenchRow("control", "QP via qpsolvers.solve_problem, 3 feet on one side (binds)", time_call(lambda: slow.distribute(left_feet, left_side, wrench), max(50, calls // 10)), "rebuilds OSQP each call"))
     for method, target in (("svd", "target <= 60"), ("qp", "")):
         controller = WalkingController(robot, ControllerConfig(method=method))
         contact = CONTACT_SETS[6]

@@ -47,8 +47,9 @@ def _add_config_options(parser: argparse.ArgumentParser) -> None:
             parser.add_argument(flag, dest=field.name, type=_parse_bool, default=None, metavar="{true,false}",
                                 help=f"(default {default})")
         elif isinstance(default, (int, float)) or default is None:
-            parser.add_argument(flag, dest=field.name, type=_parse_number, default=None,
-                                help=f"(default {default})")
+            integer = "int" in str(field.type) and "float" not in str(field.type)
+            parser.add_argument(flag, dest=field.name, type=_parse_integer if integer else _parse_float,
+                                default=None, help=f"(default {default})")
         elif isinstance(default, str):
             parser.add_argument(flag, dest=field.name, default=None, help=f"(default {default})")
 
@@ -60,16 +61,22 @@ def _parse_bool(text: str) -> bool:
     return lowered in ("true", "1", "yes")
 
 
-def _parse_number(text: str):
+def _parse_float(text: str) -> float | None:
+    if text.lower() == "none":
+        return None
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+
+
+def _parse_integer(text: str) -> int | None:
     if text.lower() == "none":
         return None
     try:
         return int(text)
     except ValueError:
-        try:
-            return float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
 
 
 def _config_from_arguments(arguments: argparse.Namespace):

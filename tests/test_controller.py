@@ -113,15 +113,24 @@ def test_set_r_keeps_the_desired_feet_continuous():
 
 
 def test_qp_failure_raises_or_falls_back_counted():
-    terms = ROBOT.compute_terms(ROBOT.initial_configuration(), np.zeros(ROBOT.nv))
+    """A QP that OSQP cannot solve (binding constraints, 1 iteration) raises SolverError, or
+    with fallback_to_svd gives the SVD answer, counted."""
+    # The middle left foot 1 mm further out: on the left feet alone, the least-squares
+    # answer pulls (the thesis's one-side example), so the QP's constraints bind.
+    feet = [ROBOT.parameters.nominal_foot_position(k) for k in range(6)]
+    feet[1] = feet[1] + [0.0, 1e-3, 0.0]
+    q = ROBOT.configuration_for_feet(feet, ROBOT.parameters.body_height)
+    terms = ROBOT.compute_terms(q, np.zeros(ROBOT.nv))
+    left_side = np.array([1, 1, 1, 0, 0, 0], bool)
     failing = QPSettings(max_iter=1, polishing=False)
-    controller = WalkingController(ROBOT, ControllerConfig(method="qp"))
+    config = ControllerConfig(method="qp", support_legs="contact")
+    controller = WalkingController(ROBOT, config)
     controller.qp = QPForceDistributor(6, failing)
     with pytest.raises(SolverError):
-        controller.step(terms, ALL, 1e-4)
-    controller = WalkingController(ROBOT, ControllerConfig(method="qp", fallback_to_svd=True))
+        controller.step(terms, left_side, 1e-4)
+    controller = WalkingController(ROBOT, config.with_changes(fallback_to_svd=True))
     controller.qp = QPForceDistributor(6, failing)
-    out = controller.step(terms, ALL, 1e-4)
+    out = controller.step(terms, left_side, 1e-4)
     assert out.fallback_used and controller.total_fallbacks == 1
     assert np.isfinite(out.forces).all() and (out.forces[:, 2] >= 0).all()
 

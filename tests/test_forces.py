@@ -185,10 +185,32 @@ def test_torques_from_forces_hold_the_insect_still(contact, method):
     assert np.abs(lam - forces[contact]).max() < AGREEMENT * WEIGHT
 
 
+#: Left feet only, the middle one 1 mm further out (the one-side example above): the
+#: least-squares answer pulls, so the normal-force constraints bind and the QP iterates.
+LEFT_SIDE = np.array([1, 1, 1, 0, 0, 0], bool)
+LEFT_SIDE_FEET = NOMINAL_FEET.copy()
+LEFT_SIDE_FEET[1, 1] += 1e-3
+
+
 def test_solver_failure_is_an_error():
+    """A QP with binding constraints that OSQP cannot finish in 1 iteration is an error."""
     distributor = QPForceDistributor(6, QPSettings(max_iter=1, polishing=False))
     with pytest.raises(SolverError, match="not solved"):
-        distributor.distribute(NOMINAL_FEET, np.ones(6, bool), GRAVITY_WRENCH)
+        distributor.distribute(LEFT_SIDE_FEET, LEFT_SIDE, GRAVITY_WRENCH)
+
+
+def test_closed_form_answer_is_osqps_optimum_when_no_constraint_binds():
+    """Where the unconstrained minimiser is feasible, it is returned without iterating, and
+    it equals what OSQP converges to on the same problem."""
+    distributor = QPForceDistributor(6, QPSettings(eps_abs=1e-10, eps_rel=1e-10, max_iter=100000))
+    contact = np.ones(6, bool)
+    closed = distributor.distribute(NOMINAL_FEET, contact, GRAVITY_WRENCH)
+    assert closed.iterations == 0
+    P, q, force_scale = distributor._scaled_problem(NOMINAL_FEET, contact, GRAVITY_WRENCH)
+    lower, upper = distributor._bounds(contact, force_scale)
+    x, status, iterations = distributor._solve_osqp(P, q, np.eye(3), lower, upper)
+    assert status == "solved" and iterations > 0
+    np.testing.assert_allclose(closed.forces, x.reshape(6, 3) * force_scale, atol=1e-7 * WEIGHT)
 
 
 def test_bad_input():
