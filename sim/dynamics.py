@@ -38,6 +38,17 @@ Two modes share these terms:
     penetrate, until neither happens. The impact is the matching inelastic impulse,
     ``Lambda (xdot+ - xdot-) = S_c^T p`` with ``xdot+_c = 0``.
 
+    The partition is solved through its equivalent in ``v`` (the same constrained
+    problem, so the same solution up to round-off): ``M vdot = tau - V - G + J_c^T f``,
+    ``J_c vdot = -Jdot_c v``, i.e. ``f = -G_c^-1 (J_c a0 + Jdot_c v)`` and
+    ``vdot = a0 + M^-1 J_c^T f`` with ``a0 = M^-1 (tau - V - G)`` and the Delassus
+    matrix ``G_c = J_c M^-1 J_c^T = (Lambda^-1)_cc``, the inverse of the Schur complement
+    ``Lambda_cc - Lambda_cf Lambda_ff^-1 Lambda_fc``. One Cholesky factorisation
+    of ``M`` per state and one of ``G_c`` per contact set serve the dynamics, the
+    active-set iterations, the impact and the integrator's velocity projection; neither
+    the dense ``J^-1`` nor ``Lambda`` is formed (:class:`CartesianSystem` builds them on
+    demand, and the thesis mode uses ``J^-1`` literally).
+
 ``forward_dynamics`` is the fixed entry point used by other tools; ``contact_dynamics``
 is the fast one for the simulation loop, taking precomputed :class:`insect.ModelTerms`.
 """
@@ -91,8 +102,8 @@ class ContactDynamicsResult:
         rows): identically zero in exact mode, the thesis scheme's inconsistency in
         thesis mode.
     system : CartesianSystem
-        ``J^-1`` and (exact mode) ``Lambda`` with its factorisations, reusable by
-        :func:`project_velocity` at the same state.
+        The factorisations at this state (Cholesky of ``M``, the contact set's Delassus
+        factor; ``J^-1`` and ``Lambda`` on request), reusable by :func:`project_velocity`.
     """
 
     a: np.ndarray
@@ -130,7 +141,11 @@ class ImpactResult:
 
 # ---------------------------------------------------------------------------- index layout
 class _Layout:
-    """Index arrays of one robot's ``x`` and ``J^-1`` (computed once per robot)."""
+    """Index arrays and constants of one robot (computed once per robot).
+
+    The mass and gravity of the model are read here once: they only scale the
+    unilateral tolerances.
+    """
 
     def __init__(self, robot: LeggedRobot) -> None:
         n, nv = robot.n_feet, robot.nv
@@ -147,7 +162,11 @@ class _Layout:
         self.template = np.zeros((nv, nv))
         self.template[:6, :6] = np.eye(6)
         self.up = _layout_up.setdefault(n, np.broadcast_to(_UP, (n, 3)))
+        self.gravity = robot.gravity_magnitude
+        self.weight = robot.total_mass * self.gravity
+        self.singular_tolerance = robot.singular_tolerance
         self._partitions: dict[bytes, tuple] = {}
+        self._contact_rows: dict[bytes, np.ndarray] = {}
 
     def partition(self, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(free rows, constrained rows) of ``x`` for a contact mask."""
@@ -170,6 +189,14 @@ class _Layout:
             )
             self._partitions[key] = found
         return found
+
+    def contact_rows(self, mask: np.ndarray) -> np.ndarray:
+        """Rows of the stacked foot Jacobian ``(3N, nv)`` (and of ``xdot[6:]``) held by ``mask``."""
+        key = mask.tobytes()
+        rows = self._contact_rows.get(key)
+        if rows is None:
+            rows = self._contact_rows[key] = self.foot_rows[mask].ravel() - 6
+        return rows
 
 
 @lru_cache(maxsize=16)
@@ -200,23 +227,104 @@ def inverse_cartesian_jacobian(robot: LeggedRobot, terms: ModelTerms) -> np.ndar
     return P
 
 
+def _check_legs_regular(robot: LeggedRobot, layout: _Layout, terms: ModelTerms) -> None:
+    """Raise :class:`SingularJacobianError` if a leg block ``D`` is singular (``J^-1`` undefined).
+
+    Cheap sufficient test first: ``sigma_min >= |det| / (sigma_1 sigma_2)`` and
+    ``sigma_1 sigma_2 <= |D|_F^2 / 2``; only a leg that fails it gets the SVD test of
+    :meth:`LeggedRobot.check_legs_regular` (the same criterion as ``J^-1``'s).
+    """
+    blocks = terms.leg_jacobians
+    ratio = np.abs(np.linalg.det(blocks)) / np.einsum("kij,kij->k", blocks, blocks)
+    if not 2.0 * min(ratio.tolist()) >= layout.singular_tolerance:  # also catches NaN
+        robot.check_legs_regular(blocks)
+
+
 class CartesianSystem:
-    """``J^-1``, ``Lambda = J^-T M J^-1`` and the free-row factorisations at one state.
+    """The factorisations of one state, shared by dynamics, impacts and projection.
+
+    Holds the Cholesky factor of ``M`` and, per contact set, the Delassus matrix
+    ``G_c = J_c M^-1 J_c^T`` with its factor and ``M^-1 J_c^T``: everything the exact
+    mode needs (see the module docstring). ``J^-1`` and ``Lambda = J^-T M J^-1`` of the
+    cartesian form are built on first use (the thesis mode uses ``J^-1``).
 
     Parameters
     ----------
     robot, terms
         The model and its terms at (q, v).
     with_inertia : bool
-        Compute ``Lambda`` (exact mode); the thesis mode needs only ``J^-1``.
+        Exact mode (``Lambda`` available); the thesis mode builds ``J^-1`` at once.
+
+    Raises
+    ------
+    SingularJacobianError
+        A leg Jacobian is singular (``x`` is not a coordinate system there).
     """
 
     def __init__(self, robot: LeggedRobot, terms: ModelTerms, with_inertia: bool = True) -> None:
-        self.layout = _layout(robot)
+        self.robot = robot
+        self.layout = layout = _layout(robot)
         self.terms = terms
-        self.J_inverse = inverse_cartesian_jacobian(robot, terms)
-        self.Lambda = self.J_inverse.T @ terms.M @ self.J_inverse if with_inertia else None
+        self.with_inertia = with_inertia
+        #: Stacked foot Jacobians ``(3N, nv)``: the rows of ``J`` below the body block.
+        self.foot_jacobian = terms.foot_jacobians.reshape(3 * layout.n_feet, layout.nv)
+        self._mass_factor: np.ndarray | None = None
+        self._J_inverse: np.ndarray | None = None
+        self._Lambda: np.ndarray | None = None
+        self._contacts: dict[bytes, tuple] = {}
         self._factors: dict[bytes, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+        if with_inertia:
+            _check_legs_regular(robot, layout, terms)
+        else:
+            self._J_inverse = inverse_cartesian_jacobian(robot, terms)
+
+    # -- v-space factorisations
+    def solve_mass(self, rhs: np.ndarray) -> np.ndarray:
+        """``M^-1 rhs`` by Cholesky (factor computed once per state)."""
+        factor = self._mass_factor
+        if factor is None:
+            factor, info = dpotrf(self.terms.M, lower=1, clean=0)
+            if info != 0:
+                raise SolverError(f"mass matrix is not positive definite (LAPACK dpotrf info {info})")
+            self._mass_factor = factor
+        return dpotrs(factor, rhs, lower=1)[0]
+
+    def contact_factor(self, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(rows, ``J_c``, ``M^-1 J_c^T``, Cholesky factor of ``G_c = J_c M^-1 J_c^T``).
+
+        ``rows`` index the stacked foot Jacobian (and ``xdot[6:]``) held by ``mask``.
+        """
+        key = mask.tobytes()
+        found = self._contacts.get(key)
+        if found is None:
+            rows = self.layout.contact_rows(mask)
+            J_c = self.foot_jacobian[rows]
+            M_inverse_J_cT = self.solve_mass(J_c.T)
+            factor, info = dpotrf(J_c @ M_inverse_J_cT, lower=1, clean=0)
+            if info != 0:
+                raise SolverError(f"Delassus matrix is not positive definite (LAPACK dpotrf info {info})")
+            found = self._contacts[key] = (rows, J_c, M_inverse_J_cT, factor)
+        return found
+
+    def solve_delassus(self, factor: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+        """``G_c^-1 rhs`` from the factor of :meth:`contact_factor`."""
+        return dpotrs(factor, rhs, lower=1)[0]
+
+    # -- cartesian form
+    @property
+    def J_inverse(self) -> np.ndarray:
+        """``J^-1`` of (3.5) (built on first use)."""
+        if self._J_inverse is None:
+            self._J_inverse = inverse_cartesian_jacobian(self.robot, self.terms)
+        return self._J_inverse
+
+    @property
+    def Lambda(self) -> np.ndarray | None:
+        """``Lambda = J^-T M J^-1`` (exact mode, built on first use; None in thesis mode)."""
+        if self._Lambda is None and self.with_inertia:
+            P = self.J_inverse
+            self._Lambda = P.T @ self.terms.M @ P
+        return self._Lambda
 
     def free_factor(self, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(free rows, constrained rows, Cholesky factor of ``Lambda_ff``) for a mask."""
@@ -240,7 +348,7 @@ class CartesianSystem:
         """``xdot = J v`` (3.5)."""
         xdot = np.empty(self.layout.nv)
         xdot[:6] = v[:6]
-        xdot[6:] = (self.terms.foot_jacobians @ v).ravel()
+        np.matmul(self.foot_jacobian, v, out=xdot[6:])
         return xdot
 
 
@@ -297,7 +405,7 @@ def check_torque(robot: LeggedRobot, tau) -> np.ndarray:
         bad = np.flatnonzero(~np.isfinite(tau))
         if bad.size:
             raise NonFiniteError(f"tau holds non-finite values at indices {bad.tolist()}")
-    if tau[:6].any():
+    if np.count_nonzero(tau[:6]):
         raise InvalidInputError(f"tau[:6] must be zero (the body has no actuator), got {tau[:6].tolist()}")
     return tau
 
@@ -317,19 +425,33 @@ def _normals(robot: LeggedRobot, normals) -> np.ndarray:
 
 
 # ---------------------------------------------------------------------------- exact mode
-def _exact_solve(system: CartesianSystem, g: np.ndarray, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """``xddot`` and the constrained rows' forces for one contact set.
+def _exact_solve(
+    system: CartesianSystem, a0: np.ndarray, drift: np.ndarray, mask: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(vdot, xddot, forces (N, 3))`` for one contact set.
 
-    Free rows: ``Lambda_ff xddot_f = g_f``; constrained rows: ``xddot_c = 0`` and
-    ``f = Lambda_cf xddot_f - g_c``.
+    ``f = -G_c^-1 (J_c a0 + Jdot_c v)`` and ``vdot = a0 + M^-1 J_c^T f``: the solution of
+    the free/constrained partition ``Lambda_ff xddot_f = g_f``, ``f = Lambda_cf xddot_f - g_c``
+    (module docstring). ``xddot`` (3.6) has the body twist rate, then ``J vdot + Jdot v``
+    on the free feet and exactly zero on the constrained ones.
     """
-    free, constrained, factor = system.free_factor(mask)
-    xddot = np.zeros(system.layout.nv)
-    xddot_free = system.solve_free(factor, g[free])
-    xddot[free] = xddot_free
-    cf = system.layout.blocks(mask)[3]
-    forces = system.Lambda[cf] @ xddot_free - g[constrained]
-    return xddot, forces
+    layout = system.layout
+    forces = np.zeros((layout.n_feet, 3))
+    rows = layout.contact_rows(mask)
+    if rows.size:
+        _, J_c, M_inverse_J_cT, factor = system.contact_factor(mask)
+        constrained_forces = system.solve_delassus(factor, -(J_c @ a0) - drift[rows])
+        a = a0 + M_inverse_J_cT @ constrained_forces
+        forces.reshape(-1)[rows] = constrained_forces
+    else:
+        a = a0
+    xddot = np.empty(layout.nv)
+    xddot[:6] = a[:6]
+    feet = xddot[6:]
+    np.matmul(system.foot_jacobian, a, out=feet)
+    feet += drift
+    feet[rows] = 0.0
+    return a, xddot, forces
 
 
 def _scatter_feet(mask: np.ndarray, rows: np.ndarray) -> np.ndarray:
@@ -337,19 +459,6 @@ def _scatter_feet(mask: np.ndarray, rows: np.ndarray) -> np.ndarray:
     out = np.zeros((mask.size, 3))
     out[mask] = rows.reshape(-1, 3)
     return out
-
-
-def _violation(active, candidates, per_foot_force, per_foot_motion, normals, force_scale, motion_scale):
-    """(pulling mask, penetrating mask, scaled total violation) of one contact set."""
-    normal_force = np.einsum("ki,ki->k", per_foot_force, normals)
-    normal_motion = np.einsum("ki,ki->k", per_foot_motion, normals)
-    pulling = active & (normal_force < -force_scale)
-    penetrating = candidates & ~active & (normal_motion < -motion_scale)
-    total = float(
-        np.sum(-normal_force[pulling]) / max(force_scale, 1e-300)
-        + np.sum(-normal_motion[penetrating]) / max(motion_scale, 1e-300)
-    )
-    return normal_force, normal_motion, pulling, penetrating, total
 
 
 def _active_set(candidates, solve, normals, force_tolerance, motion_tolerance):
@@ -367,79 +476,72 @@ def _active_set(candidates, solve, normals, force_tolerance, motion_tolerance):
     penetration: the ground never pulls, and a foot that starts to sink from rest is
     caught by the next touchdown test of the integrator.
     """
-    active = candidates.copy()
+    feet = range(candidates.size)
     up = _layout_up.get(candidates.size)
+    is_candidate = candidates.tolist()
+    active = candidates.copy()
     seen: dict[bytes, tuple] = {}
-    while active.tobytes() not in seen:
+    while (key := active.tobytes()) not in seen:
         per_foot_force, per_foot_motion, payload = solve(active)
         if normals is up:
-            normal_force, normal_motion = per_foot_force[:, 2], per_foot_motion[:, 2]
+            normal_force, normal_motion = per_foot_force[:, 2].tolist(), per_foot_motion[:, 2].tolist()
         else:
-            normal_force = np.einsum("ki,ki->k", per_foot_force, normals)
-            normal_motion = np.einsum("ki,ki->k", per_foot_motion, normals)
-        pulling = active & (normal_force < -force_tolerance)
-        penetrating = candidates & ~active & (normal_motion < -motion_tolerance)
-        if not (pulling.any() or penetrating.any()):
+            normal_force = np.einsum("ki,ki->k", per_foot_force, normals).tolist()
+            normal_motion = np.einsum("ki,ki->k", per_foot_motion, normals).tolist()
+        held = active.tolist()
+        pulling = [k for k in feet if held[k] and normal_force[k] < -force_tolerance]
+        penetrating = [
+            k for k in feet if is_candidate[k] and not held[k] and normal_motion[k] < -motion_tolerance
+        ]
+        if not (pulling or penetrating):
             return active, payload
-        merit = (float(-normal_force[pulling].sum()), float(-normal_motion[penetrating].sum()))
-        seen[active.tobytes()] = (merit, active, payload)
+        merit = (-sum(normal_force[k] for k in pulling), -sum(normal_motion[k] for k in penetrating))
+        seen[key] = (merit, active, payload)
         active = active.copy()
-        if pulling.any():
-            active[int(np.argmin(np.where(pulling, normal_force, np.inf)))] = False
+        if pulling:
+            active[min(pulling, key=normal_force.__getitem__)] = False
         else:
-            active[int(np.argmin(np.where(penetrating, normal_motion, np.inf)))] = True
+            active[min(penetrating, key=normal_motion.__getitem__)] = True
     _, active, payload = min(seen.values(), key=lambda entry: entry[0])
     return active, payload
 
 
 def _exact_dynamics(robot, terms, tau, mask, unilateral, normals) -> ContactDynamicsResult:
     system = CartesianSystem(robot, terms, with_inertia=True)
-    P = system.J_inverse
-    drift = np.zeros(robot.nv)
-    drift[6:] = terms.foot_drift.ravel()
-    g = P.T @ (tau - terms.nonlinear_effects + terms.M @ (P @ drift))
+    layout = system.layout
+    drift = terms.foot_drift.reshape(-1)
+    a0 = system.solve_mass(tau - terms.nonlinear_effects)  # M^-1 (tau - V - G)
 
     def solve(active):
-        xddot, constrained_forces = _exact_solve(system, g, active)
-        forces = _scatter_feet(active, constrained_forces)
-        return forces, xddot[6:].reshape(-1, 3), (xddot, forces)
+        a, xddot, forces = _exact_solve(system, a0, drift, active)
+        return forces, xddot[6:].reshape(-1, 3), (a, xddot, forces)
 
-    if unilateral and mask.any():
-        weight = robot.total_mass * robot.gravity_magnitude
-        final, (xddot, forces) = _active_set(
-            mask, solve, normals, FORCE_TOLERANCE * weight, ACCELERATION_TOLERANCE * robot.gravity_magnitude
+    if unilateral and layout.contact_rows(mask).size:
+        final, (a, xddot, forces) = _active_set(
+            mask, solve, normals, FORCE_TOLERANCE * layout.weight, ACCELERATION_TOLERANCE * layout.gravity
         )
     else:
         final = mask
-        forces, _, (xddot, _) = solve(final)
-    a = P @ (xddot - drift)
+        a, xddot, forces = _exact_solve(system, a0, drift, final)
     return ContactDynamicsResult(
         a=a,
         forces=forces,
         in_contact=final,
         released=mask & ~final,
         cartesian_acceleration=xddot,
-        unbalanced_force=np.zeros(robot.nv),
+        unbalanced_force=np.zeros(layout.nv),
         system=system,
     )
 
 
 # ---------------------------------------------------------------------------- thesis mode
-def _solve_mass_matrix(M: np.ndarray, rhs: np.ndarray) -> np.ndarray:
-    """``M^-1 rhs`` by Cholesky."""
-    factor, info = dpotrf(M, lower=1, clean=0)
-    if info != 0:
-        raise SolverError(f"mass matrix is not positive definite (LAPACK dpotrf info {info})")
-    return dpotrs(factor, rhs, lower=1)[0]
-
-
 def _thesis_dynamics(robot, terms, tau, mask, normals) -> ContactDynamicsResult:
     """Eq. 3.7 with step 3 of the scheme in 3.2.1."""
     system = CartesianSystem(robot, terms, with_inertia=False)
     P = system.J_inverse
     drift = np.zeros(robot.nv)
     drift[6:] = terms.foot_drift.ravel()
-    a_unconstrained = _solve_mass_matrix(terms.M, tau - terms.nonlinear_effects)
+    a_unconstrained = system.solve_mass(tau - terms.nonlinear_effects)
     xddot = system.cartesian_velocity(a_unconstrained) + drift  # J M^-1 (tau - V - G) + Jdot v
     foot_accelerations = xddot[6:].reshape(-1, 3)
     lifting = mask & (np.einsum("ki,ki->k", foot_accelerations, normals) > 0.0)
@@ -505,12 +607,19 @@ def contact_dynamics(
     SingularJacobianError
         A leg Jacobian is singular, so ``J^-1`` does not exist.
     SolverError
-        A factorisation failed (``Lambda_ff`` or ``M`` not positive definite).
+        A factorisation failed (``M`` or the Delassus matrix not positive definite).
     """
     _check_mode(mode)
     tau = check_torque(robot, tau)
     mask = contact_mask(robot, in_contact)
     normals = _normals(robot, normals)
+    return _contact_dynamics(robot, terms, tau, mask, mode, unilateral, normals)
+
+
+def _contact_dynamics(robot, terms, tau, mask, mode, unilateral=True, normals=None) -> ContactDynamicsResult:
+    """:func:`contact_dynamics` on checked inputs (``normals`` None: +z)."""
+    if normals is None:
+        normals = _layout(robot).up
     if mode == "exact":
         return _exact_dynamics(robot, terms, tau, mask, unilateral, normals)
     return _thesis_dynamics(robot, terms, tau, mask, normals)
@@ -541,24 +650,22 @@ def forward_dynamics(
 
 
 # ---------------------------------------------------------------------------- impacts
-def _exact_velocity_jump(
-    system: CartesianSystem, xdot: np.ndarray, mask: np.ndarray, target: np.ndarray | None
+def _velocity_jump(
+    system: CartesianSystem, v: np.ndarray, mask: np.ndarray, target: np.ndarray | None
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Post-impact ``xdot`` and impulses of ``Lambda (xdot+ - xdot-) = S_c^T p``.
+    """``(v+, p)`` of the jump ``Lambda (xdot+ - xdot-) = S_c^T p`` with ``xdot+_c = target``.
 
-    With ``xdot+_c = target`` (zero for an inelastic impact):
-    ``Delta_f = -Lambda_ff^-1 Lambda_fc Delta_c`` and ``p = Lambda_cf Delta_f + Lambda_cc Delta_c``.
+    In ``v`` this is ``M (v+ - v-) = J_c^T p``, ``J_c v+ = target`` (zero for an
+    inelastic impact, ``target=None``): ``p = G_c^-1 (target - J_c v-)`` and
+    ``v+ = v- + M^-1 J_c^T p``, the same solution as the partition
+    ``Delta_f = -Lambda_ff^-1 Lambda_fc Delta_c``, ``p = Lambda_cf Delta_f + Lambda_cc Delta_c``.
     """
-    free, constrained, factor = system.free_factor(mask)
-    _, _, _, cf, fc, cc = system.layout.blocks(mask)
-    Lambda = system.Lambda
-    delta_constrained = -xdot[constrained] if target is None else target - xdot[constrained]
-    delta_free = -system.solve_free(factor, Lambda[fc] @ delta_constrained)
-    impulses = Lambda[cf] @ delta_free + Lambda[cc] @ delta_constrained
-    xdot_after = xdot.copy()
-    xdot_after[free] += delta_free
-    xdot_after[constrained] += delta_constrained
-    return xdot_after, impulses
+    if not system.layout.contact_rows(mask).size:
+        return v.copy(), np.zeros(0)
+    _, J_c, M_inverse_J_cT, factor = system.contact_factor(mask)
+    change = -(J_c @ v) if target is None else target - J_c @ v
+    impulses = system.solve_delassus(factor, change)
+    return v + M_inverse_J_cT @ impulses, impulses
 
 
 def impact(
@@ -601,28 +708,31 @@ def impact(
     normals = _normals(robot, normals)
     v = terms.v
     system = CartesianSystem(robot, terms, with_inertia=(mode == "exact"))
-    xdot = system.cartesian_velocity(v)
     if mode == "thesis":
         free, constrained = system.layout.partition(mask)
-        xdot_after = xdot.copy()
+        xdot_after = system.cartesian_velocity(v)
         xdot_after[constrained] = 0.0
         v_after = system.J_inverse @ xdot_after
         implied = system.J_inverse.T @ (terms.M @ (v_after - v))
         return ImpactResult(v_after, _scatter_feet(mask, implied[constrained]), mask, np.zeros_like(mask))
 
     def solve(active):
-        xdot_after, constrained_impulses = _exact_velocity_jump(system, xdot, active, None)
-        impulses = _scatter_feet(active, constrained_impulses)
-        return impulses, xdot_after[6:].reshape(-1, 3), (xdot_after, impulses)
+        v_after, constrained_impulses = _velocity_jump(system, v, active, None)
+        rows = system.layout.contact_rows(active)
+        impulses = np.zeros((mask.size, 3))
+        impulses.reshape(-1)[rows] = constrained_impulses
+        foot_velocities = system.foot_jacobian @ v_after
+        foot_velocities[rows] = 0.0
+        return impulses, foot_velocities.reshape(-1, 3), (v_after, impulses)
 
     if unilateral and mask.any():
-        weight = robot.total_mass * robot.gravity_magnitude
         # Impulse tolerance: FORCE_TOLERANCE of the body weight acting for one second.
-        final, (xdot_after, impulses) = _active_set(mask, solve, normals, FORCE_TOLERANCE * weight, VELOCITY_TOLERANCE)
+        weight = system.layout.weight
+        final, (v_after, impulses) = _active_set(mask, solve, normals, FORCE_TOLERANCE * weight, VELOCITY_TOLERANCE)
     else:
         final = mask
-        _, _, (xdot_after, impulses) = solve(final)
-    return ImpactResult(system.J_inverse @ xdot_after, impulses, final, mask & ~final)
+        _, _, (v_after, impulses) = solve(final)
+    return ImpactResult(v_after, impulses, final, mask & ~final)
 
 
 def project_velocity(
@@ -636,25 +746,25 @@ def project_velocity(
 
     The velocity-level projection of the semi-implicit integrator: exact mode by the
     inertia-weighted jump ``Lambda (xdot+ - xdot) = S_c^T p`` (an impact whose target
-    is not zero), thesis mode by overwriting the rows of ``xdot`` (3.8).
+    is not zero; solved as ``M (v+ - v) = J_c^T p``, ``J_c v+ = target``, reusing the
+    Delassus factor of the dynamics), thesis mode by overwriting the rows of ``xdot`` (3.8).
 
     Parameters
     ----------
     system : CartesianSystem
         From :func:`contact_dynamics` at the current state (its factorisations are reused).
     target_foot_velocities : ndarray, shape (N, 3)
-        Wanted velocities; only the rows of grounded feet are used.
+        Wanted velocities; only the rows of grounded feet are used (others may be NaN).
     """
-    if not in_contact.any():
+    rows = system.layout.contact_rows(in_contact)
+    if not rows.size:
         return v
-    xdot = system.cartesian_velocity(v)
-    target = target_foot_velocities[in_contact].ravel()
-    if mode == "thesis" or system.Lambda is None:
-        _, constrained = system.layout.partition(in_contact)
-        xdot[constrained] = target
+    target = np.reshape(target_foot_velocities, -1)[rows]
+    if mode == "thesis" or not system.with_inertia:
+        xdot = system.cartesian_velocity(v)
+        xdot[6 + rows] = target
         return system.J_inverse @ xdot
-    xdot_after, _ = _exact_velocity_jump(system, xdot, in_contact, target)
-    return system.J_inverse @ xdot_after
+    return _velocity_jump(system, v, in_contact, target)[0]
 
 
 __all__: Sequence[str] = (

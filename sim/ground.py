@@ -77,7 +77,12 @@ class FlatGround(Terrain):
         return np.full(len(points), self._height)
 
     def normals(self, points: np.ndarray) -> np.ndarray:
-        return np.tile(self._normal, (len(points), 1))
+        normals = np.empty((len(points), 3))
+        normals[:] = self._normal
+        return normals
+
+    def clearances(self, points: np.ndarray) -> np.ndarray:
+        return np.asarray(points, dtype=float)[:, 2] - self._height
 
     @property
     def is_flat(self) -> bool:

@@ -42,8 +42,8 @@ from insect.robot import LeggedRobot, ModelTerms
 from sim.dynamics import (
     ContactDynamicsResult,
     _check_mode,
+    _contact_dynamics,
     check_torque,
-    contact_dynamics,
     contact_mask,
     impact,
     project_velocity,
@@ -237,19 +237,32 @@ class Integrator:
     def _normals(self, feet: np.ndarray) -> np.ndarray | None:
         return None if self.ground.is_flat else self.ground.normals(feet)
 
-    def _touchdown(self, terms: ModelTerms, state: ContactState, due: np.ndarray):
+    def _along_normals(self, vectors: np.ndarray, normals: np.ndarray | None) -> np.ndarray:
+        """Components (N,) of per-foot vectors (N, 3) along the ground normals (None: +z)."""
+        return vectors[:, 2] if normals is None else np.einsum("ki,ki->k", vectors, normals)
+
+    def _touchdown(self, terms: ModelTerms, state: ContactState, due: np.ndarray | None):
         """Step 1 of 3.2.1: impact for free feet at the ground moving down. Returns
-        (v, terms, touched mask, impulses, released mask)."""
+        (terms, touched mask, impulses, released mask); impulses None if no foot touched."""
         feet = terms.foot_positions
-        clearance = self.ground.clearances(feet)
-        normals = self.ground.normals(feet)
-        approach = np.einsum("ki,ki->k", terms.foot_velocities, normals)
-        touching = ~state.in_contact & (due | (clearance <= self.contact_tolerance)) & (approach < 0.0)
-        if not touching.any():
-            return terms, touching, None, np.zeros_like(touching)
+        near = ~state.in_contact & (self.ground.clearances(feet) <= self.contact_tolerance)
+        if due is not None:
+            near |= due & ~state.in_contact
+        if not np.count_nonzero(near):  # cheap exit: no free foot at the ground
+            return terms, near, None, near
+        normals = self._normals(feet)
+        approach = self._along_normals(terms.foot_velocities, normals)
+        touching = near & (approach < 0.0)
+        if not np.count_nonzero(touching):
+            return terms, touching, None, touching
         held = state.in_contact | touching
+        # Feet already down stay held through the instant of the impact (bilateral, as
+        # pinocchio.impulseDynamics): releasing one on a negative impulse would leave it
+        # resting on the ground unloaded, to chatter in and out of contact. Whether it
+        # lifts off is decided by the contact forces right after (unilateral active set).
         result = impact(
-            self.robot, terms.q, terms.v, held, self.mode, terms=terms, normals=self._normals(feet)
+            self.robot, terms.q, terms.v, held, self.mode, terms=terms,
+            unilateral=False, normals=normals,
         )
         state.put_down(touching & result.in_contact, self.ground.surface_points(feet))
         state.lift(result.released)
@@ -262,20 +275,35 @@ class Integrator:
         The clearance follows the scheme's own discrete motion to second order:
         ``c(s) = c0 + s cdot + s^2 k`` with ``k = 1/2 (Jdot v)_n`` (Euler, positions move
         with the old velocity) or ``k = (J vdot)_n + 1/2 (Jdot v)_n`` (semi-implicit).
+        Only feet that the bound ``c(s) >= c0 + h min(cdot, 0) + h^2 min(k, 0)`` on
+        ``[0, h]`` does not keep above the ground get the quadratic (:func:`_first_root`).
         """
-        if not free.any():
+        free_feet = free.tolist()
+        if True not in free_feet:
             return horizon, None
         feet = terms.foot_positions
+        normals = self._normals(feet)
         clearance = self.ground.clearances(feet)
-        normals = self.ground.normals(feet)
-        scale = normals[:, 2]
-        velocity = np.einsum("ki,ki->k", terms.foot_velocities, normals) / scale
-        drift = np.einsum("ki,ki->k", terms.foot_drift, normals) / scale
-        total = np.einsum("ki,ki->k", dynamics.cartesian_acceleration[6:].reshape(-1, 3), normals) / scale
+        accelerations = dynamics.cartesian_acceleration[6:].reshape(-1, 3)
+        if normals is None:
+            # Flat ground: normal components are the z components (no scaling).
+            velocity = terms.foot_jacobians[:, 2, :] @ terms.v
+            drift = terms.foot_drift[:, 2]
+            total = accelerations[:, 2]
+        else:
+            scale = normals[:, 2]
+            velocity = self._along_normals(terms.foot_velocities, normals) / scale
+            drift = self._along_normals(terms.foot_drift, normals) / scale
+            total = self._along_normals(accelerations, normals) / scale
         curvature = 0.5 * drift if self.scheme == "euler" else total - 0.5 * drift
+        clearances, velocities, curvatures = clearance.tolist(), velocity.tolist(), curvature.tolist()
+        tolerance = self.contact_tolerance
         best, which = horizon, None
-        for k in np.flatnonzero(free & (clearance > self.contact_tolerance)):
-            s = _first_root(float(clearance[k]), float(velocity[k]), float(curvature[k]), horizon)
+        for k, is_free in enumerate(free_feet):
+            c0, c1, c2 = clearances[k], velocities[k], curvatures[k]
+            if not is_free or c0 <= tolerance or c0 + horizon * (min(c1, 0.0) + horizon * min(c2, 0.0)) > 0.0:
+                continue
+            s = _first_root(c0, c1, c2, horizon)
             if s < best or (s == best and which is not None):
                 if s < best:
                     which = np.zeros(free.size, dtype=bool)
@@ -292,11 +320,9 @@ class Integrator:
         if self.scheme == "euler":
             return pin.integrate(model, q, v * h), v + h * dynamics.a
         v_new = v + h * dynamics.a
-        grounded = state.in_contact
-        if grounded.any():
-            target = np.zeros_like(terms.foot_positions)
-            target[grounded] = (state.anchors[grounded] - terms.foot_positions[grounded]) / h
-            v_new = project_velocity(dynamics.system, v_new, grounded, target, self.mode)
+        # Targets (anchor - p) / h; the rows of free feet (NaN anchors) are not used.
+        target = (state.anchors - terms.foot_positions) / h
+        v_new = project_velocity(dynamics.system, v_new, state.in_contact, target, self.mode)
         return pin.integrate(model, q, v_new * h), v_new
 
     # ------------------------------------------------------------------ step
@@ -327,9 +353,9 @@ class Integrator:
         """
         dt = check_time_step(dt)
         robot = self.robot
-        tau = check_torque(robot, tau)
+        tau = check_torque(robot, tau)  # inputs are checked here once, not per sub-step
         state = state.copy()
-        state.in_contact = contact_mask(robot, state.in_contact).copy()
+        state.in_contact = contact_mask(robot, state.in_contact)
         if terms is None:
             terms = robot.compute_terms(q, v)
         n = robot.n_feet
@@ -337,7 +363,7 @@ class Integrator:
         impulses = np.zeros((n, 3))
         touchdowns = np.zeros(n, dtype=bool)
         liftoffs = np.zeros(n, dtype=bool)
-        due = np.zeros(n, dtype=bool)
+        due = None  # feet located to reach the ground at the start of the next sub-step
         remaining = dt
         dynamics = None
         for substep in range(self.max_substeps):
@@ -347,24 +373,22 @@ class Integrator:
                     touchdowns |= touched
                     liftoffs |= released
                     impulses += step_impulses
-            due[:] = False
+            due = None
             if remaining <= 1e-12 * dt:
                 break
             normals = self._normals(terms.foot_positions)
-            dynamics = contact_dynamics(robot, terms, tau, state.in_contact, self.mode, normals=normals)
-            if dynamics.released.any():
+            dynamics = _contact_dynamics(robot, terms, tau, state.in_contact, self.mode, True, normals)
+            if np.count_nonzero(dynamics.released):
                 state.lift(dynamics.released)
                 liftoffs |= dynamics.released
             h = remaining
             if self.locate_touchdown:
-                h, which = self._locate_touchdown(terms, dynamics, ~state.in_contact, remaining)
-                if which is not None:
-                    due = which
+                h, due = self._locate_touchdown(terms, dynamics, ~state.in_contact, remaining)
             q_new, v_new = self._advance(terms, dynamics, state, h)
             forces += h * dynamics.forces
             remaining -= h
             terms = robot.compute_terms(q_new, v_new)
-            if remaining <= 1e-12 * dt and not due.any():
+            if remaining <= 1e-12 * dt and due is None:
                 break
         else:
             raise SolverError(f"step of {dt} s needed more than {self.max_substeps} sub-steps")

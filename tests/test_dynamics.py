@@ -232,3 +232,60 @@ def test_contact_set_by_names(stick):
     by_names = forward_dynamics(robot, q, v, tau, ["L1", "R2", "L3"], unilateral=False)
     by_mask = forward_dynamics(robot, q, v, tau, np.array([1, 0, 1, 0, 1, 0], dtype=bool), unilateral=False)
     np.testing.assert_array_equal(by_names[0], by_mask[0])
+
+
+def test_kkt_solution_equals_cartesian_partition(robot_and_q0):
+    """The exact mode's v-space solve (Cholesky of M, Delassus G_c) is the partition of
+    Lambda xddot = g + S_c^T f with xddot_c = 0 (module docstring), and the projection /
+    impact jump is Lambda (xdot+ - xdot) = S_c^T p with xdot+_c = target."""
+    from sim.dynamics import CartesianSystem, project_velocity
+
+    robot, q0 = robot_and_q0
+    rng = np.random.default_rng(21)
+    for _ in range(6):
+        q, v, tau = random_state(robot, q0, rng)
+        mask = rng.random(robot.n_feet) < 0.6
+        mask[rng.integers(robot.n_feet)] = True
+        terms = robot.compute_terms(q, v)
+        result = contact_dynamics(robot, terms, tau, mask, unilateral=False)
+        # Cartesian partition, literally.
+        system = CartesianSystem(robot, terms)
+        P, Lambda = system.J_inverse, system.Lambda
+        drift = np.concatenate([np.zeros(6), terms.foot_drift.ravel()])
+        g = P.T @ (tau - terms.nonlinear_effects + terms.M @ (P @ drift))
+        free, constrained, factor = system.free_factor(mask)
+        xddot = np.zeros(robot.nv)
+        xddot[free] = system.solve_free(factor, g[free])
+        forces = Lambda[np.ix_(constrained, free)] @ xddot[free] - g[constrained]
+        a = P @ (xddot - drift)
+        assert relative_error(result.a, a) < 1e-9
+        assert relative_error(result.forces[mask].ravel(), forces) < 1e-9
+        assert relative_error(result.cartesian_acceleration, xddot) < 1e-9
+        assert np.all(result.cartesian_acceleration[constrained] == 0.0)
+        # Velocity projection to a target.
+        target = rng.normal(scale=0.1, size=(robot.n_feet, 3))
+        projected = project_velocity(result.system, v, mask, target)
+        xdot = system.cartesian_velocity(v)
+        delta_c = target[mask].ravel() - xdot[constrained]
+        delta_f = -system.solve_free(factor, Lambda[np.ix_(free, constrained)] @ delta_c)
+        xdot_after = xdot.copy()
+        xdot_after[free] += delta_f
+        xdot_after[constrained] += delta_c
+        assert relative_error(projected, P @ xdot_after) < 1e-9
+        np.testing.assert_allclose(
+            (terms.foot_jacobians @ projected)[mask], target[mask], rtol=0, atol=1e-9 * np.abs(target).max()
+        )
+
+
+def test_singular_leg_detected_by_the_cheap_test(stick):
+    """The exact mode raises on a singular leg without forming J^-1; a regular one passes."""
+    robot, q0 = stick
+    v, tau = np.zeros(robot.nv), np.zeros(robot.nv)
+    terms = robot.compute_terms(q0, v)
+    contact_dynamics(robot, terms, tau, np.ones(6, dtype=bool))  # regular: no error
+    for leg in range(robot.n_feet):
+        straight = q0.copy()
+        straight[robot.leg_configuration_indices[leg, 2]] = 0.0
+        with pytest.raises(SingularJacobianError) as error:
+            contact_dynamics(robot, robot.compute_terms(straight, v), tau, np.zeros(6, dtype=bool))
+        assert error.value.leg == robot.leg_names[leg]

@@ -171,3 +171,20 @@ def test_bad_step_input(stick):
         Integrator(robot, scheme="rk45")
     with pytest.raises(InvalidInputError):
         integrator.step(q0, v, tau, ContactState(np.ones(7, dtype=bool), np.zeros((7, 3))), DT)
+
+
+def test_touchdown_bound_never_skips_a_root():
+    """The cheap bound of _locate_touchdown skips only quadratics _first_root says never reach 0."""
+    from sim.integrators import _first_root
+
+    rng = np.random.default_rng(3)
+    h = 1e-4
+    skipped = 0
+    for _ in range(20000):
+        c0 = abs(rng.normal(scale=1e-5))
+        c1 = rng.normal(scale=0.1)
+        c2 = rng.normal(scale=50.0)
+        if c0 + h * (min(c1, 0.0) + h * min(c2, 0.0)) > 0.0:
+            skipped += 1
+            assert _first_root(c0, c1, c2, h) == np.inf
+    assert skipped > 1000
