@@ -37,7 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from insect.errors import InvalidInputError
-from insect.robot import ModelTerms
+from insect.robot import ModelTerms, zyx_euler_angles, zyx_euler_rates
 
 FEEDFORWARD_MODES = ("model", "thesis")
 MASS_MODES = ("total", "body")
@@ -140,17 +140,9 @@ class BodyController:
         vx, vy, vz, wx, wy, wz = terms.v[:6].tolist()
         height_error = self.body_height - float(terms.body_position[2])
         height_rate = r20 * vx + r21 * vy + r22 * vz  # q3' = (R v_lin)_z
-        # ZYX angles and their rates: insect.robot.zyx_euler_angles / zyx_euler_rates.
-        yaw = math.atan2(r10, r00)
-        pitch = -math.asin(max(-1.0, min(1.0, r20)))
-        roll = math.atan2(r21, r22)
-        cos_pitch = math.cos(pitch)
-        if abs(cos_pitch) < 1e-9:
-            raise InvalidInputError(f"ZYX Euler rates are singular at pitch {pitch} rad (+-pi/2)")
-        sin_roll, cos_roll = math.sin(roll), math.cos(roll)
-        yaw_rate = (sin_roll * wy + cos_roll * wz) / cos_pitch
-        pitch_rate = cos_roll * wy - sin_roll * wz
-        roll_rate = wx + math.sin(pitch) * yaw_rate
+        angles = zyx_euler_angles(terms.body_rotation)  # (q4, q5, q6) of (A.1)
+        yaw, pitch, roll = angles.tolist()
+        yaw_rate, pitch_rate, roll_rate = zyx_euler_rates(angles, (wx, wy, wz)).tolist()
         vertical = (
             k.kp_height * height_error
             - k.kd_height * height_rate

@@ -28,27 +28,10 @@ STANCES = {
 }
 
 
-def pinocchio_contacts(robot, mask: np.ndarray):
-    """(models, datas) of 3D world-aligned point contacts at the feet in ``mask``, initialised."""
-    model = robot.model
-    models = pin.StdVec_RigidConstraintModel()
-    for k in np.flatnonzero(mask):
-        frame = model.frames[robot.foot_frame_ids[k]]
-        models.append(
-            pin.RigidConstraintModel(
-                pin.ContactType.CONTACT_3D, model, frame.parentJoint, frame.placement, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
-            )
-        )
-    datas = pin.StdVec_RigidConstraintData()
-    for contact_model in models:
-        datas.append(contact_model.createData())
-    return models, datas
-
-
 def bench_dynamics(calls: int) -> list[BenchRow]:
     """Rows for 3, 4 and 6 feet down (see the module docstring)."""
     import insect
-    from sim.dynamics import contact_dynamics, contact_mask
+    from sim.dynamics import contact_dynamics, contact_mask, pinocchio_contacts
     from sim.integrators import holding_torque
 
     robot = insect.load()

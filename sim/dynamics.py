@@ -61,6 +61,7 @@ from functools import lru_cache
 from typing import Iterable, Sequence
 
 import numpy as np
+import pinocchio as pin
 from scipy.linalg.lapack import dpotrf, dpotrs
 
 from insect.errors import InvalidInputError, NonFiniteError, SolverError
@@ -780,3 +781,22 @@ __all__: Sequence[str] = (
     "inverse_cartesian_jacobian",
     "project_velocity",
 )
+
+
+def pinocchio_contacts(robot, mask: np.ndarray):
+    """(models, datas) of Pinocchio 3D point contacts at the feet in ``mask``, world-aligned,
+    with zero Baumgarte gains: the reference that ``exact`` mode is checked and timed against
+    (``pinocchio.constraintDynamics``, ``pinocchio.impulseDynamics``)."""
+    model = robot.model
+    models = pin.StdVec_RigidConstraintModel()
+    for k in np.flatnonzero(mask):
+        frame = model.frames[robot.foot_frame_ids[k]]
+        models.append(
+            pin.RigidConstraintModel(
+                pin.ContactType.CONTACT_3D, model, frame.parentJoint, frame.placement, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+            )
+        )
+    datas = pin.StdVec_RigidConstraintData()
+    for contact_model in models:
+        datas.append(contact_model.createData())
+    return models, datas

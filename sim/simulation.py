@@ -122,7 +122,10 @@ class SimulationResult:
     """Time histories of a run and its metrics.
 
     Arrays have a leading time axis, sampled every ``config.record_interval``. Forces
-    and feet are in the inertial frame unless named ``_body``.
+    and feet are in the inertial frame unless named ``_body``. ``min_legs_down`` is
+    counted at every step of the run's second half (the steady state, like the metrics
+    of :func:`run_metrics`); the start from the thesis's initial feet, which lie up to
+    L/2 from their desired positions, briefly unloads feet.
     """
 
     config: SimulationConfig
@@ -313,6 +316,7 @@ class Simulation:
         legs_dropped = 0
         fallbacks = 0
         min_legs_down = self.robot.n_feet
+        second_half = n_steps // 2
         forces = np.zeros((self.robot.n_feet, 3))
         start_wall = time.perf_counter()
         step = 0
@@ -322,7 +326,8 @@ class Simulation:
                 output = self.controller.step(terms, self.contact.in_contact, config.dt)
                 legs_dropped += output.legs_dropped
                 fallbacks += int(output.fallback_used)
-                min_legs_down = min(min_legs_down, int(self.contact.in_contact.sum()))
+                if step >= second_half:  # steady state, as the other metrics
+                    min_legs_down = min(min_legs_down, int(self.contact.in_contact.sum()))
                 if step % every == 0:
                     euler = self.robot.body_euler_angles(self.q)
                     history.append(self.time, terms, output, self.contact.in_contact, forces, euler)

@@ -509,3 +509,25 @@ def lagrangian_coriolis(mass_matrix, s, sdot, step=1e-6):
     T_dot_sdot = (velocity_map(s + step * sdot) - velocity_map(s - step * sdot)) @ sdot / (2 * step)
     M = mass_matrix(thesis_to_pinocchio(s))
     return np.linalg.solve(T.T, V_s) - M @ T_dot_sdot
+
+
+def solo_standing(robot) -> np.ndarray:
+    """Solo-12 standing on its four feet: knees bent, feet on the ground z = 0."""
+    q = pin.neutral(robot.model)
+    q[7:] = [0, 0.8, -1.6, 0, 0.8, -1.6, 0, -0.8, 1.6, 0, -0.8, 1.6]
+    q[2] -= robot.foot_positions(q)[:, 2].min()
+    return q
+
+
+@pytest.fixture(scope="session")
+def stick():
+    """The stick insect and the thesis's initial configuration (4.4)."""
+    robot = insect.load()
+    return robot, robot.initial_configuration()
+
+
+@pytest.fixture(scope="session")
+def solo():
+    """Solo-12 and a standing configuration."""
+    robot = insect.load_quadruped("solo12")
+    return robot, solo_standing(robot)

@@ -13,25 +13,16 @@ import insect
 from control.controller import ControllerConfig, WalkingController
 from control.forces import QPForceDistributor, QPSettings
 from insect.errors import InvalidInputError, SolverError
+from sim.dynamics import pinocchio_contacts
 
 ROBOT = insect.load()
 ALL = np.ones(6, bool)
 
 
 def _constraint_models(contact):
-    model = ROBOT.model
-    models = pin.StdVec_RigidConstraintModel()
-    for k, frame_id in enumerate(ROBOT.foot_frame_ids):
-        if contact[k]:
-            frame = model.frames[frame_id]
-            models.append(pin.RigidConstraintModel(
-                pin.ContactType.CONTACT_3D, model, frame.parentJoint, frame.placement,
-                0, pin.SE3.Identity(), pin.ReferenceFrame.LOCAL_WORLD_ALIGNED))
-    datas = pin.StdVec_RigidConstraintData()
-    for constraint in models:
-        datas.append(constraint.createData())
-    data = model.createData()
-    pin.initConstraintDynamics(model, data, models, datas)
+    models, datas = pinocchio_contacts(ROBOT, contact)
+    data = ROBOT.model.createData()
+    pin.initConstraintDynamics(ROBOT.model, data, models, datas)
     return data, models, datas
 
 

@@ -8,30 +8,10 @@ import pytest
 
 import insect
 from insect.errors import InvalidInputError, NonFiniteError, SingularJacobianError, StickInsectError
-from sim.bench_dynamics import pinocchio_contacts
-from sim.dynamics import contact_dynamics, forward_dynamics, impact
+from sim.dynamics import contact_dynamics, forward_dynamics, impact, pinocchio_contacts
 from sim.integrators import holding_torque
 
 SETTINGS = pin.ProximalSettings(1e-14, 0.0, 1)  # mu = 0: the exact KKT solution
-
-
-def solo_standing(robot) -> np.ndarray:
-    q = pin.neutral(robot.model)
-    q[7:] = [0, 0.8, -1.6, 0, 0.8, -1.6, 0, -0.8, 1.6, 0, -0.8, 1.6]
-    q[2] -= robot.foot_positions(q)[:, 2].min()
-    return q
-
-
-@pytest.fixture(scope="module")
-def stick():
-    robot = insect.load()
-    return robot, robot.initial_configuration()
-
-
-@pytest.fixture(scope="module")
-def solo():
-    robot = insect.load_quadruped("solo12")
-    return robot, solo_standing(robot)
 
 
 @pytest.fixture(params=["stick", "solo"])

@@ -20,6 +20,7 @@ from control.forces import (
     wrench_residual,
 )
 from insect.errors import InvalidInputError, NonFiniteError, SolverError
+from sim.dynamics import pinocchio_contacts
 
 ROBOT = insect.load()
 TERMS = ROBOT.compute_terms(ROBOT.initial_configuration(), np.zeros(ROBOT.nv))
@@ -146,16 +147,7 @@ def test_the_thesis_one_side_example():
 def _constraint_acceleration(q, tau, contact):
     model = ROBOT.model
     data = model.createData()
-    models = pin.StdVec_RigidConstraintModel()
-    for k, frame_id in enumerate(ROBOT.foot_frame_ids):
-        if contact[k]:
-            frame = model.frames[frame_id]
-            models.append(pin.RigidConstraintModel(
-                pin.ContactType.CONTACT_3D, model, frame.parentJoint, frame.placement,
-                0, pin.SE3.Identity(), pin.ReferenceFrame.LOCAL_WORLD_ALIGNED))
-    datas = pin.StdVec_RigidConstraintData()
-    for constraint in models:
-        datas.append(constraint.createData())
+    models, datas = pinocchio_contacts(ROBOT, contact)
     pin.initConstraintDynamics(model, data, models, datas)
     a = pin.constraintDynamics(model, data, q, np.zeros(model.nv), tau, models, datas)
     return a, data.lambda_c.reshape(-1, 3).copy()

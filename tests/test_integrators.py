@@ -14,21 +14,6 @@ from sim.integrators import ContactState, Integrator, mechanical_energy, standin
 DT = 1e-4
 
 
-@pytest.fixture(scope="module")
-def stick():
-    robot = insect.load()
-    return robot, robot.initial_configuration()
-
-
-@pytest.fixture(scope="module")
-def solo():
-    robot = insect.load_quadruped("solo12")
-    q = pin.neutral(robot.model)
-    q[7:] = [0, 0.8, -1.6, 0, 0.8, -1.6, 0, -0.8, 1.6, 0, -0.8, 1.6]
-    q[2] -= robot.foot_positions(q)[:, 2].min()
-    return robot, q
-
-
 def fly(robot, integrator, q, v, duration, dt):
     """Free flight (no ground: it is far below), zero torque."""
     state = ContactState.airborne(robot.n_feet)
