@@ -109,10 +109,14 @@ def _command_run(arguments: argparse.Namespace) -> int:
             serve_web=arguments.serve_web,
         )
         simulation.recorder = recorder
+        if recorder.web_url:
+            print(f"web viewer: {recorder.web_url}", flush=True)
     else:
         simulation = Simulation(config)
     try:
         result = simulation.run(progress=not arguments.quiet)
+        if arguments.serve_web:
+            _serve_until_interrupted()
     finally:
         if recorder is not None:
             recorder.close()
@@ -132,6 +136,18 @@ def _command_run(arguments: argparse.Namespace) -> int:
     return 1 if result.fell else 0
 
 
+def _serve_until_interrupted() -> None:
+    """Keep the web viewer's server up after the run until Ctrl-C."""
+    import time
+
+    print("serving the recording to the web viewer; Ctrl-C to stop", flush=True)
+    try:
+        while True:
+            time.sleep(1.0)
+    except KeyboardInterrupt:
+        pass
+
+
 def _command_replay(arguments: argparse.Namespace) -> int:
     from sim.recording import replay
 
@@ -142,7 +158,9 @@ def _command_replay(arguments: argparse.Namespace) -> int:
 def _command_results(arguments: argparse.Namespace) -> int:
     from sim import results
 
+    # The thesis's three speeds in both dynamics, and the tripod r = 1 it could not walk.
     cases = results.walk_cases(duration=arguments.duration)
+    cases += results.walk_cases(ratios=(1.0,), dynamics=("exact", "thesis"), duration=arguments.duration)
     runs = results.run_walks(cases, processes=arguments.processes)
     table = results.results_markdown([run.summary() for run in runs])
     print(table)
