@@ -318,6 +318,7 @@ class Simulation:
         min_legs_down = self.robot.n_feet
         second_half = n_steps // 2
         forces = np.zeros((self.robot.n_feet, 3))
+        start_time = self.time  # times are start + k dt, not a running sum that drifts
         start_wall = time.perf_counter()
         step = 0
         try:
@@ -345,7 +346,7 @@ class Simulation:
                 result = self.integrator.step(self.q, self.v, output.tau, self.contact, config.dt, terms=terms)
                 self.q, self.v, self.contact, forces = result.q, result.v, result.state, result.forces
                 terms = result.terms
-                self.time += config.dt
+                self.time = start_time + (step + 1) * config.dt
         except SingularJacobianError as error:
             fall_reason = f"leg {error.leg} singular: {error}"
         except NonFiniteError as error:
