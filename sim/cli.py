@@ -173,6 +173,16 @@ def _command_results(arguments: argparse.Namespace) -> int:
     return 0
 
 
+def _command_compare_dynamics(arguments: argparse.Namespace) -> int:
+    import insect
+    from sim.compare_modes import compare_thesis_and_exact, differences_markdown
+
+    robot = insect.load()
+    differences = compare_thesis_and_exact(robot, robot.initial_configuration(), arguments.samples, arguments.seed)
+    print(differences_markdown(differences))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="stickinsect",
@@ -205,6 +215,11 @@ def build_parser() -> argparse.ArgumentParser:
     table.add_argument("--output", type=Path, default=None, help="write the markdown table here")
     table.add_argument("--figures", type=Path, default=None, help="write Figs. 4.8-4.20 (PNG) here")
     table.set_defaults(handler=_command_results)
+
+    compare = commands.add_parser("compare-dynamics", help="thesis (3.7) vs exact body accelerations on random stances")
+    compare.add_argument("--samples", type=int, default=200, help="random states (default 200)")
+    compare.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    compare.set_defaults(handler=_command_compare_dynamics)
 
     replay = commands.add_parser("replay", help="open a saved .rrd recording in the viewer")
     replay.add_argument("recording", type=Path)
