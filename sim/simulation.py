@@ -30,14 +30,8 @@ import numpy as np
 
 from control.controller import ControllerConfig, WalkingController
 from insect import StickInsect, load
-from insect.errors import (
-    InvalidInputError,
-    NonFiniteError,
-    SingularJacobianError,
-    SolverError,
-    StickInsectError,
-)
-from sim.integrators import ContactState, Integrator
+from insect.errors import InvalidInputError, NonFiniteError, SingularJacobianError, SolverError
+from sim.integrators import Integrator
 
 DYNAMICS_MODES = ("exact", "thesis")
 
@@ -393,10 +387,9 @@ class Simulation:
 
     def _record(self, history: _History) -> None:
         k = history.count - 1
-        rotation_q = history.q[k]
         self.recorder.append(
             time=history.time[k],
-            q=rotation_q,
+            q=history.q[k],
             foot_positions=history.foot_positions[k],
             desired_foot_positions_body=history.desired_foot_positions_body[k],
             contact_forces=history.contact_forces[k],
@@ -453,12 +446,4 @@ def simulate(config: SimulationConfig | None = None, duration: float | None = No
     return Simulation(config, **kwargs).run(duration)
 
 
-__all__ = [
-    "ContactState",
-    "Simulation",
-    "SimulationConfig",
-    "SimulationResult",
-    "StickInsectError",
-    "run_metrics",
-    "simulate",
-]
+__all__ = ["Simulation", "SimulationConfig", "SimulationResult", "run_metrics", "simulate"]
