@@ -94,15 +94,14 @@ def _config_from_arguments(arguments: argparse.Namespace):
 def _command_run(arguments: argparse.Namespace) -> int:
     from sim.simulation import Simulation
 
-    config = _config_from_arguments(arguments)
+    simulation = Simulation(_config_from_arguments(arguments))
     recorder = None
     if arguments.save or arguments.spawn or arguments.connect or arguments.serve_web:
         from sim.recording import RerunRecorder
 
-        simulation = Simulation(config)
         recorder = RerunRecorder(
             simulation.robot,
-            config.to_dict(),
+            simulation.config.to_dict(),
             save_path=arguments.save,
             spawn=arguments.spawn,
             connect_url=arguments.connect,
@@ -111,29 +110,31 @@ def _command_run(arguments: argparse.Namespace) -> int:
         simulation.recorder = recorder
         if recorder.web_url:
             print(f"web viewer: {recorder.web_url}", flush=True)
-    else:
-        simulation = Simulation(config)
     try:
         result = simulation.run(progress=not arguments.quiet)
+        if arguments.summary:
+            result.write_summary(arguments.summary)
+        if not arguments.quiet:
+            _print_summary(result, arguments.save)
         if arguments.serve_web:
             _serve_until_interrupted()
     finally:
         if recorder is not None:
             recorder.close()
-    if arguments.summary:
-        result.write_summary(arguments.summary)
-    if not arguments.quiet:
-        metrics = result.metrics
-        status = f"FELL ({result.fall_reason})" if result.fell else "walked"
-        print(
-            f"{status}: {metrics['duration_s']:.2f} s, mean forward speed "
-            f"{metrics['mean_forward_speed'] * 1e3:.2f} mm/s (path speed {metrics['path_speed'] * 1e3:.2f} mm/s), "
-            f"height rms error {metrics['height_rms_error'] * 1e3:.3f} mm, "
-            f"{metrics['steps_per_second']:.0f} steps/s"
-        )
-        if arguments.save:
-            print(f"recording: {arguments.save}")
     return 1 if result.fell else 0
+
+
+def _print_summary(result, recording) -> None:
+    metrics = result.metrics
+    status = f"FELL ({result.fall_reason})" if result.fell else "walked"
+    print(
+        f"{status}: {metrics['duration_s']:.2f} s, mean forward speed "
+        f"{metrics['mean_forward_speed'] * 1e3:.2f} mm/s (path speed {metrics['path_speed'] * 1e3:.2f} mm/s), "
+        f"height rms error {metrics['height_rms_error'] * 1e3:.3f} mm, "
+        f"{metrics['steps_per_second']:.0f} steps/s"
+    )
+    if recording:
+        print(f"recording: {recording}")
 
 
 def _serve_until_interrupted() -> None:

@@ -139,3 +139,19 @@ def test_cli_rejects_an_out_of_range_r(capsys):
     """An r outside (0, 1] is a clear error naming r, exit status 2."""
     assert main(["run", "--r", "1.5", "--duration", "0.01", "--quiet"]) == 2
     assert "r" in capsys.readouterr().err
+
+
+def test_cli_run_records_a_replayable_rrd(tmp_path):
+    """``stickinsect run --save`` writes an .rrd that ``rerun rrd verify`` accepts, holding the
+    run's resolved configuration."""
+    import shutil
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    path = tmp_path / "walk.rrd"
+    assert main(["run", "--duration", "0.05", "--save", str(path), "--quiet"]) == 0
+    assert path.stat().st_size > 0
+    rerun = shutil.which("rerun") or str(Path(sys.executable).parent / "rerun")
+    verified = subprocess.run([rerun, "rrd", "verify", str(path)], capture_output=True, text=True)
+    assert verified.returncode == 0, verified.stderr
