@@ -413,8 +413,8 @@ class WalkingController:
         desired, desired_velocity = self.foot_path.desired_scalar(theta_list, rate_list)
 
         rotation = terms.body_rotation
-        feet = (terms.foot_positions - terms.body_position) @ rotation
-        jacobians = rotation.T @ terms.leg_jacobians  # J_l (4.3)
+        feet = terms.foot_positions_body
+        jacobians = terms.leg_jacobians_body  # J_l (4.3)
         if self._legs_are_tail:
             leg_rates = terms.v[6:].reshape(6, 3)
             gravity_legs = terms.gravity[6:].reshape(6, 3)

@@ -571,8 +571,8 @@ class QPForceDistributor:
         if self._ext is not None:
             self._osqp_infinity = float(self._solver.constant("OSQP_INFTY"))
 
-    def _constraint_matrix(self, frame: np.ndarray) -> sparse.csc_matrix:
-        """Rows: identity (3N, box), normals (N), friction (4N); fixed pattern."""
+    def _dense_constraints(self, frame: np.ndarray) -> np.ndarray:
+        """The constraint matrix (8N, 3N), dense: identity (box), normals, friction rows."""
         N = self.n_feet
         per_foot = self._constraint_rows(frame)  # (5, 3)
         dense = np.zeros((8 * N, 3 * N))
@@ -580,6 +580,12 @@ class QPForceDistributor:
         for i in range(N):
             dense[3 * N + i, 3 * i : 3 * i + 3] = per_foot[0]
             dense[4 * N + 4 * i : 4 * N + 4 * i + 4, 3 * i : 3 * i + 3] = per_foot[1:]
+        return dense
+
+    def _constraint_matrix(self, frame: np.ndarray) -> sparse.csc_matrix:
+        """Rows: identity (3N, box), normals (N), friction (4N); fixed pattern."""
+        N = self.n_feet
+        dense = self._dense_constraints(frame)
         pattern = dense != 0.0
         # Keep every entry of the constraint rows in the pattern, even if zero now.
         for i in range(N):
@@ -599,14 +605,7 @@ class QPForceDistributor:
             # internal state (its rho vector), and the answers must not depend on that.
             kwargs = {"q": q, "l": lower, "u": upper, "Px": P[self._P_rows, self._P_cols]}
             if not np.array_equal(frame, self._ground_frame):
-                N = self.n_feet
-                per_foot = self._constraint_rows(frame)
-                dense = np.zeros((8 * N, 3 * N))
-                dense[: 3 * N, : 3 * N] = np.eye(3 * N)
-                for i in range(N):
-                    dense[3 * N + i, 3 * i : 3 * i + 3] = per_foot[0]
-                    dense[4 * N + 4 * i : 4 * N + 4 * i + 4, 3 * i : 3 * i + 3] = per_foot[1:]
-                kwargs["Ax"] = dense[self._A_rows, self._A_cols]
+                kwargs["Ax"] = self._dense_constraints(frame)[self._A_rows, self._A_cols]
                 self._ground_frame = frame.copy()
             if self._ext is None:
                 self._solver.update(**kwargs)
