@@ -813,6 +813,12 @@ def result_arrays(result) -> dict[str, Any]:
             arrays[name] = get(alias)
     if "time" not in arrays or "q" not in arrays:
         raise InvalidInputError("a result needs at least the arrays time and q")
+    # A quantity constant over the run (a SimulationResult's desired_body_height) holds
+    # for every sample.
+    samples = len(arrays["time"])
+    for name, value in arrays.items():
+        if np.ndim(value) == 0:
+            arrays[name] = np.full(samples, value)
     return arrays
 
 

@@ -133,7 +133,6 @@ class SimulationResult:
     foot_positions: np.ndarray
     foot_positions_body: np.ndarray
     desired_foot_positions_body: np.ndarray
-    body_height: np.ndarray
     euler_zyx: np.ndarray
     desired_body_height: float
     path_speed: float
@@ -146,6 +145,11 @@ class SimulationResult:
     fallbacks: int
     min_legs_down: int
     metrics: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def body_height(self) -> np.ndarray:
+        """q3 over time: the body's height above the ground (m)."""
+        return self.q[:, 2]
 
     def summary(self) -> dict[str, Any]:
         """The summary JSON's content (fixed keys, used by other tools)."""
@@ -357,7 +361,6 @@ class Simulation:
         result = SimulationResult(
             config=config,
             **arrays,
-            body_height=arrays["q"][:, 2].copy(),
             desired_body_height=self.controller.foot_path.body_height,
             path_speed=self.controller.foot_path.stride_length * self.controller.config.r / self.controller.config.t_swing,
             attachment_points=np.array([self.robot.parameters.attachment_point(leg) for leg in range(self.robot.n_feet)]),

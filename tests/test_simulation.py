@@ -155,3 +155,21 @@ def test_cli_run_records_a_replayable_rrd(tmp_path):
     rerun = shutil.which("rerun") or str(Path(sys.executable).parent / "rerun")
     verified = subprocess.run([rerun, "rrd", "verify", str(path)], capture_output=True, text=True)
     assert verified.returncode == 0, verified.stderr
+
+
+def test_a_finished_run_records_in_one_go(short_run, tmp_path):
+    """``record_run`` takes a real SimulationResult (scalars such as the desired height
+    hold for every sample) and writes a verifiable .rrd."""
+    import shutil
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    from sim.recording import record_run
+
+    simulation, result = short_run
+    path = tmp_path / "run.rrd"
+    record_run(result, simulation.robot, result.config, save_path=path)
+    rerun = shutil.which("rerun") or str(Path(sys.executable).parent / "rerun")
+    verified = subprocess.run([rerun, "rrd", "verify", str(path)], capture_output=True, text=True)
+    assert verified.returncode == 0, verified.stderr
