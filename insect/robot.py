@@ -207,6 +207,13 @@ class LeggedRobot:
         feet = np.arange(self.n_feet)[:, None, None]
         rows = np.arange(3)[None, :, None]
         self._leg_block_index = (feet, rows, self.leg_velocity_indices[:, None, :])
+        # J^-1's fixed part and the flat (row-major) positions of its blocks D^-1.
+        nv = self.model.nv
+        self._leg_rows = self.leg_velocity_indices.ravel()
+        x_columns = 6 + 3 * np.arange(self.n_feet)[:, None] + np.arange(3)[None, :]
+        self._inverse_block_flat = (self.leg_velocity_indices[:, :, None] * nv + x_columns[:, None, :]).ravel()
+        self._jacobian_inverse_template = np.zeros((nv, nv))
+        self._jacobian_inverse_template[:6, :6] = np.eye(6)
 
     # ------------------------------------------------------------------ set-up
     def _frame_id(self, name: str) -> int:
@@ -460,13 +467,14 @@ class LeggedRobot:
 
         Rows are generalized velocities (body twist, then Pinocchio's joint order),
         columns are x's velocity entries (body twist, then feet in leg order).
+
+        Raises
+        ------
+        SingularJacobianError
+            If a leg's 3x3 Jacobian is singular.
         """
         inverses = self.leg_jacobian_inverses(terms) if leg_inverses is None else leg_inverses
-        J_inverse = np.zeros((self.nv, self.nv))
-        J_inverse[:6, :6] = np.eye(6)
-        for k in range(self.n_feet):
-            rows = self.leg_velocity_indices[k]
-            columns = slice(6 + 3 * k, 9 + 3 * k)
-            J_inverse[rows, columns] = inverses[k]
-            J_inverse[rows, :6] = -inverses[k] @ terms.foot_jacobians[k, :, :6]
+        J_inverse = self._jacobian_inverse_template.copy()
+        np.put(J_inverse, self._inverse_block_flat, inverses)
+        J_inverse[self._leg_rows, :6] = -(inverses @ terms.foot_jacobians[:, :, :6]).reshape(-1, 6)
         return J_inverse

@@ -151,17 +151,8 @@ class _Layout:
     def __init__(self, robot: LeggedRobot) -> None:
         n, nv = robot.n_feet, robot.nv
         self.n_feet, self.nv = n, nv
-        legs = robot.leg_velocity_indices
-        self.leg_rows = legs.ravel()
         x_columns = (6 + 3 * np.arange(n)[:, None] + np.arange(3)[None, :])  # (N, 3)
-        self.block_rows = legs[:, :, None]
-        self.block_columns = x_columns[:, None, :]
         self.foot_rows = x_columns  # rows of x holding foot k
-        # Flat indices of the diagonal blocks D^-1 in J^-1 (row-major nv x nv).
-        self.block_flat = (self.block_rows * nv + self.block_columns).ravel()
-        self.legs_contiguous = bool(np.array_equal(self.leg_rows, np.arange(6, nv)))
-        self.template = np.zeros((nv, nv))
-        self.template[:6, :6] = np.eye(6)
         self.up = _layout_up.setdefault(n, np.broadcast_to(_UP, (n, 3)))
         self.gravity = robot.gravity_magnitude
         self.weight = robot.total_mass * self.gravity
@@ -206,28 +197,6 @@ def _layout(robot: LeggedRobot) -> _Layout:
 
 
 # ---------------------------------------------------------------------------- J^-1 and Lambda
-def inverse_cartesian_jacobian(robot: LeggedRobot, terms: ModelTerms) -> np.ndarray:
-    """``J^-1`` (nv x nv) of (3.5) from the 3x3 leg blocks: ``[[I, 0], [-D^-1 J_b, D^-1]]``.
-
-    Rows are generalized velocities, columns the entries of ``xdot``.
-
-    Raises
-    ------
-    SingularJacobianError
-        If a leg's 3x3 Jacobian is singular.
-    """
-    layout = _layout(robot)
-    D_inverse = robot.leg_jacobian_inverses(terms)
-    P = layout.template.copy()
-    np.put(P, layout.block_flat, D_inverse)
-    body_columns = -(D_inverse @ terms.foot_jacobians[:, :, :6]).reshape(-1, 6)
-    if layout.legs_contiguous:
-        P[6:, :6] = body_columns
-    else:
-        P[layout.leg_rows, :6] = body_columns
-    return P
-
-
 def _check_legs_regular(robot: LeggedRobot, layout: _Layout, terms: ModelTerms) -> None:
     """Raise :class:`SingularJacobianError` if a leg block ``D`` is singular (``J^-1`` undefined).
 
@@ -277,7 +246,7 @@ class CartesianSystem:
         if with_inertia:
             _check_legs_regular(robot, layout, terms)
         else:
-            self._J_inverse = inverse_cartesian_jacobian(robot, terms)
+            self._J_inverse = robot.jacobian_inverse(terms)
 
     # -- v-space factorisations
     def solve_mass(self, rhs: np.ndarray) -> np.ndarray:
@@ -316,7 +285,7 @@ class CartesianSystem:
     def J_inverse(self) -> np.ndarray:
         """``J^-1`` of (3.5) (built on first use)."""
         if self._J_inverse is None:
-            self._J_inverse = inverse_cartesian_jacobian(self.robot, self.terms)
+            self._J_inverse = self.robot.jacobian_inverse(self.terms)
         return self._J_inverse
 
     @property
@@ -778,7 +747,6 @@ __all__: Sequence[str] = (
     "contact_mask",
     "forward_dynamics",
     "impact",
-    "inverse_cartesian_jacobian",
     "project_velocity",
 )
 

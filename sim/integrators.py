@@ -482,9 +482,7 @@ def standing_drift(
         body_velocity = np.array([0.0, 0.02 * reach, 0.0, 0.2, 0.0, 0.0])
     xdot = np.zeros(robot.nv)
     xdot[:6] = body_velocity
-    from sim.dynamics import inverse_cartesian_jacobian
-
-    v = inverse_cartesian_jacobian(robot, terms) @ xdot
+    v = robot.jacobian_inverse(terms) @ xdot
     q = q0
     joint_reference = q0[robot.leg_configuration_indices.ravel()]
     steps = int(round(duration / dt))
