@@ -75,6 +75,8 @@ FORCE_TOLERANCE = 1e-9
 ACCELERATION_TOLERANCE = 1e-9
 #: Post-impact normal velocities below this (m/s) count as penetrating.
 VELOCITY_TOLERANCE = 1e-9
+#: Fixed-point iterations for the slip direction of a foot that starts to slide.
+_DIRECTION_ITERATIONS = 8
 
 _UP = np.array([0.0, 0.0, 1.0])
 _layout_up: dict[int, np.ndarray] = {}  # the default (+z) normals array per foot count
@@ -105,6 +107,16 @@ class ContactDynamicsResult:
     system : CartesianSystem
         The factorisations at this state (Cholesky of ``M``, the contact set's Delassus
         factor; ``J^-1`` and ``Lambda`` on request), reusable by :func:`project_velocity`.
+    sliding : ndarray of bool, shape (N,)
+        Feet of ``in_contact`` that slide (finite friction): only their normal motion is
+        constrained and the ground's force on them lies on the edge of the friction
+        cone, ``f = f_n (n + mu d)``. All False without friction.
+    slip_directions : ndarray, shape (N, 3)
+        ``d``: unit tangential direction of the friction force on each sliding foot
+        (opposite to its slip); zero rows for the others.
+    slipped : ndarray of bool, shape (N,)
+        Feet that were sticking on entry and started to slide here: their required
+        tangential force left the cone ``|f_t| <= mu f_n``.
     """
 
     a: np.ndarray
@@ -114,6 +126,9 @@ class ContactDynamicsResult:
     cartesian_acceleration: np.ndarray
     unbalanced_force: np.ndarray
     system: "CartesianSystem" = field(repr=False)
+    sliding: np.ndarray | None = None
+    slip_directions: np.ndarray | None = None
+    slipped: np.ndarray | None = None
 
 
 @dataclass
@@ -132,12 +147,17 @@ class ImpactResult:
     released : ndarray of bool, shape (N,)
         Feet of the requested set that were let go (exact, unilateral: the impulse would
         pull and the foot leaves the ground without penetrating).
+    sliding, slip_directions, slipped
+        As in :class:`ContactDynamicsResult`, for the impulse (finite friction only).
     """
 
     v: np.ndarray
     impulses: np.ndarray
     in_contact: np.ndarray
     released: np.ndarray
+    sliding: np.ndarray | None = None
+    slip_directions: np.ndarray | None = None
+    slipped: np.ndarray | None = None
 
 
 # ---------------------------------------------------------------------------- index layout
@@ -476,23 +496,196 @@ def _active_set(candidates, solve, normals, force_tolerance, motion_tolerance):
     return active, payload
 
 
-def _exact_dynamics(robot, terms, tau, mask, unilateral, normals) -> ContactDynamicsResult:
+# ---------------------------------------------------------------------------- friction
+def check_friction(mu) -> float | None:
+    """The Coulomb coefficient ``mu`` as a float (None: no-slip feet, the thesis's).
+
+    Raises
+    ------
+    InvalidInputError
+        ``mu`` is negative, not finite or not a number.
+    """
+    if mu is None:
+        return None
+    try:
+        mu = float(mu)
+    except (TypeError, ValueError) as error:
+        raise InvalidInputError(f"friction coefficient mu must be a number or None, got {mu!r}") from error
+    if not (math.isfinite(mu) and mu >= 0.0):
+        raise InvalidInputError(f"friction coefficient mu must be finite and >= 0, got {mu}")
+    return mu
+
+
+def tangential_parts(vectors: np.ndarray, normals: np.ndarray) -> np.ndarray:
+    """Per-foot components (N, 3) of ``vectors`` in the ground's tangent planes."""
+    return vectors - np.einsum("ki,ki->k", vectors, normals)[:, None] * normals
+
+
+def _outside_cone(forces: np.ndarray, normals: np.ndarray, mu: float, held: np.ndarray) -> np.ndarray:
+    """Held feet whose force (or impulse) leaves the cone ``|f_t| <= mu f_n``."""
+    normal = np.einsum("ki,ki->k", forces, normals)
+    tangential = np.linalg.norm(tangential_parts(forces, normals), axis=1)
+    bound = mu * np.maximum(normal, 0.0)
+    return held & (tangential > bound * (1.0 + 1e-9) + 1e-12 * (1.0 + np.abs(normal)))
+
+
+def _unit_tangential(forces: np.ndarray, normals: np.ndarray) -> np.ndarray:
+    tangential = tangential_parts(forces, normals)
+    norms = np.linalg.norm(tangential, axis=1)
+    return np.divide(tangential, norms[:, None], out=np.zeros_like(tangential), where=norms[:, None] > 0.0)
+
+
+def _mixed_system(system: CartesianSystem, stick, slide, normals, directions, mu):
+    """The constraint rows of sticking and sliding feet and their force directions.
+
+    A sticking foot contributes its three rows of ``J`` to both ``C`` (the constrained
+    motion) and ``B`` (the directions the ground pushes along); a sliding foot only its
+    normal row ``n^T J_k`` to ``C`` and ``(n + mu d)^T J_k`` to ``B``: the ground's force
+    on it is ``f_n (n + mu d)``, on the edge of the friction cone. The unknowns ``lam``
+    (3 per sticking foot, ``f_n`` per sliding one) then solve ``C M^-1 B^T lam = rhs``,
+    a square system that is not symmetric when ``mu d != 0``.
+
+    Returns (rows of the sticking feet, sliding foot indices, C, W (n + mu d per slider),
+    M^-1 B^T, A = C M^-1 B^T).
+    """
+    rows = system.layout.contact_rows(stick)
+    sliders = np.flatnonzero(slide)
+    jacobians = system.terms.foot_jacobians[sliders]
+    slider_normals = normals[sliders]
+    W = slider_normals + mu * directions[sliders]
+    C = np.vstack([system.foot_jacobian[rows], np.einsum("ki,kij->kj", slider_normals, jacobians)])
+    B = np.vstack([system.foot_jacobian[rows], np.einsum("ki,kij->kj", W, jacobians)])
+    M_inverse_BT = system.solve_mass(B.T)
+    return rows, sliders, C, W, M_inverse_BT, C @ M_inverse_BT
+
+
+def _solve_mixed(A: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    try:
+        return np.linalg.solve(A, rhs)
+    except np.linalg.LinAlgError as error:
+        raise SolverError(f"contact system with sliding feet is singular: {error}") from error
+
+
+def _mixed_forces(n_feet, rows, sliders, W, lam) -> np.ndarray:
+    """Per-foot forces (N, 3) from the unknowns of :func:`_mixed_system`."""
+    forces = np.zeros((n_feet, 3))
+    forces.reshape(-1)[rows] = lam[: rows.size]
+    forces[sliders] = lam[rows.size :, None] * W
+    return forces
+
+
+def _sliding_solve(system, a0, drift, stick, slide, normals, directions, mu):
+    """``(vdot, xddot, forces)`` as :func:`_exact_solve`, with some feet sliding."""
+    layout = system.layout
+    rows, sliders, C, W, M_inverse_BT, A = _mixed_system(system, stick, slide, normals, directions, mu)
+    drift_feet = drift.reshape(-1, 3)
+    drift_C = np.concatenate([drift[rows], np.einsum("ki,ki->k", normals[sliders], drift_feet[sliders])])
+    lam = _solve_mixed(A, -(C @ a0) - drift_C)
+    a = a0 + M_inverse_BT @ lam
+    xddot = np.empty(layout.nv)
+    xddot[:6] = a[:6]
+    feet = xddot[6:]
+    np.matmul(system.foot_jacobian, a, out=feet)
+    feet += drift
+    feet[rows] = 0.0
+    return a, xddot, _mixed_forces(layout.n_feet, rows, sliders, W, lam)
+
+
+def _frictional_active_set(
+    mask, sliding, directions, normals, mu, solve, force_tolerance, motion_tolerance, unilateral, may_slip=None
+):
+    """Unilateral contact with Coulomb friction: the outer loop of slip.
+
+    ``solve(active, slide, directions) -> (per_foot_force, per_foot_motion, payload)``.
+    The unilateral loop (:func:`_active_set`) runs with the current sliding set; a held
+    sticking foot whose force leaves the cone then starts to slide, with ``d`` the
+    direction of its required tangential force (the cone's nearest edge), and the loop
+    repeats until every sticking foot is inside its cone. At most N rounds: a foot never
+    returns from sliding to sticking here (re-sticking is the integrator's decision,
+    when the slip velocity reverses). ``may_slip`` (default all) limits which held
+    feet the cone is applied to; the others stick whatever their force.
+    """
+    may_slip = mask if may_slip is None else may_slip & mask
+    initially_sliding = sliding & mask
+    slide = initially_sliding.copy()
+    directions = directions.copy()
+
+    def solve_set(slide):
+        def solve_active(active):
+            return solve(active, slide & active, directions)
+
+        if unilateral and mask.any():
+            final, payload = _active_set(mask, solve_active, normals, force_tolerance, motion_tolerance)
+            return final, payload, solve_active(final)[1]
+        forces, motion, payload = solve_active(mask)
+        return mask, payload, motion
+
+    for _ in range(mask.size + 1):
+        final, payload, motion = solve_set(slide)
+        starting = slide & ~initially_sliding & final
+        # A foot that starts to slide slides against its friction force: iterate d to
+        # minus the direction of its tangential acceleration (maximum dissipation),
+        # which the coupling of the legs turns away from the sticking force's direction.
+        for _ in range(_DIRECTION_ITERATIONS if starting.any() else 0):
+            slip = -_unit_tangential(motion, normals)
+            turned = starting & (np.einsum("ki,ki->k", slip, directions) < 1.0 - 1e-6)
+            turned &= np.linalg.norm(slip, axis=1) > 0.0
+            if not turned.any():
+                break
+            directions[turned] = slip[turned]
+            final, payload, motion = solve_set(slide)
+            starting &= final
+        forces = payload[-1]
+        leaving = _outside_cone(forces, normals, mu, final & may_slip & ~slide)
+        if not leaving.any():
+            break
+        directions[leaving] = _unit_tangential(forces, normals)[leaving]
+        slide = slide | leaving
+    slide = slide & final
+    directions[~slide] = 0.0
+    return final, payload, slide, directions
+
+
+def _friction_state(mask, sliding, directions):
+    n = mask.size
+    sliding = np.zeros(n, dtype=bool) if sliding is None else np.asarray(sliding, dtype=bool) & mask
+    directions = np.zeros((n, 3)) if directions is None else np.nan_to_num(np.asarray(directions, dtype=float))
+    return sliding, directions
+
+
+def _exact_dynamics(robot, terms, tau, mask, unilateral, normals, mu=None, sliding=None, directions=None) -> ContactDynamicsResult:
     system = CartesianSystem(robot, terms, with_inertia=True)
     layout = system.layout
     drift = terms.foot_drift.reshape(-1)
     a0 = system.solve_mass(tau - terms.nonlinear_effects)  # M^-1 (tau - V - G)
 
-    def solve(active):
-        a, xddot, forces = _exact_solve(system, a0, drift, active)
-        return forces, xddot[6:].reshape(-1, 3), (a, xddot, forces)
+    force_tolerance = FORCE_TOLERANCE * layout.weight
+    motion_tolerance = ACCELERATION_TOLERANCE * layout.gravity
+    if mu is not None:
+        sliding, directions = _friction_state(mask, sliding, directions)
 
-    if unilateral and layout.contact_rows(mask).size:
-        final, (a, xddot, forces) = _active_set(
-            mask, solve, normals, FORCE_TOLERANCE * layout.weight, ACCELERATION_TOLERANCE * layout.gravity
+        def solve_sliding(active, slide, slide_directions):
+            if not slide.any():
+                a, xddot, forces = _exact_solve(system, a0, drift, active)
+            else:
+                a, xddot, forces = _sliding_solve(system, a0, drift, active & ~slide, slide, normals, slide_directions, mu)
+            return forces, xddot[6:].reshape(-1, 3), (a, xddot, forces)
+
+        final, (a, xddot, forces), slide, directions = _frictional_active_set(
+            mask, sliding, directions, normals, mu, solve_sliding, force_tolerance, motion_tolerance, unilateral
         )
+        friction = {"sliding": slide, "slip_directions": directions, "slipped": slide & ~sliding}
     else:
-        final = mask
-        a, xddot, forces = _exact_solve(system, a0, drift, final)
+        def solve(active):
+            a, xddot, forces = _exact_solve(system, a0, drift, active)
+            return forces, xddot[6:].reshape(-1, 3), (a, xddot, forces)
+
+        if unilateral and layout.contact_rows(mask).size:
+            final, (a, xddot, forces) = _active_set(mask, solve, normals, force_tolerance, motion_tolerance)
+        else:
+            final = mask
+            a, xddot, forces = _exact_solve(system, a0, drift, final)
+        friction = {}
     return ContactDynamicsResult(
         a=a,
         forces=forces,
@@ -501,6 +694,7 @@ def _exact_dynamics(robot, terms, tau, mask, unilateral, normals) -> ContactDyna
         cartesian_acceleration=xddot,
         unbalanced_force=np.zeros(layout.nv),
         system=system,
+        **friction,
     )
 
 
@@ -544,6 +738,9 @@ def contact_dynamics(
     *,
     unilateral: bool = True,
     normals=None,
+    friction: float | None = None,
+    sliding=None,
+    slip_directions=None,
 ) -> ContactDynamicsResult:
     """Generalized acceleration and contact forces from precomputed model terms.
 
@@ -565,6 +762,14 @@ def contact_dynamics(
         ``pinocchio.constraintDynamics``). Thesis mode always applies its own rule.
     normals : array_like, shape (N, 3), optional
         Ground normals at the feet for the unilateral tests (default +z).
+    friction : float, optional
+        Coulomb coefficient ``mu`` (exact mode only). None (default): feet in contact
+        do not slip, whatever the tangential force (the thesis's assumption). With a
+        value, a sticking foot whose force would leave the cone ``|f_t| <= mu f_n``
+        slides instead, with the friction force on the cone's edge.
+    sliding : array_like of bool, shape (N,), optional
+        Feet already sliding, whose friction acts along ``slip_directions`` (N, 3): the
+        unit direction of the friction force, opposite to the slip velocity.
 
     Returns
     -------
@@ -583,15 +788,26 @@ def contact_dynamics(
     tau = check_torque(robot, tau)
     mask = contact_mask(robot, in_contact)
     normals = _normals(robot, normals)
-    return _contact_dynamics(robot, terms, tau, mask, mode, unilateral, normals)
+    friction = _check_friction_mode(check_friction(friction), mode)
+    if sliding is not None:
+        sliding = contact_mask(robot, sliding)
+    return _contact_dynamics(robot, terms, tau, mask, mode, unilateral, normals, friction, sliding, slip_directions)
 
 
-def _contact_dynamics(robot, terms, tau, mask, mode, unilateral=True, normals=None) -> ContactDynamicsResult:
+def _check_friction_mode(mu: float | None, mode: str) -> float | None:
+    if mu is not None and mode != "exact":
+        raise InvalidInputError(f"finite friction (mu = {mu}) needs mode 'exact'; the thesis's scheme has no contact forces")
+    return mu
+
+
+def _contact_dynamics(
+    robot, terms, tau, mask, mode, unilateral=True, normals=None, friction=None, sliding=None, slip_directions=None
+) -> ContactDynamicsResult:
     """:func:`contact_dynamics` on checked inputs (``normals`` None: +z)."""
     if normals is None:
         normals = _layout(robot).up
     if mode == "exact":
-        return _exact_dynamics(robot, terms, tau, mask, unilateral, normals)
+        return _exact_dynamics(robot, terms, tau, mask, unilateral, normals, friction, sliding, slip_directions)
     return _thesis_dynamics(robot, terms, tau, mask, normals)
 
 
@@ -648,6 +864,10 @@ def impact(
     terms: ModelTerms | None = None,
     unilateral: bool = True,
     normals=None,
+    friction: float | None = None,
+    sliding=None,
+    slip_directions=None,
+    may_slip=None,
 ) -> ImpactResult:
     """Post-impact velocity when the feet ``in_contact`` are held on the ground (3.8).
 
@@ -666,12 +886,24 @@ def impact(
         off the ground rather than into it (active-set loop).
     terms : ModelTerms, optional
         Terms at (q, v) (only M and the feet's Jacobians are used).
+    friction, sliding, slip_directions
+        Coulomb friction as in :func:`contact_dynamics`, for the impulse (exact mode):
+        a foot whose impulse would leave the cone slides through the impact, keeping
+        a tangential velocity, with its impulse on the cone's edge.
+    may_slip : array_like of bool, shape (N,), optional
+        The feet whose impulse the cone limits (default: all held feet). The integrator
+        passes the touching feet: a foot already standing has no normal impulse to
+        carry friction through the instant of another foot's impact, so the cone would
+        make every standing foot skid at every touchdown, while its finite weight
+        bearing force, which holds it in the ground's grip, is only absent because the
+        impact is idealised as instantaneous.
 
     Raises
     ------
     InvalidInputError, NonFiniteError, SingularJacobianError, SolverError
     """
     _check_mode(mode)
+    friction = _check_friction_mode(check_friction(friction), mode)
     if terms is None:
         terms = robot.compute_terms(q, v)
     mask = contact_mask(robot, in_contact)
@@ -695,10 +927,29 @@ def impact(
         foot_velocities[rows] = 0.0
         return impulses, foot_velocities.reshape(-1, 3), (v_after, impulses)
 
+    # Impulse tolerance: FORCE_TOLERANCE of the body weight acting for one second.
+    impulse_tolerance = FORCE_TOLERANCE * system.layout.weight
+    if friction is not None:
+        sliding, slip_directions = _friction_state(mask, sliding, slip_directions)
+
+        def solve_sliding(active, slide, directions):
+            if not slide.any():
+                return solve(active)
+            rows, sliders, C, W, M_inverse_BT, A = _mixed_system(system, active & ~slide, slide, normals, directions, friction)
+            lam = _solve_mixed(A, -(C @ v))
+            v_after = v + M_inverse_BT @ lam
+            impulses = _mixed_forces(mask.size, rows, sliders, W, lam)
+            foot_velocities = system.foot_jacobian @ v_after
+            foot_velocities[rows] = 0.0
+            return impulses, foot_velocities.reshape(-1, 3), (v_after, impulses)
+
+        final, (v_after, impulses), slide, directions = _frictional_active_set(
+            mask, sliding, slip_directions, normals, friction, solve_sliding, impulse_tolerance, VELOCITY_TOLERANCE,
+            unilateral, None if may_slip is None else contact_mask(robot, may_slip),
+        )
+        return ImpactResult(v_after, impulses, final, mask & ~final, slide, directions, slide & ~sliding)
     if unilateral and mask.any():
-        # Impulse tolerance: FORCE_TOLERANCE of the body weight acting for one second.
-        weight = system.layout.weight
-        final, (v_after, impulses) = _active_set(mask, solve, normals, FORCE_TOLERANCE * weight, VELOCITY_TOLERANCE)
+        final, (v_after, impulses) = _active_set(mask, solve, normals, impulse_tolerance, VELOCITY_TOLERANCE)
     else:
         final = mask
         _, _, (v_after, impulses) = solve(final)
@@ -711,6 +962,8 @@ def project_velocity(
     in_contact: np.ndarray,
     target_foot_velocities: np.ndarray,
     mode: str = "exact",
+    sliding: np.ndarray | None = None,
+    normals: np.ndarray | None = None,
 ) -> np.ndarray:
     """``v`` with the grounded feet's velocities set to targets, at the state of ``system``.
 
@@ -725,10 +978,26 @@ def project_velocity(
         From :func:`contact_dynamics` at the current state (its factorisations are reused).
     target_foot_velocities : ndarray, shape (N, 3)
         Wanted velocities; only the rows of grounded feet are used (others may be NaN).
+    sliding : ndarray of bool, shape (N,), optional
+        Grounded feet that slide (exact mode): only their normal velocity is set, to the
+        target's normal component, by a normal (frictionless) impulse; their tangential
+        velocity is the slip's.
+    normals : ndarray, shape (N, 3), optional
+        Ground normals at the feet (default +z).
     """
     rows = system.layout.contact_rows(in_contact)
     if not rows.size:
         return v
+    if sliding is not None and system.with_inertia and mode == "exact" and np.count_nonzero(sliding & in_contact):
+        normals = _layout(system.robot).up if normals is None else normals
+        slide = sliding & in_contact
+        zero = np.zeros((slide.size, 3))
+        rows, sliders, C, _, M_inverse_CT, A = _mixed_system(system, in_contact & ~slide, slide, normals, zero, 0.0)
+        targets = np.reshape(target_foot_velocities, (-1, 3))
+        target = np.concatenate(
+            [targets.reshape(-1)[rows], np.einsum("ki,ki->k", normals[sliders], targets[sliders])]
+        )
+        return v + M_inverse_CT @ _solve_mixed(A, target - C @ v)
     target = np.reshape(target_foot_velocities, -1)[rows]
     if mode == "thesis" or not system.with_inertia:
         xdot = system.cartesian_velocity(v)
@@ -742,6 +1011,7 @@ __all__: Sequence[str] = (
     "CartesianSystem",
     "ContactDynamicsResult",
     "ImpactResult",
+    "check_friction",
     "check_torque",
     "contact_dynamics",
     "contact_mask",

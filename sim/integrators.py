@@ -41,9 +41,12 @@ from insect.errors import InvalidInputError, NonFiniteError, SolverError
 from insect.robot import LeggedRobot, ModelTerms
 from sim.dynamics import (
     ContactDynamicsResult,
+    _check_friction_mode,
     _check_mode,
     _contact_dynamics,
+    check_friction,
     check_torque,
+    tangential_parts,
     contact_mask,
     impact,
     project_velocity,
@@ -62,11 +65,25 @@ class ContactState:
     ----------
     in_contact : ndarray of bool, shape (N,)
     anchors : ndarray, shape (N, 3)
-        Ground point of each grounded foot, fixed at touchdown (NaN for free feet).
+        Ground point of each grounded foot, fixed at touchdown (NaN for free feet); a
+        sliding foot's anchor follows it, on the ground below it.
+    sliding : ndarray of bool, shape (N,)
+        Grounded feet that slide (finite friction); empty rows of False otherwise.
+    slip_directions : ndarray, shape (N, 3)
+        Unit direction of the friction force on each sliding foot (zero otherwise).
     """
 
     in_contact: np.ndarray
     anchors: np.ndarray
+    sliding: np.ndarray | None = None
+    slip_directions: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        n = self.in_contact.size
+        if self.sliding is None:
+            self.sliding = np.zeros(n, dtype=bool)
+        if self.slip_directions is None:
+            self.slip_directions = np.zeros((n, 3))
 
     @classmethod
     def airborne(cls, n_feet: int) -> "ContactState":
@@ -86,17 +103,31 @@ class ContactState:
         return cls(down, anchors)
 
     def copy(self) -> "ContactState":
-        return ContactState(self.in_contact.copy(), self.anchors.copy())
+        return ContactState(
+            self.in_contact.copy(), self.anchors.copy(), self.sliding.copy(), self.slip_directions.copy()
+        )
 
     def put_down(self, feet: np.ndarray, points: np.ndarray) -> None:
-        """Ground ``feet`` (mask) at ``points`` (N, 3; rows of other feet ignored)."""
+        """Ground ``feet`` (mask) at ``points`` (N, 3; rows of other feet ignored), sticking."""
         self.in_contact = self.in_contact | feet
         self.anchors[feet] = points[feet]
+        self.stick(feet)
 
     def lift(self, feet: np.ndarray) -> None:
         """Free ``feet`` (mask)."""
         self.in_contact = self.in_contact & ~feet
         self.anchors[feet] = np.nan
+        self.stick(feet)
+
+    def stick(self, feet: np.ndarray) -> None:
+        """``feet`` (mask) no longer slide."""
+        self.sliding = self.sliding & ~feet
+        self.slip_directions[feet] = 0.0
+
+    def set_sliding(self, sliding: np.ndarray, directions: np.ndarray) -> None:
+        """The sliding set and friction directions a contact solve returned."""
+        self.sliding = sliding & self.in_contact
+        self.slip_directions = np.where(self.sliding[:, None], directions, 0.0)
 
 
 @dataclass
@@ -115,6 +146,8 @@ class StepResult:
         Impact impulses applied during the step (N s).
     touchdowns, liftoffs : ndarray of bool, shape (N,)
         Feet that touched down / lifted off during the step.
+    slips : ndarray of bool, shape (N,)
+        Feet that started to slide during the step (finite friction).
     substeps : int
         Dynamics evaluations in the step (1 unless a touchdown split it).
     terms : ModelTerms
@@ -132,6 +165,7 @@ class StepResult:
     touchdowns: np.ndarray
     liftoffs: np.ndarray
     substeps: int
+    slips: np.ndarray | None = None
     terms: ModelTerms | None = field(default=None, repr=False)
     dynamics: ContactDynamicsResult | None = field(default=None, repr=False)
 
@@ -187,6 +221,30 @@ def _first_root(c0: float, c1: float, c2: float, horizon: float) -> float:
     return min(inside) if inside else horizon
 
 
+def body_wrench_force(robot: LeggedRobot, q: np.ndarray, force, torque=None) -> np.ndarray:
+    """The generalized force (nv) of a wrench on the body at its origin, inertial frame.
+
+    Pinocchio's free-flyer velocity is the body twist in body axes, so the power
+    ``F . v_origin + T . omega`` of a force ``F`` and torque ``T`` (both in I) is that of
+    ``(R^T F, R^T T)`` on ``v[:6]``, with ``R = ^I R_B``.
+    """
+    rotation = pin.Quaternion(np.asarray(q[3:7], dtype=float)).toRotationMatrix()
+    generalized = np.zeros(robot.nv)
+    generalized[:3] = rotation.T @ np.asarray(force, dtype=float)
+    if torque is not None:
+        generalized[3:6] = rotation.T @ np.asarray(torque, dtype=float)
+    return generalized
+
+
+def _check_external_force(robot: LeggedRobot, external_force) -> np.ndarray:
+    external_force = np.asarray(external_force, dtype=float)
+    if external_force.shape != (robot.nv,):
+        raise InvalidInputError(f"external_force must have shape ({robot.nv},), got {external_force.shape}")
+    if not np.all(np.isfinite(external_force)):
+        raise NonFiniteError(f"external_force holds non-finite values: {external_force.tolist()}")
+    return external_force
+
+
 # ---------------------------------------------------------------------------- integrator
 class Integrator:
     """Deterministic stepper of the contact dynamics.
@@ -205,6 +263,11 @@ class Integrator:
         of the next step, as the thesis's scheme does (3.2.1, step 1).
     contact_tolerance : float
         A free foot within this clearance (m) of the ground and moving down touches down.
+    friction : float, optional
+        Coulomb coefficient ``mu`` of the ground (exact mode). None (default): grounded
+        feet never slip, the thesis's assumption. With a value, a grounded foot whose
+        required tangential force leaves the cone slides (:func:`sim.dynamics.contact_dynamics`),
+        and sticks again when its slip velocity reverses against the friction force.
     """
 
     def __init__(
@@ -215,10 +278,12 @@ class Integrator:
         ground: Terrain | None = None,
         locate_touchdown: bool = True,
         contact_tolerance: float = 1e-9,
+        friction: float | None = None,
     ) -> None:
         if scheme not in SCHEMES:
             raise InvalidInputError(f"scheme must be one of {SCHEMES}, got {scheme!r}")
         _check_mode(mode)
+        self.friction = _check_friction_mode(check_friction(friction), mode)
         if not (math.isfinite(contact_tolerance) and contact_tolerance >= 0.0):
             raise InvalidInputError(f"contact_tolerance must be finite and >= 0, got {contact_tolerance}")
         self.robot = robot
@@ -262,12 +327,32 @@ class Integrator:
         # lifts off is decided by the contact forces right after (unilateral active set).
         result = impact(
             self.robot, terms.q, terms.v, held, self.mode, terms=terms,
-            unilateral=False, normals=normals,
+            unilateral=False, normals=normals, friction=self.friction,
+            sliding=state.sliding, slip_directions=state.slip_directions, may_slip=touching,
         )
         state.put_down(touching & result.in_contact, self.ground.surface_points(feet))
         state.lift(result.released)
+        if result.sliding is not None:
+            state.set_sliding(result.sliding, result.slip_directions)
         terms = self.robot.compute_terms(terms.q, result.v)
         return terms, touching & result.in_contact, result.impulses, result.released & ~touching
+
+    def _update_sliding(self, terms: ModelTerms, state: ContactState) -> None:
+        """Sliding feet follow the ground; one whose slip has reversed against the
+        friction force (or stopped) sticks again, anchored where it is."""
+        if not np.count_nonzero(state.sliding):
+            return
+        feet = terms.foot_positions
+        sliding = state.sliding
+        state.anchors[sliding] = self.ground.surface_points(feet[sliding])
+        normals = self.ground.normals(feet)
+        slip = tangential_parts(terms.foot_velocities, normals)
+        speed = np.linalg.norm(slip, axis=1)
+        along_friction = np.einsum("ki,ki->k", slip, state.slip_directions)
+        stops = sliding & ((along_friction >= 0.0) | (speed <= 1e-12))
+        state.stick(stops)
+        moving = state.sliding
+        state.slip_directions[moving] = -slip[moving] / speed[moving, None]
 
     def _locate_touchdown(self, terms: ModelTerms, dynamics: ContactDynamicsResult, free: np.ndarray, horizon: float):
         """Earliest time in (0, horizon] at which a free foot reaches the ground, and which.
@@ -320,13 +405,26 @@ class Integrator:
         if self.scheme == "euler":
             return pin.integrate(model, q, v * h), v + h * dynamics.a
         v_new = v + h * dynamics.a
-        # Targets (anchor - p) / h; the rows of free feet (NaN anchors) are not used.
+        # Targets (anchor - p) / h; the rows of free feet (NaN anchors) are not used, and
+        # of a sliding foot only the normal component.
         target = (state.anchors - terms.foot_positions) / h
-        v_new = project_velocity(dynamics.system, v_new, state.in_contact, target, self.mode)
+        v_new = project_velocity(
+            dynamics.system, v_new, state.in_contact, target, self.mode,
+            sliding=state.sliding, normals=self._normals(terms.foot_positions),
+        )
         return pin.integrate(model, q, v_new * h), v_new
 
     # ------------------------------------------------------------------ step
-    def step(self, q, v, tau, state: ContactState, dt: float, terms: ModelTerms | None = None) -> StepResult:
+    def step(
+        self,
+        q,
+        v,
+        tau,
+        state: ContactState,
+        dt: float,
+        terms: ModelTerms | None = None,
+        external_force: np.ndarray | None = None,
+    ) -> StepResult:
         """Advance (q, v) by ``dt`` with ``tau`` held constant.
 
         Parameters
@@ -341,6 +439,9 @@ class Integrator:
             Step (s), > 0.
         terms : ModelTerms, optional
             ``robot.compute_terms(q, v)`` if the caller already has it.
+        external_force : array_like, shape (nv,), optional
+            A generalized force from outside (e.g. a push, :func:`body_wrench_force`),
+            held over the step; unlike ``tau`` it may act on the body coordinates.
 
         Raises
         ------
@@ -354,6 +455,8 @@ class Integrator:
         dt = check_time_step(dt)
         robot = self.robot
         tau = check_torque(robot, tau)  # inputs are checked here once, not per sub-step
+        if external_force is not None:
+            tau = tau + _check_external_force(robot, external_force)
         state = state.copy()
         state.in_contact = contact_mask(robot, state.in_contact)
         if terms is None:
@@ -363,24 +466,34 @@ class Integrator:
         impulses = np.zeros((n, 3))
         touchdowns = np.zeros(n, dtype=bool)
         liftoffs = np.zeros(n, dtype=bool)
+        slips = np.zeros(n, dtype=bool)
+        self._update_sliding(terms, state)
         due = None  # feet located to reach the ground at the start of the next sub-step
         remaining = dt
         dynamics = None
         for substep in range(self.max_substeps):
             if self.locate_touchdown or substep == 0:
+                was_sliding = state.sliding
                 terms, touched, step_impulses, released = self._touchdown(terms, state, due)
                 if step_impulses is not None:
                     touchdowns |= touched
                     liftoffs |= released
                     impulses += step_impulses
+                    slips |= state.sliding & ~was_sliding
             due = None
             if remaining <= 1e-12 * dt:
                 break
             normals = self._normals(terms.foot_positions)
-            dynamics = _contact_dynamics(robot, terms, tau, state.in_contact, self.mode, True, normals)
+            dynamics = _contact_dynamics(
+                robot, terms, tau, state.in_contact, self.mode, True, normals,
+                self.friction, state.sliding, state.slip_directions,
+            )
             if np.count_nonzero(dynamics.released):
                 state.lift(dynamics.released)
                 liftoffs |= dynamics.released
+            if dynamics.sliding is not None:
+                state.set_sliding(dynamics.sliding, dynamics.slip_directions)
+                slips |= dynamics.slipped
             h = remaining
             if self.locate_touchdown:
                 h, due = self._locate_touchdown(terms, dynamics, ~state.in_contact, remaining)
@@ -401,6 +514,7 @@ class Integrator:
             touchdowns=touchdowns,
             liftoffs=liftoffs,
             substeps=substep + 1,
+            slips=slips,
             terms=terms,
             dynamics=dynamics,
         )
