@@ -43,6 +43,9 @@ _ZEROS6 = np.zeros(6)
 SUPPORT_LEGS = ("stance", "contact")
 #: Where the oscillators start (see ControllerConfig).
 START_PHASES = ("steady", "generator")
+#: Swing paths (control.footpath.FootPath.touchdown_slope): the thesis's (4.1), or with
+#: the foot's speed over the ground matched to zero at touchdown.
+SWING_PROFILES = ("thesis", "matched")
 
 
 @dataclass(frozen=True)
@@ -63,6 +66,10 @@ class ControllerConfig:
     Foot path (4.1)
         ``stride_length`` L = 12 mm, ``lift_height`` H = 4 mm, ``stance_width`` W and
         ``body_height`` H_B (None: the insect's parameters, 14 mm and 8 mm).
+        ``swing_profile``: ``"thesis"`` (4.1) lands each foot moving at the body's
+        speed; ``"matched"`` adds a cubic to the swing's forward path so the foot lands
+        at rest on the ground (``FootPath.touchdown_slope = -L r``), which finite
+        friction needs at high r.
     Leg control (4.2-4.4)
         ``leg_kp`` = 1e4 1/s^2, ``leg_kd`` = 100 1/s, ``leg_gravity_compensation`` in
         ``"always"`` (default), ``"air"``, ``"swing"`` (the thesis's).
@@ -116,6 +123,7 @@ class ControllerConfig:
     fallback_to_svd: bool = False
     support_legs: str = "stance"
     start_phases: str = "steady"
+    swing_profile: str = "thesis"
 
     def __post_init__(self) -> None:
         if self.method not in ("svd", "qp"):
@@ -126,6 +134,8 @@ class ControllerConfig:
             raise InvalidInputError(f"support_legs must be one of {SUPPORT_LEGS}, got {self.support_legs!r}")
         if self.start_phases not in START_PHASES:
             raise InvalidInputError(f"start_phases must be one of {START_PHASES}, got {self.start_phases!r}")
+        if self.swing_profile not in SWING_PROFILES:
+            raise InvalidInputError(f"swing_profile must be one of {SWING_PROFILES}, got {self.swing_profile!r}")
         for name in ("leg_kp", "leg_kd", "stride_length", "lift_height"):
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0.0):
@@ -273,8 +283,9 @@ class WalkingController:
     def _build(self, parameters) -> None:
         """(Re)build the parts from ``self.config``; keeps the CPG and the height integral."""
         c = self.config
+        slope = -c.stride_length * c.r if c.swing_profile == "matched" else 0.0
         self.foot_path = FootPath.from_parameters(
-            parameters, c.stride_length, c.lift_height, c.stance_width, c.body_height
+            parameters, c.stride_length, c.lift_height, c.stance_width, c.body_height, slope
         )
         self.leg_controller = LegController(c.leg_kp, c.leg_kd, self.leg_mass, self.body_mass, c.leg_gravity_compensation)
         integral = getattr(self, "body_controller", None)
@@ -322,9 +333,13 @@ class WalkingController:
         self.steps = 0
 
     def set_r(self, r: float) -> None:
-        """Change the speed ratio r; the phases (hence the desired feet) do not jump."""
-        self.pattern_generator.r = r
-        self.config = replace(self.config, r=float(r))
+        """Change the speed ratio r; the phases (hence the desired feet) do not jump.
+
+        With ``swing_profile="matched"`` the swing path's end slopes follow r, so a step
+        in r moves swinging feet's targets by at most 0.096 L |dr|; a ramp moves them
+        continuously.
+        """
+        self.set_gains(r=float(r))
 
     def set_gains(self, **changes) -> None:
         """Change any :class:`ControllerConfig` fields between or during runs.

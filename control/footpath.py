@@ -61,6 +61,14 @@ class FootPath:
         ``^B p_0`` of each leg (body coordinates, relative to the body's centre of mass).
     sides : ndarray, shape (6,)
         +1 for left legs, -1 for right legs.
+    touchdown_slope : float
+        ``m`` (m per unit phase): the forward path's slope at both ends of the swing.
+        0 is the thesis's swing, ``-L/2 cos(pi s)`` (``s = theta - 1``), which lands the
+        foot at the body's speed over the ground. ``m = -L r`` matches the stance
+        (ground-speed matching): the swing ``-L/2 cos(pi s) + m s (2 s - 1)(s - 1)``
+        then lands the foot at rest relative to the ground (the added cubic is zero
+        at both ends and mid-swing, at most 0.096 |m|), so touchdown impulses have
+        no tangential part for friction to fail on.
     """
 
     stride_length: float
@@ -69,6 +77,7 @@ class FootPath:
     body_height: float
     attachment_points: np.ndarray
     sides: np.ndarray
+    touchdown_slope: float = 0.0
 
     def __post_init__(self) -> None:
         for name in ("stride_length", "lift_height", "stance_width", "body_height"):
@@ -86,6 +95,7 @@ class FootPath:
         lift_height: float = DEFAULT_LIFT_HEIGHT,
         stance_width: float | None = None,
         body_height: float | None = None,
+        touchdown_slope: float = 0.0,
     ) -> "FootPath":
         """The path for the insect's attachment points; W and H_B default to the parameters'."""
         legs = range(6)
@@ -96,6 +106,7 @@ class FootPath:
             body_height=float(parameters.body_height if body_height is None else body_height),
             attachment_points=np.array([parameters.attachment_point(leg) for leg in legs]),
             sides=np.array([parameters.side_sign(leg) for leg in legs]),
+            touchdown_slope=float(touchdown_slope),
         )
 
     def relative(self, theta) -> tuple[np.ndarray, np.ndarray]:
@@ -124,10 +135,12 @@ class FootPath:
         cos_a, sin_a = np.cos(angle), np.sin(angle)
         position = np.empty((6, 3))
         derivative = np.zeros((6, 3))
-        position[:, 0] = np.where(swing, -0.5 * L * cos_a, L * (0.5 - theta))
+        s = theta - 1.0
+        m = self.touchdown_slope
+        position[:, 0] = np.where(swing, -0.5 * L * cos_a + m * s * (2.0 * s - 1.0) * (s - 1.0), L * (0.5 - theta))
         position[:, 1] = self.sides * self.stance_width
         position[:, 2] = np.where(swing, H * sin_a, 0.0) - self.body_height
-        derivative[:, 0] = np.where(swing, 0.5 * math.pi * L * sin_a, -L)
+        derivative[:, 0] = np.where(swing, 0.5 * math.pi * L * sin_a + m * (6.0 * s * s - 6.0 * s + 1.0), -L)
         derivative[:, 2] = np.where(swing, math.pi * H * cos_a, 0.0)
         return position, derivative
 
@@ -165,6 +178,7 @@ class FootPath:
         half_L = 0.5 * L
         half_pi_L = 0.5 * math.pi * L
         pi_H = math.pi * H
+        m = self.touchdown_slope
         cos, sin, pi = math.cos, math.sin, math.pi
         position: list[float] = []
         velocity: list[float] = []
@@ -173,10 +187,11 @@ class FootPath:
                 position += (ax + L * (0.5 - th), ay, az - HB)
                 velocity += (-L * rate, 0.0, 0.0)
             else:
-                angle = pi * (th - 1.0)
+                u = th - 1.0
+                angle = pi * u
                 c, s = cos(angle), sin(angle)
-                position += (ax - half_L * c, ay, az + H * s - HB)
-                velocity += (half_pi_L * s * rate, 0.0, pi_H * c * rate)
+                position += (ax - half_L * c + m * u * (2.0 * u - 1.0) * (u - 1.0), ay, az + H * s - HB)
+                velocity += ((half_pi_L * s + m * (6.0 * u * u - 6.0 * u + 1.0)) * rate, 0.0, pi_H * c * rate)
         return np.array(position).reshape(6, 3), np.array(velocity).reshape(6, 3)
 
     @property

@@ -31,9 +31,15 @@ import numpy as np
 from control.controller import ControllerConfig, WalkingController
 from insect import StickInsect, load
 from insect.errors import InvalidInputError, NonFiniteError, SingularJacobianError, SolverError
-from sim.integrators import Integrator
+from sim.compliant import DEFAULT_DAMPING, DEFAULT_STIFFNESS, CompliantContact, CompliantIntegrator
+from sim.dynamics import check_friction
+from sim.ground import Terrain
+from sim.integrators import ContactState, Integrator, body_wrench_force
+from sim.terrain_spec import terrain_from_spec
 
 DYNAMICS_MODES = ("exact", "thesis")
+CONTACT_MODELS = ("rigid", "compliant")
+START_POSES = ("thesis", "gait")
 
 
 @dataclass(frozen=True)
@@ -63,6 +69,30 @@ class SimulationConfig:
         is then about to touch the ground.
     fall_tilt : float
         The body counts as fallen when |roll| or |pitch| exceeds this (rad).
+    contact_model : str
+        ``"rigid"`` (the thesis's feet as constant coordinates, :mod:`sim.integrators`)
+        or ``"compliant"`` (spring-damper feet, :mod:`sim.compliant`, thesis 5.2.2).
+    friction : float or None
+        Coulomb coefficient mu of the ground. None (default): grounded feet never slip
+        (the thesis's assumption). A value makes feet slip (rigid) or slide
+        (compliant) when their tangential force leaves the cone, and is also the QP's
+        friction pyramid unless the controller's ``mu`` is set.
+    contact_stiffness, contact_damping : float
+        Compliant model: ``k_n`` (N/m) and ``c_n`` (N s/m) per foot, also used
+        tangentially (:class:`sim.compliant.CompliantContact`).
+    terrain : str
+        The ground: ``"flat"`` or a terrain spec (:func:`sim.ground.terrain_from_spec`).
+    start_pose : str
+        ``"thesis"``: the thesis's initial condition (4.4), every foot on the ground
+        level with its attachment point, up to L/2 from where the gait wants it, so the
+        legs lurch at the start; ``"gait"``: each foot where the foot path puts it at
+        the oscillators' start phases (stance feet down, swing feet in the air), a
+        start without that lurch, which finite friction would turn into skids.
+    push_time, push_force, push_angle, push_duration : float
+        A push: a horizontal force of ``push_force`` N on the body's centre, pointing
+        ``push_angle`` rad from the walking direction (pi/2: to the left), from
+        ``push_time`` s for ``push_duration`` s; impulse ``push_force * push_duration``.
+        No push while ``push_force`` is 0.
     """
 
     controller: ControllerConfig = field(default_factory=ControllerConfig)
@@ -74,14 +104,42 @@ class SimulationConfig:
     seed: int | None = None
     fall_height: float = 3.0e-3
     fall_tilt: float = math.radians(45.0)
+    contact_model: str = "rigid"
+    friction: float | None = None
+    contact_stiffness: float = DEFAULT_STIFFNESS
+    contact_damping: float = DEFAULT_DAMPING
+    terrain: str = "flat"
+    start_pose: str = "thesis"
+    push_time: float = 1.0
+    push_force: float = 0.0
+    push_angle: float = math.pi / 2
+    push_duration: float = 0.01
 
     def __post_init__(self) -> None:
         if self.dynamics not in DYNAMICS_MODES:
             raise InvalidInputError(f"dynamics must be one of {DYNAMICS_MODES}, got {self.dynamics!r}")
-        for name in ("dt", "duration", "record_interval", "fall_height", "fall_tilt"):
+        if self.start_pose not in START_POSES:
+            raise InvalidInputError(f"start_pose must be one of {START_POSES}, got {self.start_pose!r}")
+        if self.contact_model not in CONTACT_MODELS:
+            raise InvalidInputError(f"contact_model must be one of {CONTACT_MODELS}, got {self.contact_model!r}")
+        for name in ("dt", "duration", "record_interval", "fall_height", "fall_tilt", "contact_stiffness", "push_duration"):
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0.0):
                 raise InvalidInputError(f"{name} must be a finite positive number, got {value!r}")
+        for name in ("contact_damping", "push_time", "push_force"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value >= 0.0):
+                raise InvalidInputError(f"{name} must be a finite number >= 0, got {value!r}")
+        if not math.isfinite(self.push_angle):
+            raise InvalidInputError(f"push_angle must be finite, got {self.push_angle!r}")
+        check_friction(self.friction)
+        if self.contact_model == "compliant" and self.dynamics != "exact":
+            raise InvalidInputError("contact_model 'compliant' has its own dynamics; it needs dynamics 'exact'")
+        if self.friction is not None and self.contact_model == "rigid" and self.dynamics != "exact":
+            raise InvalidInputError(
+                f"friction (mu = {self.friction}) on rigid feet needs dynamics 'exact': the thesis's scheme has no contact forces"
+            )
+        terrain_from_spec(self.terrain)  # a bad spec fails here, not at the start of a run
         if self.record_interval < self.dt:
             raise InvalidInputError(
                 f"record_interval {self.record_interval} must be at least dt {self.dt}"
@@ -110,16 +168,38 @@ class SimulationConfig:
         """Steps between recorded samples."""
         return max(1, int(round(self.record_interval / self.dt)))
 
+    @property
+    def push_vector(self) -> np.ndarray:
+        """The push's force (N) in the inertial frame."""
+        return self.push_force * np.array([math.cos(self.push_angle), math.sin(self.push_angle), 0.0])
+
+    def pushing(self, t: float) -> bool:
+        """Whether the push acts at time ``t``."""
+        return self.push_force > 0.0 and self.push_time <= t < self.push_time + self.push_duration
+
+
+def make_integrator(robot, config: SimulationConfig, ground):
+    """The integrator of a configuration: rigid feet (thesis or exact) or compliant ones."""
+    if config.contact_model == "compliant":
+        contact = CompliantContact(
+            stiffness=config.contact_stiffness, damping=config.contact_damping, friction=config.friction
+        )
+        return CompliantIntegrator(robot, contact, ground)
+    return Integrator(robot, scheme=config.integrator, mode=config.dynamics, ground=ground, friction=config.friction)
+
 
 @dataclass
 class SimulationResult:
     """Time histories of a run and its metrics.
 
     Arrays have a leading time axis, sampled every ``config.record_interval``. Forces
-    and feet are in the inertial frame unless named ``_body``. ``min_legs_down`` is
-    counted at every step of the run's second half (the steady state, like the metrics
-    of :func:`run_metrics`); the start from the thesis's initial feet, which lie up to
-    L/2 from their desired positions, briefly unloads feet.
+    and feet are in the inertial frame unless named ``_body``. ``min_legs_down`` and
+    ``max_joint_torque`` (N m, the largest |tau| of any leg joint) are taken at every
+    step of the run's second half (the steady state, like the metrics of
+    :func:`run_metrics`); the start from the thesis's initial feet, which lie up to L/2
+    from their desired positions, briefly unloads feet. ``slip_events`` counts, over
+    the whole run, the times a grounded foot started to slide (finite friction).
+    ``sliding`` marks sliding feet, ``push_force`` the push acting at each sample.
     """
 
     config: SimulationConfig
@@ -134,6 +214,8 @@ class SimulationResult:
     foot_positions_body: np.ndarray
     desired_foot_positions_body: np.ndarray
     euler_zyx: np.ndarray
+    sliding: np.ndarray
+    push_force: np.ndarray
     desired_body_height: float
     path_speed: float
     attachment_points: np.ndarray
@@ -144,6 +226,8 @@ class SimulationResult:
     legs_dropped: int
     fallbacks: int
     min_legs_down: int
+    slip_events: int = 0
+    max_joint_torque: float = 0.0
     metrics: dict[str, Any] = field(default_factory=dict)
 
     @property
@@ -177,15 +261,19 @@ class _History:
         self.foot_positions_body = np.empty((capacity, n_feet, 3))
         self.desired_foot_positions_body = np.empty((capacity, n_feet, 3))
         self.euler_zyx = np.empty((capacity, 3))
+        self.sliding = np.empty((capacity, n_feet), dtype=bool)
+        self.push_force = np.empty((capacity, 3))
 
-    def append(self, t, terms, output, in_contact, forces, euler) -> None:
+    def append(self, t, terms, output, contact, forces, euler, push) -> None:
         k = self.count
         self.time[k] = t
         self.q[k] = terms.q
         self.v[k] = terms.v
         self.phases[k] = output.phases
         self.in_stance[k] = output.in_stance
-        self.in_contact[k] = in_contact
+        self.in_contact[k] = contact.in_contact
+        self.sliding[k] = contact.sliding
+        self.push_force[k] = push
         self.contact_forces[k] = forces
         self.foot_positions[k] = terms.foot_positions
         self.foot_positions_body[k] = terms.foot_positions_body
@@ -198,6 +286,7 @@ class _History:
         names = (
             "time", "q", "v", "phases", "in_stance", "in_contact", "contact_forces",
             "foot_positions", "foot_positions_body", "desired_foot_positions_body", "euler_zyx",
+            "sliding", "push_force",
         )
         return {name: getattr(self, name)[:n].copy() for name in names}
 
@@ -210,6 +299,9 @@ class Simulation:
     config : SimulationConfig, optional
     robot : StickInsect, optional
         Defaults to ``insect.load()``.
+    ground : Terrain, optional
+        The ground; defaults to ``config.terrain``'s (an object given here is not part
+        of the configuration, so name it in the terrain spec when you can).
     recorder : object, optional
         Anything with ``append(**sample)`` and ``flush()`` (e.g.
         :class:`sim.recording.RerunRecorder`): receives every recorded sample, and a
@@ -221,16 +313,20 @@ class Simulation:
         config: SimulationConfig | None = None,
         robot: StickInsect | None = None,
         recorder=None,
+        ground: Terrain | None = None,
     ) -> None:
         self.robot = robot if robot is not None else load()
         config = config if config is not None else SimulationConfig()
-        # The foot path's W and H_B default to the insect's own; name them, so that the
-        # summary and the recording state every parameter of the run.
+        # The foot path's W and H_B default to the insect's own, and the QP's friction
+        # pyramid to the ground's mu; name them, so that the summary and the recording
+        # state every parameter of the run.
         parameters = self.robot.parameters
         self.config = config.replace(
             body_height=config.controller.body_height or parameters.body_height,
             stance_width=config.controller.stance_width or parameters.stance_width,
+            mu=config.controller.mu if config.controller.mu is not None else config.friction,
         )
+        self.ground = ground if ground is not None else terrain_from_spec(self.config.terrain)
         self.recorder = recorder
         self._stop_requested = False
         self.reset()
@@ -239,15 +335,23 @@ class Simulation:
     def reset(self) -> None:
         """RESET: the thesis's initial condition (4.4), oscillators at their start phases."""
         self.controller = WalkingController(self.robot, self.config.controller)
-        self.integrator = Integrator(self.robot, scheme=self.config.integrator, mode=self.config.dynamics)
-        self.q = self.robot.initial_configuration()
-        self.v = np.zeros(self.robot.nv)
-        self.time = 0.0
-        self.contact = self.integrator.initial_state(self.q)
+        self.integrator = make_integrator(self.robot, self.config, self.ground)
         theta0 = None
         if self.config.seed is not None:
             theta0 = np.random.default_rng(self.config.seed).uniform(0.0, 2.0, self.robot.n_feet)
         self.controller.reset(theta0)
+        if self.config.start_pose == "gait":
+            theta = self.controller.pattern_generator.theta
+            feet, _ = self.controller.foot_path.desired(theta, np.zeros(self.robot.n_feet))
+            self.q = self.robot.configuration_for_feet(feet, self.controller.foot_path.body_height)
+        else:
+            self.q = self.robot.initial_configuration()
+        # On uneven ground the body is raised by the highest ground under the feet: feet
+        # over lower ground start in the air and land.
+        self.q[2] += float(self.ground.heights(self.robot.foot_positions(self.q)).max())
+        self.v = np.zeros(self.robot.nv)
+        self.time = 0.0
+        self.contact = self.integrator.initial_state(self.q)
 
     def stop(self) -> None:
         """STOP: end the current run after the step in progress."""
@@ -279,9 +383,15 @@ class Simulation:
                 if value != self.config.controller.to_dict()[name]
             }
             self.controller.set_gains(**controller_changes)
-        if (new_config.dynamics, new_config.integrator) != (self.config.dynamics, self.config.integrator):
-            self.integrator = Integrator(self.robot, scheme=new_config.integrator, mode=new_config.dynamics)
+        if new_config.terrain != self.config.terrain:
+            self.ground = terrain_from_spec(new_config.terrain)
+        world = ("dynamics", "integrator", "contact_model", "friction", "contact_stiffness", "contact_damping", "terrain")
+        if any(getattr(new_config, name) != getattr(self.config, name) for name in world):
+            self.integrator = make_integrator(self.robot, new_config, self.ground)
+            # The same feet stay down, sticking where they are.
+            self.contact = ContactState(self.contact.in_contact.copy(), self.contact.anchors.copy())
         self.config = new_config
+
 
     def run(
         self,
@@ -314,8 +424,11 @@ class Simulation:
         legs_dropped = 0
         fallbacks = 0
         min_legs_down = self.robot.n_feet
+        slip_events = 0
+        max_joint_torque = 0.0
         second_half = n_steps // 2
         forces = np.zeros((self.robot.n_feet, 3))
+        no_push = np.zeros(3)
         start_time = self.time  # times are start + k dt, not a running sum that drifts
         start_wall = time.perf_counter()
         step = 0
@@ -327,9 +440,12 @@ class Simulation:
                 fallbacks += int(output.fallback_used)
                 if step >= second_half:  # steady state, as the other metrics
                     min_legs_down = min(min_legs_down, int(self.contact.in_contact.sum()))
+                    max_joint_torque = max(max_joint_torque, float(np.abs(output.tau).max()))
+                pushing = config.pushing(self.time)
                 if step % every == 0:
                     euler = self.robot.body_euler_angles(self.q)
-                    history.append(self.time, terms, output, self.contact.in_contact, forces, euler)
+                    push = config.push_vector if pushing else no_push
+                    history.append(self.time, terms, output, self.contact, forces, euler, push)
                     fall_reason = self._fall_reason(terms.body_position[2], euler)
                     if self.recorder is not None:
                         self._record(history)
@@ -341,8 +457,12 @@ class Simulation:
                         bar.update(every)
                 if fall_reason is not None or self._stop_requested or step == n_steps:
                     break
-                result = self.integrator.step(self.q, self.v, output.tau, self.contact, config.dt, terms=terms)
+                external = body_wrench_force(self.robot, self.q, config.push_vector) if pushing else None
+                result = self.integrator.step(
+                    self.q, self.v, output.tau, self.contact, config.dt, terms=terms, external_force=external
+                )
                 self.q, self.v, self.contact, forces = result.q, result.v, result.state, result.forces
+                slip_events += int(np.count_nonzero(result.slips))
                 terms = result.terms
                 self.time = start_time + (step + 1) * config.dt
         except SingularJacobianError as error:
@@ -371,6 +491,8 @@ class Simulation:
             legs_dropped=legs_dropped,
             fallbacks=fallbacks,
             min_legs_down=min_legs_down,
+            slip_events=slip_events,
+            max_joint_torque=max_joint_torque,
         )
         result.metrics = run_metrics(result)
         return result
@@ -413,6 +535,8 @@ def run_metrics(result: SimulationResult) -> dict[str, Any]:
         "duration_s": float(t[-1]) if t.size else 0.0,
         "path_speed": float(result.path_speed),
         "min_legs_down": int(result.min_legs_down),
+        "slip_events": int(result.slip_events),
+        "max_joint_torque": float(result.max_joint_torque),
         "legs_dropped": int(result.legs_dropped),
         "fallbacks": int(result.fallbacks),
         "steps": int(result.steps),
