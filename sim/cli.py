@@ -225,6 +225,10 @@ def build_parser() -> argparse.ArgumentParser:
     replay = commands.add_parser("replay", help="open a saved .rrd recording in the viewer")
     replay.add_argument("recording", type=Path)
     replay.set_defaults(handler=_command_replay)
+
+    from sim import server
+
+    server.add_command(commands)
     return parser
 
 
