@@ -69,7 +69,9 @@ class ControllerConfig:
         ``swing_profile``: ``"thesis"`` (4.1) lands each foot moving at the body's
         speed; ``"matched"`` adds a cubic to the swing's forward path so the foot lands
         at rest on the ground (``FootPath.touchdown_slope = -L r``), which finite
-        friction needs at high r.
+        friction needs at high r. ``touchdown_depth`` d (m, default 0): the swing ends
+        d below the stance line (``FootPath.touchdown_depth``), so a foot reaches for the
+        ground instead of hovering over it when the body rides high or pitched.
     Leg control (4.2-4.4)
         ``leg_kp`` = 1e4 1/s^2, ``leg_kd`` = 100 1/s, ``leg_gravity_compensation`` in
         ``"always"`` (default), ``"air"``, ``"swing"`` (the thesis's).
@@ -124,6 +126,7 @@ class ControllerConfig:
     support_legs: str = "stance"
     start_phases: str = "steady"
     swing_profile: str = "thesis"
+    touchdown_depth: float = 0.0
 
     def __post_init__(self) -> None:
         if self.method not in ("svd", "qp"):
@@ -136,7 +139,9 @@ class ControllerConfig:
             raise InvalidInputError(f"start_phases must be one of {START_PHASES}, got {self.start_phases!r}")
         if self.swing_profile not in SWING_PROFILES:
             raise InvalidInputError(f"swing_profile must be one of {SWING_PROFILES}, got {self.swing_profile!r}")
-        for name in ("leg_kp", "leg_kd", "stride_length", "lift_height"):
+        if not (isinstance(self.r, (int, float)) and math.isfinite(self.r) and 0.0 < self.r <= 1.0):
+            raise InvalidInputError(f"r = t_swing / t_stance must lie in (0, 1], got {self.r!r}")
+        for name in ("leg_kp", "leg_kd", "stride_length", "lift_height", "touchdown_depth"):
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0.0):
                 raise InvalidInputError(f"{name} must be a finite number >= 0, got {value!r}")
@@ -285,7 +290,7 @@ class WalkingController:
         c = self.config
         slope = -c.stride_length * c.r if c.swing_profile == "matched" else 0.0
         self.foot_path = FootPath.from_parameters(
-            parameters, c.stride_length, c.lift_height, c.stance_width, c.body_height, slope
+            parameters, c.stride_length, c.lift_height, c.stance_width, c.body_height, slope, c.touchdown_depth
         )
         self.leg_controller = LegController(c.leg_kp, c.leg_kd, self.leg_mass, self.body_mass, c.leg_gravity_compensation)
         integral = getattr(self, "body_controller", None)
@@ -338,8 +343,17 @@ class WalkingController:
         With ``swing_profile="matched"`` the swing path's end slopes follow r, so a step
         in r moves swinging feet's targets by at most 0.096 L |dr|; a ramp moves them
         continuously.
+
+        Cheap enough to call every step (a speed ramp): only the pattern generator and
+        the foot path's touchdown slope change.
         """
-        self.set_gains(r=float(r))
+        r = float(r)
+        if r == self.config.r:
+            return
+        self.pattern_generator.r = r  # validates r
+        self.config = replace(self.config, r=r)
+        if self.config.swing_profile == "matched":
+            self.foot_path = replace(self.foot_path, touchdown_slope=-self.config.stride_length * r)
 
     def set_gains(self, **changes) -> None:
         """Change any :class:`ControllerConfig` fields between or during runs.

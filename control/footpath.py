@@ -69,6 +69,13 @@ class FootPath:
         then lands the foot at rest relative to the ground (the added cubic is zero
         at both ends and mid-swing, at most 0.096 |m|), so touchdown impulses have
         no tangential part for friction to fail on.
+    touchdown_depth : float
+        ``d`` (m): the swing ends ``d`` below the stance line and the stance rises back
+        to it, vertical ``H sin(pi s) - d s`` in swing and ``-d (1 - theta)`` in stance
+        (continuous at both switches). 0 is the thesis's path. With ``d > 0`` a foot
+        reaches for the ground: it touches down before the swing ends even when the
+        body rides high or pitched, or the ground is lower, instead of hovering above
+        it while its tripod needs it.
     """
 
     stride_length: float
@@ -78,9 +85,10 @@ class FootPath:
     attachment_points: np.ndarray
     sides: np.ndarray
     touchdown_slope: float = 0.0
+    touchdown_depth: float = 0.0
 
     def __post_init__(self) -> None:
-        for name in ("stride_length", "lift_height", "stance_width", "body_height"):
+        for name in ("stride_length", "lift_height", "stance_width", "body_height", "touchdown_depth"):
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0.0):
                 raise InvalidInputError(f"{name} must be a finite length >= 0 m, got {value!r}")
@@ -96,6 +104,7 @@ class FootPath:
         stance_width: float | None = None,
         body_height: float | None = None,
         touchdown_slope: float = 0.0,
+        touchdown_depth: float = 0.0,
     ) -> "FootPath":
         """The path for the insect's attachment points; W and H_B default to the parameters'."""
         legs = range(6)
@@ -107,6 +116,7 @@ class FootPath:
             attachment_points=np.array([parameters.attachment_point(leg) for leg in legs]),
             sides=np.array([parameters.side_sign(leg) for leg in legs]),
             touchdown_slope=float(touchdown_slope),
+            touchdown_depth=float(touchdown_depth),
         )
 
     def relative(self, theta) -> tuple[np.ndarray, np.ndarray]:
@@ -139,9 +149,10 @@ class FootPath:
         m = self.touchdown_slope
         position[:, 0] = np.where(swing, -0.5 * L * cos_a + m * s * (2.0 * s - 1.0) * (s - 1.0), L * (0.5 - theta))
         position[:, 1] = self.sides * self.stance_width
-        position[:, 2] = np.where(swing, H * sin_a, 0.0) - self.body_height
+        d = self.touchdown_depth
+        position[:, 2] = np.where(swing, H * sin_a - d * s, -d * (1.0 - theta)) - self.body_height
         derivative[:, 0] = np.where(swing, 0.5 * math.pi * L * sin_a + m * (6.0 * s * s - 6.0 * s + 1.0), -L)
-        derivative[:, 2] = np.where(swing, math.pi * H * cos_a, 0.0)
+        derivative[:, 2] = np.where(swing, math.pi * H * cos_a - d, d)
         return position, derivative
 
     def desired(self, theta, theta_rate) -> tuple[np.ndarray, np.ndarray]:
@@ -178,20 +189,20 @@ class FootPath:
         half_L = 0.5 * L
         half_pi_L = 0.5 * math.pi * L
         pi_H = math.pi * H
-        m = self.touchdown_slope
+        m, d = self.touchdown_slope, self.touchdown_depth
         cos, sin, pi = math.cos, math.sin, math.pi
         position: list[float] = []
         velocity: list[float] = []
         for (ax, ay, az), th, rate in zip(attach, theta, theta_rate):
             if th < 1.0:
-                position += (ax + L * (0.5 - th), ay, az - HB)
-                velocity += (-L * rate, 0.0, 0.0)
+                position += (ax + L * (0.5 - th), ay, az - d * (1.0 - th) - HB)
+                velocity += (-L * rate, 0.0, d * rate)
             else:
                 u = th - 1.0
                 angle = pi * u
                 c, s = cos(angle), sin(angle)
-                position += (ax - half_L * c + m * u * (2.0 * u - 1.0) * (u - 1.0), ay, az + H * s - HB)
-                velocity += ((half_pi_L * s + m * (6.0 * u * u - 6.0 * u + 1.0)) * rate, 0.0, pi_H * c * rate)
+                position += (ax - half_L * c + m * u * (2.0 * u - 1.0) * (u - 1.0), ay, az + H * s - d * u - HB)
+                velocity += ((half_pi_L * s + m * (6.0 * u * u - 6.0 * u + 1.0)) * rate, 0.0, (pi_H * c - d) * rate)
         return np.array(position).reshape(6, 3), np.array(velocity).reshape(6, 3)
 
     @property

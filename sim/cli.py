@@ -226,9 +226,11 @@ def build_parser() -> argparse.ArgumentParser:
     replay.add_argument("recording", type=Path)
     replay.set_defaults(handler=_command_replay)
 
-    from sim import server
+    from sim import push_search, server, sweep
 
     server.add_command(commands)
+    push_search.add_command(commands)
+    sweep.add_command(commands)
     return parser
 
 

@@ -88,6 +88,9 @@ class SimulationConfig:
         legs lurch at the start; ``"gait"``: each foot where the foot path puts it at
         the oscillators' start phases (stance feet down, swing feet in the air), a
         start without that lurch, which finite friction would turn into skids.
+    ramp_r_to : float or None
+        A speed ramp: r goes linearly from the controller's ``r`` to this value between
+        ``ramp_start`` and ``ramp_start + ramp_duration`` (s), then stays (None: no ramp).
     push_time, push_force, push_angle, push_duration : float
         A push: a horizontal force of ``push_force`` N on the body's centre, pointing
         ``push_angle`` rad from the walking direction (pi/2: to the left), from
@@ -110,6 +113,9 @@ class SimulationConfig:
     contact_damping: float = DEFAULT_DAMPING
     terrain: str = "flat"
     start_pose: str = "thesis"
+    ramp_r_to: float | None = None
+    ramp_start: float = 0.0
+    ramp_duration: float = 10.0
     push_time: float = 1.0
     push_force: float = 0.0
     push_angle: float = math.pi / 2
@@ -126,7 +132,9 @@ class SimulationConfig:
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0.0):
                 raise InvalidInputError(f"{name} must be a finite positive number, got {value!r}")
-        for name in ("contact_damping", "push_time", "push_force"):
+        if self.ramp_r_to is not None and not (math.isfinite(self.ramp_r_to) and 0.0 < self.ramp_r_to <= 1.0):
+            raise InvalidInputError(f"ramp_r_to must lie in (0, 1], got {self.ramp_r_to!r}")
+        for name in ("contact_damping", "push_time", "push_force", "ramp_start", "ramp_duration"):
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0.0):
                 raise InvalidInputError(f"{name} must be a finite number >= 0, got {value!r}")
@@ -173,9 +181,23 @@ class SimulationConfig:
         """The push's force (N) in the inertial frame."""
         return self.push_force * np.array([math.cos(self.push_angle), math.sin(self.push_angle), 0.0])
 
+    def r_at(self, t: float) -> float:
+        """The speed ratio at time ``t`` (the ramp's, if there is one)."""
+        r = self.controller.r
+        if self.ramp_r_to is None:
+            return r
+        fraction = (t - self.ramp_start) / self.ramp_duration if self.ramp_duration > 0.0 else 1.0
+        return r + (self.ramp_r_to - r) * min(max(fraction, 0.0), 1.0)
+
     def pushing(self, t: float) -> bool:
-        """Whether the push acts at time ``t``."""
-        return self.push_force > 0.0 and self.push_time <= t < self.push_time + self.push_duration
+        """Whether the push acts during the step that starts at time ``t``: the steps
+        from ``round(push_time / dt)`` for ``round(push_duration / dt)`` steps (at least
+        one), so the impulse is exactly ``push_force`` times that many steps' time."""
+        if self.push_force <= 0.0:
+            return False
+        step = round(t / self.dt)
+        first = round(self.push_time / self.dt)
+        return first <= step < first + max(1, round(self.push_duration / self.dt))
 
 
 def make_integrator(robot, config: SimulationConfig, ground):
@@ -199,7 +221,8 @@ class SimulationResult:
     :func:`run_metrics`); the start from the thesis's initial feet, which lie up to L/2
     from their desired positions, briefly unloads feet. ``slip_events`` counts, over
     the whole run, the times a grounded foot started to slide (finite friction).
-    ``sliding`` marks sliding feet, ``push_force`` the push acting at each sample.
+    ``sliding`` marks sliding feet, ``push_force`` the push acting at each sample and
+    ``r`` the speed ratio in force (it changes along a ramp).
     """
 
     config: SimulationConfig
@@ -216,6 +239,7 @@ class SimulationResult:
     euler_zyx: np.ndarray
     sliding: np.ndarray
     push_force: np.ndarray
+    r: np.ndarray
     desired_body_height: float
     path_speed: float
     attachment_points: np.ndarray
@@ -263,10 +287,12 @@ class _History:
         self.euler_zyx = np.empty((capacity, 3))
         self.sliding = np.empty((capacity, n_feet), dtype=bool)
         self.push_force = np.empty((capacity, 3))
+        self.r = np.empty(capacity)
 
-    def append(self, t, terms, output, contact, forces, euler, push) -> None:
+    def append(self, t, terms, output, contact, forces, euler, push, r) -> None:
         k = self.count
         self.time[k] = t
+        self.r[k] = r
         self.q[k] = terms.q
         self.v[k] = terms.v
         self.phases[k] = output.phases
@@ -286,7 +312,7 @@ class _History:
         names = (
             "time", "q", "v", "phases", "in_stance", "in_contact", "contact_forces",
             "foot_positions", "foot_positions_body", "desired_foot_positions_body", "euler_zyx",
-            "sliding", "push_force",
+            "sliding", "push_force", "r",
         )
         return {name: getattr(self, name)[:n].copy() for name in names}
 
@@ -435,6 +461,8 @@ class Simulation:
         try:
             terms = self.robot.compute_terms(self.q, self.v)
             for step in range(n_steps + 1):
+                if config.ramp_r_to is not None:
+                    self.controller.set_r(config.r_at(self.time))
                 output = self.controller.step(terms, self.contact.in_contact, config.dt)
                 legs_dropped += output.legs_dropped
                 fallbacks += int(output.fallback_used)
@@ -445,7 +473,7 @@ class Simulation:
                 if step % every == 0:
                     euler = self.robot.body_euler_angles(self.q)
                     push = config.push_vector if pushing else no_push
-                    history.append(self.time, terms, output, self.contact, forces, euler, push)
+                    history.append(self.time, terms, output, self.contact, forces, euler, push, self.controller.config.r)
                     fall_reason = self._fall_reason(terms.body_position[2], euler)
                     if self.recorder is not None:
                         self._record(history)
@@ -522,6 +550,8 @@ class Simulation:
             in_stance=history.in_stance[k],
             phases=history.phases[k],
             euler_zyx=history.euler_zyx[k],
+            sliding=history.sliding[k],
+            push_force=history.push_force[k],
         )
 
 

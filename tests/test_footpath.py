@@ -118,3 +118,43 @@ def test_desired_feet_continuous_when_r_changes_at_a_stance_swing_change(r_befor
     # ... and the same holds with the path evaluated directly at the generator's phases.
     direct = path.desired(generator.theta, np.zeros(6))[0]
     assert np.abs(direct - later.desired_feet_body).max() <= bound
+
+
+MODIFIED = FootPath.from_parameters(DEFAULT_PARAMETERS, touchdown_slope=-L * 0.8, touchdown_depth=1e-3)
+
+
+@pytest.mark.parametrize("change", [1.0, 2.0])
+def test_matched_and_reaching_path_is_continuous_and_its_forms_agree(change):
+    """With a touchdown slope and depth the path stays continuous at both switches,
+    the scalar fast path equals the vectorised one, and the velocity is the chain rule."""
+    eps = 1e-9
+    before, _ = MODIFIED.relative(np.full(6, change - eps))
+    after, _ = MODIFIED.relative(np.full(6, (change + eps) % 2.0))
+    np.testing.assert_allclose(before, after, atol=1e-10)
+    rng = np.random.default_rng(3)
+    theta, rate = rng.uniform(0, 2, 6), rng.uniform(0.5, 4.0, 6)
+    position, velocity = MODIFIED.desired(theta, rate)
+    fast_position, fast_velocity = MODIFIED.desired_scalar(theta.tolist(), rate.tolist())
+    np.testing.assert_allclose(fast_position, position, atol=1e-15)
+    np.testing.assert_allclose(fast_velocity, velocity, atol=1e-15)
+    h = 1e-7
+    numeric = (MODIFIED.relative(theta + h)[0] - MODIFIED.relative(theta - h)[0]) / (2 * h)
+    np.testing.assert_allclose(MODIFIED.relative(theta)[1], numeric, atol=1e-7)
+
+
+def test_matched_swing_lands_at_rest_on_the_ground_and_reaches_below_it():
+    """Ground-speed matching: at the end of the swing the foot moves backwards relative to
+    the body exactly as in stance (at rest over the ground), and with a touchdown depth d
+    the swing ends d below the stance line."""
+    r = 0.8
+    t_swing = 0.25
+    end_of_swing = np.full(6, 2.0 - 1e-12)
+    swing_rates = np.full(6, 1.0 / t_swing)
+    stance_rates = np.full(6, r / t_swing)
+    _, swing_velocity = MODIFIED.desired(end_of_swing, swing_rates)
+    _, stance_velocity = MODIFIED.desired(np.full(6, 0.3), stance_rates)
+    np.testing.assert_allclose(swing_velocity[:, 0], stance_velocity[:, 0], rtol=1e-9)
+    position, _ = MODIFIED.relative(end_of_swing)
+    np.testing.assert_allclose(position[:, 2], -HB - 1e-3, atol=1e-12)
+    _, thesis_velocity = PATH.desired(end_of_swing, swing_rates)
+    np.testing.assert_allclose(thesis_velocity[:, 0], 0.0, atol=1e-9)  # the thesis's lands at body speed

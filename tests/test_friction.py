@@ -9,6 +9,7 @@ import pytest
 
 from insect.errors import InvalidInputError
 from insect.stick_insect import configuration_from_pose
+from sim.compliant import CompliantContact, CompliantIntegrator
 from sim.dynamics import contact_dynamics, impact
 from sim.ground import Slope
 from sim.integrators import Integrator, holding_torque
@@ -108,10 +109,9 @@ def standing_on_slope(robot, angle):
     return q, ground
 
 
-def stand(robot, q, ground, mu, duration):
-    """Hold the standing posture on ``ground`` with friction ``mu``; return the body's
-    displacement along the slope, the slip events and the final contact state."""
-    integrator = Integrator(robot, ground=ground, friction=mu)
+def stand(robot, q, integrator, duration):
+    """Hold the standing posture with ``integrator``; return the body's displacement,
+    the slip events and the final contact state."""
     state = integrator.initial_state(q)
     v = np.zeros(robot.nv)
     terms = robot.compute_terms(q, v)
@@ -127,17 +127,23 @@ def stand(robot, q, ground, mu, duration):
     return q[:3] - start, slips, state
 
 
+@pytest.mark.parametrize("model", ["rigid", "compliant"])
 @pytest.mark.parametrize("angle, mu, slides", [(math.atan(0.4), 0.2, True), (math.atan(0.1), 0.6, False)])
-def test_insect_on_a_slope_slides_only_beyond_the_friction_angle(stick, angle, mu, slides):
+def test_insect_on_a_slope_slides_only_beyond_the_friction_angle(stick, model, angle, mu, slides):
     """The block-on-an-incline law for the whole insect: with tan(angle) > mu no force
-    distribution can hold it and it slides downhill; well inside the cone it stands."""
+    distribution can hold it and it slides downhill; well inside the cone it stands
+    (the compliant feet creep by their spring's give only)."""
     robot, _ = stick
     q, ground = standing_on_slope(robot, angle)
-    displacement, slips, state = stand(robot, q, ground, mu, duration=0.05)
+    if model == "rigid":
+        integrator = Integrator(robot, ground=ground, friction=mu)
+    else:
+        integrator = CompliantIntegrator(robot, CompliantContact(stiffness=2000.0, damping=1.0, friction=mu), ground)
+    displacement, slips, _ = stand(robot, q, integrator, duration=0.05)
     downhill = -displacement[0]
     if slides:
-        assert slips > 0 and state.sliding.any() or downhill > 1e-5
-        assert downhill > 1e-5
+        assert slips > 0
+        assert downhill > 1e-4  # 0.1 mm in 50 ms: sliding, not creeping
     else:
         assert slips == 0
-        assert abs(downhill) < 1e-6
+        assert abs(downhill) < (1e-6 if model == "rigid" else 2e-5)

@@ -173,3 +173,49 @@ def test_touchdown_bound_never_skips_a_root():
             skipped += 1
             assert _first_root(c0, c1, c2, h) == np.inf
     assert skipped > 1000
+
+
+def test_body_wrench_force_is_the_transposed_frame_jacobian(stick, rng):
+    """A force and torque on the body origin, in the world frame, map to v-space as
+    J_origin^T [F; T] with Pinocchio's LOCAL_WORLD_ALIGNED Jacobian of the root joint."""
+    robot, _ = stick
+    from sim.integrators import body_wrench_force
+
+    q = pin.randomConfiguration(robot.model, -np.ones(robot.nq), np.ones(robot.nq))
+    force, torque = rng.normal(size=3), rng.normal(size=3)
+    pin.computeJointJacobians(robot.model, robot.data, q)
+    J = pin.getJointJacobian(robot.model, robot.data, 1, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+    expected = J.T @ np.concatenate([force, torque])
+    np.testing.assert_allclose(body_wrench_force(robot, q, force, torque), expected, atol=1e-12)
+
+
+def test_push_in_flight_changes_momentum_by_its_impulse(stick):
+    """Newton's second law for the whole insect: far above the ground, the total linear
+    momentum changes by (F + m g) T under a constant push F, to first order in dt (the
+    error halves with dt) and to 0.1 % at the walk's dt."""
+    robot, q0 = stick
+    from sim.integrators import body_wrench_force
+
+    integrator = Integrator(robot, ground=FlatGround(-1e3))
+    force = np.array([3e-3, -2e-3, 1e-3])
+    duration = 0.02
+    gravity = robot.total_mass * np.array([0.0, 0.0, -robot.gravity_magnitude])
+    expected = (force + gravity) * duration
+
+    def momentum(q, v):
+        pin.ccrba(robot.model, robot.data, q, v)
+        return robot.data.hg.linear.copy()
+
+    def momentum_error(dt):
+        q, v = q0.copy(), np.zeros(robot.nv)
+        state = ContactState.airborne(robot.n_feet)
+        start = momentum(q, v)
+        for _ in range(int(round(duration / dt))):
+            external = body_wrench_force(robot, q, force)
+            result = integrator.step(q, v, np.zeros(robot.nv), state, dt, external_force=external)
+            q, v = result.q, result.v
+        return np.linalg.norm(momentum(q, v) - start - expected)
+
+    errors = [momentum_error(dt) for dt in (DT, DT / 2)]
+    assert errors[0] < 1e-3 * np.linalg.norm(expected)
+    assert 1.7 < errors[0] / errors[1] < 2.3, errors

@@ -173,3 +173,34 @@ def test_a_finished_run_records_in_one_go(short_run, tmp_path):
     rerun = shutil.which("rerun") or str(Path(sys.executable).parent / "rerun")
     verified = subprocess.run([rerun, "rrd", "verify", str(path)], capture_output=True, text=True)
     assert verified.returncode == 0, verified.stderr
+
+
+def test_a_push_acts_in_its_window_and_moves_the_body_its_way():
+    """The push appears in the history exactly while it acts and shoves the body
+    sideways (to the left for push_angle = pi/2), compared with the same walk unpushed."""
+    config = SimulationConfig(duration=0.4).replace(push_force=0.02, push_time=0.1, push_duration=0.05)
+    pushed = Simulation(config).run()
+    calm = Simulation(config.replace(push_force=0.0)).run()
+    acting = np.linalg.norm(pushed.push_force, axis=1) > 0
+    window = (pushed.time >= 0.1 - 1e-12) & (pushed.time < 0.15 - 1e-12)
+    np.testing.assert_array_equal(acting, window)
+    np.testing.assert_allclose(pushed.push_force[acting], [[0.0, 0.02, 0.0]] * acting.sum(), atol=1e-15)
+    np.testing.assert_array_equal(pushed.q[~(pushed.time > 0.1)], calm.q[~(calm.time > 0.1)])
+    assert pushed.q[-1, 1] - calm.q[-1, 1] > 1e-5
+
+
+def test_speed_ramp_moves_the_desired_feet_continuously():
+    """r ramps from 0.1 to 1.0 during the walk without a fall, and the desired feet never
+    move faster than in a steady walk at the ramp's top speed (no jump)."""
+    ramp = Simulation(SimulationConfig(duration=3.0).replace(
+        r=0.1, ramp_r_to=1.0, ramp_start=0.5, ramp_duration=2.0, swing_profile="matched")).run()
+    steady = Simulation(SimulationConfig(duration=1.0).replace(r=1.0, swing_profile="matched")).run()
+    assert not ramp.fell
+    np.testing.assert_allclose(ramp.r[[0, -1]], [0.1, 1.0])
+    assert np.all(np.diff(ramp.r) >= 0)
+
+    def fastest(result):
+        step = np.diff(result.desired_foot_positions_body, axis=0)
+        return np.linalg.norm(step, axis=2).max() / np.diff(result.time).min()
+
+    assert fastest(ramp) <= 1.05 * fastest(steady)
