@@ -67,6 +67,9 @@ _UNIT_Z.flags.writeable = False
 
 
 # ---------------------------------------------------------------------- results
+#: OSQP statuses whose answer the distribution uses (see QPForceDistributor).
+USABLE_STATUSES = ("solved", "solved inaccurate")
+
 @dataclass
 class Distribution:
     """A force distribution with its diagnostics.
@@ -459,8 +462,13 @@ class QPForceDistributor:
     Raises
     ------
     SolverError
-        From :meth:`distribute`, when OSQP does not report "solved" (infeasible, maximum
-        iterations, non-finite numbers, or "solved inaccurate").
+        From :meth:`distribute`, when OSQP reports neither "solved" nor "solved
+        inaccurate" (infeasible, maximum iterations, non-finite numbers).
+
+    "solved inaccurate" (OSQP met its tolerances only loosely, typically on the
+    ill-conditioned problems of two feet on a friction pyramid) is used, and counted in
+    ``inaccurate_solves``: the forces are in units of the weight, so even loose
+    tolerances leave them within about 1e-6 of it, while failing would end the walk.
     """
 
     def __init__(self, n_feet: int = 6, settings: QPSettings | None = None) -> None:
@@ -480,6 +488,7 @@ class QPForceDistributor:
         self._clipped_from: tuple[np.ndarray, np.ndarray] | None = None  # bounds that _clipped is of
         self._clipped: tuple[np.ndarray, np.ndarray] | None = None  # them, clipped to +-OSQP_INFTY
         self.solves = 0
+        self.inaccurate_solves = 0
 
     # ------------------------------------------------------------------ problem data
     def _scaled_problem(self, feet, in_contact, wrench):
@@ -633,7 +642,7 @@ class QPForceDistributor:
             x, y = solution.x, solution.y
         status = str(info.status)
         iterations = int(info.iter)
-        if status != "solved" or x is None or not np.isfinite(x).all():
+        if status not in USABLE_STATUSES or x is None or not np.isfinite(x).all():
             self._previous_dual = None
             return np.full(3 * self.n_feet, np.nan), status, iterations
         self._previous_dual = np.array(y, dtype=float)
@@ -719,7 +728,9 @@ class QPForceDistributor:
         else:
             x, status, iterations = self._solve_qpsolvers(P, q, frame, in_contact, force_scale)
         self.solves += 1
-        if status != "solved":
+        if status == "solved inaccurate":
+            self.inaccurate_solves += 1
+        if status not in USABLE_STATUSES:
             self._previous[:] = 0.0
             raise SolverError(
                 f"force-distribution QP not solved (OSQP status {status!r} after {iterations} iterations); "
