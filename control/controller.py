@@ -24,7 +24,7 @@ from dataclasses import asdict, dataclass, field, fields, replace
 import numpy as np
 
 from control.body import BodyController, BodyGains
-from control.cpg import PatternGenerator, steady_state_phases
+from control.cpg import PatternGenerator, check_r, steady_state_phases
 from control.footpath import DEFAULT_LIFT_HEIGHT, DEFAULT_STRIDE_LENGTH, FootPath
 from control.forces import (
     DEFAULT_LENGTH_SCALE,
@@ -139,8 +139,7 @@ class ControllerConfig:
             raise InvalidInputError(f"start_phases must be one of {START_PHASES}, got {self.start_phases!r}")
         if self.swing_profile not in SWING_PROFILES:
             raise InvalidInputError(f"swing_profile must be one of {SWING_PROFILES}, got {self.swing_profile!r}")
-        if not (isinstance(self.r, (int, float)) and math.isfinite(self.r) and 0.0 < self.r <= 1.0):
-            raise InvalidInputError(f"r = t_swing / t_stance must lie in (0, 1], got {self.r!r}")
+        check_r(self.r)
         for name in ("leg_kp", "leg_kd", "stride_length", "lift_height", "touchdown_depth"):
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0.0):

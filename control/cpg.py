@@ -104,7 +104,13 @@ def _finite_float(value: object, name: str) -> float:
     return x
 
 
-def _check_r(r: object) -> float:
+def check_r(r: object) -> float:
+    """``r`` as a float, after checking it lies in (0, 1].
+
+    Raises
+    ------
+    InvalidInputError, NonFiniteError
+    """
     x = _finite_float(r, "r")
     if not 0.0 < x <= 1.0:
         raise InvalidInputError(f"r = t_swing/t_stance must lie in (0, 1], got {x}")
@@ -324,7 +330,7 @@ def lemma_factors(gains: Gains) -> tuple[np.ndarray, np.ndarray]:
 # ---------------------------------------------------------------------------------------
 def ipsilateral_difference(r: float) -> float:
     """Desired ipsilateral difference (2.10), ``r + (1 - r)/8``: swing r plus a margin."""
-    rv = _check_r(r)
+    rv = check_r(r)
     return rv + (1.0 - rv) / 8.0
 
 
@@ -346,7 +352,7 @@ def desired_phase_differences(r: float, current=None) -> np.ndarray:
     signs equal, ``L phi_d = 0`` exactly; mixed signs give ``L phi_d = +-P`` per loop,
     which is 0 modulo P (consistent on the circle, not in the lifted phases).
     """
-    rv = _check_r(r)
+    rv = check_r(r)
     ipsi = rv + (1.0 - rv) / 8.0
     half = 0.5 * (1.0 + rv)
     out = np.array([ipsi, ipsi, ipsi, ipsi, half, half, half])
@@ -366,7 +372,7 @@ def transformed_phase(theta, r: float):
     ``theta~ = theta`` in stance, ``1 + r (theta - 1)`` in swing: the inverse of (2.13) as
     printed. ``theta`` is first wrapped into [0, 2).
     """
-    rv = _check_r(r)
+    rv = check_r(r)
     th = np.mod(np.asarray(theta, dtype=float), 2.0)
     out = np.where(th < 1.0, th, 1.0 + rv * (th - 1.0))
     return float(out) if out.ndim == 0 else out
@@ -374,7 +380,7 @@ def transformed_phase(theta, r: float):
 
 def period2_phase(theta_tilde, r: float):
     """Transformed phase theta~ (period 1+r) -> period-2 phase theta; (2.13) as printed."""
-    rv = _check_r(r)
+    rv = check_r(r)
     tt = np.mod(np.asarray(theta_tilde, dtype=float), 1.0 + rv)
     out = np.where(tt < 1.0, tt, 1.0 + (tt - 1.0) / rv)
     out = np.minimum(out, np.nextafter(2.0, 0.0))  # rounding must not reach 2
@@ -429,7 +435,7 @@ def oscillator_rates(
     numpy.ndarray, shape (6,)
         ``d theta~_i / dt``.
     """
-    rv = _check_r(r)
+    rv = check_r(r)
     omega = rv / _check_positive(t_swing, "t_swing")
     period = 1.0 + rv
     sigma = period / 4.0 if sigma_max is None else _check_positive(sigma_max, "sigma_max")
@@ -450,7 +456,7 @@ def lyapunov_function(phi, r: float, gains: Gains, sigma_max: float | None = Non
     ``psi = phi_d - phi`` wrapped to [-P/2, P/2). Along trajectories
     ``dV/dt = -(Lambda H)^T A (Lambda H) <= 0`` when the loop conditions hold.
     """
-    rv = _check_r(r)
+    rv = check_r(r)
     period = 1.0 + rv
     sigma = period / 4.0 if sigma_max is None else _check_positive(sigma_max, "sigma_max")
     psi = wrap_difference(desired_phase_differences(rv) - np.asarray(phi, dtype=float), period, -0.5 * period)
@@ -553,7 +559,7 @@ class PatternGenerator:
         sigma_max: float | None = None,
         theta0=None,
     ) -> None:
-        self._r = _check_r(r)
+        self._r = check_r(r)
         self._t_swing = _check_positive(t_swing, "t_swing")
         self._sigma_fixed = None if sigma_max is None else _check_positive(sigma_max, "sigma_max")
         self._gains_spec: dict[tuple[int, int], float] | float | None = self._parse_gains(gains)
@@ -597,7 +603,7 @@ class PatternGenerator:
 
     @r.setter
     def r(self, value: float) -> None:
-        new_r = _check_r(value)
+        new_r = check_r(value)
         theta = self.theta
         self._r = new_r
         self._rebuild()

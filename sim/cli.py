@@ -106,6 +106,7 @@ def _command_run(arguments: argparse.Namespace) -> int:
             spawn=arguments.spawn,
             connect_url=arguments.connect,
             serve_web=arguments.serve_web,
+            terrain=simulation.ground,
         )
         simulation.recorder = recorder
         if recorder.web_url:

@@ -20,12 +20,18 @@ mm and degrees):
 ``/world/contact_forces``                  ground-on-foot forces, Arrows3D at the feet
 ``/world/support_polygon``                 convex hull of the grounded feet, closed strip
 ``/world/com_projection``                  centre of mass projected on the ground
+``/world/feet/sliding``                    sliding feet, Points3D (none: an empty row)
+``/world/feet/slip_velocity``              sliding feet's velocity, Arrows3D at the feet
+``/world/push``                            push on the body, Arrows3D at the body origin
+``/world/ground``                          the terrain, Mesh3D (static; with ``terrain=``)
 ``/plots/body/height``                     body height, actual and desired (mm)
 ``/plots/body/euler``                      yaw, pitch, roll (deg), Figs 4.18-4.20
 ``/plots/feet/forward/<leg>``              forward foot position rel. attachment (mm), 4.8-4.10
 ``/plots/joints/<leg>``                    the leg's three joint angles (deg), Legs panel
 ``/plots/gait/<leg>``                      in contact, in stance (0/1)
 ``/plots/cpg/phase``                       the six period-2 CPG phases
+``/plots/slipping_feet``                   number of sliding feet
+``/plots/push_force``                      push magnitude (mN)
 ``/phase_planes/<kind>/<A>_<B>/trace``     LineStrips2D (actual, desired), Figs 4.12-4.17
 ``/phase_planes/<kind>/<A>_<B>/now``       Points2D (actual, desired)
 ``/config``                                the run configuration, TextDocument (static)
@@ -59,6 +65,16 @@ IPSILATERAL_PAIRS: tuple[tuple[str, str], ...] = (("L1", "L2"), ("L2", "L3"))
 CONTRALATERAL_PAIRS: tuple[tuple[str, str], ...] = (("L1", "R1"), ("L2", "R2"), ("L3", "R3"))
 #: Arrow length (m) of a force of one body weight, by default: 10 mm.
 ARROW_LENGTH_PER_BODY_WEIGHT = 0.010
+#: Push arrow length per newton (m/N), by default: 10 mm per 10 mN.
+PUSH_ARROW_LENGTH_PER_NEWTON = 1.0
+#: Slip arrow length per foot speed (m per m/s = s), by default: the distance slid in 20 ms
+#: (10 mm at 0.5 m/s).
+SLIP_ARROW_SECONDS = 0.02
+#: Default rectangle (m) and grid spacing (m) of the ground mesh: a 10 s walk at r = 1
+#: covers about 0.25 m forward from x = 0.
+GROUND_X_RANGE = (-0.05, 0.40)
+GROUND_Y_RANGE = (-0.06, 0.06)
+GROUND_RESOLUTION = 0.002
 #: Leg colours (RGB), in leg order L1, L2, L3, R1, R2, R3; more legs cycle.
 LEG_COLOURS = (
     (230, 80, 60),
@@ -70,6 +86,11 @@ LEG_COLOURS = (
 )
 ACTUAL_COLOUR = (30, 120, 220)
 DESIRED_COLOUR = (150, 150, 150)
+SLIP_COLOUR = (255, 0, 200)
+PUSH_COLOUR = (255, 120, 0)
+#: Ground mesh colours at its lowest and highest vertex (linear in between).
+GROUND_LOW_COLOUR = (120, 140, 110)
+GROUND_HIGH_COLOUR = (210, 185, 140)
 
 _ROOT_FRAME = "tf#/"  # the implicit frame of entity "/", the 3D view's origin
 
@@ -126,6 +147,11 @@ class Sample:
         feet and ``in_contact``).
     com_projection : ndarray (3,)
         Centre of mass on the ground, z = 0 (*derived* from ``q``).
+    sliding : ndarray (N,) of bool
+        Foot sliding on the ground (finite friction); default: none.
+    push_force : ndarray (3,)
+        External push on the body (N), inertial frame, acting at the body frame's
+        origin; default: zero (no push).
     """
 
     time: float
@@ -144,9 +170,12 @@ class Sample:
     desired_horizontal_foot_positions_body: np.ndarray | None = None
     support_polygon: np.ndarray | None = None
     com_projection: np.ndarray | None = None
+    sliding: np.ndarray | None = None
+    push_force: np.ndarray | None = None
 
 
 SAMPLE_FIELDS: tuple[str, ...] = tuple(f.name for f in fields(Sample))
+_BOOL_FIELDS = ("in_contact", "in_stance", "sliding")
 _ALIASES = {"times": "time", "t": "time"}
 
 
@@ -353,8 +382,18 @@ class RerunRecorder:
         Vertices per second along a trace, and trace rows per second.
     force_scale : float, optional
         Arrow length per newton (m/N); default: 10 mm per body weight.
+    push_scale : float
+        Push arrow length per newton (m/N); default 1 m/N: 10 mm per 10 mN.
+    slip_scale : float
+        Slip arrow length per foot speed (s): the arrow is the distance the foot would
+        slide in this time; default 20 ms (10 mm at 0.5 m/s).
     send_blueprint : bool
         Send the default layout (:func:`default_blueprint`).
+    terrain : sim.ground.Terrain, optional
+        The ground (e.g. ``Simulation.ground``): drawn once, statically, as the mesh
+        ``/world/ground`` over ``ground_x_range`` x ``ground_y_range`` (m) with grid lines at
+        most ``ground_resolution`` (m) apart (:meth:`sim.ground.Terrain.mesh`). None: no
+        ground mesh (the 3D view's line grid at z = 0 only).
 
     At least one output must be chosen, else :class:`InvalidInputError`.
     """
@@ -377,7 +416,13 @@ class RerunRecorder:
         trace_rate: float = 50.0,
         trace_update_rate: float = 25.0,
         force_scale: float | None = None,
+        push_scale: float = PUSH_ARROW_LENGTH_PER_NEWTON,
+        slip_scale: float = SLIP_ARROW_SECONDS,
         send_blueprint: bool = True,
+        terrain=None,
+        ground_x_range: tuple[float, float] = GROUND_X_RANGE,
+        ground_y_range: tuple[float, float] = GROUND_Y_RANGE,
+        ground_resolution: float = GROUND_RESOLUTION,
     ) -> None:
         import rerun as rr
 
@@ -390,6 +435,8 @@ class RerunRecorder:
             ("phase_plane_window", phase_plane_window),
             ("trace_rate", trace_rate),
             ("trace_update_rate", trace_update_rate),
+            ("push_scale", push_scale),
+            ("slip_scale", slip_scale),
         ):
             if not value > 0.0:
                 raise InvalidInputError(f"{name} must be positive, got {value!r}")
@@ -402,6 +449,13 @@ class RerunRecorder:
         self.trace_update_rate = float(trace_update_rate)
         weight = robot.total_mass * robot.gravity_magnitude
         self.force_scale = float(force_scale) if force_scale is not None else ARROW_LENGTH_PER_BODY_WEIGHT / weight
+        self.push_scale = float(push_scale)
+        self.slip_scale = float(slip_scale)
+        self.terrain = terrain
+        # The ground mesh is computed before any output is opened: a bad range fails here.
+        self.ground_mesh = (
+            _ground_mesh(terrain, ground_x_range, ground_y_range, ground_resolution) if terrain is not None else None
+        )
         self.save_path = Path(save_path) if save_path is not None else None
         self.web_url: str | None = None
         self._model_setup()
@@ -433,6 +487,7 @@ class RerunRecorder:
         self._buffer: list[Sample] = []
         self._trace_state = _TrailState()
         self._phase_state = _TrailState()
+        self._last_feet: tuple[float, np.ndarray] | None = None  # (time, feet) of the last sample sent
         self._closed = False
         self.samples_sent = 0
 
@@ -494,6 +549,17 @@ class RerunRecorder:
         rec.log("world/contact_forces", rr.Arrows3D.from_fields(colors=colours, radii=0.0002), static=True)
         rec.log("world/support_polygon", rr.LineStrips3D.from_fields(colors=[(40, 180, 80)], radii=0.0002), static=True)
         rec.log("world/com_projection", rr.Points3D.from_fields(colors=[(240, 40, 40)], radii=0.0008), static=True)
+        rec.log("world/feet/sliding", rr.Points3D.from_fields(colors=[SLIP_COLOUR], radii=0.0010), static=True)
+        rec.log("world/feet/slip_velocity", rr.Arrows3D.from_fields(colors=[SLIP_COLOUR], radii=0.00015), static=True)
+        push_label = f"push ({self.push_scale * 10.0:g} mm per 10 mN)"  # 10 mN * push_scale m/N, in mm
+        rec.log("world/push", rr.Arrows3D.from_fields(colors=[PUSH_COLOUR], radii=0.0004, labels=[push_label]), static=True)
+        if self.ground_mesh is not None:
+            vertices, triangles, normals, colours = self.ground_mesh
+            rec.log(
+                "world/ground",
+                rr.Mesh3D(vertex_positions=vertices, triangle_indices=triangles, vertex_normals=normals, vertex_colors=colours),
+                static=True,
+            )
 
         series = rr.SeriesLines
         rec.log("plots/body/height", series(names=["height (mm)", "desired (mm)"], colors=[ACTUAL_COLOUR, DESIRED_COLOUR]), static=True)
@@ -520,6 +586,8 @@ class RerunRecorder:
                 static=True,
             )
         rec.log("plots/cpg/phase", series(names=list(legs), colors=colours), static=True)
+        rec.log("plots/slipping_feet", series(names=["sliding feet"], colors=[SLIP_COLOUR]), static=True)
+        rec.log("plots/push_force", series(names=["push (mN)"], colors=[PUSH_COLOUR]), static=True)
         for path, _, _ in self._phase_pairs():
             rec.log(f"{path}/trace", rr.LineStrips2D.from_fields(colors=[ACTUAL_COLOUR, DESIRED_COLOUR], radii=0.05), static=True)
             rec.log(
@@ -657,11 +725,16 @@ class RerunRecorder:
         if com is None:
             com = np.array([pin.centerOfMass(robot.model, self._com_data, qi, False) for qi in q])
             com[:, 2] = 0.0
+        sliding = _shaped(a.get("sliding"), (T, n), "sliding", bool)
+        sliding = np.zeros((T, n), bool) if sliding is None else sliding
+        push = _shaped(a.get("push_force"), (T, 3), "push_force")
+        push = np.zeros((T, 3)) if push is None else push
         return {
             "time": t, "q": q, "feet": feet, "desired": desired, "forces": forces,
             "in_contact": in_contact, "in_stance": in_stance, "phases": phases, "height": height,
             "euler": euler, "desired_height": desired_height, "horizontal": horizontal,
             "desired_horizontal": desired_horizontal, "polygons": polygons, "com": com,
+            "sliding": sliding, "push": push,
         }
 
     def _send(self, arrays: dict[str, Any]) -> None:
@@ -707,6 +780,28 @@ class RerunRecorder:
         )
         send("world/com_projection", _columns(rr.Points3D, np.ones(T, int), positions=d["com"]))
 
+        # Slip markers: the sliding feet (an empty row when none slides), with their
+        # velocity by backward differences (zero at a run's first sample).
+        sliding, feet = d["sliding"], d["feet"]
+        previous_time, previous_feet = self._last_feet if self._last_feet is not None else (t[0], feet[0])
+        steps = np.diff(t, prepend=previous_time)
+        moved = feet - np.concatenate([previous_feet[None], feet[:-1]])
+        velocity = np.divide(moved, steps[:, None, None], out=np.zeros_like(moved), where=steps[:, None, None] > 0.0)
+        self._last_feet = (t[-1], feet[-1].copy())
+        per_row = sliding.sum(axis=1)
+        send("world/feet/sliding", _columns(rr.Points3D, per_row, positions=feet[sliding]))
+        send(
+            "world/feet/slip_velocity",
+            _columns(rr.Arrows3D, per_row, origins=feet[sliding], vectors=velocity[sliding] * self.slip_scale),
+        )
+        # The push: an arrow from the body origin while it acts.
+        push = d["push"]
+        pushing = np.any(push != 0.0, axis=1)
+        send(
+            "world/push",
+            _columns(rr.Arrows3D, pushing.astype(int), origins=q[pushing, :3], vectors=push[pushing] * self.push_scale),
+        )
+
         # Foot traces (3D) and phase-plane trails (2D): rows at trace_update_rate.
         both = np.concatenate([d["feet"], d["desired"]], axis=1)  # (T, 2n, 3)
         rows, trails = _trail(t, both, self._trace_state, self.trace_rate, self.trace_update_rate, self.trace_window)
@@ -738,6 +833,8 @@ class RerunRecorder:
             scalars(f"plots/joints/{leg}", joint_angles[:, k])
             scalars(f"plots/gait/{leg}", np.stack([d["in_contact"][:, k], d["in_stance"][:, k]], axis=1).astype(float))
         scalars("plots/cpg/phase", d["phases"])
+        scalars("plots/slipping_feet", per_row)
+        scalars("plots/push_force", np.linalg.norm(push, axis=1) * 1e3)
         self.samples_sent += T
 
 
@@ -745,6 +842,29 @@ def _urdf_robot_name(path) -> str:
     import rerun as rr
 
     return rr.urdf.UrdfTree.from_file_path(Path(path)).name
+
+
+def _ground_mesh(terrain, x_range, y_range, resolution):
+    """The terrain's display mesh: vertices (V, 3), triangles (T, 3), vertex normals, and
+    vertex colours (V, 3) from low to high ground.
+
+    A height field that raises outside its grid is meshed over the part of the
+    rectangle it covers.
+    """
+    from sim.ground import HeightField
+
+    if isinstance(terrain, HeightField) and terrain.outside == "raise":
+        far = terrain.origin + (np.array(terrain.grid.shape[::-1]) - 1) * terrain.spacing
+        x_range = (max(x_range[0], terrain.origin[0]), min(x_range[1], far[0]))
+        y_range = (max(y_range[0], terrain.origin[1]), min(y_range[1], far[1]))
+    vertices, triangles = terrain.mesh(x_range, y_range, resolution)
+    normals = terrain.normals(vertices)
+    z = vertices[:, 2]
+    span = float(z.max() - z.min())
+    fraction = (z - z.min()) / span if span > 0.0 else np.zeros_like(z)
+    low, high = np.array(GROUND_LOW_COLOUR, float), np.array(GROUND_HIGH_COLOUR, float)
+    colours = np.round(low + fraction[:, None] * (high - low)).astype(np.uint8)
+    return vertices, triangles.astype(np.uint32), normals, colours
 
 
 def _shaped(value, shape, name, dtype=float):
@@ -772,7 +892,7 @@ def _stack_samples(samples: Sequence[Sample], n_feet: int) -> dict[str, Any]:
         if not all(present):
             raise InvalidInputError(f"{name} must be given in every sample or in none")
         try:
-            arrays[name] = np.array(values, dtype=bool if name in ("in_contact", "in_stance") else float)
+            arrays[name] = np.array(values, dtype=bool if name in _BOOL_FIELDS else float)
         except ValueError as error:
             raise InvalidInputError(f"{name} has inconsistent shapes across samples: {error}") from None
     return arrays
@@ -822,18 +942,20 @@ def result_arrays(result) -> dict[str, Any]:
     return arrays
 
 
-def record_run(result, robot, config=None, **recorder_options) -> RerunRecorder:
+def record_run(result, robot, config=None, *, terrain=None, **recorder_options) -> RerunRecorder:
     """Write a finished run (arrays with a leading time axis) to Rerun in one go.
 
     ``result`` has the :class:`Sample` fields as attributes or keys (``time``, ``q``,
-    ``foot_positions``, ...; a ``SimulationResult`` works). ``config`` defaults to the
-    result's ``config``. The options are those of :class:`RerunRecorder` (e.g.
-    ``save_path=``). Returns the closed recorder.
+    ``foot_positions``, ..., ``sliding``, ``push_force``; a ``SimulationResult`` works;
+    fields it lacks take their defaults). ``config`` defaults to the result's ``config``.
+    ``terrain`` (e.g. ``Simulation.ground``) is drawn as ``/world/ground``. The other
+    options are those of :class:`RerunRecorder` (e.g. ``save_path=``). Returns the closed
+    recorder.
     """
     if config is None:
         config = getattr(result, "config", None) if not isinstance(result, Mapping) else result.get("config")
     arrays = result_arrays(result)
-    recorder = RerunRecorder(robot, config, **recorder_options)
+    recorder = RerunRecorder(robot, config, terrain=terrain, **recorder_options)
     try:
         recorder._send(arrays)
     finally:
@@ -845,7 +967,8 @@ def record_run(result, robot, config=None, **recorder_options) -> RerunRecorder:
 def default_blueprint(
     leg_names: Sequence[str] = ("L1", "L2", "L3", "R1", "R2", "R3"), robot_name: str = "stick_insect"
 ):
-    """The default layout: 3D view and phase planes left, tabs of time series right."""
+    """The default layout: 3D view and phase planes left, tabs of time series right
+    (body, feet, legs, gait, slip and push, configuration)."""
     import rerun.blueprint as rrb
 
     legs = list(leg_names)
@@ -891,11 +1014,16 @@ def default_blueprint(
         rrb.TimeSeriesView(name="CPG phases", origin="/plots/cpg/phase"),
         name="Gait",
     )
+    disturbances = rrb.Vertical(
+        rrb.TimeSeriesView(name="Sliding feet", origin="/plots/slipping_feet"),
+        rrb.TimeSeriesView(name="Push (mN)", origin="/plots/push_force"),
+        name="Slip / push",
+    )
     config = rrb.TextDocumentView(name="Configuration", origin="/config")
     return rrb.Blueprint(
         rrb.Horizontal(
             rrb.Vertical(view3d, planes, row_shares=[3, 2]),
-            rrb.Tabs(body, feet, joints, gait, config),
+            rrb.Tabs(body, feet, joints, gait, disturbances, config),
             column_shares=[3, 2],
         ),
         collapse_panels=False,
@@ -938,7 +1066,9 @@ def replay(path, wait: bool = True) -> int | subprocess.Popen:
 # --------------------------------------------------------------------------- benchmark
 def synthetic_run(robot, duration: float = 2.0, rate: float = 200.0, seed: int = 0) -> dict[str, Any]:
     """A fake run for tests and benchmarks: joints on sinusoids, feet by kinematics,
-    forces and phases made up. Arrays with a leading time axis (Sample field names)."""
+    forces and phases made up, grounded feet sliding in the last tenth of their stance,
+    a sideways push of 10 mN over the second tenth of the run. Arrays with a leading
+    time axis (Sample field names)."""
     rng = np.random.default_rng(seed)
     T = int(round(duration * rate))
     t = np.arange(T) / rate
@@ -959,6 +1089,9 @@ def synthetic_run(robot, duration: float = 2.0, rate: float = 200.0, seed: int =
     forces[:, :, 2] = np.where(in_contact, weight / np.maximum(in_contact.sum(axis=1, keepdims=True), 1), 0.0)
     R = quaternion_matrices(q[:, 3:7])
     desired_body = np.einsum("tji,tkj->tki", R, feet - q[:, None, :3]) + 0.0002
+    sliding = in_contact & (phases >= 1.35)
+    push = np.zeros((T, 3))
+    push[(t >= 0.1 * duration) & (t < 0.2 * duration), 1] = 0.01
     return {
         "time": t,
         "q": q,
@@ -969,6 +1102,8 @@ def synthetic_run(robot, duration: float = 2.0, rate: float = 200.0, seed: int =
         "in_stance": in_stance,
         "phases": phases,
         "desired_body_height": np.full(T, q0[2]),
+        "sliding": sliding,
+        "push_force": push,
     }
 
 

@@ -561,7 +561,8 @@ def serve(
         from sim.recording import RerunRecorder
 
         simulation.recorder = RerunRecorder(
-            simulation.robot, simulation.config.to_dict(), save_path=save_path, connect_url=connect_url
+            simulation.robot, simulation.config.to_dict(), save_path=save_path, connect_url=connect_url,
+            terrain=simulation.ground,
         )
     try:
         try:

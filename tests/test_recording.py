@@ -18,7 +18,10 @@ rr = pytest.importorskip("rerun")
 
 import insect  # noqa: E402
 from insect.errors import InvalidInputError  # noqa: E402
+from sim.ground import Blocks, HeightField  # noqa: E402
 from sim.recording import (  # noqa: E402
+    GROUND_HIGH_COLOUR,
+    GROUND_LOW_COLOUR,
     RerunRecorder,
     Sample,
     quaternion_matrices,
@@ -28,6 +31,7 @@ from sim.recording import (  # noqa: E402
     support_polygon,
     synthetic_run,
 )
+from sim.simulation import Simulation, SimulationConfig  # noqa: E402
 
 CONFIG = {"r": 0.1, "dt": 1e-4, "integrator": "exact", "legs": ["L1", "L2"], "nested": {"gain": 3.5}}
 RATE = 200.0
@@ -119,6 +123,11 @@ def test_expected_entities_and_row_counts(robot, batch_data):
         "/world/contact_forces",
         "/world/support_polygon",
         "/world/com_projection",
+        "/world/feet/sliding",
+        "/world/feet/slip_velocity",
+        "/world/push",
+        "/plots/slipping_feet",
+        "/plots/push_force",
         "/plots/body/height",
         "/plots/body/euler",
         "/plots/cpg/phase",
@@ -139,6 +148,7 @@ def test_expected_entities_and_row_counts(robot, batch_data):
     assert len(batch_data["/plots/joints/L1"]["Scalars:scalars"][0]) == 3
     assert len(batch_data["/plots/cpg/phase"]["Scalars:scalars"][0]) == 6
     assert len(batch_data["/world/feet/actual"]["Points3D:positions"][0]) == 6
+    assert "/world/ground" not in batch_data  # no terrain given: no ground mesh
 
 
 def test_configuration_stored(batch_data):
@@ -203,6 +213,15 @@ def test_recorded_values(robot, run, batch_data):
     np.testing.assert_allclose(first[:-1], hull, atol=1e-7)
     com = np.array(batch_data["/world/com_projection"]["Points3D:positions"])[:, 0]
     assert np.all(com[:, 2] == 0.0)
+    # Slip markers at the sliding feet; the push from the body origin, 10 mm per 10 mN.
+    for i in (0, 57, 123, 301):
+        expected = run["foot_positions"][i][run["sliding"][i]].reshape(-1, 3)
+        np.testing.assert_allclose(np.array(batch_data["/world/feet/sliding"]["Points3D:positions"][i]).reshape(-1, 3), expected, atol=1e-7)
+    pushing = np.flatnonzero(run["push_force"].any(axis=1))
+    push = batch_data["/world/push"]
+    assert [len(v) for v in push["Arrows3D:vectors"]] == [int(i in pushing) for i in range(SAMPLES)]
+    np.testing.assert_allclose(np.array([push["Arrows3D:vectors"][i][0] for i in pushing]), run["push_force"][pushing] * 1.0, atol=1e-9)
+    np.testing.assert_allclose(np.array(batch_data["/plots/push_force"]["Scalars:scalars"])[:, 0], np.linalg.norm(run["push_force"], axis=1) * 1e3)
     # Trails end at the current sample and span at most the window.
     trace = batch_data["/world/feet/trace/actual"]
     times = np.array(batch_data["/world/feet/actual"]["time"])
@@ -250,9 +269,19 @@ def test_bad_input(robot, tmp_path):
         RerunRecorder(robot, {})
     with pytest.raises(InvalidInputError, match="JSON"):
         RerunRecorder(robot, {"x": object()}, save_path=tmp_path / "x.rrd")
+    with pytest.raises(InvalidInputError, match="push_scale"):
+        RerunRecorder(robot, {}, save_path=tmp_path / "x.rrd", push_scale=0.0)
+    with pytest.raises(InvalidInputError, match="x_range"):
+        RerunRecorder(robot, {}, save_path=tmp_path / "x.rrd", terrain=Blocks.staircase(1e-3, 0.02, 2, 0.0, 0.1), ground_x_range=(0.1, 0.0))
     recorder = RerunRecorder(robot, {}, save_path=tmp_path / "bad.rrd")
     recorder.append(time=0.0, q=robot.initial_configuration(), foot_positions=np.zeros((5, 3)))
     with pytest.raises(InvalidInputError, match="foot_positions"):
+        recorder.flush()
+    recorder.append(time=0.0, q=robot.initial_configuration(), sliding=np.zeros(5, bool))
+    with pytest.raises(InvalidInputError, match="sliding"):
+        recorder.flush()
+    recorder.append(time=0.0, q=robot.initial_configuration(), push_force=np.zeros(2))
+    with pytest.raises(InvalidInputError, match="push_force"):
         recorder.flush()
     with pytest.raises(InvalidInputError, match="fields"):
         recorder.append(time=0.0, q=robot.initial_configuration(), feet=np.zeros((6, 3)))
@@ -272,6 +301,11 @@ def test_minimal_samples_are_derived(robot, tmp_path):
     forward = np.array(data["/plots/feet/forward/L1"]["Scalars:scalars"])
     np.testing.assert_allclose(forward[:, 0], 0.0, atol=1e-6)  # initial feet level with the attachment points
     assert len(data["/world/support_polygon"]["LineStrips3D:strips"][0][0]) == 5  # four-corner hull of six feet, closed
+    # No sliding or push given: empty marker and arrow rows, zero plots.
+    assert data["/world/feet/sliding"]["Points3D:positions"] == [[]] * 10
+    assert data["/world/push"]["Arrows3D:vectors"] == [[]] * 10
+    assert data["/plots/slipping_feet"]["Scalars:scalars"] == [[0.0]] * 10
+    assert data["/plots/push_force"]["Scalars:scalars"] == [[0.0]] * 10
     assert len(rr.chunk.RrdReader(path).blueprints()) == 0
 
 
@@ -281,3 +315,144 @@ def test_support_polygon_hull():
     assert len(hull) == 4 and not any(np.allclose(p, [0.5, 0.5, 0]) for p in hull)
     assert support_polygon(feet, [True, False, False, False, False, False]).shape == (1, 3)
     assert support_polygon(feet, [False] * 6).shape == (0, 3)
+
+
+# --------------------------------------------------------------------------- a real run
+# Slippery ground (feet slide), a push, and a staircase ahead (the ground mesh).
+WALK = SimulationConfig().replace(
+    duration=0.3, friction=0.05, start_pose="gait", push_force=0.01, push_time=0.1, push_duration=0.05,
+    terrain="steps:height=0.001,depth=0.02,n=3,start=0.025",
+)
+
+
+@pytest.fixture(scope="module")
+def walk(tmp_path_factory):
+    """(result, terrain, streamed data, record_run data, streamed path) of a real run."""
+    folder = tmp_path_factory.mktemp("walk")
+    simulation = Simulation(WALK)
+    stream = folder / "stream.rrd"
+    recorder = RerunRecorder(simulation.robot, simulation.config, save_path=stream, terrain=simulation.ground)
+    simulation.recorder = recorder
+    result = simulation.run()
+    recorder.close()
+    assert not result.fell
+    replayed = folder / "replay.rrd"
+    record_run(result, simulation.robot, save_path=replayed, terrain=simulation.ground)
+    return result, simulation.ground, read_recording(stream), read_recording(replayed), stream
+
+
+def test_walk_slides_and_is_pushed(walk):
+    """The run exercises what is checked: some samples with sliding feet, some without."""
+    result, terrain = walk[0], walk[1]
+    assert isinstance(terrain, Blocks)
+    slipping = result.sliding.any(axis=1)
+    assert 0 < slipping.sum() < len(slipping)
+    assert 0 < result.push_force.any(axis=1).sum() < len(result.time)
+
+
+def test_walk_file_verifies(walk):
+    result = subprocess.run(_rerun_cli() + ["rrd", "verify", str(walk[4])], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+
+
+def test_push_arrow_exactly_in_push_window(walk):
+    result, data = walk[0], walk[2]
+    push = _sorted_rows(data["/world/push"])
+    assert len(push["time"]) == len(result.time)
+    np.testing.assert_allclose(push["time"], result.time, atol=1e-9)
+    in_window = (result.time >= WALK.push_time - 1e-9) & (result.time < WALK.push_time + WALK.push_duration - 1e-9)
+    assert in_window.sum() == 10  # 50 ms at one sample per 5 ms
+    assert [len(v) for v in push["Arrows3D:vectors"]] == in_window.astype(int).tolist()
+    assert [len(v) for v in push["Arrows3D:origins"]] == in_window.astype(int).tolist()
+    vectors = np.array([v[0] for v, on in zip(push["Arrows3D:vectors"], in_window) if on])
+    origins = np.array([v[0] for v, on in zip(push["Arrows3D:origins"], in_window) if on])
+    np.testing.assert_allclose(vectors, np.tile(WALK.push_vector * 1.0, (10, 1)), atol=1e-9)  # 1 m/N: 10 mm per 10 mN
+    np.testing.assert_allclose(vectors, result.push_force[in_window], atol=1e-9)
+    np.testing.assert_allclose(origins, result.q[in_window, :3], atol=1e-7)  # the body origin
+    assert data["/world/push"]["static"]["Arrows3D:labels"] == ["push (10 mm per 10 mN)"]
+    magnitude = np.array(_sorted_rows(data["/plots/push_force"])["Scalars:scalars"])[:, 0]
+    np.testing.assert_allclose(magnitude, np.where(in_window, 10.0, 0.0), atol=1e-9)  # mN
+
+
+def test_slip_markers_at_sliding_feet(walk):
+    result, data = walk[0], walk[2]
+    markers = _sorted_rows(data["/world/feet/sliding"])["Points3D:positions"]
+    arrows = _sorted_rows(data["/world/feet/slip_velocity"])
+    assert len(markers) == len(result.time)
+    for i, row in enumerate(markers):
+        expected = result.foot_positions[i][result.sliding[i]]
+        assert len(row) == result.sliding[i].sum()  # empty when none slides
+        np.testing.assert_allclose(np.array(row).reshape(-1, 3), expected, atol=1e-7)
+        np.testing.assert_allclose(np.array(arrows["Arrows3D:origins"][i]).reshape(-1, 3), expected, atol=1e-7)
+    # Slip arrows: the foot's velocity by backward differences, times 20 ms.
+    velocity = np.zeros_like(result.foot_positions)
+    velocity[1:] = np.diff(result.foot_positions, axis=0) / np.diff(result.time)[:, None, None]
+    for i, row in enumerate(arrows["Arrows3D:vectors"]):
+        np.testing.assert_allclose(np.array(row).reshape(-1, 3), velocity[i][result.sliding[i]] * 0.02, atol=1e-6)
+    count = np.array(_sorted_rows(data["/plots/slipping_feet"])["Scalars:scalars"])[:, 0]
+    np.testing.assert_array_equal(count, result.sliding.sum(axis=1))
+    assert data["/world/feet/sliding"]["static"]["Points3D:colors"]  # a colour of its own
+
+
+def test_ground_mesh_static_once_on_the_terrain(walk):
+    terrain, stream = walk[1], walk[4]
+    chunks = [chunk for chunk in rr.chunk.RrdReader(stream).stream() if chunk.entity_path == "/world/ground"]
+    assert len(chunks) == 1 and chunks[0].is_static and chunks[0].num_rows == 1
+    ground = walk[2]["/world/ground"]
+    assert ground["time"] == []
+    mesh = ground["static"]
+    vertices = np.array(mesh["Mesh3D:vertex_positions"])
+    triangles = np.array(mesh["Mesh3D:triangle_indices"])
+    # The default rectangle x in [-50, 400] mm, |y| <= 60 mm, lines at most 2 mm apart.
+    np.testing.assert_allclose(vertices[:, :2].min(axis=0), [-0.05, -0.06], atol=1e-7)
+    np.testing.assert_allclose(vertices[:, :2].max(axis=0), [0.40, 0.06], atol=1e-7)
+    expected_vertices, expected_triangles = terrain.mesh((-0.05, 0.40), (-0.06, 0.06), 0.002)
+    np.testing.assert_allclose(vertices, expected_vertices, atol=1e-7)
+    np.testing.assert_array_equal(triangles, expected_triangles)
+    # On the terrain (float32 coordinates: the bevels' slope of 5 turns 3e-8 m into 1.5e-7 m).
+    np.testing.assert_allclose(vertices[:, 2], terrain.heights(vertices.astype(float)), atol=1e-6)
+    np.testing.assert_allclose(np.unique(np.round(vertices[:, 2], 6)), [0.0, 0.001, 0.002, 0.003], atol=1e-9)
+    normals = np.array(mesh["Mesh3D:vertex_normals"])
+    np.testing.assert_allclose(np.linalg.norm(normals, axis=1), 1.0, atol=1e-6)
+    assert normals[:, 2].min() > 0.0
+    # Coloured by height: base and top step at the two ends of the scale.
+    colours = np.array(mesh["Mesh3D:vertex_colors"], dtype=np.uint32)
+    rgba = lambda c: (c[0] << 24) | (c[1] << 16) | (c[2] << 8) | 255  # noqa: E731
+    assert colours[np.argmin(vertices[:, 2])] == rgba(GROUND_LOW_COLOUR)
+    assert colours[np.argmax(vertices[:, 2])] == rgba(GROUND_HIGH_COLOUR)
+
+
+def test_record_run_of_a_result_has_the_same_entities(walk):
+    """A finished SimulationResult replayed through record_run: the same entities, the
+    same slip markers, push arrows and ground as the live stream."""
+    streamed, replayed = walk[2], walk[3]
+    assert sorted(streamed) == sorted(replayed)
+    for path in ("/world/feet/sliding", "/world/feet/slip_velocity", "/world/push", "/plots/slipping_feet", "/plots/push_force"):
+        a, b = _sorted_rows(streamed[path]), _sorted_rows(replayed[path])
+        assert a == b, path
+    assert streamed["/world/ground"]["static"] == replayed["/world/ground"]["static"]
+
+
+def test_record_run_of_an_older_result_without_slip_or_push(walk, robot, tmp_path):
+    """Result-like objects from before sliding and push_force record without them."""
+    result = walk[0]
+    older = {name: getattr(result, name) for name in ("time", "q", "foot_positions", "in_contact")}
+    path = tmp_path / "older.rrd"
+    record_run(older, robot, save_path=path, send_blueprint=False)
+    data = read_recording(path)
+    assert all(row == [] for row in data["/world/feet/sliding"]["Points3D:positions"])
+    assert all(row == [] for row in data["/world/push"]["Arrows3D:vectors"])
+    assert "/world/ground" not in data
+
+
+def test_ground_mesh_of_a_bounded_height_field(robot, tmp_path):
+    """A height field that raises outside its grid is drawn over the part it covers."""
+    field = HeightField(np.array([[0.0, 1e-3], [2e-3, 0.0]]), spacing=0.1, origin=(0.0, -0.05), outside="raise")
+    path = tmp_path / "field.rrd"
+    RerunRecorder(robot, None, save_path=path, send_blueprint=False, terrain=field).close()
+    vertices = np.array(read_recording(path)["/world/ground"]["static"]["Mesh3D:vertex_positions"])
+    np.testing.assert_allclose(vertices[:, :2].min(axis=0), [0.0, -0.05], atol=1e-7)
+    np.testing.assert_allclose(vertices[:, :2].max(axis=0), [0.1, 0.05], atol=1e-7)
+    expected, _ = field.mesh((0.0, 0.1), (-0.05, 0.05), 0.002)  # the recorder's default resolution
+    np.testing.assert_allclose(vertices, expected, atol=1e-7)
+    np.testing.assert_allclose(expected[:, 2], field.heights(expected), atol=1e-15)
