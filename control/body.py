@@ -128,17 +128,18 @@ class BodyController:
         """The m of (4.9) in use."""
         return self.total_mass if self.mass_mode == "total" else self.body_mass
 
-    def wrench(self, terms: ModelTerms, dt: float = 0.0) -> np.ndarray:
+    def wrench(self, terms: ModelTerms, dt: float = 0.0, ground_height: float = 0.0) -> np.ndarray:
         """The desired wrench (f^B, tau^B) on the body in body coordinates, shape (6,).
 
-        Uses the height integral so far, then adds ``(H_B - q3) dt`` to it (so a call with
-        ``dt = 0`` does not change the state).
+        Uses the height integral so far, then adds ``(H_B + ground_height - q3) dt`` to it
+        (so a call with ``dt = 0`` does not change the state). ``ground_height`` is the
+        ground level the body height is measured from (0: the thesis's flat ground).
         """
         # Plain floats throughout: numpy's per-call overhead dominates on 3-vectors.
         k = self.gains
         (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = terms.body_rotation.tolist()  # ^I R_B
         vx, vy, vz, wx, wy, wz = terms.v[:6].tolist()
-        height_error = self.body_height - float(terms.body_position[2])
+        height_error = self.body_height + ground_height - float(terms.body_position[2])
         height_rate = r20 * vx + r21 * vy + r22 * vz  # q3' = (R v_lin)_z
         angles = zyx_euler_angles(terms.body_rotation)  # (q4, q5, q6) of (A.1)
         yaw, pitch, roll = angles.tolist()

@@ -46,6 +46,9 @@ START_PHASES = ("steady", "generator")
 #: Swing paths (control.footpath.FootPath.touchdown_slope): the thesis's (4.1), or with
 #: the foot's speed over the ground matched to zero at touchdown.
 SWING_PROFILES = ("thesis", "matched")
+#: What the body height H_B is measured from: z = 0 (the thesis's flat ground) or the
+#: mean height of the supporting feet (uneven ground).
+HEIGHT_REFERENCES = ("world", "feet")
 
 
 @dataclass(frozen=True)
@@ -76,7 +79,9 @@ class ControllerConfig:
         ``leg_kp`` = 1e4 1/s^2, ``leg_kd`` = 100 1/s, ``leg_gravity_compensation`` in
         ``"always"`` (default), ``"air"``, ``"swing"`` (the thesis's).
     Body control (4.9, 4.10)
-        ``height_kp`` = 400 1/s^2, ``height_kd`` = 40 1/s, ``height_ki`` = 2000 1/s^3,
+        ``body_height_reference``: H_B above ``"world"`` z = 0 (the thesis's) or above
+        the mean height of the supporting ``"feet"`` (uneven ground; the last value is
+        kept while no foot supports). ``height_kp`` = 400 1/s^2, ``height_kd`` = 40 1/s, ``height_ki`` = 2000 1/s^3,
         ``height_integral_limit`` = 2.5e-3 m s, ``attitude_kp`` = 400 1/s^2,
         ``attitude_kd`` = 40 1/s; ``body_feedforward`` ``"model"``/``"thesis"``,
         ``body_mass`` ``"total"``/``"body"``, ``body_inertia`` ``"composite"``/``"body"``.
@@ -127,6 +132,7 @@ class ControllerConfig:
     start_phases: str = "steady"
     swing_profile: str = "thesis"
     touchdown_depth: float = 0.0
+    body_height_reference: str = "world"
 
     def __post_init__(self) -> None:
         if self.method not in ("svd", "qp"):
@@ -137,6 +143,10 @@ class ControllerConfig:
             raise InvalidInputError(f"support_legs must be one of {SUPPORT_LEGS}, got {self.support_legs!r}")
         if self.start_phases not in START_PHASES:
             raise InvalidInputError(f"start_phases must be one of {START_PHASES}, got {self.start_phases!r}")
+        if self.body_height_reference not in HEIGHT_REFERENCES:
+            raise InvalidInputError(
+                f"body_height_reference must be one of {HEIGHT_REFERENCES}, got {self.body_height_reference!r}"
+            )
         if self.swing_profile not in SWING_PROFILES:
             raise InvalidInputError(f"swing_profile must be one of {SWING_PROFILES}, got {self.swing_profile!r}")
         check_r(self.r)
@@ -335,6 +345,7 @@ class WalkingController:
         self.total_legs_dropped = 0
         self.total_fallbacks = 0
         self.steps = 0
+        self.ground_height = 0.0
 
     def set_r(self, r: float) -> None:
         """Change the speed ratio r; the phases (hence the desired feet) do not jump.
@@ -454,8 +465,10 @@ class WalkingController:
             desired, desired_velocity, feet, feet_velocity, jacobians, gravity_legs, in_contact, in_stance
         )
 
-        wrench = self.body_controller.wrench(terms, dt)
         support = in_contact & in_stance if self.config.support_legs == "stance" else in_contact
+        if self.config.body_height_reference == "feet" and support.any():
+            self.ground_height = float(terms.foot_positions[support, 2].mean())
+        wrench = self.body_controller.wrench(terms, dt, self.ground_height)
         distribution, fallback = self._distribute(feet, support, wrench, rotation)
         forces = distribution.forces
         body_torques = (forces[:, None, :] @ jacobians)[:, 0, :]

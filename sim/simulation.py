@@ -81,7 +81,7 @@ class SimulationConfig:
         Compliant model: ``k_n`` (N/m) and ``c_n`` (N s/m) per foot, also used
         tangentially (:class:`sim.compliant.CompliantContact`).
     terrain : str
-        The ground: ``"flat"`` or a terrain spec (:func:`sim.ground.terrain_from_spec`).
+        The ground: ``"flat"`` or a terrain spec (:func:`sim.terrain_spec.terrain_from_spec`).
     start_pose : str
         ``"thesis"``: the thesis's initial condition (4.4), every foot on the ground
         level with its attachment point, up to L/2 from where the gait wants it, so the

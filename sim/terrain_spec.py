@@ -4,9 +4,10 @@ run's configuration (summary JSON, recording, CLI ``--terrain``).
 =============================================  ==========================================
 ``flat`` / ``flat:height=H``                   :class:`FlatGround` at z = H (default 0)
 ``slope:angle=A[,angle_y=B]``                  :class:`Slope`, rising A rad along +x
-``steps:height=H,depth=D[,n=N,start=X,width=W]``  :class:`Blocks.staircase` (N steps up along
-                                               +x from X, W wide; defaults N=3, X=25 mm,
-                                               W=100 mm)
+``steps:height=H,depth=D[,n=N,start=X,width=W,bevel=B]``  :class:`Blocks.staircase` (N steps
+                                               up along +x from X, W wide, faces bevelled
+                                               over B; defaults N=3, X=25 mm, W=100 mm,
+                                               B=0.2 mm)
 ``bumps:amplitude=A[,wavelength=L,seed=S]``    :meth:`HeightField.random` over x in [-50, 450]
                                                mm, |y| <= 100 mm (defaults L = 20 mm, S = 0)
 ``heightfield:path=F.npy,spacing=S``           :class:`HeightField` of a saved (ny, nx)
@@ -89,6 +90,7 @@ def terrain_from_spec(spec: str) -> Terrain:
             n_steps=_take(options, spec, "n", 3, int),
             start_x=_take(options, spec, "start", 0.025),
             width=_take(options, spec, "width", 0.1),
+            bevel=_take(options, spec, "bevel", 2e-4),
         )
     elif kind == "bumps":
         terrain = HeightField.random(
