@@ -153,6 +153,17 @@ class SimulationConfig:
                 f"record_interval {self.record_interval} must be at least dt {self.dt}"
             )
 
+    @classmethod
+    def beyond_thesis(cls, **changes: Any) -> "SimulationConfig":
+        """The configuration that walks every r in (0, 1] on feet with finite friction
+        (issue 7, ``docs/beyond.md``): the QP distribution over every foot on the ground
+        (``support_legs="contact"``), a swing that lands the foot at rest on the ground
+        (``swing_profile="matched"``), a start with the feet on their paths
+        (``start_pose="gait"``) and mu = 0.5; ``changes`` as :meth:`replace`.
+        """
+        base = cls(start_pose="gait", friction=0.5).replace(method="qp", support_legs="contact", swing_profile="matched")
+        return base.replace(**changes)
+
     def replace(self, **changes: Any) -> "SimulationConfig":
         """A copy with some fields replaced; controller fields may be given flat."""
         controller_fields = {f.name for f in dataclasses.fields(ControllerConfig)}
@@ -498,7 +509,7 @@ class Simulation:
         except NonFiniteError as error:
             fall_reason = f"state not finite: {error}"
         except SolverError as error:
-            fall_reason = f"force distribution failed: {error}"
+            fall_reason = f"solver failed: {error}"
         finally:
             if bar is not None:
                 bar.close()
