@@ -61,7 +61,8 @@ def bench_cpg(calls: int) -> list[BenchRow]:
 
 def bench_loop(calls: int) -> list[BenchRow]:
     """Whole simulation loop: steps per second and real-time factor for {svd, qp} x
-    {exact, thesis}, and the cost of recording to Rerun (exact + svd, to a temporary file)."""
+    {exact, thesis}, issue 7's worlds (friction, compliant feet, a height field), and the
+    cost of recording to Rerun (exact + svd, to a temporary file)."""
     import tempfile
     from pathlib import Path
 
@@ -78,6 +79,16 @@ def bench_loop(calls: int) -> list[BenchRow]:
             rates[dynamics, method] = best
             rows.append(BenchRow("loop", f"{dynamics} + {method}: one step", 1e6 / best,
                                  f"{best:.0f} steps/s, real-time factor {best * config.dt:.2f}"))
+    # Issue 7's worlds: finite friction on rigid feet, compliant feet, a height field.
+    worlds = {
+        "beyond_thesis (qp, mu 0.5)": SimulationConfig.beyond_thesis(duration=duration),
+        "compliant + svd": SimulationConfig(duration=duration, contact_model="compliant"),
+        "exact + svd on bumps": SimulationConfig(duration=duration, terrain="bumps:amplitude=5e-4"),
+    }
+    for name, config in worlds.items():
+        best = max(Simulation(config).run().metrics["steps_per_second"] for _ in range(3))
+        rows.append(BenchRow("loop", f"{name}: one step", 1e6 / best,
+                             f"{best:.0f} steps/s, {100 * (best / rates['exact', 'svd'] - 1):+.0f} % vs exact + svd"))
     with tempfile.TemporaryDirectory() as directory:
         simulation = Simulation(SimulationConfig(duration=duration))
         recorded = []
