@@ -1,10 +1,14 @@
-"""``stickinsect push-test``: the largest push the insect survives, by bisection.
+"""``stickinsect push-test``: which pushes the walking insect survives.
 
 A push is a horizontal force on the body's centre for ``push_duration`` seconds
-(:class:`sim.simulation.SimulationConfig`). For a given walk, direction and duration,
-the bisection assumes survival is monotone in the force (a walk that survives a push
-survives every smaller one); the table gives the bracket it ended with. Each trial is a
-deterministic run from the same initial condition to ``settle`` seconds after the push.
+(:class:`sim.simulation.SimulationConfig`). Whether a walk survives one is not monotone
+in the force: near the limit the outcome depends on the gait's phase at the push and
+even on round-off (two walks at r = 1/3 and r = 0.3333333333 can end differently), so a
+bisection would report an accident. Instead every force of a grid is tried at several
+push times spread over a gait cycle, and the table gives, per method and force, how many
+of those walks survive; the *robust limit* is the largest force up to which every push
+of the grid, at every phase, was survived. Each trial is a deterministic run from the
+same initial condition to ``settle`` seconds after the push.
 """
 
 from __future__ import annotations
@@ -14,111 +18,126 @@ import math
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 
-from insect import load
 from insect.errors import InvalidInputError
 from sim.simulation import SimulationConfig, simulate
 
+#: Push forces tried by default (N): 2.7 to 32 times the insect's weight (9.4 mN).
+DEFAULT_FORCES = (0.025, 0.05, 0.075, 0.1, 0.15, 0.2, 0.3)
+#: Push times tried per force (s), spread over most of a gait cycle at r = 1/3.
+DEFAULT_PUSH_TIMES = (1.0, 1.25, 1.5)
+
 
 @dataclass(frozen=True)
-class PushResult:
-    """The outcome of one bisection.
-
-    Attributes
-    ----------
-    method : str
-        Force distribution of the walk.
-    survived, fell : float
-        Largest force (N) survived and smallest force that felled it (inf if even the
-        upper bound was survived).
-    impulse : float
-        ``survived * push_duration`` (N s).
-    weight : float
-        The insect's weight (N), for scale.
-    trials : int
-    fall_reason : str or None
-        Why the walk fell at ``fell``.
-    """
+class PushTrial:
+    """One pushed walk: its method, force (N), push time (s) and outcome."""
 
     method: str
-    survived: float
-    fell: float
-    impulse: float
-    weight: float
-    trials: int
+    force: float
+    push_time: float
+    fell: bool
     fall_reason: str | None
 
 
-def _falls(config: SimulationConfig, force: float) -> str | None:
-    result = simulate(config.replace(push_force=force))
-    return result.fall_reason if result.fell else None
+def _trial(arguments: tuple[SimulationConfig, float, float, float]) -> PushTrial:
+    config, force, push_time, settle = arguments
+    config = config.replace(
+        push_force=force, push_time=push_time, duration=push_time + config.push_duration + settle
+    )
+    result = simulate(config)
+    return PushTrial(config.controller.method, force, push_time, result.fell, result.fall_reason)
 
 
-def largest_push(config: SimulationConfig, upper: float, iterations: int = 8, settle: float = 2.0) -> PushResult:
-    """Bisect the push force (N) in [0, ``upper``] for the walk of ``config``.
+def push_trials(
+    config: SimulationConfig,
+    methods=("svd", "qp"),
+    forces=DEFAULT_FORCES,
+    push_times=DEFAULT_PUSH_TIMES,
+    settle: float = 1.0,
+    processes: int = 2,
+) -> list[PushTrial]:
+    """Every (method, force, push time) walk of ``config``, in that order.
 
     Raises
     ------
     InvalidInputError
-        ``upper`` not positive, ``iterations`` < 1, or the walk falls without a push.
+        A force not finite and positive, a negative push time, or ``settle`` <= 0.
     """
-    if not (math.isfinite(upper) and upper > 0.0):
-        raise InvalidInputError(f"upper push force must be a finite number > 0 N, got {upper!r}")
-    if iterations < 1:
-        raise InvalidInputError(f"iterations must be >= 1, got {iterations!r}")
-    config = config.replace(duration=config.push_time + config.push_duration + settle)
-    robot = load()
-    weight = robot.total_mass * robot.gravity_magnitude
-    if (reason := _falls(config.replace(push_force=0.0), 0.0)) is not None:
-        raise InvalidInputError(f"the walk falls without a push ({reason}); nothing to bisect")
-    trials = 1
-    reason = _falls(config, upper)
-    trials += 1
-    if reason is None:
-        return PushResult(config.controller.method, upper, math.inf, upper * config.push_duration, weight, trials, None)
-    low, high, high_reason = 0.0, upper, reason
-    for _ in range(iterations):
-        middle = 0.5 * (low + high)
-        reason = _falls(config, middle)
-        trials += 1
-        if reason is None:
-            low = middle
-        else:
-            high, high_reason = middle, reason
-    return PushResult(config.controller.method, low, high, low * config.push_duration, weight, trials, high_reason)
-
-
-def _search(arguments: tuple[SimulationConfig, float, int, float]) -> PushResult:
-    return largest_push(*arguments)
-
-
-def push_table(results: list[PushResult], config: SimulationConfig) -> str:
-    """A markdown table of the bisections."""
-    lines = [
-        f"Push: {config.push_duration * 1e3:g} ms at t = {config.push_time:g} s, "
-        f"{math.degrees(config.push_angle):g} deg from the walking direction; r = {config.controller.r:.3g}, "
-        f"{config.dynamics} dynamics, {config.contact_model} feet, friction {config.friction}.",
-        "",
-        "| method | survives (mN) | falls at (mN) | impulse survived (uN s) | x weight | trials | falls because |",
-        "| --- | ---: | ---: | ---: | ---: | ---: | --- |",
+    for force in forces:
+        if not (math.isfinite(force) and force > 0.0):
+            raise InvalidInputError(f"push forces must be finite and > 0 N, got {force!r}")
+    for push_time in push_times:
+        if not (math.isfinite(push_time) and push_time >= 0.0):
+            raise InvalidInputError(f"push times must be finite and >= 0 s, got {push_time!r}")
+    if not (math.isfinite(settle) and settle > 0.0):
+        raise InvalidInputError(f"settle must be a finite time > 0 s, got {settle!r}")
+    jobs = [
+        (config.replace(method=method), float(force), float(push_time), settle)
+        for method in methods
+        for force in forces
+        for push_time in push_times
     ]
-    for result in results:
-        falls = "-" if math.isinf(result.fell) else f"{result.fell * 1e3:.2f}"
-        lines.append(
-            f"| {result.method} | {result.survived * 1e3:.2f} | {falls} | {result.impulse * 1e6:.1f} | "
-            f"{result.survived / result.weight:.2f} | {result.trials} | {result.fall_reason or '-'} |"
-        )
+    if processes <= 1:
+        return [_trial(job) for job in jobs]
+    with ProcessPoolExecutor(max_workers=processes) as pool:
+        return list(pool.map(_trial, jobs))
+
+
+def robust_limit(trials: list[PushTrial], method: str) -> float:
+    """The largest force (N) up to which every trial of ``method`` survived (0 if none)."""
+    limit = 0.0
+    for force in sorted({trial.force for trial in trials if trial.method == method}):
+        if any(trial.fell for trial in trials if trial.method == method and trial.force == force):
+            break
+        limit = force
+    return limit
+
+
+def push_table(trials: list[PushTrial], config: SimulationConfig, weight: float) -> str:
+    """A markdown table: survivals per force and method, and each method's robust limit."""
+    methods = list(dict.fromkeys(trial.method for trial in trials))
+    forces = sorted({trial.force for trial in trials})
+    times = sorted({trial.push_time for trial in trials})
+    lines = [
+        f"Push: {config.push_duration * 1e3:g} ms, {math.degrees(config.push_angle):g} deg from the walking "
+        f"direction, at t = {', '.join(f'{t:g}' for t in times)} s; r = {config.controller.r:.4g}, "
+        f"{config.dynamics} dynamics, {config.contact_model} feet, friction {config.friction}. Walks that survive, of "
+        f"{len(times)}:",
+        "",
+        "| force (mN) | x weight | " + " | ".join(methods) + " |",
+        "| ---: | ---: | " + " | ".join("---:" for _ in methods) + " |",
+    ]
+    for force in forces:
+        cells = []
+        for method in methods:
+            group = [trial for trial in trials if trial.method == method and trial.force == force]
+            cells.append(f"{sum(not trial.fell for trial in group)}/{len(group)}")
+        lines.append(f"| {force * 1e3:g} | {force / weight:.1f} | " + " | ".join(cells) + " |")
+    lines.append(
+        "| robust limit (mN) | | "
+        + " | ".join(f"{robust_limit(trials, method) * 1e3:g}" for method in methods)
+        + " |"
+    )
+    reasons = sorted({trial.fall_reason.split(";")[0][:90] for trial in trials if trial.fell})
+    if reasons:
+        lines += ["", "Falls: " + "; ".join(reasons) + "."]
     return "\n".join(lines)
 
 
 def _command(arguments: argparse.Namespace) -> int:
+    from insect import load
     from sim.cli import _config_from_arguments
 
     config = _config_from_arguments(arguments)
-    methods = arguments.methods.split(",")
-    jobs = [(config.replace(method=method), arguments.upper, arguments.iterations, arguments.settle) for method in methods]
-    with ProcessPoolExecutor(max_workers=max(1, min(arguments.processes, len(jobs)))) as pool:
-        results = list(pool.map(_search, jobs))
-    table = push_table(results, config)
+    trials = push_trials(
+        config,
+        methods=arguments.methods.split(","),
+        forces=[float(text) for text in arguments.forces.split(",")],
+        push_times=[float(text) for text in arguments.push_times.split(",")],
+        settle=arguments.settle,
+        processes=arguments.processes,
+    )
+    robot = load()
+    table = push_table(trials, config, robot.total_mass * robot.gravity_magnitude)
     print(table)
     if arguments.output:
         arguments.output.write_text(table + "\n", encoding="utf-8")
@@ -126,17 +145,19 @@ def _command(arguments: argparse.Namespace) -> int:
 
 
 def add_command(subparsers) -> None:
-    """The ``push-test`` subcommand (every run option, plus the search's own)."""
+    """The ``push-test`` subcommand (every run option, plus the trials' own)."""
     from pathlib import Path
 
     from sim.cli import _add_config_options
 
-    parser = subparsers.add_parser("push-test", help="bisect the largest push the walk survives, per method")
+    parser = subparsers.add_parser("push-test", help="which pushes the walk survives, per method")
     _add_config_options(parser)
     parser.add_argument("--methods", default="svd,qp", help="comma-separated force distributions (default svd,qp)")
-    parser.add_argument("--upper", type=float, default=0.2, help="largest push force tried (N, default 0.2)")
-    parser.add_argument("--iterations", type=int, default=8, help="bisection steps (default 8)")
-    parser.add_argument("--settle", type=float, default=2.0, help="seconds simulated after the push (default 2)")
-    parser.add_argument("--processes", type=int, default=2, help="searches in parallel (default 2)")
+    parser.add_argument("--forces", default=",".join(f"{f:g}" for f in DEFAULT_FORCES),
+                        help="comma-separated push forces in N")
+    parser.add_argument("--push-times", default=",".join(f"{t:g}" for t in DEFAULT_PUSH_TIMES),
+                        help="comma-separated push start times in s (phases of the gait)")
+    parser.add_argument("--settle", type=float, default=1.0, help="seconds simulated after the push (default 1)")
+    parser.add_argument("--processes", type=int, default=2, help="walks in parallel (default 2)")
     parser.add_argument("--output", type=Path, default=None, help="write the markdown table here")
     parser.set_defaults(handler=_command)

@@ -159,9 +159,13 @@ class SimulationConfig:
         (issue 7, ``docs/beyond.md``): the QP distribution over every foot on the ground
         (``support_legs="contact"``), a swing that lands the foot at rest on the ground
         (``swing_profile="matched"``), a start with the feet on their paths
-        (``start_pose="gait"``) and mu = 0.5; ``changes`` as :meth:`replace`.
+        (``start_pose="gait"``) and mu = 0.5; when OSQP fails (it can, on the violent
+        contact sets of a large push) the step uses the SVD's answer, counted in the
+        summary's ``fallbacks``. ``changes`` as :meth:`replace`.
         """
-        base = cls(start_pose="gait", friction=0.5).replace(method="qp", support_legs="contact", swing_profile="matched")
+        base = cls(start_pose="gait", friction=0.5).replace(
+            method="qp", support_legs="contact", swing_profile="matched", fallback_to_svd=True
+        )
         return base.replace(**changes)
 
     def replace(self, **changes: Any) -> "SimulationConfig":

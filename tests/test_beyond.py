@@ -16,7 +16,7 @@ pytestmark = pytest.mark.long
 #: The attitude bound the issue asks us to state: roll and pitch over the second half.
 ATTITUDE_BOUND = math.radians(5.0)
 BEYOND = {key: value for key, value in SimulationConfig.beyond_thesis().to_dict().items()
-          if key in ("friction", "start_pose", "support_legs", "swing_profile")}
+          if key in ("friction", "start_pose", "support_legs", "swing_profile", "fallback_to_svd")}
 
 
 @pytest.fixture(scope="module")
@@ -58,3 +58,18 @@ def test_feet_touch_down_where_the_stepped_ground_is():
     assert np.abs(clearance).max() < 1e-6
     levels = np.round(ground.heights(feet) * 1e3, 6)
     assert {1.0, 2.0, 3.0} <= set(levels.tolist())  # feet stood on every step's top
+
+
+def test_the_qp_survives_a_push_that_fells_the_svd():
+    """A 10 ms sideways push of 125 mN (13 times the weight) at r = 1/3 on mu = 0.5 feet:
+    the QP, which keeps every foot's force inside its friction pyramid, walks on; the
+    SVD, which does not, makes the feet skid and the insect falls (``stickinsect
+    push-test`` bisects the limits: docs/beyond.md)."""
+    outcomes = {}
+    for method in ("svd", "qp"):
+        config = SimulationConfig.beyond_thesis(duration=2.5, push_force=0.125, push_time=1.0).replace(
+            r=1.0 / 3.0, method=method
+        )
+        outcomes[method] = simulate(config)
+    assert not outcomes["qp"].fell, outcomes["qp"].fall_reason
+    assert outcomes["svd"].fell
