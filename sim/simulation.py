@@ -231,8 +231,10 @@ class SimulationResult:
 
     Arrays have a leading time axis, sampled every ``config.record_interval``. Forces
     and feet are in the inertial frame unless named ``_body``. ``min_legs_down`` and
-    ``max_joint_torque`` (N m, the largest |tau| of any leg joint) are taken at every
-    step of the run's second half (the steady state, like the metrics of
+    ``max_joint_torque`` (N m, the largest |tau| of any leg joint) and
+    ``force_residual`` (N, the largest error of the force distribution's wrench,
+    :func:`control.forces.wrench_residual`) are taken at every step of the run's second
+    half (the steady state, like the metrics of
     :func:`run_metrics`); the start from the thesis's initial feet, which lie up to L/2
     from their desired positions, briefly unloads feet. ``slip_events`` counts, over
     the whole run, the times a grounded foot started to slide (finite friction).
@@ -267,6 +269,7 @@ class SimulationResult:
     min_legs_down: int
     slip_events: int = 0
     max_joint_torque: float = 0.0
+    force_residual: float = 0.0
     metrics: dict[str, Any] = field(default_factory=dict)
 
     @property
@@ -467,6 +470,7 @@ class Simulation:
         min_legs_down = self.robot.n_feet
         slip_events = 0
         max_joint_torque = 0.0
+        max_force_residual = 0.0
         second_half = n_steps // 2
         forces = np.zeros((self.robot.n_feet, 3))
         no_push = np.zeros(3)
@@ -484,6 +488,7 @@ class Simulation:
                 if step >= second_half:  # steady state, as the other metrics
                     min_legs_down = min(min_legs_down, int(self.contact.in_contact.sum()))
                     max_joint_torque = max(max_joint_torque, float(np.abs(output.tau).max()))
+                    max_force_residual = max(max_force_residual, output.distribution.residual)
                 pushing = config.pushing(self.time)
                 if step % every == 0:
                     euler = self.robot.body_euler_angles(self.q)
@@ -536,6 +541,7 @@ class Simulation:
             min_legs_down=min_legs_down,
             slip_events=slip_events,
             max_joint_torque=max_joint_torque,
+            force_residual=max_force_residual,
         )
         result.metrics = run_metrics(result)
         return result
@@ -582,6 +588,7 @@ def run_metrics(result: SimulationResult) -> dict[str, Any]:
         "min_legs_down": int(result.min_legs_down),
         "slip_events": int(result.slip_events),
         "max_joint_torque": float(result.max_joint_torque),
+        "force_residual": float(result.force_residual),
         "legs_dropped": int(result.legs_dropped),
         "fallbacks": int(result.fallbacks),
         "steps": int(result.steps),
