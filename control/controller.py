@@ -34,13 +34,14 @@ from control.forces import (
     SVDForceDistributor,
 )
 from control.legs import LegController
+from control.stability import stability_margin
 from insect.errors import InvalidInputError, NonFiniteError, SolverError
 from insect.robot import ModelTerms
 
 _ZEROS6 = np.zeros(6)
 #: Which feet carry the body (4.7): "stance", on the ground and in the generator's stance
 #: phase; "contact", every foot on the ground (the thesis's 4.2.3 literally).
-SUPPORT_LEGS = ("stance", "contact")
+SUPPORT_LEGS = ("stance", "contact", "stable")
 #: Where the oscillators start (see ControllerConfig).
 START_PHASES = ("steady", "generator")
 #: Swing paths (control.footpath.FootPath.touchdown_slope): the thesis's (4.1), or with
@@ -96,6 +97,10 @@ class ControllerConfig:
         ground, as 4.2.3 reads literally. With ``"contact"`` a leg whose swing begins is
         still loaded by the body controller while its foot is down, so (with unilateral
         contact) it can only lift once its own PD pull beats that share of the weight.
+        ``"stable"``: the stance feet, and also the feet still down after their swing
+        began while the stance feet's support polygon leaves the centre of mass less
+        than ``support_margin`` (m, default 2 mm) inside it (``control.stability``): the
+        tripod hand-over keeps its support without loading every lifting foot.
     """
 
     r: float = 1.0 / 3.0
@@ -133,6 +138,7 @@ class ControllerConfig:
     swing_profile: str = "thesis"
     touchdown_depth: float = 0.0
     body_height_reference: str = "world"
+    support_margin: float = 2e-3
 
     def __post_init__(self) -> None:
         if self.method not in ("svd", "qp"):
@@ -150,6 +156,8 @@ class ControllerConfig:
         if self.swing_profile not in SWING_PROFILES:
             raise InvalidInputError(f"swing_profile must be one of {SWING_PROFILES}, got {self.swing_profile!r}")
         check_r(self.r)
+        if not math.isfinite(self.support_margin):
+            raise InvalidInputError(f"support_margin must be a finite length (m), got {self.support_margin!r}")
         for name in ("leg_kp", "leg_kd", "stride_length", "lift_height", "touchdown_depth"):
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0.0):
@@ -397,6 +405,19 @@ class WalkingController:
                 raise
             return self.svd._distribute(feet, in_contact, wrench, rotation[2]), True
 
+    def _support(self, terms: ModelTerms, in_contact: np.ndarray, in_stance: np.ndarray) -> np.ndarray:
+        """The feet that carry the body (``config.support_legs``)."""
+        rule = self.config.support_legs
+        if rule == "contact":
+            return in_contact
+        stance = in_contact & in_stance
+        if rule == "stance" or stance.all() or not (in_contact & ~stance).any():
+            return stance
+        # "stable": feet still down after their swing began keep carrying the body while
+        # the stance feet alone leave the centre of mass near or outside their polygon.
+        margin = stability_margin(terms.centre_of_mass[:2], terms.foot_positions[stance, :2])
+        return in_contact if margin < self.config.support_margin else stance
+
     def _phases_and_rates(self) -> tuple[list[float], list[float], tuple[float, ...] | None]:
         """Period-2 phases theta (2.12) and their rates, from the generator's transformed
         phases: ``theta = theta~`` and ``theta' = theta~'`` in stance, ``1 + (theta~ - 1)/r``
@@ -465,7 +486,7 @@ class WalkingController:
             desired, desired_velocity, feet, feet_velocity, jacobians, gravity_legs, in_contact, in_stance
         )
 
-        support = in_contact & in_stance if self.config.support_legs == "stance" else in_contact
+        support = self._support(terms, in_contact, in_stance)
         if self.config.body_height_reference == "feet" and support.any():
             self.ground_height = float(terms.foot_positions[support, 2].mean())
         wrench = self.body_controller.wrench(terms, dt, self.ground_height)

@@ -71,6 +71,8 @@ class ModelTerms:
     leg_jacobians : ndarray, shape (N, 3, 3)
         ``J_ii``: each foot's Jacobian with respect to its own leg's three joints,
         inertial-frame axes (the diagonal blocks of ``J``).
+    centre_of_mass : ndarray, shape (3,), optional
+        The whole robot's centre of mass in the inertial frame.
     """
 
     q: np.ndarray
@@ -84,6 +86,7 @@ class ModelTerms:
     foot_jacobians: np.ndarray
     foot_drift: np.ndarray
     leg_jacobians: np.ndarray
+    centre_of_mass: np.ndarray | None = None
 
     @property
     def foot_velocities(self) -> np.ndarray:
@@ -340,6 +343,7 @@ class LeggedRobot:
             foot_jacobians=jacobians,
             foot_drift=drift,
             leg_jacobians=leg_jacobians,
+            centre_of_mass=data.com[0].copy(),  # computeAllTerms computes it with Jcom
         )
 
     def mass_matrix(self, q) -> np.ndarray:

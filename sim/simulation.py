@@ -156,15 +156,17 @@ class SimulationConfig:
     @classmethod
     def beyond_thesis(cls, **changes: Any) -> "SimulationConfig":
         """The configuration that walks every r in (0, 1] on feet with finite friction
-        (issue 7, ``docs/beyond.md``): the QP distribution over every foot on the ground
-        (``support_legs="contact"``), a swing that lands the foot at rest on the ground
+        (issue 7, ``docs/beyond.md``): the QP distribution over the stance feet, and the
+        feet still down after their swing began whenever the stance feet alone would
+        leave the centre of mass within 2 mm of their support polygon's edge
+        (``support_legs="stable"``), a swing that lands the foot at rest on the ground
         (``swing_profile="matched"``), a start with the feet on their paths
         (``start_pose="gait"``) and mu = 0.5; when OSQP fails (it can, on the violent
         contact sets of a large push) the step uses the SVD's answer, counted in the
         summary's ``fallbacks``. ``changes`` as :meth:`replace`.
         """
         base = cls(start_pose="gait", friction=0.5).replace(
-            method="qp", support_legs="contact", swing_profile="matched", fallback_to_svd=True
+            method="qp", support_legs="stable", swing_profile="matched", fallback_to_svd=True
         )
         return base.replace(**changes)
 

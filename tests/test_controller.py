@@ -171,3 +171,18 @@ def test_steady_start_phases_are_on_the_steady_pattern_nearest_the_initial_feet(
 
     cycle = steady_state_phases(r, np.linspace(0.0, 1.0, 997, endpoint=False))
     assert distance(generator.theta) <= distance(cycle).min() + 1e-3 * config.stride_length**2
+
+
+def test_stable_support_keeps_a_lifting_foot_only_while_the_stance_feet_cannot_hold():
+    """support_legs="stable": with the stance feet around the centre of mass the lifting
+    foot is not loaded; with only a line of stance feet it carries the body too."""
+    robot = insect.load()
+    controller = WalkingController(robot, ControllerConfig(support_legs="stable"))
+    terms = robot.compute_terms(robot.initial_configuration(), np.zeros(robot.nv))
+    in_contact = np.ones(6, dtype=bool)
+    tripod = np.array([True, False, True, False, True, False])  # L1, L3, R2: around the CoM
+    np.testing.assert_array_equal(controller._support(terms, in_contact, tripod), tripod)
+    one_side = np.array([True, True, True, False, False, False])  # the left legs: a line
+    np.testing.assert_array_equal(controller._support(terms, in_contact, one_side), in_contact)
+    with pytest.raises(InvalidInputError, match="support_margin"):
+        ControllerConfig(support_margin=float("nan"))
