@@ -37,8 +37,8 @@ def test_mu_0_3_still_walks_at_r_one_half_and_counts_its_slips():
     result = simulate(SimulationConfig.beyond_thesis(friction=0.3, duration=10.0).replace(r=0.5))
     assert not result.fell, result.fall_reason
     assert abs(result.metrics["mean_forward_speed"] / result.metrics["path_speed"] - 1.0) < 0.10
-    assert result.metrics["slip_events"] > 0  # the summary counts them
-    assert result.sliding.any()
+    assert max(result.metrics["max_abs_roll"], result.metrics["max_abs_pitch"]) < ATTITUDE_BOUND
+    assert result.metrics["slip_events"] > 0  # feet do slip (briefly, at touchdowns); the summary counts them
 
 
 def test_feet_touch_down_where_the_stepped_ground_is():
