@@ -32,9 +32,9 @@ import pinocchio as pin
 
 from insect.errors import InvalidInputError, SolverError
 from insect.robot import LeggedRobot, ModelTerms
-from sim.dynamics import check_friction, check_torque, contact_mask
+from sim.dynamics import check_friction, contact_mask, tangential_parts
 from sim.ground import FlatGround, Terrain
-from sim.integrators import ContactState, StepResult, _check_external_force, check_time_step
+from sim.integrators import ContactState, StepResult, applied_force, check_time_step
 
 #: Default normal stiffness (N/m): the insect's weight (9.4 mN) on three feet sinks them
 #: by about 6 um, under 0.1 % of the body height.
@@ -95,13 +95,12 @@ class CompliantIntegrator:
         self.robot = robot
         self.contact = CompliantContact() if contact is None else contact
         self.ground = FlatGround() if ground is None else ground
-        self.friction = self.contact.friction
 
     def initial_state(self, q, tolerance: float = 1e-6) -> ContactState:
         """Feet within ``tolerance`` of the ground at ``q`` start touching it."""
         return ContactState.from_feet(self.robot.foot_positions(q), self.ground, tolerance)
 
-    def _forces(self, feet, velocities, normals, depth, anchors, pressing, sliding, slide_force, h):
+    def _forces(self, feet, normals, depth, anchors, pressing, sliding, slide_force, h):
         """Per-foot ``f(p, a)`` (N, 3) and the matrices ``h K + D`` (N, 3, 3)."""
         contact = self.contact
         n_outer = np.einsum("ki,kj->kij", normals, normals)
@@ -139,16 +138,13 @@ class CompliantIntegrator:
         """
         h = check_time_step(dt)
         robot = self.robot
-        tau = check_torque(robot, tau)
-        if external_force is not None:
-            tau = tau + _check_external_force(robot, external_force)
+        tau = applied_force(robot, tau, external_force)
         if terms is None:
             terms = robot.compute_terms(q, v)
         before = state
         state = state.copy()
         state.in_contact = contact_mask(robot, state.in_contact)
         feet = terms.foot_positions
-        velocities = terms.foot_velocities
         normals = self.ground.normals(feet)
         depth = -self.ground.clearances(feet) * normals[:, 2]
         sunk = depth > 0.0
@@ -164,9 +160,9 @@ class CompliantIntegrator:
         jacobians = terms.foot_jacobians
         generalized = h * (tau - terms.nonlinear_effects)
         momentum = terms.M @ terms.v
-        mu = self.friction
+        mu = self.contact.friction
         for _ in range(2 * robot.n_feet + 2):
-            elastic, gains = self._forces(feet, velocities, normals, depth, anchors, pressing, sliding, slide_force, h)
+            elastic, gains = self._forces(feet, normals, depth, anchors, pressing, sliding, slide_force, h)
             system = terms.M + h * np.einsum("kai,kab,kbj->ij", jacobians, gains, jacobians)
             rhs = momentum + generalized + h * np.einsum("kai,ka->i", jacobians, elastic)
             try:
@@ -182,7 +178,7 @@ class CompliantIntegrator:
                 continue
             if mu is None:
                 break
-            tangential = forces - normal[:, None] * normals
+            tangential = tangential_parts(forces, normals)
             magnitude = np.linalg.norm(tangential, axis=1)
             leaving = pressing & ~sliding & (magnitude > mu * normal * (1.0 + 1e-9) + 1e-15)
             if not leaving.any():

@@ -435,13 +435,19 @@ def _exact_solve(
         forces.reshape(-1)[rows] = constrained_forces
     else:
         a = a0
-    xddot = np.empty(layout.nv)
+    return a, _cartesian_acceleration(system, a, drift, rows), forces
+
+
+def _cartesian_acceleration(system: CartesianSystem, a: np.ndarray, drift: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    """``xddot`` (3.6) for ``vdot = a``: the body twist rate, then ``J a + Jdot v`` on the
+    feet, exactly zero on the rows held by the (sticking) contacts."""
+    xddot = np.empty(system.layout.nv)
     xddot[:6] = a[:6]
     feet = xddot[6:]
     np.matmul(system.foot_jacobian, a, out=feet)
     feet += drift
     feet[rows] = 0.0
-    return a, xddot, forces
+    return xddot
 
 
 def _scatter_feet(mask: np.ndarray, rows: np.ndarray) -> np.ndarray:
@@ -582,13 +588,7 @@ def _sliding_solve(system, a0, drift, stick, slide, normals, directions, mu):
     drift_C = np.concatenate([drift[rows], np.einsum("ki,ki->k", normals[sliders], drift_feet[sliders])])
     lam = _solve_mixed(A, -(C @ a0) - drift_C)
     a = a0 + M_inverse_BT @ lam
-    xddot = np.empty(layout.nv)
-    xddot[:6] = a[:6]
-    feet = xddot[6:]
-    np.matmul(system.foot_jacobian, a, out=feet)
-    feet += drift
-    feet[rows] = 0.0
-    return a, xddot, _mixed_forces(layout.n_feet, rows, sliders, W, lam)
+    return a, _cartesian_acceleration(system, a, drift, rows), _mixed_forces(layout.n_feet, rows, sliders, W, lam)
 
 
 def _frictional_active_set(

@@ -236,13 +236,24 @@ def body_wrench_force(robot: LeggedRobot, q: np.ndarray, force, torque=None) -> 
     return generalized
 
 
-def _check_external_force(robot: LeggedRobot, external_force) -> np.ndarray:
+def applied_force(robot: LeggedRobot, tau, external_force=None) -> np.ndarray:
+    """The generalized force a step holds: ``tau`` (checked: finite, zero on the body)
+    plus an optional ``external_force`` (nv, may act on the body, e.g. a push).
+
+    Raises
+    ------
+    InvalidInputError, NonFiniteError
+        Bad ``tau``, or an ``external_force`` of the wrong shape or not finite.
+    """
+    tau = check_torque(robot, tau)
+    if external_force is None:
+        return tau
     external_force = np.asarray(external_force, dtype=float)
     if external_force.shape != (robot.nv,):
         raise InvalidInputError(f"external_force must have shape ({robot.nv},), got {external_force.shape}")
     if not np.all(np.isfinite(external_force)):
         raise NonFiniteError(f"external_force holds non-finite values: {external_force.tolist()}")
-    return external_force
+    return tau + external_force
 
 
 # ---------------------------------------------------------------------------- integrator
@@ -454,9 +465,7 @@ class Integrator:
         """
         dt = check_time_step(dt)
         robot = self.robot
-        tau = check_torque(robot, tau)  # inputs are checked here once, not per sub-step
-        if external_force is not None:
-            tau = tau + _check_external_force(robot, external_force)
+        tau = applied_force(robot, tau, external_force)  # checked here once, not per sub-step
         state = state.copy()
         state.in_contact = contact_mask(robot, state.in_contact)
         if terms is None:

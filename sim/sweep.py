@@ -27,7 +27,6 @@ from typing import TYPE_CHECKING, Any, Iterable
 
 import numpy as np
 
-from control.gait import exact_r
 from control.stability import stability_margins
 from insect.errors import InvalidInputError
 from sim.results import WalkCase, _ratio_label, run_walks
@@ -210,8 +209,6 @@ def sweep_cases(
     for name, values in (("ratios", ratios), ("methods", methods), ("dynamics", dynamics)):
         if not values:
             raise InvalidInputError(f"a sweep needs at least one of {name}, got none")
-    for r in ratios:
-        exact_r(r)  # r = t_swing / t_stance in (0, 1]
     swept = sorted(set(config_changes) & set(SWEPT_FIELDS))
     if swept:
         raise InvalidInputError(f"{swept} are swept; set them with the sweep's own arguments, not as changes")
