@@ -19,6 +19,7 @@ Lengths in metres, angles in radians.
 
 from __future__ import annotations
 
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -70,6 +71,10 @@ def _take(options: dict[str, str], spec: str, name: str, default=None, kind=floa
 def terrain_from_spec(spec: str) -> Terrain:
     """The :class:`sim.ground.Terrain` a spec names (see the module docstring).
 
+    Terrains do not change once built, so a generated one is built once per spec and
+    shared (a ``bumps`` field takes about 30 ms, and every configuration checks its
+    spec); a ``heightfield`` file is read at every call, as it may have changed.
+
     Raises
     ------
     InvalidInputError
@@ -78,6 +83,16 @@ def terrain_from_spec(spec: str) -> Terrain:
     ModelFileError
         ``heightfield`` names a file that cannot be read as a numpy array.
     """
+    kind, _ = parse_spec(spec)
+    return _build(spec) if kind == "heightfield" else _generated(spec)
+
+
+@lru_cache(maxsize=16)
+def _generated(spec: str) -> Terrain:
+    return _build(spec)
+
+
+def _build(spec: str) -> Terrain:
     kind, options = parse_spec(spec)
     if kind == "flat":
         terrain: Terrain = FlatGround(_take(options, spec, "height", 0.0))
