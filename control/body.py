@@ -36,8 +36,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from insect.errors import InvalidInputError
-from insect.robot import ModelTerms, zyx_euler_angles, zyx_euler_rates
+from stickinsect.insect.errors import InvalidInputError
+from stickinsect.insect.robot import ModelTerms, zyx_euler_angles, zyx_euler_rates
 
 FEEDFORWARD_MODES = ("model", "thesis")
 MASS_MODES = ("total", "body")

@@ -23,20 +23,20 @@ from dataclasses import asdict, dataclass, field, fields, replace
 
 import numpy as np
 
-from control.body import BodyController, BodyGains
-from control.cpg import PatternGenerator, check_r, steady_state_phases
-from control.footpath import DEFAULT_LIFT_HEIGHT, DEFAULT_STRIDE_LENGTH, FootPath
-from control.forces import (
+from stickinsect.control.body import BodyController, BodyGains
+from stickinsect.control.cpg import PatternGenerator, check_r, steady_state_phases
+from stickinsect.control.footpath import DEFAULT_LIFT_HEIGHT, DEFAULT_STRIDE_LENGTH, FootPath
+from stickinsect.control.forces import (
     DEFAULT_LENGTH_SCALE,
     Distribution,
     QPForceDistributor,
     QPSettings,
     SVDForceDistributor,
 )
-from control.legs import LegController
-from control.stability import stability_margin
-from insect.errors import InvalidInputError, NonFiniteError, SolverError
-from insect.robot import ModelTerms
+from stickinsect.control.legs import LegController
+from stickinsect.control.stability import stability_margin
+from stickinsect.insect.errors import InvalidInputError, NonFiniteError, SolverError
+from stickinsect.insect.robot import ModelTerms
 
 _ZEROS6 = np.zeros(6)
 #: Which feet carry the body (4.7): "stance", on the ground and in the generator's stance

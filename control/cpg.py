@@ -34,7 +34,7 @@ from typing import Union
 
 import numpy as np
 
-from insect.errors import InvalidInputError, NonFiniteError, TheoremWarning
+from stickinsect.insect.errors import InvalidInputError, NonFiniteError, TheoremWarning
 
 __all__ = [
     "EDGES",

@@ -22,7 +22,7 @@ from typing import TYPE_CHECKING, Sequence
 
 import numpy as np
 
-from insect.errors import InvalidInputError
+from stickinsect.insect.errors import InvalidInputError
 
 from .cpg import LEG_NAMES, PatternGenerator, period2_phase, steady_state_phases
 

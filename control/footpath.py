@@ -25,8 +25,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from insect.errors import InvalidInputError, NonFiniteError
-from insect.parameters import DEFAULT_PARAMETERS, InsectParameters
+from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.insect.parameters import DEFAULT_PARAMETERS, InsectParameters
 
 #: Default stride L (m): neighbouring coxae are 14 mm apart, so 12 mm strides keep the
 #: feet of neighbouring legs 2 mm apart at the closest, and keep the legs' joints inside

@@ -43,7 +43,7 @@ import numpy as np
 import scipy.sparse as sparse
 from scipy.linalg import lapack
 
-from insect.errors import InvalidInputError, NonFiniteError, SolverError
+from stickinsect.insect.errors import InvalidInputError, NonFiniteError, SolverError
 
 #: Lever arm (m) that converts torque errors into force errors: about the feet's
 #: root-mean-square distance from the centre of mass in the nominal stance (19.7 mm).

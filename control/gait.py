@@ -22,7 +22,7 @@ from typing import NamedTuple, Sequence
 
 import numpy as np
 
-from insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.insect.errors import InvalidInputError, NonFiniteError
 
 from .cpg import EDGES, LEG_NAMES
 

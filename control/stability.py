@@ -32,7 +32,7 @@ import math
 
 import numpy as np
 
-from insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.insect.errors import InvalidInputError, NonFiniteError
 
 
 # ---------------------------------------------------------------------- checks

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from insect.errors import (
+from stickinsect.insect.errors import (
     InvalidInputError,
     ModelFileError,
     NonFiniteError,
@@ -18,10 +18,10 @@ from insect.errors import (
     TheoremWarning,
     UnreachableTargetError,
 )
-from insect.parameters import DEFAULT_PARAMETERS, LEG_NAMES, InsectParameters, Segment
-from insect.resources import QUADRUPEDS, example_robot_urdf, stick_insect_urdf
-from insect.robot import LeggedRobot, ModelTerms, zyx_euler_angles, zyx_euler_rates
-from insect.stick_insect import StickInsect, configuration_from_pose
+from stickinsect.insect.parameters import DEFAULT_PARAMETERS, LEG_NAMES, InsectParameters, Segment
+from stickinsect.insect.resources import QUADRUPEDS, example_robot_urdf, stick_insect_urdf
+from stickinsect.insect.robot import LeggedRobot, ModelTerms, zyx_euler_angles, zyx_euler_rates
+from stickinsect.insect.stick_insect import StickInsect, configuration_from_pose
 
 __all__ = [
     "DEFAULT_PARAMETERS",

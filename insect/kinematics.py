@@ -18,8 +18,8 @@ import math
 
 import numpy as np
 
-from insect.errors import InvalidInputError, UnreachableTargetError
-from insect.parameters import LEG_NAMES, InsectParameters
+from stickinsect.insect.errors import InvalidInputError, UnreachableTargetError
+from stickinsect.insect.parameters import LEG_NAMES, InsectParameters
 
 MIRROR = np.diag([1.0, -1.0, 1.0])
 

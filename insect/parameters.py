@@ -17,7 +17,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from insect.errors import InvalidInputError
+from stickinsect.insect.errors import InvalidInputError
 
 #: Leg names in the array order used everywhere (thesis legs 1..6).
 LEG_NAMES: tuple[str, ...] = ("L1", "L2", "L3", "R1", "R2", "R3")

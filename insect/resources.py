@@ -2,10 +2,9 @@
 
 from __future__ import annotations
 
-from importlib import resources
 from pathlib import Path
 
-from insect.errors import ModelFileError
+from stickinsect.insect.errors import ModelFileError
 
 STICK_INSECT_URDF_NAME = "stick_insect.urdf"
 
@@ -24,19 +23,10 @@ QUADRUPEDS: dict[str, tuple[str, tuple[str, ...]]] = {
 
 
 def urdf_directory() -> Path:
-    """The folder that holds ``stick_insect.urdf``.
-
-    In an installed wheel the repository's ``urdf/`` folder is the package data
-    ``insect.urdf_files``; in a plain checkout (no install) it is ``urdf/`` beside
-    the ``insect`` package.
-    """
-    try:
-        # A folder without __init__.py is a namespace package: files() then returns a
-        # MultiplexedPath whose str() is not a path, but its children are real paths.
-        located = resources.files("insect.urdf_files").joinpath(STICK_INSECT_URDF_NAME)
-    except ModuleNotFoundError:
-        return Path(__file__).resolve().parent.parent / "urdf"
-    return Path(str(located)).parent
+    """The folder that holds ``stick_insect.urdf``: the repository's ``urdf/``, which is
+    ``stickinsect/urdf/`` beside ``stickinsect/insect/`` in a checkout, an editable
+    install and a wheel alike (``pyproject.toml`` installs it as package data)."""
+    return Path(__file__).resolve().parent.parent / "urdf"
 
 
 def stick_insect_urdf() -> Path:

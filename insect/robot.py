@@ -32,7 +32,7 @@ from typing import Sequence
 import numpy as np
 import pinocchio as pin
 
-from insect.errors import (
+from stickinsect.insect.errors import (
     InvalidInputError,
     ModelFileError,
     NonFiniteError,

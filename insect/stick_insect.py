@@ -6,10 +6,10 @@ from pathlib import Path
 
 import numpy as np
 
-from insect.kinematics import leg_inverse_kinematics, rotation_zyx
-from insect.parameters import DEFAULT_PARAMETERS, LEG_NAMES, InsectParameters
-from insect.resources import stick_insect_urdf
-from insect.robot import LeggedRobot
+from stickinsect.insect.kinematics import leg_inverse_kinematics, rotation_zyx
+from stickinsect.insect.parameters import DEFAULT_PARAMETERS, LEG_NAMES, InsectParameters
+from stickinsect.insect.resources import stick_insect_urdf
+from stickinsect.insect.robot import LeggedRobot
 
 
 def configuration_from_pose(position, yaw: float, pitch: float, roll: float, joint_angles) -> np.ndarray:

@@ -20,8 +20,8 @@ from pathlib import Path
 
 import numpy as np
 
-from insect.parameters import DEFAULT_PARAMETERS, LEG_NAMES, InsectParameters, Segment
-from insect.resources import stick_insect_urdf
+from stickinsect.insect.parameters import DEFAULT_PARAMETERS, LEG_NAMES, InsectParameters, Segment
+from stickinsect.insect.resources import stick_insect_urdf
 
 # Large enough never to bind in the simulation (the controller's torques are ~1e-4 N m);
 # Pinocchio reads effort and velocity limits, so they must not be left empty.

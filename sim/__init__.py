@@ -1,1 +1,14 @@
-"""The world: ground contact, integrators, the run loop, recording, CLI and benchmarks."""
+"""The world: contact models, the run loop, recordings, the server, experiments, benchmarks
+and the command line.
+
+Layers, each importing only those before it:
+``physics`` (contact models, terrain) <- ``simulation`` (config, run loop, results) <-
+{``viz``, ``service``, ``experiments``} <- {``bench``, ``cli``}.
+"""
+
+from __future__ import annotations
+
+from stickinsect.sim.physics.dynamics import forward_dynamics
+from stickinsect.sim.simulation import Simulation, SimulationConfig, SimulationResult, simulate
+
+__all__ = ["Simulation", "SimulationConfig", "SimulationResult", "forward_dynamics", "simulate"]

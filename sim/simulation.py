@@ -1,7 +1,7 @@
 """The walk: a simulation object with the thesis's command set (Table 4.3).
 
 :class:`Simulation` ties the model (``insect``), the controller (``control``) and the
-contact integrator (``sim.integrators``) into the run loop of 4.3. Its methods are the
+contact integrator (``stickinsect.sim.physics.integrators``) into the run loop of 4.3. Its methods are the
 commands the thesis's graphics client sent to the number-crunching server:
 
 ========  ==========================================================
@@ -28,14 +28,14 @@ from typing import Any, Callable
 
 import numpy as np
 
-from control.controller import ControllerConfig, WalkingController
-from insect import StickInsect, load
-from insect.errors import InvalidInputError, NonFiniteError, SingularJacobianError, SolverError
-from sim.compliant import DEFAULT_DAMPING, DEFAULT_STIFFNESS, CompliantContact, CompliantIntegrator
-from sim.dynamics import check_friction
-from sim.ground import Terrain
-from sim.integrators import ContactState, Integrator, body_wrench_force
-from sim.terrain_spec import terrain_from_spec
+from stickinsect.control import ControllerConfig, WalkingController
+from stickinsect.insect import StickInsect, load
+from stickinsect.insect.errors import InvalidInputError, NonFiniteError, SingularJacobianError, SolverError
+from stickinsect.sim.physics.compliant import DEFAULT_DAMPING, DEFAULT_STIFFNESS, CompliantContact, CompliantIntegrator
+from stickinsect.sim.physics.dynamics import check_friction
+from stickinsect.sim.physics.ground import Terrain
+from stickinsect.sim.physics.integrators import ContactState, Integrator, body_wrench_force
+from stickinsect.sim.physics.terrain_spec import terrain_from_spec
 
 DYNAMICS_MODES = ("exact", "thesis")
 CONTACT_MODELS = ("rigid", "compliant")
@@ -54,7 +54,7 @@ class SimulationConfig:
     dynamics : str
         ``"exact"`` (KKT-equivalent cartesian dynamics) or ``"thesis"`` (Eq. 3.7 literally).
     integrator : str
-        Integration scheme of :mod:`sim.integrators`.
+        Integration scheme of :mod:`stickinsect.sim.physics.integrators`.
     dt : float
         Time step (s). 1e-4 s as in the thesis's explicit Euler.
     duration : float
@@ -70,8 +70,8 @@ class SimulationConfig:
     fall_tilt : float
         The body counts as fallen when |roll| or |pitch| exceeds this (rad).
     contact_model : str
-        ``"rigid"`` (the thesis's feet as constant coordinates, :mod:`sim.integrators`)
-        or ``"compliant"`` (spring-damper feet, :mod:`sim.compliant`, thesis 5.2.2).
+        ``"rigid"`` (the thesis's feet as constant coordinates, :mod:`stickinsect.sim.physics.integrators`)
+        or ``"compliant"`` (spring-damper feet, :mod:`stickinsect.sim.physics.compliant`, thesis 5.2.2).
     friction : float or None
         Coulomb coefficient mu of the ground. None (default): grounded feet never slip
         (the thesis's assumption). A value makes feet slip (rigid) or slide

@@ -1,0 +1,5 @@
+"""``python -m stickinsect``: the command line."""
+
+from stickinsect.sim.cli import main
+
+raise SystemExit(main())

@@ -1,0 +1,1 @@
+"""``stickinsect bench``: speed measured and printed as tables, never asserted."""

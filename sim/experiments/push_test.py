@@ -1,0 +1,163 @@
+"""``stickinsect push-test``: which pushes the walking insect survives.
+
+A push is a horizontal force on the body's centre for ``push_duration`` seconds
+(:class:`sim.simulation.SimulationConfig`). Whether a walk survives one is not monotone
+in the force: near the limit the outcome depends on the gait's phase at the push and
+even on round-off (two walks at r = 1/3 and r = 0.3333333333 can end differently), so a
+bisection would report an accident. Instead every force of a grid is tried at several
+push times spread over a gait cycle, and the table gives, per method and force, how many
+of those walks survive; the *robust limit* is the largest force up to which every push
+of the grid, at every phase, was survived. Each trial is a deterministic run from the
+same initial condition to ``settle`` seconds after the push.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+
+from stickinsect.insect.errors import InvalidInputError
+from stickinsect.sim.simulation import SimulationConfig, simulate
+
+#: Push forces tried by default (N): 2.7 to 32 times the insect's weight (9.4 mN).
+DEFAULT_FORCES = (0.025, 0.05, 0.075, 0.1, 0.15, 0.2, 0.3)
+#: Push times tried per force (s), spread over most of a gait cycle at r = 1/3.
+DEFAULT_PUSH_TIMES = (1.0, 1.25, 1.5)
+
+
+@dataclass(frozen=True)
+class PushTrial:
+    """One pushed walk: its method, force (N), push time (s) and outcome."""
+
+    method: str
+    force: float
+    push_time: float
+    fell: bool
+    fall_reason: str | None
+
+
+def _trial(arguments: tuple[SimulationConfig, float, float, float]) -> PushTrial:
+    config, force, push_time, settle = arguments
+    config = config.replace(
+        push_force=force, push_time=push_time, duration=push_time + config.push_duration + settle
+    )
+    result = simulate(config)
+    return PushTrial(config.controller.method, force, push_time, result.fell, result.fall_reason)
+
+
+def push_trials(
+    config: SimulationConfig,
+    methods=("svd", "qp"),
+    forces=DEFAULT_FORCES,
+    push_times=DEFAULT_PUSH_TIMES,
+    settle: float = 1.0,
+    processes: int = 2,
+) -> list[PushTrial]:
+    """Every (method, force, push time) walk of ``config``, in that order.
+
+    Raises
+    ------
+    InvalidInputError
+        A force not finite and positive, a negative push time, or ``settle`` <= 0.
+    """
+    for force in forces:
+        if not (math.isfinite(force) and force > 0.0):
+            raise InvalidInputError(f"push forces must be finite and > 0 N, got {force!r}")
+    for push_time in push_times:
+        if not (math.isfinite(push_time) and push_time >= 0.0):
+            raise InvalidInputError(f"push times must be finite and >= 0 s, got {push_time!r}")
+    if not (math.isfinite(settle) and settle > 0.0):
+        raise InvalidInputError(f"settle must be a finite time > 0 s, got {settle!r}")
+    jobs = [
+        (config.replace(method=method), float(force), float(push_time), settle)
+        for method in methods
+        for force in forces
+        for push_time in push_times
+    ]
+    if processes <= 1:
+        return [_trial(job) for job in jobs]
+    with ProcessPoolExecutor(max_workers=processes) as pool:
+        return list(pool.map(_trial, jobs))
+
+
+def robust_limit(trials: list[PushTrial], method: str) -> float:
+    """The largest force (N) up to which every trial of ``method`` survived (0 if none)."""
+    limit = 0.0
+    for force in sorted({trial.force for trial in trials if trial.method == method}):
+        if any(trial.fell for trial in trials if trial.method == method and trial.force == force):
+            break
+        limit = force
+    return limit
+
+
+def push_table(trials: list[PushTrial], config: SimulationConfig, weight: float) -> str:
+    """A markdown table: survivals per force and method, and each method's robust limit."""
+    methods = list(dict.fromkeys(trial.method for trial in trials))
+    forces = sorted({trial.force for trial in trials})
+    times = sorted({trial.push_time for trial in trials})
+    lines = [
+        f"Push: {config.push_duration * 1e3:g} ms, {math.degrees(config.push_angle):g} deg from the walking "
+        f"direction, at t = {', '.join(f'{t:g}' for t in times)} s; r = {config.controller.r:.4g}, "
+        f"{config.dynamics} dynamics, {config.contact_model} feet, friction {config.friction}. Walks that survive, of "
+        f"{len(times)}:",
+        "",
+        "| force (mN) | x weight | " + " | ".join(methods) + " |",
+        "| ---: | ---: | " + " | ".join("---:" for _ in methods) + " |",
+    ]
+    for force in forces:
+        cells = []
+        for method in methods:
+            group = [trial for trial in trials if trial.method == method and trial.force == force]
+            cells.append(f"{sum(not trial.fell for trial in group)}/{len(group)}")
+        lines.append(f"| {force * 1e3:g} | {force / weight:.1f} | " + " | ".join(cells) + " |")
+    lines.append(
+        "| robust limit (mN) | | "
+        + " | ".join(f"{robust_limit(trials, method) * 1e3:g}" for method in methods)
+        + " |"
+    )
+    reasons = sorted({trial.fall_reason.split(":")[0] for trial in trials if trial.fell})
+    if reasons:
+        lines += ["", "Falls: " + "; ".join(reasons) + "."]
+    return "\n".join(lines)
+
+
+def _command(arguments: argparse.Namespace) -> int:
+    from stickinsect.insect import load
+    from stickinsect.sim.cli.main import _config_from_arguments
+
+    config = _config_from_arguments(arguments)
+    trials = push_trials(
+        config,
+        methods=arguments.methods.split(","),
+        forces=[float(text) for text in arguments.forces.split(",")],
+        push_times=[float(text) for text in arguments.push_times.split(",")],
+        settle=arguments.settle,
+        processes=arguments.processes,
+    )
+    robot = load()
+    table = push_table(trials, config, robot.total_mass * robot.gravity_magnitude)
+    print(table)
+    if arguments.output:
+        arguments.output.write_text(table + "\n", encoding="utf-8")
+    return 0
+
+
+def add_command(subparsers) -> None:
+    """The ``push-test`` subcommand (every run option, plus the trials' own)."""
+    from pathlib import Path
+
+    from stickinsect.sim.cli.main import _add_config_options
+
+    parser = subparsers.add_parser("push-test", help="which pushes the walk survives, per method")
+    _add_config_options(parser)
+    parser.add_argument("--methods", default="svd,qp", help="comma-separated force distributions (default svd,qp)")
+    parser.add_argument("--forces", default=",".join(f"{f:g}" for f in DEFAULT_FORCES),
+                        help="comma-separated push forces in N")
+    parser.add_argument("--push-times", default=",".join(f"{t:g}" for t in DEFAULT_PUSH_TIMES),
+                        help="comma-separated push start times in s (phases of the gait)")
+    parser.add_argument("--settle", type=float, default=1.0, help="seconds simulated after the push (default 1)")
+    parser.add_argument("--processes", type=int, default=2, help="walks in parallel (default 2)")
+    parser.add_argument("--output", type=Path, default=None, help="write the markdown table here")
+    parser.set_defaults(handler=_command)

@@ -1,0 +1,462 @@
+"""``stickinsect sweep``: walks over a range of speeds, with their static stability.
+
+The thesis (4.4) reports that its controller walks at r = 1/10, 1/3 and 1/2 but not
+faster. :func:`sweep` walks every combination of speed ratio r, force-distribution
+method and dynamics mode from the thesis's initial condition (through
+:func:`sim.results.run_walks`, one process per walk) and condenses each run into a
+:class:`SweepRow`: whether it walks, how well it keeps the path speed and the attitude,
+and the static stability margin (:mod:`control.stability`) of the whole insect's centre
+of mass over its support polygon. :func:`sweep_markdown` and :func:`sweep_plot` tabulate
+and draw the rows; :func:`add_command` adds the subcommand to the CLI. ``docs/sweep.md``
+explains the columns.
+
+Every quantity is taken over the second half of the run (``t >= t_end / 2``, the steady
+state, as :func:`sim.simulation.run_metrics`); for a run that falls, the second half of
+the part before the fall.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from dataclasses import dataclass
+from fractions import Fraction
+from functools import lru_cache
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Iterable
+
+import numpy as np
+
+from stickinsect.control import stability_margins
+from stickinsect.insect.errors import InvalidInputError
+from stickinsect.sim.experiments.walks import WalkCase, _ratio_label, run_walks
+from stickinsect.sim.simulation import SimulationConfig, SimulationResult
+
+if TYPE_CHECKING:  # pragma: no cover
+    from stickinsect.insect import StickInsect
+
+#: The default speeds of ``stickinsect sweep``: the thesis's up to 1/2, and beyond to the tripod.
+DEFAULT_RATIOS = (0.1, 0.2, 1.0 / 3.0, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0)
+#: Fields a sweep sets itself, so ``config_changes`` may not.
+SWEPT_FIELDS = ("r", "method", "dynamics", "duration")
+#: Summary metrics shown when the run's metrics have them (``None`` otherwise).
+OPTIONAL_METRICS = ("slip_events", "force_residual", "max_joint_torque")
+_MM = 1e3
+_DEG = 180.0 / math.pi
+
+
+@dataclass(frozen=True)
+class SweepCase(WalkCase):
+    """A :class:`sim.results.WalkCase` with further configuration changes.
+
+    Attributes
+    ----------
+    changes : tuple of (name, value)
+        Passed to :meth:`SimulationConfig.replace` after r, method and dynamics (kept as
+        a tuple so that the case stays hashable and picklable for the process pool).
+    """
+
+    changes: tuple[tuple[str, Any], ...] = ()
+
+    def config(self) -> SimulationConfig:
+        return super().config().replace(**dict(self.changes))
+
+
+@dataclass(frozen=True)
+class SweepRow:
+    """One walk of a sweep, condensed.
+
+    Attributes
+    ----------
+    r, method, dynamics :
+        The case.
+    walks : bool
+        The run covered its duration without falling.
+    fall_reason : str or None
+        Why it fell (:class:`sim.simulation.SimulationResult`'s ``fall_reason``).
+    fall_time : float or None
+        Time (s) of the step at which the run stopped, when it fell.
+    speed_error : float
+        ``v / v_path - 1``: mean forward speed over the path speed ``L r / t_swing``
+        (NaN if the second half has fewer than two samples).
+    max_roll, max_pitch : float
+        Largest |roll|, |pitch| (rad).
+    min_stability_margin, mean_stability_margin : float
+        Smallest and mean static stability margin ``s`` (m, :mod:`control.stability`) of
+        the whole insect's centre of mass over the feet in contact, at the recorded
+        samples. The mean is over the samples with at least one foot down; the minimum
+        is ``-inf`` if a sample has none.
+    outside_fraction : float
+        Share of the samples with ``s < 0``: the centre of mass's projection outside
+        the support polygon (statically unstable).
+    min_legs_down : int
+        Fewest feet on the ground at any step (the run's ``min_legs_down``).
+    legs_dropped : int
+        Legs the SVD dropped for a negative normal force, over the whole run.
+    slip_events, force_residual, max_joint_torque : float or None
+        The summary metrics of those names, None when the run's metrics lack them:
+        grounded feet that started to slide (whole run), the force distribution's wrench
+        residual, the largest |tau| of any leg joint (N m, second half).
+    """
+
+    r: float
+    method: str
+    dynamics: str
+    walks: bool
+    fall_reason: str | None
+    fall_time: float | None
+    speed_error: float
+    max_roll: float
+    max_pitch: float
+    min_stability_margin: float
+    mean_stability_margin: float
+    outside_fraction: float
+    min_legs_down: int
+    legs_dropped: int
+    slip_events: float | None = None
+    force_residual: float | None = None
+    max_joint_torque: float | None = None
+
+
+# ---------------------------------------------------------------------- margins
+@lru_cache(maxsize=1)
+def _robot() -> "StickInsect":
+    """The stick insect, loaded once per process."""
+    import stickinsect.insect as insect
+
+    return insect.load()
+
+
+def centre_of_mass_history(q: np.ndarray, robot: "StickInsect | None" = None) -> np.ndarray:
+    """The whole robot's centre of mass (T, 3) at each configuration of ``q`` (T, nq).
+
+    ``pinocchio.centerOfMass(model, data, q)`` per sample: the mass-weighted mean of
+    every link's centre of mass, ``c = sum_i m_i c_i / sum_i m_i``, inertial frame.
+    """
+    import pinocchio as pin
+
+    robot = _robot() if robot is None else robot
+    return np.array([np.array(pin.centerOfMass(robot.model, robot.data, q_t)) for q_t in q]).reshape(-1, 3)
+
+
+def run_stability_margins(result: SimulationResult, robot: "StickInsect | None" = None) -> np.ndarray:
+    """The static stability margin (m) at every recorded sample of a run, shape (T,).
+
+    ``control.stability.stability_margins`` of the centre of mass's ground projection
+    (:func:`centre_of_mass_history`) over the inertial feet ``result.foot_positions``
+    that ``result.in_contact`` marks as on the ground.
+    """
+    com = centre_of_mass_history(result.q, robot)
+    return stability_margins(com[:, :2], result.foot_positions, result.in_contact)
+
+
+def second_half(time: np.ndarray) -> np.ndarray:
+    """The samples with ``t >= t_end / 2`` (as :func:`sim.simulation.run_metrics`)."""
+    time = np.asarray(time, dtype=float)
+    return time >= 0.5 * time[-1] if time.size else np.zeros(0, dtype=bool)
+
+
+def _optional(metrics: dict[str, Any], name: str) -> float | None:
+    value = metrics.get(name)
+    return None if value is None else float(value)
+
+
+def sweep_row(result: SimulationResult, robot: "StickInsect | None" = None) -> SweepRow:
+    """A run condensed into a :class:`SweepRow` (see its attributes for each quantity)."""
+    metrics = result.metrics
+    config = result.config
+    half = second_half(result.time)
+    margins = run_stability_margins(result, robot)[half]
+    supported = margins[np.isfinite(margins)]
+    speed, path = metrics["mean_forward_speed"], metrics["path_speed"]
+    return SweepRow(
+        r=float(config.controller.r),
+        method=config.controller.method,
+        dynamics=config.dynamics,
+        walks=not result.fell,
+        fall_reason=result.fall_reason,
+        fall_time=float(result.time[0] + result.steps * config.dt) if result.fell and result.time.size else None,
+        speed_error=float(speed / path - 1.0) if math.isfinite(speed) and path > 0.0 else math.nan,
+        max_roll=float(metrics["max_abs_roll"]),
+        max_pitch=float(metrics["max_abs_pitch"]),
+        min_stability_margin=float(margins.min()) if margins.size else math.nan,
+        mean_stability_margin=float(supported.mean()) if supported.size else math.nan,
+        outside_fraction=float(np.mean(margins < 0.0)) if margins.size else math.nan,
+        min_legs_down=int(metrics["min_legs_down"]),
+        legs_dropped=int(metrics["legs_dropped"]),
+        **{name: _optional(metrics, name) for name in OPTIONAL_METRICS},
+    )
+
+
+# ---------------------------------------------------------------------- the sweep
+def sweep_cases(
+    ratios: Iterable[float],
+    methods: Iterable[str] = ("svd", "qp"),
+    dynamics: Iterable[str] = ("exact",),
+    duration: float = 20.0,
+    **config_changes: Any,
+) -> list[SweepCase]:
+    """The cases of a sweep, dynamics-major, then r, then method, each checked.
+
+    Raises
+    ------
+    InvalidInputError
+        If no ratio is given, a ratio lies outside (0, 1], ``config_changes`` names a
+        swept field (r, method, dynamics, duration) or no field of the configuration,
+        or any resulting configuration is invalid.
+    """
+    ratios, methods, dynamics = list(ratios), list(methods), list(dynamics)
+    for name, values in (("ratios", ratios), ("methods", methods), ("dynamics", dynamics)):
+        if not values:
+            raise InvalidInputError(f"a sweep needs at least one of {name}, got none")
+    swept = sorted(set(config_changes) & set(SWEPT_FIELDS))
+    if swept:
+        raise InvalidInputError(f"{swept} are swept; set them with the sweep's own arguments, not as changes")
+    known = set(SimulationConfig().to_dict())
+    unknown = sorted(set(config_changes) - known)
+    if unknown:
+        raise InvalidInputError(f"unknown configuration fields {unknown}; fields are {sorted(known)}")
+    changes = tuple(sorted(config_changes.items()))
+    cases = [
+        SweepCase(float(r), method, mode, float(duration), changes)
+        for mode in dynamics
+        for r in ratios
+        for method in methods
+    ]
+    for case in cases:
+        case.config()  # raises on an invalid method, dynamics, duration or change
+    return cases
+
+
+def sweep(
+    ratios: Iterable[float],
+    methods: Iterable[str] = ("svd", "qp"),
+    dynamics: Iterable[str] = ("exact",),
+    duration: float = 20.0,
+    processes: int = 2,
+    **config_changes: Any,
+) -> list[SweepRow]:
+    """Walk every (r, method, dynamics) for ``duration`` s and condense each run.
+
+    Parameters
+    ----------
+    ratios : iterable of float
+        Speed ratios r = t_swing / t_stance, each in (0, 1].
+    methods : iterable of {"svd", "qp"}
+    dynamics : iterable of {"exact", "thesis"}
+    duration : float
+        Simulated seconds per walk.
+    processes : int
+        Walks run in parallel (:func:`sim.results.run_walks`).
+    **config_changes
+        Any other field of :class:`SimulationConfig` or its controller (``mu``,
+        ``dt``, ...), applied to every walk.
+
+    Returns
+    -------
+    list of SweepRow
+        In the order of :func:`sweep_cases`. Each run is deterministic, so a row equals
+        that of ``simulate(case.config())``.
+    """
+    cases = sweep_cases(ratios, methods, dynamics, duration, **config_changes)
+    robot = _robot()
+    return [sweep_row(result, robot) for result in run_walks(cases, processes=processes)]
+
+
+# ---------------------------------------------------------------------- output
+def ratio_label(r: float) -> str:
+    """r as a fraction ``"1/3"`` where it is one with a denominator up to 20, else ``"0.123"``."""
+    label = _ratio_label(r)
+    fraction = Fraction(r).limit_denominator(20)
+    return label if abs(float(fraction) - r) <= 1e-9 else f"{r:g}"
+
+
+def _format(value: float | None, scale: float = 1.0, digits: int = 2) -> str:
+    if value is None or math.isnan(value):
+        return "-"
+    if math.isinf(value):
+        return "-inf" if value < 0 else "inf"
+    return f"{value * scale:.{digits}f}"
+
+
+def _walks_label(row: SweepRow) -> str:
+    if row.walks:
+        return "yes"
+    return f"falls at {row.fall_time:.2f} s: {row.fall_reason}"
+
+
+def sweep_markdown(rows: list[SweepRow]) -> str:
+    """A markdown table of the rows (speed error in %, angles in deg, margins in mm).
+
+    Columns: r, method, dynamics, walks (or "falls at t s: reason"), speed error, max
+    roll, max pitch, min and mean stability margin, share of samples with the centre of
+    mass outside the support polygon, min legs down, SVD drops, slips, force residual,
+    max joint torque in uN m ("-" where the run's metrics lack them).
+    """
+    lines = [
+        "| r | method | dynamics | walks | speed error (%) | max roll (deg) | max pitch (deg) | "
+        "min margin (mm) | mean margin (mm) | CoM outside (%) | min legs down | SVD drops | slips | "
+        "force residual | max joint torque (uN m) |",
+        "| --- | --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+    ]
+    for row in rows:
+        slips = "-" if row.slip_events is None else f"{row.slip_events:g}"
+        residual = "-" if row.force_residual is None else f"{row.force_residual:.3g}"
+        lines.append(
+            f"| {ratio_label(row.r)} | {row.method} | {row.dynamics} | {_walks_label(row)} | "
+            f"{_format(row.speed_error, 100.0, 1)} | {_format(row.max_roll, _DEG)} | {_format(row.max_pitch, _DEG)} | "
+            f"{_format(row.min_stability_margin, _MM)} | {_format(row.mean_stability_margin, _MM)} | "
+            f"{_format(row.outside_fraction, 100.0, 1)} | {row.min_legs_down} | {row.legs_dropped} | "
+            f"{slips} | {residual} | {_format(row.max_joint_torque, 1e6, 1)} |"
+        )
+    return "\n".join(lines)
+
+
+def sweep_plot(rows: list[SweepRow], path: str | Path) -> Path:
+    """Speed error, attitude error and min margin against r, one line per method and
+    dynamics; filled circles where the insect walks, crosses where it falls. PNG at ``path``.
+
+    The attitude error is ``max(max |roll|, max |pitch|)``; a margin of ``-inf`` (no foot
+    down) is left out of its panel.
+    """
+    from stickinsect.control.figures import new_figure
+
+    fig = new_figure((7.0, 8.0))
+    axes = fig.subplots(3, 1, sharex=True)
+    panels = (
+        ("speed error (%)", lambda row: 100.0 * row.speed_error),
+        ("max |roll|, |pitch| (deg)", lambda row: _DEG * max(row.max_roll, row.max_pitch)),
+        ("min stability margin (mm)", lambda row: _MM * row.min_stability_margin),
+    )
+    groups: dict[tuple[str, str], list[SweepRow]] = {}
+    for row in rows:
+        groups.setdefault((row.method, row.dynamics), []).append(row)
+    for index, ((method, mode), group) in enumerate(groups.items()):
+        group = sorted(group, key=lambda row: row.r)
+        r = np.array([row.r for row in group])
+        walks = np.array([row.walks for row in group], dtype=bool)
+        color, style = f"C{index}", "-" if method == "svd" else "--"  # qp dashed: visible over svd
+        for ax, (label, value) in zip(axes, panels):
+            y = np.array([value(row) for row in group], dtype=float)
+            y[~np.isfinite(y)] = np.nan
+            ax.plot(r, y, style, color=color, lw=1.0, label=f"{method}, {mode}", gid=f"{method}_{mode}")
+            ax.plot(r[walks], y[walks], "o", color=color, ms=5)
+            ax.plot(r[~walks], y[~walks], "x", color=color, ms=8, mew=2)
+            ax.set_ylabel(label)
+    axes[2].axhline(0.0, color="k", lw=0.5)
+    axes[2].set_xlabel("r = t_swing / t_stance")
+    axes[0].legend(title="o walks, x falls", fontsize="small")
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=90)
+    return path
+
+
+def write_sweep(rows: list[SweepRow], markdown_path: str | Path | None, plot_path: str | Path | None) -> None:
+    """Write :func:`sweep_markdown` and :func:`sweep_plot` (either path may be None: skipped)."""
+    if markdown_path is not None:
+        Path(markdown_path).write_text(sweep_markdown(rows) + "\n", encoding="utf-8")
+    if plot_path is not None:
+        sweep_plot(rows, plot_path)
+
+
+# ---------------------------------------------------------------------- the command
+def parse_ratio(text: str) -> float:
+    """A speed ratio from ``"0.4"`` or a fraction ``"1/3"`` (range checked by the sweep)."""
+    try:
+        return float(Fraction(text.strip()))
+    except (ValueError, ZeroDivisionError):
+        raise argparse.ArgumentTypeError(f"expected a number or a fraction like 1/3, got {text!r}") from None
+
+
+def parse_ratios(text: str) -> list[float]:
+    """A comma-separated list of :func:`parse_ratio`."""
+    return [parse_ratio(item) for item in text.split(",") if item.strip()]
+
+
+def parse_names(text: str) -> list[str]:
+    """A comma-separated list of names: ``"svd,qp"``."""
+    return [item.strip() for item in text.split(",") if item.strip()]
+
+
+def parse_value(text: str) -> Any:
+    """A ``--set`` value: None, a bool, an int, a float (or fraction), a comma-separated
+    tuple of numbers, else the string itself."""
+    stripped = text.strip()
+    lowered = stripped.lower()
+    if lowered == "none":
+        return None
+    if lowered in ("true", "false"):
+        return lowered == "true"
+    if "," in stripped:
+        return tuple(parse_ratio(item) for item in stripped.split(","))
+    for kind in (int, parse_ratio):
+        try:
+            return kind(stripped)
+        except (ValueError, argparse.ArgumentTypeError):
+            continue
+    return stripped
+
+
+def parse_assignment(text: str) -> tuple[str, Any]:
+    """``NAME=VALUE`` as ``(name, parse_value(value))``."""
+    name, equals, value = text.partition("=")
+    if not equals or not name.strip():
+        raise argparse.ArgumentTypeError(f"expected NAME=VALUE, got {text!r}")
+    return name.strip().replace("-", "_"), parse_value(value)
+
+
+def _command_sweep(arguments: argparse.Namespace) -> int:
+    rows = sweep(
+        arguments.ratios,
+        methods=arguments.methods,
+        dynamics=arguments.dynamics,
+        duration=arguments.duration,
+        processes=arguments.processes,
+        **dict(arguments.changes),
+    )
+    print(sweep_markdown(rows))
+    write_sweep(rows, arguments.output, arguments.plot)
+    return 0
+
+
+def add_command(subparsers) -> None:
+    """Add ``sweep`` to the CLI's subcommands (``argparse`` ``add_subparsers()``'s result)."""
+    defaults = ",".join(ratio_label(r) for r in DEFAULT_RATIOS)
+    parser = subparsers.add_parser("sweep", help="walk over a range of speeds r and tabulate stability")
+    parser.add_argument("--ratios", type=parse_ratios, default=list(DEFAULT_RATIOS),
+                        help=f"comma-separated r in (0, 1], fractions allowed (default {defaults})")
+    parser.add_argument("--methods", type=parse_names, default=["svd", "qp"],
+                        help="comma-separated force distributions (default svd,qp)")
+    parser.add_argument("--dynamics", type=parse_names, default=["exact"],
+                        help="comma-separated dynamics modes, exact and/or thesis (default exact)")
+    parser.add_argument("--duration", type=float, default=20.0, help="simulated seconds per walk (default 20)")
+    parser.add_argument("--processes", type=int, default=2, help="walks run in parallel (default 2)")
+    parser.add_argument("--output", type=Path, default=None, help="write the markdown table here")
+    parser.add_argument("--plot", type=Path, default=None, help="write the plot (PNG) here")
+    parser.add_argument("--set", dest="changes", action="append", type=parse_assignment, default=[],
+                        metavar="NAME=VALUE", help="any configuration field, e.g. --set mu=0.5 (repeatable)")
+    parser.set_defaults(handler=_command_sweep)
+
+
+__all__ = [
+    "DEFAULT_RATIOS",
+    "SweepCase",
+    "SweepRow",
+    "add_command",
+    "centre_of_mass_history",
+    "parse_assignment",
+    "parse_names",
+    "parse_ratio",
+    "parse_ratios",
+    "parse_value",
+    "ratio_label",
+    "run_stability_margins",
+    "second_half",
+    "sweep",
+    "sweep_cases",
+    "sweep_markdown",
+    "sweep_plot",
+    "sweep_row",
+    "write_sweep",
+]

@@ -1,0 +1,703 @@
+"""A live control panel for the simulation server, in a Jupyter notebook (ipywidgets).
+
+The thesis's graphics client (4.3.1) had three panels, and so has :class:`ControlPanel`:
+
+==================  ===========================================================
+Control Settings    r, the leg gains, the time step, the update interval, the
+                    duration and the force distribution; RESET, SIM and STOP;
+                    a status line (simulated time, running or stopped, the last
+                    run's outcome, the last error)
+Legs                one slider per degree of freedom of the 24-number state
+                    (body x, y, z, yaw, pitch, roll and the 18 leg joints): moved
+                    while stopped, a slider sends STATE with the new pose; while
+                    running, the sliders show the live state of UPDATE messages
+Graphics            an embedded Rerun viewer of the stream at ``viewer_url``
+                    (needs the ``rerun-notebook`` package), else how to open one
+==================  ===========================================================
+
+The panel talks to the server only through a :class:`sim.client.SimulationClient` (or
+anything with its interface). It never blocks on the server's pushes: :meth:`ControlPanel.poll`
+drains the UPDATE and DONE messages received so far and refreshes the widgets; a notebook
+calls it from a periodic task (:meth:`ControlPanel.start_polling`), a test calls it directly.
+
+Sliders show millimetres and degrees; the state they send and receive is the thesis's
+joint-space position in SI units (m, rad).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import html
+import math
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import ipywidgets as widgets
+import numpy as np
+
+from stickinsect.control import ControllerConfig
+from stickinsect.insect.errors import InvalidInputError, StickInsectError
+from stickinsect.insect.parameters import DEFAULT_PARAMETERS, LEG_NAMES, SEGMENT_NAMES, InsectParameters
+
+#: Length of the thesis's joint-space state: 6 body coordinates and 18 joint angles.
+STATE_SIZE = 24
+#: Force-distribution methods offered by the method dropdown.
+METHODS: tuple[str, ...] = ("svd", "qp")
+#: Height (px) of the embedded viewer.
+VIEWER_HEIGHT = 480
+#: Version of the ``rerun-notebook`` package that matches rerun-sdk 0.41.
+RERUN_NOTEBOOK_REQUIREMENT = "rerun-notebook==0.41.0"
+
+#: The settings the server keeps, by the configuration field (``SimulationConfig.to_dict``)
+#: each one is; the duration is an argument of each SIM, not a setting of the server.
+SERVER_NAMES = {"r": "r", "leg_kp": "leg_kp", "leg_kd": "leg_kd", "time_step": "dt"}
+
+_ERRORS = (StickInsectError, OSError)  # a server's refusal, a bad value, a lost connection
+_DESCRIPTION_STYLE = {"description_width": "110px"}
+_SLIDER_STYLE = {"description_width": "95px"}
+_FIELD_LAYOUT = widgets.Layout(width="260px")
+_BUTTON_LAYOUT = widgets.Layout(width="84px")
+
+
+# --------------------------------------------------------------------------- Legs
+@dataclass(frozen=True)
+class DegreeOfFreedom:
+    """One coordinate of the 24-number state, as a Legs slider shows it.
+
+    Attributes
+    ----------
+    index : int
+        Position in the state vector (0..23).
+    label : str
+        Slider label, e.g. ``"body z"`` or ``"L2 femur"``.
+    unit : str
+        ``"mm"`` for the body's position, ``"deg"`` for every angle.
+    lower, upper : float
+        Slider range in SI units (m or rad).
+    """
+
+    index: int
+    label: str
+    unit: str
+    lower: float
+    upper: float
+
+    @property
+    def scale(self) -> float:
+        """Slider units per SI unit: 1000 (mm per m) or 180/pi (deg per rad)."""
+        return 1.0e3 if self.unit == "mm" else math.degrees(1.0)
+
+
+#: Slider ranges of the body's six coordinates (SI): a walk of 10 s at full speed covers
+#: 0.48 m; the legs (12.3 + 11.6 mm) cannot lift the body higher than 24 mm; pitch and
+#: roll stop short of the ZYX angles' singularity at +-90 deg.
+BODY_RANGES: tuple[tuple[str, str, float, float], ...] = (
+    ("body x", "mm", -0.5, 0.5),
+    ("body y", "mm", -0.5, 0.5),
+    ("body z", "mm", 0.0, 0.025),
+    ("yaw", "deg", -math.pi, math.pi),
+    ("pitch", "deg", -math.radians(60.0), math.radians(60.0)),
+    ("roll", "deg", -math.radians(60.0), math.radians(60.0)),
+)
+
+
+def degrees_of_freedom(parameters: InsectParameters = DEFAULT_PARAMETERS) -> tuple[DegreeOfFreedom, ...]:
+    """The 24 degrees of freedom in state order, the joints' ranges from their limits.
+
+    Parameters
+    ----------
+    parameters : InsectParameters
+        Source of the joint limits (``joint_lower``, ``joint_upper``), the same for
+        every leg, as in the URDF.
+
+    Returns
+    -------
+    tuple of DegreeOfFreedom
+        Body x, y, z, yaw, pitch, roll, then coxa, femur and tibia joints of L1, L2,
+        L3, R1, R2, R3.
+    """
+    body = [DegreeOfFreedom(k, label, unit, lower, upper) for k, (label, unit, lower, upper) in enumerate(BODY_RANGES)]
+    joints = [
+        DegreeOfFreedom(
+            len(BODY_RANGES) + 3 * leg + joint,
+            f"{leg_name} {segment}",
+            "deg",
+            parameters.joint_lower[joint],
+            parameters.joint_upper[joint],
+        )
+        for leg, leg_name in enumerate(LEG_NAMES)
+        for joint, segment in enumerate(SEGMENT_NAMES)
+    ]
+    return tuple(body + joints)
+
+
+def _slider(dof: DegreeOfFreedom) -> widgets.FloatSlider:
+    return widgets.FloatSlider(
+        value=min(max(0.0, dof.lower), dof.upper) * dof.scale,
+        min=dof.lower * dof.scale,
+        max=dof.upper * dof.scale,
+        step=0.1,
+        description=f"{dof.label} ({'°' if dof.unit == 'deg' else dof.unit})",
+        readout_format=".1f",
+        continuous_update=False,
+        style=_SLIDER_STYLE,
+        layout=widgets.Layout(width="245px"),
+    )
+
+
+# --------------------------------------------------------------- Control Settings
+def _button(description: str, style: str, tooltip: str, action) -> widgets.Button:
+    button = widgets.Button(description=description, button_style=style, tooltip=tooltip, layout=_BUTTON_LAYOUT)
+    button.on_click(lambda _: action())
+    return button
+
+
+@dataclass(frozen=True)
+class Setting:
+    """One numeric field of the Control Settings panel.
+
+    Attributes
+    ----------
+    name : str
+        The client's keyword (``SimulationClient.sim`` / ``state``).
+    label : str
+        Field label.
+    default : float
+        Initial value.
+    lower, upper : float
+        The panel's accepted range (inclusive); a value outside it is refused in the
+        status line and never sent. The server checks the rest.
+    live : bool
+        Sent with STATE as soon as it changes (a controller parameter, which acts from
+        the next step, even during a run); otherwise sent with the next SIM.
+    """
+
+    name: str
+    label: str
+    default: float
+    lower: float
+    upper: float
+    live: bool
+
+    def check(self, value: float) -> None:
+        """Raise :class:`InvalidInputError` unless ``value`` is finite and in range."""
+        if not (math.isfinite(value) and self.lower <= value <= self.upper):
+            raise InvalidInputError(f"{self.name} = {value!r} is out of range [{self.lower:g}, {self.upper:g}]")
+
+
+def default_settings() -> tuple[Setting, ...]:
+    """The numeric settings, with the defaults of :class:`ControllerConfig` and of the
+    simulation's time step (1e-4 s, the thesis's)."""
+    controller = ControllerConfig()
+    return (
+        Setting("r", "r", controller.r, 0.05, 1.0, live=True),
+        Setting("leg_kp", "leg kp (1/s²)", controller.leg_kp, 0.0, math.inf, live=True),
+        Setting("leg_kd", "leg kd (1/s)", controller.leg_kd, 0.0, math.inf, live=True),
+        Setting("time_step", "time step (s)", 1.0e-4, 1.0e-6, 1.0e-2, live=False),
+        Setting("time_interval", "update every (s)", 0.02, 1.0e-4, 10.0, live=False),
+        Setting("duration", "duration (s)", 1.0, 1.0e-3, 3600.0, live=False),
+    )
+
+
+# ----------------------------------------------------------------------- Graphics
+def graphics_section(viewer_url: str | None, height: int = VIEWER_HEIGHT) -> widgets.Widget:
+    """The Graphics panel: a Rerun viewer connected to ``viewer_url``, or instructions.
+
+    Parameters
+    ----------
+    viewer_url : str or None
+        A Rerun gRPC URL the run is streamed to, e.g.
+        ``"rerun+http://127.0.0.1:9876/proxy"`` (:func:`start_rerun_proxy`).
+    height : int
+        Viewer height in pixels.
+
+    Returns
+    -------
+    ipywidgets.Widget
+        The ``rerun_notebook`` viewer widget when that package imports (it is not a
+        dependency of rerun-sdk: ``pip install rerun-notebook==0.41.0``); otherwise an
+        HTML note saying how to install it, or to open a native viewer with
+        ``rerun --connect URL``. Never raises for a missing package.
+
+    Notes
+    -----
+    The viewer's JavaScript and Wasm come from the address in the environment variable
+    ``RERUN_NOTEBOOK_ASSET``. Unless it is set, it is set here to ``serve-local``: a small
+    HTTP server in the kernel serves them from the installed package, so the viewer works
+    without internet (rerun-notebook's own default fetches them from app.rerun.io). The
+    browser must run on the machine of the kernel, as it must anyway to reach a loopback
+    stream.
+    """
+    if viewer_url is None:
+        return widgets.HTML(
+            "<p>No Rerun stream: pass <code>viewer_url</code> (a <code>rerun+http://…/proxy</code> URL the run "
+            "is streamed to) to embed a live viewer.</p>"
+        )
+    os.environ.setdefault("RERUN_NOTEBOOK_ASSET", "serve-local")
+    try:
+        import rerun_notebook  # lazy: optional, and it loads the viewer's assets on import
+    except ImportError as error:
+        url = html.escape(viewer_url)
+        return widgets.HTML(
+            f"<p>No embedded viewer ({html.escape(str(error))}): <code>pip install {RERUN_NOTEBOOK_REQUIREMENT}"
+            f"</code> to embed one. Meanwhile open a native viewer on the stream: <code>rerun --connect {url}</code>."
+            "</p>"
+        )
+    # rerun.notebook.Viewer wraps this widget but can only display itself, not nest in a layout.
+    return rerun_notebook.Viewer(width="auto", height=height, url=viewer_url)
+
+
+# ----------------------------------------------------------------- local services
+@dataclass
+class LocalService:
+    """A child process serving at ``url`` (the simulation server, a Rerun proxy).
+
+    Attributes
+    ----------
+    process : subprocess.Popen
+    url : str
+    log : Path or None
+        File the process logs to, removed by :meth:`close`.
+    """
+
+    process: subprocess.Popen
+    url: str
+    log: Path | None = None
+
+    def close(self, grace: float = 10.0) -> int:
+        """End the process and return its exit code.
+
+        Parameters
+        ----------
+        grace : float
+            Seconds it may take to exit by itself (the simulation server after EXIT)
+            before it is terminated; 0 terminates it at once (the Rerun proxy).
+        """
+        try:
+            code = self.process.wait(timeout=grace)
+        except subprocess.TimeoutExpired:
+            self.process.terminate()
+            code = self.process.wait(timeout=10.0)
+        if self.process.stdout is not None:
+            self.process.stdout.close()
+        if self.log is not None:
+            self.log.unlink(missing_ok=True)
+        return code
+
+
+def start_server(connect_url: str | None = None) -> LocalService:
+    """Start ``python -m stickinsect.sim.service.server`` on a free loopback port.
+
+    Parameters
+    ----------
+    connect_url : str, optional
+        Rerun gRPC URL the server streams its runs to (its ``--connect``).
+
+    Returns
+    -------
+    LocalService
+        The process and its ``ws://127.0.0.1:PORT`` URL, read from the first line it prints.
+    """
+    command = [sys.executable, "-m", "stickinsect.sim.service.server", "--port", "0"]
+    if connect_url is not None:
+        command += ["--connect", connect_url]
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, text=True)
+    line = process.stdout.readline()
+    if not line.startswith("serving ws://"):
+        process.kill()
+        process.wait()
+        process.stdout.close()
+        raise StickInsectError(f"the simulation server did not start (it printed {line!r})")
+    return LocalService(process, line.split()[1])
+
+
+def start_rerun_proxy(timeout: float = 20.0) -> LocalService:
+    """Start a Rerun gRPC proxy (``rerun --serve-grpc``) on a free loopback port.
+
+    The simulation server streams to it (:func:`start_server` with ``connect_url``) and
+    any number of viewers connect to it: the embedded one, ``rerun --connect URL``.
+
+    Returns
+    -------
+    LocalService
+        The process and its ``rerun+http://127.0.0.1:PORT/proxy`` URL, read from its log.
+    """
+    import rerun_cli  # the viewer binary shipped in rerun-sdk; run it directly, not through its Python wrapper
+
+    binary = Path(rerun_cli.__file__).parent / "rerun"
+    command = [str(binary), "--serve-grpc", "--port", "0", "--bind", "127.0.0.1"]
+    descriptor, name = tempfile.mkstemp(prefix="rerun-proxy-", suffix=".log")
+    log = Path(name)
+    with os.fdopen(descriptor, "w") as stream:
+        process = subprocess.Popen(command, stdout=stream, stderr=subprocess.STDOUT)
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline and process.poll() is None:
+        found = re.search(r"rerun\+http://[0-9.]+:[0-9]+/proxy", log.read_text())
+        if found:
+            return LocalService(process, found.group(0), log)
+        time.sleep(0.05)
+    process.kill()
+    process.wait()
+    raise StickInsectError(f"the Rerun proxy did not report its address within {timeout} s (log: {log})")
+
+
+# -------------------------------------------------------------------------- panel
+class ControlPanel:
+    """The three panels of the thesis's graphics client, on a simulation server.
+
+    Parameters
+    ----------
+    client : SimulationClient
+        A connected client (:mod:`stickinsect.sim.service.client`); the panel sends every command through it.
+    viewer_url : str, optional
+        Rerun gRPC URL of the run's stream, shown in the Graphics panel
+        (:func:`graphics_section`).
+    parameters : InsectParameters
+        Source of the Legs sliders' joint ranges.
+
+    Attributes
+    ----------
+    widget : ipywidgets.Widget
+        The whole panel; a notebook displays the panel itself (``display(panel)``).
+    settings : dict of str to ipywidgets.FloatText
+        The numeric Control Settings by client keyword (``r``, ``leg_kp``, ``leg_kd``,
+        ``time_step``, ``time_interval``, ``duration``).
+    r_slider : ipywidgets.FloatSlider
+        A slider for r, kept equal to ``settings["r"]``.
+    method : ipywidgets.Dropdown
+        The force distribution, ``"svd"`` or ``"qp"``.
+    reset_button, sim_button, stop_button : ipywidgets.Button
+        RESET, SIM and STOP.
+    sliders : list of ipywidgets.FloatSlider
+        The 24 Legs sliders in state order (mm and degrees).
+    status : ipywidgets.HTML
+        The status line.
+    time : float
+        Simulated time (s) of the last reply or UPDATE.
+    running : bool
+        Whether the server is running a simulation, as last heard.
+    error : str or None
+        Message of the last failed command, None after a successful one.
+    last_run : dict or None
+        The last DONE message (``fell``, ``fall_reason``, ``metrics``).
+    """
+
+    def __init__(self, client, viewer_url: str | None = None, parameters: InsectParameters = DEFAULT_PARAMETERS):
+        self.client = client
+        self.time = 0.0
+        self.running = False
+        self.error: str | None = None
+        self.last_run: dict[str, Any] | None = None
+        self._state = np.zeros(STATE_SIZE)
+        self._syncing = False
+        self._poll_task: asyncio.Task | None = None
+        self.dofs = degrees_of_freedom(parameters)
+        self._build_settings()
+        self._build_legs()
+        self.status = widgets.HTML()
+        self.widget = self._layout(graphics_section(viewer_url))
+        self.sync()
+
+    # ------------------------------------------------------------------ building
+    def _build_settings(self) -> None:
+        self._settings = {setting.name: setting for setting in default_settings()}
+        self._applied = {setting.name: setting.default for setting in self._settings.values()}
+        self.settings = {
+            setting.name: widgets.FloatText(
+                value=setting.default, description=setting.label, style=_DESCRIPTION_STYLE, layout=_FIELD_LAYOUT
+            )
+            for setting in self._settings.values()
+        }
+        for name, field in self.settings.items():
+            field.observe(lambda change, name=name: self._on_setting(name, change["new"]), names="value")
+        r = self._settings["r"]
+        self.r_slider = widgets.FloatSlider(
+            value=r.default, min=r.lower, max=r.upper, step=0.01, description="r slider",
+            continuous_update=False, style=_DESCRIPTION_STYLE, layout=_FIELD_LAYOUT,
+        )
+        self.r_slider.observe(self._on_r_slider, names="value")
+        self.method = widgets.Dropdown(options=METHODS, value=ControllerConfig().method, description="method",
+                                       style=_DESCRIPTION_STYLE, layout=_FIELD_LAYOUT)
+        self.method.observe(self._on_method, names="value")
+        self.reset_button = _button("RESET", "", "back to the initial condition (4.4)", self.reset)
+        self.sim_button = _button("SIM", "success", "run for the duration with these settings", self.sim)
+        self.stop_button = _button("STOP", "danger", "end the run", self.stop)
+
+    def _build_legs(self) -> None:
+        self.sliders = [_slider(dof) for dof in self.dofs]
+        for dof, slider in zip(self.dofs, self.sliders, strict=True):
+            slider.observe(lambda change, dof=dof: self._on_slider(dof, change["new"]), names="value")
+
+    def _layout(self, graphics: widgets.Widget) -> widgets.Widget:
+        def panel(title: str, body: widgets.Widget) -> widgets.Widget:
+            return widgets.VBox([widgets.HTML(f"<h3 style='margin:4px 0'>{title}</h3>"), body],
+                                layout=widgets.Layout(border="1px solid #ccc", padding="6px", margin="4px"))
+
+        s = self.settings
+        control = widgets.VBox([
+            s["r"], self.r_slider, s["leg_kp"], s["leg_kd"], self.method,
+            s["time_step"], s["time_interval"], s["duration"],
+            widgets.HBox([self.reset_button, self.sim_button, self.stop_button], layout=_FIELD_LAYOUT),
+            self.status,
+        ])
+        legs = widgets.GridBox(self.sliders, layout=widgets.Layout(grid_template_columns="repeat(3, 250px)"))
+        return widgets.VBox([
+            panel("Graphics", graphics),
+            widgets.HBox([panel("Control Settings", control), panel("Legs", legs)],
+                         layout=widgets.Layout(flex_flow="row wrap")),
+        ])
+
+    def _ipython_display_(self) -> None:
+        from IPython.display import display
+
+        display(self.widget)
+
+    # ------------------------------------------------------------------ commands
+    @property
+    def state(self) -> np.ndarray:
+        """The 24-number state (m, rad) last heard from the server (a copy)."""
+        return self._state.copy()
+
+    def slider(self, label: str) -> widgets.FloatSlider:
+        """The Legs slider of one degree of freedom, by its label (``"L2 femur"``, ``"body z"``)."""
+        for dof in self.dofs:
+            if dof.label == label:
+                return self.sliders[dof.index]
+        raise InvalidInputError(f"no degree of freedom {label!r}; they are {[dof.label for dof in self.dofs]}")
+
+    def reset(self) -> None:
+        """RESET: the server's insect back to the initial condition."""
+        self._run(self.client.reset)
+
+    def sim(self) -> None:
+        """SIM: run for the duration with every setting of the panel."""
+        values = {name: self.settings[name].value for name in self._settings}
+        if self._check_all(values):
+            self._run(self.client.sim, values.pop("duration"), method=self.method.value, **values)
+
+    def stop(self) -> None:
+        """STOP: end the run at the server's next step."""
+        self._run(self.client.stop)
+
+    def sync(self) -> None:
+        """Read the server's state and time (STATE without arguments) and show them."""
+        self._run(self.client.state)
+
+    def poll(self) -> list[dict[str, Any]]:
+        """Drain the UPDATE and DONE messages received so far and refresh the widgets.
+
+        The sliders show the last UPDATE's state. After a DONE (the run ended: its
+        duration, a STOP, a fall or a failure of the numerics, whose message the status
+        line then shows) the panel reads the final state with :meth:`sync`.
+
+        Returns
+        -------
+        list of dict
+            The messages drained, oldest first.
+        """
+        messages = self.client.updates()
+        latest, ended = None, False
+        for message in messages:
+            if message.get("command") == "UPDATE":
+                latest, ended = message, False
+            elif message.get("command") == "DONE":
+                latest, ended = None, True
+                self.last_run = message
+        if latest is not None:
+            self._show(float(latest["time"]), latest["state"], bool(latest.get("running", True)))
+        elif ended:
+            self.sync()
+            if self.last_run.get("ok") is False:
+                self._fail(str(self.last_run.get("error", {}).get("message", "the run failed")))
+        return messages
+
+    def start_polling(self, period: float = 0.1) -> None:
+        """Call :meth:`poll` every ``period`` seconds from the running asyncio loop
+        (in Jupyter: the kernel's, between cell executions).
+
+        Raises
+        ------
+        RuntimeError
+            No asyncio loop is running (a plain script: call :meth:`poll` or :meth:`wait`).
+        """
+        self.stop_polling()
+        self._poll_task = asyncio.get_running_loop().create_task(self._poll_forever(period))
+
+    def stop_polling(self) -> None:
+        """End the periodic polling of :meth:`start_polling`, if any."""
+        if self._poll_task is not None:
+            self._poll_task.cancel()
+            self._poll_task = None
+
+    def wait(self, timeout: float = 60.0, period: float = 0.02) -> bool:
+        """Poll until the run in progress ends (a script's or a test's SIM, then wait).
+
+        Returns
+        -------
+        bool
+            True if the run has ended, False if ``timeout`` seconds passed first.
+        """
+        deadline = time.monotonic() + timeout
+        while self.running and time.monotonic() < deadline:
+            time.sleep(period)
+            self.poll()
+        return not self.running
+
+    async def _poll_forever(self, period: float) -> None:
+        while True:
+            self.poll()
+            await asyncio.sleep(period)
+
+    # ------------------------------------------------------------------ plumbing
+    def _run(self, command, *args, **kwargs) -> bool:
+        """Send one command; show its reply, or its error in the status line."""
+        try:
+            reply = command(*args, **kwargs)
+        except _ERRORS as error:
+            self._fail(_message(error))
+            return False
+        self.error = None
+        self._show_settings(reply.raw)
+        self._show(reply.time, reply.state, reply.running)
+        return True
+
+    def _show_settings(self, raw: dict[str, Any]) -> None:
+        """Show the server's settings of a reply that carries them (``parameters``)."""
+        parameters = raw.get("parameters")
+        if not isinstance(parameters, dict):
+            return
+        values = {name: parameters.get(field) for name, field in SERVER_NAMES.items()}
+        values["time_interval"] = raw.get("time_interval")
+        with self._synchronising():
+            for name, value in values.items():
+                if isinstance(value, (int, float)):
+                    self.settings[name].value = self._applied[name] = float(value)
+            self.r_slider.value = self.settings["r"].value
+            if parameters.get("method") in METHODS:
+                self.method.value = parameters["method"]
+
+    def _check_all(self, values: dict[str, float]) -> bool:
+        try:
+            for name, value in values.items():
+                self._settings[name].check(value)
+        except InvalidInputError as error:
+            self._fail(str(error))
+            return False
+        return True
+
+    def _fail(self, message: str) -> None:
+        self.error = message
+        self._refresh_status()
+
+    def _show(self, sim_time: float, state, running: bool) -> None:
+        """Show a state from the server, without echoing it back as STATE."""
+        self.time, self.running = float(sim_time), bool(running)
+        self._state = np.asarray(state, dtype=float).reshape(STATE_SIZE).copy()
+        with self._synchronising():
+            for dof, slider in zip(self.dofs, self.sliders, strict=True):
+                slider.value = self._state[dof.index] * dof.scale  # clamped to the slider's range
+                slider.disabled = self.running
+        self._refresh_status()
+
+    @contextmanager
+    def _synchronising(self) -> Iterator[None]:
+        """Widgets changed inside this block are the panel's own doing: send nothing."""
+        previous, self._syncing = self._syncing, True
+        try:
+            yield
+        finally:
+            self._syncing = previous
+
+    def _set_quietly(self, widget: widgets.Widget, value) -> None:
+        with self._synchronising():
+            widget.value = value
+
+    def _on_slider(self, dof: DegreeOfFreedom, value: float) -> None:
+        if self._syncing:
+            return
+        if self.running:
+            self._fail("the pose can be changed only while the simulation is stopped")
+            self._set_quietly(self.sliders[dof.index], self._state[dof.index] * dof.scale)
+            return
+        pose = self._state.copy()
+        pose[dof.index] = value / dof.scale
+        if not self._run(self.client.state, state=pose.tolist()):
+            self._set_quietly(self.sliders[dof.index], self._state[dof.index] * dof.scale)
+
+    def _on_setting(self, name: str, value: float) -> None:
+        if self._syncing:
+            return
+        accepted = self._check_all({name: value})
+        if accepted and self._settings[name].live:
+            accepted = self._run(self.client.state, **{name: value})
+        if not accepted:
+            self._set_quietly(self.settings[name], self._applied[name])
+            return
+        self._applied[name] = value
+        if name == "r":
+            self._set_quietly(self.r_slider, value)
+
+    def _on_r_slider(self, change: dict[str, Any]) -> None:
+        if not self._syncing:
+            self.settings["r"].value = change["new"]
+
+    def _on_method(self, change: dict[str, Any]) -> None:
+        if not self._syncing and not self._run(self.client.state, method=change["new"]):
+            self._set_quietly(self.method, change["old"])
+
+    @property
+    def status_text(self) -> str:
+        """The status line as plain text: time, running or stopped, last run, error."""
+        text = " · ".join(self._status_parts())
+        return text if self.error is None else f"{text} · error: {self.error}"
+
+    def _status_parts(self) -> list[str]:
+        parts = [f"t = {self.time:.3f} s", "running" if self.running else "stopped"]
+        if self.last_run is not None:
+            parts.append(_run_outcome(self.last_run))
+        return parts
+
+    def _refresh_status(self) -> None:
+        text = html.escape(" · ".join(self._status_parts()))
+        if self.error is not None:
+            text += f"<br><span style='color:#c00'>error: {html.escape(self.error)}</span>"
+        self.status.value = text
+
+
+def _message(error: Exception) -> str:
+    """What the status line says of an error: a server's own message, else the error's."""
+    return str(getattr(error, "message", None) or error)
+
+
+def _run_outcome(done: dict[str, Any]) -> str:
+    """One phrase for a DONE message: how the last run ended."""
+    if done.get("ok") is False:
+        return "last run: failed"
+    if done.get("fell"):
+        return f"last run: fell ({done.get('fall_reason')})"
+    speed = done.get("metrics", {}).get("mean_forward_speed")
+    if isinstance(speed, (int, float)) and math.isfinite(speed):
+        return f"last run: walked, {speed * 1e3:.1f} mm/s"
+    return "last run: ended"
+
+
+__all__ = [
+    "ControlPanel",
+    "DegreeOfFreedom",
+    "LocalService",
+    "Setting",
+    "default_settings",
+    "degrees_of_freedom",
+    "graphics_section",
+    "start_rerun_proxy",
+    "start_server",
+]

@@ -1,0 +1,1 @@
+"""Recordings to Rerun and the thesis's walking figures redrawn from runs."""

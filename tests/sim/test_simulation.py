@@ -1,0 +1,208 @@
+"""The simulation object (Table 4.3's commands), its results, and the CLI's run."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from stickinsect.insect.errors import InvalidInputError, NonFiniteError, StickInsectError
+from stickinsect.sim.cli.main import main
+from stickinsect.sim.simulation import Simulation, SimulationConfig
+
+SUMMARY_KEYS = {
+    "config", "fell", "fall_reason", "duration_s", "mean_forward_speed", "path_speed",
+    "height_rms_error", "max_abs_roll", "max_abs_pitch", "max_abs_yaw", "min_legs_down",
+    "legs_dropped", "steps", "wall_time_s", "steps_per_second",
+}
+CONFIG_KEYS = {"r", "t_swing", "stride_length", "lift_height", "body_height", "method", "dynamics", "dt"}
+
+
+@pytest.fixture(scope="module")
+def short_run():
+    simulation = Simulation(SimulationConfig(duration=0.2))
+    return simulation, simulation.run()
+
+
+def test_same_configuration_gives_the_same_trajectory_bit_for_bit(short_run):
+    """Determinism: a second run of the same configuration repeats q and v exactly."""
+    _, first = short_run
+    second = Simulation(SimulationConfig(duration=0.2)).run()
+    np.testing.assert_array_equal(first.q, second.q)
+    np.testing.assert_array_equal(first.v, second.v)
+    np.testing.assert_array_equal(first.in_contact, second.in_contact)
+
+
+def test_reset_returns_to_the_initial_condition(short_run):
+    """RESET: the thesis's initial condition, and a rerun from it repeats the first run."""
+    simulation, first = short_run
+    simulation.reset()
+    np.testing.assert_array_equal(simulation.q, simulation.robot.initial_configuration())
+    np.testing.assert_array_equal(simulation.v, np.zeros(simulation.robot.nv))
+    again = simulation.run()
+    np.testing.assert_array_equal(again.q, first.q)
+
+
+def test_summary_has_the_fixed_keys_and_consistent_values(short_run):
+    """The summary JSON's fixed keys exist; steps, duration and path speed are consistent."""
+    _, result = short_run
+    summary = result.summary()
+    assert SUMMARY_KEYS <= set(summary)
+    assert CONFIG_KEYS <= set(summary["config"])
+    config = result.config
+    assert summary["steps"] == round(0.2 / config.dt)
+    assert summary["duration_s"] == pytest.approx(0.2, abs=config.record_interval)
+    controller = config.controller
+    assert summary["path_speed"] == pytest.approx(controller.stride_length * controller.r / controller.t_swing)
+    assert summary["config"]["body_height"] == pytest.approx(result.desired_body_height)
+    json.dumps(summary)  # serialisable
+
+
+def test_configuration_round_trips_through_its_dictionary():
+    """SimulationConfig.to_dict / from_dict are inverses (the recording stores the dict)."""
+    config = SimulationConfig(dt=2e-4, dynamics="thesis").replace(r=0.5, method="qp", leg_kp=123.0)
+    assert SimulationConfig.from_dict(json.loads(json.dumps(config.to_dict()))) == config
+
+
+def test_set_parameters_during_a_run_keeps_the_phases_and_changes_r():
+    """STATE: r changes between runs without resetting the oscillators' phases."""
+    simulation = Simulation(SimulationConfig(duration=0.05))
+    simulation.run()
+    phases = simulation.controller.pattern_generator.theta.copy()
+    simulation.set_parameters(r=0.5)
+    np.testing.assert_array_equal(simulation.controller.pattern_generator.theta, phases)
+    assert simulation.controller.config.r == 0.5
+    assert simulation.config.controller.r == 0.5
+
+
+def test_stop_ends_a_run_at_the_next_step():
+    """STOP from a callback ends the run long before its duration."""
+    simulation = Simulation(SimulationConfig(duration=1.0))
+    result = simulation.run(callback=lambda s: s.stop() if s.time > 0.02 else None)
+    assert result.metrics["duration_s"] < 0.05
+    assert not result.fell
+
+
+def test_a_fall_is_a_result_with_its_reason():
+    """An insect whose legs cannot hold it ends the run as fallen, with a reason, not a crash.
+
+    Limp legs, no height feedback, and the thesis's feed-forward m_B g, which misses the
+    legs' 9 % of the weight: the body sinks until it is too low.
+    """
+    config = SimulationConfig(duration=1.0).replace(
+        height_kp=0.0, height_kd=0.0, height_ki=0.0, leg_kp=0.0, leg_kd=0.0,
+        body_feedforward="thesis", body_mass="body",
+    )
+    result = Simulation(config).run()
+    assert result.fell
+    assert result.fall_reason
+    assert np.all(np.isfinite(result.q))
+    assert result.metrics["duration_s"] < 1.0
+    assert "too low" in result.fall_reason
+
+
+@pytest.mark.parametrize(
+    "changes, error",
+    [({"dt": 0.0}, InvalidInputError), ({"dt": -1e-4}, InvalidInputError), ({"dynamics": "magic"}, InvalidInputError),
+     ({"r": 1.5}, StickInsectError), ({"duration": math.nan}, InvalidInputError)],
+)
+def test_bad_configuration_raises_the_projects_error(changes, error):
+    """Bad configuration values are rejected with the project's own exception."""
+    with pytest.raises(error):
+        Simulation(SimulationConfig().replace(**changes))
+
+
+def test_set_state_rejects_bad_states():
+    """STATE with a wrong-sized or non-finite configuration raises the project's error."""
+    simulation = Simulation(SimulationConfig(duration=0.01))
+    with pytest.raises(InvalidInputError):
+        simulation.set_state(np.zeros(3))
+    q = simulation.robot.initial_configuration()
+    q[9] = np.nan
+    with pytest.raises(NonFiniteError):
+        simulation.set_state(q)
+
+
+def test_cli_run_writes_the_summary(tmp_path):
+    """``stickinsect run --summary`` writes the fixed keys with the run's parameters."""
+    path = tmp_path / "walk.json"
+    code = main(["run", "--r", "0.5", "--duration", "0.05", "--method", "qp", "--summary", str(path), "--quiet"])
+    assert code == 0
+    summary = json.loads(path.read_text())
+    assert SUMMARY_KEYS <= set(summary)
+    assert summary["config"]["r"] == 0.5 and summary["config"]["method"] == "qp"
+
+
+def test_cli_rejects_an_out_of_range_r(capsys):
+    """An r outside (0, 1] is a clear error naming r, exit status 2."""
+    assert main(["run", "--r", "1.5", "--duration", "0.01", "--quiet"]) == 2
+    assert "r" in capsys.readouterr().err
+
+
+def test_cli_run_records_a_replayable_rrd(tmp_path):
+    """``stickinsect run --save`` writes an .rrd that ``rerun rrd verify`` accepts, holding the
+    run's resolved configuration."""
+    import shutil
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    path = tmp_path / "walk.rrd"
+    assert main(["run", "--duration", "0.05", "--save", str(path), "--quiet"]) == 0
+    assert path.stat().st_size > 0
+    rerun = shutil.which("rerun") or str(Path(sys.executable).parent / "rerun")
+    verified = subprocess.run([rerun, "rrd", "verify", str(path)], capture_output=True, text=True)
+    assert verified.returncode == 0, verified.stderr
+
+
+def test_a_finished_run_records_in_one_go(short_run, tmp_path):
+    """``record_run`` takes a real SimulationResult (scalars such as the desired height
+    hold for every sample) and writes a verifiable .rrd."""
+    import shutil
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    from stickinsect.sim.viz.recording import record_run
+
+    simulation, result = short_run
+    path = tmp_path / "run.rrd"
+    record_run(result, simulation.robot, result.config, save_path=path)
+    rerun = shutil.which("rerun") or str(Path(sys.executable).parent / "rerun")
+    verified = subprocess.run([rerun, "rrd", "verify", str(path)], capture_output=True, text=True)
+    assert verified.returncode == 0, verified.stderr
+
+
+def test_a_push_acts_in_its_window_and_moves_the_body_its_way():
+    """The push appears in the history exactly while it acts and shoves the body
+    sideways (to the left for push_angle = pi/2), compared with the same walk unpushed."""
+    config = SimulationConfig(duration=0.4).replace(push_force=0.02, push_time=0.1, push_duration=0.05)
+    pushed = Simulation(config).run()
+    calm = Simulation(config.replace(push_force=0.0)).run()
+    acting = np.linalg.norm(pushed.push_force, axis=1) > 0
+    window = (pushed.time >= 0.1 - 1e-12) & (pushed.time < 0.15 - 1e-12)
+    np.testing.assert_array_equal(acting, window)
+    np.testing.assert_allclose(pushed.push_force[acting], [[0.0, 0.02, 0.0]] * acting.sum(), atol=1e-15)
+    np.testing.assert_array_equal(pushed.q[~(pushed.time > 0.1)], calm.q[~(calm.time > 0.1)])
+    assert pushed.q[-1, 1] - calm.q[-1, 1] > 1e-5
+
+
+def test_speed_ramp_moves_the_desired_feet_continuously():
+    """r ramps from 0.1 to 1.0 during the walk without a fall, and the desired feet never
+    move much faster than in a steady walk at the ramp's top speed: the coupling speeds
+    the phases up a little while their differences follow r, but a jump of even 0.5 mm
+    between two 5 ms samples would double the measured speed."""
+    ramp = Simulation(SimulationConfig(duration=3.0).replace(
+        r=0.1, ramp_r_to=1.0, ramp_start=0.5, ramp_duration=2.0, swing_profile="matched")).run()
+    steady = Simulation(SimulationConfig(duration=1.0).replace(r=1.0, swing_profile="matched")).run()
+    assert not ramp.fell
+    np.testing.assert_allclose(ramp.r[[0, -1]], [0.1, 1.0])
+    assert np.all(np.diff(ramp.r) >= 0)
+
+    def fastest(result):
+        step = np.diff(result.desired_foot_positions_body, axis=0)
+        return np.linalg.norm(step, axis=2).max() / np.diff(result.time).min()
+
+    assert fastest(ramp) <= 1.2 * fastest(steady)
