@@ -6,7 +6,8 @@ behind them may move.
 
 from __future__ import annotations
 
-from stickinsect.control.controller import ControlOutput, ControllerConfig, WalkingController
+from stickinsect.control.config import ControllerConfig
+from stickinsect.control.controller import ControlOutput, WalkingController
 from stickinsect.control.cpg import PatternGenerator, coupling_matrix, lemma_factors, loop_matrix
 from stickinsect.control.forces import (
     Distribution,

@@ -19,18 +19,17 @@ reading (body mass and inertia, weight feed-forward, gravity compensation in swi
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, field, fields, replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 
-from stickinsect.control.body import BodyController, BodyGains
-from stickinsect.control.cpg import PatternGenerator, check_r, steady_state_phases
-from stickinsect.control.footpath import DEFAULT_LIFT_HEIGHT, DEFAULT_STRIDE_LENGTH, FootPath
+from stickinsect.control.body import BodyController
+from stickinsect.control.config import ControllerConfig
+from stickinsect.control.cpg import PatternGenerator, steady_state_phases
+from stickinsect.control.footpath import FootPath
 from stickinsect.control.forces import (
-    DEFAULT_LENGTH_SCALE,
     Distribution,
     QPForceDistributor,
-    QPSettings,
     SVDForceDistributor,
 )
 from stickinsect.control.legs import LegController
@@ -39,175 +38,6 @@ from stickinsect.insect.errors import InvalidInputError, NonFiniteError, SolverE
 from stickinsect.insect.robot import ModelTerms
 
 _ZEROS6 = np.zeros(6)
-#: Which feet carry the body (4.7): "stance", on the ground and in the generator's stance
-#: phase; "contact", every foot on the ground (the thesis's 4.2.3 literally).
-SUPPORT_LEGS = ("stance", "contact", "stable")
-#: Where the oscillators start (see ControllerConfig).
-START_PHASES = ("steady", "generator")
-#: Swing paths (control.footpath.FootPath.touchdown_slope): the thesis's (4.1), or with
-#: the foot's speed over the ground matched to zero at touchdown.
-SWING_PROFILES = ("thesis", "matched")
-#: What the body height H_B is measured from: z = 0 (the thesis's flat ground) or the
-#: mean height of the supporting feet (uneven ground).
-HEIGHT_REFERENCES = ("world", "feet")
-
-
-@dataclass(frozen=True)
-class ControllerConfig:
-    """Every parameter of the walking controller (SI units).
-
-    Pattern generator (chapter 2)
-        ``r`` swing/stance time ratio, ``t_swing`` (s), ``cpg_gain`` (1/s, None: the
-        generator's default 0.25 r / t_swing), ``cpg_sigma_max`` (None: (1 + r)/4).
-        ``phase_rate``: ``"cpg"`` takes dtheta/dt for the foot velocity from the
-        generator (2.12 plus coupling), ``"nominal"`` from (2.12) alone.
-        ``start_phases``: ``"steady"`` (default) starts the oscillators on the steady
-        pattern (phi = phi_d), at the point of its cycle whose desired feet lie nearest
-        the thesis's initial feet (all on the ground, level with their attachment
-        points), so a walk starts without the CPG's own convergence transient, in which
-        neighbouring legs can swing together; ``"generator"`` uses the generator's
-        default phases (``control.cpg.DEFAULT_THETA0``).
-    Foot path (4.1)
-        ``stride_length`` L = 12 mm, ``lift_height`` H = 4 mm, ``stance_width`` W and
-        ``body_height`` H_B (None: the insect's parameters, 14 mm and 8 mm).
-        ``swing_profile``: ``"thesis"`` (4.1) lands each foot moving at the body's
-        speed; ``"matched"`` adds a cubic to the swing's forward path so the foot lands
-        at rest on the ground (``FootPath.touchdown_slope = -L r``), which finite
-        friction needs at high r. ``touchdown_depth`` d (m, default 0): the swing ends
-        d below the stance line (``FootPath.touchdown_depth``), so a foot reaches for the
-        ground instead of hovering over it when the body rides high or pitched.
-    Leg control (4.2-4.4)
-        ``leg_kp`` = 1e4 1/s^2, ``leg_kd`` = 100 1/s, ``leg_gravity_compensation`` in
-        ``"always"`` (default), ``"air"``, ``"swing"`` (the thesis's).
-    Body control (4.9, 4.10)
-        ``body_height_reference``: H_B above ``"world"`` z = 0 (the thesis's) or above
-        the mean height of the supporting ``"feet"`` (uneven ground; the last value is
-        kept while no foot supports). ``height_kp`` = 400 1/s^2, ``height_kd`` = 40 1/s, ``height_ki`` = 2000 1/s^3,
-        ``height_integral_limit`` = 2.5e-3 m s, ``attitude_kp`` = 400 1/s^2,
-        ``attitude_kd`` = 40 1/s; ``body_feedforward`` ``"model"``/``"thesis"``,
-        ``body_mass`` ``"total"``/``"body"``, ``body_inertia`` ``"composite"``/``"body"``.
-    Force distribution (4.7)
-        ``method`` ``"svd"`` (the thesis's) or ``"qp"``; ``svd_drop``; ``length_scale``;
-        ``mu`` (None: no friction pyramid), ``max_normal_force`` (N, None: none),
-        ``qp_wrench_weights``, ``qp_force_regularisation``, ``qp_backend``
-        (``"osqp"`` direct or ``"qpsolvers"``); ``fallback_to_svd``: on a QP failure use
-        the SVD answer (counted) instead of raising :class:`SolverError`.
-        ``support_legs``: ``"stance"`` (default) distributes over the feet that are on the
-        ground *and* in the generator's stance phase; ``"contact"`` over every foot on the
-        ground, as 4.2.3 reads literally. With ``"contact"`` a leg whose swing begins is
-        still loaded by the body controller while its foot is down, so (with unilateral
-        contact) it can only lift once its own PD pull beats that share of the weight.
-        ``"stable"``: the stance feet, and also the feet still down after their swing
-        began while the stance feet's support polygon leaves the centre of mass less
-        than ``support_margin`` (m, default 2 mm) inside it (``control.stability``): the
-        tripod hand-over keeps its support without loading every lifting foot.
-    """
-
-    r: float = 1.0 / 3.0
-    t_swing: float = 0.25
-    cpg_gain: float | None = None
-    cpg_sigma_max: float | None = None
-    phase_rate: str = "cpg"
-    stride_length: float = DEFAULT_STRIDE_LENGTH
-    lift_height: float = DEFAULT_LIFT_HEIGHT
-    stance_width: float | None = None
-    body_height: float | None = None
-    leg_kp: float = 1.0e4
-    leg_kd: float = 100.0
-    leg_gravity_compensation: str = "always"
-    height_kp: float = 400.0
-    height_kd: float = 40.0
-    height_ki: float = 2000.0
-    height_integral_limit: float = 2.5e-3
-    attitude_kp: float = 400.0
-    attitude_kd: float = 40.0
-    body_feedforward: str = "model"
-    body_mass: str = "total"
-    body_inertia: str = "composite"
-    method: str = "svd"
-    svd_drop: str = "most_negative"
-    length_scale: float = DEFAULT_LENGTH_SCALE
-    mu: float | None = None
-    max_normal_force: float | None = None
-    qp_wrench_weights: tuple[float, float, float, float, float, float] = (1.0, 1.0, 1.0, 1.0, 1.0, 1.0)
-    qp_force_regularisation: float = 1e-5
-    qp_backend: str = "osqp"
-    fallback_to_svd: bool = False
-    support_legs: str = "stance"
-    start_phases: str = "steady"
-    swing_profile: str = "thesis"
-    touchdown_depth: float = 0.0
-    body_height_reference: str = "world"
-    support_margin: float = 2e-3
-
-    def __post_init__(self) -> None:
-        if self.method not in ("svd", "qp"):
-            raise InvalidInputError(f"method must be 'svd' or 'qp', got {self.method!r}")
-        if self.phase_rate not in ("cpg", "nominal"):
-            raise InvalidInputError(f"phase_rate must be 'cpg' or 'nominal', got {self.phase_rate!r}")
-        if self.support_legs not in SUPPORT_LEGS:
-            raise InvalidInputError(f"support_legs must be one of {SUPPORT_LEGS}, got {self.support_legs!r}")
-        if self.start_phases not in START_PHASES:
-            raise InvalidInputError(f"start_phases must be one of {START_PHASES}, got {self.start_phases!r}")
-        if self.body_height_reference not in HEIGHT_REFERENCES:
-            raise InvalidInputError(
-                f"body_height_reference must be one of {HEIGHT_REFERENCES}, got {self.body_height_reference!r}"
-            )
-        if self.swing_profile not in SWING_PROFILES:
-            raise InvalidInputError(f"swing_profile must be one of {SWING_PROFILES}, got {self.swing_profile!r}")
-        check_r(self.r)
-        if not math.isfinite(self.support_margin):
-            raise InvalidInputError(f"support_margin must be a finite length (m), got {self.support_margin!r}")
-        for name in ("leg_kp", "leg_kd", "stride_length", "lift_height", "touchdown_depth"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value >= 0.0):
-                raise InvalidInputError(f"{name} must be a finite number >= 0, got {value!r}")
-        object.__setattr__(self, "qp_wrench_weights", tuple(float(w) for w in self.qp_wrench_weights))
-        # The sub-objects validate the rest when the controller builds them.
-        self.body_gains()
-        self.qp_settings(None)
-
-    @classmethod
-    def thesis(cls, **changes) -> "ControllerConfig":
-        """The thesis's literal reading of 4.2: m_B and I_cB of the body alone, the weight
-        term of (4.9) as feed-forward, leg gravity compensation in swing only (4.3)."""
-        base = dict(body_feedforward="thesis", body_mass="body", body_inertia="body", leg_gravity_compensation="swing")
-        base.update(changes)
-        return cls(**base)
-
-    def with_changes(self, **changes) -> "ControllerConfig":
-        """A copy with some fields replaced."""
-        unknown = set(changes) - {f.name for f in fields(self)}
-        if unknown:
-            raise InvalidInputError(f"unknown ControllerConfig fields: {sorted(unknown)}")
-        return replace(self, **changes)
-
-    def to_dict(self) -> dict:
-        """``dataclasses.asdict(self)``: plain, JSON-serialisable values."""
-        data = asdict(self)
-        data["qp_wrench_weights"] = list(self.qp_wrench_weights)
-        return data
-
-    def body_gains(self) -> BodyGains:
-        return BodyGains(
-            kp_height=self.height_kp,
-            kd_height=self.height_kd,
-            ki_height=self.height_ki,
-            kp_attitude=self.attitude_kp,
-            kd_attitude=self.attitude_kd,
-            integral_limit=self.height_integral_limit,
-        )
-
-    def qp_settings(self, force_scale: float | None) -> QPSettings:
-        return QPSettings(
-            mu=self.mu,
-            max_normal_force=self.max_normal_force,
-            wrench_weights=self.qp_wrench_weights,
-            force_regularisation=self.qp_force_regularisation,
-            length_scale=self.length_scale,
-            force_scale=force_scale,
-            backend=self.qp_backend,
-        )
 
 
 @dataclass
@@ -319,8 +149,8 @@ class WalkingController:
             gravity=self.gravity,
             gains=c.body_gains(),
             feedforward=c.body_feedforward,
-            mass=c.body_mass,
-            inertia=c.body_inertia,
+            mass=c.body_mass_model,
+            inertia=c.body_inertia_model,
         )
         if integral is not None:
             self.body_controller.height_integral = integral.height_integral
@@ -328,14 +158,14 @@ class WalkingController:
         self.qp = QPForceDistributor(6, c.qp_settings(self.weight)) if c.method == "qp" else None
 
     def start_phases(self) -> np.ndarray | None:
-        """The period-2 phases a walk starts from when none are given (``config.start_phases``).
+        """The period-2 phases a walk starts from when none are given (``config.phase_start``).
 
         ``"steady"``: the point of the steady pattern's cycle that minimises the summed
         squared distance of the desired feet (4.1) from the thesis's initial feet, which
         sit on the ground level with their attachment points (forward 0, vertical 0
         relative to the stance line), searched on a fixed grid of 2000 cycle points.
         """
-        if self.config.start_phases == "generator":
+        if self.config.phase_start == "generator":
             return None
         c = self.config
         theta = steady_state_phases(c.r, np.arange(2000) / 2000.0)

@@ -24,7 +24,7 @@ import numpy as np
 
 from stickinsect.insect.errors import InvalidInputError
 
-from .cpg import LEG_NAMES, PatternGenerator, period2_phase, steady_state_phases
+from .cpg import LEG_NAMES, PatternGenerator, steady_state_phases
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.figure import Figure

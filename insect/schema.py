@@ -32,7 +32,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.insect.errors import InvalidInputError, NonFiniteError
 
 _KEY = "stickinsect"
 _KINDS = (bool, int, float, str, tuple)
@@ -107,15 +107,21 @@ class Setting:
         if self.kind is int and not isinstance(value, int):
             raise InvalidInputError(f"{name} must be a whole number, got {value!r}")
         if not math.isfinite(value):
-            raise InvalidInputError(f"{name} must be finite, got {value!r}")
+            raise NonFiniteError(f"{name} must be finite, got {value!r}")
         unit = f" {self.unit}" if self.unit else ""
-        if self.minimum is not None:
-            if value < self.minimum or (self.exclusive_minimum and value == self.minimum):
-                relation = ">" if self.exclusive_minimum else ">="
-                raise InvalidInputError(f"{name} must be {relation} {self.minimum}{unit}, got {value!r}")
-        if self.maximum is not None and value > self.maximum:
-            raise InvalidInputError(f"{name} must be <= {self.maximum}{unit}, got {value!r}")
+        low_ok = self.minimum is None or value > self.minimum or (value == self.minimum and not self.exclusive_minimum)
+        high_ok = self.maximum is None or value <= self.maximum
+        if not (low_ok and high_ok):
+            raise InvalidInputError(f"{name} must be {self._range()}{unit}, got {value!r}")
         return value
+
+    def _range(self) -> str:
+        """The allowed range as text: ``in (0, 1]``, ``> 0``, ``>= 0``, ``<= 1``."""
+        if self.minimum is not None and self.maximum is not None:
+            return f"in {'(' if self.exclusive_minimum else '['}{self.minimum:g}, {self.maximum:g}]"
+        if self.minimum is not None:
+            return f"{'>' if self.exclusive_minimum else '>='} {self.minimum:g}"
+        return f"<= {self.maximum:g}"
 
     # ------------------------------------------------------------------ outside forms
     def parse(self, name: str, text: str) -> Any:
@@ -161,10 +167,8 @@ class Setting:
         allowed = self.allowed()
         if allowed is not None:
             details.append("one of " + ", ".join(allowed))
-        low = None if self.minimum is None else (f"> {self.minimum}" if self.exclusive_minimum else f">= {self.minimum}")
-        high = None if self.maximum is None else f"<= {self.maximum}"
-        if low or high:
-            details.append(" and ".join(bound for bound in (low, high) if bound))
+        if self.minimum is not None or self.maximum is not None:
+            details.append(self._range())
         if self.kind is tuple and self.length:
             details.append(f"{self.length} comma-separated numbers")
         shown = ",".join(str(item) for item in default) if isinstance(default, tuple) else default

@@ -18,7 +18,6 @@ the summary JSON. A fall is a result, not a crash: the run stops with the reason
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import math
 import sys
@@ -28,194 +27,14 @@ from typing import Any, Callable
 
 import numpy as np
 
-from stickinsect.control import ControllerConfig, WalkingController
+from stickinsect.control import WalkingController
 from stickinsect.insect import StickInsect, load
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError, SingularJacobianError, SolverError
-from stickinsect.sim.physics.compliant import DEFAULT_DAMPING, DEFAULT_STIFFNESS, CompliantContact, CompliantIntegrator
-from stickinsect.sim.physics.dynamics import check_friction
+from stickinsect.sim.config import SimulationConfig
+from stickinsect.sim.physics.compliant import CompliantContact, CompliantIntegrator
 from stickinsect.sim.physics.ground import Terrain
 from stickinsect.sim.physics.integrators import ContactState, Integrator, body_wrench_force
 from stickinsect.sim.physics.terrain_spec import terrain_from_spec
-
-DYNAMICS_MODES = ("exact", "thesis")
-CONTACT_MODELS = ("rigid", "compliant")
-START_POSES = ("thesis", "gait")
-
-
-@dataclass(frozen=True)
-class SimulationConfig:
-    """Everything that defines a run; with the same configuration a run is the same, bit
-    for bit.
-
-    Attributes
-    ----------
-    controller : ControllerConfig
-        Gait, foot path, gains and force-distribution method.
-    dynamics : str
-        ``"exact"`` (KKT-equivalent cartesian dynamics) or ``"thesis"`` (Eq. 3.7 literally).
-    integrator : str
-        Integration scheme of :mod:`stickinsect.sim.physics.integrators`.
-    dt : float
-        Time step (s). 1e-4 s as in the thesis's explicit Euler.
-    duration : float
-        Default run length (s) of :meth:`Simulation.run`.
-    record_interval : float
-        Time between recorded samples (s); 5 ms keeps histories small and recording cheap.
-    seed : int or None
-        None starts the oscillators at the controller's default phases; an integer draws
-        the initial phases at random from that seed.
-    fall_height : float
-        The body counts as fallen below this height (m): its underside (radius 2.5 mm)
-        is then about to touch the ground.
-    fall_tilt : float
-        The body counts as fallen when |roll| or |pitch| exceeds this (rad).
-    contact_model : str
-        ``"rigid"`` (the thesis's feet as constant coordinates, :mod:`stickinsect.sim.physics.integrators`)
-        or ``"compliant"`` (spring-damper feet, :mod:`stickinsect.sim.physics.compliant`, thesis 5.2.2).
-    friction : float or None
-        Coulomb coefficient mu of the ground. None (default): grounded feet never slip
-        (the thesis's assumption). A value makes feet slip (rigid) or slide
-        (compliant) when their tangential force leaves the cone, and is also the QP's
-        friction pyramid unless the controller's ``mu`` is set.
-    contact_stiffness, contact_damping : float
-        Compliant model: ``k_n`` (N/m) and ``c_n`` (N s/m) per foot, also used
-        tangentially (:class:`sim.compliant.CompliantContact`).
-    terrain : str
-        The ground: ``"flat"`` or a terrain spec (:func:`sim.terrain_spec.terrain_from_spec`).
-    start_pose : str
-        ``"thesis"``: the thesis's initial condition (4.4), every foot on the ground
-        level with its attachment point, up to L/2 from where the gait wants it, so the
-        legs lurch at the start; ``"gait"``: each foot where the foot path puts it at
-        the oscillators' start phases (stance feet down, swing feet in the air), a
-        start without that lurch, which finite friction would turn into skids.
-    ramp_r_to : float or None
-        A speed ramp: r goes linearly from the controller's ``r`` to this value between
-        ``ramp_start`` and ``ramp_start + ramp_duration`` (s), then stays (None: no ramp).
-    push_time, push_force, push_angle, push_duration : float
-        A push: a horizontal force of ``push_force`` N on the body's centre, pointing
-        ``push_angle`` rad from the walking direction (pi/2: to the left), from
-        ``push_time`` s for ``push_duration`` s; impulse ``push_force * push_duration``.
-        No push while ``push_force`` is 0.
-    """
-
-    controller: ControllerConfig = field(default_factory=ControllerConfig)
-    dynamics: str = "exact"
-    integrator: str = "semi_implicit"
-    dt: float = 1e-4
-    duration: float = 10.0
-    record_interval: float = 5e-3
-    seed: int | None = None
-    fall_height: float = 3.0e-3
-    fall_tilt: float = math.radians(45.0)
-    contact_model: str = "rigid"
-    friction: float | None = None
-    contact_stiffness: float = DEFAULT_STIFFNESS
-    contact_damping: float = DEFAULT_DAMPING
-    terrain: str = "flat"
-    start_pose: str = "thesis"
-    ramp_r_to: float | None = None
-    ramp_start: float = 0.0
-    ramp_duration: float = 10.0
-    push_time: float = 1.0
-    push_force: float = 0.0
-    push_angle: float = math.pi / 2
-    push_duration: float = 0.01
-
-    def __post_init__(self) -> None:
-        if self.dynamics not in DYNAMICS_MODES:
-            raise InvalidInputError(f"dynamics must be one of {DYNAMICS_MODES}, got {self.dynamics!r}")
-        if self.start_pose not in START_POSES:
-            raise InvalidInputError(f"start_pose must be one of {START_POSES}, got {self.start_pose!r}")
-        if self.contact_model not in CONTACT_MODELS:
-            raise InvalidInputError(f"contact_model must be one of {CONTACT_MODELS}, got {self.contact_model!r}")
-        for name in ("dt", "duration", "record_interval", "fall_height", "fall_tilt", "contact_stiffness", "push_duration"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0.0):
-                raise InvalidInputError(f"{name} must be a finite positive number, got {value!r}")
-        if self.ramp_r_to is not None and not (math.isfinite(self.ramp_r_to) and 0.0 < self.ramp_r_to <= 1.0):
-            raise InvalidInputError(f"ramp_r_to must lie in (0, 1], got {self.ramp_r_to!r}")
-        for name in ("contact_damping", "push_time", "push_force", "ramp_start", "ramp_duration"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value >= 0.0):
-                raise InvalidInputError(f"{name} must be a finite number >= 0, got {value!r}")
-        if not math.isfinite(self.push_angle):
-            raise InvalidInputError(f"push_angle must be finite, got {self.push_angle!r}")
-        check_friction(self.friction)
-        if self.contact_model == "compliant" and self.dynamics != "exact":
-            raise InvalidInputError("contact_model 'compliant' has its own dynamics; it needs dynamics 'exact'")
-        if self.friction is not None and self.contact_model == "rigid" and self.dynamics != "exact":
-            raise InvalidInputError(
-                f"friction (mu = {self.friction}) on rigid feet needs dynamics 'exact': the thesis's scheme has no contact forces"
-            )
-        terrain_from_spec(self.terrain)  # a bad spec fails here, not at the start of a run
-        if self.record_interval < self.dt:
-            raise InvalidInputError(
-                f"record_interval {self.record_interval} must be at least dt {self.dt}"
-            )
-
-    @classmethod
-    def beyond_thesis(cls, **changes: Any) -> "SimulationConfig":
-        """The configuration that walks every r in (0, 1] on feet with finite friction
-        (issue 7, ``docs/beyond.md``): the QP distribution over the stance feet, and the
-        feet still down after their swing began whenever the stance feet alone would
-        leave the centre of mass within 2 mm of their support polygon's edge
-        (``support_legs="stable"``), a swing that lands the foot at rest on the ground
-        (``swing_profile="matched"``), a start with the feet on their paths
-        (``start_pose="gait"``) and mu = 0.5; when OSQP fails (it can, on the violent
-        contact sets of a large push) the step uses the SVD's answer, counted in the
-        summary's ``fallbacks``. ``changes`` as :meth:`replace`.
-        """
-        base = cls(start_pose="gait", friction=0.5).replace(
-            method="qp", support_legs="stable", swing_profile="matched", fallback_to_svd=True
-        )
-        return base.replace(**changes)
-
-    def replace(self, **changes: Any) -> "SimulationConfig":
-        """A copy with some fields replaced; controller fields may be given flat."""
-        controller_fields = {f.name for f in dataclasses.fields(ControllerConfig)}
-        controller_changes = {k: changes.pop(k) for k in list(changes) if k in controller_fields}
-        controller = dataclasses.replace(self.controller, **controller_changes)
-        return dataclasses.replace(self, controller=controller, **changes)
-
-    def to_dict(self) -> dict[str, Any]:
-        """Every parameter of the run, flat (controller fields at the top level)."""
-        flat = dataclasses.asdict(self.controller)
-        flat.update({f.name: getattr(self, f.name) for f in dataclasses.fields(self) if f.name != "controller"})
-        return flat
-
-    @classmethod
-    def from_dict(cls, values: dict[str, Any]) -> "SimulationConfig":
-        """The inverse of :meth:`to_dict`."""
-        return cls().replace(**dict(values))
-
-    @property
-    def record_every(self) -> int:
-        """Steps between recorded samples."""
-        return max(1, int(round(self.record_interval / self.dt)))
-
-    @property
-    def push_vector(self) -> np.ndarray:
-        """The push's force (N) in the inertial frame."""
-        return self.push_force * np.array([math.cos(self.push_angle), math.sin(self.push_angle), 0.0])
-
-    def r_at(self, t: float) -> float:
-        """The speed ratio at time ``t`` (the ramp's, if there is one)."""
-        r = self.controller.r
-        if self.ramp_r_to is None:
-            return r
-        fraction = (t - self.ramp_start) / self.ramp_duration if self.ramp_duration > 0.0 else 1.0
-        return r + (self.ramp_r_to - r) * min(max(fraction, 0.0), 1.0)
-
-    def pushing(self, t: float) -> bool:
-        """Whether the push acts during the step that starts at time ``t``: the steps
-        from ``round(push_time / dt)`` for ``round(push_duration / dt)`` steps (at least
-        one), so the impulse is exactly ``push_force`` times that many steps' time."""
-        if self.push_force <= 0.0:
-            return False
-        step = round(t / self.dt)
-        first = round(self.push_time / self.dt)
-        return first <= step < first + max(1, round(self.push_duration / self.dt))
-
 
 def make_integrator(robot, config: SimulationConfig, ground):
     """The integrator of a configuration: rigid feet (thesis or exact) or compliant ones."""
@@ -370,7 +189,7 @@ class Simulation:
         self.config = config.replace(
             body_height=config.controller.body_height or parameters.body_height,
             stance_width=config.controller.stance_width or parameters.stance_width,
-            mu=config.controller.mu if config.controller.mu is not None else config.friction,
+            qp_friction=config.controller.qp_friction if config.controller.qp_friction is not None else config.friction,
         )
         self.ground = ground if ground is not None else terrain_from_spec(self.config.terrain)
         self.recorder = recorder

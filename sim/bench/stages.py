@@ -67,7 +67,8 @@ def bench_loop(calls: int) -> list[BenchRow]:
     from pathlib import Path
 
     from stickinsect.sim.viz.recording import RerunRecorder
-    from stickinsect.sim.simulation import Simulation, SimulationConfig
+    from stickinsect.sim.config import SimulationConfig
+    from stickinsect.sim.simulation import Simulation
 
     duration = max(0.2, calls * 1e-4)  # 2000 calls -> 0.2 s = 2000 steps
     rows = []

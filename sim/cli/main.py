@@ -36,7 +36,7 @@ def _add_config_options(parser: argparse.ArgumentParser) -> None:
     import dataclasses
 
     from stickinsect.control import ControllerConfig
-    from stickinsect.sim.simulation import SimulationConfig
+    from stickinsect.sim.config import SimulationConfig
 
     defaults = SimulationConfig()
     fields = [(f, getattr(defaults.controller, f.name)) for f in dataclasses.fields(ControllerConfig)]
@@ -83,7 +83,7 @@ def _config_from_arguments(arguments: argparse.Namespace):
     import dataclasses
 
     from stickinsect.control import ControllerConfig
-    from stickinsect.sim.simulation import SimulationConfig
+    from stickinsect.sim.config import SimulationConfig
 
     names = {f.name for f in dataclasses.fields(ControllerConfig)}
     names |= {f.name for f in dataclasses.fields(SimulationConfig)} - {"controller"}

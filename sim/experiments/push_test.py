@@ -19,7 +19,8 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 
 from stickinsect.insect.errors import InvalidInputError
-from stickinsect.sim.simulation import SimulationConfig, simulate
+from stickinsect.sim.config import SimulationConfig
+from stickinsect.sim.simulation import simulate
 
 #: Push forces tried by default (N): 2.7 to 32 times the insect's weight (9.4 mN).
 DEFAULT_FORCES = (0.025, 0.05, 0.075, 0.1, 0.15, 0.2, 0.3)

@@ -30,7 +30,8 @@ import numpy as np
 from stickinsect.control import stability_margins
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.experiments.walks import WalkCase, _ratio_label, run_walks
-from stickinsect.sim.simulation import SimulationConfig, SimulationResult
+from stickinsect.sim.config import SimulationConfig
+from stickinsect.sim.simulation import SimulationResult
 
 if TYPE_CHECKING:  # pragma: no cover
     from stickinsect.insect import StickInsect
@@ -249,7 +250,7 @@ def sweep(
     processes : int
         Walks run in parallel (:func:`sim.results.run_walks`).
     **config_changes
-        Any other field of :class:`SimulationConfig` or its controller (``mu``,
+        Any other field of :class:`SimulationConfig` or its controller (``qp_friction``,
         ``dt``, ...), applied to every walk.
 
     Returns
@@ -435,7 +436,7 @@ def add_command(subparsers) -> None:
     parser.add_argument("--output", type=Path, default=None, help="write the markdown table here")
     parser.add_argument("--plot", type=Path, default=None, help="write the plot (PNG) here")
     parser.add_argument("--set", dest="changes", action="append", type=parse_assignment, default=[],
-                        metavar="NAME=VALUE", help="any configuration field, e.g. --set mu=0.5 (repeatable)")
+                        metavar="NAME=VALUE", help="any configuration field, e.g. --set qp_friction=0.5 (repeatable)")
     parser.set_defaults(handler=_command_sweep)
 
 

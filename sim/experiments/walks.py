@@ -15,7 +15,8 @@ from fractions import Fraction
 from pathlib import Path
 from typing import Any, Iterable
 
-from stickinsect.sim.simulation import SimulationConfig, SimulationResult, simulate
+from stickinsect.sim.config import SimulationConfig
+from stickinsect.sim.simulation import SimulationResult, simulate
 
 #: The thesis's three speeds (4.4) and the tripod r = 1 it could not walk.
 THESIS_RATIOS = (0.1, 1.0 / 3.0, 0.5)

@@ -112,7 +112,7 @@ def parameter_kinds() -> dict[str, tuple[str, bool]]:
     import dataclasses
 
     from stickinsect.control import ControllerConfig
-    from stickinsect.sim.simulation import SimulationConfig
+    from stickinsect.sim.config import SimulationConfig
 
     kinds: dict[str, tuple[str, bool]] = {}
     for config in (ControllerConfig, SimulationConfig):

@@ -10,7 +10,7 @@ import pinocchio as pin
 import pytest
 
 import stickinsect.insect as insect
-from stickinsect.control.controller import ControllerConfig, WalkingController
+from stickinsect.control import ControllerConfig, WalkingController
 from stickinsect.control.forces import QPForceDistributor, QPSettings
 from stickinsect.insect.errors import InvalidInputError, SolverError
 from stickinsect.sim.physics.dynamics import pinocchio_contacts
@@ -33,7 +33,7 @@ def test_config_is_serialisable_and_validated():
     with pytest.raises(InvalidInputError):
         ControllerConfig(method="lp")
     with pytest.raises(InvalidInputError):
-        ControllerConfig(mu=-1.0)
+        ControllerConfig(qp_friction=-1.0)
     with pytest.raises(InvalidInputError):
         config.with_changes(nonsense=1)
 
@@ -152,7 +152,7 @@ def test_support_legs_stance_leaves_a_swinging_foot_on_the_ground_unloaded():
 
 @pytest.mark.parametrize("r", [0.1, 1 / 3, 0.5, 1.0])
 def test_steady_start_phases_are_on_the_steady_pattern_nearest_the_initial_feet(r):
-    """start_phases="steady": the phase differences are the desired ones (2.10, 2.11), and no
+    """phase_start="steady": the phase differences are the desired ones (2.10, 2.11), and no
     point of the steady cycle puts the desired feet nearer the thesis's initial feet."""
     from stickinsect.control.cpg import desired_phase_differences, steady_state_phases
 

@@ -90,7 +90,7 @@ def test_desired_feet_continuous_when_r_changes_at_a_stance_swing_change(r_befor
     desired feet the controller uses do not move at the change, and the next step, which
     carries L1 into swing and L2 into stance at the new r, moves every foot by O(dt)."""
     import stickinsect.insect as insect
-    from stickinsect.control.controller import ControllerConfig, WalkingController
+    from stickinsect.control import ControllerConfig, WalkingController
 
     robot = insect.load()
     terms = robot.compute_terms(robot.initial_configuration(), np.zeros(robot.nv))

@@ -42,14 +42,14 @@ def test_kinds_and_nullability_come_from_the_declaration():
 @pytest.mark.parametrize(
     "changes, message",
     [
-        ({"gain": -1.0}, "gain must be >= 0.0 1/s, got -1.0"),
-        ({"length": 0.0}, "length must be > 0.0 m, got 0.0"),
+        ({"gain": -1.0}, "gain must be >= 0 1/s, got -1.0"),
+        ({"length": 0.0}, "length must be > 0 m, got 0.0"),
         ({"steps": 1.5}, "steps must be a whole number"),
         ({"gain": float("nan")}, "gain must be finite"),
         ({"name": "beta"}, "name must be one of ('alpha',), got 'beta'"),
         ({"flag": 1}, "flag must be true or false"),
         ({"weights": (1.0, 2.0)}, "weights must hold 3 numbers"),
-        ({"weights": (1.0, -2.0, 1.0)}, "weights[1] must be >= 0.0"),
+        ({"weights": (1.0, -2.0, 1.0)}, "weights[1] must be >= 0"),
         ({"gain": None}, "gain must not be None"),
         ({"gain": True}, "gain must be a number"),
     ],
@@ -83,11 +83,19 @@ def test_text_and_json_forms():
         meta("flag").coerce("flag", "true")
 
 
+def test_a_range_with_both_bounds_is_named_as_an_interval():
+    from stickinsect.insect.schema import Setting
+
+    ratio = Setting(kind=float, help="r", minimum=0.0, maximum=1.0, exclusive_minimum=True)
+    with pytest.raises(InvalidInputError, match=r"r must be in \(0, 1\], got 1.5"):
+        ratio.check("r", 1.5)
+
+
 def test_tuples_are_stored_as_floats():
     assert Example(weights=[1, 2, 3]).weights == (1.0, 2.0, 3.0)
 
 
 def test_help_line_has_unit_range_choices_and_default():
-    assert meta("length").describe(0.01) == "a length (unit m; > 0.0; default 0.01)"
+    assert meta("length").describe(0.01) == "a length (unit m; > 0; default 0.01)"
     assert meta("name").describe("alpha") == "a registered part (one of alpha; default alpha)"
-    assert meta("weights").describe((1.0, 1.0, 1.0)) == "weights (>= 0.0; 3 comma-separated numbers; default 1.0,1.0,1.0)"
+    assert meta("weights").describe((1.0, 1.0, 1.0)) == "weights (>= 0; 3 comma-separated numbers; default 1.0,1.0,1.0)"

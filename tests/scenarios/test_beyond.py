@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from stickinsect.sim.simulation import SimulationConfig, simulate
+from stickinsect.sim import SimulationConfig, simulate
 from stickinsect.sim.experiments.sweep import sweep
 
 pytestmark = pytest.mark.long

@@ -10,7 +10,7 @@ import math
 import numpy as np
 import pytest
 
-from stickinsect.sim.simulation import SimulationConfig, simulate
+from stickinsect.sim import SimulationConfig, simulate
 
 pytestmark = pytest.mark.long
 

@@ -10,7 +10,7 @@ import pytest
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError, StickInsectError
 from stickinsect.sim.cli.main import main
-from stickinsect.sim.simulation import Simulation, SimulationConfig
+from stickinsect.sim import Simulation, SimulationConfig
 
 SUMMARY_KEYS = {
     "config", "fell", "fall_reason", "duration_s", "mean_forward_speed", "path_speed",
@@ -93,7 +93,7 @@ def test_a_fall_is_a_result_with_its_reason():
     """
     config = SimulationConfig(duration=1.0).replace(
         height_kp=0.0, height_kd=0.0, height_ki=0.0, leg_kp=0.0, leg_kd=0.0,
-        body_feedforward="thesis", body_mass="body",
+        body_feedforward="thesis", body_mass_model="body",
     )
     result = Simulation(config).run()
     assert result.fell

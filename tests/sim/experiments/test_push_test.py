@@ -6,7 +6,7 @@ import pytest
 
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.experiments.push_test import PushTrial, push_table, push_trials, robust_limit
-from stickinsect.sim.simulation import SimulationConfig, simulate
+from stickinsect.sim import SimulationConfig, simulate
 
 
 def _trial(method, force, time, fell):

@@ -154,13 +154,13 @@ def test_plot_and_table_are_written(rows, tmp_path):
 
 
 def test_config_changes_reach_every_case_and_bad_ones_are_rejected():
-    cases = sweep_cases([1.0 / 3.0, 0.5], methods=("qp",), dynamics=("exact", "thesis"), duration=2.0, mu=0.5, seed=3)
+    cases = sweep_cases([1.0 / 3.0, 0.5], methods=("qp",), dynamics=("exact", "thesis"), duration=2.0, qp_friction=0.5, seed=3)
     assert [(case.dynamics, case.r) for case in cases] == [
         ("exact", 1.0 / 3.0), ("exact", 0.5), ("thesis", 1.0 / 3.0), ("thesis", 0.5),
     ]
     for case in cases:
         config = case.config()
-        assert (config.controller.mu, config.seed, config.duration, config.controller.method) == (0.5, 3, 2.0, "qp")
+        assert (config.controller.qp_friction, config.seed, config.duration, config.controller.method) == (0.5, 3, 2.0, "qp")
     with pytest.raises(InvalidInputError, match="unknown configuration fields \\['no_such_field'\\]"):
         sweep_cases([0.5], no_such_field=0.5)
     with pytest.raises(InvalidInputError, match="\\['r'\\] are swept"):
@@ -190,14 +190,14 @@ def test_the_subcommand_parses_every_option(tmp_path):
     arguments = parser.parse_args([
         "sweep", "--ratios", "1/3, 0.5,1", "--methods", "qp", "--dynamics", "exact,thesis", "--duration", "2",
         "--processes", "1", "--output", str(tmp_path / "s.md"), "--plot", str(tmp_path / "s.png"),
-        "--set", "mu=0.5", "--set", "fallback_to_svd=true", "--set", "max_normal_force=None",
+        "--set", "qp_friction=0.5", "--set", "fallback_to_svd=true", "--set", "max_normal_force=None",
         "--set", "qp_backend=qpsolvers", "--set", "seed=3", "--set", "dt=1e-4", "--set", "qp-wrench-weights=1,1,1,2,2,1/2",
     ])
     assert arguments.ratios == [1.0 / 3.0, 0.5, 1.0]
     assert (arguments.methods, arguments.dynamics, arguments.duration, arguments.processes) == (["qp"], ["exact", "thesis"], 2.0, 1)
     assert arguments.output == tmp_path / "s.md" and arguments.plot == tmp_path / "s.png"
     assert dict(arguments.changes) == {
-        "mu": 0.5, "fallback_to_svd": True, "max_normal_force": None, "qp_backend": "qpsolvers", "seed": 3,
+        "qp_friction": 0.5, "fallback_to_svd": True, "max_normal_force": None, "qp_backend": "qpsolvers", "seed": 3,
         "dt": 1e-4, "qp_wrench_weights": (1.0, 1.0, 1.0, 2.0, 2.0, 0.5),
     }
     defaults = parser.parse_args(["sweep"])

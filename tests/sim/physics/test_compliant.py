@@ -8,7 +8,7 @@ import pytest
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.physics.compliant import CompliantContact, CompliantIntegrator
 from stickinsect.sim.physics.integrators import ContactState, holding_torque, mechanical_energy
-from stickinsect.sim.simulation import SimulationConfig, simulate
+from stickinsect.sim import SimulationConfig, simulate
 
 DT = 1e-4
 

@@ -9,7 +9,7 @@ import pytest
 
 from stickinsect.insect.errors import InvalidInputError, ModelFileError
 from stickinsect.sim.physics.ground import Blocks, FlatGround, HeightField, Slope
-from stickinsect.sim.simulation import SimulationConfig
+from stickinsect.sim import SimulationConfig
 from stickinsect.sim.physics.terrain_spec import parse_spec, terrain_from_spec
 
 

@@ -262,7 +262,7 @@ def test_bad_requests_get_an_error_and_change_nothing(client, initial_state, com
 
 
 def test_error_messages_name_the_value_and_the_limit(client, initial_state):
-    with pytest.raises(ServerError, match=r"r = t_swing/t_stance must lie in \(0, 1\], got 1.5"):
+    with pytest.raises(ServerError, match=r"r must be in \(0, 1\], got 1.5"):
         client.state(r=1.5)
     with pytest.raises(ServerError, match="state must hold 24 numbers .* got 23"):
         client.state(state=initial_state[:23])

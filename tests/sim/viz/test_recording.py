@@ -31,7 +31,7 @@ from stickinsect.sim.viz.recording import (  # noqa: E402
     support_polygon,
     synthetic_run,
 )
-from stickinsect.sim.simulation import Simulation, SimulationConfig  # noqa: E402
+from stickinsect.sim import Simulation, SimulationConfig  # noqa: E402
 
 CONFIG = {"r": 0.1, "dt": 1e-4, "integrator": "exact", "legs": ["L1", "L2"], "nested": {"gain": 3.5}}
 RATE = 200.0

@@ -1,0 +1,172 @@
+"""The walking controller's configuration: every gain and choice of chapter 4.2, each
+declared once with its unit, range, choices and help (:mod:`stickinsect.insect.schema`).
+
+``docs/control.md`` gives the reasons for the defaults. :meth:`ControllerConfig.thesis`
+is the thesis's literal reading (body mass and inertia, weight feed-forward, gravity
+compensation in swing only).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, fields, replace
+
+from stickinsect.control.body import FEEDFORWARD_MODES, INERTIA_MODES, MASS_MODES, BodyGains
+from stickinsect.control.footpath import DEFAULT_LIFT_HEIGHT, DEFAULT_STRIDE_LENGTH
+from stickinsect.control.forces import DEFAULT_LENGTH_SCALE, QPSettings
+from stickinsect.control.legs import GRAVITY_COMPENSATION_MODES
+from stickinsect.insect.errors import InvalidInputError
+from stickinsect.insect.schema import setting, validate
+
+#: Which feet carry the body (4.7): "stance", on the ground and in the generator's stance
+#: phase; "contact", every foot on the ground (the thesis's 4.2.3 literally); "stable",
+#: the stance feet plus the lifting ones while the stance feet alone are near tipping.
+SUPPORT_LEGS = ("stance", "contact", "stable")
+#: Where the oscillators start (see ControllerConfig.phase_start).
+PHASE_STARTS = ("steady", "generator")
+#: Swing paths (control.footpath.FootPath.touchdown_slope): the thesis's (4.1), or with
+#: the foot's speed over the ground matched to zero at touchdown.
+SWING_PROFILES = ("thesis", "matched")
+#: What the body height H_B is measured from: z = 0 (the thesis's flat ground) or the
+#: mean height of the supporting feet (uneven ground).
+HEIGHT_REFERENCES = ("world", "feet")
+#: Which phase rate drives the foot velocity: the generator's (2.12 plus coupling) or (2.12) alone.
+PHASE_RATES = ("cpg", "nominal")
+#: Force distributions (4.7): the thesis's SVD or the QP that never pulls.
+METHODS = ("svd", "qp")
+#: SVD drop rules (4.2.3): which foot with a negative normal force leaves first.
+SVD_DROPS = ("most_negative", "all_negative")
+#: How the QP is solved: OSQP directly (set up once) or through qpsolvers.
+QP_BACKENDS = ("osqp", "qpsolvers")
+
+
+@dataclass(frozen=True)
+class ControllerConfig:
+    """Every parameter of the walking controller (SI units); each field's help says what
+    it is (``stickinsect run --help`` prints them).
+
+    The pattern generator is chapter 2's, the foot path (4.1), the leg control
+    (4.2-4.4), the body control (4.9, 4.10) and the force distribution (4.7).
+    ``phase_start="steady"`` starts the oscillators on the steady pattern (phi = phi_d),
+    at the point of its cycle whose desired feet lie nearest the thesis's initial feet,
+    so a walk starts without the CPG's own convergence transient, in which neighbouring
+    legs can swing together. ``support_legs="contact"`` loads a leg whose swing began
+    while its foot is down, so (with unilateral contact) it can only lift once its own
+    PD pull beats that share of the weight; ``"stable"`` does so only while the stance
+    feet's support polygon leaves the centre of mass less than ``support_margin`` inside
+    it (``control.stability``).
+    """
+
+    # Pattern generator (chapter 2)
+    r: float = setting(1.0 / 3.0, minimum=0.0, maximum=1.0, exclusive_minimum=True,
+                       help="speed ratio r = t_swing / t_stance (2.9)")
+    t_swing: float = setting(0.25, unit="s", minimum=0.0, exclusive_minimum=True, help="swing duration t_swing (2.12)")
+    cpg_gain: float | None = setting(None, kind=float, unit="1/s", minimum=0.0, exclusive_minimum=True,
+                                     help="coupling gain g_ij of (2.2), all equal; None: 0.25 r / t_swing")
+    cpg_sigma_max: float | None = setting(None, kind=float, minimum=0.0, exclusive_minimum=True,
+                                          help="sigma_max of the coupling function (2.8); None: (1 + r) / 4")
+    phase_rate: str = setting("cpg", choices=PHASE_RATES,
+                              help="foot velocity from the generator's phase rate (cpg) or (2.12) alone (nominal)")
+    phase_start: str = setting("steady", choices=PHASE_STARTS,
+                               help="start the oscillators on the steady pattern nearest the initial feet, "
+                                    "or at the generator's default phases")
+    # Foot path (4.1)
+    stride_length: float = setting(DEFAULT_STRIDE_LENGTH, unit="m", minimum=0.0, help="stride length L (4.1)")
+    lift_height: float = setting(DEFAULT_LIFT_HEIGHT, unit="m", minimum=0.0, help="swing lift height H (4.1)")
+    stance_width: float | None = setting(None, kind=float, unit="m", minimum=0.0, exclusive_minimum=True,
+                                         help="lateral foot distance W (4.1); None: the insect's (14 mm)")
+    body_height: float | None = setting(None, kind=float, unit="m", minimum=0.0, exclusive_minimum=True,
+                                        help="desired body height H_B (4.1, 4.8); None: the insect's (8 mm)")
+    swing_profile: str = setting("thesis", choices=SWING_PROFILES,
+                                 help="swing path: the thesis's (4.1), or matched to land the foot at rest")
+    touchdown_depth: float = setting(0.0, unit="m", minimum=0.0,
+                                     help="the swing ends this far below the stance line (reach for the ground)")
+    # Leg control (4.2-4.4)
+    leg_kp: float = setting(1.0e4, unit="1/s^2", minimum=0.0, help="leg PD proportional gain K_p (4.2)")
+    leg_kd: float = setting(100.0, unit="1/s", minimum=0.0, help="leg PD derivative gain K_d (4.2)")
+    leg_gravity_compensation: str = setting("always", choices=GRAVITY_COMPENSATION_MODES,
+                                            help="when G_l(q) is added to a leg's torque (4.3; the thesis's: swing)")
+    # Body control (4.9, 4.10)
+    body_height_reference: str = setting("world", choices=HEIGHT_REFERENCES,
+                                         help="H_B above z = 0 (world) or above the supporting feet (feet)")
+    height_kp: float = setting(400.0, unit="1/s^2", minimum=0.0, help="body height gain K_p (4.9)")
+    height_kd: float = setting(40.0, unit="1/s", minimum=0.0, help="body height gain K_d (4.9)")
+    height_ki: float = setting(2000.0, unit="1/s^3", minimum=0.0, help="body height integral gain K_i (4.9)")
+    height_integral_limit: float = setting(2.5e-3, unit="m s", minimum=0.0, help="bound of the height error's integral")
+    attitude_kp: float = setting(400.0, unit="1/s^2", minimum=0.0, help="body attitude gain K_p (4.10)")
+    attitude_kd: float = setting(40.0, unit="1/s", minimum=0.0, help="body attitude gain K_d (4.10)")
+    body_feedforward: str = setting("model", choices=FEEDFORWARD_MODES,
+                                    help="the weight term of (4.9): the model's gravity (model) or m_B g (thesis)")
+    body_mass_model: str = setting("total", choices=MASS_MODES,
+                                   help="the mass m_B of (4.9): the whole insect's (total) or the body's (body)")
+    body_inertia_model: str = setting("composite", choices=INERTIA_MODES,
+                                      help="the inertia I_cB of (4.10): the composite one (composite) or the body's")
+    # Force distribution (4.7)
+    method: str = setting("svd", choices=METHODS, help="ground-force distribution (4.7): the thesis's svd, or qp")
+    svd_drop: str = setting("most_negative", choices=SVD_DROPS,
+                            help="which feet with a negative normal force the SVD drops before solving again")
+    length_scale: float = setting(DEFAULT_LENGTH_SCALE, unit="m", minimum=0.0, exclusive_minimum=True,
+                                  help="torque rows of (4.7) are divided by this length (1.0: the literal pseudo-inverse)")
+    qp_friction: float | None = setting(None, kind=float, minimum=0.0,
+                                        help="the QP's friction pyramid coefficient; None: the ground's friction")
+    max_normal_force: float | None = setting(None, kind=float, unit="N", minimum=0.0, exclusive_minimum=True,
+                                             help="the QP's bound on each normal force; None: none")
+    qp_wrench_weights: tuple[float, float, float, float, float, float] = setting(
+        (1.0, 1.0, 1.0, 1.0, 1.0, 1.0), minimum=0.0, help="the QP's weights of the wrench error (force xyz, torque xyz)"
+    )
+    qp_force_regularisation: float = setting(1e-5, minimum=0.0, help="the QP's weight of the forces' squared norm")
+    qp_backend: str = setting("osqp", choices=QP_BACKENDS, help="OSQP set up once (osqp), or through qpsolvers")
+    fallback_to_svd: bool = setting(False, help="on a QP failure use the SVD's answer (counted) instead of failing")
+    support_legs: str = setting("stance", choices=SUPPORT_LEGS,
+                                help="which feet carry the body: stance, contact (4.2.3 literally) or stable")
+    support_margin: float = setting(2e-3, unit="m",
+                                    help="with support_legs=stable: the CoM margin below which lifting feet still carry")
+
+    def __post_init__(self) -> None:
+        validate(self)
+        # The sub-objects validate the rest when the controller builds them.
+        self.body_gains()
+        self.qp_settings(None)
+
+    @classmethod
+    def thesis(cls, **changes) -> "ControllerConfig":
+        """The thesis's literal reading of 4.2: m_B and I_cB of the body alone, the weight
+        term of (4.9) as feed-forward, leg gravity compensation in swing only (4.3)."""
+        base = dict(
+            body_feedforward="thesis", body_mass_model="body", body_inertia_model="body", leg_gravity_compensation="swing"
+        )
+        base.update(changes)
+        return cls(**base)
+
+    def with_changes(self, **changes) -> "ControllerConfig":
+        """A copy with some fields replaced."""
+        unknown = set(changes) - {f.name for f in fields(self)}
+        if unknown:
+            raise InvalidInputError(f"unknown ControllerConfig fields: {sorted(unknown)}")
+        return replace(self, **changes)
+
+    def to_dict(self) -> dict:
+        """``dataclasses.asdict(self)``: plain, JSON-serialisable values."""
+        data = asdict(self)
+        data["qp_wrench_weights"] = list(self.qp_wrench_weights)
+        return data
+
+    def body_gains(self) -> BodyGains:
+        return BodyGains(
+            kp_height=self.height_kp,
+            kd_height=self.height_kd,
+            ki_height=self.height_ki,
+            kp_attitude=self.attitude_kp,
+            kd_attitude=self.attitude_kd,
+            integral_limit=self.height_integral_limit,
+        )
+
+    def qp_settings(self, force_scale: float | None) -> QPSettings:
+        return QPSettings(
+            mu=self.qp_friction,
+            max_normal_force=self.max_normal_force,
+            wrench_weights=self.qp_wrench_weights,
+            force_regularisation=self.qp_force_regularisation,
+            length_scale=self.length_scale,
+            force_scale=force_scale,
+            backend=self.qp_backend,
+        )

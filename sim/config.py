@@ -1,0 +1,155 @@
+"""The run's configuration: everything that defines a walk, each field declared once with
+its unit, range, choices and help (:mod:`stickinsect.insect.schema`); with the same
+configuration a run is the same, bit for bit.
+
+The CLI's options, the server's STATE parameters, ``sweep --set`` and the panel all read
+these declarations. :data:`PRESETS` names whole configurations (``--preset``).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from stickinsect.control import ControllerConfig
+from stickinsect.insect.errors import InvalidInputError
+from stickinsect.insect.schema import setting, validate
+from stickinsect.sim.physics.compliant import DEFAULT_DAMPING, DEFAULT_STIFFNESS
+from stickinsect.sim.physics.dynamics import MODES as DYNAMICS_MODES
+from stickinsect.sim.physics.integrators import SCHEMES
+from stickinsect.sim.physics.terrain_spec import terrain_from_spec
+
+CONTACT_MODELS = ("rigid", "compliant")
+START_POSES = ("thesis", "gait")
+
+
+@dataclass(frozen=True)
+class SimulationConfig:
+    """Everything that defines a run; with the same configuration a run is the same, bit
+    for bit. Controller fields live in ``controller`` (:class:`ControllerConfig`) and may
+    be given flat to :meth:`replace`; each field's help says what it is.
+
+    ``start_pose="thesis"`` is the thesis's initial condition (4.4): every foot on the
+    ground level with its attachment point, up to L/2 from where the gait wants it, so
+    the legs lurch at the start; ``"gait"`` puts each foot where the foot path puts it at
+    the oscillators' start phases (stance feet down, swing feet in the air), a start
+    without that lurch, which finite friction would turn into skids. A push is a
+    horizontal force of ``push_force`` on the body's centre, ``push_angle`` from the
+    walking direction (pi/2: to the left), from ``push_time`` for ``push_duration``.
+    """
+
+    controller: ControllerConfig = field(default_factory=ControllerConfig)
+    dynamics: str = setting("exact", choices=DYNAMICS_MODES,
+                            help="rigid-contact dynamics: exact (KKT-equivalent) or thesis (Eq. 3.7 literally)")
+    integrator: str = setting("semi_implicit", choices=SCHEMES, help="time-stepping scheme (3.4, 5.2.1)")
+    dt: float = setting(1e-4, unit="s", minimum=0.0, exclusive_minimum=True, help="time step (the thesis's Euler: 1e-4)")
+    duration: float = setting(10.0, unit="s", minimum=0.0, exclusive_minimum=True, help="length of a run")
+    record_interval: float = setting(5e-3, unit="s", minimum=0.0, exclusive_minimum=True,
+                                     help="time between recorded samples")
+    seed: int | None = setting(None, kind=int, minimum=0,
+                               help="None: the controller's start phases; an integer draws random phases from it")
+    fall_height: float = setting(3.0e-3, unit="m", minimum=0.0, exclusive_minimum=True,
+                                 help="the body counts as fallen below this height (its underside touches)")
+    fall_tilt: float = setting(math.radians(45.0), unit="rad", minimum=0.0, exclusive_minimum=True,
+                               help="the body counts as fallen when |roll| or |pitch| exceeds this")
+    contact_model: str = setting("rigid", choices=CONTACT_MODELS,
+                                 help="feet as constant coordinates (rigid, 3.4) or spring-dampers (compliant, 5.2.2)")
+    friction: float | None = setting(None, kind=float, minimum=0.0,
+                                     help="Coulomb coefficient mu of the ground; None: feet never slip (the thesis's)")
+    contact_stiffness: float = setting(DEFAULT_STIFFNESS, unit="N/m", minimum=0.0, exclusive_minimum=True,
+                                       help="compliant feet: spring stiffness k_n per foot")
+    contact_damping: float = setting(DEFAULT_DAMPING, unit="N s/m", minimum=0.0,
+                                     help="compliant feet: damping c_n per foot")
+    terrain: str = setting("flat", help="the ground: flat, slope:angle=A, steps:height=H,depth=D, bumps:amplitude=A, "
+                                        "heightfield:path=F.npy,spacing=S")
+    start_pose: str = setting("thesis", choices=START_POSES,
+                              help="the thesis's initial condition (4.4), or the feet on their paths (gait)")
+    ramp_r_to: float | None = setting(None, kind=float, minimum=0.0, maximum=1.0, exclusive_minimum=True,
+                                      help="a speed ramp: r goes linearly to this value; None: no ramp")
+    ramp_start: float = setting(0.0, unit="s", minimum=0.0, help="start of the speed ramp")
+    ramp_duration: float = setting(10.0, unit="s", minimum=0.0, help="length of the speed ramp")
+    push_time: float = setting(1.0, unit="s", minimum=0.0, help="when the push starts")
+    push_force: float = setting(0.0, unit="N", minimum=0.0, help="the push's horizontal force; 0: no push")
+    push_angle: float = setting(math.pi / 2, unit="rad", help="the push's direction from the walking direction")
+    push_duration: float = setting(0.01, unit="s", minimum=0.0, exclusive_minimum=True, help="how long the push lasts")
+
+    def __post_init__(self) -> None:
+        validate(self)
+        if self.contact_model == "compliant" and self.dynamics != "exact":
+            raise InvalidInputError("contact_model 'compliant' has its own dynamics; it needs dynamics 'exact'")
+        if self.friction is not None and self.contact_model == "rigid" and self.dynamics != "exact":
+            raise InvalidInputError(
+                f"friction (mu = {self.friction}) on rigid feet needs dynamics 'exact': the thesis's scheme has no contact forces"
+            )
+        terrain_from_spec(self.terrain)  # a bad spec fails here, not at the start of a run
+        if self.record_interval < self.dt:
+            raise InvalidInputError(
+                f"record_interval {self.record_interval} must be at least dt {self.dt}"
+            )
+
+    @classmethod
+    def beyond_thesis(cls, **changes: Any) -> "SimulationConfig":
+        """The configuration that walks every r in (0, 1] on feet with finite friction
+        (issue 7, ``docs/beyond.md``): the QP distribution over the stance feet, and the
+        feet still down after their swing began whenever the stance feet alone would
+        leave the centre of mass within 2 mm of their support polygon's edge
+        (``support_legs="stable"``), a swing that lands the foot at rest on the ground
+        (``swing_profile="matched"``), a start with the feet on their paths
+        (``start_pose="gait"``) and mu = 0.5; when OSQP fails (it can, on the violent
+        contact sets of a large push) the step uses the SVD's answer, counted in the
+        summary's ``fallbacks``. ``changes`` as :meth:`replace`.
+        """
+        base = cls(start_pose="gait", friction=0.5).replace(
+            method="qp", support_legs="stable", swing_profile="matched", fallback_to_svd=True
+        )
+        return base.replace(**changes)
+
+    def replace(self, **changes: Any) -> "SimulationConfig":
+        """A copy with some fields replaced; controller fields may be given flat."""
+        controller_fields = {f.name for f in dataclasses.fields(ControllerConfig)}
+        controller_changes = {k: changes.pop(k) for k in list(changes) if k in controller_fields}
+        controller = dataclasses.replace(self.controller, **controller_changes)
+        return dataclasses.replace(self, controller=controller, **changes)
+
+    def to_dict(self) -> dict[str, Any]:
+        """Every parameter of the run, flat (controller fields at the top level)."""
+        flat = dataclasses.asdict(self.controller)
+        flat.update({f.name: getattr(self, f.name) for f in dataclasses.fields(self) if f.name != "controller"})
+        return flat
+
+    @classmethod
+    def from_dict(cls, values: dict[str, Any]) -> "SimulationConfig":
+        """The inverse of :meth:`to_dict`."""
+        return cls().replace(**dict(values))
+
+    @property
+    def record_every(self) -> int:
+        """Steps between recorded samples."""
+        return max(1, int(round(self.record_interval / self.dt)))
+
+    @property
+    def push_vector(self) -> np.ndarray:
+        """The push's force (N) in the inertial frame."""
+        return self.push_force * np.array([math.cos(self.push_angle), math.sin(self.push_angle), 0.0])
+
+    def r_at(self, t: float) -> float:
+        """The speed ratio at time ``t`` (the ramp's, if there is one)."""
+        r = self.controller.r
+        if self.ramp_r_to is None:
+            return r
+        fraction = (t - self.ramp_start) / self.ramp_duration if self.ramp_duration > 0.0 else 1.0
+        return r + (self.ramp_r_to - r) * min(max(fraction, 0.0), 1.0)
+
+    def pushing(self, t: float) -> bool:
+        """Whether the push acts during the step that starts at time ``t``: the steps
+        from ``round(push_time / dt)`` for ``round(push_duration / dt)`` steps (at least
+        one), so the impulse is exactly ``push_force`` times that many steps' time."""
+        if self.push_force <= 0.0:
+            return False
+        step = round(t / self.dt)
+        first = round(self.push_time / self.dt)
+        return first <= step < first + max(1, round(self.push_duration / self.dt))
