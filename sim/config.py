@@ -45,7 +45,7 @@ class SimulationConfig:
     controller: ControllerConfig = field(default_factory=ControllerConfig)
     dynamics: str = setting("exact", choices=DYNAMICS_MODES,
                             help="rigid-contact dynamics: exact (KKT-equivalent) or thesis (Eq. 3.7 literally)")
-    integrator: str = setting("semi_implicit", choices=SCHEMES, help="time-stepping scheme (3.4, 5.2.1)")
+    scheme: str = setting("semi_implicit", choices=SCHEMES, help="time-stepping scheme (3.4, 5.2.1)")
     dt: float = setting(1e-4, unit="s", minimum=0.0, exclusive_minimum=True, help="time step (the thesis's Euler: 1e-4)")
     duration: float = setting(10.0, unit="s", minimum=0.0, exclusive_minimum=True, help="length of a run")
     record_interval: float = setting(5e-3, unit="s", minimum=0.0, exclusive_minimum=True,

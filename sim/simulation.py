@@ -43,7 +43,7 @@ def make_integrator(robot, config: SimulationConfig, ground):
             stiffness=config.contact_stiffness, damping=config.contact_damping, friction=config.friction
         )
         return CompliantIntegrator(robot, contact, ground)
-    return Integrator(robot, scheme=config.integrator, mode=config.dynamics, ground=ground, friction=config.friction)
+    return Integrator(robot, scheme=config.scheme, mode=config.dynamics, ground=ground, friction=config.friction)
 
 
 @dataclass
@@ -250,7 +250,7 @@ class Simulation:
             self.controller.set_gains(**controller_changes)
         if new_config.terrain != self.config.terrain:
             self.ground = terrain_from_spec(new_config.terrain)
-        world = ("dynamics", "integrator", "contact_model", "friction", "contact_stiffness", "contact_damping", "terrain")
+        world = ("dynamics", "scheme", "contact_model", "friction", "contact_stiffness", "contact_damping", "terrain")
         if any(getattr(new_config, name) != getattr(self.config, name) for name in world):
             self.integrator = make_integrator(self.robot, new_config, self.ground)
             # The same feet stay down, sticking where they are.
