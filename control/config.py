@@ -12,7 +12,11 @@ from dataclasses import asdict, dataclass, fields, replace
 
 from stickinsect.control.body import FEEDFORWARD_MODES, INERTIA_MODES, MASS_MODES, BodyGains
 from stickinsect.control.footpath import DEFAULT_LIFT_HEIGHT, DEFAULT_STRIDE_LENGTH
-from stickinsect.control.forces import DEFAULT_LENGTH_SCALE, QPSettings
+from stickinsect.control.forces import DISTRIBUTORS
+from stickinsect.control.forces.qp import QP_BACKENDS, QPSettings
+from stickinsect.control.forces.svd import SVD_DROPS
+from stickinsect.control.forces.wrench import DEFAULT_LENGTH_SCALE
+from stickinsect.control.gait import GAIT_GENERATORS
 from stickinsect.control.legs import GRAVITY_COMPENSATION_MODES
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.insect.schema import setting, validate
@@ -31,12 +35,6 @@ SWING_PROFILES = ("thesis", "matched")
 HEIGHT_REFERENCES = ("world", "feet")
 #: Which phase rate drives the foot velocity: the generator's (2.12 plus coupling) or (2.12) alone.
 PHASE_RATES = ("cpg", "nominal")
-#: Force distributions (4.7): the thesis's SVD or the QP that never pulls.
-METHODS = ("svd", "qp")
-#: SVD drop rules (4.2.3): which foot with a negative normal force leaves first.
-SVD_DROPS = ("most_negative", "all_negative")
-#: How the QP is solved: OSQP directly (set up once) or through qpsolvers.
-QP_BACKENDS = ("osqp", "qpsolvers")
 
 
 @dataclass(frozen=True)
@@ -56,7 +54,9 @@ class ControllerConfig:
     it (``control.stability``).
     """
 
-    # Pattern generator (chapter 2)
+    # Gait generator (chapter 2)
+    gait: str = setting("cpg", choices=lambda: tuple(GAIT_GENERATORS),
+                        help="gait generator (control.gait registry): cpg, the coupled oscillators of chapter 2")
     r: float = setting(1.0 / 3.0, minimum=0.0, maximum=1.0, exclusive_minimum=True,
                        help="speed ratio r = t_swing / t_stance (2.9)")
     t_swing: float = setting(0.25, unit="s", minimum=0.0, exclusive_minimum=True, help="swing duration t_swing (2.12)")
@@ -101,7 +101,8 @@ class ControllerConfig:
     body_inertia_model: str = setting("composite", choices=INERTIA_MODES,
                                       help="the inertia I_cB of (4.10): the composite one (composite) or the body's")
     # Force distribution (4.7)
-    method: str = setting("svd", choices=METHODS, help="ground-force distribution (4.7): the thesis's svd, or qp")
+    method: str = setting("svd", choices=lambda: tuple(DISTRIBUTORS),
+                          help="ground-force distribution (4.7, control.forces registry): the thesis's svd, or qp")
     svd_drop: str = setting("most_negative", choices=SVD_DROPS,
                             help="which feet with a negative normal force the SVD drops before solving again")
     length_scale: float = setting(DEFAULT_LENGTH_SCALE, unit="m", minimum=0.0, exclusive_minimum=True,
@@ -115,7 +116,7 @@ class ControllerConfig:
     )
     qp_force_regularisation: float = setting(1e-5, minimum=0.0, help="the QP's weight of the forces' squared norm")
     qp_backend: str = setting("osqp", choices=QP_BACKENDS, help="OSQP set up once (osqp), or through qpsolvers")
-    fallback_to_svd: bool = setting(False, help="on a QP failure use the SVD's answer (counted) instead of failing")
+    fallback_to_svd: bool = setting(False, help="on a solver failure use the SVD's answer (counted) instead of failing")
     support_legs: str = setting("stance", choices=SUPPORT_LEGS,
                                 help="which feet carry the body: stance, contact (4.2.3 literally) or stable")
     support_margin: float = setting(2e-3, unit="m",

@@ -25,19 +25,16 @@ import numpy as np
 
 from stickinsect.control.body import BodyController
 from stickinsect.control.config import ControllerConfig
-from stickinsect.control.cpg import PatternGenerator, steady_state_phases
-from stickinsect.control.footpath import FootPath
-from stickinsect.control.forces import (
-    Distribution,
-    QPForceDistributor,
-    SVDForceDistributor,
-)
+from stickinsect.control.footpath import FootPath, stance_plane_path
+from stickinsect.control.forces import Distribution, ForceDistributor, distributor_from_config
+from stickinsect.control.gait import GAIT_GENERATORS, GaitGenerator
 from stickinsect.control.legs import LegController
 from stickinsect.control.stability import stability_margin
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError, SolverError
+from stickinsect.insect.errors import InvalidInputError, NonFiniteError
 from stickinsect.insect.robot import ModelTerms
 
-_ZEROS6 = np.zeros(6)
+#: Grid of cycle points on which :meth:`WalkingController.start_phases` searches.
+START_PHASE_SAMPLES = 2000
 
 
 @dataclass
@@ -48,21 +45,21 @@ class ControlOutput:
     ----------
     tau : ndarray, shape (nv,)
         Generalized forces; the six body entries are zero (the body has no actuators).
-    leg_torques, body_torques : ndarray, shape (6, 3)
+    leg_torques, body_torques : ndarray, shape (N, 3)
         ``tau_l`` (4.3) and ``tau_B`` (4.11) per leg.
-    desired_feet_body, desired_feet_velocity_body : ndarray, shape (6, 3)
+    desired_feet_body, desired_feet_velocity_body : ndarray, shape (N, 3)
         The foot path (4.1): positions relative to the body frame's origin, body axes.
     wrench : ndarray, shape (6,)
         Desired (force, torque) on the body, body coordinates (4.9, 4.10).
-    forces : ndarray, shape (6, 3)
+    forces : ndarray, shape (N, 3)
         Planned ground forces on the feet, body coordinates (4.7).
     legs_dropped : int
         Legs the SVD dropped this step (4.2.3).
     fallback_used : bool
-        The QP failed and the SVD answer was used.
-    phases : ndarray, shape (6,)
-        The pattern generator's period-2 phases at which the torques were computed.
-    in_stance : ndarray of bool, shape (6,)
+        The chosen distribution failed and the SVD answer was used.
+    phases : ndarray, shape (N,)
+        The gait generator's period-2 phases at which the torques were computed.
+    in_stance : ndarray of bool, shape (N,)
         Legs in the generator's stance phase.
     distribution : Distribution
         The force distribution's diagnostics.
@@ -83,61 +80,76 @@ class ControlOutput:
 
 
 class WalkingController:
-    """Chapter 4.2's controller for the stick insect.
+    """Chapter 4.2's controller, for the stick insect or any robot with N three-joint legs.
 
     Parameters
     ----------
-    robot : insect.StickInsect
-        The model (its ``parameters`` give the attachment points, W and H_B).
+    robot : insect.LeggedRobot
+        The model: its attachment points and sides place the foot paths; a
+        :class:`~stickinsect.insect.StickInsect`'s parameters give W and H_B when the
+        configuration leaves them None (another robot's configuration must set them).
     config : ControllerConfig, optional
         Defaults to ``ControllerConfig()``.
+    theta0 : array_like, optional
+        Starting phases (default :meth:`start_phases`).
+    ground_friction : float, optional
+        The ground's friction coefficient: the QP's friction pyramid when
+        ``config.qp_friction`` is None (None: no pyramid).
 
     Attributes
     ----------
-    pattern_generator : control.cpg.PatternGenerator
+    gait_generator : control.gait.GaitGenerator
+        ``GAIT_GENERATORS[config.gait]``.
+    force_distributor : control.forces.ForceDistributor
+        ``DISTRIBUTORS[config.method]``, wrapped by the SVD fallback if ``fallback_to_svd``.
+    foot_path : control.footpath.FootPath
+        With W and H_B resolved (``foot_path.stance_width``, ``foot_path.body_height``).
     total_legs_dropped, total_fallbacks, steps : int
         Counters since construction or :meth:`reset`.
     """
 
-    def __init__(self, robot, config: ControllerConfig | None = None, theta0=None) -> None:
-        if not hasattr(robot, "parameters"):
-            raise InvalidInputError("WalkingController needs a StickInsect (a robot with .parameters)")
-        if robot.n_feet != 6:
-            raise InvalidInputError(f"WalkingController drives six legs, the robot has {robot.n_feet}")
+    def __init__(
+        self, robot, config: ControllerConfig | None = None, theta0=None, *, ground_friction: float | None = None
+    ) -> None:
         self.robot = robot
         self.config = config if config is not None else ControllerConfig()
-        parameters = robot.parameters
+        self.ground_friction = ground_friction
+        self.n_feet = int(robot.n_feet)
         self.total_mass = robot.total_mass
         self.body_mass = robot.body_mass
-        self.leg_mass = (self.total_mass - self.body_mass) / robot.n_feet
+        self.leg_mass = (self.total_mass - self.body_mass) / self.n_feet
         self.gravity = robot.gravity_magnitude
         self.weight = self.total_mass * self.gravity
         self._leg_indices = robot.leg_velocity_indices
         self._leg_indices_flat = robot.leg_velocity_indices.ravel()
         self._nv = int(robot.nv)
+        self._body_dofs = self._nv - self._leg_indices_flat.size  # the free flyer's 6
         # The legs' velocities are usually v[6:] in leg order: then slices, not fancy indexing.
         self._legs_are_tail = bool(
-            np.array_equal(self._leg_indices_flat, np.arange(6, 6 + self._leg_indices_flat.size))
-            and 6 + self._leg_indices_flat.size == self._nv
+            np.array_equal(self._leg_indices_flat, np.arange(self._body_dofs, self._nv))
         )
         self._body_inertia = np.array(robot.model.inertias[1].inertia)
-        self.pattern_generator = PatternGenerator(
-            r=self.config.r,
-            t_swing=self.config.t_swing,
-            gains=self.config.cpg_gain,
-            sigma_max=self.config.cpg_sigma_max,
-        )
+        factory = GAIT_GENERATORS.get(self.config.gait)
+        if factory is None:
+            raise InvalidInputError(f"unknown gait generator {self.config.gait!r}; choices: {tuple(GAIT_GENERATORS)}")
+        self.gait_generator: GaitGenerator = factory(self.config, self.n_feet)
+        if self.gait_generator.n_legs != self.n_feet:
+            raise InvalidInputError(
+                f"gait generator {self.config.gait!r} drives {self.gait_generator.n_legs} legs, "
+                f"the robot has {self.n_feet}"
+            )
         self.body_controller: BodyController
-        self._build(parameters)
+        self.force_distributor: ForceDistributor
+        self._build()
         self.reset(theta0)
 
     # ------------------------------------------------------------------ set-up
-    def _build(self, parameters) -> None:
-        """(Re)build the parts from ``self.config``; keeps the CPG and the height integral."""
+    def _build(self) -> None:
+        """(Re)build the parts from ``self.config``; keeps the generator and the height integral."""
         c = self.config
         slope = -c.stride_length * c.r if c.swing_profile == "matched" else 0.0
-        self.foot_path = FootPath.from_parameters(
-            parameters, c.stride_length, c.lift_height, c.stance_width, c.body_height, slope, c.touchdown_depth
+        self.foot_path = FootPath.from_robot(
+            self.robot, c.stride_length, c.lift_height, c.stance_width, c.body_height, slope, c.touchdown_depth
         )
         self.leg_controller = LegController(c.leg_kp, c.leg_kd, self.leg_mass, self.body_mass, c.leg_gravity_compensation)
         integral = getattr(self, "body_controller", None)
@@ -154,32 +166,40 @@ class WalkingController:
         )
         if integral is not None:
             self.body_controller.height_integral = integral.height_integral
-        self.svd = SVDForceDistributor(c.length_scale, c.svd_drop)
-        self.qp = QPForceDistributor(6, c.qp_settings(self.weight)) if c.method == "qp" else None
+        self._build_distributor()
+
+    def _build_distributor(self) -> None:
+        """A fresh distributor (no warm start) for ``config.method``; the QP's friction
+        pyramid is ``config.qp_friction``, or the ground's friction when that is None."""
+        c = self.config
+        if c.qp_friction is None and self.ground_friction is not None:
+            c = replace(c, qp_friction=self.ground_friction)
+        self.force_distributor = distributor_from_config(c, self.n_feet, self.weight)
 
     def start_phases(self) -> np.ndarray | None:
         """The period-2 phases a walk starts from when none are given (``config.phase_start``).
 
-        ``"steady"``: the point of the steady pattern's cycle that minimises the summed
-        squared distance of the desired feet (4.1) from the thesis's initial feet, which
-        sit on the ground level with their attachment points (forward 0, vertical 0
-        relative to the stance line), searched on a fixed grid of 2000 cycle points.
+        ``"steady"``: the point of the generator's steady pattern
+        (:meth:`GaitGenerator.steady_phases`) that minimises the summed squared distance of
+        the thesis's desired feet (4.1) from its initial feet, which sit on the ground level
+        with their attachment points (forward 0, vertical 0 relative to the stance line),
+        searched on a fixed grid of :data:`START_PHASE_SAMPLES` cycle points. None (the
+        generator's default phases) for ``"generator"`` or a generator without a steady pattern.
         """
         if self.config.phase_start == "generator":
             return None
-        c = self.config
-        theta = steady_state_phases(c.r, np.arange(2000) / 2000.0)
-        swing = theta >= 1.0
-        forward = np.where(swing, -0.5 * c.stride_length * np.cos(np.pi * (theta - 1.0)), c.stride_length * (0.5 - theta))
-        lift = np.where(swing, c.lift_height * np.sin(np.pi * (theta - 1.0)), 0.0)
+        theta = self.gait_generator.steady_phases(np.arange(START_PHASE_SAMPLES) / START_PHASE_SAMPLES)
+        if theta is None:
+            return None
+        forward, lift, _, _ = stance_plane_path(theta, self.config.stride_length, self.config.lift_height)
         return theta[int(np.argmin((forward**2 + lift**2).sum(axis=1)))]
 
     def reset(self, theta0=None) -> None:
-        """Restart: phases to ``theta0`` (default :meth:`start_phases`), integral and counters to 0."""
-        self.pattern_generator.reset(self.start_phases() if theta0 is None else theta0)
+        """Restart: phases to ``theta0`` (default :meth:`start_phases`), integral and counters
+        to 0, a fresh force distributor (no warm start)."""
+        self.gait_generator.reset(self.start_phases() if theta0 is None else theta0)
         self.body_controller.reset()
-        if self.config.method == "qp":
-            self.qp = QPForceDistributor(6, self.config.qp_settings(self.weight))
+        self._build_distributor()
         self.total_legs_dropped = 0
         self.total_fallbacks = 0
         self.steps = 0
@@ -192,13 +212,13 @@ class WalkingController:
         in r moves swinging feet's targets by at most 0.096 L |dr|; a ramp moves them
         continuously.
 
-        Cheap enough to call every step (a speed ramp): only the pattern generator and
+        Cheap enough to call every step (a speed ramp): only the gait generator and
         the foot path's touchdown slope change.
         """
         r = float(r)
         if r == self.config.r:
             return
-        self.pattern_generator.r = r  # validates r
+        self.gait_generator.set_speed(r)  # validates r
         self.config = replace(self.config, r=r)
         if self.config.swing_profile == "matched":
             self.foot_path = replace(self.foot_path, touchdown_slope=-self.config.stride_length * r)
@@ -206,35 +226,18 @@ class WalkingController:
     def set_gains(self, **changes) -> None:
         """Change any :class:`ControllerConfig` fields between or during runs.
 
-        The phases and the height integral are kept; a changed ``r``, ``t_swing`` or CPG
-        gain goes to the pattern generator.
+        The phases and the height integral are kept; the gait generator takes the changed
+        settings it can (:meth:`GaitGenerator.configure`: for the CPG ``r``, ``t_swing``
+        and ``cpg_gain``; ``cpg_sigma_max`` cannot change).
         """
         config = self.config.with_changes(**changes)
-        generator = self.pattern_generator
-        if config.r != self.config.r:
-            generator.r = config.r
-        if config.t_swing != self.config.t_swing:
-            generator.t_swing = config.t_swing
-        if config.cpg_gain != self.config.cpg_gain:
-            generator.gains = config.cpg_gain
-        if config.cpg_sigma_max != self.config.cpg_sigma_max:
-            raise InvalidInputError("cpg_sigma_max cannot change during a run; build a new controller")
+        if config.gait != self.config.gait:
+            raise InvalidInputError("gait cannot change during a run; build a new controller")
+        self.gait_generator.configure(config)
         self.config = config
-        self._build(self.robot.parameters)
+        self._build()
 
     # ------------------------------------------------------------------ the step
-    def _distribute(self, feet, in_contact, wrench, rotation) -> tuple[Distribution, bool]:
-        """The force distribution (4.7); ``rotation`` is ``^I R_B``: the ground frame
-        ``^B R_I`` is its transpose, the ground normal in body axes its last row."""
-        if self.qp is None:
-            return self.svd._distribute(feet, in_contact, wrench, rotation[2]), False
-        try:
-            return self.qp._distribute(feet, in_contact, wrench, rotation.T), False
-        except SolverError:
-            if not self.config.fallback_to_svd:
-                raise
-            return self.svd._distribute(feet, in_contact, wrench, rotation[2]), True
-
     def _support(self, terms: ModelTerms, in_contact: np.ndarray, in_stance: np.ndarray) -> np.ndarray:
         """The feet that carry the body (``config.support_legs``)."""
         rule = self.config.support_legs
@@ -248,56 +251,34 @@ class WalkingController:
         margin = stability_margin(terms.centre_of_mass[:2], terms.foot_positions[stance, :2])
         return in_contact if margin < self.config.support_margin else stance
 
-    def _phases_and_rates(self) -> tuple[list[float], list[float], tuple[float, ...] | None]:
-        """Period-2 phases theta (2.12) and their rates, from the generator's transformed
-        phases: ``theta = theta~`` and ``theta' = theta~'`` in stance, ``1 + (theta~ - 1)/r``
-        and ``theta~'/r`` in swing (what ``PatternGenerator.theta`` / ``.derivative`` give,
-        in plain floats). The third item is ``d theta~/dt`` from (2.2) (None for
-        ``phase_rate="nominal"``), the first RK4 stage of the generator's next step."""
-        generator = self.pattern_generator
-        r = generator.r
-        if self.config.phase_rate == "cpg":
-            first_stage = generator._current_rates()
-            rates = first_stage
-        else:
-            first_stage = None
-            rates = (generator.omega,) * 6
-        theta, theta_rate = [], []
-        for t, rate in zip(generator._tilde, rates):
-            if t < 1.0:
-                theta.append(t)
-                theta_rate.append(rate)
-            else:
-                theta.append(min(1.0 + (t - 1.0) / r, 1.9999999999999998))
-                theta_rate.append(rate / r)
-        return theta, theta_rate, first_stage
-
     def step(self, terms: ModelTerms, in_contact, dt: float) -> ControlOutput:
-        """Torques for the state of ``terms`` at the current phase; then advance the CPG.
+        """Torques for the state of ``terms`` at the current phase; then advance the generator.
 
         Parameters
         ----------
         terms : insect.ModelTerms
             The model terms at the current state (``robot.compute_terms(q, v)``).
-        in_contact : array_like of bool, shape (6,)
-            Feet on the ground now (from the simulation).
+        in_contact : array_like of bool, shape (N,)
+            Feet on the ground now (from the simulation); the generator senses them
+            (``sensed={"in_contact": in_contact}``).
         dt : float
-            Time step (s) by which the pattern generator then advances.
+            Time step (s) by which the gait generator then advances.
 
         Raises
         ------
         SolverError
-            If the QP fails and ``fallback_to_svd`` is off.
+            If the force distribution fails and ``fallback_to_svd`` is off.
         NonFiniteError
             If the torques come out non-finite.
         """
         in_contact = np.asarray(in_contact, dtype=bool)
-        if in_contact.shape != (6,):
-            raise InvalidInputError(f"in_contact must have shape (6,), got {in_contact.shape}")
+        n = self.n_feet
+        if in_contact.shape != (n,):
+            raise InvalidInputError(f"in_contact must have shape ({n},), got {in_contact.shape}")
         if not (dt > 0.0 and math.isfinite(dt)):
             raise InvalidInputError(f"dt must be a finite number > 0, got {dt!r}")
-        generator = self.pattern_generator
-        theta_list, rate_list, first_stage = self._phases_and_rates()
+        generator = self.gait_generator
+        theta_list, rate_list = generator.phases_and_rates(nominal=self.config.phase_rate == "nominal")
         theta = np.array(theta_list)
         in_stance = theta < 1.0
         desired, desired_velocity = self.foot_path.desired_scalar(theta_list, rate_list)
@@ -306,8 +287,8 @@ class WalkingController:
         feet = terms.foot_positions_body
         jacobians = terms.leg_jacobians_body  # J_l (4.3)
         if self._legs_are_tail:
-            leg_rates = terms.v[6:].reshape(6, 3)
-            gravity_legs = terms.gravity[6:].reshape(6, 3)
+            leg_rates = terms.v[self._body_dofs :].reshape(n, 3)
+            gravity_legs = terms.gravity[self._body_dofs :].reshape(n, 3)
         else:
             leg_rates = terms.v[self._leg_indices]
             gravity_legs = terms.gravity[self._leg_indices]
@@ -320,29 +301,27 @@ class WalkingController:
         if self.config.body_height_reference == "feet" and support.any():
             self.ground_height = float(terms.foot_positions[support, 2].mean())
         wrench = self.body_controller.wrench(terms, dt, self.ground_height)
-        distribution, fallback = self._distribute(feet, support, wrench, rotation)
+        # The ground frame ^B R_I is the transpose of ^I R_B; its last column the normal.
+        distribution = self.force_distributor.distribute(feet, support, wrench, rotation.T)
         forces = distribution.forces
         body_torques = (forces[:, None, :] @ jacobians)[:, 0, :]
         body_torques *= -1.0  # -J_l^T f (4.11)
 
         leg_total = leg_torques + body_torques  # (4.12)
         if self._legs_are_tail:
-            tau = np.concatenate((_ZEROS6, leg_total.ravel()))
+            tau = np.concatenate((np.zeros(self._body_dofs), leg_total.ravel()))
         else:
             tau = np.zeros(self._nv)
             tau[self._leg_indices_flat] = leg_total.ravel()
         if not math.isfinite(float(tau @ tau)):
             raise NonFiniteError(f"controller torques are not finite: {tau.tolist()}")
 
-        if first_stage is None:
-            generator.step(dt)
-        else:
-            generator._step_from(dt, first_stage)
+        generator.step(dt, sensed={"in_contact": in_contact})
         self.steps += 1
         self.total_legs_dropped += distribution.legs_dropped
+        fallback = distribution.fallback_used
         if fallback:
             self.total_fallbacks += 1
-            distribution.fallback_used = True
         return ControlOutput(
             tau=tau,
             leg_torques=leg_torques,

@@ -24,12 +24,16 @@ import numpy as np
 
 from stickinsect.insect.errors import InvalidInputError
 
-from .cpg import LEG_NAMES, PatternGenerator, steady_state_phases
+from stickinsect.control.footpath import stance_plane_path
+from stickinsect.control.gait.cpg import PatternGenerator
+from stickinsect.control.gait.theory import steady_state_phases
+from stickinsect.insect.parameters import CONTRALATERAL_PAIRS, IPSILATERAL_PAIRS, LEG_NAMES
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.figure import Figure
 
 __all__ = [
+    "FOOT_MOTIONS",
     "THESIS_RATIOS",
     "new_figure",
     "foot_position",
@@ -43,20 +47,24 @@ __all__ = [
 #: The speeds of Figs. 2.3-2.5 (and 4.8-4.17) plus the tripod limit r = 1.
 THESIS_RATIOS: tuple[float, ...] = (0.1, 0.33, 0.5, 1.0)
 
-_PAIRS = {"ipsilateral": (1, 2), "contralateral": (1, 4)}
+#: The pairs of the phase planes: the first ipsilateral and contralateral neighbours (1, 2), (1, 4).
+_PAIRS = {"ipsilateral": IPSILATERAL_PAIRS[0][::-1], "contralateral": CONTRALATERAL_PAIRS[0][::-1]}
+#: Horizontal foot motions in swing (see the module notes).
+FOOT_MOTIONS = ("cosine", "linear")
 
 
-def foot_position(theta, L: float = 1.0, swing_profile: str = "cosine") -> np.ndarray:
-    """Horizontal (forward) foot position for period-2 phases ``theta`` (see module doc)."""
-    if swing_profile not in ("cosine", "linear"):
-        raise InvalidInputError(f"swing_profile must be 'cosine' or 'linear', got {swing_profile!r}")
+def foot_position(theta, L: float = 1.0, foot_motion: str = "cosine") -> np.ndarray:
+    """Horizontal (forward) foot position for period-2 phases ``theta`` (see module doc).
+
+    ``"cosine"`` is the forward part of the foot path (4.1)
+    (:func:`stickinsect.control.footpath.stance_plane_path`); ``"linear"`` swings at constant speed.
+    """
+    if foot_motion not in FOOT_MOTIONS:
+        raise InvalidInputError(f"foot_motion must be one of {FOOT_MOTIONS}, got {foot_motion!r}")
     th = np.mod(np.asarray(theta, dtype=float), 2.0)
-    stance = L * (0.5 - th)
-    if swing_profile == "cosine":
-        swing = -0.5 * L * np.cos(np.pi * (th - 1.0))
-    else:
-        swing = -0.5 * L + L * (th - 1.0)
-    return np.where(th < 1.0, stance, swing)
+    if foot_motion == "cosine":
+        return stance_plane_path(th, L, 0.0)[0]
+    return np.where(th < 1.0, L * (0.5 - th), -0.5 * L + L * (th - 1.0))
 
 
 def simulate_oscillators(
@@ -85,17 +93,17 @@ def new_figure(figsize) -> "Figure":
     return fig
 
 
-def _draw_phase_plane(ax, r, pair, n_cycles, steps_per_cycle, theta0, swing_profile, L, generator_kwargs):
+def _draw_phase_plane(ax, r, pair, n_cycles, steps_per_cycle, theta0, foot_motion, L, generator_kwargs):
     i, j = pair
     if not (1 <= i <= 6 and 1 <= j <= 6 and i != j):
         raise InvalidInputError(f"pair must be two different legs in 1..6, got {pair}")
     _, theta = simulate_oscillators(r, n_cycles, steps_per_cycle, theta0=theta0, **generator_kwargs)
     s = np.linspace(0.0, 1.0, 2001)
     ideal = steady_state_phases(r, s)
-    x_ideal = foot_position(ideal[:, i - 1], L, swing_profile)
-    y_ideal = foot_position(ideal[:, j - 1], L, swing_profile)
-    x = foot_position(theta[:, i - 1], L, swing_profile)
-    y = foot_position(theta[:, j - 1], L, swing_profile)
+    x_ideal = foot_position(ideal[:, i - 1], L, foot_motion)
+    y_ideal = foot_position(ideal[:, j - 1], L, foot_motion)
+    x = foot_position(theta[:, i - 1], L, foot_motion)
+    y = foot_position(theta[:, j - 1], L, foot_motion)
     ax.plot(x, y, "-", color="k", lw=1.0, label="actual", gid="actual")
     ax.plot(x_ideal, y_ideal, ":", color="tab:red", lw=1.5, label="desired", gid="desired")
     ax.set_xlabel(f"leg {i} ({LEG_NAMES[i - 1]}) position")
@@ -113,7 +121,7 @@ def phase_plane_figure(
     pair: tuple[int, int] | None = None,
     n_cycles: float = 8.0,
     theta0=None,
-    swing_profile: str = "cosine",
+    foot_motion: str = "cosine",
     L: float = 1.0,
     steps_per_cycle: int = 200,
     **generator_kwargs,
@@ -130,7 +138,7 @@ def phase_plane_figure(
         Leg i on the horizontal axis, leg j on the vertical, thesis numbering.
     n_cycles : float
         Simulated duration in uncoupled cycle times, from ``theta0``.
-    swing_profile : {"cosine", "linear"}
+    foot_motion : {"cosine", "linear"}
         Swing part of the foot path (module doc).
     steps_per_cycle : int
         RK4 steps per uncoupled cycle (also the sampling of the solid curve).
@@ -146,7 +154,7 @@ def phase_plane_figure(
         pair = _PAIRS[kind]
     fig = new_figure((4.0, 4.0))
     ax = fig.add_subplot()
-    _draw_phase_plane(ax, r, pair, n_cycles, steps_per_cycle, theta0, swing_profile, L, generator_kwargs)
+    _draw_phase_plane(ax, r, pair, n_cycles, steps_per_cycle, theta0, foot_motion, L, generator_kwargs)
     return fig
 
 
@@ -155,7 +163,7 @@ def phase_plane_grid(
     ratios: Sequence[float] = THESIS_RATIOS,
     n_cycles: float = 8.0,
     theta0=None,
-    swing_profile: str = "cosine",
+    foot_motion: str = "cosine",
     **generator_kwargs,
 ) -> "Figure":
     """Phase-plane diagrams at several r side by side: Fig. 2.3 (ipsilateral) or 2.4."""
@@ -164,16 +172,16 @@ def phase_plane_grid(
     fig = new_figure((3.2 * len(ratios), 3.4))
     axes = fig.subplots(1, len(ratios), squeeze=False)[0]
     for ax, r in zip(axes, ratios):
-        _draw_phase_plane(ax, r, _PAIRS[kind], n_cycles, 200, theta0, swing_profile, 1.0, generator_kwargs)
+        _draw_phase_plane(ax, r, _PAIRS[kind], n_cycles, 200, theta0, foot_motion, 1.0, generator_kwargs)
     fig.suptitle(f"{kind.capitalize()} phase-plane diagrams (solid: oscillators, dotted: desired)")
     return fig
 
 
-def _draw_gait(ax_pos, ax_bar, r, n_cycles, theta0, swing_profile, generator_kwargs):
+def _draw_gait(ax_pos, ax_bar, r, n_cycles, theta0, foot_motion, generator_kwargs):
     times, theta = simulate_oscillators(r, n_cycles, theta0=theta0, **generator_kwargs)
     if ax_pos is not None:
         for leg in range(6):
-            ax_pos.plot(times, foot_position(theta[:, leg], 1.0, swing_profile) + 1.5 * (5 - leg),
+            ax_pos.plot(times, foot_position(theta[:, leg], 1.0, foot_motion) + 1.5 * (5 - leg),
                         "-", lw=1.0, color="k", gid=f"position {LEG_NAMES[leg]}")
         ax_pos.set_yticks([1.5 * (5 - leg) for leg in range(6)], LEG_NAMES)
         ax_pos.set_title(f"foot positions, r = {r:g}")
@@ -195,7 +203,7 @@ def gait_figure(
     r: float,
     n_cycles: float = 6.0,
     theta0=None,
-    swing_profile: str = "cosine",
+    foot_motion: str = "cosine",
     show_positions: bool = True,
     **generator_kwargs,
 ) -> "Figure":
@@ -209,7 +217,7 @@ def gait_figure(
         ax_pos, ax_bar = fig.subplots(2, 1, sharex=True, height_ratios=(2, 1))
     else:
         ax_pos, ax_bar = None, fig.add_subplot()
-    _draw_gait(ax_pos, ax_bar, r, n_cycles, theta0, swing_profile, generator_kwargs)
+    _draw_gait(ax_pos, ax_bar, r, n_cycles, theta0, foot_motion, generator_kwargs)
     return fig
 
 

@@ -26,7 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
-from stickinsect.insect.parameters import DEFAULT_PARAMETERS, InsectParameters
+from stickinsect.insect.parameters import DEFAULT_PARAMETERS, LEG_NAMES, InsectParameters
 
 #: Default stride L (m): neighbouring coxae are 14 mm apart, so 12 mm strides keep the
 #: feet of neighbouring legs 2 mm apart at the closest, and keep the legs' joints inside
@@ -35,6 +35,39 @@ DEFAULT_STRIDE_LENGTH = 12.0e-3
 #: Default lift H (m): half the body height H_B = 8 mm clears small obstacles while the
 #: swing stays well inside the leg's workspace (the knee does not straighten).
 DEFAULT_LIFT_HEIGHT = 4.0e-3
+
+
+def stance_plane_path(
+    theta, stride_length: float, lift_height: float, touchdown_slope: float = 0.0, touchdown_depth: float = 0.0
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The forward and vertical parts of (4.1) and their derivatives in theta, any shape.
+
+    Parameters
+    ----------
+    theta : array_like
+        Period-2 phases in [0, 2) (not wrapped here).
+    stride_length, lift_height : float
+        L and H (m).
+    touchdown_slope, touchdown_depth : float
+        ``m`` and ``d`` of :class:`FootPath` (0, 0: the thesis's path).
+
+    Returns
+    -------
+    forward, vertical, d_forward, d_vertical : ndarray, shape of ``theta``
+        ``x`` relative to the attachment point (m) and ``z`` relative to the stance line
+        (m; add ``-H_B`` for the attachment point), and their derivatives in theta (m).
+    """
+    theta = np.asarray(theta, dtype=float)
+    L, H, m, d = stride_length, lift_height, touchdown_slope, touchdown_depth
+    swing = theta >= 1.0
+    angle = math.pi * (theta - 1.0)
+    cos_a, sin_a = np.cos(angle), np.sin(angle)
+    s = theta - 1.0
+    forward = np.where(swing, -0.5 * L * cos_a + m * s * (2.0 * s - 1.0) * (s - 1.0), L * (0.5 - theta))
+    vertical = np.where(swing, H * sin_a - d * s, -d * (1.0 - theta))
+    d_forward = np.where(swing, 0.5 * math.pi * L * sin_a + m * (6.0 * s * s - 6.0 * s + 1.0), -L)
+    d_vertical = np.where(swing, math.pi * H * cos_a - d, d)
+    return forward, vertical, d_forward, d_vertical
 
 
 def nominal_phase_rates(theta: np.ndarray, r: float, t_swing: float) -> np.ndarray:
@@ -57,9 +90,9 @@ class FootPath:
         W (m), lateral distance of the foot out from its attachment point.
     body_height : float
         H_B (m), the foot's depth below its attachment point during stance.
-    attachment_points : ndarray, shape (6, 3)
+    attachment_points : ndarray, shape (N, 3)
         ``^B p_0`` of each leg (body coordinates, relative to the body's centre of mass).
-    sides : ndarray, shape (6,)
+    sides : ndarray, shape (N,)
         +1 for left legs, -1 for right legs.
     touchdown_slope : float
         ``m`` (m per unit phase): the forward path's slope at both ends of the swing.
@@ -107,7 +140,7 @@ class FootPath:
         touchdown_depth: float = 0.0,
     ) -> "FootPath":
         """The path for the insect's attachment points; W and H_B default to the parameters'."""
-        legs = range(6)
+        legs = range(len(LEG_NAMES))
         return cls(
             stride_length=float(stride_length),
             lift_height=float(lift_height),
@@ -119,40 +152,75 @@ class FootPath:
             touchdown_depth=float(touchdown_depth),
         )
 
+    @classmethod
+    def from_robot(
+        cls,
+        robot,
+        stride_length: float = DEFAULT_STRIDE_LENGTH,
+        lift_height: float = DEFAULT_LIFT_HEIGHT,
+        stance_width: float | None = None,
+        body_height: float | None = None,
+        touchdown_slope: float = 0.0,
+        touchdown_depth: float = 0.0,
+    ) -> "FootPath":
+        """The path for any :class:`~stickinsect.insect.LeggedRobot`'s N legs.
+
+        The attachment points and sides are the robot's (``robot.attachment_points``,
+        ``robot.side_signs``); W and H_B default to ``robot.parameters`` (the insect's).
+
+        Raises
+        ------
+        InvalidInputError
+            If W or H_B is None and the robot has no ``parameters`` to take it from.
+        """
+        parameters = getattr(robot, "parameters", None)
+        if parameters is None and (stance_width is None or body_height is None):
+            raise InvalidInputError(
+                f"a robot without insect parameters needs stance_width and body_height, "
+                f"got stance_width={stance_width!r}, body_height={body_height!r}"
+            )
+        return cls(
+            stride_length=float(stride_length),
+            lift_height=float(lift_height),
+            stance_width=float(parameters.stance_width if stance_width is None else stance_width),
+            body_height=float(parameters.body_height if body_height is None else body_height),
+            attachment_points=np.array(robot.attachment_points, dtype=float),
+            sides=np.array(robot.side_signs, dtype=float),
+            touchdown_slope=float(touchdown_slope),
+            touchdown_depth=float(touchdown_depth),
+        )
+
     def relative(self, theta) -> tuple[np.ndarray, np.ndarray]:
         """(4.1): the foot relative to its attachment point, and its derivative in theta.
 
         Parameters
         ----------
-        theta : array_like, shape (6,)
+        theta : array_like, shape (N,)
             Period-2 phases; wrapped into [0, 2).
 
         Returns
         -------
-        position : ndarray, shape (6, 3)
+        position : ndarray, shape (N, 3)
             ``x_d(theta)``, body axes (forward x, lateral y, vertical z).
-        derivative : ndarray, shape (6, 3)
+        derivative : ndarray, shape (N, 3)
             ``dx_d/dtheta``.
         """
         theta = np.mod(np.asarray(theta, dtype=float), 2.0)
-        if theta.shape != (6,):
-            raise InvalidInputError(f"theta must have shape (6,), got {theta.shape}")
+        n_legs = self.sides.shape[0]
+        if theta.shape != (n_legs,):
+            raise InvalidInputError(f"theta must have shape ({n_legs},), got {theta.shape}")
         if not np.isfinite(theta).all():
             raise NonFiniteError(f"theta holds non-finite values: {theta.tolist()}")
-        L, H = self.stride_length, self.lift_height
-        swing = theta >= 1.0
-        angle = math.pi * (theta - 1.0)
-        cos_a, sin_a = np.cos(angle), np.sin(angle)
-        position = np.empty((6, 3))
-        derivative = np.zeros((6, 3))
-        s = theta - 1.0
-        m = self.touchdown_slope
-        position[:, 0] = np.where(swing, -0.5 * L * cos_a + m * s * (2.0 * s - 1.0) * (s - 1.0), L * (0.5 - theta))
+        forward, vertical, d_forward, d_vertical = stance_plane_path(
+            theta, self.stride_length, self.lift_height, self.touchdown_slope, self.touchdown_depth
+        )
+        position = np.empty((n_legs, 3))
+        derivative = np.zeros((n_legs, 3))
+        position[:, 0] = forward
         position[:, 1] = self.sides * self.stance_width
-        d = self.touchdown_depth
-        position[:, 2] = np.where(swing, H * sin_a - d * s, -d * (1.0 - theta)) - self.body_height
-        derivative[:, 0] = np.where(swing, 0.5 * math.pi * L * sin_a + m * (6.0 * s * s - 6.0 * s + 1.0), -L)
-        derivative[:, 2] = np.where(swing, math.pi * H * cos_a - d, d)
+        position[:, 2] = vertical - self.body_height
+        derivative[:, 0] = d_forward
+        derivative[:, 2] = d_vertical
         return position, derivative
 
     def desired(self, theta, theta_rate) -> tuple[np.ndarray, np.ndarray]:
@@ -160,27 +228,27 @@ class FootPath:
 
         Parameters
         ----------
-        theta : array_like, shape (6,)
+        theta : array_like, shape (N,)
             Period-2 phases.
-        theta_rate : array_like, shape (6,)
+        theta_rate : array_like, shape (N,)
             ``dtheta/dt`` (1/s), e.g. :meth:`control.cpg.PatternGenerator.derivative` or
             :func:`nominal_phase_rates`.
 
         Returns
         -------
-        position : ndarray, shape (6, 3)
+        position : ndarray, shape (N, 3)
             ``^B p_0 + x_d(theta)`` (4.1).
-        velocity : ndarray, shape (6, 3)
+        velocity : ndarray, shape (N, 3)
             ``dx_d/dtheta * dtheta/dt``, the rate of change of the body-coordinate position.
         """
         relative, derivative = self.relative(theta)
         rate = np.asarray(theta_rate, dtype=float)
-        if rate.shape != (6,):
-            raise InvalidInputError(f"theta_rate must have shape (6,), got {rate.shape}")
+        if rate.shape != self.sides.shape:
+            raise InvalidInputError(f"theta_rate must have shape {self.sides.shape}, got {rate.shape}")
         return self.attachment_points + relative, derivative * rate[:, None]
 
     def desired_scalar(self, theta: list[float], theta_rate: list[float]) -> tuple[np.ndarray, np.ndarray]:
-        """:meth:`desired` in plain floats for six legs (about 3x faster on six legs).
+        """:meth:`desired` in plain floats (about 3x faster on six legs).
 
         ``theta`` must already lie in [0, 2); no checks: the controller's hot path.
         """
@@ -203,7 +271,7 @@ class FootPath:
                 c, s = cos(angle), sin(angle)
                 position += (ax - half_L * c + m * u * (2.0 * u - 1.0) * (u - 1.0), ay, az + H * s - d * u - HB)
                 velocity += ((half_pi_L * s + m * (6.0 * u * u - 6.0 * u + 1.0)) * rate, 0.0, (pi_H * c - d) * rate)
-        return np.array(position).reshape(6, 3), np.array(velocity).reshape(6, 3)
+        return np.array(position).reshape(-1, 3), np.array(velocity).reshape(-1, 3)
 
     @property
     def _attachment_list(self) -> list[tuple[float, float, float]]:

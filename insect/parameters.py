@@ -21,6 +21,13 @@ from stickinsect.insect.errors import InvalidInputError
 
 #: Leg names in the array order used everywhere (thesis legs 1..6).
 LEG_NAMES: tuple[str, ...] = ("L1", "L2", "L3", "R1", "R2", "R3")
+#: Neighbouring legs of the same side (Fig. 2.2c), thesis numbering 1..6, in the order of
+#: (2.3): the pair (i, j) has the phase difference phi_ij = theta_i - theta_j.
+IPSILATERAL_PAIRS: tuple[tuple[int, int], ...] = ((2, 1), (3, 2), (5, 4), (6, 5))
+#: Left-right neighbours (Fig. 2.2c), thesis numbering, in the order of (2.3).
+CONTRALATERAL_PAIRS: tuple[tuple[int, int], ...] = ((4, 1), (5, 2), (6, 3))
+#: Every neighbour pair: (21, 32, 54, 65, 41, 52, 63), the rows of (2.3).
+NEIGHBOUR_PAIRS: tuple[tuple[int, int], ...] = IPSILATERAL_PAIRS + CONTRALATERAL_PAIRS
 #: Segment names of one leg, proximal to distal (thesis links 1, 2, 3).
 SEGMENT_NAMES: tuple[str, ...] = ("coxa", "femur", "tibia")
 #: Standard gravity, m/s^2.

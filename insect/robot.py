@@ -265,6 +265,23 @@ class LeggedRobot:
     def gravity_magnitude(self) -> float:
         return float(np.linalg.norm(self.model.gravity.linear))
 
+    @property
+    def attachment_points(self) -> np.ndarray:
+        """Where each leg joins the body, ``^B p_0`` (N, 3): the origin of the leg's first
+        joint in the root (body) frame, from the model's joint placements."""
+        points = []
+        for frame_id in self.foot_frame_ids:
+            joint_id = self.model.frames[frame_id].parentJoint
+            while self.model.parents[joint_id] > 1:  # up to the joint hanging off the root
+                joint_id = self.model.parents[joint_id]
+            points.append(np.array(self.model.jointPlacements[joint_id].translation))
+        return np.array(points)
+
+    @property
+    def side_signs(self) -> np.ndarray:
+        """+1 for a leg on the left (attachment y >= 0), -1 on the right, shape (N,)."""
+        return np.where(self.attachment_points[:, 1] >= 0.0, 1.0, -1.0)
+
     # ------------------------------------------------------------------ checks
     def check_configuration(self, q) -> np.ndarray:
         """``q`` as a float array, after checking its size, finiteness and quaternion.

@@ -206,7 +206,7 @@ class Simulation:
             theta0 = np.random.default_rng(self.config.seed).uniform(0.0, 2.0, self.robot.n_feet)
         self.controller.reset(theta0)
         if self.config.start_pose == "gait":
-            theta = self.controller.pattern_generator.theta
+            theta = self.controller.gait_generator.phases
             feet, _ = self.controller.foot_path.desired(theta, np.zeros(self.robot.n_feet))
             self.q = self.robot.configuration_for_feet(feet, self.controller.foot_path.body_height)
         else:

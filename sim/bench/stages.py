@@ -53,10 +53,12 @@ def bench_model(calls: int) -> list[BenchRow]:
 
 
 def bench_cpg(calls: int) -> list[BenchRow]:
-    """One pattern-generator step (RK4 of the six oscillators)."""
-    from stickinsect.control.cpg import bench_step
+    """One gait-generator step of the registered ``"cpg"`` (RK4 of the six oscillators)."""
+    from stickinsect.control import GAIT_GENERATORS, ControllerConfig
 
-    return [BenchRow("cpg", "PatternGenerator.step", bench_step(max(calls, 1000)), "target <= 10")]
+    generator = GAIT_GENERATORS["cpg"](ControllerConfig(), 6)
+    step = time_call(lambda: generator.step(1e-3), max(calls, 1000))
+    return [BenchRow("cpg", "PatternGenerator.step", step, "target <= 10")]
 
 
 def bench_loop(calls: int) -> list[BenchRow]:

@@ -11,7 +11,7 @@ import pytest
 
 import stickinsect.insect as insect
 from stickinsect.control import ControllerConfig, WalkingController
-from stickinsect.control.forces import QPForceDistributor, QPSettings
+from stickinsect.control.forces import FallbackDistributor, QPForceDistributor, QPSettings
 from stickinsect.insect.errors import InvalidInputError, SolverError
 from stickinsect.sim.physics.dynamics import pinocchio_contacts
 
@@ -78,13 +78,13 @@ def test_standing_from_a_low_body_recovers_height():
 def test_step_output_and_phase_advance():
     controller = WalkingController(ROBOT)
     terms = ROBOT.compute_terms(ROBOT.initial_configuration(), np.zeros(ROBOT.nv))
-    theta0 = controller.pattern_generator.theta
+    theta0 = controller.gait_generator.phases
     out = controller.step(terms, ALL, 1e-3)
     assert out.tau.shape == (ROBOT.nv,) and not out.tau[:6].any()
     assert out.desired_feet_body.shape == out.desired_feet_velocity_body.shape == out.forces.shape == (6, 3)
     assert out.wrench.shape == (6,)
     assert np.allclose(out.phases, theta0)
-    assert (controller.pattern_generator.theta != theta0).any()
+    assert (controller.gait_generator.phases != theta0).any()
     assert controller.steps == 1 and out.legs_dropped == 0 and not out.fallback_used
     assert np.allclose(out.tau[ROBOT.leg_velocity_indices], out.leg_torques + out.body_torques)
 
@@ -94,13 +94,13 @@ def test_set_r_keeps_the_desired_feet_continuous():
     terms = ROBOT.compute_terms(ROBOT.initial_configuration(), np.zeros(ROBOT.nv))
     for _ in range(300):
         controller.step(terms, ALL, 1e-3)
-    theta = controller.pattern_generator.theta
+    theta = controller.gait_generator.phases
     before = controller.foot_path.desired(theta, np.zeros(6))[0]
     controller.set_r(0.1)
     after = controller.step(terms, ALL, 1e-3).desired_feet_body
     assert np.abs(after - before).max() < 1e-12
     controller.set_gains(leg_kp=5e3, r=0.2)
-    assert controller.config.leg_kp == 5e3 and controller.pattern_generator.r == 0.2
+    assert controller.config.leg_kp == 5e3 and controller.gait_generator.r == 0.2
 
 
 def test_qp_failure_raises_or_falls_back_counted():
@@ -116,11 +116,12 @@ def test_qp_failure_raises_or_falls_back_counted():
     failing = QPSettings(max_iter=1, polishing=False)
     config = ControllerConfig(method="qp", support_legs="contact")
     controller = WalkingController(ROBOT, config)
-    controller.qp = QPForceDistributor(6, failing)
+    controller.force_distributor = QPForceDistributor(6, failing)
     with pytest.raises(SolverError):
         controller.step(terms, left_side, 1e-4)
     controller = WalkingController(ROBOT, config.with_changes(fallback_to_svd=True))
-    controller.qp = QPForceDistributor(6, failing)
+    assert isinstance(controller.force_distributor, FallbackDistributor)
+    controller.force_distributor.primary = QPForceDistributor(6, failing)
     out = controller.step(terms, left_side, 1e-4)
     assert out.fallback_used and controller.total_fallbacks == 1
     assert np.isfinite(out.forces).all() and (out.forces[:, 2] >= 0).all()
@@ -142,7 +143,7 @@ def test_support_legs_stance_leaves_a_swinging_foot_on_the_ground_unloaded():
     forces = {}
     for support in ("stance", "contact"):
         controller = WalkingController(ROBOT, ControllerConfig(support_legs=support))
-        swinging = ~controller.pattern_generator.in_stance
+        swinging = ~controller.gait_generator.in_stance
         assert swinging.any()
         forces[support] = controller.step(terms, ALL, 1e-4).forces
     assert not forces["stance"][swinging].any()
@@ -154,11 +155,11 @@ def test_support_legs_stance_leaves_a_swinging_foot_on_the_ground_unloaded():
 def test_steady_start_phases_are_on_the_steady_pattern_nearest_the_initial_feet(r):
     """phase_start="steady": the phase differences are the desired ones (2.10, 2.11), and no
     point of the steady cycle puts the desired feet nearer the thesis's initial feet."""
-    from stickinsect.control.cpg import desired_phase_differences, steady_state_phases
+    from stickinsect.control.gait.theory import desired_phase_differences, steady_state_phases
 
     config = ControllerConfig(r=r)
     controller = WalkingController(ROBOT, config)
-    generator = controller.pattern_generator
+    generator = controller.gait_generator
     period = 1.0 + r
     error = (generator.phase_differences - desired_phase_differences(r)) % period
     assert np.minimum(error, period - error).max() < 1e-12
@@ -170,7 +171,7 @@ def test_steady_start_phases_are_on_the_steady_pattern_nearest_the_initial_feet(
         return (forward**2 + lift**2).sum(axis=-1)
 
     cycle = steady_state_phases(r, np.linspace(0.0, 1.0, 997, endpoint=False))
-    assert distance(generator.theta) <= distance(cycle).min() + 1e-3 * config.stride_length**2
+    assert distance(generator.phases) <= distance(cycle).min() + 1e-3 * config.stride_length**2
 
 
 def test_stable_support_keeps_a_lifting_foot_only_while_the_stance_feet_cannot_hold():

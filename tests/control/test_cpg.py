@@ -10,10 +10,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from stickinsect.control import cpg
-from stickinsect.control.cpg import (
+from stickinsect.control.gait import cpg, theory
+from stickinsect.control.gait.cpg import PatternGenerator
+from stickinsect.control.gait.theory import (
     EDGES,
-    PatternGenerator,
     coupling_matrix,
     default_gains,
     desired_phase_differences,
@@ -106,7 +106,7 @@ def test_A_is_not_symmetric_when_the_loop_conditions_break():
     rng = np.random.default_rng(5)
     for _ in range(10):
         gains = random_gains(rng, loops_hold=False)
-        assert max(cpg.loop_condition_residuals(gains)) > 1e-6
+        assert max(theory.loop_condition_residuals(gains)) > 1e-6
         A, Lam = lemma_factors(gains)
         np.testing.assert_allclose(A @ Lam, coupling_matrix(gains), atol=1e-12)
         assert np.abs(A - A.T).max() > 1e-3
@@ -154,11 +154,11 @@ def test_desired_differences_values():
 
 
 def test_coupling_function():
-    assert cpg.coupling_function(0.5, 0.5) == pytest.approx(1.0)
-    assert cpg.coupling_function(-0.25, 0.5) == pytest.approx(-math.sqrt(0.5))
-    np.testing.assert_allclose(cpg.coupling_function(np.array([0.0, 1.0]), 1.0), [0.0, 1.0])
+    assert theory.coupling_function(0.5, 0.5) == pytest.approx(1.0)
+    assert theory.coupling_function(-0.25, 0.5) == pytest.approx(-math.sqrt(0.5))
+    np.testing.assert_allclose(theory.coupling_function(np.array([0.0, 1.0]), 1.0), [0.0, 1.0])
     with pytest.raises(InvalidInputError):
-        cpg.coupling_function(0.1, 0.0)
+        theory.coupling_function(0.1, 0.0)
 
 
 # --------------------------------------------------------------------------- Lyapunov
@@ -168,11 +168,11 @@ def test_lyapunov_function_decreases_along_trajectories(sigma_max):
     gains = random_gains(rng, loops_hold=True)
     for r in (0.1, 0.5, 1.0):
         pg = PatternGenerator(r=r, gains=gains, sigma_max=sigma_max, theta0=rng.uniform(0, 2, 6))
-        V = [cpg.lyapunov_function(pg.phase_differences, r, gains, sigma_max)]
+        V = [theory.lyapunov_function(pg.phase_differences, r, gains, sigma_max)]
         dt = pg.cycle_time / 200
         for _ in range(800):
             pg.step(dt)
-            V.append(cpg.lyapunov_function(pg.phase_differences, r, gains, sigma_max))
+            V.append(theory.lyapunov_function(pg.phase_differences, r, gains, sigma_max))
         V = np.array(V)
         assert np.all(np.diff(V) <= 1e-12 * V[0])
         if sigma_max is None:  # with sigma_max = 1 the run may end in a twisted state, V > 0
@@ -187,11 +187,11 @@ def test_lyapunov_derivative_is_minus_quadratic_form_in_A():
     A, Lam = lemma_factors(gains)
     pg = PatternGenerator(r=r, gains=gains, theta0=rng.uniform(0, 1, 6))
     dt = 1e-5
-    V0 = cpg.lyapunov_function(pg.phase_differences, r, gains)
-    h = cpg.coupling_function(pg.phase_errors, pg.sigma_max)
+    V0 = theory.lyapunov_function(pg.phase_differences, r, gains)
+    h = theory.coupling_function(pg.phase_errors, pg.sigma_max)
     expected = -(Lam @ h) @ A @ (Lam @ h)
     pg.step(dt)
-    V1 = cpg.lyapunov_function(pg.phase_differences, r, gains)
+    V1 = theory.lyapunov_function(pg.phase_differences, r, gains)
     assert (V1 - V0) / dt == pytest.approx(expected, rel=1e-3)
 
 
@@ -260,7 +260,7 @@ def test_uncoupled_speeds_follow_2_12_at_the_desired_pattern():
     for _ in range(1500):
         pg.step(pg.cycle_time / 100)
     # phase-locked at phi_d: coupling is zero, theta' = r/t_swing in stance, 1/t_swing in swing
-    rates = pg.derivative(pg.theta)
+    rates = pg.derivative(pg.phases)
     expected = np.where(pg.in_stance, r / t_swing, 1 / t_swing)
     np.testing.assert_allclose(rates, expected, rtol=1e-6)
     assert pg.cycle_time == pytest.approx(t_swing + t_swing / r)
@@ -269,10 +269,10 @@ def test_uncoupled_speeds_follow_2_12_at_the_desired_pattern():
 def test_phase_maps_are_inverse_and_continuous():
     r = 0.2
     theta = np.linspace(0, 2, 201)[:-1]
-    tilde = cpg.transformed_phase(theta, r)
-    np.testing.assert_allclose(cpg.period2_phase(tilde, r), theta, atol=1e-12)
-    assert cpg.transformed_phase(1.5, r) == pytest.approx(1 + r / 2)
-    assert cpg.transformed_phase(np.nextafter(2.0, 0), r) == pytest.approx(1 + r)
+    tilde = theory.transformed_phase(theta, r)
+    np.testing.assert_allclose(theory.period2_phase(tilde, r), theta, atol=1e-12)
+    assert theory.transformed_phase(1.5, r) == pytest.approx(1 + r / 2)
+    assert theory.transformed_phase(np.nextafter(2.0, 0), r) == pytest.approx(1 + r)
 
 
 def test_changing_r_mid_run_keeps_phases_and_foot_positions_continuous():
@@ -283,15 +283,15 @@ def test_changing_r_mid_run_keeps_phases_and_foot_positions_continuous():
     for _ in range(1234):
         pg.step(dt)
     for new_r in (0.1, 1.0, 1 / 3):
-        before = pg.theta
+        before = pg.phases
         pg.r = new_r
-        np.testing.assert_allclose(pg.theta, before, atol=1e-12)
-        np.testing.assert_allclose(foot_position(pg.theta), foot_position(before), atol=1e-12)
+        np.testing.assert_allclose(pg.phases, before, atol=1e-12)
+        np.testing.assert_allclose(foot_position(pg.phases), foot_position(before), atol=1e-12)
         assert pg.period == 1 + new_r and pg.omega == pytest.approx(new_r / pg.t_swing)
         np.testing.assert_allclose(pg.desired_differences, desired_phase_differences(new_r))
-        prev = pg.theta
+        prev = pg.phases
         pg.step(dt)
-        jump = np.abs((pg.theta - prev + 1) % 2 - 1)
+        jump = np.abs((pg.phases - prev + 1) % 2 - 1)
         assert np.all(jump < 2 * dt / pg.t_swing)  # one small step, no jump
 
 
@@ -324,7 +324,7 @@ def test_copy_is_independent():
     pg = PatternGenerator(r=0.3)
     pg.step(0.01)
     twin = pg.copy()
-    np.testing.assert_array_equal(twin.theta, pg.theta)
+    np.testing.assert_array_equal(twin.phases, pg.phases)
     assert twin.time == pg.time
     twin.step(0.01)
     twin.r = 0.9
@@ -333,12 +333,12 @@ def test_copy_is_independent():
     other = pg.copy()
     pg.reset()
     assert pg.time == 0.0 and other.time == pytest.approx(0.02)
-    np.testing.assert_allclose(pg.theta, cpg.DEFAULT_THETA0)
+    np.testing.assert_allclose(pg.phases, cpg.DEFAULT_THETA0)
 
 
 def test_state_properties():
     pg = PatternGenerator(r=0.5, theta0=[0.2, 1.5, 0.9, 1.0, 2.3, -0.5])
-    np.testing.assert_allclose(pg.theta, [0.2, 1.5, 0.9, 1.0, 0.3, 1.5])
+    np.testing.assert_allclose(pg.phases, [0.2, 1.5, 0.9, 1.0, 0.3, 1.5])
     np.testing.assert_array_equal(pg.in_stance, [True, False, True, False, True, False])
     np.testing.assert_allclose(pg.transformed_phase, [0.2, 1.25, 0.9, 1.0, 0.3, 1.25])
     phi = pg.phase_differences
@@ -400,7 +400,7 @@ def test_errors_are_value_errors_naming_the_value():
 
 def test_steady_state_phases_reproduce_the_desired_differences():
     """The ideal steady pattern has phase differences phi = phi_d (2.10, 2.11), wrapped."""
-    from stickinsect.control.cpg import difference_matrix, steady_state_phases, transformed_phase
+    from stickinsect.control.gait.theory import difference_matrix, steady_state_phases, transformed_phase
 
     r = 0.3
     tilde = transformed_phase(steady_state_phases(r, [0.0, 0.37]), r)

@@ -27,7 +27,7 @@ def test_phase_plane_slopes_are_1_minus_r_and_minus_1_over_r(r, kind):
     x-leg swinging over a standing y-leg -r, the reverse -1/r."""
     from matplotlib.figure import Figure
 
-    fig = figures.phase_plane_figure(r, kind, n_cycles=10, swing_profile="linear", steps_per_cycle=1000)
+    fig = figures.phase_plane_figure(r, kind, n_cycles=10, foot_motion="linear", steps_per_cycle=1000)
     assert isinstance(fig, Figure)
     actual = line_by_gid(fig, "actual")
     assert actual.get_linestyle() == "-" and line_by_gid(fig, "desired").get_linestyle() == ":"
@@ -61,9 +61,9 @@ def test_actual_phase_plane_converges_onto_the_desired_cycle(r):
 def test_foot_position_profiles():
     theta = np.array([0.0, 0.5, 1.0, 1.5, np.nextafter(2.0, 0)])
     np.testing.assert_allclose(figures.foot_position(theta), [0.5, 0.0, -0.5, 0.0, 0.5], atol=1e-12)
-    np.testing.assert_allclose(figures.foot_position(theta, L=2.0, swing_profile="linear"), [1, 0, -1, 0, 1], atol=1e-12)
+    np.testing.assert_allclose(figures.foot_position(theta, L=2.0, foot_motion="linear"), [1, 0, -1, 0, 1], atol=1e-12)
     with pytest.raises(InvalidInputError):
-        figures.foot_position(theta, swing_profile="square")
+        figures.foot_position(theta, foot_motion="square")
 
 
 def test_gait_figure_bars_are_the_swings():
@@ -94,6 +94,6 @@ def test_figures_render_to_png(tmp_path):
 
 
 def test_controller_modules_do_not_import_matplotlib():
-    code = "import sys, control.cpg, control.gait, control.figures; print('matplotlib' in sys.modules)"
+    code = "import sys, stickinsect.control.gait.cpg, stickinsect.control.gait.analysis, stickinsect.control.figures; print('matplotlib' in sys.modules)"
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert result.stdout.strip() == "False"

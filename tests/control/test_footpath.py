@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from stickinsect.control.cpg import PatternGenerator
+from stickinsect.control.gait.cpg import PatternGenerator
 from stickinsect.control.footpath import FootPath, nominal_phase_rates
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.insect.parameters import DEFAULT_PARAMETERS
@@ -61,13 +61,13 @@ def test_position_continuous_when_r_changes_during_a_walk():
     generator = PatternGenerator(r=0.5)
     dt = 1e-3
     for step in range(2000):
-        before, _ = PATH.desired(generator.theta, np.zeros(6))
+        before, _ = PATH.desired(generator.phases, np.zeros(6))
         if step % 97 == 0:
             generator.r = [0.1, 1 / 3, 0.5, 0.9][step // 97 % 4]
-            after, _ = PATH.desired(generator.theta, np.zeros(6))
+            after, _ = PATH.desired(generator.phases, np.zeros(6))
             assert np.abs(after - before).max() < 1e-12
         generator.step(dt)
-        later, _ = PATH.desired(generator.theta, np.zeros(6))
+        later, _ = PATH.desired(generator.phases, np.zeros(6))
         # One step moves a foot by at most its top speed times dt (plus coupling).
         assert np.abs(later - before).max() < 2.0 * 0.5 * np.pi * L / 0.25 * dt + 1e-12
 
@@ -99,11 +99,11 @@ def test_desired_feet_continuous_when_r_changes_at_a_stance_swing_change(r_befor
     theta0 = [1.0 - eps, 2.0 - eps, 0.5, 1.5, 0.0, 1.0]
     controller = WalkingController(robot, ControllerConfig(r=r_before), theta0=theta0)
     path = controller.foot_path
-    generator = controller.pattern_generator
-    before = path.desired(generator.theta, np.zeros(6))[0]
+    generator = controller.gait_generator
+    before = path.desired(generator.phases, np.zeros(6))[0]
     controller.set_r(r_after)
     assert generator.r == r_after
-    assert np.abs(generator.theta - theta0).max() < 1e-12  # the phases do not move
+    assert np.abs(generator.phases - theta0).max() < 1e-12  # the phases do not move
     at_change = controller.step(terms, contact, dt)  # the feet at the phases before this step
     assert np.abs(at_change.desired_feet_body - before).max() < 1e-12
     assert np.abs(path.desired(at_change.phases, np.zeros(6))[0] - before).max() < 1e-12
@@ -116,7 +116,7 @@ def test_desired_feet_continuous_when_r_changes_at_a_stance_swing_change(r_befor
     step_change = np.abs(later.desired_feet_body - at_change.desired_feet_body).max()
     assert 0.0 < step_change <= bound
     # ... and the same holds with the path evaluated directly at the generator's phases.
-    direct = path.desired(generator.theta, np.zeros(6))[0]
+    direct = path.desired(generator.phases, np.zeros(6))[0]
     assert np.abs(direct - later.desired_feet_body).max() <= bound
 
 

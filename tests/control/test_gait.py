@@ -9,8 +9,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from stickinsect.control import gait
-from stickinsect.control.cpg import EDGES, PatternGenerator, desired_phase_differences
+from stickinsect.control.gait import analysis as gait
+from stickinsect.control.gait.cpg import PatternGenerator
+from stickinsect.control.gait.theory import EDGES, desired_phase_differences
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
 
 

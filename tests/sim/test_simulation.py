@@ -70,9 +70,9 @@ def test_set_parameters_during_a_run_keeps_the_phases_and_changes_r():
     """STATE: r changes between runs without resetting the oscillators' phases."""
     simulation = Simulation(SimulationConfig(duration=0.05))
     simulation.run()
-    phases = simulation.controller.pattern_generator.theta.copy()
+    phases = simulation.controller.gait_generator.phases.copy()
     simulation.set_parameters(r=0.5)
-    np.testing.assert_array_equal(simulation.controller.pattern_generator.theta, phases)
+    np.testing.assert_array_equal(simulation.controller.gait_generator.phases, phases)
     assert simulation.controller.config.r == 0.5
     assert simulation.config.controller.r == 0.5
 

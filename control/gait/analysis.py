@@ -1,4 +1,4 @@
-"""Gait analysis: which legs are down when, for the ideal pattern and for recorded runs.
+"""Gait analysis: exact counts of the legs down for the ideal pattern (2.10, 2.11), and statistics of recorded runs.
 
 The ideal steady state of the pattern generator (2.10, 2.11) is a rigid rotation of the
 transformed phases: at cycle time ``u`` (transformed-phase units, period ``P = 1 + r``) leg
@@ -24,7 +24,7 @@ import numpy as np
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
 
-from .cpg import EDGES, LEG_NAMES
+from stickinsect.control.gait.theory import EDGES, LEG_NAMES
 
 __all__ = [
     "ADJACENT_PAIRS",

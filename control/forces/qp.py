@@ -1,37 +1,13 @@
-"""Force distribution of the body controller (4.5-4.7) and the joint torques that realise it (4.11).
+"""The force distribution as a quadratic programme (4.7 with normal forces >= 0 by constraint),
+solved by OSQP. Registered as ``"qp"``.
 
-The ground forces ``f_i`` on the feet that are on the ground must produce the desired
-wrench on the body,
-
-    [f^B; tau^B] = sum_i [f_i; p_i x f_i]                                  (4.5)-(4.7)
-
-with ``p_i`` the foot's position in body coordinates relative to the body's centre of
-mass. Two solvers:
-
-``svd`` (the thesis's, the reference)
-    Least squares, minimum norm, through the singular value decomposition (LAPACK
-    ``dgelsd``, an SVD-based solver). A leg whose normal force comes out negative is
-    dropped and the system solved again, until every normal force is >= 0 (4.2.3).
-``qp``
-    A quadratic programme: weighted wrench error plus a small force regularisation,
-    normal forces >= 0 by constraint, optionally a friction pyramid ``|f_t| <= mu f_n``
-    per tangent and a maximum normal force. Solved by OSQP, either through ``qpsolvers``
-    (which rebuilds the problem on every call) or through a persistent ``osqp.OSQP``
-    workspace with a fixed sparsity pattern that is updated and warm-started.
-
-Units and scaling. Both methods measure the wrench error as ``||[df; dtau / l]||`` with a
-length scale ``l`` (``DEFAULT_LENGTH_SCALE`` = 20 mm, about the feet's distance from the
-centre of mass): a torque error of ``tau`` counts as much as a force error of
-``tau / l``. Where the wrench can be met exactly (three or more feet not in a line) the
-minimum-norm answer does not depend on ``l``; it only weighs force against torque where
-the wrench cannot be met. The QP is solved in forces divided by a force scale (the body
-weight in the controller, else the wrench's size) so that OSQP, a first-order method,
-sees numbers of order one.
-
-Ground frame. Forces and feet are in body coordinates. The ground's normal and tangents
-are given as ``ground_frame`` = ``^B R_I`` (its columns are the inertial x, y, z axes in
-body coordinates; flat ground, normal = inertial z). The default, the identity, is a
-level body.
+Weighted wrench error plus a small force regularisation, normal forces >= 0, optionally a
+friction pyramid ``|f_t| <= mu f_n`` per tangent and a maximum normal force. Solved by
+OSQP, either through ``qpsolvers`` (which rebuilds the problem on every call) or through a
+persistent ``osqp.OSQP`` workspace with a fixed sparsity pattern that is updated and
+warm-started. The QP is solved in forces divided by a force scale (the body weight in the
+controller, else the wrench's size) so that OSQP, a first-order method, sees numbers of
+order one. The ground's normal and tangents are the columns of ``ground_frame`` = ``^B R_I``.
 """
 
 from __future__ import annotations
@@ -43,345 +19,34 @@ import numpy as np
 import scipy.sparse as sparse
 from scipy.linalg import lapack
 
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError, SolverError
+from stickinsect.control.forces.interface import Distribution, ForceDistributor, register_distributor
+from stickinsect.control.forces.wrench import (
+    DEFAULT_LENGTH_SCALE,
+    check_ground_frame,
+    check_inputs,
+    check_length_scale,
+    fill_grasp,
+    wrench_residual,
+)
+from stickinsect.insect.errors import InvalidInputError, SolverError
 
-#: Lever arm (m) that converts torque errors into force errors: about the feet's
-#: root-mean-square distance from the centre of mass in the nominal stance (19.7 mm).
-DEFAULT_LENGTH_SCALE = 0.02
-#: A normal force below ``-NEGATIVE_TOLERANCE * force_scale`` counts as negative (4.2.3):
-#: round-off of an exactly-zero force must not drop a leg.
-NEGATIVE_TOLERANCE = 1e-12
-#: Relative singular value below which ``dgelsd`` treats a direction as rank-deficient.
-SVD_RCOND = 1e-10
+__all__ = [
+    "QP_BACKENDS",
+    "QPForceDistributor",
+    "QPSettings",
+    "USABLE_STATUSES",
+    "distribute_qp",
+    "distribute_qp_detailed",
+    "qp_from_config",
+]
 
-
-_MINUS_LEVI_CIVITA = np.zeros((3, 3, 3))
-for _a, _b, _j in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):
-    _MINUS_LEVI_CIVITA[_a, _b, _j] = -1.0
-    _MINUS_LEVI_CIVITA[_b, _a, _j] = 1.0
-_IDENTITY_ROWS = np.eye(3)[:, None, :]
-_UNIT_Z = np.array([0.0, 0.0, 1.0])
-_IDENTITY_FRAME = np.eye(3)  # the default ground frame (level body); read-only
-_IDENTITY_FRAME.flags.writeable = False
-_UNIT_Z.flags.writeable = False
-
-
-# ---------------------------------------------------------------------- results
 #: OSQP statuses whose answer the distribution uses (see QPForceDistributor).
 USABLE_STATUSES = ("solved", "solved inaccurate")
-
-@dataclass
-class Distribution:
-    """A force distribution with its diagnostics.
-
-    Attributes
-    ----------
-    forces : ndarray, shape (N, 3)
-        Ground forces on the feet, body coordinates; zero rows for feet not used.
-    legs_dropped : int
-        Legs the SVD method dropped for a negative normal force (0 for the QP).
-    dropped_mask : ndarray of bool, shape (N,)
-        Which legs were dropped.
-    residual : float
-        Wrench error ``||[df; dtau / l]||`` in N (see :func:`wrench_residual`).
-    method : str
-        ``"svd"`` or ``"qp"``.
-    status : str
-        ``"solved"`` or the solver's status.
-    iterations : int
-        Solver iterations (drop-and-resolve rounds for the SVD, ADMM iterations for OSQP).
-    fallback_used : bool
-        True when the QP failed and the SVD answer was returned instead.
-    """
-
-    forces: np.ndarray
-    legs_dropped: int
-    dropped_mask: np.ndarray
-    residual: float
-    method: str
-    status: str = "solved"
-    iterations: int = 0
-    fallback_used: bool = False
+#: How the QP is solved: OSQP directly (set up once) or through qpsolvers.
+QP_BACKENDS = ("osqp", "qpsolvers")
 
 
-# ---------------------------------------------------------------------- checks
-def _check_inputs(feet, in_contact, wrench) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    feet = np.asarray(feet, dtype=float)
-    in_contact = np.asarray(in_contact, dtype=bool)
-    wrench = np.asarray(wrench, dtype=float)
-    if feet.ndim != 2 or feet.shape[1] != 3:
-        raise InvalidInputError(f"feet must have shape (N, 3), got {feet.shape}")
-    if in_contact.shape != (feet.shape[0],):
-        raise InvalidInputError(
-            f"in_contact must have shape ({feet.shape[0]},) to match feet, got {in_contact.shape}"
-        )
-    if wrench.shape != (6,):
-        raise InvalidInputError(f"wrench must have shape (6,), got {wrench.shape}")
-    # One finite sum is finite exactly when no entry is NaN or inf (barring overflow,
-    # which the exact check then clears): cheap on the hot path.
-    if not math.isfinite(float(feet.sum()) + float(wrench.sum())) and not (
-        np.isfinite(feet).all() and np.isfinite(wrench).all()
-    ):
-        raise NonFiniteError(f"feet or wrench hold non-finite values: feet {feet.tolist()}, wrench {wrench.tolist()}")
-    return feet, in_contact, wrench
 
-
-def _check_ground_frame(ground_frame) -> np.ndarray:
-    if ground_frame is None:
-        return _IDENTITY_FRAME
-    frame = np.asarray(ground_frame, dtype=float)
-    if frame.shape != (3, 3) or not np.isfinite(frame).all():
-        raise InvalidInputError(f"ground_frame must be a finite 3x3 rotation, got {frame!r}")
-    if not np.allclose(frame.T @ frame, np.eye(3), atol=1e-8):
-        raise InvalidInputError(f"ground_frame must be a rotation matrix (orthonormal), got {frame.tolist()}")
-    return frame
-
-
-def _check_length_scale(length_scale: float) -> float:
-    if not (math.isfinite(length_scale) and length_scale > 0.0):
-        raise InvalidInputError(f"length_scale must be a positive length in m, got {length_scale!r}")
-    return float(length_scale)
-
-
-# ---------------------------------------------------------------------- (4.5)-(4.7)
-def grasp_matrix(feet: np.ndarray, length_scale: float = 1.0) -> np.ndarray:
-    """The matrix of (4.7) for the given feet, torque rows divided by ``length_scale``.
-
-    Parameters
-    ----------
-    feet : ndarray, shape (k, 3)
-        Positions ``p_i`` of the feet used, body coordinates, relative to the centre of mass.
-    length_scale : float
-        ``l``; 1 gives (4.7) itself.
-
-    Returns
-    -------
-    ndarray, shape (6, 3k)
-        ``[[I_3 ... I_3], [p_1^ ... p_k^] / l]`` with ``p^`` the cross-product matrix.
-    """
-    k = feet.shape[0]
-    matrix = np.zeros((6, 3 * k))
-    _fill_grasp(matrix, feet / length_scale)
-    return matrix
-
-
-def _fill_grasp(matrix: np.ndarray, scaled_feet: np.ndarray) -> None:
-    """Write (4.7) for ``scaled_feet`` (k, 3) into ``matrix`` (6, 3k), in place."""
-    k = scaled_feet.shape[0]
-    blocks = matrix.reshape(6, k, 3)
-    blocks[:3] = _IDENTITY_ROWS
-    # p^[a, b] = -eps_abj p_j = [[0, -z, y], [z, 0, -x], [-y, x, 0]]
-    blocks[3:] = np.einsum("abj,kj->akb", _MINUS_LEVI_CIVITA, scaled_feet)
-
-
-def wrench_of_forces(feet, forces) -> np.ndarray:
-    """The wrench ``[sum f_i; sum p_i x f_i]`` that ground forces put on the body (4.5-4.7)."""
-    feet = np.asarray(feet, dtype=float)
-    forces = np.asarray(forces, dtype=float)
-    # sum_i p_i x f_i written out: np.cross costs ~20 us on these tiny arrays.
-    x, y, z = feet.T
-    fx, fy, fz = forces.T
-    wrench = np.empty(6)
-    wrench[:3] = forces.sum(axis=0)
-    wrench[3] = y @ fz - z @ fy
-    wrench[4] = z @ fx - x @ fz
-    wrench[5] = x @ fy - y @ fx
-    return wrench
-
-
-def wrench_residual(feet, forces, wrench, length_scale: float = DEFAULT_LENGTH_SCALE) -> float:
-    """``||[sum f - f^B; (sum p x f - tau^B) / l]||`` in N: how far the forces miss the wrench."""
-    error = wrench_of_forces(feet, forces) - np.asarray(wrench, dtype=float)
-    error[3:] /= length_scale
-    return float(np.linalg.norm(error))
-
-
-# ---------------------------------------------------------------------- SVD (the reference)
-class SVDForceDistributor:
-    """Minimum-norm least squares of (4.7) by SVD, dropping legs with negative normal force.
-
-    The SVD is LAPACK's ``dgelsd`` (divide-and-conquer SVD, the routine behind
-    ``numpy.linalg.lstsq``) called directly with cached workspace sizes, which is about
-    three times faster than ``numpy.linalg.lstsq`` on these 6 x 3k problems.
-
-    Parameters
-    ----------
-    length_scale : float
-        ``l`` of the wrench error (see the module notes).
-    drop : {"most_negative", "all_negative"}
-        How many legs each round drops: only the leg with the most negative normal force
-        (default: a leg whose force was negative only because of another leg's is then
-        kept), or every leg whose normal force is negative at once. The thesis says only
-        "resolving (4.7) as if that leg was not on the ground".
-    """
-
-    def __init__(self, length_scale: float = DEFAULT_LENGTH_SCALE, drop: str = "most_negative") -> None:
-        self.length_scale = _check_length_scale(length_scale)
-        if drop not in ("most_negative", "all_negative"):
-            raise InvalidInputError(f"drop must be 'most_negative' or 'all_negative', got {drop!r}")
-        self.drop = drop
-        self._workspace: dict[int, tuple] = {}
-
-    def _workspace_for(self, k: int) -> tuple:
-        """(matrix, rhs, lwork, liwork, flat view, index of +p, index of -p) for k feet.
-
-        ``matrix`` (6, 3k, Fortran order) holds (4.7) with its constant identity rows and
-        zeros written once; each solve writes only the six cross-product entries of each
-        foot, through the flat view: ``flat[plus] = p`` and ``flat[minus] = -p`` for the
-        scaled feet ``p`` flattened (x1, y1, z1, x2, ...).
-        """
-        workspace = self._workspace.get(k)
-        if workspace is None:
-            lwork, liwork, _ = lapack.dgelsd_lwork(6, 3 * k, 1)
-            matrix = np.zeros((6, 3 * k), order="F")
-            matrix[:3] = np.tile(np.eye(3), k)
-            flat = matrix.T.reshape(-1)  # a view: entry (a, c) at 6 c + a
-            if not np.shares_memory(flat, matrix):  # pragma: no cover - numpy always gives a view here
-                raise AssertionError("grasp workspace view")
-            plus, minus = [], []
-            for i in range(3 * k):
-                c = i - i % 3  # first column of the foot
-                # p^ = [[0, -z, y], [z, 0, -x], [-y, x, 0]] in rows 3..5:
-                # +x at (5, c+1), +y at (3, c+2), +z at (4, c); -x at (4, c+2), -y at (5, c), -z at (3, c+1)
-                plus.append((6 * (c + 1) + 5, 6 * (c + 2) + 3, 6 * c + 4)[i % 3])
-                minus.append((6 * (c + 2) + 4, 6 * c + 5, 6 * (c + 1) + 3)[i % 3])
-            workspace = (
-                matrix,
-                np.zeros((max(6, 3 * k), 1), order="F"),
-                int(lwork),
-                int(liwork),
-                flat,
-                np.array(plus, dtype=np.intp),
-                np.array(minus, dtype=np.intp),
-            )
-            self._workspace[k] = workspace
-        return workspace
-
-    def distribute(self, feet, in_contact, wrench, ground_frame=None) -> Distribution:
-        """Ground forces (N, 3) for the feet in contact that best produce ``wrench``.
-
-        Parameters
-        ----------
-        feet : array_like, shape (N, 3)
-            Foot positions, body coordinates, relative to the centre of mass.
-        in_contact : array_like of bool, shape (N,)
-            Feet on the ground: the only ones the body controller uses (4.2.3).
-        wrench : array_like, shape (6,)
-            Desired (force, torque) on the body, body coordinates (4.9, 4.10).
-        ground_frame : array_like, shape (3, 3), optional
-            ``^B R_I``; its last column is the ground normal in body coordinates.
-        """
-        feet, in_contact, wrench = _check_inputs(feet, in_contact, wrench)
-        normal = _UNIT_Z if ground_frame is None else _check_ground_frame(ground_frame)[:, 2]
-        return self._distribute(feet, in_contact, wrench, normal)
-
-    def _distribute(self, feet, in_contact, wrench, normal) -> Distribution:
-        """The distribution for checked inputs: ``feet`` (N, 3), ``in_contact`` (N,) bool,
-        ``wrench`` (6,), ``normal`` (3,) the ground normal in body coordinates.
-
-        The bookkeeping (scaling, drops) is in plain floats; the (4.7) matrix of each
-        number of feet is kept and only its cross-product entries are rewritten.
-        """
-        n_feet = feet.shape[0]
-        ell = self.length_scale
-        w = wrench.tolist()
-        scaled_wrench = w[:3] + [w[3] / ell, w[4] / ell, w[5] / ell]
-        force_scale = max(map(abs, scaled_wrench))
-        threshold = -NEGATIVE_TOLERANCE * force_scale
-        active = [i for i, c in enumerate(in_contact.tolist()) if c]
-        drop_all = self.drop == "all_negative"
-        dropped: list[int] = []
-        forces = None
-        rounds = 0
-        residual = None
-        tiny = False
-        while active:
-            rounds += 1
-            k = len(active)
-            matrix, rhs, lwork, liwork, flat, plus, minus = self._workspace_for(k)
-            scaled = (feet / ell if k == n_feet else feet[active] / ell).ravel()
-            flat[plus] = scaled
-            flat[minus] = -scaled
-            rhs[:6, 0] = scaled_wrench
-            solution, _, _, info = lapack.dgelsd(matrix, rhs, lwork, liwork, SVD_RCOND)
-            if info != 0:
-                raise SolverError(f"LAPACK dgelsd failed (info = {info}) on feet {scaled.reshape(k, 3).tolist()}")
-            x = solution[: 3 * k, 0]
-            per_foot = x.reshape(k, 3)
-            normals = (per_foot @ normal).tolist()
-            lowest = min(normals)
-            if lowest >= threshold:
-                if k == n_feet:
-                    forces = per_foot
-                else:
-                    forces = np.zeros((n_feet, 3))
-                    forces[active] = per_foot
-                if lowest >= 0.0:
-                    error = matrix @ x
-                    error -= rhs[:6, 0]
-                    residual = math.sqrt(float(error @ error))
-                else:
-                    tiny = True
-                break
-            if drop_all:
-                gone = [i for i, n in zip(active, normals) if n < threshold]
-            else:
-                gone = [active[normals.index(lowest)]]
-            dropped += gone
-            active = [i for i in active if i not in gone]
-        if forces is None:
-            forces = np.zeros((n_feet, 3))
-        elif tiny:
-            # Exact zeros for round-off negatives above the threshold.
-            normals = forces @ normal
-            negative = normals < 0.0
-            forces[negative] -= np.outer(normals[negative], normal)
-        if residual is None:
-            residual = wrench_residual(feet, forces, wrench, ell)
-        dropped_mask = np.zeros(n_feet, dtype=bool)
-        if dropped:
-            dropped_mask[dropped] = True
-        return Distribution(
-            forces=forces,
-            legs_dropped=len(dropped),
-            dropped_mask=dropped_mask,
-            residual=residual,
-            method="svd",
-            iterations=rounds,
-        )
-
-
-_DEFAULT_SVD = SVDForceDistributor()
-
-
-def distribute_svd_detailed(
-    feet,
-    in_contact,
-    wrench,
-    ground_frame=None,
-    length_scale: float = DEFAULT_LENGTH_SCALE,
-    drop: str = "most_negative",
-) -> Distribution:
-    """:meth:`SVDForceDistributor.distribute` with its diagnostics (drops, residual)."""
-    if length_scale == DEFAULT_LENGTH_SCALE and drop == "most_negative":
-        distributor = _DEFAULT_SVD
-    else:
-        distributor = SVDForceDistributor(length_scale, drop)
-    return distributor.distribute(feet, in_contact, wrench, ground_frame)
-
-
-def distribute_svd(feet, in_contact, wrench) -> np.ndarray:
-    """Ground forces (N, 3) by minimum-norm least squares with leg dropping (4.7, 4.2.3).
-
-    ``feet`` (N, 3): foot positions in body coordinates relative to the body's centre of
-    mass; ``in_contact`` (N,) bool; ``wrench`` (6,): desired force and torque on the body
-    in body coordinates. Zero rows for feet in the air or dropped. Level ground normal
-    (body z); see :func:`distribute_svd_detailed` for a tilted body and diagnostics.
-    """
-    return _DEFAULT_SVD.distribute(feet, in_contact, wrench).forces
-
-
-# ---------------------------------------------------------------------- QP
 @dataclass(frozen=True)
 class QPSettings:
     """The force-distribution QP.
@@ -439,16 +104,16 @@ class QPSettings:
             raise InvalidInputError(f"wrench_weights must be 6 non-negative numbers, not all zero; got {self.wrench_weights!r}")
         if not (math.isfinite(self.force_regularisation) and self.force_regularisation > 0.0):
             raise InvalidInputError(f"force_regularisation must be positive, got {self.force_regularisation!r}")
-        _check_length_scale(self.length_scale)
+        check_length_scale(self.length_scale)
         if self.force_scale is not None and not (math.isfinite(self.force_scale) and self.force_scale > 0.0):
             raise InvalidInputError(f"force_scale must be positive or None, got {self.force_scale!r}")
-        if self.backend not in ("osqp", "qpsolvers"):
-            raise InvalidInputError(f"backend must be 'osqp' or 'qpsolvers', got {self.backend!r}")
+        if self.backend not in QP_BACKENDS:
+            raise InvalidInputError(f"backend must be one of {QP_BACKENDS}, got {self.backend!r}")
         if not self.max_iter >= 1:
             raise InvalidInputError(f"max_iter must be >= 1, got {self.max_iter!r}")
 
 
-class QPForceDistributor:
+class QPForceDistributor(ForceDistributor):
     """The force-distribution QP of :class:`QPSettings`, with warm starts between calls.
 
     With ``backend="osqp"`` the OSQP problem is set up once for all ``n_feet`` feet, with a
@@ -503,7 +168,7 @@ class QPForceDistributor:
             force_scale = float(np.abs(scaled_wrench).max()) or 1.0
         scaled_wrench /= force_scale
         grasp = self._grasp
-        _fill_grasp(grasp, feet / ell)
+        fill_grasp(grasp, feet / ell)
         grasp.reshape(6, self.n_feet, 3)[:, ~in_contact, :] = 0.0
         weighted = grasp.T * self._weights_sq
         P = weighted @ grasp
@@ -703,10 +368,10 @@ class QPForceDistributor:
             If OSQP does not solve the problem; the message carries its status and the
             problem (feet, contacts, wrench, settings).
         """
-        feet, in_contact, wrench = _check_inputs(feet, in_contact, wrench)
+        feet, in_contact, wrench = check_inputs(feet, in_contact, wrench)
         if feet.shape[0] != self.n_feet:
             raise InvalidInputError(f"this distributor was built for {self.n_feet} feet, got {feet.shape[0]}")
-        frame = _check_ground_frame(ground_frame)
+        frame = check_ground_frame(ground_frame)
         return self._distribute(feet, in_contact, wrench, frame)
 
     def _distribute(self, feet, in_contact, wrench, frame) -> Distribution:
@@ -812,7 +477,7 @@ def distribute_qp_detailed(
     calls reuse the factorisation pattern and warm-start from the previous answer.
     ``settings``, if given, overrides ``mu`` and ``max_normal_force``.
     """
-    feet, in_contact, wrench = _check_inputs(feet, in_contact, wrench)
+    feet, in_contact, wrench = check_inputs(feet, in_contact, wrench)
     distributor = None
     if settings is None:
         default_key = (feet.shape[0], mu, max_normal_force)
@@ -826,7 +491,7 @@ def distribute_qp_detailed(
             distributor = _QP_CACHE[key] = QPForceDistributor(feet.shape[0], settings)
         if settings == QPSettings(mu=settings.mu, max_normal_force=settings.max_normal_force):
             _QP_DEFAULT_CACHE[(feet.shape[0], settings.mu, settings.max_normal_force)] = distributor
-    return distributor._distribute(feet, in_contact, wrench, _check_ground_frame(ground_frame))
+    return distributor._distribute(feet, in_contact, wrench, check_ground_frame(ground_frame))
 
 
 def distribute_qp(feet, in_contact, wrench, mu: float | None = None) -> np.ndarray:
@@ -842,21 +507,10 @@ def distribute_qp(feet, in_contact, wrench, mu: float | None = None) -> np.ndarr
     return distribute_qp_detailed(feet, in_contact, wrench, mu).forces
 
 
-# ---------------------------------------------------------------------- (4.11)
-def torques_from_forces(leg_jacobians_body: np.ndarray, forces: np.ndarray) -> np.ndarray:
-    """``tau_B_i = -J_l_i^T f_i`` (4.11): leg joint torques that press foot i on the ground
-    with ``-f_i``, so that the ground pushes back with ``f_i``.
+def qp_from_config(config, n_feet: int, weight: float) -> QPForceDistributor:
+    """The ``"qp"`` factory: ``config.qp_settings(weight)`` for ``n_feet`` feet, forces in
+    units of the body ``weight`` (N); the friction pyramid is ``config.qp_friction``."""
+    return QPForceDistributor(n_feet, config.qp_settings(weight))
 
-    Parameters
-    ----------
-    leg_jacobians_body : ndarray, shape (N, 3, 3)
-        ``J_l_i`` (leg joint rates to foot velocity in body coordinates).
-    forces : ndarray, shape (N, 3)
-        Ground forces on the feet, body coordinates.
 
-    Returns
-    -------
-    ndarray, shape (N, 3)
-        Joint torques per leg, in the order of ``robot.leg_velocity_indices``.
-    """
-    return -np.einsum("kij,ki->kj", leg_jacobians_body, forces)
+register_distributor("qp", qp_from_config)
