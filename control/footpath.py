@@ -26,7 +26,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
-from stickinsect.insect.parameters import DEFAULT_PARAMETERS, LEG_NAMES, InsectParameters
 
 #: Default stride L (m): neighbouring coxae are 14 mm apart, so 12 mm strides keep the
 #: feet of neighbouring legs 2 mm apart at the closest, and keep the legs' joints inside
@@ -121,36 +120,22 @@ class FootPath:
     touchdown_depth: float = 0.0
 
     def __post_init__(self) -> None:
+        for name in ("stride_length", "lift_height", "stance_width", "body_height", "touchdown_slope", "touchdown_depth"):
+            object.__setattr__(self, name, float(getattr(self, name)))
+        object.__setattr__(self, "attachment_points", np.array(self.attachment_points, dtype=float))
+        object.__setattr__(self, "sides", np.array(self.sides, dtype=float))
         for name in ("stride_length", "lift_height", "stance_width", "body_height", "touchdown_depth"):
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0.0):
                 raise InvalidInputError(f"{name} must be a finite length >= 0 m, got {value!r}")
         if self.body_height <= 0.0:
             raise InvalidInputError(f"body_height must be > 0, got {self.body_height!r}")
-
-    @classmethod
-    def from_parameters(
-        cls,
-        parameters: InsectParameters = DEFAULT_PARAMETERS,
-        stride_length: float = DEFAULT_STRIDE_LENGTH,
-        lift_height: float = DEFAULT_LIFT_HEIGHT,
-        stance_width: float | None = None,
-        body_height: float | None = None,
-        touchdown_slope: float = 0.0,
-        touchdown_depth: float = 0.0,
-    ) -> "FootPath":
-        """The path for the insect's attachment points; W and H_B default to the parameters'."""
-        legs = range(len(LEG_NAMES))
-        return cls(
-            stride_length=float(stride_length),
-            lift_height=float(lift_height),
-            stance_width=float(parameters.stance_width if stance_width is None else stance_width),
-            body_height=float(parameters.body_height if body_height is None else body_height),
-            attachment_points=np.array([parameters.attachment_point(leg) for leg in legs]),
-            sides=np.array([parameters.side_sign(leg) for leg in legs]),
-            touchdown_slope=float(touchdown_slope),
-            touchdown_depth=float(touchdown_depth),
-        )
+        n_legs = self.sides.shape[0]
+        if self.sides.shape != (n_legs,) or self.attachment_points.shape != (n_legs, 3):
+            raise InvalidInputError(
+                f"attachment_points must have shape (N, 3) and sides (N,), got "
+                f"{self.attachment_points.shape} and {self.sides.shape}"
+            )
 
     @classmethod
     def from_robot(
@@ -179,15 +164,11 @@ class FootPath:
                 f"a robot without insect parameters needs stance_width and body_height, "
                 f"got stance_width={stance_width!r}, body_height={body_height!r}"
             )
+        width = parameters.stance_width if stance_width is None else stance_width
+        height = parameters.body_height if body_height is None else body_height
         return cls(
-            stride_length=float(stride_length),
-            lift_height=float(lift_height),
-            stance_width=float(parameters.stance_width if stance_width is None else stance_width),
-            body_height=float(parameters.body_height if body_height is None else body_height),
-            attachment_points=np.array(robot.attachment_points, dtype=float),
-            sides=np.array(robot.side_signs, dtype=float),
-            touchdown_slope=float(touchdown_slope),
-            touchdown_depth=float(touchdown_depth),
+            stride_length, lift_height, width, height, robot.attachment_points, robot.side_signs,
+            touchdown_slope, touchdown_depth,
         )
 
     def relative(self, theta) -> tuple[np.ndarray, np.ndarray]:

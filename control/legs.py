@@ -38,7 +38,7 @@ def effective_masses(in_contact: np.ndarray, leg_mass: float, body_mass: float) 
 
 
 def foot_velocities_body(leg_jacobians_body: np.ndarray, v: np.ndarray, leg_velocity_indices: np.ndarray) -> np.ndarray:
-    """``xdot_i = J_l_i qdot_i`` (6, 3): each foot's velocity relative to the body, body axes."""
+    """``xdot_i = J_l_i qdot_i`` (N, 3): each foot's velocity relative to the body, body axes."""
     return (leg_jacobians_body @ v[leg_velocity_indices][:, :, None])[:, :, 0]
 
 
@@ -51,12 +51,12 @@ def leg_pd_forces(
     kp: float,
     kd: float,
 ) -> np.ndarray:
-    """``F_i`` of (4.2), shape (6, 3), body coordinates."""
+    """``F_i`` of (4.2), shape (N, 3), body coordinates."""
     return effective_mass[:, None] * (kp * (desired - actual) + kd * (desired_velocity - actual_velocity))
 
 
 def leg_torques(leg_jacobians_body: np.ndarray, forces: np.ndarray, gravity_legs: np.ndarray, compensate: np.ndarray) -> np.ndarray:
-    """``tau_l_i`` of (4.3), shape (6, 3): ``J_l_i^T F_i`` plus ``G_l_i`` where ``compensate``."""
+    """``tau_l_i`` of (4.3), shape (N, 3): ``J_l_i^T F_i`` plus ``G_l_i`` where ``compensate``."""
     torques = (forces[:, None, :] @ leg_jacobians_body)[:, 0, :]
     return torques + np.where(compensate[:, None], gravity_legs, 0.0)
 
@@ -103,7 +103,7 @@ class LegController:
         return mass
 
     def compensated(self, in_contact: np.ndarray, in_stance: np.ndarray) -> np.ndarray:
-        """Which legs get ``G_l`` (6 bool)."""
+        """Which legs get ``G_l`` (N bool)."""
         if self.gravity_compensation == "always":
             return np.ones(in_contact.shape, dtype=bool)
         if self.gravity_compensation == "air":
@@ -121,21 +121,21 @@ class LegController:
         in_contact: np.ndarray,
         in_stance: np.ndarray,
     ) -> np.ndarray:
-        """``tau_l`` (6, 3) of (4.3) for every leg.
+        """``tau_l`` (N, 3) of (4.3) for every leg.
 
         Parameters
         ----------
-        desired, desired_velocity : ndarray, shape (6, 3)
+        desired, desired_velocity : ndarray, shape (N, 3)
             ``x_d``, ``xdot_d`` from the foot path (4.1), body coordinates.
-        actual, actual_velocity : ndarray, shape (6, 3)
+        actual, actual_velocity : ndarray, shape (N, 3)
             ``x``, ``xdot = J_l qdot_leg``, body coordinates.
-        leg_jacobians_body : ndarray, shape (6, 3, 3)
+        leg_jacobians_body : ndarray, shape (N, 3, 3)
             ``J_l``.
-        gravity_legs : ndarray, shape (6, 3)
+        gravity_legs : ndarray, shape (N, 3)
             ``G_l``: the legs' rows of the generalized gravity.
-        in_contact : ndarray of bool, shape (6,)
+        in_contact : ndarray of bool, shape (N,)
             Feet on the ground (chooses ``m_eff``, 4.4).
-        in_stance : ndarray of bool, shape (6,)
+        in_stance : ndarray of bool, shape (N,)
             Legs in the pattern generator's stance phase.
         """
         mass = self._effective_mass_column(in_contact)  # (4.4)

@@ -136,7 +136,7 @@ class QPForceDistributor(ForceDistributor):
     tolerances leave them within about 1e-6 of it, while failing would end the walk.
     """
 
-    def __init__(self, n_feet: int = 6, settings: QPSettings | None = None) -> None:
+    def __init__(self, n_feet: int, settings: QPSettings | None = None) -> None:
         if not n_feet >= 1:
             raise InvalidInputError(f"n_feet must be >= 1, got {n_feet!r}")
         self.n_feet = int(n_feet)

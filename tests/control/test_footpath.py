@@ -9,9 +9,10 @@ from hypothesis import given, settings, strategies as st
 from stickinsect.control.gait.cpg import PatternGenerator
 from stickinsect.control.footpath import FootPath, nominal_phase_rates
 from stickinsect.insect.errors import InvalidInputError
-from stickinsect.insect.parameters import DEFAULT_PARAMETERS
+import stickinsect.insect as insect
 
-PATH = FootPath.from_parameters(DEFAULT_PARAMETERS)
+ROBOT = insect.load()
+PATH = FootPath.from_robot(ROBOT)
 L, H, W, HB = PATH.stride_length, PATH.lift_height, PATH.stance_width, PATH.body_height
 
 
@@ -80,7 +81,7 @@ def test_rejects_bad_input():
     with pytest.raises(InvalidInputError):
         PATH.relative(np.zeros(5))
     with pytest.raises(InvalidInputError):
-        FootPath.from_parameters(DEFAULT_PARAMETERS, stride_length=-1.0)
+        FootPath.from_robot(ROBOT, stride_length=-1.0)
 
 
 @pytest.mark.parametrize("r_before, r_after", [(0.5, 0.1), (0.1, 0.9), (1 / 3, 1.0)])
@@ -120,7 +121,7 @@ def test_desired_feet_continuous_when_r_changes_at_a_stance_swing_change(r_befor
     assert np.abs(direct - later.desired_feet_body).max() <= bound
 
 
-MODIFIED = FootPath.from_parameters(DEFAULT_PARAMETERS, touchdown_slope=-L * 0.8, touchdown_depth=1e-3)
+MODIFIED = FootPath.from_robot(ROBOT, touchdown_slope=-L * 0.8, touchdown_depth=1e-3)
 
 
 @pytest.mark.parametrize("change", [1.0, 2.0])
