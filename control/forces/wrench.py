@@ -68,10 +68,15 @@ def check_ground_frame(ground_frame) -> np.ndarray:
     if ground_frame is None:
         return _IDENTITY_FRAME
     frame = np.asarray(ground_frame, dtype=float)
-    if frame.shape != (3, 3) or not np.isfinite(frame).all():
+    if frame.shape != (3, 3):
         raise InvalidInputError(f"ground_frame must be a finite 3x3 rotation, got {frame!r}")
-    if not np.allclose(frame.T @ frame, np.eye(3), atol=1e-8):
-        raise InvalidInputError(f"ground_frame must be a rotation matrix (orthonormal), got {frame.tolist()}")
+    # np.allclose(R^T R, I, atol=1e-8) in plain floats (the controller checks every step);
+    # a NaN or inf entry makes a product non-finite, and every comparison with it false.
+    (a, b, c), (d, e, f), (g, h, i) = frame.tolist()
+    diagonal = (a * a + d * d + g * g - 1.0, b * b + e * e + h * h - 1.0, c * c + f * f + i * i - 1.0)
+    off_diagonal = (a * b + d * e + g * h, a * c + d * f + g * i, b * c + e * f + h * i)
+    if not (all(abs(x) <= 1e-8 + 1e-5 for x in diagonal) and all(abs(x) <= 1e-8 for x in off_diagonal)):
+        raise InvalidInputError(f"ground_frame must be a finite rotation matrix (orthonormal), got {frame.tolist()}")
     return frame
 
 

@@ -25,6 +25,7 @@ from stickinsect.control.gait.theory import (
     desired_phase_differences,
     difference_matrix,
     period2_phase,
+    period2_phase_of_wrapped,
     steady_state_phases,
     transformed_phase,
     validate_gains,
@@ -372,7 +373,7 @@ class PatternGenerator(GaitGenerator):
         else:
             self._first_stage = self._rates(*self._tilde)
             tilde_rates = np.array(self._first_stage)
-        theta = period2_phase(tilde, self._r)
+        theta = period2_phase_of_wrapped(tilde, self._r)  # theta~ stays in [0, 1 + r)
         return theta.tolist(), np.where(tilde < 1.0, tilde_rates, tilde_rates / self._r).tolist()
 
     def step(self, dt: float, sensed=None) -> None:

@@ -57,6 +57,7 @@ __all__ = [
     "ipsilateral_difference",
     "transformed_phase",
     "period2_phase",
+    "period2_phase_of_wrapped",
     "steady_state_phases",
     "wrap_difference",
     "oscillator_rates",
@@ -368,10 +369,18 @@ def transformed_phase(theta, r: float):
 def period2_phase(theta_tilde, r: float):
     """Transformed phase theta~ (period 1+r) -> period-2 phase theta; (2.13) as printed."""
     rv = check_r(r)
-    tt = np.mod(np.asarray(theta_tilde, dtype=float), 1.0 + rv)
-    out = np.where(tt < 1.0, tt, 1.0 + (tt - 1.0) / rv)
-    out = np.minimum(out, np.nextafter(2.0, 0.0))  # rounding must not reach 2
+    out = period2_phase_of_wrapped(np.mod(np.asarray(theta_tilde, dtype=float), 1.0 + rv), rv)
     return float(out) if out.ndim == 0 else out
+
+
+_BELOW_TWO = np.nextafter(2.0, 0.0)
+
+
+def period2_phase_of_wrapped(theta_tilde: np.ndarray, r: float) -> np.ndarray:
+    """:func:`period2_phase` without its checks, for ``theta_tilde`` already in [0, 1 + r)
+    and ``r`` already checked (a generator's hot path)."""
+    out = np.where(theta_tilde < 1.0, theta_tilde, 1.0 + (theta_tilde - 1.0) / r)
+    return np.minimum(out, _BELOW_TWO)  # rounding must not reach 2
 
 
 def wrap_difference(x, period: float, lower: float = 0.0):
