@@ -60,6 +60,30 @@ def test_summary_has_the_fixed_keys_and_consistent_values(short_run):
     json.dumps(summary)  # serialisable
 
 
+def test_simulation_keeps_the_configuration_it_is_given():
+    """Simulation(c).config == c: the robot's and the ground's defaults are not written into it."""
+    config = SimulationConfig(duration=0.2, friction=0.7)
+    simulation = Simulation(config)
+    assert simulation.config == config
+    assert simulation.config.controller.body_height is None
+    assert simulation.config.controller.qp_friction is None
+
+
+def test_summary_config_states_the_resolved_parameters(short_run):
+    """The summary's config names H_B (8 mm), W (the insect's) and the QP's friction (the ground's mu)."""
+    simulation, result = short_run
+    parameters = simulation.robot.parameters
+    config = result.summary()["config"]
+    assert config["body_height"] == parameters.body_height == pytest.approx(8e-3)
+    assert config["stance_width"] == parameters.stance_width
+    assert config["qp_friction"] == simulation.config.friction
+    assert simulation.resolved_config.to_dict() == config
+    friction = Simulation(SimulationConfig(duration=0.2, friction=0.7)).resolved_config
+    assert friction.controller.qp_friction == 0.7
+    given = Simulation(SimulationConfig(friction=0.7).replace(qp_friction=0.3, body_height=9e-3)).resolved_config
+    assert (given.controller.qp_friction, given.controller.body_height) == (0.3, 9e-3)
+
+
 def test_configuration_round_trips_through_its_dictionary():
     """SimulationConfig.to_dict / from_dict are inverses (the recording stores the dict)."""
     config = SimulationConfig(dt=2e-4, dynamics="thesis").replace(r=0.5, method="qp", leg_kp=123.0)

@@ -1,0 +1,106 @@
+"""The metrics of a run: one table, from which the summary JSON's metrics are computed.
+
+Each :class:`Metric` of :data:`METRICS` is a function of the
+:class:`~stickinsect.sim.results.SimulationResult` and of its steady-state window, the
+run's second half (:func:`second_half`, the one definition of that window). A new metric
+is one row here; :func:`run_metrics` and the summary pick it up.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Callable
+
+import numpy as np
+
+
+def second_half(time: np.ndarray) -> np.ndarray:
+    """Mask of the samples in the run's second half, ``t >= t_end / 2`` (the steady state)."""
+    time = np.asarray(time)
+    return time >= 0.5 * time[-1] if time.size else np.zeros(0, dtype=bool)
+
+
+def second_half_start(n_steps: int) -> int:
+    """The first step of a run of ``n_steps`` steps in its second half (step-wise tallies)."""
+    return n_steps // 2
+
+
+@dataclass(frozen=True)
+class Metric:
+    """One metric of the summary.
+
+    Attributes
+    ----------
+    name : str
+        Its key in the summary JSON.
+    unit : str
+    description : str
+        One line.
+    value : callable
+        ``value(result, window)`` with ``window`` the mask of :func:`second_half`.
+    windowed : bool
+        Taken over the window; NaN when it holds fewer than two samples.
+    """
+
+    name: str
+    unit: str
+    description: str
+    value: Callable[[Any, np.ndarray], Any]
+    windowed: bool = False
+
+
+def _mean_forward_speed(result, window) -> float:
+    x, t = result.q[window, 0], result.time[window]
+    return float((x[-1] - x[0]) / (t[-1] - t[0]))
+
+
+def _height_rms_error(result, window) -> float:
+    error = result.body_height[window] - result.desired_body_height
+    return float(np.sqrt(np.mean(error**2)))
+
+
+def _max_abs_angle(column: int) -> Callable[[Any, np.ndarray], float]:
+    return lambda result, window: float(np.abs(result.euler_zyx[window]).max(axis=0)[column])
+
+
+#: Every metric of the summary JSON (the keys are fixed: other tools read them).
+METRICS: tuple[Metric, ...] = (
+    Metric("fell", "-", "the run ended in a fall", lambda r, w: r.fell),
+    Metric("fall_reason", "-", "why it fell (None: it did not)", lambda r, w: r.fall_reason),
+    Metric("duration_s", "s", "simulated time of the last sample",
+           lambda r, w: float(r.time[-1]) if r.time.size else 0.0),
+    Metric("path_speed", "m/s", "the foot path's speed L r / T_swing (4.1)", lambda r, w: float(r.path_speed)),
+    Metric("min_legs_down", "-", "fewest feet on the ground at any step of the second half",
+           lambda r, w: int(r.min_legs_down)),
+    Metric("slip_events", "-", "times a grounded foot started to slide", lambda r, w: int(r.slip_events)),
+    Metric("max_joint_torque", "N m", "largest |tau| of any leg joint in the second half",
+           lambda r, w: float(r.max_joint_torque)),
+    Metric("force_residual", "N", "largest wrench error of the force distribution in the second half",
+           lambda r, w: float(r.force_residual)),
+    Metric("legs_dropped", "-", "feet the force distribution dropped, over all steps", lambda r, w: int(r.legs_dropped)),
+    Metric("fallbacks", "-", "steps the QP fell back to the SVD", lambda r, w: int(r.fallbacks)),
+    Metric("steps", "-", "integration steps taken", lambda r, w: int(r.steps)),
+    Metric("wall_time_s", "s", "wall-clock time of the run", lambda r, w: float(r.wall_time_s)),
+    Metric("steps_per_second", "1/s", "steps per wall-clock second",
+           lambda r, w: float(r.steps / r.wall_time_s) if r.wall_time_s > 0 else 0.0),
+    Metric("mean_forward_speed", "m/s", "mean forward (x) speed of the body over the second half",
+           _mean_forward_speed, windowed=True),
+    Metric("height_rms_error", "m", "rms of the body height's error from H_B over the second half",
+           _height_rms_error, windowed=True),
+    Metric("max_abs_yaw", "rad", "largest |yaw| over the second half", _max_abs_angle(0), windowed=True),
+    Metric("max_abs_pitch", "rad", "largest |pitch| over the second half", _max_abs_angle(1), windowed=True),
+    Metric("max_abs_roll", "rad", "largest |roll| over the second half", _max_abs_angle(2), windowed=True),
+)
+
+
+def run_metrics(result) -> dict[str, Any]:
+    """The summary's metrics (:data:`METRICS`) of a result, windowed ones over its second half."""
+    window = second_half(result.time)
+    enough = int(window.sum()) >= 2
+    return {
+        metric.name: metric.value(result, window) if enough or not metric.windowed else float("nan")
+        for metric in METRICS
+    }
+
+
+__all__ = ["METRICS", "Metric", "run_metrics", "second_half", "second_half_start"]

@@ -1,0 +1,88 @@
+"""The result of a run: its recorded arrays (one per :data:`~stickinsect.sim.history.RECORDED`
+row), its step-wise tallies and its metrics, and the summary JSON made from them."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from typing import Any
+
+import numpy as np
+
+from stickinsect.sim.config import SimulationConfig
+from stickinsect.sim.history import RECORDED
+
+
+class _ResultMethods:
+    """What a :class:`SimulationResult` offers beyond its fields."""
+
+    @property
+    def body_height(self) -> np.ndarray:
+        """q3 over time: the body's height above the ground (m)."""
+        return self.q[:, 2]
+
+    def summary(self) -> dict[str, Any]:
+        """The summary JSON's content (fixed keys, used by other tools): every parameter
+        of the run (``config``, defaults resolved) and the metrics."""
+        return {"config": self.config.to_dict(), **self.metrics}
+
+    def write_summary(self, path) -> None:
+        """Write :meth:`summary` as indented JSON with sorted keys."""
+        with open(path, "w", encoding="utf-8") as file:
+            json.dump(self.summary(), file, indent=2, sort_keys=True)
+            file.write("\n")
+
+
+def _docstring() -> str:
+    rows = "\n".join(
+        f"    {q.name} : ndarray (T{''.join(', ' + str(d) for d in q.shape)}) of {q.dtype.__name__}\n"
+        f"        {q.description} ({q.unit}{', ' + q.frame + ' frame' if q.frame != '-' else ''})."
+        for q in RECORDED
+    )
+    return f"""Time histories of a run, its tallies and its metrics.
+
+    The arrays have a leading time axis T, sampled every ``config.record_interval``; they
+    are the rows of :data:`stickinsect.sim.history.RECORDED`. ``config`` states every
+    parameter of the run, the robot's and the ground's defaults resolved (H_B, W and the
+    QP's friction; :attr:`Simulation.resolved_config`). ``min_legs_down``,
+    ``max_joint_torque`` (N m, the largest |tau| of any leg joint) and ``force_residual``
+    (N, the largest error of the force distribution's wrench,
+    :func:`control.forces.wrench_residual`) are taken at every step of the run's second
+    half (the steady state, :func:`stickinsect.sim.metrics.second_half_start`); the start
+    from the thesis's initial feet, which lie up to L/2 from their desired positions,
+    briefly unloads feet. ``slip_events`` counts, over the whole run, the times a
+    grounded foot started to slide (finite friction). ``metrics`` are those of
+    :data:`stickinsect.sim.metrics.METRICS`.
+
+    Attributes
+    ----------
+{rows}
+    """
+
+
+_TALLIES: list[tuple[str, type] | tuple[str, type, Any]] = [
+    ("desired_body_height", float),
+    ("path_speed", float),
+    ("attachment_points", np.ndarray),
+    ("fell", bool),
+    ("fall_reason", "str | None"),
+    ("steps", int),
+    ("wall_time_s", float),
+    ("legs_dropped", int),
+    ("fallbacks", int),
+    ("min_legs_down", int),
+    ("slip_events", int, dataclasses.field(default=0)),
+    ("max_joint_torque", float, dataclasses.field(default=0.0)),
+    ("force_residual", float, dataclasses.field(default=0.0)),
+    ("metrics", dict, dataclasses.field(default_factory=dict)),
+]
+
+SimulationResult = dataclasses.make_dataclass(
+    "SimulationResult",
+    [("config", SimulationConfig), *((q.name, np.ndarray) for q in RECORDED), *_TALLIES],
+    bases=(_ResultMethods,),
+    namespace={"__doc__": _docstring()},
+)
+SimulationResult.__module__ = __name__
+
+__all__ = ["SimulationResult"]
