@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from stickinsect.sim.bench.stages import BenchRow, time_call
+from stickinsect.sim.bench.timing import BenchRow, time_call
 
 CONTACT_SETS = {
     3: np.array([1, 0, 1, 0, 1, 0], bool),

@@ -18,7 +18,7 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from stickinsect.sim.bench.stages import BenchRow, time_call
+from stickinsect.sim.bench.timing import BenchRow, time_call
 
 #: Contact sets of the benchmark, by name.
 STANCES = {

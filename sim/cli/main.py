@@ -17,7 +17,7 @@ def _command_urdf(arguments: argparse.Namespace) -> int:
 
 
 def _command_bench(arguments: argparse.Namespace) -> int:
-    from stickinsect.sim.bench import stages as bench
+    from stickinsect.sim import bench
 
     unknown = sorted(set(arguments.stage or []) - set(bench.STAGES))
     if unknown:
@@ -97,11 +97,11 @@ def _command_run(arguments: argparse.Namespace) -> int:
     simulation = Simulation(_config_from_arguments(arguments))
     recorder = None
     if arguments.save or arguments.spawn or arguments.connect or arguments.serve_web:
-        from stickinsect.sim.viz.recording import RerunRecorder
+        from stickinsect.sim.viz import RerunRecorder
 
         recorder = RerunRecorder(
             simulation.robot,
-            simulation.config.to_dict(),
+            simulation.resolved_config.to_dict(),
             save_path=arguments.save,
             spawn=arguments.spawn,
             connect_url=arguments.connect,
@@ -151,7 +151,7 @@ def _serve_until_interrupted() -> None:
 
 
 def _command_replay(arguments: argparse.Namespace) -> int:
-    from stickinsect.sim.viz.recording import replay
+    from stickinsect.sim.viz import replay
 
     replay(arguments.recording)
     return 0

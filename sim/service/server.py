@@ -327,7 +327,7 @@ class SimulationServer:
         return self._reply(tag, command, ok=False, error={"type": type(error).__name__, "message": str(error)})
 
     def _parameters(self) -> dict[str, Any]:
-        return {"parameters": self.simulation.config.to_dict(), "time_interval": self.time_interval}
+        return {"parameters": self.simulation.resolved_config.to_dict(), "time_interval": self.time_interval}
 
     def handle_message(self, text: str | bytes) -> tuple[dict[str, Any], Callable[[], None] | None]:
         """The reply to one request, and what to do once it has been sent (or None).
@@ -558,10 +558,10 @@ def serve(
     simulation_server = SimulationServer(time_interval=time_interval)
     simulation = simulation_server.simulation
     if save_path is not None or connect_url is not None:
-        from stickinsect.sim.viz.recording import RerunRecorder
+        from stickinsect.sim.viz import RerunRecorder
 
         simulation.recorder = RerunRecorder(
-            simulation.robot, simulation.config.to_dict(), save_path=save_path, connect_url=connect_url,
+            simulation.robot, simulation.resolved_config.to_dict(), save_path=save_path, connect_url=connect_url,
             terrain=simulation.ground,
         )
     try:

@@ -189,7 +189,7 @@ def test_a_finished_run_records_in_one_go(short_run, tmp_path):
     import sys
     from pathlib import Path
 
-    from stickinsect.sim.viz.recording import record_run
+    from stickinsect.sim.viz import record_run
 
     simulation, result = short_run
     path = tmp_path / "run.rrd"

@@ -19,18 +19,10 @@ rr = pytest.importorskip("rerun")
 import insect  # noqa: E402
 from stickinsect.insect.errors import InvalidInputError  # noqa: E402
 from stickinsect.sim.physics.ground import Blocks, HeightField  # noqa: E402
-from stickinsect.sim.viz.recording import (  # noqa: E402
-    GROUND_HIGH_COLOUR,
-    GROUND_LOW_COLOUR,
-    RerunRecorder,
-    Sample,
-    quaternion_matrices,
-    record_run,
-    replay,
-    replay_command,
-    support_polygon,
-    synthetic_run,
-)
+from stickinsect.sim.bench.recording import synthetic_run  # noqa: E402
+from stickinsect.sim.derived import quaternion_matrices, support_polygon  # noqa: E402
+from stickinsect.sim.viz import RerunRecorder, Sample, record_run, replay, replay_command  # noqa: E402
+from stickinsect.sim.viz.style import GROUND_HIGH_COLOUR, GROUND_LOW_COLOUR  # noqa: E402
 from stickinsect.sim import Simulation, SimulationConfig  # noqa: E402
 
 CONFIG = {"r": 0.1, "dt": 1e-4, "integrator": "exact", "legs": ["L1", "L2"], "nested": {"gain": 3.5}}
@@ -134,7 +126,10 @@ def test_expected_entities_and_row_counts(robot, batch_data):
     ]
     for leg in robot.leg_names:
         per_sample += [f"/plots/feet/forward/{leg}", f"/plots/joints/{leg}", f"/plots/gait/{leg}"]
-    pairs = ["ipsilateral/L1_L2", "ipsilateral/L2_L3", "contralateral/L1_R1", "contralateral/L2_R2", "contralateral/L3_R3"]
+    pairs = [
+        "ipsilateral/L1_L2", "ipsilateral/L2_L3", "ipsilateral/R1_R2", "ipsilateral/R2_R3",
+        "contralateral/L1_R1", "contralateral/L2_R2", "contralateral/L3_R3",
+    ]
     per_sample += [f"/phase_planes/{pair}/now" for pair in pairs]
     for path in per_sample:
         assert len(batch_data[path]["time"]) == SAMPLES, path

@@ -1,0 +1,484 @@
+"""The recorder: a run to Rerun 0.41, streamed live while simulating or a finished run at once.
+
+:class:`RerunRecorder` buffers samples (:meth:`~RerunRecorder.append`, a few microseconds)
+and sends them as columns (:meth:`~RerunRecorder.flush`, one ``send_columns`` per entity
+for the whole buffer): per-step ``rr.log`` calls manage about 500 steps/s for a robot this
+size, columns are 20-300 times faster. :func:`record_run` writes a finished run from its
+arrays through the same code (one flush of every sample), so a streamed recording and a
+recorded result hold the same data.
+
+Entity layout (see ``docs/recording.md``; lengths in the 3D scene are metres, plots use
+mm and degrees):
+
+=========================================  =============================================
+``/<robot>/**``                            the links, from the URDF loader (static)
+``/tf_static``                             the URDF's fixed joints (static, URDF loader)
+``/transforms/body``                       body pose: frame ``tf#/`` (world) -> ``body``
+``/transforms/joints/<joint>``             one Transform3D per leg joint (parent->child link)
+``/world/feet/actual``, ``.../desired``    feet, Points3D, one per leg
+``/world/feet/trace/actual``, ``desired``  foot traces, LineStrips3D of the last ``trace_window`` s
+``/world/contact_forces``                  ground-on-foot forces, Arrows3D at the feet
+``/world/support_polygon``                 convex hull of the grounded feet, closed strip
+``/world/com_projection``                  centre of mass projected on the ground
+``/world/feet/sliding``                    sliding feet, Points3D (none: an empty row)
+``/world/feet/slip_velocity``              sliding feet's velocity, Arrows3D at the feet
+``/world/push``                            push on the body, Arrows3D at the body origin
+``/world/ground``                          the terrain, Mesh3D (static; with ``terrain=``)
+``/plots/body/height``                     body height, actual and desired (mm)
+``/plots/body/euler``                      yaw, pitch, roll (deg), Figs 4.18-4.20
+``/plots/feet/forward/<leg>``              forward foot position rel. attachment (mm), 4.8-4.10
+``/plots/joints/<leg>``                    the leg's three joint angles (deg), Legs panel
+``/plots/gait/<leg>``                      in contact, in stance (0/1)
+``/plots/cpg/phase``                       the six period-2 CPG phases
+``/plots/slipping_feet``                   number of sliding feet
+``/plots/push_force``                      push magnitude (mN)
+``/phase_planes/<kind>/<A>_<B>/trace``     LineStrips2D (actual, desired), Figs 4.12-4.17
+                                           (pairs of :mod:`stickinsect.sim.viz.pairs`, both sides)
+``/phase_planes/<kind>/<A>_<B>/now``       Points2D (actual, desired)
+``/config``                                the run configuration, TextDocument (static)
+=========================================  =============================================
+"""
+
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any, Mapping
+
+import numpy as np
+
+from stickinsect.insect.errors import InvalidInputError
+from stickinsect.sim.viz.blueprint import default_blueprint
+from stickinsect.sim.viz.columns import component_columns, line_strips, time_column
+from stickinsect.sim.viz.geometry import RobotDrawing, ground_mesh
+from stickinsect.sim.viz.pairs import PHASE_PLANE_PAIRS, pair_indices
+from stickinsect.sim.viz.samples import Sample, complete, make_sample, result_arrays, stack_samples
+from stickinsect.sim.viz.style import (
+    ACTUAL_COLOUR,
+    ARROW_LENGTH_PER_BODY_WEIGHT,
+    DESIRED_COLOUR,
+    GROUND_RESOLUTION,
+    GROUND_X_RANGE,
+    GROUND_Y_RANGE,
+    PUSH_ARROW_LENGTH_PER_NEWTON,
+    PUSH_COLOUR,
+    SLIP_ARROW_SECONDS,
+    SLIP_COLOUR,
+    leg_colour,
+    lighter,
+)
+from stickinsect.sim.viz.trails import TrailState, trail_rows
+
+#: Application id of every recording.
+APPLICATION_ID = "stickinsect"
+_ROOT_FRAME = "tf#/"  # the implicit frame of entity "/", the 3D view's origin
+
+
+class RerunRecorder:
+    """Streams a run to Rerun: buffered samples sent as columns.
+
+    Parameters
+    ----------
+    robot : LeggedRobot
+        The robot (``insect.load()``); its URDF is drawn and its joints animated.
+    config : mapping, optional
+        The run configuration (JSON-serialisable, or an object with ``to_dict()``); stored
+        as the static TextDocument ``/config`` and the recording property ``run_config``.
+    save_path : str or Path, optional
+        Write an ``.rrd`` file.
+    spawn : bool
+        Start a local viewer (``rerun`` binary) and stream to it.
+    connect_url : str, optional
+        Stream to a running viewer or server over gRPC, e.g.
+        ``"rerun+http://127.0.0.1:9876/proxy"``.
+    serve_web : bool
+        Host a gRPC server (port ``grpc_port``) and a web viewer (port ``web_port``)
+        connected to it; the URL is in :attr:`web_url`. They live as long as the process.
+    recording_name : str, optional
+        Name shown in the viewer.
+    trace_window : float
+        Length (s) of the foot traces in the 3D view; ``math.inf`` for the whole run.
+    phase_plane_window : float
+        Length (s) of the phase-plane trails.
+    trace_rate, trace_update_rate : float
+        Vertices per second along a trace, and trace rows per second.
+    force_scale : float, optional
+        Arrow length per newton (m/N); default: 10 mm per body weight.
+    push_scale : float
+        Push arrow length per newton (m/N); default 1 m/N: 10 mm per 10 mN.
+    slip_scale : float
+        Slip arrow length per foot speed (s): the arrow is the distance the foot would
+        slide in this time; default 20 ms (10 mm at 0.5 m/s).
+    send_blueprint : bool
+        Send the default layout (:func:`default_blueprint`).
+    terrain : sim.ground.Terrain, optional
+        The ground (e.g. ``Simulation.ground``): drawn once, statically, as the mesh
+        ``/world/ground`` over ``ground_x_range`` x ``ground_y_range`` (m) with grid lines at
+        most ``ground_resolution`` (m) apart (:meth:`sim.ground.Terrain.mesh`). None: no
+        ground mesh (the 3D view's line grid at z = 0 only).
+
+    At least one output must be chosen, else :class:`InvalidInputError`.
+    """
+
+    def __init__(
+        self,
+        robot,
+        config: Mapping[str, Any] | Any | None = None,
+        *,
+        save_path: str | Path | None = None,
+        spawn: bool = False,
+        connect_url: str | None = None,
+        serve_web: bool = False,
+        grpc_port: int = 9876,
+        web_port: int = 9090,
+        recording_name: str | None = None,
+        recording_id: str | None = None,
+        trace_window: float = 2.0,
+        phase_plane_window: float = 4.0,
+        trace_rate: float = 50.0,
+        trace_update_rate: float = 25.0,
+        force_scale: float | None = None,
+        push_scale: float = PUSH_ARROW_LENGTH_PER_NEWTON,
+        slip_scale: float = SLIP_ARROW_SECONDS,
+        send_blueprint: bool = True,
+        terrain=None,
+        ground_x_range: tuple[float, float] = GROUND_X_RANGE,
+        ground_y_range: tuple[float, float] = GROUND_Y_RANGE,
+        ground_resolution: float = GROUND_RESOLUTION,
+    ) -> None:
+        import rerun as rr
+
+        if not (save_path or spawn or connect_url or serve_web):
+            raise InvalidInputError(
+                "RerunRecorder needs an output: save_path, spawn=True, connect_url or serve_web=True"
+            )
+        for name, value in (
+            ("trace_window", trace_window),
+            ("phase_plane_window", phase_plane_window),
+            ("trace_rate", trace_rate),
+            ("trace_update_rate", trace_update_rate),
+            ("push_scale", push_scale),
+            ("slip_scale", slip_scale),
+        ):
+            if not value > 0.0:
+                raise InvalidInputError(f"{name} must be positive, got {value!r}")
+        self._rr = rr
+        self.robot = robot
+        self.config = _config_dict(config)
+        self.trace_window = float(trace_window)
+        self.phase_plane_window = float(phase_plane_window)
+        self.trace_rate = float(trace_rate)
+        self.trace_update_rate = float(trace_update_rate)
+        weight = robot.total_mass * robot.gravity_magnitude
+        self.force_scale = float(force_scale) if force_scale is not None else ARROW_LENGTH_PER_BODY_WEIGHT / weight
+        self.push_scale = float(push_scale)
+        self.slip_scale = float(slip_scale)
+        self.terrain = terrain
+        # The ground mesh is computed before any output is opened: a bad range fails here.
+        self.ground_mesh = (
+            ground_mesh(terrain, ground_x_range, ground_y_range, ground_resolution) if terrain is not None else None
+        )
+        self.save_path = Path(save_path) if save_path is not None else None
+        self.web_url: str | None = None
+        self.drawing = RobotDrawing(robot)
+        self.leg_names = self.drawing.leg_names
+        self.n_feet = robot.n_feet
+
+        self.rec = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id)
+        blueprint = default_blueprint(robot.leg_names, self.drawing.robot_name) if send_blueprint else None
+        sinks = []
+        if self.save_path is not None:
+            self.save_path.parent.mkdir(parents=True, exist_ok=True)
+            sinks.append(rr.FileSink(str(self.save_path)))
+        if spawn:
+            rr.spawn(port=grpc_port, connect=False)
+            sinks.append(rr.GrpcSink(f"rerun+http://127.0.0.1:{grpc_port}/proxy"))
+        if connect_url:
+            sinks.append(rr.GrpcSink(connect_url))
+        server = None
+        if serve_web:
+            server = rr.GrpcServerSink(port=grpc_port)
+            sinks.append(server)
+        self.rec.set_sinks(*sinks, default_blueprint=blueprint)
+        if server is not None:
+            uri = server.uri.replace("0.0.0.0", "127.0.0.1")  # the sink binds all interfaces
+            rr.serve_web_viewer(web_port=web_port, open_browser=False, connect_to=uri)
+            self.web_url = f"http://127.0.0.1:{web_port}/?url={uri}"
+        if recording_name:
+            self.rec.send_recording_name(recording_name)
+        self._log_static()
+
+        self._buffer: list[Sample] = []
+        self._trace_state = TrailState()
+        self._phase_state = TrailState()
+        self._last_feet: tuple[float, np.ndarray] | None = None  # (time, feet) of the last sample sent
+        self._closed = False
+        self.samples_sent = 0
+
+    # ------------------------------------------------------------------ set-up
+    def _log_static(self) -> None:
+        rr, rec = self._rr, self.rec
+        config_json = json.dumps(self.config, indent=2, sort_keys=True, default=_json_default)
+        rec.send_property("run_config", rr.AnyValues(json=config_json))
+        rec.log(
+            "config",
+            rr.TextDocument(f"# Run configuration\n\n```json\n{config_json}\n```\n", media_type="text/markdown"),
+            static=True,
+        )
+        rec.log("/", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+        rec.log_file_from_path(self.drawing.urdf_path, static=True)
+
+        legs = self.leg_names
+        colours = [leg_colour(k) for k in range(self.n_feet)]
+        rec.log("world/feet/actual", rr.Points3D.from_fields(colors=colours, radii=0.0006, labels=list(legs)), static=True)
+        rec.log("world/feet/desired", rr.Points3D.from_fields(colors=[lighter(c) for c in colours], radii=0.0004), static=True)
+        rec.log("world/feet/trace/actual", rr.LineStrips3D.from_fields(colors=colours, radii=0.00015), static=True)
+        rec.log(
+            "world/feet/trace/desired",
+            rr.LineStrips3D.from_fields(colors=[lighter(c) for c in colours], radii=0.0001),
+            static=True,
+        )
+        rec.log("world/contact_forces", rr.Arrows3D.from_fields(colors=colours, radii=0.0002), static=True)
+        rec.log("world/support_polygon", rr.LineStrips3D.from_fields(colors=[(40, 180, 80)], radii=0.0002), static=True)
+        rec.log("world/com_projection", rr.Points3D.from_fields(colors=[(240, 40, 40)], radii=0.0008), static=True)
+        rec.log("world/feet/sliding", rr.Points3D.from_fields(colors=[SLIP_COLOUR], radii=0.0010), static=True)
+        rec.log("world/feet/slip_velocity", rr.Arrows3D.from_fields(colors=[SLIP_COLOUR], radii=0.00015), static=True)
+        push_label = f"push ({self.push_scale * 10.0:g} mm per 10 mN)"  # 10 mN * push_scale m/N, in mm
+        rec.log("world/push", rr.Arrows3D.from_fields(colors=[PUSH_COLOUR], radii=0.0004, labels=[push_label]), static=True)
+        if self.ground_mesh is not None:
+            vertices, triangles, normals, colours = self.ground_mesh
+            rec.log(
+                "world/ground",
+                rr.Mesh3D(vertex_positions=vertices, triangle_indices=triangles, vertex_normals=normals, vertex_colors=colours),
+                static=True,
+            )
+
+        series = rr.SeriesLines
+        rec.log("plots/body/height", series(names=["height (mm)", "desired (mm)"], colors=[ACTUAL_COLOUR, DESIRED_COLOUR]), static=True)
+        rec.log(
+            "plots/body/euler",
+            series(names=["yaw (deg)", "pitch (deg)", "roll (deg)"], colors=[(220, 60, 60), (60, 170, 60), (60, 90, 220)]),
+            static=True,
+        )
+        for k, leg in enumerate(legs):
+            colour = leg_colour(k)
+            rec.log(
+                f"plots/feet/forward/{leg}",
+                series(names=[f"{leg} actual (mm)", f"{leg} desired (mm)"], colors=[colour, DESIRED_COLOUR], widths=[2.0, 1.0]),
+                static=True,
+            )
+            rec.log(
+                f"plots/joints/{leg}",
+                series(names=[f"{n} (deg)" for n in self.drawing.leg_joint_names[k]], colors=[(220, 60, 60), (60, 170, 60), (60, 90, 220)]),
+                static=True,
+            )
+            rec.log(
+                f"plots/gait/{leg}",
+                series(names=[f"{leg} in contact", f"{leg} in stance"], colors=[colour, DESIRED_COLOUR]),
+                static=True,
+            )
+        rec.log("plots/cpg/phase", series(names=list(legs), colors=colours), static=True)
+        rec.log("plots/slipping_feet", series(names=["sliding feet"], colors=[SLIP_COLOUR]), static=True)
+        rec.log("plots/push_force", series(names=["push (mN)"], colors=[PUSH_COLOUR]), static=True)
+        for path, _, _ in self._phase_planes():
+            rec.log(f"{path}/trace", rr.LineStrips2D.from_fields(colors=[ACTUAL_COLOUR, DESIRED_COLOUR], radii=0.05), static=True)
+            rec.log(
+                f"{path}/now",
+                rr.Points2D.from_fields(colors=[ACTUAL_COLOUR, DESIRED_COLOUR], radii=0.3, labels=["actual", "desired"]),
+                static=True,
+            )
+
+    def _phase_planes(self):
+        """(entity path, leg index a, leg index b) of every phase-plane diagram."""
+        return [
+            (f"phase_planes/{kind}/{self.leg_names[i]}_{self.leg_names[j]}", i, j)
+            for kind in PHASE_PLANE_PAIRS
+            for i, j in pair_indices(kind, self.leg_names)
+        ]
+
+    # ------------------------------------------------------------------ streaming
+    def append(self, sample: Sample | None = None, /, **values) -> None:
+        """Buffer one sample: a :class:`Sample`, or its fields as keyword arguments.
+
+        Arrays are copied, so the caller may reuse its buffers. Nothing is checked or sent
+        until :meth:`flush`.
+        """
+        if self._closed:
+            raise InvalidInputError("append() on a closed RerunRecorder")
+        if sample is None:
+            sample = make_sample(values)
+        elif values:
+            raise InvalidInputError("give a Sample or keyword fields, not both")
+        self._buffer.append(sample)
+
+    def flush(self) -> None:
+        """Send every buffered sample, as one column per entity."""
+        if not self._buffer:
+            return
+        samples, self._buffer = self._buffer, []
+        self._send(stack_samples(samples))
+
+    def close(self) -> None:
+        """Flush, and finish the outputs (the ``.rrd`` file is complete afterwards)."""
+        if self._closed:
+            return
+        self.flush()
+        self.rec.flush()
+        self.rec.disconnect()
+        self._closed = True
+
+    def __enter__(self) -> "RerunRecorder":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    # ------------------------------------------------------------------ arrays -> columns
+    def _send(self, arrays: dict[str, Any]) -> None:
+        """Send derived arrays of consecutive samples as columns (the one sending path)."""
+        rr, rec = self._rr, self.rec
+        d = complete(arrays, self.robot, self.drawing.attachment_x)
+        t, q, n = d["time"], d["q"], self.n_feet
+        T = len(t)
+        times = [time_column(t)]
+
+        def send(path, columns, index=times):
+            rec.send_columns(path, indexes=index, columns=columns)
+
+        def scalars(path, values):
+            values = np.asarray(values, dtype=float).reshape(T, -1)
+            send(path, component_columns(rr.Scalars, np.full(T, values.shape[1]), scalars=values.ravel()))
+
+        # The insect: body pose and joint transforms.
+        send(
+            "transforms/body",
+            component_columns(
+                rr.Transform3D, np.ones(T, int), translation=q[:, :3], quaternion=q[:, 3:7],
+                parent_frame=[_ROOT_FRAME] * T, child_frame=[self.drawing.root_link] * T,
+            ),
+        )
+        for name, qi in zip(self.drawing.joint_names, self.drawing.joint_q_indices):
+            send(f"transforms/joints/{name}", self.drawing.joint_columns(name, q[:, qi]))
+
+        per_foot = np.full(T, n)
+        send("world/feet/actual", component_columns(rr.Points3D, per_foot, positions=d["foot_positions"].reshape(-1, 3)))
+        send("world/feet/desired", component_columns(rr.Points3D, per_foot, positions=d["desired_foot_positions"].reshape(-1, 3)))
+        send(
+            "world/contact_forces",
+            component_columns(
+                rr.Arrows3D, per_foot, origins=d["foot_positions"].reshape(-1, 3), vectors=(d["contact_forces"] * self.force_scale).reshape(-1, 3)
+            ),
+        )
+        polygons = d["support_polygon"]
+        closed = [np.vstack([poly, poly[:1]]) for poly in polygons if len(poly)]
+        send(
+            "world/support_polygon",
+            component_columns(rr.LineStrips3D, [1 if len(poly) else 0 for poly in polygons], strips=line_strips(closed, 3, rr.components.LineStrip3DBatch)),
+        )
+        send("world/com_projection", component_columns(rr.Points3D, np.ones(T, int), positions=d["com_projection"]))
+
+        # Slip markers: the sliding feet (an empty row when none slides), with their
+        # velocity by backward differences (zero at a run's first sample).
+        sliding, feet = d["sliding"], d["foot_positions"]
+        previous_time, previous_feet = self._last_feet if self._last_feet is not None else (t[0], feet[0])
+        steps = np.diff(t, prepend=previous_time)
+        moved = feet - np.concatenate([previous_feet[None], feet[:-1]])
+        velocity = np.divide(moved, steps[:, None, None], out=np.zeros_like(moved), where=steps[:, None, None] > 0.0)
+        self._last_feet = (t[-1], feet[-1].copy())
+        per_row = sliding.sum(axis=1)
+        send("world/feet/sliding", component_columns(rr.Points3D, per_row, positions=feet[sliding]))
+        send(
+            "world/feet/slip_velocity",
+            component_columns(rr.Arrows3D, per_row, origins=feet[sliding], vectors=velocity[sliding] * self.slip_scale),
+        )
+        # The push: an arrow from the body origin while it acts.
+        push = d["push_force"]
+        pushing = np.any(push != 0.0, axis=1)
+        send(
+            "world/push",
+            component_columns(rr.Arrows3D, pushing.astype(int), origins=q[pushing, :3], vectors=push[pushing] * self.push_scale),
+        )
+
+        # Foot traces (3D) and phase-plane trails (2D): rows at trace_update_rate.
+        both = np.concatenate([d["foot_positions"], d["desired_foot_positions"]], axis=1)  # (T, 2n, 3)
+        rows, trails = trail_rows(t, both, self._trace_state, self.trace_rate, self.trace_update_rate, self.trace_window)
+        if len(rows):
+            row_times = [time_column(t[rows])]
+            for label, legs in (("actual", range(n)), ("desired", range(n, 2 * n))):
+                strips = [trail[:, k] for trail in trails for k in legs]
+                send(f"world/feet/trace/{label}", component_columns(rr.LineStrips3D, np.full(len(rows), n), strips=line_strips(strips, 3, rr.components.LineStrip3DBatch)), row_times)
+        plane = np.concatenate([d["horizontal_foot_positions_body"], d["desired_horizontal_foot_positions_body"]], axis=1) * 1e3  # (T, 2n) mm
+        rows, trails = trail_rows(t, plane, self._phase_state, self.trace_rate, self.trace_update_rate, self.phase_plane_window)
+        row_times = [time_column(t[rows])] if len(rows) else None
+        for path, i, j in self._phase_planes():
+            # 2D views point y down: plot -x_b so the neighbour's forward position points up.
+            now = np.stack([plane[:, [i, j]], plane[:, [n + i, n + j]]], axis=1) * [1.0, -1.0]
+            send(f"{path}/now", component_columns(rr.Points2D, np.full(T, 2), positions=now.reshape(-1, 2)))
+            if row_times is not None:
+                strips = []
+                for trail in trails:
+                    strips.append(trail[:, [i, j]] * [1.0, -1.0])
+                    strips.append(trail[:, [n + i, n + j]] * [1.0, -1.0])
+                send(f"{path}/trace", component_columns(rr.LineStrips2D, np.full(len(rows), 2), strips=line_strips(strips, 2, rr.components.LineStrip2DBatch)), row_times)
+
+        # Time series.
+        scalars("plots/body/height", np.stack([d["body_height"], d["desired_body_height"]], axis=1) * 1e3)
+        scalars("plots/body/euler", np.degrees(d["euler_zyx"]))
+        joint_angles = np.degrees(q[:, self.drawing.joint_q_indices]).reshape(T, n, 3)
+        for k, leg in enumerate(self.leg_names):
+            scalars(f"plots/feet/forward/{leg}", np.stack([d["horizontal_foot_positions_body"][:, k], d["desired_horizontal_foot_positions_body"][:, k]], axis=1) * 1e3)
+            scalars(f"plots/joints/{leg}", joint_angles[:, k])
+            scalars(f"plots/gait/{leg}", np.stack([d["in_contact"][:, k], d["in_stance"][:, k]], axis=1).astype(float))
+        scalars("plots/cpg/phase", d["phases"])
+        scalars("plots/slipping_feet", per_row)
+        scalars("plots/push_force", np.linalg.norm(push, axis=1) * 1e3)
+        self.samples_sent += T
+
+
+
+def _config_dict(config) -> dict[str, Any]:
+    if config is None:
+        return {}
+    if hasattr(config, "to_dict"):
+        config = config.to_dict()
+    try:
+        return json.loads(json.dumps(dict(config), default=_json_default))
+    except (TypeError, ValueError) as error:
+        raise InvalidInputError(f"the run configuration must be JSON-serialisable: {error}") from None
+
+
+def _json_default(value):
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, (np.floating, np.integer, np.bool_)):
+        return value.item()
+    if isinstance(value, Path):
+        return str(value)
+    raise TypeError(f"{type(value).__name__} is not JSON-serialisable")
+
+
+
+def record_run(result, robot, config=None, *, terrain=None, **recorder_options) -> RerunRecorder:
+    """Write a finished run (arrays with a leading time axis) to Rerun in one go.
+
+    ``result`` has the :class:`Sample` fields as attributes or keys (``time``, ``q``,
+    ``foot_positions``, ..., ``sliding``, ``push_force``; a ``SimulationResult`` works;
+    fields it lacks take their defaults). ``config`` defaults to the result's ``config``.
+    ``terrain`` (e.g. ``Simulation.ground``) is drawn as ``/world/ground``. The other
+    options are those of :class:`RerunRecorder` (e.g. ``save_path=``). Returns the closed
+    recorder.
+    """
+    if config is None:
+        config = getattr(result, "config", None) if not isinstance(result, Mapping) else result.get("config")
+    arrays = result_arrays(result)
+    recorder = RerunRecorder(robot, config, terrain=terrain, **recorder_options)
+    try:
+        recorder._send(arrays)
+    finally:
+        recorder.close()
+    return recorder
+
+
+
+__all__ = ["APPLICATION_ID", "RerunRecorder", "record_run"]

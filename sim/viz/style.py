@@ -1,0 +1,43 @@
+"""The recording's look: leg colours, arrow scales and the ground mesh's default extent."""
+
+from __future__ import annotations
+
+#: Arrow length (m) of a force of one body weight, by default: 10 mm.
+ARROW_LENGTH_PER_BODY_WEIGHT = 0.010
+#: Push arrow length per newton (m/N), by default: 10 mm per 10 mN.
+PUSH_ARROW_LENGTH_PER_NEWTON = 1.0
+#: Slip arrow length per foot speed (m per m/s = s), by default: the distance slid in 20 ms
+#: (10 mm at 0.5 m/s).
+SLIP_ARROW_SECONDS = 0.02
+#: Default rectangle (m) and grid spacing (m) of the ground mesh: a 10 s walk at r = 1
+#: covers about 0.25 m forward from x = 0.
+GROUND_X_RANGE = (-0.05, 0.40)
+GROUND_Y_RANGE = (-0.06, 0.06)
+GROUND_RESOLUTION = 0.002
+#: Leg colours (RGB), in leg order L1, L2, L3, R1, R2, R3; more legs cycle.
+LEG_COLOURS = (
+    (230, 80, 60),
+    (240, 170, 40),
+    (200, 200, 60),
+    (60, 130, 230),
+    (60, 200, 200),
+    (150, 90, 220),
+)
+ACTUAL_COLOUR = (30, 120, 220)
+DESIRED_COLOUR = (150, 150, 150)
+SLIP_COLOUR = (255, 0, 200)
+PUSH_COLOUR = (255, 120, 0)
+#: Ground mesh colours at its lowest and highest vertex (linear in between).
+GROUND_LOW_COLOUR = (120, 140, 110)
+GROUND_HIGH_COLOUR = (210, 185, 140)
+
+
+
+def leg_colour(k: int) -> tuple[int, int, int]:
+    """Colour of leg ``k`` (cycling for more than six legs)."""
+    return LEG_COLOURS[k % len(LEG_COLOURS)]
+
+
+def lighter(colour, amount: float = 0.55) -> tuple[int, int, int]:
+    """``colour`` moved ``amount`` of the way to white."""
+    return tuple(int(c + (255 - c) * amount) for c in colour)
