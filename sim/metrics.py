@@ -16,7 +16,7 @@ import numpy as np
 
 def second_half(time: np.ndarray) -> np.ndarray:
     """Mask of the samples in the run's second half, ``t >= t_end / 2`` (the steady state)."""
-    time = np.asarray(time)
+    time = np.asarray(time, dtype=float)
     return time >= 0.5 * time[-1] if time.size else np.zeros(0, dtype=bool)
 
 

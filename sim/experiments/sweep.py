@@ -31,6 +31,7 @@ from stickinsect.control import stability_margins
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.experiments.walks import WalkCase, _ratio_label, run_walks
 from stickinsect.sim.config import SimulationConfig
+from stickinsect.sim.metrics import second_half
 from stickinsect.sim.simulation import SimulationResult
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -149,12 +150,6 @@ def run_stability_margins(result: SimulationResult, robot: "StickInsect | None" 
     """
     com = centre_of_mass_history(result.q, robot)
     return stability_margins(com[:, :2], result.foot_positions, result.in_contact)
-
-
-def second_half(time: np.ndarray) -> np.ndarray:
-    """The samples with ``t >= t_end / 2`` (as :func:`sim.simulation.run_metrics`)."""
-    time = np.asarray(time, dtype=float)
-    return time >= 0.5 * time[-1] if time.size else np.zeros(0, dtype=bool)
 
 
 def _optional(metrics: dict[str, Any], name: str) -> float | None:

@@ -20,24 +20,21 @@ import numpy as np
 from stickinsect.control.figures import new_figure
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.insect.parameters import LEG_NAMES
+from stickinsect.sim.derived import forward_positions as forward_of
+from stickinsect.sim.viz.pairs import PHASE_PLANE_PAIRS, pair_indices
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.figure import Figure
 
     from stickinsect.sim.simulation import SimulationResult
 
-#: Leg pairs of the phase-plane figures, as indices into LEG_NAMES.
-IPSILATERAL_PAIRS = ((0, 1), (1, 2), (3, 4), (4, 5))
-CONTRALATERAL_PAIRS = ((0, 3), (1, 4), (2, 5))
 _MM = 1e3
 
 
 def forward_positions(result: "SimulationResult") -> tuple[np.ndarray, np.ndarray]:
     """(actual, desired) forward foot positions relative to the attachment points, (T, 6) m."""
     attachment = result.attachment_points[:, 0]
-    actual = result.foot_positions_body[:, :, 0] - attachment
-    desired = result.desired_foot_positions_body[:, :, 0] - attachment
-    return actual, desired
+    return forward_of(result.foot_positions_body, attachment), forward_of(result.desired_foot_positions_body, attachment)
 
 
 def _window(result: "SimulationResult", last: float | None) -> np.ndarray:
@@ -91,9 +88,9 @@ def foot_path_figure(result: "SimulationResult", leg: int = 0, last: float | Non
 
 def phase_plane_figure(result: "SimulationResult", kind: str = "ipsilateral", last: float | None = None) -> "Figure":
     """Figs. 4.12-4.17: forward position of each leg against its neighbour's (mm)."""
-    pairs = {"ipsilateral": IPSILATERAL_PAIRS, "contralateral": CONTRALATERAL_PAIRS}.get(kind)
-    if pairs is None:
-        raise InvalidInputError(f"kind must be 'ipsilateral' or 'contralateral', got {kind!r}")
+    if kind not in PHASE_PLANE_PAIRS:
+        raise InvalidInputError(f"kind must be one of {sorted(PHASE_PLANE_PAIRS)}, got {kind!r}")
+    pairs = pair_indices(kind, LEG_NAMES)
     actual, desired = forward_positions(result)
     keep = _window(result, last)
     fig = new_figure((3.0 * len(pairs), 3.2))
