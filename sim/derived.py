@@ -63,9 +63,8 @@ def support_polygon(foot_positions: np.ndarray, in_contact: np.ndarray) -> np.nd
     points = np.asarray(foot_positions, dtype=float)[np.asarray(in_contact, dtype=bool)]
     if len(points) == 0:
         return np.empty((0, 3))
-    corners = planar_hull(points[:, :2])
-    index = [int(np.flatnonzero((points[:, :2] == corner).all(axis=1))[0]) for corner in corners]
-    return points[index]
+    first = {xy: k for k, xy in reversed(list(enumerate(map(tuple, points[:, :2].tolist()))))}
+    return points[[first[xy] for xy in map(tuple, planar_hull(points[:, :2]).tolist())]]
 
 
 def com_projection(robot, q: np.ndarray) -> np.ndarray:

@@ -263,15 +263,8 @@ class Simulation:
             path_speed=foot_path.stride_length * controller_config.r / controller_config.t_swing,
             attachment_points=np.array([self.robot.parameters.attachment_point(leg) for leg in range(self.robot.n_feet)]),
             fell=tally.fall_reason is not None,
-            fall_reason=tally.fall_reason,
-            steps=tally.steps,
             wall_time_s=wall,
-            legs_dropped=tally.legs_dropped,
-            fallbacks=tally.fallbacks,
-            min_legs_down=tally.min_legs_down,
-            slip_events=tally.slip_events,
-            max_joint_torque=tally.max_joint_torque,
-            force_residual=tally.force_residual,
+            **dataclasses.asdict(tally),
         )
         result.metrics = run_metrics(result)
         return result
@@ -296,7 +289,8 @@ _NO_PUSH = np.zeros(3)
 @dataclass
 class _Tally:
     """Counts and extremes of a run, taken at every step (the second half's for the
-    steady-state ones, :func:`~stickinsect.sim.metrics.second_half_start`)."""
+    steady-state ones, :func:`~stickinsect.sim.metrics.second_half_start`); each is the
+    :class:`SimulationResult` field of its name."""
 
     min_legs_down: int
     steps: int = 0
