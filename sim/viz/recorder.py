@@ -112,10 +112,10 @@ class RerunRecorder:
         slide in this time; default 20 ms (10 mm at 0.5 m/s).
     send_blueprint : bool
         Send the default layout (:func:`default_blueprint`).
-    terrain : sim.ground.Terrain, optional
+    terrain : stickinsect.sim.physics.ground.Terrain, optional
         The ground (e.g. ``Simulation.ground``): drawn once, statically, as the mesh
         ``/world/ground`` over ``ground_x_range`` x ``ground_y_range`` (m) with grid lines at
-        most ``ground_resolution`` (m) apart (:meth:`sim.ground.Terrain.mesh`). None: no
+        most ``ground_resolution`` (m) apart (:meth:`stickinsect.sim.physics.ground.Terrain.mesh`). None: no
         ground mesh (the 3D view's line grid at z = 0 only).
 
     At least one output must be chosen, else :class:`InvalidInputError`.

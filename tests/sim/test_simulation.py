@@ -179,6 +179,16 @@ def test_cli_run_records_a_replayable_rrd(tmp_path):
     rerun = shutil.which("rerun") or str(Path(sys.executable).parent / "rerun")
     verified = subprocess.run([rerun, "rrd", "verify", str(path)], capture_output=True, text=True)
     assert verified.returncode == 0, verified.stderr
+    rr = pytest.importorskip("rerun")
+    stored = [
+        chunk.to_record_batch().column("json").to_pylist()[-1]
+        for chunk in rr.chunk.RrdReader(path).stream()
+        if chunk.entity_path == "/__properties/run_config"
+    ]
+    config = json.loads(stored[-1][0])
+    parameters = Simulation().robot.parameters
+    assert (config["body_height"], config["stance_width"]) == (parameters.body_height, parameters.stance_width)
+    assert config["qp_friction"] == SimulationConfig().friction
 
 
 def test_a_finished_run_records_in_one_go(short_run, tmp_path):
