@@ -55,6 +55,8 @@ class Simulation:
     Parameters
     ----------
     config : SimulationConfig, optional
+        Kept as given (``Simulation(c).config == c``); :attr:`resolved_config` names the
+        defaults the robot and the ground fill in.
     robot : StickInsect, optional
         Defaults to ``insect.load()``.
     ground : Terrain, optional
@@ -62,8 +64,9 @@ class Simulation:
         of the configuration, so name it in the terrain spec when you can).
     recorder : object, optional
         Anything with ``append(**sample)`` and ``flush()`` (e.g.
-        :class:`stickinsect.sim.viz.RerunRecorder`): receives every recorded sample, and a
-        flush about every half second of simulated time so live viewers follow the run.
+        :class:`stickinsect.sim.viz.RerunRecorder`): receives every recorded sample (the
+        fields :data:`stickinsect.sim.history.RECORDER_FIELDS`), and a flush about every
+        half second of simulated time so live viewers follow the run.
     """
 
     def __init__(
