@@ -8,7 +8,7 @@ Layers, each importing only those before it:
 
 from __future__ import annotations
 
-from stickinsect.sim.physics.dynamics import forward_dynamics
+from stickinsect.sim.physics import forward_dynamics
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.simulation import Simulation, SimulationResult, simulate
 

@@ -18,12 +18,10 @@ import numpy as np
 from stickinsect.control import ControllerConfig
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.insect.schema import setting, validate
+from stickinsect.sim.physics import CONTACT_MODELS, DYNAMICS_MODES, SCHEMES
 from stickinsect.sim.physics.compliant import DEFAULT_DAMPING, DEFAULT_STIFFNESS
-from stickinsect.sim.physics.dynamics import MODES as DYNAMICS_MODES
-from stickinsect.sim.physics.integrators import SCHEMES
 from stickinsect.sim.physics.terrain_spec import terrain_from_spec
 
-CONTACT_MODELS = ("rigid", "compliant")
 START_POSES = ("thesis", "gait")
 
 
@@ -56,7 +54,7 @@ class SimulationConfig:
                                  help="the body counts as fallen below this height (its underside touches)")
     fall_tilt: float = setting(math.radians(45.0), unit="rad", minimum=0.0, exclusive_minimum=True,
                                help="the body counts as fallen when |roll| or |pitch| exceeds this")
-    contact_model: str = setting("rigid", choices=CONTACT_MODELS,
+    contact_model: str = setting("rigid", choices=lambda: tuple(CONTACT_MODELS),
                                  help="feet as constant coordinates (rigid, 3.4) or spring-dampers (compliant, 5.2.2)")
     friction: float | None = setting(None, kind=float, minimum=0.0,
                                      help="Coulomb coefficient mu of the ground; None: feet never slip (the thesis's)")
@@ -79,12 +77,7 @@ class SimulationConfig:
 
     def __post_init__(self) -> None:
         validate(self)
-        if self.contact_model == "compliant" and self.dynamics != "exact":
-            raise InvalidInputError("contact_model 'compliant' has its own dynamics; it needs dynamics 'exact'")
-        if self.friction is not None and self.contact_model == "rigid" and self.dynamics != "exact":
-            raise InvalidInputError(
-                f"friction (mu = {self.friction}) on rigid feet needs dynamics 'exact': the thesis's scheme has no contact forces"
-            )
+        CONTACT_MODELS[self.contact_model].check_config(self)
         terrain_from_spec(self.terrain)  # a bad spec fails here, not at the start of a run
         if self.record_interval < self.dt:
             raise InvalidInputError(

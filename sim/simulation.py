@@ -31,19 +31,13 @@ from stickinsect.control import WalkingController
 from stickinsect.insect import StickInsect, load
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError, SingularJacobianError, SolverError
 from stickinsect.sim.config import SimulationConfig
-from stickinsect.sim.physics.compliant import CompliantContact, CompliantIntegrator
+from stickinsect.sim.physics import CONTACT_MODELS, ContactModel, ContactState, body_wrench_force
 from stickinsect.sim.physics.ground import Terrain
-from stickinsect.sim.physics.integrators import ContactState, Integrator, body_wrench_force
 from stickinsect.sim.physics.terrain_spec import terrain_from_spec
 
-def make_integrator(robot, config: SimulationConfig, ground):
-    """The integrator of a configuration: rigid feet (thesis or exact) or compliant ones."""
-    if config.contact_model == "compliant":
-        contact = CompliantContact(
-            stiffness=config.contact_stiffness, damping=config.contact_damping, friction=config.friction
-        )
-        return CompliantIntegrator(robot, contact, ground)
-    return Integrator(robot, scheme=config.scheme, mode=config.dynamics, ground=ground, friction=config.friction)
+def make_integrator(robot, config: SimulationConfig, ground: Terrain) -> ContactModel:
+    """The contact model a configuration names (``config.contact_model``, from :data:`CONTACT_MODELS`)."""
+    return CONTACT_MODELS[config.contact_model].from_config(robot, config, ground)
 
 
 @dataclass

@@ -31,8 +31,10 @@ STANCES = {
 def bench_dynamics(calls: int) -> list[BenchRow]:
     """Rows for 3, 4 and 6 feet down (see the module docstring)."""
     import stickinsect.insect as insect
-    from stickinsect.sim.physics.dynamics import contact_dynamics, contact_mask, pinocchio_contacts
-    from stickinsect.sim.physics.integrators import holding_torque
+    from stickinsect.sim.experiments.standing import holding_torque
+    from stickinsect.sim.physics import contact_dynamics
+    from stickinsect.sim.physics.inputs import contact_mask
+    from stickinsect.sim.physics.reference import pinocchio_contacts
 
     robot = insect.load()
     model = robot.model

@@ -16,8 +16,8 @@ import numpy as np
 import pinocchio as pin
 
 from stickinsect.insect.robot import LeggedRobot
-from stickinsect.sim.physics.dynamics import contact_dynamics
-from stickinsect.sim.physics.integrators import holding_torque
+from stickinsect.sim.experiments.standing import holding_torque
+from stickinsect.sim.physics import contact_dynamics
 
 
 @dataclass(frozen=True)

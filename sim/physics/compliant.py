@@ -19,22 +19,26 @@ the step is linearly implicit in the contact force: with ``K = k_n n n^T + k_t P
     (M + h J^T (h K + D) J) v+ = M v + h (tau - V - G + J^T f(p, a)),    q+ = q (+) h v+,
 
 stable for any stiffness. As ``k_n`` grows the feet sink less and the walk converges to
-the rigid-contact one (``tests/test_compliant.py`` shows it).
+the rigid-contact one (``tests/sim/physics/test_compliant.py`` shows it). This is the
+``"compliant"`` contact model (:class:`CompliantIntegrator`).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import pinocchio as pin
 
 from stickinsect.insect.errors import InvalidInputError, SolverError
 from stickinsect.insect.robot import LeggedRobot, ModelTerms
-from stickinsect.sim.physics.dynamics import check_friction, contact_mask, tangential_parts
-from stickinsect.sim.physics.ground import FlatGround, Terrain
-from stickinsect.sim.physics.integrators import ContactState, StepResult, applied_force, check_time_step
+from stickinsect.sim.physics.contact_model import ContactModel
+from stickinsect.sim.physics.friction import check_friction, tangential_parts
+from stickinsect.sim.physics.ground import Terrain
+from stickinsect.sim.physics.inputs import applied_force, check_time_step, contact_mask
+from stickinsect.sim.physics.state import ContactState, StepResult
 
 #: Default normal stiffness (N/m): the insect's weight (9.4 mN) on three feet sinks them
 #: by about 6 um, under 0.1 % of the body height.
@@ -83,22 +87,36 @@ class CompliantContact:
         return self.damping if self.tangential_damping is None else self.tangential_damping
 
 
-class CompliantIntegrator:
-    """Linearly implicit Euler on spring-damper feet; the same interface as
-    :class:`sim.integrators.Integrator` (``initial_state``, ``step``).
+class CompliantIntegrator(ContactModel):
+    """Linearly implicit Euler on spring-damper feet: the ``"compliant"`` contact model.
 
     ``ContactState.in_contact`` holds the feet that press on the ground, ``anchors``
     their tangential anchors, ``sliding`` those on the edge of the friction cone.
     """
 
     def __init__(self, robot: LeggedRobot, contact: CompliantContact | None = None, ground: Terrain | None = None) -> None:
-        self.robot = robot
+        super().__init__(robot, ground)
         self.contact = CompliantContact() if contact is None else contact
-        self.ground = FlatGround() if ground is None else ground
 
-    def initial_state(self, q, tolerance: float = 1e-6) -> ContactState:
-        """Feet within ``tolerance`` of the ground at ``q`` start touching it."""
-        return ContactState.from_feet(self.robot.foot_positions(q), self.ground, tolerance)
+    @classmethod
+    def from_config(cls, robot: LeggedRobot, config: Any, ground: Terrain) -> "CompliantIntegrator":
+        """The config's ``contact_stiffness``, ``contact_damping`` and ``friction`` on ``ground``."""
+        contact = CompliantContact(
+            stiffness=config.contact_stiffness, damping=config.contact_damping, friction=config.friction
+        )
+        return cls(robot, contact, ground)
+
+    @classmethod
+    def check_config(cls, config: Any) -> None:
+        """The spring-damper feet have their own dynamics: ``config.dynamics`` must be ``"exact"``.
+
+        Raises
+        ------
+        InvalidInputError
+            ``config.dynamics`` is not ``"exact"``.
+        """
+        if config.dynamics != "exact":
+            raise InvalidInputError("contact_model 'compliant' has its own dynamics; it needs dynamics 'exact'")
 
     def _forces(self, feet, normals, depth, anchors, pressing, sliding, slide_force, h):
         """Per-foot ``f(p, a)`` (N, 3) and the matrices ``h K + D`` (N, 3, 3)."""
@@ -127,7 +145,7 @@ class CompliantIntegrator:
         external_force: np.ndarray | None = None,
     ) -> StepResult:
         """Advance (q, v) by ``dt`` (see the module docstring); arguments as
-        :meth:`sim.integrators.Integrator.step`.
+        :meth:`ContactModel.step`.
 
         Raises
         ------

@@ -13,7 +13,7 @@ import stickinsect.insect as insect
 from stickinsect.control import ControllerConfig, WalkingController
 from stickinsect.control.forces import QPForceDistributor, QPSettings
 from stickinsect.insect.errors import InvalidInputError, SolverError
-from stickinsect.sim.physics.dynamics import pinocchio_contacts
+from stickinsect.sim.physics.reference import pinocchio_contacts
 
 ROBOT = insect.load()
 ALL = np.ones(6, bool)

@@ -20,7 +20,7 @@ from stickinsect.control.forces import (
     wrench_residual,
 )
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError, SolverError
-from stickinsect.sim.physics.dynamics import pinocchio_contacts
+from stickinsect.sim.physics.reference import pinocchio_contacts
 
 ROBOT = insect.load()
 TERMS = ROBOT.compute_terms(ROBOT.initial_configuration(), np.zeros(ROBOT.nv))

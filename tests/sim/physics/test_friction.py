@@ -9,10 +9,8 @@ import pytest
 
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.insect.stick_insect import configuration_from_pose
-from stickinsect.sim.physics.compliant import CompliantContact, CompliantIntegrator
-from stickinsect.sim.physics.dynamics import contact_dynamics, impact
-from stickinsect.sim.physics.ground import Slope
-from stickinsect.sim.physics.integrators import Integrator, holding_torque
+from stickinsect.sim.experiments.standing import holding_torque
+from stickinsect.sim.physics import CompliantContact, CompliantIntegrator, RigidIntegrator, Slope, contact_dynamics, impact
 
 
 def _pushing_torque(robot, q, rng):
@@ -90,11 +88,11 @@ def test_friction_needs_exact_mode(stick_insect):
     robot, q = stick_insect, stick_insect.initial_configuration()
     terms = robot.compute_terms(q, np.zeros(robot.nv))
     with pytest.raises(InvalidInputError, match="exact"):
-        contact_dynamics(robot, terms, np.zeros(robot.nv), [0], mode="thesis", friction=0.5)
+        contact_dynamics(robot, terms, np.zeros(robot.nv), [0], dynamics="thesis", friction=0.5)
     with pytest.raises(InvalidInputError, match="mu"):
-        Integrator(robot, friction=-0.1)
+        RigidIntegrator(robot, friction=-0.1)
     with pytest.raises(InvalidInputError, match="mu"):
-        Integrator(robot, friction=float("nan"))
+        RigidIntegrator(robot, friction=float("nan"))
 
 
 def standing_on_slope(robot, angle):
@@ -136,7 +134,7 @@ def test_insect_on_a_slope_slides_only_beyond_the_friction_angle(stick_insect, m
     robot, _ = stick_insect, stick_insect.initial_configuration()
     q, ground = standing_on_slope(robot, angle)
     if model == "rigid":
-        integrator = Integrator(robot, ground=ground, friction=mu)
+        integrator = RigidIntegrator(robot, ground=ground, friction=mu)
     else:
         integrator = CompliantIntegrator(robot, CompliantContact(stiffness=2000.0, damping=1.0, friction=mu), ground)
     displacement, slips, _ = stand(robot, q, integrator, duration=0.05)

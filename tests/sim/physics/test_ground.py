@@ -9,7 +9,7 @@ import pytest
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
 from stickinsect.sim.physics.ground import Blocks, FlatGround, HeightField, Slope, Terrain
-from stickinsect.sim.physics.integrators import ContactState, Integrator
+from stickinsect.sim.physics import ContactState, RigidIntegrator
 
 SEED = 7
 #: Finite-difference step (m) and the shift (m) of the continuity checks.
@@ -396,7 +396,7 @@ def test_feet_touch_down_on_uneven_ground(stick_insect, name):
         "blocks": Blocks([(0.0, 0.03, 0.0, 0.03, 1e-3)]),  # under the left front and middle feet
         "slope": Slope(0.03, 0.02),
     }[name]
-    integrator = Integrator(robot, ground=terrain)
+    integrator = RigidIntegrator(robot, ground=terrain)
     q = q0.copy()
     q[2] += 0.004
     v, tau = np.zeros(robot.nv), np.zeros(robot.nv)

@@ -1,4 +1,4 @@
-"""Integrators, touchdown location and the ground (thesis 3.4, future work 5.2.1)."""
+"""The rigid model's time stepping: convergence, energy, impacts, touchdown location (thesis 3.4, 5.2.1)."""
 
 from __future__ import annotations
 
@@ -9,8 +9,8 @@ import pytest
 import stickinsect.insect as insect
 from reference import solo_standing
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
-from stickinsect.sim.physics.ground import FlatGround
-from stickinsect.sim.physics.integrators import ContactState, Integrator, mechanical_energy, standing_drift
+from stickinsect.sim.experiments.standing import standing_drift
+from stickinsect.sim.physics import ContactState, FlatGround, RigidIntegrator, body_wrench_force, mechanical_energy
 
 DT = 1e-4
 
@@ -36,7 +36,7 @@ def flight_start(robot, q0, seed=0):
 def test_first_order_convergence_and_energy(stick_insect, scheme):
     """As dt halves, the state error and the energy error of free flight halve (order 1)."""
     robot, q0 = stick_insect, stick_insect.initial_configuration()
-    integrator = Integrator(robot, scheme=scheme, ground=FlatGround(-1e3))
+    integrator = RigidIntegrator(robot, scheme=scheme, ground=FlatGround(-1e3))
     q, v = flight_start(robot, q0)
     energy0 = mechanical_energy(robot, q, v)
     duration = 0.02
@@ -58,7 +58,7 @@ def test_free_flight_matches_aba(stick_insect):
     """One Euler step is q (+) dt v, v + dt ABA(q, v, 0)."""
     robot, q0 = stick_insect, stick_insect.initial_configuration()
     q, v = flight_start(robot, q0, seed=1)
-    result = Integrator(robot, scheme="euler", ground=FlatGround(-1.0)).step(
+    result = RigidIntegrator(robot, scheme="euler", ground=FlatGround(-1.0)).step(
         q, v, np.zeros(robot.nv), ContactState.airborne(6), DT
     )
     a = pin.aba(robot.model, robot.model.createData(), q, v, np.zeros(robot.nv))
@@ -66,9 +66,9 @@ def test_free_flight_matches_aba(stick_insect):
     np.testing.assert_allclose(result.q, pin.integrate(robot.model, q, DT * v), rtol=1e-12, atol=1e-15)
 
 
-def drop(robot, q0, height, duration, scheme="semi_implicit", mode="exact", locate=True, tilt=(0.05, 0.08)):
+def drop(robot, q0, height, duration, scheme="semi_implicit", dynamics="exact", locate=True, tilt=(0.05, 0.08)):
     """The passive robot (zero torque), tilted, dropped from ``height`` above standing."""
-    integrator = Integrator(robot, scheme=scheme, mode=mode, locate_touchdown=locate)
+    integrator = RigidIntegrator(robot, scheme=scheme, dynamics=dynamics, locate_touchdown=locate)
     rotation = np.zeros(robot.nv)
     rotation[3:5] = tilt
     q = pin.integrate(robot.model, q0, rotation)
@@ -88,11 +88,11 @@ def drop(robot, q0, height, duration, scheme="semi_implicit", mode="exact", loca
     return np.array(energies), lowest, impacts, state
 
 
-@pytest.mark.parametrize("mode", ["exact", "thesis"])
-def test_passive_drop(stick_insect, mode):
+@pytest.mark.parametrize("dynamics", ["exact", "thesis"])
+def test_passive_drop(stick_insect, dynamics):
     """Feet land on the ground (<= 0.1 um deep), energy never grows, impacts remove energy."""
     robot, q0 = stick_insect, stick_insect.initial_configuration()
-    energies, lowest, impacts, state = drop(robot, q0, 0.003, 0.035, mode=mode)
+    energies, lowest, impacts, state = drop(robot, q0, 0.003, 0.035, dynamics=dynamics)
     assert state.in_contact.sum() >= 3
     assert lowest > -1e-7
     growth = np.diff(energies)
@@ -109,14 +109,6 @@ def test_touchdown_location_stops_sinking(stick_insect):
     assert located > 0.2 * late
 
 
-def test_standing_drift_short(stick_insect):
-    """Semi-implicit Euler with projection holds the grounded feet on their anchors."""
-    robot, q0 = stick_insect, stick_insect.initial_configuration()
-    report = standing_drift(robot, q0, duration=0.2, dt=DT)
-    assert report.liftoffs == 0
-    assert report.max_drift < 1e-9
-
-
 def test_quadruped_runs_through_the_same_code(solo12):
     robot, q0 = solo12, solo_standing(solo12)
     report = standing_drift(robot, q0, duration=0.1, dt=DT)
@@ -127,19 +119,9 @@ def test_quadruped_runs_through_the_same_code(solo12):
     assert np.diff(energies).max() <= 1e-12 * energies[0]
 
 
-@pytest.mark.long
-@pytest.mark.parametrize("scheme,mode", [("semi_implicit", "exact"), ("euler", "thesis")])
-def test_standing_drift_10s(stick_insect, scheme, mode):
-    robot, q0 = stick_insect, stick_insect.initial_configuration()
-    report = standing_drift(robot, q0, duration=10.0, dt=DT, scheme=scheme, mode=mode)
-    print(f"{scheme}/{mode}: max drift {report.max_drift:.3e} m, liftoffs {report.liftoffs}")
-    if scheme == "semi_implicit":
-        assert report.max_drift < 1e-9
-
-
 def test_bad_step_input(stick_insect):
     robot, q0 = stick_insect, stick_insect.initial_configuration()
-    integrator = Integrator(robot)
+    integrator = RigidIntegrator(robot)
     state = integrator.initial_state(q0)
     assert state.in_contact.all()
     v, tau = np.zeros(robot.nv), np.zeros(robot.nv)
@@ -154,40 +136,9 @@ def test_bad_step_input(stick_insect):
     with pytest.raises(NonFiniteError):
         integrator.step(q0, v, bad, state, DT)
     with pytest.raises(InvalidInputError):
-        Integrator(robot, scheme="rk45")
+        RigidIntegrator(robot, scheme="rk45")
     with pytest.raises(InvalidInputError):
         integrator.step(q0, v, tau, ContactState(np.ones(7, dtype=bool), np.zeros((7, 3))), DT)
-
-
-def test_touchdown_bound_never_skips_a_root():
-    """The cheap bound of _locate_touchdown skips only quadratics _first_root says never reach 0."""
-    from stickinsect.sim.physics.integrators import _first_root
-
-    rng = np.random.default_rng(3)
-    h = 1e-4
-    skipped = 0
-    for _ in range(20000):
-        c0 = abs(rng.normal(scale=1e-5))
-        c1 = rng.normal(scale=0.1)
-        c2 = rng.normal(scale=50.0)
-        if c0 + h * (min(c1, 0.0) + h * min(c2, 0.0)) > 0.0:
-            skipped += 1
-            assert _first_root(c0, c1, c2, h) == np.inf
-    assert skipped > 1000
-
-
-def test_body_wrench_force_is_the_transposed_frame_jacobian(stick_insect, rng):
-    """A force and torque on the body origin, in the world frame, map to v-space as
-    J_origin^T [F; T] with Pinocchio's LOCAL_WORLD_ALIGNED Jacobian of the root joint."""
-    robot, _ = stick_insect, stick_insect.initial_configuration()
-    from stickinsect.sim.physics.integrators import body_wrench_force
-
-    q = pin.randomConfiguration(robot.model, -np.ones(robot.nq), np.ones(robot.nq))
-    force, torque = rng.normal(size=3), rng.normal(size=3)
-    pin.computeJointJacobians(robot.model, robot.data, q)
-    J = pin.getJointJacobian(robot.model, robot.data, 1, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
-    expected = J.T @ np.concatenate([force, torque])
-    np.testing.assert_allclose(body_wrench_force(robot, q, force, torque), expected, atol=1e-12)
 
 
 def test_push_in_flight_changes_momentum_by_its_impulse(stick_insect):
@@ -195,9 +146,7 @@ def test_push_in_flight_changes_momentum_by_its_impulse(stick_insect):
     momentum changes by (F + m g) T under a constant push F, to first order in dt (the
     error halves with dt) and to 0.1 % at the walk's dt."""
     robot, q0 = stick_insect, stick_insect.initial_configuration()
-    from stickinsect.sim.physics.integrators import body_wrench_force
-
-    integrator = Integrator(robot, ground=FlatGround(-1e3))
+    integrator = RigidIntegrator(robot, ground=FlatGround(-1e3))
     force = np.array([3e-3, -2e-3, 1e-3])
     duration = 0.02
     gravity = robot.total_mass * np.array([0.0, 0.0, -robot.gravity_magnitude])

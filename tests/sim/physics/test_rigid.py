@@ -1,4 +1,5 @@
-"""Contact dynamics (thesis 3.2.1, Eqs. 3.4-3.8) against Pinocchio's own algorithms."""
+"""Rigid-foot contact dynamics and impacts (thesis 3.2.1, Eqs. 3.4-3.8; rigid.py, impacts.py,
+cartesian.py) against Pinocchio's own algorithms (reference.py)."""
 
 from __future__ import annotations
 
@@ -8,8 +9,11 @@ import pytest
 
 import stickinsect.insect as insect
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError, SingularJacobianError, StickInsectError
-from stickinsect.sim.physics.dynamics import contact_dynamics, forward_dynamics, impact, pinocchio_contacts
-from stickinsect.sim.physics.integrators import holding_torque
+from stickinsect.sim.experiments.standing import holding_torque
+from stickinsect.sim.physics import contact_dynamics, forward_dynamics, impact
+from stickinsect.sim.physics.cartesian import CartesianSystem
+from stickinsect.sim.physics.impacts import project_velocity
+from stickinsect.sim.physics.reference import pinocchio_contacts
 from reference import standing_configuration
 
 SETTINGS = pin.ProximalSettings(1e-14, 0.0, 1)  # mu = 0: the exact KKT solution
@@ -79,14 +83,14 @@ def test_exact_impact_equals_impulse_dynamics(robot_and_q0):
         assert result.v @ M @ result.v <= v @ M @ v * (1 + 1e-12)
 
 
-@pytest.mark.parametrize("mode", ["exact", "thesis"])
-def test_no_contact_equals_aba(robot_and_q0, mode):
+@pytest.mark.parametrize("dynamics", ["exact", "thesis"])
+def test_no_contact_equals_aba(robot_and_q0, dynamics):
     robot, q0 = robot_and_q0
     rng = np.random.default_rng(9)
     data = robot.model.createData()
     for _ in range(5):
         q, v, tau = random_state(robot, q0, rng)
-        a, forces = forward_dynamics(robot, q, v, tau, np.zeros(robot.n_feet, dtype=bool), mode=mode)
+        a, forces = forward_dynamics(robot, q, v, tau, np.zeros(robot.n_feet, dtype=bool), mode=dynamics)
         assert relative_error(a, pin.aba(robot.model, data, q, v, tau)) < 1e-10
         assert np.all(forces == 0.0)
 
@@ -148,7 +152,7 @@ def test_thesis_mode_rules(stick_insect):
     q, v, tau = random_state(robot, q0, rng, spread=0.05)
     mask = np.ones(6, dtype=bool)
     terms = robot.compute_terms(q, v)
-    result = contact_dynamics(robot, terms, tau, mask, mode="thesis")
+    result = contact_dynamics(robot, terms, tau, mask, dynamics="thesis")
     unconstrained = np.linalg.solve(terms.M, tau - terms.nonlinear_effects)
     xddot0 = terms.foot_jacobians @ unconstrained + terms.foot_drift
     np.testing.assert_array_equal(result.released, xddot0[:, 2] > 0)
@@ -157,7 +161,7 @@ def test_thesis_mode_rules(stick_insect):
     assert np.abs(feet[held]).max() < 1e-9 * np.abs(xddot0).max()
     np.testing.assert_allclose(feet[~held], xddot0[~held], rtol=1e-9, atol=1e-12)
     np.testing.assert_allclose(result.a[:6], unconstrained[:6], rtol=1e-9)  # body keeps (3.7)
-    after = impact(robot, q, v, mask, mode="thesis")
+    after = impact(robot, q, v, mask, dynamics="thesis")
     assert np.abs(robot.compute_terms(q, after.v).foot_velocities).max() < 1e-12
     np.testing.assert_allclose(after.v[:6], v[:6])
 
@@ -172,7 +176,7 @@ def test_thesis_differs_from_exact(stick_insect):
         mask[:3] = True
         terms, tau = standing_state(robot, q0, mask, rng)
         exact = contact_dynamics(robot, terms, tau, mask)
-        thesis = contact_dynamics(robot, terms, tau, mask, mode="thesis")
+        thesis = contact_dynamics(robot, terms, tau, mask, dynamics="thesis")
         differences.append(relative_error(thesis.a[:6], exact.a[:6]))
         assert np.abs(thesis.unbalanced_force).max() > 0.0
     assert min(differences) > 1e-2
@@ -220,8 +224,6 @@ def test_kkt_solution_equals_cartesian_partition(robot_and_q0):
     """The exact mode's v-space solve (Cholesky of M, Delassus G_c) is the partition of
     Lambda xddot = g + S_c^T f with xddot_c = 0 (module docstring), and the projection /
     impact jump is Lambda (xdot+ - xdot) = S_c^T p with xdot+_c = target."""
-    from stickinsect.sim.physics.dynamics import CartesianSystem, project_velocity
-
     robot, q0 = robot_and_q0
     rng = np.random.default_rng(21)
     for _ in range(6):
