@@ -16,12 +16,12 @@ from pathlib import Path
 from typing import Any, Iterable
 
 from stickinsect.sim.config import SimulationConfig
+from stickinsect.sim.physics import DYNAMICS_MODES as DYNAMICS
 from stickinsect.sim.simulation import SimulationResult, simulate
 
 #: The thesis's three speeds (4.4) and the tripod r = 1 it could not walk.
 THESIS_RATIOS = (0.1, 1.0 / 3.0, 0.5)
 METHODS = ("svd", "qp")
-DYNAMICS = ("exact", "thesis")
 
 
 @dataclass(frozen=True)

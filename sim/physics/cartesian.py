@@ -81,6 +81,7 @@ class Layout:
 
 @lru_cache(maxsize=16)
 def layout_of(robot: LeggedRobot) -> Layout:
+    """The robot's :class:`Layout` (cached: one per robot)."""
     return Layout(robot)
 
 

@@ -54,6 +54,7 @@ def outside_cone(forces: np.ndarray, normals: np.ndarray, mu: float, held: np.nd
 
 
 def unit_tangential(forces: np.ndarray, normals: np.ndarray) -> np.ndarray:
+    """Unit tangential directions (N, 3) of per-foot vectors; zero rows where the tangential part is zero."""
     tangential = tangential_parts(forces, normals)
     norms = np.linalg.norm(tangential, axis=1)
     return np.divide(tangential, norms[:, None], out=np.zeros_like(tangential), where=norms[:, None] > 0.0)
@@ -84,6 +85,7 @@ def mixed_system(system: CartesianSystem, stick, slide, normals, directions, mu)
 
 
 def solve_mixed(A: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    """``A^-1 rhs`` for the square system of :func:`mixed_system`; :class:`SolverError` if singular."""
     try:
         return np.linalg.solve(A, rhs)
     except np.linalg.LinAlgError as error:
@@ -165,6 +167,7 @@ def frictional_active_set(
 
 
 def friction_state(mask, sliding, directions):
+    """(sliding feet within ``mask``, slip directions (N, 3) with NaN read as zero); defaults: none sliding."""
     n = mask.size
     sliding = np.zeros(n, dtype=bool) if sliding is None else np.asarray(sliding, dtype=bool) & mask
     directions = np.zeros((n, 3)) if directions is None else np.nan_to_num(np.asarray(directions, dtype=float))

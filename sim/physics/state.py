@@ -61,6 +61,7 @@ class ContactState:
         return cls(down, anchors)
 
     def copy(self) -> "ContactState":
+        """An independent copy (every array copied)."""
         return ContactState(
             self.in_contact.copy(), self.anchors.copy(), self.sliding.copy(), self.slip_directions.copy()
         )
