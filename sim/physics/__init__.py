@@ -14,7 +14,8 @@ Modules, each with one job:
 - :mod:`.integrators`: the ``"rigid"`` model, Euler and semi-implicit stepping (3.4);
 - :mod:`.compliant`: the ``"compliant"`` model, spring-damper feet (5.2.2);
 - :mod:`.energy`: the mechanical energy;
-- :mod:`.ground`, :mod:`.terrain_spec`: the terrains and their text specs;
+- :mod:`.ground` (the terrain interface, flat ground, slope), :mod:`.heightfield`,
+  :mod:`.blocks`, :mod:`.terrain_spec`: the terrains and their text specs;
 - :mod:`.reference`: Pinocchio's own contact models, the reference of tests and benches.
 """
 
@@ -23,7 +24,9 @@ from __future__ import annotations
 from stickinsect.sim.physics.compliant import CompliantContact, CompliantIntegrator
 from stickinsect.sim.physics.contact_model import CONTACT_MODELS, ContactModel, register_contact_model
 from stickinsect.sim.physics.energy import mechanical_energy
-from stickinsect.sim.physics.ground import Blocks, FlatGround, HeightField, Slope, Terrain
+from stickinsect.sim.physics.blocks import Blocks
+from stickinsect.sim.physics.ground import FlatGround, Slope, Terrain, VectorisedTerrain
+from stickinsect.sim.physics.heightfield import HeightField
 from stickinsect.sim.physics.impacts import ImpactResult, impact
 from stickinsect.sim.physics.inputs import body_wrench_force
 from stickinsect.sim.physics.integrators import SCHEMES, RigidIntegrator
@@ -51,6 +54,7 @@ __all__ = [
     "Slope",
     "StepResult",
     "Terrain",
+    "VectorisedTerrain",
     "body_wrench_force",
     "contact_dynamics",
     "forward_dynamics",

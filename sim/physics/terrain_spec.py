@@ -25,7 +25,9 @@ from pathlib import Path
 import numpy as np
 
 from stickinsect.insect.errors import InvalidInputError, ModelFileError
-from stickinsect.sim.physics.ground import Blocks, FlatGround, HeightField, Slope, Terrain
+from stickinsect.sim.physics.blocks import Blocks
+from stickinsect.sim.physics.ground import FlatGround, Slope, Terrain
+from stickinsect.sim.physics.heightfield import HeightField
 
 _KINDS = ("flat", "slope", "steps", "bumps", "heightfield")
 #: Extent of generated height fields (m): a 10 s walk at r = 1 covers about 0.25 m.

@@ -851,7 +851,7 @@ def _ground_mesh(terrain, x_range, y_range, resolution):
     A height field that raises outside its grid is meshed over the part of the
     rectangle it covers.
     """
-    from stickinsect.sim.physics.ground import HeightField
+    from stickinsect.sim.physics import HeightField
 
     if isinstance(terrain, HeightField) and terrain.outside == "raise":
         far = terrain.origin + (np.array(terrain.grid.shape[::-1]) - 1) * terrain.spacing

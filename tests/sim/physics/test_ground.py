@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
-from stickinsect.sim.physics.ground import Blocks, FlatGround, HeightField, Slope, Terrain
+from stickinsect.sim.physics import Blocks, FlatGround, HeightField, Slope, Terrain
 from stickinsect.sim.physics import ContactState, RigidIntegrator
 
 SEED = 7

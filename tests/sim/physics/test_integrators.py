@@ -6,7 +6,6 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-import stickinsect.insect as insect
 from reference import solo_standing
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
 from stickinsect.sim.experiments.standing import standing_drift

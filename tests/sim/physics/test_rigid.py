@@ -7,7 +7,6 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-import stickinsect.insect as insect
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError, SingularJacobianError, StickInsectError
 from stickinsect.sim.experiments.standing import holding_torque
 from stickinsect.sim.physics import contact_dynamics, forward_dynamics, impact

@@ -18,7 +18,7 @@ rr = pytest.importorskip("rerun")
 
 import insect  # noqa: E402
 from stickinsect.insect.errors import InvalidInputError  # noqa: E402
-from stickinsect.sim.physics.ground import Blocks, HeightField  # noqa: E402
+from stickinsect.sim.physics import Blocks, HeightField  # noqa: E402
 from stickinsect.sim.viz.recording import (  # noqa: E402
     GROUND_HIGH_COLOUR,
     GROUND_LOW_COLOUR,
