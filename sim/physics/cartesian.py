@@ -112,15 +112,15 @@ class CartesianSystem:
 
     Holds the Cholesky factor of ``M`` and, per contact set, the Delassus matrix
     ``G_c = J_c M^-1 J_c^T`` with its factor and ``M^-1 J_c^T``: everything the exact
-    mode needs (see the module docstring). ``J^-1`` and ``Lambda = J^-T M J^-1`` of the
-    cartesian form are built on first use (the thesis mode uses ``J^-1``).
+    dynamics needs (see the module docstring). ``J^-1`` and ``Lambda = J^-T M J^-1`` of the
+    cartesian form are built on first use (the thesis dynamics uses ``J^-1``).
 
     Parameters
     ----------
     robot, terms
         The model and its terms at (q, v).
     with_inertia : bool
-        Exact mode (``Lambda`` available); the thesis mode builds ``J^-1`` at once.
+        Exact dynamics (``Lambda`` available); the thesis dynamics builds ``J^-1`` at once.
 
     Raises
     ------
@@ -187,7 +187,7 @@ class CartesianSystem:
 
     @property
     def Lambda(self) -> np.ndarray | None:
-        """``Lambda = J^-T M J^-1`` (exact mode, built on first use; None in thesis mode)."""
+        """``Lambda = J^-T M J^-1`` (exact dynamics, built on first use; None in thesis dynamics)."""
         if self._Lambda is None and self.with_inertia:
             P = self.J_inverse
             self._Lambda = P.T @ self.terms.M @ P

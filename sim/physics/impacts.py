@@ -40,7 +40,7 @@ class ImpactResult:
         Post-impact generalized velocity.
     impulses : ndarray, shape (N, 3)
         The ground's impulse on each foot (N s, inertial frame); zero for free feet.
-        In thesis mode, the impulse the velocity jump implies, ``(J^-T M (v+ - v-))_c``.
+        In thesis dynamics, the impulse the velocity jump implies, ``(J^-T M (v+ - v-))_c``.
     in_contact : ndarray of bool, shape (N,)
         Feet held after the impact.
     released : ndarray of bool, shape (N,)
@@ -105,12 +105,12 @@ def impact(
         ``M (v+ - v-) = J_c^T p``, ``J_c v+ = 0`` (``pinocchio.impulseDynamics`` with
         zero restitution), in ``x``.
     unilateral : bool
-        Exact mode: release held feet whose impulse would pull, provided they then move
+        Exact dynamics: release held feet whose impulse would pull, provided they then move
         off the ground rather than into it (active-set loop).
     terms : ModelTerms, optional
         Terms at (q, v) (only M and the feet's Jacobians are used).
     friction, sliding, slip_directions
-        Coulomb friction as in :func:`~stickinsect.sim.physics.rigid.contact_dynamics`, for the impulse (exact mode):
+        Coulomb friction as in :func:`~stickinsect.sim.physics.rigid.contact_dynamics`, for the impulse (exact dynamics):
         a foot whose impulse would leave the cone slides through the impact, keeping
         a tangential velocity, with its impulse on the cone's edge.
     may_slip : array_like of bool, shape (N,), optional
@@ -190,10 +190,10 @@ def project_velocity(
 ) -> np.ndarray:
     """``v`` with the grounded feet's velocities set to targets, at the state of ``system``.
 
-    The velocity-level projection of the semi-implicit integrator: exact mode by the
+    The velocity-level projection of the semi-implicit integrator: exact dynamics by the
     inertia-weighted jump ``Lambda (xdot+ - xdot) = S_c^T p`` (an impact whose target
     is not zero; solved as ``M (v+ - v) = J_c^T p``, ``J_c v+ = target``, reusing the
-    Delassus factor of the dynamics), thesis mode by overwriting the rows of ``xdot`` (3.8).
+    Delassus factor of the dynamics), thesis dynamics by overwriting the rows of ``xdot`` (3.8).
 
     Parameters
     ----------
@@ -202,7 +202,7 @@ def project_velocity(
     target_foot_velocities : ndarray, shape (N, 3)
         Wanted velocities; only the rows of grounded feet are used (others may be NaN).
     sliding : ndarray of bool, shape (N,), optional
-        Grounded feet that slide (exact mode): only their normal velocity is set, to the
+        Grounded feet that slide (exact dynamics): only their normal velocity is set, to the
         target's normal component, by a normal (frictionless) impulse; their tangential
         velocity is the slip's.
     normals : ndarray, shape (N, 3), optional

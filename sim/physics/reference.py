@@ -11,7 +11,7 @@ from stickinsect.insect.robot import LeggedRobot
 
 def pinocchio_contacts(robot: LeggedRobot, mask: np.ndarray):
     """(models, datas) of Pinocchio 3D point contacts at the feet in ``mask``, world-aligned,
-    with zero Baumgarte gains: the reference that ``exact`` mode is checked and timed against
+    with zero Baumgarte gains: the reference that the ``exact`` dynamics is checked and timed against
     (``pinocchio.constraintDynamics``, ``pinocchio.impulseDynamics``)."""
     model = robot.model
     models = pin.StdVec_RigidConstraintModel()

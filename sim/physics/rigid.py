@@ -39,7 +39,7 @@ Two dynamics share these terms (:data:`DYNAMICS_MODES`, the config's ``dynamics`
     of ``M`` per state and one of ``G_c`` per contact set serve the dynamics, the
     active-set iterations, the impact and the integrator's velocity projection; neither
     the dense ``J^-1`` nor ``Lambda`` is formed (:class:`CartesianSystem` builds them on
-    demand, and the thesis mode uses ``J^-1`` literally).
+    demand, and the thesis dynamics uses ``J^-1`` literally).
 
 ``forward_dynamics`` is the fixed entry point used by other tools; ``contact_dynamics``
 is the fast one for the simulation loop, taking precomputed :class:`insect.ModelTerms`.
@@ -82,8 +82,8 @@ class ContactDynamicsResult:
         ``xddot`` of (3.6): body twist rate, then the feet's accelerations in I.
     unbalanced_force : ndarray, shape (nv,)
         ``J^-T (M a + V + G - tau)`` on the free rows of ``x`` (zero on constrained
-        rows): identically zero in exact mode, the thesis scheme's inconsistency in
-        thesis mode.
+        rows): identically zero in exact dynamics, the thesis scheme's inconsistency in
+        thesis dynamics.
     system : CartesianSystem
         The factorisations at this state (Cholesky of ``M``, the contact set's Delassus
         factor; ``J^-1`` and ``Lambda`` on request), reusable by :func:`project_velocity`.
@@ -257,13 +257,13 @@ def contact_dynamics(
     dynamics : {"exact", "thesis"}
         See the module docstring (:data:`DYNAMICS_MODES`).
     unilateral : bool
-        Exact mode: release feet whose normal force would pull (active-set loop). With
+        Exact dynamics: release feet whose normal force would pull (active-set loop). With
         False every listed foot is a bilateral 3D point contact (the KKT problem of
-        ``pinocchio.constraintDynamics``). Thesis mode always applies its own rule.
+        ``pinocchio.constraintDynamics``). Thesis dynamics always applies its own rule.
     normals : array_like, shape (N, 3), optional
         Ground normals at the feet for the unilateral tests (default +z).
     friction : float, optional
-        Coulomb coefficient ``mu`` (exact mode only). None (default): feet in contact
+        Coulomb coefficient ``mu`` (exact dynamics only). None (default): feet in contact
         do not slip, whatever the tangential force (the thesis's assumption). With a
         value, a sticking foot whose force would leave the cone ``|f_t| <= mu f_n``
         slides instead, with the friction force on the cone's edge.

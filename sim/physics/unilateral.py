@@ -11,7 +11,7 @@ import numpy as np
 
 from stickinsect.sim.physics.cartesian import up_normals
 
-#: Normal forces below ``-FORCE_TOLERANCE * m g`` count as pulling (exact mode).
+#: Normal forces below ``-FORCE_TOLERANCE * m g`` count as pulling (exact dynamics).
 FORCE_TOLERANCE = 1e-9
 #: Normal accelerations below ``-ACCELERATION_TOLERANCE * g`` count as penetrating.
 ACCELERATION_TOLERANCE = 1e-9
