@@ -33,20 +33,14 @@ from stickinsect.insect.errors import InvalidInputError, NonFiniteError, Singula
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.history import History, StepSample, robot_sizes
 from stickinsect.sim.metrics import run_metrics, second_half_start
-from stickinsect.sim.physics.compliant import CompliantContact, CompliantIntegrator
+from stickinsect.sim.physics import CONTACT_MODELS, ContactModel, ContactState, body_wrench_force
 from stickinsect.sim.physics.ground import Terrain
-from stickinsect.sim.physics.integrators import ContactState, Integrator, body_wrench_force
 from stickinsect.sim.physics.terrain_spec import terrain_from_spec
 from stickinsect.sim.results import SimulationResult
 
-def make_integrator(robot, config: SimulationConfig, ground):
-    """The integrator of a configuration: rigid feet (thesis or exact) or compliant ones."""
-    if config.contact_model == "compliant":
-        contact = CompliantContact(
-            stiffness=config.contact_stiffness, damping=config.contact_damping, friction=config.friction
-        )
-        return CompliantIntegrator(robot, contact, ground)
-    return Integrator(robot, scheme=config.scheme, mode=config.dynamics, ground=ground, friction=config.friction)
+def make_integrator(robot, config: SimulationConfig, ground: Terrain) -> ContactModel:
+    """The contact model a configuration names (``config.contact_model``, from :data:`CONTACT_MODELS`)."""
+    return CONTACT_MODELS[config.contact_model].from_config(robot, config, ground)
 
 
 class Simulation:

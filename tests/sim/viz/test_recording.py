@@ -16,9 +16,9 @@ import pytest
 
 rr = pytest.importorskip("rerun")
 
-import insect  # noqa: E402
+import stickinsect.insect as insect  # noqa: E402
 from stickinsect.insect.errors import InvalidInputError  # noqa: E402
-from stickinsect.sim.physics.ground import Blocks, HeightField  # noqa: E402
+from stickinsect.sim.physics import Blocks, HeightField  # noqa: E402
 from stickinsect.sim.bench.recording import synthetic_run  # noqa: E402
 from stickinsect.sim.derived import quaternion_matrices, support_polygon  # noqa: E402
 from stickinsect.sim.viz import RerunRecorder, Sample, record_run, replay, replay_command  # noqa: E402
