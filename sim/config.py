@@ -11,13 +11,14 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass, field
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
 
 from stickinsect.control import ControllerConfig
 from stickinsect.insect.errors import InvalidInputError
-from stickinsect.insect.schema import setting, validate
+from stickinsect.insect.schema import Setting, setting, settings, validate
 from stickinsect.sim.physics.compliant import DEFAULT_DAMPING, DEFAULT_STIFFNESS
 from stickinsect.sim.physics.dynamics import MODES as DYNAMICS_MODES
 from stickinsect.sim.physics.integrators import SCHEMES
@@ -153,3 +154,51 @@ class SimulationConfig:
         step = round(t / self.dt)
         first = round(self.push_time / self.dt)
         return first <= step < first + max(1, round(self.push_duration / self.dt))
+
+
+def field_settings() -> dict[str, Setting]:
+    """Every field of a run's configuration, flat as :meth:`SimulationConfig.to_dict`
+    (controller fields first), and its :class:`~stickinsect.insect.schema.Setting`: the
+    one list the CLI's options, the server's STATE parameters, ``sweep --set`` and the
+    panel read."""
+    return {
+        field.name: meta
+        for config_class in (ControllerConfig, SimulationConfig)
+        for field, meta in settings(config_class)
+    }
+
+
+def field_setting(name: str) -> Setting:
+    """The :class:`~stickinsect.insect.schema.Setting` of the field ``name``.
+
+    Raises
+    ------
+    InvalidInputError
+        ``name`` is no field of the configuration; the message lists the fields.
+    """
+    known = field_settings()
+    if name not in known:
+        raise InvalidInputError(f"unknown configuration field {name!r}; fields are {', '.join(sorted(known))}")
+    return known[name]
+
+
+#: Named whole configurations (``stickinsect run --preset NAME``; flags given beside a
+#: preset override its fields). Each entry makes its configuration when called.
+#:
+#: ``"thesis"`` is ``SimulationConfig()``: the thesis's walk (4.4) with this toolkit's
+#: defaults: r = 1/3, t_swing = 0.25 s, L = 12 mm, the SVD distribution (4.7) dropping the
+#: most negative foot, the exact rigid-contact dynamics (the KKT-equivalent of 3.4) with
+#: the semi-implicit Euler step of 1e-4 s, rigid feet that never slip, flat ground, the
+#: thesis's initial condition (4.4: every foot level with its attachment point), the
+#: oscillators started on the steady pattern, 10 s. Its controller is the default
+#: :class:`ControllerConfig` (``docs/control.md``), which differs from the literal reading
+#: :meth:`ControllerConfig.thesis` in the weight feed-forward (the model's gravity), the
+#: mass and inertia of (4.9, 4.10) (the whole insect's) and leg gravity compensation
+#: (always, not in swing only).
+#:
+#: ``"beyond"`` is :meth:`SimulationConfig.beyond_thesis`: the QP over the stance feet,
+#: the stable support rule, the matched swing, the gait start and mu = 0.5.
+PRESETS: dict[str, Callable[[], SimulationConfig]] = {
+    "thesis": SimulationConfig,
+    "beyond": SimulationConfig.beyond_thesis,
+}

@@ -1,9 +1,9 @@
 """``stickinsect compare-dynamics``: how far the thesis's scheme (3.7) is from the exact one.
 
-The same states and torques go through both modes of :func:`sim.dynamics.contact_dynamics`.
+The same states and torques go through both modes of :func:`stickinsect.sim.physics.dynamics.contact_dynamics`.
 States are drawn near the thesis's initial stance (configuration and velocity perturbed),
 contact sets at random with at least three feet down, and the torque is the static holding
-torque (:func:`sim.integrators.holding_torque`, minimum-norm weight support), under which the
+torque (:func:`holding_torque`, minimum-norm weight support), under which the
 exact body is close to rest. The table gives, per number of feet down, the difference of the
 body's linear and angular accelerations between the modes.
 """

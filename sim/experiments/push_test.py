@@ -1,7 +1,7 @@
 """``stickinsect push-test``: which pushes the walking insect survives.
 
 A push is a horizontal force on the body's centre for ``push_duration`` seconds
-(:class:`sim.simulation.SimulationConfig`). Whether a walk survives one is not monotone
+(:class:`~stickinsect.sim.config.SimulationConfig`). Whether a walk survives one is not monotone
 in the force: near the limit the outcome depends on the gait's phase at the push and
 even on round-off (two walks at r = 1/3 and r = 0.3333333333 can end differently), so a
 bisection would report an accident. Instead every force of a grid is tried at several
@@ -13,13 +13,12 @@ same initial condition to ``settle`` seconds after the push.
 
 from __future__ import annotations
 
-import argparse
 import math
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.config import SimulationConfig
+from stickinsect.sim.experiments.pool import map_in_processes
 from stickinsect.sim.simulation import simulate
 
 #: Push forces tried by default (N): 2.7 to 32 times the insect's weight (9.4 mN).
@@ -77,10 +76,7 @@ def push_trials(
         for force in forces
         for push_time in push_times
     ]
-    if processes <= 1:
-        return [_trial(job) for job in jobs]
-    with ProcessPoolExecutor(max_workers=processes) as pool:
-        return list(pool.map(_trial, jobs))
+    return map_in_processes(_trial, jobs, processes)
 
 
 def robust_limit(trials: list[PushTrial], method: str) -> float:
@@ -122,43 +118,3 @@ def push_table(trials: list[PushTrial], config: SimulationConfig, weight: float)
     if reasons:
         lines += ["", "Falls: " + "; ".join(reasons) + "."]
     return "\n".join(lines)
-
-
-def _command(arguments: argparse.Namespace) -> int:
-    from stickinsect.insect import load
-    from stickinsect.sim.cli.main import _config_from_arguments
-
-    config = _config_from_arguments(arguments)
-    trials = push_trials(
-        config,
-        methods=arguments.methods.split(","),
-        forces=[float(text) for text in arguments.forces.split(",")],
-        push_times=[float(text) for text in arguments.push_times.split(",")],
-        settle=arguments.settle,
-        processes=arguments.processes,
-    )
-    robot = load()
-    table = push_table(trials, config, robot.total_mass * robot.gravity_magnitude)
-    print(table)
-    if arguments.output:
-        arguments.output.write_text(table + "\n", encoding="utf-8")
-    return 0
-
-
-def add_command(subparsers) -> None:
-    """The ``push-test`` subcommand (every run option, plus the trials' own)."""
-    from pathlib import Path
-
-    from stickinsect.sim.cli.main import _add_config_options
-
-    parser = subparsers.add_parser("push-test", help="which pushes the walk survives, per method")
-    _add_config_options(parser)
-    parser.add_argument("--methods", default="svd,qp", help="comma-separated force distributions (default svd,qp)")
-    parser.add_argument("--forces", default=",".join(f"{f:g}" for f in DEFAULT_FORCES),
-                        help="comma-separated push forces in N")
-    parser.add_argument("--push-times", default=",".join(f"{t:g}" for t in DEFAULT_PUSH_TIMES),
-                        help="comma-separated push start times in s (phases of the gait)")
-    parser.add_argument("--settle", type=float, default=1.0, help="seconds simulated after the push (default 1)")
-    parser.add_argument("--processes", type=int, default=2, help="walks in parallel (default 2)")
-    parser.add_argument("--output", type=Path, default=None, help="write the markdown table here")
-    parser.set_defaults(handler=_command)

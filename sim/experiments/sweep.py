@@ -3,21 +3,20 @@
 The thesis (4.4) reports that its controller walks at r = 1/10, 1/3 and 1/2 but not
 faster. :func:`sweep` walks every combination of speed ratio r, force-distribution
 method and dynamics mode from the thesis's initial condition (through
-:func:`sim.results.run_walks`, one process per walk) and condenses each run into a
+:func:`~stickinsect.sim.experiments.walks.run_walks`, one process per walk) and condenses each run into a
 :class:`SweepRow`: whether it walks, how well it keeps the path speed and the attitude,
-and the static stability margin (:mod:`control.stability`) of the whole insect's centre
+and the static stability margin (:mod:`stickinsect.control.stability`) of the whole insect's centre
 of mass over its support polygon. :func:`sweep_markdown` and :func:`sweep_plot` tabulate
-and draw the rows; :func:`add_command` adds the subcommand to the CLI. ``docs/sweep.md``
-explains the columns.
+and draw the rows (``stickinsect sweep`` is :mod:`stickinsect.sim.cli.commands.sweep`).
+``docs/sweep.md`` explains the columns.
 
 Every quantity is taken over the second half of the run (``t >= t_end / 2``, the steady
-state, as :func:`sim.simulation.run_metrics`); for a run that falls, the second half of
+state, as :func:`stickinsect.sim.simulation.run_metrics`); for a run that falls, the second half of
 the part before the fall.
 """
 
 from __future__ import annotations
 
-import argparse
 import math
 from dataclasses import dataclass
 from fractions import Fraction
@@ -29,7 +28,7 @@ import numpy as np
 
 from stickinsect.control import stability_margins
 from stickinsect.insect.errors import InvalidInputError
-from stickinsect.sim.experiments.walks import WalkCase, _ratio_label, run_walks
+from stickinsect.sim.experiments.walks import WalkCase, nearest_fraction_label, run_walks
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.simulation import SimulationResult
 
@@ -48,7 +47,7 @@ _DEG = 180.0 / math.pi
 
 @dataclass(frozen=True)
 class SweepCase(WalkCase):
-    """A :class:`sim.results.WalkCase` with further configuration changes.
+    """A :class:`~stickinsect.sim.experiments.walks.WalkCase` with further configuration changes.
 
     Attributes
     ----------
@@ -74,7 +73,7 @@ class SweepRow:
     walks : bool
         The run covered its duration without falling.
     fall_reason : str or None
-        Why it fell (:class:`sim.simulation.SimulationResult`'s ``fall_reason``).
+        Why it fell (:class:`~stickinsect.sim.simulation.SimulationResult`'s ``fall_reason``).
     fall_time : float or None
         Time (s) of the step at which the run stopped, when it fell.
     speed_error : float
@@ -152,7 +151,7 @@ def run_stability_margins(result: SimulationResult, robot: "StickInsect | None" 
 
 
 def second_half(time: np.ndarray) -> np.ndarray:
-    """The samples with ``t >= t_end / 2`` (as :func:`sim.simulation.run_metrics`)."""
+    """The samples with ``t >= t_end / 2`` (as :func:`stickinsect.sim.simulation.run_metrics`)."""
     time = np.asarray(time, dtype=float)
     return time >= 0.5 * time[-1] if time.size else np.zeros(0, dtype=bool)
 
@@ -248,7 +247,7 @@ def sweep(
     duration : float
         Simulated seconds per walk.
     processes : int
-        Walks run in parallel (:func:`sim.results.run_walks`).
+        Walks run in parallel (:func:`~stickinsect.sim.experiments.walks.run_walks`).
     **config_changes
         Any other field of :class:`SimulationConfig` or its controller (``qp_friction``,
         ``dt``, ...), applied to every walk.
@@ -267,7 +266,7 @@ def sweep(
 # ---------------------------------------------------------------------- output
 def ratio_label(r: float) -> str:
     """r as a fraction ``"1/3"`` where it is one with a denominator up to 20, else ``"0.123"``."""
-    label = _ratio_label(r)
+    label = nearest_fraction_label(r)
     fraction = Fraction(r).limit_denominator(20)
     return label if abs(float(fraction) - r) <= 1e-9 else f"{r:g}"
 
@@ -361,96 +360,11 @@ def write_sweep(rows: list[SweepRow], markdown_path: str | Path | None, plot_pat
         sweep_plot(rows, plot_path)
 
 
-# ---------------------------------------------------------------------- the command
-def parse_ratio(text: str) -> float:
-    """A speed ratio from ``"0.4"`` or a fraction ``"1/3"`` (range checked by the sweep)."""
-    try:
-        return float(Fraction(text.strip()))
-    except (ValueError, ZeroDivisionError):
-        raise argparse.ArgumentTypeError(f"expected a number or a fraction like 1/3, got {text!r}") from None
-
-
-def parse_ratios(text: str) -> list[float]:
-    """A comma-separated list of :func:`parse_ratio`."""
-    return [parse_ratio(item) for item in text.split(",") if item.strip()]
-
-
-def parse_names(text: str) -> list[str]:
-    """A comma-separated list of names: ``"svd,qp"``."""
-    return [item.strip() for item in text.split(",") if item.strip()]
-
-
-def parse_value(text: str) -> Any:
-    """A ``--set`` value: None, a bool, an int, a float (or fraction), a comma-separated
-    tuple of numbers, else the string itself."""
-    stripped = text.strip()
-    lowered = stripped.lower()
-    if lowered == "none":
-        return None
-    if lowered in ("true", "false"):
-        return lowered == "true"
-    if "," in stripped:
-        return tuple(parse_ratio(item) for item in stripped.split(","))
-    for kind in (int, parse_ratio):
-        try:
-            return kind(stripped)
-        except (ValueError, argparse.ArgumentTypeError):
-            continue
-    return stripped
-
-
-def parse_assignment(text: str) -> tuple[str, Any]:
-    """``NAME=VALUE`` as ``(name, parse_value(value))``."""
-    name, equals, value = text.partition("=")
-    if not equals or not name.strip():
-        raise argparse.ArgumentTypeError(f"expected NAME=VALUE, got {text!r}")
-    return name.strip().replace("-", "_"), parse_value(value)
-
-
-def _command_sweep(arguments: argparse.Namespace) -> int:
-    rows = sweep(
-        arguments.ratios,
-        methods=arguments.methods,
-        dynamics=arguments.dynamics,
-        duration=arguments.duration,
-        processes=arguments.processes,
-        **dict(arguments.changes),
-    )
-    print(sweep_markdown(rows))
-    write_sweep(rows, arguments.output, arguments.plot)
-    return 0
-
-
-def add_command(subparsers) -> None:
-    """Add ``sweep`` to the CLI's subcommands (``argparse`` ``add_subparsers()``'s result)."""
-    defaults = ",".join(ratio_label(r) for r in DEFAULT_RATIOS)
-    parser = subparsers.add_parser("sweep", help="walk over a range of speeds r and tabulate stability")
-    parser.add_argument("--ratios", type=parse_ratios, default=list(DEFAULT_RATIOS),
-                        help=f"comma-separated r in (0, 1], fractions allowed (default {defaults})")
-    parser.add_argument("--methods", type=parse_names, default=["svd", "qp"],
-                        help="comma-separated force distributions (default svd,qp)")
-    parser.add_argument("--dynamics", type=parse_names, default=["exact"],
-                        help="comma-separated dynamics modes, exact and/or thesis (default exact)")
-    parser.add_argument("--duration", type=float, default=20.0, help="simulated seconds per walk (default 20)")
-    parser.add_argument("--processes", type=int, default=2, help="walks run in parallel (default 2)")
-    parser.add_argument("--output", type=Path, default=None, help="write the markdown table here")
-    parser.add_argument("--plot", type=Path, default=None, help="write the plot (PNG) here")
-    parser.add_argument("--set", dest="changes", action="append", type=parse_assignment, default=[],
-                        metavar="NAME=VALUE", help="any configuration field, e.g. --set qp_friction=0.5 (repeatable)")
-    parser.set_defaults(handler=_command_sweep)
-
-
 __all__ = [
     "DEFAULT_RATIOS",
     "SweepCase",
     "SweepRow",
-    "add_command",
     "centre_of_mass_history",
-    "parse_assignment",
-    "parse_names",
-    "parse_ratio",
-    "parse_ratios",
-    "parse_value",
     "ratio_label",
     "run_stability_margins",
     "second_half",

@@ -9,13 +9,13 @@ the summaries next to what the thesis reports; :func:`write_figures` redraws Fig
 from __future__ import annotations
 
 import math
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from fractions import Fraction
 from pathlib import Path
 from typing import Any, Iterable
 
 from stickinsect.sim.config import SimulationConfig
+from stickinsect.sim.experiments.pool import map_in_processes
 from stickinsect.sim.simulation import SimulationResult, simulate
 
 #: The thesis's three speeds (4.4) and the tripod r = 1 it could not walk.
@@ -50,13 +50,12 @@ def walk_cases(
 
 def run_walks(cases: list[WalkCase], processes: int = 2) -> list[SimulationResult]:
     """The result of every case, in order (each run is deterministic)."""
-    if processes <= 1:
-        return [_run_case(case) for case in cases]
-    with ProcessPoolExecutor(max_workers=processes) as pool:
-        return list(pool.map(_run_case, cases))
+    return map_in_processes(_run_case, cases, processes)
 
 
-def _ratio_label(r: float) -> str:
+def nearest_fraction_label(r: float) -> str:
+    """r as the nearest fraction with a denominator up to 20 (``"1/3"`` for 0.3333), or
+    ``"1"`` for a whole number."""
     fraction = Fraction(r).limit_denominator(20)
     return f"{fraction.numerator}/{fraction.denominator}" if fraction.denominator > 1 else f"{r:g}"
 
@@ -79,7 +78,7 @@ def results_markdown(summaries: list[dict[str, Any]]) -> str:
         error = (speed - path) / path if math.isfinite(speed) else float("nan")
         walks = "no: " + s["fall_reason"] if s["fell"] else "yes"
         rows.append(
-            f"| {_ratio_label(config['r'])} | {config['method']} | {config['dynamics']} | {walks} | "
+            f"| {nearest_fraction_label(config['r'])} | {config['method']} | {config['dynamics']} | {walks} | "
             f"{s['duration_s']:.2f} | {_number(speed, 1e3)} | {_number(path, 1e3)} | {_number(error, 100, 1)} % | "
             f"{_number(s['height_rms_error'], 1e3, 3)} | {_number(s['max_abs_roll'], 180 / math.pi)} | "
             f"{_number(s['max_abs_pitch'], 180 / math.pi)} | {_number(s['max_abs_yaw'], 180 / math.pi)} | "

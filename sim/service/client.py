@@ -175,7 +175,7 @@ class SimulationClient:
 
     def state(self, state=None, **parameters: Any) -> Reply:
         """STATE: read the state; with ``state`` (24 numbers) pose the insect; with
-        keywords (any scalar SimulationConfig/ControllerConfig field, ``time_step``,
+        keywords (any SimulationConfig/ControllerConfig field, tuples as lists, ``time_step``,
         ``time_interval``) change settings. Parameters may change during a run."""
         fields: dict[str, Any] = {name: parameters.pop(name) for name in _MESSAGE_FIELDS if name in parameters}
         if parameters:

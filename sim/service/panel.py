@@ -30,36 +30,26 @@ import asyncio
 import html
 import math
 import os
-import re
-import subprocess
-import sys
-import tempfile
 import time
 from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
 import ipywidgets as widgets
 import numpy as np
 
-from stickinsect.control import ControllerConfig
 from stickinsect.insect.errors import InvalidInputError, StickInsectError
 from stickinsect.insect.parameters import DEFAULT_PARAMETERS, LEG_NAMES, SEGMENT_NAMES, InsectParameters
+from stickinsect.insect.schema import Setting
+from stickinsect.sim.config import SimulationConfig, field_setting
+from stickinsect.sim.service.server import DEFAULT_TIME_INTERVAL, DURATION, STATE_SIZE, TABLE_FIELDS, TIME_INTERVAL
 
-#: Length of the thesis's joint-space state: 6 body coordinates and 18 joint angles.
-STATE_SIZE = 24
-#: Force-distribution methods offered by the method dropdown.
-METHODS: tuple[str, ...] = ("svd", "qp")
 #: Height (px) of the embedded viewer.
 VIEWER_HEIGHT = 480
 #: Version of the ``rerun-notebook`` package that matches rerun-sdk 0.41.
 RERUN_NOTEBOOK_REQUIREMENT = "rerun-notebook==0.41.0"
 
-#: The settings the server keeps, by the configuration field (``SimulationConfig.to_dict``)
-#: each one is; the duration is an argument of each SIM, not a setting of the server.
-SERVER_NAMES = {"r": "r", "leg_kp": "leg_kp", "leg_kd": "leg_kd", "time_step": "dt"}
 
 _ERRORS = (StickInsectError, OSError)  # a server's refusal, a bad value, a lost connection
 _DESCRIPTION_STYLE = {"description_width": "110px"}
@@ -162,20 +152,22 @@ def _button(description: str, style: str, tooltip: str, action) -> widgets.Butto
 
 
 @dataclass(frozen=True)
-class Setting:
-    """One numeric field of the Control Settings panel.
+class PanelSetting:
+    """One numeric field of the Control Settings panel, read from the configuration
+    schema or the server's constants.
 
     Attributes
     ----------
     name : str
-        The client's keyword (``SimulationClient.sim`` / ``state``).
+        The client's keyword (``SimulationClient.sim`` / ``state``): a Table 4.1 name
+        (``time_step``, ``time_interval``) or a configuration field, or ``duration``.
     label : str
-        Field label.
+        Field label, with the unit.
     default : float
         Initial value.
-    lower, upper : float
-        The panel's accepted range (inclusive); a value outside it is refused in the
-        status line and never sent. The server checks the rest.
+    schema : stickinsect.insect.schema.Setting
+        The field's declaration: its range, unit and help; a value it refuses is shown
+        in the status line and never sent.
     live : bool
         Sent with STATE as soon as it changes (a controller parameter, which acts from
         the next step, even during a run); otherwise sent with the next SIM.
@@ -184,28 +176,41 @@ class Setting:
     name: str
     label: str
     default: float
-    lower: float
-    upper: float
+    schema: Setting
     live: bool
 
     def check(self, value: float) -> None:
-        """Raise :class:`InvalidInputError` unless ``value`` is finite and in range."""
-        if not (math.isfinite(value) and self.lower <= value <= self.upper):
-            raise InvalidInputError(f"{self.name} = {value!r} is out of range [{self.lower:g}, {self.upper:g}]")
+        """Raise :class:`InvalidInputError` (naming the value and the limit) unless the
+        schema allows ``value``."""
+        self.schema.check(self.name, value)
 
 
-def default_settings() -> tuple[Setting, ...]:
-    """The numeric settings, with the defaults of :class:`ControllerConfig` and of the
-    simulation's time step (1e-4 s, the thesis's)."""
-    controller = ControllerConfig()
+def default_settings() -> tuple[PanelSetting, ...]:
+    """The numeric settings: the configuration's fields by their server names
+    (:data:`~stickinsect.sim.service.server.TABLE_FIELDS`), with the defaults of
+    :class:`SimulationConfig`; the update interval with the server's
+    :data:`~stickinsect.sim.service.server.TIME_INTERVAL`; the duration of a SIM."""
+    defaults = SimulationConfig().to_dict()
+
+    def field(name: str, live: bool) -> PanelSetting:
+        config_name = TABLE_FIELDS[name]
+        schema = field_setting(config_name)
+        return PanelSetting(name, _label(name, schema), defaults[config_name], schema, live)
+
     return (
-        Setting("r", "r", controller.r, 0.05, 1.0, live=True),
-        Setting("leg_kp", "leg kp (1/s²)", controller.leg_kp, 0.0, math.inf, live=True),
-        Setting("leg_kd", "leg kd (1/s)", controller.leg_kd, 0.0, math.inf, live=True),
-        Setting("time_step", "time step (s)", 1.0e-4, 1.0e-6, 1.0e-2, live=False),
-        Setting("time_interval", "update every (s)", 0.02, 1.0e-4, 10.0, live=False),
-        Setting("duration", "duration (s)", 1.0, 1.0e-3, 3600.0, live=False),
+        field("r", live=True),
+        field("leg_kp", live=True),
+        field("leg_kd", live=True),
+        field("time_step", live=False),
+        PanelSetting("time_interval", _label("update every", TIME_INTERVAL), DEFAULT_TIME_INTERVAL, TIME_INTERVAL,
+                     live=False),
+        PanelSetting("duration", _label("duration", DURATION), defaults["duration"], DURATION, live=False),
     )
+
+
+def _label(name: str, schema: Setting) -> str:
+    text = name.replace("_", " ")
+    return f"{text} ({schema.unit})" if schema.unit else text
 
 
 # ----------------------------------------------------------------------- Graphics
@@ -216,7 +221,7 @@ def graphics_section(viewer_url: str | None, height: int = VIEWER_HEIGHT) -> wid
     ----------
     viewer_url : str or None
         A Rerun gRPC URL the run is streamed to, e.g.
-        ``"rerun+http://127.0.0.1:9876/proxy"`` (:func:`start_rerun_proxy`).
+        ``"rerun+http://127.0.0.1:9876/proxy"`` (:func:`~stickinsect.sim.service.processes.start_rerun_proxy`).
     height : int
         Viewer height in pixels.
 
@@ -254,100 +259,6 @@ def graphics_section(viewer_url: str | None, height: int = VIEWER_HEIGHT) -> wid
         )
     # rerun.notebook.Viewer wraps this widget but can only display itself, not nest in a layout.
     return rerun_notebook.Viewer(width="auto", height=height, url=viewer_url)
-
-
-# ----------------------------------------------------------------- local services
-@dataclass
-class LocalService:
-    """A child process serving at ``url`` (the simulation server, a Rerun proxy).
-
-    Attributes
-    ----------
-    process : subprocess.Popen
-    url : str
-    log : Path or None
-        File the process logs to, removed by :meth:`close`.
-    """
-
-    process: subprocess.Popen
-    url: str
-    log: Path | None = None
-
-    def close(self, grace: float = 10.0) -> int:
-        """End the process and return its exit code.
-
-        Parameters
-        ----------
-        grace : float
-            Seconds it may take to exit by itself (the simulation server after EXIT)
-            before it is terminated; 0 terminates it at once (the Rerun proxy).
-        """
-        try:
-            code = self.process.wait(timeout=grace)
-        except subprocess.TimeoutExpired:
-            self.process.terminate()
-            code = self.process.wait(timeout=10.0)
-        if self.process.stdout is not None:
-            self.process.stdout.close()
-        if self.log is not None:
-            self.log.unlink(missing_ok=True)
-        return code
-
-
-def start_server(connect_url: str | None = None) -> LocalService:
-    """Start ``python -m stickinsect.sim.service.server`` on a free loopback port.
-
-    Parameters
-    ----------
-    connect_url : str, optional
-        Rerun gRPC URL the server streams its runs to (its ``--connect``).
-
-    Returns
-    -------
-    LocalService
-        The process and its ``ws://127.0.0.1:PORT`` URL, read from the first line it prints.
-    """
-    command = [sys.executable, "-m", "stickinsect.sim.service.server", "--port", "0"]
-    if connect_url is not None:
-        command += ["--connect", connect_url]
-    process = subprocess.Popen(command, stdout=subprocess.PIPE, text=True)
-    line = process.stdout.readline()
-    if not line.startswith("serving ws://"):
-        process.kill()
-        process.wait()
-        process.stdout.close()
-        raise StickInsectError(f"the simulation server did not start (it printed {line!r})")
-    return LocalService(process, line.split()[1])
-
-
-def start_rerun_proxy(timeout: float = 20.0) -> LocalService:
-    """Start a Rerun gRPC proxy (``rerun --serve-grpc``) on a free loopback port.
-
-    The simulation server streams to it (:func:`start_server` with ``connect_url``) and
-    any number of viewers connect to it: the embedded one, ``rerun --connect URL``.
-
-    Returns
-    -------
-    LocalService
-        The process and its ``rerun+http://127.0.0.1:PORT/proxy`` URL, read from its log.
-    """
-    import rerun_cli  # the viewer binary shipped in rerun-sdk; run it directly, not through its Python wrapper
-
-    binary = Path(rerun_cli.__file__).parent / "rerun"
-    command = [str(binary), "--serve-grpc", "--port", "0", "--bind", "127.0.0.1"]
-    descriptor, name = tempfile.mkstemp(prefix="rerun-proxy-", suffix=".log")
-    log = Path(name)
-    with os.fdopen(descriptor, "w") as stream:
-        process = subprocess.Popen(command, stdout=stream, stderr=subprocess.STDOUT)
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline and process.poll() is None:
-        found = re.search(r"rerun\+http://[0-9.]+:[0-9]+/proxy", log.read_text())
-        if found:
-            return LocalService(process, found.group(0), log)
-        time.sleep(0.05)
-    process.kill()
-    process.wait()
-    raise StickInsectError(f"the Rerun proxy did not report its address within {timeout} s (log: {log})")
 
 
 # -------------------------------------------------------------------------- panel
@@ -421,11 +332,13 @@ class ControlPanel:
             field.observe(lambda change, name=name: self._on_setting(name, change["new"]), names="value")
         r = self._settings["r"]
         self.r_slider = widgets.FloatSlider(
-            value=r.default, min=r.lower, max=r.upper, step=0.01, description="r slider",
+            value=r.default, min=r.schema.minimum, max=r.schema.maximum, step=0.01, description="r slider",
             continuous_update=False, style=_DESCRIPTION_STYLE, layout=_FIELD_LAYOUT,
         )
         self.r_slider.observe(self._on_r_slider, names="value")
-        self.method = widgets.Dropdown(options=METHODS, value=ControllerConfig().method, description="method",
+        method = field_setting("method")
+        self.method = widgets.Dropdown(options=method.allowed(), value=SimulationConfig().controller.method,
+                                       description="method", tooltip=method.help,
                                        style=_DESCRIPTION_STYLE, layout=_FIELD_LAYOUT)
         self.method.observe(self._on_method, names="value")
         self.reset_button = _button("RESET", "", "back to the initial condition (4.4)", self.reset)
@@ -575,14 +488,14 @@ class ControlPanel:
         parameters = raw.get("parameters")
         if not isinstance(parameters, dict):
             return
-        values = {name: parameters.get(field) for name, field in SERVER_NAMES.items()}
+        values = {name: parameters.get(TABLE_FIELDS[name]) for name in self._settings if TABLE_FIELDS.get(name)}
         values["time_interval"] = raw.get("time_interval")
         with self._synchronising():
             for name, value in values.items():
                 if isinstance(value, (int, float)):
                     self.settings[name].value = self._applied[name] = float(value)
             self.r_slider.value = self.settings["r"].value
-            if parameters.get("method") in METHODS:
+            if parameters.get("method") in self.method.options:
                 self.method.value = parameters["method"]
 
     def _check_all(self, values: dict[str, float]) -> bool:
@@ -693,11 +606,8 @@ def _run_outcome(done: dict[str, Any]) -> str:
 __all__ = [
     "ControlPanel",
     "DegreeOfFreedom",
-    "LocalService",
-    "Setting",
+    "PanelSetting",
     "default_settings",
     "degrees_of_freedom",
     "graphics_section",
-    "start_rerun_proxy",
-    "start_server",
 ]

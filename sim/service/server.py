@@ -22,26 +22,31 @@ angles of (A.1), rad), then the 18 joint angles (rad) leg by leg (L1 L2 L3 R1 R2
 
 from __future__ import annotations
 
-import argparse
 import json
 import math
 import sys
 import threading
 from concurrent.futures import Future
-from functools import lru_cache
 from pathlib import Path
 from typing import Any, Callable
 
 import numpy as np
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError, StickInsectError
+from stickinsect.insect.schema import Setting
 from stickinsect.insect.stick_insect import configuration_from_pose
+from stickinsect.sim.config import field_settings
 
 COMMANDS = ("EXIT", "RESET", "SIM", "STOP", "STATE")
 DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 8765
 #: Simulated seconds between UPDATE messages unless a SIM or STATE sets ``time_interval``.
 DEFAULT_TIME_INTERVAL = 0.05
+#: The ``time_interval`` of SIM and STATE, a setting of the server itself.
+TIME_INTERVAL = Setting(float, "simulated seconds between UPDATE messages", unit="s", minimum=0.0,
+                        exclusive_minimum=True)
+#: The ``duration`` of a SIM (the configuration's ``duration`` when it is not given).
+DURATION = Setting(float, "simulated seconds a SIM runs for", unit="s", minimum=0.0, exclusive_minimum=True)
 #: Seconds a new client waits for the previous one's connection to be cleaned up.
 CLIENT_GRACE = 1.0
 #: Size of the state vector: body position, ZYX angles, 18 joint angles.
@@ -95,55 +100,39 @@ def _number(value: Any, name: str) -> float:
     return number
 
 
-def _positive(value: Any, name: str) -> float:
-    number = _number(value, name)
-    if number <= 0.0:
-        raise InvalidInputError(f"{name} must be a positive number of seconds, got {number!r}")
-    return number
+def _seconds(value: Any, name: str, setting: Setting) -> float:
+    """A ``time_interval`` or ``duration``: a JSON number, checked by its :class:`Setting`."""
+    return setting.check(name, _number(value, name))
 
 
-@lru_cache(maxsize=1)
-def parameter_kinds() -> dict[str, tuple[str, bool]]:
-    """Every scalar field of SimulationConfig and ControllerConfig: (kind, may be null).
-
-    ``kind`` is ``"float"``, ``"int"``, ``"str"`` or ``"bool"``, read from the dataclass
-    annotations, so the protocol never falls out of step with the configuration.
-    """
-    import dataclasses
-
-    from stickinsect.control import ControllerConfig
-    from stickinsect.sim.config import SimulationConfig
-
-    kinds: dict[str, tuple[str, bool]] = {}
-    for config in (ControllerConfig, SimulationConfig):
-        for field in dataclasses.fields(config):
-            parts = [part.strip() for part in str(field.type).split("|")]
-            base = [part for part in parts if part != "None"]
-            if len(base) == 1 and base[0] in ("float", "int", "str", "bool"):
-                kinds[field.name] = (base[0], "None" in parts)
-    return kinds
+#: The JSON types a configuration field of each schema kind accepts (a whole number is
+#: also a float, a list is a tuple); any other type is a :class:`ProtocolError`.
+_JSON_TYPES: dict[type, tuple[tuple[type, ...], str]] = {
+    bool: ((bool,), "true or false"),
+    int: ((int,), "a whole number"),
+    float: ((int, float), "a number"),
+    str: ((str,), "a string"),
+    tuple: ((list,), "a list of numbers"),
+}
 
 
 def _parameter(name: str, value: Any) -> Any:
-    """A configuration field's value, checked against the field's type."""
-    kinds = parameter_kinds()
-    if name not in kinds:
-        raise ProtocolError(f"unknown parameter {name!r}; parameters are {sorted(kinds)}")
-    kind, nullable = kinds[name]
-    if value is None:
-        if not nullable:
-            raise ProtocolError(f"parameter {name} cannot be null")
-        return None
-    if kind == "float":
-        return _number(value, name)
-    if kind == "int":
-        if isinstance(value, bool) or not isinstance(value, int):
-            raise ProtocolError(f"parameter {name} must be a whole number, got {_describe(value)}")
-        return value
-    expected = str if kind == "str" else bool
-    if not isinstance(value, expected):
-        raise ProtocolError(f"parameter {name} must be a {'string' if kind == 'str' else 'boolean'}, got {_describe(value)}")
-    return value
+    """A configuration field's value from JSON, checked by the field's schema
+    (:meth:`~stickinsect.insect.schema.Setting.coerce`)."""
+    known = field_settings()
+    if name not in known:
+        raise ProtocolError(f"unknown parameter {name!r}; parameters are {sorted(known)}")
+    setting = known[name]
+    if value is None and not setting.nullable:
+        raise ProtocolError(f"parameter {name} cannot be null")
+    types, expected = _JSON_TYPES[setting.kind]
+    wrong_bool = isinstance(value, bool) and setting.kind is not bool
+    if value is not None and (wrong_bool or not isinstance(value, types)):
+        raise ProtocolError(f"parameter {name} must be {expected}, got {_describe(value)}")
+    try:
+        return setting.coerce(name, value)
+    except OverflowError:  # a whole number too large for a float
+        raise NonFiniteError(f"{name} must be finite, got {_describe(value)}") from None
 
 
 def _state_vector(value: Any) -> np.ndarray:
@@ -224,7 +213,7 @@ def _settings(message: dict[str, Any]) -> tuple[dict[str, Any], float | None]:
         if field not in message:
             continue
         if name is None:
-            time_interval = _positive(message[field], field)
+            time_interval = _seconds(message[field], field, TIME_INTERVAL)
             continue
         if name in changes:
             raise ProtocolError(f"{field} and parameters.{name} both given; give one")
@@ -260,7 +249,7 @@ class SimulationServer:
 
             simulation = Simulation()
         self.simulation = simulation
-        self.time_interval = _positive(time_interval, "time_interval")
+        self.time_interval = _seconds(time_interval, "time_interval", TIME_INTERVAL)
         self.grace = float(grace)
         #: Called (with no arguments) after the reply to EXIT has been sent.
         self.on_exit: Callable[[], None] | None = None
@@ -379,7 +368,7 @@ class SimulationServer:
         tag = message["tag"]
         self._require_idle("SIM")
         changes, time_interval = _settings(message)
-        duration = _positive(message["duration"], "duration") if "duration" in message else None
+        duration = _seconds(message["duration"], "duration", DURATION) if "duration" in message else None
         if "state" in message:
             self._pose(_state_vector(message["state"]), changes, time_interval)
         else:
@@ -583,59 +572,20 @@ def serve(
     return 0
 
 
-def _add_options(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--host", default=DEFAULT_HOST, help=f"interface to listen on (default {DEFAULT_HOST}: this machine only)")
-    parser.add_argument("--port", type=int, default=DEFAULT_PORT, help=f"TCP port (default {DEFAULT_PORT}; 0 picks a free one)")
-    parser.add_argument("--save", type=Path, default=None, help="record the runs to this .rrd file")
-    parser.add_argument("--connect", default=None, metavar="URL", help="stream the runs to a Rerun viewer (gRPC URL)")
-    parser.add_argument(
-        "--time-interval", type=float, default=DEFAULT_TIME_INTERVAL,
-        help=f"simulated seconds between state updates (default {DEFAULT_TIME_INTERVAL})",
-    )
-
-
-def _command_serve(arguments: argparse.Namespace) -> int:
-    return serve(
-        arguments.host, arguments.port, save_path=arguments.save, connect_url=arguments.connect,
-        time_interval=arguments.time_interval,
-    )
-
-
-def add_command(subparsers) -> None:
-    """Add ``serve`` to an ``argparse`` subparsers object (``stickinsect serve``)."""
-    parser = subparsers.add_parser("serve", help="serve the simulation over a WebSocket (Table 4.3 commands)")
-    _add_options(parser)
-    parser.set_defaults(handler=_command_serve)
-
-
-def main(argv: list[str] | None = None) -> int:
-    """``python -m stickinsect.sim.service.server [--host H] [--port P] [--save F] [--connect URL]``."""
-    parser = argparse.ArgumentParser(prog="python -m stickinsect.sim.service.server", description=__doc__.splitlines()[0])
-    _add_options(parser)
-    try:
-        return _command_serve(parser.parse_args(argv))
-    except StickInsectError as error:
-        print(f"stickinsect serve: error: {error}", file=sys.stderr)
-        return 2
-
-
 __all__ = [
     "COMMANDS",
     "DEFAULT_HOST",
     "DEFAULT_PORT",
     "DEFAULT_TIME_INTERVAL",
+    "DURATION",
     "ProtocolError",
     "STATE_SIZE",
     "SimulationServer",
-    "add_command",
+    "TABLE_FIELDS",
+    "TIME_INTERVAL",
     "configuration_from_state",
     "encode",
-    "main",
-    "parameter_kinds",
     "serve",
     "state_from_configuration",
 ]
 
-
-if __name__ == "__main__":
-    raise SystemExit(main())

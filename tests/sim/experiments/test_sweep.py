@@ -3,7 +3,6 @@ the table, the plot and the ``sweep`` subcommand."""
 
 from __future__ import annotations
 
-import argparse
 import dataclasses
 import math
 
@@ -18,9 +17,7 @@ from stickinsect.sim.simulation import simulate
 from stickinsect.sim.experiments.sweep import (
     DEFAULT_RATIOS,
     SweepRow,
-    add_command,
     centre_of_mass_history,
-    parse_value,
     ratio_label,
     run_stability_margins,
     sweep,
@@ -46,12 +43,6 @@ def direct():
     """r = 1 with the QP, run directly: (case, result)."""
     case = sweep_cases([1.0], methods=("qp",), duration=DURATION)[0]
     return case, simulate(case.config())
-
-
-def parser_with_sweep() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="stickinsect")
-    add_command(parser.add_subparsers(dest="command"))
-    return parser
 
 
 def test_rows_come_in_case_order_and_equal_a_direct_run_bit_for_bit(rows, direct):
@@ -183,59 +174,6 @@ def test_a_ratio_outside_0_1_is_rejected_naming_it_and_the_limit(r):
 def test_a_nan_ratio_is_rejected():
     with pytest.raises(NonFiniteError, match="nan"):
         sweep_cases([math.nan])
-
-
-def test_the_subcommand_parses_every_option(tmp_path):
-    parser = parser_with_sweep()
-    arguments = parser.parse_args([
-        "sweep", "--ratios", "1/3, 0.5,1", "--methods", "qp", "--dynamics", "exact,thesis", "--duration", "2",
-        "--processes", "1", "--output", str(tmp_path / "s.md"), "--plot", str(tmp_path / "s.png"),
-        "--set", "qp_friction=0.5", "--set", "fallback_to_svd=true", "--set", "max_normal_force=None",
-        "--set", "qp_backend=qpsolvers", "--set", "seed=3", "--set", "dt=1e-4", "--set", "qp-wrench-weights=1,1,1,2,2,1/2",
-    ])
-    assert arguments.ratios == [1.0 / 3.0, 0.5, 1.0]
-    assert (arguments.methods, arguments.dynamics, arguments.duration, arguments.processes) == (["qp"], ["exact", "thesis"], 2.0, 1)
-    assert arguments.output == tmp_path / "s.md" and arguments.plot == tmp_path / "s.png"
-    assert dict(arguments.changes) == {
-        "qp_friction": 0.5, "fallback_to_svd": True, "max_normal_force": None, "qp_backend": "qpsolvers", "seed": 3,
-        "dt": 1e-4, "qp_wrench_weights": (1.0, 1.0, 1.0, 2.0, 2.0, 0.5),
-    }
-    defaults = parser.parse_args(["sweep"])
-    assert defaults.ratios == list(DEFAULT_RATIOS) and ratio_label(defaults.ratios[2]) == "1/3"
-    assert (defaults.methods, defaults.dynamics, defaults.duration, defaults.processes) == (["svd", "qp"], ["exact"], 20.0, 2)
-    assert (defaults.output, defaults.plot, defaults.changes) == (None, None, [])
-
-
-@pytest.mark.parametrize("option", [["--ratios", "1/0"], ["--ratios", "fast"], ["--set", "mu"], ["--set", "=1"]])
-def test_the_subcommand_rejects_malformed_options(option, capsys):
-    with pytest.raises(SystemExit):
-        parser_with_sweep().parse_args(["sweep", *option])
-    assert "error" in capsys.readouterr().err
-
-
-@pytest.mark.parametrize(("text", "value"), [("none", None), ("True", True), ("false", False), ("7", 7),
-                                             ("0.25", 0.25), ("2/5", 0.4), ("-1e-3", -1e-3), ("osqp", "osqp")])
-def test_set_values_are_parsed(text, value):
-    parsed = parse_value(text)
-    assert parsed == value and type(parsed) is type(value)
-
-
-def test_the_subcommand_runs_prints_and_writes(tmp_path, capsys):
-    arguments = parser_with_sweep().parse_args([
-        "sweep", "--ratios", "1/2", "--methods", "svd", "--duration", "0.05", "--processes", "1",
-        "--output", str(tmp_path / "s.md"), "--plot", str(tmp_path / "s.png"), "--set", "record_interval=0.01",
-    ])
-    assert arguments.handler(arguments) == 0
-    printed = capsys.readouterr().out
-    assert printed.startswith("| r | method |") and "| 1/2 | svd | exact | yes |" in printed
-    assert (tmp_path / "s.md").read_text(encoding="utf-8") == printed
-    assert (tmp_path / "s.png").exists()
-
-
-def test_the_subcommand_rejects_a_ratio_above_one():
-    arguments = parser_with_sweep().parse_args(["sweep", "--ratios", "0.5,1.2", "--duration", "0.05"])
-    with pytest.raises(InvalidInputError, match="got 1.2"):
-        arguments.handler(arguments)
 
 
 @pytest.mark.long

@@ -17,13 +17,8 @@ import numpy as np
 import pytest
 
 from stickinsect.sim.service.client import ServerError, SimulationClient
-from stickinsect.sim.service.panel import (
-    ControlPanel,
-    degrees_of_freedom,
-    graphics_section,
-    start_rerun_proxy,
-    start_server,
-)
+from stickinsect.sim.service.panel import ControlPanel, degrees_of_freedom, default_settings, graphics_section
+from stickinsect.sim.service.processes import start_rerun_proxy, start_server
 
 RUN = 0.2  # seconds of simulated time in a short run (about 1 s of wall time)
 
@@ -102,6 +97,20 @@ def test_degrees_of_freedom_follow_the_state_and_the_model(stick_insect):
     model = stick_insect.model
     np.testing.assert_allclose([dof.lower for dof in dofs[6:]], model.lowerPositionLimit[7:])
     np.testing.assert_allclose([dof.upper for dof in dofs[6:]], model.upperPositionLimit[7:])
+
+
+def test_settings_come_from_the_schema_and_the_servers_constants(panel):
+    from stickinsect.sim.config import SimulationConfig, field_setting
+    from stickinsect.sim.service.server import DEFAULT_TIME_INTERVAL
+
+    config = SimulationConfig()
+    defaults = {setting.name: setting.default for setting in default_settings()}
+    assert defaults == {"r": config.controller.r, "leg_kp": config.controller.leg_kp, "leg_kd": config.controller.leg_kd,
+                        "time_step": config.dt, "time_interval": DEFAULT_TIME_INTERVAL, "duration": config.duration}
+    assert tuple(panel.method.options) == field_setting("method").allowed()
+    assert (panel.r_slider.min, panel.r_slider.max) == (0.0, 1.0)
+    labels = {setting.name: setting.label for setting in default_settings()}
+    assert labels["time_step"] == "time step (s)" and labels["leg_kp"] == "leg kp (1/s^2)"
 
 
 def test_panel_starts_with_the_servers_state_and_settings(panel, client):
@@ -224,8 +233,8 @@ def test_live_settings_change_a_run_in_progress(panel, client):
 def test_an_out_of_range_r_is_refused_and_the_server_untouched(panel, client):
     before = client.state()
     panel.settings["r"].value = 1.5
-    assert "r = 1.5 is out of range" in panel.error
-    assert "error: r = 1.5" in panel.status.value
+    assert "r must be in (0, 1], got 1.5" in panel.error
+    assert "error: r must be in (0, 1], got 1.5" in panel.status.value
     assert panel.settings["r"].value == pytest.approx(1.0 / 3.0)
     after = client.state()
     assert after.raw["parameters"] == before.raw["parameters"]

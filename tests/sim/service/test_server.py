@@ -7,12 +7,9 @@ against the library run in this process.
 
 from __future__ import annotations
 
-import argparse
 import json
 import math
 import socket
-import subprocess
-import sys
 import time
 
 import numpy as np
@@ -21,12 +18,11 @@ from websockets.sync.client import connect
 
 import stickinsect.insect as insect
 from stickinsect.sim.service.client import ServerError, SimulationClient
+from stickinsect.sim.config import field_settings
+from stickinsect.sim.service.processes import start_server
 from stickinsect.sim.service.server import (
     DEFAULT_TIME_INTERVAL,
-    add_command,
     configuration_from_state,
-    main,
-    parameter_kinds,
     state_from_configuration,
 )
 from stickinsect.sim.simulation import Simulation
@@ -36,31 +32,6 @@ STRIDE_LENGTH, T_SWING = 0.012, 0.25  # the controller's defaults
 
 
 # ----------------------------------------------------------------------------- helpers
-def start_server(*arguments: str) -> tuple[subprocess.Popen, str]:
-    """A server process on a free loopback port, and its URL from its first line."""
-    process = subprocess.Popen(
-        [sys.executable, "-m", "stickinsect.sim.service.server", "--port", "0", *arguments],
-        stdout=subprocess.PIPE,
-        text=True,
-    )
-    line = process.stdout.readline().strip()
-    assert line.startswith("serving ws://127.0.0.1:"), f"unexpected first line {line!r}"
-    return process, line.split()[1]
-
-
-def stop_server(process: subprocess.Popen, url: str) -> int:
-    """EXIT the server if it still runs; its exit code."""
-    if process.poll() is None:
-        try:
-            with SimulationClient(url, timeout=5.0) as client:
-                client.exit()
-        except (OSError, ServerError):
-            process.terminate()
-    code = process.wait(timeout=20)
-    process.stdout.close()
-    return code
-
-
 def thesis_state(robot, q) -> np.ndarray:
     """The 24 thesis coordinates of a configuration, written out independently."""
     import pinocchio as pin
@@ -100,23 +71,24 @@ def initial_state(robot) -> np.ndarray:
 
 @pytest.fixture(scope="module")
 def server():
-    """The module's server process: (process, url)."""
-    process, url = start_server()
-    yield process, url
-    assert stop_server(process, url) == 0
+    """The module's server process (:func:`stickinsect.sim.service.processes.start_server`)."""
+    service = start_server()
+    yield service
+    assert service.exit() == 0
 
 
 @pytest.fixture(scope="module")
 def url(server) -> str:
-    return server[1]
+    return server.url
 
 
 @pytest.fixture(scope="module")
 def initial_parameters(url) -> dict:
-    """The server's scalar parameters when it started (what every test starts from)."""
+    """The server's parameters when it started (what every test starts from)."""
     with connect_client(url) as client:
         parameters = client.state().raw["parameters"]
-    return {name: value for name, value in parameters.items() if name in parameter_kinds()}
+    assert set(parameters) == set(field_settings())
+    return parameters
 
 
 @pytest.fixture
@@ -235,6 +207,12 @@ BAD_REQUESTS = [
     ("state", {"seed": 1.5}, "ProtocolError"),
     ("state", {"fallback_to_svd": "yes"}, "ProtocolError"),
     ("state", {"warp_drive": 1.0}, "ProtocolError"),
+    ("state", {"qp_wrench_weights": [1.0, 1.0, 1.0]}, "InvalidInputError"),
+    ("state", {"qp_wrench_weights": [1, 1, 1, 1, 1, -1]}, "InvalidInputError"),
+    ("state", {"qp_wrench_weights": "1,1,1,1,1,1"}, "ProtocolError"),
+    ("state", {"qp_wrench_weights": None}, "ProtocolError"),
+    ("state", {"friction": True}, "ProtocolError"),
+    ("state", {"contact_model": "jelly"}, "InvalidInputError"),
     ("state", {"state": [0.0] * 23}, "InvalidInputError"),
     ("sim", {"duration": -1.0}, "InvalidInputError"),
     ("sim", {"duration": float("inf")}, "NonFiniteError"),
@@ -268,6 +246,30 @@ def test_error_messages_name_the_value_and_the_limit(client, initial_state):
         client.state(state=initial_state[:23])
     with pytest.raises(ServerError, match=r"state\[4\] must be finite, got nan"):
         client.state(state=np.r_[initial_state[:4], np.nan, initial_state[5:]])
+
+
+def test_tuple_parameters_are_json_lists(client, initial_parameters):
+    assert initial_parameters["qp_wrench_weights"] == [1.0] * 6
+    reply = client.state(qp_wrench_weights=[1, 1, 1, 2, 2, 0.5], friction=None, seed=3)
+    parameters = reply.raw["parameters"]
+    assert parameters["qp_wrench_weights"] == [1.0, 1.0, 1.0, 2.0, 2.0, 0.5]
+    assert parameters["friction"] is None and parameters["seed"] == 3
+
+
+def test_schema_errors_name_the_field_the_value_and_the_limit(client):
+    for parameters, match in (
+        ({"qp_wrench_weights": [1, 1, 1]}, r"qp_wrench_weights must hold 6 numbers, got 3"),
+        ({"qp_wrench_weights": [1, 1, 1, 1, 1, -1]}, r"qp_wrench_weights\[5\] must be >= 0, got -1.0"),
+        ({"qp_wrench_weights": "1,1"}, r"parameter qp_wrench_weights must be a list of numbers, got \"1,1\""),
+        ({"dt": 0}, r"dt must be > 0 s, got 0.0"),
+        ({"method": "newton"}, r"method must be one of \('svd', 'qp'\), got 'newton'"),
+        ({"seed": 1.5}, r"parameter seed must be a whole number, got 1.5"),
+        ({"warp_drive": 1}, r"unknown parameter 'warp_drive'; parameters are \[.*'qp_wrench_weights'"),
+    ):
+        with pytest.raises(ServerError, match=match):
+            client.state(**parameters)
+    with pytest.raises(ServerError, match=r"time_interval must be > 0 s, got 0.0"):
+        client.state(time_interval=0.0)
 
 
 def test_wrong_order_while_running(client, initial_state):
@@ -361,31 +363,13 @@ def test_wait_done_needs_a_sim(client):
         client.wait_done(timeout=0.1)
 
 
-# ----------------------------------------------------------------------------- command line
-def test_add_command_adds_serve():
-    parser = argparse.ArgumentParser(prog="stickinsect")
-    add_command(parser.add_subparsers(dest="command"))
-    arguments = parser.parse_args(["serve", "--port", "0", "--save", "x.rrd"])
-    assert arguments.port == 0 and arguments.host == "127.0.0.1" and str(arguments.save) == "x.rrd"
-    assert arguments.connect is None and callable(arguments.handler)
-
-
-def test_unusable_ports_are_errors(capsys):
-    assert main(["--port", "70000"]) == 2
-    assert "port must lie in 0..65535, got 70000" in capsys.readouterr().err
-    with socket.socket() as taken:
-        taken.bind(("127.0.0.1", 0))
-        taken.listen()
-        port = taken.getsockname()[1]
-        assert main(["--port", str(port)]) == 2
-    assert f"cannot listen on 127.0.0.1:{port}" in capsys.readouterr().err
-
-
+# ----------------------------------------------------------------------------- the process
 def test_exit_ends_the_process_and_the_recording_is_written(tmp_path):
     recording = tmp_path / "served.rrd"
-    process, url = start_server("--save", str(recording))
+    service = start_server(save_path=recording)
+    process = service.process
     try:
-        with connect_client(url) as client:
+        with connect_client(service.url) as client:
             client.reset()
             client.sim(0.05, time_interval=0.01)
             done = client.wait_done(timeout=60)
@@ -394,7 +378,7 @@ def test_exit_ends_the_process_and_the_recording_is_written(tmp_path):
             assert reply.raw["ok"] is True and reply.command == "EXIT"
         assert process.wait(timeout=30) == 0
     finally:
-        code = stop_server(process, url)
+        code = service.exit()
     assert code == 0
     assert recording.stat().st_size > 0
     assert recording.read_bytes()[:4] in (b"RRF2", b"RRF0", b"RRF1", b"RRIO")

@@ -1,0 +1,25 @@
+"""The subcommands of ``stickinsect``, one module each.
+
+Each module has ``add_parser(subparsers)``, which adds its parser (with
+``set_defaults(handler=handle)``), and ``handle(arguments) -> int``, its exit code. A new
+subcommand is a new module here and an entry in :data:`COMMANDS`.
+"""
+
+from __future__ import annotations
+
+from stickinsect.sim.cli.commands import (
+    bench,
+    compare_dynamics,
+    push_test,
+    replay,
+    results,
+    run,
+    serve,
+    sweep,
+    urdf,
+)
+
+#: The subcommands in the order ``stickinsect --help`` lists them.
+COMMANDS = (run, results, sweep, push_test, compare_dynamics, serve, replay, bench, urdf)
+
+__all__ = ["COMMANDS"]

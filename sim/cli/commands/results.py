@@ -1,0 +1,33 @@
+"""``stickinsect results``: the thesis's walks (4.4) rerun, tabulated and drawn."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+
+def add_parser(subparsers) -> None:
+    parser = subparsers.add_parser("results", help="rerun the thesis's walks (4.4) and tabulate them")
+    parser.add_argument("--duration", type=float, default=10.0, help="simulated seconds per walk (default 10)")
+    parser.add_argument("--processes", type=int, default=2, help="walks run in parallel (default 2)")
+    parser.add_argument("--output", type=Path, default=None, help="write the markdown table here")
+    parser.add_argument("--figures", type=Path, default=None, help="write Figs. 4.8-4.20 (PNG) here")
+    parser.set_defaults(handler=handle)
+
+
+def handle(arguments: argparse.Namespace) -> int:
+    from stickinsect.sim.experiments import walks
+
+    # The thesis's three speeds in both dynamics, and the tripod r = 1 it could not walk.
+    cases = walks.walk_cases(duration=arguments.duration)
+    cases += walks.walk_cases(ratios=(1.0,), dynamics=("exact", "thesis"), duration=arguments.duration)
+    runs = walks.run_walks(cases, processes=arguments.processes)
+    table = walks.results_markdown([run.summary() for run in runs])
+    print(table)
+    if arguments.output:
+        arguments.output.write_text(table + "\n", encoding="utf-8")
+    if arguments.figures:
+        for case, run in zip(cases, runs):
+            if case.dynamics == "exact" and case.method == "svd":
+                walks.write_figures(run, arguments.figures, f"walk_r{case.r:.2f}_{case.method}")
+    return 0

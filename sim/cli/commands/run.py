@@ -1,0 +1,80 @@
+"""``stickinsect run``: one walk, optionally recorded to Rerun, with its summary."""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+from stickinsect.sim.cli.options import add_config_options, config_from_arguments
+
+
+def add_parser(subparsers) -> None:
+    parser = subparsers.add_parser("run", help="walk, optionally recorded to Rerun")
+    parser.add_argument("--save", type=Path, default=None, help="write the recording to this .rrd file")
+    parser.add_argument("--summary", type=Path, default=None, help="write the summary JSON here")
+    parser.add_argument("--spawn", action="store_true", help="open a local Rerun viewer")
+    parser.add_argument("--connect", default=None, metavar="URL", help="stream to a remote Rerun viewer (gRPC URL)")
+    parser.add_argument("--serve-web", action="store_true", help="serve the browser viewer")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar or summary line")
+    add_config_options(parser)
+    parser.set_defaults(handler=handle)
+
+
+def handle(arguments: argparse.Namespace) -> int:
+    """Walk; exit code 1 if the insect fell, else 0."""
+    from stickinsect.sim.simulation import Simulation
+
+    simulation = Simulation(config_from_arguments(arguments))
+    recorder = None
+    if arguments.save or arguments.spawn or arguments.connect or arguments.serve_web:
+        from stickinsect.sim.viz.recording import RerunRecorder
+
+        recorder = RerunRecorder(
+            simulation.robot,
+            simulation.config.to_dict(),
+            save_path=arguments.save,
+            spawn=arguments.spawn,
+            connect_url=arguments.connect,
+            serve_web=arguments.serve_web,
+            terrain=simulation.ground,
+        )
+        simulation.recorder = recorder
+        if recorder.web_url:
+            print(f"web viewer: {recorder.web_url}", flush=True)
+    try:
+        result = simulation.run(progress=not arguments.quiet)
+        if arguments.summary:
+            result.write_summary(arguments.summary)
+        if not arguments.quiet:
+            print(summary_line(result))
+            if arguments.save:
+                print(f"recording: {arguments.save}")
+        if arguments.serve_web:
+            _serve_until_interrupted()
+    finally:
+        if recorder is not None:
+            recorder.close()
+    return 1 if result.fell else 0
+
+
+def summary_line(result) -> str:
+    """One line: walked or fell, mean and path speed (mm/s), height error (mm), steps/s."""
+    metrics = result.metrics
+    status = f"FELL ({result.fall_reason})" if result.fell else "walked"
+    return (
+        f"{status}: {metrics['duration_s']:.2f} s, mean forward speed "
+        f"{metrics['mean_forward_speed'] * 1e3:.2f} mm/s (path speed {metrics['path_speed'] * 1e3:.2f} mm/s), "
+        f"height rms error {metrics['height_rms_error'] * 1e3:.3f} mm, "
+        f"{metrics['steps_per_second']:.0f} steps/s"
+    )
+
+
+def _serve_until_interrupted() -> None:
+    """Keep the web viewer's server up after the run until Ctrl-C."""
+    print("serving the recording to the web viewer; Ctrl-C to stop", flush=True)
+    try:
+        while True:
+            time.sleep(1.0)
+    except KeyboardInterrupt:
+        pass

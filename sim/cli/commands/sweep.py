@@ -1,0 +1,41 @@
+"""``stickinsect sweep``: walks over a range of speeds r, with their static stability."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from stickinsect.sim.cli.options import argument_type, comma_separated, parse_assignment, parse_number
+from stickinsect.sim.config import field_setting
+from stickinsect.sim.experiments.sweep import DEFAULT_RATIOS, ratio_label
+
+
+def add_parser(subparsers) -> None:
+    methods = field_setting("method").allowed()
+    defaults = ",".join(ratio_label(r) for r in DEFAULT_RATIOS)
+    parser = subparsers.add_parser("sweep", help="walk over a range of speeds r and tabulate stability")
+    parser.add_argument("--ratios", type=argument_type(comma_separated(parse_number)), default=list(DEFAULT_RATIOS),
+                        help=f"comma-separated r in (0, 1], fractions allowed (default {defaults})")
+    parser.add_argument("--methods", type=comma_separated(str), default=list(methods),
+                        help=f"comma-separated force distributions (default {','.join(methods)})")
+    parser.add_argument("--dynamics", type=comma_separated(str), default=["exact"],
+                        help="comma-separated dynamics modes, exact and/or thesis (default exact)")
+    parser.add_argument("--duration", type=float, default=20.0, help="simulated seconds per walk (default 20)")
+    parser.add_argument("--processes", type=int, default=2, help="walks run in parallel (default 2)")
+    parser.add_argument("--output", type=Path, default=None, help="write the markdown table here")
+    parser.add_argument("--plot", type=Path, default=None, help="write the plot (PNG) here")
+    parser.add_argument("--set", dest="changes", action="append", type=argument_type(parse_assignment), default=[],
+                        metavar="NAME=VALUE",
+                        help="any configuration field, parsed as its --NAME option, e.g. --set qp_friction=0.5 "
+                             "(repeatable)")
+    parser.set_defaults(handler=handle)
+
+
+def handle(arguments: argparse.Namespace) -> int:
+    from stickinsect.sim.experiments.sweep import sweep, sweep_markdown, write_sweep
+
+    rows = sweep(arguments.ratios, methods=arguments.methods, dynamics=arguments.dynamics,
+                 duration=arguments.duration, processes=arguments.processes, **dict(arguments.changes))
+    print(sweep_markdown(rows))
+    write_sweep(rows, arguments.output, arguments.plot)
+    return 0

@@ -1,0 +1,95 @@
+"""The run's options (sim.cli.options): one per configuration field, from the schema;
+presets; bad values as one-line errors with exit code 2."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import pytest
+
+from stickinsect.control import ControllerConfig
+from stickinsect.insect.schema import settings
+from stickinsect.sim.cli.main import build_parser, main
+from stickinsect.sim.cli.options import config_from_arguments
+from stickinsect.sim.config import PRESETS, SimulationConfig, field_settings
+
+
+def run_config(*options: str) -> SimulationConfig:
+    return config_from_arguments(build_parser().parse_args(["run", *options]))
+
+
+def help_text(capsys, command: str = "run") -> str:
+    assert main([command, "--help"]) == 0
+    return " ".join(capsys.readouterr().out.split())  # argparse wraps lines
+
+
+def test_every_field_of_both_configs_is_an_option(capsys):
+    names = [f.name for f in dataclasses.fields(ControllerConfig)]
+    names += [f.name for f in dataclasses.fields(SimulationConfig) if f.name != "controller"]
+    assert list(field_settings()) == names
+    text = help_text(capsys)
+    for name in names:
+        assert f"--{name.replace('_', '-')} " in text
+
+
+def test_help_shows_help_unit_range_choices_and_default(capsys):
+    text = help_text(capsys)
+    assert "--r FLOAT speed ratio r = t_swing / t_stance (2.9) (in (0, 1]; default 0.3333333333333333)" in text
+    assert "--leg-kp FLOAT leg PD proportional gain K_p (4.2) (unit 1/s^2; >= 0; default 10000.0)" in text
+    assert "--dt FLOAT time step (the thesis's Euler: 1e-4) (unit s; > 0; default 0.0001)" in text
+    assert "--method {svd,qp}" in text and "(one of svd, qp; default svd)" in text
+    assert "--qp-wrench-weights X,X,X,X,X,X" in text and "6 comma-separated numbers; default 1.0,1.0,1.0,1.0,1.0,1.0" in text
+    assert "--friction NONE|FLOAT" in text and "--preset {beyond,thesis}" in text
+    unwrapped = "".join(text.split())  # argparse also breaks lines at hyphens
+    for name, meta in field_settings().items():  # every help line is the schema's
+        assert "".join(meta.describe(SimulationConfig().to_dict()[name]).split()) in unwrapped
+
+
+def test_push_test_has_the_same_options(capsys):
+    text = help_text(capsys, "push-test")
+    assert "--qp-wrench-weights X,X,X,X,X,X" in text and "--preset {beyond,thesis}" in text and "--forces" in text
+
+
+def test_no_option_is_the_default_configuration():
+    assert run_config() == SimulationConfig() == PRESETS["thesis"]()
+
+
+def test_tuples_and_nullable_fields():
+    config = run_config("--qp-wrench-weights", "1,1,1,2,2,2", "--friction", "0.4", "--seed", "none", "--r", "1/2")
+    assert config.controller.qp_wrench_weights == (1.0, 1.0, 1.0, 2.0, 2.0, 2.0)
+    assert config.friction == 0.4 and config.seed is None and config.controller.r == 0.5
+    assert run_config("--fallback-to-svd", "yes").controller.fallback_to_svd is True
+
+
+def test_preset_beyond_is_beyond_thesis_plus_the_options():
+    assert run_config("--preset", "beyond") == SimulationConfig.beyond_thesis()
+    config = run_config("--preset", "beyond", "--r", "0.5", "--friction", "none", "--qp-wrench-weights", "1,1,1,2,2,2",
+                        "--duration", "3")
+    assert config == SimulationConfig.beyond_thesis(r=0.5, friction=None, qp_wrench_weights=(1, 1, 1, 2, 2, 2), duration=3.0)
+    assert config.controller.method == "qp" and config.controller.support_legs == "stable"
+    assert run_config("--preset", "thesis", "--method", "qp") == SimulationConfig().replace(method="qp")
+
+
+@pytest.mark.parametrize(("options", "message"), [
+    (["--r", "1.5"], "argument --r: r must be in (0, 1], got 1.5"),
+    (["--r", "fast"], "argument --r: r must be a number, got 'fast'"),
+    (["--dt", "0"], "argument --dt: dt must be > 0 s, got 0.0"),
+    (["--method", "newton"], "argument --method: method must be one of ('svd', 'qp'), got 'newton'"),
+    (["--seed", "1.5"], "argument --seed: seed must be a whole number, got '1.5'"),
+    (["--friction", "none", "--leg-kp", "-1"], "argument --leg-kp: leg_kp must be >= 0 1/s^2, got -1.0"),
+    (["--qp-wrench-weights", "1,1,1"], "qp_wrench_weights must hold 6 numbers, got 3"),
+    (["--qp-wrench-weights", "1,1,1,1,1,-2"], "qp_wrench_weights[5] must be >= 0, got -2.0"),
+    (["--fallback-to-svd", "maybe"], "fallback_to_svd must be true or false, got 'maybe'"),
+    (["--preset", "fastest"], "argument --preset: invalid choice: 'fastest'"),
+    (["--record-interval", "1e-5", "--duration", "0.01"], "record_interval 1e-05 must be at least dt 0.0001"),
+])
+def test_bad_values_are_one_line_and_exit_code_2(options, message, capsys):
+    assert main(["run", "--quiet", *options]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("stickinsect run: error: ") and message in err
+    assert "Traceback" not in err
+
+
+def test_settings_of_every_field_are_the_dataclasses():
+    declared = {f.name: meta for config in (ControllerConfig, SimulationConfig) for f, meta in settings(config)}
+    assert field_settings() == declared
