@@ -43,7 +43,7 @@ from stickinsect.insect.errors import InvalidInputError, StickInsectError
 from stickinsect.insect.parameters import DEFAULT_PARAMETERS, LEG_NAMES, SEGMENT_NAMES, InsectParameters
 from stickinsect.insect.schema import Setting
 from stickinsect.sim.config import SimulationConfig, field_setting
-from stickinsect.sim.service.server import DEFAULT_TIME_INTERVAL, DURATION, STATE_SIZE, TABLE_FIELDS, TIME_INTERVAL
+from stickinsect.sim.service.protocol import DEFAULT_TIME_INTERVAL, DURATION, STATE_SIZE, TABLE_FIELDS, TIME_INTERVAL
 
 #: Height (px) of the embedded viewer.
 VIEWER_HEIGHT = 480
@@ -187,9 +187,9 @@ class PanelSetting:
 
 def default_settings() -> tuple[PanelSetting, ...]:
     """The numeric settings: the configuration's fields by their server names
-    (:data:`~stickinsect.sim.service.server.TABLE_FIELDS`), with the defaults of
+    (:data:`~stickinsect.sim.service.protocol.TABLE_FIELDS`), with the defaults of
     :class:`SimulationConfig`; the update interval with the server's
-    :data:`~stickinsect.sim.service.server.TIME_INTERVAL`; the duration of a SIM."""
+    :data:`~stickinsect.sim.service.protocol.TIME_INTERVAL`; the duration of a SIM."""
     defaults = SimulationConfig().to_dict()
 
     def field(name: str, live: bool) -> PanelSetting:

@@ -3,7 +3,7 @@
 The thesis split the work between a graphics client (an IRIS workstation) and a
 numerical server (a SPARCstation) that exchanged the records of Tables 4.1 and 4.2 and
 the five commands of Table 4.3. :class:`SimulationServer` keeps that split: one
-:class:`~sim.simulation.Simulation`, driven by JSON text messages over a WebSocket
+:class:`~stickinsect.sim.simulation.Simulation`, driven by JSON text messages over a WebSocket
 (``websockets``' threading API), and pushing the state to the client while it runs.
 
 ========  ===================================================================
@@ -17,13 +17,12 @@ STATE     read the state; pose the insect (``state``); change parameters
 
 The state is the thesis's 24 coordinates: body x, y, z (m), yaw, pitch, roll (ZYX Euler
 angles of (A.1), rad), then the 18 joint angles (rad) leg by leg (L1 L2 L3 R1 R2 R3).
-``docs/server.md`` is the protocol's reference. The server serves one client at a time.
+The messages and their checks are :mod:`stickinsect.sim.service.protocol`; ``docs/server.md``
+is the protocol's reference. The server serves one client at a time; ``stickinsect serve`` starts it.
 """
 
 from __future__ import annotations
 
-import json
-import math
 import sys
 import threading
 from concurrent.futures import Future
@@ -32,193 +31,27 @@ from typing import Any, Callable
 
 import numpy as np
 
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError, StickInsectError
-from stickinsect.insect.schema import Setting
-from stickinsect.insect.stick_insect import configuration_from_pose
-from stickinsect.sim.config import field_settings
+from stickinsect.insect.errors import InvalidInputError, StickInsectError
+from stickinsect.sim.service.protocol import (
+    DEFAULT_TIME_INTERVAL,
+    DURATION,
+    TIME_INTERVAL,
+    ProtocolError,
+    check_request,
+    configuration_from_state,
+    decode,
+    describe,
+    encode,
+    seconds,
+    requested_changes,
+    state_from_configuration,
+    state_vector,
+)
 
-COMMANDS = ("EXIT", "RESET", "SIM", "STOP", "STATE")
 DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 8765
-#: Simulated seconds between UPDATE messages unless a SIM or STATE sets ``time_interval``.
-DEFAULT_TIME_INTERVAL = 0.05
-#: The ``time_interval`` of SIM and STATE, a setting of the server itself.
-TIME_INTERVAL = Setting(float, "simulated seconds between UPDATE messages", unit="s", minimum=0.0,
-                        exclusive_minimum=True)
-#: The ``duration`` of a SIM (the configuration's ``duration`` when it is not given).
-DURATION = Setting(float, "simulated seconds a SIM runs for", unit="s", minimum=0.0, exclusive_minimum=True)
 #: Seconds a new client waits for the previous one's connection to be cleaned up.
 CLIENT_GRACE = 1.0
-#: Size of the state vector: body position, ZYX angles, 18 joint angles.
-STATE_SIZE = 24
-#: Message fields that set parameters, by their Table 4.1 names, and the configuration
-#: field each one sets (``None``: a setting of the server itself).
-TABLE_FIELDS: dict[str, str | None] = {
-    "time_step": "dt",
-    "time_interval": None,
-    "r": "r",
-    "leg_kp": "leg_kp",
-    "leg_kd": "leg_kd",
-    "method": "method",
-    "dynamics": "dynamics",
-}
-_ENVELOPE = ("tag", "command")
-_FIELDS: dict[str, tuple[str, ...]] = {
-    "EXIT": _ENVELOPE,
-    "RESET": _ENVELOPE,
-    "STOP": _ENVELOPE,
-    "STATE": _ENVELOPE + ("state", "parameters") + tuple(TABLE_FIELDS),
-    "SIM": _ENVELOPE + ("state", "parameters", "duration") + tuple(TABLE_FIELDS),
-}
-
-
-class ProtocolError(StickInsectError):
-    """A message breaks the protocol: not JSON, not an object, an unknown command or
-    field, a value of the wrong JSON type, or a command in the wrong order."""
-
-
-# --------------------------------------------------------------------------- values
-def _describe(value: Any) -> str:
-    """A value as it appeared in the message, for error messages."""
-    try:
-        text = json.dumps(value)
-    except (TypeError, ValueError):
-        text = repr(value)
-    return text if len(text) <= 80 else text[:77] + "..."
-
-
-def _number(value: Any, name: str) -> float:
-    """A finite JSON number as a float (booleans are not numbers)."""
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ProtocolError(f"{name} must be a number, got {_describe(value)}")
-    try:
-        number = float(value)
-    except OverflowError:
-        number = math.inf
-    if not math.isfinite(number):
-        raise NonFiniteError(f"{name} must be finite, got {number}")
-    return number
-
-
-def _seconds(value: Any, name: str, setting: Setting) -> float:
-    """A ``time_interval`` or ``duration``: a JSON number, checked by its :class:`Setting`."""
-    return setting.check(name, _number(value, name))
-
-
-#: The JSON types a configuration field of each schema kind accepts (a whole number is
-#: also a float, a list is a tuple); any other type is a :class:`ProtocolError`.
-_JSON_TYPES: dict[type, tuple[tuple[type, ...], str]] = {
-    bool: ((bool,), "true or false"),
-    int: ((int,), "a whole number"),
-    float: ((int, float), "a number"),
-    str: ((str,), "a string"),
-    tuple: ((list,), "a list of numbers"),
-}
-
-
-def _parameter(name: str, value: Any) -> Any:
-    """A configuration field's value from JSON, checked by the field's schema
-    (:meth:`~stickinsect.insect.schema.Setting.coerce`)."""
-    known = field_settings()
-    if name not in known:
-        raise ProtocolError(f"unknown parameter {name!r}; parameters are {sorted(known)}")
-    setting = known[name]
-    if value is None and not setting.nullable:
-        raise ProtocolError(f"parameter {name} cannot be null")
-    types, expected = _JSON_TYPES[setting.kind]
-    wrong_bool = isinstance(value, bool) and setting.kind is not bool
-    if value is not None and (wrong_bool or not isinstance(value, types)):
-        raise ProtocolError(f"parameter {name} must be {expected}, got {_describe(value)}")
-    try:
-        return setting.coerce(name, value)
-    except OverflowError:  # a whole number too large for a float
-        raise NonFiniteError(f"{name} must be finite, got {_describe(value)}") from None
-
-
-def _state_vector(value: Any) -> np.ndarray:
-    """The 24 thesis coordinates of a message's ``state``."""
-    if not isinstance(value, list):
-        raise ProtocolError(f"state must be a list of {STATE_SIZE} numbers, got {_describe(value)}")
-    if len(value) != STATE_SIZE:
-        raise InvalidInputError(
-            f"state must hold {STATE_SIZE} numbers (x, y, z, yaw, pitch, roll, 18 joint angles), got {len(value)}"
-        )
-    return np.array([_number(item, f"state[{k}]") for k, item in enumerate(value)])
-
-
-def configuration_from_state(state) -> np.ndarray:
-    """Pinocchio's configuration (25,) of the 24 thesis coordinates."""
-    state = np.asarray(state, dtype=float)
-    return configuration_from_pose(state[0:3], state[3], state[4], state[5], state[6:])
-
-
-def state_from_configuration(robot, q) -> np.ndarray:
-    """The 24 thesis coordinates of a configuration: position, ZYX angles, joints."""
-    q = np.asarray(q, dtype=float)
-    return np.concatenate([q[0:3], robot.body_euler_angles(q), q[7:]])
-
-
-def _jsonable(value: Any) -> Any:
-    """Plain JSON values: numpy to Python, non-finite floats to null."""
-    if isinstance(value, dict):
-        return {str(key): _jsonable(item) for key, item in value.items()}
-    if isinstance(value, (list, tuple, np.ndarray)):
-        return [_jsonable(item) for item in value]
-    if isinstance(value, (np.floating, np.integer, np.bool_)):
-        value = value.item()
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    return value
-
-
-def encode(message: dict[str, Any]) -> str:
-    """A message as strict JSON text (no NaN or Infinity, which browsers reject)."""
-    return json.dumps(_jsonable(message), allow_nan=False)
-
-
-def _decode(text: str | bytes) -> dict[str, Any]:
-    """A request's JSON object."""
-    if not isinstance(text, str):
-        raise ProtocolError("messages must be JSON text frames, got a binary frame")
-    try:
-        message = json.loads(text)
-    except json.JSONDecodeError as error:
-        raise ProtocolError(f"message is not JSON: {error}") from None
-    if not isinstance(message, dict):
-        raise ProtocolError(f"a message must be a JSON object, got {_describe(message)}")
-    return message
-
-
-def _check(message: dict[str, Any]) -> None:
-    """A request has an integer tag, a known command and only the fields it takes."""
-    tag = message.get("tag")
-    if isinstance(tag, bool) or not isinstance(tag, int):
-        raise ProtocolError(f"tag must be a whole number (the command's sequence number), got {_describe(tag)}")
-    command = message.get("command")
-    if command not in COMMANDS:
-        raise ProtocolError(f"command must be one of {list(COMMANDS)}, got {_describe(command)}")
-    unknown = sorted(set(message) - set(_FIELDS[command]))
-    if unknown:
-        raise ProtocolError(f"{command} does not take the field(s) {unknown}; it takes {list(_FIELDS[command])}")
-
-
-def _settings(message: dict[str, Any]) -> tuple[dict[str, Any], float | None]:
-    """The configuration changes and the ``time_interval`` a SIM or STATE asks for."""
-    parameters = message.get("parameters", {})
-    if not isinstance(parameters, dict):
-        raise ProtocolError(f"parameters must be an object of name: value, got {_describe(parameters)}")
-    changes = {name: _parameter(name, value) for name, value in parameters.items()}
-    time_interval = None
-    for field, name in TABLE_FIELDS.items():
-        if field not in message:
-            continue
-        if name is None:
-            time_interval = _seconds(message[field], field, TIME_INTERVAL)
-            continue
-        if name in changes:
-            raise ProtocolError(f"{field} and parameters.{name} both given; give one")
-        changes[name] = _parameter(name, message[field])
-    return changes, time_interval
 
 
 # --------------------------------------------------------------------------- the server
@@ -249,7 +82,7 @@ class SimulationServer:
 
             simulation = Simulation()
         self.simulation = simulation
-        self.time_interval = _seconds(time_interval, "time_interval", TIME_INTERVAL)
+        self.time_interval = seconds(time_interval, "time_interval", TIME_INTERVAL)
         self.grace = float(grace)
         #: Called (with no arguments) after the reply to EXIT has been sent.
         self.on_exit: Callable[[], None] | None = None
@@ -326,16 +159,16 @@ class SimulationServer:
         """
         tag = command = None
         try:
-            message = _decode(text)
+            message = decode(text)
             tag, command = message.get("tag"), message.get("command")  # echoed even when wrong
-            _check(message)
+            check_request(message)
             handler = getattr(self, f"_command_{command.lower()}")
             fields, after = handler(message)
             return self._reply(tag, command, **fields), after
         except StickInsectError as error:
             return self._error_reply(tag, command, error), None
         except Exception as error:  # a bug must not take the server down
-            print(f"stickinsect serve: internal error on {_describe(text)}: {error!r}", file=sys.stderr, flush=True)
+            print(f"stickinsect serve: internal error on {describe(text)}: {error!r}", file=sys.stderr, flush=True)
             return self._error_reply(tag, command, error), None
 
     def _command_exit(self, message: dict[str, Any]):
@@ -356,10 +189,10 @@ class SimulationServer:
         return self._parameters(), None
 
     def _command_state(self, message: dict[str, Any]):
-        changes, time_interval = _settings(message)
+        changes, time_interval = requested_changes(message)
         if "state" in message:
             self._require_idle("STATE with a state")
-            self._pose(_state_vector(message["state"]), changes, time_interval)
+            self._pose(state_vector(message["state"]), changes, time_interval)
         else:
             self._call(lambda: self._apply(changes, time_interval))
         return self._parameters(), None
@@ -367,10 +200,10 @@ class SimulationServer:
     def _command_sim(self, message: dict[str, Any]):
         tag = message["tag"]
         self._require_idle("SIM")
-        changes, time_interval = _settings(message)
-        duration = _seconds(message["duration"], "duration", DURATION) if "duration" in message else None
+        changes, time_interval = requested_changes(message)
+        duration = seconds(message["duration"], "duration", DURATION) if "duration" in message else None
         if "state" in message:
-            self._pose(_state_vector(message["state"]), changes, time_interval)
+            self._pose(state_vector(message["state"]), changes, time_interval)
         else:
             with self._lock:
                 self._apply(changes, time_interval)
@@ -572,20 +405,4 @@ def serve(
     return 0
 
 
-__all__ = [
-    "COMMANDS",
-    "DEFAULT_HOST",
-    "DEFAULT_PORT",
-    "DEFAULT_TIME_INTERVAL",
-    "DURATION",
-    "ProtocolError",
-    "STATE_SIZE",
-    "SimulationServer",
-    "TABLE_FIELDS",
-    "TIME_INTERVAL",
-    "configuration_from_state",
-    "encode",
-    "serve",
-    "state_from_configuration",
-]
-
+__all__ = ["CLIENT_GRACE", "DEFAULT_HOST", "DEFAULT_PORT", "SimulationServer", "serve"]

@@ -5,7 +5,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from stickinsect.sim.service.server import DEFAULT_HOST, DEFAULT_PORT, DEFAULT_TIME_INTERVAL
+from stickinsect.sim.service.protocol import DEFAULT_TIME_INTERVAL
+from stickinsect.sim.service.server import DEFAULT_HOST, DEFAULT_PORT
 
 
 def add_parser(subparsers) -> None:

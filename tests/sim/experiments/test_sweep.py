@@ -15,7 +15,6 @@ from stickinsect.control.stability import stability_margins
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
 from stickinsect.sim.simulation import simulate
 from stickinsect.sim.experiments.sweep import (
-    DEFAULT_RATIOS,
     SweepRow,
     centre_of_mass_history,
     ratio_label,

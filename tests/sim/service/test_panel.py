@@ -101,7 +101,7 @@ def test_degrees_of_freedom_follow_the_state_and_the_model(stick_insect):
 
 def test_settings_come_from_the_schema_and_the_servers_constants(panel):
     from stickinsect.sim.config import SimulationConfig, field_setting
-    from stickinsect.sim.service.server import DEFAULT_TIME_INTERVAL
+    from stickinsect.sim.service.protocol import DEFAULT_TIME_INTERVAL
 
     config = SimulationConfig()
     defaults = {setting.name: setting.default for setting in default_settings()}

@@ -20,7 +20,7 @@ import stickinsect.insect as insect
 from stickinsect.sim.service.client import ServerError, SimulationClient
 from stickinsect.sim.config import field_settings
 from stickinsect.sim.service.processes import start_server
-from stickinsect.sim.service.server import (
+from stickinsect.sim.service.protocol import (
     DEFAULT_TIME_INTERVAL,
     configuration_from_state,
     state_from_configuration,
