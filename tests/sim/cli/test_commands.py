@@ -34,6 +34,8 @@ DOCUMENTED = [
     "compare-dynamics --samples 200 --seed 0",
     "serve --port 0",
     "serve --connect rerun+http://VIEWER-HOST:9876/proxy --save runs.rrd",
+    "push-test --preset beyond --r 0.3333333333",
+    "run --preset beyond --r 0.5 --friction 0.3 --duration 10 --summary mu03.json",
     "bench --calls 3000",
     "bench --stage control",
     "urdf",
@@ -52,6 +54,14 @@ def test_the_documented_beyond_settings_are_the_beyond_preset_at_that_r():
     options = shlex.split(DOCUMENTED[5])[1:]
     config = config_from_arguments(build_parser().parse_args(["run", *options]))
     assert config == SimulationConfig.beyond_thesis(r=0.3333333333).replace(method="svd")
+
+
+def test_the_documented_preset_lines_are_the_long_ones():
+    def config(line: str) -> SimulationConfig:
+        return config_from_arguments(build_parser().parse_args(["run", *shlex.split(line)[1:]]))
+
+    assert config(DOCUMENTED[6]) == config("run --preset beyond --r 0.5 --friction 0.3 --duration 10")
+    assert config(DOCUMENTED[5]).replace(method="qp") == config("run --preset beyond --r 0.3333333333")
 
 
 def test_every_subcommand_is_one_module_with_add_parser_and_handle():
