@@ -1,4 +1,4 @@
-"""stickinsect push-test (sim.push_search): trials, robust limit, table."""
+"""``stickinsect push-test`` (sim.experiments.push_test): trials, robust limit, table."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The speed sweep (sim.sweep): rows equal direct runs, the margin is control.stability's,
+"""The speed sweep (sim.experiments.sweep): rows equal direct runs, the margin is control.stability's,
 the table, the plot and the ``sweep`` subcommand."""
 
 from __future__ import annotations

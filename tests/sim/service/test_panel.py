@@ -1,4 +1,4 @@
-"""The control panel (sim/panel.py) driven from Python against a real server process.
+"""The control panel (sim.service.panel) driven from Python against a real server process.
 
 Widgets are set and buttons clicked as a user would (``slider.value = ...``,
 ``button.click()``); :meth:`ControlPanel.poll` stands in for the notebook's timer, so
@@ -17,7 +17,8 @@ import numpy as np
 import pytest
 
 from stickinsect.sim.service.client import ServerError, SimulationClient
-from stickinsect.sim.service.panel import ControlPanel, degrees_of_freedom, default_settings, graphics_section
+from stickinsect.sim.service.panel import ControlPanel, graphics_section
+from stickinsect.sim.service.panel_fields import default_settings, degrees_of_freedom
 from stickinsect.sim.service.processes import start_rerun_proxy, start_server
 
 RUN = 0.2  # seconds of simulated time in a short run (about 1 s of wall time)
