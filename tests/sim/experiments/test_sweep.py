@@ -1,5 +1,5 @@
 """The speed sweep (sim.experiments.sweep): rows equal direct runs, the margin is control.stability's,
-the table, the plot and the ``sweep`` subcommand."""
+the table and the plot (the ``sweep`` subcommand: tests/sim/cli/test_sweep_command.py)."""
 
 from __future__ import annotations
 
