@@ -29,7 +29,7 @@ import numpy as np
 from stickinsect.control import stability_margins
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.experiments.walks import WalkCase, nearest_fraction_label, run_walks
-from stickinsect.sim.config import SimulationConfig
+from stickinsect.sim.config import SimulationConfig, field_settings
 from stickinsect.sim.simulation import SimulationResult
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -212,8 +212,8 @@ def sweep_cases(
     swept = sorted(set(config_changes) & set(SWEPT_FIELDS))
     if swept:
         raise InvalidInputError(f"{swept} are swept; set them with the sweep's own arguments, not as changes")
-    known = set(SimulationConfig().to_dict())
-    unknown = sorted(set(config_changes) - known)
+    known = field_settings()
+    unknown = sorted(set(config_changes) - set(known))
     if unknown:
         raise InvalidInputError(f"unknown configuration fields {unknown}; fields are {sorted(known)}")
     changes = tuple(sorted(config_changes.items()))

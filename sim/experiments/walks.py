@@ -18,20 +18,27 @@ from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.experiments.pool import map_in_processes
 from stickinsect.sim.simulation import SimulationResult, simulate
 
-#: The thesis's three speeds (4.4) and the tripod r = 1 it could not walk.
+#: The thesis's three speeds (4.4).
 THESIS_RATIOS = (0.1, 1.0 / 3.0, 0.5)
+#: The force distributions compared: the thesis's SVD (4.7) and the QP.
 METHODS = ("svd", "qp")
+#: The dynamics modes compared: exact (KKT-equivalent) and the thesis's (3.7).
 DYNAMICS = ("exact", "thesis")
 
 
 @dataclass(frozen=True)
 class WalkCase:
+    """One walk from the thesis's initial condition (4.4): speed ratio r = t_swing /
+    t_stance (2.9), force distribution, dynamics mode and duration (s); every other field
+    the default :class:`SimulationConfig`'s."""
+
     r: float
     method: str
     dynamics: str
     duration: float
 
     def config(self) -> SimulationConfig:
+        """The case's configuration."""
         return SimulationConfig(duration=self.duration, dynamics=self.dynamics).replace(r=self.r, method=self.method)
 
 
@@ -45,6 +52,7 @@ def walk_cases(
     dynamics: Iterable[str] = DYNAMICS,
     duration: float = 10.0,
 ) -> list[WalkCase]:
+    """Every combination, dynamics-major, then r, then method."""
     return [WalkCase(r, m, d, duration) for d in dynamics for r in ratios for m in methods]
 
 
