@@ -9,29 +9,35 @@ the summaries next to what the thesis reports; :func:`write_figures` redraws Fig
 from __future__ import annotations
 
 import math
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from fractions import Fraction
 from pathlib import Path
 from typing import Any, Iterable
 
 from stickinsect.sim.config import SimulationConfig
+from stickinsect.sim.experiments.pool import map_in_processes
 from stickinsect.sim.physics import DYNAMICS_MODES as DYNAMICS
 from stickinsect.sim.simulation import SimulationResult, simulate
 
-#: The thesis's three speeds (4.4) and the tripod r = 1 it could not walk.
+#: The thesis's three speeds (4.4).
 THESIS_RATIOS = (0.1, 1.0 / 3.0, 0.5)
+#: The force distributions compared: the thesis's SVD (4.7) and the QP.
 METHODS = ("svd", "qp")
 
 
 @dataclass(frozen=True)
 class WalkCase:
+    """One walk from the thesis's initial condition (4.4): speed ratio r = t_swing /
+    t_stance (2.9), force distribution, dynamics mode and duration (s); every other field
+    the default :class:`SimulationConfig`'s."""
+
     r: float
     method: str
     dynamics: str
     duration: float
 
     def config(self) -> SimulationConfig:
+        """The case's configuration."""
         return SimulationConfig(duration=self.duration, dynamics=self.dynamics).replace(r=self.r, method=self.method)
 
 
@@ -45,18 +51,18 @@ def walk_cases(
     dynamics: Iterable[str] = DYNAMICS,
     duration: float = 10.0,
 ) -> list[WalkCase]:
+    """Every combination, dynamics-major, then r, then method."""
     return [WalkCase(r, m, d, duration) for d in dynamics for r in ratios for m in methods]
 
 
 def run_walks(cases: list[WalkCase], processes: int = 2) -> list[SimulationResult]:
     """The result of every case, in order (each run is deterministic)."""
-    if processes <= 1:
-        return [_run_case(case) for case in cases]
-    with ProcessPoolExecutor(max_workers=processes) as pool:
-        return list(pool.map(_run_case, cases))
+    return map_in_processes(_run_case, cases, processes)
 
 
-def _ratio_label(r: float) -> str:
+def nearest_fraction_label(r: float) -> str:
+    """r as the nearest fraction with a denominator up to 20 (``"1/3"`` for 0.3333), or
+    ``"1"`` for a whole number."""
     fraction = Fraction(r).limit_denominator(20)
     return f"{fraction.numerator}/{fraction.denominator}" if fraction.denominator > 1 else f"{r:g}"
 
@@ -79,7 +85,7 @@ def results_markdown(summaries: list[dict[str, Any]]) -> str:
         error = (speed - path) / path if math.isfinite(speed) else float("nan")
         walks = "no: " + s["fall_reason"] if s["fell"] else "yes"
         rows.append(
-            f"| {_ratio_label(config['r'])} | {config['method']} | {config['dynamics']} | {walks} | "
+            f"| {nearest_fraction_label(config['r'])} | {config['method']} | {config['dynamics']} | {walks} | "
             f"{s['duration_s']:.2f} | {_number(speed, 1e3)} | {_number(path, 1e3)} | {_number(error, 100, 1)} % | "
             f"{_number(s['height_rms_error'], 1e3, 3)} | {_number(s['max_abs_roll'], 180 / math.pi)} | "
             f"{_number(s['max_abs_pitch'], 180 / math.pi)} | {_number(s['max_abs_yaw'], 180 / math.pi)} | "
