@@ -17,7 +17,6 @@ import numpy as np
 
 from stickinsect.control.gait import GaitGenerator, register_gait_generator
 from stickinsect.control.gait.theory import (
-    Gains,
     GainsLike,
     check_positive,
     check_r,

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from stickinsect.sim.bench.timing import BenchRow
+from stickinsect.sim.physics import DYNAMICS_MODES
 
 
 def bench_loop(calls: int) -> list[BenchRow]:
@@ -19,8 +20,8 @@ def bench_loop(calls: int) -> list[BenchRow]:
     duration = max(0.2, calls * 1e-4)  # 2000 calls -> 0.2 s = 2000 steps
     rows = []
     rates = {}
-    for dynamics in ("exact", "thesis"):
-        for method in ("svd", "qp"):
+    for dynamics in DYNAMICS_MODES:
+        for method in ("svd", "qp"):  # the built-in distributions; a registered one has no bench
             config = SimulationConfig(duration=duration, dynamics=dynamics).replace(method=method)
             best = max(Simulation(config).run().metrics["steps_per_second"] for _ in range(3))
             rates[dynamics, method] = best

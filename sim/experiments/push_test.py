@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.experiments.pool import map_in_processes
+from stickinsect.sim.experiments.walks import METHODS
 from stickinsect.sim.simulation import simulate
 
 #: Push forces tried by default (N): 2.7 to 32 times the insect's weight (9.4 mN).
@@ -49,7 +50,7 @@ def _trial(arguments: tuple[SimulationConfig, float, float, float]) -> PushTrial
 
 def push_trials(
     config: SimulationConfig,
-    methods=("svd", "qp"),
+    methods=METHODS,
     forces=DEFAULT_FORCES,
     push_times=DEFAULT_PUSH_TIMES,
     settle: float = 1.0,

@@ -28,7 +28,7 @@ import numpy as np
 
 from stickinsect.control import stability_margins
 from stickinsect.insect.errors import InvalidInputError
-from stickinsect.sim.experiments.walks import WalkCase, nearest_fraction_label, run_walks
+from stickinsect.sim.experiments.walks import METHODS, WalkCase, nearest_fraction_label, run_walks
 from stickinsect.sim.config import SimulationConfig, field_settings
 from stickinsect.sim.metrics import second_half
 from stickinsect.sim.simulation import SimulationResult
@@ -186,7 +186,7 @@ def sweep_row(result: SimulationResult, robot: "StickInsect | None" = None) -> S
 # ---------------------------------------------------------------------- the sweep
 def sweep_cases(
     ratios: Iterable[float],
-    methods: Iterable[str] = ("svd", "qp"),
+    methods: Iterable[str] = METHODS,
     dynamics: Iterable[str] = ("exact",),
     duration: float = 20.0,
     **config_changes: Any,
@@ -225,7 +225,7 @@ def sweep_cases(
 
 def sweep(
     ratios: Iterable[float],
-    methods: Iterable[str] = ("svd", "qp"),
+    methods: Iterable[str] = METHODS,
     dynamics: Iterable[str] = ("exact",),
     duration: float = 20.0,
     processes: int = 2,
@@ -237,7 +237,7 @@ def sweep(
     ----------
     ratios : iterable of float
         Speed ratios r = t_swing / t_stance, each in (0, 1].
-    methods : iterable of {"svd", "qp"}
+    methods : iterable of registered distribution names (default: all of them)
     dynamics : iterable of {"exact", "thesis"}
     duration : float
         Simulated seconds per walk.

@@ -14,6 +14,7 @@ from fractions import Fraction
 from pathlib import Path
 from typing import Any, Iterable
 
+from stickinsect.control import DISTRIBUTORS
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.experiments.pool import map_in_processes
 from stickinsect.sim.physics import DYNAMICS_MODES as DYNAMICS
@@ -21,8 +22,9 @@ from stickinsect.sim.simulation import SimulationResult, simulate
 
 #: The thesis's three speeds (4.4).
 THESIS_RATIOS = (0.1, 1.0 / 3.0, 0.5)
-#: The force distributions compared: the thesis's SVD (4.7) and the QP.
-METHODS = ("svd", "qp")
+#: The force distributions compared: the registered ones (the thesis's SVD (4.7) and the
+#: QP are built in).
+METHODS = tuple(DISTRIBUTORS)
 
 
 @dataclass(frozen=True)

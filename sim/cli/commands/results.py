@@ -20,7 +20,7 @@ def handle(arguments: argparse.Namespace) -> int:
 
     # The thesis's three speeds in both dynamics, and the tripod r = 1 it could not walk.
     cases = walks.walk_cases(duration=arguments.duration)
-    cases += walks.walk_cases(ratios=(1.0,), dynamics=("exact", "thesis"), duration=arguments.duration)
+    cases += walks.walk_cases(ratios=(1.0,), dynamics=walks.DYNAMICS, duration=arguments.duration)
     runs = walks.run_walks(cases, processes=arguments.processes)
     table = walks.results_markdown([run.summary() for run in runs])
     print(table)
