@@ -176,6 +176,17 @@ class Setting:
         return f"{' '.join(parts)} ({'; '.join(details)})"
 
 
+def finite_float(value: object, name: str) -> float:
+    """``value`` as a float; InvalidInputError if not a number, NonFiniteError if NaN/inf."""
+    try:
+        x = float(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError) as exc:
+        raise InvalidInputError(f"{name} must be a real number, got {value!r}") from exc
+    if not math.isfinite(x):
+        raise NonFiniteError(f"{name} must be finite, got {x}")
+    return x
+
+
 def _number(name: str, text: str) -> float:
     try:
         return float(Fraction(text.strip())) if "/" in text else float(text)
@@ -246,4 +257,4 @@ def validate(config: Any) -> None:
             object.__setattr__(config, field.name, tuple(float(item) for item in value))
 
 
-__all__ = ["Setting", "setting", "setting_of", "settings", "validate"]
+__all__ = ["Setting", "finite_float", "setting", "setting_of", "settings", "validate"]

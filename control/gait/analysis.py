@@ -23,6 +23,7 @@ from typing import NamedTuple, Sequence
 import numpy as np
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.insect.schema import finite_float
 
 from stickinsect.control.gait.theory import EDGES, LEG_NAMES
 
@@ -65,13 +66,7 @@ def exact_r(r: float | Fraction) -> Fraction:
     if isinstance(r, Fraction):
         rv = r
     else:
-        try:
-            x = float(r)
-        except (TypeError, ValueError) as exc:
-            raise InvalidInputError(f"r must be a real number, got {r!r}") from exc
-        if not math.isfinite(x):
-            raise NonFiniteError(f"r must be finite, got {x}")
-        rv = Fraction(x)
+        rv = Fraction(finite_float(r, "r"))
     if not 0 < rv <= 1:
         raise InvalidInputError(f"r = t_swing/t_stance must lie in (0, 1], got {float(rv)}")
     return rv

@@ -33,6 +33,7 @@ from typing import Union
 import numpy as np
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError, TheoremWarning
+from stickinsect.insect.schema import finite_float
 from stickinsect.insect.parameters import CONTRALATERAL_PAIRS, IPSILATERAL_PAIRS, LEG_NAMES, NEIGHBOUR_PAIRS
 
 __all__ = [
@@ -42,7 +43,6 @@ __all__ = [
     "LEG_NAMES",
     "check_r",
     "check_positive",
-    "finite_float",
     "coupling_function",
     "coupling_function_integral",
     "default_gains",
@@ -79,17 +79,6 @@ _NEIGHBOUR_PAIRS = frozenset(EDGES) | frozenset((j, i) for i, j in EDGES)
 # ---------------------------------------------------------------------------------------
 # Validation helpers
 # ---------------------------------------------------------------------------------------
-def finite_float(value: object, name: str) -> float:
-    """``value`` as a float; InvalidInputError if not a number, NonFiniteError if NaN/inf."""
-    try:
-        x = float(value)  # type: ignore[arg-type]
-    except (TypeError, ValueError) as exc:
-        raise InvalidInputError(f"{name} must be a real number, got {value!r}") from exc
-    if not math.isfinite(x):
-        raise NonFiniteError(f"{name} must be finite, got {x}")
-    return x
-
-
 def check_r(r: object) -> float:
     """``r`` as a float, after checking it lies in (0, 1].
 

@@ -14,6 +14,7 @@ import numpy as np
 import pinocchio as pin
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.insect.schema import finite_float
 from stickinsect.insect.robot import LeggedRobot
 from stickinsect.sim.physics.cartesian import layout_of
 
@@ -95,12 +96,7 @@ def check_time_step(dt) -> float:
     NonFiniteError
         ``dt`` is NaN or infinite.
     """
-    try:
-        dt = float(dt)
-    except (TypeError, ValueError) as error:
-        raise InvalidInputError(f"time step must be a number, got {dt!r}") from error
-    if not math.isfinite(dt):
-        raise NonFiniteError(f"time step must be finite, got {dt}")
+    dt = finite_float(dt, "time step")
     if dt <= 0.0:
         raise InvalidInputError(f"time step must be positive, got {dt}")
     return dt
