@@ -5,14 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-import stickinsect.insect as insect
 from stickinsect.control.legs import LegController, effective_masses, foot_velocities_body
 from stickinsect.insect.errors import InvalidInputError
-
-
-@pytest.fixture(scope="module")
-def robot():
-    return insect.load()
 
 
 def test_effective_mass_4_4():
@@ -20,25 +14,25 @@ def test_effective_mass_4_4():
     assert masses.tolist() == [pytest.approx(218.1e-6), pytest.approx(14.6e-6)]
 
 
-def test_foot_velocity_in_body_coordinates_is_J_l_qdot(robot):
+def test_foot_velocity_in_body_coordinates_is_J_l_qdot(stick_insect):
     """xdot in body coordinates = d/dt R^T (p_foot - p_body) = J_l qdot_leg, whatever the body does."""
     rng = np.random.default_rng(1)
-    q = robot.initial_configuration()
-    v = rng.normal(scale=0.2, size=robot.nv)
-    terms = robot.compute_terms(q, v)
+    q = stick_insect.initial_configuration()
+    v = rng.normal(scale=0.2, size=stick_insect.nv)
+    terms = stick_insect.compute_terms(q, v)
     h = 1e-7
     import pinocchio as pin
 
-    q1 = pin.integrate(robot.model, q, h * v)
-    numeric = (robot.compute_terms(q1, v).foot_positions_body - terms.foot_positions_body) / h
-    analytic = foot_velocities_body(terms.leg_jacobians_body, v, robot.leg_velocity_indices)
+    q1 = pin.integrate(stick_insect.model, q, h * v)
+    numeric = (stick_insect.compute_terms(q1, v).foot_positions_body - terms.foot_positions_body) / h
+    analytic = foot_velocities_body(terms.leg_jacobians_body, v, stick_insect.leg_velocity_indices)
     assert np.allclose(numeric, analytic, atol=1e-8)
 
 
-def test_pd_torques_and_gravity_modes(robot):
-    terms = robot.compute_terms(robot.initial_configuration(), np.zeros(robot.nv))
+def test_pd_torques_and_gravity_modes(stick_insect):
+    terms = stick_insect.compute_terms(stick_insect.initial_configuration(), np.zeros(stick_insect.nv))
     J = terms.leg_jacobians_body
-    G = terms.gravity[robot.leg_velocity_indices]
+    G = terms.gravity[stick_insect.leg_velocity_indices]
     actual = terms.foot_positions_body
     desired = actual + np.array([1e-3, 0, 0])
     zero = np.zeros((6, 3))

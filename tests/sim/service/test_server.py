@@ -16,7 +16,6 @@ import numpy as np
 import pytest
 from websockets.sync.client import connect
 
-import stickinsect.insect as insect
 from stickinsect.sim.service.client import ServerError, SimulationClient
 from stickinsect.sim.config import field_settings
 from stickinsect.sim.service.processes import start_server
@@ -32,7 +31,7 @@ STRIDE_LENGTH, T_SWING = 0.012, 0.25  # the controller's defaults
 
 
 # ----------------------------------------------------------------------------- helpers
-def thesis_state(robot, q) -> np.ndarray:
+def thesis_state(stick_insect, q) -> np.ndarray:
     """The 24 thesis coordinates of a configuration, written out independently."""
     import pinocchio as pin
 
@@ -60,13 +59,8 @@ def connect_client(url: str) -> SimulationClient:
 
 # ----------------------------------------------------------------------------- fixtures
 @pytest.fixture(scope="module")
-def robot():
-    return insect.load()
-
-
-@pytest.fixture(scope="module")
-def initial_state(robot) -> np.ndarray:
-    return thesis_state(robot, robot.initial_configuration())
+def initial_state(stick_insect) -> np.ndarray:
+    return thesis_state(stick_insect, stick_insect.initial_configuration())
 
 
 @pytest.fixture(scope="module")
@@ -119,7 +113,7 @@ def test_reset_gives_the_thesis_initial_condition(client, initial_state):
     np.testing.assert_array_equal(client.state().state, reply.state)
 
 
-def test_pose_round_trip(client, robot, initial_state):
+def test_pose_round_trip(client, stick_insect, initial_state):
     pose = initial_state.copy()
     pose[[0, 1, 2]] = [0.001, -0.002, 0.0085]
     pose[[3, 4, 5]] = [0.2, 0.03, -0.02]  # yaw, pitch, roll
@@ -130,12 +124,12 @@ def test_pose_round_trip(client, robot, initial_state):
     np.testing.assert_allclose(read.state, pose, rtol=0, atol=1e-12)
     # The server's configuration is the thesis's pose: its feet are where the pose puts them.
     q = configuration_from_state(pose)
-    np.testing.assert_allclose(thesis_state(robot, q), pose, atol=1e-12)
-    np.testing.assert_allclose(state_from_configuration(robot, q), pose, atol=1e-12)
+    np.testing.assert_allclose(thesis_state(stick_insect, q), pose, atol=1e-12)
+    np.testing.assert_allclose(state_from_configuration(stick_insect, q), pose, atol=1e-12)
     assert read.time == 0.0 and not read.running
 
 
-def test_short_sim_streams_updates_and_equals_the_library_run(client, robot):
+def test_short_sim_streams_updates_and_equals_the_library_run(client, stick_insect):
     ack = client.sim(0.2, time_interval=0.05)
     assert ack.running and ack.raw["duration"] == 0.2 and ack.time == 0.0
     done = client.wait_done(timeout=60)
@@ -151,7 +145,7 @@ def test_short_sim_streams_updates_and_equals_the_library_run(client, robot):
     # The same run in this process, from the same initial condition, is the same run.
     library = Simulation()
     library.run(0.2)
-    np.testing.assert_allclose(done["state"], thesis_state(robot, library.q), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(done["state"], thesis_state(stick_insect, library.q), rtol=0, atol=1e-12)
     np.testing.assert_allclose(updates[-1]["state"], done["state"], atol=1e-12)
     after = client.state()
     assert not after.running and after.time == done["time"]

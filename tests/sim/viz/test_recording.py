@@ -16,7 +16,6 @@ import pytest
 
 rr = pytest.importorskip("rerun")
 
-import stickinsect.insect as insect  # noqa: E402
 from stickinsect.insect.errors import InvalidInputError  # noqa: E402
 from stickinsect.sim.physics import Blocks, HeightField  # noqa: E402
 from stickinsect.sim.bench.recording import synthetic_run  # noqa: E402
@@ -63,22 +62,17 @@ def _sorted_rows(entry: dict) -> dict:
 
 
 @pytest.fixture(scope="module")
-def robot():
-    return insect.load()
+def run(stick_insect):
+    return synthetic_run(stick_insect, duration=DURATION, rate=RATE)
 
 
 @pytest.fixture(scope="module")
-def run(robot):
-    return synthetic_run(robot, duration=DURATION, rate=RATE)
-
-
-@pytest.fixture(scope="module")
-def files(robot, run, tmp_path_factory):
+def files(stick_insect, run, tmp_path_factory):
     folder = tmp_path_factory.mktemp("recordings")
     batch = folder / "batch.rrd"
     stream = folder / "stream.rrd"
-    record_run(run, robot, CONFIG, save_path=batch)
-    recorder = RerunRecorder(robot, CONFIG, save_path=stream)
+    record_run(run, stick_insect, CONFIG, save_path=batch)
+    recorder = RerunRecorder(stick_insect, CONFIG, save_path=stream)
     # Stream in uneven chunks, half the samples as keyword fields, half as Sample objects.
     for i in range(SAMPLES):
         fields = {key: value[i] for key, value in run.items()}
@@ -107,7 +101,7 @@ def test_files_verify(files):
     assert result.returncode == 0, result.stderr
 
 
-def test_expected_entities_and_row_counts(robot, batch_data):
+def test_expected_entities_and_row_counts(stick_insect, batch_data):
     per_sample = [
         "/transforms/body",
         "/world/feet/actual",
@@ -124,7 +118,7 @@ def test_expected_entities_and_row_counts(robot, batch_data):
         "/plots/body/euler",
         "/plots/cpg/phase",
     ]
-    for leg in robot.leg_names:
+    for leg in stick_insect.leg_names:
         per_sample += [f"/plots/feet/forward/{leg}", f"/plots/joints/{leg}", f"/plots/gait/{leg}"]
     pairs = [
         "ipsilateral/L1_L2", "ipsilateral/L2_L3", "ipsilateral/R1_R2", "ipsilateral/R2_R3",
@@ -157,11 +151,11 @@ def test_blueprint_sent(files):
     assert len(rr.chunk.RrdReader(files[0]).blueprints()) == 1
 
 
-def test_joint_transforms_for_all_joints(robot, run, batch_data):
-    tree = rr.urdf.UrdfTree.from_file_path(robot.urdf_path)
+def test_joint_transforms_for_all_joints(stick_insect, run, batch_data):
+    tree = rr.urdf.UrdfTree.from_file_path(stick_insect.urdf_path)
     revolute = [j for j in tree.joints() if j.joint_type == "revolute"]
     assert len(revolute) == 18
-    model = robot.model
+    model = stick_insect.model
     k = 123  # one sample to check values against the URDF helper
     for joint in revolute:
         entry = batch_data[f"/transforms/joints/{joint.name}"]
@@ -179,7 +173,7 @@ def test_joint_transforms_for_all_joints(robot, run, batch_data):
     np.testing.assert_allclose(np.array(body["Transform3D:quaternion"])[:, 0], run["q"][:, 3:7], atol=1e-7)
 
 
-def test_recorded_values(robot, run, batch_data):
+def test_recorded_values(stick_insect, run, batch_data):
     feet = np.array(batch_data["/world/feet/actual"]["Points3D:positions"])
     np.testing.assert_allclose(feet, run["foot_positions"], atol=1e-7)
     # Desired feet: the body-frame ones converted to the world.
@@ -188,11 +182,11 @@ def test_recorded_values(robot, run, batch_data):
     np.testing.assert_allclose(np.array(batch_data["/world/feet/desired"]["Points3D:positions"]), world, atol=1e-7)
     # Force arrows: 1 body weight -> 10 mm.
     vectors = np.array(batch_data["/world/contact_forces"]["Arrows3D:vectors"])
-    weight = robot.total_mass * robot.gravity_magnitude
+    weight = stick_insect.total_mass * stick_insect.gravity_magnitude
     np.testing.assert_allclose(vectors, run["contact_forces"] * 0.010 / weight, atol=1e-7)
     # Joint angles in degrees, in leg order.
     angles = np.array(batch_data["/plots/joints/R2"]["Scalars:scalars"])
-    np.testing.assert_allclose(angles, np.degrees(run["q"][:, robot.leg_configuration_indices[4]]), atol=1e-9)
+    np.testing.assert_allclose(angles, np.degrees(run["q"][:, stick_insect.leg_configuration_indices[4]]), atol=1e-9)
     # Gait: in contact, in stance as 0/1.
     gait = np.array(batch_data["/plots/gait/L3"]["Scalars:scalars"])
     np.testing.assert_array_equal(gait[:, 0], run["in_contact"][:, 2])
@@ -259,40 +253,40 @@ def test_replay_command(files):
     assert command[-1] == str(files[0])
 
 
-def test_bad_input(robot, tmp_path):
+def test_bad_input(stick_insect, tmp_path):
     with pytest.raises(InvalidInputError, match="output"):
-        RerunRecorder(robot, {})
+        RerunRecorder(stick_insect, {})
     with pytest.raises(InvalidInputError, match="JSON"):
-        RerunRecorder(robot, {"x": object()}, save_path=tmp_path / "x.rrd")
+        RerunRecorder(stick_insect, {"x": object()}, save_path=tmp_path / "x.rrd")
     with pytest.raises(InvalidInputError, match="push_scale"):
-        RerunRecorder(robot, {}, save_path=tmp_path / "x.rrd", push_scale=0.0)
+        RerunRecorder(stick_insect, {}, save_path=tmp_path / "x.rrd", push_scale=0.0)
     with pytest.raises(InvalidInputError, match="x_range"):
-        RerunRecorder(robot, {}, save_path=tmp_path / "x.rrd", terrain=Blocks.staircase(1e-3, 0.02, 2, 0.0, 0.1), ground_x_range=(0.1, 0.0))
-    recorder = RerunRecorder(robot, {}, save_path=tmp_path / "bad.rrd")
-    recorder.append(time=0.0, q=robot.initial_configuration(), foot_positions=np.zeros((5, 3)))
+        RerunRecorder(stick_insect, {}, save_path=tmp_path / "x.rrd", terrain=Blocks.staircase(1e-3, 0.02, 2, 0.0, 0.1), ground_x_range=(0.1, 0.0))
+    recorder = RerunRecorder(stick_insect, {}, save_path=tmp_path / "bad.rrd")
+    recorder.append(time=0.0, q=stick_insect.initial_configuration(), foot_positions=np.zeros((5, 3)))
     with pytest.raises(InvalidInputError, match="foot_positions"):
         recorder.flush()
-    recorder.append(time=0.0, q=robot.initial_configuration(), sliding=np.zeros(5, bool))
+    recorder.append(time=0.0, q=stick_insect.initial_configuration(), sliding=np.zeros(5, bool))
     with pytest.raises(InvalidInputError, match="sliding"):
         recorder.flush()
-    recorder.append(time=0.0, q=robot.initial_configuration(), push_force=np.zeros(2))
+    recorder.append(time=0.0, q=stick_insect.initial_configuration(), push_force=np.zeros(2))
     with pytest.raises(InvalidInputError, match="push_force"):
         recorder.flush()
     with pytest.raises(InvalidInputError, match="fields"):
-        recorder.append(time=0.0, q=robot.initial_configuration(), feet=np.zeros((6, 3)))
+        recorder.append(time=0.0, q=stick_insect.initial_configuration(), feet=np.zeros((6, 3)))
     recorder.close()
 
 
-def test_minimal_samples_are_derived(robot, tmp_path):
+def test_minimal_samples_are_derived(stick_insect, tmp_path):
     """Only time and q: feet, Euler angles, horizontal positions, polygon and COM derived."""
-    q = robot.initial_configuration()
+    q = stick_insect.initial_configuration()
     path = tmp_path / "minimal.rrd"
-    recorder = RerunRecorder(robot, None, save_path=path, send_blueprint=False)
+    recorder = RerunRecorder(stick_insect, None, save_path=path, send_blueprint=False)
     for i in range(10):
         recorder.append(time=i * 0.005, q=q, in_contact=np.ones(6, bool))
     recorder.close()
     data = read_recording(path)
-    np.testing.assert_allclose(np.array(data["/world/feet/actual"]["Points3D:positions"][0]), robot.foot_positions(q), atol=1e-7)
+    np.testing.assert_allclose(np.array(data["/world/feet/actual"]["Points3D:positions"][0]), stick_insect.foot_positions(q), atol=1e-7)
     forward = np.array(data["/plots/feet/forward/L1"]["Scalars:scalars"])
     np.testing.assert_allclose(forward[:, 0], 0.0, atol=1e-6)  # initial feet level with the attachment points
     assert len(data["/world/support_polygon"]["LineStrips3D:strips"][0][0]) == 5  # four-corner hull of six feet, closed
@@ -428,23 +422,23 @@ def test_record_run_of_a_result_has_the_same_entities(walk):
     assert streamed["/world/ground"]["static"] == replayed["/world/ground"]["static"]
 
 
-def test_record_run_of_an_older_result_without_slip_or_push(walk, robot, tmp_path):
+def test_record_run_of_an_older_result_without_slip_or_push(walk, stick_insect, tmp_path):
     """Result-like objects from before sliding and push_force record without them."""
     result = walk[0]
     older = {name: getattr(result, name) for name in ("time", "q", "foot_positions", "in_contact")}
     path = tmp_path / "older.rrd"
-    record_run(older, robot, save_path=path, send_blueprint=False)
+    record_run(older, stick_insect, save_path=path, send_blueprint=False)
     data = read_recording(path)
     assert all(row == [] for row in data["/world/feet/sliding"]["Points3D:positions"])
     assert all(row == [] for row in data["/world/push"]["Arrows3D:vectors"])
     assert "/world/ground" not in data
 
 
-def test_ground_mesh_of_a_bounded_height_field(robot, tmp_path):
+def test_ground_mesh_of_a_bounded_height_field(stick_insect, tmp_path):
     """A height field that raises outside its grid is drawn over the part it covers."""
     field = HeightField(np.array([[0.0, 1e-3], [2e-3, 0.0]]), spacing=0.1, origin=(0.0, -0.05), outside="raise")
     path = tmp_path / "field.rrd"
-    RerunRecorder(robot, None, save_path=path, send_blueprint=False, terrain=field).close()
+    RerunRecorder(stick_insect, None, save_path=path, send_blueprint=False, terrain=field).close()
     vertices = np.array(read_recording(path)["/world/ground"]["static"]["Mesh3D:vertex_positions"])
     np.testing.assert_allclose(vertices[:, :2].min(axis=0), [0.0, -0.05], atol=1e-7)
     np.testing.assert_allclose(vertices[:, :2].max(axis=0), [0.1, 0.05], atol=1e-7)
