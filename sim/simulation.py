@@ -1,8 +1,9 @@
 """The walk: a simulation object with the thesis's command set (Table 4.3).
 
-:class:`Simulation` ties the model (``insect``), the controller (``control``) and the
-contact integrator (``stickinsect.sim.physics.integrators``) into the run loop of 4.3. Its methods are the
-commands the thesis's graphics client sent to the number-crunching server:
+:class:`Simulation` ties the model (:mod:`stickinsect.insect`), the controller
+(:mod:`stickinsect.control`) and the contact model (:mod:`stickinsect.sim.physics`, chosen
+from its registry by ``config.contact_model``) into the run loop of 4.3. Its methods are
+the commands the thesis's graphics client sent to the number-crunching server:
 
 ========  ==========================================================
 RESET     :meth:`Simulation.reset` - back to the thesis's initial condition (4.4)
@@ -38,7 +39,8 @@ from stickinsect.sim.physics.ground import Terrain
 from stickinsect.sim.physics.terrain_spec import terrain_from_spec
 from stickinsect.sim.results import SimulationResult
 
-def make_integrator(robot, config: SimulationConfig, ground: Terrain) -> ContactModel:
+
+def make_contact_model(robot, config: SimulationConfig, ground: Terrain) -> ContactModel:
     """The contact model a configuration names (``config.contact_model``, from :data:`CONTACT_MODELS`)."""
     return CONTACT_MODELS[config.contact_model].from_config(robot, config, ground)
 
@@ -97,7 +99,7 @@ class Simulation:
     def reset(self) -> None:
         """RESET: the thesis's initial condition (4.4), oscillators at their start phases."""
         self.controller = WalkingController(self.robot, self.config.controller, ground_friction=self.config.friction)
-        self.integrator = make_integrator(self.robot, self.config, self.ground)
+        self.contact_model = make_contact_model(self.robot, self.config, self.ground)
         theta0 = None
         if self.config.seed is not None:
             theta0 = np.random.default_rng(self.config.seed).uniform(0.0, 2.0, self.robot.n_feet)
@@ -113,7 +115,7 @@ class Simulation:
         self.q[2] += float(self.ground.heights(self.robot.foot_positions(self.q)).max())
         self.v = np.zeros(self.robot.nv)
         self.time = 0.0
-        self.contact = self.integrator.initial_state(self.q)
+        self.contact = self.contact_model.initial_state(self.q)
 
     def stop(self) -> None:
         """STOP: end the current run after the step in progress."""
@@ -128,7 +130,7 @@ class Simulation:
         v = np.zeros(self.robot.nv) if v is None else self.robot.check_velocity(v).copy()
         self.robot.compute_terms(q, v)  # rejects a singular leg now, not mid-run
         self.q, self.v = q, v
-        self.contact = self.integrator.initial_state(self.q)
+        self.contact = self.contact_model.initial_state(self.q)
 
     def set_parameters(self, **changes: Any) -> None:
         """STATE: change parameters between or during runs (r, gains, method, dt, ...).
@@ -149,7 +151,7 @@ class Simulation:
             self.ground = terrain_from_spec(new_config.terrain)
         world = ("dynamics", "scheme", "contact_model", "friction", "contact_stiffness", "contact_damping", "terrain")
         if any(getattr(new_config, name) != getattr(self.config, name) for name in world):
-            self.integrator = make_integrator(self.robot, new_config, self.ground)
+            self.contact_model = make_contact_model(self.robot, new_config, self.ground)
             # The same feet stay down, sticking where they are.
             self.contact = ContactState(self.contact.in_contact.copy(), self.contact.anchors.copy())
         self.config = new_config
@@ -243,7 +245,7 @@ class Simulation:
         """One integrator step under the controller's torques (and the push); returns the
         new state's model terms and the contact forces of the step."""
         external = body_wrench_force(self.robot, self.q, config.push_vector) if pushing else None
-        result = self.integrator.step(
+        result = self.contact_model.step(
             self.q, self.v, output.tau, self.contact, config.dt, terms=terms, external_force=external
         )
         self.q, self.v, self.contact = result.q, result.v, result.state
