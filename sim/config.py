@@ -26,6 +26,17 @@ from stickinsect.sim.physics.terrain_spec import terrain_from_spec
 START_POSES = ("thesis", "gait")
 
 
+#: Fields renamed in version 0.2 (issue 12), former name -> name. Summaries keep the
+#: former keys too (:meth:`SimulationConfig.to_summary_dict`).
+FORMER_NAMES: dict[str, str] = {
+    "mu": "qp_friction",
+    "body_mass": "body_mass_model",
+    "body_inertia": "body_inertia_model",
+    "start_phases": "phase_start",
+    "integrator": "scheme",
+}
+
+
 @dataclass(frozen=True)
 class SimulationConfig:
     """Everything that defines a run; with the same configuration a run is the same, bit
@@ -115,10 +126,25 @@ class SimulationConfig:
         flat.update({f.name: getattr(self, f.name) for f in dataclasses.fields(self) if f.name != "controller"})
         return flat
 
+    def to_summary_dict(self) -> dict[str, Any]:
+        """:meth:`to_dict` plus the fields' former names (:data:`FORMER_NAMES`), so that
+        tools reading older summaries' keys keep working."""
+        flat = self.to_dict()
+        flat.update({old: flat[new] for old, new in FORMER_NAMES.items()})
+        return flat
+
     @classmethod
     def from_dict(cls, values: dict[str, Any]) -> "SimulationConfig":
-        """The inverse of :meth:`to_dict`."""
-        return cls().replace(**dict(values))
+        """The inverse of :meth:`to_dict` (and of :meth:`to_summary_dict`: a former name
+        stands for its field, and must agree with it where both are given)."""
+        values = dict(values)
+        for old, new in FORMER_NAMES.items():
+            if old in values:
+                value = values.pop(old)
+                if new in values and values[new] != value:
+                    raise InvalidInputError(f"{old} (the former name of {new}) is {value!r} but {new} is {values[new]!r}")
+                values.setdefault(new, value)
+        return cls().replace(**values)
 
     @property
     def record_every(self) -> int:

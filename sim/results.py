@@ -23,8 +23,9 @@ class _ResultMethods:
 
     def summary(self) -> dict[str, Any]:
         """The summary JSON's content (fixed keys, used by other tools): every parameter
-        of the run (``config``, defaults resolved) and the metrics."""
-        return {"config": self.config.to_dict(), **self.metrics}
+        of the run (``config``, defaults resolved, former field names kept as well) and
+        the metrics."""
+        return {"config": self.config.to_summary_dict(), **self.metrics}
 
     def write_summary(self, path) -> None:
         """Write :meth:`summary` as indented JSON with sorted keys."""
