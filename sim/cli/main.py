@@ -13,7 +13,12 @@ from stickinsect.sim.cli.commands import COMMANDS
 class Parser(argparse.ArgumentParser):
     """An argument parser whose usage errors are one line (``stickinsect run: error:
     argument --r: r must be in (0, 1], got 1.5``) and exit code 2; subcommands' parsers
-    are of this class too."""
+    are of this class too. Options are never abbreviated: with 60 fields, a prefix such
+    as ``--height`` would silently pick one of several."""
+
+    def __init__(self, *args, **kwargs) -> None:
+        kwargs.setdefault("allow_abbrev", False)
+        super().__init__(*args, **kwargs)
 
     def error(self, message: str) -> NoReturn:
         self.exit(2, f"{self.prog}: error: {message}\n")

@@ -90,6 +90,12 @@ def test_bad_values_are_one_line_and_exit_code_2(options, message, capsys):
     assert "Traceback" not in err
 
 
+def test_options_are_never_abbreviated(capsys):
+    """--height-k is a prefix of --height-kp and --height-kd: refused, not guessed."""
+    assert main(["run", "--quiet", "--height-k", "3"]) == 2
+    assert "unrecognized arguments: --height-k 3" in capsys.readouterr().err
+
+
 def test_settings_of_every_field_are_the_dataclasses():
     declared = {f.name: meta for config in (ControllerConfig, SimulationConfig) for f, meta in settings(config)}
     assert field_settings() == declared
