@@ -23,9 +23,11 @@ class _ResultMethods:
 
     def summary(self) -> dict[str, Any]:
         """The summary JSON's content (fixed keys, used by other tools): every parameter
-        of the run (``config``, defaults resolved, former field names kept as well) and
-        the metrics."""
-        return {"config": self.config.to_summary_dict(), **self.metrics}
+        of the run (``config``, defaults resolved, former field names kept as well), the
+        metrics, and whether the run was stopped before its end (``stopped``) and why
+        (``stop_reason``: ``"STOP"``, ``"SIGINT"``, ``"SIGTERM"``; null when not stopped)."""
+        return {"config": self.config.to_summary_dict(), **self.metrics,
+                "stopped": self.stopped, "stop_reason": self.stop_reason}
 
     def write_summary(self, path) -> None:
         """Write :meth:`summary` as indented JSON with sorted keys."""
@@ -75,6 +77,8 @@ _TALLIES: list[tuple[str, type] | tuple[str, type, Any]] = [
     ("slip_events", int, dataclasses.field(default=0)),
     ("max_joint_torque", float, dataclasses.field(default=0.0)),
     ("force_residual", float, dataclasses.field(default=0.0)),
+    ("stopped", bool, dataclasses.field(default=False)),
+    ("stop_reason", "str | None", dataclasses.field(default=None)),
     ("metrics", dict, dataclasses.field(default_factory=dict)),
 ]
 

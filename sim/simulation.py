@@ -77,6 +77,7 @@ class Simulation:
         self.ground = ground if ground is not None else terrain_from_spec(self.config.terrain)
         self.recorder = recorder
         self._stop_requested = False
+        self._stop_reason = "STOP"
         self.reset()
 
     @property
@@ -117,8 +118,13 @@ class Simulation:
         self.time = 0.0
         self.contact = self.contact_model.initial_state(self.q)
 
-    def stop(self) -> None:
-        """STOP: end the current run after the step in progress."""
+    def stop(self, reason: str = "STOP") -> None:
+        """STOP: end the current run after the step in progress.
+
+        ``reason`` (e.g. ``"SIGTERM"``) is the result's ``stop_reason``. Safe to call from
+        a signal handler: it only sets a flag the loop reads between steps.
+        """
+        self._stop_reason = reason
         self._stop_requested = True
 
     def set_state(self, q, v=None) -> None:
@@ -197,6 +203,8 @@ class Simulation:
                 bar.close()
             if self.recorder is not None:
                 self.recorder.flush()
+        if self._stop_requested:
+            tally.stopped, tally.stop_reason = True, self._stop_reason
         return self._result(config, history, tally, time.perf_counter() - start_wall)
 
     # ------------------------------------------------------------------ the loop's steps
@@ -299,6 +307,8 @@ class _Tally:
     slip_events: int = 0
     max_joint_torque: float = 0.0
     force_residual: float = 0.0
+    stopped: bool = False
+    stop_reason: str | None = None
 
     def count(self, output, in_contact: np.ndarray, steady: bool) -> None:
         self.legs_dropped += output.legs_dropped

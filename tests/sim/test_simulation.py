@@ -123,6 +123,14 @@ def test_stop_ends_a_run_at_the_next_step():
     result = simulation.run(callback=lambda s: s.stop() if s.time > 0.02 else None)
     assert result.metrics["duration_s"] < 0.05
     assert not result.fell
+    assert result.summary()["stopped"] is True and result.summary()["stop_reason"] == "STOP"
+
+
+def test_a_stop_names_its_reason_and_a_full_run_is_not_stopped(short_run):
+    simulation = Simulation(SimulationConfig(duration=1.0))
+    result = simulation.run(callback=lambda s: s.stop("SIGTERM"))
+    assert result.stopped and result.stop_reason == "SIGTERM"
+    assert short_run[1].summary()["stopped"] is False and short_run[1].summary()["stop_reason"] is None
 
 
 def test_a_fall_is_a_result_with_its_reason():

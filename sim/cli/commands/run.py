@@ -7,6 +7,7 @@ import time
 from pathlib import Path
 
 from stickinsect.sim.cli.options import add_config_options, config_from_arguments
+from stickinsect.sim.cli.signals import SignalStop, stop_on_signals
 
 
 def add_parser(subparsers) -> None:
@@ -22,39 +23,54 @@ def add_parser(subparsers) -> None:
 
 
 def handle(arguments: argparse.Namespace) -> int:
-    """Walk; exit code 1 if the insect fell, else 0."""
+    """Walk; exit code 1 if the insect fell, else 0. SIGINT or SIGTERM during the walk
+    stops it as STOP does (the summary says ``stopped`` and the signal, the recording is
+    closed) and the exit code is the signal's: 130 (SIGINT), 143 (SIGTERM)."""
     from stickinsect.sim.simulation import Simulation
 
-    simulation = Simulation(config_from_arguments(arguments))
-    recorder = None
-    if arguments.save or arguments.spawn or arguments.connect or arguments.serve_web:
-        from stickinsect.sim.viz import RerunRecorder
+    simulation = None
 
-        recorder = RerunRecorder(
-            simulation.robot,
-            simulation.resolved_config.to_dict(),
-            save_path=arguments.save,
-            spawn=arguments.spawn,
-            connect_url=arguments.connect,
-            serve_web=arguments.serve_web,
-            terrain=simulation.ground,
-        )
-        simulation.recorder = recorder
-        if recorder.web_url:
-            print(f"web viewer: {recorder.web_url}", flush=True)
-    try:
-        result = simulation.run(progress=not arguments.quiet)
-        if arguments.summary:
-            result.write_summary(arguments.summary)
-        if not arguments.quiet:
-            print(summary_line(result))
-            if arguments.save:
-                print(f"recording: {arguments.save}")
-        if arguments.serve_web:
-            _serve_until_interrupted()
-    finally:
-        if recorder is not None:
-            recorder.close()
+    def stop_walk(reason: str) -> None:
+        if simulation is not None:
+            simulation.stop(reason)
+
+    def stop_if_signalled(running: Simulation) -> None:  # a signal that came before the run began
+        if stop.received:
+            running.stop(stop.name)
+
+    with stop_on_signals(stop_walk) as stop:
+        simulation = Simulation(config_from_arguments(arguments))
+        recorder = None
+        if arguments.save or arguments.spawn or arguments.connect or arguments.serve_web:
+            from stickinsect.sim.viz import RerunRecorder
+
+            recorder = RerunRecorder(
+                simulation.robot,
+                simulation.resolved_config.to_dict(),
+                save_path=arguments.save,
+                spawn=arguments.spawn,
+                connect_url=arguments.connect,
+                serve_web=arguments.serve_web,
+                terrain=simulation.ground,
+            )
+            simulation.recorder = recorder
+            if recorder.web_url:
+                print(f"web viewer: {recorder.web_url}", flush=True)
+        try:
+            result = simulation.run(progress=not arguments.quiet, callback=stop_if_signalled)
+            if arguments.summary:
+                result.write_summary(arguments.summary)
+            if not arguments.quiet:
+                print(summary_line(result))
+                if arguments.save:
+                    print(f"recording: {arguments.save}")
+            if arguments.serve_web and not stop.received:
+                _serve_until(stop)
+        finally:
+            if recorder is not None:
+                recorder.close()
+    if result.stopped:
+        return stop.exit_code
     return 1 if result.fell else 0
 
 
@@ -62,6 +78,8 @@ def summary_line(result) -> str:
     """One line: walked or fell, mean and path speed (mm/s), height error (mm), steps/s."""
     metrics = result.metrics
     status = f"FELL ({result.fall_reason})" if result.fell else "walked"
+    if result.stopped:
+        status += f", stopped by {result.stop_reason}"
     return (
         f"{status}: {metrics['duration_s']:.2f} s, mean forward speed "
         f"{metrics['mean_forward_speed'] * 1e3:.2f} mm/s (path speed {metrics['path_speed'] * 1e3:.2f} mm/s), "
@@ -70,11 +88,8 @@ def summary_line(result) -> str:
     )
 
 
-def _serve_until_interrupted() -> None:
-    """Keep the web viewer's server up after the run until Ctrl-C."""
+def _serve_until(stop: SignalStop) -> None:
+    """Keep the web viewer's server up after the run until SIGINT or SIGTERM."""
     print("serving the recording to the web viewer; Ctrl-C to stop", flush=True)
-    try:
-        while True:
-            time.sleep(1.0)
-    except KeyboardInterrupt:
-        pass
+    while not stop.received:
+        time.sleep(0.2)

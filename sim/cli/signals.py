@@ -1,0 +1,70 @@
+"""SIGINT and SIGTERM as a STOP: the handlers a command installs while it runs."""
+
+from __future__ import annotations
+
+import signal
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+
+#: The signals that end a command the way STOP ends a run.
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+
+class SignalStop:
+    """The first stop signal received while installed (:func:`stop_on_signals`).
+
+    Attributes
+    ----------
+    signal_number : int or None
+        The signal's number, None while none came.
+    """
+
+    def __init__(self) -> None:
+        self.signal_number: int | None = None
+
+    @property
+    def received(self) -> bool:
+        """True once a stop signal came."""
+        return self.signal_number is not None
+
+    @property
+    def name(self) -> str | None:
+        """The signal's name (``"SIGINT"``, ``"SIGTERM"``), or None."""
+        return None if self.signal_number is None else signal.Signals(self.signal_number).name
+
+    @property
+    def exit_code(self) -> int:
+        """The shell's convention for a process ended by the signal: 128 + its number
+        (130 for SIGINT, 143 for SIGTERM)."""
+        if self.signal_number is None:
+            raise RuntimeError("no stop signal was received")
+        return 128 + self.signal_number
+
+
+@contextmanager
+def stop_on_signals(on_stop: Callable[[str], None]) -> Iterator[SignalStop]:
+    """Within the block, SIGINT and SIGTERM call ``on_stop(signal_name)`` (which must
+    only set flags, e.g. :meth:`Simulation.stop`) instead of raising or killing the
+    process; the previous handlers are restored when the block ends.
+
+    Yields
+    ------
+    SignalStop
+        The first signal received, for the command's exit code.
+    """
+    stop = SignalStop()
+
+    def handle(signal_number: int, frame) -> None:
+        if stop.signal_number is None:
+            stop.signal_number = signal_number
+        on_stop(signal.Signals(signal_number).name)
+
+    previous = {number: signal.signal(number, handle) for number in STOP_SIGNALS}
+    try:
+        yield stop
+    finally:
+        for number, handler in previous.items():
+            signal.signal(number, handler)
+
+
+__all__ = ["STOP_SIGNALS", "SignalStop", "stop_on_signals"]
