@@ -11,6 +11,7 @@ import numpy as np
 
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.history import RECORDED
+from stickinsect.sim.output_files import write_text_atomic
 
 
 class _ResultMethods:
@@ -30,10 +31,9 @@ class _ResultMethods:
                 "stopped": self.stopped, "stop_reason": self.stop_reason}
 
     def write_summary(self, path) -> None:
-        """Write :meth:`summary` as indented JSON with sorted keys."""
-        with open(path, "w", encoding="utf-8") as file:
-            json.dump(self.summary(), file, indent=2, sort_keys=True)
-            file.write("\n")
+        """Write :meth:`summary` as indented JSON with sorted keys, atomically
+        (:func:`~stickinsect.sim.output_files.write_text_atomic`)."""
+        write_text_atomic(path, json.dumps(self.summary(), indent=2, sort_keys=True) + "\n")
 
 
 def _docstring() -> str:

@@ -5,19 +5,29 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from stickinsect.sim.output_files import check_output_directory, check_output_file, write_text_atomic
+
 
 def add_parser(subparsers) -> None:
     parser = subparsers.add_parser("results", help="rerun the thesis's walks (4.4) and tabulate them")
     parser.add_argument("--duration", type=float, default=10.0, help="simulated seconds per walk (default 10)")
     parser.add_argument("--processes", type=int, default=2, help="walks run in parallel (default 2)")
-    parser.add_argument("--output", type=Path, default=None, help="write the markdown table here")
-    parser.add_argument("--figures", type=Path, default=None, help="write Figs. 4.8-4.20 (PNG) here")
+    parser.add_argument("--output", type=Path, default=None,
+                        help="write the markdown table here, atomically (checked before the walks; a missing "
+                             "directory is created)")
+    parser.add_argument("--figures", type=Path, default=None,
+                        help="write Figs. 4.8-4.20 (PNG) in this directory (checked before the walks; created if "
+                             "missing)")
     parser.set_defaults(handler=handle)
 
 
 def handle(arguments: argparse.Namespace) -> int:
     from stickinsect.sim.experiments import walks
 
+    if arguments.output:
+        check_output_file(arguments.output, "--output")
+    if arguments.figures:
+        check_output_directory(arguments.figures, "--figures")
     # The thesis's three speeds in both dynamics, and the tripod r = 1 it could not walk.
     cases = walks.walk_cases(duration=arguments.duration)
     cases += walks.walk_cases(ratios=(1.0,), dynamics=walks.DYNAMICS, duration=arguments.duration)
@@ -25,7 +35,7 @@ def handle(arguments: argparse.Namespace) -> int:
     table = walks.results_markdown([run.summary() for run in runs])
     print(table)
     if arguments.output:
-        arguments.output.write_text(table + "\n", encoding="utf-8")
+        write_text_atomic(arguments.output, table + "\n")
     if arguments.figures:
         for case, run in zip(cases, runs):
             if case.dynamics == "exact" and case.method == "svd":

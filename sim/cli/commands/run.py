@@ -8,12 +8,17 @@ from pathlib import Path
 
 from stickinsect.sim.cli.options import add_config_options, config_from_arguments
 from stickinsect.sim.cli.signals import SignalStop, stop_on_signals
+from stickinsect.sim.output_files import check_output_file
 
 
 def add_parser(subparsers) -> None:
     parser = subparsers.add_parser("run", help="walk, optionally recorded to Rerun")
-    parser.add_argument("--save", type=Path, default=None, help="write the recording to this .rrd file")
-    parser.add_argument("--summary", type=Path, default=None, help="write the summary JSON here")
+    parser.add_argument("--save", type=Path, default=None,
+                        help="write the recording to this .rrd file (checked before the walk; a missing directory "
+                             "is created)")
+    parser.add_argument("--summary", type=Path, default=None,
+                        help="write the summary JSON here, atomically (checked before the walk; a missing directory "
+                             "is created)")
     parser.add_argument("--spawn", action="store_true", help="open a local Rerun viewer")
     parser.add_argument("--connect", default=None, metavar="URL", help="stream to a remote Rerun viewer (gRPC URL)")
     parser.add_argument("--serve-web", action="store_true", help="serve the browser viewer")
@@ -28,6 +33,9 @@ def handle(arguments: argparse.Namespace) -> int:
     closed) and the exit code is the signal's: 130 (SIGINT), 143 (SIGTERM)."""
     from stickinsect.sim.simulation import Simulation
 
+    for option, path in (("--save", arguments.save), ("--summary", arguments.summary)):
+        if path is not None:
+            check_output_file(path, option)
     simulation = None
 
     def stop_walk(reason: str) -> None:
