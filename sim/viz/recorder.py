@@ -69,10 +69,13 @@ from stickinsect.sim.viz.style import (
     lighter,
 )
 from stickinsect.sim.viz.trails import TrailState, trail_rows
+from stickinsect.sim.viz.viewer import CONNECT_TIMEOUT, check_viewer_reachable, rerun_executable, viewer_address
 
 #: Application id of every recording.
 APPLICATION_ID = "stickinsect"
 _ROOT_FRAME = "tf#/"  # the implicit frame of entity "/", the 3D view's origin
+#: Seconds :meth:`RerunRecorder.close` waits for its outputs (see ``close_timeout``).
+CLOSE_TIMEOUT = 5.0
 
 
 class RerunRecorder:
@@ -88,10 +91,13 @@ class RerunRecorder:
     save_path : str or Path, optional
         Write an ``.rrd`` file.
     spawn : bool
-        Start a local viewer (``rerun`` binary) and stream to it.
+        Start a local viewer (the ``rerun`` binary of :func:`rerun_executable`) and
+        stream to it; :class:`InvalidInputError` if it does not listen within
+        ``connect_timeout`` (e.g. no display).
     connect_url : str, optional
         Stream to a running viewer or server over gRPC, e.g.
-        ``"rerun+http://127.0.0.1:9876/proxy"``.
+        ``"rerun+http://127.0.0.1:9876/proxy"``; :class:`InvalidInputError` if the URL
+        is malformed or nothing answers there within ``connect_timeout``.
     serve_web : bool
         Host a gRPC server (port ``grpc_port``) and a web viewer (port ``web_port``)
         connected to it; the URL is in :attr:`web_url`. They live as long as the process.
@@ -117,6 +123,11 @@ class RerunRecorder:
         ``/world/ground`` over ``ground_x_range`` x ``ground_y_range`` (m) with grid lines at
         most ``ground_resolution`` (m) apart (:meth:`stickinsect.sim.physics.ground.Terrain.mesh`). None: no
         ground mesh (the 3D view's line grid at z = 0 only).
+    connect_timeout : float
+        Seconds a viewer (``spawn``, ``connect_url``) has to accept a connection.
+    close_timeout : float
+        Seconds :meth:`close` waits for the outputs to take the last data; a sink that
+        does not (a viewer gone mid-run) is named in :attr:`close_error`.
 
     At least one output must be chosen, else :class:`InvalidInputError`.
     """
@@ -146,6 +157,8 @@ class RerunRecorder:
         ground_x_range: tuple[float, float] = GROUND_X_RANGE,
         ground_y_range: tuple[float, float] = GROUND_Y_RANGE,
         ground_resolution: float = GROUND_RESOLUTION,
+        connect_timeout: float = CONNECT_TIMEOUT,
+        close_timeout: float = CLOSE_TIMEOUT,
     ) -> None:
         import rerun as rr
 
@@ -160,6 +173,8 @@ class RerunRecorder:
             ("trace_update_rate", trace_update_rate),
             ("push_scale", push_scale),
             ("slip_scale", slip_scale),
+            ("connect_timeout", connect_timeout),
+            ("close_timeout", close_timeout),
         ):
             if not value > 0.0:
                 raise InvalidInputError(f"{name} must be positive, got {value!r}")
@@ -180,6 +195,10 @@ class RerunRecorder:
             ground_mesh(terrain, ground_x_range, ground_y_range, ground_resolution) if terrain is not None else None
         )
         self.save_path = Path(save_path) if save_path is not None else None
+        if connect_url:
+            viewer_address(connect_url)  # a malformed URL fails before anything is opened
+        self.close_timeout = float(close_timeout)
+        self.close_error: str | None = None
         self.web_url: str | None = None
         self.drawing = RobotDrawing(robot)
         self.leg_names = self.drawing.leg_names
@@ -192,9 +211,16 @@ class RerunRecorder:
             self.save_path.parent.mkdir(parents=True, exist_ok=True)
             sinks.append(rr.FileSink(str(self.save_path)))
         if spawn:
-            rr.spawn(port=grpc_port, connect=False)
-            sinks.append(rr.GrpcSink(f"rerun+http://127.0.0.1:{grpc_port}/proxy"))
+            spawned_url = f"rerun+http://127.0.0.1:{grpc_port}/proxy"
+            try:
+                rr.spawn(port=grpc_port, connect=False, recording=self.rec, executable_path=rerun_executable()[0])
+            except RuntimeError as error:
+                raise InvalidInputError(f"the Rerun viewer could not be started: {error}") from None
+            check_viewer_reachable(spawned_url, connect_timeout, what="spawned Rerun viewer",
+                                   hint="it needs a display; use --save and replay the file elsewhere")
+            sinks.append(rr.GrpcSink(spawned_url))
         if connect_url:
+            check_viewer_reachable(connect_url, connect_timeout)
             sinks.append(rr.GrpcSink(connect_url))
         server = None
         if serve_web:
@@ -320,13 +346,23 @@ class RerunRecorder:
         self._send(stack_samples(samples))
 
     def close(self) -> None:
-        """Flush, and finish the outputs (the ``.rrd`` file is complete afterwards)."""
+        """Flush, and finish the outputs (the ``.rrd`` file is complete afterwards).
+
+        Bounded: the outputs get ``close_timeout`` seconds to take the data (then Rerun's
+        own few seconds to drop a gRPC connection that never came up). An output that
+        failed is described in :attr:`close_error` (None when all took everything); close
+        never raises for it, so it is safe in a ``finally``.
+        """
         if self._closed:
             return
-        self.flush()
-        self.rec.flush()
-        self.rec.disconnect()
         self._closed = True
+        try:
+            self.flush()
+            self.rec.flush(timeout_sec=self.close_timeout)
+        except RuntimeError as error:  # Rerun's error for a timeout or a sink that failed
+            self.close_error = str(error)
+        finally:
+            self.rec.disconnect()
 
     def __enter__(self) -> "RerunRecorder":
         return self

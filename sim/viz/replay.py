@@ -2,13 +2,11 @@
 
 from __future__ import annotations
 
-import os
-import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 from stickinsect.insect.errors import InvalidInputError
+from stickinsect.sim.viz.viewer import rerun_executable
 
 
 def _check_recording(path) -> Path:
@@ -25,10 +23,7 @@ def _check_recording(path) -> Path:
 def replay_command(path) -> list[str]:
     """The command that opens a saved recording in the viewer (after checking the file)."""
     path = _check_recording(path)
-    executable = shutil.which("rerun") or str(Path(sys.executable).with_name("rerun"))
-    if not os.access(executable, os.X_OK):
-        return [sys.executable, "-m", "rerun", str(path)]
-    return [executable, str(path)]
+    return [*rerun_executable(), str(path)]
 
 
 def replay(path, wait: bool = True) -> int | subprocess.Popen:

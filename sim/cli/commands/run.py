@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 import time
 from pathlib import Path
 
@@ -19,8 +20,11 @@ def add_parser(subparsers) -> None:
     parser.add_argument("--summary", type=Path, default=None,
                         help="write the summary JSON here, atomically (checked before the walk; a missing directory "
                              "is created)")
-    parser.add_argument("--spawn", action="store_true", help="open a local Rerun viewer")
-    parser.add_argument("--connect", default=None, metavar="URL", help="stream to a remote Rerun viewer (gRPC URL)")
+    parser.add_argument("--spawn", action="store_true",
+                        help="open a local Rerun viewer (an error before the walk if it does not start, e.g. no display)")
+    parser.add_argument("--connect", default=None, metavar="URL",
+                        help="stream to a running Rerun viewer, rerun+http://HOST:PORT/proxy (an error before the walk "
+                             "if nothing answers there within 3 s)")
     parser.add_argument("--serve-web", action="store_true", help="serve the browser viewer")
     parser.add_argument("--quiet", action="store_true", help="no progress bar or summary line")
     add_config_options(parser)
@@ -30,7 +34,9 @@ def add_parser(subparsers) -> None:
 def handle(arguments: argparse.Namespace) -> int:
     """Walk; exit code 1 if the insect fell, else 0. SIGINT or SIGTERM during the walk
     stops it as STOP does (the summary says ``stopped`` and the signal, the recording is
-    closed) and the exit code is the signal's: 130 (SIGINT), 143 (SIGTERM)."""
+    closed) and the exit code is the signal's: 130 (SIGINT), 143 (SIGTERM). A viewer
+    that does not answer (``--spawn`` without a display, ``--connect`` to nobody) is an
+    error before the walk; one that stops taking data is reported after it, exit code 2."""
     from stickinsect.sim.simulation import Simulation
 
     for option, path in (("--save", arguments.save), ("--summary", arguments.summary)):
@@ -77,8 +83,13 @@ def handle(arguments: argparse.Namespace) -> int:
         finally:
             if recorder is not None:
                 recorder.close()
+    if recorder is not None and recorder.close_error is not None:
+        print(f"stickinsect run: error: the recording was not delivered whole: {recorder.close_error}",
+              file=sys.stderr)
     if result.stopped:
         return stop.exit_code
+    if recorder is not None and recorder.close_error is not None:
+        return 2
     return 1 if result.fell else 0
 
 
