@@ -19,7 +19,15 @@ from stickinsect.control.forces.wrench import DEFAULT_LENGTH_SCALE
 from stickinsect.control.gait import GAIT_GENERATORS
 from stickinsect.control.legs import GRAVITY_COMPENSATION_MODES
 from stickinsect.insect.errors import InvalidInputError
+from stickinsect.insect.parameters import DEFAULT_PARAMETERS
 from stickinsect.insect.schema import setting, validate
+
+#: The stick insect's leg reach (m): coxa + femur + tibia, 1.7 + 12.3 + 11.6 = 25.6 mm
+#: (Table 3.1): no foot gets farther than this from its attachment point. The foot path's
+#: lengths are bounded by it: a stance stroke is a chord of the circle the foot can reach
+#: around its attachment (at most 2 x 25.6 = 51.2 mm), a lift or a reach below the
+#: stance line at most 25.6 mm.
+LEG_REACH = DEFAULT_PARAMETERS.coxa.length + DEFAULT_PARAMETERS.femur.length + DEFAULT_PARAMETERS.tibia.length
 
 #: Which feet carry the body (4.7): "stance", on the ground and in the generator's stance
 #: phase; "contact", every foot on the ground (the thesis's 4.2.3 literally); "stable",
@@ -70,16 +78,20 @@ class ControllerConfig:
                                help="start the oscillators on the steady pattern nearest the initial feet, "
                                     "or at the generator's default phases")
     # Foot path (4.1)
-    stride_length: float = setting(DEFAULT_STRIDE_LENGTH, unit="m", minimum=0.0, help="stride length L (4.1)")
-    lift_height: float = setting(DEFAULT_LIFT_HEIGHT, unit="m", minimum=0.0, help="swing lift height H (4.1)")
+    stride_length: float = setting(DEFAULT_STRIDE_LENGTH, unit="m", minimum=0.0, maximum=2.0 * LEG_REACH,
+                                   help="stride length L (4.1); at most the diameter of a leg's reach, "
+                                        "2 x (coxa + femur + tibia) = 2 x 25.6 mm")
+    lift_height: float = setting(DEFAULT_LIFT_HEIGHT, unit="m", minimum=0.0, maximum=LEG_REACH,
+                                 help="swing lift height H (4.1); at most a leg's reach, coxa + femur + tibia = 25.6 mm")
     stance_width: float | None = setting(None, kind=float, unit="m", minimum=0.0, exclusive_minimum=True,
                                          help="lateral foot distance W (4.1); None: the insect's (14 mm)")
     body_height: float | None = setting(None, kind=float, unit="m", minimum=0.0, exclusive_minimum=True,
                                         help="desired body height H_B (4.1, 4.8); None: the insect's (8 mm)")
     swing_profile: str = setting("thesis", choices=SWING_PROFILES,
                                  help="swing path: the thesis's (4.1), or matched to land the foot at rest")
-    touchdown_depth: float = setting(0.0, unit="m", minimum=0.0,
-                                     help="the swing ends this far below the stance line (reach for the ground)")
+    touchdown_depth: float = setting(0.0, unit="m", minimum=0.0, maximum=LEG_REACH,
+                                     help="the swing ends this far below the stance line (reach for the ground); "
+                                          "at most a leg's reach, 25.6 mm")
     # Leg control (4.2-4.4)
     leg_kp: float = setting(1.0e4, unit="1/s^2", minimum=0.0, help="leg PD proportional gain K_p (4.2)")
     leg_kd: float = setting(100.0, unit="1/s", minimum=0.0, help="leg PD derivative gain K_d (4.2)")
@@ -119,8 +131,9 @@ class ControllerConfig:
     fallback_to_svd: bool = setting(False, help="on a solver failure use the SVD's answer (counted) instead of failing")
     support_legs: str = setting("stance", choices=SUPPORT_LEGS,
                                 help="which feet carry the body: stance, contact (4.2.3 literally) or stable")
-    support_margin: float = setting(2e-3, unit="m",
-                                    help="with support_legs=stable: the CoM margin below which lifting feet still carry")
+    support_margin: float = setting(2e-3, unit="m", minimum=-LEG_REACH, maximum=LEG_REACH,
+                                    help="with support_legs=stable: the CoM margin below which lifting feet still carry; "
+                                         "within a leg's reach, 25.6 mm")
 
     def __post_init__(self) -> None:
         validate(self)

@@ -25,6 +25,15 @@ from stickinsect.sim.physics.terrain_spec import terrain_from_spec
 
 START_POSES = ("thesis", "gait")
 
+#: The longest run (s): an hour of simulated walking, about 15 minutes of wall time at
+#: the default step. A run's history is kept whole in memory (about 1.1 kB a sample for
+#: the stick insect), so durations are bounded rather than the history thinned.
+MAX_DURATION = 3600.0
+
+#: The most samples a run records (``duration / record_interval``): about 1.1 GB of
+#: history; an hour at the default 5 ms is 720,000.
+MAX_RECORDED_SAMPLES = 1_000_000
+
 
 #: Fields renamed in version 0.2 (issue 12), former name -> name. Summaries keep the
 #: former keys too (:meth:`SimulationConfig.to_summary_dict`).
@@ -56,8 +65,12 @@ class SimulationConfig:
     dynamics: str = setting("exact", choices=DYNAMICS_MODES,
                             help="rigid-contact dynamics: exact (KKT-equivalent) or thesis (Eq. 3.7 literally)")
     scheme: str = setting("semi_implicit", choices=SCHEMES, help="time-stepping scheme (3.4, 5.2.1)")
-    dt: float = setting(1e-4, unit="s", minimum=0.0, exclusive_minimum=True, help="time step (the thesis's Euler: 1e-4)")
-    duration: float = setting(10.0, unit="s", minimum=0.0, exclusive_minimum=True, help="length of a run")
+    dt: float = setting(1e-4, unit="s", minimum=1e-6, maximum=1e-2,
+                        help="time step (the thesis's Euler: 1e-4; below 1 us a run would take days)")
+    duration: float = setting(10.0, unit="s", minimum=0.0, maximum=MAX_DURATION, exclusive_minimum=True,
+                              help=f"length of a run (at most an hour, and at most {MAX_RECORDED_SAMPLES:,} recorded "
+                                   "samples, duration / record_interval: the history is kept whole in memory, "
+                                   "about 1.1 kB a sample)")
     record_interval: float = setting(5e-3, unit="s", minimum=0.0, exclusive_minimum=True,
                                      help="time between recorded samples")
     seed: int | None = setting(None, kind=int, minimum=0,
@@ -94,6 +107,25 @@ class SimulationConfig:
         if self.record_interval < self.dt:
             raise InvalidInputError(
                 f"record_interval {self.record_interval} must be at least dt {self.dt}"
+            )
+        self.check_duration(self.duration)
+
+    def check_duration(self, duration: float) -> None:
+        """Check that a run of ``duration`` seconds is bounded: at most :data:`MAX_DURATION`
+        and at most :data:`MAX_RECORDED_SAMPLES` samples at this ``record_interval``.
+
+        Raises
+        ------
+        InvalidInputError
+            Naming the duration and the limit it breaks.
+        """
+        if not duration <= MAX_DURATION:
+            raise InvalidInputError(f"duration must be <= {MAX_DURATION:g} s, got {duration!r}")
+        samples = duration / self.record_interval
+        if samples > MAX_RECORDED_SAMPLES:
+            raise InvalidInputError(
+                f"duration {duration!r} s at record_interval {self.record_interval!r} s is {samples:.3g} samples, "
+                f"above the {MAX_RECORDED_SAMPLES:,} a run may record; raise record_interval or shorten the run"
             )
 
     @classmethod

@@ -183,6 +183,7 @@ class Simulation:
         duration = self.config.duration if duration is None else float(duration)
         if not (math.isfinite(duration) and duration > 0.0):
             raise InvalidInputError(f"duration must be a finite positive number, got {duration!r}")
+        self.config.check_duration(duration)  # the history is preallocated: bounded
         self._stop_requested = False
         config = self.config  # the run's; set_parameters during it acts on the controller and integrator
         n_steps = int(round(duration / config.dt))

@@ -110,25 +110,31 @@ def _build(spec: str) -> Terrain:
             bevel=_take(options, spec, "bevel", 2e-4),
         )
     elif kind == "bumps":
+        seed = _take(options, spec, "seed", 0, int)
+        if seed < 0:
+            raise InvalidInputError(f"terrain option seed={seed} in {spec!r} must be >= 0")
         terrain = HeightField.random(
             amplitude=_take(options, spec, "amplitude"),
             wavelength=_take(options, spec, "wavelength", 0.02),
             x_range=_FIELD_X,
             y_range=_FIELD_Y,
             spacing=_FIELD_SPACING,
-            seed=_take(options, spec, "seed", 0, int),
+            seed=seed,
         )
     else:
         path = Path(options.pop("path", ""))
         try:
             heights = np.load(path, allow_pickle=False)
-        except (OSError, ValueError) as error:
-            raise ModelFileError(f"terrain height field {str(path)!r} cannot be read: {error}") from error
-        terrain = HeightField(
-            heights,
-            _take(options, spec, "spacing"),
-            origin=(_take(options, spec, "origin_x", 0.0), _take(options, spec, "origin_y", 0.0)),
-        )
+        except (OSError, ValueError, EOFError) as error:  # EOFError: an empty or truncated file
+            raise ModelFileError(f"terrain height field {str(path)!r} cannot be read: {error or 'empty file'}") from None
+        if not isinstance(heights, np.ndarray):  # an .npz archive
+            raise ModelFileError(f"terrain height field {str(path)!r} is not a .npy array")
+        spacing = _take(options, spec, "spacing")
+        origin = (_take(options, spec, "origin_x", 0.0), _take(options, spec, "origin_y", 0.0))
+        try:
+            terrain = HeightField(heights, spacing, origin=origin)
+        except InvalidInputError as error:  # a wrong shape, NaN heights: name the file
+            raise type(error)(f"terrain height field {str(path)!r}: {error}") from None
     if options:
         raise InvalidInputError(f"terrain spec {spec!r} has unknown option(s) {sorted(options)}")
     return terrain
