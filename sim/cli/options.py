@@ -14,11 +14,13 @@ from __future__ import annotations
 import argparse
 from collections.abc import Callable
 from fractions import Fraction
+from pathlib import Path
 from typing import Any
 
 from stickinsect.insect.errors import InvalidInputError, StickInsectError
 from stickinsect.insect.schema import Setting
 from stickinsect.sim.config import PRESETS, SimulationConfig, field_setting, field_settings
+from stickinsect.sim.output_files import check_output_file
 
 
 def argument_type(parse: Callable[[str], Any]) -> Callable[[str], Any]:
@@ -110,6 +112,28 @@ def config_from_arguments(arguments: argparse.Namespace) -> SimulationConfig:
     return PRESETS[arguments.preset]().replace(**config_changes(arguments))
 
 
+def add_output_option(parser: argparse.ArgumentParser, flag: str, what: str) -> None:
+    """Add an output path option (``--summary``); its help says that it is checked before
+    any walk and that a missing directory is created (:func:`check_output_options`)."""
+    parser.add_argument(flag, type=Path, default=None, metavar="PATH",
+                        help=f"{what} (checked before any walk; a missing directory is created)")
+
+
+def check_output_options(arguments: argparse.Namespace, *flags: str) -> None:
+    """Check the output files the given options name, before any walk
+    (:func:`~stickinsect.sim.output_files.check_output_file`).
+
+    Raises
+    ------
+    InvalidInputError
+        Naming the option, the path and why it cannot be written.
+    """
+    for flag in flags:
+        path = getattr(arguments, flag.lstrip("-").replace("-", "_"))
+        if path is not None:
+            check_output_file(path, flag)
+
+
 def parse_assignment(text: str) -> tuple[str, Any]:
     """``NAME=VALUE`` (``sweep --set``) as ``(name, value)``, the value parsed by the
     field's :meth:`~stickinsect.insect.schema.Setting.parse`.
@@ -128,6 +152,8 @@ def parse_assignment(text: str) -> tuple[str, Any]:
 
 __all__ = [
     "add_config_options",
+    "add_output_option",
+    "check_output_options",
     "argument_type",
     "comma_separated",
     "config_changes",

@@ -5,16 +5,15 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from stickinsect.sim.output_files import check_output_directory, check_output_file, write_text_atomic
+from stickinsect.sim.cli.options import add_output_option, check_output_options
+from stickinsect.sim.output_files import check_output_directory, write_text_atomic
 
 
 def add_parser(subparsers) -> None:
     parser = subparsers.add_parser("results", help="rerun the thesis's walks (4.4) and tabulate them")
     parser.add_argument("--duration", type=float, default=10.0, help="simulated seconds per walk (default 10)")
     parser.add_argument("--processes", type=int, default=2, help="walks run in parallel (default 2)")
-    parser.add_argument("--output", type=Path, default=None,
-                        help="write the markdown table here, atomically (checked before the walks; a missing "
-                             "directory is created)")
+    add_output_option(parser, "--output", "write the markdown table here, atomically")
     parser.add_argument("--figures", type=Path, default=None,
                         help="write Figs. 4.8-4.20 (PNG) in this directory (checked before the walks; created if "
                              "missing)")
@@ -24,8 +23,7 @@ def add_parser(subparsers) -> None:
 def handle(arguments: argparse.Namespace) -> int:
     from stickinsect.sim.experiments import walks
 
-    if arguments.output:
-        check_output_file(arguments.output, "--output")
+    check_output_options(arguments, "--output")
     if arguments.figures:
         check_output_directory(arguments.figures, "--figures")
     # The thesis's three speeds in both dynamics, and the tripod r = 1 it could not walk.

@@ -5,21 +5,15 @@ from __future__ import annotations
 import argparse
 import sys
 import time
-from pathlib import Path
 
-from stickinsect.sim.cli.options import add_config_options, config_from_arguments
+from stickinsect.sim.cli.options import add_config_options, add_output_option, check_output_options, config_from_arguments
 from stickinsect.sim.cli.signals import SignalStop, stop_on_signals
-from stickinsect.sim.output_files import check_output_file
 
 
 def add_parser(subparsers) -> None:
     parser = subparsers.add_parser("run", help="walk, optionally recorded to Rerun")
-    parser.add_argument("--save", type=Path, default=None,
-                        help="write the recording to this .rrd file (checked before the walk; a missing directory "
-                             "is created)")
-    parser.add_argument("--summary", type=Path, default=None,
-                        help="write the summary JSON here, atomically (checked before the walk; a missing directory "
-                             "is created)")
+    add_output_option(parser, "--save", "write the recording to this .rrd file")
+    add_output_option(parser, "--summary", "write the summary JSON here, atomically")
     parser.add_argument("--spawn", action="store_true",
                         help="open a local Rerun viewer (an error before the walk if it does not start, e.g. no display)")
     parser.add_argument("--connect", default=None, metavar="URL",
@@ -39,9 +33,7 @@ def handle(arguments: argparse.Namespace) -> int:
     error before the walk; one that stops taking data is reported after it, exit code 2."""
     from stickinsect.sim.simulation import Simulation
 
-    for option, path in (("--save", arguments.save), ("--summary", arguments.summary)):
-        if path is not None:
-            check_output_file(path, option)
+    check_output_options(arguments, "--save", "--summary")
     simulation = None
 
     def stop_walk(reason: str) -> None:

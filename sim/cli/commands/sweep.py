@@ -3,11 +3,17 @@
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
-from stickinsect.sim.cli.options import argument_type, comma_separated, parse_assignment, parse_number
+from stickinsect.sim.cli.options import (
+    add_output_option,
+    argument_type,
+    check_output_options,
+    comma_separated,
+    parse_assignment,
+    parse_number,
+)
 from stickinsect.sim.config import field_setting
-from stickinsect.sim.output_files import check_output_file, write_text_atomic
+from stickinsect.sim.output_files import write_text_atomic
 from stickinsect.sim.experiments.sweep import DEFAULT_RATIOS, ratio_label
 
 
@@ -23,11 +29,8 @@ def add_parser(subparsers) -> None:
                         help="comma-separated dynamics modes, exact and/or thesis (default exact)")
     parser.add_argument("--duration", type=float, default=20.0, help="simulated seconds per walk (default 20)")
     parser.add_argument("--processes", type=int, default=2, help="walks run in parallel (default 2)")
-    parser.add_argument("--output", type=Path, default=None,
-                        help="write the markdown table here, atomically (checked before the walks; a missing "
-                             "directory is created)")
-    parser.add_argument("--plot", type=Path, default=None,
-                        help="write the plot (PNG) here (checked before the walks; a missing directory is created)")
+    add_output_option(parser, "--output", "write the markdown table here, atomically")
+    add_output_option(parser, "--plot", "write the plot (PNG) here")
     parser.add_argument("--set", dest="changes", action="append", type=argument_type(parse_assignment), default=[],
                         metavar="NAME=VALUE",
                         help="any configuration field, parsed as its --NAME option, e.g. --set qp_friction=0.5 "
@@ -38,9 +41,7 @@ def add_parser(subparsers) -> None:
 def handle(arguments: argparse.Namespace) -> int:
     from stickinsect.sim.experiments.sweep import sweep, sweep_markdown, write_sweep
 
-    for option, path in (("--output", arguments.output), ("--plot", arguments.plot)):
-        if path is not None:
-            check_output_file(path, option)
+    check_output_options(arguments, "--output", "--plot")
     rows = sweep(arguments.ratios, methods=arguments.methods, dynamics=arguments.dynamics,
                  duration=arguments.duration, processes=arguments.processes, **dict(arguments.changes))
     table = sweep_markdown(rows)
