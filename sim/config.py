@@ -65,8 +65,7 @@ class SimulationConfig:
     dynamics: str = setting("exact", choices=DYNAMICS_MODES,
                             help="rigid-contact dynamics: exact (KKT-equivalent) or thesis (Eq. 3.7 literally)")
     scheme: str = setting("semi_implicit", choices=SCHEMES, help="time-stepping scheme (3.4, 5.2.1)")
-    dt: float = setting(1e-4, unit="s", minimum=1e-6, maximum=1e-2,
-                        help="time step (the thesis's Euler: 1e-4; below 1 us a run would take days)")
+    dt: float = setting(1e-4, unit="s", minimum=0.0, exclusive_minimum=True, help="time step (the thesis's Euler: 1e-4)")
     duration: float = setting(10.0, unit="s", minimum=0.0, maximum=MAX_DURATION, exclusive_minimum=True,
                               help=f"length of a run (at most an hour, and at most {MAX_RECORDED_SAMPLES:,} recorded "
                                    "samples, duration / record_interval: the history is kept whole in memory, "

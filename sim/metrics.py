@@ -67,6 +67,9 @@ def _max_abs_angle(column: int) -> Callable[[Any, np.ndarray], float]:
 METRICS: tuple[Metric, ...] = (
     Metric("fell", "-", "the run ended in a fall", lambda r, w: r.fell),
     Metric("fall_reason", "-", "why it fell (None: it did not)", lambda r, w: r.fall_reason),
+    Metric("stopped", "-", "the run was stopped before its end (STOP, SIGINT, SIGTERM)", lambda r, w: r.stopped),
+    Metric("stop_reason", "-", "what stopped it: STOP, SIGINT, SIGTERM (None: not stopped)",
+           lambda r, w: r.stop_reason),
     Metric("duration_s", "s", "simulated time of the last sample",
            lambda r, w: float(r.time[-1]) if r.time.size else 0.0),
     Metric("path_speed", "m/s", "the foot path's speed L r / T_swing (4.1)", lambda r, w: float(r.path_speed)),

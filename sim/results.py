@@ -24,11 +24,9 @@ class _ResultMethods:
 
     def summary(self) -> dict[str, Any]:
         """The summary JSON's content (fixed keys, used by other tools): every parameter
-        of the run (``config``, defaults resolved, former field names kept as well), the
-        metrics, and whether the run was stopped before its end (``stopped``) and why
-        (``stop_reason``: ``"STOP"``, ``"SIGINT"``, ``"SIGTERM"``; null when not stopped)."""
-        return {"config": self.config.to_summary_dict(), **self.metrics,
-                "stopped": self.stopped, "stop_reason": self.stop_reason}
+        of the run (``config``, defaults resolved, former field names kept as well) and
+        the metrics (among them ``stopped`` and ``stop_reason``)."""
+        return {"config": self.config.to_summary_dict(), **self.metrics}
 
     def write_summary(self, path) -> None:
         """Write :meth:`summary` as indented JSON with sorted keys, atomically
@@ -54,7 +52,9 @@ def _docstring() -> str:
     half (the steady state, :func:`stickinsect.sim.metrics.second_half_start`); the start
     from the thesis's initial feet, which lie up to L/2 from their desired positions,
     briefly unloads feet. ``slip_events`` counts, over the whole run, the times a
-    grounded foot started to slide (finite friction). ``metrics`` are those of
+    grounded foot started to slide (finite friction). ``stopped`` and ``stop_reason`` say
+    whether :meth:`Simulation.stop` ended the run early and why (``"STOP"``,
+    ``"SIGINT"``, ``"SIGTERM"``). ``metrics`` are those of
     :data:`stickinsect.sim.metrics.METRICS`.
 
     Attributes

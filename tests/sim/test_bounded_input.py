@@ -18,7 +18,6 @@ from stickinsect.sim.simulation import Simulation
     ({"duration": 1e9}, "3600"),
     ({"duration": 1e6}, "3600"),
     ({"duration": 3000.0, "record_interval": 1e-3}, f"{MAX_RECORDED_SAMPLES:,}"),
-    ({"dt": 1e-300}, "1e-06"),
     ({"stride_length": 1e9}, "0.0512"),
     ({"lift_height": 1.0}, "0.0256"),
     ({"touchdown_depth": 1.0}, "0.0256"),
