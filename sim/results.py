@@ -11,6 +11,7 @@ import numpy as np
 
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.history import RECORDED
+from stickinsect.sim.output_files import write_text_atomic
 
 
 class _ResultMethods:
@@ -24,14 +25,13 @@ class _ResultMethods:
     def summary(self) -> dict[str, Any]:
         """The summary JSON's content (fixed keys, used by other tools): every parameter
         of the run (``config``, defaults resolved, former field names kept as well) and
-        the metrics."""
+        the metrics (among them ``stopped`` and ``stop_reason``)."""
         return {"config": self.config.to_summary_dict(), **self.metrics}
 
     def write_summary(self, path) -> None:
-        """Write :meth:`summary` as indented JSON with sorted keys."""
-        with open(path, "w", encoding="utf-8") as file:
-            json.dump(self.summary(), file, indent=2, sort_keys=True)
-            file.write("\n")
+        """Write :meth:`summary` as indented JSON with sorted keys, atomically
+        (:func:`~stickinsect.sim.output_files.write_text_atomic`)."""
+        write_text_atomic(path, json.dumps(self.summary(), indent=2, sort_keys=True) + "\n")
 
 
 def _docstring() -> str:
@@ -52,7 +52,9 @@ def _docstring() -> str:
     half (the steady state, :func:`stickinsect.sim.metrics.second_half_start`); the start
     from the thesis's initial feet, which lie up to L/2 from their desired positions,
     briefly unloads feet. ``slip_events`` counts, over the whole run, the times a
-    grounded foot started to slide (finite friction). ``metrics`` are those of
+    grounded foot started to slide (finite friction). ``stopped`` and ``stop_reason`` say
+    whether :meth:`Simulation.stop` ended the run early and why (``"STOP"``,
+    ``"SIGINT"``, ``"SIGTERM"``). ``metrics`` are those of
     :data:`stickinsect.sim.metrics.METRICS`.
 
     Attributes
@@ -75,6 +77,8 @@ _TALLIES: list[tuple[str, type] | tuple[str, type, Any]] = [
     ("slip_events", int, dataclasses.field(default=0)),
     ("max_joint_torque", float, dataclasses.field(default=0.0)),
     ("force_residual", float, dataclasses.field(default=0.0)),
+    ("stopped", bool, dataclasses.field(default=False)),
+    ("stop_reason", "str | None", dataclasses.field(default=None)),
     ("metrics", dict, dataclasses.field(default_factory=dict)),
 ]
 

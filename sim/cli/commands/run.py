@@ -3,18 +3,22 @@
 from __future__ import annotations
 
 import argparse
+import sys
 import time
-from pathlib import Path
 
-from stickinsect.sim.cli.options import add_config_options, config_from_arguments
+from stickinsect.sim.cli.options import add_config_options, add_output_option, check_output_options, config_from_arguments
+from stickinsect.sim.cli.signals import SignalStop, stop_on_signals
 
 
 def add_parser(subparsers) -> None:
     parser = subparsers.add_parser("run", help="walk, optionally recorded to Rerun")
-    parser.add_argument("--save", type=Path, default=None, help="write the recording to this .rrd file")
-    parser.add_argument("--summary", type=Path, default=None, help="write the summary JSON here")
-    parser.add_argument("--spawn", action="store_true", help="open a local Rerun viewer")
-    parser.add_argument("--connect", default=None, metavar="URL", help="stream to a remote Rerun viewer (gRPC URL)")
+    add_output_option(parser, "--save", "write the recording to this .rrd file")
+    add_output_option(parser, "--summary", "write the summary JSON here, atomically")
+    parser.add_argument("--spawn", action="store_true",
+                        help="open a local Rerun viewer (an error before the walk if it does not start, e.g. no display)")
+    parser.add_argument("--connect", default=None, metavar="URL",
+                        help="stream to a running Rerun viewer, rerun+http://HOST:PORT/proxy (an error before the walk "
+                             "if nothing answers there within 3 s)")
     parser.add_argument("--serve-web", action="store_true", help="serve the browser viewer")
     parser.add_argument("--quiet", action="store_true", help="no progress bar or summary line")
     add_config_options(parser)
@@ -22,39 +26,62 @@ def add_parser(subparsers) -> None:
 
 
 def handle(arguments: argparse.Namespace) -> int:
-    """Walk; exit code 1 if the insect fell, else 0."""
+    """Walk; exit code 1 if the insect fell, else 0. SIGINT or SIGTERM during the walk
+    stops it as STOP does (the summary says ``stopped`` and the signal, the recording is
+    closed) and the exit code is the signal's: 130 (SIGINT), 143 (SIGTERM). A viewer
+    that does not answer (``--spawn`` without a display, ``--connect`` to nobody) is an
+    error before the walk; one that stops taking data is reported after it, exit code 2."""
     from stickinsect.sim.simulation import Simulation
 
-    simulation = Simulation(config_from_arguments(arguments))
-    recorder = None
-    if arguments.save or arguments.spawn or arguments.connect or arguments.serve_web:
-        from stickinsect.sim.viz import RerunRecorder
+    check_output_options(arguments, "--save", "--summary")
+    simulation = None
 
-        recorder = RerunRecorder(
-            simulation.robot,
-            simulation.resolved_config.to_dict(),
-            save_path=arguments.save,
-            spawn=arguments.spawn,
-            connect_url=arguments.connect,
-            serve_web=arguments.serve_web,
-            terrain=simulation.ground,
-        )
-        simulation.recorder = recorder
-        if recorder.web_url:
-            print(f"web viewer: {recorder.web_url}", flush=True)
-    try:
-        result = simulation.run(progress=not arguments.quiet)
-        if arguments.summary:
-            result.write_summary(arguments.summary)
-        if not arguments.quiet:
-            print(summary_line(result))
-            if arguments.save:
-                print(f"recording: {arguments.save}")
-        if arguments.serve_web:
-            _serve_until_interrupted()
-    finally:
-        if recorder is not None:
-            recorder.close()
+    def stop_walk(reason: str) -> None:
+        if simulation is not None:
+            simulation.stop(reason)
+
+    def stop_if_signalled(running: Simulation) -> None:  # a signal that came before the run began
+        if stop.received:
+            running.stop(stop.name)
+
+    with stop_on_signals(stop_walk) as stop:
+        simulation = Simulation(config_from_arguments(arguments))
+        recorder = None
+        if arguments.save or arguments.spawn or arguments.connect or arguments.serve_web:
+            from stickinsect.sim.viz import RerunRecorder
+
+            recorder = RerunRecorder(
+                simulation.robot,
+                simulation.resolved_config.to_dict(),
+                save_path=arguments.save,
+                spawn=arguments.spawn,
+                connect_url=arguments.connect,
+                serve_web=arguments.serve_web,
+                terrain=simulation.ground,
+            )
+            simulation.recorder = recorder
+            if recorder.web_url:
+                print(f"web viewer: {recorder.web_url}", flush=True)
+        try:
+            result = simulation.run(progress=not arguments.quiet, callback=stop_if_signalled)
+            if arguments.summary:
+                result.write_summary(arguments.summary)
+            if not arguments.quiet:
+                print(summary_line(result))
+                if arguments.save:
+                    print(f"recording: {arguments.save}")
+            if arguments.serve_web and not stop.received:
+                _serve_until(stop)
+        finally:
+            if recorder is not None:
+                recorder.close()
+    if recorder is not None and recorder.close_error is not None:
+        print(f"stickinsect run: error: the recording was not delivered whole: {recorder.close_error}",
+              file=sys.stderr)
+    if result.stopped:
+        return stop.exit_code
+    if recorder is not None and recorder.close_error is not None:
+        return 2
     return 1 if result.fell else 0
 
 
@@ -62,6 +89,8 @@ def summary_line(result) -> str:
     """One line: walked or fell, mean and path speed (mm/s), height error (mm), steps/s."""
     metrics = result.metrics
     status = f"FELL ({result.fall_reason})" if result.fell else "walked"
+    if result.stopped:
+        status += f", stopped by {result.stop_reason}"
     return (
         f"{status}: {metrics['duration_s']:.2f} s, mean forward speed "
         f"{metrics['mean_forward_speed'] * 1e3:.2f} mm/s (path speed {metrics['path_speed'] * 1e3:.2f} mm/s), "
@@ -70,11 +99,8 @@ def summary_line(result) -> str:
     )
 
 
-def _serve_until_interrupted() -> None:
-    """Keep the web viewer's server up after the run until Ctrl-C."""
+def _serve_until(stop: SignalStop) -> None:
+    """Keep the web viewer's server up after the run until SIGINT or SIGTERM."""
     print("serving the recording to the web viewer; Ctrl-C to stop", flush=True)
-    try:
-        while True:
-            time.sleep(1.0)
-    except KeyboardInterrupt:
-        pass
+    while not stop.received:
+        time.sleep(0.2)
