@@ -12,11 +12,19 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from typing import Any
 
 import numpy as np
 
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError, StickInsectError
+from stickinsect.insect.errors import (
+    InvalidInputError,
+    NonFiniteError,
+    SingularJacobianError,
+    SolverError,
+    StickInsectError,
+    UnreachableTargetError,
+)
 from stickinsect.insect.schema import Setting
 from stickinsect.insect.stick_insect import configuration_from_pose
 from stickinsect.sim.config import field_settings
@@ -27,8 +35,23 @@ DEFAULT_TIME_INTERVAL = 0.05
 #: The ``time_interval`` of SIM and STATE, a setting of the server itself.
 TIME_INTERVAL = Setting(float, "simulated seconds between UPDATE messages", unit="s", minimum=0.0,
                         exclusive_minimum=True)
+#: The longest SIM the server runs (s): the run's history is held in memory, about
+#: 40 kB per simulated second, so an hour is about 140 MB. The configuration's own
+#: ``duration`` maximum, when it declares one, is the limit instead.
+MAX_DURATION = field_settings()["duration"].maximum or 3600.0
 #: The ``duration`` of a SIM (the configuration's ``duration`` when it is not given).
-DURATION = Setting(float, "simulated seconds a SIM runs for", unit="s", minimum=0.0, exclusive_minimum=True)
+DURATION = Setting(float, "simulated seconds a SIM runs for", unit="s", minimum=0.0, exclusive_minimum=True,
+                   maximum=MAX_DURATION)
+#: The longest request, in characters; a longer one is a :class:`ProtocolError`.
+#: (``websockets`` closes the connection, code 1009, on a frame over :data:`MAX_FRAME_BYTES`.)
+MAX_MESSAGE_CHARS = 65536
+#: The largest frame ``websockets`` reads at all (its default, 1 MiB).
+MAX_FRAME_BYTES = 2**20
+#: The deepest nesting of objects and lists a request may have (the deepest valid one is
+#: ``{"parameters": {"qp_wrench_weights": [...]}}``, 3).
+MAX_NESTING = 8
+#: Tags are whole numbers of magnitude below 2**53 (exact in a JavaScript number).
+MAX_TAG = 2**53
 #: Size of the state vector: body position, ZYX angles, 18 joint angles.
 STATE_SIZE = 24
 #: Message fields that set parameters, by their Table 4.1 names, and the configuration
@@ -53,8 +76,25 @@ _FIELDS: dict[str, tuple[str, ...]] = {
 
 
 class ProtocolError(StickInsectError):
-    """A message breaks the protocol: not JSON, not an object, an unknown command or
-    field, a value of the wrong JSON type, or a command in the wrong order."""
+    """A message breaks the protocol: not JSON, too long or too deeply nested, not an
+    object, an unknown command or field, a value of the wrong JSON type, or a command in
+    the wrong order."""
+
+
+#: The ``error.type`` a client can receive, most specific first (``docs/server.md``);
+#: any other exception is reported as ``InternalError`` with a message that hides it.
+ERROR_TYPES: tuple[type[Exception], ...] = (
+    ProtocolError, NonFiniteError, InvalidInputError, SingularJacobianError, UnreachableTargetError, SolverError,
+)
+INTERNAL_ERROR = "InternalError"
+
+
+def error_fields(error: Exception) -> dict[str, str]:
+    """The ``error`` object of a reply or DONE: the nearest documented type and its message."""
+    for kind in ERROR_TYPES:
+        if isinstance(error, kind):
+            return {"type": kind.__name__, "message": str(error)}
+    return {"type": INTERNAL_ERROR, "message": "the server failed on this request (its log has the details)"}
 
 
 # --------------------------------------------------------------------------- values
@@ -156,30 +196,75 @@ def encode(message: dict[str, Any]) -> str:
     return json.dumps(jsonable(message), allow_nan=False)
 
 
+_STRINGS = re.compile(r'"(?:[^"\\]|\\.)*"', re.DOTALL)
+_NOT_BRACKETS = re.compile(r"[^\[\]{}]+")
+
+
+def nesting_depth(text: str) -> int:
+    """How deeply the objects and lists of JSON text nest (brackets inside strings do not
+    count), found without parsing it."""
+    depth = deepest = 0
+    for bracket in _NOT_BRACKETS.sub("", _STRINGS.sub('""', text)):
+        depth += 1 if bracket in "[{" else -1
+        deepest = max(deepest, depth)
+    return deepest
+
+
+def non_finite_path(value: Any, path: str = "") -> tuple[str, float] | None:
+    """Where a decoded message holds NaN or an infinity (``NaN``, ``Infinity``, ``1e999``
+    in its text), and the value; None if it holds none."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return path, value
+    items = value.items() if isinstance(value, dict) else enumerate(value) if isinstance(value, list) else ()
+    for key, item in items:
+        found = non_finite_path(item, f"{path}.{key}".lstrip(".") if isinstance(key, str) else f"{path}[{key}]")
+        if found is not None:
+            return found
+    return None
+
+
+def describe_text(text: str) -> str:
+    """Raw text for an error message, cut to 80 characters."""
+    return text if len(text) <= 80 else text[:77] + "..."
+
+
 def decode(text: str | bytes) -> dict[str, Any]:
-    """A request's JSON object."""
+    """A request's JSON object (integers of at most 4,300 digits), at most
+    :data:`MAX_MESSAGE_CHARS` long and :data:`MAX_NESTING` deep. ``NaN`` and infinities
+    are read, so that the reply can echo the tag, and refused by :func:`check_request`."""
     if not isinstance(text, str):
         raise ProtocolError("messages must be JSON text frames, got a binary frame")
+    if len(text) > MAX_MESSAGE_CHARS:
+        raise ProtocolError(f"message is {len(text)} characters long; the limit is {MAX_MESSAGE_CHARS}")
+    depth = nesting_depth(text)
+    if depth > MAX_NESTING:
+        raise ProtocolError(f"message nests {depth} objects or lists deep; the limit is {MAX_NESTING}")
     try:
         message = json.loads(text)
-    except json.JSONDecodeError as error:
-        raise ProtocolError(f"message is not JSON: {error}") from None
+    except ValueError as error:  # not JSON, or an integer over Python's 4,300 digits
+        raise ProtocolError(f"message is not JSON: {describe_text(str(error))}") from None
     if not isinstance(message, dict):
         raise ProtocolError(f"a message must be a JSON object, got {describe(message)}")
     return message
 
 
 def check_request(message: dict[str, Any]) -> None:
-    """A request has an integer tag, a known command and only the fields it takes."""
+    """A request has an integer tag, a known command, only the fields it takes, and only
+    finite numbers (strict JSON)."""
     tag = message.get("tag")
-    if isinstance(tag, bool) or not isinstance(tag, int):
-        raise ProtocolError(f"tag must be a whole number (the command's sequence number), got {describe(tag)}")
+    if isinstance(tag, bool) or not isinstance(tag, int) or abs(tag) >= MAX_TAG:
+        raise ProtocolError(
+            f"tag must be a whole number of magnitude below 2**53 (the command's sequence number), got {describe(tag)}"
+        )
     command = message.get("command")
     if command not in COMMANDS:
         raise ProtocolError(f"command must be one of {list(COMMANDS)}, got {describe(command)}")
     unknown = sorted(set(message) - set(_FIELDS[command]))
     if unknown:
         raise ProtocolError(f"{command} does not take the field(s) {unknown}; it takes {list(_FIELDS[command])}")
+    found = non_finite_path(message)
+    if found is not None:
+        raise ProtocolError(f"{found[0]} must be finite, got {found[1]} (strict JSON has no NaN or Infinity)")
 
 
 def requested_changes(message: dict[str, Any]) -> tuple[dict[str, Any], float | None]:
@@ -205,6 +290,13 @@ __all__ = [
     "COMMANDS",
     "DEFAULT_TIME_INTERVAL",
     "DURATION",
+    "ERROR_TYPES",
+    "INTERNAL_ERROR",
+    "MAX_DURATION",
+    "MAX_FRAME_BYTES",
+    "MAX_MESSAGE_CHARS",
+    "MAX_NESTING",
+    "MAX_TAG",
     "ProtocolError",
     "STATE_SIZE",
     "TABLE_FIELDS",
@@ -213,11 +305,15 @@ __all__ = [
     "configuration_from_state",
     "decode",
     "describe",
+    "describe_text",
     "encode",
+    "error_fields",
     "number",
     "parameter",
     "seconds",
     "requested_changes",
     "state_from_configuration",
     "state_vector",
+    "nesting_depth",
+    "non_finite_path",
 ]

@@ -35,6 +35,7 @@ from stickinsect.insect.errors import InvalidInputError, StickInsectError
 from stickinsect.sim.service.protocol import (
     DEFAULT_TIME_INTERVAL,
     DURATION,
+    MAX_FRAME_BYTES,
     TIME_INTERVAL,
     ProtocolError,
     check_request,
@@ -42,6 +43,7 @@ from stickinsect.sim.service.protocol import (
     decode,
     describe,
     encode,
+    error_fields,
     seconds,
     requested_changes,
     state_from_configuration,
@@ -146,7 +148,7 @@ class SimulationServer:
         return reply
 
     def _error_reply(self, tag: Any, command: Any, error: Exception) -> dict[str, Any]:
-        return self._reply(tag, command, ok=False, error={"type": type(error).__name__, "message": str(error)})
+        return self._reply(tag, command, ok=False, error=error_fields(error))
 
     def _parameters(self) -> dict[str, Any]:
         return {"parameters": self.simulation.resolved_config.to_dict(), "time_interval": self.time_interval}
@@ -201,13 +203,13 @@ class SimulationServer:
         tag = message["tag"]
         self._require_idle("SIM")
         changes, time_interval = requested_changes(message)
-        duration = seconds(message["duration"], "duration", DURATION) if "duration" in message else None
+        duration = message.get("duration", changes.get("duration", self.simulation.config.duration))
+        duration = seconds(duration, "duration", DURATION)
         if "state" in message:
             self._pose(state_vector(message["state"]), changes, time_interval)
         else:
             with self._lock:
                 self._apply(changes, time_interval)
-        duration = self.simulation.config.duration if duration is None else duration
         with self._lock:
             self._latest = self._current()
             self._running = True
@@ -266,7 +268,9 @@ class SimulationServer:
             result = simulation.run(duration, callback=between_steps)
             done.update(fell=result.fell, fall_reason=result.fall_reason, metrics=result.metrics)
         except Exception as error:  # reported to the client in DONE
-            done.update(ok=False, fell=False, fall_reason=None, error={"type": type(error).__name__, "message": str(error)})
+            if not isinstance(error, StickInsectError):
+                print(f"stickinsect serve: internal error in a run: {error!r}", file=sys.stderr, flush=True)
+            done.update(ok=False, fell=False, fall_reason=None, error=error_fields(error))
         with self._lock:
             self._running = False
             done.update(stopped=self._stop_requested, running=False)
@@ -388,7 +392,7 @@ def serve(
         )
     try:
         try:
-            websocket_server = websocket_serve(simulation_server.handle, host, port)
+            websocket_server = websocket_serve(simulation_server.handle, host, port, max_size=MAX_FRAME_BYTES)
         except OSError as error:
             raise InvalidInputError(f"cannot listen on {host}:{port}: {error}") from None
         with websocket_server:
