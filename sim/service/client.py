@@ -17,6 +17,7 @@ from __future__ import annotations
 import collections
 import contextlib
 import json
+import os
 import threading
 from concurrent.futures import Future
 from concurrent.futures import TimeoutError as FutureTimeout
@@ -110,11 +111,15 @@ class SimulationClient:
         The server's WebSocket URL, as printed by ``stickinsect serve``.
     timeout : float
         Seconds to wait for the connection and for each reply (:class:`TimeoutError`).
+    token : str, optional
+        The server's token, sent as ``Authorization: Bearer TOKEN``; default the
+        environment variable ``STICKINSECT_TOKEN``, if set.
 
     Raises
     ------
     OSError
-        The server cannot be reached.
+        The server cannot be reached, or refused the handshake (``ConnectionRefusedError``:
+        a missing or wrong token, an Origin it does not allow).
 
     Notes
     -----
@@ -123,14 +128,26 @@ class SimulationClient:
     sent before closing it, e.g. when it refuses a second client).
     """
 
-    def __init__(self, url: str = "ws://127.0.0.1:8765", timeout: float = 10.0) -> None:
+    def __init__(self, url: str = "ws://127.0.0.1:8765", timeout: float = 10.0, token: str | None = None) -> None:
+        from websockets.exceptions import InvalidStatus
         from websockets.sync.client import connect
+
+        from stickinsect.sim.service.access import TOKEN_ENVIRONMENT
 
         self.url = url
         self.timeout = float(timeout)
+        token = token or os.environ.get(TOKEN_ENVIRONMENT)
+        headers = {"Authorization": f"Bearer {token}"} if token else None
         # Entered as a context manager, as websockets >= 17.1 asks, on every version.
         self._exit_stack = contextlib.ExitStack()
-        self._connection = self._exit_stack.enter_context(connect(url, open_timeout=self.timeout))
+        try:
+            self._connection = self._exit_stack.enter_context(
+                connect(url, open_timeout=self.timeout, additional_headers=headers)
+            )
+        except InvalidStatus as error:
+            status = error.response.status_code
+            reason = error.response.body.decode(errors="replace").strip()
+            raise ConnectionRefusedError(f"{url} refused the connection: HTTP {status}, {reason}") from None
         self._lock = threading.Condition()
         self._tag = 0
         self._pending: dict[int, Future] = {}

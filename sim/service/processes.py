@@ -14,6 +14,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -73,6 +74,7 @@ def start_server(
     connect_url: str | None = None,
     save_path: str | Path | None = None,
     time_interval: float | None = None,
+    arguments: Sequence[str] = (),
 ) -> LocalService:
     """Start ``stickinsect serve`` on a free loopback port.
 
@@ -84,6 +86,8 @@ def start_server(
         ``.rrd`` file the server records its runs to (its ``--save``).
     time_interval : float, optional
         Its ``--time-interval``; the server's default when None.
+    arguments : sequence of str
+        More of its options, e.g. ``["--data-dir", "maps", "--token", TOKEN]``.
 
     Returns
     -------
@@ -102,6 +106,7 @@ def start_server(
         command += ["--save", str(save_path)]
     if time_interval is not None:
         command += ["--time-interval", repr(float(time_interval))]
+    command += list(arguments)
     process = subprocess.Popen(command, stdout=subprocess.PIPE, text=True)
     line = process.stdout.readline()
     if not line.startswith("serving ws://"):

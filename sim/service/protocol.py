@@ -28,6 +28,7 @@ from stickinsect.insect.errors import (
 from stickinsect.insect.schema import Setting
 from stickinsect.insect.stick_insect import configuration_from_pose
 from stickinsect.sim.config import field_settings
+from stickinsect.sim.service.data_files import DataDirectory, served_terrain
 
 COMMANDS = ("EXIT", "RESET", "SIM", "STOP", "STATE")
 #: Simulated seconds between UPDATE messages unless a SIM or STATE sets ``time_interval``.
@@ -267,8 +268,12 @@ def check_request(message: dict[str, Any]) -> None:
         raise ProtocolError(f"{found[0]} must be finite, got {found[1]} (strict JSON has no NaN or Infinity)")
 
 
-def requested_changes(message: dict[str, Any]) -> tuple[dict[str, Any], float | None]:
-    """The configuration changes and the ``time_interval`` a SIM or STATE asks for."""
+def requested_changes(
+    message: dict[str, Any], data_directory: DataDirectory | None = None
+) -> tuple[dict[str, Any], float | None]:
+    """The configuration changes and the ``time_interval`` a SIM or STATE asks for; a
+    ``heightfield`` terrain's file is resolved in ``data_directory``
+    (:func:`~stickinsect.sim.service.data_files.served_terrain`)."""
     parameters = message.get("parameters", {})
     if not isinstance(parameters, dict):
         raise ProtocolError(f"parameters must be an object of name: value, got {describe(parameters)}")
@@ -283,6 +288,8 @@ def requested_changes(message: dict[str, Any]) -> tuple[dict[str, Any], float | 
         if name in changes:
             raise ProtocolError(f"{field} and parameters.{name} both given; give one")
         changes[name] = parameter(name, message[field])
+    if "terrain" in changes:
+        changes["terrain"] = served_terrain(changes["terrain"], data_directory)
     return changes, time_interval
 
 

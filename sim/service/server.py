@@ -32,6 +32,8 @@ from typing import Any, Callable
 import numpy as np
 
 from stickinsect.insect.errors import InvalidInputError, StickInsectError
+from stickinsect.sim.service.access import access_policy
+from stickinsect.sim.service.data_files import DataDirectory
 from stickinsect.sim.service.protocol import (
     DEFAULT_TIME_INTERVAL,
     DURATION,
@@ -69,6 +71,8 @@ class SimulationServer:
     grace : float
         Seconds a connecting client waits for the previous client's clean-up (its run
         stopped) before it is refused.
+    data_directory : DataDirectory, optional
+        Where a ``heightfield`` terrain's file may be; None: clients cannot name files.
 
     Notes
     -----
@@ -78,7 +82,13 @@ class SimulationServer:
     steps, in its ``callback``, so the simulation is only ever used by one thread.
     """
 
-    def __init__(self, simulation=None, time_interval: float = DEFAULT_TIME_INTERVAL, grace: float = CLIENT_GRACE) -> None:
+    def __init__(
+        self,
+        simulation=None,
+        time_interval: float = DEFAULT_TIME_INTERVAL,
+        grace: float = CLIENT_GRACE,
+        data_directory: DataDirectory | None = None,
+    ) -> None:
         if simulation is None:
             from stickinsect.sim.simulation import Simulation
 
@@ -86,6 +96,7 @@ class SimulationServer:
         self.simulation = simulation
         self.time_interval = seconds(time_interval, "time_interval", TIME_INTERVAL)
         self.grace = float(grace)
+        self.data_directory = data_directory
         #: Called (with no arguments) after the reply to EXIT has been sent.
         self.on_exit: Callable[[], None] | None = None
         self._lock = threading.Lock()  # guards the fields below and the idle simulation
@@ -191,7 +202,7 @@ class SimulationServer:
         return self._parameters(), None
 
     def _command_state(self, message: dict[str, Any]):
-        changes, time_interval = requested_changes(message)
+        changes, time_interval = requested_changes(message, self.data_directory)
         if "state" in message:
             self._require_idle("STATE with a state")
             self._pose(state_vector(message["state"]), changes, time_interval)
@@ -202,7 +213,7 @@ class SimulationServer:
     def _command_sim(self, message: dict[str, Any]):
         tag = message["tag"]
         self._require_idle("SIM")
-        changes, time_interval = requested_changes(message)
+        changes, time_interval = requested_changes(message, self.data_directory)
         duration = message.get("duration", changes.get("duration", self.simulation.config.duration))
         duration = seconds(duration, "duration", DURATION)
         if "state" in message:
@@ -354,6 +365,9 @@ def serve(
     save_path: str | Path | None = None,
     connect_url: str | None = None,
     time_interval: float = DEFAULT_TIME_INTERVAL,
+    token: str | None = None,
+    allowed_origins=(),
+    data_dir: str | Path | None = None,
 ) -> int:
     """Serve a simulation until EXIT (or Ctrl-C); returns the exit code, 0.
 
@@ -371,17 +385,27 @@ def serve(
         ``rerun+http://HOST:9876/proxy``.
     time_interval : float
         Initial simulated seconds between UPDATE messages.
+    token : str, optional
+        The token clients must present (:mod:`~stickinsect.sim.service.access`); default
+        the environment variable ``STICKINSECT_TOKEN``; required off loopback.
+    allowed_origins : iterable of str
+        ``Origin`` values allowed besides this machine's pages.
+    data_dir : str or Path, optional
+        The directory whose ``.npy`` files clients may name as ``heightfield`` terrains.
 
     Raises
     ------
     InvalidInputError
-        The address cannot be listened on (in use, unknown host, bad port).
+        The address cannot be listened on (in use, unknown host, bad port), a host off
+        loopback without a token, a data directory that is not one.
     """
     from websockets.sync.server import serve as websocket_serve
 
     if not 0 <= port <= 65535:
         raise InvalidInputError(f"port must lie in 0..65535, got {port}")
-    simulation_server = SimulationServer(time_interval=time_interval)
+    policy = access_policy(host, token, allowed_origins)
+    data_directory = None if data_dir is None else DataDirectory(data_dir)
+    simulation_server = SimulationServer(time_interval=time_interval, data_directory=data_directory)
     simulation = simulation_server.simulation
     if save_path is not None or connect_url is not None:
         from stickinsect.sim.viz import RerunRecorder
@@ -392,7 +416,9 @@ def serve(
         )
     try:
         try:
-            websocket_server = websocket_serve(simulation_server.handle, host, port, max_size=MAX_FRAME_BYTES)
+            websocket_server = websocket_serve(
+                simulation_server.handle, host, port, max_size=MAX_FRAME_BYTES, process_request=policy.check
+            )
         except OSError as error:
             raise InvalidInputError(f"cannot listen on {host}:{port}: {error}") from None
         with websocket_server:

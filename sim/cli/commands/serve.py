@@ -19,6 +19,14 @@ def add_parser(subparsers) -> None:
     parser.add_argument("--connect", default=None, metavar="URL", help="stream the runs to a Rerun viewer (gRPC URL)")
     parser.add_argument("--time-interval", type=float, default=DEFAULT_TIME_INTERVAL,
                         help=f"simulated seconds between state updates (default {DEFAULT_TIME_INTERVAL})")
+    parser.add_argument("--token", default=None,
+                        help="token every client must present (default: $STICKINSECT_TOKEN); required when --host "
+                             "is not a loopback address")
+    parser.add_argument("--allow-origin", action="append", default=[], metavar="ORIGIN",
+                        help="also accept WebSocket connections from pages of this origin, e.g. https://lab.example.org "
+                             "(repeatable; this machine's pages are always accepted)")
+    parser.add_argument("--data-dir", type=Path, default=None, metavar="DIR",
+                        help="let clients name .npy files in DIR as heightfield terrains (default: no files)")
     parser.set_defaults(handler=handle)
 
 
@@ -27,4 +35,5 @@ def handle(arguments: argparse.Namespace) -> int:
     from stickinsect.sim.service.server import serve
 
     return serve(arguments.host, arguments.port, save_path=arguments.save, connect_url=arguments.connect,
-                 time_interval=arguments.time_interval)
+                 time_interval=arguments.time_interval, token=arguments.token,
+                 allowed_origins=arguments.allow_origin, data_dir=arguments.data_dir)
