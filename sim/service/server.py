@@ -108,6 +108,7 @@ class SimulationServer:
         self._stop_requested = False
         self._pending: list[tuple[Callable[[], Any], Future]] = []
         self._latest = self._current()
+        self._published_parameters = self._parameters_now()
 
     # ------------------------------------------------------------------ state
     @property
@@ -146,10 +147,12 @@ class SimulationServer:
                 future.set_exception(error)
 
     def _apply(self, changes: dict[str, Any], time_interval: float | None) -> None:
+        """Change the settings (from the thread that owns the simulation) and publish them."""
         if changes:
             self.simulation.set_parameters(**changes)
         if time_interval is not None:
             self.time_interval = time_interval
+        self._published_parameters = self._parameters_now()
 
     # ------------------------------------------------------------------ messages
     def _reply(self, tag: Any, command: Any, **fields: Any) -> dict[str, Any]:
@@ -161,8 +164,13 @@ class SimulationServer:
     def _error_reply(self, tag: Any, command: Any, error: Exception) -> dict[str, Any]:
         return self._reply(tag, command, ok=False, error=error_fields(error))
 
-    def _parameters(self) -> dict[str, Any]:
+    def _parameters_now(self) -> dict[str, Any]:
+        """The settings of a reply, read from the simulation (by the thread that owns it)."""
         return {"parameters": self.simulation.resolved_config.to_dict(), "time_interval": self.time_interval}
+
+    def _parameters(self) -> dict[str, Any]:
+        """The settings as last published: a reply during a run does not touch the simulation."""
+        return self._published_parameters
 
     def handle_message(self, text: str | bytes) -> tuple[dict[str, Any], Callable[[], None] | None]:
         """The reply to one request, and what to do once it has been sent (or None).
@@ -206,7 +214,7 @@ class SimulationServer:
         if "state" in message:
             self._require_idle("STATE with a state")
             self._pose(state_vector(message["state"]), changes, time_interval)
-        else:
+        elif changes or time_interval is not None:
             self._call(lambda: self._apply(changes, time_interval))
         return self._parameters(), None
 

@@ -377,3 +377,25 @@ def test_exit_ends_the_process_and_the_recording_is_written(tmp_path):
     assert code == 0
     assert recording.stat().st_size > 0
     assert recording.read_bytes()[:4] in (b"RRF2", b"RRF0", b"RRF1", b"RRIO")
+
+
+# ----------------------------------------------------------------------------- liveness
+def test_state_and_stop_stay_prompt_during_a_run(url):
+    """200 STATEs during a SIM are answered without waiting for the worker (the median
+    was 37 ms, a sample interval; now ~0.5 ms, p99 ~6 ms). Generous liveness bounds for a
+    loaded 2-core machine, not a benchmark."""
+    with connect_client(url) as client:
+        client.reset()
+        client.sim(60.0)
+        latencies = []
+        for _ in range(200):
+            start = time.perf_counter()
+            assert client.state().running
+            latencies.append(time.perf_counter() - start)
+        start = time.perf_counter()
+        client.stop()
+        stop_latency = time.perf_counter() - start
+        client.reset()
+    latencies.sort()
+    assert latencies[100] < 0.01 and latencies[197] < 0.25, f"median {latencies[100]:.4f} s, p99 {latencies[197]:.4f} s"
+    assert stop_latency < 1.0
