@@ -34,6 +34,7 @@ import numpy as np
 from stickinsect.insect.errors import InvalidInputError, StickInsectError
 from stickinsect.sim.service.access import access_policy
 from stickinsect.sim.service.data_files import DataDirectory
+from stickinsect.sim.service.lifecycle import close_within, exit_code, shutdown_on_signals
 from stickinsect.sim.service.protocol import (
     DEFAULT_TIME_INTERVAL,
     DURATION,
@@ -377,7 +378,8 @@ def serve(
     allowed_origins=(),
     data_dir: str | Path | None = None,
 ) -> int:
-    """Serve a simulation until EXIT (or Ctrl-C); returns the exit code, 0.
+    """Serve a simulation until EXIT, SIGINT or SIGTERM; returns the exit code: 0 after
+    EXIT, 130 after SIGINT, 143 after SIGTERM (:mod:`~stickinsect.sim.service.lifecycle`).
 
     Prints ``serving ws://HOST:PORT`` (the actual port when ``port`` is 0) as the first
     line on standard output once the server accepts connections.
@@ -429,18 +431,15 @@ def serve(
             )
         except OSError as error:
             raise InvalidInputError(f"cannot listen on {host}:{port}: {error}") from None
-        with websocket_server:
+        with websocket_server, shutdown_on_signals(websocket_server.shutdown) as received:
             simulation_server.on_exit = lambda: threading.Thread(target=websocket_server.shutdown).start()
             print(f"serving {_url(host, websocket_server.socket.getsockname()[1])}", flush=True)
-            try:
-                websocket_server.serve_forever()
-            except KeyboardInterrupt:
-                pass
+            websocket_server.serve_forever()
     finally:
         simulation_server._end_run()
         if simulation.recorder is not None:
-            simulation.recorder.close()
-    return 0
+            close_within(simulation.recorder.close)
+    return exit_code(received)
 
 
 __all__ = ["CLIENT_GRACE", "DEFAULT_HOST", "DEFAULT_PORT", "SimulationServer", "serve"]

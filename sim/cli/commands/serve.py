@@ -31,7 +31,7 @@ def add_parser(subparsers) -> None:
 
 
 def handle(arguments: argparse.Namespace) -> int:
-    """Serve until EXIT or Ctrl-C (exit code 0)."""
+    """Serve until EXIT (exit code 0), SIGINT (130) or SIGTERM (143)."""
     from stickinsect.sim.service.server import serve
 
     return serve(arguments.host, arguments.port, save_path=arguments.save, connect_url=arguments.connect,
