@@ -280,8 +280,9 @@ class SimulationServer:
                 time, state = self._latest
             if time >= next_update - tolerance:
                 self._push({"tag": tag, "command": "UPDATE", "time": time, "state": state, "running": True})
-                while next_update <= time + tolerance:
-                    next_update += interval
+                next_update += interval
+                if next_update <= time + tolerance:  # an interval shorter than a sample (even 1e-300): every sample
+                    next_update = time + tolerance + interval
 
         done: dict[str, Any] = {"tag": tag, "command": "DONE", "ok": True}
         try:

@@ -108,3 +108,13 @@ def test_every_error_type_is_documented():
         text = handle.read()
     for name in DOCUMENTED_TYPES:
         assert f"`{name}`" in text, name
+
+
+@pytest.mark.parametrize("time_interval", [1e-300, 5e-324, 1e-9])
+def test_a_tiny_time_interval_means_an_update_per_sample_not_a_wedged_worker(time_interval):
+    server = SimulationServer(time_interval=time_interval)
+    pushed: list[dict] = []
+    server._push = pushed.append
+    server._run(1, 0.05)  # 10 samples of 5 ms; it used to spin forever (or 5e6 times a sample)
+    updates = [message for message in pushed if message["command"] == "UPDATE"]
+    assert len(updates) == 11 and pushed[-1]["command"] == "DONE"
