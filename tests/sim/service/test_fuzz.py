@@ -1,5 +1,5 @@
 """A bounded protocol fuzzer: a few thousand seeded random and malformed messages against
-a real server on loopback (with a data directory holding a FIFO and a link out).
+a real server on loopback (with the data directory of ``conftest.data_dir``: a FIFO, a link out).
 
 Every request must get exactly one reply in strict JSON, with ``ok`` and, when it fails,
 a documented error type; afterwards the server must still answer a normal RESET/STATE
@@ -10,11 +10,9 @@ from __future__ import annotations
 
 import contextlib
 import json
-import os
 import random
 import time
 
-import numpy as np
 import pytest
 from websockets.exceptions import ConnectionClosed
 from websockets.sync.client import connect
@@ -124,15 +122,8 @@ def rss_kib(pid: int) -> int:
 
 
 @pytest.fixture
-def fuzz_server(tmp_path):
-    maps = tmp_path / "maps"
-    maps.mkdir()
-    np.save(maps / "flat.npy", np.zeros((30, 30)))
-    np.save(tmp_path / "outside.npy", np.zeros((30, 30)))
-    (maps / "empty.npy").write_bytes(b"")
-    (maps / "link_out.npy").symlink_to(tmp_path / "outside.npy")
-    os.mkfifo(maps / "fifo.npy")
-    service = start_server(arguments=["--data-dir", str(maps)])
+def fuzz_server(data_dir):
+    service = start_server(arguments=["--data-dir", str(data_dir)])
     yield service
     assert service.exit() == 0
 

@@ -4,10 +4,8 @@ the data directory, a token off loopback, and the Origin allow-list."""
 from __future__ import annotations
 
 import json
-import os
 import time
 
-import numpy as np
 import pytest
 from websockets.exceptions import InvalidStatus
 from websockets.sync.client import connect
@@ -24,21 +22,6 @@ LAB_ORIGIN = "https://lab.example.org"
 
 
 # ----------------------------------------------------------------------------- data directory
-@pytest.fixture
-def data_dir(tmp_path):
-    """A data directory with a good field, beside an outside file and links and a FIFO in it."""
-    inside = tmp_path / "maps"
-    inside.mkdir()
-    np.save(inside / "flat.npy", np.zeros((20, 20)))
-    np.save(tmp_path / "outside.npy", np.zeros((20, 20)))
-    (inside / "notes.txt").write_text("text")
-    (inside / "empty.npy").write_bytes(b"")
-    (inside / "link_out.npy").symlink_to(tmp_path / "outside.npy")
-    (inside / "link_in.npy").symlink_to(inside / "flat.npy")
-    os.mkfifo(inside / "fifo.npy")
-    return inside
-
-
 def test_heightfields_are_off_without_a_data_directory():
     with pytest.raises(InvalidInputError, match="--data-dir"):
         served_terrain("heightfield:path=/etc/passwd,spacing=0.001", None)
