@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import sys
 import threading
+from time import sleep as pause
 from concurrent.futures import Future
 from pathlib import Path
 from typing import Any, Callable
@@ -283,6 +284,7 @@ class SimulationServer:
                 next_update += interval
                 if next_update <= time + tolerance:  # an interval shorter than a sample (even 1e-300): every sample
                     next_update = time + tolerance + interval
+            pause(0.0)  # hand the GIL to a thread that waits for it (a request being read or answered)
 
         done: dict[str, Any] = {"tag": tag, "command": "DONE", "ok": True}
         try:
