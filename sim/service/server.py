@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import sys
 import threading
+from time import sleep as pause
 from concurrent.futures import Future
 from pathlib import Path
 from typing import Any, Callable
@@ -32,9 +33,13 @@ from typing import Any, Callable
 import numpy as np
 
 from stickinsect.insect.errors import InvalidInputError, StickInsectError
+from stickinsect.sim.service.access import access_policy
+from stickinsect.sim.service.data_files import DataDirectory
+from stickinsect.sim.service.lifecycle import close_within, exit_code, shutdown_on_signals
 from stickinsect.sim.service.protocol import (
     DEFAULT_TIME_INTERVAL,
     DURATION,
+    MAX_FRAME_BYTES,
     TIME_INTERVAL,
     ProtocolError,
     check_request,
@@ -42,6 +47,7 @@ from stickinsect.sim.service.protocol import (
     decode,
     describe,
     encode,
+    error_fields,
     seconds,
     requested_changes,
     state_from_configuration,
@@ -67,6 +73,8 @@ class SimulationServer:
     grace : float
         Seconds a connecting client waits for the previous client's clean-up (its run
         stopped) before it is refused.
+    data_directory : DataDirectory, optional
+        Where a ``heightfield`` terrain's file may be; None: clients cannot name files.
 
     Notes
     -----
@@ -76,7 +84,13 @@ class SimulationServer:
     steps, in its ``callback``, so the simulation is only ever used by one thread.
     """
 
-    def __init__(self, simulation=None, time_interval: float = DEFAULT_TIME_INTERVAL, grace: float = CLIENT_GRACE) -> None:
+    def __init__(
+        self,
+        simulation=None,
+        time_interval: float = DEFAULT_TIME_INTERVAL,
+        grace: float = CLIENT_GRACE,
+        data_directory: DataDirectory | None = None,
+    ) -> None:
         if simulation is None:
             from stickinsect.sim.simulation import Simulation
 
@@ -84,6 +98,7 @@ class SimulationServer:
         self.simulation = simulation
         self.time_interval = seconds(time_interval, "time_interval", TIME_INTERVAL)
         self.grace = float(grace)
+        self.data_directory = data_directory
         #: Called (with no arguments) after the reply to EXIT has been sent.
         self.on_exit: Callable[[], None] | None = None
         self._lock = threading.Lock()  # guards the fields below and the idle simulation
@@ -95,6 +110,7 @@ class SimulationServer:
         self._stop_requested = False
         self._pending: list[tuple[Callable[[], Any], Future]] = []
         self._latest = self._current()
+        self._published_parameters = self._parameters_now()
 
     # ------------------------------------------------------------------ state
     @property
@@ -133,10 +149,12 @@ class SimulationServer:
                 future.set_exception(error)
 
     def _apply(self, changes: dict[str, Any], time_interval: float | None) -> None:
+        """Change the settings (from the thread that owns the simulation) and publish them."""
         if changes:
             self.simulation.set_parameters(**changes)
         if time_interval is not None:
             self.time_interval = time_interval
+        self._published_parameters = self._parameters_now()
 
     # ------------------------------------------------------------------ messages
     def _reply(self, tag: Any, command: Any, **fields: Any) -> dict[str, Any]:
@@ -146,10 +164,15 @@ class SimulationServer:
         return reply
 
     def _error_reply(self, tag: Any, command: Any, error: Exception) -> dict[str, Any]:
-        return self._reply(tag, command, ok=False, error={"type": type(error).__name__, "message": str(error)})
+        return self._reply(tag, command, ok=False, error=error_fields(error))
+
+    def _parameters_now(self) -> dict[str, Any]:
+        """The settings of a reply, read from the simulation (by the thread that owns it)."""
+        return {"parameters": self.simulation.resolved_config.to_dict(), "time_interval": self.time_interval}
 
     def _parameters(self) -> dict[str, Any]:
-        return {"parameters": self.simulation.resolved_config.to_dict(), "time_interval": self.time_interval}
+        """The settings as last published: a reply during a run does not touch the simulation."""
+        return self._published_parameters
 
     def handle_message(self, text: str | bytes) -> tuple[dict[str, Any], Callable[[], None] | None]:
         """The reply to one request, and what to do once it has been sent (or None).
@@ -189,25 +212,25 @@ class SimulationServer:
         return self._parameters(), None
 
     def _command_state(self, message: dict[str, Any]):
-        changes, time_interval = requested_changes(message)
+        changes, time_interval = requested_changes(message, self.data_directory)
         if "state" in message:
             self._require_idle("STATE with a state")
             self._pose(state_vector(message["state"]), changes, time_interval)
-        else:
+        elif changes or time_interval is not None:
             self._call(lambda: self._apply(changes, time_interval))
         return self._parameters(), None
 
     def _command_sim(self, message: dict[str, Any]):
         tag = message["tag"]
         self._require_idle("SIM")
-        changes, time_interval = requested_changes(message)
-        duration = seconds(message["duration"], "duration", DURATION) if "duration" in message else None
+        changes, time_interval = requested_changes(message, self.data_directory)
+        duration = message.get("duration", changes.get("duration", self.simulation.config.duration))
+        duration = seconds(duration, "duration", DURATION)
         if "state" in message:
             self._pose(state_vector(message["state"]), changes, time_interval)
         else:
             with self._lock:
                 self._apply(changes, time_interval)
-        duration = self.simulation.config.duration if duration is None else duration
         with self._lock:
             self._latest = self._current()
             self._running = True
@@ -258,15 +281,19 @@ class SimulationServer:
                 time, state = self._latest
             if time >= next_update - tolerance:
                 self._push({"tag": tag, "command": "UPDATE", "time": time, "state": state, "running": True})
-                while next_update <= time + tolerance:
-                    next_update += interval
+                next_update += interval
+                if next_update <= time + tolerance:  # an interval shorter than a sample (even 1e-300): every sample
+                    next_update = time + tolerance + interval
+            pause(0.0)  # hand the GIL to a thread that waits for it (a request being read or answered)
 
         done: dict[str, Any] = {"tag": tag, "command": "DONE", "ok": True}
         try:
             result = simulation.run(duration, callback=between_steps)
             done.update(fell=result.fell, fall_reason=result.fall_reason, metrics=result.metrics)
         except Exception as error:  # reported to the client in DONE
-            done.update(ok=False, fell=False, fall_reason=None, error={"type": type(error).__name__, "message": str(error)})
+            if not isinstance(error, StickInsectError):
+                print(f"stickinsect serve: internal error in a run: {error!r}", file=sys.stderr, flush=True)
+            done.update(ok=False, fell=False, fall_reason=None, error=error_fields(error))
         with self._lock:
             self._running = False
             done.update(stopped=self._stop_requested, running=False)
@@ -350,8 +377,12 @@ def serve(
     save_path: str | Path | None = None,
     connect_url: str | None = None,
     time_interval: float = DEFAULT_TIME_INTERVAL,
+    token: str | None = None,
+    allowed_origins=(),
+    data_dir: str | Path | None = None,
 ) -> int:
-    """Serve a simulation until EXIT (or Ctrl-C); returns the exit code, 0.
+    """Serve a simulation until EXIT, SIGINT or SIGTERM; returns the exit code: 0 after
+    EXIT, 130 after SIGINT, 143 after SIGTERM (:mod:`~stickinsect.sim.service.lifecycle`).
 
     Prints ``serving ws://HOST:PORT`` (the actual port when ``port`` is 0) as the first
     line on standard output once the server accepts connections.
@@ -367,17 +398,27 @@ def serve(
         ``rerun+http://HOST:9876/proxy``.
     time_interval : float
         Initial simulated seconds between UPDATE messages.
+    token : str, optional
+        The token clients must present (:mod:`~stickinsect.sim.service.access`); default
+        the environment variable ``STICKINSECT_TOKEN``; required off loopback.
+    allowed_origins : iterable of str
+        ``Origin`` values allowed besides this machine's pages.
+    data_dir : str or Path, optional
+        The directory whose ``.npy`` files clients may name as ``heightfield`` terrains.
 
     Raises
     ------
     InvalidInputError
-        The address cannot be listened on (in use, unknown host, bad port).
+        The address cannot be listened on (in use, unknown host, bad port), a host off
+        loopback without a token, a data directory that is not one.
     """
     from websockets.sync.server import serve as websocket_serve
 
     if not 0 <= port <= 65535:
         raise InvalidInputError(f"port must lie in 0..65535, got {port}")
-    simulation_server = SimulationServer(time_interval=time_interval)
+    policy = access_policy(host, token, allowed_origins)
+    data_directory = None if data_dir is None else DataDirectory(data_dir)
+    simulation_server = SimulationServer(time_interval=time_interval, data_directory=data_directory)
     simulation = simulation_server.simulation
     if save_path is not None or connect_url is not None:
         from stickinsect.sim.viz import RerunRecorder
@@ -388,21 +429,20 @@ def serve(
         )
     try:
         try:
-            websocket_server = websocket_serve(simulation_server.handle, host, port)
+            websocket_server = websocket_serve(
+                simulation_server.handle, host, port, max_size=MAX_FRAME_BYTES, process_request=policy.check
+            )
         except OSError as error:
             raise InvalidInputError(f"cannot listen on {host}:{port}: {error}") from None
-        with websocket_server:
+        with websocket_server, shutdown_on_signals(websocket_server.shutdown) as received:
             simulation_server.on_exit = lambda: threading.Thread(target=websocket_server.shutdown).start()
             print(f"serving {_url(host, websocket_server.socket.getsockname()[1])}", flush=True)
-            try:
-                websocket_server.serve_forever()
-            except KeyboardInterrupt:
-                pass
+            websocket_server.serve_forever()
     finally:
         simulation_server._end_run()
         if simulation.recorder is not None:
-            simulation.recorder.close()
-    return 0
+            close_within(simulation.recorder.close)
+    return exit_code(received)
 
 
 __all__ = ["CLIENT_GRACE", "DEFAULT_HOST", "DEFAULT_PORT", "SimulationServer", "serve"]
