@@ -35,7 +35,8 @@ import numpy as np
 from stickinsect.insect.errors import InvalidInputError, StickInsectError
 from stickinsect.sim.service.access import access_policy
 from stickinsect.sim.service.data_files import DataDirectory
-from stickinsect.sim.service.lifecycle import close_within, exit_code, shutdown_on_signals
+from stickinsect.sim.service.lifecycle import close_within
+from stickinsect.sim.signals import stop_on_signals
 from stickinsect.sim.service.protocol import (
     DEFAULT_TIME_INTERVAL,
     DURATION,
@@ -434,7 +435,9 @@ def serve(
             )
         except OSError as error:
             raise InvalidInputError(f"cannot listen on {host}:{port}: {error}") from None
-        with websocket_server, shutdown_on_signals(websocket_server.shutdown) as received:
+        # A signal shuts the server down as EXIT does; shutdown() blocks, so not in the handler.
+        on_signal = lambda name: threading.Thread(target=websocket_server.shutdown, daemon=True).start()  # noqa: E731
+        with websocket_server, stop_on_signals(on_signal) as stop:
             simulation_server.on_exit = lambda: threading.Thread(target=websocket_server.shutdown).start()
             print(f"serving {_url(host, websocket_server.socket.getsockname()[1])}", flush=True)
             websocket_server.serve_forever()
@@ -442,7 +445,7 @@ def serve(
         simulation_server._end_run()
         if simulation.recorder is not None:
             close_within(simulation.recorder.close)
-    return exit_code(received)
+    return stop.exit_code if stop.received else 0
 
 
 __all__ = ["CLIENT_GRACE", "DEFAULT_HOST", "DEFAULT_PORT", "SimulationServer", "serve"]

@@ -10,7 +10,7 @@ import time
 
 import pytest
 
-from stickinsect.sim.cli.signals import stop_on_signals
+from stickinsect.sim.signals import stop_on_signals
 
 
 @pytest.mark.parametrize("signal_number, exit_code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])

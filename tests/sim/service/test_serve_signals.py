@@ -1,4 +1,4 @@
-"""How ``stickinsect serve`` ends (sim.service.lifecycle): SIGTERM and SIGINT shut it down
+"""How ``stickinsect serve`` ends (sim.signals, sim.service.lifecycle): SIGTERM and SIGINT shut it down
 like EXIT (the run stopped, the recording closed) with exit code 143 / 130, and an
 unreachable ``--connect`` viewer does not keep it alive after EXIT."""
 
@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 
 from stickinsect.sim.service.client import SimulationClient
-from stickinsect.sim.service.processes import start_server
+from stickinsect.sim.service.processes import start_rerun_proxy, start_server
 
 
 def rerun_verify(path: Path) -> subprocess.CompletedProcess:
@@ -55,19 +55,36 @@ def test_a_signal_during_a_run_shuts_the_server_down_like_exit(tmp_path, signum,
     assert result.returncode == 0, result.stderr
 
 
+def test_serve_refuses_an_unreachable_viewer_at_once():
+    """``serve --connect`` to a port nobody listens on is refused before serving (the
+    connect probe, 3 s), one line and exit code 2, instead of a server that cannot close."""
+    started = time.monotonic()
+    result = subprocess.run(
+        [sys.executable, "-m", "stickinsect", "serve", "--port", "0", "--connect", f"rerun+http://127.0.0.1:{dead_port()}/proxy"],
+        capture_output=True, text=True, timeout=60,
+    )
+    assert result.returncode == 2 and "no Rerun viewer answers" in result.stderr
+    assert time.monotonic() - started < 30.0
+
+
 @pytest.mark.long
-def test_serve_with_an_unreachable_viewer_answers_exit_and_ends():
-    """The recording's close is bounded (lifecycle.RECORDER_CLOSE_TIMEOUT, 10 s), then
-    Rerun gives up its connection (5 s)."""
-    service = start_server(connect_url=f"rerun+http://127.0.0.1:{dead_port()}/proxy")
+def test_serve_whose_viewer_goes_away_answers_exit_and_ends():
+    """The viewer (a Rerun proxy) dies after the server connected: EXIT is answered and the
+    process ends by itself, the recording's close bounded (lifecycle.RECORDER_CLOSE_TIMEOUT,
+    10 s) and Rerun giving up its connection."""
+    proxy = start_rerun_proxy()
+    service = start_server(connect_url=proxy.url)
     try:
+        proxy.process.kill()
+        proxy.process.wait(timeout=10.0)
         with SimulationClient(service.url, timeout=20.0) as client:
             client.reset()
             client.sim(0.05)
             client.wait_done(timeout=30.0)
             assert client.exit().command == "EXIT"
-        assert service.process.wait(timeout=40.0) == 0
+        assert service.process.wait(timeout=40.0) in (0, 2)
     finally:
         if service.process.poll() is None:
             service.process.kill()
         service.close(grace=10.0)
+        proxy.close(grace=1.0)

@@ -1,8 +1,9 @@
-"""SIGINT and SIGTERM as a STOP: the handlers a command installs while it runs."""
+"""SIGINT and SIGTERM as a STOP: the handlers ``stickinsect run`` and ``serve`` install while they run."""
 
 from __future__ import annotations
 
 import signal
+import threading
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 
@@ -45,7 +46,8 @@ class SignalStop:
 def stop_on_signals(on_stop: Callable[[str], None]) -> Iterator[SignalStop]:
     """Within the block, SIGINT and SIGTERM call ``on_stop(signal_name)`` (which must
     only set flags, e.g. :meth:`Simulation.stop`) instead of raising or killing the
-    process; the previous handlers are restored when the block ends.
+    process; the previous handlers are restored when the block ends. Outside the main
+    thread (where Python cannot handle signals) it installs nothing.
 
     Yields
     ------
@@ -53,6 +55,9 @@ def stop_on_signals(on_stop: Callable[[str], None]) -> Iterator[SignalStop]:
         The first signal received, for the command's exit code.
     """
     stop = SignalStop()
+    if threading.current_thread() is not threading.main_thread():
+        yield stop
+        return
 
     def handle(signal_number: int, frame) -> None:
         if stop.signal_number is None:
