@@ -3,7 +3,7 @@
 * The installed distribution puts exactly one top-level name, ``stickinsect``, into
   site-packages (read from ``importlib.metadata``, so it checks what pip installed).
 * Every package folder of the source tree is installed.
-* Imports flow sim -> control -> insect; inside sim, physics <- simulation <-
+* Imports flow sim -> control -> insect; inside sim, physics <- core <- simulation <-
   {viz, service, experiments} <- {bench, cli}, and nothing but the CLI imports bench,
   nothing imports the CLI. Every import counts, including those inside functions, and the
   module graph has no cycle.
@@ -12,6 +12,7 @@
 from __future__ import annotations
 
 import ast
+import importlib.util
 import re
 import tomllib
 from importlib import metadata
@@ -27,15 +28,16 @@ RANKS = {
     "insect": 0,
     "control": 1,
     "sim.physics": 2,
-    "sim.simulation": 3,
-    "sim.viz": 4,
-    "sim.service": 5,
-    "sim.experiments": 5,
-    "sim.bench": 6,
-    "sim.cli": 7,
+    "sim.core": 3,
+    "sim.simulation": 4,
+    "sim.viz": 5,
+    "sim.service": 6,
+    "sim.experiments": 6,
+    "sim.bench": 7,
+    "sim.cli": 8,
 }
 #: Modules of ``sim`` outside its subpackages belong to the simulation layer.
-SIM_FOLDERS = ("physics", "viz", "service", "experiments", "bench", "cli")
+SIM_FOLDERS = ("physics", "core", "viz", "service", "experiments", "bench", "cli")
 
 
 def _module_name(path: Path) -> str:
@@ -101,6 +103,12 @@ def test_installed_distribution_has_one_top_level_name():
         first = file.parts[0]
         if first.endswith(".dist-info") or first in ("..", "__pycache__"):
             continue
+        if first.startswith("_editable_skbc_"):  # scikit-build-core's editable redirect
+            if first.endswith(".py"):
+                call = re.search(r"^install\((\{[^}]*\})", Path(file.locate()).read_text(), re.MULTILINE)
+                assert call, "editable redirect without its module map"
+                top_level.update(name.split(".")[0] for name in ast.literal_eval(call.group(1)))
+            continue
         if first.startswith("__editable__"):
             if first.endswith("_finder.py"):  # an editable install: the names its finder maps
                 mapping = re.search(r"MAPPING[^=]*=\s*(\{[^}]*\})", Path(file.locate()).read_text())
@@ -112,9 +120,13 @@ def test_installed_distribution_has_one_top_level_name():
 
 
 def test_every_source_package_is_installed():
-    listed = set(tomllib.loads((REPOSITORY / "pyproject.toml").read_text())["tool"]["setuptools"]["packages"])
+    # scikit-build-core copies the root's parts under stickinsect/ (pyproject's force-include).
+    included = tomllib.loads((REPOSITORY / "pyproject.toml").read_text())["tool"]["scikit-build"]["wheel"]["force-include"]
+    for part in (*SUBPACKAGES, "urdf", "__init__.py", "__main__.py"):
+        assert included.get(part) == f"stickinsect/{part}", f"{part} is not installed as stickinsect/{part}"
     folders = {_module_name(init) for top in SUBPACKAGES for init in (REPOSITORY / top).rglob("__init__.py")}
-    assert folders <= listed, f"package folders missing from pyproject's packages: {sorted(folders - listed)}"
+    missing = sorted(name for name in folders if importlib.util.find_spec(name) is None)
+    assert not missing, f"package folders not installed: {missing}"
 
 
 @pytest.mark.parametrize("module", sorted(MODULES))

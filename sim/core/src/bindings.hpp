@@ -1,0 +1,14 @@
+// One binding function per part of the core, each defined in its own bind_<part>.cpp.
+#pragma once
+
+#include <nanobind/nanobind.h>
+
+namespace stickinsect {
+void bind_model(nanobind::module_& m);  // the robot and its model terms
+void bind_gait(nanobind::module_& m);  // the CPG, the foot paths and the leg controller
+void bind_body(nanobind::module_& m);  // the body controller, the wrench, the SVD distribution and the support rules
+void bind_qp(nanobind::module_& m);  // the QP force distribution
+void bind_contact(nanobind::module_& m);  // rigid contact dynamics, friction and impacts
+void bind_integrator(nanobind::module_& m);  // terrains, touchdown location and the rigid integrator
+void bind_walk(nanobind::module_& m);  // the controller step and the walk loop
+}  // namespace stickinsect
