@@ -1,8 +1,170 @@
-// Binding of the CPG, the foot paths and the leg controller (control/gait/cpg.py, control/footpath.py, control/legs.py).
+// Binding of the CPG, the foot paths and the leg controller (control/gait/cpg.py,
+// control/footpath.py, control/legs.py): thin, numpy arrays in and out, for the tests that
+// hold each function to the reference's.
+#include <nanobind/eigen/dense.h>
+#include <nanobind/stl/optional.h>
+#include <nanobind/stl/pair.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/tuple.h>
+#include <nanobind/stl/vector.h>
+
+#include <tuple>
+
 #include "bindings.hpp"
+#include "cpg.hpp"
+#include "errors.hpp"
+#include "foot_path.hpp"
+#include "leg_controller.hpp"
+
+namespace nb = nanobind;
 
 namespace stickinsect {
 
-void bind_gait(nanobind::module_& m) { (void)m; }
+namespace {
+
+/// Raise the Python reference's exception class ``name`` (stickinsect.insect.errors).
+void raise_reference(const char* name, const char* message) {
+  nb::object cls = nb::module_::import_("stickinsect.insect.errors").attr(name);
+  PyErr_SetString(cls.ptr(), message);
+}
+
+}  // namespace
+
+void bind_gait(nb::module_& m) {
+  // The core's InvalidInputError and NonFiniteError surface as the reference's classes
+  // (other exceptions pass on to the next translator).
+  nb::register_exception_translator([](const std::exception_ptr& p, void*) {
+    try {
+      std::rethrow_exception(p);
+    } catch (const InvalidInputError& e) {
+      raise_reference("InvalidInputError", e.what());
+    } catch (const NonFiniteError& e) {
+      raise_reference("NonFiniteError", e.what());
+    }
+  });
+
+  using OptD = std::optional<double>;
+  using OptV = std::optional<Vector>;
+  nb::class_<Cpg>(m, "Cpg", "The six-oscillator CPG (control.gait.cpg.PatternGenerator).")
+      .def(nb::init<int, double, double, OptD, OptD, const OptV&>(), nb::arg("n_legs"), nb::arg("r"),
+           nb::arg("t_swing"), nb::arg("gain").none() = nb::none(), nb::arg("sigma_max").none() = nb::none(),
+           nb::arg("theta0").none() = nb::none())
+      .def(nb::init<int, double, double, const Cpg::Gains&, OptD, const OptV&>(), nb::arg("n_legs"), nb::arg("r"),
+           nb::arg("t_swing"), nb::arg("gains"), nb::arg("sigma_max").none() = nb::none(),
+           nb::arg("theta0").none() = nb::none())
+      .def_prop_ro("phases", [](const Cpg& c) { return Vector(c.phases()); })
+      .def(
+          "phases_and_rates",
+          [](Cpg& c, bool nominal) {
+            Vector theta, rates;
+            c.phases_and_rates(nominal, theta, rates);
+            return std::make_pair(theta, rates);
+          },
+          nb::arg("nominal") = false)
+      .def("step", &Cpg::step, nb::arg("dt"))
+      .def("set_speed", &Cpg::set_speed, nb::arg("r"))
+      .def("set_t_swing", &Cpg::set_t_swing, nb::arg("t_swing"))
+      .def("set_gain", &Cpg::set_gain, nb::arg("gain").none())
+      .def("set_gains", &Cpg::set_gains, nb::arg("gains"))
+      .def("reset", &Cpg::reset, nb::arg("theta0"))
+      .def("configure", &Cpg::configure, nb::arg("r"), nb::arg("t_swing"), nb::arg("gain").none(),
+           nb::arg("sigma_max").none())
+      .def("transformed_derivative", &Cpg::transformed_derivative, nb::arg("theta_tilde"))
+      .def_prop_ro("n_legs", &Cpg::n_legs)
+      .def_prop_ro("r", &Cpg::r)
+      .def_prop_ro("t_swing", &Cpg::t_swing)
+      .def_prop_ro("omega", &Cpg::omega)
+      .def_prop_ro("period", &Cpg::period)
+      .def_prop_ro("sigma_max", &Cpg::sigma_max)
+      .def_prop_ro("cycle_time", &Cpg::cycle_time)
+      .def_prop_ro("time", &Cpg::time)
+      .def_prop_ro("gains", [](const Cpg& c) { return Matrix(c.gains()); })
+      .def_prop_ro("transformed_phase", &Cpg::transformed_phases)
+      .def_prop_ro("desired_differences", &Cpg::desired_differences);
+
+  nb::class_<FootPath>(m, "FootPath", "The foot path (4.1) (control.footpath.FootPath).")
+      .def(nb::init<double, double, double, double, const Matrix&, const Vector&, double, double>(),
+           nb::arg("stride_length"), nb::arg("lift_height"), nb::arg("stance_width"), nb::arg("body_height"),
+           nb::arg("attachment_points"), nb::arg("sides"), nb::arg("touchdown_slope") = 0.0,
+           nb::arg("touchdown_depth") = 0.0)
+      .def_rw("stride_length", &FootPath::stride_length)
+      .def_rw("lift_height", &FootPath::lift_height)
+      .def_rw("stance_width", &FootPath::stance_width)
+      .def_rw("body_height", &FootPath::body_height)
+      .def_rw("touchdown_slope", &FootPath::touchdown_slope)
+      .def_rw("touchdown_depth", &FootPath::touchdown_depth)
+      .def_prop_ro("attachment_points", [](const FootPath& f) { return f.attachment_points; })
+      .def_prop_ro("sides", [](const FootPath& f) { return f.sides; })
+      .def(
+          "desired",
+          [](const FootPath& f, const Vector& theta, const Vector& rates) {
+            FootMatrix position, velocity;
+            f.desired(theta, rates, position, velocity);
+            return std::make_pair(position, velocity);
+          },
+          nb::arg("theta"), nb::arg("rates"), "desired_scalar (no checks; theta in [0, 2)).")
+      .def(
+          "desired_checked",
+          [](const FootPath& f, const Vector& theta, const Vector& rates) {
+            FootMatrix position, velocity;
+            f.desired_checked(theta, rates, position, velocity);
+            return std::make_pair(position, velocity);
+          },
+          nb::arg("theta"), nb::arg("rates"), "FootPath.desired (checked).")
+      .def(
+          "relative",
+          [](const FootPath& f, const Vector& theta) {
+            FootMatrix position, derivative;
+            f.relative(theta, position, derivative);
+            return std::make_pair(position, derivative);
+          },
+          nb::arg("theta"));
+
+  m.def(
+      "stance_plane_path",
+      [](double theta, double L, double H, double slope, double depth) {
+        const StancePlanePoint p = stance_plane_path(theta, L, H, slope, depth);
+        return std::make_tuple(p.forward, p.vertical, p.d_forward, p.d_vertical);
+      },
+      nb::arg("theta"), nb::arg("stride_length"), nb::arg("lift_height"), nb::arg("touchdown_slope") = 0.0,
+      nb::arg("touchdown_depth") = 0.0, "footpath.stance_plane_path at one phase.");
+
+  nb::class_<LegController>(m, "LegController", "PD plus gravity at the feet (control.legs.LegController).")
+      .def(nb::init<double, double, double, double, const std::string&>(), nb::arg("kp"), nb::arg("kd"),
+           nb::arg("leg_mass"), nb::arg("body_mass"), nb::arg("gravity_compensation") = "always")
+      .def_rw("kp", &LegController::kp)
+      .def_rw("kd", &LegController::kd)
+      .def_rw("leg_mass", &LegController::leg_mass)
+      .def_rw("body_mass", &LegController::body_mass)
+      .def_prop_ro("gravity_compensation", &LegController::gravity_compensation_name)
+      .def("effective_mass", &LegController::effective_mass, nb::arg("in_contact"))
+      .def("compensated", &LegController::compensated, nb::arg("in_contact"), nb::arg("in_stance"))
+      .def(
+          "torques",
+          [](const LegController& c, const FootMatrix& desired, const FootMatrix& desired_velocity,
+             const FootMatrix& actual, const FootMatrix& actual_velocity, const std::vector<Matrix3>& jacobians,
+             const FootMatrix& gravity_legs, const Mask& in_contact, const Mask& in_stance) {
+            FootMatrix out;
+            c.torques(desired, desired_velocity, actual, actual_velocity, jacobians, gravity_legs, in_contact,
+                      in_stance, out);
+            return out;
+          },
+          nb::arg("desired"), nb::arg("desired_velocity"), nb::arg("actual"), nb::arg("actual_velocity"),
+          nb::arg("leg_jacobians_body"), nb::arg("gravity_legs"), nb::arg("in_contact"), nb::arg("in_stance"))
+      .def_static(
+          "foot_velocities_body",
+          [](const std::vector<Matrix3>& jacobians, const FootMatrix& leg_rates) {
+            FootMatrix out;
+            LegController::foot_velocities_body(jacobians, leg_rates, out);
+            return out;
+          },
+          nb::arg("leg_jacobians_body"), nb::arg("leg_rates"));
+
+  // The message formatters, so that tests can hold them to Python's repr and numpy's str.
+  m.def("_gait_py_float", &gait_format::py_float, nb::arg("x"));
+  m.def("_gait_numpy_str", &gait_format::numpy_str, nb::arg("x"));
+  m.def("_gait_py_list", &gait_format::py_list, nb::arg("x"));
+  m.def("_gait_py_str", &gait_format::py_str, nb::arg("s"));
+}
 
 }  // namespace stickinsect

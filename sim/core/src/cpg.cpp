@@ -1,0 +1,469 @@
+// The central pattern generator (thesis 2.2, 2.8, 2.10-2.13): see cpg.hpp.
+#include "cpg.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <vector>
+
+#include "errors.hpp"
+
+namespace stickinsect {
+
+// ---------------------------------------------------------------------------------------
+// Python-compatible number text
+// ---------------------------------------------------------------------------------------
+namespace gait_format {
+namespace {
+
+/// The shortest round-trip digits of |x| and the decimal point's position: |x| = 0.d1d2... 10^decpt.
+void shortest_digits(double x, std::string& digits, int& decpt) {
+  char buffer[64];
+  auto result = std::to_chars(buffer, buffer + sizeof(buffer), std::fabs(x), std::chars_format::scientific);
+  std::string text(buffer, result.ptr);
+  const auto e = text.find('e');
+  const std::string mantissa = text.substr(0, e);
+  const int exponent = std::stoi(text.substr(e + 1));
+  digits.clear();
+  for (char c : mantissa)
+    if (c != '.') digits += c;
+  while (digits.size() > 1 && digits.back() == '0') digits.pop_back();
+  decpt = exponent + 1;
+}
+
+/// Positional digits with the point placed; no trailing zeros; "" after the point if integral.
+void place_point(const std::string& digits, int decpt, std::string& int_part, std::string& frac_part) {
+  const int n = static_cast<int>(digits.size());
+  if (digits == "0") {
+    int_part = "0";
+    frac_part.clear();
+  } else if (decpt <= 0) {
+    int_part = "0";
+    frac_part = std::string(-decpt, '0') + digits;
+  } else if (decpt >= n) {
+    int_part = digits + std::string(decpt - n, '0');
+    frac_part.clear();
+  } else {
+    int_part = digits.substr(0, decpt);
+    frac_part = digits.substr(decpt);
+  }
+}
+
+/// numpy's dragon4_positional(x, precision=8, unique=True, trim='.') split at the point.
+void positional(double x, std::string& int_part, std::string& frac_part) {
+  std::string digits;
+  int decpt = 0;
+  shortest_digits(x, digits, decpt);
+  place_point(digits, decpt, int_part, frac_part);
+  if (frac_part.size() > 8) {  // the precision cuts the unique digits: round the exact value
+    char buffer[512];
+    std::snprintf(buffer, sizeof(buffer), "%.8f", std::fabs(x));
+    std::string text(buffer);
+    const auto dot = text.find('.');
+    int_part = text.substr(0, dot);
+    frac_part = text.substr(dot + 1);
+    while (!frac_part.empty() && frac_part.back() == '0') frac_part.pop_back();
+  }
+  if (std::signbit(x)) int_part = "-" + int_part;
+}
+
+/// numpy's dragon4_scientific(x, precision=8, unique=True, trim='.'): int, fraction, exponent.
+void scientific(double x, std::string& int_part, std::string& frac_part, int& exponent) {
+  std::string digits;
+  int decpt = 0;
+  shortest_digits(x, digits, decpt);
+  exponent = digits == "0" ? 0 : decpt - 1;
+  int_part = digits.substr(0, 1);
+  frac_part = digits.substr(1);
+  if (frac_part.size() > 8) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof(buffer), "%.8e", std::fabs(x));
+    std::string text(buffer);
+    const auto dot = text.find('.');
+    const auto e = text.find('e');
+    int_part = text.substr(0, dot);
+    frac_part = text.substr(dot + 1, e - dot - 1);
+    exponent = std::stoi(text.substr(e + 1));
+    while (!frac_part.empty() && frac_part.back() == '0') frac_part.pop_back();
+  }
+  if (std::signbit(x)) int_part = "-" + int_part;
+}
+
+std::string exponent_text(int exponent, int width) {
+  std::string digits = std::to_string(std::abs(exponent));
+  if (static_cast<int>(digits.size()) < width) digits = std::string(width - digits.size(), '0') + digits;
+  return (exponent < 0 ? "-" : "+") + digits;
+}
+
+}  // namespace
+
+std::string py_float(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  std::string digits;
+  int decpt = 0;
+  shortest_digits(x, digits, decpt);
+  std::string out = std::signbit(x) ? "-" : "";
+  if (digits == "0") return out + "0.0";
+  if (decpt <= -4 || decpt > 16) {  // float_repr_style 'short', mode 'r'
+    out += digits.substr(0, 1);
+    if (digits.size() > 1) out += "." + digits.substr(1);
+    return out + "e" + exponent_text(decpt - 1, 2);
+  }
+  std::string int_part, frac_part;
+  place_point(digits, decpt, int_part, frac_part);
+  return out + int_part + "." + (frac_part.empty() ? "0" : frac_part);
+}
+
+std::string py_list(const Vector& x) {
+  std::string out = "[";
+  for (Eigen::Index i = 0; i < x.size(); ++i) out += (i ? ", " : "") + py_float(x[i]);
+  return out + "]";
+}
+
+std::string numpy_str(const Vector& x) {
+  // numpy.core.arrayprint.FloatingFormat with the default options (precision 8, 'maxprec').
+  std::vector<double> finite, abs_non_zero;
+  bool has_nonfinite = false, neginf = false;
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    if (std::isfinite(x[i])) {
+      finite.push_back(x[i]);
+      if (x[i] != 0.0) abs_non_zero.push_back(std::fabs(x[i]));
+    } else {
+      has_nonfinite = true;
+      if (std::isinf(x[i]) && x[i] < 0) neginf = true;
+    }
+  }
+  bool exp_format = false;
+  if (!abs_non_zero.empty()) {
+    const double max_val = *std::max_element(abs_non_zero.begin(), abs_non_zero.end());
+    const double min_val = *std::min_element(abs_non_zero.begin(), abs_non_zero.end());
+    exp_format = max_val >= 1e8 || min_val < 0.0001 || max_val / min_val > 1000.0;
+  }
+  std::vector<std::string> ints(finite.size()), fracs(finite.size());
+  std::vector<int> exps(finite.size(), 0);
+  int pad_left = 0, pad_right = 0, precision = 0, exp_size = 0;
+  for (std::size_t i = 0; i < finite.size(); ++i) {
+    if (exp_format) {
+      scientific(finite[i], ints[i], fracs[i], exps[i]);
+      exp_size = std::max(exp_size, static_cast<int>(std::to_string(std::abs(exps[i])).size()));
+    } else {
+      positional(finite[i], ints[i], fracs[i]);
+    }
+    pad_left = std::max(pad_left, static_cast<int>(ints[i].size()));
+    precision = std::max(precision, static_cast<int>(fracs[i].size()));
+  }
+  if (exp_format) {
+    exp_size = std::max(exp_size, 2);
+    pad_right = exp_size + 2 + precision;
+  } else {
+    pad_right = precision;
+  }
+  if (has_nonfinite) {
+    const int offset = pad_right + 1;
+    pad_left = std::max({pad_left, 3 - offset, 3 + (neginf ? 1 : 0) - offset});
+  }
+  // numpy's _formatArray for one axis: words joined by " ", wrapped at 75 columns with a
+  // one-space hanging indent.
+  const std::string hanging_indent = " ";
+  const std::size_t elem_width = 75 - 1;
+  std::string s, line = hanging_indent;
+  std::size_t k = 0;
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    std::string word;
+    if (std::isfinite(x[i])) {
+      word = std::string(std::max(0, pad_left - static_cast<int>(ints[k].size())), ' ') + ints[k] + ".";
+      if (exp_format) {
+        word += fracs[k] + std::string(precision - fracs[k].size(), '0') + "e" + exponent_text(exps[k], exp_size);
+      } else {
+        word += fracs[k] + std::string(pad_right - fracs[k].size(), ' ');
+      }
+      ++k;
+    } else {
+      const std::string name = std::isnan(x[i]) ? "nan" : (x[i] > 0 ? "inf" : "-inf");
+      word = std::string(std::max(0, pad_left + pad_right + 1 - static_cast<int>(name.size())), ' ') + name;
+    }
+    if (line.size() + word.size() > elem_width && line.size() > hanging_indent.size()) {  // _extendLine
+      const auto end = line.find_last_not_of(' ');
+      s += line.substr(0, end == std::string::npos ? 0 : end + 1) + "\n";
+      line = hanging_indent;
+    }
+    line += word;
+    if (i + 1 < x.size()) line += " ";
+  }
+  s += line;
+  return "[" + s.substr(hanging_indent.size()) + "]";
+}
+
+std::string py_str(const std::string& s) {
+  const bool has_single = s.find('\'') != std::string::npos;
+  const bool has_double = s.find('"') != std::string::npos;
+  const char quote = has_single && !has_double ? '"' : '\'';
+  std::string out(1, quote);
+  for (char c : s) {
+    if (c == '\\') out += "\\\\";
+    else if (c == quote) out += std::string("\\") + quote;
+    else if (c == '\n') out += "\\n";
+    else if (c == '\t') out += "\\t";
+    else if (c == '\r') out += "\\r";
+    else out += c;
+  }
+  return out + quote;
+}
+
+}  // namespace gait_format
+
+// ---------------------------------------------------------------------------------------
+// Helpers mirroring the reference's arithmetic
+// ---------------------------------------------------------------------------------------
+namespace {
+
+using gait_format::py_float;
+
+/// Python's float % (and numpy's np.mod): the remainder takes the sign of the divisor.
+inline double py_mod(double x, double y) {
+  double m = std::fmod(x, y);
+  if (m != 0.0) {
+    if ((y < 0.0) != (m < 0.0)) m += y;
+  } else {
+    m = std::copysign(0.0, y);
+  }
+  return m;
+}
+
+/// theory.finite_float then the > 0 check (theory.check_positive).
+double check_positive(double x, const std::string& name) {
+  if (!std::isfinite(x)) throw NonFiniteError(name + " must be finite, got " + py_float(x));
+  if (x <= 0.0) throw InvalidInputError(name + " must be > 0, got " + py_float(x));
+  return x;
+}
+
+/// theory.check_r: r in (0, 1].
+double check_r(double r) {
+  if (!std::isfinite(r)) throw NonFiniteError("r must be finite, got " + py_float(r));
+  if (!(0.0 < r && r <= 1.0)) throw InvalidInputError("r = t_swing/t_stance must lie in (0, 1], got " + py_float(r));
+  return r;
+}
+
+/// The largest double below 2 (theory._BELOW_TWO).
+const double BELOW_TWO = std::nextafter(2.0, 0.0);
+
+/// The 14 directed neighbour pairs of Fig. 2.2c (legs 1..6).
+constexpr int PAIRS[7][2] = {{2, 1}, {3, 2}, {5, 4}, {6, 5}, {4, 1}, {5, 2}, {6, 3}};
+
+void check_n_legs(int n_legs) {
+  if (n_legs != CPG_OSCILLATORS)
+    throw InvalidInputError("the CPG couples 6 legs (Fig. 2.2c), the robot has " + std::to_string(n_legs) +
+                            "; register a gait generator for it (control.gait.register_gait_generator)");
+}
+
+Cpg::Gains checked_pairs(const Cpg::Gains& gains) {
+  Cpg::Gains out = Cpg::Gains::Zero();
+  for (const auto& pair : PAIRS) {
+    for (int direction = 0; direction < 2; ++direction) {
+      const int i = pair[direction], j = pair[1 - direction];
+      out(i - 1, j - 1) = check_positive(gains(i - 1, j - 1), "gain g_" + std::to_string(i) + std::to_string(j));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------
+// The network
+// ---------------------------------------------------------------------------------------
+Cpg::Cpg(int n_legs, double r, double t_swing, std::optional<double> gain, std::optional<double> sigma_max,
+         const std::optional<Vector>& theta0) {
+  check_n_legs(n_legs);
+  r_ = check_r(r);
+  t_swing_ = check_positive(t_swing, "t_swing");
+  if (sigma_max) sigma_fixed_ = check_positive(*sigma_max, "sigma_max");
+  if (gain) {
+    gain_kind_ = GainKind::scalar;
+    gain_scalar_ = check_positive(*gain, "gain g");
+  }
+  rebuild();
+  reset(theta0 ? *theta0 : Vector((Vector(6) << 0.5, 0.25, 0.0, 0.0, 0.75, 0.5).finished()));
+}
+
+Cpg::Cpg(int n_legs, double r, double t_swing, const Gains& gains, std::optional<double> sigma_max,
+         const std::optional<Vector>& theta0) {
+  check_n_legs(n_legs);
+  r_ = check_r(r);
+  t_swing_ = check_positive(t_swing, "t_swing");
+  if (sigma_max) sigma_fixed_ = check_positive(*sigma_max, "sigma_max");
+  gain_kind_ = GainKind::pairs;
+  gain_pairs_ = checked_pairs(gains);
+  rebuild();
+  reset(theta0 ? *theta0 : Vector((Vector(6) << 0.5, 0.25, 0.0, 0.0, 0.75, 0.5).finished()));
+}
+
+void Cpg::rebuild() {
+  // PatternGenerator._rebuild and _make_rk4's constants, in the reference's order.
+  period_ = 1.0 + r_;
+  omega_ = r_ / t_swing_;
+  sigma_ = sigma_fixed_ ? *sigma_fixed_ : period_ / 4.0;
+  if (gain_kind_ == GainKind::pairs) {
+    g_ = gain_pairs_;
+  } else {
+    const double g = gain_kind_ == GainKind::scalar ? gain_scalar_
+                                                     : check_positive(CPG_DEFAULT_GAIN_RATIO * omega_, "gain g");
+    g_.setZero();
+    for (const auto& pair : PAIRS) {
+      g_(pair[0] - 1, pair[1] - 1) = g;
+      g_(pair[1] - 1, pair[0] - 1) = g;
+    }
+  }
+  // desired_phase_differences(r) (2.10, 2.11 with the + sign)
+  const double ipsi = r_ + (1.0 - r_) / 8.0;
+  const double half = 0.5 * (1.0 + r_);
+  phid_ = {ipsi, ipsi, ipsi, ipsi, half, half, half};
+  half_period_ = 0.5 * period_;
+  for (int e = 0; e < 7; ++e) c_[e] = phid_[e] + half_period_;
+  k_ = 0.5 * M_PI / sigma_;
+  has_first_stage_ = false;
+}
+
+void Cpg::rates(const State& t, State& out) const {
+  // psi_ij = wrap(phi_ij_d - (t_i - t_j)) into [-P/2, P/2), then H(psi_ij) (2.8); the
+  // reference's unrolled sums, term by term.
+  const double P = period_, hp = half_period_, k = k_, w = omega_;
+  const double t1 = t[0], t2 = t[1], t3 = t[2], t4 = t[3], t5 = t[4], t6 = t[5];
+  const double h21 = std::sin(k * (py_mod(c_[0] - t2 + t1, P) - hp));
+  const double h32 = std::sin(k * (py_mod(c_[1] - t3 + t2, P) - hp));
+  const double h54 = std::sin(k * (py_mod(c_[2] - t5 + t4, P) - hp));
+  const double h65 = std::sin(k * (py_mod(c_[3] - t6 + t5, P) - hp));
+  const double h41 = std::sin(k * (py_mod(c_[4] - t4 + t1, P) - hp));
+  const double h52 = std::sin(k * (py_mod(c_[5] - t5 + t2, P) - hp));
+  const double h63 = std::sin(k * (py_mod(c_[6] - t6 + t3, P) - hp));
+  const auto& g = g_;
+  // g(i-1, j-1) = g_ij
+  out[0] = w - g(0, 1) * h21 - g(0, 3) * h41;
+  out[1] = w + g(1, 0) * h21 - g(1, 2) * h32 - g(1, 4) * h52;
+  out[2] = w + g(2, 1) * h32 - g(2, 5) * h63;
+  out[3] = w - g(3, 4) * h54 + g(3, 0) * h41;
+  out[4] = w + g(4, 3) * h54 - g(4, 5) * h65 + g(4, 1) * h52;
+  out[5] = w + g(5, 4) * h65 + g(5, 2) * h63;
+}
+
+const Vector& Cpg::phases() const {
+  // period2_phase(theta~, r): wrap into [0, 1 + r), then (2.13), below 2.
+  const double P = 1.0 + r_;
+  for (int i = 0; i < CPG_OSCILLATORS; ++i) {
+    const double t = py_mod(tilde_[i], P);
+    phases_[i] = std::min(t < 1.0 ? t : 1.0 + (t - 1.0) / r_, BELOW_TWO);
+  }
+  return phases_;
+}
+
+void Cpg::phases_and_rates(bool nominal, Vector& theta, Vector& rates_out) {
+  theta.resize(CPG_OSCILLATORS);
+  rates_out.resize(CPG_OSCILLATORS);
+  if (!nominal) {
+    rates(tilde_, first_stage_);
+    has_first_stage_ = true;
+  }
+  for (int i = 0; i < CPG_OSCILLATORS; ++i) {
+    const double t = tilde_[i];  // theta~ stays in [0, 1 + r)
+    const double rate = nominal ? omega_ : first_stage_[i];
+    theta[i] = std::min(t < 1.0 ? t : 1.0 + (t - 1.0) / r_, BELOW_TWO);
+    rates_out[i] = t < 1.0 ? rate : rate / r_;
+  }
+}
+
+void Cpg::step(double dt) {
+  if (!(0.0 < dt && dt < std::numeric_limits<double>::infinity()))  // also rejects NaN
+    throw InvalidInputError("dt must be a finite number > 0, got " + py_float(dt));
+  const double P = period_;
+  const State& t = tilde_;
+  const double h2 = 0.5 * dt;
+  State a, b, c, d, x;
+  if (has_first_stage_) a = first_stage_;
+  else rates(t, a);
+  for (int i = 0; i < CPG_OSCILLATORS; ++i) x[i] = t[i] + h2 * a[i];
+  rates(x, b);
+  for (int i = 0; i < CPG_OSCILLATORS; ++i) x[i] = t[i] + h2 * b[i];
+  rates(x, c);
+  for (int i = 0; i < CPG_OSCILLATORS; ++i) x[i] = t[i] + dt * c[i];
+  rates(x, d);
+  const double s = dt / 6.0;
+  for (int i = 0; i < CPG_OSCILLATORS; ++i) tilde_[i] = py_mod(t[i] + s * (a[i] + 2.0 * (b[i] + c[i]) + d[i]), P);
+  has_first_stage_ = false;
+  time_ += dt;
+}
+
+void Cpg::set_theta(const Vector& theta) {
+  // transformed_phase(theta, r): wrap into [0, 2), then theta~ = 1 + r (theta - 1) in swing.
+  for (int i = 0; i < CPG_OSCILLATORS; ++i) {
+    const double th = py_mod(theta[i], 2.0);
+    tilde_[i] = th < 1.0 ? th : 1.0 + r_ * (th - 1.0);
+  }
+  has_first_stage_ = false;
+}
+
+void Cpg::set_speed(double r) {
+  const double new_r = check_r(r);
+  scratch_ = phases();
+  r_ = new_r;
+  rebuild();
+  set_theta(scratch_);
+}
+
+void Cpg::set_t_swing(double t_swing) {
+  t_swing_ = check_positive(t_swing, "t_swing");
+  rebuild();
+}
+
+void Cpg::set_gain(std::optional<double> gain) {
+  if (gain) {
+    const double g = check_positive(*gain, "gain g");
+    gain_kind_ = GainKind::scalar;
+    gain_scalar_ = g;
+  } else {
+    gain_kind_ = GainKind::default_ratio;
+  }
+  rebuild();
+}
+
+void Cpg::set_gains(const Gains& gains) {
+  gain_pairs_ = checked_pairs(gains);
+  gain_kind_ = GainKind::pairs;
+  rebuild();
+}
+
+void Cpg::reset(const Vector& theta0) {
+  if (theta0.size() != CPG_OSCILLATORS)
+    throw InvalidInputError("phases must have shape (6,), got (" + std::to_string(theta0.size()) + ",)");
+  if (!theta0.allFinite()) throw NonFiniteError("phases must be finite, got " + gait_format::numpy_str(theta0));
+  set_theta(theta0);
+  time_ = 0.0;
+}
+
+void Cpg::configure(double r, double t_swing, std::optional<double> gain, std::optional<double> sigma_max) {
+  if (sigma_max != sigma_fixed_)
+    throw InvalidInputError("cpg_sigma_max cannot change during a run; build a new controller");
+  if (r != r_) set_speed(r);
+  if (t_swing != t_swing_) set_t_swing(t_swing);
+  const bool same_gain = gain_kind_ == GainKind::default_ratio ? !gain.has_value()
+                         : gain_kind_ == GainKind::scalar      ? (gain.has_value() && *gain == gain_scalar_)
+                                                               : false;
+  if (!same_gain) set_gain(gain);
+}
+
+Vector Cpg::transformed_derivative(const Vector& theta_tilde) const {
+  if (theta_tilde.size() != CPG_OSCILLATORS)
+    throw InvalidInputError("theta_tilde must have shape (6,), got (" + std::to_string(theta_tilde.size()) + ",)");
+  State t, out;
+  for (int i = 0; i < CPG_OSCILLATORS; ++i) t[i] = theta_tilde[i];
+  rates(t, out);
+  return Eigen::Map<const Vector>(out.data(), CPG_OSCILLATORS);
+}
+
+Vector Cpg::transformed_phases() const { return Eigen::Map<const Vector>(tilde_.data(), CPG_OSCILLATORS); }
+
+Vector Cpg::desired_differences() const { return Eigen::Map<const Vector>(phid_.data(), 7); }
+
+}  // namespace stickinsect
