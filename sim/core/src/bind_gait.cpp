@@ -66,7 +66,10 @@ void bind_gait(nb::module_& m) {
       .def("set_t_swing", &Cpg::set_t_swing, nb::arg("t_swing"))
       .def("set_gain", &Cpg::set_gain, nb::arg("gain").none())
       .def("set_gains", &Cpg::set_gains, nb::arg("gains"))
-      .def("reset", &Cpg::reset, nb::arg("theta0"))
+      .def(
+          "reset", [](Cpg& c, const OptV& theta0) { theta0 ? c.reset(*theta0) : c.reset(); },
+          nb::arg("theta0").none() = nb::none())
+      .def_static("default_phases", &Cpg::default_phases)
       .def("configure", &Cpg::configure, nb::arg("r"), nb::arg("t_swing"), nb::arg("gain").none(),
            nb::arg("sigma_max").none())
       .def("transformed_derivative", &Cpg::transformed_derivative, nb::arg("theta_tilde"))

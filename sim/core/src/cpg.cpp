@@ -286,7 +286,7 @@ Cpg::Cpg(int n_legs, double r, double t_swing, std::optional<double> gain, std::
     gain_scalar_ = check_positive(*gain, "gain g");
   }
   rebuild();
-  reset(theta0 ? *theta0 : Vector((Vector(6) << 0.5, 0.25, 0.0, 0.0, 0.75, 0.5).finished()));
+  reset(theta0 ? *theta0 : default_phases());
 }
 
 Cpg::Cpg(int n_legs, double r, double t_swing, const Gains& gains, std::optional<double> sigma_max,
@@ -298,7 +298,7 @@ Cpg::Cpg(int n_legs, double r, double t_swing, const Gains& gains, std::optional
   gain_kind_ = GainKind::pairs;
   gain_pairs_ = checked_pairs(gains);
   rebuild();
-  reset(theta0 ? *theta0 : Vector((Vector(6) << 0.5, 0.25, 0.0, 0.0, 0.75, 0.5).finished()));
+  reset(theta0 ? *theta0 : default_phases());
 }
 
 void Cpg::rebuild() {
@@ -433,6 +433,8 @@ void Cpg::set_gains(const Gains& gains) {
   gain_kind_ = GainKind::pairs;
   rebuild();
 }
+
+Vector Cpg::default_phases() { return (Vector(CPG_OSCILLATORS) << 0.5, 0.25, 0.0, 0.0, 0.75, 0.5).finished(); }
 
 void Cpg::reset(const Vector& theta0) {
   if (theta0.size() != CPG_OSCILLATORS)

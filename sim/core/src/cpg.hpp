@@ -76,6 +76,10 @@ class Cpg {
   void set_gains(const Gains& gains);
   /// Period-2 phases theta0 (wrapped into [0, 2)) and time 0 (PatternGenerator.reset).
   void reset(const Vector& theta0);
+  /// reset(default_phases()) (PatternGenerator.reset() without phases).
+  void reset() { reset(default_phases()); }
+  /// DEFAULT_THETA0 of the reference: (0.5, 0.25, 0, 0, 0.75, 0.5).
+  static Vector default_phases();
   /// Take a changed r, t_swing or gain; phases stay (PatternGenerator.configure(config)).
   /// Throws InvalidInputError if sigma_max differs from the one fixed at construction.
   void configure(double r, double t_swing, std::optional<double> gain, std::optional<double> sigma_max);

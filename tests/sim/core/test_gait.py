@@ -19,7 +19,7 @@ import pytest
 from stickinsect.control.config import ControllerConfig
 from stickinsect.control.controller import WalkingController
 from stickinsect.control.footpath import FootPath, stance_plane_path
-from stickinsect.control.gait.cpg import PatternGenerator
+from stickinsect.control.gait.cpg import DEFAULT_THETA0, PatternGenerator
 from stickinsect.control.gait.theory import validate_gains
 from stickinsect.control.legs import LegController, foot_velocities_body
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError, StickInsectError
@@ -169,7 +169,11 @@ def test_cpg_speed_changes_keep_the_phases(rng):
     core.set_gain(None)
     np.testing.assert_array_equal(core.gains[0, 1], reference.gains[1, 2])
     _compare_run(reference, core, rng, steps=50, dt=1e-3)
-    # reset: phases and time
+    # reset: phases and time; without phases the default start
+    reference.reset()
+    core.reset()
+    np.testing.assert_array_equal(core.phases, reference.phases)
+    np.testing.assert_array_equal(_core.Cpg.default_phases(), DEFAULT_THETA0)
     theta1 = rng.uniform(-2.0, 4.0, 6)
     reference.reset(theta1)
     core.reset(theta1)
