@@ -61,6 +61,13 @@ void bind_gait(nb::module_& m) {
             return std::make_pair(theta, rates);
           },
           nb::arg("nominal") = false)
+      .def_prop_ro("rates",
+                   [](const Cpg& c) {
+                     Vector out;
+                     c.rates(out);
+                     return out;
+                   })
+      .def_prop_ro("in_stance", &Cpg::in_stance)
       .def("step", &Cpg::step, nb::arg("dt"))
       .def("set_speed", &Cpg::set_speed, nb::arg("r"))
       .def("set_t_swing", &Cpg::set_t_swing, nb::arg("t_swing"))

@@ -327,7 +327,7 @@ void Cpg::rebuild() {
   has_first_stage_ = false;
 }
 
-void Cpg::rates(const State& t, State& out) const {
+void Cpg::tilde_rates(const State& t, State& out) const {
   // psi_ij = wrap(phi_ij_d - (t_i - t_j)) into [-P/2, P/2), then H(psi_ij) (2.8); the
   // reference's unrolled sums, term by term.
   const double P = period_, hp = half_period_, k = k_, w = omega_;
@@ -363,7 +363,7 @@ void Cpg::phases_and_rates(bool nominal, Vector& theta, Vector& rates_out) {
   theta.resize(CPG_OSCILLATORS);
   rates_out.resize(CPG_OSCILLATORS);
   if (!nominal) {
-    rates(tilde_, first_stage_);
+    tilde_rates(tilde_, first_stage_);
     has_first_stage_ = true;
   }
   for (int i = 0; i < CPG_OSCILLATORS; ++i) {
@@ -382,13 +382,13 @@ void Cpg::step(double dt) {
   const double h2 = 0.5 * dt;
   State a, b, c, d, x;
   if (has_first_stage_) a = first_stage_;
-  else rates(t, a);
+  else tilde_rates(t, a);
   for (int i = 0; i < CPG_OSCILLATORS; ++i) x[i] = t[i] + h2 * a[i];
-  rates(x, b);
+  tilde_rates(x, b);
   for (int i = 0; i < CPG_OSCILLATORS; ++i) x[i] = t[i] + h2 * b[i];
-  rates(x, c);
+  tilde_rates(x, c);
   for (int i = 0; i < CPG_OSCILLATORS; ++i) x[i] = t[i] + dt * c[i];
-  rates(x, d);
+  tilde_rates(x, d);
   const double s = dt / 6.0;
   for (int i = 0; i < CPG_OSCILLATORS; ++i) tilde_[i] = py_mod(t[i] + s * (a[i] + 2.0 * (b[i] + c[i]) + d[i]), P);
   has_first_stage_ = false;
@@ -460,8 +460,31 @@ Vector Cpg::transformed_derivative(const Vector& theta_tilde) const {
     throw InvalidInputError("theta_tilde must have shape (6,), got (" + std::to_string(theta_tilde.size()) + ",)");
   State t, out;
   for (int i = 0; i < CPG_OSCILLATORS; ++i) t[i] = theta_tilde[i];
-  rates(t, out);
+  tilde_rates(t, out);
   return Eigen::Map<const Vector>(out.data(), CPG_OSCILLATORS);
+}
+
+void Cpg::rates(Vector& out) const {
+  // derivative(phases): theta wrapped into [0, 2), theta~ = transformed_phase(theta, r), (2.2),
+  // then d theta/dt = d theta~/dt in stance and (d theta~/dt) / r in swing.
+  const Vector& theta = phases();
+  State t, dt;
+  for (int i = 0; i < CPG_OSCILLATORS; ++i) {
+    const double th = py_mod(py_mod(theta[i], 2.0), 2.0);  // derivative's np.mod, then transformed_phase's
+    t[i] = th < 1.0 ? th : 1.0 + r_ * (th - 1.0);
+  }
+  tilde_rates(t, dt);
+  out.resize(CPG_OSCILLATORS);
+  for (int i = 0; i < CPG_OSCILLATORS; ++i) {
+    const double th = py_mod(theta[i], 2.0);
+    out[i] = th < 1.0 ? dt[i] : dt[i] / r_;
+  }
+}
+
+Mask Cpg::in_stance() const {
+  Mask out(CPG_OSCILLATORS);
+  for (int i = 0; i < CPG_OSCILLATORS; ++i) out[i] = tilde_[i] < 1.0;
+  return out;
 }
 
 Vector Cpg::transformed_phases() const { return Eigen::Map<const Vector>(tilde_.data(), CPG_OSCILLATORS); }

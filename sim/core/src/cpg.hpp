@@ -11,6 +11,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace stickinsect {
 
@@ -18,6 +19,7 @@ namespace stickinsect {
 // here so that this part does not include Pinocchio's headers through model_terms.hpp.
 using Vector = Eigen::VectorXd;
 using Matrix = Eigen::MatrixXd;
+using Mask = std::vector<bool>;
 
 /// Python-compatible text of numbers, for error messages equal to the reference's.
 namespace gait_format {
@@ -84,6 +86,12 @@ class Cpg {
   /// Throws InvalidInputError if sigma_max differs from the one fixed at construction.
   void configure(double r, double t_swing, std::optional<double> gain, std::optional<double> sigma_max);
 
+  /// d theta/dt (1/s) at the current phases (PatternGenerator.rates: derivative(phases),
+  /// (2.12) plus coupling), into ``out`` (resized to 6 if needed).
+  void rates(Vector& out) const;
+  /// True where a leg is in stance, theta~ < 1 (PatternGenerator.in_stance).
+  Mask in_stance() const;
+
   /// d theta~/dt of (2.2) at transformed phases theta_tilde (transformed_derivative).
   Vector transformed_derivative(const Vector& theta_tilde) const;
 
@@ -105,7 +113,7 @@ class Cpg {
 
   void rebuild();
   void set_theta(const Vector& theta);
-  void rates(const State& t, State& out) const;
+  void tilde_rates(const State& t, State& out) const;
 
   // parameters
   double r_ = 1.0 / 3.0;
