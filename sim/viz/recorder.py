@@ -200,6 +200,8 @@ class RerunRecorder:
         self.close_timeout = float(close_timeout)
         self.close_error: str | None = None
         self.web_url: str | None = None
+        #: What ``serve_web`` listens on (None without it).
+        self.web_binds: str | None = None
         self.drawing = RobotDrawing(robot)
         self.leg_names = self.drawing.leg_names
         self.n_feet = robot.n_feet
@@ -224,13 +226,17 @@ class RerunRecorder:
             sinks.append(rr.GrpcSink(connect_url))
         server = None
         if serve_web:
-            server = rr.GrpcServerSink(port=grpc_port)
+            # Loopback only: the recording is not offered to the network (issue 16).
+            server = rr.GrpcServerSink(bind_ip="127.0.0.1", port=grpc_port)
             sinks.append(server)
         self.rec.set_sinks(*sinks, default_blueprint=blueprint)
         if server is not None:
-            uri = server.uri.replace("0.0.0.0", "127.0.0.1")  # the sink binds all interfaces
+            uri = server.uri
             rr.serve_web_viewer(web_port=web_port, open_browser=False, connect_to=uri)
             self.web_url = f"http://127.0.0.1:{web_port}/?url={uri}"
+            # Rerun's page server has no bind address: it listens on every interface, but it
+            # serves only the viewer's static files; the data stays on the loopback gRPC port.
+            self.web_binds = f"recording 127.0.0.1:{grpc_port} (loopback only), viewer page 0.0.0.0:{web_port}"
         if recording_name:
             self.rec.send_recording_name(recording_name)
         self._log_static()

@@ -61,7 +61,7 @@ def handle(arguments: argparse.Namespace) -> int:
             )
             simulation.recorder = recorder
             if recorder.web_url:
-                print(f"web viewer: {recorder.web_url}", flush=True)
+                print(f"web viewer: {recorder.web_url} (listening: {recorder.web_binds})", flush=True)
         try:
             result = simulation.run(progress=not arguments.quiet, callback=stop_if_signalled)
             if arguments.summary:
