@@ -1,0 +1,185 @@
+// The SVD force distribution (control/forces/svd.py); see svd_distributor.hpp.
+#include "svd_distributor.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "errors.hpp"
+
+namespace stickinsect {
+
+SvdDrop svd_drop_from_string(const std::string& drop) {
+  if (drop == "most_negative") return SvdDrop::most_negative;
+  if (drop == "all_negative") return SvdDrop::all_negative;
+  throw InvalidInputError("drop must be one of ('most_negative', 'all_negative'), got '" + drop + "'");
+}
+
+std::string to_string(SvdDrop drop) { return drop == SvdDrop::most_negative ? "most_negative" : "all_negative"; }
+
+SvdSolver svd_solver_from_string(const std::string& solver) {
+  if (solver == "complete_orthogonal") return SvdSolver::complete_orthogonal;
+  if (solver == "jacobi") return SvdSolver::jacobi;
+  throw InvalidInputError("solver must be one of ('complete_orthogonal', 'jacobi'), got '" + solver + "'");
+}
+
+SvdDistributor::Workspace::Workspace(int k)
+    : matrix(Matrix::Zero(6, 3 * k)),
+      rhs(6),
+      solution(3 * k),
+      error(6),
+      cod(6, 3 * k),
+      svd(6, 3 * k, Eigen::ComputeThinU | Eigen::ComputeThinV) {
+  for (int foot = 0; foot < k; ++foot) matrix.block<3, 3>(0, 3 * foot).setIdentity();
+  cod.setThreshold(SVD_RCOND);
+  svd.setThreshold(SVD_RCOND);
+}
+
+SvdDistributor::SvdDistributor(int n_feet, double length_scale, SvdDrop drop, SvdSolver solver)
+    : length_scale_(check_length_scale(length_scale)), drop_(drop), solver_(solver) {
+  if (n_feet < 0) throw InvalidInputError("n_feet must be >= 0, got " + std::to_string(n_feet));
+  workspaces_.reserve(static_cast<size_t>(n_feet));
+  for (int k = 1; k <= n_feet; ++k) workspaces_.emplace_back(k);
+  active_.reserve(static_cast<size_t>(n_feet));
+  dropped_.reserve(static_cast<size_t>(n_feet));
+  gone_.reserve(static_cast<size_t>(n_feet));
+  normals_.reserve(static_cast<size_t>(n_feet));
+}
+
+SvdDistributor::SvdDistributor(int n_feet, double length_scale, const std::string& drop, const std::string& solver)
+    : SvdDistributor(n_feet, length_scale, svd_drop_from_string(drop), svd_solver_from_string(solver)) {}
+
+SvdDistributor::Workspace& SvdDistributor::workspace_for(int k) {
+  while (static_cast<int>(workspaces_.size()) < k) workspaces_.emplace_back(static_cast<int>(workspaces_.size()) + 1);
+  return workspaces_[static_cast<size_t>(k - 1)];
+}
+
+void SvdDistributor::solve(Workspace& w) {
+  // Minimum-norm least squares (dgelsd in the reference): unique for the rank, whose
+  // threshold SVD_RCOND both decompositions apply relative to their largest pivot.
+  if (solver_ == SvdSolver::complete_orthogonal) {
+    w.cod.compute(w.matrix);
+    w.solution.noalias() = w.cod.solve(w.rhs);
+  } else {
+    w.svd.compute(w.matrix);
+    w.solution.noalias() = w.svd.solve(w.rhs);
+  }
+  if (!w.solution.allFinite()) {
+    // dgelsd's info != 0 (its SVD did not converge) has no Eigen counterpart; a non-finite
+    // answer is the failure the core can see.
+    const long k = w.matrix.cols() / 3;
+    Eigen::Matrix<double, Eigen::Dynamic, 3> scaled(k, 3);
+    for (long j = 0; j < k; ++j) {
+      scaled(j, 0) = w.matrix(5, 3 * j + 1);
+      scaled(j, 1) = w.matrix(3, 3 * j + 2);
+      scaled(j, 2) = w.matrix(4, 3 * j);
+    }
+    throw SolverError("least squares failed (non-finite solution) on feet " + python_list(scaled));
+  }
+}
+
+Distribution SvdDistributor::distribute(const FootMatrix& feet, const Mask& in_contact, const Vector6& wrench,
+                                        const Matrix3& ground_frame) {
+  check_inputs(feet, in_contact, wrench);
+  check_ground_frame(ground_frame);
+  return distribute_normal(feet, in_contact, wrench, ground_frame.col(2));
+}
+
+Distribution SvdDistributor::distribute_normal(const FootMatrix& feet, const Mask& in_contact, const Vector6& wrench,
+                                               const Vector3& normal) {
+  const int n_feet = static_cast<int>(feet.rows());
+  const double ell = length_scale_;
+  double scaled_wrench[6] = {wrench[0], wrench[1], wrench[2], wrench[3] / ell, wrench[4] / ell, wrench[5] / ell};
+  double force_scale = std::abs(scaled_wrench[0]);
+  for (int i = 1; i < 6; ++i) force_scale = std::max(force_scale, std::abs(scaled_wrench[i]));
+  const double threshold = -NEGATIVE_TOLERANCE * force_scale;
+  active_.clear();
+  dropped_.clear();
+  for (int i = 0; i < n_feet; ++i) {
+    if (in_contact[static_cast<size_t>(i)]) active_.push_back(i);
+  }
+  const bool drop_all = drop_ == SvdDrop::all_negative;
+
+  Distribution out;
+  out.method = "svd";
+  out.forces = FootMatrix::Zero(n_feet, 3);
+  out.dropped_mask.assign(static_cast<size_t>(n_feet), false);
+  bool have_forces = false, have_residual = false, tiny = false;
+  int rounds = 0;
+  while (!active_.empty()) {
+    ++rounds;
+    const int k = static_cast<int>(active_.size());
+    Workspace& w = workspace_for(k);
+    // The cross-product entries of (4.7) for the scaled feet, p^ = [[0, -z, y], [z, 0, -x], [-y, x, 0]].
+    for (int j = 0; j < k; ++j) {
+      const int foot = active_[static_cast<size_t>(j)];
+      const double x = feet(foot, 0) / ell, y = feet(foot, 1) / ell, z = feet(foot, 2) / ell;
+      const int c = 3 * j;
+      w.matrix(3, c + 1) = -z;
+      w.matrix(3, c + 2) = y;
+      w.matrix(4, c) = z;
+      w.matrix(4, c + 2) = -x;
+      w.matrix(5, c) = -y;
+      w.matrix(5, c + 1) = x;
+    }
+    for (int i = 0; i < 6; ++i) w.rhs[i] = scaled_wrench[i];
+    solve(w);
+    normals_.clear();
+    for (int j = 0; j < k; ++j) {
+      normals_.push_back(w.solution[3 * j] * normal[0] + w.solution[3 * j + 1] * normal[1] +
+                         w.solution[3 * j + 2] * normal[2]);
+    }
+    // min(normals) and normals.index(lowest): the first of the lowest.
+    int lowest_index = 0;
+    for (int j = 1; j < k; ++j) {
+      if (normals_[static_cast<size_t>(j)] < normals_[static_cast<size_t>(lowest_index)]) lowest_index = j;
+    }
+    const double lowest = normals_[static_cast<size_t>(lowest_index)];
+    if (lowest >= threshold) {
+      for (int j = 0; j < k; ++j) out.forces.row(active_[static_cast<size_t>(j)]) = w.solution.segment<3>(3 * j);
+      have_forces = true;
+      if (lowest >= 0.0) {
+        // ||A x - b|| of the solve itself, summed in the reference's order.
+        double sum = 0.0;
+        for (int i = 0; i < 6; ++i) {
+          double row = 0.0;
+          for (int c = 0; c < 3 * k; ++c) row += w.matrix(i, c) * w.solution[c];
+          w.error[i] = row - w.rhs[i];
+          sum += w.error[i] * w.error[i];
+        }
+        out.residual = std::sqrt(sum);
+        have_residual = true;
+      } else {
+        tiny = true;
+      }
+      break;
+    }
+    gone_.clear();
+    if (drop_all) {
+      for (int j = 0; j < k; ++j) {
+        if (normals_[static_cast<size_t>(j)] < threshold) gone_.push_back(active_[static_cast<size_t>(j)]);
+      }
+    } else {
+      gone_.push_back(active_[static_cast<size_t>(lowest_index)]);
+    }
+    for (int leg : gone_) dropped_.push_back(leg);
+    active_.erase(std::remove_if(active_.begin(), active_.end(),
+                                 [this](int leg) { return std::find(gone_.begin(), gone_.end(), leg) != gone_.end(); }),
+                  active_.end());
+  }
+  if (have_forces && tiny) {
+    // Exact zeros for round-off negatives above the threshold.
+    for (int i = 0; i < n_feet; ++i) {
+      const double n = out.forces(i, 0) * normal[0] + out.forces(i, 1) * normal[1] + out.forces(i, 2) * normal[2];
+      if (n < 0.0) {
+        for (int j = 0; j < 3; ++j) out.forces(i, j) -= n * normal[j];
+      }
+    }
+  }
+  if (!have_residual) out.residual = wrench_residual(feet, out.forces, wrench, ell);
+  for (int leg : dropped_) out.dropped_mask[static_cast<size_t>(leg)] = true;
+  out.legs_dropped = static_cast<int>(dropped_.size());
+  out.iterations = rounds;
+  return out;
+}
+
+}  // namespace stickinsect
