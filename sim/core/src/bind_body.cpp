@@ -177,7 +177,7 @@ void bind_body(nb::module_& m) {
   nb::class_<SvdDistributor>(m, "SvdDistributor",
                              "Minimum-norm least squares of (4.7) with leg dropping (control.forces.svd).")
       .def(nb::init<int, double, const std::string&, const std::string&>(), "n_feet"_a,
-           "length_scale"_a = DEFAULT_LENGTH_SCALE, "drop"_a = "most_negative", "solver"_a = "complete_orthogonal")
+           "length_scale"_a = DEFAULT_LENGTH_SCALE, "drop"_a = "most_negative", "solver"_a = "householder")
       .def(
           "distribute",
           [](SvdDistributor& self, const Eigen::MatrixXd& feet, nb::handle in_contact, const Eigen::VectorXd& wrench,

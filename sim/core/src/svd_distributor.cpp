@@ -2,6 +2,7 @@
 #include "svd_distributor.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "errors.hpp"
@@ -17,9 +18,10 @@ SvdDrop svd_drop_from_string(const std::string& drop) {
 std::string to_string(SvdDrop drop) { return drop == SvdDrop::most_negative ? "most_negative" : "all_negative"; }
 
 SvdSolver svd_solver_from_string(const std::string& solver) {
+  if (solver == "householder") return SvdSolver::householder;
   if (solver == "complete_orthogonal") return SvdSolver::complete_orthogonal;
   if (solver == "jacobi") return SvdSolver::jacobi;
-  throw InvalidInputError("solver must be one of ('complete_orthogonal', 'jacobi'), got '" + solver + "'");
+  throw InvalidInputError("solver must be one of ('householder', 'complete_orthogonal', 'jacobi'), got '" + solver + "'");
 }
 
 SvdDistributor::Workspace::Workspace(int k)
@@ -27,6 +29,7 @@ SvdDistributor::Workspace::Workspace(int k)
       rhs(6),
       solution(3 * k),
       error(6),
+      transposed(3 * k, 6),
       cod(6, 3 * k),
       svd(6, 3 * k, Eigen::ComputeThinU | Eigen::ComputeThinV) {
   for (int foot = 0; foot < k; ++foot) matrix.block<3, 3>(0, 3 * foot).setIdentity();
@@ -53,10 +56,94 @@ SvdDistributor::Workspace& SvdDistributor::workspace_for(int k) {
   return workspaces_[static_cast<size_t>(k - 1)];
 }
 
+void SvdDistributor::solve_householder(Workspace& w) {
+  // Householder QR with column pivoting of T = A^T (3k x 6; LAPACK dgeqp3's algorithm, the
+  // column norms recomputed at each step rather than downdated), stopped at the numerical
+  // rank r (first pivot norm <= SVD_RCOND times the first): T P = Q [R; 0], R = [R11 R12]
+  // (r x 6) once the trailing block below the threshold is dropped. Then A = P R^T Q^T, and the
+  // minimum-norm least-squares solution of A x = b is x = Q [z; 0] with z (r) the least-squares
+  // solution of R^T z = P^T b (6 x r, full column rank; square triangular when r = 6).
+  auto& t = w.transposed;
+  const Eigen::Index n = t.rows();
+  const int steps = static_cast<int>(std::min<Eigen::Index>(n, 6));
+  t = w.matrix.transpose();
+  std::array<int, 6> permutation{0, 1, 2, 3, 4, 5};
+  Vector6 tau = Vector6::Zero();
+  double largest_pivot = 0.0;
+  int rank = 0;
+  for (int i = 0; i < steps; ++i) {
+    int pivot = i;
+    double pivot_norm2 = -1.0;
+    for (int j = i; j < 6; ++j) {
+      const double norm2 = t.col(j).tail(n - i).squaredNorm();
+      if (norm2 > pivot_norm2) {
+        pivot_norm2 = norm2;
+        pivot = j;
+      }
+    }
+    const double pivot_norm = std::sqrt(pivot_norm2);
+    if (i == 0) largest_pivot = pivot_norm;
+    if (!(pivot_norm > SVD_RCOND * largest_pivot)) break;  // the rest is round-off
+    if (pivot != i) {
+      t.col(i).swap(t.col(pivot));
+      std::swap(permutation[static_cast<size_t>(i)], permutation[static_cast<size_t>(pivot)]);
+    }
+    // The reflector H_i = I - tau_i v v^T, v = [1; essential], with H_i t(i:, i) = [beta; 0].
+    const double alpha = t(i, i);
+    const double tail2 = t.col(i).tail(n - i - 1).squaredNorm();
+    double beta = alpha;
+    if (tail2 > 0.0) {
+      beta = std::sqrt(alpha * alpha + tail2);
+      if (alpha >= 0.0) beta = -beta;
+      t.col(i).tail(n - i - 1) /= alpha - beta;
+      tau[i] = (beta - alpha) / beta;
+    }
+    t(i, i) = beta;
+    for (int j = i + 1; j < 6; ++j) {
+      double dot = t(i, j);
+      for (Eigen::Index r = i + 1; r < n; ++r) dot += t(r, i) * t(r, j);
+      const double scale = tau[i] * dot;
+      t(i, j) -= scale;
+      for (Eigen::Index r = i + 1; r < n; ++r) t(r, j) -= scale * t(r, i);
+    }
+    rank = i + 1;
+  }
+  Vector6 c;
+  for (int j = 0; j < 6; ++j) c[j] = w.rhs[permutation[static_cast<size_t>(j)]];
+  Vector6 z = Vector6::Zero();
+  if (rank == 6) {
+    for (int j = 0; j < 6; ++j) {  // forward substitution with R^T (lower triangular)
+      double sum = c[j];
+      for (int i = 0; i < j; ++i) sum -= t(i, j) * z[i];
+      z[j] = sum / t(j, j);
+    }
+  } else if (rank > 0) {
+    // One foot, two feet, feet on a line: least squares with R^T (6 x r), on fixed-size storage.
+    using Tall = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>;
+    Tall rt(6, rank);
+    for (int i = 0; i < rank; ++i) {
+      for (int j = 0; j < 6; ++j) rt(j, i) = j < i ? 0.0 : t(i, j);
+    }
+    const Eigen::HouseholderQR<Tall> least_squares(rt);
+    z.head(rank) = least_squares.solve(c);
+  }
+  w.solution.setZero();
+  w.solution.head(rank) = z.head(rank);
+  for (int i = rank - 1; i >= 0; --i) {  // x = H_0 H_1 ... H_{r-1} [z; 0]
+    double dot = w.solution[i];
+    for (Eigen::Index r = i + 1; r < n; ++r) dot += t(r, i) * w.solution[r];
+    const double scale = tau[i] * dot;
+    w.solution[i] -= scale;
+    for (Eigen::Index r = i + 1; r < n; ++r) w.solution[r] -= scale * t(r, i);
+  }
+}
+
 void SvdDistributor::solve(Workspace& w) {
   // Minimum-norm least squares (dgelsd in the reference): unique for the rank, whose
-  // threshold SVD_RCOND both decompositions apply relative to their largest pivot.
-  if (solver_ == SvdSolver::complete_orthogonal) {
+  // threshold SVD_RCOND the decompositions apply relative to their largest pivot.
+  if (solver_ == SvdSolver::householder) {
+    solve_householder(w);
+  } else if (solver_ == SvdSolver::complete_orthogonal) {
     w.cod.compute(w.matrix);
     w.solution.noalias() = w.cod.solve(w.rhs);
   } else {

@@ -3,10 +3,18 @@
 // control/forces/svd.py's SVDForceDistributor ("svd").
 //
 // The reference solves with LAPACK's dgelsd (an SVD, singular values <= SVD_RCOND * s_1
-// treated as zero). The core solves the same minimum-norm least-squares problem with
-// Eigen's CompleteOrthogonalDecomposition (rank threshold SVD_RCOND): the answer is unique
-// for a given rank, so the two agree to round-off (measured in tests/sim/core/test_body.py);
-// JacobiSVD (the same truncation rule as dgelsd, ~3x slower) can be chosen instead.
+// treated as zero). The core solves the same minimum-norm least-squares problem, whose answer
+// is unique for a given rank, so they agree to round-off, ~cond(A) eps (measured in
+// tests/sim/core/test_body.py: <= 1e-14 of the largest force for l = 20 mm):
+//  - "householder" (default): a Householder QR with column pivoting of A^T (3k x 6; dgeqp3's
+//    algorithm, the one Eigen's ColPivHouseholderQR implements), A^T P = Q R, and
+//    x = Q R^-T P^T b, written out on preallocated storage (no heap allocation; 2-4x faster
+//    than the COD). Pivots below SVD_RCOND |R_00| end the factorisation at the numerical
+//    rank r (one or two feet, feet on a line): then x = Q [z; 0], z the least squares of the
+//    6 x r system R^T z = P^T b (a complete orthogonal decomposition of A, as the COD's);
+//  - "complete_orthogonal": Eigen's CompleteOrthogonalDecomposition of A (threshold SVD_RCOND);
+//  - "jacobi": Eigen's JacobiSVD, dgelsd's own truncation rule (singular values below
+//    SVD_RCOND s_1 dropped); the slowest.
 #pragma once
 
 #include <Eigen/QR>
@@ -32,8 +40,8 @@ SvdDrop svd_drop_from_string(const std::string& drop);
 std::string to_string(SvdDrop drop);
 
 /// The Eigen decomposition that solves the minimum-norm least squares.
-enum class SvdSolver { complete_orthogonal, jacobi };
-/// "complete_orthogonal" or "jacobi"; throws InvalidInputError otherwise.
+enum class SvdSolver { householder, complete_orthogonal, jacobi };
+/// "householder", "complete_orthogonal" or "jacobi"; throws InvalidInputError otherwise.
 SvdSolver svd_solver_from_string(const std::string& solver);
 
 /// Minimum-norm least squares of (4.7), dropping legs with negative normal force (4.2.3).
@@ -45,9 +53,9 @@ class SvdDistributor : public ForceDistributor {
   /// SVDForceDistributor(config.length_scale, config.svd_drop).
   explicit SvdDistributor(int n_feet, double length_scale = DEFAULT_LENGTH_SCALE,
                           SvdDrop drop = SvdDrop::most_negative,
-                          SvdSolver solver = SvdSolver::complete_orthogonal);
+                          SvdSolver solver = SvdSolver::householder);
   SvdDistributor(int n_feet, double length_scale, const std::string& drop,
-                 const std::string& solver = "complete_orthogonal");
+                 const std::string& solver = "householder");
 
   /// The interface's call: checks the inputs and the ground frame (^B R_I), takes its last
   /// column as the ground normal in body axes.
@@ -70,11 +78,14 @@ class SvdDistributor : public ForceDistributor {
     Vector rhs;         ///< 6
     Vector solution;    ///< 3k
     Vector error;       ///< 6
+    Eigen::Matrix<double, Eigen::Dynamic, 6> transposed;  ///< A^T, 3k x 6, then its QR in place
     Eigen::CompleteOrthogonalDecomposition<Matrix> cod;
     Eigen::JacobiSVD<Matrix> svd;
   };
   Workspace& workspace_for(int k);
   void solve(Workspace& w);
+  /// The minimum-norm least squares from the pivoted QR of A^T (any rank), no heap allocation.
+  static void solve_householder(Workspace& w);
 
   double length_scale_;
   SvdDrop drop_;

@@ -34,7 +34,7 @@ from stickinsect.sim.core import _core
 MODES = list(itertools.product(("model", "thesis"), ("total", "body"), ("composite", "body")))
 LENGTH_SCALES = (0.005, 0.02, 0.1, 1.0)
 DROPS = ("most_negative", "all_negative")
-SOLVERS = ("complete_orthogonal", "jacobi")
+SOLVERS = ("householder", "complete_orthogonal", "jacobi")
 
 
 # ---------------------------------------------------------------------- helpers
