@@ -9,6 +9,15 @@
 
 namespace stickinsect {
 
+namespace {
+/// Pivot ratios |R_ii| / |R_00| of the QR of A^T: below RANK_DEFICIENT the direction is
+/// round-off (exactly rank-deficient supports give <= 7e-16: two feet, feet on a line), above
+/// FULL_RANK it is kept. In between, within three orders of magnitude of dgelsd's SVD_RCOND
+/// on the singular values, whose ratios the pivots' only bound, JacobiSVD decides as dgelsd.
+constexpr double RANK_DEFICIENT = 1e-14;
+constexpr double FULL_RANK = 1e-7;
+}  // namespace
+
 SvdDrop svd_drop_from_string(const std::string& drop) {
   if (drop == "most_negative") return SvdDrop::most_negative;
   if (drop == "all_negative") return SvdDrop::all_negative;
@@ -56,7 +65,7 @@ SvdDistributor::Workspace& SvdDistributor::workspace_for(int k) {
   return workspaces_[static_cast<size_t>(k - 1)];
 }
 
-void SvdDistributor::solve_householder(Workspace& w) {
+bool SvdDistributor::solve_householder(Workspace& w) {
   // Householder QR with column pivoting of T = A^T (3k x 6; LAPACK dgeqp3's algorithm, the
   // column norms recomputed at each step rather than downdated), stopped at the numerical
   // rank r (first pivot norm <= SVD_RCOND times the first): T P = Q [R; 0], R = [R11 R12]
@@ -83,7 +92,9 @@ void SvdDistributor::solve_householder(Workspace& w) {
     }
     const double pivot_norm = std::sqrt(pivot_norm2);
     if (i == 0) largest_pivot = pivot_norm;
-    if (!(pivot_norm > SVD_RCOND * largest_pivot)) break;  // the rest is round-off
+    if (!(pivot_norm > RANK_DEFICIENT * largest_pivot)) break;  // the rest is round-off
+    // Near dgelsd's threshold the pivots do not tell its rank decision: the SVD decides.
+    if (!(pivot_norm > FULL_RANK * largest_pivot)) return false;
     if (pivot != i) {
       t.col(i).swap(t.col(pivot));
       std::swap(permutation[static_cast<size_t>(i)], permutation[static_cast<size_t>(pivot)]);
@@ -136,17 +147,18 @@ void SvdDistributor::solve_householder(Workspace& w) {
     w.solution[i] -= scale;
     for (Eigen::Index r = i + 1; r < n; ++r) w.solution[r] -= scale * t(r, i);
   }
+  return true;
 }
 
 void SvdDistributor::solve(Workspace& w) {
   // Minimum-norm least squares (dgelsd in the reference): unique for the rank, whose
   // threshold SVD_RCOND the decompositions apply relative to their largest pivot.
-  if (solver_ == SvdSolver::householder) {
-    solve_householder(w);
+  if (solver_ == SvdSolver::householder && solve_householder(w)) {
+    // solved
   } else if (solver_ == SvdSolver::complete_orthogonal) {
     w.cod.compute(w.matrix);
     w.solution.noalias() = w.cod.solve(w.rhs);
-  } else {
+  } else {  // jacobi, or householder near the rank threshold
     w.svd.compute(w.matrix);
     w.solution.noalias() = w.svd.solve(w.rhs);
   }

@@ -9,9 +9,11 @@
 //  - "householder" (default): a Householder QR with column pivoting of A^T (3k x 6; dgeqp3's
 //    algorithm, the one Eigen's ColPivHouseholderQR implements), A^T P = Q R, and
 //    x = Q R^-T P^T b, written out on preallocated storage (no heap allocation; 2-4x faster
-//    than the COD). Pivots below SVD_RCOND |R_00| end the factorisation at the numerical
-//    rank r (one or two feet, feet on a line): then x = Q [z; 0], z the least squares of the
-//    6 x r system R^T z = P^T b (a complete orthogonal decomposition of A, as the COD's);
+//    than the COD). Pivots below 1e-14 |R_00| (round-off: one or two feet, feet on a line)
+//    end the factorisation at the rank r: then x = Q [z; 0], z the least squares of the 6 x r
+//    system R^T z = P^T b (a complete orthogonal decomposition of A). A pivot between 1e-14
+//    and 1e-7 |R_00| (feet within ~1e-9 l of a line, near dgelsd's rank threshold) hands the
+//    solve to JacobiSVD, whose truncation rule is dgelsd's;
 //  - "complete_orthogonal": Eigen's CompleteOrthogonalDecomposition of A (threshold SVD_RCOND);
 //  - "jacobi": Eigen's JacobiSVD, dgelsd's own truncation rule (singular values below
 //    SVD_RCOND s_1 dropped); the slowest.
@@ -84,8 +86,9 @@ class SvdDistributor : public ForceDistributor {
   };
   Workspace& workspace_for(int k);
   void solve(Workspace& w);
-  /// The minimum-norm least squares from the pivoted QR of A^T (any rank), no heap allocation.
-  static void solve_householder(Workspace& w);
+  /// The minimum-norm least squares from the pivoted QR of A^T, no heap allocation; false
+  /// (the SVD must answer) when a pivot lies near the rank threshold.
+  static bool solve_householder(Workspace& w);
 
   double length_scale_;
   SvdDrop drop_;

@@ -105,7 +105,7 @@ def _wrench(rng, weight, torque=5e-3, lateral=0.3):
     ])
 
 
-def _assert_same_distribution(expected, got, wrench, length_scale):
+def _assert_same_distribution(expected, got, wrench, length_scale, force_atol=None):
     """The core's distribution dict equals the reference's Distribution (see the module notes)."""
     np.testing.assert_array_equal(got["dropped_mask"], expected.dropped_mask)
     assert got["legs_dropped"] == expected.legs_dropped
@@ -114,7 +114,7 @@ def _assert_same_distribution(expected, got, wrench, length_scale):
     assert got["status"] == expected.status
     assert got["fallback_used"] is expected.fallback_used is False
     scale = max(np.abs(expected.forces).max(), 1e-300)
-    atol = (4e-12 if length_scale > 0.5 else 1e-12) * scale
+    atol = (force_atol or (4e-12 if length_scale > 0.5 else 1e-12)) * scale
     np.testing.assert_allclose(got["forces"], expected.forces, rtol=1e-12, atol=atol)
     wrench_scale = max(np.abs(wrench[:3]).max(), np.abs(wrench[3:]).max() / length_scale)
     np.testing.assert_allclose(got["residual"], expected.residual, rtol=1e-12, atol=1e-12 * wrench_scale)
@@ -339,6 +339,31 @@ def test_svd_rank_deficient_supports_equal_the_reference(rng, drop, length_scale
             contact = np.array(contact, bool)
             _assert_same_distribution(reference.distribute(feet, contact, wrench),
                                       core.distribute(feet, contact, wrench), wrench, length_scale)
+
+
+@pytest.mark.parametrize("solver, offset", [
+    (solver, offset) for solver in SOLVERS for offset in (1e-3, 1e-5, 1e-7, 1e-9, 1e-10, 1e-11, 1e-12, 1e-13, 1e-15, 0.0)
+    if not (solver == "complete_orthogonal" and 1e-13 <= offset <= 1e-10)  # the COD's own rank decisions
+])
+def test_svd_nearly_collinear_feet_equal_the_reference(rng, solver, offset):
+    """Four feet with one ``offset`` (m) off a line: from well-posed through dgelsd's rank
+    threshold (offset / l ~ 1e-10) to exactly rank 5. The default solver hands pivots near the
+    threshold to JacobiSVD, so its rank decisions are dgelsd's; the COD's own pivoted QR
+    decides there by itself (offsets 1e-13..1e-10 m: it differs by up to 1e-9 and may drop
+    other legs), so it is not held to the reference there. Forces: atol 1e-11 of the largest, for cond(A) up to ~1e3 at offset 1e-5 m
+    (measured worst 9e-13)."""
+    reference = SVDForceDistributor()
+    core = _core.SvdDistributor(6, solver=solver)
+    for _ in range(100):
+        direction = rng.normal(size=3)
+        direction /= np.linalg.norm(direction)
+        feet = rng.normal(scale=0.01, size=3) + np.outer(rng.uniform(-1, 1, 4), direction) * 0.02
+        across = np.cross(direction, rng.normal(size=3))
+        feet[2] += offset * across / np.linalg.norm(across)
+        wrench = np.r_[rng.normal(scale=1e-3, size=2), 9.4e-3, rng.normal(scale=2e-5, size=3)]
+        contact = np.ones(4, bool)
+        _assert_same_distribution(reference.distribute(feet, contact, wrench), core.distribute(feet, contact, wrench),
+                                  wrench, 0.02, force_atol=1e-11)
 
 
 def test_svd_without_feet_and_when_every_leg_drops(rng):
