@@ -143,7 +143,9 @@ void bind_body(nb::module_& m) {
   m.def(
       "check_inputs",
       [](const Eigen::MatrixXd& feet, nb::handle in_contact, const Eigen::VectorXd& wrench) {
-        check_inputs(to_feet(feet), to_mask(in_contact), to_wrench(wrench));
+        const FootMatrix checked_feet = to_feet(feet);  // the reference's order of checks
+        const Mask mask = to_mask(in_contact);
+        check_inputs(checked_feet, mask, to_wrench(wrench));
       },
       "feet"_a, "in_contact"_a, "wrench"_a);
   m.def("check_ground_frame", [](const Matrix3& frame) { check_ground_frame(frame); }, "ground_frame"_a);
@@ -183,7 +185,10 @@ void bind_body(nb::module_& m) {
           [](SvdDistributor& self, const Eigen::MatrixXd& feet, nb::handle in_contact, const Eigen::VectorXd& wrench,
              std::optional<Matrix3> ground_frame) {
             const Matrix3 frame = ground_frame ? *ground_frame : Matrix3::Identity();
-            return distribution_dict(self.distribute(to_feet(feet), to_mask(in_contact), to_wrench(wrench), frame));
+            const FootMatrix checked_feet = to_feet(feet);  // the reference's order of checks
+            const Mask mask = to_mask(in_contact);
+            const Vector6 checked_wrench = to_wrench(wrench);
+            return distribution_dict(self.distribute(checked_feet, mask, checked_wrench, frame));
           },
           "feet"_a, "in_contact"_a, "wrench"_a, "ground_frame"_a = nb::none(),
           "The Distribution as a dict (forces, legs_dropped, dropped_mask, residual, method, ...).")

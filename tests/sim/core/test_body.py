@@ -366,6 +366,27 @@ def test_svd_nearly_collinear_feet_equal_the_reference(rng, solver, offset):
                                   wrench, 0.02, force_atol=1e-11)
 
 
+@pytest.mark.parametrize("drop", DROPS)
+def test_svd_mirror_symmetric_stance_equals_the_reference(stick_insect, drop):
+    """The thesis pose is mirror-symmetric, so a sagittal wrench gives left and right legs tied
+    normal forces: the drops (the first of the lowest) and forces must still be the reference's."""
+    terms = stick_insect.compute_terms(stick_insect.initial_configuration(), np.zeros(stick_insect.nv))
+    feet = terms.foot_positions_body
+    weight = stick_insect.total_mass * stick_insect.gravity_magnitude
+    reference = SVDForceDistributor(drop=drop)
+    core = _core.SvdDistributor(6, drop=drop)
+    dropped = 0
+    for fx, tau, fz in itertools.product(np.linspace(-0.5, 0.5, 5) * weight, np.linspace(-4e-4, 4e-4, 17),
+                                         (0.5 * weight, weight)):
+        for contact in ([1] * 6, [1, 1, 0, 1, 1, 0], [0, 1, 1, 0, 1, 1], [1, 0, 1, 1, 0, 1]):
+            contact = np.array(contact, bool)
+            wrench = np.array([fx, 0.0, fz, 0.0, tau, 0.0])
+            expected = reference.distribute(feet, contact, wrench)
+            _assert_same_distribution(expected, core.distribute(feet, contact, wrench), wrench, 0.02)
+            dropped += expected.legs_dropped > 0
+    assert dropped > 100
+
+
 def test_svd_without_feet_and_when_every_leg_drops(rng):
     reference = SVDForceDistributor()
     core = _core.SvdDistributor(6)
