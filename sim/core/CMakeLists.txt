@@ -31,6 +31,37 @@ nanobind_add_module(_core NB_STATIC ${CORE_SOURCES})
 target_include_directories(_core PRIVATE src)
 target_link_libraries(_core PRIVATE pinocchio::pinocchio_default pinocchio::pinocchio_parsers)
 
+# OSQP, the QP solver of the reference (control/forces/qp.py), compiled from the C sources the osqp
+# wheel ships for code generation (osqp/codegen/codegen_src), plus the parts those omit (polishing,
+# AMD) from the same OSQP release (third_party/osqp/README.md): the same solver, the same iterates.
+# The package is located without importing it (that would need numpy and scipy at configure time).
+enable_language(C)
+execute_process(
+  COMMAND "${Python_EXECUTABLE}" -c
+          "import importlib.util, os; print(os.path.join(importlib.util.find_spec('osqp').submodule_search_locations[0], 'codegen', 'codegen_src'))"
+  OUTPUT_VARIABLE OSQP_CODEGEN_SRC OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+set(OSQP_EXTRA "${CMAKE_CURRENT_SOURCE_DIR}/third_party/osqp")
+file(STRINGS "${OSQP_EXTRA}/codegen_src.sha256" OSQP_SUMS)
+foreach(line IN LISTS OSQP_SUMS)
+  string(REGEX MATCH "^([0-9a-f]+)  (.+)$" _ "${line}")
+  set(osqp_file "${OSQP_CODEGEN_SRC}/${CMAKE_MATCH_2}")
+  if(NOT EXISTS "${osqp_file}")
+    message(FATAL_ERROR "OSQP source ${osqp_file} missing: the osqp wheel is not the one of third_party/osqp")
+  endif()
+  file(SHA256 "${osqp_file}" osqp_sum)
+  if(NOT osqp_sum STREQUAL CMAKE_MATCH_1)
+    message(FATAL_ERROR "OSQP source ${osqp_file} differs from OSQP 1.0.0's (third_party/osqp/codegen_src.sha256)")
+  endif()
+endforeach()
+file(GLOB OSQP_SOURCES "${OSQP_CODEGEN_SRC}/src/*.c" "${OSQP_EXTRA}/src/*.c" "${OSQP_EXTRA}/amd/src/*.c")
+add_library(osqp_core STATIC ${OSQP_SOURCES})
+target_include_directories(osqp_core PUBLIC "${OSQP_EXTRA}" "${OSQP_CODEGEN_SRC}/inc/public"
+                           PRIVATE "${OSQP_CODEGEN_SRC}/inc/private" "${OSQP_EXTRA}/include" "${OSQP_EXTRA}/amd/include")
+# Hidden: the osqp wheel's extension, loaded in the same process, has the same symbols.
+set_target_properties(osqp_core PROPERTIES C_STANDARD 99 POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)
+target_link_libraries(osqp_core PRIVATE m)
+target_link_libraries(_core PRIVATE osqp_core)
+
 # The wheel's libpinocchio is found through the runpath, relative to where _core lands:
 # site-packages/stickinsect/sim/core/ -> site-packages/cmeel.prefix/lib.
 set_target_properties(_core PROPERTIES INSTALL_RPATH "$ORIGIN/../../../cmeel.prefix/lib")

@@ -1,8 +1,83 @@
-// Binding of the QP force distribution (control/forces/qp.py).
+// Binding of the QP force distribution (control/forces/qp.py): numpy arrays in, a dict out (the
+// tests hold it to QPForceDistributor's Distribution).
+#include <nanobind/eigen/dense.h>
+#include <nanobind/stl/array.h>
+#include <nanobind/stl/optional.h>
+#include <nanobind/stl/string.h>
+
 #include "bindings.hpp"
+#include "qp_distributor.hpp"
+
+namespace nb = nanobind;
 
 namespace stickinsect {
 
-void bind_qp(nanobind::module_& m) { (void)m; }
+namespace {
+
+using BoolVector = Eigen::Matrix<bool, Eigen::Dynamic, 1>;
+
+Mask to_mask(const BoolVector& v) { return Mask(v.data(), v.data() + v.size()); }
+
+nb::dict to_dict(const Distribution& d) {
+  nb::dict out;
+  out["forces"] = d.forces;
+  out["legs_dropped"] = d.legs_dropped;
+  BoolVector mask(d.dropped_mask.size());
+  for (std::size_t k = 0; k < d.dropped_mask.size(); ++k) mask[k] = d.dropped_mask[k];
+  out["dropped_mask"] = mask;
+  out["residual"] = d.residual;
+  out["method"] = d.method;
+  out["status"] = d.status;
+  out["iterations"] = d.iterations;
+  out["fallback_used"] = d.fallback_used;
+  return out;
+}
+
+}  // namespace
+
+void bind_qp(nb::module_& m) {
+  nb::class_<QpSettings>(m, "QpSettings", "The force-distribution QP (control.forces.qp.QPSettings).")
+      .def(nb::init<>())
+      .def_rw("mu", &QpSettings::mu)
+      .def_rw("max_normal_force", &QpSettings::max_normal_force)
+      .def_rw("wrench_weights", &QpSettings::wrench_weights)
+      .def_rw("force_regularisation", &QpSettings::force_regularisation)
+      .def_rw("length_scale", &QpSettings::length_scale)
+      .def_rw("force_scale", &QpSettings::force_scale)
+      .def_rw("backend", &QpSettings::backend)
+      .def_rw("eps_abs", &QpSettings::eps_abs)
+      .def_rw("eps_rel", &QpSettings::eps_rel)
+      .def_rw("max_iter", &QpSettings::max_iter)
+      .def_rw("polishing", &QpSettings::polishing)
+      .def("validate", &QpSettings::validate)
+      .def("__repr__", &QpSettings::repr);
+
+  nb::class_<QpDistributor>(m, "QpDistributor",
+                            "The QP force distribution on OSQP (control.forces.qp.QPForceDistributor).")
+      .def(nb::init<int, const QpSettings&>(), nb::arg("n_feet"), nb::arg("settings") = QpSettings())
+      .def(
+          "distribute",
+          [](QpDistributor& self, const FootMatrix& feet, const BoolVector& in_contact, const Vector6& wrench,
+             const Matrix3& ground_frame) {
+            return to_dict(self.distribute(feet, to_mask(in_contact), wrench, ground_frame));
+          },
+          nb::arg("feet"), nb::arg("in_contact"), nb::arg("wrench"), nb::arg("ground_frame"))
+      .def(
+          "distribute_with_solver",
+          [](QpDistributor& self, const FootMatrix& feet, const BoolVector& in_contact, const Vector6& wrench,
+             const Matrix3& ground_frame) {
+            return to_dict(self.distribute_with_solver(feet, to_mask(in_contact), wrench, ground_frame));
+          },
+          nb::arg("feet"), nb::arg("in_contact"), nb::arg("wrench"), nb::arg("ground_frame"),
+          "The OSQP path even where the closed form would answer (for tests).")
+      .def("reset", &QpDistributor::reset)
+      .def_prop_ro("n_feet", &QpDistributor::n_feet)
+      .def_prop_ro("settings", &QpDistributor::settings)
+      .def_prop_ro("solves", &QpDistributor::solves)
+      .def_prop_ro("inaccurate_solves", &QpDistributor::inaccurate_solves)
+      .def_prop_ro("polish_status", &QpDistributor::polish_status)
+      .def_prop_ro("previous", &QpDistributor::previous)
+      .def_prop_ro("previous_dual", &QpDistributor::previous_dual);
+}
 
 }  // namespace stickinsect
