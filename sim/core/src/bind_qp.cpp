@@ -70,6 +70,14 @@ void bind_qp(nb::module_& m) {
           },
           nb::arg("feet"), nb::arg("in_contact"), nb::arg("wrench"), nb::arg("ground_frame"),
           "The OSQP path even where the closed form would answer (for tests).")
+      .def(
+          "scaled_problem",
+          [](QpDistributor& self, const FootMatrix& feet, const BoolVector& in_contact, const Vector6& wrench) {
+            self.compute_scaled_problem(feet, to_mask(in_contact), wrench);
+            return nb::make_tuple(Matrix(self.P()), Vector(self.q()), self.force_scale());
+          },
+          nb::arg("feet"), nb::arg("in_contact"), nb::arg("wrench"),
+          "(P, q, force scale) of the QP, the reference's _scaled_problem (for tests).")
       .def("reset", &QpDistributor::reset)
       .def_prop_ro("n_feet", &QpDistributor::n_feet)
       .def_prop_ro("settings", &QpDistributor::settings)

@@ -340,10 +340,30 @@ void QpDistributor::scaled_problem(const FootMatrix& feet, const Mask& in_contac
     }
   }
   for (int i = 0; i < n; ++i) P_(i, i) += settings_.force_regularisation;
-  // q = -(weighted scaled_wrench): numpy's gemv sums in an order of its own (within an ulp of this).
+  // q = -(weighted scaled_wrench) as numpy's matrix-vector product (OpenBLAS dgemv_n on the
+  // column-major weighted) rounds it: rows in blocks of four take columns 0-3 as one fused chain
+  // and columns 4-5 as a second (a5 x5 first), then add; the last 3N mod 4 rows are one chain,
+  // except for one foot (3 rows, leading dimension 3), whose loop takes the columns in pairs.
+  const double* x = scaled_wrench.data();
+  const int blocked = n & ~3;
   for (int i = 0; i < n; ++i) {
-    double sum = 0.0;
-    for (int k = 0; k < 6; ++k) sum = std::fma(weighted_(i, k), scaled_wrench[k], sum);
+    const auto a = weighted_.row(i);
+    double sum;
+    if (i < blocked) {
+      double head = a[0] * x[0];
+      head = std::fma(a[1], x[1], head);
+      head = std::fma(a[2], x[2], head);
+      head = std::fma(a[3], x[3], head);
+      const double tail = std::fma(a[4], x[4], a[5] * x[5]);
+      sum = head + tail;
+    } else if (n == 3) {
+      sum = (0.0 + std::fma(a[0], x[0], a[1] * x[1])) + std::fma(a[2], x[2], a[3] * x[3]);
+      sum = std::fma(a[4], x[4], sum);
+      sum = std::fma(a[5], x[5], sum);
+    } else {
+      sum = 0.0;
+      for (int k = 0; k < 6; ++k) sum = std::fma(a[k], x[k], sum);
+    }
     q_[i] = -sum;
   }
 }

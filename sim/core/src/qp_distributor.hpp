@@ -67,6 +67,15 @@ class QpDistributor : public ForceDistributor {
   Distribution distribute_with_solver(const FootMatrix& feet, const Mask& in_contact, const Vector6& wrench,
                                       const Matrix3& ground_frame);
 
+  /// For tests: the reference's _scaled_problem (P, q, force scale) of these inputs, read
+  /// through P(), q(), force_scale() (the next distribute() overwrites them).
+  void compute_scaled_problem(const FootMatrix& feet, const Mask& in_contact, const Vector6& wrench) {
+    scaled_problem(feet, in_contact, wrench);
+  }
+  const Matrix& P() const { return P_; }
+  const Vector& q() const { return q_; }
+  double force_scale() const { return force_scale_; }
+
   int n_feet() const { return n_feet_; }
   const QpSettings& settings() const { return settings_; }
   int solves() const { return solves_; }                        ///< OSQP solves so far

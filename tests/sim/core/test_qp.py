@@ -2,15 +2,22 @@
 backend "osqp"): the same closed form when no constraint binds, the same OSQP (C library 1.0.0,
 the osqp wheel's) with the same settings, updates and warm starts when one does.
 
-Bounds. The core builds P bit for bit as numpy does, q within an ulp (numpy's gemv order is its
-own). The closed form solves P x = -q, P a rank-6 Gram matrix plus the 1e-5 regularisation, with
-condition numbers ~1e6-1e7: LAPACK's Cholesky (the reference) and Eigen's (the core) each miss the
-exact solution by about cond(P) * 1e-16 relative (measured against exact rational solves: both
-~1e-11 for cond ~1e6, neither better), so they cannot agree closer than that: forces are held to
-``bound(P) = 10 cond(P) eps`` of the largest force (~2e-9 for cond 1e6). OSQP is the same C code
-(the osqp wheel's OSQP 1.0.0) on the same data: from the same warm start its iterates are equal
-bit for bit (seen), from a closed form's warm start they inherit its ulps; the same bound holds,
-and the iteration counts and statuses must be equal.
+What agrees how closely, and why:
+
+- P and q: built in numpy's (OpenBLAS's) summation orders, so equal bit for bit on this machine
+  (test_scaled_problem_is_numpys; held to an ulp where other kernels may round otherwise).
+- OSQP from the same state (test_osqp_sequences_match_the_reference): the same C code on the same
+  data, updates and warm starts: equal iterates, so equal iteration counts, statuses, multipliers
+  and answers (measured: bit for bit; 1e-12 asserted on the forces).
+- The closed form P x = -q: P is a rank-6 Gram matrix plus the 1e-5 regularisation, condition
+  number ~1e6-1e7; LAPACK's Cholesky (the reference) and Eigen's (the core) each miss the exact
+  solution by ~cond(P) 1e-16 relative (measured against exact rational solves: both ~1e-11, neither
+  better), so they agree only to that: ``bound(P) = 10 cond(P) eps`` of the largest force.
+- OSQP warm-started from a closed form (mixed sequences, compare()): the warm starts differ by those
+  1e-11, and where OSQP's polishing fails the ADMM answer is determined only to its tolerances; the
+  objective is flat (curvature 1e-5) along the internal forces, so eps_abs 1e-7 leaves them open
+  to ~1e-2 of the forces: there the reference's answer itself moves that much under a perturbation
+  in the last bit. Held: the objective value (1e-6), the constraints, the forces to 0.1.
 """
 
 from __future__ import annotations
@@ -24,7 +31,7 @@ from stickinsect.sim.core import _core
 
 N = 6
 FORCE_RTOL = 1e-9  # of the largest force, where no condition number is at hand (reset test)
-WORST = {"forces": 0.0}  # the worst agreement seen, relative to the largest force
+WORST: dict = {}  # the worst agreement seen, relative to the largest force
 
 
 def bound(ref, feet, in_contact, wrench):
@@ -185,6 +192,67 @@ def test_binding_constraints_match_the_reference(settings, rng):
         expected, _ = compare(ref, core, feet, in_contact, wrench)
         solved += expected.iterations > 0
     assert solved >= 20 and ref.solves == solved
+
+
+def test_scaled_problem_is_numpys(rng):
+    """P and q as the reference builds them with numpy (OpenBLAS's dgemm and dgemv orders): to the
+    last bit on this machine's kernels (recorded), held to an ulp or two (another CPU's kernels
+    may order the sums otherwise)."""
+    for n_feet in (1, 2, 3, 4, 5, 6, 8):
+        for step in range(20):
+            settings = QPSettings(wrench_weights=tuple(rng.uniform(0.5, 2.0, 6)), force_scale=None if step % 2 else 3.0)
+            ref, core = pair(settings, n_feet)
+            feet, in_contact = random_feet(rng, n_feet), rng.random(n_feet) < 0.7
+            wrench = demanding_wrench(rng) if step % 3 else np.zeros(6)
+            P, q, scale = ref._scaled_problem(feet, in_contact, wrench)
+            core_P, core_q, core_scale = core.scaled_problem(feet, in_contact, wrench)
+            assert core_scale == scale
+            WORST["P, q bits differing"] = WORST.get("P, q bits differing", 0) + int((core_P != P).sum() + (core_q != q).sum())
+            np.testing.assert_allclose(core_P, P, rtol=1e-15, atol=1e-300)
+            np.testing.assert_allclose(core_q, q, rtol=1e-15, atol=1e-15 * np.abs(q).max())
+
+
+def reference_solver(ref, feet, in_contact, wrench, frame):
+    """The reference's OSQP path alone (distribute without the closed form)."""
+    P, q, scale = ref._scaled_problem(feet, in_contact, wrench)
+    lower, upper = ref._bounds(in_contact, scale)
+    x, status, iterations = ref._solve_osqp(P, q, frame, lower, upper)
+    ref.solves += 1
+    if status not in USABLE_STATUSES:
+        raise SolverError(status)
+    return ref._result(x, feet, in_contact, wrench, frame, scale, status, iterations)
+
+
+@pytest.mark.parametrize("settings", SETTINGS, ids=lambda s: f"mu={s.mu},fmax={s.max_normal_force}")
+def test_osqp_sequences_match_the_reference(settings, rng):
+    """OSQP alone (no closed form in between), from the same start: the same solver with the same
+    settings, updates of P, q, bounds and A, and warm starts gives the same iterates, so the same
+    iteration counts, statuses and answers, polished or not, to 1e-12 of the largest force
+    (measured: equal bit for bit, or an ulp from the final clipping of negative normal forces)."""
+    ref, core = pair(settings)
+    feet = random_feet(rng)
+    frame = np.eye(3)
+    for step in range(50):
+        if step % 10 == 5:
+            frame = random_rotation(rng, 0.2)  # a new A
+        feet = feet + rng.normal(0, 1e-3, feet.shape)
+        in_contact = rng.random(N) < 0.7
+        in_contact[rng.integers(N)] = True
+        wrench = demanding_wrench(rng) if step % 3 else supporting_wrench(rng)
+        P, q, _ = ref._scaled_problem(feet, in_contact, wrench)
+        core_P, core_q, _ = core.scaled_problem(feet, in_contact, wrench)
+        if (core_P != P).any() or (core_q != q).any():  # then ADMM answers part (see compare)
+            pytest.skip("this CPU's BLAS kernels round P or q otherwise than the core")
+        expected = reference_solver(ref, feet, in_contact, wrench, frame)
+        got = core.distribute_with_solver(feet, in_contact, wrench, frame)
+        assert got["iterations"] == expected.iterations and got["status"] == expected.status
+        scale = max(np.abs(expected.forces).max(), 1e-300)
+        WORST["OSQP sequences"] = max(WORST.get("OSQP sequences", 0.0), np.abs(got["forces"] - expected.forces).max() / scale)
+        np.testing.assert_allclose(got["forces"], expected.forces, rtol=0, atol=1e-12 * scale)
+        np.testing.assert_array_equal(core.previous, ref._previous)  # the scaled answer, before any clipping
+        np.testing.assert_array_equal(core.previous_dual, ref._previous_dual)
+        check_constraints(settings, got["forces"], in_contact, frame, 1e-5 * max(np.abs(wrench[:3]).max(), 1.0))
+    assert core.solves == ref.solves == 50 and core.inaccurate_solves == ref.inaccurate_solves
 
 
 def test_tilted_and_changing_ground_frames(rng):
