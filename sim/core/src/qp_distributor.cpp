@@ -106,6 +106,55 @@ double wrench_residual(const FootMatrix& feet, const FootMatrix& forces, const V
   return std::sqrt(squares);
 }
 
+/// P = weighted grasp + eps I and q = -(weighted scaled_wrench) of _scaled_problem, rounded as
+/// numpy's products (OpenBLAS) round them: P by a fused multiply-add per term, k = 0..5 in order,
+/// which gives its P bit for bit (the tests check it, and OSQP's iterates follow from it); q as
+/// its dgemv_n on the column-major ``weighted``: rows in blocks of four take columns 0-3 as one
+/// fused chain and columns 4-5 as a second (a5 x5 first), then add; the last 3N mod 4 rows are one
+/// chain, except for one foot (3 rows, leading dimension 3), whose loop takes the columns in pairs.
+/// Only explicit std::fma and plain products: cloned for CPUs with FMA (std::fma inline) and
+/// without (a libm call), with equal results.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+__attribute__((target_clones("fma", "default")))
+#endif
+void gram_products(const Matrix& weighted, const Matrix& grasp, const Vector6& scaled_wrench, Matrix& P, Vector& q,
+                   double regularisation) {
+  const int n = static_cast<int>(weighted.rows());
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      double sum = 0.0;
+      for (int k = 0; k < 6; ++k) {
+        const double a = weighted(i, k), b = grasp(k, j);
+        if (a != 0.0 && b != 0.0) sum = std::fma(a, b, sum);  // a zero term leaves the sum as it is
+      }
+      P(i, j) = sum;
+    }
+  }
+  for (int i = 0; i < n; ++i) P(i, i) += regularisation;
+  const double* x = scaled_wrench.data();
+  const int blocked = n & ~3;
+  for (int i = 0; i < n; ++i) {
+    const double a[6] = {weighted(i, 0), weighted(i, 1), weighted(i, 2), weighted(i, 3), weighted(i, 4), weighted(i, 5)};
+    double sum;
+    if (i < blocked) {
+      double head = a[0] * x[0];
+      head = std::fma(a[1], x[1], head);
+      head = std::fma(a[2], x[2], head);
+      head = std::fma(a[3], x[3], head);
+      const double tail = std::fma(a[4], x[4], a[5] * x[5]);
+      sum = head + tail;
+    } else if (n == 3) {
+      sum = (0.0 + std::fma(a[0], x[0], a[1] * x[1])) + std::fma(a[2], x[2], a[3] * x[3]);
+      sum = std::fma(a[4], x[4], sum);
+      sum = std::fma(a[5], x[5], sum);
+    } else {
+      sum = 0.0;
+      for (int k = 0; k < 6; ++k) sum = std::fma(a[k], x[k], sum);
+    }
+    q[i] = -sum;
+  }
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------- settings
@@ -325,46 +374,7 @@ void QpDistributor::scaled_problem(const FootMatrix& feet, const Mask& in_contac
   const int n = 3 * n_feet_;
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < 6; ++k) weighted_(i, k) = grasp_(k, i) * weights_sq_[k];
-  // P = weighted grasp as numpy's matmul (OpenBLAS dgemm) rounds it: a fused multiply-add per
-  // term, k = 0..5 in order, which gives its P bit for bit (the tests check the closed form and
-  // OSQP's iterates, which follow from it). A zero term leaves the sum as it is: skipped.
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i) {
-      double sum = 0.0;
-      for (int k = 0; k < 6; ++k) {
-        const double a = weighted_(i, k), b = grasp_(k, j);
-        if (a != 0.0 && b != 0.0) sum = std::fma(a, b, sum);
-      }
-      P_(i, j) = sum;
-    }
-  }
-  for (int i = 0; i < n; ++i) P_(i, i) += settings_.force_regularisation;
-  // q = -(weighted scaled_wrench) as numpy's matrix-vector product (OpenBLAS dgemv_n on the
-  // column-major weighted) rounds it: rows in blocks of four take columns 0-3 as one fused chain
-  // and columns 4-5 as a second (a5 x5 first), then add; the last 3N mod 4 rows are one chain,
-  // except for one foot (3 rows, leading dimension 3), whose loop takes the columns in pairs.
-  const double* x = scaled_wrench.data();
-  const int blocked = n & ~3;
-  for (int i = 0; i < n; ++i) {
-    const auto a = weighted_.row(i);
-    double sum;
-    if (i < blocked) {
-      double head = a[0] * x[0];
-      head = std::fma(a[1], x[1], head);
-      head = std::fma(a[2], x[2], head);
-      head = std::fma(a[3], x[3], head);
-      const double tail = std::fma(a[4], x[4], a[5] * x[5]);
-      sum = head + tail;
-    } else if (n == 3) {
-      sum = (0.0 + std::fma(a[0], x[0], a[1] * x[1])) + std::fma(a[2], x[2], a[3] * x[3]);
-      sum = std::fma(a[4], x[4], sum);
-      sum = std::fma(a[5], x[5], sum);
-    } else {
-      sum = 0.0;
-      for (int k = 0; k < 6; ++k) sum = std::fma(a[k], x[k], sum);
-    }
-    q_[i] = -sum;
-  }
+  gram_products(weighted_, grasp_, scaled_wrench, P_, q_, settings_.force_regularisation);
 }
 
 /// _unconstrained_optimum: the minimiser of the objective without its inequalities (one Cholesky
