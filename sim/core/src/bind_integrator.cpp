@@ -1,8 +1,176 @@
-// Binding of terrains, touchdown location and the rigid integrator (sim/physics/ground.py, heightfield.py, blocks.py, touchdown.py, integrators.py).
+// Binding of terrains, touchdown location and the rigid integrator (sim/physics/ground.py,
+// heightfield.py, blocks.py, touchdown.py, state.py, integrators.py): numpy arrays in and out.
+#include <nanobind/eigen/dense.h>
+#include <nanobind/ndarray.h>
+#include <nanobind/stl/optional.h>
+#include <nanobind/stl/shared_ptr.h>
+#include <nanobind/stl/string.h>
+
+#include <cstring>
+#include <memory>
+
 #include "bindings.hpp"
+#include "blocks.hpp"
+#include "contact_state.hpp"
+#include "errors.hpp"
+#include "height_field.hpp"
+#include "plane_terrain.hpp"
+#include "touchdown.hpp"
+
+namespace nb = nanobind;
 
 namespace stickinsect {
 
-void bind_integrator(nanobind::module_& m) { (void)m; }
+namespace {
+
+using BoolArray = nb::ndarray<const bool, nb::ndim<1>, nb::device::cpu>;
+using BoolOut = nb::ndarray<nb::numpy, bool, nb::ndim<1>>;
+
+Mask to_mask(const BoolArray& array) {
+  Mask mask(array.shape(0));
+  for (size_t k = 0; k < mask.size(); ++k) mask[k] = array(k);
+  return mask;
+}
+
+nb::object from_mask(const Mask& mask) {
+  bool* data = new bool[mask.size() ? mask.size() : 1];
+  for (size_t k = 0; k < mask.size(); ++k) data[k] = mask[k];
+  nb::capsule owner(data, [](void* p) noexcept { delete[] static_cast<bool*>(p); });
+  return nb::cast(BoolOut(data, {mask.size()}, owner), nb::rv_policy::reference);
+}
+
+/// The core terrain of a reference terrain object (FlatGround, Slope, HeightField, Blocks).
+std::shared_ptr<Terrain> terrain_from_reference(nb::handle terrain) {
+  const std::string kind = nb::cast<std::string>(terrain.type().attr("__name__"));
+  if (kind == "FlatGround") return std::make_shared<FlatGround>(nb::cast<double>(terrain.attr("height")(0.0, 0.0)));
+  if (kind == "Slope")
+    return std::make_shared<Slope>(nb::cast<double>(terrain.attr("angle_x")), nb::cast<double>(terrain.attr("angle_y")),
+                                   nb::cast<double>(terrain.attr("height0")));
+  if (kind == "HeightField")
+    return std::make_shared<HeightField>(nb::cast<HeightField::Grid>(terrain.attr("grid")),
+                                         nb::cast<Eigen::Vector2d>(terrain.attr("spacing")),
+                                         nb::cast<Eigen::Vector2d>(terrain.attr("origin")),
+                                         nb::cast<std::string>(terrain.attr("outside")));
+  if (kind == "Blocks")
+    return std::make_shared<Blocks>(nb::cast<Blocks::Table>(terrain.attr("blocks")),
+                                    nb::cast<double>(terrain.attr("base_height")),
+                                    nb::cast<double>(terrain.attr("bevel")));
+  throw InvalidInputError("no core terrain for " + kind);
+}
+
+/// The core's exceptions as the reference's (insect/errors.py): same class, same message.
+void translate_core_errors() {
+  nb::register_exception_translator([](const std::exception_ptr& p, void*) {
+    const char* name = nullptr;
+    const CoreError* error = nullptr;
+    try {
+      std::rethrow_exception(p);
+    } catch (const SingularJacobianError& e) {
+      name = "SingularJacobianError";
+      error = &e;
+      nb::object cls = nb::module_::import_("stickinsect.insect.errors").attr(name);
+      nb::object exception = nb::module_::import_("builtins").attr("Exception");
+      nb::object instance = cls.attr("__new__")(cls);
+      exception.attr("__init__")(instance, e.what());
+      instance.attr("leg") = e.leg;
+      instance.attr("sigma_min") = e.sigma_min;
+      instance.attr("limit") = e.tolerance;
+      PyErr_SetObject(cls.ptr(), instance.ptr());
+      return;
+    } catch (const NonFiniteError& e) {
+      name = "NonFiniteError";
+      error = &e;
+    } catch (const InvalidInputError& e) {
+      name = "InvalidInputError";
+      error = &e;
+    } catch (const SolverError& e) {
+      name = "SolverError";
+      error = &e;
+    } catch (const CoreError& e) {
+      name = "StickInsectError";
+      error = &e;
+    }
+    nb::object cls = nb::module_::import_("stickinsect.insect.errors").attr(name);
+    PyErr_SetString(cls.ptr(), error->what());
+  });
+}
+
+}  // namespace
+
+void bind_integrator(nb::module_& m) {
+  translate_core_errors();
+
+  nb::class_<Terrain>(m, "Terrain", "A ground surface z = height(x, y) (sim.physics.ground.Terrain).")
+      .def("height", &Terrain::height, nb::arg("x"), nb::arg("y"))
+      .def("normal", &Terrain::normal, nb::arg("x"), nb::arg("y"))
+      .def("heights", nb::overload_cast<const FootMatrix&>(&Terrain::heights, nb::const_), nb::arg("points"))
+      .def("normals", nb::overload_cast<const FootMatrix&>(&Terrain::normals, nb::const_), nb::arg("points"))
+      .def("clearances", nb::overload_cast<const FootMatrix&>(&Terrain::clearances, nb::const_), nb::arg("points"))
+      .def("surface_points", nb::overload_cast<const FootMatrix&>(&Terrain::surface_points, nb::const_),
+           nb::arg("points"))
+      .def_prop_ro("is_flat", &Terrain::is_flat);
+  nb::class_<FlatGround, Terrain>(m, "FlatGround")
+      .def(nb::init<double>(), nb::arg("height") = 0.0);
+  nb::class_<Slope, Terrain>(m, "Slope")
+      .def(nb::init<double, double, double>(), nb::arg("angle_x"), nb::arg("angle_y") = 0.0, nb::arg("height") = 0.0);
+  nb::class_<HeightField, Terrain>(m, "HeightField")
+      .def(nb::init<const HeightField::Grid&, const Eigen::Vector2d&, const Eigen::Vector2d&, const std::string&>(),
+           nb::arg("heights"), nb::arg("spacing"), nb::arg("origin"), nb::arg("outside") = "clamp");
+  nb::class_<Blocks, Terrain>(m, "Blocks")
+      .def(nb::init<const Blocks::Table&, double, double>(), nb::arg("blocks"), nb::arg("base_height") = 0.0,
+           nb::arg("bevel") = 2e-4);
+  m.def("terrain_from_reference", &terrain_from_reference, nb::arg("terrain"),
+        "The core terrain equal to a sim.physics terrain (FlatGround, Slope, HeightField, Blocks).");
+
+  nb::class_<ContactState>(m, "ContactState", "Which feet are down and where (sim.physics.state.ContactState).")
+      .def("__init__",
+           [](ContactState* self, const BoolArray& in_contact, const FootMatrix& anchors,
+              std::optional<BoolArray> sliding, std::optional<FootMatrix> slip_directions) {
+             const Mask contact = to_mask(in_contact);
+             new (self) ContactState(contact, anchors);
+             if (sliding) self->sliding = to_mask(*sliding);
+             if (slip_directions) self->slip_directions = *slip_directions;
+           },
+           nb::arg("in_contact"), nb::arg("anchors"), nb::arg("sliding") = nb::none(),
+           nb::arg("slip_directions") = nb::none())
+      .def_static("airborne", &ContactState::airborne, nb::arg("n_feet"))
+      .def_static(
+          "from_feet",
+          [](const FootMatrix& feet, const Terrain& ground, double tolerance) {
+            return ContactState::from_feet(feet, ground, tolerance);
+          },
+          nb::arg("foot_positions"), nb::arg("ground"), nb::arg("tolerance") = 1e-6)
+      .def_prop_ro("in_contact", [](const ContactState& s) { return from_mask(s.in_contact); })
+      .def_prop_ro("sliding", [](const ContactState& s) { return from_mask(s.sliding); })
+      .def_prop_ro("anchors", [](const ContactState& s) { return s.anchors; })
+      .def_prop_ro("slip_directions", [](const ContactState& s) { return s.slip_directions; })
+      .def("put_down", [](ContactState& s, const BoolArray& feet, const FootMatrix& points) {
+        s.put_down(to_mask(feet), points);
+      })
+      .def("lift", [](ContactState& s, const BoolArray& feet) { s.lift(to_mask(feet)); })
+      .def("stick", [](ContactState& s, const BoolArray& feet) { s.stick(to_mask(feet)); })
+      .def("set_sliding", [](ContactState& s, const BoolArray& sliding, const FootMatrix& directions) {
+        s.set_sliding(to_mask(sliding), directions);
+      });
+
+  m.def("first_root", &first_root, nb::arg("c0"), nb::arg("c1"), nb::arg("c2"), nb::arg("horizon"));
+  m.def(
+      "locate_touchdown",
+      [](const Robot& robot, const Vector& q, const Vector& v, const Vector& cartesian_acceleration,
+         const BoolArray& free, double horizon, const Terrain& ground, const std::string& scheme, double tolerance) {
+        pinocchio::Data data(robot.model);
+        ModelTerms terms;
+        compute_terms(robot, data, q, v, terms);
+        TouchdownWorkspace workspace;
+        double time = 0.0;
+        Mask which;
+        const bool found = locate_touchdown(terms, cartesian_acceleration, to_mask(free), horizon, ground,
+                                            check_scheme(scheme), tolerance, time, which, workspace);
+        return nb::make_tuple(time, found ? from_mask(which) : nb::none());
+      },
+      nb::arg("robot"), nb::arg("q"), nb::arg("v"), nb::arg("cartesian_acceleration"), nb::arg("free"),
+      nb::arg("horizon"), nb::arg("ground"), nb::arg("scheme"), nb::arg("tolerance"),
+      "touchdown.locate_touchdown at compute_terms(q, v): (time, which mask or None).");
+}
 
 }  // namespace stickinsect

@@ -1,0 +1,202 @@
+"""The core's terrains, contact state, touchdown location and rigid integrator against the
+Python reference (sim/physics/ground.py, heightfield.py, blocks.py, state.py, touchdown.py,
+integrators.py)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.sim.core import _core
+from stickinsect.sim.physics import touchdown as reference_touchdown
+from stickinsect.sim.physics.blocks import Blocks
+from stickinsect.sim.physics.ground import FlatGround, Slope
+from stickinsect.sim.physics.heightfield import HeightField
+from stickinsect.sim.physics.state import ContactState
+from stickinsect.sim.physics.terrain_spec import terrain_from_spec
+
+#: One of each terrain kind, as the run's specs build them (bumps and steps), plus raw ones.
+TERRAINS = {
+    "flat": FlatGround(),
+    "flat_raised": FlatGround(0.0123),
+    "slope": Slope(0.1),
+    "slope_xy": Slope(-0.2, 0.15, height=0.003),
+    "slope_zero": Slope(0.0),
+    "steps": terrain_from_spec("steps:height=0.01,depth=0.05"),
+    "blocks": Blocks(
+        [[0.0, 0.05, -0.02, 0.03, 0.01], [0.03, 0.08, 0.0, 0.05, 0.02], [-0.05, -0.01, -0.05, 0.0, 0.005]],
+        base_height=-0.002,
+        bevel=0.004,
+    ),
+    "bumps": terrain_from_spec("bumps:amplitude=0.004"),
+    "field": HeightField(np.random.default_rng(3).uniform(-0.01, 0.01, (5, 7)), (0.02, 0.03), origin=(-0.05, -0.04)),
+}
+
+
+def _points(terrain, rng, n=400):
+    """Random points over (and beyond) the terrain's interesting part, plus edges and nodes."""
+    points = np.column_stack([rng.uniform(-0.1, 0.3, n), rng.uniform(-0.12, 0.12, n), rng.uniform(-0.02, 0.05, n)])
+    extra = []
+    if isinstance(terrain, Blocks):
+        for x_min, x_max, y_min, y_max, _ in terrain.blocks:
+            for x in (x_min, x_max, x_min - terrain.bevel, x_max + terrain.bevel, x_min - terrain.bevel / 2):
+                for y in (y_min, y_max, 0.5 * (y_min + y_max), y_max + terrain.bevel / 3):
+                    extra.append((x, y, 0.01))
+    if isinstance(terrain, HeightField):
+        ny, nx = terrain.grid.shape
+        for i in (0, 1, nx - 1, nx // 2):
+            for j in (0, 1, ny - 1, ny // 2):
+                x, y = terrain.origin + (i, j) * terrain.spacing
+                extra += [(x, y, 0.0), (x + 1e-3 * terrain.spacing[0], y, 0.0), (x - 10.0, y + 10.0, 0.0)]
+    return np.vstack([points, np.array(extra).reshape(-1, 3)])
+
+
+@pytest.mark.parametrize("name", sorted(TERRAINS))
+def test_terrain_equals_the_reference(name, rng):
+    reference = TERRAINS[name]
+    core = _core.terrain_from_reference(reference)
+    points = _points(reference, rng)
+    assert core.is_flat == reference.is_flat
+    # Bitwise where the arithmetic is the same; Slope's x g0 + y g1 is a numpy dot product
+    # (BLAS may fuse or reorder), hence the last-place tolerance.
+    np.testing.assert_allclose(core.heights(points), reference.heights(points), rtol=1e-15, atol=1e-17)
+    np.testing.assert_allclose(core.clearances(points), reference.clearances(points), rtol=1e-15, atol=1e-17)
+    np.testing.assert_allclose(core.surface_points(points), reference.surface_points(points), rtol=1e-15, atol=1e-17)
+    np.testing.assert_allclose(core.normals(points), reference.normals(points), rtol=1e-15, atol=1e-16)
+    for p in points[:20]:
+        assert core.height(p[0], p[1]) == pytest.approx(reference.height(p[0], p[1]), rel=1e-15, abs=1e-17)
+        np.testing.assert_allclose(core.normal(p[0], p[1]), reference.normal(p[0], p[1]), rtol=1e-15, atol=1e-16)
+    normals = core.normals(points)
+    np.testing.assert_allclose(np.linalg.norm(normals, axis=1), 1.0, rtol=1e-15)
+    assert (normals[:, 2] > 0).all()
+
+
+def test_terrains_differ():
+    """The comparison can fail: different terrains give different heights."""
+    points = _points(TERRAINS["bumps"], np.random.default_rng(1))
+    a = _core.terrain_from_reference(TERRAINS["bumps"]).heights(points)
+    b = _core.terrain_from_reference(TERRAINS["field"]).heights(points)
+    assert np.abs(a - b).max() > 1e-3
+
+
+def test_blocks_are_continuous_and_ramp_over_the_bevel():
+    reference = TERRAINS["blocks"]
+    core = _core.terrain_from_reference(reference)
+    # Along a line across the first block's x_min edge: base -> top over one bevel.
+    y = 0.005
+    x = np.linspace(-0.01, 0.002, 2001)
+    points = np.column_stack([x, np.full_like(x, y), np.zeros_like(x)])
+    heights = core.heights(points)
+    assert np.abs(np.diff(heights)).max() < 0.02 / 0.004 * (x[1] - x[0]) * 1.0001
+    assert heights[0] == reference.base_height and heights[-1] == 0.01
+
+
+def test_height_field_nan_points_give_nan(rng):
+    core = _core.terrain_from_reference(TERRAINS["bumps"])
+    points = np.array([[np.nan, 0.0, 0.0], [0.0, np.nan, 0.0], [0.01, 0.01, 0.0]])
+    heights = core.heights(points)
+    assert np.isnan(heights[:2]).all() and np.isfinite(heights[2])
+    assert np.isnan(core.normals(points)[:2]).all()
+    reference = TERRAINS["bumps"].heights(points)
+    np.testing.assert_array_equal(np.isnan(heights), np.isnan(reference))
+
+
+def test_height_field_raise_outside():
+    grid = np.arange(12.0).reshape(3, 4) * 1e-3
+    reference = HeightField(grid, 0.01, origin=(0.1, -0.2), outside="raise")
+    core = _core.terrain_from_reference(reference)
+    inside = np.array([[0.11, -0.19, 0.0], [0.13, -0.18, 0.5]])
+    np.testing.assert_array_equal(core.heights(inside), reference.heights(inside))
+    outside = np.array([[0.11, -0.19, 0.0], [0.2, -0.19, 0.25]])
+    with pytest.raises(InvalidInputError) as expected:
+        reference.heights(outside)
+    with pytest.raises(InvalidInputError) as got:
+        core.heights(outside)
+    assert str(got.value) == str(expected.value)
+
+
+@pytest.mark.parametrize(
+    "build",
+    [
+        lambda lib: lib.FlatGround(float("inf")),
+        lambda lib: lib.Slope(2.0),
+        lambda lib: lib.Slope(0.1, -1.6),
+        lambda lib: lib.Slope(0.1, 0.0, float("nan")),
+        lambda lib: lib.Blocks(np.array([[0.0, 0.1, 0.0, 0.1, 0.01]]), base_height=0.02),
+        lambda lib: lib.Blocks(np.array([[0.1, 0.0, 0.0, 0.1, 0.01]])),
+        lambda lib: lib.Blocks(np.array([[0.0, 0.1, 0.0, 0.1, 0.01]]), bevel=0.0),
+        lambda lib: lib.Blocks(np.array([[0.0, 0.1, 0.0, 0.1, 0.01]]), bevel=-1e-5),
+        lambda lib: lib.HeightField(np.zeros((3, 3)), np.array([0.01, 0.0]), np.zeros(2)),
+        lambda lib: lib.HeightField(np.zeros((3, 3)), np.array([0.01, 0.01]), np.zeros(2), "wrap"),
+    ],
+)
+def test_terrain_errors_equal_the_reference(build):
+    import stickinsect.sim.physics.blocks as blocks
+    import stickinsect.sim.physics.ground as ground
+    import stickinsect.sim.physics.heightfield as heightfield
+
+    class Reference:
+        FlatGround, Slope, Blocks, HeightField = ground.FlatGround, ground.Slope, blocks.Blocks, heightfield.HeightField
+
+    with pytest.raises(InvalidInputError) as expected:
+        build(Reference)
+    with pytest.raises(InvalidInputError) as got:
+        build(_core)
+    assert type(got.value) is type(expected.value)
+    if "spacing" not in str(expected.value):  # numpy prints arrays, the core lists
+        assert str(got.value) == str(expected.value)
+
+
+def test_non_finite_terrain_data_is_refused():
+    with pytest.raises(NonFiniteError):
+        _core.HeightField(np.array([[0.0, np.nan], [0.0, 0.0]]), np.array([0.01, 0.01]), np.zeros(2))
+    with pytest.raises(NonFiniteError):
+        _core.Blocks(np.array([[0.0, np.inf, 0.0, 0.1, 0.01]]))
+
+
+# --------------------------------------------------------------------------- contact state
+def _states(n, rng):
+    for _ in range(20):
+        in_contact = rng.random(n) < 0.5
+        anchors = np.where(in_contact[:, None], rng.normal(size=(n, 3)), np.nan)
+        sliding = in_contact & (rng.random(n) < 0.5)
+        directions = np.where(sliding[:, None], rng.normal(size=(n, 3)), 0.0)
+        yield ContactState(in_contact, anchors, sliding, directions)
+
+
+def _same_state(core, reference):
+    np.testing.assert_array_equal(core.in_contact, reference.in_contact)
+    np.testing.assert_allclose(core.anchors, reference.anchors, rtol=1e-15, atol=1e-17)  # Slope: a BLAS dot
+    np.testing.assert_array_equal(core.sliding, reference.sliding)
+    np.testing.assert_array_equal(core.slip_directions, reference.slip_directions)
+
+
+def _core_state(state):
+    return _core.ContactState(state.in_contact, state.anchors, state.sliding, state.slip_directions)
+
+
+def test_contact_state_updates_equal_the_reference(rng):
+    n = 6
+    for reference in _states(n, rng):
+        core = _core_state(reference)
+        _same_state(core, reference)
+        for operation in ("put_down", "lift", "stick", "set_sliding"):
+            feet = rng.random(n) < 0.5
+            points = rng.normal(size=(n, 3))
+            args = (feet, points) if operation in ("put_down", "set_sliding") else (feet,)
+            getattr(reference, operation)(*args)
+            getattr(core, operation)(*args)
+            _same_state(core, reference)
+
+
+def test_contact_state_constructors(rng):
+    _same_state(_core.ContactState.airborne(6), ContactState.airborne(6))
+    for name in ("flat", "slope_xy", "bumps", "steps"):
+        terrain = TERRAINS[name]
+        feet = rng.uniform(-0.05, 0.1, (6, 3))
+        feet[::2, 2] = terrain.heights(feet[::2]) + rng.uniform(-1e-6, 1e-6, 3)
+        reference = ContactState.from_feet(feet, terrain)
+        assert reference.in_contact.any()
+        _same_state(_core.ContactState.from_feet(feet, _core.terrain_from_reference(terrain)), reference)
+        _same_state(_core.ContactState(reference.in_contact, reference.anchors), reference)
