@@ -200,3 +200,82 @@ def test_contact_state_constructors(rng):
         assert reference.in_contact.any()
         _same_state(_core.ContactState.from_feet(feet, _core.terrain_from_reference(terrain)), reference)
         _same_state(_core.ContactState(reference.in_contact, reference.anchors), reference)
+
+
+# --------------------------------------------------------------------------- touchdown location
+@pytest.fixture(scope="module")
+def core_robot(stick_insect):
+    return _core.Robot(str(stick_insect.urdf_path), list(stick_insect.foot_frame_names), stick_insect.singular_tolerance)
+
+
+def test_first_root_equals_the_reference(rng):
+    cases = [(1e-4, -0.1, 0.0, 1e-3), (1e-4, -0.1, 5.0, 1e-3), (1e-4, 0.1, -500.0, 1e-3), (1e-4, -0.2, 100.0, 1e-3),
+             (1e-4, -0.1, 1e-301, 1e-3), (1e-4, 0.0, 0.0, 1e-3), (1e-4, -0.1, 50.0, 2e-3), (1e-6, -1e-3, 1e-6, 1e-3)]
+    for _ in range(3000):
+        c0 = 10 ** rng.uniform(-7, -3)
+        c1 = rng.normal() * 10 ** rng.uniform(-3, 0)
+        c2 = rng.normal() * 10 ** rng.uniform(-2, 3)
+        cases.append((c0, c1, c2, 10 ** rng.uniform(-4, -2)))
+    hits = 0
+    for case in cases:
+        expected = reference_touchdown.first_root(*case)
+        got = _core.first_root(*case)
+        assert got == expected, case
+        hits += np.isfinite(expected)
+    assert 100 < hits < len(cases) - 100  # both outcomes are exercised
+
+
+#: Where the robot stands on each terrain (body x, y), so that feet meet its features.
+_STANDS = {"flat": (0.0, 0.0), "flat_raised": (0.0, 0.0), "slope_xy": (0.0, 0.0), "steps": (0.02, 0.0),
+           "blocks": (0.01, 0.0), "bumps": (0.05, 0.02), "field": (0.0, 0.0)}
+
+
+def _near_ground(robot, terrain, rng, x_y=(0.0, 0.0)):
+    """A state with the lowest foot 10 um .. 1 mm above the terrain and the feet moving."""
+    q = robot.initial_configuration()
+    q[:2] = x_y
+    q[7:] += rng.uniform(-0.15, 0.15, robot.nv - 6)
+    rotation = rng.normal(size=3) * 0.05
+    import pinocchio as pin
+
+    q[3:7] = pin.Quaternion(pin.exp3(rotation)).coeffs()
+    feet = robot.compute_terms(q, np.zeros(robot.nv)).foot_positions
+    q[2] -= terrain.clearances(feet).min() - 10 ** rng.uniform(-5, -3)
+    v = rng.normal(size=robot.nv) * 0.05
+    v[2] -= 0.05
+    return q, v
+
+
+@pytest.mark.parametrize("name", sorted(_STANDS))
+@pytest.mark.parametrize("scheme", ["euler", "semi_implicit"])
+def test_locate_touchdown_equals_the_reference(name, scheme, stick_insect, core_robot, rng):
+    terrain = TERRAINS[name]
+    core_terrain = _core.terrain_from_reference(terrain)
+    found = 0
+    for trial in range(60):
+        q, v = _near_ground(stick_insect, terrain, rng, _STANDS[name])
+        terms = stick_insect.compute_terms(q, v)
+        xddot = rng.normal(size=stick_insect.nv) * 10 ** rng.uniform(-1, 1.5)
+        free = rng.random(stick_insect.n_feet) < 0.7
+        horizon = 10 ** rng.uniform(-4, -2)
+        tolerance = 1e-9 if trial % 4 else 2e-5
+        expected = reference_touchdown.locate_touchdown(terms, xddot, free, horizon, terrain, scheme, tolerance)
+        got = _core.locate_touchdown(core_robot, q, v, xddot, free, horizon, core_terrain, scheme, tolerance)
+        # The clearance rates are J v (a BLAS row product in the reference): the root
+        # agrees to rounding; the set of feet exactly.
+        assert got[0] == pytest.approx(expected[0], rel=1e-12, abs=0.0)
+        if expected[1] is None:
+            assert got[1] is None
+        else:
+            found += 1
+            np.testing.assert_array_equal(got[1], expected[1])
+    assert found >= 10
+
+
+def test_locate_touchdown_with_no_free_foot(stick_insect, core_robot):
+    q = stick_insect.initial_configuration()
+    v = np.zeros(stick_insect.nv)
+    got = _core.locate_touchdown(core_robot, q, v, v, np.zeros(6, bool), 1e-3, _core.FlatGround(), "euler", 1e-9)
+    assert got == (1e-3, None)
+    with pytest.raises(InvalidInputError, match="scheme must be one of"):
+        _core.locate_touchdown(core_robot, q, v, v, np.ones(6, bool), 1e-3, _core.FlatGround(), "rk4", 1e-9)
