@@ -54,7 +54,8 @@ struct ContactFactor {
   Rows rows;              ///< rows of the stacked foot Jacobian held by the mask
   Matrix J_c;             ///< those rows of J (3 n_c x nv)
   Matrix M_inverse_J_cT;  ///< M^-1 J_c^T (nv x 3 n_c)
-  Eigen::LLT<Matrix> factor;  ///< Cholesky factor of G_c = J_c M^-1 J_c^T
+  Matrix delassus;        ///< G_c = J_c M^-1 J_c^T
+  Eigen::LLT<Matrix> factor;  ///< Cholesky factor of G_c
 };
 
 /// Raise SingularJacobianError (leg name, sigma_min, tolerance; the reference's message) for the
