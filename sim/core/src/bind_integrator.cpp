@@ -5,6 +5,7 @@
 #include <nanobind/stl/optional.h>
 #include <nanobind/stl/shared_ptr.h>
 #include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
 
 #include <cstring>
 #include <memory>
@@ -15,6 +16,8 @@
 #include "errors.hpp"
 #include "height_field.hpp"
 #include "plane_terrain.hpp"
+#include "applied_force.hpp"
+#include "rigid_integrator.hpp"
 #include "touchdown.hpp"
 
 namespace nb = nanobind;
@@ -171,6 +174,66 @@ void bind_integrator(nb::module_& m) {
       nb::arg("robot"), nb::arg("q"), nb::arg("v"), nb::arg("cartesian_acceleration"), nb::arg("free"),
       nb::arg("horizon"), nb::arg("ground"), nb::arg("scheme"), nb::arg("tolerance"),
       "touchdown.locate_touchdown at compute_terms(q, v): (time, which mask or None).");
+
+  m.def(
+      "body_wrench_force",
+      [](const Robot& robot, const Vector& q, const Vector3& force, std::optional<Vector3> torque) {
+        return body_wrench_force(robot.model.nv, q, force, torque ? &*torque : nullptr);
+      },
+      nb::arg("robot"), nb::arg("q"), nb::arg("force"), nb::arg("torque") = nb::none(),
+      "inputs.body_wrench_force: the generalized force of a wrench (I) on the body at its origin.");
+
+  nb::class_<RigidIntegrator>(m, "RigidIntegrator", "The rigid contact model (integrators.RigidIntegrator).")
+      .def(
+          "__init__",
+          [](RigidIntegrator* self, const Robot& robot, const std::string& scheme, const std::string& dynamics,
+             std::shared_ptr<Terrain> ground, bool locate_touchdown, double contact_tolerance,
+             std::optional<double> friction, std::vector<std::string> leg_names) {
+            new (self) RigidIntegrator(robot, scheme, dynamics, std::move(ground), locate_touchdown,
+                                       contact_tolerance, friction, std::move(leg_names));
+          },
+          nb::arg("robot"), nb::arg("scheme") = "semi_implicit", nb::arg("dynamics") = "exact",
+          nb::arg("ground") = nb::none(), nb::arg("locate_touchdown") = true, nb::arg("contact_tolerance") = 1e-9,
+          nb::arg("friction") = nb::none(), nb::arg("leg_names") = std::vector<std::string>{},
+          nb::keep_alive<1, 2>())
+      .def_prop_ro("max_substeps", &RigidIntegrator::max_substeps)
+      .def_prop_ro("friction", &RigidIntegrator::friction)
+      .def_prop_ro("contact_tolerance", &RigidIntegrator::contact_tolerance)
+      .def_prop_ro("locate_touchdown", &RigidIntegrator::locates_touchdown)
+      .def(
+          "step",
+          [](RigidIntegrator& integrator, const Vector& q, const Vector& v, const Vector& tau,
+             const ContactState& state, double dt, std::optional<Vector> external_force) {
+            ModelTerms terms;
+            integrator.compute_terms(q, v, terms);
+            ContactState current = state;
+            const StepResult& result =
+                integrator.step(terms, tau, current, dt, external_force ? &*external_force : nullptr);
+            nb::dict out;
+            out["q"] = result.q;
+            out["v"] = result.v;
+            out["state"] = nb::cast(result.state, nb::rv_policy::copy);
+            out["forces"] = result.forces;
+            out["impulses"] = result.impulses;
+            out["touchdowns"] = from_mask(result.touchdowns);
+            out["liftoffs"] = from_mask(result.liftoffs);
+            out["slips"] = from_mask(result.slips);
+            out["substeps"] = result.substeps;
+            out["foot_positions"] = result.terms.foot_positions;
+            out["last_forces"] = integrator.last_dynamics().forces;
+            return out;
+          },
+          nb::arg("q"), nb::arg("v"), nb::arg("tau"), nb::arg("state"), nb::arg("dt"),
+          nb::arg("external_force") = nb::none(),
+          "One step from (q, v) (terms computed first) as a dict of arrays; state is not modified.")
+      .def(
+          "initial_state",
+          [](RigidIntegrator& integrator, const Vector& q, double tolerance) {
+            ModelTerms terms;
+            integrator.compute_terms(q, Vector::Zero(integrator.robot().model.nv), terms);
+            return integrator.initial_state(terms, tolerance);
+          },
+          nb::arg("q"), nb::arg("tolerance") = 1e-6);
 }
 
 }  // namespace stickinsect

@@ -279,3 +279,135 @@ def test_locate_touchdown_with_no_free_foot(stick_insect, core_robot):
     assert got == (1e-3, None)
     with pytest.raises(InvalidInputError, match="scheme must be one of"):
         _core.locate_touchdown(core_robot, q, v, v, np.ones(6, bool), 1e-3, _core.FlatGround(), "rk4", 1e-9)
+
+
+# --------------------------------------------------------------------------- the rigid integrator
+from stickinsect.sim.physics.inputs import body_wrench_force  # noqa: E402
+from stickinsect.sim.physics.integrators import RigidIntegrator  # noqa: E402
+
+DT = 1e-4
+#: PD gains of the test torques (N m / rad, N m s / rad): stable at dt = 1e-4 for the 1 g insect.
+KP, KD = 0.01, 1e-6
+
+
+def _pd_torque(robot, q0, q, v, t):
+    """PD torques towards a tripod-like joint pattern: each leg lifts (joint 1) and swings (joint 0)
+    at 4 Hz, the tripods in antiphase, so that feet lift off, touch down and slide."""
+    target = q0[7:].reshape(-1, 3).copy()
+    phase = np.array([0, 1, 0, 1, 0, 1]) * np.pi
+    target[:, 1] += 0.4 * np.maximum(0.0, np.sin(2 * np.pi * 4 * t + phase))
+    target[:, 0] += 0.2 * np.cos(2 * np.pi * 4 * t + phase)
+    tau = np.zeros(robot.nv)
+    tau[6:] = KP * (target.ravel() - q[7:]) - KD * v[6:]
+    return tau
+
+
+def _start(robot, terrain, x=0.0, drop=2e-4):
+    """The standing pose at body x, its lowest foot ``drop`` above the terrain, at rest."""
+    q = robot.initial_configuration()
+    q[0] = x
+    feet = robot.compute_terms(q, np.zeros(robot.nv)).foot_positions
+    q[2] -= terrain.clearances(feet).min() - drop
+    return q, np.zeros(robot.nv)
+
+
+def _core_integrator(robot, core_robot, reference):
+    friction = reference.friction
+    return _core.RigidIntegrator(
+        core_robot, reference.scheme, reference.dynamics, _core.terrain_from_reference(reference.ground),
+        reference.locate_touchdown, reference.contact_tolerance, friction, list(robot.leg_names),
+    )
+
+
+class Worst:
+    """The largest relative deviations seen, by quantity (reported on failure and in the log)."""
+
+    def __init__(self):
+        self.values = {}
+
+    def check(self, name, got, expected, rtol, scale):
+        """|got - expected| <= rtol max(scale, |expected|_inf): relative to the vector's size."""
+        scale = max(scale, float(np.max(np.abs(expected), initial=0.0)))
+        error = float(np.max(np.abs(np.asarray(got) - np.asarray(expected)), initial=0.0)) / scale
+        self.values[name] = max(self.values.get(name, 0.0), error)
+        np.testing.assert_allclose(got, expected, rtol=0, atol=rtol * scale, err_msg=name)
+
+
+def _compare(core, expected, worst, rtol, weight):
+    worst.check("q", core["q"], expected.q, rtol, 1e-2)  # metres / radians: the insect is ~2 cm long
+    worst.check("v", core["v"], expected.v, rtol, 1.0)
+    worst.check("forces", core["forces"], expected.forces, rtol, weight)
+    worst.check("impulses", core["impulses"], expected.impulses, rtol, weight * DT)
+    worst.check("anchors", np.nan_to_num(core["state"].anchors), np.nan_to_num(expected.state.anchors), rtol, 1e-2)
+    worst.check("slip_directions", core["state"].slip_directions, expected.state.slip_directions, rtol, 1.0)
+    for name in ("touchdowns", "liftoffs", "slips"):
+        np.testing.assert_array_equal(core[name], getattr(expected, name), err_msg=name)
+    np.testing.assert_array_equal(core["state"].in_contact, expected.state.in_contact)
+    np.testing.assert_array_equal(core["state"].sliding, expected.state.sliding)
+    assert core["substeps"] == expected.substeps
+
+
+def _run(robot, core_robot, reference, duration, x=0.0, push=None, free_running=False, rtol=1e-12):
+    """Step the reference and the core side by side under the PD torques.
+
+    Step by step (default): each step starts both from the reference's state, so every step is
+    compared on its own to ``rtol`` (relative to the quantity's scale). Free running: each
+    integrator follows its own trajectory (closed-loop torques), compared to ``rtol`` all along.
+    Returns the worst deviations and the event counts.
+    """
+    core = _core_integrator(robot, core_robot, reference)
+    q0 = robot.initial_configuration()
+    q, v = _start(robot, reference.ground, x)
+    state = ContactState.airborne(robot.n_feet)
+    core_q, core_v, core_state = q, v, _core_state(state)
+    weight = robot.total_mass * 9.81
+    worst, events = Worst(), {"touchdowns": 0, "liftoffs": 0, "slips": 0, "split": 0}
+    for k in range(int(round(duration / DT))):
+        t = k * DT
+        external = None
+        if push is not None and push[0] <= t < push[1]:
+            external = body_wrench_force(robot, q, push[2])
+            np.testing.assert_allclose(
+                _core.body_wrench_force(core_robot, q, push[2]), external, rtol=1e-15, atol=1e-15 * weight
+            )
+        expected = reference.step(q, v, _pd_torque(robot, q0, q, v, t), state, DT, external_force=external)
+        if free_running:
+            core_external = None if external is None else _core.body_wrench_force(core_robot, core_q, push[2])
+            got = core.step(core_q, core_v, _pd_torque(robot, q0, core_q, core_v, t), core_state, DT, core_external)
+        else:
+            got = core.step(q, v, _pd_torque(robot, q0, q, v, t), _core_state(state), DT, external)
+        _compare(got, expected, worst, rtol, weight)
+        q, v, state = expected.q, expected.v, expected.state
+        core_q, core_v, core_state = got["q"], got["v"], got["state"]
+        for name in ("touchdowns", "liftoffs", "slips"):
+            events[name] += int(np.count_nonzero(getattr(expected, name)))
+        events["split"] += expected.substeps > 1
+    return worst.values, events
+
+
+#: (terrain spec, body x): flat, slope, a staircase under the front feet, bumps.
+SCENES = {
+    "flat": ("flat", 0.0),
+    "slope": ("slope:angle=0.1,angle_y=-0.05", 0.0),
+    "steps": ("steps:height=0.002,depth=0.02,start=0.035", 0.03),
+    "bumps": ("bumps:amplitude=0.001", 0.0),
+}
+
+
+@pytest.mark.parametrize("scene", sorted(SCENES))
+@pytest.mark.parametrize("scheme", ["euler", "semi_implicit"])
+@pytest.mark.parametrize("dynamics,friction", [("exact", None), ("exact", 0.5), ("thesis", None)])
+def test_steps_equal_the_reference(scene, scheme, dynamics, friction, stick_insect, core_robot):
+    spec, x = SCENES[scene]
+    reference = RigidIntegrator(stick_insect, scheme=scheme, dynamics=dynamics, ground=terrain_from_spec(spec),
+                                friction=friction)
+    # With friction the contact dynamics of a foot that starts to slide solve a nonsymmetric mixed
+    # system by LU (numpy's LAPACK vs Eigen's PartialPivLU) after a fixed-point slip iteration:
+    # at the hopping states here (|vdot| ~ 3e4) rigid.solve_contact_dynamics alone differs by up
+    # to 7e-12 relative from the core's, so these steps get 2e-11; the others 1e-12.
+    rtol = 2e-11 if friction else 1e-12
+    worst, events = _run(stick_insect, core_robot, reference, 0.1 if friction else 0.2, x=x, rtol=rtol)
+    print(scene, scheme, dynamics, friction, worst, events)
+    assert events["touchdowns"] > 5 and events["liftoffs"] > 5 and events["split"] > 5
+    if friction is not None:
+        assert events["slips"] > 5
