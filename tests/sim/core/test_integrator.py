@@ -290,13 +290,13 @@ DT = 1e-4
 KP, KD = 0.01, 1e-6
 
 
-def _pd_torque(robot, q0, q, v, t):
+def _pd_torque(robot, q0, q, v, t, lift=0.4, swing=0.2):
     """PD torques towards a tripod-like joint pattern: each leg lifts (joint 1) and swings (joint 0)
     at 4 Hz, the tripods in antiphase, so that feet lift off, touch down and slide."""
     target = q0[7:].reshape(-1, 3).copy()
     phase = np.array([0, 1, 0, 1, 0, 1]) * np.pi
-    target[:, 1] += 0.4 * np.maximum(0.0, np.sin(2 * np.pi * 4 * t + phase))
-    target[:, 0] += 0.2 * np.cos(2 * np.pi * 4 * t + phase)
+    target[:, 1] += lift * np.maximum(0.0, np.sin(2 * np.pi * 4 * t + phase))
+    target[:, 0] += swing * np.cos(2 * np.pi * 4 * t + phase)
     tau = np.zeros(robot.nv)
     tau[6:] = KP * (target.ravel() - q[7:]) - KD * v[6:]
     return tau
@@ -347,7 +347,7 @@ def _compare(core, expected, worst, rtol, weight):
     assert core["substeps"] == expected.substeps
 
 
-def _run(robot, core_robot, reference, duration, x=0.0, push=None, free_running=False, rtol=1e-12):
+def _run(robot, core_robot, reference, duration, x=0.0, push=None, free_running=False, rtol=1e-12, motion=(0.4, 0.2)):
     """Step the reference and the core side by side under the PD torques.
 
     Step by step (default): each step starts both from the reference's state, so every step is
@@ -370,12 +370,12 @@ def _run(robot, core_robot, reference, duration, x=0.0, push=None, free_running=
             np.testing.assert_allclose(
                 _core.body_wrench_force(core_robot, q, push[2]), external, rtol=1e-15, atol=1e-15 * weight
             )
-        expected = reference.step(q, v, _pd_torque(robot, q0, q, v, t), state, DT, external_force=external)
+        expected = reference.step(q, v, _pd_torque(robot, q0, q, v, t, *motion), state, DT, external_force=external)
         if free_running:
             core_external = None if external is None else _core.body_wrench_force(core_robot, core_q, push[2])
-            got = core.step(core_q, core_v, _pd_torque(robot, q0, core_q, core_v, t), core_state, DT, core_external)
+            got = core.step(core_q, core_v, _pd_torque(robot, q0, core_q, core_v, t, *motion), core_state, DT, core_external)
         else:
-            got = core.step(q, v, _pd_torque(robot, q0, q, v, t), _core_state(state), DT, external)
+            got = core.step(q, v, _pd_torque(robot, q0, q, v, t, *motion), _core_state(state), DT, external)
         _compare(got, expected, worst, rtol, weight)
         q, v, state = expected.q, expected.v, expected.state
         core_q, core_v, core_state = got["q"], got["v"], got["state"]
@@ -411,3 +411,155 @@ def test_steps_equal_the_reference(scene, scheme, dynamics, friction, stick_inse
     assert events["touchdowns"] > 5 and events["liftoffs"] > 5 and events["split"] > 5
     if friction is not None:
         assert events["slips"] > 5
+
+
+# --------------------------------------------------------------------------- whole walks
+from stickinsect.sim.config import SimulationConfig  # noqa: E402
+from stickinsect.sim.physics.state import StepResult  # noqa: E402
+from stickinsect.sim.simulation import Simulation  # noqa: E402
+
+
+class CoreContactModel:
+    """The core's RigidIntegrator behind the reference's ContactModel.step, for a Simulation."""
+
+    def __init__(self, robot, core_robot, reference):
+        self.robot, self.core, self.steps = robot, _core_integrator(robot, core_robot, reference), 0
+
+    def step(self, q, v, tau, state, dt, terms=None, external_force=None):
+        if external_force is not None:  # the push: the core's wrench at the core's state
+            force = _rotation(q) @ external_force[:3]
+            np.testing.assert_allclose(_core.body_wrench_force(self.core_robot, q, force), external_force,
+                                       rtol=1e-15, atol=1e-20)
+        got = self.core.step(q, v, tau, _core_state(state), dt, external_force)
+        self.steps += 1
+        end = got["state"]
+        return StepResult(
+            q=got["q"], v=got["v"], forces=got["forces"], impulses=got["impulses"], touchdowns=got["touchdowns"],
+            liftoffs=got["liftoffs"], substeps=got["substeps"], slips=got["slips"],
+            state=ContactState(end.in_contact, end.anchors, end.sliding, end.slip_directions),
+            terms=self.robot.compute_terms(got["q"], got["v"]),
+        )
+
+
+def _rotation(q):
+    import pinocchio as pin
+
+    return pin.Quaternion(np.asarray(q[3:7])).toRotationMatrix()
+
+
+def _walk(config, core_robot, duration):
+    reference = Simulation(config)
+    core = Simulation(config, robot=reference.robot)
+    model = CoreContactModel(reference.robot, core_robot, reference.contact_model)
+    model.core_robot = core_robot
+    core.contact_model = model
+    return reference.run(duration), core.run(duration), model.steps
+
+
+WALKS = {
+    "flat": SimulationConfig(),
+    "flat_euler_thesis": SimulationConfig(scheme="euler", dynamics="thesis"),
+    "slope_friction": SimulationConfig(terrain="slope:angle=0.05", friction=0.5),
+    "steps_push": SimulationConfig(terrain="steps:height=0.001,depth=0.02,start=0.01", push_force=3e-3,
+                                   push_time=0.1, push_duration=0.02),
+    "bumps_euler_friction": SimulationConfig(terrain="bumps:amplitude=0.0005", scheme="euler", friction=0.5),
+}
+
+
+def _compare_walks(reference, core, rtol, samples=None):
+    """The recorded histories (all samples, or the first ``samples``) agree to ``rtol`` of each
+    quantity's largest value; the contact sets and fall outcome exactly."""
+    if samples is None:
+        assert core.fell == reference.fell and core.steps == reference.steps
+    worst = {}
+    for name in ("q", "v", "contact_forces", "foot_positions", "euler_zyx", "in_contact", "sliding"):
+        expected, got = getattr(reference, name)[:samples], getattr(core, name)[:samples]
+        if expected.dtype == bool:
+            np.testing.assert_array_equal(got, expected, err_msg=name)
+        else:
+            scale = max(np.abs(expected).max(), 1e-12)
+            worst[name] = np.abs(got - expected).max() / scale
+            np.testing.assert_allclose(got, expected, rtol=0, atol=rtol * scale, err_msg=name)
+    return worst
+
+
+class ShadowContactModel:
+    """The reference integrator driving a walk, the core stepped from the same inputs at every
+    step and compared: each step of a whole walk on its own. A step split by a touchdown gets
+    1e-10: its last sub-step can be as short as 3e-10 s (bumps, thesis, push), and the
+    semi-implicit target (anchor - p) / h divides the positions' last-bit differences by it."""
+
+    def __init__(self, robot, core_robot, reference, rtol):
+        self.reference, self.core = reference, _core_integrator(robot, core_robot, reference)
+        self.worst, self.rtol, self.weight, self.events = Worst(), rtol, robot.total_mass * 9.81, 0
+
+    def step(self, q, v, tau, state, dt, terms=None, external_force=None):
+        expected = self.reference.step(q, v, tau, state, dt, terms=terms, external_force=external_force)
+        got = self.core.step(q, v, tau, _core_state(state), dt, external_force)
+        _compare(got, expected, self.worst, self.rtol if expected.substeps == 1 else max(self.rtol, 1e-10), self.weight)
+        self.events += int(np.count_nonzero(expected.touchdowns | expected.liftoffs | expected.slips))
+        return expected
+
+
+WALKS = {
+    "flat": SimulationConfig(),
+    "flat_euler_thesis": SimulationConfig(scheme="euler", dynamics="thesis"),
+    "slope_friction": SimulationConfig(terrain="slope:angle=0.05", friction=0.5),
+    "steps_push": SimulationConfig(terrain="steps:height=0.001,depth=0.02,start=0.01", push_force=3e-3,
+                                   push_time=0.1, push_duration=0.02),
+    "bumps_euler_friction": SimulationConfig(terrain="bumps:amplitude=0.0005", scheme="euler", friction=0.5),
+    "bumps_thesis_push": SimulationConfig(terrain="bumps:amplitude=0.0005", dynamics="thesis", push_force=3e-3,
+                                          push_time=0.05, push_duration=0.02),
+}
+
+
+@pytest.mark.parametrize("name", sorted(WALKS))
+def test_walk_steps_equal_the_reference(name, core_robot):
+    """Every step of 0.3 s walks under the thesis's controller, the core stepped from the
+    reference's state: 1e-12 relative (2e-11 with friction, see test_steps_equal_the_reference)."""
+    config = WALKS[name].replace(duration=0.3, record_interval=1e-3)
+    simulation = Simulation(config)
+    rtol = 2e-11 if config.friction is not None else 1e-12
+    shadow = ShadowContactModel(simulation.robot, core_robot, simulation.contact_model, rtol)
+    simulation.contact_model = shadow
+    result = simulation.run(0.3)
+    print(name, shadow.worst.values, shadow.events)
+    assert not result.fell and shadow.events > 10
+
+
+#: Samples (1 ms apart) of each walk held to 1e-9: the whole 0.3 s, or the start of the walks that
+#: are themselves that sensitive (see test_walks_equal_the_reference).
+HORIZONS = {"slope_friction": 10, "bumps_euler_friction": 10, "bumps_thesis_push": 5}
+
+
+@pytest.mark.parametrize("name", sorted(WALKS))
+def test_walks_equal_the_reference(name, core_robot):
+    """Whole walks, the core integrating and the controller seeing the core's states, so any
+    deviation compounds. Flat, Euler-thesis and steps-with-push agree to 1e-9 relative over 0.3 s.
+    The others are that sensitive themselves: the reference run from q[7] + 1e-13 rad departs from
+    the reference by 1e-9 after 11 ms (slope, friction: stick/slip decisions near the cone's edge
+    flip), 20 ms (bumps, friction) and 8 ms (bumps, thesis, push: 2e-8 at most), the core after
+    13, 23 and 8 ms. Those are held to 1e-9 over their first samples, and all along to within
+    3 times the perturbed reference's own deviation."""
+    config = WALKS[name].replace(duration=0.3, record_interval=1e-3)
+    reference, core, steps = _walk(config, core_robot, 0.3)
+    assert steps == 3000
+    worst = _compare_walks(reference, core, 1e-9, samples=HORIZONS.get(name))
+    print(name, worst)
+    if name in HORIZONS:
+        perturbed = Simulation(config)
+        perturbed.q[7] += 1e-13
+        own = perturbed.run(0.3)
+        own_deviation = np.abs(own.q - reference.q).max()
+        core_deviation = np.abs(core.q - reference.q).max()
+        print(name, "core", core_deviation, "perturbed reference", own_deviation)
+        assert own_deviation > 1e-9 * np.abs(reference.q).max()  # the walk is that sensitive
+        assert core_deviation <= 3.0 * own_deviation
+
+
+@pytest.mark.long
+@pytest.mark.parametrize("name", ["flat", "steps_push", "bumps_thesis_push"])
+def test_one_second_walks_equal_the_reference(name, core_robot):
+    config = WALKS[name].replace(duration=1.0, record_interval=1e-3)
+    reference, core, _ = _walk(config, core_robot, 1.0)
+    print(name, _compare_walks(reference, core, 1e-9))
