@@ -75,7 +75,13 @@ void translate_core_errors() {
       nb::object exception = nb::module_::import_("builtins").attr("Exception");
       nb::object instance = cls.attr("__new__")(cls);
       exception.attr("__init__")(instance, e.what());
-      instance.attr("leg") = e.leg;
+      // The reference's leg is its name, which the message starts with ("leg L1: ...").
+      const std::string message = e.what();
+      const auto colon = message.find(':');
+      if (message.rfind("leg ", 0) == 0 && colon != std::string::npos)
+        instance.attr("leg") = message.substr(4, colon - 4);
+      else
+        instance.attr("leg") = e.leg;
       instance.attr("sigma_min") = e.sigma_min;
       instance.attr("limit") = e.tolerance;
       PyErr_SetObject(cls.ptr(), instance.ptr());

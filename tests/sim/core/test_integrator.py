@@ -563,3 +563,125 @@ def test_one_second_walks_equal_the_reference(name, core_robot):
     config = WALKS[name].replace(duration=1.0, record_interval=1e-3)
     reference, core, _ = _walk(config, core_robot, 1.0)
     print(name, _compare_walks(reference, core, 1e-9))
+
+
+# --------------------------------------------------------------------------- options, pushes, errors
+@pytest.mark.parametrize("scheme", ["euler", "semi_implicit"])
+def test_steps_without_touchdown_location_equal_the_reference(scheme, stick_insect, core_robot):
+    """locate_touchdown=False: touchdowns noticed at the start of the next step (the thesis's)."""
+    reference = RigidIntegrator(stick_insect, scheme=scheme, ground=terrain_from_spec(SCENES["bumps"][0]),
+                                locate_touchdown=False, contact_tolerance=1e-7)
+    worst, events = _run(stick_insect, core_robot, reference, 0.1)
+    print(worst, events)
+    assert events["touchdowns"] > 5 and events["split"] == 0
+
+
+@pytest.mark.parametrize("dynamics,friction", [("exact", None), ("exact", 0.3), ("thesis", None)])
+def test_pushed_steps_equal_the_reference(dynamics, friction, stick_insect, core_robot):
+    """A push (body_wrench_force, with a torque) held over part of the run."""
+    weight = stick_insect.total_mass * 9.81
+    reference = RigidIntegrator(stick_insect, dynamics=dynamics, ground=terrain_from_spec(SCENES["slope"][0]),
+                                friction=friction)
+    push = (0.02, 0.05, np.array([0.2 * weight, -0.5 * weight, 0.1 * weight]))
+    worst, events = _run(stick_insect, core_robot, reference, 0.06, push=push, rtol=2e-11 if friction else 1e-12,
+                         motion=(0.0, 0.05))
+    print(worst, events)
+
+
+def test_body_wrench_force_equals_the_reference(stick_insect, core_robot, rng):
+    for _ in range(50):
+        q, _ = _near_ground(stick_insect, FlatGround(), rng)
+        force, torque = rng.normal(size=3), rng.normal(size=3)
+        np.testing.assert_allclose(_core.body_wrench_force(core_robot, q, force),
+                                   body_wrench_force(stick_insect, q, force), rtol=1e-15, atol=1e-15)
+        expected = body_wrench_force(stick_insect, q, force, torque)
+        np.testing.assert_allclose(_core.body_wrench_force(core_robot, q, force, torque), expected, rtol=1e-15,
+                                   atol=1e-15)
+        assert np.count_nonzero(expected[6:]) == 0 and np.abs(expected[3:6]).max() > 0
+
+
+def _same_error(reference_call, core_call, kind):
+    with pytest.raises(kind) as expected:
+        reference_call()
+    with pytest.raises(kind) as got:
+        core_call()
+    assert type(got.value) is type(expected.value)
+    assert str(got.value) == str(expected.value)
+
+
+def test_step_errors_equal_the_reference(stick_insect, core_robot):
+    from stickinsect.insect.errors import StickInsectError
+
+    reference = RigidIntegrator(stick_insect)
+    core = _core_integrator(stick_insect, core_robot, reference)
+    q, v = _start(stick_insect, FlatGround(), drop=0.0)
+    state = reference.initial_state(q)
+    tau = np.zeros(stick_insect.nv)
+    core_state = _core_state(state)
+    cases = [
+        (dict(dt=0.0), {}),
+        (dict(dt=-1e-4), {}),
+        (dict(dt=float("nan")), {}),
+        (dict(dt=float("inf")), {}),
+        (dict(tau=np.ones(stick_insect.nv)), {}),
+        (dict(tau=np.full(stick_insect.nv - 6, np.nan).tolist() and np.r_[np.zeros(6), np.full(18, np.nan)]), {}),
+        (dict(tau=np.zeros(5)), {}),
+        (dict(external_force=np.zeros(5)), {}),
+        (dict(external_force=np.r_[np.nan, np.zeros(23)]), {}),
+    ]
+    for changes, _ in cases:
+        args = dict(tau=tau, dt=DT, external_force=None) | changes
+        _same_error(
+            lambda: reference.step(q, v, args["tau"], state, args["dt"], external_force=args["external_force"]),
+            lambda: core.step(q, v, args["tau"], core_state, args["dt"], args["external_force"]),
+            StickInsectError,
+        )
+    bad_state = _core.ContactState(np.ones(5, bool), np.zeros((5, 3)))
+    with pytest.raises(InvalidInputError, match="in_contact must be a boolean array of shape"):
+        core.step(q, v, tau, bad_state, DT)
+
+
+def test_constructor_errors_equal_the_reference(stick_insect, core_robot):
+    from stickinsect.insect.errors import StickInsectError
+
+    for kwargs in (dict(scheme="rk4"), dict(dynamics="soft"), dict(friction=-0.5), dict(friction=float("inf")),
+                   dict(dynamics="thesis", friction=0.5), dict(contact_tolerance=-1.0),
+                   dict(contact_tolerance=float("nan"))):
+        args = dict(scheme="semi_implicit", dynamics="exact", friction=None, contact_tolerance=1e-9) | kwargs
+        _same_error(
+            lambda: RigidIntegrator(stick_insect, **args),
+            lambda: _core.RigidIntegrator(core_robot, args["scheme"], args["dynamics"], _core.FlatGround(), True,
+                                          args["contact_tolerance"], args["friction"]),
+            StickInsectError,
+        )
+    # NaN friction is "none" (the config's None as a double).
+    assert _core.RigidIntegrator(core_robot, friction=float("nan")).friction is None
+    assert _core.RigidIntegrator(core_robot).max_substeps == RigidIntegrator(stick_insect).max_substeps == 16
+
+
+def test_singular_leg_raises_the_reference_error(stick_insect, core_robot):
+    from stickinsect.insect.errors import SingularJacobianError
+
+    q = stick_insect.initial_configuration()
+    q[8:10] = 0.0, 0.0  # leg L1 stretched straight: its Jacobian is singular
+    v = np.zeros(stick_insect.nv)
+    reference = RigidIntegrator(stick_insect)
+    core = _core_integrator(stick_insect, core_robot, reference)
+    state = ContactState.airborne(6)
+    with pytest.raises(SingularJacobianError) as expected:
+        reference.step(q, v, v, state, DT)
+    with pytest.raises(SingularJacobianError) as got:
+        core.step(q, v, v, _core_state(state), DT)
+    # sigma_min is rounding noise (~1e-18 m) here: the message up to it, and the attributes.
+    assert str(got.value).split("value")[0] == str(expected.value).split("value")[0]
+    assert got.value.leg == expected.value.leg == "L1"
+    assert got.value.sigma_min < 1e-12 and got.value.limit == expected.value.limit
+
+
+def test_initial_state_equals_the_reference(stick_insect, core_robot):
+    for spec, x in SCENES.values():
+        reference = RigidIntegrator(stick_insect, ground=terrain_from_spec(spec))
+        core = _core_integrator(stick_insect, core_robot, reference)
+        q, _ = _start(stick_insect, reference.ground, x, drop=0.0)
+        _same_state(core.initial_state(q), reference.initial_state(q))
+        assert reference.initial_state(q).in_contact.any()
