@@ -7,6 +7,7 @@
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
+#include <chrono>
 #include <cstring>
 #include <memory>
 
@@ -232,6 +233,22 @@ void bind_integrator(nb::module_& m) {
           nb::arg("q"), nb::arg("v"), nb::arg("tau"), nb::arg("state"), nb::arg("dt"),
           nb::arg("external_force") = nb::none(),
           "One step from (q, v) (terms computed first) as a dict of arrays; state is not modified.")
+      .def(
+          "benchmark",
+          [](RigidIntegrator& integrator, const Vector& q, const Vector& v, const Vector& tau,
+             const ContactState& state, double dt, int n) {
+            // n chained steps (each from the last result's terms and state, as a walk does) in
+            // C++: the mean wall time of one step (s), for benchmarks; no assertion uses it.
+            ModelTerms terms;
+            integrator.compute_terms(q, v, terms);
+            ContactState current = state;
+            const ModelTerms* start = &terms;
+            const auto begin = std::chrono::steady_clock::now();
+            for (int k = 0; k < n; ++k) start = &integrator.step(*start, tau, current, dt).terms;
+            const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - begin;
+            return elapsed.count() / n;
+          },
+          nb::arg("q"), nb::arg("v"), nb::arg("tau"), nb::arg("state"), nb::arg("dt"), nb::arg("n"))
       .def(
           "initial_state",
           [](RigidIntegrator& integrator, const Vector& q, double tolerance) {
