@@ -144,8 +144,8 @@ void thesis_dynamics(CartesianSystem& system, const ModelTerms& terms, const Vec
   result.released.assign(n, false);
   result.in_contact.assign(n, false);
   for (int k = 0; k < n; ++k) {
-    const double up = xddot[6 + 3 * k] * normals(k, 0) + xddot[6 + 3 * k + 1] * normals(k, 1) +
-                      xddot[6 + 3 * k + 2] * normals(k, 2);
+    const double up = (xddot[6 + 3 * k] * normals(k, 0) + xddot[6 + 3 * k + 2] * normals(k, 2)) +
+                      xddot[6 + 3 * k + 1] * normals(k, 1);  // einsum's order
     result.released[k] = mask[k] && up > 0.0;
     result.in_contact[k] = mask[k] && !result.released[k];
   }

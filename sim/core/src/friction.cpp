@@ -8,12 +8,6 @@
 
 namespace stickinsect {
 
-namespace {
-inline double dot3(const FootMatrix& a, const FootMatrix& b, int k) {
-  return a(k, 0) * b(k, 0) + a(k, 1) * b(k, 1) + a(k, 2) * b(k, 2);
-}
-}  // namespace
-
 std::optional<double> check_friction(std::optional<double> mu) {
   if (!mu) return mu;
   if (!(std::isfinite(*mu) && *mu >= 0.0))
@@ -24,7 +18,7 @@ std::optional<double> check_friction(std::optional<double> mu) {
 FootMatrix tangential_parts(const FootMatrix& vectors, const FootMatrix& normals) {
   FootMatrix out(vectors.rows(), 3);
   for (int k = 0; k < vectors.rows(); ++k) {
-    const double normal = dot3(vectors, normals, k);
+    const double normal = einsum_dot(vectors, normals, k);
     for (int i = 0; i < 3; ++i) out(k, i) = vectors(k, i) - normal * normals(k, i);
   }
   return out;
@@ -34,8 +28,8 @@ Mask outside_cone(const FootMatrix& forces, const FootMatrix& normals, double mu
   const FootMatrix tangential = tangential_parts(forces, normals);
   Mask out(held.size());
   for (int k = 0; k < forces.rows(); ++k) {
-    const double normal = dot3(forces, normals, k);
-    const double size = std::sqrt(dot3(tangential, tangential, k));
+    const double normal = einsum_dot(forces, normals, k);
+    const double size = row_norm(tangential, k);
     const double bound = mu * std::max(normal, 0.0);
     out[k] = held[k] && size > bound * (1.0 + 1e-9) + 1e-12 * (1.0 + std::abs(normal));
   }
@@ -45,7 +39,7 @@ Mask outside_cone(const FootMatrix& forces, const FootMatrix& normals, double mu
 FootMatrix unit_tangential(const FootMatrix& forces, const FootMatrix& normals) {
   FootMatrix tangential = tangential_parts(forces, normals);
   for (int k = 0; k < forces.rows(); ++k) {
-    const double norm = std::sqrt(dot3(tangential, tangential, k));
+    const double norm = row_norm(tangential, k);
     if (norm > 0.0)
       tangential.row(k) /= norm;
     else
@@ -115,7 +109,7 @@ void sliding_solve(CartesianSystem& system, const Vector& a0, const Vector& drif
   for (std::size_t s = 0; s < mixed.sliders.size(); ++s) {
     const int k = mixed.sliders[s];
     drift_C[n_rows + s] =
-        normals(k, 0) * drift[3 * k] + normals(k, 1) * drift[3 * k + 1] + normals(k, 2) * drift[3 * k + 2];
+        (normals(k, 0) * drift[3 * k] + normals(k, 2) * drift[3 * k + 2]) + normals(k, 1) * drift[3 * k + 1];
   }
   Vector rhs = -(mixed.C * a0);
   rhs -= drift_C;

@@ -136,10 +136,8 @@ FrictionalSet<Payload> frictional_active_set(const Mask& mask, const Mask& slidi
       const FootMatrix slip = -unit_tangential(out.solution.motion, normals);
       bool any_turned = false;
       for (int k = 0; k < n; ++k) {
-        const double along = slip(k, 0) * directions(k, 0) + slip(k, 1) * directions(k, 1) +
-                             slip(k, 2) * directions(k, 2);
-        const double norm =
-            std::sqrt(slip(k, 0) * slip(k, 0) + slip(k, 1) * slip(k, 1) + slip(k, 2) * slip(k, 2));
+        const double along = einsum_dot(slip, directions, k);
+        const double norm = row_norm(slip, k);
         turned[k] = starting[k] && along < 1.0 - 1e-6 && norm > 0.0;
         any_turned |= turned[k];
       }

@@ -166,9 +166,7 @@ Vector project_velocity(CartesianSystem& system, const Vector& v, const Mask& in
     for (int i = 0; i < n_rows; ++i) target[i] = target_foot_velocities.data()[mixed.rows[i]];
     for (int s = 0; s < n_slide; ++s) {
       const int k = mixed.sliders[s];
-      target[n_rows + s] = normals(k, 0) * target_foot_velocities(k, 0) +
-                           normals(k, 1) * target_foot_velocities(k, 1) +
-                           normals(k, 2) * target_foot_velocities(k, 2);
+      target[n_rows + s] = einsum_dot(normals, target_foot_velocities, k);
     }
     const Vector rhs = target - mixed.C * v;
     const Vector lam = solve_mixed(mixed.A, rhs);

@@ -3,6 +3,7 @@
 // normal motion would go into the ground is held again, until neither happens.
 #pragma once
 
+#include <cmath>
 #include <utility>
 #include <vector>
 
@@ -17,7 +18,18 @@ constexpr double ACCELERATION_TOLERANCE = 1e-9;
 /// Post-impact normal velocities below this (m/s) count as penetrating.
 constexpr double VELOCITY_TOLERANCE = 1e-9;
 
-/// Per-foot dot products n_k . f_k (N).
+/// Row k of a . b summed as numpy's einsum("ki,ki->k") does for 3 columns: (a0 b0 + a2 b2) + a1 b1
+/// (measured on numpy 2.4; the same order makes degenerate cases, a tangential part that is
+/// exactly zero, come out the same).
+inline double einsum_dot(const FootMatrix& a, const FootMatrix& b, Eigen::Index k) {
+  return (a(k, 0) * b(k, 0) + a(k, 2) * b(k, 2)) + a(k, 1) * b(k, 1);
+}
+/// |row k| as numpy.linalg.norm(axis=1) sums it: sqrt((x0^2 + x1^2) + x2^2).
+inline double row_norm(const FootMatrix& a, Eigen::Index k) {
+  return std::sqrt((a(k, 0) * a(k, 0) + a(k, 1) * a(k, 1)) + a(k, 2) * a(k, 2));
+}
+
+/// Per-foot dot products n_k . f_k (N), in einsum's order.
 Vector normal_components(const FootMatrix& vectors, const FootMatrix& normals);
 
 /// What a solve of one contact set returns to the active-set loops: the per-foot force (or
