@@ -12,6 +12,7 @@
 
 #include "bindings.hpp"
 #include "cpg.hpp"
+#include "python_text.hpp"
 #include "errors.hpp"
 #include "foot_path.hpp"
 #include "leg_controller.hpp"
@@ -171,10 +172,6 @@ void bind_gait(nb::module_& m) {
           nb::arg("leg_jacobians_body"), nb::arg("leg_rates"));
 
   // The message formatters, so that tests can hold them to Python's repr and numpy's str.
-  m.def("_gait_py_float", &gait_format::py_float, nb::arg("x"));
-  m.def("_gait_numpy_str", &gait_format::numpy_str, nb::arg("x"));
-  m.def("_gait_py_list", &gait_format::py_list, nb::arg("x"));
-  m.def("_gait_py_str", &gait_format::py_str, nb::arg("s"));
 }
 
 }  // namespace stickinsect

@@ -1,8 +1,135 @@
-// Binding of the controller step and the walk loop (control/controller.py, sim/simulation.py).
+// Binding of the walk (sim/simulation.py's run loop on the core): the parts come in as the
+// bound objects of the other bindings, the samples go straight into the run's numpy buffers,
+// and the steps between samples run with the GIL released.
+#include <nanobind/eigen/dense.h>
+#include <nanobind/ndarray.h>
+#include <nanobind/stl/optional.h>
+#include <nanobind/stl/shared_ptr.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
+
+#include <memory>
+
 #include "bindings.hpp"
+#include "fallback_distributor.hpp"
+#include "qp_distributor.hpp"
+#include "svd_distributor.hpp"
+#include "walk.hpp"
+
+namespace nb = nanobind;
+using namespace nb::literals;
 
 namespace stickinsect {
 
-void bind_walk(nanobind::module_& m) { (void)m; }
+namespace {
+
+template <typename T>
+T* buffer(const nb::dict& buffers, const char* name) {
+  auto array = nb::cast<nb::ndarray<T, nb::c_contig, nb::device::cpu>>(buffers[name]);
+  return array.data();
+}
+
+SampleBuffers sample_buffers(const nb::dict& b) {
+  return SampleBuffers{buffer<double>(b, "time"),           buffer<double>(b, "q"),
+                       buffer<double>(b, "v"),              buffer<double>(b, "phases"),
+                       buffer<double>(b, "contact_forces"), buffer<double>(b, "foot_positions"),
+                       buffer<double>(b, "foot_positions_body"), buffer<double>(b, "desired_foot_positions_body"),
+                       buffer<double>(b, "euler_zyx"),      buffer<double>(b, "push_force"),
+                       buffer<double>(b, "r"),              buffer<bool>(b, "in_stance"),
+                       buffer<bool>(b, "in_contact"),       buffer<bool>(b, "sliding")};
+}
+
+/// The distribution a configuration names (control.forces.distributor_from_config): "svd" or
+/// "qp" (OSQP), wrapped with the SVD as fallback when asked and the method is not the SVD.
+std::unique_ptr<ForceDistributor> make_distributor(int n_feet, const std::string& method, double length_scale,
+                                                   const std::string& svd_drop, const std::optional<QpSettings>& qp,
+                                                   bool fallback_to_svd) {
+  if (method == "svd") return std::make_unique<SvdDistributor>(n_feet, length_scale, svd_drop);
+  if (method != "qp" || !qp) throw InvalidInputError("the core has no force distribution " + method);
+  std::unique_ptr<ForceDistributor> distributor = std::make_unique<QpDistributor>(n_feet, *qp);
+  if (!fallback_to_svd) return distributor;
+  return std::make_unique<FallbackDistributor>(std::move(distributor),
+                                               std::make_unique<SvdDistributor>(n_feet, length_scale, svd_drop));
+}
+
+}  // namespace
+
+void bind_walk(nb::module_& m) {
+  nb::class_<Walk>(m, "Walk", "A run of the walking loop on the core (sim.simulation.Simulation._loop).")
+      .def(
+          "__init__",
+          [](Walk* self, const Robot& robot, const Cpg& gait_generator, const FootPath& foot_path,
+             const LegController& leg_controller, const BodyController& body_controller, const std::string& method,
+             double length_scale, const std::string& svd_drop, std::optional<QpSettings> qp, bool fallback_to_svd,
+             const std::string& support_legs, double support_margin, bool height_from_feet, bool nominal_phase_rate,
+             bool matched_swing, double stride_length, double r, double ground_height, std::shared_ptr<Terrain> ground,
+             const std::string& scheme, const std::string& dynamics, bool locate_touchdown, double contact_tolerance,
+             std::optional<double> friction, std::vector<std::string> leg_names, double dt, long record_every,
+             double start_time, double fall_height, double fall_tilt, double push_force, const Vector3& push_vector,
+             double push_time, double push_duration, std::optional<double> ramp_r_to, double ramp_start,
+             double ramp_duration, const Vector& q, const Vector& v, const ContactState& contact, long step,
+             long row, nb::dict tally) {
+            ControllerSettings settings{support_rule_from_string(support_legs), support_margin, height_from_feet,
+                                        nominal_phase_rate, matched_swing, stride_length, r};
+            auto controller = std::make_unique<WalkingController>(
+                robot, gait_generator, foot_path, leg_controller, body_controller,
+                make_distributor(robot.n_feet, method, length_scale, svd_drop, qp, fallback_to_svd), settings,
+                ground_height);
+            auto integrator = std::make_unique<RigidIntegrator>(robot, scheme, dynamics, std::move(ground),
+                                                                locate_touchdown, contact_tolerance, friction,
+                                                                std::move(leg_names));
+            WalkSettings walk{dt, record_every, start_time, fall_height, fall_tilt, push_force, push_vector,
+                              push_time, push_duration, ramp_r_to.has_value(), r, ramp_r_to.value_or(r),
+                              ramp_start, ramp_duration};
+            Tally counts{nb::cast<long>(tally["steps"]),          nb::cast<int>(tally["legs_dropped"]),
+                         nb::cast<int>(tally["fallbacks"]),      nb::cast<int>(tally["slip_events"]),
+                         nb::cast<int>(tally["min_legs_down"]),  nb::cast<double>(tally["max_joint_torque"]),
+                         nb::cast<double>(tally["force_residual"])};
+            new (self) Walk(robot, std::move(controller), std::move(integrator), walk, q, v, contact, step, row,
+                            counts);
+          },
+          "robot"_a, "gait_generator"_a, "foot_path"_a, "leg_controller"_a, "body_controller"_a, "method"_a,
+          "length_scale"_a, "svd_drop"_a, "qp"_a.none(), "fallback_to_svd"_a, "support_legs"_a, "support_margin"_a,
+          "height_from_feet"_a, "nominal_phase_rate"_a, "matched_swing"_a, "stride_length"_a, "r"_a,
+          "ground_height"_a, "ground"_a, "scheme"_a, "dynamics"_a, "locate_touchdown"_a, "contact_tolerance"_a,
+          "friction"_a.none(), "leg_names"_a, "dt"_a, "record_every"_a, "start_time"_a, "fall_height"_a,
+          "fall_tilt"_a, "push_force"_a, "push_vector"_a, "push_time"_a, "push_duration"_a, "ramp_r_to"_a.none(),
+          "ramp_start"_a, "ramp_duration"_a, "q"_a, "v"_a, "contact"_a, "step"_a, "row"_a, "tally"_a,
+          nb::keep_alive<1, 2>())
+      .def(
+          "run",
+          [](Walk& walk, nb::dict buffers, int max_samples, long n_steps, long steady_from) {
+            const SampleBuffers out = sample_buffers(buffers);
+            nb::gil_scoped_release release;
+            walk.run(out, max_samples, n_steps, steady_from);
+          },
+          "buffers"_a, "max_samples"_a, "n_steps"_a, "steady_from"_a,
+          "Steps until max_samples samples are written into the buffers (from row .row on), step n_steps is "
+          "done, or the body falls; the GIL is released meanwhile.")
+      .def_ro("row", &Walk::row, "the next buffer row: the samples written so far end there")
+      .def_ro("step", &Walk::step_)
+      .def_ro("finished", &Walk::finished)
+      .def_ro("fall_reason", &Walk::fall_reason)
+      .def_prop_ro("time", &Walk::time)
+      .def_prop_ro("q", [](const Walk& w) { return Vector(w.q()); })
+      .def_prop_ro("v", [](const Walk& w) { return Vector(w.v()); })
+      .def_prop_ro("contact", [](const Walk& w) { return w.contact; })
+      .def_prop_ro("transformed_phases", [](const Walk& w) { return w.controller->gait_generator.transformed_phases(); })
+      .def_prop_ro("gait_time", [](const Walk& w) { return w.controller->gait_generator.time(); })
+      .def_prop_ro("height_integral", [](const Walk& w) { return w.controller->body_controller.height_integral; })
+      .def_prop_ro("ground_height", [](const Walk& w) { return w.controller->ground_height; })
+      .def_prop_ro("r", [](const Walk& w) { return w.controller->settings.r; })
+      .def_prop_ro("tally", [](const Walk& w) {
+        nb::dict tally;
+        tally["steps"] = w.tally.steps;
+        tally["legs_dropped"] = w.tally.legs_dropped;
+        tally["fallbacks"] = w.tally.fallbacks;
+        tally["slip_events"] = w.tally.slip_events;
+        tally["min_legs_down"] = w.tally.min_legs_down;
+        tally["max_joint_torque"] = w.tally.max_joint_torque;
+        tally["force_residual"] = w.tally.force_residual;
+        return tally;
+      });
+}
 
 }  // namespace stickinsect

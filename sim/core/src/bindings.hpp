@@ -5,6 +5,7 @@
 
 namespace stickinsect {
 void bind_model(nanobind::module_& m);  // the robot and its model terms
+void bind_text(nanobind::module_& m);   // Python-style number text (error messages)
 void bind_gait(nanobind::module_& m);  // the CPG, the foot paths and the leg controller
 void bind_body(nanobind::module_& m);  // the body controller, the wrench, the SVD distribution and the support rules
 void bind_qp(nanobind::module_& m);  // the QP force distribution

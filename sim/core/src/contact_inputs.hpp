@@ -5,11 +5,10 @@
 #include <string>
 
 #include "model_terms.hpp"
+#include "python_text.hpp"
 
 namespace stickinsect {
 
-/// A double as Python's repr() writes it ("1.0", "1e-05", "nan", "-inf").
-std::string python_repr(double value);
 
 /// A boolean mask of length N ("in_contact must be a boolean array of shape (N,) in leg order, got shape (n,)").
 const Mask& check_contact_mask(int n_feet, const Mask& in_contact, const char* name = "in_contact");

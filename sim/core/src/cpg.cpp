@@ -1,5 +1,6 @@
 // The central pattern generator (thesis 2.2, 2.8, 2.10-2.13): see cpg.hpp.
 #include "cpg.hpp"
+#include "python_text.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -15,212 +16,13 @@ namespace stickinsect {
 // ---------------------------------------------------------------------------------------
 // Python-compatible number text
 // ---------------------------------------------------------------------------------------
-namespace gait_format {
-namespace {
 
-/// The shortest round-trip digits of |x| and the decimal point's position: |x| = 0.d1d2... 10^decpt.
-void shortest_digits(double x, std::string& digits, int& decpt) {
-  char buffer[64];
-  auto result = std::to_chars(buffer, buffer + sizeof(buffer), std::fabs(x), std::chars_format::scientific);
-  std::string text(buffer, result.ptr);
-  const auto e = text.find('e');
-  const std::string mantissa = text.substr(0, e);
-  const int exponent = std::stoi(text.substr(e + 1));
-  digits.clear();
-  for (char c : mantissa)
-    if (c != '.') digits += c;
-  while (digits.size() > 1 && digits.back() == '0') digits.pop_back();
-  decpt = exponent + 1;
-}
-
-/// Positional digits with the point placed; no trailing zeros; "" after the point if integral.
-void place_point(const std::string& digits, int decpt, std::string& int_part, std::string& frac_part) {
-  const int n = static_cast<int>(digits.size());
-  if (digits == "0") {
-    int_part = "0";
-    frac_part.clear();
-  } else if (decpt <= 0) {
-    int_part = "0";
-    frac_part = std::string(-decpt, '0') + digits;
-  } else if (decpt >= n) {
-    int_part = digits + std::string(decpt - n, '0');
-    frac_part.clear();
-  } else {
-    int_part = digits.substr(0, decpt);
-    frac_part = digits.substr(decpt);
-  }
-}
-
-/// numpy's dragon4_positional(x, precision=8, unique=True, trim='.') split at the point.
-void positional(double x, std::string& int_part, std::string& frac_part) {
-  std::string digits;
-  int decpt = 0;
-  shortest_digits(x, digits, decpt);
-  place_point(digits, decpt, int_part, frac_part);
-  if (frac_part.size() > 8) {  // the precision cuts the unique digits: round the exact value
-    char buffer[512];
-    std::snprintf(buffer, sizeof(buffer), "%.8f", std::fabs(x));
-    std::string text(buffer);
-    const auto dot = text.find('.');
-    int_part = text.substr(0, dot);
-    frac_part = text.substr(dot + 1);
-    while (!frac_part.empty() && frac_part.back() == '0') frac_part.pop_back();
-  }
-  if (std::signbit(x)) int_part = "-" + int_part;
-}
-
-/// numpy's dragon4_scientific(x, precision=8, unique=True, trim='.'): int, fraction, exponent.
-void scientific(double x, std::string& int_part, std::string& frac_part, int& exponent) {
-  std::string digits;
-  int decpt = 0;
-  shortest_digits(x, digits, decpt);
-  exponent = digits == "0" ? 0 : decpt - 1;
-  int_part = digits.substr(0, 1);
-  frac_part = digits.substr(1);
-  if (frac_part.size() > 8) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof(buffer), "%.8e", std::fabs(x));
-    std::string text(buffer);
-    const auto dot = text.find('.');
-    const auto e = text.find('e');
-    int_part = text.substr(0, dot);
-    frac_part = text.substr(dot + 1, e - dot - 1);
-    exponent = std::stoi(text.substr(e + 1));
-    while (!frac_part.empty() && frac_part.back() == '0') frac_part.pop_back();
-  }
-  if (std::signbit(x)) int_part = "-" + int_part;
-}
-
-std::string exponent_text(int exponent, int width) {
-  std::string digits = std::to_string(std::abs(exponent));
-  if (static_cast<int>(digits.size()) < width) digits = std::string(width - digits.size(), '0') + digits;
-  return (exponent < 0 ? "-" : "+") + digits;
-}
-
-}  // namespace
-
-std::string py_float(double x) {
-  if (std::isnan(x)) return "nan";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  std::string digits;
-  int decpt = 0;
-  shortest_digits(x, digits, decpt);
-  std::string out = std::signbit(x) ? "-" : "";
-  if (digits == "0") return out + "0.0";
-  if (decpt <= -4 || decpt > 16) {  // float_repr_style 'short', mode 'r'
-    out += digits.substr(0, 1);
-    if (digits.size() > 1) out += "." + digits.substr(1);
-    return out + "e" + exponent_text(decpt - 1, 2);
-  }
-  std::string int_part, frac_part;
-  place_point(digits, decpt, int_part, frac_part);
-  return out + int_part + "." + (frac_part.empty() ? "0" : frac_part);
-}
-
-std::string py_list(const Vector& x) {
-  std::string out = "[";
-  for (Eigen::Index i = 0; i < x.size(); ++i) out += (i ? ", " : "") + py_float(x[i]);
-  return out + "]";
-}
-
-std::string numpy_str(const Vector& x) {
-  // numpy.core.arrayprint.FloatingFormat with the default options (precision 8, 'maxprec').
-  std::vector<double> finite, abs_non_zero;
-  bool has_nonfinite = false, neginf = false;
-  for (Eigen::Index i = 0; i < x.size(); ++i) {
-    if (std::isfinite(x[i])) {
-      finite.push_back(x[i]);
-      if (x[i] != 0.0) abs_non_zero.push_back(std::fabs(x[i]));
-    } else {
-      has_nonfinite = true;
-      if (std::isinf(x[i]) && x[i] < 0) neginf = true;
-    }
-  }
-  bool exp_format = false;
-  if (!abs_non_zero.empty()) {
-    const double max_val = *std::max_element(abs_non_zero.begin(), abs_non_zero.end());
-    const double min_val = *std::min_element(abs_non_zero.begin(), abs_non_zero.end());
-    exp_format = max_val >= 1e8 || min_val < 0.0001 || max_val / min_val > 1000.0;
-  }
-  std::vector<std::string> ints(finite.size()), fracs(finite.size());
-  std::vector<int> exps(finite.size(), 0);
-  int pad_left = 0, pad_right = 0, precision = 0, exp_size = 0;
-  for (std::size_t i = 0; i < finite.size(); ++i) {
-    if (exp_format) {
-      scientific(finite[i], ints[i], fracs[i], exps[i]);
-      exp_size = std::max(exp_size, static_cast<int>(std::to_string(std::abs(exps[i])).size()));
-    } else {
-      positional(finite[i], ints[i], fracs[i]);
-    }
-    pad_left = std::max(pad_left, static_cast<int>(ints[i].size()));
-    precision = std::max(precision, static_cast<int>(fracs[i].size()));
-  }
-  if (exp_format) {
-    exp_size = std::max(exp_size, 2);
-    pad_right = exp_size + 2 + precision;
-  } else {
-    pad_right = precision;
-  }
-  if (has_nonfinite) {
-    const int offset = pad_right + 1;
-    pad_left = std::max({pad_left, 3 - offset, 3 + (neginf ? 1 : 0) - offset});
-  }
-  // numpy's _formatArray for one axis: words joined by " ", wrapped at 75 columns with a
-  // one-space hanging indent.
-  const std::string hanging_indent = " ";
-  const std::size_t elem_width = 75 - 1;
-  std::string s, line = hanging_indent;
-  std::size_t k = 0;
-  for (Eigen::Index i = 0; i < x.size(); ++i) {
-    std::string word;
-    if (std::isfinite(x[i])) {
-      word = std::string(std::max(0, pad_left - static_cast<int>(ints[k].size())), ' ') + ints[k] + ".";
-      if (exp_format) {
-        word += fracs[k] + std::string(precision - fracs[k].size(), '0') + "e" + exponent_text(exps[k], exp_size);
-      } else {
-        word += fracs[k] + std::string(pad_right - fracs[k].size(), ' ');
-      }
-      ++k;
-    } else {
-      const std::string name = std::isnan(x[i]) ? "nan" : (x[i] > 0 ? "inf" : "-inf");
-      word = std::string(std::max(0, pad_left + pad_right + 1 - static_cast<int>(name.size())), ' ') + name;
-    }
-    if (line.size() + word.size() > elem_width && line.size() > hanging_indent.size()) {  // _extendLine
-      const auto end = line.find_last_not_of(' ');
-      s += line.substr(0, end == std::string::npos ? 0 : end + 1) + "\n";
-      line = hanging_indent;
-    }
-    line += word;
-    if (i + 1 < x.size()) line += " ";
-  }
-  s += line;
-  return "[" + s.substr(hanging_indent.size()) + "]";
-}
-
-std::string py_str(const std::string& s) {
-  const bool has_single = s.find('\'') != std::string::npos;
-  const bool has_double = s.find('"') != std::string::npos;
-  const char quote = has_single && !has_double ? '"' : '\'';
-  std::string out(1, quote);
-  for (char c : s) {
-    if (c == '\\') out += "\\\\";
-    else if (c == quote) out += std::string("\\") + quote;
-    else if (c == '\n') out += "\\n";
-    else if (c == '\t') out += "\\t";
-    else if (c == '\r') out += "\\r";
-    else out += c;
-  }
-  return out + quote;
-}
-
-}  // namespace gait_format
 
 // ---------------------------------------------------------------------------------------
 // Helpers mirroring the reference's arithmetic
 // ---------------------------------------------------------------------------------------
 namespace {
 
-using gait_format::py_float;
 
 /// Python's float % (and numpy's np.mod): the remainder takes the sign of the divisor.
 inline double py_mod(double x, double y) {
@@ -235,15 +37,15 @@ inline double py_mod(double x, double y) {
 
 /// theory.finite_float then the > 0 check (theory.check_positive).
 double check_positive(double x, const std::string& name) {
-  if (!std::isfinite(x)) throw NonFiniteError(name + " must be finite, got " + py_float(x));
-  if (x <= 0.0) throw InvalidInputError(name + " must be > 0, got " + py_float(x));
+  if (!std::isfinite(x)) throw NonFiniteError(name + " must be finite, got " + python_repr(x));
+  if (x <= 0.0) throw InvalidInputError(name + " must be > 0, got " + python_repr(x));
   return x;
 }
 
 /// theory.check_r: r in (0, 1].
 double check_r(double r) {
-  if (!std::isfinite(r)) throw NonFiniteError("r must be finite, got " + py_float(r));
-  if (!(0.0 < r && r <= 1.0)) throw InvalidInputError("r = t_swing/t_stance must lie in (0, 1], got " + py_float(r));
+  if (!std::isfinite(r)) throw NonFiniteError("r must be finite, got " + python_repr(r));
+  if (!(0.0 < r && r <= 1.0)) throw InvalidInputError("r = t_swing/t_stance must lie in (0, 1], got " + python_repr(r));
   return r;
 }
 
@@ -376,7 +178,7 @@ void Cpg::phases_and_rates(bool nominal, Vector& theta, Vector& rates_out) {
 
 void Cpg::step(double dt) {
   if (!(0.0 < dt && dt < std::numeric_limits<double>::infinity()))  // also rejects NaN
-    throw InvalidInputError("dt must be a finite number > 0, got " + py_float(dt));
+    throw InvalidInputError("dt must be a finite number > 0, got " + python_repr(dt));
   const double P = period_;
   const State& t = tilde_;
   const double h2 = 0.5 * dt;
@@ -439,9 +241,17 @@ Vector Cpg::default_phases() { return (Vector(CPG_OSCILLATORS) << 0.5, 0.25, 0.0
 void Cpg::reset(const Vector& theta0) {
   if (theta0.size() != CPG_OSCILLATORS)
     throw InvalidInputError("phases must have shape (6,), got (" + std::to_string(theta0.size()) + ",)");
-  if (!theta0.allFinite()) throw NonFiniteError("phases must be finite, got " + gait_format::numpy_str(theta0));
+  if (!theta0.allFinite()) throw NonFiniteError("phases must be finite, got " + numpy_str(theta0));
   set_theta(theta0);
   time_ = 0.0;
+}
+
+void Cpg::restore(const Vector& transformed_phases, double time) {
+  if (transformed_phases.size() != CPG_OSCILLATORS || !transformed_phases.allFinite())
+    throw InvalidInputError("transformed phases must be 6 finite numbers, got " + numpy_str(transformed_phases));
+  for (int i = 0; i < CPG_OSCILLATORS; ++i) tilde_[i] = transformed_phases[i];
+  has_first_stage_ = false;
+  time_ = time;
 }
 
 void Cpg::configure(double r, double t_swing, std::optional<double> gain, std::optional<double> sigma_max) {

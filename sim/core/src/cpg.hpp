@@ -21,17 +21,6 @@ using Vector = Eigen::VectorXd;
 using Matrix = Eigen::MatrixXd;
 using Mask = std::vector<bool>;
 
-/// Python-compatible text of numbers, for error messages equal to the reference's.
-namespace gait_format {
-/// repr(float(x)) as Python prints it: "0.5", "1e-05", "2.0", "nan", "-inf".
-std::string py_float(double x);
-/// repr(list_of_floats): "[0.5, nan, 1.0]".
-std::string py_list(const Vector& x);
-/// str(numpy_1d_float_array) with numpy's default print options: "[0.5  nan 0.  ]".
-std::string numpy_str(const Vector& x);
-/// repr(str): "'swing'".
-std::string py_str(const std::string& s);
-}  // namespace gait_format
 
 /// Six oscillators (legs 1..6 = L1, L2, L3, R1, R2, R3) of Fig. 2.2c.
 constexpr int CPG_OSCILLATORS = 6;
@@ -82,6 +71,9 @@ class Cpg {
   void reset() { reset(default_phases()); }
   /// DEFAULT_THETA0 of the reference: (0.5, 0.25, 0, 0, 0.75, 0.5).
   static Vector default_phases();
+  /// Put the network back in a state read from transformed_phases() and time()
+  /// (PatternGenerator.restore: a walk resumes from the Python generator's state).
+  void restore(const Vector& transformed_phases, double time);
   /// Take a changed r, t_swing or gain; phases stay (PatternGenerator.configure(config)).
   /// Throws InvalidInputError if sigma_max differs from the one fixed at construction.
   void configure(double r, double t_swing, std::optional<double> gain, std::optional<double> sigma_max);

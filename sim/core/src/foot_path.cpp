@@ -4,14 +4,13 @@
 #include <cmath>
 #include <string>
 
-#include "cpg.hpp"  // gait_format: the reference's messages
+#include "python_text.hpp"
 #include "errors.hpp"
 
 namespace stickinsect {
 
 namespace {
 
-using gait_format::py_float;
 
 inline double py_mod(double x, double y) {
   double m = std::fmod(x, y);
@@ -65,9 +64,9 @@ FootPath::FootPath(double stride_length_, double lift_height_, double stance_wid
                                                     {"touchdown_depth", touchdown_depth}};
   for (const auto& [name, value] : lengths) {
     if (!(std::isfinite(value) && value >= 0.0))
-      throw InvalidInputError(std::string(name) + " must be a finite length >= 0 m, got " + py_float(value));
+      throw InvalidInputError(std::string(name) + " must be a finite length >= 0 m, got " + python_repr(value));
   }
-  if (body_height <= 0.0) throw InvalidInputError("body_height must be > 0, got " + py_float(body_height));
+  if (body_height <= 0.0) throw InvalidInputError("body_height must be > 0, got " + python_repr(body_height));
   const auto n = sides.size();
   if (attachment_points_.rows() != n || attachment_points_.cols() != 3)
     throw InvalidInputError("attachment_points must have shape (N, 3) and sides (N,), got (" +
@@ -121,7 +120,7 @@ void FootPath::relative(const Vector& theta, FootMatrix& position, FootMatrix& d
   Vector wrapped(n);
   for (int k = 0; k < n; ++k) wrapped[k] = py_mod(theta[k], 2.0);
   if (!wrapped.allFinite())
-    throw NonFiniteError("theta holds non-finite values: " + gait_format::py_list(wrapped));
+    throw NonFiniteError("theta holds non-finite values: " + python_list(wrapped));
   position.resize(n, 3);
   derivative.resize(n, 3);
   for (int k = 0; k < n; ++k) {

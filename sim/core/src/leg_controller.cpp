@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "cpg.hpp"  // gait_format: the reference's messages
+#include "python_text.hpp"
 #include "errors.hpp"
 
 namespace stickinsect {
@@ -15,14 +15,14 @@ LegController::LegController(double kp_, double kd_, double leg_mass_, double bo
   for (const auto& [name, value] : numbers) {
     if (!(std::isfinite(value) && value >= 0.0))
       throw InvalidInputError(std::string(name) + " must be a finite number >= 0, got " +
-                              gait_format::py_float(value));
+                              python_repr(value));
   }
   if (gravity_compensation_ == "always") gravity_compensation = GravityCompensation::always;
   else if (gravity_compensation_ == "air") gravity_compensation = GravityCompensation::air;
   else if (gravity_compensation_ == "swing") gravity_compensation = GravityCompensation::swing;
   else
     throw InvalidInputError("gravity_compensation must be one of ('always', 'air', 'swing'), got " +
-                            gait_format::py_str(gravity_compensation_));
+                            python_str(gravity_compensation_));
   kp = kp_;
   kd = kd_;
   leg_mass = leg_mass_;

@@ -4,6 +4,7 @@
 NB_MODULE(_core, m) {
   m.doc() = "The compiled walking step of stickinsect (C++17 on Pinocchio's C++ library).";
   stickinsect::bind_model(m);
+  stickinsect::bind_text(m);
   stickinsect::bind_gait(m);
   stickinsect::bind_body(m);
   stickinsect::bind_qp(m);

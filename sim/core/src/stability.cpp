@@ -60,7 +60,7 @@ void hull_of(const Eigen::Ref<const PlanePoints>& points, std::vector<Point>& hu
 
 void check_points(const Eigen::Ref<const PlanePoints>& points, const char* name) {
   if (!points.allFinite()) {
-    throw NonFiniteError(std::string(name) + " holds non-finite values: " + python_list(points));
+    throw NonFiniteError(std::string(name) + " holds non-finite values: " + python_nested_list(points));
   }
 }
 
@@ -112,7 +112,7 @@ PlanePoints support_polygon(const Eigen::Ref<const PlanePoints>& points_xy) {
 
 double stability_margin(const Eigen::Vector2d& com, const Eigen::Matrix<double, -1, 2>& feet) {
   if (!com.allFinite()) {
-    throw NonFiniteError("com_xy holds non-finite values: " + python_list_vector(com));
+    throw NonFiniteError("com_xy holds non-finite values: " + python_list(com));
   }
   check_points(feet, "support_points_xy");
   std::vector<Point> hull;

@@ -172,7 +172,7 @@ void SvdDistributor::solve(Workspace& w) {
       scaled(j, 1) = w.matrix(3, 3 * j + 2);
       scaled(j, 2) = w.matrix(4, 3 * j);
     }
-    throw SolverError("least squares failed (non-finite solution) on feet " + python_list(scaled));
+    throw SolverError("least squares failed (non-finite solution) on feet " + python_nested_list(scaled));
   }
 }
 

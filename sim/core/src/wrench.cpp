@@ -18,8 +18,8 @@ void check_inputs(const FootMatrix& feet, const Mask& in_contact, const Vector6&
   // One finite sum is finite exactly when no entry is NaN or inf (barring overflow, which the
   // exact check then clears), as in the reference.
   if (!std::isfinite(feet.sum() + wrench.sum()) && !(feet.allFinite() && wrench.allFinite())) {
-    throw NonFiniteError("feet or wrench hold non-finite values: feet " + python_list(feet) + ", wrench " +
-                         python_list_vector(wrench));
+    throw NonFiniteError("feet or wrench hold non-finite values: feet " + python_nested_list(feet) + ", wrench " +
+                         python_list(wrench));
   }
 }
 
@@ -35,7 +35,7 @@ void check_ground_frame(const Matrix3& frame) {
   for (double x : diagonal) ok = ok && std::abs(x) <= 1e-8 + 1e-5;
   for (double x : off_diagonal) ok = ok && std::abs(x) <= 1e-8;
   if (!ok) {
-    throw InvalidInputError("ground_frame must be a finite rotation matrix (orthonormal), got " + python_list(frame));
+    throw InvalidInputError("ground_frame must be a finite rotation matrix (orthonormal), got " + python_nested_list(frame));
   }
 }
 
@@ -118,69 +118,14 @@ FootMatrix torques_from_forces(const std::vector<Matrix3>& leg_jacobians_body, c
 }
 
 // ---------------------------------------------------------------------- Python formatting
-std::string python_repr(double value) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value > 0.0 ? "inf" : "-inf";
-  // The shortest round-trip digits (as Python's repr), in scientific form d.ddde+XX.
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::scientific);
-  const std::string text(buffer, result.ptr);
-  const bool negative = text[0] == '-';
-  const size_t e = text.find('e');
-  std::string digits;
-  for (size_t i = negative ? 1 : 0; i < e; ++i) {
-    if (text[i] != '.') digits += text[i];
-  }
-  const int exponent = std::atoi(text.c_str() + e + 1);
-  std::string out = negative ? "-" : "";
-  if (exponent < -4 || exponent >= 16) {
-    // Python: '1e-05', '1.5e+16' (at least two exponent digits).
-    out += digits[0];
-    if (digits.size() > 1) out += "." + digits.substr(1);
-    const int magnitude = std::abs(exponent);
-    out += exponent < 0 ? "e-" : "e+";
-    if (magnitude < 10) out += "0";
-    out += std::to_string(magnitude);
-  } else if (exponent >= 0) {
-    const size_t integer_digits = static_cast<size_t>(exponent) + 1;
-    if (digits.size() <= integer_digits) {
-      out += digits + std::string(integer_digits - digits.size(), '0') + ".0";
-    } else {
-      out += digits.substr(0, integer_digits) + "." + digits.substr(integer_digits);
-    }
-  } else {
-    out += "0." + std::string(static_cast<size_t>(-exponent - 1), '0') + digits;
-  }
-  return out;
-}
 
-std::string python_list(const Eigen::Ref<const Eigen::MatrixXd>& matrix) {
-  std::string out = "[";
-  for (Eigen::Index r = 0; r < matrix.rows(); ++r) {
-    if (r) out += ", ";
-    out += "[";
-    for (Eigen::Index c = 0; c < matrix.cols(); ++c) {
-      if (c) out += ", ";
-      out += python_repr(matrix(r, c));
-    }
-    out += "]";
-  }
-  return out + "]";
-}
 
-std::string python_list_vector(const Eigen::Ref<const Eigen::VectorXd>& vector) {
-  std::string out = "[";
-  for (Eigen::Index i = 0; i < vector.size(); ++i) {
-    if (i) out += ", ";
-    out += python_repr(vector[i]);
-  }
-  return out + "]";
-}
 
-std::string python_shape(long rows) { return "(" + std::to_string(rows) + ",)"; }
 
-std::string python_shape(long rows, long cols) {
-  return "(" + std::to_string(rows) + ", " + std::to_string(cols) + ")";
-}
+
+
+
+
+
 
 }  // namespace stickinsect

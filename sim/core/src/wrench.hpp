@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "force_distributor.hpp"
+#include "python_text.hpp"
 
 namespace stickinsect {
 
@@ -46,15 +47,5 @@ double wrench_residual(const FootMatrix& feet, const FootMatrix& forces, const V
 /// tau_B_i = -J_l_i^T f_i (4.11), N x 3 (one row per leg, in leg_velocity_indices order).
 FootMatrix torques_from_forces(const std::vector<Matrix3>& leg_jacobians_body, const FootMatrix& forces);
 
-// ---- Python-style formatting, so that error messages equal the reference's.
-/// repr(float) of Python: shortest round-trip digits, '1e-05', '0.0001', '1e+16', 'nan', '-inf'.
-std::string python_repr(double value);
-/// ndarray.tolist() of a matrix as Python prints it: "[[a, b], [c, d]]" (rows x cols).
-std::string python_list(const Eigen::Ref<const Eigen::MatrixXd>& matrix);
-/// ... of a vector: "[a, b, c]".
-std::string python_list_vector(const Eigen::Ref<const Eigen::VectorXd>& vector);
-/// repr of a tuple shape: "(6,)", "(5, 3)".
-std::string python_shape(long rows);
-std::string python_shape(long rows, long cols);
 
 }  // namespace stickinsect

@@ -1,0 +1,19 @@
+// Binding of the Python-style number text (for tests: the messages equal the reference's).
+#include <nanobind/eigen/dense.h>
+#include <nanobind/stl/string.h>
+
+#include "bindings.hpp"
+#include "python_text.hpp"
+
+namespace nb = nanobind;
+
+namespace stickinsect {
+
+void bind_text(nb::module_& m) {
+  m.def("_python_repr", &python_repr, nb::arg("x"));
+  m.def("_numpy_str", &numpy_str, nb::arg("x"));
+  m.def("_python_list", nb::overload_cast<const Eigen::VectorXd&>(&python_list), nb::arg("x"));
+  m.def("_python_str", &python_str, nb::arg("s"));
+}
+
+}  // namespace stickinsect
