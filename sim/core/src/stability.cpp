@@ -22,25 +22,41 @@ double cross(const Point& o, const Point& a, const Point& b) {
   return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
 }
 
-/// The hull of support_polygon as points (the reference's list of tuples).
-void hull_of(const Eigen::Ref<const PlanePoints>& points, std::vector<Point>& hull) {
+/// Per-thread scratch of the hull, reused from call to call (no heap allocation once grown).
+struct HullScratch {
+  std::vector<Eigen::Index> order;
+  std::vector<Point> unique, lower, upper, hull;
+};
+HullScratch& scratch() {
+  thread_local HullScratch instance;
+  return instance;
+}
+
+/// The hull of support_polygon as points (the reference's list of tuples), in scratch().hull.
+const std::vector<Point>& hull_of(const Eigen::Ref<const PlanePoints>& points) {
+  HullScratch& s = scratch();
   const Eigen::Index n = points.rows();
   // Sorted by x, then y (np.lexsort is stable), repeats dropped.
-  std::vector<Eigen::Index> order(static_cast<size_t>(n));
+  std::vector<Eigen::Index>& order = s.order;
+  order.resize(static_cast<size_t>(n));
   std::iota(order.begin(), order.end(), Eigen::Index(0));
-  std::stable_sort(order.begin(), order.end(), [&](Eigen::Index i, Eigen::Index j) {
-    return points(i, 0) < points(j, 0) || (points(i, 0) == points(j, 0) && points(i, 1) < points(j, 1));
+  // Ties broken by index: the stable order, without std::stable_sort's temporary buffer.
+  std::sort(order.begin(), order.end(), [&](Eigen::Index i, Eigen::Index j) {
+    if (points(i, 0) != points(j, 0)) return points(i, 0) < points(j, 0);
+    if (points(i, 1) != points(j, 1)) return points(i, 1) < points(j, 1);
+    return i < j;
   });
-  std::vector<Point> unique;
-  unique.reserve(static_cast<size_t>(n));
+  std::vector<Point>& unique = s.unique;
+  std::vector<Point>& hull = s.hull;
+  unique.clear();
   for (Eigen::Index i : order) {
     const Point p{points(i, 0), points(i, 1)};
     if (unique.empty() || p[0] != unique.back()[0] || p[1] != unique.back()[1]) unique.push_back(p);
   }
   hull.clear();
   if (unique.size() <= 2) {
-    hull = unique;
-    return;
+    hull.assign(unique.begin(), unique.end());
+    return hull;
   }
   auto half = [](auto begin, auto end, std::vector<Point>& chain) {
     chain.clear();
@@ -49,13 +65,11 @@ void hull_of(const Eigen::Ref<const PlanePoints>& points, std::vector<Point>& hu
       chain.push_back(*it);
     }
   };
-  std::vector<Point> lower, upper;
-  lower.reserve(unique.size());
-  upper.reserve(unique.size());
-  half(unique.begin(), unique.end(), lower);
-  half(unique.rbegin(), unique.rend(), upper);
-  hull.assign(lower.begin(), lower.end() - 1);
-  hull.insert(hull.end(), upper.begin(), upper.end() - 1);
+  half(unique.begin(), unique.end(), s.lower);
+  half(unique.rbegin(), unique.rend(), s.upper);
+  hull.assign(s.lower.begin(), s.lower.end() - 1);
+  hull.insert(hull.end(), s.upper.begin(), s.upper.end() - 1);
+  return hull;
 }
 
 void check_points(const Eigen::Ref<const PlanePoints>& points, const char* name) {
@@ -100,8 +114,7 @@ double margin_of_hull(const Point& c, const std::vector<Point>& hull) {
 
 PlanePoints support_polygon(const Eigen::Ref<const PlanePoints>& points_xy) {
   check_points(points_xy, "points_xy");
-  std::vector<Point> hull;
-  hull_of(points_xy, hull);
+  const std::vector<Point>& hull = hull_of(points_xy);
   PlanePoints out(static_cast<Eigen::Index>(hull.size()), 2);
   for (size_t i = 0; i < hull.size(); ++i) {
     out(static_cast<Eigen::Index>(i), 0) = hull[i][0];
@@ -115,9 +128,7 @@ double stability_margin(const Eigen::Vector2d& com, const Eigen::Matrix<double, 
     throw NonFiniteError("com_xy holds non-finite values: " + python_list_vector(com));
   }
   check_points(feet, "support_points_xy");
-  std::vector<Point> hull;
-  hull_of(feet, hull);
-  return margin_of_hull({com[0], com[1]}, hull);
+  return margin_of_hull({com[0], com[1]}, hull_of(feet));
 }
 
 SupportRule support_rule_from_string(const std::string& rule) {
@@ -147,7 +158,8 @@ Mask support_legs(SupportRule rule, const ModelTerms& terms, const Mask& in_cont
   if (rule == SupportRule::stance || all_stance || !lifting) return stance;
   // "stable": feet still down after their swing began keep carrying the body while the stance
   // feet alone leave the centre of mass near or outside their polygon.
-  Eigen::Matrix<double, -1, 2> feet(count, 2);
+  thread_local Eigen::Matrix<double, -1, 2> feet;  // reused: no allocation once grown
+  if (feet.rows() < count) feet.resize(count, 2);
   Eigen::Index row = 0;
   for (size_t i = 0; i < n; ++i) {
     if (!stance[i]) continue;
@@ -155,7 +167,11 @@ Mask support_legs(SupportRule rule, const ModelTerms& terms, const Mask& in_cont
     feet(row, 1) = terms.foot_positions(static_cast<Eigen::Index>(i), 1);
     ++row;
   }
-  const double margin = stability_margin(terms.centre_of_mass.head<2>(), feet);
+  const Eigen::Vector2d com = terms.centre_of_mass.head<2>();
+  if (!com.allFinite()) throw NonFiniteError("com_xy holds non-finite values: " + python_list_vector(com));
+  const auto stance_feet = feet.topRows(count);
+  check_points(stance_feet, "support_points_xy");
+  const double margin = margin_of_hull({com[0], com[1]}, hull_of(stance_feet));
   return margin < support_margin ? in_contact : stance;
 }
 
