@@ -573,3 +573,59 @@ def test_support_rule_equals_the_controllers(stick_insect, rng, rule):
         assert changed > 0  # lifting feet did carry the body
     with pytest.raises(InvalidInputError, match="support_legs"):
         _core.support_legs("sometimes", terms.centre_of_mass, terms.foot_positions, in_contact, in_stance, 0.0)
+
+
+# ---------------------------------------------------------------------- in lock-step with a walk
+def _lockstep(stick_insect, duration, **controller_changes):
+    """Run the reference's walk and, at every controller step, the core's support rule, body
+    controller and SVD distribution on the same terms; returns the worst force disagreement."""
+    from stickinsect.control.config import ControllerConfig
+    from stickinsect.sim.simulation import Simulation, SimulationConfig
+
+    controller_config = ControllerConfig(**controller_changes)
+    simulation = Simulation(SimulationConfig(controller=controller_config), robot=stick_insect)
+    controller = simulation.controller
+    c = controller.config
+    body = _core_controller(controller.body_controller)
+    distributor = _core.SvdDistributor(stick_insect.n_feet, c.length_scale, c.svd_drop)
+    original = controller.step
+    record = {"steps": 0, "worst": 0.0, "drops": 0}
+
+    def step(terms, in_contact, dt):
+        ground_before = controller.ground_height
+        output = original(terms, in_contact, dt)
+        in_contact = np.asarray(in_contact, bool)
+        support = _core.support_legs(c.support_legs, terms.centre_of_mass, terms.foot_positions, in_contact,
+                                     output.in_stance, c.support_margin)
+        if c.body_height_reference == "feet" and support.any():
+            ground = float(terms.foot_positions[support, 2].mean())
+        else:
+            ground = ground_before
+        wrench = _core_wrench(body, terms, dt, ground)
+        np.testing.assert_array_equal(wrench, output.wrench)
+        assert body.height_integral == controller.body_controller.height_integral
+        got = distributor.distribute(terms.foot_positions_body, support, wrench, terms.body_rotation.T)
+        record["worst"] = max(record["worst"], _assert_same_distribution(output.distribution, got, wrench, c.length_scale))
+        record["steps"] += 1
+        record["drops"] += got["legs_dropped"]
+        return output
+
+    controller.step = step
+    result = simulation.run(duration)
+    assert result.fall_reason is None
+    assert record["steps"] == int(round(duration / simulation.config.dt)) + 1
+    return record
+
+
+@pytest.mark.parametrize("changes", [
+    {},
+    {"support_legs": "stable", "svd_drop": "all_negative", "body_height_reference": "feet"},
+    {"support_legs": "contact", "length_scale": 0.05, "body_feedforward": "thesis", "body_mass_model": "body",
+     "body_inertia_model": "body"},
+])
+def test_core_parts_follow_a_reference_walk_step_by_step(stick_insect, changes):
+    """The core's support rule, wrench and SVD distribution at every step of a 0.15 s walk of the
+    reference (the start's load transfer and the first lift-offs, with legs dropped): wrench and
+    integral bitwise, forces and drops as in _assert_same_distribution."""
+    record = _lockstep(stick_insect, 0.15, **changes)
+    print(f"lock-step {changes}: {record}")
