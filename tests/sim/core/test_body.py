@@ -2,15 +2,16 @@
 and its height integral, the wrench helpers (4.5-4.7, 4.11), the SVD distribution with leg
 dropping (4.7, 4.2.3), the static stability margin and the controller's support rule.
 
-Tolerances. The body controller and the stability margin run the reference's scalar
-arithmetic operation for operation (same libm), so they are held to bitwise equality. The
-SVD distribution solves the same minimum-norm least squares as LAPACK's dgelsd with Eigen's
-CompleteOrthogonalDecomposition: the answer is unique, the two differ by round-off of order
-cond(A) eps relative to the largest force. cond of the scaled (4.7) is ~10 for l near the
-feet's distance from the CoM and ~300 for l = 1 m (torque rows 50x smaller than the force
-rows), so forces are compared with rtol = 1e-12 and atol = 1e-12 (4e-12 at l = 1 m) times
-the largest force; residuals near zero are pure round-off and get atol = 1e-12 of the
-wrench's scale.
+Tolerances. The body controller runs the reference's scalar arithmetic operation for
+operation (same libm), so it is held to bitwise equality; so is the stability margin but for
+BLAS's dot products (see its test). The SVD distribution solves the same minimum-norm least
+squares as LAPACK's dgelsd (by default with a pivoted Householder QR of A^T, or Eigen's COD or
+JacobiSVD): the answer is unique for the rank, the two differ by round-off of order cond(A) eps
+relative to the largest force. cond of the scaled (4.7) is ~10 for l near the feet's distance
+from the CoM and ~300 for l = 1 m (torque rows 50x smaller than the force rows), so forces are
+compared with rtol = 1e-12 and atol = 1e-12 (4e-12 at l = 1 m) times the largest force
+(measured worst: 8.5e-15 at l = 20 mm, 2.5e-14 at l = 1 m); residuals near zero are pure
+round-off and get atol = 1e-12 of the wrench's scale.
 """
 
 from __future__ import annotations
