@@ -34,6 +34,13 @@ FORCE_RTOL = 1e-9  # of the largest force, where no condition number is at hand 
 WORST: dict = {}  # the worst agreement seen, relative to the largest force
 
 
+@pytest.fixture(scope="module", autouse=True)
+def report_worst_agreement():
+    """Prints the worst agreement this module's tests saw, at its end (visible with -s)."""
+    yield
+    print("\nworst agreement:", {k: f"{v:.1e}" for k, v in WORST.items()})
+
+
 def bound(ref, feet, in_contact, wrench):
     """10 cond(P) eps: what two backward-stable solves of the reference's P may differ by."""
     if not np.asarray(in_contact).any():
@@ -416,8 +423,3 @@ def test_input_errors_match(rng):
         with pytest.raises(Exception) as got:
             core.distribute(f, c, w, frame)
         assert str(got.value) == str(expected.value)
-
-
-def test_zz_report_worst_agreement():
-    """Not a check: prints the worst agreement the tests above saw (run with -s)."""
-    print("worst agreement:", {k: f"{v:.1e}" for k, v in WORST.items()})
