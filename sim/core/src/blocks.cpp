@@ -1,6 +1,7 @@
 // Blocks (sim/physics/blocks.py), the same levels and tie rules as the reference.
 #include "blocks.hpp"
 
+#include "contact_inputs.hpp"
 #include "errors.hpp"
 
 #include <cmath>
@@ -30,7 +31,7 @@ Blocks::Blocks(const Table& table, double base_height, double bevel) {
     if (!(row[0] < row[1] && row[2] < row[3] && row[4] > base_height))
       throw InvalidInputError("block " + repr_floats(row.data(), 5) +
                               " needs x_min < x_max, y_min < y_max and a top above the base " +
-                              repr_float(base_height));
+                              python_repr(base_height));
   }
   bevel = checked_positive("bevel", bevel);
   const Eigen::Index m = table.rows();

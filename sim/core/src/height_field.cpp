@@ -1,6 +1,7 @@
 // HeightField (sim/physics/heightfield.py), the same arithmetic in the same order.
 #include "height_field.hpp"
 
+#include "contact_inputs.hpp"
 #include "errors.hpp"
 
 #include <algorithm>
@@ -45,8 +46,8 @@ const HeightField::Cell& HeightField::locate(double x, double y, double z, doubl
     const double point[3] = {x, y, z};
     const double far_x = origin_[0] + (nx_ - 1) * spacing_[0], far_y = origin_[1] + (ny_ - 1) * spacing_[1];
     throw InvalidInputError("point " + repr_floats(point, 3) + " is outside the height field [" +
-                            repr_float(origin_[0]) + ", " + repr_float(far_x) + "] x [" + repr_float(origin_[1]) +
-                            ", " + repr_float(far_y) + "] m");
+                            python_repr(origin_[0]) + ", " + python_repr(far_x) + "] x [" + python_repr(origin_[1]) +
+                            ", " + python_repr(far_y) + "] m");
   }
   if (std::isnan(ux) || std::isnan(uy)) {  // numpy: NaN heights and normals (mode="clip" cell 0)
     u = w = std::nan("");

@@ -1,6 +1,7 @@
 // FlatGround and Slope (sim/physics/ground.py), with the reference's checks and messages.
 #include "plane_terrain.hpp"
 
+#include "contact_inputs.hpp"
 #include "errors.hpp"
 
 #include <cmath>
@@ -8,7 +9,7 @@
 namespace stickinsect {
 
 FlatGround::FlatGround(double height) : height_(height) {
-  if (!std::isfinite(height)) throw InvalidInputError("ground height must be finite, got " + repr_float(height));
+  if (!std::isfinite(height)) throw InvalidInputError("ground height must be finite, got " + python_repr(height));
 }
 
 void FlatGround::heights(const FootMatrix& points, Vector& out) const { out.setConstant(points.rows(), height_); }
@@ -26,7 +27,7 @@ Slope::Slope(double angle_x, double angle_y, double height) {
   for (int k = 0; k < 2; ++k)
     if (!(std::abs(checked_finite(names[k], angles[k])) < M_PI / 2))
       throw InvalidInputError(std::string("slope ") + names[k] + " must be in (-pi/2, pi/2) rad, got " +
-                              repr_float(angles[k]));
+                              python_repr(angles[k]));
   height0_ = checked_finite("slope height", height);
   gradient_ << std::tan(angle_x), std::tan(angle_y);
   const double scale = std::sqrt(1.0 + (gradient_[0] * gradient_[0] + gradient_[1] * gradient_[1]));

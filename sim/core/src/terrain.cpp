@@ -1,9 +1,9 @@
 // The Terrain interface's batch defaults and the message helpers (sim/physics/ground.py).
 #include "terrain.hpp"
 
+#include "contact_inputs.hpp"
 #include "errors.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <cstdlib>
 
@@ -56,49 +56,20 @@ FootMatrix Terrain::surface_points(const FootMatrix& points) const {
   return out;
 }
 
-std::string repr_float(double x) {
-  if (std::isnan(x)) return "nan";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  char buffer[64];
-  // Shortest round-trip digits in scientific form: [-]d[.ddd]e(+|-)XX.
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::scientific);
-  std::string text(buffer, result.ptr);
-  std::string sign;
-  if (text[0] == '-') {
-    sign = "-";
-    text.erase(0, 1);
-  }
-  const auto e = text.find('e');
-  const int exponent = std::atoi(text.c_str() + e + 1);
-  std::string digits = text.substr(0, e);
-  if (digits.size() > 1) digits.erase(1, 1);  // drop the point
-  const int n = static_cast<int>(digits.size());
-  if (exponent < -4 || exponent >= 16) {
-    std::string mantissa = digits.substr(0, 1);
-    if (n > 1) mantissa += "." + digits.substr(1);
-    std::string exp = std::to_string(std::abs(exponent));
-    if (exp.size() < 2) exp = "0" + exp;
-    return sign + mantissa + "e" + (exponent < 0 ? "-" : "+") + exp;
-  }
-  if (exponent < 0) return sign + "0." + std::string(-exponent - 1, '0') + digits;
-  if (n <= exponent + 1) return sign + digits + std::string(exponent + 1 - n, '0') + ".0";
-  return sign + digits.substr(0, exponent + 1) + "." + digits.substr(exponent + 1);
-}
-
 std::string repr_floats(const double* values, int size) {
   std::string text = "[";
-  for (int k = 0; k < size; ++k) text += (k ? ", " : "") + repr_float(values[k]);
+  for (int k = 0; k < size; ++k) text += (k ? ", " : "") + python_repr(values[k]);
   return text + "]";
 }
 
 double checked_finite(const std::string& name, double value) {
-  if (!std::isfinite(value)) throw InvalidInputError(name + " must be a finite number, got " + repr_float(value));
+  if (!std::isfinite(value)) throw InvalidInputError(name + " must be a finite number, got " + python_repr(value));
   return value;
 }
 
 double checked_positive(const std::string& name, double value) {
   if (!(std::isfinite(value) && value > 0))
-    throw InvalidInputError(name + " must be a finite number > 0, got " + repr_float(value));
+    throw InvalidInputError(name + " must be a finite number > 0, got " + python_repr(value));
   return value;
 }
 

@@ -45,10 +45,7 @@ inline double numpy_row_dot(double a0, double a1, double a2, double b0, double b
   return (a0 * b0 + a2 * b2) + a1 * b1;
 }
 
-/// ``repr(x)`` of a Python float (shortest round trip, Python's choice of notation), so that
-/// the core's messages equal the reference's.
-std::string repr_float(double x);
-/// ``str(list)`` of Python floats: "[1.0, 2.5]".
+/// ``str(list)`` of Python floats: "[1.0, 2.5]" (each as python_repr of contact_inputs.hpp).
 std::string repr_floats(const double* values, int size);
 
 /// ``value`` if finite, else InvalidInputError "<name> must be a finite number, got <value>"
