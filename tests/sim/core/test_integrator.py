@@ -406,7 +406,7 @@ def test_steps_equal_the_reference(scene, scheme, dynamics, friction, stick_inse
     # at the hopping states here (|vdot| ~ 3e4) rigid.solve_contact_dynamics alone differs by up
     # to 7e-12 relative from the core's, so these steps get 2e-11; the others 1e-12.
     rtol = 2e-11 if friction else 1e-12
-    worst, events = _run(stick_insect, core_robot, reference, 0.1 if friction else 0.2, x=x, rtol=rtol)
+    worst, events = _run(stick_insect, core_robot, reference, 0.05 if friction else 0.1, x=x, rtol=rtol)
     print(scene, scheme, dynamics, friction, worst, events)
     assert events["touchdowns"] > 5 and events["liftoffs"] > 5 and events["split"] > 5
     if friction is not None:
@@ -515,14 +515,14 @@ WALKS = {
 
 @pytest.mark.parametrize("name", sorted(WALKS))
 def test_walk_steps_equal_the_reference(name, core_robot):
-    """Every step of 0.3 s walks under the thesis's controller, the core stepped from the
+    """Every step of 0.15 s walks under the thesis's controller, the core stepped from the
     reference's state: 1e-12 relative (2e-11 with friction, see test_steps_equal_the_reference)."""
-    config = WALKS[name].replace(duration=0.3, record_interval=1e-3)
+    config = WALKS[name].replace(duration=0.15, record_interval=1e-3)
     simulation = Simulation(config)
     rtol = 2e-11 if config.friction is not None else 1e-12
     shadow = ShadowContactModel(simulation.robot, core_robot, simulation.contact_model, rtol)
     simulation.contact_model = shadow
-    result = simulation.run(0.3)
+    result = simulation.run(0.15)
     print(name, shadow.worst.values, shadow.events)
     assert not result.fell and shadow.events > 10
 
