@@ -143,7 +143,7 @@ void leg_jacobian_inverses(const Layout& layout, const ModelTerms& terms, std::v
 // ---------------------------------------------------------------------------- system
 CartesianSystem::CartesianSystem(const Layout& layout)
     : layout_(&layout),
-      mass_factor_(layout.nv),
+      mass_factor_(layout.nv, layout.leg_velocity_indices),
       J_inverse_(Matrix::Zero(layout.nv, layout.nv)),
       Lambda_(layout.nv, layout.nv),
       leg_inverses_(layout.n_feet),
@@ -166,9 +166,8 @@ void CartesianSystem::reset(const ModelTerms& terms, bool with_inertia) {
 }
 
 namespace {
-void factor_mass(Eigen::LLT<Matrix>& factor, const Matrix& M) {
-  factor.compute(M);
-  if (factor.info() != Eigen::Success)
+void factor_mass(MassFactor& factor, const Matrix& M) {
+  if (!factor.compute(M))
     throw SolverError("mass matrix is not positive definite (LAPACK dpotrf info " +
                       std::to_string(cholesky_info(M)) + ")");
 }
@@ -185,7 +184,7 @@ void CartesianSystem::solve_mass_in_place(Eigen::Ref<Matrix> rhs) {
     factor_mass(mass_factor_, terms_->M);
     mass_factored_ = true;
   }
-  mass_factor_.solveInPlace(rhs);
+  mass_factor_.solve_in_place(rhs);
 }
 
 void CartesianSystem::solve_mass_in_place(Eigen::Ref<Vector> rhs) {
@@ -193,7 +192,7 @@ void CartesianSystem::solve_mass_in_place(Eigen::Ref<Vector> rhs) {
     factor_mass(mass_factor_, terms_->M);
     mass_factored_ = true;
   }
-  mass_factor_.solveInPlace(rhs);
+  mass_factor_.solve_in_place(rhs);
 }
 
 const ContactFactor& CartesianSystem::contact_factor(const Mask& mask) {
@@ -201,14 +200,12 @@ const ContactFactor& CartesianSystem::contact_factor(const Mask& mask) {
   ContactFactor& found = contacts_[key];
   if (contact_generation_[key] != generation_) {
     layout_->contact_rows(mask, found.rows);
-    const Matrix& J = terms_->foot_jacobians;
-    const int m = static_cast<int>(found.rows.size());
-    found.J_c.resize(m, layout_->nv);
-    for (int i = 0; i < m; ++i) found.J_c.row(i) = J.row(found.rows[i]);
-    found.M_inverse_J_cT = found.J_c.transpose();
-    solve_mass_in_place(Eigen::Ref<Matrix>(found.M_inverse_J_cT));
-    Matrix& G = found.delassus;
-    G.noalias() = found.J_c * found.M_inverse_J_cT;
+    if (!mass_factored_) {
+      factor_mass(mass_factor_, terms_->M);
+      mass_factored_ = true;
+    }
+    mass_factor_.foot_columns(terms_->foot_jacobians, found.rows, found.J_c, found.M_inverse_J_cT, found.delassus);
+    const Matrix& G = found.delassus;
     found.factor.compute(G);
     if (found.factor.info() != Eigen::Success)
       throw SolverError("Delassus matrix is not positive definite (LAPACK dpotrf info " +

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "mass_factor.hpp"
 #include "model_terms.hpp"
 
 namespace stickinsect {
@@ -112,7 +113,7 @@ class CartesianSystem {
   const Layout* layout_;
   const ModelTerms* terms_ = nullptr;
   bool with_inertia_ = true;
-  Eigen::LLT<Matrix> mass_factor_;
+  MassFactor mass_factor_;
   bool mass_factored_ = false;
   Matrix J_inverse_;
   bool J_inverse_built_ = false;
