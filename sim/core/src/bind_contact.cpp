@@ -89,8 +89,8 @@ nb::dict impact_dict(const ImpactResult& result) {
 
 /// A robot's layout, one cartesian system and the model terms at the state last set (for tests).
 struct ContactCore {
-  ContactCore(const Robot& robot_, std::vector<std::string> leg_names)
-      : robot(&robot_), layout(robot_, std::move(leg_names)), system(layout), data(robot_.model) {}
+  ContactCore(const Robot& robot_, std::vector<std::string> leg_names, bool structured_mass)
+      : robot(&robot_), layout(robot_, std::move(leg_names)), system(layout, structured_mass), data(robot_.model) {}
   const Robot* robot;
   Layout layout;
   CartesianSystem system;
@@ -208,8 +208,8 @@ void bind_contact(nb::module_& m) {
 
   nb::class_<ContactCore>(m, "ContactCore",
                           "A robot's contact Layout, one CartesianSystem and the model terms at a state (tests).")
-      .def(nb::init<const Robot&, std::vector<std::string>>(), "robot"_a, "leg_names"_a = std::vector<std::string>{},
-           nb::keep_alive<1, 2>())
+      .def(nb::init<const Robot&, std::vector<std::string>, bool>(), "robot"_a,
+           "leg_names"_a = std::vector<std::string>{}, "structured_mass"_a = true, nb::keep_alive<1, 2>())
       .def_prop_ro("weight", [](const ContactCore& c) { return c.layout.weight; })
       .def_prop_ro("gravity", [](const ContactCore& c) { return c.layout.gravity; })
       .def_prop_ro("leg_names", [](const ContactCore& c) { return c.layout.leg_names; })

@@ -141,9 +141,9 @@ void leg_jacobian_inverses(const Layout& layout, const ModelTerms& terms, std::v
 }
 
 // ---------------------------------------------------------------------------- system
-CartesianSystem::CartesianSystem(const Layout& layout)
+CartesianSystem::CartesianSystem(const Layout& layout, bool structured_mass)
     : layout_(&layout),
-      mass_factor_(layout.nv, layout.leg_velocity_indices),
+      mass_factor_(layout.nv, layout.leg_velocity_indices, structured_mass),
       J_inverse_(Matrix::Zero(layout.nv, layout.nv)),
       Lambda_(layout.nv, layout.nv),
       leg_inverses_(layout.n_feet),

@@ -73,7 +73,9 @@ void leg_jacobian_inverses(const Layout& layout, const ModelTerms& terms, std::v
 /// The terms passed to reset() must outlive the system's use at that state.
 class CartesianSystem {
  public:
-  explicit CartesianSystem(const Layout& layout);
+  /// structured_mass: M^-1 by legs-first block elimination when M's legs are independent
+  /// (mass_factor.hpp); false: the dense Cholesky, as the reference.
+  explicit CartesianSystem(const Layout& layout, bool structured_mass = true);
 
   /// Point the system at a new state and drop the old factorisations. with_inertia: exact
   /// dynamics (checks the legs are regular, Lambda available); false: thesis dynamics, which

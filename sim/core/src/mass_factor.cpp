@@ -28,9 +28,10 @@ void cholesky_solve_columns(const Factor& factor, Block&& block) {
 
 }  // namespace
 
-MassFactor::MassFactor(int nv, const std::vector<std::array<int, 3>>& leg_velocity_indices)
+MassFactor::MassFactor(int nv, const std::vector<std::array<int, 3>>& leg_velocity_indices, bool structured)
     : nv_(nv),
       legs_(leg_velocity_indices),
+      structured_(structured),
       leg_factors_(leg_velocity_indices.size()),
       coupling_(leg_velocity_indices.size()),
       leg_body_(leg_velocity_indices.size()),

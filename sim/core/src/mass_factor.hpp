@@ -25,7 +25,8 @@ class MassFactor {
   using Matrix36 = Eigen::Matrix<double, 3, 6>;
   using Matrix63 = Eigen::Matrix<double, 6, 3>;
 
-  MassFactor(int nv, const std::vector<std::array<int, 3>>& leg_velocity_indices);
+  /// structured false: always the dense Cholesky (the reference's factorisation; for tests).
+  MassFactor(int nv, const std::vector<std::array<int, 3>>& leg_velocity_indices, bool structured = true);
 
   /// Factor M. Returns false if M is not positive definite (the caller reports dpotrf's info).
   bool compute(const Matrix& M);

@@ -63,9 +63,9 @@ def report_worst():
             print(f"  {name:40s} {error:.2e}")
 
 
-def make_core(robot):
+def make_core(robot, structured_mass=True):
     core_robot = _core.Robot(str(robot.urdf_path), list(robot.foot_frame_names), robot.singular_tolerance)
-    return _core.ContactCore(core_robot, list(robot.leg_names))
+    return _core.ContactCore(core_robot, list(robot.leg_names), structured_mass)
 
 
 @pytest.fixture(scope="module")
@@ -484,6 +484,26 @@ def test_a_quadruped_with_its_own_leg_layout(solo12, rng):
                 compare_dynamics(core.contact_dynamics(tau, m, dynamics, friction=mu), ref, f"solo12 {dynamics}", core.weight)
             for dynamics in ("exact", "thesis"):
                 compare_impact(core.impact(m, dynamics), impact(robot, q, v, m, dynamics, terms=terms), "solo12 impact")
+
+
+def test_dense_mass_factor_fallback(stick_insect, rng):
+    """The dense Cholesky of M (used when a robot's legs couple) gives the same results as the
+    legs-first elimination and the reference."""
+    robot = stick_insect
+    dense = make_core(robot, structured_mass=False)
+    for trial in range(4):
+        mask = rng.random(6) < 0.7
+        q, v, terms, tau = random_state(robot, rng, mask, push=0.005)
+        dense.set_state(q, v)
+        normals = ground(NORMALS[trial], 6, rng)
+        for dynamics, mu in (("exact", None), ("exact", 0.2), ("thesis", None)):
+            ref = contact_dynamics(robot, terms, tau, mask, dynamics, normals=normals, friction=mu)
+            compare_dynamics(dense.contact_dynamics(tau, mask, dynamics, normals=normals, friction=mu), ref,
+                             f"dense {dynamics}", dense.weight)
+        compare_impact(dense.impact(mask, "exact", normals=normals),
+                       impact(robot, q, v, mask, "exact", terms=terms, normals=normals), "dense impact")
+        dense.reset(True)
+        close(dense.solve_mass(tau), np.linalg.solve(terms.M, tau), "dense solve_mass")
 
 
 # ---------------------------------------------------------------------------- errors
