@@ -403,8 +403,9 @@ def test_steps_equal_the_reference(scene, scheme, dynamics, friction, stick_inse
                                 friction=friction)
     # With friction the contact dynamics of a foot that starts to slide solve a nonsymmetric mixed
     # system by LU (numpy's LAPACK vs Eigen's PartialPivLU) after a fixed-point slip iteration:
-    # at the hopping states here (|vdot| ~ 3e4) rigid.solve_contact_dynamics alone differs by up
-    # to 7e-12 relative from the core's, so these steps get 2e-11; the others 1e-12.
+    # at the hopping states of these runs (|vdot| ~ 3e4; measured at 87 ms of the steps run, past
+    # the 50 ms run here) rigid.solve_contact_dynamics alone differs by up to 7e-12 relative from
+    # the core's, so these steps get 2e-11; the others 1e-12.
     rtol = 2e-11 if friction else 1e-12
     worst, events = _run(stick_insect, core_robot, reference, 0.05 if friction else 0.1, x=x, rtol=rtol)
     print(scene, scheme, dynamics, friction, worst, events)
