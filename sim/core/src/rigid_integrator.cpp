@@ -66,6 +66,12 @@ ContactState RigidIntegrator::initial_state(const ModelTerms& terms, double tole
   return ContactState::from_feet(terms.foot_positions, *ground_, tolerance);
 }
 
+void RigidIntegrator::foot_velocities(const ModelTerms& terms) {
+  // ModelTerms::foot_velocities' product (the same bits), into the integrator's buffers.
+  stacked_.noalias() = terms.foot_jacobians * terms.v;
+  velocities_ = Eigen::Map<const FootMatrix>(stacked_.data(), robot_.n_feet, 3);
+}
+
 ModelTerms& RigidIntegrator::other_terms(const ModelTerms* current) {
   return current == &result_.terms ? spare_terms_ : result_.terms;
 }
@@ -83,7 +89,7 @@ bool RigidIntegrator::touchdown(const ModelTerms*& terms_in, ContactState& state
   }
   if (!some) return false;  // cheap exit: no free foot at the ground
   const FootMatrix* normals = ground_normals(*ground_, feet, normals_);
-  velocities_ = terms.foot_velocities();
+  foot_velocities(terms);
   along_normals(velocities_, normals, along_);
   touching_.resize(n);
   some = false;
@@ -122,7 +128,8 @@ void RigidIntegrator::update_sliding(const ModelTerms& terms, ContactState& stat
   for (int k = 0; k < n; ++k)
     if (state.sliding[k]) state.anchors.row(k) = surface_.row(k);
   ground_->normals(feet, normals_);
-  const FootMatrix slip = tangential_parts(terms.foot_velocities(), normals_);
+  foot_velocities(terms);
+  const FootMatrix slip = tangential_parts(velocities_, normals_);
   speed_.resize(n);
   may_stop_.resize(n);
   for (int k = 0; k < n; ++k) {

@@ -86,6 +86,8 @@ class RigidIntegrator {
   void update_sliding(const ModelTerms& terms, ContactState& state);
   /// One scheme update over h with dynamics_ evaluated at the start: into q_new_, v_new_.
   void advance(const ModelTerms& terms, const ContactState& state, double h);
+  /// J v per foot (N x 3) into velocities_, without allocating.
+  void foot_velocities(const ModelTerms& terms);
   /// The spare terms buffer that is not ``current``.
   ModelTerms& other_terms(const ModelTerms* current);
 
@@ -107,7 +109,7 @@ class RigidIntegrator {
   ImpactResult impact_;
   TouchdownWorkspace touchdown_workspace_;
   // Buffers of one step.
-  Vector tau_, clearance_, along_, speed_, q_new_, v_new_, dv_;
+  Vector tau_, clearance_, along_, speed_, q_new_, v_new_, dv_, stacked_;
   FootMatrix normals_, surface_, target_, velocities_;
   Mask near_, touching_, held_, touched_, released_, was_sliding_, free_, due_, may_stop_;
 };
