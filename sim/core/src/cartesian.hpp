@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "mass_factor.hpp"
 #include "model_terms.hpp"
 
 namespace stickinsect {
@@ -72,7 +73,9 @@ void leg_jacobian_inverses(const Layout& layout, const ModelTerms& terms, std::v
 /// The terms passed to reset() must outlive the system's use at that state.
 class CartesianSystem {
  public:
-  explicit CartesianSystem(const Layout& layout);
+  /// structured_mass: M^-1 by legs-first block elimination when M's legs are independent
+  /// (mass_factor.hpp); false: the dense Cholesky, as the reference.
+  explicit CartesianSystem(const Layout& layout, bool structured_mass = true);
 
   /// Point the system at a new state and drop the old factorisations. with_inertia: exact
   /// dynamics (checks the legs are regular, Lambda available); false: thesis dynamics, which
@@ -112,7 +115,7 @@ class CartesianSystem {
   const Layout* layout_;
   const ModelTerms* terms_ = nullptr;
   bool with_inertia_ = true;
-  Eigen::LLT<Matrix> mass_factor_;
+  MassFactor mass_factor_;
   bool mass_factored_ = false;
   Matrix J_inverse_;
   bool J_inverse_built_ = false;
