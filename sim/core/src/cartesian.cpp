@@ -262,7 +262,7 @@ void CartesianSystem::cartesian_velocity(const Vector& v, Vector& xdot) const {
 }
 
 // ---------------------------------------------------------------------------- helpers
-void cartesian_acceleration(const CartesianSystem& system, const Vector& a, const Vector& drift, const Rows& rows,
+void cartesian_acceleration(const CartesianSystem& system, const Vector& a, const VectorRef drift, const Rows& rows,
                             Vector& xddot) {
   const int nv = system.layout().nv;
   xddot.resize(nv);
@@ -273,7 +273,7 @@ void cartesian_acceleration(const CartesianSystem& system, const Vector& a, cons
   for (int row : rows) feet[row] = 0.0;
 }
 
-Vector cartesian_acceleration(const CartesianSystem& system, const Vector& a, const Vector& drift, const Rows& rows) {
+Vector cartesian_acceleration(const CartesianSystem& system, const Vector& a, const VectorRef drift, const Rows& rows) {
   Vector xddot;
   cartesian_acceleration(system, a, drift, rows, xddot);
   return xddot;

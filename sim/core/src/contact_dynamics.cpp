@@ -42,7 +42,7 @@ void feet_motion(const Vector& xddot, int n_feet, FootMatrix& motion) {
 }  // namespace
 
 // ---------------------------------------------------------------------------- exact
-void exact_solve(CartesianSystem& system, const Vector& a0, const Vector& drift, const Mask& mask, Vector& a,
+void exact_solve(CartesianSystem& system, const Vector& a0, const VectorRef drift, const Mask& mask, Vector& a,
                  Vector& xddot, FootMatrix& forces) {
   const Layout& layout = system.layout();
   forces.setZero(layout.n_feet, 3);
@@ -67,7 +67,7 @@ void exact_dynamics(CartesianSystem& system, const ModelTerms& terms, const Vect
   system.reset(terms, true);
   const Layout& layout = system.layout();
   const int n = layout.n_feet;
-  const Vector drift = flat_drift(terms);
+  const Eigen::Map<const Vector> drift = flat_drift(terms);
   Vector a0 = tau - terms.nonlinear_effects;  // M^-1 (tau - V - G)
   system.solve_mass_in_place(Eigen::Ref<Vector>(a0));
 

@@ -43,7 +43,7 @@ struct ContactDynamicsResult {
 };
 
 /// (vdot, xddot, forces) for one contact set (rigid.exact_solve); drift is Jdot v of the feet (3N).
-void exact_solve(CartesianSystem& system, const Vector& a0, const Vector& drift, const Mask& mask, Vector& a,
+void exact_solve(CartesianSystem& system, const Vector& a0, const VectorRef drift, const Mask& mask, Vector& a,
                  Vector& xddot, FootMatrix& forces);
 
 /// The exact dynamics on checked inputs (rigid.exact_dynamics): resets system to terms.

@@ -98,7 +98,7 @@ FootMatrix mixed_forces(int n_feet, const Rows& rows, const std::vector<int>& sl
   return forces;
 }
 
-void sliding_solve(CartesianSystem& system, const Vector& a0, const Vector& drift, const Mask& stick,
+void sliding_solve(CartesianSystem& system, const Vector& a0, const VectorRef drift, const Mask& stick,
                    const Mask& slide, const FootMatrix& normals, const FootMatrix& directions, double mu, Vector& a,
                    Vector& xddot, FootMatrix& forces) {
   MixedSystem mixed;

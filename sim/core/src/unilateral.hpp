@@ -67,21 +67,21 @@ std::pair<Mask, SetSolution<Payload>> active_set(const Mask& candidates, Solve&&
   };
   while (!visited(mask_bits(active))) {
     solve(active, solution);
-    const Vector normal_force = normal_components(solution.force, normals);
-    const Vector normal_motion = normal_components(solution.motion, normals);
     int most_pulling = -1, most_penetrating = -1;
-    double pull_sum = 0.0, penetration_sum = 0.0;
+    double pull_sum = 0.0, penetration_sum = 0.0, least_force = 0.0, least_motion = 0.0;
     for (int k = 0; k < n; ++k) {
-      if (active[k] && normal_force[k] < -force_tolerance) {
-        pull_sum += normal_force[k];
-        if (most_pulling < 0 || normal_force[k] < normal_force[most_pulling]) most_pulling = k;
+      const double normal_force = einsum_dot(solution.force, normals, k);
+      const double normal_motion = einsum_dot(solution.motion, normals, k);
+      if (active[k] && normal_force < -force_tolerance) {
+        pull_sum += normal_force;
+        if (most_pulling < 0 || normal_force < least_force) most_pulling = k, least_force = normal_force;
       }
-      if (candidates[k] && !active[k] && normal_motion[k] < -motion_tolerance) {
-        penetration_sum += normal_motion[k];
-        if (most_penetrating < 0 || normal_motion[k] < normal_motion[most_penetrating]) most_penetrating = k;
+      if (candidates[k] && !active[k] && normal_motion < -motion_tolerance) {
+        penetration_sum += normal_motion;
+        if (most_penetrating < 0 || normal_motion < least_motion) most_penetrating = k, least_motion = normal_motion;
       }
     }
-    if (most_pulling < 0 && most_penetrating < 0) return {active, solution};
+    if (most_pulling < 0 && most_penetrating < 0) return {std::move(active), std::move(solution)};
     seen.push_back(Seen{mask_bits(active), -pull_sum, -penetration_sum, active, solution});
     if (most_pulling >= 0)
       active[most_pulling] = false;
