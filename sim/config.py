@@ -19,6 +19,7 @@ import numpy as np
 from stickinsect.control import ControllerConfig
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.insect.schema import Setting, setting, settings, validate
+from stickinsect.sim.core import BACKENDS
 from stickinsect.sim.physics import CONTACT_MODELS, DYNAMICS_MODES, SCHEMES
 from stickinsect.sim.physics.compliant import DEFAULT_DAMPING, DEFAULT_STIFFNESS
 from stickinsect.sim.physics.terrain_spec import terrain_from_spec
@@ -62,6 +63,9 @@ class SimulationConfig:
     """
 
     controller: ControllerConfig = field(default_factory=ControllerConfig)
+    backend: str = setting("core", choices=BACKENDS,
+                           help="the compiled core (the whole step in C++), or the Python reference; a configuration "
+                                "the core does not cover runs on Python (the summary's backend says which ran)")
     dynamics: str = setting("exact", choices=DYNAMICS_MODES,
                             help="rigid-contact dynamics: exact (KKT-equivalent) or thesis (Eq. 3.7 literally)")
     scheme: str = setting("semi_implicit", choices=SCHEMES, help="time-stepping scheme (3.4, 5.2.1)")

@@ -134,7 +134,10 @@ class History:
 
     def latest(self) -> dict[str, Any]:
         """The last sample's recorder fields (:data:`RECORDER_FIELDS`), views into the buffers."""
-        k = self.count - 1
+        return self.row(self.count - 1)
+
+    def row(self, k: int) -> dict[str, Any]:
+        """Sample ``k``'s recorder fields (:data:`RECORDER_FIELDS`), views into the buffers."""
         return {name: self.buffers[name][k] for name in RECORDER_FIELDS}
 
     def arrays(self) -> dict[str, np.ndarray]:

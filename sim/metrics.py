@@ -82,6 +82,8 @@ METRICS: tuple[Metric, ...] = (
            lambda r, w: float(r.force_residual)),
     Metric("legs_dropped", "-", "feet the force distribution dropped, over all steps", lambda r, w: int(r.legs_dropped)),
     Metric("fallbacks", "-", "steps the QP fell back to the SVD", lambda r, w: int(r.fallbacks)),
+    Metric("backend_reason", "-", "why the Python backend ran (None: the compiled core did; the config's backend says which)",
+           lambda r, w: r.backend_reason),
     Metric("steps", "-", "integration steps taken", lambda r, w: int(r.steps)),
     Metric("wall_time_s", "s", "wall-clock time of the run", lambda r, w: float(r.wall_time_s)),
     Metric("steps_per_second", "1/s", "steps per wall-clock second",

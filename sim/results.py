@@ -54,7 +54,8 @@ def _docstring() -> str:
     briefly unloads feet. ``slip_events`` counts, over the whole run, the times a
     grounded foot started to slide (finite friction). ``stopped`` and ``stop_reason`` say
     whether :meth:`Simulation.stop` ended the run early and why (``"STOP"``,
-    ``"SIGINT"``, ``"SIGTERM"``). ``metrics`` are those of
+    ``"SIGINT"``, ``"SIGTERM"``). ``config.backend`` names the backend that ran, and
+    ``backend_reason`` why it was Python (None: the compiled core ran). ``metrics`` are those of
     :data:`stickinsect.sim.metrics.METRICS`.
 
     Attributes
@@ -79,6 +80,7 @@ _TALLIES: list[tuple[str, type] | tuple[str, type, Any]] = [
     ("force_residual", float, dataclasses.field(default=0.0)),
     ("stopped", bool, dataclasses.field(default=False)),
     ("stop_reason", "str | None", dataclasses.field(default=None)),
+    ("backend_reason", "str | None", dataclasses.field(default=None)),
     ("metrics", dict, dataclasses.field(default_factory=dict)),
 ]
 

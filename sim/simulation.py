@@ -32,6 +32,7 @@ from stickinsect.control import WalkingController
 from stickinsect.insect import StickInsect, load
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError, SingularJacobianError, SolverError
 from stickinsect.sim.config import SimulationConfig
+from stickinsect.sim.core import CoreWalk, unsupported_reason
 from stickinsect.sim.history import History, StepSample, robot_sizes
 from stickinsect.sim.metrics import run_metrics, second_half_start
 from stickinsect.sim.physics import CONTACT_MODELS, ContactModel, ContactState, body_wrench_force
@@ -77,6 +78,10 @@ class Simulation:
         self.ground = ground if ground is not None else terrain_from_spec(self.config.terrain)
         self.recorder = recorder
         self._stop_requested = False
+        #: Why the last run was on the Python backend (None: the core ran it).
+        self.backend_reason: str | None = None
+        # STATE during a core run: rebuild the walk from the Python objects (and their q, v).
+        self._core_stale = self._state_replaced = False
         self._stop_reason = "STOP"
         self.reset()
 
@@ -84,13 +89,16 @@ class Simulation:
     def resolved_config(self) -> SimulationConfig:
         """:attr:`config` with the defaults that depend on the robot and the ground named:
         the foot path's H_B and W (the insect's own) and the QP's friction pyramid (the
-        ground's mu). The summary and the recording state these, every parameter of the run."""
+        ground's mu), and the backend that runs it (``"python"`` where the core does not cover
+        the configuration). The summary and the recording state these, every parameter of the run."""
         return self._resolved(self.config)
 
     def _resolved(self, config: SimulationConfig) -> SimulationConfig:
         foot_path = self.controller.foot_path
         qp_friction = config.controller.qp_friction
+        core = config.backend == "core" and unsupported_reason(self) is None
         return config.replace(
+            backend="core" if core else "python",
             body_height=foot_path.body_height,
             stance_width=foot_path.stance_width,
             qp_friction=qp_friction if qp_friction is not None else self.controller.ground_friction,
@@ -137,6 +145,7 @@ class Simulation:
         self.robot.compute_terms(q, v)  # rejects a singular leg now, not mid-run
         self.q, self.v = q, v
         self.contact = self.contact_model.initial_state(self.q)
+        self._core_stale = self._state_replaced = True
 
     def set_parameters(self, **changes: Any) -> None:
         """STATE: change parameters between or during runs (r, gains, method, dt, ...).
@@ -161,6 +170,7 @@ class Simulation:
             # The same feet stay down, sticking where they are.
             self.contact = ContactState(self.contact.in_contact.copy(), self.contact.anchors.copy())
         self.config = new_config
+        self._core_stale = True
 
 
     def run(
@@ -191,8 +201,10 @@ class Simulation:
         tally = _Tally(min_legs_down=self.robot.n_feet)
         bar = _progress_bar(n_steps, enabled=progress)
         start_wall = time.perf_counter()
+        self.backend_reason = unsupported_reason(self) if config.backend == "core" else "backend 'python' asked for"
+        loop = self._loop if self.backend_reason is not None else self._loop_core
         try:
-            self._loop(config, n_steps, history, tally, bar, callback)
+            loop(config, n_steps, history, tally, bar, callback)
         except SingularJacobianError as error:
             tally.fall_reason = f"leg {error.leg} singular: {error}"
         except NonFiniteError as error:
@@ -235,6 +247,43 @@ class Simulation:
             terms, forces = self._advance(config, terms, output, pushing, tally)
             self.time = start_time + (step + 1) * config.dt
 
+    def _loop_core(self, config: SimulationConfig, n_steps: int, history: History, tally: "_Tally", bar, callback) -> None:
+        """:meth:`_loop` on the compiled core: it runs the steps between samples with the GIL
+        released and writes the samples into the same buffers; the recorder, the callback,
+        the progress bar and STOP act at every sample as before. A callback sees the state
+        at each sample (one sample a call); without one, a flush's worth of samples a call."""
+        steady_from = second_half_start(n_steps)
+        flush_every = max(1, int(round(0.5 / config.record_interval)))
+        per_call = 1 if callback is not None else flush_every
+        start_time = self.time  # times are start + k dt, as in _loop
+        self._core_stale = self._state_replaced = False
+        walk = CoreWalk(self, config, tally, step=0, start_time=start_time, row=0)
+        while not walk.finished:
+            first = history.count
+            try:
+                walk.run(history.buffers, per_call, n_steps, steady_from)
+            finally:
+                history.count = walk.row
+                walk.store(self, tally)  # the state and tallies, also when a step failed
+            for row in range(first, history.count):
+                if self.recorder is not None:
+                    self.recorder.append(**history.row(row))
+                    if (row + 1) % flush_every == 0:
+                        self.recorder.flush()
+                if callback is not None:
+                    callback(self)
+                if bar is not None:
+                    bar.update(config.record_every)
+            if self._stop_requested:
+                break
+            if self._core_stale:  # STATE changed the Python objects: the core goes on from them
+                walk.complete_step()  # with the torques of the sample before the change, as _loop
+                walk.store_tally(tally)
+                if not self._state_replaced:
+                    walk.store_state(self)
+                self._core_stale = self._state_replaced = False
+                walk = CoreWalk(self, config, tally, step=walk.step, start_time=start_time, row=history.count)
+
     def _control(self, config: SimulationConfig, terms):
         """The controller's output at the current state (the speed ratio follows a ramp)."""
         if config.ramp_r_to is not None:
@@ -271,6 +320,7 @@ class Simulation:
             path_speed=foot_path.stride_length * controller_config.r / controller_config.t_swing,
             attachment_points=np.array([self.robot.parameters.attachment_point(leg) for leg in range(self.robot.n_feet)]),
             fell=tally.fall_reason is not None,
+            backend_reason=self.backend_reason,
             wall_time_s=wall,
             **dataclasses.asdict(tally),
         )

@@ -305,6 +305,16 @@ class PatternGenerator(GaitGenerator):
         self._set_theta(th)
         self._time = 0.0
 
+    def restore(self, transformed_phase, time: float) -> None:
+        """Put the network back in a state read from :attr:`transformed_phase` and
+        :attr:`time` (the compiled core hands its state back so)."""
+        tilde = np.asarray(transformed_phase, dtype=float)
+        if tilde.shape != (N_OSCILLATORS,) or not np.all(np.isfinite(tilde)):
+            raise InvalidInputError(f"transformed phases must be {N_OSCILLATORS} finite numbers, got {tilde}")
+        self._tilde = [float(x) for x in tilde]
+        self._first_stage = None
+        self._time = float(time)
+
     def steady_phases(self, cycle_fraction) -> np.ndarray:
         """The steady pattern (phi = phi_d, 2.10, 2.11) at cycle fractions ``s``, shape
         ``(len(s), 6)``; leg 1 touches down at s = 0 (:func:`theory.steady_state_phases`)."""

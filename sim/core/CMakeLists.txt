@@ -27,7 +27,8 @@ find_package(nanobind CONFIG REQUIRED)
 # wheel's library (compiled-core notes, pitfall 2).
 # One job per file under src/; a new part is a new file, picked up here.
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
-nanobind_add_module(_core NB_STATIC ${CORE_SOURCES})
+# NOMINSIZE: nanobind would add -Os after -O3, which halves the speed of the Eigen code.
+nanobind_add_module(_core NB_STATIC NOMINSIZE ${CORE_SOURCES})
 target_include_directories(_core PRIVATE src)
 target_link_libraries(_core PRIVATE pinocchio::pinocchio_default pinocchio::pinocchio_parsers)
 

@@ -24,11 +24,6 @@ namespace stickinsect {
 
 namespace {
 
-/// Raise the reference's exception class (stickinsect.insect.errors.<name>) with message.
-void raise_python(const char* name, const char* message) {
-  nb::object cls = nb::module_::import_("stickinsect.insect.errors").attr(name);
-  PyErr_SetString(cls.ptr(), message);
-}
 
 /// Any sequence of truthy values (list, numpy bool array) as a Mask.
 Mask to_mask(nb::handle sequence) {
@@ -91,20 +86,6 @@ ModelTerms terms_of(const Vector& v, const Matrix3& body_rotation, const Vector3
 }  // namespace
 
 void bind_body(nb::module_& m) {
-
-  // The core's errors as the reference's classes (tried before nanobind's default translator).
-  nb::register_exception_translator([](const std::exception_ptr& p, void*) {
-    try {
-      std::rethrow_exception(p);
-    } catch (const NonFiniteError& e) {
-      raise_python("NonFiniteError", e.what());
-    } catch (const InvalidInputError& e) {
-      raise_python("InvalidInputError", e.what());
-    } catch (const SolverError& e) {
-      raise_python("SolverError", e.what());
-    }
-  });
-
   // ---------------------------------------------------------------- the body controller
   nb::class_<BodyController>(m, "BodyController",
                              "The desired body wrench (4.9, 4.10) with the height integral (control.body.BodyController).")
@@ -139,7 +120,6 @@ void bind_body(nb::module_& m) {
       "angular_velocity_body"_a);
 
   // ---------------------------------------------------------------- the wrench helpers
-  m.def("python_repr", &python_repr, "value"_a, "repr(float) as the core writes it in messages.");
   m.def(
       "check_inputs",
       [](const Eigen::MatrixXd& feet, nb::handle in_contact, const Eigen::VectorXd& wrench) {

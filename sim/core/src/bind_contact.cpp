@@ -127,38 +127,9 @@ struct PythonSolve {
   }
 };
 
-void translate_errors() {
-  nb::register_exception_translator([](const std::exception_ptr& error, void*) {
-    auto raise = [](const char* name, const char* message) {
-      nb::object cls = nb::module_::import_("stickinsect.insect.errors").attr(name);
-      PyErr_SetString(cls.ptr(), message);
-    };
-    try {
-      std::rethrow_exception(error);
-    } catch (const SingularJacobianError& e) {
-      const std::string message = e.what();  // "leg NAME: Jacobian is singular ..."
-      const std::string leg = message.substr(4, message.find(':') - 4);
-      nb::object cls = nb::module_::import_("stickinsect.insect.errors").attr("SingularJacobianError");
-      nb::object instance = cls(leg, e.sigma_min, e.tolerance);
-      PyErr_SetObject(cls.ptr(), instance.ptr());
-    } catch (const NonFiniteError& e) {
-      raise("NonFiniteError", e.what());
-    } catch (const InvalidInputError& e) {
-      raise("InvalidInputError", e.what());
-    } catch (const SolverError& e) {
-      raise("SolverError", e.what());
-    } catch (const CoreError& e) {
-      raise("StickInsectError", e.what());
-    }
-  });
-}
-
 }  // namespace
 
 void bind_contact(nb::module_& m) {
-  translate_errors();
-
-  m.def("python_repr", &python_repr, "value"_a, "A float as Python's repr() writes it.");
   m.def(
       "check_dynamics",
       [](const std::string& d) { return std::string(check_dynamics(d) == Dynamics::exact ? "exact" : "thesis"); },

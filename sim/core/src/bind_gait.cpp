@@ -23,27 +23,10 @@ namespace stickinsect {
 
 namespace {
 
-/// Raise the Python reference's exception class ``name`` (stickinsect.insect.errors).
-void raise_reference(const char* name, const char* message) {
-  nb::object cls = nb::module_::import_("stickinsect.insect.errors").attr(name);
-  PyErr_SetString(cls.ptr(), message);
-}
 
 }  // namespace
 
 void bind_gait(nb::module_& m) {
-  // The core's InvalidInputError and NonFiniteError surface as the reference's classes
-  // (other exceptions pass on to the next translator).
-  nb::register_exception_translator([](const std::exception_ptr& p, void*) {
-    try {
-      std::rethrow_exception(p);
-    } catch (const InvalidInputError& e) {
-      raise_reference("InvalidInputError", e.what());
-    } catch (const NonFiniteError& e) {
-      raise_reference("NonFiniteError", e.what());
-    }
-  });
-
   using OptD = std::optional<double>;
   using OptV = std::optional<Vector>;
   nb::class_<Cpg>(m, "Cpg", "The six-oscillator CPG (control.gait.cpg.PatternGenerator).")
@@ -91,6 +74,7 @@ void bind_gait(nb::module_& m) {
       .def_prop_ro("time", &Cpg::time)
       .def_prop_ro("gains", [](const Cpg& c) { return Matrix(c.gains()); })
       .def_prop_ro("transformed_phase", &Cpg::transformed_phases)
+      .def("restore", &Cpg::restore, nb::arg("transformed_phases"), nb::arg("time"))
       .def_prop_ro("desired_differences", &Cpg::desired_differences);
 
   nb::class_<FootPath>(m, "FootPath", "The foot path (4.1) (control.footpath.FootPath).")

@@ -62,53 +62,9 @@ std::shared_ptr<Terrain> terrain_from_reference(nb::handle terrain) {
   throw InvalidInputError("no core terrain for " + kind);
 }
 
-/// The core's exceptions as the reference's (insect/errors.py): same class, same message.
-void translate_core_errors() {
-  nb::register_exception_translator([](const std::exception_ptr& p, void*) {
-    const char* name = nullptr;
-    const CoreError* error = nullptr;
-    try {
-      std::rethrow_exception(p);
-    } catch (const SingularJacobianError& e) {
-      name = "SingularJacobianError";
-      error = &e;
-      nb::object cls = nb::module_::import_("stickinsect.insect.errors").attr(name);
-      nb::object exception = nb::module_::import_("builtins").attr("Exception");
-      nb::object instance = cls.attr("__new__")(cls);
-      exception.attr("__init__")(instance, e.what());
-      // The reference's leg is its name, which the message starts with ("leg L1: ...").
-      const std::string message = e.what();
-      const auto colon = message.find(':');
-      if (message.rfind("leg ", 0) == 0 && colon != std::string::npos)
-        instance.attr("leg") = message.substr(4, colon - 4);
-      else
-        instance.attr("leg") = e.leg;
-      instance.attr("sigma_min") = e.sigma_min;
-      instance.attr("limit") = e.tolerance;
-      PyErr_SetObject(cls.ptr(), instance.ptr());
-      return;
-    } catch (const NonFiniteError& e) {
-      name = "NonFiniteError";
-      error = &e;
-    } catch (const InvalidInputError& e) {
-      name = "InvalidInputError";
-      error = &e;
-    } catch (const SolverError& e) {
-      name = "SolverError";
-      error = &e;
-    } catch (const CoreError& e) {
-      name = "StickInsectError";
-      error = &e;
-    }
-    nb::object cls = nb::module_::import_("stickinsect.insect.errors").attr(name);
-    PyErr_SetString(cls.ptr(), error->what());
-  });
-}
-
 }  // namespace
 
 void bind_integrator(nb::module_& m) {
-  translate_core_errors();
 
   nb::class_<Terrain>(m, "Terrain", "A ground surface z = height(x, y) (sim.physics.ground.Terrain).")
       .def("height", &Terrain::height, nb::arg("x"), nb::arg("y"))

@@ -10,10 +10,10 @@ namespace nb = nanobind;
 namespace stickinsect {
 
 void bind_text(nb::module_& m) {
-  m.def("_python_repr", &python_repr, nb::arg("x"));
-  m.def("_numpy_str", &numpy_str, nb::arg("x"));
-  m.def("_python_list", nb::overload_cast<const Eigen::VectorXd&>(&python_list), nb::arg("x"));
-  m.def("_python_str", &python_str, nb::arg("s"));
+  m.def("python_repr", &python_repr, nb::arg("x"));
+  m.def("numpy_str", &numpy_str, nb::arg("x"));
+  m.def("python_list", nb::overload_cast<const Eigen::VectorXd&>(&python_list), nb::arg("x"));
+  m.def("python_str", &python_str, nb::arg("s"));
 }
 
 }  // namespace stickinsect

@@ -106,6 +106,13 @@ void bind_walk(nb::module_& m) {
           "buffers"_a, "max_samples"_a, "n_steps"_a, "steady_from"_a,
           "Steps until max_samples samples are written into the buffers (from row .row on), step n_steps is "
           "done, or the body falls; the GIL is released meanwhile.")
+      .def(
+          "complete_step",
+          [](Walk& walk) {
+            nb::gil_scoped_release release;
+            walk.complete_step();
+          },
+          "Take the step whose torques the last sample computed (before the walk is rebuilt).")
       .def_ro("row", &Walk::row, "the next buffer row: the samples written so far end there")
       .def_ro("step", &Walk::step_)
       .def_ro("finished", &Walk::finished)

@@ -4,6 +4,7 @@
 #include <nanobind/nanobind.h>
 
 namespace stickinsect {
+void bind_errors(nanobind::module_& m);  // the core's exceptions as insect.errors'
 void bind_model(nanobind::module_& m);  // the robot and its model terms
 void bind_text(nanobind::module_& m);   // Python-style number text (error messages)
 void bind_gait(nanobind::module_& m);  // the CPG, the foot paths and the leg controller

@@ -3,6 +3,7 @@
 
 NB_MODULE(_core, m) {
   m.doc() = "The compiled walking step of stickinsect (C++17 on Pinocchio's C++ library).";
+  stickinsect::bind_errors(m);
   stickinsect::bind_model(m);
   stickinsect::bind_text(m);
   stickinsect::bind_gait(m);

@@ -168,7 +168,7 @@ Mask support_legs(SupportRule rule, const ModelTerms& terms, const Mask& in_cont
     ++row;
   }
   const Eigen::Vector2d com = terms.centre_of_mass.head<2>();
-  if (!com.allFinite()) throw NonFiniteError("com_xy holds non-finite values: " + python_list_vector(com));
+  if (!com.allFinite()) throw NonFiniteError("com_xy holds non-finite values: " + python_list(com));
   const auto stance_feet = feet.topRows(count);
   check_points(stance_feet, "support_points_xy");
   const double margin = margin_of_hull({com[0], com[1]}, hull_of(stance_feet));

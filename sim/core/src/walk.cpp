@@ -102,13 +102,16 @@ void Walk::advance(const ControlOutput& output, bool pushing_now) {
   ++step_;
 }
 
+void Walk::complete_step() {
+  if (!resume_) return;  // the step sampled last call, whose state the caller has seen, advances now
+  resume_ = false;
+  advance(controller->output(), resume_pushing_);
+}
+
 void Walk::run(const SampleBuffers& buffers, int max_samples, long n_steps, long steady_from) {
   int written = 0;
   const int n = robot_.n_feet;
-  if (resume_) {  // the step sampled last call, whose state the caller has seen, advances now
-    resume_ = false;
-    advance(controller->output(), resume_pushing_);
-  }
+  complete_step();
   while (!finished) {
     const double t = time();
     tally.steps = step_;

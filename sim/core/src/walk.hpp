@@ -60,6 +60,10 @@ class Walk {
 
   const Vector& q() const { return terms_->q; }
   const Vector& v() const { return terms_->v; }
+  /// Take the step whose torques the last sample computed, if it is still to be taken (a walk
+  /// that stopped at a sample takes it at the start of the next run()).
+  void complete_step();
+
   double time() const { return settings_.start_time + step_ * settings_.dt; }
   bool pushing(double t) const;   ///< SimulationConfig.pushing
   double r_at(double t) const;    ///< SimulationConfig.r_at

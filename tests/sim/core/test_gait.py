@@ -423,10 +423,10 @@ def test_float_repr(rng):
               1.7976931348623157e308, math.nan, math.inf, -math.inf, 1e22, 1.5e-7, 100.0, -2.5e-10]
     values += list(rng.normal(size=50) * 10.0 ** rng.integers(-30, 30, 50))
     for value in values:
-        assert _core._python_repr(value) == repr(float(value))
-    assert _core._python_list(np.array([0.5, np.nan, 1.0])) == repr([0.5, math.nan, 1.0])
+        assert _core.python_repr(value) == repr(float(value))
+    assert _core.python_list(np.array([0.5, np.nan, 1.0])) == repr([0.5, math.nan, 1.0])
     for text in ("swing", "it's", 'say "x"', "a\\b", ""):
-        assert _core._python_str(text) == repr(text)
+        assert _core.python_str(text) == repr(text)
 
 
 def test_numpy_str(rng):
@@ -447,4 +447,4 @@ def test_numpy_str(rng):
         np.array([]),
     ]
     for array in arrays:
-        assert _core._numpy_str(array) == str(array)
+        assert _core.numpy_str(array) == str(array)

@@ -1,0 +1,57 @@
+"""Which walks the compiled core runs: :func:`unsupported_reason`.
+
+The core reproduces the reference's own parts, so a part a user replaced (a registered gait
+generator, distributor, contact model or terrain of their own, a subclass of ours) runs on
+the Python backend, as do the parts the core does not have yet (listed in the README's
+backend section). The check is by exact type: a subclass may change any method.
+"""
+
+from __future__ import annotations
+
+from stickinsect.control import WalkingController
+from stickinsect.control.forces import FallbackDistributor
+from stickinsect.control.forces.qp import QPForceDistributor
+from stickinsect.control.forces.svd import SVDForceDistributor
+from stickinsect.control.gait.cpg import PatternGenerator
+from stickinsect.insect.robot import LeggedRobot
+from stickinsect.sim.physics import RigidIntegrator
+from stickinsect.sim.physics.blocks import Blocks
+from stickinsect.sim.physics.ground import FlatGround, Slope
+from stickinsect.sim.physics.heightfield import HeightField
+
+#: The terrains the core has (sim/core/src: plane_terrain, height_field, blocks).
+CORE_TERRAINS = (FlatGround, Slope, HeightField, Blocks)
+
+
+def _distributor_reason(distributor) -> str | None:
+    if type(distributor) is FallbackDistributor:
+        return _distributor_reason(distributor.primary) or _distributor_reason(distributor.secondary)
+    if type(distributor) is SVDForceDistributor:
+        return None
+    if type(distributor) is QPForceDistributor:
+        backend = distributor.settings.backend
+        return None if backend == "osqp" else f"the QP through {backend!r} (the core has OSQP)"
+    return f"force distributor {type(distributor).__name__}"
+
+
+def unsupported_reason(simulation) -> str | None:
+    """Why ``simulation`` (a :class:`~stickinsect.sim.simulation.Simulation`) cannot run on the
+    core, or None when it can. The reason names the part that needs the Python backend."""
+    controller = simulation.controller
+    if not isinstance(simulation.robot, LeggedRobot):
+        return f"robot {type(simulation.robot).__name__}"
+    if type(controller) is not WalkingController:
+        return f"controller {type(controller).__name__}"
+    if type(controller.gait_generator) is not PatternGenerator:
+        return f"gait generator {type(controller.gait_generator).__name__}"
+    reason = _distributor_reason(controller.force_distributor)
+    if reason is not None:
+        return reason
+    if type(simulation.contact_model) is not RigidIntegrator:
+        return f"contact model {type(simulation.contact_model).__name__}"
+    if type(simulation.ground) not in CORE_TERRAINS:
+        return f"terrain {type(simulation.ground).__name__}"
+    return None
+
+
+__all__ = ["CORE_TERRAINS", "unsupported_reason"]

@@ -1,0 +1,204 @@
+"""A walk on the compiled core: :class:`CoreWalk` hands a simulation's state and parts to the
+core's ``_core.Walk`` and takes its state back.
+
+The core is built from the Python objects the simulation already has (the controller's
+generator, foot path, leg and body controllers and force distributor, the contact model, the
+ground), field by field, so a run on the core starts exactly where the Python backend would,
+and after every call the Python objects hold the core's state again: a run can go on on
+either backend, and STATE (``Simulation.set_parameters``) acts on the Python objects, from
+which the walk is then rebuilt.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from typing import Any
+
+import numpy as np
+
+from stickinsect.control.forces import FallbackDistributor
+from stickinsect.control.forces.qp import QPForceDistributor
+from stickinsect.sim.core import _core
+from stickinsect.sim.physics import ContactState
+
+
+@lru_cache(maxsize=8)
+def _core_robot(urdf_path: str, foot_frames: tuple[str, ...], singular_tolerance: float) -> "_core.Robot":
+    """The core's model of a robot (built once per description: parsing the URDF costs ms)."""
+    return _core.Robot(urdf_path, list(foot_frames), singular_tolerance)
+
+
+def core_robot(robot) -> "_core.Robot":
+    """The core's model of ``robot`` (an :class:`~stickinsect.insect.robot.LeggedRobot`)."""
+    return _core_robot(str(robot.urdf_path), tuple(robot.foot_frame_names), robot.singular_tolerance)
+
+
+def _qp_settings(settings) -> "_core.QpSettings":
+    core = _core.QpSettings()
+    for name in ("mu", "max_normal_force", "force_regularisation", "length_scale", "force_scale", "backend",
+                 "eps_abs", "eps_rel", "max_iter", "polishing"):
+        setattr(core, name, getattr(settings, name))
+    core.wrench_weights = tuple(float(w) for w in settings.wrench_weights)
+    return core
+
+
+def _distribution(distributor) -> dict[str, Any]:
+    """The core's distribution arguments for the Python distributor (svd, qp, or qp with the SVD
+    as fallback; :func:`~stickinsect.sim.core.coverage.unsupported_reason` has checked the kind)."""
+    fallback = type(distributor) is FallbackDistributor
+    primary = distributor.primary if fallback else distributor
+    svd = distributor.secondary if fallback else distributor
+    if type(primary) is QPForceDistributor:
+        settings = primary.settings
+        svd_drop = svd.drop if fallback else "most_negative"
+        return dict(method="qp", length_scale=settings.length_scale, svd_drop=svd_drop,
+                    qp=_qp_settings(settings), fallback_to_svd=fallback)
+    return dict(method="svd", length_scale=svd.length_scale, svd_drop=svd.drop, qp=None, fallback_to_svd=False)
+
+
+def _gait_generator(generator, config) -> "_core.Cpg":
+    """The core's CPG in the Python generator's state (built as pattern_generator_from_config)."""
+    cpg = _core.Cpg(generator.n_legs, generator.r, generator.t_swing, config.cpg_gain, config.cpg_sigma_max)
+    cpg.restore(generator.transformed_phase, generator.time)
+    return cpg
+
+
+class CoreWalk:
+    """A run's walk on the core, from ``simulation``'s current state at step ``step`` of the run.
+
+    Parameters
+    ----------
+    simulation : Simulation
+        Its robot, controller, contact model, ground and state (q, v, contact, time).
+    config : SimulationConfig
+        The run's configuration (dt, recording, fall limits, push and ramp).
+    tally : _Tally
+        The run's tallies so far (the walk goes on counting).
+    step : int
+        The run's step the walk starts at (0, or where a rebuilt walk resumes).
+    start_time : float
+        The run's start time: step k is at ``start_time + k dt``.
+    row : int
+        The first buffer row the walk writes.
+    """
+
+    def __init__(self, simulation, config, tally, step: int, start_time: float, row: int) -> None:
+        robot, controller = simulation.robot, simulation.controller
+        contact_model = simulation.contact_model
+        c = controller.config
+        foot_path = controller.foot_path
+        body = controller.body_controller
+        legs = controller.leg_controller
+        gains = body.gains
+        body_controller = _core.BodyController(
+            body.body_height, body.body_mass, body.total_mass, body.body_inertia, body.gravity,
+            kp_height=gains.kp_height, kd_height=gains.kd_height, ki_height=gains.ki_height,
+            kp_attitude=gains.kp_attitude, kd_attitude=gains.kd_attitude, integral_limit=gains.integral_limit,
+            feedforward=body.feedforward, mass=body.mass_mode, inertia=body.inertia_mode,
+        )
+        body_controller.height_integral = body.height_integral
+        contact = simulation.contact
+        self._walk = _core.Walk(
+            robot=core_robot(robot),
+            gait_generator=_gait_generator(controller.gait_generator, c),
+            foot_path=_core.FootPath(
+                foot_path.stride_length, foot_path.lift_height, foot_path.stance_width, foot_path.body_height,
+                foot_path.attachment_points, foot_path.sides, foot_path.touchdown_slope, foot_path.touchdown_depth,
+            ),
+            leg_controller=_core.LegController(legs.kp, legs.kd, legs.leg_mass, legs.body_mass,
+                                               legs.gravity_compensation),
+            body_controller=body_controller,
+            **_distribution(controller.force_distributor),
+            support_legs=c.support_legs,
+            support_margin=c.support_margin,
+            height_from_feet=c.body_height_reference == "feet",
+            nominal_phase_rate=c.phase_rate == "nominal",
+            matched_swing=c.swing_profile == "matched",
+            stride_length=c.stride_length,
+            r=c.r,
+            ground_height=controller.ground_height,
+            ground=_core.terrain_from_reference(contact_model.ground),
+            scheme=contact_model.scheme,
+            dynamics=contact_model.dynamics,
+            locate_touchdown=contact_model.locate_touchdown,
+            contact_tolerance=contact_model.contact_tolerance,
+            friction=contact_model.friction,
+            leg_names=list(robot.leg_names),
+            dt=config.dt,
+            record_every=config.record_every,
+            start_time=start_time,
+            fall_height=config.fall_height,
+            fall_tilt=config.fall_tilt,
+            push_force=config.push_force,
+            push_vector=config.push_vector,
+            push_time=config.push_time,
+            push_duration=config.push_duration,
+            ramp_r_to=config.ramp_r_to,
+            ramp_start=config.ramp_start,
+            ramp_duration=config.ramp_duration,
+            q=simulation.q,
+            v=simulation.v,
+            contact=_core.ContactState(contact.in_contact, contact.anchors, contact.sliding, contact.slip_directions),
+            step=step,
+            row=row,
+            tally={name: getattr(tally, name) for name in _TALLIED},
+        )
+
+    @property
+    def finished(self) -> bool:
+        """The run's last step is recorded, or the body fell."""
+        return self._walk.finished
+
+    @property
+    def step(self) -> int:
+        """The run's current step."""
+        return self._walk.step
+
+    @property
+    def row(self) -> int:
+        """The next buffer row: the samples written so far end there."""
+        return self._walk.row
+
+    def run(self, buffers: dict[str, np.ndarray], max_samples: int, n_steps: int, steady_from: int) -> None:
+        """Step (GIL released) until ``max_samples`` more samples are in ``buffers``, step
+        ``n_steps`` is done, or the body falls. Raises what the Python backend raises
+        (SingularJacobianError, NonFiniteError, SolverError), the state at the last whole step."""
+        self._walk.run(buffers, max_samples, n_steps, steady_from)
+
+    def complete_step(self) -> None:
+        """Take the step the last sample's torques started (the Python loop takes it after the
+        callback); a walk rebuilt after STATE then starts at the next step."""
+        self._walk.complete_step()
+
+    def store(self, simulation, tally) -> None:
+        """Put the walk's state into ``simulation``'s objects and its counts into ``tally``."""
+        self.store_state(simulation)
+        walk = self._walk
+        controller = simulation.controller
+        controller.set_r(walk.r)
+        controller.gait_generator.restore(walk.transformed_phases, walk.gait_time)
+        controller.body_controller.height_integral = walk.height_integral
+        controller.ground_height = walk.ground_height
+        self.store_tally(tally)
+
+    def store_tally(self, tally) -> None:
+        """Put the walk's counts and fall reason into ``tally``."""
+        for name, value in self._walk.tally.items():
+            setattr(tally, name, value)
+        tally.fall_reason = self._walk.fall_reason
+
+    def store_state(self, simulation) -> None:
+        """Put the walk's mechanical state (q, v, contact, time) into ``simulation``."""
+        walk = self._walk
+        simulation.q = walk.q
+        simulation.v = walk.v
+        simulation.time = walk.time
+        contact = walk.contact
+        simulation.contact = ContactState(contact.in_contact, contact.anchors, contact.sliding, contact.slip_directions)
+
+
+#: The tallies the core counts (sim.simulation._Tally's fields but the reasons).
+_TALLIED = ("steps", "legs_dropped", "fallbacks", "slip_events", "min_legs_down", "max_joint_torque",
+            "force_residual")
+
+__all__ = ["CoreWalk", "core_robot"]
