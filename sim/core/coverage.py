@@ -34,6 +34,14 @@ def _distributor_reason(distributor) -> str | None:
     return f"force distributor {type(distributor).__name__}"
 
 
+def _patched(part) -> str | None:
+    """The name of a method of ``part`` replaced on the instance (a monkeypatch the core would not see)."""
+    for name, value in vars(part).items():
+        if callable(value) and callable(getattr(type(part), name, None)):
+            return name
+    return None
+
+
 def unsupported_reason(simulation) -> str | None:
     """Why ``simulation`` (a :class:`~stickinsect.sim.simulation.Simulation`) cannot run on the
     core, or None when it can. The reason names the part that needs the Python backend."""
@@ -51,6 +59,11 @@ def unsupported_reason(simulation) -> str | None:
         return f"contact model {type(simulation.contact_model).__name__}"
     if type(simulation.ground) not in CORE_TERRAINS:
         return f"terrain {type(simulation.ground).__name__}"
+    for part in (controller, controller.gait_generator, controller.force_distributor, simulation.contact_model,
+                 simulation.ground):
+        name = _patched(part)
+        if name is not None:
+            return f"{type(part).__name__}.{name} replaced on the instance"
     return None
 
 

@@ -19,6 +19,7 @@ import stickinsect.insect as insect
 import stickinsect.insect.urdf
 from reference import random_configuration
 from stickinsect.insect.parameters import DEFAULT_PARAMETERS, LEG_NAMES
+from stickinsect.sim.core import _core
 
 P = DEFAULT_PARAMETERS
 REPOSITORY = Path(__file__).resolve().parents[2]
@@ -116,19 +117,21 @@ def test_stick_insect_urdf_path_exists():
 
 def test_urdf_is_found_from_an_installed_package(tmp_path):
     """Laid out as pyproject.toml installs it (urdf/ as stickinsect/urdf), stick_insect_urdf() finds the file."""
-    config = tomllib.loads((REPOSITORY / "pyproject.toml").read_text())["tool"]["setuptools"]
-    patterns = config["package-data"]["stickinsect"]
+    # scikit-build-core's force-include: source (file or folder) -> its place in the wheel.
+    included = tomllib.loads((REPOSITORY / "pyproject.toml").read_text())["tool"]["scikit-build"]["wheel"]["force-include"]
     site = tmp_path / "site"
+    for source, destination in included.items():
+        target = site / destination
+        if (REPOSITORY / source).is_dir():
+            shutil.copytree(REPOSITORY / source, target, ignore=shutil.ignore_patterns("__pycache__"))
+        else:
+            target.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy(REPOSITORY / source, target)
     package = site / "stickinsect"
-    package.mkdir(parents=True)
-    shutil.copy(REPOSITORY / "__init__.py", package / "__init__.py")
-    for name in ("insect", "control", "sim"):
-        shutil.copytree(REPOSITORY / name, package / name, ignore=shutil.ignore_patterns("__pycache__"))
-    for pattern in patterns:
-        for file in REPOSITORY.glob(pattern):
-            (package / file.parent.relative_to(REPOSITORY)).mkdir(exist_ok=True)
-            shutil.copy(file, package / file.relative_to(REPOSITORY))
+    shutil.copy(_core.__file__, package / "sim" / "core")  # the compiled core, built by the install
     script = (
+        # An editable install's import redirect (a meta-path finder) would win over PYTHONPATH.
+        "import sys; sys.meta_path[:] = [f for f in sys.meta_path if 'Redirect' not in type(f).__name__];"
         "import stickinsect.insect as insect, pathlib; p = insect.stick_insect_urdf();"
         "print(pathlib.Path(insect.__file__).resolve().parent); print(p.resolve()); print(p.is_file())"
     )

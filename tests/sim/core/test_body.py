@@ -584,7 +584,7 @@ def _lockstep(stick_insect, duration, **controller_changes):
     from stickinsect.sim.simulation import Simulation, SimulationConfig
 
     controller_config = ControllerConfig(**controller_changes)
-    simulation = Simulation(SimulationConfig(controller=controller_config), robot=stick_insect)
+    simulation = Simulation(SimulationConfig(controller=controller_config, backend="python"), robot=stick_insect)
     controller = simulation.controller
     c = controller.config
     body = _core_controller(controller.body_controller)
