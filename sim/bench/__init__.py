@@ -1,12 +1,15 @@
 """``stickinsect bench``: speed measured and printed as tables, never asserted.
 
 One module per stage; :data:`STAGES` names each stage's function, which takes the number
-of calls and returns :class:`~stickinsect.sim.bench.timing.BenchRow` rows.
+of calls and returns :class:`~stickinsect.sim.bench.timing.BenchRow` rows. :data:`RATIOS`
+names the functions that, once every stage of a run has its rows, derive rows from all of
+them (the MuJoCo peer's ratio to whichever loop rows the run has).
 """
 
 from __future__ import annotations
 
 import importlib
+import math
 from typing import Callable
 
 from stickinsect.sim.bench.timing import BenchRow
@@ -20,27 +23,44 @@ STAGES: dict[str, str] = {
     "dynamics": "stickinsect.sim.bench.dynamics:bench_dynamics",
     "recording": "stickinsect.sim.bench.recording:bench_recording",
     "loop": "stickinsect.sim.bench.loop:bench_loop",
+    "peer": "stickinsect.sim.bench.peer:bench_peer",
+}
+
+#: Stage name -> "module:function" run after every stage when that stage ran; the
+#: function takes all the run's rows and returns rows to append.
+RATIOS: dict[str, str] = {
+    "peer": "stickinsect.sim.bench.peer:peer_ratios",
 }
 
 
-def _stage_function(name: str) -> Callable[[int], list[BenchRow]]:
-    module_name, function_name = STAGES[name].split(":")
+def _function(target: str) -> Callable:
+    module_name, function_name = target.split(":")
     return getattr(importlib.import_module(module_name), function_name)
 
 
 def format_table(rows: list[BenchRow]) -> str:
-    """A markdown table of the rows."""
+    """A markdown table of the rows (a skipped row's NaN prints as "-")."""
     lines = ["| stage | case | us per call | note |", "| --- | --- | ---: | --- |"]
-    lines += [f"| {r.stage} | {r.case} | {r.microseconds:.1f} | {r.note} |" for r in rows]
+    lines += [f"| {r.stage} | {r.case} | {_number(r.microseconds)} | {r.note} |" for r in rows]
     return "\n".join(lines)
+
+
+def _number(value: float) -> str:
+    if not math.isfinite(value):
+        return "-"
+    return f"{value:.1f}"
 
 
 def run(stages: list[str] | None = None, calls: int = 2000) -> list[BenchRow]:
     """The rows of the named stages (all by default), each timed over ``calls`` calls."""
+    names = stages or list(STAGES)
     rows: list[BenchRow] = []
-    for name in stages or list(STAGES):
-        rows.extend(_stage_function(name)(calls))
+    for name in names:
+        rows.extend(_function(STAGES[name])(calls))
+    for name in names:
+        if name in RATIOS:
+            rows.extend(_function(RATIOS[name])(rows))
     return rows
 
 
-__all__ = ["STAGES", "BenchRow", "format_table", "run"]
+__all__ = ["RATIOS", "STAGES", "BenchRow", "format_table", "run"]
