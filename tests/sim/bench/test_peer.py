@@ -170,9 +170,16 @@ def test_with_mujocos_default_contact_the_insect_sinks(mujoco, stick_insect):
 
 def test_without_armature_the_pd_is_unstable(mujoco, stick_insect):
     bare = peer_module.build_peer(stick_insect, armature=0.0)
-    bare.run(HOLD_STEPS // 2)
-    unstable = bare.data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number > 0
-    assert unstable or np.abs(bare.data.qpos[bare.joint_qpos] - bare.joint_reference).max() > 0.1
+    warnings = []
+    previous = mujoco.get_mju_user_warning()
+    mujoco.set_mju_user_warning(warnings.append)  # not printed, nor into MUJOCO_LOG.TXT
+    try:
+        bare.run(HOLD_STEPS // 2)
+    finally:
+        mujoco.set_mju_user_warning(previous)
+    # MuJoCo flags the blow-up (and resets the state), about 0.075 s in.
+    assert bare.data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number > 0
+    assert any("simulation is unstable" in text for text in warnings)
 
 
 def test_the_fancy_indexed_pd_is_the_in_place_one(mujoco, stick_insect):
