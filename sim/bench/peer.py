@@ -245,14 +245,16 @@ def build_peer(
     return peer
 
 
-def _best_rate(run, reset, steps: int, repeats: int = 3) -> float:
-    """Best of ``repeats`` runs of ``steps`` steps, each after ``reset()``: steps per second."""
-    best = 0.0
+def _best_rates(runs, reset, steps: int, repeats: int = 5) -> list[float]:
+    """Steps per second of each of ``runs`` over ``steps`` steps, each run after
+    ``reset()``, best of ``repeats``; the runs alternate, so a busy machine slows them alike."""
+    best = [0.0] * len(runs)
     for _ in range(repeats):
-        reset()
-        start = time.perf_counter()
-        run(steps)
-        best = max(best, steps / (time.perf_counter() - start))
+        for k, run in enumerate(runs):
+            reset()
+            start = time.perf_counter()
+            run(steps)
+            best[k] = max(best[k], steps / (time.perf_counter() - start))
     return best
 
 
@@ -264,7 +266,7 @@ SETTLE_STEPS = 500
 def bench_peer(calls: int) -> list[BenchRow]:
     """The peer's rows: ``mj_step`` with the numpy PD, and alone (the settled PD torque
     held), each over ``max(2000, calls)`` steps (as many as the loop rows' runs) from the
-    settled stance, best of 3; a skipped row if mujoco is not installed."""
+    settled stance, best of 5; a skipped row if mujoco is not installed."""
     try:
         import mujoco
     except ImportError:
@@ -281,8 +283,7 @@ def bench_peer(calls: int) -> list[BenchRow]:
         mujoco.mj_forward(peer.model, peer.data)
 
     steps = max(2000, calls)
-    with_pd = _best_rate(peer.run, settle, steps)
-    held = _best_rate(peer.run_held, settle, steps)
+    with_pd, held = _best_rates([peer.run, peer.run_held], settle, steps)
     version = f"MuJoCo {mujoco.__version__}"
     return [
         BenchRow("peer", PEER_CASE, 1e6 / with_pd,
