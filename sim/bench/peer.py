@@ -17,11 +17,11 @@ or MuJoCo's defaults, tuned to metre-sized robots, fail:
 The rows give microseconds per step (and steps per second) of ``mj_step`` with the numpy
 PD in the loop (the peer: a step with its controller in Python, like ours) and of
 ``mj_step`` alone (the settled stance's PD torque held fixed), timed from the stance the
-PD settles to. :func:`peer_ratios` (run by
-:func:`stickinsect.sim.bench.run` after every stage) adds, for every row of a loop stage
-(:data:`LOOP_STAGES`) present in the same run, the ratio of that loop's time per step to
-the peer's (how many times slower our loop is), each named after its loop row. Without mujoco the peer's row says it was
-skipped and the ratios are not taken; nothing raises.
+PD settles to. :func:`peer_ratios` (run by :func:`stickinsect.sim.bench.run` after every
+stage) adds, for every row of a loop stage (:data:`LOOP_STAGES`) present in the same run,
+the ratio of that loop's time per step to the peer's (how many times slower our loop is),
+each named after its loop row. Without mujoco the peer's row says it was skipped and the
+ratios are not taken; nothing raises.
 """
 
 from __future__ import annotations
