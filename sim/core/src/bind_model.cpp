@@ -10,6 +10,18 @@ namespace nb = nanobind;
 
 namespace stickinsect {
 
+namespace {
+
+/// The model terms computed into buffers of their own (Python sees them as numpy views).
+struct TermsWorkspace {
+  explicit TermsWorkspace(const Robot& robot_) : robot(robot_), data(robot_.model) {}
+  const Robot& robot;
+  pinocchio::Data data;
+  ModelTerms terms;
+};
+
+}  // namespace
+
 void bind_model(nb::module_& m) {
   nb::class_<Robot>(m, "Robot", "The robot as Pinocchio's C++ model (insect.robot.LeggedRobot).")
       .def(nb::init<const std::string&, const std::vector<std::string>&, double>(), nb::arg("urdf_path"),
@@ -45,6 +57,30 @@ void bind_model(nb::module_& m) {
           },
           nb::arg("q"), nb::arg("v"), "The model terms at (q, v) as a dict of arrays (for tests).")
       .def("integrate", &integrate, nb::arg("q"), nb::arg("dv"));
+
+  nb::class_<ModelTerms>(m, "ModelTerms", "The model terms at one state (insect.robot.ModelTerms); views, read-only.")
+      .def_ro("q", &ModelTerms::q)
+      .def_ro("v", &ModelTerms::v)
+      .def_ro("M", &ModelTerms::M)
+      .def_ro("nonlinear_effects", &ModelTerms::nonlinear_effects)
+      .def_ro("gravity", &ModelTerms::gravity)
+      .def_ro("body_rotation", &ModelTerms::body_rotation)
+      .def_ro("body_position", &ModelTerms::body_position)
+      .def_ro("foot_positions", &ModelTerms::foot_positions)
+      .def_ro("foot_jacobians", &ModelTerms::foot_jacobians)
+      .def_ro("foot_drift", &ModelTerms::foot_drift)
+      .def_ro("centre_of_mass", &ModelTerms::centre_of_mass);
+  nb::class_<TermsWorkspace>(m, "ModelTermsWorkspace",
+                             "compute_terms into buffers of its own: the model terms from Python without copies.")
+      .def(nb::init<const Robot&>(), nb::arg("robot"), nb::keep_alive<1, 2>())
+      .def(
+          "compute",
+          [](TermsWorkspace& w, const Vector& q, const Vector& v) -> const ModelTerms& {
+            compute_terms(w.robot, w.data, q, v, w.terms);
+            return w.terms;
+          },
+          nb::arg("q"), nb::arg("v"), nb::rv_policy::reference_internal,
+          "The terms at (q, v); valid until the next call.");
 }
 
 }  // namespace stickinsect

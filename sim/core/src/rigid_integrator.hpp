@@ -20,6 +20,7 @@
 
 #include "cartesian.hpp"
 #include "contact_dynamics.hpp"
+#include "contact_model.hpp"
 #include "contact_state.hpp"
 #include "impacts.hpp"
 #include "terrain.hpp"
@@ -29,7 +30,7 @@ namespace stickinsect {
 
 /// Deterministic stepper of the rigid-foot contact dynamics (integrators.RigidIntegrator).
 /// Holds its pinocchio::Data, factorisations and buffers: not copyable, not thread-safe.
-class RigidIntegrator {
+class RigidIntegrator : public ContactModel {
  public:
   /// robot: outlives the integrator. terrain: the ground (the reference's ``ground``; FlatGround
   /// at 0 if null). locate_touchdown: split steps at touchdown (false: a touchdown is noticed
@@ -57,10 +58,10 @@ class RigidIntegrator {
   /// NonFiniteError (bad dt, tau, external_force, contact state), SingularJacobianError, and
   /// SolverError "step of <dt> s needed more than <2N+4> sub-steps".
   const StepResult& step(const ModelTerms& terms, const Vector& tau, ContactState& state, double dt,
-                         const Vector* external_force = nullptr);
+                         const Vector* external_force = nullptr) override;
 
   /// compute_terms(q, v) with the integrator's pinocchio::Data (for the first step of a run).
-  void compute_terms(const Vector& q, const Vector& v, ModelTerms& terms);
+  void compute_terms(const Vector& q, const Vector& v, ModelTerms& terms) override;
   /// Feet within tolerance (m) of the ground at the terms' foot positions start on it.
   ContactState initial_state(const ModelTerms& terms, double tolerance = 1e-6) const;
 

@@ -20,10 +20,10 @@ void copy_row(double* destination, const Source& source) {
 }  // namespace
 
 Walk::Walk(const Robot& robot, std::unique_ptr<WalkingController> controller_,
-           std::unique_ptr<RigidIntegrator> integrator_, WalkSettings settings, const Vector& q, const Vector& v,
+           std::unique_ptr<ContactModel> contact_model_, WalkSettings settings, const Vector& q, const Vector& v,
            ContactState contact_, long step, long row_, Tally tally_)
     : controller(std::move(controller_)),
-      integrator(std::move(integrator_)),
+      contact_model(std::move(contact_model_)),
       contact(std::move(contact_)),
       tally(tally_),
       row(row_),
@@ -31,7 +31,7 @@ Walk::Walk(const Robot& robot, std::unique_ptr<WalkingController> controller_,
       robot_(robot),
       settings_(settings) {
   forces = FootMatrix::Zero(robot.n_feet, 3);
-  integrator->compute_terms(q, v, initial_terms_);
+  contact_model->compute_terms(q, v, initial_terms_);
   terms_ = &initial_terms_;
 }
 
@@ -95,7 +95,7 @@ void Walk::sample(const SampleBuffers& out, const ControlOutput& output, bool pu
 void Walk::advance(const ControlOutput& output, bool pushing_now) {
   if (pushing_now) external_ = body_wrench_force(robot_.model.nv, terms_->q, settings_.push_vector);
   const StepResult& result =
-      integrator->step(*terms_, output.tau, contact, settings_.dt, pushing_now ? &external_ : nullptr);
+      contact_model->step(*terms_, output.tau, contact, settings_.dt, pushing_now ? &external_ : nullptr);
   for (int k = 0; k < robot_.n_feet; ++k) tally.slip_events += result.slips[k];
   terms_ = &result.terms;
   forces = result.forces;

@@ -48,7 +48,7 @@ class Walk {
  public:
   /// The walk from (q, v, contact) at step ``step`` of the run (a walk rebuilt mid-run continues
   /// the run's step count and tally).
-  Walk(const Robot& robot, std::unique_ptr<WalkingController> controller, std::unique_ptr<RigidIntegrator> integrator,
+  Walk(const Robot& robot, std::unique_ptr<WalkingController> controller, std::unique_ptr<ContactModel> contact_model,
        WalkSettings settings, const Vector& q, const Vector& v, ContactState contact, long step, long row,
        Tally tally);
 
@@ -69,7 +69,7 @@ class Walk {
   double r_at(double t) const;    ///< SimulationConfig.r_at
 
   std::unique_ptr<WalkingController> controller;
-  std::unique_ptr<RigidIntegrator> integrator;
+  std::unique_ptr<ContactModel> contact_model;
   ContactState contact;
   FootMatrix forces;       ///< the ground's force on each foot over the last step (world)
   Tally tally;
