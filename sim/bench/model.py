@@ -21,4 +21,11 @@ def bench_model(calls: int) -> list[BenchRow]:
     ]
     total = rows[0].microseconds + rows[1].microseconds
     rows.append(BenchRow("model", "total per step", total, "target <= 40"))
+    from stickinsect.sim.core import _core
+    from stickinsect.sim.core.walk import core_robot
+
+    workspace = _core.ModelTermsWorkspace(core_robot(robot))
+    core = time_call(lambda: workspace.compute(q, v), calls)
+    rows.append(BenchRow("model", "core: compute_terms from Python (numpy views)", core,
+                         f"target <= 12; {rows[0].microseconds / core:.1f}x the Python one"))
     return rows

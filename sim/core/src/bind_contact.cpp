@@ -90,11 +90,11 @@ nb::dict impact_dict(const ImpactResult& result) {
 /// A robot's layout, one cartesian system and the model terms at the state last set (for tests).
 struct ContactCore {
   ContactCore(const Robot& robot_, std::vector<std::string> leg_names, bool structured_mass)
-      : robot(&robot_), layout(robot_, std::move(leg_names)), system(layout, structured_mass), data(robot_.model) {}
+      : robot(&robot_), layout(robot_, std::move(leg_names)), system(layout, structured_mass), data(robot_) {}
   const Robot* robot;
   Layout layout;
   CartesianSystem system;
-  pinocchio::Data data;
+  ModelData data;
   ModelTerms terms;
   bool has_state = false;
 

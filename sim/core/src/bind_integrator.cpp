@@ -124,7 +124,7 @@ void bind_integrator(nb::module_& m) {
       "locate_touchdown",
       [](const Robot& robot, const Vector& q, const Vector& v, const Vector& cartesian_acceleration,
          const BoolArray& free, double horizon, const Terrain& ground, const std::string& scheme, double tolerance) {
-        pinocchio::Data data(robot.model);
+        ModelData data(robot);
         ModelTerms terms;
         compute_terms(robot, data, q, v, terms);
         TouchdownWorkspace workspace;
@@ -141,7 +141,7 @@ void bind_integrator(nb::module_& m) {
   m.def(
       "body_wrench_force",
       [](const Robot& robot, const Vector& q, const Vector3& force, std::optional<Vector3> torque) {
-        return body_wrench_force(robot.model.nv, q, force, torque ? &*torque : nullptr);
+        return body_wrench_force(robot.nv, q, force, torque ? &*torque : nullptr);
       },
       nb::arg("robot"), nb::arg("q"), nb::arg("force"), nb::arg("torque") = nb::none(),
       "inputs.body_wrench_force: the generalized force of a wrench (I) on the body at its origin.");
@@ -209,7 +209,7 @@ void bind_integrator(nb::module_& m) {
           "initial_state",
           [](RigidIntegrator& integrator, const Vector& q, double tolerance) {
             ModelTerms terms;
-            integrator.compute_terms(q, Vector::Zero(integrator.robot().model.nv), terms);
+            integrator.compute_terms(q, Vector::Zero(integrator.robot().nv), terms);
             return integrator.initial_state(terms, tolerance);
           },
           nb::arg("q"), nb::arg("tolerance") = 1e-6);

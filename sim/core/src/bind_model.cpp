@@ -14,9 +14,9 @@ namespace {
 
 /// The model terms computed into buffers of their own (Python sees them as numpy views).
 struct TermsWorkspace {
-  explicit TermsWorkspace(const Robot& robot_) : robot(robot_), data(robot_.model) {}
+  explicit TermsWorkspace(const Robot& robot_) : robot(robot_), data(robot_) {}
   const Robot& robot;
-  pinocchio::Data data;
+  ModelData data;
   ModelTerms terms;
 };
 
@@ -26,8 +26,8 @@ void bind_model(nb::module_& m) {
   nb::class_<Robot>(m, "Robot", "The robot as Pinocchio's C++ model (insect.robot.LeggedRobot).")
       .def(nb::init<const std::string&, const std::vector<std::string>&, double>(), nb::arg("urdf_path"),
            nb::arg("foot_frames"), nb::arg("singular_tolerance") = 1e-5)
-      .def_prop_ro("nq", [](const Robot& r) { return r.model.nq; })
-      .def_prop_ro("nv", [](const Robot& r) { return r.model.nv; })
+      .def_prop_ro("nq", [](const Robot& r) { return r.nq; })
+      .def_prop_ro("nv", [](const Robot& r) { return r.nv; })
       .def_prop_ro("n_feet", [](const Robot& r) { return r.n_feet; })
       .def_prop_ro("total_mass", [](const Robot& r) { return r.total_mass; })
       .def_prop_ro("body_mass", [](const Robot& r) { return r.body_mass; })
@@ -35,7 +35,7 @@ void bind_model(nb::module_& m) {
       .def(
           "compute_terms",
           [](const Robot& robot, const Vector& q, const Vector& v) {
-            pinocchio::Data data(robot.model);
+            ModelData data(robot);
             ModelTerms terms;
             compute_terms(robot, data, q, v, terms);
             nb::dict out;

@@ -28,15 +28,14 @@ int count(const Mask& mask) {
 // ---------------------------------------------------------------------------- layout
 Layout::Layout(const Robot& robot, std::vector<std::string> names)
     : n_feet(robot.n_feet),
-      nv(robot.model.nv),
+      nv(robot.nv),
       gravity(robot.gravity_magnitude),
       weight(robot.total_mass * robot.gravity_magnitude),
       singular_tolerance(robot.singular_tolerance),
       leg_velocity_indices(robot.leg_velocity_indices),
       leg_names(std::move(names)) {
   if (n_feet > 31) throw InvalidInputError("the contact core handles at most 31 feet");
-  if (leg_names.empty())
-    for (const auto frame : robot.feet) leg_names.push_back(robot.model.frames[frame].name);
+  if (leg_names.empty()) leg_names = robot.foot_frame_names;
   if (static_cast<int>(leg_names.size()) != n_feet)
     throw InvalidInputError("leg_names and foot_frames must have the same length");
   up = FootMatrix::Zero(n_feet, 3);

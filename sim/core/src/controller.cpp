@@ -20,7 +20,7 @@ WalkingController::WalkingController(const Robot& robot, Cpg gait_generator_, Fo
       ground_height(ground_height_),
       robot_(robot) {
   const int n = robot.n_feet;
-  output_.tau = Vector::Zero(robot.model.nv);
+  output_.tau = Vector::Zero(robot.nv);
   output_.phases.resize(n);
   rates_.resize(n);
   feet_velocity_.resize(n, 3);

@@ -2,6 +2,9 @@
 // every other file of the core sees the model only through ModelTerms.
 #include "model_terms.hpp"
 
+#include <pinocchio/multibody/data.hpp>
+#include <pinocchio/multibody/model.hpp>
+
 #include <pinocchio/algorithm/center-of-mass.hpp>
 #include <pinocchio/algorithm/compute-all-terms.hpp>
 #include <pinocchio/algorithm/frames.hpp>
@@ -14,6 +17,20 @@
 #include <stdexcept>
 
 namespace stickinsect {
+
+struct PinocchioModel {
+  pinocchio::Model model;
+};
+struct PinocchioData {
+  explicit PinocchioData(const pinocchio::Model& model) : data(model) {}
+  pinocchio::Data data;
+};
+
+ModelData::ModelData(const Robot& robot) : data_(std::make_unique<PinocchioData>(robot.pinocchio->model)) {}
+ModelData::~ModelData() = default;
+ModelData::ModelData(ModelData&&) noexcept = default;
+ModelData& ModelData::operator=(ModelData&&) noexcept = default;
+Robot::~Robot() = default;
 
 namespace {
 
@@ -35,8 +52,12 @@ std::array<int, 3> leg_chain(const pinocchio::Model& model, pinocchio::FrameInde
 
 Robot::Robot(const std::string& urdf_path, const std::vector<std::string>& foot_frames,
              double singular_tolerance_)
-    : singular_tolerance(singular_tolerance_) {
+    : pinocchio(std::make_unique<PinocchioModel>()), singular_tolerance(singular_tolerance_) {
+  auto& model = pinocchio->model;
   pinocchio::urdf::buildModel(urdf_path, pinocchio::JointModelFreeFlyer(), model);
+  nq = model.nq;
+  nv = model.nv;
+  foot_frame_names = foot_frames;
   n_feet = static_cast<int>(foot_frames.size());
   attachment_points.resize(n_feet, 3);
   for (int leg = 0; leg < n_feet; ++leg) {
@@ -68,9 +89,9 @@ FootMatrix ModelTerms::foot_positions_body() const {
 
 Matrix3 ModelTerms::leg_jacobian_body(int leg) const { return body_rotation.transpose() * leg_jacobians[leg]; }
 
-void compute_terms(const Robot& robot, pinocchio::Data& data, const Vector& q, const Vector& v,
-                   ModelTerms& terms) {
-  const auto& model = robot.model;
+void compute_terms(const Robot& robot, ModelData& workspace, const Vector& q, const Vector& v, ModelTerms& terms) {
+  const auto& model = robot.pinocchio->model;
+  auto& data = workspace.get().data;
   const int n = robot.n_feet;
   // computeAllTerms: M, nle, the joint Jacobians, J_com and the spatial accelerations at zero
   // vdot, from which each foot's classical acceleration is dJ v (3.6), with no second pass.
@@ -107,7 +128,7 @@ void compute_terms(const Robot& robot, pinocchio::Data& data, const Vector& q, c
 }
 
 Vector integrate(const Robot& robot, const Vector& q, const Vector& dv) {
-  return pinocchio::integrate(robot.model, q, dv);
+  return pinocchio::integrate(robot.pinocchio->model, q, dv);
 }
 
 Vector3 zyx_euler_angles(const Matrix3& rotation) {

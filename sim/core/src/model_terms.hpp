@@ -1,13 +1,14 @@
 // The robot and its model terms at one state: M and h of thesis eq. 3.1, G (3.31), the foot
 // Jacobians and drifts dJ v of (3.6), the leg blocks J_ii. Mirrors insect/robot.py's
 // LeggedRobot and ModelTerms (the reference); the member names are the Python ones.
+// Pinocchio stays behind this header (model_terms.cpp): its headers cost ~10 s per translation
+// unit, so every other file sees the model only through Robot, ModelData and ModelTerms.
 #pragma once
 
 #include <Eigen/Core>
-#include <pinocchio/multibody/data.hpp>
-#include <pinocchio/multibody/model.hpp>
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,15 +22,21 @@ using Matrix3 = Eigen::Matrix3d;
 using FootMatrix = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 using Mask = std::vector<bool>;
 
+struct PinocchioModel;  // pinocchio::Model (model_terms.cpp)
+struct PinocchioData;   // pinocchio::Data (model_terms.cpp)
+
 /// The robot: Pinocchio's C++ model built from the URDF on a free-flyer root, and what the
 /// reference's LeggedRobot derives from it.
 struct Robot {
   /// Raises std::invalid_argument if a foot frame is missing or a leg has not 3 joints.
   Robot(const std::string& urdf_path, const std::vector<std::string>& foot_frames,
         double singular_tolerance);
+  ~Robot();
 
-  pinocchio::Model model;
-  std::vector<pinocchio::FrameIndex> feet;
+  std::unique_ptr<PinocchioModel> pinocchio;  ///< the model itself, for model_terms.cpp
+  int nq = 0, nv = 0;
+  std::vector<std::string> foot_frame_names;
+  std::vector<std::size_t> feet;  ///< the foot frames' indices
   /// Velocity indices of each leg's three joints (sorted), N x 3.
   std::vector<std::array<int, 3>> leg_velocity_indices;
   int n_feet = 0;
@@ -62,9 +69,21 @@ struct ModelTerms {
   Matrix3 leg_jacobian_body(int leg) const; ///< J_l of (4.3): R^T J_ii
 };
 
+/// Pinocchio's workspace for a robot (pinocchio::Data): one per user of compute_terms.
+class ModelData {
+ public:
+  explicit ModelData(const Robot& robot);
+  ~ModelData();
+  ModelData(ModelData&&) noexcept;
+  ModelData& operator=(ModelData&&) noexcept;
+  PinocchioData& get() { return *data_; }
+
+ private:
+  std::unique_ptr<PinocchioData> data_;
+};
+
 /// One pass of Pinocchio's algorithms (computeAllTerms) at (q, v) into ``terms``.
-void compute_terms(const Robot& robot, pinocchio::Data& data, const Vector& q, const Vector& v,
-                   ModelTerms& terms);
+void compute_terms(const Robot& robot, ModelData& data, const Vector& q, const Vector& v, ModelTerms& terms);
 
 /// q (+) dv: pinocchio::integrate on the free-flyer configuration (the quaternion stays unit).
 Vector integrate(const Robot& robot, const Vector& q, const Vector& dv);

@@ -46,7 +46,7 @@ RigidIntegrator::RigidIntegrator(const Robot& robot, Scheme scheme, Dynamics dyn
       max_substeps_(2 * robot.n_feet + 4),
       layout_(robot, std::move(leg_names)),
       system_(layout_),
-      data_(robot.model) {
+      data_(robot) {
   if (!(std::isfinite(contact_tolerance) && contact_tolerance >= 0.0))
     throw InvalidInputError("contact_tolerance must be finite and >= 0, got " + python_repr(contact_tolerance));
 }
@@ -168,7 +168,7 @@ const StepResult& RigidIntegrator::step(const ModelTerms& input, const Vector& t
                                         const Vector* external_force) {
   dt = check_time_step(dt);
   const int n = robot_.n_feet;
-  applied_force(robot_.model.nv, tau, external_force, tau_);  // checked here once, not per sub-step
+  applied_force(robot_.nv, tau, external_force, tau_);  // checked here once, not per sub-step
   check_contact_mask(n, state_in.in_contact);
   if (state_in.anchors.rows() != n || state_in.slip_directions.rows() != n ||
       static_cast<int>(state_in.sliding.size()) != n)

@@ -103,7 +103,7 @@ class RigidIntegrator : public ContactModel {
 
   Layout layout_;
   CartesianSystem system_;
-  pinocchio::Data data_;
+  ModelData data_;
   StepResult result_;
   ModelTerms spare_terms_;
   ContactDynamicsResult dynamics_;

@@ -68,7 +68,7 @@ std::optional<std::string> Walk::check_fall(double height, const Vector3& euler)
 
 void Walk::sample(const SampleBuffers& out, const ControlOutput& output, bool pushing_now) {
   const int n = robot_.n_feet;
-  const int nq = robot_.model.nq, nv = robot_.model.nv;
+  const int nq = robot_.nq, nv = robot_.nv;
   const ModelTerms& terms = *terms_;
   const Vector3 euler = zyx_euler_angles(terms.body_rotation);
   out.time[row] = time();
@@ -93,7 +93,7 @@ void Walk::sample(const SampleBuffers& out, const ControlOutput& output, bool pu
 }
 
 void Walk::advance(const ControlOutput& output, bool pushing_now) {
-  if (pushing_now) external_ = body_wrench_force(robot_.model.nv, terms_->q, settings_.push_vector);
+  if (pushing_now) external_ = body_wrench_force(robot_.nv, terms_->q, settings_.push_vector);
   const StepResult& result =
       contact_model->step(*terms_, output.tau, contact, settings_.dt, pushing_now ? &external_ : nullptr);
   for (int k = 0; k < robot_.n_feet; ++k) tally.slip_events += result.slips[k];
