@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from stickinsect.sim.bench.timing import BenchRow
-from stickinsect.sim.core import BACKENDS
 from stickinsect.sim.physics import DYNAMICS_MODES
 
 
@@ -41,7 +40,7 @@ def bench_loop(calls: int) -> list[BenchRow]:
     rows = []
     rates: dict[tuple[str, str], float] = {}
     for name, config in cases.items():
-        for backend in BACKENDS:
+        for backend in ("python", "core"):  # the reference first: the core's note is its ratio to it
             rate, ran = _best_rate(config.replace(backend=backend))
             rates[name, backend] = rate
             note = f"{rate:.0f} steps/s, real-time factor {rate * config.dt:.2f}"
@@ -51,7 +50,7 @@ def bench_loop(calls: int) -> list[BenchRow]:
                 note += f", {rate / rates[name, 'python']:.1f}x the python backend"
             rows.append(BenchRow("loop", f"{backend}: {name}: one step", 1e6 / rate, note))
     with tempfile.TemporaryDirectory() as directory:
-        for backend in BACKENDS:
+        for backend in ("python", "core"):
             simulation = Simulation(SimulationConfig(duration=duration, backend=backend))
             recorded = []
             for _ in range(3):
