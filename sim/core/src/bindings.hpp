@@ -12,5 +12,6 @@ void bind_body(nanobind::module_& m);  // the body controller, the wrench, the S
 void bind_qp(nanobind::module_& m);  // the QP force distribution
 void bind_contact(nanobind::module_& m);  // rigid contact dynamics, friction and impacts
 void bind_integrator(nanobind::module_& m);  // terrains, touchdown location and the rigid integrator
+void bind_compliant(nanobind::module_& m);  // the compliant (spring-damper) contact model
 void bind_walk(nanobind::module_& m);  // the controller step and the walk loop
 }  // namespace stickinsect

@@ -11,5 +11,6 @@ NB_MODULE(_core, m) {
   stickinsect::bind_qp(m);
   stickinsect::bind_contact(m);
   stickinsect::bind_integrator(m);
+  stickinsect::bind_compliant(m);
   stickinsect::bind_walk(m);
 }
