@@ -93,6 +93,32 @@ void bind_compliant(nb::module_& m) {
           },
           nb::arg("q"), nb::arg("v"), nb::arg("tau"), nb::arg("state"), nb::arg("dt"), nb::arg("n"))
       .def(
+          "run",
+          [](CompliantIntegrator& integrator, const Vector& q, const Vector& v, const Matrix& taus,
+             const ContactState& state, double dt) {
+            // One chained step in C++ per row of taus, each from the last result's terms (the
+            // integrator's own buffer, as a walk passes them): the final q, v, state and forces.
+            const int n = static_cast<int>(taus.rows());
+            Vector tau(taus.cols());
+            ModelTerms terms;
+            integrator.compute_terms(q, v, terms);
+            ContactState current = state;
+            const StepResult* result = nullptr;
+            const ModelTerms* start = &terms;
+            for (int k = 0; k < n; ++k) {
+              tau = taus.row(k).transpose();
+              result = &integrator.step(*start, tau, current, dt);
+              start = &result->terms;
+            }
+            nb::dict out;
+            out["q"] = start->q;
+            out["v"] = start->v;
+            out["state"] = nb::cast(current, nb::rv_policy::copy);
+            out["forces"] = result ? result->forces : FootMatrix::Zero(integrator.robot().n_feet, 3);
+            return out;
+          },
+          nb::arg("q"), nb::arg("v"), nb::arg("taus"), nb::arg("state"), nb::arg("dt"))
+      .def(
           "initial_state",
           [](CompliantIntegrator& integrator, const Vector& q, double tolerance) {
             ModelTerms terms;

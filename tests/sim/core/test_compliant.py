@@ -310,3 +310,29 @@ def test_step_errors_equal_the_reference(stick_insect, core_robot):
     before = core_state.anchors.copy()
     core.step(q, v, tau, core_state, DT)
     np.testing.assert_array_equal(core_state.anchors, before)
+
+
+def test_chained_steps_equal_the_reference(stick_insect, core_robot):
+    """Steps chained in C++ from the integrator's own result terms (the walk's way: the input
+    aliases the result buffer) follow the reference's steps under the reference's torques."""
+    robot = stick_insect
+    reference = CompliantIntegrator(robot, CompliantContact(friction=0.5), terrain_from_spec("bumps:amplitude=0.001"))
+    core = _core_integrator(core_robot, reference)
+    q0 = robot.initial_configuration()
+    q, v = _start(robot, reference.ground)
+    state = ContactState.airborne(robot.n_feet)
+    start_q, start_v, taus, events = q, v, [], 0
+    for k in range(600):
+        taus.append(_pd_torque(robot, q0, q, v, k * DT))
+        result = reference.step(q, v, taus[-1], state, DT)
+        q, v, state = result.q, result.v, result.state
+        events += int(np.count_nonzero(result.touchdowns | result.liftoffs | result.slips))
+    got = core.run(start_q, start_v, np.array(taus), _core_state(ContactState.airborne(robot.n_feet)), DT)
+    assert events > 10 and state.in_contact.any()
+    np.testing.assert_array_equal(got["state"].in_contact, state.in_contact)
+    np.testing.assert_array_equal(got["state"].sliding, state.sliding)
+    # Free running over 600 steps: the per-step differences of ~1e-13 may grow (the free-running
+    # test measures ~1e-12 at 0.1 s); 1e-10 is still far below anything physical.
+    np.testing.assert_allclose(got["q"], q, rtol=0, atol=1e-10 * 1e-2)
+    np.testing.assert_allclose(got["v"], v, rtol=0, atol=1e-10 * max(1.0, np.abs(v).max()))
+    np.testing.assert_allclose(got["forces"], result.forces, rtol=0, atol=1e-10 * robot.total_mass * 9.81)
