@@ -14,7 +14,7 @@ from stickinsect.control.forces.qp import QPForceDistributor
 from stickinsect.control.forces.svd import SVDForceDistributor
 from stickinsect.control.gait.cpg import PatternGenerator
 from stickinsect.insect.robot import LeggedRobot
-from stickinsect.sim.physics import RigidIntegrator
+from stickinsect.sim.physics import CompliantIntegrator, RigidIntegrator
 from stickinsect.sim.physics.blocks import Blocks
 from stickinsect.sim.physics.ground import FlatGround, Slope
 from stickinsect.sim.physics.heightfield import HeightField
@@ -55,7 +55,7 @@ def unsupported_reason(simulation) -> str | None:
     reason = _distributor_reason(controller.force_distributor)
     if reason is not None:
         return reason
-    if type(simulation.contact_model) is not RigidIntegrator:
+    if type(simulation.contact_model) not in (RigidIntegrator, CompliantIntegrator):
         return f"contact model {type(simulation.contact_model).__name__}"
     if type(simulation.ground) not in CORE_TERRAINS:
         return f"terrain {type(simulation.ground).__name__}"

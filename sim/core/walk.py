@@ -19,7 +19,7 @@ import numpy as np
 from stickinsect.control.forces import FallbackDistributor
 from stickinsect.control.forces.qp import QPForceDistributor
 from stickinsect.sim.core import _core
-from stickinsect.sim.physics import ContactState
+from stickinsect.sim.physics import CompliantIntegrator, ContactState
 
 
 @lru_cache(maxsize=8)
@@ -54,6 +54,20 @@ def _distribution(distributor) -> dict[str, Any]:
         return dict(method="qp", length_scale=settings.length_scale, svd_drop=svd_drop,
                     qp=_qp_settings(settings), fallback_to_svd=fallback)
     return dict(method="svd", length_scale=svd.length_scale, svd_drop=svd.drop, qp=None, fallback_to_svd=False)
+
+
+def _feet(contact_model) -> dict[str, Any]:
+    """The core's contact-model arguments for the Python one (rigid or compliant)."""
+    if type(contact_model) is CompliantIntegrator:
+        contact = contact_model.contact
+        return dict(contact_model="compliant", scheme="semi_implicit", dynamics="exact", locate_touchdown=True,
+                    contact_tolerance=0.0, friction=contact.friction, stiffness=contact.stiffness,
+                    damping=contact.damping, tangential_stiffness=contact.tangential_stiffness,
+                    tangential_damping=contact.tangential_damping)
+    return dict(contact_model="rigid", scheme=contact_model.scheme, dynamics=contact_model.dynamics,
+                locate_touchdown=contact_model.locate_touchdown, contact_tolerance=contact_model.contact_tolerance,
+                friction=contact_model.friction, stiffness=0.0, damping=0.0, tangential_stiffness=None,
+                tangential_damping=None)
 
 
 def _gait_generator(generator, config) -> "_core.Cpg":
@@ -118,11 +132,7 @@ class CoreWalk:
             r=c.r,
             ground_height=controller.ground_height,
             ground=_core.terrain_from_reference(contact_model.ground),
-            scheme=contact_model.scheme,
-            dynamics=contact_model.dynamics,
-            locate_touchdown=contact_model.locate_touchdown,
-            contact_tolerance=contact_model.contact_tolerance,
-            friction=contact_model.friction,
+            **_feet(contact_model),
             leg_names=list(robot.leg_names),
             dt=config.dt,
             record_every=config.record_every,

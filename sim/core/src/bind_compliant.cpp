@@ -122,7 +122,7 @@ void bind_compliant(nb::module_& m) {
           "initial_state",
           [](CompliantIntegrator& integrator, const Vector& q, double tolerance) {
             ModelTerms terms;
-            integrator.compute_terms(q, Vector::Zero(integrator.robot().model.nv), terms);
+            integrator.compute_terms(q, Vector::Zero(integrator.robot().nv), terms);
             return integrator.initial_state(terms, tolerance);
           },
           nb::arg("q"), nb::arg("tolerance") = 1e-6);

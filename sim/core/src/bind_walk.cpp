@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "bindings.hpp"
+#include "compliant_integrator.hpp"
 #include "fallback_distributor.hpp"
 #include "qp_distributor.hpp"
 #include "svd_distributor.hpp"
@@ -63,8 +64,11 @@ void bind_walk(nb::module_& m) {
              double length_scale, const std::string& svd_drop, std::optional<QpSettings> qp, bool fallback_to_svd,
              const std::string& support_legs, double support_margin, bool height_from_feet, bool nominal_phase_rate,
              bool matched_swing, double stride_length, double r, double ground_height, std::shared_ptr<Terrain> ground,
-             const std::string& scheme, const std::string& dynamics, bool locate_touchdown, double contact_tolerance,
-             std::optional<double> friction, std::vector<std::string> leg_names, double dt, long record_every,
+             const std::string& contact_model, const std::string& scheme, const std::string& dynamics,
+             bool locate_touchdown, double contact_tolerance, std::optional<double> friction,
+             std::vector<std::string> leg_names, double stiffness, double damping,
+             std::optional<double> tangential_stiffness, std::optional<double> tangential_damping, double dt,
+             long record_every,
              double start_time, double fall_height, double fall_tilt, double push_force, const Vector3& push_vector,
              double push_time, double push_duration, std::optional<double> ramp_r_to, double ramp_start,
              double ramp_duration, const Vector& q, const Vector& v, const ContactState& contact, long step,
@@ -75,9 +79,15 @@ void bind_walk(nb::module_& m) {
                 robot, gait_generator, foot_path, leg_controller, body_controller,
                 make_distributor(robot.n_feet, method, length_scale, svd_drop, qp, fallback_to_svd), settings,
                 ground_height);
-            auto integrator = std::make_unique<RigidIntegrator>(robot, scheme, dynamics, std::move(ground),
-                                                                locate_touchdown, contact_tolerance, friction,
-                                                                std::move(leg_names));
+            std::unique_ptr<ContactModel> feet;
+            if (contact_model == "rigid")
+              feet = std::make_unique<RigidIntegrator>(robot, scheme, dynamics, std::move(ground), locate_touchdown,
+                                                       contact_tolerance, friction, std::move(leg_names));
+            else if (contact_model == "compliant")
+              feet = std::make_unique<CompliantIntegrator>(robot, stiffness, damping, tangential_stiffness,
+                                                           tangential_damping, friction, std::move(ground));
+            else
+              throw InvalidInputError("the core has no contact model " + contact_model);
             WalkSettings walk{dt, record_every, start_time, fall_height, fall_tilt, push_force, push_vector,
                               push_time, push_duration, ramp_r_to.has_value(), r, ramp_r_to.value_or(r),
                               ramp_start, ramp_duration};
@@ -85,14 +95,15 @@ void bind_walk(nb::module_& m) {
                          nb::cast<int>(tally["fallbacks"]),      nb::cast<int>(tally["slip_events"]),
                          nb::cast<int>(tally["min_legs_down"]),  nb::cast<double>(tally["max_joint_torque"]),
                          nb::cast<double>(tally["force_residual"])};
-            new (self) Walk(robot, std::move(controller), std::move(integrator), walk, q, v, contact, step, row,
+            new (self) Walk(robot, std::move(controller), std::move(feet), walk, q, v, contact, step, row,
                             counts);
           },
           "robot"_a, "gait_generator"_a, "foot_path"_a, "leg_controller"_a, "body_controller"_a, "method"_a,
           "length_scale"_a, "svd_drop"_a, "qp"_a.none(), "fallback_to_svd"_a, "support_legs"_a, "support_margin"_a,
           "height_from_feet"_a, "nominal_phase_rate"_a, "matched_swing"_a, "stride_length"_a, "r"_a,
-          "ground_height"_a, "ground"_a, "scheme"_a, "dynamics"_a, "locate_touchdown"_a, "contact_tolerance"_a,
-          "friction"_a.none(), "leg_names"_a, "dt"_a, "record_every"_a, "start_time"_a, "fall_height"_a,
+          "ground_height"_a, "ground"_a, "contact_model"_a, "scheme"_a, "dynamics"_a, "locate_touchdown"_a,
+          "contact_tolerance"_a, "friction"_a.none(), "leg_names"_a, "stiffness"_a, "damping"_a,
+          "tangential_stiffness"_a.none(), "tangential_damping"_a.none(), "dt"_a, "record_every"_a, "start_time"_a, "fall_height"_a,
           "fall_tilt"_a, "push_force"_a, "push_vector"_a, "push_time"_a, "push_duration"_a, "ramp_r_to"_a.none(),
           "ramp_start"_a, "ramp_duration"_a, "q"_a, "v"_a, "contact"_a, "step"_a, "row"_a, "tally"_a,
           nb::keep_alive<1, 2>())

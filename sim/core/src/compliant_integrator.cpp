@@ -55,10 +55,10 @@ CompliantIntegrator::CompliantIntegrator(const Robot& robot, double stiffness, d
       friction_(check_friction(none_if_nan(friction))),
       ground_(terrain ? std::move(terrain) : std::make_shared<FlatGround>()),
       max_iterations_(2 * robot.n_feet + 2),
-      data_(robot.model),
-      lu_(robot.model.nv) {
+      data_(robot),
+      lu_(robot.nv) {
   const int n = robot.n_feet;
-  const int nv = robot.model.nv;
+  const int nv = robot.nv;
   system_.resize(nv, nv);
   sum_.resize(nv, nv);
   gains_jacobian_.resize(3, nv);
@@ -122,7 +122,7 @@ const StepResult& CompliantIntegrator::step(const ModelTerms& terms, const Vecto
                                             double dt, const Vector* external_force) {
   const double h = check_time_step(dt);
   const int n = robot_.n_feet;
-  applied_force(robot_.model.nv, tau, external_force, tau_);
+  applied_force(robot_.nv, tau, external_force, tau_);
   check_contact_mask(n, state_in.in_contact);
   if (state_in.anchors.rows() != n || state_in.slip_directions.rows() != n ||
       static_cast<int>(state_in.sliding.size()) != n)

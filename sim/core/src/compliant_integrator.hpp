@@ -83,7 +83,7 @@ class CompliantIntegrator : public ContactModel {
   std::shared_ptr<const Terrain> ground_;
   int max_iterations_;
 
-  pinocchio::Data data_;
+  ModelData data_;
   StepResult result_;
   ModelTerms spare_terms_;
   Eigen::PartialPivLU<Matrix> lu_;

@@ -26,7 +26,8 @@ AGREEMENT = 1e-9
 
 C = SimulationConfig
 #: The configurations the issue names: every r, both distributions, friction, terrain, a
-#: push, the thesis dynamics, and the other scheme, a speed ramp, steps and a slope.
+#: push, the thesis dynamics, and the other scheme, a speed ramp, steps, a slope and the
+#: compliant feet.
 CASES = {
     "r=0.1": C().replace(r=0.1),
     "r=1/3": C(),
@@ -43,6 +44,8 @@ CASES = {
     "ramp": C(ramp_r_to=0.8, ramp_start=0.2, ramp_duration=0.5),
     "steps": C(terrain="steps:height=0.001,depth=0.02"),
     "slope": C(terrain="slope:angle=0.05"),
+    "compliant": C(contact_model="compliant"),
+    "compliant mu=0.5": C(contact_model="compliant", friction=0.5, start_pose="gait"),
 }
 
 
@@ -103,9 +106,9 @@ def test_a_skidding_walk_stays_within_the_references_own_sensitivity():
 
 
 def test_a_configuration_the_core_lacks_runs_on_python_and_says_why():
-    result = Simulation(C(duration=0.01, contact_model="compliant")).run()
+    result = Simulation(C(duration=0.01).replace(method="qp", qp_backend="qpsolvers")).run()
     assert result.config.backend == "python"
-    assert "CompliantIntegrator" in result.backend_reason
+    assert "qpsolvers" in result.backend_reason
     assert result.summary()["backend_reason"] == result.backend_reason
 
 
