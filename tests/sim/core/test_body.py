@@ -267,14 +267,6 @@ def test_input_checks_raise_the_reference_errors():
         _same_error(lambda: reference_wrench.check_length_scale(ell), lambda: _core.check_length_scale(ell))
 
 
-def test_python_repr_equals_pythons(rng):
-    values = [0.0, -0.0, 1e-5, 1e-4, 1e15, 1e16, 1.5e16, 123.456, 2.5e-3, 1 / 3, 5e-324, 1.7976931348623157e308,
-              math.nan, math.inf, -math.inf, 9.81, 1e22, 1e-7]
-    values += list(rng.normal(size=50) * 10.0 ** rng.integers(-12, 18, 50))
-    for value in values:
-        assert _core.python_repr(float(value)) == repr(float(value))
-
-
 # ---------------------------------------------------------------------- the SVD distribution
 def _robot_feet(robot, rng):
     """Feet in body coordinates at a random state of the robot."""

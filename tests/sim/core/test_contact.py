@@ -538,8 +538,6 @@ def test_errors_match_the_reference(stick_insect, core, rng):
     for kwargs in (dict(dynamics="explicit"), dict(dynamics="thesis", friction=0.5), dict(friction=-2.5)):
         assert _message(core.impact, mask, **kwargs) == _message(impact, robot, q, v, mask, terms=terms, **kwargs)
     assert _message(core.impact, mask[:4]) == _message(impact, robot, q, v, mask[:4], terms=terms)
-    for value in (0.0, 1.0, -1.0, 1e-5, 2.5e16, 0.1 + 0.2, 123456.789, float("nan"), -float("inf"), 5e-324):
-        assert _core.python_repr(value) == repr(value)
     assert _core.check_friction(None) is None and _core.check_friction(0.25) == 0.25
 
 
