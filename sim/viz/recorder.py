@@ -43,6 +43,8 @@ mm and degrees):
 from __future__ import annotations
 
 import json
+import queue
+import threading
 from pathlib import Path
 from typing import Any, Mapping
 
@@ -247,6 +249,13 @@ class RerunRecorder:
         self._last_feet: tuple[float, np.ndarray] | None = None  # (time, feet) of the last sample sent
         self._closed = False
         self.samples_sent = 0
+        # Columns are built and sent on a thread of their own, in order, so that they overlap
+        # the compiled core's steps (it runs with the GIL released); an error there is raised
+        # by the next flush() or close().
+        self._pending: queue.Queue = queue.Queue()
+        self._sender = threading.Thread(target=self._send_pending, name="stickinsect-recorder", daemon=True)
+        self._sender.start()
+        self._sender_error: BaseException | None = None
 
     # ------------------------------------------------------------------ set-up
     def _log_static(self) -> None:
@@ -345,11 +354,40 @@ class RerunRecorder:
         self._buffer.append(sample)
 
     def flush(self) -> None:
-        """Send every buffered sample, as one column per entity."""
+        """Send every buffered sample, as one column per entity.
+
+        The samples are checked and completed here (a bad sample raises now); the columns
+        are built and sent on the recorder's sending thread. Raises what that thread met in
+        an earlier flush.
+        """
+        self._raise_sender_error()
         if not self._buffer:
             return
         samples, self._buffer = self._buffer, []
-        self._send(stack_samples(samples))
+        self._pending.put(complete(stack_samples(samples), self.robot, self.drawing.attachment_x))
+
+    def wait(self) -> None:
+        """Block until every flushed sample is sent (then :attr:`samples_sent` counts them)."""
+        self._pending.join()
+        self._raise_sender_error()
+
+    def _send_pending(self) -> None:
+        while True:
+            completed = self._pending.get()
+            try:
+                if completed is None:
+                    return
+                if self._sender_error is None:
+                    self._send_columns(completed)
+            except BaseException as error:  # noqa: BLE001 - handed to the caller's thread
+                self._sender_error = error
+            finally:
+                self._pending.task_done()
+
+    def _raise_sender_error(self) -> None:
+        error, self._sender_error = self._sender_error, None
+        if error is not None:
+            raise error
 
     def close(self) -> None:
         """Flush, and finish the outputs (the ``.rrd`` file is complete afterwards).
@@ -364,10 +402,12 @@ class RerunRecorder:
         self._closed = True
         try:
             self.flush()
+            self.wait()
             self.rec.flush(timeout_sec=self.close_timeout)
         except RuntimeError as error:  # Rerun's error for a timeout or a sink that failed
             self.close_error = str(error)
         finally:
+            self._pending.put(None)  # the sending thread ends
             self.rec.disconnect()
 
     def __enter__(self) -> "RerunRecorder":
@@ -378,9 +418,12 @@ class RerunRecorder:
 
     # ------------------------------------------------------------------ arrays -> columns
     def _send(self, arrays: dict[str, Any]) -> None:
-        """Send derived arrays of consecutive samples as columns (the one sending path)."""
+        """Send arrays of consecutive samples as columns, now, on the caller's thread."""
+        self._send_columns(complete(arrays, self.robot, self.drawing.attachment_x))
+
+    def _send_columns(self, d: dict[str, Any]) -> None:
+        """Send completed arrays of consecutive samples as columns (the one sending path)."""
         rr, rec = self._rr, self.rec
-        d = complete(arrays, self.robot, self.drawing.attachment_x)
         t, q, n = d["time"], d["q"], self.n_feet
         T = len(t)
         times = [time_column(t)]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import socket
 import time
 
 import pytest
@@ -45,3 +46,37 @@ def test_close_is_bounded_and_reports_a_viewer_gone_mid_run(stick_insect):
     recorder.close()
     assert time.monotonic() - start < 15.0
     assert recorder.close_error is not None and proxy.url in recorder.close_error
+
+
+def _free_port() -> int:
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return probe.getsockname()[1]
+
+
+def _outward_address() -> str | None:
+    """This machine's address on its default route (no packet is sent), or None."""
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as probe:
+        try:
+            probe.connect(("10.255.255.255", 9))
+        except OSError:
+            return None
+        address = probe.getsockname()[0]
+    return None if address.startswith("127.") or address == "0.0.0.0" else address
+
+
+def test_serve_web_offers_the_recording_on_loopback_only(stick_insect):
+    """The recording's gRPC server answers on 127.0.0.1 and refuses this machine's outward
+    address (issue 16); the binds are stated for the user."""
+    outward = _outward_address()
+    if outward is None:
+        pytest.skip("no address besides loopback to test against")
+    grpc_port, web_port = _free_port(), _free_port()
+    recorder = RerunRecorder(stick_insect, {}, serve_web=True, grpc_port=grpc_port, web_port=web_port)
+    try:
+        assert f"127.0.0.1:{grpc_port} (loopback only)" in recorder.web_binds
+        socket.create_connection(("127.0.0.1", grpc_port), timeout=2.0).close()
+        with pytest.raises(OSError):
+            socket.create_connection((outward, grpc_port), timeout=2.0).close()
+    finally:
+        recorder.close()
