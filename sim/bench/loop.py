@@ -20,6 +20,7 @@ def bench_loop(calls: int) -> list[BenchRow]:
     field), the core's speed-up over the Python reference, and the cost of recording to
     Rerun (exact + svd, to a temporary file)."""
     import tempfile
+    import time
     from pathlib import Path
 
     from stickinsect.sim.config import SimulationConfig
@@ -57,9 +58,10 @@ def bench_loop(calls: int) -> list[BenchRow]:
                 simulation.reset()
                 recorder = RerunRecorder(simulation.robot, simulation.config.to_dict(), save_path=Path(directory) / "bench.rrd")
                 simulation.recorder = recorder
+                start = time.perf_counter()
                 result = simulation.run()
-                recorder.close()
-                recorded.append(result.steps / result.wall_time_s)
+                recorder.close()  # the file complete: everything the recording costs
+                recorded.append(result.steps / (time.perf_counter() - start))
             with_recording = max(recorded)
             slowdown = rates["exact + svd", backend] / with_recording - 1.0
             rows.append(BenchRow("loop", f"{backend}: exact + svd, recorded to .rrd: one step", 1e6 / with_recording,
