@@ -143,6 +143,7 @@ class CoreWalk:
             push_vector=config.push_vector,
             push_time=config.push_time,
             push_duration=config.push_duration,
+            ramp_from=config.controller.r,  # SimulationConfig.r_at: the run's r, where a ramp starts
             ramp_r_to=config.ramp_r_to,
             ramp_start=config.ramp_start,
             ramp_duration=config.ramp_duration,

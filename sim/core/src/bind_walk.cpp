@@ -70,7 +70,7 @@ void bind_walk(nb::module_& m) {
              std::optional<double> tangential_stiffness, std::optional<double> tangential_damping, double dt,
              long record_every,
              double start_time, double fall_height, double fall_tilt, double push_force, const Vector3& push_vector,
-             double push_time, double push_duration, std::optional<double> ramp_r_to, double ramp_start,
+             double push_time, double push_duration, double ramp_from, std::optional<double> ramp_r_to, double ramp_start,
              double ramp_duration, const Vector& q, const Vector& v, const ContactState& contact, long step,
              long row, nb::dict tally) {
             ControllerSettings settings{support_rule_from_string(support_legs), support_margin, height_from_feet,
@@ -89,7 +89,7 @@ void bind_walk(nb::module_& m) {
             else
               throw InvalidInputError("the core has no contact model " + contact_model);
             WalkSettings walk{dt, record_every, start_time, fall_height, fall_tilt, push_force, push_vector,
-                              push_time, push_duration, ramp_r_to.has_value(), r, ramp_r_to.value_or(r),
+                              push_time, push_duration, ramp_r_to.has_value(), ramp_from, ramp_r_to.value_or(ramp_from),
                               ramp_start, ramp_duration};
             Tally counts{nb::cast<long>(tally["steps"]),          nb::cast<int>(tally["legs_dropped"]),
                          nb::cast<int>(tally["fallbacks"]),      nb::cast<int>(tally["slip_events"]),
@@ -104,7 +104,7 @@ void bind_walk(nb::module_& m) {
           "ground_height"_a, "ground"_a, "contact_model"_a, "scheme"_a, "dynamics"_a, "locate_touchdown"_a,
           "contact_tolerance"_a, "friction"_a.none(), "leg_names"_a, "stiffness"_a, "damping"_a,
           "tangential_stiffness"_a.none(), "tangential_damping"_a.none(), "dt"_a, "record_every"_a, "start_time"_a, "fall_height"_a,
-          "fall_tilt"_a, "push_force"_a, "push_vector"_a, "push_time"_a, "push_duration"_a, "ramp_r_to"_a.none(),
+          "fall_tilt"_a, "push_force"_a, "push_vector"_a, "push_time"_a, "push_duration"_a, "ramp_from"_a, "ramp_r_to"_a.none(),
           "ramp_start"_a, "ramp_duration"_a, "q"_a, "v"_a, "contact"_a, "step"_a, "row"_a, "tally"_a,
           nb::keep_alive<1, 2>())
       .def(

@@ -164,3 +164,25 @@ def _python_change(at: float):
             done.append(True)
 
     return callback
+
+
+def test_state_during_a_ramp_keeps_the_ramp():
+    """A STATE mid-ramp rebuilds the core's walk from the Python objects; the ramp goes on from
+    the run's r, not from the r it has reached, as on the Python backend."""
+    config = C(duration=0.2, record_interval=1e-2, ramp_r_to=0.9, ramp_start=0.0, ramp_duration=0.2)
+
+    def run(backend: str):
+        done = []
+
+        def callback(sim):
+            if not done and sim.time >= 0.1 - 1e-12:
+                sim.set_parameters(height_kp=380.0)
+                done.append(True)
+
+        return Simulation(config.replace(backend=backend)).run(callback=callback)
+
+    reference, core = run("python"), run("core")
+    assert core.config.backend == "core"
+    np.testing.assert_array_equal(core.r, reference.r)
+    for name in ("q", "v"):
+        assert _relative(getattr(reference, name), getattr(core, name)) <= AGREEMENT, name
