@@ -38,6 +38,8 @@ DOCUMENTED = [
     "run --preset beyond --r 0.5 --friction 0.3 --duration 10 --summary mu03.json",
     "bench --calls 3000",
     "bench --stage control",
+    "bench --stage loop --stage peer --calls 3000",
+    "run --r 0.33 --duration 10 --backend python",
     "urdf",
 ]
 
