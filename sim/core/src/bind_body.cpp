@@ -10,6 +10,7 @@
 
 #include <optional>
 
+#include "bind_arrays.hpp"
 #include "bindings.hpp"
 #include "body_controller.hpp"
 #include "errors.hpp"
@@ -24,25 +25,6 @@ namespace stickinsect {
 
 namespace {
 
-
-/// Any sequence of truthy values (list, numpy bool array) as a Mask.
-Mask to_mask(nb::handle sequence) {
-  Mask mask;
-  for (nb::handle item : sequence) {
-    const int truth = PyObject_IsTrue(item.ptr());
-    if (truth < 0) throw nb::python_error();
-    mask.push_back(truth == 1);
-  }
-  return mask;
-}
-
-nb::object mask_array(const Mask& mask) {
-  nb::object numpy = nb::module_::import_("numpy");
-  nb::list values;
-  for (bool b : mask) values.append(nb::bool_(b));
-  return numpy.attr("array")(values, "dtype"_a = numpy.attr("bool_"));
-}
-
 FootMatrix to_feet(const Eigen::MatrixXd& feet) {
   if (feet.cols() != 3) {
     throw InvalidInputError("feet must have shape (N, 3), got " + python_shape(feet.rows(), feet.cols()));
@@ -53,19 +35,6 @@ FootMatrix to_feet(const Eigen::MatrixXd& feet) {
 Vector6 to_wrench(const Eigen::VectorXd& wrench) {
   if (wrench.size() != 6) throw InvalidInputError("wrench must have shape (6,), got " + python_shape(wrench.size()));
   return wrench;
-}
-
-nb::dict distribution_dict(const Distribution& d) {
-  nb::dict out;
-  out["forces"] = d.forces;
-  out["legs_dropped"] = d.legs_dropped;
-  out["dropped_mask"] = mask_array(d.dropped_mask);
-  out["residual"] = d.residual;
-  out["method"] = d.method;
-  out["status"] = d.status;
-  out["iterations"] = d.iterations;
-  out["fallback_used"] = d.fallback_used;
-  return out;
 }
 
 /// The ModelTerms fields the body controller and the support rule read.
@@ -124,7 +93,7 @@ void bind_body(nb::module_& m) {
       "check_inputs",
       [](const Eigen::MatrixXd& feet, nb::handle in_contact, const Eigen::VectorXd& wrench) {
         const FootMatrix checked_feet = to_feet(feet);  // the reference's order of checks
-        const Mask mask = to_mask(in_contact);
+        const Mask mask = truthy_mask(in_contact);
         check_inputs(checked_feet, mask, to_wrench(wrench));
       },
       "feet"_a, "in_contact"_a, "wrench"_a);
@@ -166,7 +135,7 @@ void bind_body(nb::module_& m) {
              std::optional<Matrix3> ground_frame) {
             const Matrix3 frame = ground_frame ? *ground_frame : Matrix3::Identity();
             const FootMatrix checked_feet = to_feet(feet);  // the reference's order of checks
-            const Mask mask = to_mask(in_contact);
+            const Mask mask = truthy_mask(in_contact);
             const Vector6 checked_wrench = to_wrench(wrench);
             return distribution_dict(self.distribute(checked_feet, mask, checked_wrench, frame));
           },
@@ -197,8 +166,8 @@ void bind_body(nb::module_& m) {
         ModelTerms terms;
         terms.centre_of_mass = centre_of_mass;
         terms.foot_positions = to_feet(foot_positions);
-        return mask_array(support_legs(support_rule_from_string(rule), terms, to_mask(in_contact),
-                                       to_mask(in_stance), support_margin));
+        return mask_array(support_legs(support_rule_from_string(rule), terms, truthy_mask(in_contact),
+                                       truthy_mask(in_stance), support_margin));
       },
       "rule"_a, "centre_of_mass"_a, "foot_positions"_a, "in_contact"_a, "in_stance"_a, "support_margin"_a,
       "WalkingController._support on the terms' centre of mass and (inertial) foot positions.");

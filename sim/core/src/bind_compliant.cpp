@@ -6,28 +6,15 @@
 #include <nanobind/stl/shared_ptr.h>
 #include <nanobind/stl/string.h>
 
-#include <chrono>
 #include <memory>
 
+#include "bind_arrays.hpp"
 #include "bindings.hpp"
 #include "compliant_integrator.hpp"
 
 namespace nb = nanobind;
 
 namespace stickinsect {
-
-namespace {
-
-using BoolOut = nb::ndarray<nb::numpy, bool, nb::ndim<1>>;
-
-nb::object from_mask(const Mask& mask) {
-  bool* data = new bool[mask.size() ? mask.size() : 1];
-  for (size_t k = 0; k < mask.size(); ++k) data[k] = mask[k];
-  nb::capsule owner(data, [](void* p) noexcept { delete[] static_cast<bool*>(p); });
-  return nb::cast(BoolOut(data, {mask.size()}, owner), nb::rv_policy::reference);
-}
-
-}  // namespace
 
 void bind_compliant(nb::module_& m) {
   nb::class_<CompliantIntegrator>(m, "CompliantIntegrator",
@@ -55,42 +42,17 @@ void bind_compliant(nb::module_& m) {
           "step",
           [](CompliantIntegrator& integrator, const Vector& q, const Vector& v, const Vector& tau,
              const ContactState& state, double dt, std::optional<Vector> external_force) {
-            ModelTerms terms;
-            integrator.compute_terms(q, v, terms);
-            ContactState current = state;
             const StepResult& result =
-                integrator.step(terms, tau, current, dt, external_force ? &*external_force : nullptr);
-            nb::dict out;
-            out["q"] = result.q;
-            out["v"] = result.v;
-            out["state"] = nb::cast(result.state, nb::rv_policy::copy);
-            out["forces"] = result.forces;
-            out["impulses"] = result.impulses;
-            out["touchdowns"] = from_mask(result.touchdowns);
-            out["liftoffs"] = from_mask(result.liftoffs);
-            out["slips"] = from_mask(result.slips);
-            out["substeps"] = result.substeps;
-            out["foot_positions"] = result.terms.foot_positions;
-            return out;
+                step_from(integrator, q, v, tau, state, dt, external_force ? &*external_force : nullptr);
+            return step_result_dict(result);
           },
           nb::arg("q"), nb::arg("v"), nb::arg("tau"), nb::arg("state"), nb::arg("dt"),
           nb::arg("external_force") = nb::none(),
           "One step from (q, v) (terms computed first) as a dict of arrays; state is not modified.")
       .def(
           "benchmark",
-          [](CompliantIntegrator& integrator, const Vector& q, const Vector& v, const Vector& tau,
-             const ContactState& state, double dt, int n) {
-            // n chained steps in C++ (each from the last result's terms and state, as a walk
-            // does): the mean wall time of one step (s), for benchmarks; no assertion uses it.
-            ModelTerms terms;
-            integrator.compute_terms(q, v, terms);
-            ContactState current = state;
-            const ModelTerms* start = &terms;
-            const auto begin = std::chrono::steady_clock::now();
-            for (int k = 0; k < n; ++k) start = &integrator.step(*start, tau, current, dt).terms;
-            const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - begin;
-            return elapsed.count() / n;
-          },
+          [](CompliantIntegrator& integrator, const Vector& q, const Vector& v, const Vector& tau, const ContactState& state,
+             double dt, int n) { return benchmark_steps(integrator, q, v, tau, state, dt, n); },
           nb::arg("q"), nb::arg("v"), nb::arg("tau"), nb::arg("state"), nb::arg("dt"), nb::arg("n"))
       .def(
           "run",

@@ -7,6 +7,7 @@
 
 #include <memory>
 
+#include "bind_arrays.hpp"
 #include "bindings.hpp"
 #include "cartesian.hpp"
 #include "contact_dynamics.hpp"
@@ -23,25 +24,9 @@ namespace stickinsect {
 
 namespace {
 
-Mask to_mask(nb::handle sequence) {
-  Mask mask;
-  for (nb::handle item : sequence) {
-    const int truth = PyObject_IsTrue(item.ptr());
-    if (truth < 0) throw nb::python_error();
-    mask.push_back(truth == 1);
-  }
-  return mask;
-}
-
 std::optional<Mask> to_optional_mask(const nb::object& sequence) {
   if (sequence.is_none()) return std::nullopt;
-  return to_mask(sequence);
-}
-
-nb::object to_array(const Mask& mask) {
-  nb::list items;
-  for (bool held : mask) items.append(nb::bool_(held));
-  return nb::module_::import_("numpy").attr("array")(items, "dtype"_a = "bool");
+  return truthy_mask(sequence);
 }
 
 nb::object rows_array(const std::vector<int>& rows) {
@@ -57,14 +42,14 @@ nb::dict dynamics_dict(const ContactDynamicsResult& result) {
   nb::dict out;
   out["a"] = result.a;
   out["forces"] = result.forces;
-  out["in_contact"] = to_array(result.in_contact);
-  out["released"] = to_array(result.released);
+  out["in_contact"] = mask_array(result.in_contact);
+  out["released"] = mask_array(result.released);
   out["cartesian_acceleration"] = result.cartesian_acceleration;
   out["unbalanced_force"] = result.unbalanced_force;
   if (result.has_friction) {
-    out["sliding"] = to_array(result.sliding);
+    out["sliding"] = mask_array(result.sliding);
     out["slip_directions"] = result.slip_directions;
-    out["slipped"] = to_array(result.slipped);
+    out["slipped"] = mask_array(result.slipped);
   } else {
     out["sliding"] = out["slip_directions"] = out["slipped"] = nb::none();
   }
@@ -75,12 +60,12 @@ nb::dict impact_dict(const ImpactResult& result) {
   nb::dict out;
   out["v"] = result.v;
   out["impulses"] = result.impulses;
-  out["in_contact"] = to_array(result.in_contact);
-  out["released"] = to_array(result.released);
+  out["in_contact"] = mask_array(result.in_contact);
+  out["released"] = mask_array(result.released);
   if (result.has_friction) {
-    out["sliding"] = to_array(result.sliding);
+    out["sliding"] = mask_array(result.sliding);
     out["slip_directions"] = result.slip_directions;
-    out["slipped"] = to_array(result.slipped);
+    out["slipped"] = mask_array(result.slipped);
   } else {
     out["sliding"] = out["slip_directions"] = out["slipped"] = nb::none();
   }
@@ -113,14 +98,14 @@ struct ContactCore {
 struct PythonSolve {
   nb::object function;
   void operator()(const Mask& active, SetSolution<nb::object>& out) const {
-    nb::tuple answer = nb::cast<nb::tuple>(function(to_array(active)));
+    nb::tuple answer = nb::cast<nb::tuple>(function(mask_array(active)));
     out.force = nb::cast<FootMatrix>(answer[0]);
     out.motion = nb::cast<FootMatrix>(answer[1]);
     out.payload = nb::borrow(answer[2]);
   }
   void operator()(const Mask& active, const Mask& slide, const FootMatrix& directions,
                   SetSolution<nb::object>& out) const {
-    nb::tuple answer = nb::cast<nb::tuple>(function(to_array(active), to_array(slide), directions));
+    nb::tuple answer = nb::cast<nb::tuple>(function(mask_array(active), mask_array(slide), directions));
     out.force = nb::cast<FootMatrix>(answer[0]);
     out.motion = nb::cast<FootMatrix>(answer[1]);
     out.payload = nb::borrow(answer[2]);
@@ -142,13 +127,13 @@ void bind_contact(nb::module_& m) {
   m.def(
       "check_torque", [](int nv, const Vector& tau) { return check_torque(nv, tau); }, "nv"_a, "tau"_a);
   m.def(
-      "check_contact_mask", [](int n, nb::handle mask) { return to_array(check_contact_mask(n, to_mask(mask))); },
+      "check_contact_mask", [](int n, nb::handle mask) { return mask_array(check_contact_mask(n, truthy_mask(mask))); },
       "n_feet"_a, "in_contact"_a);
   m.def("tangential_parts", &tangential_parts, "vectors"_a, "normals"_a);
   m.def(
       "outside_cone",
       [](const FootMatrix& f, const FootMatrix& n, double mu, nb::handle held) {
-        return to_array(outside_cone(f, n, mu, to_mask(held)));
+        return mask_array(outside_cone(f, n, mu, truthy_mask(held)));
       },
       "forces"_a, "normals"_a, "mu"_a, "held"_a);
   m.def("unit_tangential", &unit_tangential, "forces"_a, "normals"_a);
@@ -157,9 +142,9 @@ void bind_contact(nb::module_& m) {
       "active_set",
       [](nb::handle candidates, nb::object solve, const FootMatrix& normals, double force_tolerance,
          double motion_tolerance) {
-        auto [final_set, solution] = active_set<nb::object>(to_mask(candidates), PythonSolve{solve}, normals,
+        auto [final_set, solution] = active_set<nb::object>(truthy_mask(candidates), PythonSolve{solve}, normals,
                                                             force_tolerance, motion_tolerance);
-        return nb::make_tuple(to_array(final_set), solution.payload);
+        return nb::make_tuple(mask_array(final_set), solution.payload);
       },
       "candidates"_a, "solve"_a, "normals"_a, "force_tolerance"_a, "motion_tolerance"_a,
       "unilateral.active_set with a Python solve(mask) -> (force, motion, payload).");
@@ -168,10 +153,10 @@ void bind_contact(nb::module_& m) {
       [](nb::handle mask, nb::handle sliding, const FootMatrix& directions, const FootMatrix& normals, double mu,
          nb::object solve, double force_tolerance, double motion_tolerance, bool unilateral, nb::object may_slip) {
         const std::optional<Mask> may = to_optional_mask(may_slip);
-        auto set = frictional_active_set<nb::object>(to_mask(mask), to_mask(sliding), directions, normals, mu,
+        auto set = frictional_active_set<nb::object>(truthy_mask(mask), truthy_mask(sliding), directions, normals, mu,
                                                      PythonSolve{solve}, force_tolerance, motion_tolerance,
                                                      unilateral, pointer(may));
-        return nb::make_tuple(to_array(set.final), set.solution.payload, to_array(set.slide), set.directions);
+        return nb::make_tuple(mask_array(set.final), set.solution.payload, mask_array(set.slide), set.directions);
       },
       "mask"_a, "sliding"_a, "directions"_a, "normals"_a, "mu"_a, "solve"_a, "force_tolerance"_a,
       "motion_tolerance"_a, "unilateral"_a, "may_slip"_a = nb::none(),
@@ -195,7 +180,7 @@ void bind_contact(nb::module_& m) {
              std::optional<FootMatrix> slip_directions) {
             c.at_state(std::nullopt);
             const std::optional<Mask> slide = to_optional_mask(sliding);
-            return dynamics_dict(contact_dynamics(c.system, c.terms, tau, to_mask(in_contact), dynamics, unilateral,
+            return dynamics_dict(contact_dynamics(c.system, c.terms, tau, truthy_mask(in_contact), dynamics, unilateral,
                                                   pointer(normals), friction, pointer(slide),
                                                   pointer(slip_directions)));
           },
@@ -209,7 +194,7 @@ void bind_contact(nb::module_& m) {
              std::optional<FootMatrix> slip_directions, nb::object may_slip) {
             c.at_state(std::nullopt);
             const std::optional<Mask> slide = to_optional_mask(sliding), may = to_optional_mask(may_slip);
-            return impact_dict(impact(c.system, c.terms, to_mask(in_contact), dynamics, unilateral, pointer(normals),
+            return impact_dict(impact(c.system, c.terms, truthy_mask(in_contact), dynamics, unilateral, pointer(normals),
                                       friction, pointer(slide), pointer(slip_directions), pointer(may)));
           },
           "in_contact"_a, "dynamics"_a = "exact", "unilateral"_a = true, "normals"_a = nb::none(),
@@ -220,7 +205,7 @@ void bind_contact(nb::module_& m) {
           [](ContactCore& c, const Vector& v, nb::handle in_contact, const FootMatrix& target,
              const std::string& dynamics, nb::object sliding, std::optional<FootMatrix> normals) {
             const std::optional<Mask> slide = to_optional_mask(sliding);
-            return project_velocity(c.at_state(std::nullopt), v, to_mask(in_contact), target, check_dynamics(dynamics),
+            return project_velocity(c.at_state(std::nullopt), v, truthy_mask(in_contact), target, check_dynamics(dynamics),
                                     pointer(slide), pointer(normals));
           },
           "v"_a, "in_contact"_a, "target_foot_velocities"_a, "dynamics"_a = "exact", "sliding"_a = nb::none(),
@@ -239,13 +224,13 @@ void bind_contact(nb::module_& m) {
           [](ContactCore& c, const Vector& a, nb::handle mask) {
             CartesianSystem& s = c.at_state(std::nullopt);
             const Vector drift = Eigen::Map<const Vector>(c.terms.foot_drift.data(), c.terms.foot_drift.size());
-            return cartesian_acceleration(s, a, drift, s.layout().contact_rows(to_mask(mask)));
+            return cartesian_acceleration(s, a, drift, s.layout().contact_rows(truthy_mask(mask)));
           },
           "a"_a, "mask"_a)
       .def(
           "contact_factor",
           [](ContactCore& c, nb::handle mask) {
-            const ContactFactor& f = c.at_state(std::nullopt).contact_factor(to_mask(mask));
+            const ContactFactor& f = c.at_state(std::nullopt).contact_factor(truthy_mask(mask));
             nb::dict out;
             out["rows"] = rows_array(f.rows);
             out["J_c"] = f.J_c;
@@ -259,7 +244,7 @@ void bind_contact(nb::module_& m) {
           "velocity_jump",
           [](ContactCore& c, const Vector& v, nb::handle mask, std::optional<Vector> target) {
             Vector v_after, impulses;
-            velocity_jump(c.at_state(std::nullopt), v, to_mask(mask), target ? &*target : nullptr, v_after, impulses);
+            velocity_jump(c.at_state(std::nullopt), v, truthy_mask(mask), target ? &*target : nullptr, v_after, impulses);
             return nb::make_tuple(v_after, impulses);
           },
           "v"_a, "mask"_a, "target"_a = nb::none())
@@ -269,7 +254,7 @@ void bind_contact(nb::module_& m) {
             Vector a, xddot;
             FootMatrix forces;
             const Vector drift = Eigen::Map<const Vector>(c.terms.foot_drift.data(), c.terms.foot_drift.size());
-            exact_solve(c.at_state(std::nullopt), a0, drift, to_mask(mask), a, xddot, forces);
+            exact_solve(c.at_state(std::nullopt), a0, drift, truthy_mask(mask), a, xddot, forces);
             return nb::make_tuple(a, xddot, forces);
           },
           "a0"_a, "mask"_a)
@@ -280,7 +265,7 @@ void bind_contact(nb::module_& m) {
             Vector a, xddot;
             FootMatrix forces;
             const Vector drift = Eigen::Map<const Vector>(c.terms.foot_drift.data(), c.terms.foot_drift.size());
-            sliding_solve(c.at_state(std::nullopt), a0, drift, to_mask(stick), to_mask(slide), normals, directions,
+            sliding_solve(c.at_state(std::nullopt), a0, drift, truthy_mask(stick), truthy_mask(slide), normals, directions,
                           mu, a, xddot, forces);
             return nb::make_tuple(a, xddot, forces);
           },
@@ -290,7 +275,7 @@ void bind_contact(nb::module_& m) {
           [](ContactCore& c, nb::handle stick, nb::handle slide, const FootMatrix& normals,
              const FootMatrix& directions, double mu) {
             MixedSystem mixed;
-            mixed_system(c.at_state(std::nullopt), to_mask(stick), to_mask(slide), normals, directions, mu, mixed);
+            mixed_system(c.at_state(std::nullopt), truthy_mask(stick), truthy_mask(slide), normals, directions, mu, mixed);
             nb::dict out;
             out["rows"] = rows_array(mixed.rows);
             out["sliders"] = rows_array(mixed.sliders);

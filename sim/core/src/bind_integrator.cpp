@@ -7,10 +7,9 @@
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
-#include <chrono>
-#include <cstring>
 #include <memory>
 
+#include "bind_arrays.hpp"
 #include "bindings.hpp"
 #include "blocks.hpp"
 #include "contact_state.hpp"
@@ -26,22 +25,6 @@ namespace nb = nanobind;
 namespace stickinsect {
 
 namespace {
-
-using BoolArray = nb::ndarray<const bool, nb::ndim<1>, nb::device::cpu>;
-using BoolOut = nb::ndarray<nb::numpy, bool, nb::ndim<1>>;
-
-Mask to_mask(const BoolArray& array) {
-  Mask mask(array.shape(0));
-  for (size_t k = 0; k < mask.size(); ++k) mask[k] = array(k);
-  return mask;
-}
-
-nb::object from_mask(const Mask& mask) {
-  bool* data = new bool[mask.size() ? mask.size() : 1];
-  for (size_t k = 0; k < mask.size(); ++k) data[k] = mask[k];
-  nb::capsule owner(data, [](void* p) noexcept { delete[] static_cast<bool*>(p); });
-  return nb::cast(BoolOut(data, {mask.size()}, owner), nb::rv_policy::reference);
-}
 
 /// The core terrain of a reference terrain object (FlatGround, Slope, HeightField, Blocks).
 std::shared_ptr<Terrain> terrain_from_reference(nb::handle terrain) {
@@ -106,8 +89,8 @@ void bind_integrator(nb::module_& m) {
             return ContactState::from_feet(feet, ground, tolerance);
           },
           nb::arg("foot_positions"), nb::arg("ground"), nb::arg("tolerance") = 1e-6)
-      .def_prop_ro("in_contact", [](const ContactState& s) { return from_mask(s.in_contact); })
-      .def_prop_ro("sliding", [](const ContactState& s) { return from_mask(s.sliding); })
+      .def_prop_ro("in_contact", [](const ContactState& s) { return mask_array(s.in_contact); })
+      .def_prop_ro("sliding", [](const ContactState& s) { return mask_array(s.sliding); })
       .def_prop_ro("anchors", [](const ContactState& s) { return s.anchors; })
       .def_prop_ro("slip_directions", [](const ContactState& s) { return s.slip_directions; })
       .def("put_down", [](ContactState& s, const BoolArray& feet, const FootMatrix& points) {
@@ -132,7 +115,7 @@ void bind_integrator(nb::module_& m) {
         Mask which;
         const bool found = locate_touchdown(terms, cartesian_acceleration, to_mask(free), horizon, ground,
                                             check_scheme(scheme), tolerance, time, which, workspace);
-        return nb::make_tuple(time, found ? from_mask(which) : nb::none());
+        return nb::make_tuple(time, found ? mask_array(which) : nb::none());
       },
       nb::arg("robot"), nb::arg("q"), nb::arg("v"), nb::arg("cartesian_acceleration"), nb::arg("free"),
       nb::arg("horizon"), nb::arg("ground"), nb::arg("scheme"), nb::arg("tolerance"),
@@ -167,22 +150,9 @@ void bind_integrator(nb::module_& m) {
           "step",
           [](RigidIntegrator& integrator, const Vector& q, const Vector& v, const Vector& tau,
              const ContactState& state, double dt, std::optional<Vector> external_force) {
-            ModelTerms terms;
-            integrator.compute_terms(q, v, terms);
-            ContactState current = state;
             const StepResult& result =
-                integrator.step(terms, tau, current, dt, external_force ? &*external_force : nullptr);
-            nb::dict out;
-            out["q"] = result.q;
-            out["v"] = result.v;
-            out["state"] = nb::cast(result.state, nb::rv_policy::copy);
-            out["forces"] = result.forces;
-            out["impulses"] = result.impulses;
-            out["touchdowns"] = from_mask(result.touchdowns);
-            out["liftoffs"] = from_mask(result.liftoffs);
-            out["slips"] = from_mask(result.slips);
-            out["substeps"] = result.substeps;
-            out["foot_positions"] = result.terms.foot_positions;
+                step_from(integrator, q, v, tau, state, dt, external_force ? &*external_force : nullptr);
+            nb::dict out = step_result_dict(result);
             out["last_forces"] = integrator.last_dynamics().forces;
             return out;
           },
@@ -191,19 +161,8 @@ void bind_integrator(nb::module_& m) {
           "One step from (q, v) (terms computed first) as a dict of arrays; state is not modified.")
       .def(
           "benchmark",
-          [](RigidIntegrator& integrator, const Vector& q, const Vector& v, const Vector& tau,
-             const ContactState& state, double dt, int n) {
-            // n chained steps (each from the last result's terms and state, as a walk does) in
-            // C++: the mean wall time of one step (s), for benchmarks; no assertion uses it.
-            ModelTerms terms;
-            integrator.compute_terms(q, v, terms);
-            ContactState current = state;
-            const ModelTerms* start = &terms;
-            const auto begin = std::chrono::steady_clock::now();
-            for (int k = 0; k < n; ++k) start = &integrator.step(*start, tau, current, dt).terms;
-            const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - begin;
-            return elapsed.count() / n;
-          },
+          [](RigidIntegrator& integrator, const Vector& q, const Vector& v, const Vector& tau, const ContactState& state,
+             double dt, int n) { return benchmark_steps(integrator, q, v, tau, state, dt, n); },
           nb::arg("q"), nb::arg("v"), nb::arg("tau"), nb::arg("state"), nb::arg("dt"), nb::arg("n"))
       .def(
           "initial_state",

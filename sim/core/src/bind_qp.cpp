@@ -5,6 +5,7 @@
 #include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
 
+#include "bind_arrays.hpp"
 #include "bindings.hpp"
 #include "qp_distributor.hpp"
 
@@ -17,21 +18,6 @@ namespace {
 using BoolVector = Eigen::Matrix<bool, Eigen::Dynamic, 1>;
 
 Mask to_mask(const BoolVector& v) { return Mask(v.data(), v.data() + v.size()); }
-
-nb::dict to_dict(const Distribution& d) {
-  nb::dict out;
-  out["forces"] = d.forces;
-  out["legs_dropped"] = d.legs_dropped;
-  BoolVector mask(d.dropped_mask.size());
-  for (std::size_t k = 0; k < d.dropped_mask.size(); ++k) mask[k] = d.dropped_mask[k];
-  out["dropped_mask"] = mask;
-  out["residual"] = d.residual;
-  out["method"] = d.method;
-  out["status"] = d.status;
-  out["iterations"] = d.iterations;
-  out["fallback_used"] = d.fallback_used;
-  return out;
-}
 
 }  // namespace
 
@@ -59,14 +45,14 @@ void bind_qp(nb::module_& m) {
           "distribute",
           [](QpDistributor& self, const FootMatrix& feet, const BoolVector& in_contact, const Vector6& wrench,
              const Matrix3& ground_frame) {
-            return to_dict(self.distribute(feet, to_mask(in_contact), wrench, ground_frame));
+            return distribution_dict(self.distribute(feet, to_mask(in_contact), wrench, ground_frame));
           },
           nb::arg("feet"), nb::arg("in_contact"), nb::arg("wrench"), nb::arg("ground_frame"))
       .def(
           "distribute_with_solver",
           [](QpDistributor& self, const FootMatrix& feet, const BoolVector& in_contact, const Vector6& wrench,
              const Matrix3& ground_frame) {
-            return to_dict(self.distribute_with_solver(feet, to_mask(in_contact), wrench, ground_frame));
+            return distribution_dict(self.distribute_with_solver(feet, to_mask(in_contact), wrench, ground_frame));
           },
           nb::arg("feet"), nb::arg("in_contact"), nb::arg("wrench"), nb::arg("ground_frame"),
           "The OSQP path even where the closed form would answer (for tests).")
