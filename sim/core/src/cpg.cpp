@@ -10,30 +10,14 @@
 #include <vector>
 
 #include "errors.hpp"
+#include "python_math.hpp"
 
 namespace stickinsect {
-
-// ---------------------------------------------------------------------------------------
-// Python-compatible number text
-// ---------------------------------------------------------------------------------------
-
 
 // ---------------------------------------------------------------------------------------
 // Helpers mirroring the reference's arithmetic
 // ---------------------------------------------------------------------------------------
 namespace {
-
-
-/// Python's float % (and numpy's np.mod): the remainder takes the sign of the divisor.
-inline double py_mod(double x, double y) {
-  double m = std::fmod(x, y);
-  if (m != 0.0) {
-    if ((y < 0.0) != (m < 0.0)) m += y;
-  } else {
-    m = std::copysign(0.0, y);
-  }
-  return m;
-}
 
 /// theory.finite_float then the > 0 check (theory.check_positive).
 double check_positive(double x, const std::string& name) {
@@ -134,13 +118,13 @@ void Cpg::tilde_rates(const State& t, State& out) const {
   // reference's unrolled sums, term by term.
   const double P = period_, hp = half_period_, k = k_, w = omega_;
   const double t1 = t[0], t2 = t[1], t3 = t[2], t4 = t[3], t5 = t[4], t6 = t[5];
-  const double h21 = std::sin(k * (py_mod(c_[0] - t2 + t1, P) - hp));
-  const double h32 = std::sin(k * (py_mod(c_[1] - t3 + t2, P) - hp));
-  const double h54 = std::sin(k * (py_mod(c_[2] - t5 + t4, P) - hp));
-  const double h65 = std::sin(k * (py_mod(c_[3] - t6 + t5, P) - hp));
-  const double h41 = std::sin(k * (py_mod(c_[4] - t4 + t1, P) - hp));
-  const double h52 = std::sin(k * (py_mod(c_[5] - t5 + t2, P) - hp));
-  const double h63 = std::sin(k * (py_mod(c_[6] - t6 + t3, P) - hp));
+  const double h21 = std::sin(k * (python_mod(c_[0] - t2 + t1, P) - hp));
+  const double h32 = std::sin(k * (python_mod(c_[1] - t3 + t2, P) - hp));
+  const double h54 = std::sin(k * (python_mod(c_[2] - t5 + t4, P) - hp));
+  const double h65 = std::sin(k * (python_mod(c_[3] - t6 + t5, P) - hp));
+  const double h41 = std::sin(k * (python_mod(c_[4] - t4 + t1, P) - hp));
+  const double h52 = std::sin(k * (python_mod(c_[5] - t5 + t2, P) - hp));
+  const double h63 = std::sin(k * (python_mod(c_[6] - t6 + t3, P) - hp));
   const auto& g = g_;
   // g(i-1, j-1) = g_ij
   out[0] = w - g(0, 1) * h21 - g(0, 3) * h41;
@@ -155,7 +139,7 @@ const Vector& Cpg::phases() const {
   // period2_phase(theta~, r): wrap into [0, 1 + r), then (2.13), below 2.
   const double P = 1.0 + r_;
   for (int i = 0; i < CPG_OSCILLATORS; ++i) {
-    const double t = py_mod(tilde_[i], P);
+    const double t = python_mod(tilde_[i], P);
     phases_[i] = std::min(t < 1.0 ? t : 1.0 + (t - 1.0) / r_, BELOW_TWO);
   }
   return phases_;
@@ -192,7 +176,7 @@ void Cpg::step(double dt) {
   for (int i = 0; i < CPG_OSCILLATORS; ++i) x[i] = t[i] + dt * c[i];
   tilde_rates(x, d);
   const double s = dt / 6.0;
-  for (int i = 0; i < CPG_OSCILLATORS; ++i) tilde_[i] = py_mod(t[i] + s * (a[i] + 2.0 * (b[i] + c[i]) + d[i]), P);
+  for (int i = 0; i < CPG_OSCILLATORS; ++i) tilde_[i] = python_mod(t[i] + s * (a[i] + 2.0 * (b[i] + c[i]) + d[i]), P);
   has_first_stage_ = false;
   time_ += dt;
 }
@@ -200,7 +184,7 @@ void Cpg::step(double dt) {
 void Cpg::set_theta(const Vector& theta) {
   // transformed_phase(theta, r): wrap into [0, 2), then theta~ = 1 + r (theta - 1) in swing.
   for (int i = 0; i < CPG_OSCILLATORS; ++i) {
-    const double th = py_mod(theta[i], 2.0);
+    const double th = python_mod(theta[i], 2.0);
     tilde_[i] = th < 1.0 ? th : 1.0 + r_ * (th - 1.0);
   }
   has_first_stage_ = false;
@@ -280,13 +264,13 @@ void Cpg::rates(Vector& out) const {
   const Vector& theta = phases();
   State t, dt;
   for (int i = 0; i < CPG_OSCILLATORS; ++i) {
-    const double th = py_mod(py_mod(theta[i], 2.0), 2.0);  // derivative's np.mod, then transformed_phase's
+    const double th = python_mod(python_mod(theta[i], 2.0), 2.0);  // derivative's np.mod, then transformed_phase's
     t[i] = th < 1.0 ? th : 1.0 + r_ * (th - 1.0);
   }
   tilde_rates(t, dt);
   out.resize(CPG_OSCILLATORS);
   for (int i = 0; i < CPG_OSCILLATORS; ++i) {
-    const double th = py_mod(theta[i], 2.0);
+    const double th = python_mod(theta[i], 2.0);
     out[i] = th < 1.0 ? dt[i] : dt[i] / r_;
   }
 }

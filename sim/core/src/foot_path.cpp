@@ -6,23 +6,9 @@
 
 #include "python_text.hpp"
 #include "errors.hpp"
+#include "python_math.hpp"
 
 namespace stickinsect {
-
-namespace {
-
-
-inline double py_mod(double x, double y) {
-  double m = std::fmod(x, y);
-  if (m != 0.0) {
-    if ((y < 0.0) != (m < 0.0)) m += y;
-  } else {
-    m = std::copysign(0.0, y);
-  }
-  return m;
-}
-
-}  // namespace
 
 StancePlanePoint stance_plane_path(double theta, double stride_length, double lift_height, double touchdown_slope,
                                    double touchdown_depth) {
@@ -118,7 +104,7 @@ void FootPath::relative(const Vector& theta, FootMatrix& position, FootMatrix& d
     throw InvalidInputError("theta must have shape (" + std::to_string(n) + ",), got (" +
                             std::to_string(theta.size()) + ",)");
   Vector wrapped(n);
-  for (int k = 0; k < n; ++k) wrapped[k] = py_mod(theta[k], 2.0);
+  for (int k = 0; k < n; ++k) wrapped[k] = python_mod(theta[k], 2.0);
   if (!wrapped.allFinite())
     throw NonFiniteError("theta holds non-finite values: " + python_list(wrapped));
   position.resize(n, 3);
