@@ -33,6 +33,11 @@ def core_robot(robot) -> "_core.Robot":
     return _core_robot(str(robot.urdf_path), tuple(robot.foot_frame_names), robot.singular_tolerance)
 
 
+def core_contact_state(state: ContactState) -> "_core.ContactState":
+    """The core's copy of a contact state (which feet are down, where, and which slide)."""
+    return _core.ContactState(state.in_contact, state.anchors, state.sliding, state.slip_directions)
+
+
 def _qp_settings(settings) -> "_core.QpSettings":
     core = _core.QpSettings()
     for name in ("mu", "max_normal_force", "force_regularisation", "length_scale", "force_scale", "backend",
@@ -111,7 +116,6 @@ class CoreWalk:
             feedforward=body.feedforward, mass=body.mass_mode, inertia=body.inertia_mode,
         )
         body_controller.height_integral = body.height_integral
-        contact = simulation.contact
         self._walk = _core.Walk(
             robot=core_robot(robot),
             gait_generator=_gait_generator(controller.gait_generator, c),
@@ -149,7 +153,7 @@ class CoreWalk:
             ramp_duration=config.ramp_duration,
             q=simulation.q,
             v=simulation.v,
-            contact=_core.ContactState(contact.in_contact, contact.anchors, contact.sliding, contact.slip_directions),
+            contact=core_contact_state(simulation.contact),
             step=step,
             row=row,
             tally={name: getattr(tally, name) for name in _TALLIED},
@@ -212,4 +216,4 @@ class CoreWalk:
 _TALLIED = ("steps", "legs_dropped", "fallbacks", "slip_events", "min_legs_down", "max_joint_torque",
             "force_residual")
 
-__all__ = ["CoreWalk", "core_robot"]
+__all__ = ["CoreWalk", "core_contact_state", "core_robot"]

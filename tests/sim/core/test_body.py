@@ -31,6 +31,7 @@ from stickinsect.control.stability import stability_margin, support_polygon
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
 from stickinsect.insect.robot import zyx_euler_rates
 from stickinsect.sim.core import _core
+from core_parity import same_error
 
 MODES = list(itertools.product(("model", "thesis"), ("total", "body"), ("composite", "body")))
 LENGTH_SCALES = (0.005, 0.02, 0.1, 1.0)
@@ -78,16 +79,6 @@ def _py_controller(robot, feedforward="model", mass="total", inertia="composite"
 
 def _core_wrench(core, terms, dt, ground_height):
     return core.wrench(terms.v, terms.body_rotation, terms.body_position, terms.M, terms.gravity, dt, ground_height)
-
-
-def _same_error(reference_call, core_call, error=InvalidInputError):
-    """Both raise ``error`` with the same message."""
-    with pytest.raises(error) as expected:
-        reference_call()
-    with pytest.raises(error) as got:
-        core_call()
-    assert type(got.value) is type(expected.value)
-    assert str(got.value) == str(expected.value)
 
 
 def _random_rotation(rng, tilt):
@@ -186,7 +177,7 @@ def test_euler_rates_equal_the_reference(rng):
         omega = rng.normal(size=3)
         np.testing.assert_array_equal(_core.zyx_euler_rates(angles, omega), zyx_euler_rates(angles, omega))
     singular = np.array([0.1, math.pi / 2, 0.2])
-    _same_error(lambda: zyx_euler_rates(singular, np.ones(3)), lambda: _core.zyx_euler_rates(singular, np.ones(3)))
+    same_error(lambda: zyx_euler_rates(singular, np.ones(3)), lambda: _core.zyx_euler_rates(singular, np.ones(3)), InvalidInputError)
 
 
 def test_wrench_at_pitch_90_degrees_is_refused_as_in_the_reference(stick_insect):
@@ -195,22 +186,22 @@ def test_wrench_at_pitch_90_degrees_is_refused_as_in_the_reference(stick_insect)
     q = stick_insect.initial_configuration()
     q[3:7] = [0.0, math.sin(math.pi / 4), 0.0, math.cos(math.pi / 4)]  # pitch 90 deg about y
     terms = stick_insect.compute_terms(q, np.zeros(stick_insect.nv))
-    _same_error(lambda: reference.wrench(terms), lambda: _core_wrench(core, terms, 0.0, 0.0))
+    same_error(lambda: reference.wrench(terms), lambda: _core_wrench(core, terms, 0.0, 0.0), InvalidInputError)
 
 
 @pytest.mark.parametrize("name", ["kp_height", "kd_height", "ki_height", "kp_attitude", "kd_attitude", "integral_limit"])
 @pytest.mark.parametrize("value", [-1.0, math.nan, -1e-5])
 def test_bad_gains_are_refused_with_the_reference_message(stick_insect, name, value):
     inertia = np.eye(3)
-    _same_error(lambda: BodyGains(**{name: value}),
-                lambda: _core.BodyController(0.01, 1e-3, 1e-3, inertia, 9.81, **{name: value}))
+    same_error(lambda: BodyGains(**{name: value}),
+                lambda: _core.BodyController(0.01, 1e-3, 1e-3, inertia, 9.81, **{name: value}), InvalidInputError)
 
 
 @pytest.mark.parametrize("mode", [{"feedforward": "gravity"}, {"mass": "legs"}, {"inertia": "total"}])
 def test_bad_modes_are_refused_with_the_reference_message(mode):
     inertia = np.eye(3)
-    _same_error(lambda: BodyController(0.01, 1e-3, 1e-3, inertia, 9.81, **mode),
-                lambda: _core.BodyController(0.01, 1e-3, 1e-3, inertia, 9.81, **mode))
+    same_error(lambda: BodyController(0.01, 1e-3, 1e-3, inertia, 9.81, **mode),
+                lambda: _core.BodyController(0.01, 1e-3, 1e-3, inertia, 9.81, **mode), InvalidInputError)
 
 
 # ---------------------------------------------------------------------- the wrench helpers
@@ -246,25 +237,25 @@ def test_wrench_of_forces_is_force_and_moment_sum(rng):
 def test_input_checks_raise_the_reference_errors():
     feet = np.zeros((3, 3))
     wrench = np.zeros(6)
-    _same_error(lambda: reference_wrench.check_inputs(feet, [True, False], wrench),
-                lambda: _core.check_inputs(feet, [True, False], wrench))
+    same_error(lambda: reference_wrench.check_inputs(feet, [True, False], wrench),
+                lambda: _core.check_inputs(feet, [True, False], wrench), InvalidInputError)
     bad = feet.copy()
     bad[1, 2] = math.nan
-    _same_error(lambda: reference_wrench.check_inputs(bad, [True] * 3, wrench),
+    same_error(lambda: reference_wrench.check_inputs(bad, [True] * 3, wrench),
                 lambda: _core.check_inputs(bad, [True] * 3, wrench), NonFiniteError)
     bad_wrench = np.array([0.0, 1e-5, math.inf, 0.1, -2.5e-3, 1e20])
-    _same_error(lambda: reference_wrench.check_inputs(feet, [True] * 3, bad_wrench),
+    same_error(lambda: reference_wrench.check_inputs(feet, [True] * 3, bad_wrench),
                 lambda: _core.check_inputs(feet, [True] * 3, bad_wrench), NonFiniteError)
-    _same_error(lambda: reference_wrench.check_inputs(np.zeros((3, 2)), [True] * 3, wrench),
-                lambda: _core.check_inputs(np.zeros((3, 2)), [True] * 3, wrench))
-    _same_error(lambda: reference_wrench.check_inputs(feet, [True] * 3, np.zeros(5)),
-                lambda: _core.check_inputs(feet, [True] * 3, np.zeros(5)))
+    same_error(lambda: reference_wrench.check_inputs(np.zeros((3, 2)), [True] * 3, wrench),
+                lambda: _core.check_inputs(np.zeros((3, 2)), [True] * 3, wrench), InvalidInputError)
+    same_error(lambda: reference_wrench.check_inputs(feet, [True] * 3, np.zeros(5)),
+                lambda: _core.check_inputs(feet, [True] * 3, np.zeros(5)), InvalidInputError)
     for frame in (np.diag([1.0, 1.0, 1.1]), np.array([[1.0, 1e-7, 0], [0, 1, 0], [0, 0, 1]]),
                   np.full((3, 3), math.nan), -np.eye(3) * 2):
-        _same_error(lambda: reference_wrench.check_ground_frame(frame), lambda: _core.check_ground_frame(frame))
+        same_error(lambda: reference_wrench.check_ground_frame(frame), lambda: _core.check_ground_frame(frame), InvalidInputError)
     _core.check_ground_frame(_random_rotation(np.random.default_rng(3), 1.0))  # a rotation passes
     for ell in (0.0, -0.02, math.nan, math.inf):
-        _same_error(lambda: reference_wrench.check_length_scale(ell), lambda: _core.check_length_scale(ell))
+        same_error(lambda: reference_wrench.check_length_scale(ell), lambda: _core.check_length_scale(ell), InvalidInputError)
 
 
 # ---------------------------------------------------------------------- the SVD distribution
@@ -464,20 +455,20 @@ def test_svd_grows_beyond_its_preallocated_feet(rng):
 
 
 def test_svd_errors_equal_the_reference():
-    _same_error(lambda: SVDForceDistributor(drop="least_negative"), lambda: _core.SvdDistributor(6, drop="least_negative"))
+    same_error(lambda: SVDForceDistributor(drop="least_negative"), lambda: _core.SvdDistributor(6, drop="least_negative"), InvalidInputError)
     for ell in (0.0, -1.0, math.nan):
-        _same_error(lambda: SVDForceDistributor(ell), lambda: _core.SvdDistributor(6, ell))
+        same_error(lambda: SVDForceDistributor(ell), lambda: _core.SvdDistributor(6, ell), InvalidInputError)
     reference, core = SVDForceDistributor(), _core.SvdDistributor(6)
     feet = np.zeros((6, 3))
     feet[2, 1] = math.inf
     wrench = np.ones(6)
-    _same_error(lambda: reference.distribute(feet, np.ones(6, bool), wrench),
+    same_error(lambda: reference.distribute(feet, np.ones(6, bool), wrench),
                 lambda: core.distribute(feet, np.ones(6, bool), wrench), NonFiniteError)
-    _same_error(lambda: reference.distribute(np.zeros((6, 3)), np.ones(5, bool), wrench),
-                lambda: core.distribute(np.zeros((6, 3)), np.ones(5, bool), wrench))
+    same_error(lambda: reference.distribute(np.zeros((6, 3)), np.ones(5, bool), wrench),
+                lambda: core.distribute(np.zeros((6, 3)), np.ones(5, bool), wrench), InvalidInputError)
     skew = np.eye(3) + 1e-3
-    _same_error(lambda: reference.distribute(np.zeros((6, 3)), np.ones(6, bool), wrench, skew),
-                lambda: core.distribute(np.zeros((6, 3)), np.ones(6, bool), wrench, skew))
+    same_error(lambda: reference.distribute(np.zeros((6, 3)), np.ones(6, bool), wrench, skew),
+                lambda: core.distribute(np.zeros((6, 3)), np.ones(6, bool), wrench, skew), InvalidInputError)
     assert core.drop == "most_negative" and core.length_scale == 0.02
 
 
@@ -536,11 +527,11 @@ def test_stability_errors_equal_the_reference():
     points = np.zeros((3, 2))
     bad = points.copy()
     bad[0, 1] = math.nan
-    _same_error(lambda: stability_margin(np.zeros(2), bad), lambda: _core.stability_margin(np.zeros(2), bad),
+    same_error(lambda: stability_margin(np.zeros(2), bad), lambda: _core.stability_margin(np.zeros(2), bad),
                 NonFiniteError)
-    _same_error(lambda: stability_margin(np.array([math.inf, 0.0]), points),
+    same_error(lambda: stability_margin(np.array([math.inf, 0.0]), points),
                 lambda: _core.stability_margin(np.array([math.inf, 0.0]), points), NonFiniteError)
-    _same_error(lambda: support_polygon(bad), lambda: _core.support_polygon(bad), NonFiniteError)
+    same_error(lambda: support_polygon(bad), lambda: _core.support_polygon(bad), NonFiniteError)
 
 
 @pytest.mark.parametrize("rule", ["stance", "contact", "stable"])

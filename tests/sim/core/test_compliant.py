@@ -14,10 +14,10 @@ from stickinsect.sim.physics.compliant import CompliantContact, CompliantIntegra
 from stickinsect.sim.physics.ground import FlatGround
 from stickinsect.sim.physics.state import ContactState
 from stickinsect.sim.physics.terrain_spec import terrain_from_spec
+from stickinsect.sim.core.walk import core_contact_state
+from core_parity import Worst, pd_torque, same_error, standing_start
 
 DT = 1e-4
-#: PD gains of the test torques (N m / rad, N m s / rad), as tests/sim/core/test_integrator.py.
-KP, KD = 0.01, 1e-6
 
 
 @pytest.fixture(scope="module")
@@ -32,46 +32,6 @@ def _core_integrator(core_robot, reference):
         core_robot, c.stiffness, c.damping, c.tangential_stiffness, c.tangential_damping, c.friction,
         _core.terrain_from_reference(reference.ground),
     )
-
-
-def _core_state(state):
-    return _core.ContactState(state.in_contact, state.anchors, state.sliding, state.slip_directions)
-
-
-def _pd_torque(robot, q0, q, v, t, lift=0.4, swing=0.2):
-    """PD torques towards a tripod-like pattern: each leg lifts (joint 1) and swings (joint 0) at
-    4 Hz, the tripods in antiphase, so that feet lift off, touch down and slide; lift = swing = 0
-    holds the standing pose."""
-    target = q0[7:].reshape(-1, 3).copy()
-    phase = np.array([0, 1, 0, 1, 0, 1]) * np.pi
-    target[:, 1] += lift * np.maximum(0.0, np.sin(2 * np.pi * 4 * t + phase))
-    target[:, 0] += swing * np.cos(2 * np.pi * 4 * t + phase)
-    tau = np.zeros(robot.nv)
-    tau[6:] = KP * (target.ravel() - q[7:]) - KD * v[6:]
-    return tau
-
-
-def _start(robot, terrain, x=0.0, drop=2e-4):
-    """The standing pose at body x, its lowest foot ``drop`` above the terrain, at rest."""
-    q = robot.initial_configuration()
-    q[0] = x
-    feet = robot.compute_terms(q, np.zeros(robot.nv)).foot_positions
-    q[2] -= terrain.clearances(feet).min() - drop
-    return q, np.zeros(robot.nv)
-
-
-class Worst:
-    """The largest relative deviations seen, by quantity (printed with -s)."""
-
-    def __init__(self):
-        self.values = {}
-
-    def check(self, name, got, expected, rtol, scale):
-        """|got - expected| <= rtol max(scale, |expected|_inf): relative to the vector's size."""
-        scale = max(scale, float(np.max(np.abs(expected), initial=0.0)))
-        error = float(np.max(np.abs(np.asarray(got) - np.asarray(expected)), initial=0.0)) / scale
-        self.values[name] = max(self.values.get(name, 0.0), error)
-        np.testing.assert_allclose(got, expected, rtol=0, atol=rtol * scale, err_msg=name)
 
 
 def _compare(core, expected, worst, rtol, weight):
@@ -96,15 +56,15 @@ def _run(robot, core_robot, reference, duration, x=0.0, rtol=1e-12, motion=(0.4,
     the event counts."""
     core = _core_integrator(core_robot, reference)
     q0 = robot.initial_configuration()
-    q, v = _start(robot, reference.ground, x, drop)
+    q, v = standing_start(robot, reference.ground, x, drop)
     state = ContactState.airborne(robot.n_feet)
     weight = robot.total_mass * 9.81
     worst = Worst()
     events = {"touchdowns": 0, "liftoffs": 0, "slips": 0, "sliding_steps": 0, "airborne_steps": 0}
     for k in range(int(round(duration / DT))):
-        tau = _pd_torque(robot, q0, q, v, k * DT, *motion)
+        tau = pd_torque(robot, q0, q, v, k * DT, *motion)
         expected = reference.step(q, v, tau, state, DT)
-        got = core.step(q, v, tau, _core_state(state), DT)
+        got = core.step(q, v, tau, core_contact_state(state), DT)
         _compare(got, expected, worst, rtol, weight)
         q, v, state = expected.q, expected.v, expected.state
         for name in ("touchdowns", "liftoffs", "slips"):
@@ -176,15 +136,15 @@ def test_pushed_steps_equal_the_reference(stick_insect, core_robot):
     reference = CompliantIntegrator(robot, CompliantContact(friction=0.5), terrain_from_spec("bumps:amplitude=0.001"))
     core = _core_integrator(core_robot, reference)
     q0 = robot.initial_configuration()
-    q, v = _start(robot, reference.ground)
+    q, v = standing_start(robot, reference.ground)
     state = ContactState.airborne(robot.n_feet)
     weight = robot.total_mass * 9.81
     worst = Worst()
     for k in range(500):
-        tau = _pd_torque(robot, q0, q, v, k * DT)
+        tau = pd_torque(robot, q0, q, v, k * DT)
         external = body_wrench_force(robot, q, np.array([0.3, -0.2, 0.1]) * weight, np.array([0.0, 0.0, 1e-5]))
         expected = reference.step(q, v, tau, state, DT, external_force=external)
-        got = core.step(q, v, tau, _core_state(state), DT, external)
+        got = core.step(q, v, tau, core_contact_state(state), DT, external)
         _compare(got, expected, worst, 1e-12, weight)
         q, v, state = expected.q, expected.v, expected.state
     print(worst.values)
@@ -197,15 +157,15 @@ def test_free_running_steps_stay_with_the_reference(stick_insect, core_robot):
     reference = CompliantIntegrator(robot, CompliantContact(friction=0.5), terrain_from_spec("flat"))
     core = _core_integrator(core_robot, reference)
     q0 = robot.initial_configuration()
-    q, v = _start(robot, reference.ground)
+    q, v = standing_start(robot, reference.ground)
     core_q, core_v = q, v
     state = ContactState.airborne(robot.n_feet)
-    core_state = _core_state(state)
+    core_state = core_contact_state(state)
     weight = robot.total_mass * 9.81
     worst = Worst()
     for k in range(1000):
-        expected = reference.step(q, v, _pd_torque(robot, q0, q, v, k * DT), state, DT)
-        got = core.step(core_q, core_v, _pd_torque(robot, q0, core_q, core_v, k * DT), core_state, DT)
+        expected = reference.step(q, v, pd_torque(robot, q0, q, v, k * DT), state, DT)
+        got = core.step(core_q, core_v, pd_torque(robot, q0, core_q, core_v, k * DT), core_state, DT)
         _compare(got, expected, worst, 1e-9, weight)
         q, v, state = expected.q, expected.v, expected.state
         core_q, core_v, core_state = got["q"], got["v"], got["state"]
@@ -217,11 +177,11 @@ def test_the_comparison_can_fail(stick_insect, core_robot):
     robot = stick_insect
     reference = CompliantIntegrator(robot, CompliantContact(friction=0.5))
     core = _core.CompliantIntegrator(core_robot, 505.0, 0.5, None, None, 0.5, _core.FlatGround())
-    q, v = _start(robot, reference.ground, drop=-5e-6)  # the lowest foot 5 um deep
+    q, v = standing_start(robot, reference.ground, drop=-5e-6)  # the lowest foot 5 um deep
     state = reference.initial_state(q)
-    tau = _pd_torque(robot, robot.initial_configuration(), q, v, 0.0)
+    tau = pd_torque(robot, robot.initial_configuration(), q, v, 0.0)
     expected = reference.step(q, v, tau, state, DT)
-    got = core.step(q, v, tau, _core_state(state), DT)
+    got = core.step(q, v, tau, core_contact_state(state), DT)
     with pytest.raises(AssertionError):
         _compare(got, expected, Worst(), 1e-12, robot.total_mass * 9.81)
 
@@ -230,21 +190,12 @@ def test_initial_state_equals_the_reference(stick_insect, core_robot):
     for spec, x in SCENES.values():
         reference = CompliantIntegrator(stick_insect, ground=terrain_from_spec(spec))
         core = _core_integrator(core_robot, reference)
-        q, _ = _start(stick_insect, reference.ground, x, drop=0.0)
+        q, _ = standing_start(stick_insect, reference.ground, x, drop=0.0)
         got, expected = core.initial_state(q), reference.initial_state(q)
         assert expected.in_contact.any()
         np.testing.assert_array_equal(got.in_contact, expected.in_contact)
         np.testing.assert_allclose(got.anchors, expected.anchors, rtol=1e-15, atol=1e-17)  # Slope: a BLAS dot
         np.testing.assert_array_equal(got.sliding, expected.sliding)
-
-
-def _same_error(reference_call, core_call, kind=StickInsectError):
-    with pytest.raises(kind) as expected:
-        reference_call()
-    with pytest.raises(kind) as got:
-        core_call()
-    assert type(got.value) is type(expected.value)
-    assert str(got.value) == str(expected.value)
 
 
 @pytest.mark.parametrize(
@@ -258,10 +209,10 @@ def _same_error(reference_call, core_call, kind=StickInsectError):
 )
 def test_constructor_errors_equal_the_reference(changes, stick_insect, core_robot):
     args = dict(stiffness=500.0, damping=0.5, tangential_stiffness=None, tangential_damping=None, friction=None) | changes
-    _same_error(
+    same_error(
         lambda: CompliantIntegrator(stick_insect, CompliantContact(**args)),
         lambda: _core.CompliantIntegrator(core_robot, args["stiffness"], args["damping"], args["tangential_stiffness"],
-                                          args["tangential_damping"], args["friction"], _core.FlatGround()),
+                                          args["tangential_damping"], args["friction"], _core.FlatGround()), StickInsectError,
     )
 
 
@@ -280,7 +231,7 @@ def test_defaults_and_nan_as_none(stick_insect, core_robot):
 def test_check_config_equals_the_reference():
     from types import SimpleNamespace
 
-    _same_error(lambda: CompliantIntegrator.check_config(SimpleNamespace(dynamics="thesis")),
+    same_error(lambda: CompliantIntegrator.check_config(SimpleNamespace(dynamics="thesis")),
                 lambda: _core.CompliantIntegrator.check_config("thesis"), InvalidInputError)
     CompliantIntegrator.check_config(SimpleNamespace(dynamics="exact"))
     _core.CompliantIntegrator.check_config("exact")
@@ -289,10 +240,10 @@ def test_check_config_equals_the_reference():
 def test_step_errors_equal_the_reference(stick_insect, core_robot):
     reference = CompliantIntegrator(stick_insect, CompliantContact(friction=0.5))
     core = _core_integrator(core_robot, reference)
-    q, v = _start(stick_insect, FlatGround(), drop=0.0)
+    q, v = standing_start(stick_insect, FlatGround(), drop=0.0)
     state = reference.initial_state(q)
     tau = np.zeros(stick_insect.nv)
-    core_state = _core_state(state)
+    core_state = core_contact_state(state)
     cases = [
         dict(dt=0.0), dict(dt=-1e-4), dict(dt=float("nan")), dict(dt=float("inf")),
         dict(tau=np.ones(stick_insect.nv)), dict(tau=np.r_[np.zeros(6), np.full(18, np.nan)]),
@@ -300,9 +251,9 @@ def test_step_errors_equal_the_reference(stick_insect, core_robot):
     ]
     for changes in cases:
         args = dict(tau=tau, dt=DT, external_force=None) | changes
-        _same_error(
+        same_error(
             lambda: reference.step(q, v, args["tau"], state, args["dt"], external_force=args["external_force"]),
-            lambda: core.step(q, v, args["tau"], core_state, args["dt"], args["external_force"]),
+            lambda: core.step(q, v, args["tau"], core_state, args["dt"], args["external_force"]), StickInsectError,
         )
     with pytest.raises(InvalidInputError, match="in_contact must be a boolean array of shape"):
         core.step(q, v, tau, _core.ContactState(np.ones(5, bool), np.zeros((5, 3))), DT)
@@ -319,15 +270,15 @@ def test_chained_steps_equal_the_reference(stick_insect, core_robot):
     reference = CompliantIntegrator(robot, CompliantContact(friction=0.5), terrain_from_spec("bumps:amplitude=0.001"))
     core = _core_integrator(core_robot, reference)
     q0 = robot.initial_configuration()
-    q, v = _start(robot, reference.ground)
+    q, v = standing_start(robot, reference.ground)
     state = ContactState.airborne(robot.n_feet)
     start_q, start_v, taus, events = q, v, [], 0
     for k in range(600):
-        taus.append(_pd_torque(robot, q0, q, v, k * DT))
+        taus.append(pd_torque(robot, q0, q, v, k * DT))
         result = reference.step(q, v, taus[-1], state, DT)
         q, v, state = result.q, result.v, result.state
         events += int(np.count_nonzero(result.touchdowns | result.liftoffs | result.slips))
-    got = core.run(start_q, start_v, np.array(taus), _core_state(ContactState.airborne(robot.n_feet)), DT)
+    got = core.run(start_q, start_v, np.array(taus), core_contact_state(ContactState.airborne(robot.n_feet)), DT)
     assert events > 10 and state.in_contact.any()
     np.testing.assert_array_equal(got["state"].in_contact, state.in_contact)
     np.testing.assert_array_equal(got["state"].sliding, state.sliding)

@@ -172,14 +172,10 @@ def _same_state(core, reference):
     np.testing.assert_array_equal(core.slip_directions, reference.slip_directions)
 
 
-def _core_state(state):
-    return _core.ContactState(state.in_contact, state.anchors, state.sliding, state.slip_directions)
-
-
 def test_contact_state_updates_equal_the_reference(rng):
     n = 6
     for reference in _states(n, rng):
-        core = _core_state(reference)
+        core = core_contact_state(reference)
         _same_state(core, reference)
         for operation in ("put_down", "lift", "stick", "set_sliding"):
             feet = rng.random(n) < 0.5
@@ -286,29 +282,6 @@ from stickinsect.sim.physics.inputs import body_wrench_force  # noqa: E402
 from stickinsect.sim.physics.integrators import RigidIntegrator  # noqa: E402
 
 DT = 1e-4
-#: PD gains of the test torques (N m / rad, N m s / rad): stable at dt = 1e-4 for the 1 g insect.
-KP, KD = 0.01, 1e-6
-
-
-def _pd_torque(robot, q0, q, v, t, lift=0.4, swing=0.2):
-    """PD torques towards a tripod-like joint pattern: each leg lifts (joint 1) and swings (joint 0)
-    at 4 Hz, the tripods in antiphase, so that feet lift off, touch down and slide."""
-    target = q0[7:].reshape(-1, 3).copy()
-    phase = np.array([0, 1, 0, 1, 0, 1]) * np.pi
-    target[:, 1] += lift * np.maximum(0.0, np.sin(2 * np.pi * 4 * t + phase))
-    target[:, 0] += swing * np.cos(2 * np.pi * 4 * t + phase)
-    tau = np.zeros(robot.nv)
-    tau[6:] = KP * (target.ravel() - q[7:]) - KD * v[6:]
-    return tau
-
-
-def _start(robot, terrain, x=0.0, drop=2e-4):
-    """The standing pose at body x, its lowest foot ``drop`` above the terrain, at rest."""
-    q = robot.initial_configuration()
-    q[0] = x
-    feet = robot.compute_terms(q, np.zeros(robot.nv)).foot_positions
-    q[2] -= terrain.clearances(feet).min() - drop
-    return q, np.zeros(robot.nv)
 
 
 def _core_integrator(robot, core_robot, reference):
@@ -317,20 +290,6 @@ def _core_integrator(robot, core_robot, reference):
         core_robot, reference.scheme, reference.dynamics, _core.terrain_from_reference(reference.ground),
         reference.locate_touchdown, reference.contact_tolerance, friction, list(robot.leg_names),
     )
-
-
-class Worst:
-    """The largest relative deviations seen, by quantity (reported on failure and in the log)."""
-
-    def __init__(self):
-        self.values = {}
-
-    def check(self, name, got, expected, rtol, scale):
-        """|got - expected| <= rtol max(scale, |expected|_inf): relative to the vector's size."""
-        scale = max(scale, float(np.max(np.abs(expected), initial=0.0)))
-        error = float(np.max(np.abs(np.asarray(got) - np.asarray(expected)), initial=0.0)) / scale
-        self.values[name] = max(self.values.get(name, 0.0), error)
-        np.testing.assert_allclose(got, expected, rtol=0, atol=rtol * scale, err_msg=name)
 
 
 def _compare(core, expected, worst, rtol, weight):
@@ -357,9 +316,9 @@ def _run(robot, core_robot, reference, duration, x=0.0, push=None, free_running=
     """
     core = _core_integrator(robot, core_robot, reference)
     q0 = robot.initial_configuration()
-    q, v = _start(robot, reference.ground, x)
+    q, v = standing_start(robot, reference.ground, x)
     state = ContactState.airborne(robot.n_feet)
-    core_q, core_v, core_state = q, v, _core_state(state)
+    core_q, core_v, core_state = q, v, core_contact_state(state)
     weight = robot.total_mass * 9.81
     worst, events = Worst(), {"touchdowns": 0, "liftoffs": 0, "slips": 0, "split": 0}
     for k in range(int(round(duration / DT))):
@@ -370,12 +329,12 @@ def _run(robot, core_robot, reference, duration, x=0.0, push=None, free_running=
             np.testing.assert_allclose(
                 _core.body_wrench_force(core_robot, q, push[2]), external, rtol=1e-15, atol=1e-15 * weight
             )
-        expected = reference.step(q, v, _pd_torque(robot, q0, q, v, t, *motion), state, DT, external_force=external)
+        expected = reference.step(q, v, pd_torque(robot, q0, q, v, t, *motion), state, DT, external_force=external)
         if free_running:
             core_external = None if external is None else _core.body_wrench_force(core_robot, core_q, push[2])
-            got = core.step(core_q, core_v, _pd_torque(robot, q0, core_q, core_v, t, *motion), core_state, DT, core_external)
+            got = core.step(core_q, core_v, pd_torque(robot, q0, core_q, core_v, t, *motion), core_state, DT, core_external)
         else:
-            got = core.step(q, v, _pd_torque(robot, q0, q, v, t, *motion), _core_state(state), DT, external)
+            got = core.step(q, v, pd_torque(robot, q0, q, v, t, *motion), core_contact_state(state), DT, external)
         _compare(got, expected, worst, rtol, weight)
         q, v, state = expected.q, expected.v, expected.state
         core_q, core_v, core_state = got["q"], got["v"], got["state"]
@@ -418,6 +377,8 @@ def test_steps_equal_the_reference(scene, scheme, dynamics, friction, stick_inse
 from stickinsect.sim.config import SimulationConfig  # noqa: E402
 from stickinsect.sim.physics.state import StepResult  # noqa: E402
 from stickinsect.sim.simulation import Simulation  # noqa: E402
+from stickinsect.sim.core.walk import core_contact_state
+from core_parity import Worst, pd_torque, same_error, standing_start
 
 
 class CoreContactModel:
@@ -431,7 +392,7 @@ class CoreContactModel:
             force = _rotation(q) @ external_force[:3]
             np.testing.assert_allclose(_core.body_wrench_force(self.core_robot, q, force), external_force,
                                        rtol=1e-15, atol=1e-20)
-        got = self.core.step(q, v, tau, _core_state(state), dt, external_force)
+        got = self.core.step(q, v, tau, core_contact_state(state), dt, external_force)
         self.steps += 1
         end = got["state"]
         return StepResult(
@@ -496,7 +457,7 @@ class ShadowContactModel:
 
     def step(self, q, v, tau, state, dt, terms=None, external_force=None):
         expected = self.reference.step(q, v, tau, state, dt, terms=terms, external_force=external_force)
-        got = self.core.step(q, v, tau, _core_state(state), dt, external_force)
+        got = self.core.step(q, v, tau, core_contact_state(state), dt, external_force)
         _compare(got, expected, self.worst, self.rtol if expected.substeps == 1 else max(self.rtol, 1e-10), self.weight)
         self.events += int(np.count_nonzero(expected.touchdowns | expected.liftoffs | expected.slips))
         return expected
@@ -603,24 +564,15 @@ def test_body_wrench_force_equals_the_reference(stick_insect, core_robot, rng):
         assert np.count_nonzero(expected[6:]) == 0 and np.abs(expected[3:6]).max() > 0
 
 
-def _same_error(reference_call, core_call, kind):
-    with pytest.raises(kind) as expected:
-        reference_call()
-    with pytest.raises(kind) as got:
-        core_call()
-    assert type(got.value) is type(expected.value)
-    assert str(got.value) == str(expected.value)
-
-
 def test_step_errors_equal_the_reference(stick_insect, core_robot):
     from stickinsect.insect.errors import StickInsectError
 
     reference = RigidIntegrator(stick_insect)
     core = _core_integrator(stick_insect, core_robot, reference)
-    q, v = _start(stick_insect, FlatGround(), drop=0.0)
+    q, v = standing_start(stick_insect, FlatGround(), drop=0.0)
     state = reference.initial_state(q)
     tau = np.zeros(stick_insect.nv)
-    core_state = _core_state(state)
+    core_state = core_contact_state(state)
     cases = [
         (dict(dt=0.0), {}),
         (dict(dt=-1e-4), {}),
@@ -634,7 +586,7 @@ def test_step_errors_equal_the_reference(stick_insect, core_robot):
     ]
     for changes, _ in cases:
         args = dict(tau=tau, dt=DT, external_force=None) | changes
-        _same_error(
+        same_error(
             lambda: reference.step(q, v, args["tau"], state, args["dt"], external_force=args["external_force"]),
             lambda: core.step(q, v, args["tau"], core_state, args["dt"], args["external_force"]),
             StickInsectError,
@@ -651,7 +603,7 @@ def test_constructor_errors_equal_the_reference(stick_insect, core_robot):
                    dict(dynamics="thesis", friction=0.5), dict(contact_tolerance=-1.0),
                    dict(contact_tolerance=float("nan"))):
         args = dict(scheme="semi_implicit", dynamics="exact", friction=None, contact_tolerance=1e-9) | kwargs
-        _same_error(
+        same_error(
             lambda: RigidIntegrator(stick_insect, **args),
             lambda: _core.RigidIntegrator(core_robot, args["scheme"], args["dynamics"], _core.FlatGround(), True,
                                           args["contact_tolerance"], args["friction"]),
@@ -674,7 +626,7 @@ def test_singular_leg_raises_the_reference_error(stick_insect, core_robot):
     with pytest.raises(SingularJacobianError) as expected:
         reference.step(q, v, v, state, DT)
     with pytest.raises(SingularJacobianError) as got:
-        core.step(q, v, v, _core_state(state), DT)
+        core.step(q, v, v, core_contact_state(state), DT)
     # sigma_min is rounding noise (~1e-18 m) here: the message up to it, and the attributes.
     assert str(got.value).split("value")[0] == str(expected.value).split("value")[0]
     assert got.value.leg == expected.value.leg == "L1"
@@ -685,6 +637,6 @@ def test_initial_state_equals_the_reference(stick_insect, core_robot):
     for spec, x in SCENES.values():
         reference = RigidIntegrator(stick_insect, ground=terrain_from_spec(spec))
         core = _core_integrator(stick_insect, core_robot, reference)
-        q, _ = _start(stick_insect, reference.ground, x, drop=0.0)
+        q, _ = standing_start(stick_insect, reference.ground, x, drop=0.0)
         _same_state(core.initial_state(q), reference.initial_state(q))
         assert reference.initial_state(q).in_contact.any()

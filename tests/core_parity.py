@@ -1,0 +1,55 @@
+"""What the tests holding the compiled core to its Python reference share (tests/sim/core)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+#: PD gains of :func:`pd_torque` (N m / rad, N m s / rad): stable at dt = 1e-4 for the 1 g insect.
+KP, KD = 0.01, 1e-6
+
+
+def same_error(reference_call, core_call, kind):
+    """Both calls raise ``kind``: the same class, with the same message."""
+    with pytest.raises(kind) as expected:
+        reference_call()
+    with pytest.raises(kind) as got:
+        core_call()
+    assert type(got.value) is type(expected.value)
+    assert str(got.value) == str(expected.value)
+
+
+class Worst:
+    """The largest relative deviations seen, by quantity (reported on failure and in the log)."""
+
+    def __init__(self):
+        self.values = {}
+
+    def check(self, name, got, expected, rtol, scale):
+        """|got - expected| <= rtol max(scale, |expected|_inf): relative to the vector's size."""
+        scale = max(scale, float(np.max(np.abs(expected), initial=0.0)))
+        error = float(np.max(np.abs(np.asarray(got) - np.asarray(expected)), initial=0.0)) / scale
+        self.values[name] = max(self.values.get(name, 0.0), error)
+        np.testing.assert_allclose(got, expected, rtol=0, atol=rtol * scale, err_msg=name)
+
+
+def pd_torque(robot, q0, q, v, t, lift=0.4, swing=0.2):
+    """PD torques towards a tripod-like joint pattern: each leg lifts (joint 1) and swings (joint 0)
+    at 4 Hz, the tripods in antiphase, so that feet lift off, touch down and slide; lift = swing = 0
+    holds the standing pose."""
+    target = q0[7:].reshape(-1, 3).copy()
+    phase = np.array([0, 1, 0, 1, 0, 1]) * np.pi
+    target[:, 1] += lift * np.maximum(0.0, np.sin(2 * np.pi * 4 * t + phase))
+    target[:, 0] += swing * np.cos(2 * np.pi * 4 * t + phase)
+    tau = np.zeros(robot.nv)
+    tau[6:] = KP * (target.ravel() - q[7:]) - KD * v[6:]
+    return tau
+
+
+def standing_start(robot, terrain, x=0.0, drop=2e-4):
+    """The standing pose at body x, its lowest foot ``drop`` above the terrain, at rest."""
+    q = robot.initial_configuration()
+    q[0] = x
+    feet = robot.compute_terms(q, np.zeros(robot.nv)).foot_positions
+    q[2] -= terrain.clearances(feet).min() - drop
+    return q, np.zeros(robot.nv)
