@@ -38,6 +38,18 @@ nb::object rows_array(const std::vector<int>& rows) {
 const FootMatrix* pointer(const std::optional<FootMatrix>& matrix) { return matrix ? &*matrix : nullptr; }
 const Mask* pointer(const std::optional<Mask>& mask) { return mask ? &*mask : nullptr; }
 
+/// The sliding set, slip directions and new slips of a result with friction; None without.
+template <typename Result>
+void add_friction_fields(const Result& result, nb::dict& out) {
+  if (result.has_friction) {
+    out["sliding"] = mask_array(result.sliding);
+    out["slip_directions"] = result.slip_directions;
+    out["slipped"] = mask_array(result.slipped);
+  } else {
+    out["sliding"] = out["slip_directions"] = out["slipped"] = nb::none();
+  }
+}
+
 nb::dict dynamics_dict(const ContactDynamicsResult& result) {
   nb::dict out;
   out["a"] = result.a;
@@ -46,13 +58,7 @@ nb::dict dynamics_dict(const ContactDynamicsResult& result) {
   out["released"] = mask_array(result.released);
   out["cartesian_acceleration"] = result.cartesian_acceleration;
   out["unbalanced_force"] = result.unbalanced_force;
-  if (result.has_friction) {
-    out["sliding"] = mask_array(result.sliding);
-    out["slip_directions"] = result.slip_directions;
-    out["slipped"] = mask_array(result.slipped);
-  } else {
-    out["sliding"] = out["slip_directions"] = out["slipped"] = nb::none();
-  }
+  add_friction_fields(result, out);
   return out;
 }
 
@@ -62,13 +68,7 @@ nb::dict impact_dict(const ImpactResult& result) {
   out["impulses"] = result.impulses;
   out["in_contact"] = mask_array(result.in_contact);
   out["released"] = mask_array(result.released);
-  if (result.has_friction) {
-    out["sliding"] = mask_array(result.sliding);
-    out["slip_directions"] = result.slip_directions;
-    out["slipped"] = mask_array(result.slipped);
-  } else {
-    out["sliding"] = out["slip_directions"] = out["slipped"] = nb::none();
-  }
+  add_friction_fields(result, out);
   return out;
 }
 

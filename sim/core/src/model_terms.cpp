@@ -69,11 +69,9 @@ Robot::Robot(const std::string& urdf_path, const std::vector<std::string>& foot_
     auto joint = model.frames[frame].parentJoint;
     while (model.parents[joint] > 1) joint = model.parents[joint];
     attachment_points.row(leg) = model.jointPlacements[joint].translation().transpose();
-    for (int k = 0; k < 3; ++k) legs_are_tail &= leg_velocity_indices[leg][k] == 6 + 3 * leg + k;
   }
   total_mass = pinocchio::computeTotalMass(model);
   body_mass = model.inertias[1].mass();
-  body_inertia = model.inertias[1].inertia().matrix();
   gravity_magnitude = model.gravity.linear().norm();
   minus_weight = -total_mass * model.gravity.linear();
 }

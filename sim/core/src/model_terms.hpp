@@ -43,11 +43,9 @@ struct Robot {
   double total_mass = 0.0;
   double body_mass = 0.0;
   double gravity_magnitude = 0.0;
-  Matrix3 body_inertia;           ///< the root link's rotational inertia about its CoM
   Vector3 minus_weight;           ///< -m g: G = (-m g)^T J_com (3.31 summed over the links)
   FootMatrix attachment_points;   ///< ^B p_0 of each leg (N x 3)
   double singular_tolerance = 1e-5;
-  bool legs_are_tail = true;      ///< legs' velocities are v[6:] in leg order
 };
 
 /// Everything one step needs from the model at (q, v) (insect.robot.ModelTerms).
