@@ -45,6 +45,7 @@ class GaitGenerator(ABC):
     * :meth:`set_speed` changes the speed ratio ``r = t_swing / t_stance`` without moving the
       phases (so the desired feet do not jump).
     * :meth:`reset` sets the phases (the generator's own default when None) and its clock to 0.
+    * :meth:`signals` names per-leg quantities of its own to record (default: none).
 
     The controller calls :meth:`phases_and_rates` once per step, then :meth:`step`; a
     generator may reuse in :meth:`step` what it computed there (the CPG reuses its RK4
@@ -97,6 +98,15 @@ class GaitGenerator(ABC):
         shape ``(len(s), n_legs)``, or None if it has none (then a walk starts from
         :meth:`reset`'s default)."""
         return None
+
+    def signals(self) -> dict[str, np.ndarray]:
+        """Per-leg quantities of the generator's own state worth recording, name -> shape ``(n_legs,)``.
+
+        For example a coordination-rule generator's posterior-extreme-position shifts (m) or a
+        feedback generator's 0/1 stumble flags. The recorder plots each under the generator's
+        name; the default, a generator with nothing of its own to show, has none.
+        """
+        return {}
 
     def configure(self, config) -> None:
         """Take changed settings of a running walk (a ``ControllerConfig``); phases stay.
