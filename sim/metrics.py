@@ -13,6 +13,8 @@ from typing import Any, Callable
 
 import numpy as np
 
+from stickinsect.sim.gait_events import gait_descriptors
+
 
 def second_half(time: np.ndarray) -> np.ndarray:
     """Mask of the samples in the run's second half, ``t >= t_end / 2`` (the steady state)."""
@@ -63,6 +65,16 @@ def _max_abs_angle(column: int) -> Callable[[Any, np.ndarray], float]:
     return lambda result, window: float(np.abs(result.euler_zyx[window]).max(axis=0)[column])
 
 
+def _gait_descriptor(name: str) -> Callable[[Any, np.ndarray], float]:
+    """A descriptor of :mod:`stickinsect.sim.gait_events` over the window, from the contact
+    flags; hops of a foot shorter than half the stride length L are not steps."""
+    return lambda result, window: getattr(
+        gait_descriptors(result.time, result.in_contact, t_start=float(result.time[window][0]),
+                         foot_positions=result.foot_positions, min_travel=0.5 * result.config.controller.stride_length),
+        name,
+    )
+
+
 #: Every metric of the summary JSON (the keys are fixed: other tools read them).
 METRICS: tuple[Metric, ...] = (
     Metric("fell", "-", "the run ended in a fall", lambda r, w: r.fell),
@@ -95,6 +107,16 @@ METRICS: tuple[Metric, ...] = (
     Metric("max_abs_yaw", "rad", "largest |yaw| over the second half", _max_abs_angle(0), windowed=True),
     Metric("max_abs_pitch", "rad", "largest |pitch| over the second half", _max_abs_angle(1), windowed=True),
     Metric("max_abs_roll", "rad", "largest |roll| over the second half", _max_abs_angle(2), windowed=True),
+    Metric("step_period_s", "s", "mean time between a foot's lift-offs over the second half (NaN: no complete step)",
+           _gait_descriptor("step_period_s"), windowed=True),
+    Metric("duty_factor", "-", "mean stance fraction of the feet's steps over the second half (NaN: no complete step)",
+           _gait_descriptor("duty_factor"), windowed=True),
+    Metric("ipsilateral_phase_lag", "cycle", "circular mean lag of an anterior foot's lift-off after its posterior "
+           "neighbour's, over the second half (sim/gait_events.py; NaN: none)",
+           _gait_descriptor("ipsilateral_phase_lag"), windowed=True),
+    Metric("contralateral_phase_lag", "cycle", "circular mean lag of a left foot's lift-off after its right "
+           "neighbour's, over the second half (sim/gait_events.py; NaN: none)",
+           _gait_descriptor("contralateral_phase_lag"), windowed=True),
 )
 
 

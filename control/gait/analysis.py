@@ -44,6 +44,7 @@ __all__ = [
     "Thresholds",
     "thresholds",
     "GaitStatistics",
+    "circular_mean_fraction",
     "analyse_history",
 ]
 
@@ -294,7 +295,8 @@ class GaitStatistics:
     legs: tuple[str, ...] = field(default=LEG_NAMES)
 
 
-def _circular_mean_fraction(x: np.ndarray) -> float:
+def circular_mean_fraction(x: np.ndarray) -> float:
+    """Circular mean of cycle fractions ``x`` (period 1), in [0, 1)."""
     angle = 2 * np.pi * x
     mean = math.atan2(float(np.mean(np.sin(angle))), float(np.mean(np.cos(angle))))
     return (mean / (2 * np.pi)) % 1.0
@@ -379,7 +381,7 @@ def analyse_history(
             if later.size and later[0] - t_i < 1.5 * T:
                 lags.append((later[0] - t_i) / T)
         if lags:
-            phase_diff[e] = _circular_mean_fraction(np.array(lags[-n_last_cycles:]) % 1.0)
+            phase_diff[e] = circular_mean_fraction(np.array(lags[-n_last_cycles:]) % 1.0)
 
     return GaitStatistics(
         legs_down_min=int(count.min()),

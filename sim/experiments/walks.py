@@ -15,6 +15,8 @@ from pathlib import Path
 from typing import Any, Iterable
 
 from stickinsect.control import DISTRIBUTORS
+from stickinsect.control.gait.analysis import duty_factor
+from stickinsect.control.gait.theory import ipsilateral_difference
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.experiments.pool import map_in_processes
 from stickinsect.sim.physics import DYNAMICS_MODES as DYNAMICS
@@ -73,12 +75,33 @@ def _number(value: float, scale: float = 1.0, digits: int = 2) -> str:
     return "-" if value is None or not math.isfinite(value) else f"{value * scale:.{digits}f}"
 
 
+#: What :func:`results_markdown` says under its table about the gait columns.
+GAIT_NOTE = """\
+The gait columns are the summary's descriptors (`sim/gait_events.py`), from the feet's
+lift-offs and touchdowns (contact flags, sampled every 5 ms) over the run's second half,
+measured / designed: *step period* the mean time between a foot's lift-offs, designed
+`(1 + r) t_swing / r`; *duty factor* the mean stance fraction of a step, designed
+`1 / (1 + r)`; *ipsi lag* the circular mean, over (L2, L1), (L3, L2), (R2, R1), (R3, R2),
+of the fraction of the posterior foot's step after its lift-off at which the anterior
+foot lifts off, designed `(r + (1 - r)/8) / (1 + r)` (2.10: a back-to-front wave);
+*contra lag* the same for (R1, L1), (R2, L2), (R3, L3), right foot first, designed 1/2
+(2.11). Lags are in cycles, in [0, 1); `-`: too few events.
+"""
+
+
+def _measured_designed(value: float, designed: float, digits: int = 3) -> str:
+    return f"{_number(value, digits=digits)} / {designed:.{digits}f}"
+
+
 def results_markdown(summaries: list[dict[str, Any]]) -> str:
-    """A markdown table of walk summaries (speeds in mm/s, heights in mm, angles in deg)."""
+    """A markdown table of walk summaries (speeds in mm/s, heights in mm, angles in deg),
+    with the gait descriptors against the designed pattern's and :data:`GAIT_NOTE`."""
     header = (
         "| r | method | dynamics | walks | duration (s) | speed (mm/s) | path speed (mm/s) | speed error | "
-        "height rms (mm) | max roll (deg) | max pitch (deg) | max yaw (deg) | min legs down | SVD drops | steps/s |\n"
-        "| --- | --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
+        "height rms (mm) | max roll (deg) | max pitch (deg) | max yaw (deg) | min legs down | SVD drops | steps/s | "
+        "step period (s) | duty factor | ipsi lag | contra lag |\n"
+        "| --- | --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | "
+        "---: | ---: | ---: | ---: |"
     )
     rows = [header]
     for s in summaries:
@@ -86,14 +109,19 @@ def results_markdown(summaries: list[dict[str, Any]]) -> str:
         speed, path = s["mean_forward_speed"], s["path_speed"]
         error = (speed - path) / path if math.isfinite(speed) else float("nan")
         walks = "no: " + s["fall_reason"] if s["fell"] else "yes"
+        r = config["r"]
         rows.append(
             f"| {nearest_fraction_label(config['r'])} | {config['method']} | {config['dynamics']} | {walks} | "
             f"{s['duration_s']:.2f} | {_number(speed, 1e3)} | {_number(path, 1e3)} | {_number(error, 100, 1)} % | "
             f"{_number(s['height_rms_error'], 1e3, 3)} | {_number(s['max_abs_roll'], 180 / math.pi)} | "
             f"{_number(s['max_abs_pitch'], 180 / math.pi)} | {_number(s['max_abs_yaw'], 180 / math.pi)} | "
-            f"{s['min_legs_down']} | {s['legs_dropped']} | {s['steps_per_second']:.0f} |"
+            f"{s['min_legs_down']} | {s['legs_dropped']} | {s['steps_per_second']:.0f} | "
+            f"{_measured_designed(s['step_period_s'], (1 + r) * config['t_swing'] / r)} | "
+            f"{_measured_designed(s['duty_factor'], float(duty_factor(r)))} | "
+            f"{_measured_designed(s['ipsilateral_phase_lag'], ipsilateral_difference(r) / (1 + r))} | "
+            f"{_measured_designed(s['contralateral_phase_lag'], 0.5)} |"
         )
-    return "\n".join(rows)
+    return "\n".join(rows) + "\n\n" + GAIT_NOTE.rstrip()
 
 
 def write_figures(result: SimulationResult, directory: Path, stem: str) -> list[Path]:
