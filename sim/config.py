@@ -18,6 +18,7 @@ import numpy as np
 
 from stickinsect.control import ControllerConfig
 from stickinsect.insect.errors import InvalidInputError
+from stickinsect.insect.parameters import LEG_NAMES
 from stickinsect.insect.schema import Setting, setting, settings, validate
 from stickinsect.sim.core import BACKENDS
 from stickinsect.sim.physics import CONTACT_MODELS, DYNAMICS_MODES, SCHEMES
@@ -102,6 +103,13 @@ class SimulationConfig:
     push_force: float = setting(0.0, unit="N", minimum=0.0, help="the push's horizontal force; 0: no push")
     push_angle: float = setting(math.pi / 2, unit="rad", help="the push's direction from the walking direction")
     push_duration: float = setting(0.01, unit="s", minimum=0.0, exclusive_minimum=True, help="how long the push lasts")
+    block_leg: str | None = setting(None, kind=str, choices=LEG_NAMES,
+                                    help="a foot held on the ground (it cannot lift off, does not slide) from "
+                                         "block_time for block_duration, from its next touchdown if it is in the "
+                                         "air then; None: no block (runs with one use the Python backend)")
+    block_time: float = setting(3.0, unit="s", minimum=0.0, maximum=MAX_DURATION, help="when the block starts")
+    block_duration: float = setting(0.3, unit="s", minimum=0.0, maximum=MAX_DURATION, exclusive_minimum=True,
+                                    help="how long the block lasts")
 
     def __post_init__(self) -> None:
         validate(self)
@@ -203,11 +211,23 @@ class SimulationConfig:
         """Whether the push acts during the step that starts at time ``t``: the steps
         from ``round(push_time / dt)`` for ``round(push_duration / dt)`` steps (at least
         one), so the impulse is exactly ``push_force`` times that many steps' time."""
-        if self.push_force <= 0.0:
-            return False
+        return self.push_force > 0.0 and self._in_steps(t, self.push_time, self.push_duration)
+
+    def _in_steps(self, t: float, start: float, duration: float) -> bool:
+        """Whether the step that starts at time ``t`` is one of the steps from
+        ``round(start / dt)`` for ``round(duration / dt)`` steps (at least one)."""
         step = round(t / self.dt)
-        first = round(self.push_time / self.dt)
-        return first <= step < first + max(1, round(self.push_duration / self.dt))
+        first = round(start / self.dt)
+        return first <= step < first + max(1, round(duration / self.dt))
+
+    def blocked_feet(self, t: float, n_feet: int) -> np.ndarray:
+        """Mask (``n_feet``) of the feet the block holds during the step that starts at time
+        ``t``: the foot ``block_leg`` in the steps from ``round(block_time / dt)`` for
+        ``round(block_duration / dt)`` steps (at least one), counted as :meth:`pushing`'s."""
+        held = np.zeros(n_feet, dtype=bool)
+        if self.block_leg is not None:
+            held[LEG_NAMES.index(self.block_leg)] = self._in_steps(t, self.block_time, self.block_duration)
+        return held
 
 
 def field_settings() -> dict[str, Setting]:

@@ -55,7 +55,9 @@ def _docstring() -> str:
     grounded foot started to slide (finite friction). ``stopped`` and ``stop_reason`` say
     whether :meth:`Simulation.stop` ended the run early and why (``"STOP"``,
     ``"SIGINT"``, ``"SIGTERM"``). ``config.backend`` names the backend that ran, and
-    ``backend_reason`` why it was Python (None: the compiled core ran). ``metrics`` are those of
+    ``backend_reason`` why it was Python (None: the compiled core ran). ``block_held_from_s`` and
+    ``block_held_until_s`` (s) are when the block (``config.block_leg``) held its foot (None: no
+    block, or the foot never touched down in its window). ``metrics`` are those of
     :data:`stickinsect.sim.metrics.METRICS`.
 
     Attributes
@@ -81,6 +83,8 @@ _TALLIES: list[tuple[str, type] | tuple[str, type, Any]] = [
     ("stopped", bool, dataclasses.field(default=False)),
     ("stop_reason", "str | None", dataclasses.field(default=None)),
     ("backend_reason", "str | None", dataclasses.field(default=None)),
+    ("block_held_from_s", "float | None", dataclasses.field(default=None)),
+    ("block_held_until_s", "float | None", dataclasses.field(default=None)),
     ("metrics", dict, dataclasses.field(default_factory=dict)),
 ]
 

@@ -303,11 +303,15 @@ class Simulation:
         """One integrator step under the controller's torques (and the push); returns the
         new state's model terms and the contact forces of the step."""
         external = body_wrench_force(self.robot, self.q, config.push_vector) if pushing else None
+        # The block holds its foot from here when it is down, or from its touchdown in the step.
+        self.contact.held = config.blocked_feet(self.time, self.robot.n_feet)
         result = self.contact_model.step(
             self.q, self.v, output.tau, self.contact, config.dt, terms=terms, external_force=external
         )
         self.q, self.v, self.contact = result.q, result.v, result.state
         tally.slip_events += int(np.count_nonzero(result.slips))
+        if result.state.holding.any():
+            tally.note_hold(self.time, config.dt)
         return result.terms, result.forces
 
     def _result(self, config: SimulationConfig, history: History, tally: "_Tally", wall: float) -> SimulationResult:
@@ -360,6 +364,14 @@ class _Tally:
     force_residual: float = 0.0
     stopped: bool = False
     stop_reason: str | None = None
+    block_held_from_s: float | None = None
+    block_held_until_s: float | None = None
+
+    def note_hold(self, t: float, dt: float) -> None:
+        """The block held its foot at the end of the step from ``t`` to ``t + dt``."""
+        if self.block_held_from_s is None:
+            self.block_held_from_s = t
+        self.block_held_until_s = t + dt
 
     def count(self, output, in_contact: np.ndarray, steady: bool) -> None:
         self.legs_dropped += output.legs_dropped

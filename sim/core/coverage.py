@@ -59,6 +59,8 @@ def unsupported_reason(simulation) -> str | None:
         return f"contact model {type(simulation.contact_model).__name__}"
     if type(simulation.ground) not in CORE_TERRAINS:
         return f"terrain {type(simulation.ground).__name__}"
+    if simulation.config.block_leg is not None:
+        return f"the block of {simulation.config.block_leg} (the core has no held, bilateral contacts)"
     for part in (controller, controller.gait_generator, controller.force_distributor, simulation.contact_model,
                  simulation.ground):
         name = _patched(part)

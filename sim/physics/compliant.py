@@ -21,6 +21,11 @@ the step is linearly implicit in the contact force: with ``K = k_n n n^T + k_t P
 stable for any stiffness. As ``k_n`` grows the feet sink less and the walk converges to
 the rigid-contact one (``tests/sim/physics/test_compliant.py`` shows it). This is the
 ``"compliant"`` contact model (:class:`CompliantIntegrator`).
+
+A foot the contact state holds (``ContactState.held``, a block) keeps its spring-damper
+whatever its depth: the spring may pull it down (bilateral) and never slips (no cone), so
+the foot stays within the spring's stretch of where it was held, ``|f| / k`` (a few um
+at the default stiffness), and is let go by the same rules when the hold ends.
 """
 
 from __future__ import annotations
@@ -170,7 +175,8 @@ class CompliantIntegrator(ContactModel):
         new = sunk & ~state.in_contact
         anchors = state.anchors.copy()
         anchors[new] = self.ground.surface_points(feet)[new]
-        pressing = sunk.copy()
+        holding = state.holding
+        pressing = sunk | holding
         # Every foot is first tried sticking: a foot that slid has its anchor on the cone's
         # edge, so it sticks again as soon as it asks for less than mu f_n.
         sliding = np.zeros(robot.n_feet, dtype=bool)
@@ -189,7 +195,7 @@ class CompliantIntegrator(ContactModel):
                 raise SolverError(f"compliant contact step is singular: {error}") from error
             forces = elastic - np.einsum("kab,kbi,i->ka", gains, jacobians, v_new)
             normal = np.einsum("ki,ki->k", forces, normals)
-            pulling = pressing & (normal < 0.0)
+            pulling = pressing & ~holding & (normal < 0.0)
             if pulling.any():  # the ground does not pull: that foot is released
                 pressing &= ~pulling
                 sliding &= pressing
@@ -198,7 +204,7 @@ class CompliantIntegrator(ContactModel):
                 break
             tangential = tangential_parts(forces, normals)
             magnitude = np.linalg.norm(tangential, axis=1)
-            leaving = pressing & ~sliding & (magnitude > mu * normal * (1.0 + 1e-9) + 1e-15)
+            leaving = pressing & ~sliding & ~holding & (magnitude > mu * normal * (1.0 + 1e-9) + 1e-15)
             if not leaving.any():
                 break
             sliding |= leaving

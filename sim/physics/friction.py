@@ -112,7 +112,8 @@ def sliding_solve(system, a0, drift, stick, slide, normals, directions, mu):
 
 
 def frictional_active_set(
-    mask, sliding, directions, normals, mu, solve, force_tolerance, motion_tolerance, unilateral, may_slip=None
+    mask, sliding, directions, normals, mu, solve, force_tolerance, motion_tolerance, unilateral, may_slip=None,
+    kept=None,
 ):
     """Unilateral contact with Coulomb friction: the outer loop of slip.
 
@@ -123,9 +124,12 @@ def frictional_active_set(
     repeats until every sticking foot is inside its cone. At most N rounds: a foot never
     returns from sliding to sticking here (re-sticking is the integrator's decision,
     when the slip velocity reverses). ``may_slip`` (default all) limits which held
-    feet the cone is applied to; the others stick whatever their force.
+    feet the cone is applied to; the others stick whatever their force. Feet in ``kept``
+    (default none) are held bilaterally and stick (``ContactState.held``).
     """
     may_slip = mask if may_slip is None else may_slip & mask
+    if kept is not None:
+        may_slip = may_slip & ~kept
     initially_sliding = sliding & mask
     slide = initially_sliding.copy()
     directions = directions.copy()
@@ -135,7 +139,7 @@ def frictional_active_set(
             return solve(active, slide & active, directions)
 
         if unilateral and mask.any():
-            final, payload = active_set(mask, solve_active, normals, force_tolerance, motion_tolerance)
+            final, payload = active_set(mask, solve_active, normals, force_tolerance, motion_tolerance, kept)
             return final, payload, solve_active(final)[1]
         forces, motion, payload = solve_active(mask)
         return mask, payload, motion

@@ -8,7 +8,8 @@ are down and where they were put down). Within a step:
    one located to reach the ground at this instant, gets the impact (3.8).
 2. Contact dynamics (3.7, or the exact form) at the current contact set; feet the
    dynamics release (exact: the normal force would pull; thesis: upward acceleration)
-   lift off.
+   lift off. A foot the contact state holds (``ContactState.held``: a block) is never
+   released and never slides: a bilateral contact, whose force may pull.
 3. Touchdown location: each free foot's clearance over the step is predicted by the
    scheme's own quadratic in time; if one would reach the ground before the step ends,
    the step is split there (so feet land on the ground rather than in it), the impact
@@ -148,7 +149,7 @@ class RigidIntegrator(ContactModel):
         result = impact(
             self.robot, terms.q, terms.v, held, self.dynamics, terms=terms,
             unilateral=False, normals=normals, friction=self.friction,
-            sliding=state.sliding, slip_directions=state.slip_directions, may_slip=touching,
+            sliding=state.sliding, slip_directions=state.slip_directions, may_slip=touching & ~state.held,
         )
         state.put_down(touching & result.in_contact, self.ground.surface_points(feet))
         state.lift(result.released)
@@ -241,6 +242,7 @@ class RigidIntegrator(ContactModel):
         touchdowns = np.zeros(n, dtype=bool)
         liftoffs = np.zeros(n, dtype=bool)
         slips = np.zeros(n, dtype=bool)
+        state.stick(state.holding)  # a held foot does not slide (stuck where it was when the hold began)
         self._update_sliding(terms, state)
         due = None  # feet located to reach the ground at the start of the next sub-step
         remaining = dt
@@ -260,7 +262,7 @@ class RigidIntegrator(ContactModel):
             normals = ground_normals(self.ground, terms.foot_positions)
             dynamics = solve_contact_dynamics(
                 robot, terms, tau, state.in_contact, self.dynamics, True, normals,
-                self.friction, state.sliding, state.slip_directions,
+                self.friction, state.sliding, state.slip_directions, state.holding,
             )
             if np.count_nonzero(dynamics.released):
                 state.lift(dynamics.released)

@@ -152,8 +152,11 @@ def exact_solve(
 
 
 
-def exact_dynamics(robot, terms, tau, mask, unilateral, normals, mu=None, sliding=None, directions=None) -> ContactDynamicsResult:
-    """The exact dynamics (module docstring) on checked inputs: unilateral, with friction if ``mu``."""
+def exact_dynamics(
+    robot, terms, tau, mask, unilateral, normals, mu=None, sliding=None, directions=None, held=None
+) -> ContactDynamicsResult:
+    """The exact dynamics (module docstring) on checked inputs: unilateral but for the
+    ``held`` feet (bilateral and sticking), with friction if ``mu``."""
     system = CartesianSystem(robot, terms, with_inertia=True)
     layout = system.layout
     drift = terms.foot_drift.reshape(-1)
@@ -172,7 +175,8 @@ def exact_dynamics(robot, terms, tau, mask, unilateral, normals, mu=None, slidin
             return forces, xddot[6:].reshape(-1, 3), (a, xddot, forces)
 
         final, (a, xddot, forces), slide, directions = frictional_active_set(
-            mask, sliding, directions, normals, mu, solve_sliding, force_tolerance, motion_tolerance, unilateral
+            mask, sliding, directions, normals, mu, solve_sliding, force_tolerance, motion_tolerance, unilateral,
+            kept=held,
         )
         friction = {"sliding": slide, "slip_directions": directions, "slipped": slide & ~sliding}
     else:
@@ -181,7 +185,7 @@ def exact_dynamics(robot, terms, tau, mask, unilateral, normals, mu=None, slidin
             return forces, xddot[6:].reshape(-1, 3), (a, xddot, forces)
 
         if unilateral and layout.contact_rows(mask).size:
-            final, (a, xddot, forces) = active_set(mask, solve, normals, force_tolerance, motion_tolerance)
+            final, (a, xddot, forces) = active_set(mask, solve, normals, force_tolerance, motion_tolerance, held)
         else:
             final = mask
             a, xddot, forces = exact_solve(system, a0, drift, final)
@@ -199,8 +203,8 @@ def exact_dynamics(robot, terms, tau, mask, unilateral, normals, mu=None, slidin
 
 
 # ---------------------------------------------------------------------------- thesis
-def thesis_dynamics(robot, terms, tau, mask, normals) -> ContactDynamicsResult:
-    """Eq. 3.7 with step 3 of the scheme in 3.2.1."""
+def thesis_dynamics(robot, terms, tau, mask, normals, held=None) -> ContactDynamicsResult:
+    """Eq. 3.7 with step 3 of the scheme in 3.2.1; ``held`` feet never lift."""
     system = CartesianSystem(robot, terms, with_inertia=False)
     P = system.J_inverse
     drift = np.zeros(robot.nv)
@@ -209,6 +213,8 @@ def thesis_dynamics(robot, terms, tau, mask, normals) -> ContactDynamicsResult:
     xddot = system.cartesian_velocity(a_unconstrained) + drift  # J M^-1 (tau - V - G) + Jdot v
     foot_accelerations = xddot[6:].reshape(-1, 3)
     lifting = mask & (np.einsum("ki,ki->k", foot_accelerations, normals) > 0.0)
+    if held is not None:
+        lifting &= ~held
     final = mask & ~lifting
     free, constrained = system.layout.partition(final)
     xddot[constrained] = 0.0
@@ -296,14 +302,17 @@ def contact_dynamics(
 
 
 def solve_contact_dynamics(
-    robot, terms, tau, mask, dynamics, unilateral=True, normals=None, friction=None, sliding=None, slip_directions=None
+    robot, terms, tau, mask, dynamics, unilateral=True, normals=None, friction=None, sliding=None, slip_directions=None,
+    held=None,
 ) -> ContactDynamicsResult:
-    """:func:`contact_dynamics` on checked inputs (``normals`` None: +z)."""
+    """:func:`contact_dynamics` on checked inputs (``normals`` None: +z); the feet of the
+    mask ``held`` (default none) are never released and never slide (a block,
+    ``ContactState.held``)."""
     if normals is None:
         normals = layout_of(robot).up
     if dynamics == "exact":
-        return exact_dynamics(robot, terms, tau, mask, unilateral, normals, friction, sliding, slip_directions)
-    return thesis_dynamics(robot, terms, tau, mask, normals)
+        return exact_dynamics(robot, terms, tau, mask, unilateral, normals, friction, sliding, slip_directions, held)
+    return thesis_dynamics(robot, terms, tau, mask, normals, held)
 
 
 def forward_dynamics(

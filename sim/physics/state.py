@@ -29,12 +29,18 @@ class ContactState:
         Grounded feet that slide (finite friction); empty rows of False otherwise.
     slip_directions : ndarray, shape (N, 3)
         Unit direction of the friction force on each sliding foot (zero otherwise).
+    held : ndarray of bool, shape (N,)
+        Feet a perturbation holds (``SimulationConfig.block_leg``): while also in contact,
+        such a foot stays on the ground whatever its force (a bilateral contact: the
+        ground may pull) and sticks. The run loop sets it before each step; a contact
+        model carries it over unchanged. All False by default.
     """
 
     in_contact: np.ndarray
     anchors: np.ndarray
     sliding: np.ndarray | None = None
     slip_directions: np.ndarray | None = None
+    held: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         n = self.in_contact.size
@@ -42,6 +48,13 @@ class ContactState:
             self.sliding = np.zeros(n, dtype=bool)
         if self.slip_directions is None:
             self.slip_directions = np.zeros((n, 3))
+        if self.held is None:
+            self.held = np.zeros(n, dtype=bool)
+
+    @property
+    def holding(self) -> np.ndarray:
+        """The feet held down now: :attr:`held` and in contact."""
+        return self.held & self.in_contact
 
     @classmethod
     def airborne(cls, n_feet: int) -> "ContactState":
@@ -63,7 +76,8 @@ class ContactState:
     def copy(self) -> "ContactState":
         """An independent copy (every array copied)."""
         return ContactState(
-            self.in_contact.copy(), self.anchors.copy(), self.sliding.copy(), self.slip_directions.copy()
+            self.in_contact.copy(), self.anchors.copy(), self.sliding.copy(), self.slip_directions.copy(),
+            self.held.copy(),
         )
 
     def put_down(self, feet: np.ndarray, points: np.ndarray) -> None:

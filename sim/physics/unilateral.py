@@ -19,13 +19,14 @@ ACCELERATION_TOLERANCE = 1e-9
 VELOCITY_TOLERANCE = 1e-9
 
 
-def active_set(candidates, solve, normals, force_tolerance, motion_tolerance):
+def active_set(candidates, solve, normals, force_tolerance, motion_tolerance, kept=None):
     """Unilateral contact set: no held foot pulls, no released foot penetrates.
 
     ``solve(mask) -> (per_foot_force (N,3), per_foot_motion (N,3), payload)``. The loop
     drops the held foot with the most negative normal force, else re-admits the released
     candidate with the most negative normal motion (acceleration or velocity), until
-    neither exists.
+    neither exists. Candidates in ``kept`` (a mask; default none) are never dropped: a
+    perturbation holds them bilaterally (``ContactState.held``).
 
     Held feet keep their full 3D (no-slip) constraint, so this is not a P-matrix LCP: a
     foot can pull when held yet accelerate into the ground when released (its tangential
@@ -37,6 +38,7 @@ def active_set(candidates, solve, normals, force_tolerance, motion_tolerance):
     feet = range(candidates.size)
     up = up_normals(candidates.size)
     is_candidate = candidates.tolist()
+    releasable = (candidates if kept is None else candidates & ~kept).tolist()
     active = candidates.copy()
     seen: dict[bytes, tuple] = {}
     while (key := active.tobytes()) not in seen:
@@ -47,7 +49,7 @@ def active_set(candidates, solve, normals, force_tolerance, motion_tolerance):
             normal_force = np.einsum("ki,ki->k", per_foot_force, normals).tolist()
             normal_motion = np.einsum("ki,ki->k", per_foot_motion, normals).tolist()
         held = active.tolist()
-        pulling = [k for k in feet if held[k] and normal_force[k] < -force_tolerance]
+        pulling = [k for k in feet if held[k] and releasable[k] and normal_force[k] < -force_tolerance]
         penetrating = [
             k for k in feet if is_candidate[k] and not held[k] and normal_motion[k] < -motion_tolerance
         ]

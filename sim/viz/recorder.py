@@ -36,6 +36,7 @@ mm and degrees):
                                            (pairs of :mod:`stickinsect.sim.viz.pairs`, both sides)
 ``/phase_planes/<kind>/<A>_<B>/now``       Points2D (actual, desired)
 ``/config``                                the run configuration, TextDocument (static)
+``/events/block``                          the block (``block_leg``): TextLog at its start and end
 =========================================  =============================================
 """
 
@@ -267,6 +268,7 @@ class RerunRecorder:
             rr.TextDocument(f"# Run configuration\n\n```json\n{config_json}\n```\n", media_type="text/markdown"),
             static=True,
         )
+        self._log_block()
         rec.log("/", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
         rec.log_file_from_path(self.drawing.urdf_path, static=True)
 
@@ -329,6 +331,23 @@ class RerunRecorder:
                 rr.Points2D.from_fields(colors=[ACTUAL_COLOUR, DESIRED_COLOUR], radii=0.3, labels=["actual", "desired"]),
                 static=True,
             )
+
+    def _log_block(self) -> None:
+        """The block of the configuration (``block_leg``), as two TextLog entries under
+        ``events/block``: at ``block_time`` and ``block_time + block_duration``."""
+        leg = self.config.get("block_leg")
+        if leg is None:
+            return
+        start = float(self.config["block_time"])
+        end = start + float(self.config["block_duration"])
+        self.rec.send_columns(
+            "events/block",
+            indexes=[time_column(np.array([start, end]))],
+            columns=self._rr.TextLog.columns(
+                text=[f"block {leg}: held on the ground (from its touchdown if in the air)", f"block {leg}: let go"],
+                level=["WARN", "INFO"],
+            ),
+        )
 
     def _phase_planes(self):
         """(entity path, leg index a, leg index b) of every phase-plane diagram."""

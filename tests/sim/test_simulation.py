@@ -11,6 +11,7 @@ import pytest
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError, StickInsectError
 from stickinsect.sim.cli.main import main
 from stickinsect.sim import Simulation, SimulationConfig
+from stickinsect.sim.simulation import simulate
 
 SUMMARY_KEYS = {
     "config", "fell", "fall_reason", "duration_s", "mean_forward_speed", "path_speed",
@@ -264,3 +265,60 @@ def test_speed_ramp_moves_the_desired_feet_continuously():
         return np.linalg.norm(step, axis=2).max() / np.diff(result.time).min()
 
     assert fastest(ramp) <= 1.2 * fastest(steady)
+
+
+@pytest.mark.parametrize(("changes", "message"), [
+    ({"block_leg": "L7"}, "block_leg must be one of ('L1', 'L2', 'L3', 'R1', 'R2', 'R3'), got 'L7'"),
+    ({"block_duration": 0.0}, "block_duration must be in (0, 3600] s, got 0.0"),
+    ({"block_time": -1.0}, "block_time must be in [0, 3600] s, got -1.0"),
+])
+def test_a_block_out_of_range_names_the_value_and_the_limit(changes, message):
+    with pytest.raises(InvalidInputError) as error:
+        SimulationConfig(**changes)
+    assert str(error.value) == message
+
+
+def _blocked_walk(**changes):
+    """L2 (index 1) held from 1.2 s for 0.3 s of a 1.7 s walk: the CPG starts its swing at 1.375 s."""
+    config = SimulationConfig(duration=1.7, block_leg="L2", block_time=1.2, block_duration=0.3).replace(**changes)
+    return Simulation(config).run()
+
+
+def _hold_window(result):
+    start, end = result.metrics["block_held_from_s"], result.metrics["block_held_until_s"]
+    return (result.time > start + 1e-9) & (result.time <= end + 1e-9)
+
+
+def test_a_blocked_foot_is_held_still_pulled_on_and_lifts_after():
+    """The rigid model keeps the held foot in its contact set as a bilateral contact: it
+    stays where it was (to round-off) while the swing it is commanded pulls it up (the
+    ground's normal force goes negative), and it lifts off once the block ends."""
+    result = _blocked_walk()
+    assert result.config.backend == "python" and "block of L2" in result.backend_reason
+    start, end = result.metrics["block_held_from_s"], result.metrics["block_held_until_s"]
+    assert start == pytest.approx(1.2) and end == pytest.approx(1.5, abs=2e-4)  # L2 was down at 1.2 s
+    held = _hold_window(result)
+    assert held.sum() > 20 and result.in_contact[held, 1].all()
+    feet = result.foot_positions[held, 1]
+    np.testing.assert_allclose(feet, np.broadcast_to(feet[0], feet.shape), atol=1e-9)
+    assert result.contact_forces[held, 1, 2].min() < 0.0  # the ground pulls: the swing fights the hold
+    assert not result.in_stance[held, 1].all()  # the controller kept commanding its gait
+    after = result.time > end + 1e-9
+    assert not result.in_contact[after, 1].all()  # free again: it lifts off
+    free = simulate(result.config.replace(block_leg=None, backend="core"))
+    assert free.metrics["block_held_from_s"] is None
+    assert result.contact_forces[:, 1, 2].min() < free.contact_forces[:, 1, 2].min()
+
+
+def test_a_blocked_compliant_foot_stays_within_its_springs_stretch():
+    """The compliant model holds the foot by its spring-damper, bilateral and without the
+    friction cone: it moves by about the spring's stretch |f| / k (the swing pulls with some
+    10 mN on 500 N/m: tens of um, against the 12 mm of a step)."""
+    result = _blocked_walk(contact_model="compliant")
+    held = _hold_window(result)
+    assert held.sum() > 20 and result.in_contact[held, 1].all()
+    feet = result.foot_positions[held, 1]
+    stretch = np.linalg.norm(result.contact_forces[held, 1], axis=1).max() / result.config.contact_stiffness
+    assert np.linalg.norm(feet - feet[0], axis=1).max() < 2.0 * stretch < 1e-4
+    assert result.contact_forces[held, 1, 2].min() < 0.0
+    assert not result.in_contact[result.time > result.metrics["block_held_until_s"] + 1e-9, 1].all()

@@ -70,6 +70,12 @@ def test_preset_beyond_is_beyond_thesis_plus_the_options():
     assert run_config("--preset", "thesis", "--method", "qp") == SimulationConfig().replace(method="qp")
 
 
+def test_block_options_carry_the_block():
+    config = run_config("--block-leg", "L2", "--block-time", "3", "--block-duration", "0.3")
+    assert config == SimulationConfig(block_leg="L2", block_time=3.0, block_duration=0.3)
+    assert run_config("--block-leg", "none").block_leg is None
+
+
 @pytest.mark.parametrize(("options", "message"), [
     (["--r", "1.5"], "argument --r: r must be in (0, 1], got 1.5"),
     (["--r", "fast"], "argument --r: r must be a number, got 'fast'"),
@@ -79,6 +85,8 @@ def test_preset_beyond_is_beyond_thesis_plus_the_options():
     (["--friction", "none", "--leg-kp", "-1"], "argument --leg-kp: leg_kp must be >= 0 1/s^2, got -1.0"),
     (["--qp-wrench-weights", "1,1,1"], "qp_wrench_weights must hold 6 numbers, got 3"),
     (["--qp-wrench-weights", "1,1,1,1,1,-2"], "qp_wrench_weights[5] must be >= 0, got -2.0"),
+    (["--block-leg", "L4"], "block_leg must be one of ('L1', 'L2', 'L3', 'R1', 'R2', 'R3'), got 'L4'"),
+    (["--block-duration", "-0.3"], "block_duration must be in (0, 3600] s, got -0.3"),
     (["--fallback-to-svd", "maybe"], "fallback_to_svd must be true or false, got 'maybe'"),
     (["--preset", "fastest"], "argument --preset: invalid choice: 'fastest'"),
     (["--record-interval", "1e-5", "--duration", "0.01"], "record_interval 1e-05 must be at least dt 0.0001"),

@@ -445,3 +445,17 @@ def test_ground_mesh_of_a_bounded_height_field(stick_insect, tmp_path):
     expected, _ = field.mesh((0.0, 0.1), (-0.05, 0.05), 0.002)  # the recorder's default resolution
     np.testing.assert_allclose(vertices, expected, atol=1e-7)
     np.testing.assert_allclose(expected[:, 2], field.heights(expected), atol=1e-15)
+
+
+def test_a_block_is_marked_in_the_event_log(stick_insect, tmp_path):
+    """A run with a block (block_leg) has a TextLog under events/block at its start and end."""
+    path = tmp_path / "block.rrd"
+    config = SimulationConfig(block_leg="L2", block_time=0.5, block_duration=0.3)
+    record_run(synthetic_run(stick_insect, duration=1.0), stick_insect, config, save_path=path)
+    entry = _sorted_rows(read_recording(path)["/events/block"])
+    assert entry["time"] == pytest.approx([0.5, 0.8])
+    texts = entry["TextLog:text"]
+    assert "block L2: held" in texts[0][0] and "block L2: let go" in texts[1][0]
+    unblocked = tmp_path / "free.rrd"
+    record_run(synthetic_run(stick_insect, duration=1.0), stick_insect, SimulationConfig(), save_path=unblocked)
+    assert "/events/block" not in read_recording(unblocked)
