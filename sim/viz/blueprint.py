@@ -5,13 +5,33 @@ from __future__ import annotations
 from typing import Sequence
 
 from stickinsect.sim.viz.pairs import PHASE_PLANE_PAIRS
+from stickinsect.sim.viz.style import EYE_LOOK_TARGET, EYE_POSITION
+
+#: Seconds of the run the gait diagram shows: this much before the time cursor, a little after.
+GAIT_DIAGRAM_WINDOW = (4.0, 0.5)
+
+
+def tracked_entity(robot_name: str = "stick_insect", root_link: str = "body") -> str:
+    """The entity the 3D view's eye follows: the body's visual, drawn by the URDF loader."""
+    return f"/{robot_name}/visual_geometries/{root_link}"
 
 
 def default_blueprint(
-    leg_names: Sequence[str] = ("L1", "L2", "L3", "R1", "R2", "R3"), robot_name: str = "stick_insect"
+    leg_names: Sequence[str] = ("L1", "L2", "L3", "R1", "R2", "R3"),
+    robot_name: str = "stick_insect",
+    root_link: str = "body",
+    signal_names: Sequence[str] = (),
 ):
-    """The default layout: 3D view and phase planes left, tabs of time series right
-    (body, feet, legs, gait, slip and push, configuration)."""
+    """The default layout: the 3D view over the gait diagram left, tabs right (coordination,
+    body, feet, phase planes, legs, gait, slip and push, configuration).
+
+    The 3D view opens on the insect (:data:`~stickinsect.sim.viz.style.EYE_POSITION`) and
+    its eye tracks the body (:func:`tracked_entity`). The gait diagram is a state timeline,
+    one lane per leg (``/gait/<leg>``) and one for a block (``/gait/block``), of the last
+    :data:`GAIT_DIAGRAM_WINDOW` seconds. ``signal_names``: the gait generator's signals
+    (``/plots/signals/<name>``), one time series each in the Coordination tab, above the
+    event log (``/events``).
+    """
     import rerun.blueprint as rrb
 
     legs = list(leg_names)
@@ -20,6 +40,16 @@ def default_blueprint(
         origin="/",
         contents=["+ /world/**", "+ /transforms/**", "+ /tf_static", f"+ /{robot_name}/**"],
         line_grid=rrb.LineGrid3D(visible=True, spacing=0.01),
+        eye_controls=rrb.EyeControls3D(
+            position=EYE_POSITION, look_target=EYE_LOOK_TARGET, eye_up=(0.0, 0.0, 1.0),
+            tracking_entity=tracked_entity(robot_name, root_link),
+        ),
+    )
+    before, after = GAIT_DIAGRAM_WINDOW
+    diagram = rrb.StateTimelineView(
+        name="Gait diagram (stance / swing)",
+        origin="/gait",
+        time_view=rrb.TimeAxis(view_range=_cursor_window(before, after)),
     )
 
     def plane(kind, a, b):
@@ -36,6 +66,7 @@ def default_blueprint(
     planes = rrb.Tabs(
         rrb.Horizontal(*ipsi, name="Ipsilateral (4.12-4.14)"),
         rrb.Horizontal(*contra, name="Contralateral (4.15-4.17)"),
+        name="Phase planes",
     )
     body = rrb.Vertical(
         rrb.TimeSeriesView(name="Body height (mm)", origin="/plots/body/height"),
@@ -51,12 +82,17 @@ def default_blueprint(
         grid_columns=2,
         name="Legs",
     )
+    coordination = rrb.Vertical(
+        *[rrb.TimeSeriesView(name=f"Signal {name}", origin=f"/plots/signals/{name}") for name in signal_names],
+        rrb.TimeSeriesView(name="CPG phases", origin="/plots/cpg/phase"),
+        rrb.TextLogView(name="Events (block, stumbles)", origin="/events"),
+        name="Coordination",
+    )
     gait = rrb.Vertical(
         rrb.Grid(
             *[rrb.TimeSeriesView(name=f"{leg} contact / stance", origin=f"/plots/gait/{leg}") for leg in legs],
             grid_columns=2,
         ),
-        rrb.TimeSeriesView(name="CPG phases", origin="/plots/cpg/phase"),
         name="Gait",
     )
     disturbances = rrb.Vertical(
@@ -67,13 +103,26 @@ def default_blueprint(
     config = rrb.TextDocumentView(name="Configuration", origin="/config")
     return rrb.Blueprint(
         rrb.Horizontal(
-            rrb.Vertical(view3d, planes, row_shares=[3, 2]),
-            rrb.Tabs(body, feet, joints, gait, disturbances, config),
+            rrb.Vertical(view3d, diagram, row_shares=[3, 2]),
+            rrb.Tabs(coordination, body, feet, planes, joints, gait, disturbances, config),
             column_shares=[3, 2],
         ),
-        collapse_panels=False,
+        # The views get the window: the blueprint and selection panels start folded.
+        rrb.BlueprintPanel(state="collapsed"),
+        rrb.SelectionPanel(state="collapsed"),
+        rrb.TimePanel(state="collapsed"),
+    )
+
+
+def _cursor_window(before: float, after: float):
+    """The time-axis range from ``before`` seconds before the time cursor to ``after`` after it."""
+    import rerun as rr
+
+    return rr.TimeRange(
+        start=rr.TimeRangeBoundary.cursor_relative(seconds=-before),
+        end=rr.TimeRangeBoundary.cursor_relative(seconds=after),
     )
 
 
 
-__all__ = ["default_blueprint"]
+__all__ = ["GAIT_DIAGRAM_WINDOW", "default_blueprint", "tracked_entity"]

@@ -30,6 +30,10 @@ mm and degrees):
 ``/plots/joints/<leg>``                    the leg's three joint angles (deg), Legs panel
 ``/plots/gait/<leg>``                      in contact, in stance (0/1)
 ``/plots/cpg/phase``                       the six period-2 CPG phases
+``/plots/signals/<name>``                   the gait generator's signals (``signals=``), one per leg
+``/gait/<leg>``                             gait diagram lane: StateChange at each change of
+                                           stance / swing / held / reaching (:mod:`~.gait_diagram`)
+``/gait/block``                            gait diagram lane of the block: ``<leg> held`` / ``free``
 ``/plots/slipping_feet``                   number of sliding feet
 ``/plots/push_force``                      push magnitude (mN)
 ``/phase_planes/<kind>/<A>_<B>/trace``     LineStrips2D (actual, desired), Figs 4.12-4.17
@@ -37,6 +41,8 @@ mm and degrees):
 ``/phase_planes/<kind>/<A>_<B>/now``       Points2D (actual, desired)
 ``/config``                                the run configuration, TextDocument (static)
 ``/events/block``                          the block (``block_leg``): TextLog at its start and end
+``/events/<signal>``                       TextLog at each sample where an :data:`EVENT_SIGNALS`
+                                           flag of a leg turns on (e.g. ``stumble R1``)
 =========================================  =============================================
 """
 
@@ -47,20 +53,23 @@ import json
 import queue
 import threading
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any, Callable, Mapping
 
 import numpy as np
 
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.viz.blueprint import default_blueprint
 from stickinsect.sim.viz.columns import component_columns, line_strips, time_column
+from stickinsect.sim.viz.gait_diagram import changes, gait_states, rises
 from stickinsect.sim.viz.geometry import RobotDrawing, ground_mesh
 from stickinsect.sim.viz.pairs import PHASE_PLANE_PAIRS, pair_indices
 from stickinsect.sim.viz.samples import Sample, complete, make_sample, result_arrays, stack_samples
 from stickinsect.sim.viz.style import (
     ACTUAL_COLOUR,
     ARROW_LENGTH_PER_BODY_WEIGHT,
+    BLOCK_COLOUR,
     DESIRED_COLOUR,
+    GAIT_STATES,
     GROUND_RESOLUTION,
     GROUND_X_RANGE,
     GROUND_Y_RANGE,
@@ -68,6 +77,7 @@ from stickinsect.sim.viz.style import (
     PUSH_COLOUR,
     SLIP_ARROW_SECONDS,
     SLIP_COLOUR,
+    gait_state_colours,
     leg_colour,
     lighter,
 )
@@ -79,6 +89,8 @@ APPLICATION_ID = "stickinsect"
 _ROOT_FRAME = "tf#/"  # the implicit frame of entity "/", the 3D view's origin
 #: Seconds :meth:`RerunRecorder.close` waits for its outputs (see ``close_timeout``).
 CLOSE_TIMEOUT = 5.0
+#: Signals (0/1 flags per leg) whose turning on is an event in ``/events/<name>``.
+EVENT_SIGNALS = ("stumble",)
 
 
 class RerunRecorder:
@@ -121,6 +133,11 @@ class RerunRecorder:
         slide in this time; default 20 ms (10 mm at 0.5 m/s).
     send_blueprint : bool
         Send the default layout (:func:`default_blueprint`).
+    signals : callable, optional
+        The gait generator's :meth:`~stickinsect.control.gait.GaitGenerator.signals` (e.g.
+        ``simulation.controller.gait_generator.signals``): called at each :meth:`append`, so
+        its values are the sample's; each is plotted as ``/plots/signals/<name>`` and the
+        :data:`EVENT_SIGNALS` flags also mark events. None or no signals: none are recorded.
     terrain : stickinsect.sim.physics.ground.Terrain, optional
         The ground (e.g. ``Simulation.ground``): drawn once, statically, as the mesh
         ``/world/ground`` over ``ground_x_range`` x ``ground_y_range`` (m) with grid lines at
@@ -156,6 +173,7 @@ class RerunRecorder:
         push_scale: float = PUSH_ARROW_LENGTH_PER_NEWTON,
         slip_scale: float = SLIP_ARROW_SECONDS,
         send_blueprint: bool = True,
+        signals: Callable[[], Mapping[str, Any]] | None = None,
         terrain=None,
         ground_x_range: tuple[float, float] = GROUND_X_RANGE,
         ground_y_range: tuple[float, float] = GROUND_Y_RANGE,
@@ -208,9 +226,17 @@ class RerunRecorder:
         self.drawing = RobotDrawing(robot)
         self.leg_names = self.drawing.leg_names
         self.n_feet = robot.n_feet
+        self._signals = signals
+        #: The names of the gait generator's signals recorded (its signals() at the start).
+        self.signal_names: tuple[str, ...] = tuple(signals()) if signals is not None else ()
+        if not self.signal_names:
+            self._signals = None
 
         self.rec = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id)
-        blueprint = default_blueprint(robot.leg_names, self.drawing.robot_name) if send_blueprint else None
+        blueprint = (
+            default_blueprint(robot.leg_names, self.drawing.robot_name, self.drawing.root_link, self.signal_names)
+            if send_blueprint else None
+        )
         sinks = []
         if self.save_path is not None:
             self.save_path.parent.mkdir(parents=True, exist_ok=True)
@@ -245,6 +271,9 @@ class RerunRecorder:
         self._log_static()
 
         self._buffer: list[Sample] = []
+        self._signal_buffer: list[dict[str, np.ndarray]] = []
+        self._last_gait: np.ndarray | None = None  # the gait diagram's last states sent, per leg
+        self._last_flags: dict[str, np.ndarray] = {}  # the event flags' last values sent
         self._trace_state = TrailState()
         self._phase_state = TrailState()
         self._last_feet: tuple[float, np.ndarray] | None = None  # (time, feet) of the last sample sent
@@ -274,7 +303,12 @@ class RerunRecorder:
 
         legs = self.leg_names
         colours = [leg_colour(k) for k in range(self.n_feet)]
-        rec.log("world/feet/actual", rr.Points3D.from_fields(colors=colours, radii=0.0006, labels=list(legs)), static=True)
+        # Labels drawn in the scene cover the legs: the feet's names show on hover only.
+        rec.log(
+            "world/feet/actual",
+            rr.Points3D.from_fields(colors=colours, radii=0.0006, labels=list(legs), show_labels=False),
+            static=True,
+        )
         rec.log("world/feet/desired", rr.Points3D.from_fields(colors=[lighter(c) for c in colours], radii=0.0004), static=True)
         rec.log("world/feet/trace/actual", rr.LineStrips3D.from_fields(colors=colours, radii=0.00015), static=True)
         rec.log(
@@ -288,7 +322,11 @@ class RerunRecorder:
         rec.log("world/feet/sliding", rr.Points3D.from_fields(colors=[SLIP_COLOUR], radii=0.0010), static=True)
         rec.log("world/feet/slip_velocity", rr.Arrows3D.from_fields(colors=[SLIP_COLOUR], radii=0.00015), static=True)
         push_label = f"push ({self.push_scale * 10.0:g} mm per 10 mN)"  # 10 mN * push_scale m/N, in mm
-        rec.log("world/push", rr.Arrows3D.from_fields(colors=[PUSH_COLOUR], radii=0.0004, labels=[push_label]), static=True)
+        rec.log(
+            "world/push",
+            rr.Arrows3D.from_fields(colors=[PUSH_COLOUR], radii=0.0004, labels=[push_label], show_labels=False),
+            static=True,
+        )
         if self.ground_mesh is not None:
             vertices, triangles, normals, colours = self.ground_mesh
             rec.log(
@@ -321,7 +359,14 @@ class RerunRecorder:
                 series(names=[f"{leg} in contact", f"{leg} in stance"], colors=[colour, DESIRED_COLOUR]),
                 static=True,
             )
+            rec.log(
+                f"gait/{leg}",
+                rr.StateConfiguration(values=list(GAIT_STATES), colors=gait_state_colours(k)),
+                static=True,
+            )
         rec.log("plots/cpg/phase", series(names=list(legs), colors=colours), static=True)
+        for name in self.signal_names:
+            rec.log(f"plots/signals/{name}", series(names=[f"{leg} {name}" for leg in legs], colors=colours), static=True)
         rec.log("plots/slipping_feet", series(names=["sliding feet"], colors=[SLIP_COLOUR]), static=True)
         rec.log("plots/push_force", series(names=["push (mN)"], colors=[PUSH_COLOUR]), static=True)
         for path, _, _ in self._phase_planes():
@@ -340,6 +385,16 @@ class RerunRecorder:
             return
         start = float(self.config["block_time"])
         end = start + float(self.config["block_duration"])
+        held = f"{leg} held"
+        self.rec.log(
+            "gait/block", self._rr.StateConfiguration(values=[held, "free"], colors=[BLOCK_COLOUR, (0, 0, 0)],
+                                                      visible=[True, False]), static=True,
+        )
+        self.rec.send_columns(
+            "gait/block",
+            indexes=[time_column(np.array([start, end]))],
+            columns=self._rr.StateChange.columns(state=[held, "free"]),
+        )
         self.rec.send_columns(
             "events/block",
             indexes=[time_column(np.array([start, end]))],
@@ -371,6 +426,8 @@ class RerunRecorder:
         elif values:
             raise InvalidInputError("give a Sample or keyword fields, not both")
         self._buffer.append(sample)
+        if self._signals is not None:
+            self._signal_buffer.append({name: np.array(value, dtype=float) for name, value in self._signals().items()})
 
     def flush(self) -> None:
         """Send every buffered sample, as one column per entity.
@@ -383,7 +440,20 @@ class RerunRecorder:
         if not self._buffer:
             return
         samples, self._buffer = self._buffer, []
-        self._pending.put(complete(stack_samples(samples), self.robot, self.drawing.attachment_x))
+        signals, self._signal_buffer = self._signal_buffer, []
+        self._pending.put((complete(stack_samples(samples), self.robot, self.drawing.attachment_x), self._stack_signals(signals)))
+
+    def _stack_signals(self, rows: list[dict[str, np.ndarray]]) -> dict[str, np.ndarray]:
+        """The buffered signals as name -> (T, N) arrays."""
+        if not rows:
+            return {}
+        try:
+            return {name: np.array([row[name] for row in rows]).reshape(len(rows), self.n_feet) for name in self.signal_names}
+        except (KeyError, ValueError) as error:
+            raise InvalidInputError(
+                f"the gait generator's signals must keep the names {self.signal_names} with one value per leg "
+                f"({self.n_feet}): {error!r}"
+            ) from None
 
     def wait(self) -> None:
         """Block until every flushed sample is sent (then :attr:`samples_sent` counts them)."""
@@ -397,7 +467,7 @@ class RerunRecorder:
                 if completed is None:
                     return
                 if self._sender_error is None:
-                    self._send_columns(completed)
+                    self._send_columns(*completed)
             except BaseException as error:  # noqa: BLE001 - handed to the caller's thread
                 self._sender_error = error
             finally:
@@ -440,8 +510,9 @@ class RerunRecorder:
         """Send arrays of consecutive samples as columns, now, on the caller's thread."""
         self._send_columns(complete(arrays, self.robot, self.drawing.attachment_x))
 
-    def _send_columns(self, d: dict[str, Any]) -> None:
-        """Send completed arrays of consecutive samples as columns (the one sending path)."""
+    def _send_columns(self, d: dict[str, Any], signals: Mapping[str, np.ndarray] | None = None) -> None:
+        """Send completed arrays of consecutive samples as columns (the one sending path);
+        ``signals``: the gait generator's, name -> (T, N)."""
         rr, rec = self._rr, self.rec
         t, q, n = d["time"], d["q"], self.n_feet
         T = len(t)
@@ -535,9 +606,40 @@ class RerunRecorder:
             scalars(f"plots/joints/{leg}", joint_angles[:, k])
             scalars(f"plots/gait/{leg}", np.stack([d["in_contact"][:, k], d["in_stance"][:, k]], axis=1).astype(float))
         scalars("plots/cpg/phase", d["phases"])
+        self._send_gait(t, d["in_contact"], d["in_stance"], signals or {})
         scalars("plots/slipping_feet", per_row)
         scalars("plots/push_force", np.linalg.norm(push, axis=1) * 1e3)
         self.samples_sent += T
+
+    def _send_gait(self, t: np.ndarray, in_contact: np.ndarray, in_stance: np.ndarray, signals: Mapping[str, np.ndarray]) -> None:
+        """The gait diagram's state changes, the signals and their events, of samples at ``t``."""
+        rr, rec = self._rr, self.rec
+        states = gait_states(in_contact, in_stance)
+        changed = changes(states, self._last_gait)
+        self._last_gait = states[-1].copy()
+        for k, leg in enumerate(self.leg_names):
+            rows = np.flatnonzero(changed[:, k])
+            if len(rows):
+                rec.send_columns(
+                    f"gait/{leg}", indexes=[time_column(t[rows])],
+                    columns=component_columns(rr.StateChange, np.ones(len(rows), int), state=[GAIT_STATES[c] for c in states[rows, k]]),
+                )
+        for name, values in signals.items():
+            rec.send_columns(
+                f"plots/signals/{name}", indexes=[time_column(t)],
+                columns=component_columns(rr.Scalars, np.full(len(t), self.n_feet), scalars=values.ravel()),
+            )
+            if name not in EVENT_SIGNALS:
+                continue
+            on = rises(values, self._last_flags.get(name))
+            self._last_flags[name] = values[-1].copy()
+            rows, legs = np.nonzero(on)
+            if len(rows):
+                rec.send_columns(
+                    f"events/{name}", indexes=[time_column(t[rows])],
+                    columns=component_columns(rr.TextLog, np.ones(len(rows), int),
+                                              text=[f"{name} {self.leg_names[k]}" for k in legs], level=["WARN"] * len(rows)),
+                )
 
 
 
@@ -585,4 +687,4 @@ def record_run(result, robot, config=None, *, terrain=None, **recorder_options) 
 
 
 
-__all__ = ["APPLICATION_ID", "RerunRecorder", "record_run"]
+__all__ = ["APPLICATION_ID", "EVENT_SIGNALS", "RerunRecorder", "record_run"]

@@ -30,12 +30,31 @@ PUSH_COLOUR = (255, 120, 0)
 #: Ground mesh colours at its lowest and highest vertex (linear in between).
 GROUND_LOW_COLOUR = (120, 140, 110)
 GROUND_HIGH_COLOUR = (210, 185, 140)
+#: The 3D view's opening eye: it orbits ``EYE_LOOK_TARGET`` (m, world, near the standing body at
+#: the start) from ``EYE_POSITION`` (m, world: behind, to the right and above), about 0.1 m away,
+#: so the 72 mm body fills about half of the view; the eye then tracks the body.
+EYE_LOOK_TARGET = (0.0, 0.0, 0.008)
+EYE_POSITION = (-0.05, -0.075, 0.045)
+#: Gait diagram states: ground contact and the gait generator's stance, combined. A foot on the
+#: ground in stance or in the air in swing is the normal case; the other two show a lift-off or
+#: touchdown the generator's phase does not match (a block, a late touchdown, a search).
+GAIT_STATES = ("stance", "swing", "held", "reaching")
+#: Their colours (RGBA): stance in the leg's colour (see :func:`gait_state_colours`), swing pale.
+SWING_COLOUR = (235, 235, 235)
+HELD_COLOUR = (40, 40, 40)
+REACHING_COLOUR = (255, 0, 200)
+BLOCK_COLOUR = (200, 30, 30)
 
 
 
 def leg_colour(k: int) -> tuple[int, int, int]:
     """Colour of leg ``k`` (cycling for more than six legs)."""
     return LEG_COLOURS[k % len(LEG_COLOURS)]
+
+
+def gait_state_colours(k: int) -> list[tuple[int, int, int]]:
+    """Colours of :data:`GAIT_STATES` in leg ``k``'s lane of the gait diagram."""
+    return [leg_colour(k), SWING_COLOUR, HELD_COLOUR, REACHING_COLOUR]
 
 
 def lighter(colour, amount: float = 0.55) -> tuple[int, int, int]:

@@ -58,6 +58,7 @@ def handle(arguments: argparse.Namespace) -> int:
                 connect_url=arguments.connect,
                 serve_web=arguments.serve_web,
                 terrain=simulation.ground,
+                signals=simulation.controller.gait_generator.signals,
             )
             simulation.recorder = recorder
             if recorder.web_url:

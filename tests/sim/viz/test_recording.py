@@ -21,7 +21,8 @@ from stickinsect.sim.physics import Blocks, HeightField  # noqa: E402
 from stickinsect.sim.bench.recording import synthetic_run  # noqa: E402
 from stickinsect.sim.derived import quaternion_matrices, support_polygon  # noqa: E402
 from stickinsect.sim.viz import RerunRecorder, Sample, record_run, replay, replay_command  # noqa: E402
-from stickinsect.sim.viz.style import GROUND_HIGH_COLOUR, GROUND_LOW_COLOUR  # noqa: E402
+from stickinsect.sim.viz.gait_diagram import gait_states  # noqa: E402
+from stickinsect.sim.viz.style import GAIT_STATES, GROUND_HIGH_COLOUR, GROUND_LOW_COLOUR  # noqa: E402
 from stickinsect.sim import Simulation, SimulationConfig  # noqa: E402
 
 CONFIG = {"r": 0.1, "dt": 1e-4, "integrator": "exact", "legs": ["L1", "L2"], "nested": {"gain": 3.5}}
@@ -228,7 +229,10 @@ def test_streaming_equals_record_run(batch_data, stream_data):
         assert a.keys() == b.keys(), path
         for component in a:
             assert len(a[component]) == len(b[component]), (path, component)
-            if component.endswith(("frame", "time")) or isinstance(a[component][0], str):
+            first = a[component][0]
+            if component.endswith(("frame", "time")) or isinstance(first, str) or (
+                isinstance(first, list) and first and isinstance(first[0], str)  # e.g. StateChange:state
+            ):
                 assert a[component] == b[component], (path, component)
                 continue
             for x, y in zip(a[component], b[component]):
@@ -459,3 +463,93 @@ def test_a_block_is_marked_in_the_event_log(stick_insect, tmp_path):
     unblocked = tmp_path / "free.rrd"
     record_run(synthetic_run(stick_insect, duration=1.0), stick_insect, SimulationConfig(), save_path=unblocked)
     assert "/events/block" not in read_recording(unblocked)
+
+
+def _lane_states(entry: dict, times) -> list[str]:
+    """A gait diagram lane's state at each of ``times`` (the last StateChange at or before)."""
+    rows = _sorted_rows(entry)
+    change_times = np.array(rows["time"])
+    states = [row[0] for row in rows["StateChange:state"]]
+    return [states[i] for i in np.searchsorted(change_times, np.asarray(times) + 1e-12, side="right") - 1]
+
+
+@pytest.mark.parametrize("which", ["batch", "stream"])
+def test_gait_diagram_bars_are_the_runs_stance_intervals(stick_insect, run, batch_data, stream_data, which):
+    """Each leg's lane changes state exactly where its contact or stance does, and reads back
+    as the run's history sample by sample (stance where the foot is down in stance)."""
+    data = batch_data if which == "batch" else stream_data
+    expected = gait_states(run["in_contact"], run["in_stance"])
+    for k, leg in enumerate(stick_insect.leg_names):
+        entry = data[f"/gait/{leg}"]
+        assert entry["static"]["StateConfiguration:values"] == list(GAIT_STATES)
+        assert [GAIT_STATES.index(s) for s in _lane_states(entry, run["time"])] == expected[:, k].tolist()
+        # One change per stance start and end, plus the first sample: no redundant rows.
+        assert len(entry["time"]) == 1 + np.count_nonzero(np.diff(expected[:, k]))
+        starts = np.array(run["time"])[1:][np.diff(expected[:, k].astype(int)) != 0]
+        np.testing.assert_allclose(sorted(entry["time"])[1:], starts, atol=1e-9)
+
+
+def test_a_walks_gait_diagram_and_block_lane(stick_insect, tmp_path):
+    """A real walk with a block: the lanes follow its contact and stance history, and the block
+    lane holds L2 from block_time to block_time + block_duration."""
+    path = tmp_path / "walk.rrd"
+    config = SimulationConfig(duration=0.6, block_leg="L2", block_time=0.2, block_duration=0.15)
+    simulation = Simulation(config)
+    simulation.recorder = RerunRecorder(simulation.robot, config, save_path=path, send_blueprint=False)
+    result = simulation.run()
+    simulation.recorder.close()
+    data = read_recording(path)
+    expected = gait_states(result.in_contact, result.in_stance)
+    for k, leg in enumerate(stick_insect.leg_names):
+        states = _lane_states(data[f"/gait/{leg}"], result.time)
+        assert [GAIT_STATES.index(s) for s in states] == expected[:, k].tolist(), leg
+    block = _sorted_rows(data["/gait/block"])
+    assert block["time"] == pytest.approx([0.2, 0.35])
+    assert [row[0] for row in block["StateChange:state"]] == ["L2 held", "free"]
+
+
+class _Signals:
+    """A stand-in gait generator's signals(): a PEP shift and a stumble flag, per leg, that
+    change at each call (the recorder calls it once per appended sample)."""
+
+    def __init__(self, n: int) -> None:
+        self.n, self.calls = n, 0
+
+    def __call__(self) -> dict[str, np.ndarray]:
+        k, self.calls = self.calls, self.calls + 1
+        stumble = np.zeros(self.n)
+        stumble[(k // 50) % self.n] = float(k % 50 in (10, 11))  # one leg's, on for two samples every 50
+        return {"pep_shift": 1e-3 * np.arange(self.n) + 1e-6 * k, "stumble": stumble}
+
+
+def test_signals_are_plotted_and_stumbles_are_events(stick_insect, run, tmp_path):
+    path = tmp_path / "signals.rrd"
+    source = _Signals(stick_insect.n_feet)
+    recorder = RerunRecorder(stick_insect, CONFIG, save_path=path, signals=source)
+    source.calls = 0  # the recorder called it once to learn the names
+    assert recorder.signal_names == ("pep_shift", "stumble")
+    for i in range(SAMPLES):
+        recorder.append(**{key: value[i] for key, value in run.items()})
+        if i % 37 == 36:
+            recorder.flush()
+    recorder.close()
+    data = read_recording(path)
+    shifts = _sorted_rows(data["/plots/signals/pep_shift"])
+    reference = _Signals(stick_insect.n_feet)
+    np.testing.assert_allclose(shifts["Scalars:scalars"], [reference()["pep_shift"] for _ in range(SAMPLES)])
+    np.testing.assert_allclose(shifts["time"], run["time"])
+    events = _sorted_rows(data["/events/stumble"])
+    onsets = [k for k in range(SAMPLES) if k % 50 == 10]  # the flag turns on at k, stays on at k + 1
+    np.testing.assert_allclose(events["time"], np.array(run["time"])[onsets])
+    assert [row[0] for row in events["TextLog:text"]] == [f"stumble {stick_insect.leg_names[(k // 50) % 6]}" for k in onsets]
+    assert "/events/pep_shift" not in data  # only the event signals make events
+
+
+def test_no_signals_without_a_source(batch_data):
+    assert not any(path.startswith("/plots/signals") or path == "/events/stumble" for path in batch_data)
+
+
+def test_feet_names_do_not_cover_the_legs(batch_data):
+    feet = batch_data["/world/feet/actual"]["static"]
+    assert feet["Points3D:labels"] == ["L1", "L2", "L3", "R1", "R2", "R3"]  # on hover
+    assert feet["Points3D:show_labels"] == [False]
