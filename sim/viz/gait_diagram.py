@@ -33,13 +33,13 @@ def changes(values: np.ndarray, previous: np.ndarray | None) -> np.ndarray:
 
 
 def rises(values: np.ndarray, previous: np.ndarray | None) -> np.ndarray:
-    """Mask (T, ...) of the samples where a 0/1 flag turns on (``previous``: the flag before
-    the first sample; None: off)."""
-    on = np.asarray(values) > 0.5
-    before = np.empty(on.shape, dtype=bool)
-    before[1:] = on[:-1]
-    before[0] = False if previous is None else np.asarray(previous) > 0.5
-    return on & ~before
+    """Mask (T, ...) of the samples where a value goes up: a 0/1 flag turning on, or a count
+    of events growing (``previous``: the value before the first sample; None: 0)."""
+    values = np.asarray(values, dtype=float)
+    before = np.empty(values.shape)
+    before[1:] = values[:-1]
+    before[0] = 0.0 if previous is None else previous
+    return values > before
 
 
 __all__ = ["HELD", "REACHING", "STANCE", "SWING", "changes", "gait_states", "rises"]

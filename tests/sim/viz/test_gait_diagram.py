@@ -25,7 +25,9 @@ def test_changes_continue_across_chunks():
     np.testing.assert_array_equal(parts, whole)
 
 
-def test_rises_are_the_flags_turning_on():
+def test_rises_are_flags_turning_on_or_counts_growing():
     flags = np.array([[0.0], [1.0], [1.0], [0.0], [1.0]])
     np.testing.assert_array_equal(rises(flags, None)[:, 0], [False, True, False, False, True])
     np.testing.assert_array_equal(rises(flags[1:], np.array([1.0]))[:, 0], [False, False, False, True])
+    counts = np.array([[0.0], [0.0], [1.0], [1.0], [2.0]])  # e.g. stumbles so far
+    np.testing.assert_array_equal(rises(counts, None)[:, 0], [False, False, True, False, True])
