@@ -11,22 +11,18 @@ from stickinsect.sim.viz.style import EYE_LOOK_TARGET, EYE_POSITION
 GAIT_DIAGRAM_WINDOW = (4.0, 0.5)
 
 
-def tracked_entity(robot_name: str = "stick_insect", root_link: str = "body") -> str:
-    """The entity the 3D view's eye follows: the body's visual, drawn by the URDF loader."""
-    return f"/{robot_name}/visual_geometries/{root_link}"
-
-
 def default_blueprint(
     leg_names: Sequence[str] = ("L1", "L2", "L3", "R1", "R2", "R3"),
     robot_name: str = "stick_insect",
-    root_link: str = "body",
+    body_entity: str = "/stick_insect/visual_geometries/body/body_visual",
     signal_names: Sequence[str] = (),
 ):
     """The default layout: the 3D view over the gait diagram left, tabs right (coordination,
     body, feet, phase planes, legs, gait, slip and push, configuration).
 
     The 3D view opens on the insect (:data:`~stickinsect.sim.viz.style.EYE_POSITION`) and
-    its eye tracks the body (:func:`tracked_entity`). The gait diagram is a state timeline,
+    its eye tracks ``body_entity``, the body's visual (``RobotDrawing.body_entity``: an entity
+    drawn in the body's frame; its parent entity has none and stays at the origin). The gait diagram is a state timeline,
     one lane per leg (``/gait/<leg>``) and one for a block (``/gait/block``), of the last
     :data:`GAIT_DIAGRAM_WINDOW` seconds. ``signal_names``: the gait generator's signals
     (``/plots/signals/<name>``), one time series each in the Coordination tab, above the
@@ -42,7 +38,7 @@ def default_blueprint(
         line_grid=rrb.LineGrid3D(visible=True, spacing=0.01),
         eye_controls=rrb.EyeControls3D(
             position=EYE_POSITION, look_target=EYE_LOOK_TARGET, eye_up=(0.0, 0.0, 1.0),
-            tracking_entity=tracked_entity(robot_name, root_link),
+            tracking_entity=body_entity,
         ),
     )
     before, after = GAIT_DIAGRAM_WINDOW
@@ -125,4 +121,4 @@ def _cursor_window(before: float, after: float):
 
 
 
-__all__ = ["GAIT_DIAGRAM_WINDOW", "default_blueprint", "tracked_entity"]
+__all__ = ["GAIT_DIAGRAM_WINDOW", "default_blueprint"]

@@ -28,6 +28,8 @@ class RobotDrawing:
     urdf_path : Path
     robot_name, root_link : str
         The URDF's robot name and root link (the body).
+    body_entity : str
+        The entity of the body's visual, as the URDF loader draws it (in the frame ``root_link``).
     """
 
     def __init__(self, robot) -> None:
@@ -60,6 +62,7 @@ class RobotDrawing:
             self._urdf_joints[name] = joint
         self.robot_name = urdf.name
         self.root_link = urdf.root_link().name
+        self.body_entity = urdf.get_visual_geometry_paths(urdf.root_link())[0]
 
     def joint_columns(self, name: str, angles: np.ndarray) -> list:
         """Transform3D columns of one URDF joint at the given angles (the URDF helper's maths)."""

@@ -235,7 +235,7 @@ class RerunRecorder:
 
         self.rec = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id)
         blueprint = (
-            default_blueprint(robot.leg_names, self.drawing.robot_name, self.drawing.root_link, self.signal_names)
+            default_blueprint(robot.leg_names, self.drawing.robot_name, self.drawing.body_entity, self.signal_names)
             if send_blueprint else None
         )
         sinks = []

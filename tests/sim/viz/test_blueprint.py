@@ -8,7 +8,8 @@ import pytest
 
 rrb = pytest.importorskip("rerun.blueprint")
 
-from stickinsect.sim.viz.blueprint import GAIT_DIAGRAM_WINDOW, default_blueprint, tracked_entity  # noqa: E402
+from stickinsect.sim.viz.blueprint import GAIT_DIAGRAM_WINDOW, default_blueprint  # noqa: E402
+from stickinsect.sim.viz.geometry import RobotDrawing  # noqa: E402
 from stickinsect.sim.viz.style import EYE_LOOK_TARGET, EYE_POSITION  # noqa: E402
 
 
@@ -25,13 +26,19 @@ def _arrow(batch) -> list:
 
 
 @pytest.fixture(scope="module")
-def views():
-    return {view.name: view for view in _views(default_blueprint(signal_names=("pep_shift", "rule1")).root_container)}
+def body_entity(stick_insect) -> str:
+    return RobotDrawing(stick_insect).body_entity
 
 
-def test_the_3d_view_opens_on_the_insect_and_tracks_its_body(views):
+@pytest.fixture(scope="module")
+def views(stick_insect, body_entity):
+    blueprint = default_blueprint(stick_insect.leg_names, "stick_insect", body_entity, ("pep_shift", "rule1"))
+    return {view.name: view for view in _views(blueprint.root_container)}
+
+
+def test_the_3d_view_opens_on_the_insect_and_tracks_its_body(views, body_entity):
     eye = views["Insect"].properties["EyeControls3D"]
-    assert _arrow(eye.tracking_entity) == [tracked_entity("stick_insect", "body")] == ["/stick_insect/visual_geometries/body"]
+    assert _arrow(eye.tracking_entity) == [body_entity] == ["/stick_insect/visual_geometries/body/body_visual"]
     position, target = np.array(_arrow(eye.position)[0]), np.array(_arrow(eye.look_target)[0])
     np.testing.assert_allclose(position, EYE_POSITION, atol=1e-7)
     np.testing.assert_allclose(target, EYE_LOOK_TARGET, atol=1e-7)

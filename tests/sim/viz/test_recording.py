@@ -553,3 +553,13 @@ def test_feet_names_do_not_cover_the_legs(batch_data):
     feet = batch_data["/world/feet/actual"]["static"]
     assert feet["Points3D:labels"] == ["L1", "L2", "L3", "R1", "R2", "R3"]  # on hover
     assert feet["Points3D:show_labels"] == [False]
+
+
+def test_the_tracked_entity_is_drawn_in_the_body_frame(stick_insect, batch_data):
+    """The 3D view's eye follows RobotDrawing.body_entity: it must be in the recording, in the
+    frame the body pose moves (an entity without a frame of its own stays at the origin)."""
+    from stickinsect.sim.viz.geometry import RobotDrawing
+
+    entity = batch_data[RobotDrawing(stick_insect).body_entity]["static"]
+    assert entity["CoordinateFrame:frame"] == ["body"]
+    assert batch_data["/transforms/body"]["Transform3D:child_frame"][0] == ["body"]
