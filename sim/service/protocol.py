@@ -174,9 +174,14 @@ def configuration_from_state(state) -> np.ndarray:
 
 
 def state_from_configuration(robot, q) -> np.ndarray:
-    """The 24 thesis coordinates of a configuration: position, ZYX angles, joints."""
+    """The 24 thesis coordinates of a configuration: position, ZYX angles, joints.
+
+    A configuration that is not finite (a run that ended "state not finite") gives NaN angles,
+    which the replies carry as nulls, rather than an error: the server must still answer.
+    """
     q = np.asarray(q, dtype=float)
-    return np.concatenate([q[0:3], robot.body_euler_angles(q), q[7:]])
+    euler = robot.body_euler_angles(q) if np.isfinite(q).all() else np.full(3, np.nan)
+    return np.concatenate([q[0:3], euler, q[7:]])
 
 
 def jsonable(value: Any) -> Any:

@@ -22,6 +22,7 @@ from stickinsect.sim.service.processes import start_server
 from stickinsect.sim.service.protocol import (
     DEFAULT_TIME_INTERVAL,
     configuration_from_state,
+    jsonable,
     state_from_configuration,
 )
 from stickinsect.sim.simulation import Simulation
@@ -127,6 +128,15 @@ def test_pose_round_trip(client, stick_insect, initial_state):
     np.testing.assert_allclose(thesis_state(stick_insect, q), pose, atol=1e-12)
     np.testing.assert_allclose(state_from_configuration(stick_insect, q), pose, atol=1e-12)
     assert read.time == 0.0 and not read.running
+
+
+def test_a_configuration_that_is_not_finite_gives_null_angles_not_an_error(stick_insect):
+    """A run can end "state not finite"; the server must still build its replies from that state."""
+    q = stick_insect.initial_configuration()
+    q[0] = np.nan
+    state = state_from_configuration(stick_insect, q)
+    assert math.isnan(state[0]) and np.isnan(state[3:6]).all() and np.isfinite(state[6:]).all()
+    assert json.loads(json.dumps(jsonable(state.tolist())))[3:6] == [None, None, None]
 
 
 def test_short_sim_streams_updates_and_equals_the_library_run(client, stick_insect):
