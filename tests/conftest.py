@@ -1,10 +1,14 @@
-"""Fixtures shared by the tests: one name per robot, and a derandomized generator.
+"""Fixtures shared by the tests: one name per robot, a derandomized generator, and a
+viewer port that accepts connections and never takes data.
 
 The independent reference models the tests compare against live in the package
 ``reference`` (``tests/reference/``, on the path through pytest's ``pythonpath``).
 """
 
 from __future__ import annotations
+
+import socket
+import threading
 
 import numpy as np
 import pytest
@@ -39,3 +43,33 @@ def thesis_insect():
 def rng():
     """A derandomized generator: every test sees the same numbers on every run."""
     return np.random.default_rng(SEED)
+
+
+@pytest.fixture
+def mute_viewer():
+    """Make a loopback Rerun URL whose port accepts TCP and then never reads: called as
+    ``mute_viewer()`` it says nothing at all; ``mute_viewer(greeting=True)`` first sends
+    an HTTP/2 SETTINGS frame, as a gRPC server does (a viewer that stops reading later).
+    The listeners close when the test ends."""
+    listeners: list[socket.socket] = []
+    accepted: list[socket.socket] = []
+
+    def accept(listener: socket.socket, greeting: bool) -> None:
+        while True:
+            try:
+                connection, _ = listener.accept()
+            except OSError:  # the listener closed
+                return
+            accepted.append(connection)
+            if greeting:
+                connection.sendall(bytes([0, 0, 0, 0x4, 0, 0, 0, 0, 0]))  # an empty SETTINGS frame
+
+    def make(greeting: bool = False) -> str:
+        listener = socket.create_server(("127.0.0.1", 0))
+        listeners.append(listener)
+        threading.Thread(target=accept, args=(listener, greeting), daemon=True).start()
+        return f"rerun+http://127.0.0.1:{listener.getsockname()[1]}/proxy"
+
+    yield make
+    for item in listeners + accepted:
+        item.close()

@@ -11,8 +11,9 @@ convention for the signal, 128 + its number (130 for SIGINT, 143 for SIGTERM).
 from __future__ import annotations
 
 import sys
-import threading
 from collections.abc import Callable
+
+from stickinsect.sim.viz.viewer import finished_within
 
 #: Seconds the recording may take to close (a Rerun viewer that is not there) before the
 #: server ends without waiting for it.
@@ -22,22 +23,9 @@ RECORDER_CLOSE_TIMEOUT = 10.0
 def close_within(close: Callable[[], None], timeout: float = RECORDER_CLOSE_TIMEOUT, what: str = "the recording") -> None:
     """Call ``close()``, waiting at most ``timeout`` seconds; after that, warn and go on
     (``close`` goes on in a daemon thread). An exception it raises is raised here."""
-    failure: list[BaseException] = []
-
-    def closing() -> None:
-        try:
-            close()
-        except BaseException as error:  # handed to the caller below
-            failure.append(error)
-
-    thread = threading.Thread(target=closing, name="stickinsect-close", daemon=True)
-    thread.start()
-    thread.join(timeout)
-    if thread.is_alive():
+    if not finished_within(close, timeout):
         print(f"stickinsect serve: warning: {what} did not close within {timeout:g} s; it may be incomplete",
               file=sys.stderr, flush=True)
-    elif failure:
-        raise failure[0]
 
 
 __all__ = ["RECORDER_CLOSE_TIMEOUT", "close_within"]

@@ -71,7 +71,13 @@ from stickinsect.sim.viz.style import (
     lighter,
 )
 from stickinsect.sim.viz.trails import TrailState, trail_rows
-from stickinsect.sim.viz.viewer import CONNECT_TIMEOUT, check_viewer_reachable, rerun_executable, viewer_address
+from stickinsect.sim.viz.viewer import (
+    CONNECT_TIMEOUT,
+    check_viewer_reachable,
+    finished_within,
+    rerun_executable,
+    viewer_address,
+)
 
 #: Application id of every recording.
 APPLICATION_ID = "stickinsect"
@@ -226,12 +232,21 @@ class RerunRecorder:
         if connect_url:
             check_viewer_reachable(connect_url, connect_timeout)
             sinks.append(rr.GrpcSink(connect_url))
+        #: The gRPC viewers streamed to (for :attr:`close_error`).
+        self._viewer_urls = [url for url in (spawned_url if spawn else None, connect_url) if url]
         server = None
         if serve_web:
             # Loopback only: the recording is not offered to the network (issue 16).
             server = rr.GrpcServerSink(bind_ip="127.0.0.1", port=grpc_port)
             sinks.append(server)
-        self.rec.set_sinks(*sinks, default_blueprint=blueprint)
+        # set_sinks flushes the blueprint to every sink, with no timeout of Rerun's own: a
+        # viewer that greets and then reads nothing would hold it for ever.
+        if not finished_within(lambda: self.rec.set_sinks(*sinks, default_blueprint=blueprint), connect_timeout):
+            self._rr.unregister_shutdown()  # Rerun's exit handler would wait for that connection too
+            raise InvalidInputError(
+                f"{', '.join(self._viewer_urls)} accepted the connection but took no data within "
+                f"{connect_timeout:g} s; check that a Rerun viewer (rerun --serve-grpc) serves there"
+            )
         if server is not None:
             uri = server.uri
             rr.serve_web_viewer(web_port=web_port, open_browser=False, connect_to=uri)
@@ -408,7 +423,27 @@ class RerunRecorder:
             self.close_error = str(error)
         finally:
             self._pending.put(None)  # the sending thread ends
-            self.rec.disconnect()
+            self._disconnect()
+
+    def _disconnect(self) -> None:
+        """Close the sinks, waiting at most ``close_timeout`` seconds.
+
+        A viewer that went silent mid-run (it still holds the connection but reads
+        nothing) makes Rerun's ``disconnect`` wait for ever, and the ``.rrd`` file may then
+        lack its footer (``stickinsect replay`` repairs it); the recorder says so in
+        :attr:`close_error` and leaves that call behind. Rerun's exit handler would wait
+        for the same connection, so it is unregistered: the process can still end.
+        """
+        if finished_within(self.rec.disconnect, self.close_timeout):
+            return
+        problems = [f"{', '.join(self._viewer_urls)} did not take the end of the recording within "
+                    f"{self.close_timeout:g} s (a viewer that stopped reading); its connection was left behind"]
+        if self.save_path is not None:
+            problems.append(f"{self.save_path} may lack its footer (stickinsect replay repairs it)")
+        if self.close_error:
+            problems.append(f"before that: {self.close_error}")
+        self.close_error = "; ".join(problems)
+        self._rr.unregister_shutdown()
 
     def __enter__(self) -> "RerunRecorder":
         return self

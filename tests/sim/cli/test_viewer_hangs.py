@@ -1,6 +1,7 @@
-"""No hangs: ``run --spawn`` without a display and ``run --connect`` to a port nobody
-listens on end by themselves within a bound, with a one-line error and exit code 2,
-before the walk; ``--connect notaurl`` is refused the same way."""
+"""No hangs: ``run --spawn`` without a display, ``run --connect`` to a port nobody
+listens on and ``run``/``serve --connect`` to a port that accepts and never speaks gRPC
+end by themselves within a bound, with a one-line error and exit code 2, before the walk;
+``--connect notaurl`` is refused the same way."""
 
 from __future__ import annotations
 
@@ -39,6 +40,23 @@ def test_a_viewer_that_cannot_be_reached_ends_the_run_by_itself(
     assert completed.returncode == 2, completed.stderr
     assert "stickinsect run: error: no " in completed.stderr and "Traceback" not in completed.stderr
     assert not summary.exists()  # refused before the walk
+    assert elapsed < BOUND
+
+
+@pytest.mark.parametrize("command", ["run", "serve"])
+def test_a_port_that_accepts_and_never_speaks_grpc_is_refused_within_a_bound(
+    tmp_path, stickinsect_command, headless_environment, mute_viewer, command
+):
+    """Before the greeting check, Rerun waited for ever in ``set_sinks`` (issue 16)."""
+    url = mute_viewer()
+    summary = tmp_path / "s.json"
+    arguments = ["run", "--duration", "0.5", "--quiet", "--summary", str(summary)] if command == "run" else [
+        "serve", "--port", "0"]
+    completed, elapsed = _run_headless([*stickinsect_command, *arguments, "--connect", url], headless_environment,
+                                       tmp_path)
+    assert completed.returncode == 2, completed.stderr
+    assert f"no Rerun viewer answers at {url!r}" in completed.stderr and "gRPC (HTTP/2) greeting" in completed.stderr
+    assert "Traceback" not in completed.stderr and not summary.exists()
     assert elapsed < BOUND
 
 

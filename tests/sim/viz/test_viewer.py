@@ -48,6 +48,35 @@ def test_close_is_bounded_and_reports_a_viewer_gone_mid_run(stick_insect):
     assert recorder.close_error is not None and proxy.url in recorder.close_error
 
 
+def test_a_viewer_that_greets_and_takes_no_data_is_refused_in_bounded_time(stick_insect, mute_viewer):
+    """Rerun's set_sinks waits for ever on the blueprint's flush (issue 16); the recorder
+    gives it ``connect_timeout``."""
+    url = mute_viewer(greeting=True)
+    start = time.monotonic()
+    with pytest.raises(InvalidInputError, match="accepted the connection but took no data within 1 s"):
+        RerunRecorder(stick_insect, connect_url=url, connect_timeout=1.0)
+    assert time.monotonic() - start < 15.0
+
+
+def test_close_is_bounded_when_the_viewer_stops_reading(stick_insect, mute_viewer, tmp_path):
+    """A viewer that holds the connection and reads nothing: close ends within its bound
+    and names the viewer and the file beside it (whose footer Rerun may not have written:
+    ``stickinsect replay`` repairs it)."""
+    from stickinsect.sim.simulation import simulate
+
+    url = mute_viewer(greeting=True)
+    recorder = RerunRecorder(stick_insect, connect_url=url, save_path=tmp_path / "run.rrd", close_timeout=1.0,
+                             send_blueprint=False)
+    arrays = result_arrays(simulate(duration=0.2))
+    for _ in range(5):
+        recorder._send(arrays)
+    start = time.monotonic()
+    recorder.close()
+    assert time.monotonic() - start < 15.0
+    assert recorder.close_error is not None and url in recorder.close_error
+    assert "stickinsect replay" in recorder.close_error
+
+
 def _free_port() -> int:
     with socket.socket() as probe:
         probe.bind(("127.0.0.1", 0))
