@@ -29,6 +29,17 @@ from stickinsect.insect.schema import setting, validate
 #: stance line at most 25.6 mm.
 LEG_REACH = DEFAULT_PARAMETERS.coxa.length + DEFAULT_PARAMETERS.femur.length + DEFAULT_PARAMETERS.tibia.length
 
+#: How much stiffer than the defaults a gain may be: the finest time step (1e-6 s,
+#: ``sim.config.MIN_DT``) is this many times the default's (1e-4 s). The default leg PD has
+#: omega dt = 0.045 at 1e-4 s in its lightest direction (450 rad/s, ``docs/control.md``);
+#: a K_p up to GAIN_SCALE^2 times the default and a K_d up to GAIN_SCALE times it (K_i up
+#: to GAIN_SCALE^3) keep the same omega dt and damping rate x dt at the finest step, which
+#: explicit and semi-implicit Euler need below 2. Stiffer gains no step in range integrates.
+GAIN_SCALE = 100.0
+#: The largest lengths of the robots this toolkit loads (m): ANYmal's legs are about
+#: 0.6 m long; the stick insect's own lengths are bounded by its reach (LEG_REACH).
+MAX_ROBOT_LENGTH = 1.0
+
 #: Which feet carry the body (4.7): "stance", on the ground and in the generator's stance
 #: phase; "contact", every foot on the ground (the thesis's 4.2.3 literally); "stable",
 #: the stance feet plus the lifting ones while the stance feet alone are near tipping.
@@ -67,11 +78,14 @@ class ControllerConfig:
                         help="gait generator (control.gait registry): cpg, the coupled oscillators of chapter 2")
     r: float = setting(1.0 / 3.0, minimum=0.0, maximum=1.0, exclusive_minimum=True,
                        help="speed ratio r = t_swing / t_stance (2.9)")
-    t_swing: float = setting(0.25, unit="s", minimum=0.0, exclusive_minimum=True, help="swing duration t_swing (2.12)")
-    cpg_gain: float | None = setting(None, kind=float, unit="1/s", minimum=0.0, exclusive_minimum=True,
-                                     help="coupling gain g_ij of (2.2), all equal; None: 0.25 r / t_swing")
-    cpg_sigma_max: float | None = setting(None, kind=float, minimum=0.0, exclusive_minimum=True,
-                                          help="sigma_max of the coupling function (2.8); None: (1 + r) / 4")
+    t_swing: float = setting(0.25, unit="s", minimum=0.0, maximum=10.0, exclusive_minimum=True, help="swing duration t_swing (2.12); at most 10 s, 40 times the insect's")
+    cpg_gain: float | None = setting(None, kind=float, unit="1/s", minimum=0.0, maximum=100.0, exclusive_minimum=True,
+                                     help="coupling gain g_ij of (2.2), all equal; None: 0.25 r / t_swing; at most "
+                                          "100 1/s, so that three couplings times the coarsest dt (1e-2 s) stay "
+                                          "inside RK4's stability bound 2.78")
+    cpg_sigma_max: float | None = setting(None, kind=float, minimum=0.0, maximum=1.0, exclusive_minimum=True,
+                                          help="sigma_max of the coupling function (2.8); None: (1 + r) / 4; at most 1, "
+                                               "half the phases' period 2")
     phase_rate: str = setting("cpg", choices=PHASE_RATES,
                               help="foot velocity from the generator's phase rate (cpg) or (2.12) alone (nominal)")
     phase_start: str = setting("steady", choices=PHASE_STARTS,
@@ -83,29 +97,32 @@ class ControllerConfig:
                                         "2 x (coxa + femur + tibia) = 2 x 25.6 mm")
     lift_height: float = setting(DEFAULT_LIFT_HEIGHT, unit="m", minimum=0.0, maximum=LEG_REACH,
                                  help="swing lift height H (4.1); at most a leg's reach, coxa + femur + tibia = 25.6 mm")
-    stance_width: float | None = setting(None, kind=float, unit="m", minimum=0.0, exclusive_minimum=True,
-                                         help="lateral foot distance W (4.1); None: the insect's (14 mm)")
-    body_height: float | None = setting(None, kind=float, unit="m", minimum=0.0, exclusive_minimum=True,
-                                        help="desired body height H_B (4.1, 4.8); None: the insect's (8 mm)")
+    stance_width: float | None = setting(None, kind=float, unit="m", minimum=0.0, maximum=MAX_ROBOT_LENGTH,
+                                         exclusive_minimum=True,
+                                         help="lateral foot distance W (4.1); None: the insect's (14 mm); at most 1 m")
+    body_height: float | None = setting(None, kind=float, unit="m", minimum=0.0, maximum=MAX_ROBOT_LENGTH,
+                                        exclusive_minimum=True,
+                                        help="desired body height H_B (4.1, 4.8); None: the insect's (8 mm); at most 1 m")
     swing_profile: str = setting("thesis", choices=SWING_PROFILES,
                                  help="swing path: the thesis's (4.1), or matched to land the foot at rest")
     touchdown_depth: float = setting(0.0, unit="m", minimum=0.0, maximum=LEG_REACH,
                                      help="the swing ends this far below the stance line (reach for the ground); "
                                           "at most a leg's reach, 25.6 mm")
     # Leg control (4.2-4.4)
-    leg_kp: float = setting(1.0e4, unit="1/s^2", minimum=0.0, help="leg PD proportional gain K_p (4.2)")
-    leg_kd: float = setting(100.0, unit="1/s", minimum=0.0, help="leg PD derivative gain K_d (4.2)")
+    leg_kp: float = setting(1.0e4, unit="1/s^2", minimum=0.0, maximum=1.0e4 * GAIN_SCALE**2, help="leg PD proportional gain K_p (4.2)")
+    leg_kd: float = setting(100.0, unit="1/s", minimum=0.0, maximum=100.0 * GAIN_SCALE, help="leg PD derivative gain K_d (4.2)")
     leg_gravity_compensation: str = setting("always", choices=GRAVITY_COMPENSATION_MODES,
                                             help="when G_l(q) is added to a leg's torque (4.3; the thesis's: swing)")
     # Body control (4.9, 4.10)
     body_height_reference: str = setting("world", choices=HEIGHT_REFERENCES,
                                          help="H_B above z = 0 (world) or above the supporting feet (feet)")
-    height_kp: float = setting(400.0, unit="1/s^2", minimum=0.0, help="body height gain K_p (4.9)")
-    height_kd: float = setting(40.0, unit="1/s", minimum=0.0, help="body height gain K_d (4.9)")
-    height_ki: float = setting(2000.0, unit="1/s^3", minimum=0.0, help="body height integral gain K_i (4.9)")
-    height_integral_limit: float = setting(2.5e-3, unit="m s", minimum=0.0, help="bound of the height error's integral")
-    attitude_kp: float = setting(400.0, unit="1/s^2", minimum=0.0, help="body attitude gain K_p (4.10)")
-    attitude_kd: float = setting(40.0, unit="1/s", minimum=0.0, help="body attitude gain K_d (4.10)")
+    height_kp: float = setting(400.0, unit="1/s^2", minimum=0.0, maximum=400.0 * GAIN_SCALE**2, help="body height gain K_p (4.9)")
+    height_kd: float = setting(40.0, unit="1/s", minimum=0.0, maximum=40.0 * GAIN_SCALE, help="body height gain K_d (4.9)")
+    height_ki: float = setting(2000.0, unit="1/s^3", minimum=0.0, maximum=2000.0 * GAIN_SCALE**3, help="body height integral gain K_i (4.9)")
+    height_integral_limit: float = setting(2.5e-3, unit="m s", minimum=0.0, maximum=MAX_ROBOT_LENGTH,
+                                           help="bound of the height error's integral; at most 1 m s")
+    attitude_kp: float = setting(400.0, unit="1/s^2", minimum=0.0, maximum=400.0 * GAIN_SCALE**2, help="body attitude gain K_p (4.10)")
+    attitude_kd: float = setting(40.0, unit="1/s", minimum=0.0, maximum=40.0 * GAIN_SCALE, help="body attitude gain K_d (4.10)")
     body_feedforward: str = setting("model", choices=FEEDFORWARD_MODES,
                                     help="the weight term of (4.9): the model's gravity (model) or m_B g (thesis)")
     body_mass_model: str = setting("total", choices=MASS_MODES,
@@ -117,16 +134,21 @@ class ControllerConfig:
                           help="ground-force distribution (4.7, control.forces registry): the thesis's svd, or qp")
     svd_drop: str = setting("most_negative", choices=SVD_DROPS,
                             help="which feet with a negative normal force the SVD drops before solving again")
-    length_scale: float = setting(DEFAULT_LENGTH_SCALE, unit="m", minimum=0.0, exclusive_minimum=True,
-                                  help="torque rows of (4.7) are divided by this length (1.0: the literal pseudo-inverse)")
-    qp_friction: float | None = setting(None, kind=float, minimum=0.0,
-                                        help="the QP's friction pyramid coefficient; None: the ground's friction")
-    max_normal_force: float | None = setting(None, kind=float, unit="N", minimum=0.0, exclusive_minimum=True,
-                                             help="the QP's bound on each normal force; None: none")
+    length_scale: float = setting(DEFAULT_LENGTH_SCALE, unit="m", minimum=0.0, maximum=1.0, exclusive_minimum=True,
+                                  help="torque rows of (4.7) are divided by this length (1.0, the largest: the literal "
+                                       "pseudo-inverse)")
+    qp_friction: float | None = setting(None, kind=float, minimum=0.0, maximum=100.0,
+                                        help="the QP's friction pyramid coefficient; None: the ground's friction; at most 100")
+    max_normal_force: float | None = setting(None, kind=float, unit="N", minimum=0.0, maximum=1.0e4,
+                                             exclusive_minimum=True,
+                                             help="the QP's bound on each normal force; None: none; at most 10 kN "
+                                                  "(ANYmal weighs 0.3 kN)")
     qp_wrench_weights: tuple[float, float, float, float, float, float] = setting(
-        (1.0, 1.0, 1.0, 1.0, 1.0, 1.0), minimum=0.0, help="the QP's weights of the wrench error (force xyz, torque xyz)"
+        (1.0, 1.0, 1.0, 1.0, 1.0, 1.0), minimum=0.0, maximum=1.0e6,
+        help="the QP's weights of the wrench error (force xyz, torque xyz); at most 1e6, within OSQP's scaling"
     )
-    qp_force_regularisation: float = setting(1e-5, minimum=0.0, help="the QP's weight of the forces' squared norm")
+    qp_force_regularisation: float = setting(1e-5, minimum=0.0, maximum=1.0e6,
+                                             help="the QP's weight of the forces' squared norm; at most 1e6")
     qp_backend: str = setting("osqp", choices=QP_BACKENDS, help="OSQP set up once (osqp), or through qpsolvers")
     fallback_to_svd: bool = setting(False, help="on a solver failure use the SVD's answer (counted) instead of failing")
     support_legs: str = setting("stance", choices=SUPPORT_LEGS,

@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from stickinsect.control import ControllerConfig
+from stickinsect.control.config import MAX_ROBOT_LENGTH
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.insect.schema import Setting, setting, settings, validate
 from stickinsect.sim.core import BACKENDS
@@ -34,6 +35,25 @@ MAX_DURATION = 3600.0
 #: The most samples a run records (``duration / record_interval``): about 1.1 GB of
 #: history; an hour at the default 5 ms is 720,000.
 MAX_RECORDED_SAMPLES = 1_000_000
+
+
+#: The range of the time step (s). Above MAX_DT even the gait is under-resolved (a
+#: 0.25 s swing in 25 steps) and explicit or semi-implicit Euler integrates the stick
+#: insect's leg PD only at gains a hundred times softer than the defaults (omega dt < 2 and
+#: damping rate x dt < 2; at the default gains the walk itself needs dt <= 2e-4 s:
+#: measured, a 2 s walk at 2e-4 s walks and at 5e-4 s falls). Below MIN_DT the work is
+#: unbounded in practice: an hour at 1e-6 s is 3.6e9 steps, about 18 hours on the core.
+MIN_DT = 1e-6
+MAX_DT = 1e-2
+#: The most a random seed may be: 2**53, exact as a JSON number everywhere (summaries,
+#: the server's replies).
+MAX_SEED = 2**53
+#: The strongest push (N): ten thousand times the stick insect's weight (8.6 mN), and more
+#: than thirty times ANYmal's.
+MAX_PUSH_FORCE = 1.0e4
+#: The largest Coulomb coefficient: far beyond any material pair (rubber on rough rock is
+#: about 1); None, not a huge mu, is the thesis's no-slip ground.
+MAX_FRICTION = 100.0
 
 
 #: Fields renamed in version 0.2 (issue 12), former name -> name. Summaries keep the
@@ -69,49 +89,65 @@ class SimulationConfig:
     dynamics: str = setting("exact", choices=DYNAMICS_MODES,
                             help="rigid-contact dynamics: exact (KKT-equivalent) or thesis (Eq. 3.7 literally)")
     scheme: str = setting("semi_implicit", choices=SCHEMES, help="time-stepping scheme (3.4, 5.2.1)")
-    dt: float = setting(1e-4, unit="s", minimum=0.0, exclusive_minimum=True, help="time step (the thesis's Euler: 1e-4)")
+    dt: float = setting(1e-4, unit="s", minimum=MIN_DT, maximum=MAX_DT,
+                         help="time step (the thesis's Euler: 1e-4; the default gains need at most 2e-4)")
     duration: float = setting(10.0, unit="s", minimum=0.0, maximum=MAX_DURATION, exclusive_minimum=True,
                               help=f"length of a run (at most an hour, and at most {MAX_RECORDED_SAMPLES:,} recorded "
                                    "samples, duration / record_interval: the history is kept whole in memory, "
                                    "about 1.1 kB a sample)")
-    record_interval: float = setting(5e-3, unit="s", minimum=0.0, exclusive_minimum=True,
-                                     help="time between recorded samples")
-    seed: int | None = setting(None, kind=int, minimum=0,
+    record_interval: float = setting(5e-3, unit="s", minimum=MIN_DT, maximum=MAX_DURATION,
+                                     help="time between recorded samples; at least dt")
+    seed: int | None = setting(None, kind=int, minimum=0, maximum=MAX_SEED,
                                help="None: the controller's start phases; an integer draws random phases from it")
-    fall_height: float = setting(3.0e-3, unit="m", minimum=0.0, exclusive_minimum=True,
+    fall_height: float = setting(3.0e-3, unit="m", minimum=0.0, maximum=MAX_ROBOT_LENGTH, exclusive_minimum=True,
                                  help="the body counts as fallen below this height (its underside touches)")
-    fall_tilt: float = setting(math.radians(45.0), unit="rad", minimum=0.0, exclusive_minimum=True,
+    fall_tilt: float = setting(math.radians(45.0), unit="rad", minimum=0.0, maximum=math.pi, exclusive_minimum=True,
                                help="the body counts as fallen when |roll| or |pitch| exceeds this")
     contact_model: str = setting("rigid", choices=lambda: tuple(CONTACT_MODELS),
                                  help="feet as constant coordinates (rigid, 3.4) or spring-dampers (compliant, 5.2.2)")
-    friction: float | None = setting(None, kind=float, minimum=0.0,
+    friction: float | None = setting(None, kind=float, minimum=0.0, maximum=MAX_FRICTION,
                                      help="Coulomb coefficient mu of the ground; None: feet never slip (the thesis's)")
-    contact_stiffness: float = setting(DEFAULT_STIFFNESS, unit="N/m", minimum=0.0, exclusive_minimum=True,
-                                       help="compliant feet: spring stiffness k_n per foot")
-    contact_damping: float = setting(DEFAULT_DAMPING, unit="N s/m", minimum=0.0,
-                                     help="compliant feet: damping c_n per foot")
+    contact_stiffness: float = setting(DEFAULT_STIFFNESS, unit="N/m", minimum=0.0, maximum=1.0e9, exclusive_minimum=True,
+                                       help="compliant feet: spring stiffness k_n per foot (the step is linearly "
+                                            "implicit in it; at most 1e9, steel on steel)")
+    contact_damping: float = setting(DEFAULT_DAMPING, unit="N s/m", minimum=0.0, maximum=1.0e6,
+                                     help="compliant feet: damping c_n per foot (at most 1e6)")
     terrain: str = setting("flat", help="the ground: flat, slope:angle=A, steps:height=H,depth=D, bumps:amplitude=A, "
                                         "heightfield:path=F.npy,spacing=S")
     start_pose: str = setting("thesis", choices=START_POSES,
                               help="the thesis's initial condition (4.4), or the feet on their paths (gait)")
     ramp_r_to: float | None = setting(None, kind=float, minimum=0.0, maximum=1.0, exclusive_minimum=True,
                                       help="a speed ramp: r goes linearly to this value; None: no ramp")
-    ramp_start: float = setting(0.0, unit="s", minimum=0.0, help="start of the speed ramp")
-    ramp_duration: float = setting(10.0, unit="s", minimum=0.0, help="length of the speed ramp")
-    push_time: float = setting(1.0, unit="s", minimum=0.0, help="when the push starts")
-    push_force: float = setting(0.0, unit="N", minimum=0.0, help="the push's horizontal force; 0: no push")
-    push_angle: float = setting(math.pi / 2, unit="rad", help="the push's direction from the walking direction")
-    push_duration: float = setting(0.01, unit="s", minimum=0.0, exclusive_minimum=True, help="how long the push lasts")
+    ramp_start: float = setting(0.0, unit="s", minimum=0.0, maximum=MAX_DURATION, help="start of the speed ramp")
+    ramp_duration: float = setting(10.0, unit="s", minimum=0.0, maximum=MAX_DURATION, help="length of the speed ramp")
+    push_time: float = setting(1.0, unit="s", minimum=0.0, maximum=MAX_DURATION, help="when the push starts")
+    push_force: float = setting(0.0, unit="N", minimum=0.0, maximum=MAX_PUSH_FORCE,
+                                help="the push's horizontal force; 0: no push")
+    push_angle: float = setting(math.pi / 2, unit="rad", minimum=-2.0 * math.pi, maximum=2.0 * math.pi,
+                                help="the push's direction from the walking direction")
+    push_duration: float = setting(0.01, unit="s", minimum=0.0, maximum=MAX_DURATION, exclusive_minimum=True,
+                                   help="how long the push lasts")
 
     def __post_init__(self) -> None:
         validate(self)
         CONTACT_MODELS[self.contact_model].check_config(self)
         terrain_from_spec(self.terrain)  # a bad spec fails here, not at the start of a run
-        if self.record_interval < self.dt:
-            raise InvalidInputError(
-                f"record_interval {self.record_interval} must be at least dt {self.dt}"
-            )
+        self.check_interval("record_interval", self.record_interval)
         self.check_duration(self.duration)
+
+    def check_interval(self, name: str, interval: float) -> float:
+        """Check that an interval of this run's time (``record_interval``, the server's
+        ``time_interval``) is at least one step, ``dt``: the one rule the CLI, the server
+        and the API share. Returns ``interval``.
+
+        Raises
+        ------
+        InvalidInputError
+            Naming the interval, its value and dt.
+        """
+        if not interval >= self.dt:
+            raise InvalidInputError(f"{name} {interval!r} must be at least dt {self.dt!r} s (one step)")
+        return interval
 
     def check_duration(self, duration: float) -> None:
         """Check that a run of ``duration`` seconds is bounded: at most :data:`MAX_DURATION`

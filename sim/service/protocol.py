@@ -33,9 +33,10 @@ from stickinsect.sim.service.data_files import DataDirectory, served_terrain
 COMMANDS = ("EXIT", "RESET", "SIM", "STOP", "STATE")
 #: Simulated seconds between UPDATE messages unless a SIM or STATE sets ``time_interval``.
 DEFAULT_TIME_INTERVAL = 0.05
-#: The ``time_interval`` of SIM and STATE, a setting of the server itself.
-TIME_INTERVAL = Setting(float, "simulated seconds between UPDATE messages", unit="s", minimum=0.0,
-                        exclusive_minimum=True)
+#: The ``time_interval`` of SIM and STATE, a setting of the server itself; it must also be
+#: at least the run's ``dt`` (:meth:`~stickinsect.sim.config.SimulationConfig.check_interval`).
+TIME_INTERVAL = Setting(float, "simulated seconds between UPDATE messages (at least dt)", unit="s", minimum=0.0,
+                        exclusive_minimum=True, maximum=field_settings()["duration"].maximum)
 #: The longest SIM the server runs (s): the run's history is held in memory, about
 #: 40 kB per simulated second, so an hour is about 140 MB. The configuration's own
 #: ``duration`` maximum, when it declares one, is the limit instead.

@@ -97,7 +97,8 @@ class SimulationServer:
 
             simulation = Simulation()
         self.simulation = simulation
-        self.time_interval = seconds(time_interval, "time_interval", TIME_INTERVAL)
+        self.time_interval = simulation.config.check_interval(
+            "time_interval", seconds(time_interval, "time_interval", TIME_INTERVAL))
         self.grace = float(grace)
         self.data_directory = data_directory
         #: Called (with no arguments) after the reply to EXIT has been sent.
@@ -150,7 +151,10 @@ class SimulationServer:
                 future.set_exception(error)
 
     def _apply(self, changes: dict[str, Any], time_interval: float | None) -> None:
-        """Change the settings (from the thread that owns the simulation) and publish them."""
+        """Change the settings (from the thread that owns the simulation) and publish them;
+        all or nothing (a ``time_interval`` below the new ``dt`` changes neither)."""
+        config = self.simulation.config.replace(**changes) if changes else self.simulation.config
+        config.check_interval("time_interval", self.time_interval if time_interval is None else time_interval)
         if changes:
             self.simulation.set_parameters(**changes)
         if time_interval is not None:

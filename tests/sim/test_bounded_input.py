@@ -1,15 +1,19 @@
-"""Bounded work for every input: durations, steps and lengths have ranges, and bad
-terrain input is the project's error naming the value (issue 16, defect 5)."""
+"""Bounded work for every input: every number of the schema has a range, durations,
+steps, intervals and lengths included, enforced alike by the API, the CLI and the server;
+bad terrain input is the project's error naming the value (issue 16, defects 5 and 7)."""
 
 from __future__ import annotations
+
+import json
+import re
 
 import numpy as np
 import pytest
 
-from stickinsect.control.config import LEG_REACH
+from stickinsect.control.config import GAIN_SCALE, LEG_REACH
 from stickinsect.insect.errors import InvalidInputError, ModelFileError, NonFiniteError
 from stickinsect.sim.cli.main import main
-from stickinsect.sim.config import MAX_DURATION, MAX_RECORDED_SAMPLES, SimulationConfig
+from stickinsect.sim.config import MAX_DT, MAX_DURATION, MAX_RECORDED_SAMPLES, MIN_DT, SimulationConfig, field_settings
 from stickinsect.sim.physics.terrain_spec import terrain_from_spec
 from stickinsect.sim.simulation import Simulation
 
@@ -26,6 +30,48 @@ from stickinsect.sim.simulation import Simulation
 def test_unbounded_work_is_refused_naming_the_limit(changes, limit):
     with pytest.raises(InvalidInputError, match=limit.replace(".", r"\.")):
         SimulationConfig().replace(**changes)
+
+
+#: Numeric fields that may stay open-ended, each with its reason. None today.
+UNBOUNDED_ALLOWED: dict[str, str] = {}
+
+
+def test_every_number_in_the_schema_has_a_range():
+    """Walks both configurations' schema: a number without a minimum and a maximum is
+    unbounded input (issue 16) unless allowed above with its reason."""
+    unbounded = [name for name, meta in field_settings().items()
+                 if meta.kind in (int, float, tuple) and (meta.minimum is None or meta.maximum is None)]
+    assert sorted(set(unbounded) - set(UNBOUNDED_ALLOWED)) == []
+
+
+@pytest.mark.parametrize("dt, message", [
+    (0.0, "dt must be in [1e-06, 0.01] s, got 0.0"),
+    (1e-9, "dt must be in [1e-06, 0.01] s, got 1e-09"),
+    (0.1, "dt must be in [1e-06, 0.01] s, got 0.1"),
+])
+def test_the_time_step_has_one_range_in_the_api_the_cli_and_the_server(dt, message, capsys):
+    from stickinsect.sim.service.server import SimulationServer
+
+    with pytest.raises(InvalidInputError, match=re.escape(message)):
+        SimulationConfig(dt=dt)
+    assert main(["run", "--quiet", "--dt", str(dt)]) == 2
+    assert message in capsys.readouterr().err
+    reply, _ = SimulationServer().handle_message(json.dumps({"tag": 1, "command": "STATE", "time_step": dt}))
+    assert reply["error"] == {"type": "InvalidInputError", "message": message}
+
+
+def test_the_ends_of_the_time_steps_range_are_allowed():
+    assert SimulationConfig(dt=MIN_DT).dt == MIN_DT
+    assert SimulationConfig(dt=MAX_DT, record_interval=MAX_DT).dt == MAX_DT
+
+
+def test_a_record_interval_below_the_time_step_is_refused_naming_both():
+    with pytest.raises(InvalidInputError, match=re.escape("record_interval 0.001 must be at least dt 0.002 s")):
+        SimulationConfig(dt=2e-3, record_interval=1e-3)
+
+
+def test_the_gain_scale_is_the_default_step_over_the_finest():
+    assert GAIN_SCALE == pytest.approx(SimulationConfig().dt / MIN_DT)
 
 
 def test_the_leg_reach_is_the_stick_insects_three_segments():

@@ -35,8 +35,8 @@ def test_every_field_of_both_configs_is_an_option(capsys):
 def test_help_shows_help_unit_range_choices_and_default(capsys):
     text = help_text(capsys)
     assert "--r FLOAT speed ratio r = t_swing / t_stance (2.9) (in (0, 1]; default 0.3333333333333333)" in text
-    assert "--leg-kp FLOAT leg PD proportional gain K_p (4.2) (unit 1/s^2; >= 0; default 10000.0)" in text
-    assert "--dt FLOAT time step (the thesis's Euler: 1e-4) (unit s; > 0; default 0.0001)" in text
+    assert "--leg-kp FLOAT leg PD proportional gain K_p (4.2) (unit 1/s^2; in [0, 1e+08]; default 10000.0)" in text
+    assert "--dt FLOAT time step (the thesis's Euler: 1e-4; the default gains need at most 2e-4) (unit s; in [1e-06, 0.01]; default 0.0001)" in text
     assert "--method {svd,qp}" in text and "(one of svd, qp; default svd)" in text
     assert "--qp-wrench-weights X,X,X,X,X,X" in text and "6 comma-separated numbers; default 1.0,1.0,1.0,1.0,1.0,1.0" in text
     assert "--friction NONE|FLOAT" in text and "--preset {beyond,thesis}" in text
@@ -73,15 +73,15 @@ def test_preset_beyond_is_beyond_thesis_plus_the_options():
 @pytest.mark.parametrize(("options", "message"), [
     (["--r", "1.5"], "argument --r: r must be in (0, 1], got 1.5"),
     (["--r", "fast"], "argument --r: r must be a number, got 'fast'"),
-    (["--dt", "0"], "argument --dt: dt must be > 0 s, got 0.0"),
+    (["--dt", "0"], "argument --dt: dt must be in [1e-06, 0.01] s, got 0.0"),
     (["--method", "newton"], "argument --method: method must be one of ('svd', 'qp'), got 'newton'"),
     (["--seed", "1.5"], "argument --seed: seed must be a whole number, got '1.5'"),
-    (["--friction", "none", "--leg-kp", "-1"], "argument --leg-kp: leg_kp must be >= 0 1/s^2, got -1.0"),
+    (["--friction", "none", "--leg-kp", "-1"], "argument --leg-kp: leg_kp must be in [0, 1e+08] 1/s^2, got -1.0"),
     (["--qp-wrench-weights", "1,1,1"], "qp_wrench_weights must hold 6 numbers, got 3"),
-    (["--qp-wrench-weights", "1,1,1,1,1,-2"], "qp_wrench_weights[5] must be >= 0, got -2.0"),
+    (["--qp-wrench-weights", "1,1,1,1,1,-2"], "qp_wrench_weights[5] must be in [0, 1e+06], got -2.0"),
     (["--fallback-to-svd", "maybe"], "fallback_to_svd must be true or false, got 'maybe'"),
     (["--preset", "fastest"], "argument --preset: invalid choice: 'fastest'"),
-    (["--record-interval", "1e-5", "--duration", "0.01"], "record_interval 1e-05 must be at least dt 0.0001"),
+    (["--record-interval", "1e-5", "--duration", "0.01"], "record_interval 1e-05 must be at least dt 0.0001 s (one step)"),
 ])
 def test_bad_values_are_one_line_and_exit_code_2(options, message, capsys):
     assert main(["run", "--quiet", *options]) == 2

@@ -7,6 +7,8 @@ import json
 
 import pytest
 
+from stickinsect.insect.errors import InvalidInputError
+from stickinsect.sim.cli.main import main
 from stickinsect.sim.service.protocol import (
     encode,
     ERROR_TYPES,
@@ -111,10 +113,34 @@ def test_every_error_type_is_documented():
 
 
 @pytest.mark.parametrize("time_interval", [1e-300, 5e-324, 1e-9])
-def test_a_tiny_time_interval_means_an_update_per_sample_not_a_wedged_worker(time_interval):
-    server = SimulationServer(time_interval=time_interval)
+def test_a_time_interval_below_the_time_step_is_refused_naming_both(simulation_server, time_interval):
+    """It used to spin the worker for ever (issue 16, defect 7); now the config's one rule,
+    an interval of at least dt, refuses it at start-up and in SIM and STATE alike."""
+    with pytest.raises(InvalidInputError, match=rf"time_interval {time_interval!r} must be at least dt 0.0001 s"):
+        SimulationServer(time_interval=time_interval)
+    for command in ("STATE", "SIM"):
+        error = error_of(simulation_server, json.dumps({"tag": 1, "command": command, "time_interval": time_interval}))
+        assert error["type"] == "InvalidInputError" and "must be at least dt 0.0001 s" in error["message"]
+    assert not simulation_server.running
+
+
+def test_serve_refuses_a_time_interval_below_the_time_step_at_start_up(capsys):
+    assert main(["serve", "--port", "0", "--time-interval", "1e-300"]) == 2
+    assert "time_interval 1e-300 must be at least dt 0.0001 s" in capsys.readouterr().err
+
+
+def test_a_time_step_above_the_time_interval_is_refused_and_changes_nothing():
+    server = SimulationServer(time_interval=1e-3)
+    error = error_of(server, json.dumps({"tag": 1, "command": "STATE", "time_step": 2e-3}))
+    assert "time_interval 0.001 must be at least dt 0.002 s" in error["message"]
+    assert server.simulation.config.dt == 1e-4
+
+
+def test_a_time_interval_of_one_step_means_an_update_per_sample_not_a_wedged_worker():
+    server = SimulationServer(time_interval=1e-4)
     pushed: list[dict] = []
     server._push = pushed.append
-    server._run(1, 0.05)  # 10 samples of 5 ms; it used to spin forever (or 5e6 times a sample)
+    server._run(1, 0.05)  # 10 samples of 5 ms: one UPDATE each
     updates = [message for message in pushed if message["command"] == "UPDATE"]
-    assert len(updates) == 11 and pushed[-1]["command"] == "DONE"
+    assert [round(message["time"], 6) for message in updates] == [0.005 * k for k in range(1, 11)]
+    assert pushed[-1]["command"] == "DONE"

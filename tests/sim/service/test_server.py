@@ -254,16 +254,16 @@ def test_tuple_parameters_are_json_lists(client, initial_parameters):
 def test_schema_errors_name_the_field_the_value_and_the_limit(client):
     for parameters, match in (
         ({"qp_wrench_weights": [1, 1, 1]}, r"qp_wrench_weights must hold 6 numbers, got 3"),
-        ({"qp_wrench_weights": [1, 1, 1, 1, 1, -1]}, r"qp_wrench_weights\[5\] must be >= 0, got -1.0"),
+        ({"qp_wrench_weights": [1, 1, 1, 1, 1, -1]}, r"qp_wrench_weights\[5\] must be in \[0, 1e\+06\], got -1.0"),
         ({"qp_wrench_weights": "1,1"}, r"parameter qp_wrench_weights must be a list of numbers, got \"1,1\""),
-        ({"dt": 0}, r"dt must be > 0 s, got 0.0"),
+        ({"dt": 0}, r"dt must be in \[1e-06, 0.01\] s, got 0.0"),
         ({"method": "newton"}, r"method must be one of \('svd', 'qp'\), got 'newton'"),
         ({"seed": 1.5}, r"parameter seed must be a whole number, got 1.5"),
         ({"warp_drive": 1}, r"unknown parameter 'warp_drive'; parameters are \[.*'qp_wrench_weights'"),
     ):
         with pytest.raises(ServerError, match=match):
             client.state(**parameters)
-    with pytest.raises(ServerError, match=r"time_interval must be > 0 s, got 0.0"):
+    with pytest.raises(ServerError, match=r"time_interval must be in \(0, 3600\] s, got 0.0"):
         client.state(time_interval=0.0)
 
 
