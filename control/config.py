@@ -78,14 +78,15 @@ class ControllerConfig:
                         help="gait generator (control.gait registry): cpg, the coupled oscillators of chapter 2")
     r: float = setting(1.0 / 3.0, minimum=0.0, maximum=1.0, exclusive_minimum=True,
                        help="speed ratio r = t_swing / t_stance (2.9)")
-    t_swing: float = setting(0.25, unit="s", minimum=0.0, maximum=10.0, exclusive_minimum=True, help="swing duration t_swing (2.12); at most 10 s, 40 times the insect's")
-    cpg_gain: float | None = setting(None, kind=float, unit="1/s", minimum=0.0, maximum=100.0, exclusive_minimum=True,
+    t_swing: float = setting(0.25, unit="s", minimum=0.0, maximum=10.0, exclusive_minimum=True,
+                             help="swing duration t_swing (2.12); at most 10 s, 40 times the insect's")
+    cpg_gain: float | None = setting(None, kind=float, unit="1/s", minimum=0.0, maximum=50.0, exclusive_minimum=True,
                                      help="coupling gain g_ij of (2.2), all equal; None: 0.25 r / t_swing; at most "
-                                          "100 1/s, so that three couplings times the coarsest dt (1e-2 s) stay "
+                                          "50 1/s: three couplings at the coarsest dt (1e-2 s) give 3 g dt = 1.5, "
                                           "inside RK4's stability bound 2.78")
     cpg_sigma_max: float | None = setting(None, kind=float, minimum=0.0, maximum=1.0, exclusive_minimum=True,
-                                          help="sigma_max of the coupling function (2.8); None: (1 + r) / 4; at most 1, "
-                                               "half the phases' period 2")
+                                          help="sigma_max of the coupling function (2.8); None: (1 + r) / 4; "
+                                               "at most 1, half the phases' period 2")
     phase_rate: str = setting("cpg", choices=PHASE_RATES,
                               help="foot velocity from the generator's phase rate (cpg) or (2.12) alone (nominal)")
     phase_start: str = setting("steady", choices=PHASE_STARTS,
@@ -102,27 +103,35 @@ class ControllerConfig:
                                          help="lateral foot distance W (4.1); None: the insect's (14 mm); at most 1 m")
     body_height: float | None = setting(None, kind=float, unit="m", minimum=0.0, maximum=MAX_ROBOT_LENGTH,
                                         exclusive_minimum=True,
-                                        help="desired body height H_B (4.1, 4.8); None: the insect's (8 mm); at most 1 m")
+                                        help="desired body height H_B (4.1, 4.8); None: the insect's (8 mm); "
+                                             "at most 1 m")
     swing_profile: str = setting("thesis", choices=SWING_PROFILES,
                                  help="swing path: the thesis's (4.1), or matched to land the foot at rest")
     touchdown_depth: float = setting(0.0, unit="m", minimum=0.0, maximum=LEG_REACH,
                                      help="the swing ends this far below the stance line (reach for the ground); "
                                           "at most a leg's reach, 25.6 mm")
     # Leg control (4.2-4.4)
-    leg_kp: float = setting(1.0e4, unit="1/s^2", minimum=0.0, maximum=1.0e4 * GAIN_SCALE**2, help="leg PD proportional gain K_p (4.2)")
-    leg_kd: float = setting(100.0, unit="1/s", minimum=0.0, maximum=100.0 * GAIN_SCALE, help="leg PD derivative gain K_d (4.2)")
+    leg_kp: float = setting(1.0e4, unit="1/s^2", minimum=0.0, maximum=1.0e4 * GAIN_SCALE**2,
+                            help="leg PD proportional gain K_p (4.2)")
+    leg_kd: float = setting(100.0, unit="1/s", minimum=0.0, maximum=100.0 * GAIN_SCALE,
+                            help="leg PD derivative gain K_d (4.2)")
     leg_gravity_compensation: str = setting("always", choices=GRAVITY_COMPENSATION_MODES,
                                             help="when G_l(q) is added to a leg's torque (4.3; the thesis's: swing)")
     # Body control (4.9, 4.10)
     body_height_reference: str = setting("world", choices=HEIGHT_REFERENCES,
                                          help="H_B above z = 0 (world) or above the supporting feet (feet)")
-    height_kp: float = setting(400.0, unit="1/s^2", minimum=0.0, maximum=400.0 * GAIN_SCALE**2, help="body height gain K_p (4.9)")
-    height_kd: float = setting(40.0, unit="1/s", minimum=0.0, maximum=40.0 * GAIN_SCALE, help="body height gain K_d (4.9)")
-    height_ki: float = setting(2000.0, unit="1/s^3", minimum=0.0, maximum=2000.0 * GAIN_SCALE**3, help="body height integral gain K_i (4.9)")
+    height_kp: float = setting(400.0, unit="1/s^2", minimum=0.0, maximum=400.0 * GAIN_SCALE**2,
+                               help="body height gain K_p (4.9)")
+    height_kd: float = setting(40.0, unit="1/s", minimum=0.0, maximum=40.0 * GAIN_SCALE,
+                               help="body height gain K_d (4.9)")
+    height_ki: float = setting(2000.0, unit="1/s^3", minimum=0.0, maximum=2000.0 * GAIN_SCALE**3,
+                               help="body height integral gain K_i (4.9)")
     height_integral_limit: float = setting(2.5e-3, unit="m s", minimum=0.0, maximum=MAX_ROBOT_LENGTH,
                                            help="bound of the height error's integral; at most 1 m s")
-    attitude_kp: float = setting(400.0, unit="1/s^2", minimum=0.0, maximum=400.0 * GAIN_SCALE**2, help="body attitude gain K_p (4.10)")
-    attitude_kd: float = setting(40.0, unit="1/s", minimum=0.0, maximum=40.0 * GAIN_SCALE, help="body attitude gain K_d (4.10)")
+    attitude_kp: float = setting(400.0, unit="1/s^2", minimum=0.0, maximum=400.0 * GAIN_SCALE**2,
+                                 help="body attitude gain K_p (4.10)")
+    attitude_kd: float = setting(40.0, unit="1/s", minimum=0.0, maximum=40.0 * GAIN_SCALE,
+                                 help="body attitude gain K_d (4.10)")
     body_feedforward: str = setting("model", choices=FEEDFORWARD_MODES,
                                     help="the weight term of (4.9): the model's gravity (model) or m_B g (thesis)")
     body_mass_model: str = setting("total", choices=MASS_MODES,
@@ -138,7 +147,8 @@ class ControllerConfig:
                                   help="torque rows of (4.7) are divided by this length (1.0, the largest: the literal "
                                        "pseudo-inverse)")
     qp_friction: float | None = setting(None, kind=float, minimum=0.0, maximum=100.0,
-                                        help="the QP's friction pyramid coefficient; None: the ground's friction; at most 100")
+                                        help="the QP's friction pyramid coefficient; None: the ground's friction; "
+                                             "at most 100")
     max_normal_force: float | None = setting(None, kind=float, unit="N", minimum=0.0, maximum=1.0e4,
                                              exclusive_minimum=True,
                                              help="the QP's bound on each normal force; None: none; at most 10 kN "

@@ -107,7 +107,8 @@ class SimulationConfig:
                                  help="feet as constant coordinates (rigid, 3.4) or spring-dampers (compliant, 5.2.2)")
     friction: float | None = setting(None, kind=float, minimum=0.0, maximum=MAX_FRICTION,
                                      help="Coulomb coefficient mu of the ground; None: feet never slip (the thesis's)")
-    contact_stiffness: float = setting(DEFAULT_STIFFNESS, unit="N/m", minimum=0.0, maximum=1.0e9, exclusive_minimum=True,
+    contact_stiffness: float = setting(DEFAULT_STIFFNESS, unit="N/m", minimum=0.0, maximum=1.0e9,
+                                       exclusive_minimum=True,
                                        help="compliant feet: spring stiffness k_n per foot (the step is linearly "
                                             "implicit in it; at most 1e9, steel on steel)")
     contact_damping: float = setting(DEFAULT_DAMPING, unit="N s/m", minimum=0.0, maximum=1.0e6,

@@ -79,7 +79,8 @@ def check_viewer_reachable(
     try:
         connection = socket.create_connection((host, port), timeout=timeout)
     except OSError as error:
-        raise InvalidInputError(f"no {what} answers at {url!r} within {timeout:g} s ({_reason(error)}); {hint}") from None
+        reason = _reason(error)
+        raise InvalidInputError(f"no {what} answers at {url!r} within {timeout:g} s ({reason}); {hint}") from None
     with connection:
         try:
             stream = connection
