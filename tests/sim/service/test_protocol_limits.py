@@ -4,11 +4,12 @@ error reply: deep nesting, huge integers, non-finite numbers, long messages, dur
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
 
 import pytest
 
 from stickinsect.insect.errors import InvalidInputError
-from stickinsect.sim.cli.main import main
 from stickinsect.sim.service.protocol import (
     encode,
     ERROR_TYPES,
@@ -124,9 +125,11 @@ def test_a_time_interval_below_the_time_step_is_refused_naming_both(simulation_s
     assert not simulation_server.running
 
 
-def test_serve_refuses_a_time_interval_below_the_time_step_at_start_up(capsys):
-    assert main(["serve", "--port", "0", "--time-interval", "1e-300"]) == 2
-    assert "time_interval 1e-300 must be at least dt 0.0001 s" in capsys.readouterr().err
+def test_serve_refuses_a_time_interval_below_the_time_step_at_start_up():
+    """In a process of its own: a server that accepted it would serve (until the timeout)."""
+    completed = subprocess.run([sys.executable, "-m", "stickinsect", "serve", "--port", "0", "--time-interval", "1e-300"],
+                               capture_output=True, text=True, timeout=60)
+    assert completed.returncode == 2 and "time_interval 1e-300 must be at least dt 0.0001 s" in completed.stderr
 
 
 def test_a_time_step_above_the_time_interval_is_refused_and_changes_nothing():
