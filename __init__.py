@@ -31,6 +31,7 @@ from stickinsect.insect.errors import (
 )
 from stickinsect.sim import Simulation, SimulationConfig, SimulationResult, simulate
 
+#: The package's version (PEP 440), the same as ``pyproject.toml``'s.
 __version__ = "0.2.0"
 
 __all__ = [

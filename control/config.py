@@ -165,6 +165,7 @@ class ControllerConfig:
         return data
 
     def body_gains(self) -> BodyGains:
+        """The body controller's gains (4.9, 4.10) from this configuration's ``height_*`` and ``attitude_*`` fields."""
         return BodyGains(
             kp_height=self.height_kp,
             kd_height=self.height_kd,
@@ -175,6 +176,7 @@ class ControllerConfig:
         )
 
     def qp_settings(self, force_scale: float | None) -> QPSettings:
+        """The force-distribution QP of this configuration, forces in units of ``force_scale`` (N; None: newtons)."""
         return QPSettings(
             mu=self.qp_friction,
             max_normal_force=self.max_normal_force,

@@ -209,7 +209,7 @@ class WalkingController:
         """Change the speed ratio r; the phases (hence the desired feet) do not jump.
 
         With ``swing_profile="matched"`` the swing path's end slopes follow r, so a step
-        in r moves swinging feet's targets by at most 0.096 L |dr|; a ramp moves them
+        in r moves swinging feet's targets by at most ``0.096 L |dr|``; a ramp moves them
         continuously.
 
         Cheap enough to call every step (a speed ramp): only the gait generator and

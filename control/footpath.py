@@ -99,7 +99,7 @@ class FootPath:
         foot at the body's speed over the ground. ``m = -L r`` matches the stance
         (ground-speed matching): the swing ``-L/2 cos(pi s) + m s (2 s - 1)(s - 1)``
         then lands the foot at rest relative to the ground (the added cubic is zero
-        at both ends and mid-swing, at most 0.096 |m|), so touchdown impulses have
+        at both ends and mid-swing, at most ``0.096 |m|``), so touchdown impulses have
         no tangential part for friction to fail on.
     touchdown_depth : float
         ``d`` (m): the swing ends ``d`` below the stance line and the stance rises back
@@ -212,7 +212,7 @@ class FootPath:
         theta : array_like, shape (N,)
             Period-2 phases.
         theta_rate : array_like, shape (N,)
-            ``dtheta/dt`` (1/s), e.g. :meth:`control.cpg.PatternGenerator.derivative` or
+            ``dtheta/dt`` (1/s), e.g. :meth:`stickinsect.control.gait.cpg.PatternGenerator.derivative` or
             :func:`nominal_phase_rates`.
 
         Returns

@@ -10,12 +10,12 @@ the ground projections of the feet on the ground. The *static stability margin*
 
 so that ``s > 0`` inside, ``s = 0`` on the boundary and ``s < 0`` outside, continuous
 in ``c`` and in the feet. For a convex polygon with counter-clockwise vertices
-``p_1 .. p_K`` (K >= 3), edges ``e_i = p_{i+1} - p_i`` and
+``p_1 .. p_K`` (K >= 3), edges ``e_i = p_{i+1} - p_i`` and ::
 
     d_i = (e_i x (c - p_i)) / |e_i|         (signed distance to the edge's line, > 0 left)
 
 the point is inside exactly when every ``d_i >= 0``, and then ``s = min_i d_i``; outside,
-``s = -min_i dist(c, [p_i, p_{i+1}])``, with the distance to a segment
+``s = -min_i dist(c, [p_i, p_{i+1}])``, with the distance to a segment ::
 
     dist(c, [a, b]) = |c - a - t (b - a)|,  t = clip(((c - a) . (b - a)) / |b - a|^2, 0, 1).
 

@@ -60,6 +60,7 @@ autodoc_default_options = {
     "members": True,
     "show-inheritance": True,
     "ignore-module-all": True,
+    "special-members": "__version__",
 }
 autodoc_member_order = "bysource"
 autodoc_typehints = "signature"

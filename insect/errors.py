@@ -32,7 +32,9 @@ class SingularJacobianError(StickInsectError):
     leg : str
         Name of the leg, e.g. ``"L2"``.
     sigma_min : float
-        Smallest singular value of the leg's 3x3 Jacobian, in metres.
+        Smallest singular value of the leg's 3x3 Jacobian, in metres (per radian).
+    limit : float
+        The tolerance it fell below (m), ``LeggedRobot.singular_tolerance``.
     """
 
     def __init__(self, leg: str, sigma_min: float, limit: float) -> None:
@@ -46,11 +48,23 @@ class SingularJacobianError(StickInsectError):
 
 
 class UnreachableTargetError(StickInsectError):
-    """A foot target lies outside its leg's workspace or joint limits."""
+    """A foot target lies outside its leg's workspace or joint limits.
+
+    Attributes
+    ----------
+    leg : str
+        Name of the leg, e.g. ``"L2"``.
+    target : array_like, shape (3,)
+        The foot position asked for (m), body coordinates.
+    reason : str
+        Which limit it breaks, with the numbers: the reach l2 + l3 or ``|l2 - l3|`` (m), a
+        joint's range (deg), or a point on the coxa axis.
+    """
 
     def __init__(self, leg: str, target, reason: str) -> None:
         self.leg = leg
         self.target = target
+        self.reason = reason
         super().__init__(f"leg {leg}: foot target {target} is unreachable: {reason}")
 
 

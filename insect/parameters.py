@@ -54,6 +54,7 @@ class Segment:
 
     @property
     def radius(self) -> float:
+        """Half the diameter (m)."""
         return 0.5 * self.diameter
 
     @property
@@ -211,4 +212,5 @@ class InsectParameters:
         return self.attachment_point(leg) + offset
 
 
+#: The insect of Table 3.1 with this toolkit's choices for what the thesis leaves open (SI units).
 DEFAULT_PARAMETERS = InsectParameters()

@@ -242,18 +242,22 @@ class LeggedRobot:
     # ------------------------------------------------------------------ sizes
     @property
     def nq(self) -> int:
+        """Size of the configuration vector q (Pinocchio's ``model.nq``; 25 for the insect: a quaternion base)."""
         return self.model.nq
 
     @property
     def nv(self) -> int:
+        """Size of the velocity vector v (Pinocchio's ``model.nv``; 24 for the insect)."""
         return self.model.nv
 
     @property
     def n_feet(self) -> int:
+        """Number of feet (contact points), N: 6 for the insect."""
         return len(self.foot_frame_ids)
 
     @property
     def total_mass(self) -> float:
+        """Mass of the whole robot (kg), body and legs."""
         return float(pin.computeTotalMass(self.model))
 
     @property
@@ -263,6 +267,7 @@ class LeggedRobot:
 
     @property
     def gravity_magnitude(self) -> float:
+        """Magnitude g of the model's gravity (m/s^2)."""
         return float(np.linalg.norm(self.model.gravity.linear))
 
     @property

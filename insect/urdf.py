@@ -136,6 +136,7 @@ def write_urdf(path: Path | None = None, parameters: InsectParameters = DEFAULT_
 
 
 def main(argv: list[str] | None = None) -> int:
+    """``python -m stickinsect.insect.urdf``: write the URDF (``--output``, default the package's); exit code 0."""
     parser = argparse.ArgumentParser(
         prog="python -m insect.urdf", description="Generate the stick insect's URDF."
     )

@@ -46,9 +46,9 @@ def _docstring() -> str:
     are the rows of :data:`stickinsect.sim.history.RECORDED`. ``config`` states every
     parameter of the run, the robot's and the ground's defaults resolved (H_B, W and the
     QP's friction; :attr:`Simulation.resolved_config`). ``min_legs_down``,
-    ``max_joint_torque`` (N m, the largest |tau| of any leg joint) and ``force_residual``
+    ``max_joint_torque`` (N m, the largest ``|tau|`` of any leg joint) and ``force_residual``
     (N, the largest error of the force distribution's wrench,
-    :func:`control.forces.wrench_residual`) are taken at every step of the run's second
+    :func:`stickinsect.control.forces.wrench.wrench_residual`) are taken at every step of the run's second
     half (the steady state, :func:`stickinsect.sim.metrics.second_half_start`); the start
     from the thesis's initial feet, which lie up to L/2 from their desired positions,
     briefly unloads feet. ``slip_events`` counts, over the whole run, the times a
@@ -57,6 +57,14 @@ def _docstring() -> str:
     ``"SIGINT"``, ``"SIGTERM"``). ``config.backend`` names the backend that ran, and
     ``backend_reason`` why it was Python (None: the compiled core ran). ``metrics`` are those of
     :data:`stickinsect.sim.metrics.METRICS`.
+
+    ``fell`` and ``fall_reason`` say whether the run ended in a fall and why (a fall is a
+    result, never an exception); ``steps`` counts the time steps taken and ``wall_time_s``
+    is the wall-clock time (s) they took. ``legs_dropped`` sums, over every step, the legs
+    the force distribution dropped (4.2.3), and ``fallbacks`` counts the steps on which the
+    fallback distribution was used. ``desired_body_height`` is the foot path's H_B (m),
+    ``path_speed`` its ground speed L r / t_swing (m/s), and ``attachment_points`` (N, 3) the
+    legs' attachment points (m, body frame).
 
     Attributes
     ----------

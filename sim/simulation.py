@@ -74,6 +74,7 @@ class Simulation:
         ground: Terrain | None = None,
     ) -> None:
         self.robot = robot if robot is not None else load()
+        #: The configuration as given; :attr:`resolved_config` with the defaults filled in.
         self.config = config if config is not None else SimulationConfig()
         self.ground = ground if ground is not None else terrain_from_spec(self.config.terrain)
         self.recorder = recorder
@@ -380,7 +381,24 @@ def _progress_bar(total: int, enabled: bool):
 
 
 def simulate(config: SimulationConfig | None = None, duration: float | None = None, **kwargs) -> SimulationResult:
-    """One run from the initial condition: ``Simulation(config).run(duration)``."""
+    """One run from the initial condition: ``Simulation(config).run(duration)``.
+
+    Parameters
+    ----------
+    config : SimulationConfig, optional
+        Everything that defines the run; default ``SimulationConfig()``, the thesis's walk at
+        r = 1/3 for 10 s.
+    duration : float, optional
+        Simulated time (s); default ``config.duration``.
+    **kwargs
+        ``robot``, ``recorder``, ``ground``: passed to :class:`Simulation`.
+
+    Returns
+    -------
+    SimulationResult
+        The time histories (SI units; positions in the inertial frame, feet also in the body
+        frame), the tallies and the metrics; a fall is ``fell`` with ``fall_reason``.
+    """
     return Simulation(config, **kwargs).run(duration)
 
 

@@ -51,9 +51,11 @@ QP_BACKENDS = ("osqp", "qpsolvers")
 class QPSettings:
     """The force-distribution QP.
 
-    minimise  1/2 ||w_W (A f - w) / F||^2 + 1/2 eps ||f / F||^2
-    subject to  0 <= n . f_i <= f_max, |t_k . f_i| <= mu n . f_i (k = 1, 2) if mu is set,
-                f_i = 0 for feet in the air,
+    ::
+
+        minimise  1/2 ||w_W (A f - w) / F||^2 + 1/2 eps ||f / F||^2
+        subject to  0 <= n . f_i <= f_max, |t_k . f_i| <= mu n . f_i (k = 1, 2) if mu is set,
+                    f_i = 0 for feet in the air,
 
     with ``A`` of (4.7) with torque rows over ``length_scale`` and ``F`` the force scale.
 
@@ -124,16 +126,24 @@ class QPForceDistributor(ForceDistributor):
     :class:`qpsolvers.Problem` over the feet in contact and warm-starts it with the
     previous forces through ``initvals``.
 
+    "solved inaccurate" (OSQP met its tolerances only loosely, typically on the
+    ill-conditioned problems of two feet on a friction pyramid) is used, and counted in
+    ``inaccurate_solves``: the forces are in units of the weight, so even loose
+    tolerances leave them within about 1e-6 of it, while failing would end the walk.
+
+    Parameters
+    ----------
+    n_feet : int
+        Number of feet N (>= 1); every call's ``feet`` is (N, 3), body coordinates (m).
+    settings : QPSettings, optional
+        The problem: friction pyramid ``mu``, force bound (N), wrench weights, regularisation,
+        length and force scales, backend; default ``QPSettings()``.
+
     Raises
     ------
     SolverError
         From :meth:`distribute`, when OSQP reports neither "solved" nor "solved
         inaccurate" (infeasible, maximum iterations, non-finite numbers).
-
-    "solved inaccurate" (OSQP met its tolerances only loosely, typically on the
-    ill-conditioned problems of two feet on a friction pyramid) is used, and counted in
-    ``inaccurate_solves``: the forces are in units of the weight, so even loose
-    tolerances leave them within about 1e-6 of it, while failing would end the walk.
     """
 
     def __init__(self, n_feet: int, settings: QPSettings | None = None) -> None:
@@ -498,6 +508,23 @@ def distribute_qp(feet, in_contact, wrench, mu: float | None = None) -> np.ndarr
     """Ground forces (N, 3) by the QP: normal forces >= 0, optional friction pyramid ``mu``.
 
     Same arguments and result as :func:`distribute_svd`; level ground normal (body z).
+
+    Parameters
+    ----------
+    feet : array_like, shape (N, 3)
+        Foot positions (m), body coordinates, relative to the centre of mass.
+    in_contact : array_like of bool, shape (N,)
+        Feet on the ground; the others get zero force.
+    wrench : array_like, shape (6,)
+        Desired force (N) and torque (N m) on the body, body coordinates (4.9, 4.10).
+    mu : float, optional
+        Friction coefficient of the pyramid ``|t_k . f_i| <= mu n . f_i``; None: no
+        friction constraint.
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 3)
+        The forces (N) the ground exerts on the feet, body coordinates.
 
     Raises
     ------

@@ -213,7 +213,33 @@ def distribute_svd_detailed(
     length_scale: float = DEFAULT_LENGTH_SCALE,
     drop: str = "most_negative",
 ) -> Distribution:
-    """:meth:`SVDForceDistributor.distribute` with its diagnostics (drops, residual)."""
+    """:meth:`SVDForceDistributor.distribute` with its diagnostics (drops, residual).
+
+    Minimum-norm least squares of (4.7), dropping legs whose normal force would be negative
+    (4.2.3) and solving again.
+
+    Parameters
+    ----------
+    feet : array_like, shape (N, 3)
+        Foot positions (m), body coordinates, relative to the centre of mass.
+    in_contact : array_like of bool, shape (N,)
+        Feet on the ground.
+    wrench : array_like, shape (6,)
+        Desired force (N) and torque (N m) on the body, body coordinates (4.9, 4.10).
+    ground_frame : array_like, shape (3, 3), optional
+        ``^B R_I``; its last column is the ground normal in body coordinates (None: a level
+        body, normal = body z).
+    length_scale : float
+        Lever arm ``l`` (m) that weighs torque errors against force errors.
+    drop : {"most_negative", "all_negative"}
+        Drop one leg per round (the most negative) or all negative ones at once.
+
+    Returns
+    -------
+    Distribution
+        ``forces`` (N, 3) in newtons, body coordinates (zero rows for feet in the air or
+        dropped), with ``legs_dropped`` and the wrench ``residual``.
+    """
     if length_scale == DEFAULT_LENGTH_SCALE and drop == "most_negative":
         distributor = _DEFAULT_SVD
     else:

@@ -139,7 +139,24 @@ def stance_pattern(r: float | Fraction, n: int = 400) -> tuple[np.ndarray, np.nd
 
 
 def legs_in_stance_range(r: float | Fraction) -> tuple[int, int]:
-    """(min, max) number of legs on the ground over the ideal cycle at r (exact)."""
+    """(min, max) number of legs on the ground over the ideal cycle at r (exact).
+
+    The ideal cycle is the steady-state pattern of (2.2) at speed ratio r: every leg swings
+    for a fraction r / (1 + r) of the cycle, at the phases of the thesis's wave gait
+    (:func:`gait_segments`); counted in exact rational arithmetic, so the thresholds of 4.4
+    (five legs down for r <= 1/9, four for r <= 3/7) come out exactly.
+
+    Parameters
+    ----------
+    r : float or Fraction
+        Speed ratio r = t_swing / t_stance (dimensionless), in (0, 1]; else
+        :class:`~stickinsect.insect.errors.InvalidInputError`.
+
+    Returns
+    -------
+    tuple of int
+        The fewest and the most legs in stance at any instant of the cycle.
+    """
     counts = [sum(stance) for _, _, stance in gait_segments(r)]
     return min(counts), max(counts)
 

@@ -36,7 +36,7 @@ from stickinsect.insect.errors import InvalidInputError, NonFiniteError
 __all__ = ["DEFAULT_GAIN_RATIO", "DEFAULT_THETA0", "PatternGenerator", "pattern_generator_from_config"]
 
 #: Default gain as a fraction of the oscillator speed omega = r / t_swing. A leg has at most
-#: three neighbours and |H| <= 1, so with 1/4 the coupling changes an oscillator's speed by
+#: three neighbours and ``|H| <= 1``, so with 1/4 the coupling changes an oscillator's speed by
 #: at most 75 %: no oscillator ever stops or runs backwards. With the default sigma_max the
 #: slowest mode then decays by exp(-2 pi / 4) ~ 0.21 per cycle, at every r (docs/cpg.md).
 DEFAULT_GAIN_RATIO: float = 0.25

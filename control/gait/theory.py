@@ -67,7 +67,9 @@ __all__ = [
 #: Phase-difference order of (2.3): edge (i, j) is phi_ij = theta_i - theta_j
 #: (:data:`stickinsect.insect.parameters.NEIGHBOUR_PAIRS`).
 EDGES: tuple[tuple[int, int], ...] = NEIGHBOUR_PAIRS
+#: The ipsilateral edges of :data:`EDGES`, 21, 32, 54, 65 (:data:`~stickinsect.insect.parameters.IPSILATERAL_PAIRS`).
 IPSILATERAL_EDGES: tuple[tuple[int, int], ...] = IPSILATERAL_PAIRS
+#: The contralateral edges, 41, 52, 63 (:data:`~stickinsect.insect.parameters.CONTRALATERAL_PAIRS`).
 CONTRALATERAL_EDGES: tuple[tuple[int, int], ...] = CONTRALATERAL_PAIRS
 
 Gains = Mapping[tuple[int, int], float]
@@ -244,7 +246,18 @@ def coupling_matrix(gains: Gains) -> np.ndarray:
 
 
 def loop_matrix() -> np.ndarray:
-    """The 2x7 loop-consistency matrix L of (2.4): ``L phi = 0`` for ``phi = D theta``."""
+    """The 2x7 loop-consistency matrix L of (2.4): ``L phi = 0`` for ``phi = D theta``.
+
+    The seven phase differences ``phi`` (rad, in the edge order of :data:`EDGES`) of any six
+    phases ``theta`` add up to zero around the network's two independent loops (Fig. 2.2):
+    21-52-54-41 (first row) and the outer loop 21-32-63-65-54-41 (second row), so only five
+    of them are independent.
+
+    Returns
+    -------
+    numpy.ndarray, shape (2, 7)
+        Integer entries 0, 1, -1, as floats.
+    """
     return np.array(
         [[1, 0, -1, 0, -1, 1, 0], [1, 1, -1, -1, -1, 0, 1]],
         dtype=float,

@@ -10,11 +10,13 @@
 
 from __future__ import annotations
 
+import dataclasses
 import importlib
 import inspect
 import re
 import sys
 from functools import cached_property
+from pathlib import Path
 from typing import Any
 
 from docutils import nodes
@@ -25,6 +27,8 @@ from sphinx.pycode import ModuleAnalyzer
 from sphinx.util import logging
 from sphinx.util.docutils import SphinxDirective
 from sphinx.util.nodes import make_refnode, nested_parse_with_titles
+
+from stickinsect.insect.schema import settings
 
 LOGGER = logging.getLogger(__name__)
 PACKAGE = "stickinsect"
@@ -57,10 +61,10 @@ def _target(package: str, name: str, obj: Any) -> str | None:
 
 
 def _summary(obj: Any) -> str:
-    """The docstring's first line with its roles made literals (they would resolve elsewhere)."""
+    """The docstring's first paragraph, roles made literals (they would resolve elsewhere)."""
     doc = inspect.getdoc(obj) if (inspect.isclass(obj) or inspect.isfunction(obj)) else None
-    first = (doc or "").strip().splitlines()[0] if doc else ""
-    return _ROLE.sub(lambda m: f"``{m.group(1)}``", first)
+    paragraph = " ".join((doc or "").strip().split("\n\n")[0].split())
+    return _ROLE.sub(lambda m: f"``{m.group(1)}``", paragraph)
 
 
 class ExportsDirective(SphinxDirective):
@@ -88,6 +92,25 @@ class ExportsDirective(SphinxDirective):
         container = nodes.container()
         nested_parse_with_titles(self.state, StringList(text.splitlines(), source=package), container)
         return container.children
+
+
+class FiguresDirective(SphinxDirective):
+    """``.. stickinsect-figures:: figures/walk_*.png``: every matching image, named by its file, so
+    that a figure ``stickinsect results --figures docs/figures`` adds appears by itself."""
+
+    required_arguments = 1
+
+    def run(self) -> list[nodes.Node]:
+        folder = Path(self.env.doc2path(self.env.docname)).parent
+        figures: list[nodes.Node] = []
+        for path in sorted(folder.glob(self.arguments[0])):
+            self.env.note_dependency(str(path))
+            figure = nodes.figure("", nodes.image(uri=path.relative_to(folder).as_posix(), width="100%"))
+            figure += nodes.caption("", "", nodes.literal(text=path.name))
+            figures.append(figure)
+        if not figures:
+            LOGGER.warning("no figure matches %s", self.arguments[0], location=self.get_location())
+        return figures
 
 
 def _is_code(obj: Any) -> bool:
@@ -171,12 +194,29 @@ def _plain_text(app: Sphinx, what: str, name: str, obj: Any, options: Any, lines
         lines[:] = [line.replace("*", r"\*").replace("|", r"\|") for line in lines]
 
 
+def _schema_fields(app: Sphinx, what: str, name: str, obj: Any, options: Any, lines: list[str]) -> None:
+    """After napoleon: a configuration class lists each field's help, unit, range and default
+    from its :func:`~stickinsect.insect.schema.setting`, the one place they are declared."""
+    if what != "class" or not dataclasses.is_dataclass(obj):
+        return
+    rows = list(settings(obj))
+    if not rows:
+        return
+    lines += ["", ".. rubric:: Fields (from the configuration schema)", ""]
+    for field, setting in rows:
+        default = field.default if field.default is not dataclasses.MISSING else None
+        text = setting.describe(default).replace("\\", "\\\\").replace("*", r"\*").replace("|", r"\|")
+        lines += [f"``{field.name}``", f"   {text.replace('`', '')}", ""]
+
+
 def setup(app: Sphinx) -> dict[str, Any]:
+    app.connect("autodoc-process-docstring", _schema_fields, priority=600)
     app.connect("autodoc-process-bases", _public_bases)
     app.connect("autodoc-process-docstring", _plain_text)
     GoogleDocstring._consume_inline_attribute = _prose_attribute  # type: ignore[method-assign]
     app.connect("missing-reference", _resolve_short_name)
     app.add_directive("stickinsect-exports", ExportsDirective)
+    app.add_directive("stickinsect-figures", FiguresDirective)
     app.connect("autodoc-skip-member", _warn_undocumented)
     app.connect("autodoc-process-docstring", _warn_undocumented_module)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

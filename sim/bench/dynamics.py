@@ -2,10 +2,10 @@
 
 For the stick insect standing with 3 (tripod L1 R2 L3), 4 (L1 L3 R1 R3) and 6 feet down,
 at a slightly perturbed state with the standing torque of
-:func:`sim.integrators.holding_torque` (every normal force positive, so the unilateral
+:func:`stickinsect.sim.experiments.standing.holding_torque` (every normal force positive, so the unilateral
 loop takes one pass), the rows give microseconds per call of
 
-- ``exact`` dynamics alone (:func:`sim.dynamics.contact_dynamics` on precomputed terms),
+- ``exact`` dynamics alone (:func:`stickinsect.sim.physics.rigid.contact_dynamics` on precomputed terms),
 - ``exact`` including the model terms (``robot.compute_terms`` + the above),
 - ``pinocchio.constraintDynamics`` on the same state (3D point contacts at the feet,
   LOCAL_WORLD_ALIGNED, contact models built once),

@@ -47,6 +47,7 @@ ARMATURE = 1.0e-9
 #: about 2.4e-3 rad per joint (26 um of body height); ``KD`` near critical damping
 #: ``2 sqrt(KP * ARMATURE)`` = 6.3e-6.
 KP = 1.0e-2
+#: Derivative gain of the numpy PD (N m s / rad); see :data:`KP`.
 KD = 5.0e-6
 #: Case of the peer's row with the PD in the loop, the one the ratios are taken against.
 PEER_CASE = "MuJoCo mj_step + numpy PD: one step"

@@ -1,6 +1,6 @@
 """``stickinsect compare-dynamics``: how far the thesis's scheme (3.7) is from the exact one.
 
-The same states and torques go through both modes of :func:`stickinsect.sim.physics.dynamics.contact_dynamics`.
+The same states and torques go through both modes of :func:`stickinsect.sim.physics.rigid.contact_dynamics`.
 States are drawn near the thesis's initial stance (configuration and velocity perturbed),
 contact sets at random with at least three feet down, and the torque is the static holding
 torque (:func:`holding_torque`, minimum-norm weight support), under which the
@@ -54,6 +54,7 @@ def compare_thesis_and_exact(robot: LeggedRobot, q0, samples: int = 200, seed: i
 
 
 def differences_markdown(differences: list[ModeDifference]) -> str:
+    """A markdown table of the thesis-vs-exact body accelerations (m/s^2, rad/s^2), one row per number of feet down."""
     lines = [
         "| feet down | samples | linear, median (m/s^2) | linear, max | angular, median (rad/s^2) | angular, max | thesis lift-offs per sample |",
         "| --- | ---: | ---: | ---: | ---: | ---: | ---: |",

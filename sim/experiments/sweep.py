@@ -81,7 +81,7 @@ class SweepRow:
         ``v / v_path - 1``: mean forward speed over the path speed ``L r / t_swing``
         (NaN if the second half has fewer than two samples).
     max_roll, max_pitch : float
-        Largest |roll|, |pitch| (rad).
+        Largest ``|roll|``, ``|pitch|`` (rad).
     min_stability_margin, mean_stability_margin : float
         Smallest and mean static stability margin ``s`` (m, :mod:`control.stability`) of
         the whole insect's centre of mass over the feet in contact, at the recorded
@@ -97,7 +97,7 @@ class SweepRow:
     slip_events, force_residual, max_joint_torque : float or None
         The summary metrics of those names, None when the run's metrics lack them:
         grounded feet that started to slide (whole run), the force distribution's wrench
-        residual, the largest |tau| of any leg joint (N m, second half).
+        residual, the largest ``|tau|`` of any leg joint (N m, second half).
     """
 
     r: float

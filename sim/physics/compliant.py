@@ -80,10 +80,12 @@ class CompliantContact:
 
     @property
     def k_t(self) -> float:
+        """Tangential stiffness (N/m): ``tangential_stiffness``, or the normal ``stiffness`` when None."""
         return self.stiffness if self.tangential_stiffness is None else self.tangential_stiffness
 
     @property
     def c_t(self) -> float:
+        """Tangential damping (N s/m): ``tangential_damping``, or the normal ``damping`` when None."""
         return self.damping if self.tangential_damping is None else self.tangential_damping
 
 

@@ -42,7 +42,7 @@ Two dynamics share these terms (:data:`DYNAMICS_MODES`, the config's ``dynamics`
     demand, and the thesis dynamics uses ``J^-1`` literally).
 
 ``forward_dynamics`` is the fixed entry point used by other tools; ``contact_dynamics``
-is the fast one for the simulation loop, taking precomputed :class:`insect.ModelTerms`.
+is the fast one for the simulation loop, taking precomputed :class:`stickinsect.insect.robot.ModelTerms`.
 Impacts (3.8) are in :mod:`.impacts`, friction in :mod:`.friction`.
 """
 
@@ -325,7 +325,27 @@ def forward_dynamics(
 
     ``q``, ``v`` are checked (size, finiteness, unit quaternion) by
     ``robot.compute_terms``; pass ``terms`` to reuse terms already computed at (q, v).
-    See :func:`contact_dynamics` for the other arguments and the errors raised.
+    See :func:`contact_dynamics` for the errors raised.
+
+    Parameters
+    ----------
+    robot : LeggedRobot
+        The model (``stickinsect.load()``).
+    q : array_like, shape (nq,)
+        Configuration: body position (m, inertial frame), unit quaternion, joint angles (rad).
+    v : array_like, shape (nv,)
+        Velocity: body linear and angular velocity (m/s, rad/s, body frame), joint rates (rad/s).
+    tau : array_like, shape (nv,)
+        Generalized force (N m at the joints); the first six entries (body) must be zero.
+    in_contact : array_like of bool, shape (N,), or iterable of leg indices / names
+        Feet held on the ground (3.4).
+    mode : {"exact", "thesis"}
+        The exact constrained dynamics or the thesis's (3.7) literally.
+    terms : ModelTerms, optional
+        ``robot.compute_terms(q, v)`` if already computed.
+    unilateral : bool
+        Exact dynamics: release feet whose normal force would pull; False keeps every listed
+        foot as a bilateral point contact (``pinocchio.constraintDynamics``'s problem).
     """
     if terms is None:
         terms = robot.compute_terms(q, v)

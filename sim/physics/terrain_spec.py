@@ -1,18 +1,18 @@
 """Terrain specs: the ground of a run named by a short string, so that it is part of the
 run's configuration (summary JSON, recording, CLI ``--terrain``).
 
-=============================================  ==========================================
-``flat`` / ``flat:height=H``                   :class:`FlatGround` at z = H (default 0)
-``slope:angle=A[,angle_y=B]``                  :class:`Slope`, rising A rad along +x
-``steps:height=H,depth=D[,n=N,start=X,width=W,bevel=B]``  :class:`Blocks.staircase` (N steps
-                                               up along +x from X, W wide, faces bevelled
-                                               over B; defaults N=3, X=25 mm, W=100 mm,
-                                               B=0.2 mm)
-``bumps:amplitude=A[,wavelength=L,seed=S]``    :meth:`HeightField.random` over x in [-50, 450]
-                                               mm, |y| <= 100 mm (defaults L = 20 mm, S = 0)
-``heightfield:path=F.npy,spacing=S``           :class:`HeightField` of a saved (ny, nx)
-                                               array, ``origin_x``/``origin_y`` optional
-=============================================  ==========================================
+========================================================  ==========================================
+``flat`` / ``flat:height=H``                              :class:`FlatGround` at z = H (default 0)
+``slope:angle=A[,angle_y=B]``                             :class:`Slope`, rising A rad along +x
+``steps:height=H,depth=D[,n=N,start=X,width=W,bevel=B]``  :meth:`Blocks.staircase` (N steps
+                                                          up along +x from X, W wide, faces bevelled
+                                                          over B; defaults N=3, X=25 mm, W=100 mm,
+                                                          B=0.2 mm)
+``bumps:amplitude=A[,wavelength=L,seed=S]``               :meth:`HeightField.random` over x in [-50, 450]
+                                                          mm, ``|y| <= 100`` mm (defaults L = 20 mm, S = 0)
+``heightfield:path=F.npy,spacing=S``                      :class:`HeightField` of a saved (ny, nx)
+                                                          array, ``origin_x``/``origin_y`` optional
+========================================================  ==========================================
 
 Lengths in metres, angles in radians.
 """
@@ -71,7 +71,7 @@ def _take(options: dict[str, str], spec: str, name: str, default=None, kind=floa
 
 
 def terrain_from_spec(spec: str) -> Terrain:
-    """The :class:`sim.ground.Terrain` a spec names (see the module docstring).
+    """The :class:`stickinsect.sim.physics.ground.Terrain` a spec names (see the module docstring).
 
     Terrains do not change once built, so a generated one is built once per spec and
     shared (a ``bumps`` field takes about 30 ms, and every configuration checks its

@@ -51,6 +51,7 @@ class AccessPolicy:
     allowed_origins: tuple[str, ...] = ()
 
     def origin_allowed(self, origin: str | None) -> bool:
+        """Whether a handshake's ``Origin`` header may connect: none, a local one, or one of ``allowed_origins``."""
         return origin is None or origin in self.allowed_origins or LOCAL_ORIGIN.fullmatch(origin) is not None
 
     def token_presented(self, authorization: str | None, path: str) -> bool:

@@ -54,6 +54,7 @@ class ServerError(StickInsectError):
 
     @classmethod
     def from_reply(cls, reply: dict[str, Any]) -> "ServerError":
+        """The error a failed reply carries (its ``error.type`` and ``error.message``)."""
         error = reply.get("error") if isinstance(reply.get("error"), dict) else {}
         return cls(str(error.get("type", "UnknownError")), str(error.get("message", "")), reply)
 
@@ -92,6 +93,7 @@ class Reply:
 
     @classmethod
     def from_message(cls, message: dict[str, Any]) -> "Reply":
+        """The reply of a decoded server message; ``state`` as a float array (SI units, the server's state vector)."""
         return cls(
             tag=int(message["tag"]),
             command=str(message["command"]),

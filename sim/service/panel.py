@@ -15,7 +15,7 @@ Graphics            an embedded Rerun viewer of the stream at ``viewer_url``
                     (needs the ``rerun-notebook`` package), else how to open one
 ==================  ===========================================================
 
-The panel talks to the server only through a :class:`sim.client.SimulationClient` (or
+The panel talks to the server only through a :class:`stickinsect.sim.service.client.SimulationClient` (or
 anything with its interface). It never blocks on the server's pushes: :meth:`ControlPanel.poll`
 drains the UPDATE and DONE messages received so far and refreshes the widgets; a notebook
 calls it from a periodic task (:meth:`ControlPanel.start_polling`), a test calls it directly.

@@ -87,6 +87,7 @@ class ProtocolError(StickInsectError):
 ERROR_TYPES: tuple[type[Exception], ...] = (
     ProtocolError, NonFiniteError, InvalidInputError, SingularJacobianError, UnreachableTargetError, SolverError,
 )
+#: The ``error.type`` of any exception not in :data:`ERROR_TYPES` (its message hidden).
 INTERNAL_ERROR = "InternalError"
 
 

@@ -55,7 +55,9 @@ from stickinsect.sim.service.protocol import (
     state_vector,
 )
 
+#: The interface ``stickinsect serve`` listens on by default: loopback, this machine only.
 DEFAULT_HOST = "127.0.0.1"
+#: The TCP port ``stickinsect serve`` listens on by default.
 DEFAULT_PORT = 8765
 #: Seconds a new client waits for the previous one's connection to be cleaned up.
 CLIENT_GRACE = 1.0

@@ -1,6 +1,6 @@
 """The thesis's walking figures (Figs. 4.8-4.20) redrawn from our own runs.
 
-Each function takes a :class:`sim.simulation.SimulationResult` and returns a matplotlib
+Each function takes a :class:`stickinsect.sim.results.SimulationResult` and returns a matplotlib
 ``Figure`` (pyplot-free, see :func:`control.figures.new_figure`):
 
 - :func:`horizontal_foot_motion_figure`: Figs. 4.8-4.10, each foot's forward position

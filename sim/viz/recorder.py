@@ -200,7 +200,9 @@ class RerunRecorder:
         if connect_url:
             viewer_address(connect_url)  # a malformed URL fails before anything is opened
         self.close_timeout = float(close_timeout)
+        #: Which output did not take everything by :meth:`close` (None: all did).
         self.close_error: str | None = None
+        #: The browser viewer's URL with ``serve_web`` (None without it).
         self.web_url: str | None = None
         #: What ``serve_web`` listens on (None without it).
         self.web_binds: str | None = None
@@ -248,6 +250,7 @@ class RerunRecorder:
         self._phase_state = TrailState()
         self._last_feet: tuple[float, np.ndarray] | None = None  # (time, feet) of the last sample sent
         self._closed = False
+        #: Samples sent to the outputs so far (after :meth:`wait`, every flushed one).
         self.samples_sent = 0
         # Columns are built and sent on a thread of their own, in order, so that they overlap
         # the compiled core's steps (it runs with the GIL released); an error there is raised

@@ -46,6 +46,7 @@ DERIVED_FIELDS: tuple[Quantity, ...] = (
 FIELDS: dict[str, Quantity] = {
     field.name: field for field in (*(q for q in RECORDED if q.recorded), *DERIVED_FIELDS)
 }
+#: The names of :data:`FIELDS`, in order.
 SAMPLE_FIELDS: tuple[str, ...] = tuple(FIELDS)
 _REQUIRED = ("time", "q")
 _ALIASES = {"times": "time", "t": "time"}

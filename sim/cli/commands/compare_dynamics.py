@@ -6,6 +6,7 @@ import argparse
 
 
 def add_parser(subparsers) -> None:
+    """Add the ``compare-dynamics`` subcommand's parser to ``subparsers``, with :func:`handle` as its handler."""
     parser = subparsers.add_parser("compare-dynamics", help="thesis (3.7) vs exact body accelerations on random stances")
     parser.add_argument("--samples", type=int, default=200, help="random states (default 200)")
     parser.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
@@ -13,6 +14,7 @@ def add_parser(subparsers) -> None:
 
 
 def handle(arguments: argparse.Namespace) -> int:
+    """Compare the thesis's (3.7) and the exact body accelerations on random stances, print the table; exit code 0."""
     import stickinsect.insect as insect
     from stickinsect.sim.experiments.compare_dynamics import compare_thesis_and_exact, differences_markdown
 

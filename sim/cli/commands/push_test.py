@@ -17,6 +17,7 @@ from stickinsect.sim.experiments.push_test import DEFAULT_FORCES, DEFAULT_PUSH_T
 
 
 def add_parser(subparsers) -> None:
+    """Add the ``push-test`` subcommand's parser to ``subparsers``, with :func:`handle` as its handler."""
     methods = field_setting("method").allowed()
     parser = subparsers.add_parser("push-test", help="which pushes the walk survives, per method")
     parser.add_argument("--methods", type=comma_separated(str), default=list(methods),
@@ -35,6 +36,7 @@ def add_parser(subparsers) -> None:
 
 
 def handle(arguments: argparse.Namespace) -> int:
+    """Run the push trials for each method and print (or write) which pushes the walk survives; exit code 0."""
     from stickinsect.insect import load
     from stickinsect.sim.experiments.push_test import push_table, push_trials
 

@@ -11,6 +11,7 @@ from stickinsect.insect.errors import InvalidInputError
 
 
 def add_parser(subparsers) -> None:
+    """Add the ``replay`` subcommand's parser to ``subparsers``, with :func:`handle` as its handler."""
     parser = subparsers.add_parser(
         "replay", help="open a saved .rrd recording in the viewer (verified first; a file cut short is repaired)"
     )

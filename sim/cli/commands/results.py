@@ -10,6 +10,7 @@ from stickinsect.sim.output_files import check_output_directory, write_text_atom
 
 
 def add_parser(subparsers) -> None:
+    """Add the ``results`` subcommand's parser to ``subparsers``, with :func:`handle` as its handler."""
     parser = subparsers.add_parser("results", help="rerun the thesis's walks (4.4) and tabulate them")
     parser.add_argument("--duration", type=float, default=10.0, help="simulated seconds per walk (default 10)")
     parser.add_argument("--processes", type=int, default=2, help="walks run in parallel (default 2)")
@@ -21,6 +22,7 @@ def add_parser(subparsers) -> None:
 
 
 def handle(arguments: argparse.Namespace) -> int:
+    """Rerun the thesis's walks (4.4), write the table and figures; exit code 0."""
     from stickinsect.sim.experiments import walks
 
     check_output_options(arguments, "--output")

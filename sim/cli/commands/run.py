@@ -11,6 +11,7 @@ from stickinsect.sim.signals import SignalStop, stop_on_signals
 
 
 def add_parser(subparsers) -> None:
+    """Add the ``run`` subcommand's parser to ``subparsers``, with :func:`handle` as its handler."""
     parser = subparsers.add_parser("run", help="walk, optionally recorded to Rerun")
     add_output_option(parser, "--save", "write the recording to this .rrd file")
     add_output_option(parser, "--summary", "write the summary JSON here, atomically")

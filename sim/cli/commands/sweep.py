@@ -18,6 +18,7 @@ from stickinsect.sim.experiments.sweep import DEFAULT_RATIOS, ratio_label
 
 
 def add_parser(subparsers) -> None:
+    """Add the ``sweep`` subcommand's parser to ``subparsers``, with :func:`handle` as its handler."""
     methods = field_setting("method").allowed()
     defaults = ",".join(ratio_label(r) for r in DEFAULT_RATIOS)
     parser = subparsers.add_parser("sweep", help="walk over a range of speeds r and tabulate stability")
@@ -39,6 +40,7 @@ def add_parser(subparsers) -> None:
 
 
 def handle(arguments: argparse.Namespace) -> int:
+    """Walk over the speeds r and write the stability table (and plot); exit code 0."""
     from stickinsect.sim.experiments.sweep import sweep, sweep_markdown, write_sweep
 
     check_output_options(arguments, "--output", "--plot")
