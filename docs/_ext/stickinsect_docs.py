@@ -60,10 +60,15 @@ def _target(package: str, name: str, obj: Any) -> str | None:
     return None if modname is None else f"{modname}.{name}"
 
 
-def _summary(obj: Any) -> str:
-    """The docstring's first paragraph, roles made literals (they would resolve elsewhere)."""
-    doc = inspect.getdoc(obj) if (inspect.isclass(obj) or inspect.isfunction(obj)) else None
-    paragraph = " ".join((doc or "").strip().split("\n\n")[0].split())
+def _summary(obj: Any, target: str) -> str:
+    """The first paragraph of the docstring (or ``#:`` comment), roles made literals (they would
+    resolve from another module)."""
+    if inspect.isclass(obj) or inspect.isfunction(obj):
+        doc = inspect.getdoc(obj) or ""
+    else:
+        modname, _, name = target.rpartition(".")
+        doc = "\n".join(ModuleAnalyzer.for_module(modname).find_attr_docs().get(("", name), []))
+    paragraph = " ".join(doc.strip().split("\n\n")[0].split())
     return _ROLE.sub(lambda m: f"``{m.group(1)}``", paragraph)
 
 
@@ -85,7 +90,7 @@ class ExportsDirective(SphinxDirective):
                 continue
             if target.rsplit(".", 1)[0] == package:
                 continue  # defined here: the automodule above documents it
-            rows.append(f"   * - :py:obj:`{package}.{name} <{target}>`\n     - {_summary(obj)}")
+            rows.append(f"   * - :py:obj:`{package}.{name} <{target}>`\n     - {_summary(obj, target)}")
         if not rows:
             return []
         text = (".. rubric:: Re-exported names\n\n.. list-table::\n   :widths: 35 65\n\n" + "\n".join(rows))
