@@ -46,14 +46,15 @@ extensions = [
 source_suffix = {".rst": "restructuredtext", ".md": "markdown"}
 root_doc = "index"
 # results.md is the table `stickinsect results` writes; walks.md includes it under a title.
-exclude_patterns = ["_build", "results.md", "api/generated/**/*.rst.orig"]
+exclude_patterns = ["_build", "results.md"]
 templates_path = ["_templates"]
 
-# The compiled core `stickinsect.sim.core._core` is not mocked: the site is built from an
-# installed package (the root folder is the package, so there is nothing to import without
-# installing it, and installing builds the core), and its page shows nanobind's own signatures
-# and docstrings, each naming the Python function it ports. It is documented by hand in
-# api/core.rst, because autosummary (rightly) leaves private modules out.
+# The compiled core `stickinsect.sim.core._core` is documented from the installed module, not
+# mocked: the site is built from an install (the root folder is the package, so nothing imports
+# without installing it, and installing builds the core), and its page (core.rst, by hand,
+# since autosummary rightly leaves private modules out) then shows what was built: nanobind's
+# signatures and the classes' docstrings, each naming the Python class it ports. Its functions
+# carry signatures only, so _ext exempts the module from the missing-docstring check.
 autosummary_generate = True
 autosummary_ignore_module_all = True  # a package's page lists what it defines; re-exports are linked
 autodoc_default_options = {
@@ -84,13 +85,14 @@ nitpicky = True
 # No network reaches the build (CI has only the package registries), so there is no intersphinx:
 # names from the standard library and the dependencies are not linked. Only those are ignored;
 # an unresolved `stickinsect.*` name still fails the build.
-_EXTERNAL = sorted(sys.stdlib_module_names | {
-    "numpy", "np", "npt", "pinocchio", "pin", "scipy", "rerun", "rr", "matplotlib", "websockets", "qpsolvers",
-    "osqp", "yourdfpy", "mujoco", "ipywidgets", "tqdm", "example_robot_data", "nbformat", "nbclient",
-})
+_DEPENDENCIES = (
+    "numpy np npt pinocchio pin scipy rerun rr matplotlib websockets qpsolvers osqp yourdfpy mujoco ipywidgets tqdm "
+    "example_robot_data nbformat nbclient"
+).split()
+_EXTERNAL = sorted(sys.stdlib_module_names | set(_DEPENDENCIES))
 nitpick_ignore_regex = [
     (r"py:.*", rf"({'|'.join(_EXTERNAL)})(\..*)?"),
-    # The compiled core: private and not indexed (api/core.rst), and nanobind's signatures,
+    # The compiled core: private and not indexed (core.rst), and nanobind's signatures,
     # whose array types Sphinx cannot parse.
     (r"py:.*", r"(stickinsect\.sim\.core\.)?\.?_core(\..*)?"),
     (r"py:class", r".*numpy\.ndarray\[.*"),
@@ -98,9 +100,12 @@ nitpick_ignore_regex = [
 ]
 # Annotations imported only under TYPE_CHECKING, which autodoc cannot evaluate to full names.
 # The type variables of sim.experiments.pool are not classes.
-nitpick_ignore = [("py:class", "Figure"), ("py:class", "Fraction"),
-                  ("py:class", "stickinsect.sim.experiments.pool.Job"),
-                  ("py:class", "stickinsect.sim.experiments.pool.Result")]
+nitpick_ignore = [
+    ("py:class", "Figure"),
+    ("py:class", "Fraction"),
+    ("py:class", "stickinsect.sim.experiments.pool.Job"),
+    ("py:class", "stickinsect.sim.experiments.pool.Result"),
+]
 
 html_theme = "alabaster"
 html_title = f"stickinsect {release}"

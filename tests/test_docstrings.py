@@ -91,6 +91,8 @@ def doc_comment_sites(name: str, value: Any) -> list[str]:
 
 
 NAMES = public_names()
+
+
 def is_code(obj: Any) -> bool:
     return inspect.isclass(obj) or inspect.isroutine(obj)
 

@@ -1,11 +1,25 @@
-"""Two checks and one table for the reference site (a local Sphinx extension).
+"""What the reference site needs beyond Sphinx's own extensions (a local Sphinx extension).
 
-* ``stickinsect-exports`` (directive): a package's ``__all__`` re-exports, each linked to the
-  page where it is defined, so a name is documented once, where it lives, and the front doors
-  (``stickinsect``, ``stickinsect.control``, ``stickinsect.sim``) still list what they offer.
-* A public function, class, method or property of ``stickinsect`` without a docstring, and a
-  module without one, is a warning (so an error under ``-W``): autodoc alone would leave it out
-  silently.
+Checks, each a warning (so an error under ``-W``):
+
+* a public function, class, method or property of ``stickinsect`` without a docstring, a module
+  without one, and a name in an ``__all__`` with neither a docstring nor a ``#:`` comment
+  (autodoc alone leaves them out silently).
+
+Pages:
+
+* ``stickinsect-exports`` (directive, in every module page): a package's ``__all__`` re-exports,
+  each linked to the page where it is defined, so a name is documented once, where it lives,
+  and the front doors (``stickinsect``, ``stickinsect.control``, ``stickinsect.sim``) still list
+  what they offer;
+* ``stickinsect-figures`` (directive): every image matching a pattern (``docs/figures``);
+* a configuration class's page lists each field's help, unit, range and default from its
+  ``setting(...)``.
+
+Reading the docstrings as written: a short name that is unambiguous (``ControllerConfig``) and a
+re-exported one (``stickinsect.control.ControllerConfig``) resolve to where the object is
+defined; a private base class is not shown; napoleon does not read the first line of an
+attribute's docstring as ``type: text``; nanobind's plain-text docstrings are not reST.
 """
 
 from __future__ import annotations
@@ -40,8 +54,9 @@ _ROLE = re.compile(r":[a-z:]+:`~?([^`<]*?)(?:\s*<[^>]*>)?`")
 
 def _defining_module(package: str, name: str) -> str | None:
     """The module under ``package`` whose source assigns ``name`` with a ``#:`` doc comment."""
-    candidates = sorted((m for m in list(sys.modules) if m == package or m.startswith(package + ".")),
-                        key=lambda m: -m.count("."))
+    candidates = sorted(
+        (m for m in list(sys.modules) if m == package or m.startswith(package + ".")), key=lambda m: -m.count(".")
+    )
     for modname in candidates:
         try:
             docs = ModuleAnalyzer.for_module(modname).find_attr_docs()
@@ -85,15 +100,21 @@ class ExportsDirective(SphinxDirective):
             obj = getattr(module, name)
             target = _target(package, name, obj)
             if target is None:
-                LOGGER.warning("%s.%s is in __all__ but has no docstring or #: comment anywhere", package, name,
-                               location=self.get_location(), type="stickinsect", subtype="docstring")
+                LOGGER.warning(
+                    "%s.%s is in __all__ but has no docstring or #: comment anywhere",
+                    package,
+                    name,
+                    location=self.get_location(),
+                    type="stickinsect",
+                    subtype="docstring",
+                )
                 continue
             if target.rsplit(".", 1)[0] == package:
                 continue  # defined here: the automodule above documents it
             rows.append(f"   * - :py:obj:`{package}.{name} <{target}>`\n     - {_summary(obj, target)}")
         if not rows:
             return []
-        text = (".. rubric:: Re-exported names\n\n.. list-table::\n   :widths: 35 65\n\n" + "\n".join(rows))
+        text = ".. rubric:: Re-exported names\n\n.. list-table::\n   :widths: 35 65\n\n" + "\n".join(rows)
         container = nodes.container()
         nested_parse_with_titles(self.state, StringList(text.splitlines(), source=package), container)
         return container.children
@@ -119,8 +140,12 @@ class FiguresDirective(SphinxDirective):
 
 
 def _is_code(obj: Any) -> bool:
-    return (inspect.isclass(obj) or inspect.isfunction(obj) or inspect.ismethod(obj)
-            or isinstance(obj, (property, cached_property, classmethod, staticmethod)))
+    return (
+        inspect.isclass(obj)
+        or inspect.isfunction(obj)
+        or inspect.ismethod(obj)
+        or isinstance(obj, (property, cached_property, classmethod, staticmethod))
+    )
 
 
 def _owner_module(obj: Any) -> str:
@@ -137,8 +162,15 @@ def _warn_undocumented(app: Sphinx, what: str, name: str, obj: Any, skip: bool, 
         return None
     if inspect.getdoc(obj) or (isinstance(obj, (property, cached_property)) and (obj.__doc__ or "").strip()):
         return None
-    LOGGER.warning("%s: public %s member %r of %s has no docstring", module, what, name, module,
-                   type="stickinsect", subtype="docstring")
+    LOGGER.warning(
+        "%s: public %s member %r of %s has no docstring",
+        module,
+        what,
+        name,
+        module,
+        type="stickinsect",
+        subtype="docstring",
+    )
     return None
 
 
