@@ -148,26 +148,24 @@ def _is_code(obj: Any) -> bool:
     )
 
 
-def _owner_module(obj: Any) -> str:
-    inner = getattr(obj, "fget", None) or getattr(obj, "func", None) or getattr(obj, "__func__", None) or obj
-    return getattr(inner, "__module__", "") or ""
+def _function_of(obj: Any) -> Any:
+    """The function behind a property, cached property, classmethod or staticmethod."""
+    return getattr(obj, "fget", None) or getattr(obj, "func", None) or getattr(obj, "__func__", None) or obj
 
 
 def _warn_undocumented(app: Sphinx, what: str, name: str, obj: Any, skip: bool, options: Any) -> None:
     """autodoc-skip-member: autodoc skips a public member without a docstring; say so."""
     if not skip or name.startswith("_") or not _is_code(obj):
         return None
-    module = _owner_module(obj)
+    module = getattr(_function_of(obj), "__module__", "") or ""
     if not module.startswith(PACKAGE) or module.startswith(EXEMPT_MODULES):
         return None
     if inspect.getdoc(obj) or (isinstance(obj, (property, cached_property)) and (obj.__doc__ or "").strip()):
         return None
     LOGGER.warning(
-        "%s: public %s member %r of %s has no docstring",
+        "%s.%s has no docstring",
         module,
-        what,
-        name,
-        module,
+        getattr(_function_of(obj), "__qualname__", name),
         type="stickinsect",
         subtype="docstring",
     )
