@@ -184,7 +184,9 @@ def test_fuzzed_messages_get_documented_replies_and_leave_the_server_sound(fuzz_
 
     # Put the settings back as they were, then a normal RESET and STATE.
     if session.request(json.dumps({"tag": 2, "command": "STATE"}))["running"]:
-        assert session.request(json.dumps({"tag": 3, "command": "STOP"}))["ok"]
+        stop = session.request(json.dumps({"tag": 3, "command": "STOP"}))
+        # The run may end by itself between the STATE and the STOP (seen on a loaded machine).
+        assert stop["ok"] or "STOP without a run in progress" in stop["error"]["message"], stop
     restore = session.request(json.dumps({"tag": 4, "command": "STATE", "parameters": baseline["parameters"],
                                           "time_interval": baseline["time_interval"]}))
     assert restore["ok"], restore
