@@ -16,6 +16,20 @@ theta) never moves the desired foot.
 
 The velocity is ``dx/dtheta * dtheta/dt`` with ``dtheta/dt`` from the pattern generator
 (its rate (2.12) plus coupling), or the nominal rate (2.12) if none is given.
+
+A feedback gait generator may move each leg's path (:class:`PathOffsets`, all zero: the
+thesis's path): its stance start (the anterior extreme position, AEP) forward by ``a``, its
+stance end (the posterior extreme position, PEP) forward by ``p``, its lift by ``h`` and its
+reach below the stance line by ``e``. With ``u = theta - 1`` the path (4.1) becomes
+
+    stance:  x = L (1/2 - theta) + a (1 - theta) + p theta,        z = -(d + e)(1 - theta),
+    swing:   x = -L/2 cos(pi u) + m u (2u - 1)(u - 1) + p (1 + cos(pi u))/2 + a (1 - cos(pi u))/2,
+             z = (H + h) sin(pi u) - (d + e) u,
+
+still continuous at both changes for any offsets held across them: the stance ends and the
+swing starts at ``-L/2 + p``, the swing ends and the stance starts at ``L/2 + a`` and
+``-(d + e)``. ``a`` and ``e`` do not enter at theta = 1, nor ``p`` and ``h`` at theta = 0
+(= 2), so a generator may change them there without moving the foot.
 """
 
 from __future__ import annotations
@@ -37,7 +51,12 @@ DEFAULT_LIFT_HEIGHT = 4.0e-3
 
 
 def stance_plane_path(
-    theta, stride_length: float, lift_height: float, touchdown_slope: float = 0.0, touchdown_depth: float = 0.0
+    theta,
+    stride_length: float,
+    lift_height: float,
+    touchdown_slope: float = 0.0,
+    touchdown_depth: float = 0.0,
+    offsets: "PathOffsets | None" = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """The forward and vertical parts of (4.1) and their derivatives in theta, any shape.
 
@@ -49,6 +68,9 @@ def stance_plane_path(
         L and H (m).
     touchdown_slope, touchdown_depth : float
         ``m`` and ``d`` of :class:`FootPath` (0, 0: the thesis's path).
+    offsets : PathOffsets, optional
+        Per-leg moves of the path (the module's docstring); ``theta``'s last axis is the
+        legs'. None: none.
 
     Returns
     -------
@@ -62,11 +84,59 @@ def stance_plane_path(
     angle = math.pi * (theta - 1.0)
     cos_a, sin_a = np.cos(angle), np.sin(angle)
     s = theta - 1.0
-    forward = np.where(swing, -0.5 * L * cos_a + m * s * (2.0 * s - 1.0) * (s - 1.0), L * (0.5 - theta))
+    a = p = h = e = 0.0
+    if offsets is not None:
+        a, p, h, e = (np.asarray(v, dtype=float) for v in (offsets.aep, offsets.pep, offsets.lift, offsets.depth))
+    H, d = H + h, d + e
+    forward = np.where(
+        swing,
+        -0.5 * L * cos_a + m * s * (2.0 * s - 1.0) * (s - 1.0) + 0.5 * p * (1.0 + cos_a) + 0.5 * a * (1.0 - cos_a),
+        L * (0.5 - theta) + a * (1.0 - theta) + p * theta,
+    )
     vertical = np.where(swing, H * sin_a - d * s, -d * (1.0 - theta))
-    d_forward = np.where(swing, 0.5 * math.pi * L * sin_a + m * (6.0 * s * s - 6.0 * s + 1.0), -L)
+    d_forward = np.where(
+        swing, 0.5 * math.pi * (L + a - p) * sin_a + m * (6.0 * s * s - 6.0 * s + 1.0), -L - a + p
+    )
     d_vertical = np.where(swing, math.pi * H * cos_a - d, d)
     return forward, vertical, d_forward, d_vertical
+
+
+@dataclass(frozen=True)
+class PathOffsets:
+    """Per-leg moves of the foot path (4.1) a feedback gait generator asks for (m; zeros:
+    the thesis's path; the module's docstring gives the path with them).
+
+    Attributes
+    ----------
+    aep, pep : tuple of float
+        Forward moves of the anterior extreme position (where the swing ends and the stance
+        starts, ``L/2`` relative to the attachment point) and of the posterior extreme
+        position (where the stance ends and the swing starts, ``-L/2``), body x.
+    lift : tuple of float
+        Added to the swing's lift height H.
+    depth : tuple of float
+        Added to the touchdown depth d: the swing ends this much lower (a foot reaching
+        down for ground it did not find), the stance rises back to the stance line.
+    """
+
+    aep: tuple[float, ...]
+    pep: tuple[float, ...]
+    lift: tuple[float, ...]
+    depth: tuple[float, ...]
+
+    def __post_init__(self) -> None:
+        n_legs = len(self.aep)
+        for name in ("aep", "pep", "lift", "depth"):
+            values = tuple(float(v) for v in getattr(self, name))
+            if len(values) != n_legs or not all(math.isfinite(v) for v in values):
+                raise InvalidInputError(f"PathOffsets.{name} must be {n_legs} finite lengths (m), got {values}")
+            object.__setattr__(self, name, values)
+
+    @classmethod
+    def zeros(cls, n_legs: int) -> "PathOffsets":
+        """No move: the thesis's path for ``n_legs`` legs."""
+        zero = (0.0,) * n_legs
+        return cls(zero, zero, zero, zero)
 
 
 def nominal_phase_rates(theta: np.ndarray, r: float, t_swing: float) -> np.ndarray:
@@ -171,13 +241,15 @@ class FootPath:
             touchdown_slope, touchdown_depth,
         )
 
-    def relative(self, theta) -> tuple[np.ndarray, np.ndarray]:
+    def relative(self, theta, offsets: PathOffsets | None = None) -> tuple[np.ndarray, np.ndarray]:
         """(4.1): the foot relative to its attachment point, and its derivative in theta.
 
         Parameters
         ----------
         theta : array_like, shape (N,)
             Period-2 phases; wrapped into [0, 2).
+        offsets : PathOffsets, optional
+            A feedback generator's per-leg moves of the path (None: none).
 
         Returns
         -------
@@ -193,7 +265,7 @@ class FootPath:
         if not np.isfinite(theta).all():
             raise NonFiniteError(f"theta holds non-finite values: {theta.tolist()}")
         forward, vertical, d_forward, d_vertical = stance_plane_path(
-            theta, self.stride_length, self.lift_height, self.touchdown_slope, self.touchdown_depth
+            theta, self.stride_length, self.lift_height, self.touchdown_slope, self.touchdown_depth, offsets
         )
         position = np.empty((n_legs, 3))
         derivative = np.zeros((n_legs, 3))
@@ -204,7 +276,7 @@ class FootPath:
         derivative[:, 2] = d_vertical
         return position, derivative
 
-    def desired(self, theta, theta_rate) -> tuple[np.ndarray, np.ndarray]:
+    def desired(self, theta, theta_rate, offsets: PathOffsets | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Desired feet in body coordinates relative to the centre of mass, and their velocity.
 
         Parameters
@@ -214,6 +286,8 @@ class FootPath:
         theta_rate : array_like, shape (N,)
             ``dtheta/dt`` (1/s), e.g. :meth:`control.cpg.PatternGenerator.derivative` or
             :func:`nominal_phase_rates`.
+        offsets : PathOffsets, optional
+            A feedback generator's per-leg moves of the path (None: none).
 
         Returns
         -------
@@ -222,37 +296,59 @@ class FootPath:
         velocity : ndarray, shape (N, 3)
             ``dx_d/dtheta * dtheta/dt``, the rate of change of the body-coordinate position.
         """
-        relative, derivative = self.relative(theta)
+        relative, derivative = self.relative(theta, offsets)
         rate = np.asarray(theta_rate, dtype=float)
         if rate.shape != self.sides.shape:
             raise InvalidInputError(f"theta_rate must have shape {self.sides.shape}, got {rate.shape}")
         return self.attachment_points + relative, derivative * rate[:, None]
 
-    def desired_scalar(self, theta: list[float], theta_rate: list[float]) -> tuple[np.ndarray, np.ndarray]:
+    def desired_scalar(
+        self, theta: list[float], theta_rate: list[float], offsets: PathOffsets | None = None
+    ) -> tuple[np.ndarray, np.ndarray]:
         """:meth:`desired` in plain floats (about 3x faster on six legs).
 
         ``theta`` must already lie in [0, 2); no checks: the controller's hot path.
         """
         L, H, HB = self.stride_length, self.lift_height, self.body_height
         attach = self._attachment_list
+        if offsets is None:
+            offsets = self._no_offsets
         half_L = 0.5 * L
-        half_pi_L = 0.5 * math.pi * L
-        pi_H = math.pi * H
         m, d = self.touchdown_slope, self.touchdown_depth
         cos, sin, pi = math.cos, math.sin, math.pi
         position: list[float] = []
         velocity: list[float] = []
-        for (ax, ay, az), th, rate in zip(attach, theta, theta_rate):
+        for (ax, ay, az), th, rate, a, p, h, e in zip(
+            attach, theta, theta_rate, offsets.aep, offsets.pep, offsets.lift, offsets.depth
+        ):
+            depth = d + e
             if th < 1.0:
-                position += (ax + L * (0.5 - th), ay, az - d * (1.0 - th) - HB)
-                velocity += (-L * rate, 0.0, d * rate)
+                position += (ax + L * (0.5 - th) + a * (1.0 - th) + p * th, ay, az - depth * (1.0 - th) - HB)
+                velocity += ((-L - a + p) * rate, 0.0, depth * rate)
             else:
                 u = th - 1.0
                 angle = pi * u
                 c, s = cos(angle), sin(angle)
-                position += (ax - half_L * c + m * u * (2.0 * u - 1.0) * (u - 1.0), ay, az + H * s - d * u - HB)
-                velocity += ((half_pi_L * s + m * (6.0 * u * u - 6.0 * u + 1.0)) * rate, 0.0, (pi_H * c - d) * rate)
+                lift = H + h
+                position += (
+                    ax - half_L * c + m * u * (2.0 * u - 1.0) * (u - 1.0) + 0.5 * p * (1.0 + c) + 0.5 * a * (1.0 - c),
+                    ay,
+                    az + lift * s - depth * u - HB,
+                )
+                velocity += (
+                    (0.5 * pi * (L + a - p) * s + m * (6.0 * u * u - 6.0 * u + 1.0)) * rate,
+                    0.0,
+                    (pi * lift * c - depth) * rate,
+                )
         return np.array(position).reshape(-1, 3), np.array(velocity).reshape(-1, 3)
+
+    @property
+    def _no_offsets(self) -> PathOffsets:
+        cached = self.__dict__.get("_zero_offsets")
+        if cached is None:
+            cached = PathOffsets.zeros(self.sides.shape[0])
+            object.__setattr__(self, "_zero_offsets", cached)
+        return cached
 
     @property
     def _attachment_list(self) -> list[tuple[float, float, float]]:
