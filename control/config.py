@@ -64,7 +64,8 @@ class ControllerConfig:
 
     # Gait generator (chapter 2)
     gait: str = setting("cpg", choices=lambda: tuple(GAIT_GENERATORS),
-                        help="gait generator (control.gait registry): cpg, the coupled oscillators of chapter 2")
+                        help="gait generator (control.gait registry): cpg, the coupled oscillators of chapter 2; "
+                             "rules, Dean's and Cruse's coordination rules; hybrid, the oscillators with reflexes")
     r: float = setting(1.0 / 3.0, minimum=0.0, maximum=1.0, exclusive_minimum=True,
                        help="speed ratio r = t_swing / t_stance (2.9)")
     t_swing: float = setting(0.25, unit="s", minimum=0.0, exclusive_minimum=True, help="swing duration t_swing (2.12)")
@@ -72,6 +73,53 @@ class ControllerConfig:
                                      help="coupling gain g_ij of (2.2), all equal; None: 0.25 r / t_swing")
     cpg_sigma_max: float | None = setting(None, kind=float, minimum=0.0, exclusive_minimum=True,
                                           help="sigma_max of the coupling function (2.8); None: (1 + r) / 4")
+    # Feedback gait generators (control.gait.rules, control.gait.hybrid; docs/coordination.md)
+    rules_rule1: float = setting(0.25, minimum=0.0, maximum=1.0,
+                                 help="rules: rule 1's posterior PEP shift while the posterior (or, scaled, contralateral) "
+                                      "leg swings, fraction of L (form: Cruse 1990, Dean 1991 I; value: this project's)")
+    rules_rule2: float = setting(0.3, minimum=0.0, maximum=1.0,
+                                 help="rules: rule 2's anterior PEP shift at the posterior leg's touchdown, fraction of L "
+                                      "(form: Dean 1991 I, Schilling et al. 2013; value: this project's)")
+    rules_rule2_range: float = setting(0.25, minimum=0.0, maximum=1.0, exclusive_minimum=True,
+                                       help="rules: the sender's stroke after touchdown over which rule 2 fades to 0, "
+                                            "fraction of L (this project's choice)")
+    rules_rule3: float = setting(0.3, minimum=0.0, maximum=1.0,
+                                 help="rules: rule 3's largest anterior PEP shift as the anterior leg nears its PEP, "
+                                      "fraction of L (form: Cruse 1990, Dean 1991 I; value: this project's)")
+    rules_rule3_start: float = setting(0.5, minimum=0.0, maximum=1.0,
+                                       help="rules: the anterior leg's stance progress from which rule 3 acts "
+                                            "(Walknet's position threshold, Schilling et al. 2013; value: this project's)")
+    rules_contralateral: float = setting(0.5, minimum=0.0, maximum=1.0,
+                                         help="rules: contralateral rules' strength relative to the ipsilateral "
+                                              "(weaker: Dean 1991 II; value: this project's)")
+    rules_min_stroke: float = setting(0.25, minimum=0.0, maximum=1.0, exclusive_minimum=True,
+                                      help="rules: shortest stance, fraction of L: no PEP comes nearer the AEP "
+                                           "(Walknet's minimum swing distance; value: this project's)")
+    rules_touchdown_phase: float = setting(1.5, minimum=1.0, maximum=2.0,
+                                           help="rules: ground contact ends a swing from this phase on (earlier: the foot "
+                                                "leaving the ground or an obstacle)")
+    hybrid_gate_margin: float = setting(1e-3, unit="m", minimum=-LEG_REACH, maximum=LEG_REACH,
+                                        help="hybrid: a leg lifts only if the CoM stays this far inside the other "
+                                             "carrying feet's support polygon (and >= 3 carry)")
+    hybrid_stumble_lift: float = setting(2e-3, unit="m", minimum=0.0, maximum=LEG_REACH,
+                                         help="hybrid: extra lift per stumble of an obstructed swing")
+    hybrid_stumble_max_lift: float = setting(6e-3, unit="m", minimum=0.0, maximum=LEG_REACH,
+                                             help="hybrid: the stumbles' largest extra lift")
+    hybrid_stumble_retreat: float = setting(0.2, minimum=0.0, maximum=1.0,
+                                            help="hybrid: a stumble sets the swing back by this fraction (the retry)")
+    hybrid_search_speed: float = setting(16e-3, unit="m/s", minimum=0.0,
+                                         help="hybrid: speed at which a foot with no ground at its swing's end reaches "
+                                              "down and forward (0: no search)")
+    hybrid_search_depth: float = setting(6e-3, unit="m", minimum=0.0, maximum=LEG_REACH,
+                                         help="hybrid: how far below the stance line a search reaches")
+    hybrid_search_reach: float = setting(3e-3, unit="m", minimum=0.0, maximum=LEG_REACH,
+                                         help="hybrid: how far forward of the AEP a search reaches")
+    gait_deadlock_cycles: float = setting(1.0, minimum=0.0, exclusive_minimum=True,
+                                          help="rules, hybrid: the run fails (gait deadlock) when no leg swings for this "
+                                               "many nominal cycles t_swing (1 + 1/r)")
+    gait_support_time: float = setting(0.1, unit="s", minimum=0.0, exclusive_minimum=True,
+                                       help="rules, hybrid: the run fails (lost support) when fewer than three feet "
+                                            "carry the body for longer than this")
     phase_rate: str = setting("cpg", choices=PHASE_RATES,
                               help="foot velocity from the generator's phase rate (cpg) or (2.12) alone (nominal)")
     phase_start: str = setting("steady", choices=PHASE_STARTS,

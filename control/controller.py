@@ -28,6 +28,7 @@ from stickinsect.control.config import ControllerConfig
 from stickinsect.control.footpath import FootPath, stance_plane_path
 from stickinsect.control.forces import Distribution, ForceDistributor, distributor_from_config
 from stickinsect.control.gait import GAIT_GENERATORS, GaitGenerator
+from stickinsect.control.gait.sensed import Sensed, sense
 from stickinsect.control.legs import LegController
 from stickinsect.control.stability import stability_margin
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
@@ -63,6 +64,10 @@ class ControlOutput:
         Legs in the generator's stance phase.
     distribution : Distribution
         The force distribution's diagnostics.
+    sensed : Sensed or None
+        What the gait generator was given to read (None: it reads no senses).
+    gait_failure : str or None
+        The gait generator's :meth:`~stickinsect.control.gait.GaitGenerator.failure` after the step.
     """
 
     tau: np.ndarray
@@ -77,6 +82,8 @@ class ControlOutput:
     phases: np.ndarray
     in_stance: np.ndarray
     distribution: Distribution
+    sensed: Sensed | None = None
+    gait_failure: str | None = None
 
 
 class WalkingController:
@@ -106,6 +113,8 @@ class WalkingController:
         With W and H_B resolved (``foot_path.stance_width``, ``foot_path.body_height``).
     total_legs_dropped, total_fallbacks, steps : int
         Counters since construction or :meth:`reset`.
+    time : float
+        The controller's clock (s): ``dt`` summed over the steps since :meth:`reset`.
     """
 
     def __init__(
@@ -203,6 +212,7 @@ class WalkingController:
         self.total_legs_dropped = 0
         self.total_fallbacks = 0
         self.steps = 0
+        self.time = 0.0
         self.ground_height = 0.0
 
     def set_r(self, r: float) -> None:
@@ -251,7 +261,7 @@ class WalkingController:
         margin = stability_margin(terms.centre_of_mass[:2], terms.foot_positions[stance, :2])
         return in_contact if margin < self.config.support_margin else stance
 
-    def step(self, terms: ModelTerms, in_contact, dt: float) -> ControlOutput:
+    def step(self, terms: ModelTerms, in_contact, dt: float, normal_loads=None) -> ControlOutput:
         """Torques for the state of ``terms`` at the current phase; then advance the generator.
 
         Parameters
@@ -259,10 +269,17 @@ class WalkingController:
         terms : insect.ModelTerms
             The model terms at the current state (``robot.compute_terms(q, v)``).
         in_contact : array_like of bool, shape (N,)
-            Feet on the ground now (from the simulation); the generator senses them
-            (``sensed={"in_contact": in_contact}``).
+            Feet on the ground now (from the simulation).
         dt : float
             Time step (s) by which the gait generator then advances.
+        normal_loads : array_like, shape (N,), optional
+            The ground's vertical force on each foot over the last step (N, from the
+            simulation); None: unknown (zero).
+
+        A generator that reads the senses (``senses = True``) gets the step's
+        :class:`~stickinsect.control.gait.sensed.Sensed` (:func:`~stickinsect.control.gait.sensed.sense`
+        of the state, the desired feet and ``normal_loads``, at the controller's clock
+        :attr:`time`); the others ``{"in_contact": in_contact}``.
 
         Raises
         ------
@@ -281,7 +298,7 @@ class WalkingController:
         theta_list, rate_list = generator.phases_and_rates(nominal=self.config.phase_rate == "nominal")
         theta = np.array(theta_list)
         in_stance = theta < 1.0
-        desired, desired_velocity = self.foot_path.desired_scalar(theta_list, rate_list)
+        desired, desired_velocity = self.foot_path.desired_scalar(theta_list, rate_list, generator.path_offsets())
 
         rotation = terms.body_rotation
         feet = terms.foot_positions_body
@@ -316,8 +333,14 @@ class WalkingController:
         if not math.isfinite(float(tau @ tau)):
             raise NonFiniteError(f"controller torques are not finite: {tau.tolist()}")
 
-        generator.step(dt, sensed={"in_contact": in_contact})
+        sensed = None
+        if generator.senses:
+            path = self.foot_path
+            sensed = sense(terms, in_contact, normal_loads, self.time, theta, desired, path.attachment_points,
+                           path.stride_length, path.lift_height, path.body_height)
+        generator.step(dt, sensed=sensed if sensed is not None else {"in_contact": in_contact})
         self.steps += 1
+        self.time += dt
         self.total_legs_dropped += distribution.legs_dropped
         fallback = distribution.fallback_used
         if fallback:
@@ -335,4 +358,6 @@ class WalkingController:
             phases=theta,
             in_stance=in_stance,
             distribution=distribution,
+            sensed=sensed,
+            gait_failure=generator.failure(),
         )

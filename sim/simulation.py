@@ -231,7 +231,7 @@ class Simulation:
         terms = self.robot.compute_terms(self.q, self.v)
         for step in range(n_steps + 1):
             tally.steps = step
-            output = self._control(config, terms)
+            output = self._control(config, terms, forces)
             tally.count(output, self.contact.in_contact, steady=step >= steady_from)
             pushing = config.pushing(self.time)
             if step % every == 0:
@@ -284,11 +284,13 @@ class Simulation:
                 self._core_stale = self._state_replaced = False
                 walk = CoreWalk(self, config, tally, step=walk.step, start_time=start_time, row=history.count)
 
-    def _control(self, config: SimulationConfig, terms):
-        """The controller's output at the current state (the speed ratio follows a ramp)."""
+    def _control(self, config: SimulationConfig, terms, forces: np.ndarray):
+        """The controller's output at the current state (the speed ratio follows a ramp);
+        ``forces`` are the ground's forces of the step that led here (N, world frame): their
+        vertical parts are the feet's sensed loads."""
         if config.ramp_r_to is not None:
             self.controller.set_r(config.r_at(self.time))
-        return self.controller.step(terms, self.contact.in_contact, config.dt)
+        return self.controller.step(terms, self.contact.in_contact, config.dt, forces[:, 2])
 
     def _sample(self, config: SimulationConfig, history: History, terms, output, forces, pushing: bool) -> str | None:
         """Record the current step (history and recorder); returns the fall's reason, if any."""
@@ -297,6 +299,8 @@ class Simulation:
         history.append(StepSample(self.time, terms, output, self.contact, forces, euler, push, self.controller.config.r))
         if self.recorder is not None:
             self.recorder.append(**history.latest())
+        if output.gait_failure is not None:  # the gait generator's deadlock or lost support
+            return output.gait_failure
         return self._fall_reason(terms.body_position[2], euler)
 
     def _advance(self, config: SimulationConfig, terms, output, pushing: bool, tally: "_Tally"):

@@ -4,8 +4,10 @@ A gait generator gives each leg a period-2 phase ``theta`` (2.12): ``[0, 1)`` st
 swing, which the foot path (4.1) turns into a desired foot position, and its rate
 ``d theta/dt``, which gives the desired foot velocity. The thesis's generator, the six coupled
 oscillators of chapter 2, is :class:`~stickinsect.control.gait.cpg.PatternGenerator`
-(registered as ``"cpg"``); others (feedback generators that read what the body senses, a
-generator for four legs) register a factory under a new name::
+(registered as ``"cpg"``); the feedback generators that read what the body senses
+(:mod:`.sensed`) are Dean's and Cruse's coordination rules (:mod:`.rules`, ``"rules"``) and the
+oscillators closed by reflexes (:mod:`.hybrid`, ``"hybrid"``); others (a generator for four
+legs) register a factory under a new name::
 
     from stickinsect.control.gait import GaitGenerator, register_gait_generator
 
@@ -14,7 +16,8 @@ generator for four legs) register a factory under a new name::
 and are chosen with ``ControllerConfig(gait="mine")``. The factory is
 ``factory(config: ControllerConfig, n_legs: int) -> GaitGenerator``.
 Modules: :mod:`.theory` (the equations of chapter 2), :mod:`.cpg` (the oscillators),
-:mod:`.analysis` (exact gait counts of the ideal pattern and of recorded runs).
+:mod:`.analysis` (exact gait counts of the ideal pattern and of recorded runs), :mod:`.sensed`
+(what the generators read), :mod:`.watchdog` (deadlock and support checks), :mod:`.rules`, :mod:`.hybrid`.
 """
 
 from __future__ import annotations
@@ -46,11 +49,21 @@ class GaitGenerator(ABC):
       phases (so the desired feet do not jump).
     * :meth:`reset` sets the phases (the generator's own default when None) and its clock to 0.
     * :meth:`signals` names per-leg quantities of its own to record (default: none).
+    * :meth:`path_offsets`: per-leg moves of the foot path (4.1) it asks for, e.g. where a
+      stance ended or a higher lift (default None: the thesis's path).
+    * :meth:`failure`: why it cannot go on (a deadlock, too few feet carrying), or None;
+      the run ends with it as the fall's reason (default None: never).
 
-    The controller calls :meth:`phases_and_rates` once per step, then :meth:`step`; a
+    The controller calls :meth:`phases_and_rates` once per step, then :meth:`step`; it
+    builds a :class:`~stickinsect.control.gait.sensed.Sensed` for :meth:`step` only for a
+    generator whose :attr:`senses` is True (the others get ``{"in_contact": ...}``); a
     generator may reuse in :meth:`step` what it computed there (the CPG reuses its RK4
     first stage). :meth:`steady_phases` and :meth:`configure` have defaults.
     """
+
+    #: Whether :meth:`step` reads a :class:`~stickinsect.control.gait.sensed.Sensed` (the
+    #: controller builds one each step only then).
+    senses: bool = False
 
     @property
     @abstractmethod
@@ -108,6 +121,17 @@ class GaitGenerator(ABC):
         """
         return {}
 
+    def path_offsets(self):
+        """Per-leg moves of the foot path (a :class:`~stickinsect.control.footpath.PathOffsets`)
+        for the phases of :meth:`phases_and_rates`, or None (default): the thesis's path (4.1)."""
+        return None
+
+    def failure(self) -> str | None:
+        """Why the generator cannot go on, or None (default). A feedback generator that
+        deadlocks (no leg may swing) or lets too few feet carry the body names it here;
+        the run ends with it as its fall reason, never a hang."""
+        return None
+
     def configure(self, config) -> None:
         """Take changed settings of a running walk (a ``ControllerConfig``); phases stay.
 
@@ -138,5 +162,7 @@ def register_gait_generator(name: str, factory: GaitGeneratorFactory) -> None:
     GAIT_GENERATORS[name] = factory
 
 
-# Register the thesis's generator (its module imports the names above).
+# Register the thesis's generator and the feedback ones (their modules import the names above).
 from stickinsect.control.gait import cpg as _cpg  # noqa: E402,F401
+from stickinsect.control.gait import hybrid as _hybrid  # noqa: E402,F401
+from stickinsect.control.gait import rules as _rules  # noqa: E402,F401

@@ -51,7 +51,9 @@ def unsupported_reason(simulation) -> str | None:
     if type(controller) is not WalkingController:
         return f"controller {type(controller).__name__}"
     if type(controller.gait_generator) is not PatternGenerator:
-        return f"gait generator {type(controller.gait_generator).__name__}"
+        # The core is a port of the reference's parts; the feedback generators (rules, hybrid)
+        # are new and exist in Python only.
+        return f"gait generator {type(controller.gait_generator).__name__} (Python only: the core ports the CPG)"
     reason = _distributor_reason(controller.force_distributor)
     if reason is not None:
         return reason

@@ -1,0 +1,182 @@
+"""Dean's and Cruse's coordination rules as a gait generator (control/gait/rules.py)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from gait_senses import ROBOT, constructed
+
+from stickinsect.control import ControllerConfig
+from stickinsect.control.footpath import FootPath
+from stickinsect.control.gait import GAIT_GENERATORS
+from stickinsect.control.gait.rules import CoordinationRules, RuleWeights, rules_from_config
+from stickinsect.insect.errors import InvalidInputError
+
+L = 12e-3
+W = RuleWeights()
+PATH = FootPath.from_robot(ROBOT)
+# Stance feet where no rule fires: a quarter stroke after the nominal AEP (rule 2 has faded,
+# rule 3 has not begun).
+QUIET = 0.25 * L
+
+
+def _rules(phases) -> CoordinationRules:
+    rules = CoordinationRules(r=1 / 3, t_swing=0.25, stride_length=L)
+    rules.reset(phases)
+    return rules
+
+
+def _desired(rules):
+    theta, rates = rules.phases_and_rates()
+    return PATH.desired(theta, rates, rules.path_offsets())
+
+
+def test_registered_from_the_schema():
+    config = ControllerConfig(gait="rules", rules_rule1=0.2, r=0.5)
+    rules = GAIT_GENERATORS["rules"](config, 6)
+    assert isinstance(rules, CoordinationRules) and rules.weights.rule1 == 0.2 and rules.senses
+    assert rules.speed == pytest.approx(config.stride_length * 0.5 / config.t_swing)
+    with pytest.raises(InvalidInputError):
+        rules_from_config(config, 4)
+
+
+def test_rule1_a_swinging_posterior_leg_shifts_the_anterior_pep_back_and_weaker_across():
+    rules = _rules([0.3, 1.3, 0.3, 0.3, 0.3, 0.3])  # L2 swings
+    shifts = rules.pep_shifts(constructed(np.full(6, QUIET)))
+    expected = np.zeros(6)
+    expected[0] = -W.rule1 * L  # L1, ipsilateral anterior of L2
+    expected[4] = -W.contralateral * W.rule1 * L  # R2, its contralateral partner
+    assert np.allclose(shifts[0], expected, rtol=0, atol=1e-15)  # L3 (posterior of L2) is not inhibited
+    assert not shifts[1:].any()
+
+
+def test_rule2_a_posterior_touchdown_shifts_the_anterior_pep_forward_fading_over_the_stroke():
+    rules = _rules(np.full(6, 0.3))
+    for fraction in (0.0, 0.5, 1.0):
+        stroke = np.full(6, QUIET)
+        stroke[2] = 0.5 * L - fraction * W.rule2_range * L  # L3: this far past its touchdown at the AEP
+        shifts = rules.pep_shifts(constructed(stroke))
+        size = W.rule2 * L * (1.0 - fraction)
+        expected = np.zeros(6)
+        expected[1] = size  # L2, ipsilateral anterior
+        expected[5] = W.contralateral * size  # R3, contralateral
+        assert np.allclose(shifts[1], expected, rtol=0, atol=1e-15)
+        assert not shifts[0].any()
+
+
+def test_rule3_an_anterior_leg_late_in_stance_shifts_the_posterior_pep_forward():
+    rules = _rules(np.full(6, 0.3))
+    for progress, share in ((W.rule3_start, 0.0), (0.5 * (1 + W.rule3_start), 0.5), (1.0, 1.0)):
+        stroke = np.full(6, QUIET)
+        stroke[3] = 0.5 * L - progress * L  # R1 this far through its nominal stroke
+        shifts = rules.pep_shifts(constructed(stroke))
+        expected = np.zeros(6)
+        expected[4] = W.rule3 * L * share  # R2, ipsilateral posterior
+        expected[0] = W.contralateral * W.rule3 * L * share  # L1, contralateral
+        assert np.allclose(shifts[2], expected, rtol=0, atol=1e-15)
+
+
+def test_a_stance_ends_when_the_foot_reaches_its_pep_and_the_swing_starts_there():
+    rules = _rules(np.full(6, 0.3))
+    stroke = np.full(6, QUIET)
+    stroke[0] = -0.5 * L + 1e-6  # L1 just ahead of its nominal PEP: it goes on
+    rules.step(1e-4, constructed(stroke))
+    assert rules.phases[0] < 1.0
+    before, _ = _desired(rules)
+    stroke[0] = -0.5 * L - 1e-6  # now behind it: it lifts
+    rules.step(1e-4, constructed(stroke))
+    after, _ = _desired(rules)
+    assert rules.phases[0] == 1.0 and (rules.phases[1:] < 1.0).all()
+    # The desired foot moved only by the stance's own advance (v dt), no jump.
+    assert np.abs(after - before).max() <= rules.speed * 1e-4 * 1.0001
+
+
+def test_a_swinging_posterior_leg_keeps_the_anterior_leg_down_past_its_nominal_pep():
+    rules = _rules([0.3, 1.3, 0.3, 0.3, 0.3, 0.3])
+    stroke = np.full(6, QUIET)
+    stroke[0] = -0.5 * L - 0.5 * W.rule1 * L  # behind the nominal PEP, ahead of the inhibited one
+    rules.step(1e-4, constructed(stroke, in_contact=[True, False, True, True, True, True]))
+    assert rules.phases[0] < 1.0
+    assert rules.signals()["pep_shift"][0] == pytest.approx(-W.rule1 * L)
+
+
+def test_a_swing_ends_at_the_sensed_touchdown_where_the_foot_is():
+    rules = _rules([0.3, 0.3, 0.3, 0.3, 0.3, 1.3])
+    airborne = [True] * 5 + [False]
+    rules.step(1e-4, constructed(np.full(6, QUIET), in_contact=[True] * 6))  # contact early in the swing: ignored
+    assert rules.phases[5] > 1.3
+    while rules.phases[5] < 1.8:
+        rules.step(1e-3, constructed(np.full(6, QUIET), in_contact=airborne))
+    height = np.zeros(6)
+    height[5] = 0.5e-3  # R3 lands on ground half a millimetre above its stance line
+    touchdown = constructed(np.full(6, QUIET), height=height)
+    rules.step(1e-4, touchdown)
+    after, _ = _desired(rules)
+    assert rules.phases[5] == 0.0
+    assert np.allclose(after[5], touchdown.feet[5], rtol=0, atol=1e-15)  # the stance starts where the foot is
+
+
+def test_a_swing_that_finds_no_ground_ends_at_the_nominal_aep():
+    rules = _rules([0.3, 0.3, 0.3, 0.3, 0.3, 1.99])
+    rules.step(0.01, constructed(np.full(6, QUIET), in_contact=[True] * 5 + [False]))
+    assert rules.phases[5] == 0.0
+    desired, _ = _desired(rules)
+    assert desired[5, 0] - ROBOT.attachment_points[5, 0] == pytest.approx(0.5 * L)
+
+
+def test_the_stance_moves_the_foot_back_at_the_cpgs_speed():
+    rules = _rules([0.1, 0.3, 0.5, 0.2, 0.7, 0.9])
+    _, velocity = _desired(rules)
+    assert np.allclose(velocity[:, 0], -L * (1 / 3) / 0.25, rtol=1e-12)
+    assert np.allclose(velocity[:, 1:], 0.0)
+
+
+def test_reset_keeps_the_thesis_paths_desired_feet():
+    phases = np.array([0.1, 0.3, 0.5, 0.2, 0.7, 1.4])
+    rules = _rules(phases)
+    thesis, _ = PATH.desired(phases, np.zeros(6))
+    desired, _ = PATH.desired(rules.phases, np.zeros(6), rules.path_offsets())
+    assert np.allclose(desired, thesis, atol=1e-15)
+
+
+def test_deterministic():
+    runs = []
+    for _ in range(2):
+        rules = _rules([0.5, 0.25, 0.0, 0.0, 0.75, 0.5])
+        stroke = np.full(6, QUIET)
+        for k in range(300):
+            stroke = stroke - 0.02 * L * (rules.phases < 1.0) + 0.05 * L * (rules.phases >= 1.0)
+            rules.step(1e-3, constructed(stroke, in_contact=rules.phases < 1.7, time=k * 1e-3))
+        runs.append((rules.phases, rules.path_offsets(), rules.signals()["pep_shift"]))
+    assert np.array_equal(runs[0][0], runs[1][0]) and runs[0][1] == runs[1][1]
+    assert np.array_equal(runs[0][2], runs[1][2])
+
+
+def test_step_needs_the_senses_and_rejects_bad_parameters():
+    rules = _rules(np.full(6, 0.3))
+    with pytest.raises(InvalidInputError):
+        rules.step(1e-4, {"in_contact": np.ones(6, bool)})
+    with pytest.raises(InvalidInputError):
+        rules.step(0.0, constructed(np.zeros(6)))
+    with pytest.raises(InvalidInputError):
+        RuleWeights(rule1=-0.1)
+    with pytest.raises(InvalidInputError):
+        RuleWeights(touchdown_phase=2.0)
+
+
+def test_lost_support_ends_with_a_named_failure():
+    rules = CoordinationRules(support_time=0.01)
+    rules.reset([1.1, 1.1, 1.1, 1.1, 0.3, 0.3])  # four legs swing: two carry
+    for _ in range(30):
+        rules.step(1e-3, constructed(np.full(6, QUIET), in_contact=[False] * 4 + [True] * 2))
+    assert "gait lost support" in rules.failure() and "2 feet" in rules.failure()
+
+
+@pytest.mark.long
+def test_walks_at_the_path_speed_on_flat_ground():
+    """``stickinsect run --gait rules --r 0.33 --duration 10``: within 5 % of L r / t_swing."""
+    from stickinsect.sim import SimulationConfig, simulate
+
+    result = simulate(SimulationConfig(duration=10.0).replace(gait="rules", r=0.33))
+    assert not result.fell, result.fall_reason
+    assert abs(result.metrics["mean_forward_speed"] / result.path_speed - 1.0) < 0.05
