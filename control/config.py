@@ -74,16 +74,20 @@ class ControllerConfig:
     cpg_sigma_max: float | None = setting(None, kind=float, minimum=0.0, exclusive_minimum=True,
                                           help="sigma_max of the coupling function (2.8); None: (1 + r) / 4")
     # Feedback gait generators (control.gait.rules, control.gait.hybrid; docs/coordination.md)
-    rules_rule1: float = setting(0.25, minimum=0.0, maximum=1.0,
+    rules_rule1: float = setting(0.5, minimum=0.0, maximum=1.0,
                                  help="rules: rule 1's posterior PEP shift while the posterior (or, scaled, contralateral) "
                                       "leg swings, fraction of L (form: Cruse 1990, Dean 1991 I; value: this project's)")
-    rules_rule2: float = setting(0.3, minimum=0.0, maximum=1.0,
+    rules_rule1_backward: float = setting(0.5, minimum=0.0, maximum=1.0,
+                                          help="rules: rule 1 also from the anterior on the posterior leg, relative to "
+                                               "rules_rule1 (Walknet's front-to-middle, middle-to-hind rule 1, "
+                                               "Schilling et al. 2013; value: this project's)")
+    rules_rule2: float = setting(0.2, minimum=0.0, maximum=1.0,
                                  help="rules: rule 2's anterior PEP shift at the posterior leg's touchdown, fraction of L "
                                       "(form: Dean 1991 I, Schilling et al. 2013; value: this project's)")
     rules_rule2_range: float = setting(0.25, minimum=0.0, maximum=1.0, exclusive_minimum=True,
                                        help="rules: the sender's stroke after touchdown over which rule 2 fades to 0, "
                                             "fraction of L (this project's choice)")
-    rules_rule3: float = setting(0.3, minimum=0.0, maximum=1.0,
+    rules_rule3: float = setting(0.2, minimum=0.0, maximum=1.0,
                                  help="rules: rule 3's largest anterior PEP shift as the anterior leg nears its PEP, "
                                       "fraction of L (form: Cruse 1990, Dean 1991 I; value: this project's)")
     rules_rule3_start: float = setting(0.5, minimum=0.0, maximum=1.0,
@@ -95,6 +99,9 @@ class ControllerConfig:
     rules_min_stroke: float = setting(0.25, minimum=0.0, maximum=1.0, exclusive_minimum=True,
                                       help="rules: shortest stance, fraction of L: no PEP comes nearer the AEP "
                                            "(Walknet's minimum swing distance; value: this project's)")
+    rules_max_posterior: float = setting(0.5, minimum=0.0, maximum=1.0,
+                                         help="rules: the farthest a PEP moves back of -L/2, fraction of L (the legs' "
+                                              "workspace; this project's choice)")
     rules_touchdown_phase: float = setting(1.5, minimum=1.0, maximum=2.0,
                                            help="rules: ground contact ends a swing from this phase on (earlier: the foot "
                                                 "leaving the ground or an obstacle)")
@@ -107,12 +114,12 @@ class ControllerConfig:
                                              help="hybrid: the stumbles' largest extra lift")
     hybrid_stumble_retreat: float = setting(0.2, minimum=0.0, maximum=1.0,
                                             help="hybrid: a stumble sets the swing back by this fraction (the retry)")
-    hybrid_search_speed: float = setting(16e-3, unit="m/s", minimum=0.0,
-                                         help="hybrid: speed at which a foot with no ground at its swing's end reaches "
-                                              "down and forward (0: no search)")
-    hybrid_search_depth: float = setting(6e-3, unit="m", minimum=0.0, maximum=LEG_REACH,
-                                         help="hybrid: how far below the stance line a search reaches")
-    hybrid_search_reach: float = setting(3e-3, unit="m", minimum=0.0, maximum=LEG_REACH,
+    gait_search_speed: float = setting(16e-3, unit="m/s", minimum=0.0,
+                                         help="rules, hybrid: speed at which a foot with no ground at its swing's end "
+                                              "reaches down (hybrid: and forward; 0: no search)")
+    gait_search_depth: float = setting(6e-3, unit="m", minimum=0.0, maximum=LEG_REACH,
+                                         help="rules, hybrid: how far below the stance line a search reaches")
+    gait_search_reach: float = setting(3e-3, unit="m", minimum=0.0, maximum=LEG_REACH,
                                          help="hybrid: how far forward of the AEP a search reaches")
     gait_deadlock_cycles: float = setting(1.0, minimum=0.0, exclusive_minimum=True,
                                           help="rules, hybrid: the run fails (gait deadlock) when no leg swings for this "

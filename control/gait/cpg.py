@@ -15,7 +15,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from stickinsect.control.gait import GaitGenerator, register_gait_generator
+from stickinsect.control.gait.interface import GaitGenerator, register_gait_generator
 from stickinsect.control.gait.theory import (
     GainsLike,
     check_positive,

@@ -32,7 +32,7 @@ import math
 import numpy as np
 
 from stickinsect.control.footpath import PathOffsets
-from stickinsect.control.gait import GaitGenerator, register_gait_generator
+from stickinsect.control.gait.interface import GaitGenerator, register_gait_generator
 from stickinsect.control.gait.cpg import PatternGenerator, pattern_generator_from_config
 from stickinsect.control.gait.sensed import Sensed
 from stickinsect.control.gait.theory import check_positive
@@ -283,9 +283,9 @@ def reflexes_from_config(config) -> Reflexes:
         stumble_lift=config.hybrid_stumble_lift,
         stumble_max_lift=config.hybrid_stumble_max_lift,
         stumble_retreat=config.hybrid_stumble_retreat,
-        search_speed=config.hybrid_search_speed,
-        search_depth=config.hybrid_search_depth,
-        search_reach=config.hybrid_search_reach,
+        search_speed=config.gait_search_speed,
+        search_depth=config.gait_search_depth,
+        search_reach=config.gait_search_reach,
     )
 
 

@@ -7,7 +7,8 @@ accomplish coordination". Here no oscillator runs. Each leg is in stance or swin
   position (PEP): ``x_i <= PEP_i`` with ``x_i`` the sensed foot's forward position relative to
   its attachment point (:attr:`Sensed.stroke`);
 * a swing ends at the sensed touchdown (the foot on the ground in the swing's second half,
-  ``theta >= touchdown_phase``), or, if no ground is found, at the swing's end (theta = 2).
+  ``theta >= touchdown_phase``); a foot that finds no ground by the swing's end goes on reaching
+  down there (``search_speed``, down to ``search_depth``; then its stance starts anyway).
 
 The neighbours shift the PEP (Cruse 1990, TINS 13:15-21; Dean 1991, Biol. Cybern. 64:393-402
 and 403-411; Walknet, Schilling et al. 2013, Biol. Cybern. 107:397-419), with ``L`` the stride,
@@ -23,24 +24,31 @@ PEP ``-L/2`` and ``u_j = (AEP_j - x_j)/L`` its progress since its own touchdown 
 
     PEP_i = clip(-L/2 + sum of the shifts, x_min, AEP_i - l_min L).
 
+Rule 1 outweighs the other two together (``w1 > w2 + w3``, as in Walknet, where it is about
+twice their sum): a leg does not lift while its posterior neighbour swings.
+
 Rules 1 and 2 act from the posterior ipsilateral leg on the anterior one, rule 3 from the anterior
 on the posterior one (Cruse 1990, Fig. 2), all three also between contralateral partners (both
-ways), scaled by ``c < 1`` (Dean 1991 II: the contralateral influences are weaker). The forms
+ways), scaled by ``c < 1`` (Dean 1991 II: the contralateral influences are weaker). Rule 1 also
+acts from the anterior ipsilateral leg on the posterior one, scaled by ``b`` (Walknet's rule 1
+from the front to the middle and the middle to the hind leg, Schilling et al. 2013): without it
+a hind leg may lift while the middle leg swings, and at high speed too few feet stay down. The forms
 are the published ones: rule 1 a constant posterior shift during the sender's swing (Dean 1991 I;
 Walknet's rule 1), rule 2 an anterior shift strongest at the sender's touchdown and fading in its
 early stance (Dean 1991 I; Walknet gives it a time window after touchdown, here a stroke window so
 that it scales with speed), rule 3 an anterior shift growing with the sender's position in its
 stance (Dean 1991 I; Walknet's position threshold). The weights (fractions of L) and windows are
 this project's choices for the thesis's 12 mm stride, fitted to give a wave gait at low r and a
-tripod-like one at r = 1 (docs/coordination.md); the published values are for other legs and
+faster one at higher r (docs/coordination.md); the published values are for other legs and
 units (Walknet: metres of the robot Hector's 0.16 m stroke).
 
 Phases for the foot path (4.1): the generator keeps period-2 phases so that the controller's
 foot path and leg control stay the thesis's. In stance ``theta`` runs linearly from 0 at the
 touchdown point ``AEP_i`` (where the sensed foot touched down; the path's depth offset starts
-the stance at its sensed height, back on the stance line at theta = 1) to 1 at the posterior limit ``x_min = -L/2 - w1 (1 + c) L`` (the
-farthest back rule 1 can move a PEP), at the commanded speed ``v = L r / t_swing``, the CPG's
-at the same r: ``dtheta/dt = v / (AEP_i - x_min)``; the path's offsets
+the stance at its sensed height, back on the stance line at theta = 1) to 1 at the posterior
+limit ``x_min = -L/2 - min(w1 (1 + b + c), m) L`` (the farthest back rule 1 can move a PEP,
+bounded by the workspace ``m``), at the
+commanded speed ``v = L r / t_swing``, the CPG's at the same r: ``dtheta/dt = v / (AEP_i - x_min)``; the path's offsets
 (:class:`~stickinsect.control.footpath.PathOffsets`) put its ends there. At lift-off theta
 jumps to 1 and the swing starts where the stance ended (the PEP offset set to it), so the
 desired foot never jumps; the swing runs at ``1 / t_swing`` to the nominal AEP ``L/2``. At the
@@ -56,7 +64,7 @@ import math
 import numpy as np
 
 from stickinsect.control.footpath import PathOffsets
-from stickinsect.control.gait import GaitGenerator, register_gait_generator
+from stickinsect.control.gait.interface import GaitGenerator, register_gait_generator
 from stickinsect.control.gait.cpg import DEFAULT_THETA0
 from stickinsect.control.gait.sensed import Sensed
 from stickinsect.control.gait.theory import check_positive, check_r, steady_state_phases
@@ -68,6 +76,8 @@ __all__ = ["CoordinationRules", "RuleWeights", "rules_from_config", "weights_fro
 
 #: The six legs the rules couple (the neighbour pairs of insect.parameters).
 N_LEGS = 6
+#: How far below theta = 2 a searching swing is held.
+SWING_END_HOLD = 1e-9
 
 
 class RuleWeights:
@@ -77,6 +87,10 @@ class RuleWeights:
     ----------
     rule1, rule2, rule3 : float
         ``w1``, ``w2``, ``w3`` (>= 0).
+    rule1_backward : float
+        ``b`` in [0, 1]: rule 1 also from the anterior ipsilateral leg on the posterior one,
+        at ``b w1`` (Walknet's rule 1 from the front to the middle and the middle to the hind
+        leg, Schilling et al. 2013).
     rule2_range : float
         ``u2`` (> 0): the part of the sender's stroke after its touchdown over which rule 2 fades.
     rule3_start : float
@@ -88,20 +102,29 @@ class RuleWeights:
     touchdown_phase : float
         In [1, 2): ground contact ends the swing from this phase on (earlier contacts are the
         foot leaving the ground, or obstacles).
+    max_posterior : float
+        The farthest a PEP moves back of ``-L/2`` (the legs' workspace).
+    search_speed, search_depth : float
+        A swing that reaches its end without ground goes on reaching down at this speed (m/s)
+        down to this depth below the stance line (m); then the stance starts anyway.
     """
 
     def __init__(
         self,
-        rule1: float = 0.25,
-        rule2: float = 0.3,
+        rule1: float = 0.5,
+        rule1_backward: float = 0.5,
+        rule2: float = 0.2,
         rule2_range: float = 0.25,
-        rule3: float = 0.3,
+        rule3: float = 0.2,
         rule3_start: float = 0.5,
         contralateral: float = 0.5,
         min_stroke: float = 0.25,
         touchdown_phase: float = 1.5,
+        max_posterior: float = 0.5,
+        search_speed: float = 16e-3,
+        search_depth: float = 6e-3,
     ) -> None:
-        values = dict(rule1=rule1, rule2=rule2, rule2_range=rule2_range, rule3=rule3, rule3_start=rule3_start,
+        values = dict(max_posterior=max_posterior, search_speed=search_speed, search_depth=search_depth, rule1=rule1, rule1_backward=rule1_backward, rule2=rule2, rule2_range=rule2_range, rule3=rule3, rule3_start=rule3_start,
                       contralateral=contralateral, min_stroke=min_stroke, touchdown_phase=touchdown_phase)
         for name, value in values.items():
             if not math.isfinite(value):
@@ -113,27 +136,38 @@ class RuleWeights:
             raise InvalidInputError(f"rule2_range must be > 0, got {rule2_range!r}")
         if not 0.0 <= rule3_start < 1.0:
             raise InvalidInputError(f"rule3_start must lie in [0, 1), got {rule3_start!r}")
+        if not 0.0 <= rule1_backward <= 1.0:
+            raise InvalidInputError(f"rule1_backward must lie in [0, 1], got {rule1_backward!r}")
         if not 0.0 <= contralateral <= 1.0:
             raise InvalidInputError(f"contralateral must lie in [0, 1], got {contralateral!r}")
         if not 0.0 < min_stroke < 1.0:
             raise InvalidInputError(f"min_stroke must lie in (0, 1), got {min_stroke!r}")
+        if max_posterior < 0.0 or search_speed < 0.0 or search_depth < 0.0:
+            raise InvalidInputError(
+                f"max_posterior, search_speed and search_depth must be >= 0, got {max_posterior!r}, "
+                f"{search_speed!r}, {search_depth!r}"
+            )
         if not 1.0 <= touchdown_phase < 2.0:
             raise InvalidInputError(f"touchdown_phase must lie in [1, 2), got {touchdown_phase!r}")
         self.__dict__.update({name: float(value) for name, value in values.items()})
 
     @property
     def max_posterior_shift(self) -> float:
-        """The largest rule-1 shift (fraction of L): an ipsilateral and a contralateral sender."""
-        return self.rule1 * (1.0 + self.contralateral)
+        """The largest rule-1 shift (fraction of L): both ipsilateral neighbours and the
+        contralateral one swinging, at most ``max_posterior``."""
+        return min(self.rule1 * (1.0 + self.rule1_backward + self.contralateral), self.max_posterior)
 
 
-def _senders() -> tuple[list[tuple[int, int, float]], list[tuple[int, int, float]]]:
-    """``(sender, receiver, scale)`` (0-based legs) for rules 1-2 and for rule 3 (the module's
-    docstring); ``scale`` 1 ipsilateral, -1 marks a contralateral pair (scaled by c later)."""
-    posterior_to_anterior = [(p - 1, a - 1, 1.0) for p, a in IPSILATERAL_PAIRS]
-    anterior_to_posterior = [(a - 1, p - 1, 1.0) for p, a in IPSILATERAL_PAIRS]
-    contra = [(i - 1, j - 1, -1.0) for i, j in CONTRALATERAL_PAIRS] + [(j - 1, i - 1, -1.0) for i, j in CONTRALATERAL_PAIRS]
-    return posterior_to_anterior + contra, anterior_to_posterior + contra
+#: How a sender acts on a receiver: ipsilaterally from behind or from the front, or across.
+POSTERIOR, ANTERIOR, CONTRALATERAL = "posterior", "anterior", "contralateral"
+
+
+def _pairs() -> list[tuple[int, int, str]]:
+    """``(sender, receiver, relation)`` for every neighbour pair both ways (0-based legs);
+    the relation is the sender's place relative to the receiver."""
+    ipsi = [(p - 1, a - 1, POSTERIOR) for p, a in IPSILATERAL_PAIRS] + [(a - 1, p - 1, ANTERIOR) for p, a in IPSILATERAL_PAIRS]
+    contra = [(i - 1, j - 1, CONTRALATERAL) for i, j in CONTRALATERAL_PAIRS]
+    return ipsi + contra + [(j, i, CONTRALATERAL) for i, j, _ in contra]
 
 
 class CoordinationRules(GaitGenerator):
@@ -175,7 +209,7 @@ class CoordinationRules(GaitGenerator):
         self.weights = weights if weights is not None else RuleWeights()
         self._deadlock_cycles = check_positive(deadlock_cycles, "deadlock_cycles")
         self._support_time = check_positive(support_time, "support_time")
-        self._rules12, self._rule3 = _senders()
+        self._pairs = _pairs()
         self.reset()
 
     # -- parameters ----------------------------------------------------------------------
@@ -237,6 +271,7 @@ class CoordinationRules(GaitGenerator):
         # In stance, the same desired foot on the stance scale from L/2 to x_min.
         self._theta = np.where(stance, L * theta / (0.5 * L - self.posterior_limit), theta)
         self._shifts = np.zeros((3, N_LEGS))
+        self._searching = np.zeros(N_LEGS, dtype=bool)
         self._time = 0.0
         self.watchdog = self._watchdog()
 
@@ -249,7 +284,8 @@ class CoordinationRules(GaitGenerator):
     def rates(self) -> np.ndarray:
         """d theta/dt (1/s): ``v / (AEP_i - x_min)`` in stance, ``1 / t_swing`` in swing."""
         stance_rate = self.speed / (0.5 * self._stride + self._aep - self.posterior_limit)
-        return np.where(self._theta < 1.0, stance_rate, 1.0 / self._t_swing)
+        swing_rate = np.where(self._searching, 0.0, 1.0 / self._t_swing)  # a searching foot only reaches down
+        return np.where(self._theta < 1.0, stance_rate, swing_rate)
 
     @property
     def time(self) -> float:
@@ -270,11 +306,12 @@ class CoordinationRules(GaitGenerator):
         return steady_state_phases(self._r, cycle_fraction)
 
     def signals(self) -> dict[str, np.ndarray]:
-        """Per leg: ``pep_shift`` (m, forward positive; the clipped sum), and each rule's share
-        ``rule1``, ``rule2``, ``rule3`` (m)."""
+        """Per leg: ``pep_shift`` (m, forward positive; the clipped sum), each rule's share
+        ``rule1``, ``rule2``, ``rule3`` (m), and the 0/1 flag ``searching``."""
         pep = self._pep_positions(self._shifts.sum(axis=0))
         return {"pep_shift": pep + 0.5 * self._stride, "rule1": self._shifts[0].copy(),
-                "rule2": self._shifts[1].copy(), "rule3": self._shifts[2].copy()}
+                "rule2": self._shifts[1].copy(), "rule3": self._shifts[2].copy(),
+                "searching": self._searching.astype(float)}
 
     def failure(self) -> str | None:
         """The watchdog's failure (a deadlock or lost support), or None."""
@@ -292,14 +329,14 @@ class CoordinationRules(GaitGenerator):
         rule2 = np.where(stance, np.maximum(0.0, 1.0 - since_touchdown / w.rule2_range), 0.0)
         rule3 = np.where(stance, np.clip((progress - w.rule3_start) / (1.0 - w.rule3_start), 0.0, 1.0), 0.0)
         shifts = np.zeros((3, N_LEGS))
-        for sender, receiver, kind in self._rules12:
-            scale = L * (w.contralateral if kind < 0 else 1.0)
-            if not stance[sender]:
-                shifts[0, receiver] -= w.rule1 * scale
-            shifts[1, receiver] += w.rule2 * scale * rule2[sender]
-        for sender, receiver, kind in self._rule3:
-            scale = L * (w.contralateral if kind < 0 else 1.0)
-            shifts[2, receiver] += w.rule3 * scale * rule3[sender]
+        for sender, receiver, relation in self._pairs:
+            scale = L * (w.contralateral if relation == CONTRALATERAL else 1.0)
+            if not stance[sender]:  # rule 1, weaker from the front (b)
+                shifts[0, receiver] -= w.rule1 * scale * (w.rule1_backward if relation == ANTERIOR else 1.0)
+            if relation != ANTERIOR:  # rule 2: from behind and across
+                shifts[1, receiver] += w.rule2 * scale * rule2[sender]
+            if relation != POSTERIOR:  # rule 3: from the front and across
+                shifts[2, receiver] += w.rule3 * scale * rule3[sender]
         return shifts
 
     def _pep_positions(self, shift: np.ndarray) -> np.ndarray:
@@ -340,22 +377,32 @@ class CoordinationRules(GaitGenerator):
                     theta[i] += rates[i] * dt
             elif sensed.in_contact[i] and theta[i] >= self.weights.touchdown_phase:
                 self._touchdown(i, sensed)
+            elif self._searching[i] or theta[i] + rates[i] * dt >= 2.0:
+                self._search(i, dt)
             else:
                 theta[i] += rates[i] * dt
-                if theta[i] >= 2.0:  # no ground found: the swing ends where it ends, at the nominal AEP
-                    self._touchdown(i, None)
         self._time += dt
         swinging = theta >= 1.0
         self.watchdog.update(dt, swinging, sensed.in_contact & ~swinging)
 
+    def _search(self, leg: int, dt: float) -> None:
+        """No ground at the swing's end: hold there and reach down (the depth offset grows at
+        ``search_speed``); at ``search_depth`` the stance starts where the swing ends."""
+        w = self.weights
+        if self._touchdown_depth[leg] >= w.search_depth or w.search_speed == 0.0:
+            self._touchdown(leg, None)
+            return
+        self._searching[leg] = True
+        self._touchdown_depth[leg] = min(self._touchdown_depth[leg] + w.search_speed * dt, w.search_depth)
+        self._theta[leg] = 2.0 - SWING_END_HOLD
+
     def _touchdown(self, leg: int, sensed: Sensed | None) -> None:
         """Begin leg's stance where the foot touched down (``sensed``), or, with no ground
-        found (None), where its swing ends: the AEP offset at its forward position, the depth
-        offset at its height (the stance then reaches the stance line at theta = 1)."""
+        found (None), where its swing (and search) ends: the AEP offset at its forward position,
+        the depth offset at its height (the stance then reaches the stance line at theta = 1)."""
         L = self._stride
-        if sensed is None:  # the path's own end: x = L/2 + a, z = -d
-            self._touchdown_depth[leg] = 0.0
-        else:
+        self._searching[leg] = False
+        if sensed is not None:  # else: the path's end, x = L/2 + a, z = -(d + e), e the search's depth
             self._aep[leg] = float(sensed.stroke[leg]) - 0.5 * L
             self._touchdown_depth[leg] = -float(sensed.height[leg]) - self._depth  # -(d + e) = the foot's height
         self._pep[leg] = self.posterior_limit + 0.5 * L
@@ -366,6 +413,7 @@ def weights_from_config(config) -> RuleWeights:
     """The :class:`RuleWeights` of a ``ControllerConfig``'s ``rules_*`` fields."""
     return RuleWeights(
         rule1=config.rules_rule1,
+        rule1_backward=config.rules_rule1_backward,
         rule2=config.rules_rule2,
         rule2_range=config.rules_rule2_range,
         rule3=config.rules_rule3,
@@ -373,6 +421,9 @@ def weights_from_config(config) -> RuleWeights:
         contralateral=config.rules_contralateral,
         min_stroke=config.rules_min_stroke,
         touchdown_phase=config.rules_touchdown_phase,
+        max_posterior=config.rules_max_posterior,
+        search_speed=config.gait_search_speed,
+        search_depth=config.gait_search_depth,
     )
 
 

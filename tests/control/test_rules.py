@@ -40,14 +40,15 @@ def test_registered_from_the_schema():
         rules_from_config(config, 4)
 
 
-def test_rule1_a_swinging_posterior_leg_shifts_the_anterior_pep_back_and_weaker_across():
+def test_rule1_a_swinging_leg_shifts_its_neighbours_peps_back_most_in_front_weaker_across_and_behind():
     rules = _rules([0.3, 1.3, 0.3, 0.3, 0.3, 0.3])  # L2 swings
     shifts = rules.pep_shifts(constructed(np.full(6, QUIET)))
     expected = np.zeros(6)
     expected[0] = -W.rule1 * L  # L1, ipsilateral anterior of L2
     expected[4] = -W.contralateral * W.rule1 * L  # R2, its contralateral partner
-    assert np.allclose(shifts[0], expected, rtol=0, atol=1e-15)  # L3 (posterior of L2) is not inhibited
-    assert not shifts[1:].any()
+    expected[2] = -W.rule1_backward * W.rule1 * L  # L3, behind it (Walknet's backward rule 1)
+    assert np.allclose(shifts[0], expected, rtol=0, atol=1e-15)
+    assert not shifts[1:].any() and 0 < W.contralateral < 1 and 0 < W.rule1_backward < 1
 
 
 def test_rule2_a_posterior_touchdown_shifts_the_anterior_pep_forward_fading_over_the_stroke():
@@ -98,6 +99,8 @@ def test_a_swinging_posterior_leg_keeps_the_anterior_leg_down_past_its_nominal_p
     rules.step(1e-4, constructed(stroke, in_contact=[True, False, True, True, True, True]))
     assert rules.phases[0] < 1.0
     assert rules.signals()["pep_shift"][0] == pytest.approx(-W.rule1 * L)
+    assert rules.posterior_limit == pytest.approx(-0.5 * L - min(W.rule1 * (1 + W.rule1_backward + W.contralateral),
+                                                                  W.max_posterior) * L)
 
 
 def test_a_swing_ends_at_the_sensed_touchdown_where_the_foot_is():
@@ -116,12 +119,18 @@ def test_a_swing_ends_at_the_sensed_touchdown_where_the_foot_is():
     assert np.allclose(after[5], touchdown.feet[5], rtol=0, atol=1e-15)  # the stance starts where the foot is
 
 
-def test_a_swing_that_finds_no_ground_ends_at_the_nominal_aep():
+def test_a_swing_that_finds_no_ground_reaches_down_at_the_nominal_aep_then_stands():
     rules = _rules([0.3, 0.3, 0.3, 0.3, 0.3, 1.99])
-    rules.step(0.01, constructed(np.full(6, QUIET), in_contact=[True] * 5 + [False]))
-    assert rules.phases[5] == 0.0
+    airborne = constructed(np.full(6, QUIET), in_contact=[True] * 5 + [False])
+    rules.step(0.01, airborne)
+    assert 1.99 < rules.phases[5] < 2.0 and rules.signals()["searching"][5] == 1.0 and rules.rates[5] == 0.0
+    assert rules.path_offsets().depth[5] == pytest.approx(W.search_speed * 0.01)
+    for _ in range(int(W.search_depth / (W.search_speed * 0.01)) + 1):
+        rules.step(0.01, airborne)
+    assert rules.phases[5] == 0.0 and rules.signals()["searching"][5] == 0.0  # gave up: the stance starts
     desired, _ = _desired(rules)
     assert desired[5, 0] - ROBOT.attachment_points[5, 0] == pytest.approx(0.5 * L)
+    assert desired[5, 2] - ROBOT.attachment_points[5, 2] == pytest.approx(-8e-3 - W.search_depth)
 
 
 def test_the_stance_moves_the_foot_back_at_the_cpgs_speed():

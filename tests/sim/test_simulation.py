@@ -151,6 +151,17 @@ def test_a_fall_is_a_result_with_its_reason():
     assert "too low" in result.fall_reason
 
 
+def test_a_deadlocked_gait_generator_ends_the_run_with_its_reason():
+    """The hybrid's load gate asking for a support margin no polygon has: no leg may lift, and
+    the run ends as a fall named by the generator's watchdog after its bound, never a hang."""
+    config = SimulationConfig(duration=2.0).replace(gait="hybrid", r=1.0, hybrid_gate_margin=0.02,
+                                                    gait_deadlock_cycles=0.2)
+    result = Simulation(config).run()
+    assert result.fell and result.fall_reason.startswith("gait deadlock")
+    assert result.metrics["duration_s"] < 1.0
+    assert result.backend_reason.startswith("gait generator ReflexOscillators")
+
+
 @pytest.mark.parametrize(
     "changes, error",
     [({"dt": 0.0}, InvalidInputError), ({"dt": -1e-4}, InvalidInputError), ({"dynamics": "magic"}, InvalidInputError),

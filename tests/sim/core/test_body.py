@@ -575,9 +575,9 @@ def _lockstep(stick_insect, duration, **controller_changes):
     original = controller.step
     record = {"steps": 0, "worst": 0.0, "drops": 0}
 
-    def step(terms, in_contact, dt):
+    def step(terms, in_contact, dt, normal_loads=None):
         ground_before = controller.ground_height
-        output = original(terms, in_contact, dt)
+        output = original(terms, in_contact, dt, normal_loads)
         in_contact = np.asarray(in_contact, bool)
         support = _core.support_legs(c.support_legs, terms.centre_of_mass, terms.foot_positions, in_contact,
                                      output.in_stance, c.support_margin)
