@@ -238,7 +238,7 @@ class CoordinationRules(GaitGenerator):
         self.watchdog.deadlock_time = self._watchdog().deadlock_time
 
     def configure(self, config) -> None:
-        """Take ``config``'s r, t_swing and rule parameters; the state stays.
+        """Take ``config``'s r, t_swing, touchdown depth and rule parameters; the state stays.
 
         Raises
         ------
@@ -247,8 +247,12 @@ class CoordinationRules(GaitGenerator):
         """
         weights = weights_from_config(config)
         if config.stride_length != self._stride or weights.max_posterior_shift != self.weights.max_posterior_shift:
-            raise InvalidInputError("stride_length, rules_rule1 and rules_contralateral cannot change during a run")
+            raise InvalidInputError(
+                "stride_length and the PEP's posterior bound (rules_rule1, rules_rule1_backward, rules_contralateral, "
+                "rules_max_posterior) cannot change during a run; build a new controller"
+            )
         self.weights = weights
+        self._depth = float(config.touchdown_depth)
         self._t_swing = check_positive(config.t_swing, "t_swing")
         self.set_speed(config.r)
 
