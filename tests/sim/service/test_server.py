@@ -22,6 +22,7 @@ from stickinsect.sim.service.processes import start_server
 from stickinsect.sim.service.protocol import (
     DEFAULT_TIME_INTERVAL,
     configuration_from_state,
+    jsonable,
     state_from_configuration,
 )
 from stickinsect.sim.simulation import Simulation
@@ -129,6 +130,15 @@ def test_pose_round_trip(client, stick_insect, initial_state):
     assert read.time == 0.0 and not read.running
 
 
+def test_a_configuration_that_is_not_finite_gives_null_angles_not_an_error(stick_insect):
+    """A run can end "state not finite"; the server must still build its replies from that state."""
+    q = stick_insect.initial_configuration()
+    q[0] = np.nan
+    state = state_from_configuration(stick_insect, q)
+    assert math.isnan(state[0]) and np.isnan(state[3:6]).all() and np.isfinite(state[6:]).all()
+    assert json.loads(json.dumps(jsonable(state.tolist())))[3:6] == [None, None, None]
+
+
 def test_short_sim_streams_updates_and_equals_the_library_run(client, stick_insect):
     ack = client.sim(0.2, time_interval=0.05)
     assert ack.running and ack.raw["duration"] == 0.2 and ack.time == 0.0
@@ -176,6 +186,16 @@ def test_parameters_change_during_a_run(client, initial_parameters):
     # The run's controller walked at the new r: its foot path's speed is L r / t_swing.
     assert done["metrics"]["path_speed"] == pytest.approx(STRIDE_LENGTH * 0.5 / T_SWING, rel=1e-12)
     assert not done["fell"]
+
+
+def test_state_carries_a_block_to_the_run(client):
+    reply = client.state(block_leg="L2", block_time=0.1, block_duration=0.05)
+    assert {k: reply.raw["parameters"][k] for k in ("block_leg", "block_time", "block_duration")} == {
+        "block_leg": "L2", "block_time": 0.1, "block_duration": 0.05}
+    client.sim(0.3)
+    done = client.wait_done(timeout=60)
+    assert done["metrics"]["block_held_until_s"] == pytest.approx(0.15, abs=2e-4)
+    assert "block of L2" in done["metrics"]["backend_reason"]
 
 
 def test_a_fall_ends_the_run(client):
