@@ -67,7 +67,7 @@ class ControlOutput:
     sensed : Sensed or None
         What the gait generator was given to read (None: it reads no senses).
     gait_failure : str or None
-        The gait generator's :meth:`~stickinsect.control.gait.GaitGenerator.failure` after the step.
+        The gait generator's :meth:`~stickinsect.control.gait.interface.GaitGenerator.failure` after the step.
     """
 
     tau: np.ndarray

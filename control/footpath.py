@@ -20,7 +20,7 @@ The velocity is ``dx/dtheta * dtheta/dt`` with ``dtheta/dt`` from the pattern ge
 A feedback gait generator may move each leg's path (:class:`PathOffsets`, all zero: the
 thesis's path): its stance start (the anterior extreme position, AEP) forward by ``a``, its
 stance end (the posterior extreme position, PEP) forward by ``p``, its lift by ``h`` and its
-reach below the stance line by ``e``. With ``u = theta - 1`` the path (4.1) becomes
+reach below the stance line by ``e``. With ``u = theta - 1`` the path (4.1) becomes::
 
     stance:  x = L (1/2 - theta) + a (1 - theta) + p theta,        z = -(d + e)(1 - theta),
     swing:   x = -L/2 cos(pi u) + m u (2u - 1)(u - 1) + p (1 + cos(pi u))/2 + a (1 - cos(pi u))/2,

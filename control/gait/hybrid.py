@@ -12,7 +12,7 @@ of flygym's hybrid controller (a CPG with stumbling and retraction corrections):
   stance) and the centre of mass lies at least ``gate_margin`` inside their support polygon
   (``control.stability``). Until then its oscillator waits at the stance's end (theta~ held just
   below 1); the coupling (2.2) pulls the network along when it goes on.
-* **Stumble.** A swinging foot the senses report obstructed (:attr:`Sensed.obstructed`) is lifted
+* **Stumble.** A swinging foot the senses report obstructed (``Sensed.obstructed``) is lifted
   higher, by ``stumble_lift`` more per stumble up to ``stumble_max_lift``, and retried: its phase
   goes back by ``stumble_retreat`` of the swing (the foot moves back and up: the retreat never
   lowers the desired foot) and it swings on. One response per point of the swing: the leg reacts

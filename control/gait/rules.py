@@ -5,7 +5,7 @@ accomplish coordination". Here no oscillator runs. Each leg is in stance or swin
 
 * a stance ends when the foot, moving back relative to the body, reaches its posterior extreme
   position (PEP): ``x_i <= PEP_i`` with ``x_i`` the sensed foot's forward position relative to
-  its attachment point (:attr:`Sensed.stroke`);
+  its attachment point (``Sensed.stroke``);
 * a swing ends at the sensed touchdown (the foot on the ground in the swing's second half,
   ``theta >= touchdown_phase``); a foot that finds no ground by the swing's end goes on reaching
   down there (``search_speed``, down to ``search_depth``; then its stance starts anyway).

@@ -4,7 +4,7 @@ A generator that gates or holds its legs can deadlock (no leg may swing) or, by 
 many, leave fewer than three feet to carry the body (no support polygon: three is the least
 that stands on point feet, ``control.stability``). :class:`GaitWatchdog` times both and names
 the first that lasts longer than its bound; the generator reports it as its
-:meth:`~stickinsect.control.gait.GaitGenerator.failure` and the run ends with it as the fall's
+:meth:`~stickinsect.control.gait.interface.GaitGenerator.failure` and the run ends with it as the fall's
 reason.
 """
 
