@@ -22,6 +22,7 @@ from stickinsect.sim.service.processes import start_server
 from stickinsect.sim.service.protocol import (
     DEFAULT_TIME_INTERVAL,
     configuration_from_state,
+    jsonable,
     state_from_configuration,
 )
 from stickinsect.sim.simulation import Simulation
@@ -127,6 +128,15 @@ def test_pose_round_trip(client, stick_insect, initial_state):
     np.testing.assert_allclose(thesis_state(stick_insect, q), pose, atol=1e-12)
     np.testing.assert_allclose(state_from_configuration(stick_insect, q), pose, atol=1e-12)
     assert read.time == 0.0 and not read.running
+
+
+def test_a_configuration_that_is_not_finite_gives_null_angles_not_an_error(stick_insect):
+    """A run can end "state not finite"; the server must still build its replies from that state."""
+    q = stick_insect.initial_configuration()
+    q[0] = np.nan
+    state = state_from_configuration(stick_insect, q)
+    assert math.isnan(state[0]) and np.isnan(state[3:6]).all() and np.isfinite(state[6:]).all()
+    assert json.loads(json.dumps(jsonable(state.tolist())))[3:6] == [None, None, None]
 
 
 def test_short_sim_streams_updates_and_equals_the_library_run(client, stick_insect):
@@ -264,16 +274,16 @@ def test_tuple_parameters_are_json_lists(client, initial_parameters):
 def test_schema_errors_name_the_field_the_value_and_the_limit(client):
     for parameters, match in (
         ({"qp_wrench_weights": [1, 1, 1]}, r"qp_wrench_weights must hold 6 numbers, got 3"),
-        ({"qp_wrench_weights": [1, 1, 1, 1, 1, -1]}, r"qp_wrench_weights\[5\] must be >= 0, got -1.0"),
+        ({"qp_wrench_weights": [1, 1, 1, 1, 1, -1]}, r"qp_wrench_weights\[5\] must be in \[0, 1e\+06\], got -1.0"),
         ({"qp_wrench_weights": "1,1"}, r"parameter qp_wrench_weights must be a list of numbers, got \"1,1\""),
-        ({"dt": 0}, r"dt must be > 0 s, got 0.0"),
+        ({"dt": 0}, r"dt must be in \[1e-06, 0.01\] s, got 0.0"),
         ({"method": "newton"}, r"method must be one of \('svd', 'qp'\), got 'newton'"),
         ({"seed": 1.5}, r"parameter seed must be a whole number, got 1.5"),
         ({"warp_drive": 1}, r"unknown parameter 'warp_drive'; parameters are \[.*'qp_wrench_weights'"),
     ):
         with pytest.raises(ServerError, match=match):
             client.state(**parameters)
-    with pytest.raises(ServerError, match=r"time_interval must be > 0 s, got 0.0"):
+    with pytest.raises(ServerError, match=r"time_interval must be in \(0, 3600\] s, got 0.0"):
         client.state(time_interval=0.0)
 
 
