@@ -347,10 +347,10 @@ class RerunRecorder:
             static=True,
         )
         if self.ground_mesh is not None:
-            vertices, triangles, normals, colours = self.ground_mesh
+            vertices, triangles, normals, vertex_colours = self.ground_mesh  # `colours` stays the legs'
             rec.log(
                 "world/ground",
-                rr.Mesh3D(vertex_positions=vertices, triangle_indices=triangles, vertex_normals=normals, vertex_colors=colours),
+                rr.Mesh3D(vertex_positions=vertices, triangle_indices=triangles, vertex_normals=normals, vertex_colors=vertex_colours),
                 static=True,
             )
 

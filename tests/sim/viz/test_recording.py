@@ -563,3 +563,15 @@ def test_the_tracked_entity_is_drawn_in_the_body_frame(stick_insect, batch_data)
     entity = batch_data[RobotDrawing(stick_insect).body_entity]["static"]
     assert entity["CoordinateFrame:frame"] == ["body"]
     assert batch_data["/transforms/body"]["Transform3D:child_frame"][0] == ["body"]
+
+
+def test_plots_keep_the_leg_colours_with_a_ground_mesh(stick_insect, tmp_path):
+    """The ground mesh's vertex colours once replaced the legs' in every later plot's style."""
+    from stickinsect.sim.viz.style import leg_colour
+
+    path = tmp_path / "ground.rrd"
+    RerunRecorder(stick_insect, None, save_path=path, send_blueprint=False, terrain=Blocks.staircase(1e-3, 0.02, 2, 0.0, 0.1)).close()
+    data = read_recording(path)
+    expected = [int.from_bytes(bytes([*leg_colour(k), 255]), "big") for k in range(6)]
+    assert data["/plots/cpg/phase"]["static"]["SeriesLines:colors"] == expected
+    assert data["/plots/gait/L1"]["static"]["SeriesLines:colors"][0] == expected[0]
