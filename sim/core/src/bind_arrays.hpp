@@ -7,6 +7,7 @@
 #include "contact_model.hpp"
 #include "contact_state.hpp"
 #include "force_distributor.hpp"
+#include "walk.hpp"
 
 namespace stickinsect {
 
@@ -23,6 +24,10 @@ nanobind::object mask_array(const Mask& mask);
 nanobind::dict distribution_dict(const Distribution& distribution);
 /// A contact model's StepResult (sim.physics.state.StepResult) as a dict, the new foot positions with it.
 nanobind::dict step_result_dict(const StepResult& result);
+
+/// The base pointers of a run's sample buffers (sim.history.History.buffers: a dict of C-contiguous
+/// arrays, one per sim.history.RECORDED row), for Walk::run. The dict must outlive their use.
+SampleBuffers sample_buffers(const nanobind::dict& buffers);
 
 /// One step of a contact model from (q, v) (terms computed first; ``state`` is not modified).
 const StepResult& step_from(ContactModel& model, const Vector& q, const Vector& v, const Vector& tau,

@@ -30,6 +30,8 @@ T* buffer(const nb::dict& buffers, const char* name) {
   return array.data();
 }
 
+}  // namespace
+
 SampleBuffers sample_buffers(const nb::dict& b) {
   return SampleBuffers{buffer<double>(b, "time"),           buffer<double>(b, "q"),
                        buffer<double>(b, "v"),              buffer<double>(b, "phases"),
@@ -39,6 +41,8 @@ SampleBuffers sample_buffers(const nb::dict& b) {
                        buffer<double>(b, "r"),              buffer<bool>(b, "in_stance"),
                        buffer<bool>(b, "in_contact"),       buffer<bool>(b, "sliding")};
 }
+
+namespace {
 
 /// The distribution a configuration names (control.forces.distributor_from_config): "svd" or
 /// "qp" (OSQP), wrapped with the SVD as fallback when asked and the method is not the SVD.
@@ -124,6 +128,14 @@ void bind_walk(nb::module_& m) {
             walk.complete_step();
           },
           "Take the step whose torques the last sample computed (before the walk is rebuilt).")
+      .def(
+          "set_r", [](Walk& walk, double r) { walk.controller->set_r(r); }, "r"_a,
+          "Command the speed ratio r from the next step (WalkingController.set_r; a ramp overrides it).")
+      .def_prop_rw(
+          "wrench_correction", [](const Walk& w) { return w.controller->wrench_correction; },
+          [](Walk& w, const Vector6& correction) { w.controller->set_wrench_correction(correction); },
+          "A body wrench (force N, torque N m; body frame) added to the body controller's (4.9, 4.10) from "
+          "the next step, before the distribution (4.7): a learned correction on top of the thesis's controller.")
       .def_ro("row", &Walk::row, "the next buffer row: the samples written so far end there")
       .def_ro("step", &Walk::step_)
       .def_ro("finished", &Walk::finished)
@@ -137,6 +149,9 @@ void bind_walk(nb::module_& m) {
       .def_prop_ro("height_integral", [](const Walk& w) { return w.controller->body_controller.height_integral; })
       .def_prop_ro("ground_height", [](const Walk& w) { return w.controller->ground_height; })
       .def_prop_ro("r", [](const Walk& w) { return w.controller->settings.r; })
+      .def_prop_ro(
+          "tau", [](const Walk& w) { return Vector(w.controller->output().tau); },
+          "the joint torques (N m, nv) of the last control step: those of the last sample")
       .def_prop_ro("tally", [](const Walk& w) {
         nb::dict tally;
         tally["steps"] = w.tally.steps;

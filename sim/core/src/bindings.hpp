@@ -14,4 +14,5 @@ void bind_contact(nanobind::module_& m);  // rigid contact dynamics, friction an
 void bind_integrator(nanobind::module_& m);  // terrains, touchdown location and the rigid integrator
 void bind_compliant(nanobind::module_& m);  // the compliant (spring-damper) contact model
 void bind_walk(nanobind::module_& m);  // the controller step and the walk loop
+void bind_batch(nanobind::module_& m);  // many walks on a pool of threads
 }  // namespace stickinsect

@@ -36,6 +36,15 @@ void WalkingController::set_r(double r) {
   if (settings.matched_swing) foot_path.touchdown_slope = -settings.stride_length * r;
 }
 
+void WalkingController::set_wrench_correction(const Vector6& correction) {
+  if (!std::isfinite(correction.squaredNorm())) {
+    std::ostringstream message;
+    message << "wrench correction is not finite: " << correction.transpose();
+    throw NonFiniteError(message.str());
+  }
+  wrench_correction = correction;
+}
+
 const ControlOutput& WalkingController::step(const ModelTerms& terms, const Mask& in_contact, double dt) {
   const int n = robot_.n_feet;
   if (static_cast<int>(in_contact.size()) != n)
@@ -69,6 +78,9 @@ const ControlOutput& WalkingController::step(const ModelTerms& terms, const Mask
     if (count) ground_height = sum / count;
   }
   out.wrench = body_controller.wrench(terms, dt, ground_height);
+  // Only a non-zero correction is added: + 0 would turn a -0 entry into +0, and the thesis's
+  // controller stays bit for bit the reference's.
+  if (!wrench_correction.isZero(0.0)) out.wrench += wrench_correction;
   // The ground frame ^B R_I is the transpose of ^I R_B; its last column the normal.
   const Distribution distribution =
       force_distributor->distribute(feet, carrying, out.wrench, terms.body_rotation.transpose());

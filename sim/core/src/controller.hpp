@@ -52,6 +52,11 @@ class WalkingController {
   const ControlOutput& output() const { return output_; }
   /// Change r (a speed ramp); the phases do not jump (WalkingController.set_r).
   void set_r(double r);
+  /// Add ``correction`` (force N, torque N m, in the wrench's frame) to the body controller's wrench
+  /// from the next step on (zero by default: the thesis's controller). Raises NonFiniteError.
+  void set_wrench_correction(const Vector6& correction);
+
+  Vector6 wrench_correction = Vector6::Zero();
 
   Cpg gait_generator;
   FootPath foot_path;

@@ -13,4 +13,5 @@ NB_MODULE(_core, m) {
   stickinsect::bind_integrator(m);
   stickinsect::bind_compliant(m);
   stickinsect::bind_walk(m);
+  stickinsect::bind_batch(m);
 }
