@@ -29,7 +29,7 @@ from stickinsect.insect.errors import (
     StickInsectError,
     UnreachableTargetError,
 )
-from stickinsect.sim import Simulation, SimulationConfig, SimulationResult, simulate
+from stickinsect.sim import Simulation, SimulationConfig, SimulationResult, simulate, simulate_many
 
 __version__ = "0.2.0"
 
@@ -48,4 +48,5 @@ __all__ = [
     "load",
     "load_quadruped",
     "simulate",
+    "simulate_many",
 ]

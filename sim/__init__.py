@@ -11,5 +11,6 @@ from __future__ import annotations
 from stickinsect.sim.physics import forward_dynamics
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.simulation import Simulation, SimulationResult, simulate
+from stickinsect.sim.batch import Batch, simulate_many
 
-__all__ = ["Simulation", "SimulationConfig", "SimulationResult", "forward_dynamics", "simulate"]
+__all__ = ["Batch", "Simulation", "SimulationConfig", "SimulationResult", "forward_dynamics", "simulate", "simulate_many"]

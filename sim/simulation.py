@@ -23,8 +23,9 @@ import dataclasses
 import math
 import sys
 import time
+from contextlib import contextmanager
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any, Callable, Iterator
 
 import numpy as np
 
@@ -190,6 +191,14 @@ class Simulation:
         callback : callable, optional
             Called with the simulation after every recorded sample (a GUI's hook).
         """
+        run = self.begin_run(duration, progress)
+        self.run_steps(run, callback)
+        return self.end_run(run)
+
+    def begin_run(self, duration: float | None = None, progress: bool = False) -> "Run":
+        """The start of :meth:`run`: check the duration, allocate the history and the tallies,
+        and name the backend (:attr:`backend_reason`). :class:`~stickinsect.sim.batch.Batch`
+        steps such runs itself and ends them with :meth:`end_run`."""
         duration = self.config.duration if duration is None else float(duration)
         if not (math.isfinite(duration) and duration > 0.0):
             raise InvalidInputError(f"duration must be a finite positive number, got {duration!r}")
@@ -197,32 +206,44 @@ class Simulation:
         self._stop_requested = False
         config = self.config  # the run's; set_parameters during it acts on the controller and integrator
         n_steps = int(round(duration / config.dt))
-        history = History(n_steps // config.record_every + 2, robot_sizes(self.robot))
-        tally = _Tally(min_legs_down=self.robot.n_feet)
-        bar = _progress_bar(n_steps, enabled=progress)
-        start_wall = time.perf_counter()
         self.backend_reason = unsupported_reason(self) if config.backend == "core" else "backend 'python' asked for"
+        return Run(
+            config=config,
+            n_steps=n_steps,
+            history=History(n_steps // config.record_every + 2, robot_sizes(self.robot)),
+            tally=_Tally(min_legs_down=self.robot.n_feet),
+            bar=_progress_bar(n_steps, enabled=progress),
+            start_wall=time.perf_counter(),
+        )
+
+    def core_walk(self, run: "Run") -> CoreWalk:
+        """The core's walk of ``run`` (from :meth:`begin_run`) from the current state, at its step 0."""
+        self._core_stale = self._state_replaced = False
+        return CoreWalk(self, run.config, run.tally, step=0, start_time=self.time, row=0)
+
+    def run_steps(self, run: "Run", callback: Callable[["Simulation"], None] | None = None) -> None:
+        """The loop of :meth:`run` on the backend :meth:`begin_run` named, the numerics'
+        failures recorded as falls (:func:`falls_recorded`)."""
         loop = self._loop if self.backend_reason is not None else self._loop_core
         try:
-            loop(config, n_steps, history, tally, bar, callback)
-        except SingularJacobianError as error:
-            tally.fall_reason = f"leg {error.leg} singular: {error}"
-        except NonFiniteError as error:
-            tally.fall_reason = f"state not finite: {error}"
-        except SolverError as error:
-            tally.fall_reason = f"solver failed: {error}"
+            with falls_recorded(run.tally):
+                loop(run, callback)
         finally:
-            if bar is not None:
-                bar.close()
+            if run.bar is not None:
+                run.bar.close()
             if self.recorder is not None:
                 self.recorder.flush()
+
+    def end_run(self, run: "Run") -> SimulationResult:
+        """The end of :meth:`run`: the result of ``run``'s history and tallies."""
         if self._stop_requested:
-            tally.stopped, tally.stop_reason = True, self._stop_reason
-        return self._result(config, history, tally, time.perf_counter() - start_wall)
+            run.tally.stopped, run.tally.stop_reason = True, self._stop_reason
+        return self._result(run.config, run.history, run.tally, time.perf_counter() - run.start_wall)
 
     # ------------------------------------------------------------------ the loop's steps
-    def _loop(self, config: SimulationConfig, n_steps: int, history: History, tally: "_Tally", bar, callback) -> None:
+    def _loop(self, run: "Run", callback) -> None:
         """Steps 0..n_steps: control, sample every ``record_every`` steps, then advance."""
+        config, n_steps, history, tally, bar = run.config, run.n_steps, run.history, run.tally, run.bar
         steady_from = second_half_start(n_steps)
         every = config.record_every
         flush_every = max(1, int(round(0.5 / config.record_interval)))
@@ -247,17 +268,17 @@ class Simulation:
             terms, forces = self._advance(config, terms, output, pushing, tally)
             self.time = start_time + (step + 1) * config.dt
 
-    def _loop_core(self, config: SimulationConfig, n_steps: int, history: History, tally: "_Tally", bar, callback) -> None:
+    def _loop_core(self, run: "Run", callback) -> None:
         """:meth:`_loop` on the compiled core: it runs the steps between samples with the GIL
         released and writes the samples into the same buffers; the recorder, the callback,
         the progress bar and STOP act at every sample as before. A callback sees the state
         at each sample (one sample a call); without one, a flush's worth of samples a call."""
+        config, n_steps, history, tally, bar = run.config, run.n_steps, run.history, run.tally, run.bar
         steady_from = second_half_start(n_steps)
         flush_every = max(1, int(round(0.5 / config.record_interval)))
         per_call = 1 if callback is not None else flush_every
         start_time = self.time  # times are start + k dt, as in _loop
-        self._core_stale = self._state_replaced = False
-        walk = CoreWalk(self, config, tally, step=0, start_time=start_time, row=0)
+        walk = self.core_walk(run)
         while not walk.finished:
             first = history.count
             try:
@@ -344,6 +365,20 @@ class Simulation:
 _NO_PUSH = np.zeros(3)
 
 
+@contextmanager
+def falls_recorded(tally: "_Tally") -> Iterator[None]:
+    """The numerics' failures inside as falls with a named reason in ``tally`` (a fall is a
+    result, not a crash): a singular leg, a state that is not finite, a solver that failed."""
+    try:
+        yield
+    except SingularJacobianError as error:
+        tally.fall_reason = f"leg {error.leg} singular: {error}"
+    except NonFiniteError as error:
+        tally.fall_reason = f"state not finite: {error}"
+    except SolverError as error:
+        tally.fall_reason = f"solver failed: {error}"
+
+
 @dataclass
 class _Tally:
     """Counts and extremes of a run, taken at every step (the second half's for the
@@ -370,6 +405,19 @@ class _Tally:
             self.force_residual = max(self.force_residual, output.distribution.residual)
 
 
+@dataclass
+class Run:
+    """A run in progress (:meth:`Simulation.begin_run`): its configuration, its number of steps,
+    its buffers, its tallies, its progress bar (or None) and its start on the wall clock (s)."""
+
+    config: SimulationConfig
+    n_steps: int
+    history: History
+    tally: _Tally
+    bar: Any
+    start_wall: float
+
+
 def _progress_bar(total: int, enabled: bool):
     """A tqdm bar on standard error when asked for and standard error is a terminal."""
     if not enabled or not sys.stderr.isatty():
@@ -384,4 +432,4 @@ def simulate(config: SimulationConfig | None = None, duration: float | None = No
     return Simulation(config, **kwargs).run(duration)
 
 
-__all__ = ["Simulation", "SimulationConfig", "SimulationResult", "run_metrics", "simulate"]
+__all__ = ["Run", "Simulation", "SimulationConfig", "SimulationResult", "falls_recorded", "run_metrics", "simulate"]

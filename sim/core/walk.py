@@ -165,6 +165,29 @@ class CoreWalk:
         return self._walk.finished
 
     @property
+    def fall_reason(self) -> str | None:
+        """Why the body fell (None while it stands)."""
+        return self._walk.fall_reason
+
+    @property
+    def native(self) -> "_core.Walk":
+        """The core's walk itself (for :class:`~stickinsect.sim.batch.Batch`'s pool of threads)."""
+        return self._walk
+
+    @property
+    def tau(self) -> np.ndarray:
+        """The joint torques (N m, nv) of the last control step, the last sample's."""
+        return self._walk.tau
+
+    def command(self, r: float, wrench_correction: np.ndarray) -> None:
+        """From the next step: the speed ratio ``r`` (as ``WalkingController.set_r``; the run's
+        ramp, if any, overrides it) and a body wrench (force N, torque N m; body frame) added to
+        the body controller's (4.9, 4.10) before the distribution (4.7). Zero is the thesis's
+        controller. Only the core has the correction (the Gymnasium environment's action)."""
+        self._walk.set_r(r)
+        self._walk.wrench_correction = wrench_correction
+
+    @property
     def step(self) -> int:
         """The run's current step."""
         return self._walk.step

@@ -1,0 +1,189 @@
+"""Many worlds at once: :class:`Batch` steps N independent simulations on the compiled core,
+in a pool of C++ threads with the GIL released, and :func:`simulate_many` runs N
+configurations to their results.
+
+Each world is a :class:`~stickinsect.sim.simulation.Simulation` whose run the batch steps
+itself (:meth:`Simulation.begin_run`, :meth:`Simulation.core_walk`, :meth:`Simulation.end_run`):
+the same walk, the same buffers and the same tallies as :meth:`Simulation.run`, so a world's
+result equals the configuration run alone, bit for bit (but for ``wall_time_s``). A world owns
+its walk, its controller, its contact model and its ``pinocchio::Data``; the worlds share only
+the robot's model, read-only. One task per world, taken by the next free thread: which thread
+runs a world does not change its numbers.
+
+A configuration the core does not cover (:func:`~stickinsect.sim.core.unsupported_reason`) runs
+on the Python backend, whole, in the calling thread, after the core's worlds (its result's
+``backend_reason`` says why). A world whose numerics fail (a singular leg, a state that is not
+finite, a solver that failed) ends with that fall reason, as alone, and the others go on.
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Iterable, Sequence
+
+import numpy as np
+
+from stickinsect.insect import load
+from stickinsect.insect.errors import InvalidInputError
+from stickinsect.sim.config import SimulationConfig
+from stickinsect.sim.core import _core
+from stickinsect.sim.metrics import second_half_start
+from stickinsect.sim.results import SimulationResult
+from stickinsect.sim.simulation import Simulation, falls_recorded
+
+
+def default_threads() -> int:
+    """The threads a batch uses by default: the cores this process may run on."""
+    return len(os.sched_getaffinity(0))
+
+
+class Batch:
+    """N independent worlds stepped together on the core.
+
+    Parameters
+    ----------
+    configs : iterable of SimulationConfig
+        One world each, in order; each runs for its ``duration``.
+    threads : int, optional
+        Threads of the pool, the calling one included (default :func:`default_threads`).
+    robot : StickInsect, optional
+        The robot every world uses (default ``insect.load()``, loaded once for all).
+
+    Raises
+    ------
+    InvalidInputError
+        If ``threads`` < 1, or naming the index of a configuration that cannot start.
+    """
+
+    def __init__(self, configs: Iterable[SimulationConfig], threads: int | None = None, robot=None) -> None:
+        threads = default_threads() if threads is None else threads
+        if not (isinstance(threads, int) and threads >= 1):
+            raise InvalidInputError(f"threads must be an integer >= 1, got {threads!r}")
+        self.robot = robot if robot is not None else load()
+        self._pool = _core.Batch(threads)
+        self.simulations: list[Simulation] = []
+        self._runs, self._walks = [], []
+        self._failed: set[int] = set()  # worlds whose numerics failed: their fall reason is in their tally
+        self._ran: set[int] = set()  # Python-backend worlds whose run is done
+        for config in configs:
+            self._add(config)
+
+    @property
+    def threads(self) -> int:
+        """The pool's threads, the calling one included."""
+        return self._pool.threads
+
+    def __len__(self) -> int:
+        return len(self.simulations)
+
+    def _add(self, config: SimulationConfig) -> None:
+        self.simulations.append(None)
+        self._runs.append(None)
+        self._walks.append(None)
+        self.reset(len(self.simulations) - 1, config)
+
+    def reset(self, index: int, config: SimulationConfig) -> None:
+        """Replace world ``index`` by a new run of ``config`` from its initial condition."""
+        if not isinstance(config, SimulationConfig):
+            raise InvalidInputError(f"configuration {index} must be a SimulationConfig, got {type(config).__name__}")
+        try:
+            simulation = Simulation(config, robot=self.robot)
+            run = simulation.begin_run()
+        except InvalidInputError as error:
+            raise InvalidInputError(f"configuration {index}: {error}") from error
+        self.simulations[index], self._runs[index] = simulation, run
+        on_core = simulation.backend_reason is None
+        self._walks[index] = simulation.core_walk(run) if on_core else None
+        self._failed.discard(index)
+        self._ran.discard(index)
+
+    def on_core(self, index: int) -> bool:
+        """World ``index`` runs on the core (else on the Python backend, in :meth:`results`)."""
+        return self._walks[index] is not None
+
+    def finished(self, index: int) -> bool:
+        """World ``index``'s run is over: its last step is recorded, or it fell (on the Python
+        backend: its run is done, in :meth:`results`)."""
+        walk = self._walks[index]
+        if walk is None:
+            return index in self._ran
+        return walk.finished or index in self._failed
+
+    def advance(self, samples: int, indices: Sequence[int] | None = None) -> list[int]:
+        """Step the unfinished core worlds (of ``indices``, default all) until each has recorded
+        ``samples`` more samples (``record_every`` steps each), or its run is over.
+
+        Returns the indices stepped. A world's samples go to its history
+        (:meth:`latest`); its state and tallies to its simulation's objects. Python-backend
+        worlds are not stepped here (see :meth:`results`).
+        """
+        if not (isinstance(samples, (int, np.integer)) and samples >= 1):
+            raise InvalidInputError(f"samples must be an integer >= 1, got {samples!r}")
+        chosen = range(len(self)) if indices is None else indices
+        stepped = [i for i in chosen if self._walks[i] is not None and not self.finished(i)]
+        walks = [self._walks[i] for i in stepped]
+        runs = [self._runs[i] for i in stepped]
+        failed = self._pool.run(
+            [walk.native for walk in walks], [run.history.buffers for run in runs], int(samples),
+            [run.n_steps for run in runs], [second_half_start(run.n_steps) for run in runs],
+        )
+        for k, i in enumerate(stepped):
+            runs[k].history.count = walks[k].row
+        for k in failed:  # the world's state and tallies as a failed step left them, its error as its fall
+            i = stepped[k]
+            walks[k].store(self.simulations[i], runs[k].tally)
+            with falls_recorded(runs[k].tally):
+                self._pool.raise_error(k)
+            self._failed.add(i)
+        return stepped
+
+    def latest(self, index: int) -> dict[str, np.ndarray]:
+        """World ``index``'s last recorded sample: every recorded quantity
+        (:data:`~stickinsect.sim.history.RECORDED_NAMES`),
+        views into its history's buffers."""
+        history = self._runs[index].history
+        return {name: buffer[history.count - 1] for name, buffer in history.buffers.items()}
+
+    def walk(self, index: int):
+        """World ``index``'s core walk (:class:`~stickinsect.sim.core.CoreWalk`; None on Python)."""
+        return self._walks[index]
+
+    def fall_reason(self, index: int) -> str | None:
+        """Why world ``index`` fell (None while it stands)."""
+        walk = self._walks[index]
+        if walk is None or index in self._failed:
+            return self._runs[index].tally.fall_reason
+        return walk.fall_reason
+
+    def result(self, index: int) -> SimulationResult:
+        """World ``index``'s result so far (the samples recorded up to now)."""
+        simulation, run, walk = self.simulations[index], self._runs[index], self._walks[index]
+        if walk is not None and index not in self._failed:
+            walk.store(simulation, run.tally)  # the Python objects take the walk's state and tallies
+        return simulation.end_run(run)
+
+    def results(self) -> list[SimulationResult]:
+        """Every world run to its end, the results in order: the core's worlds on the pool,
+        then the Python-backend worlds one after the other in the calling thread."""
+        capacity = max((run.history.buffers["time"].shape[0] for run in self._runs), default=1)
+        while self.advance(capacity):
+            pass
+        for i, simulation in enumerate(self.simulations):
+            if self._walks[i] is None and not self.finished(i):
+                simulation.run_steps(self._runs[i])
+                self._ran.add(i)
+        return [self.result(i) for i in range(len(self))]
+
+
+def simulate_many(configs: Iterable[SimulationConfig], threads: int | None = None) -> list[SimulationResult]:
+    """Run every configuration from its initial condition, many at once (:class:`Batch`).
+
+    Returns one result per configuration, in order, each equal bit for bit to
+    ``simulate(config)`` (but for ``wall_time_s``: here the batch's). Configurations the core
+    does not cover run on the Python backend in the calling thread. A world that fails
+    numerically ends as a fall with the reason, the others finish.
+    """
+    return Batch(configs, threads=threads).results()
+
+
+__all__ = ["Batch", "default_threads", "simulate_many"]
