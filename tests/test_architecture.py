@@ -33,11 +33,12 @@ RANKS = {
     "sim.viz": 5,
     "sim.service": 6,
     "sim.experiments": 6,
+    "sim.envs": 6,
     "sim.bench": 7,
     "sim.cli": 8,
 }
 #: Modules of ``sim`` outside its subpackages belong to the simulation layer.
-SIM_FOLDERS = ("physics", "core", "viz", "service", "experiments", "bench", "cli")
+SIM_FOLDERS = ("physics", "core", "viz", "service", "experiments", "envs", "bench", "cli")
 
 
 def _module_name(path: Path) -> str:
@@ -122,7 +123,7 @@ def test_installed_distribution_has_one_top_level_name():
 def test_every_source_package_is_installed():
     # scikit-build-core copies the root's parts under stickinsect/ (pyproject's force-include).
     included = tomllib.loads((REPOSITORY / "pyproject.toml").read_text())["tool"]["scikit-build"]["wheel"]["force-include"]
-    for part in (*SUBPACKAGES, "urdf", "__init__.py", "__main__.py"):
+    for part in (*SUBPACKAGES, "urdf", "__init__.py", "__main__.py", "envs.py"):
         assert included.get(part) == f"stickinsect/{part}", f"{part} is not installed as stickinsect/{part}"
     folders = {_module_name(init) for top in SUBPACKAGES for init in (REPOSITORY / top).rglob("__init__.py")}
     missing = sorted(name for name in folders if importlib.util.find_spec(name) is None)

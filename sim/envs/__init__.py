@@ -1,0 +1,28 @@
+"""Gymnasium environments: StickInsect-v0, the stick insect under the thesis's controller with
+a bounded correction to learn (:mod:`.worlds` defines the action, observation and reward), as a
+single environment (:mod:`.env`) and as a vector environment on the batched core
+(:mod:`.vector`). Importing this package registers StickInsect-v0 with ``gymnasium.make`` and
+``gymnasium.make_vec`` (``vectorization_mode="vector_entry_point"``).
+
+Modules: :mod:`.config` (:class:`EnvConfig`), :mod:`.worlds`, :mod:`.env`, :mod:`.vector`.
+"""
+
+from __future__ import annotations
+
+import gymnasium as gym
+
+from stickinsect.sim.envs.config import EnvConfig
+from stickinsect.sim.envs.env import StickInsectEnv
+from stickinsect.sim.envs.vector import StickInsectVectorEnv
+
+#: The registered id.
+ENV_ID = "StickInsect-v0"
+
+if ENV_ID not in gym.registry:
+    gym.register(
+        id=ENV_ID,
+        entry_point="stickinsect.sim.envs.env:StickInsectEnv",
+        vector_entry_point="stickinsect.sim.envs.vector:StickInsectVectorEnv",
+    )
+
+__all__ = ["ENV_ID", "EnvConfig", "StickInsectEnv", "StickInsectVectorEnv"]

@@ -1,0 +1,27 @@
+"""The environment's configuration (sim/envs/config.py): its own fields and the simulation's
+given flat, validated by the schema; an episode's run samples once per control period."""
+
+from __future__ import annotations
+
+import pytest
+
+from stickinsect.insect.errors import InvalidInputError
+from stickinsect.sim.envs import EnvConfig
+
+
+def test_fields_of_the_simulation_go_to_the_simulation():
+    config = EnvConfig().replace(time_limit=2.0, method="qp", friction=0.5)
+    assert config.time_limit == 2.0
+    assert config.simulation.controller.method == "qp" and config.simulation.friction == 0.5
+
+
+def test_an_episode_samples_once_per_control_period():
+    run = EnvConfig(control_period=0.02, time_limit=1.5).run_config(seed=7)
+    assert run.record_interval == 0.02 and run.record_every == 200
+    assert run.duration == 1.5 and run.seed == 7
+
+
+@pytest.mark.parametrize("changes", [{"control_period": 0.0}, {"r_range": 1.5}, {"energy_weight": -1.0}])
+def test_bad_values_raise_the_projects_error(changes):
+    with pytest.raises(InvalidInputError):
+        EnvConfig().replace(**changes)

@@ -1,0 +1,74 @@
+"""StickInsect-v0's vector environment (sim/envs/vector.py): reachable through make_vec, and
+world i is the single environment seeded with seed + i stepped with the same actions, bit for
+bit, across autoresets."""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+
+import stickinsect.envs  # noqa: F401  (registers StickInsect-v0)
+from stickinsect.sim.envs import StickInsectEnv, StickInsectVectorEnv
+
+LIMP = dict(height_kp=0.0, height_kd=0.0, height_ki=0.0, leg_kp=0.0, leg_kd=0.0, body_feedforward="thesis",
+            body_mass_model="body")
+
+
+def test_make_vec_builds_it_on_the_batch():
+    envs = gym.make_vec("StickInsect-v0", num_envs=3, vectorization_mode="vector_entry_point", time_limit=0.1)
+    assert isinstance(envs.unwrapped, StickInsectVectorEnv) and envs.num_envs == 3
+    observations, _ = envs.reset(seed=0)
+    assert observations.shape == (3, envs.single_observation_space.shape[0])
+    assert envs.observation_space.contains(observations)
+
+
+def _single_rollout(env, seed, actions):
+    """The single env stepped with ``actions``, reset on the next step after an episode ends
+    (the vector env's autoreset), as the vector env reports it."""
+    rows = [env.reset(seed=seed)[0]]
+    rewards, ends, ended = [], [], False
+    for action in actions:
+        if ended:
+            observation, reward, terminated, truncated = env.reset()[0], 0.0, False, False
+        else:
+            observation, reward, terminated, truncated, _ = env.step(action)
+        ended = terminated or truncated
+        rows.append(observation)
+        rewards.append(reward)
+        ends.append((terminated, truncated))
+    return np.array(rows), np.array(rewards), ends
+
+
+def test_the_vector_env_is_n_single_envs_bit_for_bit():
+    n, steps, changes = 3, 14, dict(time_limit=0.05, threads=2)
+    vector = StickInsectVectorEnv(n, **changes)
+    vector.action_space.seed(7)
+    actions = [vector.action_space.sample() for _ in range(steps)]
+    rows = [vector.reset(seed=10)[0]]
+    rewards, ends = [], []
+    for action in actions:
+        observation, reward, terminated, truncated, _ = vector.step(action)
+        rows.append(observation)
+        rewards.append(reward)
+        ends.append(list(zip(terminated, truncated)))
+    rows, rewards = np.array(rows), np.array(rewards)
+    assert any(t for step in ends for _, t in step)  # the time limit passed: autoresets happened
+    for i in range(n):
+        single = StickInsectEnv(time_limit=0.05)
+        expected_rows, expected_rewards, expected_ends = _single_rollout(single, 10 + i, [a[i] for a in actions])
+        np.testing.assert_array_equal(rows[:, i], expected_rows)
+        np.testing.assert_array_equal(rewards[:, i], expected_rewards)
+        assert [step[i] for step in ends] == expected_ends
+
+
+def test_a_fallen_world_terminates_and_restarts_at_the_next_step():
+    vector = StickInsectVectorEnv(2, time_limit=1.0, **LIMP)
+    vector.reset(seed=0)
+    for _ in range(100):
+        _, rewards, terminated, truncated, infos = vector.step(np.zeros((2, 7)))
+        assert not truncated.any()
+        if terminated.all():
+            break
+    assert terminated.all()
+    _, rewards, terminated, _, infos = vector.step(np.zeros((2, 7)))
+    assert (infos["time"] == 0.0).all() and (rewards == 0.0).all() and not terminated.any()
