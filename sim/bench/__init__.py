@@ -24,6 +24,8 @@ STAGES: dict[str, str] = {
     "recording": "stickinsect.sim.bench.recording:bench_recording",
     "loop": "stickinsect.sim.bench.loop:bench_loop",
     "peer": "stickinsect.sim.bench.peer:bench_peer",
+    "batch": "stickinsect.sim.bench.batch:bench_batch",
+    "env": "stickinsect.sim.bench.env:bench_env",
 }
 
 #: Stage name -> "module:function" run after every stage when that stage ran; the

@@ -1,0 +1,45 @@
+"""``stickinsect bench`` rows for StickInsect-v0: environment steps per second of a random
+policy, one environment and the vector environment (N = 8, 64) on the batched core."""
+
+from __future__ import annotations
+
+import time
+
+from stickinsect.sim.bench.timing import BenchRow
+
+#: The vector environments' sizes.
+VECTOR_SIZES = (8, 64)
+
+
+def _random_policy_rate(env, steps: int) -> float:
+    """Environment steps per second of ``steps`` random actions (seeded) after a reset, an
+    ended episode reset at once (the vector environment resets its own at the next step)."""
+    env.reset(seed=0)
+    env.action_space.seed(0)
+    actions = [env.action_space.sample() for _ in range(steps)]
+    single = not hasattr(env, "num_envs")
+    start = time.perf_counter()
+    for action in actions:
+        _, _, terminated, truncated, _ = env.step(action)
+        if single and (terminated or truncated):
+            env.reset()
+    return steps * (1 if single else env.num_envs) / (time.perf_counter() - start)
+
+
+def bench_env(calls: int) -> list[BenchRow]:
+    """A random policy for ``calls`` / 10 steps (200 at 2000) on StickInsect-v0's default 10 ms
+    control period, falls reset (their cost counted): single, and vector N = 8 and 64 on all
+    the cores (one action per environment per step)."""
+    from stickinsect.sim.envs import EnvConfig, StickInsectEnv, StickInsectVectorEnv
+
+    steps = max(20, calls // 10)
+    period = EnvConfig().control_period
+    rows = []
+    cases = [("single", lambda: StickInsectEnv())]
+    cases += [(f"vector N = {n}", lambda n=n: StickInsectVectorEnv(n)) for n in VECTOR_SIZES]
+    for name, make in cases:
+        env = make()
+        rate = _random_policy_rate(env, steps)
+        rows.append(BenchRow("env", f"{name}: one env step ({period * 1e3:g} ms)", 1e6 / rate,
+                             f"{rate:.0f} env steps/s, {rate * period:.2f} simulated s per wall s"))
+    return rows

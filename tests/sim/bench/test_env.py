@@ -1,0 +1,16 @@
+"""The ``env`` stage of ``stickinsect bench`` (sim/bench/env.py): environment steps per second
+of a random policy, single and vector. Speed is printed, never asserted: the test checks the rows."""
+
+from __future__ import annotations
+
+import math
+
+from stickinsect.sim import bench
+from stickinsect.sim.bench import env as env_module
+
+
+def test_the_stage_has_a_row_per_environment(monkeypatch):
+    monkeypatch.setattr(env_module, "VECTOR_SIZES", (2,))
+    rows = bench.run(["env"], calls=200)
+    assert [row.case for row in rows] == ["single: one env step (10 ms)", "vector N = 2: one env step (10 ms)"]
+    assert all(math.isfinite(row.microseconds) and "env steps/s" in row.note for row in rows)
