@@ -13,7 +13,10 @@ runs a world does not change its numbers.
 A configuration the core does not cover (:func:`~stickinsect.sim.core.unsupported_reason`) runs
 on the Python backend, whole, in the calling thread, after the core's worlds (its result's
 ``backend_reason`` says why). A world whose numerics fail (a singular leg, a state that is not
-finite, a solver that failed) ends with that fall reason, as alone, and the others go on.
+finite, a solver that failed) ends with that fall reason, as alone, and the others go on; any
+other error of a world's step is a bug, raised as :class:`StickInsectError` naming the world's
+index once every world's steps are done. A configuration that cannot start raises
+:class:`InvalidInputError` naming its index.
 """
 
 from __future__ import annotations
@@ -24,7 +27,7 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from stickinsect.insect import load
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.insect.errors import InvalidInputError, StickInsectError
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.core import _core
 from stickinsect.sim.metrics import second_half_start
@@ -34,7 +37,9 @@ from stickinsect.sim.simulation import Simulation, falls_recorded
 
 def default_threads() -> int:
     """The threads a batch uses by default: the cores this process may run on."""
-    return len(os.sched_getaffinity(0))
+    if hasattr(os, "sched_getaffinity"):  # Linux: the cores of this process's affinity mask
+        return len(os.sched_getaffinity(0))
+    return os.cpu_count() or 1
 
 
 class Batch:
@@ -113,9 +118,10 @@ class Batch:
         """Step the unfinished core worlds (of ``indices``, default all) until each has recorded
         ``samples`` more samples (``record_every`` steps each), or its run is over.
 
-        Returns the indices stepped. A world's samples go to its history
-        (:meth:`latest`); its state and tallies to its simulation's objects. Python-backend
-        worlds are not stepped here (see :meth:`results`).
+        Returns the indices stepped. A world's samples go to its history (:meth:`latest`); its
+        state and tallies stay in its walk until :meth:`result` hands them to its simulation's
+        objects (a world whose step failed hands them over at once). Python-backend worlds are
+        not stepped here (see :meth:`results`).
         """
         if not (isinstance(samples, (int, np.integer)) and samples >= 1):
             raise InvalidInputError(f"samples must be an integer >= 1, got {samples!r}")
@@ -129,18 +135,20 @@ class Batch:
         )
         for k, i in enumerate(stepped):
             runs[k].history.count = walks[k].row
-        for k in failed:  # the world's state and tallies as a failed step left them, its error as its fall
-            i = stepped[k]
-            walks[k].store(self.simulations[i], runs[k].tally)
-            with falls_recorded(runs[k].tally):
-                self._pool.raise_error(k)
-            self._failed.add(i)
+        for k in failed:  # the world's state and tallies as the failed step left them
+            walks[k].store(self.simulations[stepped[k]], runs[k].tally)
+            self._failed.add(stepped[k])
+        for k in failed:  # its error as its fall, as alone
+            try:
+                with falls_recorded(runs[k].tally):
+                    self._pool.raise_error(k)
+            except StickInsectError as error:  # not a fall (a bug): raised, naming the world
+                raise StickInsectError(f"configuration {stepped[k]}: {error}") from error
         return stepped
 
     def latest(self, index: int) -> dict[str, np.ndarray]:
         """World ``index``'s last recorded sample: every recorded quantity
-        (:data:`~stickinsect.sim.history.RECORDED_NAMES`),
-        views into its history's buffers."""
+        (:data:`~stickinsect.sim.history.RECORDED_NAMES`), views into its history's buffers."""
         history = self._runs[index].history
         return {name: buffer[history.count - 1] for name, buffer in history.buffers.items()}
 
