@@ -1,9 +1,16 @@
 """``stickinsect bench`` rows for batched worlds (:class:`~stickinsect.sim.batch.Batch`):
-throughput of N worlds on 1 and 2 threads against one world run alone."""
+throughput of N worlds on 1 and 2 threads against one world run alone.
+
+Beside the wall-clock rate each note gives the steps per CPU second (all the process's
+threads' user and system time): on a machine other work loads, the wall rate says how much
+of the cores the batch got, the CPU rate whether a world costs what it costs alone.
+"""
 
 from __future__ import annotations
 
+import resource
 import time
+from typing import Callable
 
 from stickinsect.sim.bench.timing import BenchRow
 
@@ -12,39 +19,47 @@ WORLDS = (1, 2, 8, 64)
 THREADS = (1, 2)
 
 
-def _best_throughput(configs, threads: int, repeats: int = 2) -> float:
-    """The best steps per second (all worlds' steps over the wall time) of ``repeats`` batches."""
-    from stickinsect.sim.batch import Batch
+def _cpu_seconds() -> float:
+    usage = resource.getrusage(resource.RUSAGE_SELF)
+    return usage.ru_utime + usage.ru_stime
 
-    best = 0.0
+
+def _best_rates(make: Callable[[], object], run: Callable[[object], int], repeats: int) -> tuple[float, float]:
+    """(steps per wall second, steps per CPU second) of the repeat with the best wall rate;
+    ``make`` builds what ``run`` steps (not timed), ``run`` returns the steps it took."""
+    best = (0.0, 0.0)
     for _ in range(repeats):
-        batch = Batch(configs, threads=threads)  # set-up (the robot, the walks) is not timed
-        start = time.perf_counter()
-        results = batch.results()
-        wall = time.perf_counter() - start
-        best = max(best, sum(r.steps for r in results) / wall)
+        subject = make()
+        cpu, start = _cpu_seconds(), time.perf_counter()
+        steps = run(subject)
+        wall, cpu = time.perf_counter() - start, _cpu_seconds() - cpu
+        best = max(best, (steps / wall, steps / max(cpu, 1e-9)))
     return best
 
 
 def bench_batch(calls: int) -> list[BenchRow]:
-    """N = 1, 2, 8, 64 worlds (exact + svd, each ``calls`` x 50 us long: 0.1 s at 2000) on 1
-    and 2 threads: steps per second of the batch, its speed-up over 1 thread (target >= 1.8x
-    on 2 cores) and each thread's rate against one world run alone with Simulation.run."""
+    """N = 1, 2, 8, 64 worlds (exact + svd, different start phases, each ``calls`` x 50 us
+    long: 0.1 s at 2000) on 1 and 2 threads: steps per second of the batch, its speed-up over
+    1 thread (target >= 1.8x on 2 cores), and its steps per CPU second against one world run
+    alone with Simulation.run (target: 1, each world as fast as alone)."""
+    from stickinsect.sim.batch import Batch
     from stickinsect.sim.config import SimulationConfig
     from stickinsect.sim.simulation import Simulation
 
     duration = max(0.05, calls * 5e-5)
     config = SimulationConfig(duration=duration)
-    alone = max(Simulation(config).run().metrics["steps_per_second"] for _ in range(3))
-    rows = [BenchRow("batch", "one world alone (Simulation.run)", 1e6 / alone, f"{alone:.0f} steps/s")]
+    alone, alone_cpu = _best_rates(lambda: Simulation(config), lambda s: s.run().steps, repeats=3)
+    rows = [BenchRow("batch", "one world alone (Simulation.run)", 1e6 / alone,
+                     f"{alone:.0f} steps/s, {alone_cpu:.0f} per CPU s")]
     for n in WORLDS:
-        configs = [config.replace(seed=k) for k in range(n)]  # different start phases: different walks
+        configs = [config.replace(seed=k) for k in range(n)]
         single = None
         for threads in THREADS:
-            rate = _best_throughput(configs, threads)
+            rate, cpu_rate = _best_rates(lambda: Batch(configs, threads=threads),
+                                         lambda b: sum(r.steps for r in b.results()), repeats=2)
             single = rate if threads == 1 else single
-            note = (f"{rate:.0f} steps/s, {rate / single:.2f}x 1 thread, "
-                    f"{rate / min(threads, n) / alone:.2f}x alone per busy thread")
+            note = (f"{rate:.0f} steps/s, {rate / single:.2f}x 1 thread; "
+                    f"{cpu_rate:.0f} per CPU s, {cpu_rate / alone_cpu:.2f}x alone's")
             rows.append(BenchRow("batch", f"{n} worlds, {threads} thread{'s' * (threads > 1)}: one step",
                                  1e6 / rate, note))
     return rows
