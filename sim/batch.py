@@ -114,11 +114,12 @@ class Batch:
             return index in self._ran
         return walk.finished or index in self._failed
 
-    def advance(self, samples: int, indices: Sequence[int] | None = None) -> list[int]:
+    def advance(self, samples: int, indices: Sequence[int] | None = None) -> dict[int, dict[str, np.ndarray]]:
         """Step the unfinished core worlds (of ``indices``, default all) until each has recorded
         ``samples`` more samples (``record_every`` steps each), or its run is over.
 
-        Returns the indices stepped. A world's samples go to its history (:meth:`latest`); its
+        Returns the worlds stepped, index -> its last sample (:meth:`latest`; empty when every
+        world's run is over). A world's samples go to its history; its
         state and tallies stay in its walk until :meth:`result` hands them to its simulation's
         objects (a world whose step failed hands them over at once). Python-backend worlds are
         not stepped here (see :meth:`results`).
@@ -144,7 +145,7 @@ class Batch:
                     self._pool.raise_error(k)
             except StickInsectError as error:  # not a fall (a bug): raised, naming the world
                 raise StickInsectError(f"configuration {stepped[k]}: {error}") from error
-        return stepped
+        return {i: self.latest(i) for i in stepped}
 
     def latest(self, index: int) -> dict[str, np.ndarray]:
         """World ``index``'s last recorded sample: every recorded quantity

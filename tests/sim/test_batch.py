@@ -92,9 +92,10 @@ def test_incremental_steps_are_the_whole_run():
     config = C(duration=0.1)
     batch = Batch([config, config.replace(seed=1)], threads=2)
     times = []
-    while batch.advance(3):
-        times.append([batch.latest(i)["time"].item() for i in range(2)])
+    while states := batch.advance(3):
+        times.append([states[i]["time"].item() for i in sorted(states)])
     assert times[0] == pytest.approx([0.01, 0.01])  # three samples: 0, 5 and 10 ms
+    assert len(times) == 7  # 21 samples (0 to 100 ms) in threes
     assert all(batch.finished(i) for i in range(2))
     _assert_identical(simulate(config), batch.result(0))
     _assert_identical(simulate(config.replace(seed=1)), batch.result(1))
