@@ -8,20 +8,14 @@ of the cores the batch got, the CPU rate whether a world costs what it costs alo
 
 from __future__ import annotations
 
-import resource
 import time
 from typing import Callable
 
-from stickinsect.sim.bench.timing import BenchRow
+from stickinsect.sim.bench.timing import BenchRow, cpu_seconds
 
 #: Worlds per batch, and the threads each batch is timed on (this machine has 2 cores).
 WORLDS = (1, 2, 8, 64)
 THREADS = (1, 2)
-
-
-def _cpu_seconds() -> float:
-    usage = resource.getrusage(resource.RUSAGE_SELF)
-    return usage.ru_utime + usage.ru_stime
 
 
 def _best_rates(make: Callable[[], object], run: Callable[[object], int], repeats: int) -> tuple[float, float]:
@@ -30,9 +24,9 @@ def _best_rates(make: Callable[[], object], run: Callable[[object], int], repeat
     best = (0.0, 0.0)
     for _ in range(repeats):
         subject = make()
-        cpu, start = _cpu_seconds(), time.perf_counter()
+        cpu, start = cpu_seconds(), time.perf_counter()
         steps = run(subject)
-        wall, cpu = time.perf_counter() - start, _cpu_seconds() - cpu
+        wall, cpu = time.perf_counter() - start, cpu_seconds() - cpu
         best = max(best, (steps / wall, steps / max(cpu, 1e-9)))
     return best
 

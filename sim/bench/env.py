@@ -5,25 +5,27 @@ from __future__ import annotations
 
 import time
 
-from stickinsect.sim.bench.timing import BenchRow
+from stickinsect.sim.bench.timing import BenchRow, cpu_seconds
 
 #: The vector environments' sizes.
 VECTOR_SIZES = (8, 64)
 
 
-def _random_policy_rate(env, steps: int) -> float:
-    """Environment steps per second of ``steps`` random actions (seeded) after a reset, an
-    ended episode reset at once (the vector environment resets its own at the next step)."""
+def _random_policy_rate(env, steps: int) -> tuple[float, float]:
+    """Environment steps per wall and per CPU second of ``steps`` random actions (seeded) after
+    a reset, an ended episode reset at once (the vector environment resets its own at the next step)."""
     env.reset(seed=0)
     env.action_space.seed(0)
     actions = [env.action_space.sample() for _ in range(steps)]
     single = not hasattr(env, "num_envs")
-    start = time.perf_counter()
+    cpu, start = cpu_seconds(), time.perf_counter()
     for action in actions:
         _, _, terminated, truncated, _ = env.step(action)
         if single and (terminated or truncated):
             env.reset()
-    return steps * (1 if single else env.num_envs) / (time.perf_counter() - start)
+    wall, cpu = time.perf_counter() - start, cpu_seconds() - cpu
+    count = steps * (1 if single else env.num_envs)
+    return count / wall, count / max(cpu, 1e-9)
 
 
 def bench_env(calls: int) -> list[BenchRow]:
@@ -39,7 +41,8 @@ def bench_env(calls: int) -> list[BenchRow]:
     cases += [(f"vector N = {n}", lambda n=n: StickInsectVectorEnv(n)) for n in VECTOR_SIZES]
     for name, make in cases:
         env = make()
-        rate = _random_policy_rate(env, steps)
+        rate, cpu_rate = _random_policy_rate(env, steps)
         rows.append(BenchRow("env", f"{name}: one env step ({period * 1e3:g} ms)", 1e6 / rate,
-                             f"{rate:.0f} env steps/s, {rate * period:.2f} simulated s per wall s"))
+                             f"{rate:.0f} env steps/s ({cpu_rate:.0f} per CPU s), "
+                             f"{rate * period:.2f} simulated s per wall s"))
     return rows

@@ -7,6 +7,7 @@ busy machine inflates the figures less.
 
 from __future__ import annotations
 
+import resource
 import time
 from dataclasses import dataclass
 from typing import Callable
@@ -34,4 +35,11 @@ def time_call(function: Callable[[], object], calls: int, repeats: int = 5) -> f
     return best * 1e6
 
 
-__all__ = ["BenchRow", "time_call"]
+def cpu_seconds() -> float:
+    """The process's CPU time so far (s): every thread's user and system time. Beside a wall
+    rate on a machine other work loads, a rate per CPU second says what the work itself costs."""
+    usage = resource.getrusage(resource.RUSAGE_SELF)
+    return usage.ru_utime + usage.ru_stime
+
+
+__all__ = ["BenchRow", "cpu_seconds", "time_call"]
