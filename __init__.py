@@ -29,7 +29,7 @@ from stickinsect.insect.errors import (
     StickInsectError,
     UnreachableTargetError,
 )
-from stickinsect.sim import Simulation, SimulationConfig, SimulationResult, simulate
+from stickinsect.sim import Simulation, SimulationConfig, SimulationResult, simulate, simulate_many
 
 #: The package's version (PEP 440), the same as ``pyproject.toml``'s.
 __version__ = "0.2.0"
@@ -49,4 +49,5 @@ __all__ = [
     "load",
     "load_quadruped",
     "simulate",
+    "simulate_many",
 ]
