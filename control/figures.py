@@ -22,11 +22,10 @@ from typing import TYPE_CHECKING, Sequence
 
 import numpy as np
 
-from stickinsect.insect.errors import InvalidInputError
-
 from stickinsect.control.footpath import stance_plane_path
 from stickinsect.control.gait.cpg import PatternGenerator
 from stickinsect.control.gait.theory import steady_state_phases
+from stickinsect.insect.errors import InvalidInputError
 from stickinsect.insect.parameters import CONTRALATERAL_PAIRS, IPSILATERAL_PAIRS, LEG_NAMES
 
 if TYPE_CHECKING:  # pragma: no cover

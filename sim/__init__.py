@@ -8,8 +8,8 @@ Layers, each importing only those before it:
 
 from __future__ import annotations
 
-from stickinsect.sim.physics import forward_dynamics
 from stickinsect.sim.config import SimulationConfig
+from stickinsect.sim.physics import forward_dynamics
 from stickinsect.sim.simulation import Simulation, SimulationResult, simulate
 
 __all__ = ["Simulation", "SimulationConfig", "SimulationResult", "forward_dynamics", "simulate"]

@@ -27,10 +27,14 @@ from stickinsect.control.forces.interface import (
     register_distributor,
 )
 
-# Importing the distributors registers them, the reference first: choices list "svd", "qp".
-from stickinsect.control.forces.svd import SVDForceDistributor, distribute_svd, distribute_svd_detailed  # noqa: I001
+# Importing the distributors registers them, the reference first: choices list "svd", "qp"
+# (so this order, not the alphabet's).
+# isort: off
+from stickinsect.control.forces.svd import SVDForceDistributor, distribute_svd, distribute_svd_detailed
 from stickinsect.control.forces.qp import QPForceDistributor, QPSettings, distribute_qp, distribute_qp_detailed
 from stickinsect.control.forces.fallback import FallbackDistributor, distributor_from_config
+
+# isort: on
 from stickinsect.control.forces.wrench import grasp_matrix, torques_from_forces, wrench_of_forces, wrench_residual
 
 __all__ = [

@@ -22,10 +22,9 @@ from typing import NamedTuple, Sequence
 
 import numpy as np
 
+from stickinsect.control.gait.theory import EDGES, LEG_NAMES
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
 from stickinsect.insect.schema import finite_float
-
-from stickinsect.control.gait.theory import EDGES, LEG_NAMES
 
 __all__ = [
     "ADJACENT_PAIRS",

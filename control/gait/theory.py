@@ -33,8 +33,8 @@ from typing import Union
 import numpy as np
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError, TheoremWarning
-from stickinsect.insect.schema import finite_float
 from stickinsect.insect.parameters import CONTRALATERAL_PAIRS, IPSILATERAL_PAIRS, LEG_NAMES, NEIGHBOUR_PAIRS
+from stickinsect.insect.schema import finite_float
 
 __all__ = [
     "EDGES",

@@ -18,8 +18,14 @@ def bench_control(calls: int) -> list[BenchRow]:
     """us per call of distribute_svd / distribute_qp (3-6 feet down), the qpsolvers path,
     and one full controller step (svd and qp)."""
     import stickinsect.insect as insect
-    from stickinsect.control import ControllerConfig, WalkingController
-    from stickinsect.control import QPForceDistributor, QPSettings, distribute_qp, distribute_svd
+    from stickinsect.control import (
+        ControllerConfig,
+        QPForceDistributor,
+        QPSettings,
+        WalkingController,
+        distribute_qp,
+        distribute_svd,
+    )
 
     robot = insect.load()
     q = robot.initial_configuration()

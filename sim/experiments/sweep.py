@@ -28,8 +28,8 @@ import numpy as np
 
 from stickinsect.control import stability_margins
 from stickinsect.insect.errors import InvalidInputError
-from stickinsect.sim.experiments.walks import METHODS, WalkCase, nearest_fraction_label, run_walks
 from stickinsect.sim.config import SimulationConfig, field_settings
+from stickinsect.sim.experiments.walks import METHODS, WalkCase, nearest_fraction_label, run_walks
 from stickinsect.sim.metrics import second_half
 from stickinsect.sim.simulation import SimulationResult
 

@@ -21,10 +21,10 @@ Modules, each with one job:
 
 from __future__ import annotations
 
+from stickinsect.sim.physics.blocks import Blocks
 from stickinsect.sim.physics.compliant import CompliantContact, CompliantIntegrator
 from stickinsect.sim.physics.contact_model import CONTACT_MODELS, ContactModel, register_contact_model
 from stickinsect.sim.physics.energy import mechanical_energy
-from stickinsect.sim.physics.blocks import Blocks
 from stickinsect.sim.physics.ground import FlatGround, Slope, Terrain, VectorisedTerrain
 from stickinsect.sim.physics.heightfield import HeightField
 from stickinsect.sim.physics.impacts import ImpactResult, impact

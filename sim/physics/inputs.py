@@ -14,8 +14,8 @@ import numpy as np
 import pinocchio as pin
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
-from stickinsect.insect.schema import finite_float
 from stickinsect.insect.robot import LeggedRobot
+from stickinsect.insect.schema import finite_float
 from stickinsect.sim.physics.cartesian import layout_of
 
 

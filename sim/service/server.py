@@ -25,9 +25,9 @@ from __future__ import annotations
 
 import sys
 import threading
-from time import sleep as pause
 from concurrent.futures import Future
 from pathlib import Path
+from time import sleep as pause
 from typing import Any, Callable
 
 import numpy as np
@@ -36,7 +36,6 @@ from stickinsect.insect.errors import InvalidInputError, StickInsectError
 from stickinsect.sim.service.access import access_policy
 from stickinsect.sim.service.data_files import DataDirectory
 from stickinsect.sim.service.lifecycle import close_within
-from stickinsect.sim.signals import stop_on_signals
 from stickinsect.sim.service.protocol import (
     DEFAULT_TIME_INTERVAL,
     DURATION,
@@ -49,11 +48,12 @@ from stickinsect.sim.service.protocol import (
     describe,
     encode,
     error_fields,
-    seconds,
     requested_changes,
+    seconds,
     state_from_configuration,
     state_vector,
 )
+from stickinsect.sim.signals import stop_on_signals
 
 DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 8765

@@ -15,8 +15,8 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from stickinsect.insect.errors import InvalidInputError
 import stickinsect.sim.derived as derived
+from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.history import RECORDED, Quantity, robot_sizes
 
 

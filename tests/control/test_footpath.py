@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from stickinsect.control.gait.cpg import PatternGenerator
-from stickinsect.control.footpath import FootPath, nominal_phase_rates
-from stickinsect.insect.errors import InvalidInputError
 import stickinsect.insect as insect
+from stickinsect.control.footpath import FootPath, nominal_phase_rates
+from stickinsect.control.gait.cpg import PatternGenerator
+from stickinsect.insect.errors import InvalidInputError
 
 ROBOT = insect.load()
 PATH = FootPath.from_robot(ROBOT)

@@ -12,8 +12,6 @@ import xml.etree.ElementTree as ElementTree
 import numpy as np
 import pinocchio as pin
 import pytest
-
-import stickinsect.insect as insect
 from reference import (
     ChainModel,
     assert_mass_matrix_close,
@@ -27,6 +25,8 @@ from reference import (
     velocity_blocks,
     velocity_map,
 )
+
+import stickinsect.insect as insect
 from stickinsect.insect.errors import InvalidInputError, ModelFileError, SingularJacobianError
 
 

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError, StickInsectError
-from stickinsect.sim.cli.main import main
 from stickinsect.sim import Simulation, SimulationConfig
+from stickinsect.sim.cli.main import main
 
 SUMMARY_KEYS = {
     "config", "fell", "fall_reason", "duration_s", "mean_forward_speed", "path_speed",

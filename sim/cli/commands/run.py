@@ -6,7 +6,12 @@ import argparse
 import sys
 import time
 
-from stickinsect.sim.cli.options import add_config_options, add_output_option, check_output_options, config_from_arguments
+from stickinsect.sim.cli.options import (
+    add_config_options,
+    add_output_option,
+    check_output_options,
+    config_from_arguments,
+)
 from stickinsect.sim.signals import SignalStop, stop_on_signals
 
 

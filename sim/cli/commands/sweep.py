@@ -13,8 +13,8 @@ from stickinsect.sim.cli.options import (
     parse_number,
 )
 from stickinsect.sim.config import field_setting
-from stickinsect.sim.output_files import write_text_atomic
 from stickinsect.sim.experiments.sweep import DEFAULT_RATIOS, ratio_label
+from stickinsect.sim.output_files import write_text_atomic
 
 
 def add_parser(subparsers) -> None:

@@ -22,6 +22,7 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
+from core_parity import same_error
 
 from stickinsect.control.body import BodyController, BodyGains
 from stickinsect.control.controller import WalkingController
@@ -31,7 +32,6 @@ from stickinsect.control.stability import stability_margin, support_polygon
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
 from stickinsect.insect.robot import zyx_euler_rates
 from stickinsect.sim.core import _core
-from core_parity import same_error
 
 MODES = list(itertools.product(("model", "thesis"), ("total", "body"), ("composite", "body")))
 LENGTH_SCALES = (0.005, 0.02, 0.1, 1.0)

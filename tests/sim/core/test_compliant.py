@@ -7,15 +7,15 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from core_parity import Worst, pd_torque, same_error, standing_start
 
 from stickinsect.insect.errors import InvalidInputError, SolverError, StickInsectError
 from stickinsect.sim.core import _core
+from stickinsect.sim.core.walk import core_contact_state
 from stickinsect.sim.physics.compliant import CompliantContact, CompliantIntegrator
 from stickinsect.sim.physics.ground import FlatGround
 from stickinsect.sim.physics.state import ContactState
 from stickinsect.sim.physics.terrain_spec import terrain_from_spec
-from stickinsect.sim.core.walk import core_contact_state
-from core_parity import Worst, pd_torque, same_error, standing_start
 
 DT = 1e-4
 

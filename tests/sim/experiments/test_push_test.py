@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 from stickinsect.insect.errors import InvalidInputError
-from stickinsect.sim.experiments.push_test import PushTrial, push_table, push_trials, robust_limit
 from stickinsect.sim import SimulationConfig, simulate
+from stickinsect.sim.experiments.push_test import PushTrial, push_table, push_trials, robust_limit
 
 
 def _trial(method, force, time, fell):

@@ -13,7 +13,6 @@ import pytest
 import stickinsect.insect as insect
 from stickinsect.control.stability import stability_margins
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
-from stickinsect.sim.simulation import simulate
 from stickinsect.sim.experiments.sweep import (
     SweepRow,
     centre_of_mass_history,
@@ -26,6 +25,7 @@ from stickinsect.sim.experiments.sweep import (
     sweep_row,
     write_sweep,
 )
+from stickinsect.sim.simulation import simulate
 
 DURATION = 0.3
 RATIOS = (0.5, 1.0)

@@ -10,7 +10,14 @@ import pytest
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.insect.stick_insect import configuration_from_pose
 from stickinsect.sim.experiments.standing import holding_torque
-from stickinsect.sim.physics import CompliantContact, CompliantIntegrator, RigidIntegrator, Slope, contact_dynamics, impact
+from stickinsect.sim.physics import (
+    CompliantContact,
+    CompliantIntegrator,
+    RigidIntegrator,
+    Slope,
+    contact_dynamics,
+    impact,
+)
 
 
 def _pushing_torque(robot, q, rng):

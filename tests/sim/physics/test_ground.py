@@ -8,8 +8,7 @@ import numpy as np
 import pytest
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
-from stickinsect.sim.physics import Blocks, FlatGround, HeightField, Slope, Terrain
-from stickinsect.sim.physics import ContactState, RigidIntegrator
+from stickinsect.sim.physics import Blocks, ContactState, FlatGround, HeightField, RigidIntegrator, Slope, Terrain
 
 SEED = 7
 #: Finite-difference step (m) and the shift (m) of the continuity checks.

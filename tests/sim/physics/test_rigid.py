@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 import pytest
+from reference import standing_configuration
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError, SingularJacobianError, StickInsectError
 from stickinsect.sim.experiments.standing import holding_torque
@@ -13,7 +14,6 @@ from stickinsect.sim.physics import contact_dynamics, forward_dynamics, impact
 from stickinsect.sim.physics.cartesian import CartesianSystem
 from stickinsect.sim.physics.impacts import project_velocity
 from stickinsect.sim.physics.reference import pinocchio_contacts
-from reference import standing_configuration
 
 SETTINGS = pin.ProximalSettings(1e-14, 0.0, 1)  # mu = 0: the exact KKT solution
 

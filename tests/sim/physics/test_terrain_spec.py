@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from stickinsect.insect.errors import InvalidInputError, ModelFileError
-from stickinsect.sim.physics import Blocks, FlatGround, HeightField, Slope
 from stickinsect.sim import SimulationConfig
+from stickinsect.sim.physics import Blocks, FlatGround, HeightField, Slope
 from stickinsect.sim.physics.terrain_spec import parse_spec, terrain_from_spec
 
 

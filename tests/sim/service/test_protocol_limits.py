@@ -8,13 +8,13 @@ import json
 import pytest
 
 from stickinsect.sim.service.protocol import (
-    encode,
     ERROR_TYPES,
     INTERNAL_ERROR,
     MAX_DURATION,
     MAX_MESSAGE_CHARS,
     MAX_NESTING,
     decode,
+    encode,
     nesting_depth,
 )
 from stickinsect.sim.service.server import SimulationServer

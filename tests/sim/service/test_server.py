@@ -16,8 +16,8 @@ import numpy as np
 import pytest
 from websockets.sync.client import connect
 
-from stickinsect.sim.service.client import ServerError, SimulationClient
 from stickinsect.sim.config import field_settings
+from stickinsect.sim.service.client import ServerError, SimulationClient
 from stickinsect.sim.service.processes import start_server
 from stickinsect.sim.service.protocol import (
     DEFAULT_TIME_INTERVAL,

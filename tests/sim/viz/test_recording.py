@@ -17,12 +17,12 @@ import pytest
 rr = pytest.importorskip("rerun")
 
 from stickinsect.insect.errors import InvalidInputError  # noqa: E402
-from stickinsect.sim.physics import Blocks, HeightField  # noqa: E402
+from stickinsect.sim import Simulation, SimulationConfig  # noqa: E402
 from stickinsect.sim.bench.recording import synthetic_run  # noqa: E402
 from stickinsect.sim.derived import quaternion_matrices, support_polygon  # noqa: E402
+from stickinsect.sim.physics import Blocks, HeightField  # noqa: E402
 from stickinsect.sim.viz import RerunRecorder, Sample, record_run, replay, replay_command  # noqa: E402
 from stickinsect.sim.viz.style import GROUND_HIGH_COLOUR, GROUND_LOW_COLOUR  # noqa: E402
-from stickinsect.sim import Simulation, SimulationConfig  # noqa: E402
 
 CONFIG = {"r": 0.1, "dt": 1e-4, "integrator": "exact", "legs": ["L1", "L2"], "nested": {"gain": 3.5}}
 RATE = 200.0
