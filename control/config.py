@@ -142,7 +142,7 @@ class ControllerConfig:
         self.qp_settings(None)
 
     @classmethod
-    def thesis(cls, **changes) -> "ControllerConfig":
+    def thesis(cls, **changes) -> ControllerConfig:
         """The thesis's literal reading of 4.2: m_B and I_cB of the body alone, the weight
         term of (4.9) as feed-forward, leg gravity compensation in swing only (4.3)."""
         base = dict(
@@ -151,7 +151,7 @@ class ControllerConfig:
         base.update(changes)
         return cls(**base)
 
-    def with_changes(self, **changes) -> "ControllerConfig":
+    def with_changes(self, **changes) -> ControllerConfig:
         """A copy with some fields replaced."""
         unknown = set(changes) - {f.name for f in fields(self)}
         if unknown:

@@ -18,7 +18,8 @@ With the linear profile the phase-plane diagram is made of straight segments of 
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Sequence
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -82,7 +83,7 @@ def simulate_oscillators(
     return pg.record(n_cycles * pg.cycle_time, dt)
 
 
-def new_figure(figsize) -> "Figure":
+def new_figure(figsize) -> Figure:
     """A pyplot-free figure on the Agg canvas (no global state, no GUI backend)."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -124,7 +125,7 @@ def phase_plane_figure(
     L: float = 1.0,
     steps_per_cycle: int = 200,
     **generator_kwargs,
-) -> "Figure":
+) -> Figure:
     """Phase-plane diagram (2.2.1) of two legs from a simulated oscillator run (Figs. 2.3, 2.4).
 
     Parameters
@@ -164,7 +165,7 @@ def phase_plane_grid(
     theta0=None,
     foot_motion: str = "cosine",
     **generator_kwargs,
-) -> "Figure":
+) -> Figure:
     """Phase-plane diagrams at several r side by side: Fig. 2.3 (ipsilateral) or 2.4."""
     if kind not in _PAIRS:
         raise InvalidInputError(f"kind must be 'ipsilateral' or 'contralateral', got {kind!r}")
@@ -205,7 +206,7 @@ def gait_figure(
     foot_motion: str = "cosine",
     show_positions: bool = True,
     **generator_kwargs,
-) -> "Figure":
+) -> Figure:
     """Generated gait at r from a simulated oscillator run (Fig. 2.5).
 
     Top: each foot's horizontal position against time; bottom: the gait diagram, a black
@@ -225,7 +226,7 @@ def gait_grid(
     n_cycles: float = 6.0,
     theta0=None,
     **generator_kwargs,
-) -> "Figure":
+) -> Figure:
     """Gait diagrams at several speeds, one row each (Fig. 2.5)."""
     fig = new_figure((7.0, 2.0 * len(ratios)))
     axes = fig.subplots(len(ratios), 1, squeeze=False)[:, 0]

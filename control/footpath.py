@@ -147,7 +147,7 @@ class FootPath:
         body_height: float | None = None,
         touchdown_slope: float = 0.0,
         touchdown_depth: float = 0.0,
-    ) -> "FootPath":
+    ) -> FootPath:
         """The path for any :class:`~stickinsect.insect.LeggedRobot`'s N legs.
 
         The attachment points and sides are the robot's (``robot.attachment_points``,

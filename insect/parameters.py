@@ -157,7 +157,7 @@ class InsectParameters:
                     f"joint {k + 1} limits must satisfy lower < upper, got {lower} >= {upper}"
                 )
 
-    def with_changes(self, **changes) -> "InsectParameters":
+    def with_changes(self, **changes) -> InsectParameters:
         """A copy with some fields replaced (the parameters themselves are immutable)."""
         return replace(self, **changes)
 

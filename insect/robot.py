@@ -25,9 +25,9 @@ and ``J^-1 = [[I, 0], [-D^-1 J_b, D^-1]]`` is applied through the 3x3 blocks.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Sequence
 
 import numpy as np
 import pinocchio as pin

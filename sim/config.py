@@ -132,7 +132,7 @@ class SimulationConfig:
             )
 
     @classmethod
-    def beyond_thesis(cls, **changes: Any) -> "SimulationConfig":
+    def beyond_thesis(cls, **changes: Any) -> SimulationConfig:
         """The configuration that walks every r in (0, 1] on feet with finite friction
         (issue 7, ``docs/beyond.md``): the QP distribution over the stance feet, and the
         feet still down after their swing began whenever the stance feet alone would
@@ -148,7 +148,7 @@ class SimulationConfig:
         )
         return base.replace(**changes)
 
-    def replace(self, **changes: Any) -> "SimulationConfig":
+    def replace(self, **changes: Any) -> SimulationConfig:
         """A copy with some fields replaced; controller fields may be given flat."""
         controller_fields = {f.name for f in dataclasses.fields(ControllerConfig)}
         controller_changes = {k: changes.pop(k) for k in list(changes) if k in controller_fields}
@@ -169,7 +169,7 @@ class SimulationConfig:
         return flat
 
     @classmethod
-    def from_dict(cls, values: dict[str, Any]) -> "SimulationConfig":
+    def from_dict(cls, values: dict[str, Any]) -> SimulationConfig:
         """The inverse of :meth:`to_dict` (and of :meth:`to_summary_dict`: a former name
         stands for its field, and must agree with it where both are given)."""
         values = dict(values)

@@ -8,8 +8,9 @@ is one row here; :func:`run_metrics` and the summary pick it up.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 

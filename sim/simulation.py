@@ -23,8 +23,9 @@ import dataclasses
 import math
 import sys
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
@@ -177,7 +178,7 @@ class Simulation:
         self,
         duration: float | None = None,
         progress: bool = False,
-        callback: Callable[["Simulation"], None] | None = None,
+        callback: Callable[[Simulation], None] | None = None,
     ) -> SimulationResult:
         """SIM: integrate for ``duration`` seconds (default ``config.duration``) or until
         :meth:`stop`, a fall, or a failure of the numerics (the loop of 4.3).
@@ -221,7 +222,7 @@ class Simulation:
         return self._result(config, history, tally, time.perf_counter() - start_wall)
 
     # ------------------------------------------------------------------ the loop's steps
-    def _loop(self, config: SimulationConfig, n_steps: int, history: History, tally: "_Tally", bar, callback) -> None:
+    def _loop(self, config: SimulationConfig, n_steps: int, history: History, tally: _Tally, bar, callback) -> None:
         """Steps 0..n_steps: control, sample every ``record_every`` steps, then advance."""
         steady_from = second_half_start(n_steps)
         every = config.record_every
@@ -247,7 +248,7 @@ class Simulation:
             terms, forces = self._advance(config, terms, output, pushing, tally)
             self.time = start_time + (step + 1) * config.dt
 
-    def _loop_core(self, config: SimulationConfig, n_steps: int, history: History, tally: "_Tally", bar, callback) -> None:
+    def _loop_core(self, config: SimulationConfig, n_steps: int, history: History, tally: _Tally, bar, callback) -> None:
         """:meth:`_loop` on the compiled core: it runs the steps between samples with the GIL
         released and writes the samples into the same buffers; the recorder, the callback,
         the progress bar and STOP act at every sample as before. A callback sees the state
@@ -299,7 +300,7 @@ class Simulation:
             self.recorder.append(**history.latest())
         return self._fall_reason(terms.body_position[2], euler)
 
-    def _advance(self, config: SimulationConfig, terms, output, pushing: bool, tally: "_Tally"):
+    def _advance(self, config: SimulationConfig, terms, output, pushing: bool, tally: _Tally):
         """One integrator step under the controller's torques (and the push); returns the
         new state's model terms and the contact forces of the step."""
         external = body_wrench_force(self.robot, self.q, config.push_vector) if pushing else None
@@ -310,7 +311,7 @@ class Simulation:
         tally.slip_events += int(np.count_nonzero(result.slips))
         return result.terms, result.forces
 
-    def _result(self, config: SimulationConfig, history: History, tally: "_Tally", wall: float) -> SimulationResult:
+    def _result(self, config: SimulationConfig, history: History, tally: _Tally, wall: float) -> SimulationResult:
         """The run's result: its arrays, tallies and metrics."""
         foot_path, controller_config = self.controller.foot_path, self.controller.config
         result = SimulationResult(

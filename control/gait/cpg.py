@@ -338,7 +338,7 @@ class PatternGenerator(GaitGenerator):
         if config.cpg_gain != self._gains_spec:
             self.gains = config.cpg_gain
 
-    def copy(self) -> "PatternGenerator":
+    def copy(self) -> PatternGenerator:
         """An independent generator with the same parameters, state and time."""
         other = object.__new__(PatternGenerator)
         other.__dict__.update(self.__dict__)

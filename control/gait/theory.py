@@ -28,7 +28,6 @@ from __future__ import annotations
 import math
 import warnings
 from collections.abc import Mapping
-from typing import Union
 
 import numpy as np
 
@@ -71,7 +70,7 @@ IPSILATERAL_EDGES: tuple[tuple[int, int], ...] = IPSILATERAL_PAIRS
 CONTRALATERAL_EDGES: tuple[tuple[int, int], ...] = CONTRALATERAL_PAIRS
 
 Gains = Mapping[tuple[int, int], float]
-GainsLike = Union[Gains, float, None]
+GainsLike = Gains | float | None
 
 _NEIGHBOUR_PAIRS = frozenset(EDGES) | frozenset((j, i) for i, j in EDGES)
 

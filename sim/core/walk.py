@@ -23,22 +23,22 @@ from stickinsect.sim.physics import CompliantIntegrator, ContactState
 
 
 @lru_cache(maxsize=8)
-def _core_robot(urdf_path: str, foot_frames: tuple[str, ...], singular_tolerance: float) -> "_core.Robot":
+def _core_robot(urdf_path: str, foot_frames: tuple[str, ...], singular_tolerance: float) -> _core.Robot:
     """The core's model of a robot (built once per description: parsing the URDF costs ms)."""
     return _core.Robot(urdf_path, list(foot_frames), singular_tolerance)
 
 
-def core_robot(robot) -> "_core.Robot":
+def core_robot(robot) -> _core.Robot:
     """The core's model of ``robot`` (an :class:`~stickinsect.insect.robot.LeggedRobot`)."""
     return _core_robot(str(robot.urdf_path), tuple(robot.foot_frame_names), robot.singular_tolerance)
 
 
-def core_contact_state(state: ContactState) -> "_core.ContactState":
+def core_contact_state(state: ContactState) -> _core.ContactState:
     """The core's copy of a contact state (which feet are down, where, and which slide)."""
     return _core.ContactState(state.in_contact, state.anchors, state.sliding, state.slip_directions)
 
 
-def _qp_settings(settings) -> "_core.QpSettings":
+def _qp_settings(settings) -> _core.QpSettings:
     core = _core.QpSettings()
     for name in ("mu", "max_normal_force", "force_regularisation", "length_scale", "force_scale", "backend",
                  "eps_abs", "eps_rel", "max_iter", "polishing"):
@@ -75,7 +75,7 @@ def _feet(contact_model) -> dict[str, Any]:
                 tangential_damping=None)
 
 
-def _gait_generator(generator, config) -> "_core.Cpg":
+def _gait_generator(generator, config) -> _core.Cpg:
     """The core's CPG in the Python generator's state (built as pattern_generator_from_config)."""
     cpg = _core.Cpg(generator.n_legs, generator.r, generator.t_swing, config.cpg_gain, config.cpg_sigma_max)
     cpg.restore(generator.transformed_phase, generator.time)

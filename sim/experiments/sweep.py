@@ -18,11 +18,12 @@ the part before the fall.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Iterable
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -121,14 +122,14 @@ class SweepRow:
 
 # ---------------------------------------------------------------------- margins
 @lru_cache(maxsize=1)
-def _robot() -> "StickInsect":
+def _robot() -> StickInsect:
     """The stick insect, loaded once per process."""
     import stickinsect.insect as insect
 
     return insect.load()
 
 
-def centre_of_mass_history(q: np.ndarray, robot: "StickInsect | None" = None) -> np.ndarray:
+def centre_of_mass_history(q: np.ndarray, robot: StickInsect | None = None) -> np.ndarray:
     """The whole robot's centre of mass (T, 3) at each configuration of ``q`` (T, nq).
 
     ``pinocchio.centerOfMass(model, data, q)`` per sample: the mass-weighted mean of
@@ -140,7 +141,7 @@ def centre_of_mass_history(q: np.ndarray, robot: "StickInsect | None" = None) ->
     return np.array([np.array(pin.centerOfMass(robot.model, robot.data, q_t)) for q_t in q]).reshape(-1, 3)
 
 
-def run_stability_margins(result: SimulationResult, robot: "StickInsect | None" = None) -> np.ndarray:
+def run_stability_margins(result: SimulationResult, robot: StickInsect | None = None) -> np.ndarray:
     """The static stability margin (m) at every recorded sample of a run, shape (T,).
 
     ``control.stability.stability_margins`` of the centre of mass's ground projection
@@ -156,7 +157,7 @@ def _optional(metrics: dict[str, Any], name: str) -> float | None:
     return None if value is None else float(value)
 
 
-def sweep_row(result: SimulationResult, robot: "StickInsect | None" = None) -> SweepRow:
+def sweep_row(result: SimulationResult, robot: StickInsect | None = None) -> SweepRow:
     """A run condensed into a :class:`SweepRow` (see its attributes for each quantity)."""
     metrics = result.metrics
     config = result.config

@@ -9,10 +9,11 @@ the summaries next to what the thesis reports; :func:`write_figures` redraws Fig
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass
 from fractions import Fraction
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any
 
 from stickinsect.control import DISTRIBUTORS
 from stickinsect.sim.config import SimulationConfig

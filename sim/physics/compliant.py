@@ -99,7 +99,7 @@ class CompliantIntegrator(ContactModel):
         self.contact = CompliantContact() if contact is None else contact
 
     @classmethod
-    def from_config(cls, robot: LeggedRobot, config: Any, ground: Terrain) -> "CompliantIntegrator":
+    def from_config(cls, robot: LeggedRobot, config: Any, ground: Terrain) -> CompliantIntegrator:
         """The config's ``contact_stiffness``, ``contact_damping`` and ``friction`` on ``ground``."""
         contact = CompliantContact(
             stiffness=config.contact_stiffness, damping=config.contact_damping, friction=config.friction

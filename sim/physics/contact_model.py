@@ -74,7 +74,7 @@ class ContactModel(ABC):
 
     @classmethod
     @abstractmethod
-    def from_config(cls, robot: LeggedRobot, config: Any, ground: Terrain) -> "ContactModel":
+    def from_config(cls, robot: LeggedRobot, config: Any, ground: Terrain) -> ContactModel:
         """The model a run's configuration asks for.
 
         ``config`` is the run's ``SimulationConfig`` (physics does not import it): a model

@@ -106,7 +106,7 @@ class RigidIntegrator(ContactModel):
         self.max_substeps = 2 * robot.n_feet + 4
 
     @classmethod
-    def from_config(cls, robot: LeggedRobot, config: Any, ground: Terrain) -> "RigidIntegrator":
+    def from_config(cls, robot: LeggedRobot, config: Any, ground: Terrain) -> RigidIntegrator:
         """The config's ``scheme``, ``dynamics`` and ``friction`` on ``ground``."""
         return cls(robot, scheme=config.scheme, dynamics=config.dynamics, ground=ground, friction=config.friction)
 

@@ -105,7 +105,7 @@ class ContactDynamicsResult:
     released: np.ndarray
     cartesian_acceleration: np.ndarray
     unbalanced_force: np.ndarray
-    system: "CartesianSystem" = field(repr=False)
+    system: CartesianSystem = field(repr=False)
     sliding: np.ndarray | None = None
     slip_directions: np.ndarray | None = None
     slipped: np.ndarray | None = None

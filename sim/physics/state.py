@@ -44,14 +44,14 @@ class ContactState:
             self.slip_directions = np.zeros((n, 3))
 
     @classmethod
-    def airborne(cls, n_feet: int) -> "ContactState":
+    def airborne(cls, n_feet: int) -> ContactState:
         """No foot on the ground."""
         return cls(np.zeros(n_feet, dtype=bool), np.full((n_feet, 3), np.nan))
 
     @classmethod
     def from_feet(
         cls, foot_positions: np.ndarray, ground: Terrain | None = None, tolerance: float = 1e-6
-    ) -> "ContactState":
+    ) -> ContactState:
         """Feet within ``tolerance`` (m) of the ground are grounded, anchored below themselves."""
         ground = FlatGround() if ground is None else ground
         foot_positions = np.asarray(foot_positions, dtype=float)
@@ -60,7 +60,7 @@ class ContactState:
         anchors[down] = ground.surface_points(foot_positions[down]) if down.any() else anchors[down]
         return cls(down, anchors)
 
-    def copy(self) -> "ContactState":
+    def copy(self) -> ContactState:
         """An independent copy (every array copied)."""
         return ContactState(
             self.in_contact.copy(), self.anchors.copy(), self.sliding.copy(), self.slip_directions.copy()

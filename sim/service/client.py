@@ -53,7 +53,7 @@ class ServerError(StickInsectError):
         super().__init__(f"{error_type}: {message}")
 
     @classmethod
-    def from_reply(cls, reply: dict[str, Any]) -> "ServerError":
+    def from_reply(cls, reply: dict[str, Any]) -> ServerError:
         error = reply.get("error") if isinstance(reply.get("error"), dict) else {}
         return cls(str(error.get("type", "UnknownError")), str(error.get("message", "")), reply)
 
@@ -91,7 +91,7 @@ class Reply:
     raw: dict
 
     @classmethod
-    def from_message(cls, message: dict[str, Any]) -> "Reply":
+    def from_message(cls, message: dict[str, Any]) -> Reply:
         return cls(
             tag=int(message["tag"]),
             command=str(message["command"]),
@@ -245,7 +245,7 @@ class SimulationClient:
         self._exit_stack.close()
         self._reader.join(self.timeout)
 
-    def __enter__(self) -> "SimulationClient":
+    def __enter__(self) -> SimulationClient:
         return self
 
     def __exit__(self, *exc) -> None:

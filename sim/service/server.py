@@ -25,10 +25,11 @@ from __future__ import annotations
 
 import sys
 import threading
+from collections.abc import Callable
 from concurrent.futures import Future
 from pathlib import Path
 from time import sleep as pause
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 

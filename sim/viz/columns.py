@@ -7,7 +7,8 @@ numpy directly, with descriptors and types taken from one call of the archetype'
 
 from __future__ import annotations
 
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 

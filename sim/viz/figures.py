@@ -31,20 +31,20 @@ if TYPE_CHECKING:  # pragma: no cover
 _MM = 1e3
 
 
-def forward_positions(result: "SimulationResult") -> tuple[np.ndarray, np.ndarray]:
+def forward_positions(result: SimulationResult) -> tuple[np.ndarray, np.ndarray]:
     """(actual, desired) forward foot positions relative to the attachment points, (T, 6) m."""
     attachment = result.attachment_points[:, 0]
     return forward_of(result.foot_positions_body, attachment), forward_of(result.desired_foot_positions_body, attachment)
 
 
-def _window(result: "SimulationResult", last: float | None) -> np.ndarray:
+def _window(result: SimulationResult, last: float | None) -> np.ndarray:
     """Mask of the samples in the last ``last`` seconds (all when None)."""
     if last is None:
         return np.ones(result.time.size, dtype=bool)
     return result.time >= result.time[-1] - last
 
 
-def horizontal_foot_motion_figure(result: "SimulationResult", last: float | None = None) -> "Figure":
+def horizontal_foot_motion_figure(result: SimulationResult, last: float | None = None) -> Figure:
     """Figs. 4.8-4.10: forward foot positions (mm) against time, one panel a leg."""
     actual, desired = forward_positions(result)
     keep = _window(result, last)
@@ -60,7 +60,7 @@ def horizontal_foot_motion_figure(result: "SimulationResult", last: float | None
     return fig
 
 
-def foot_path_figure(result: "SimulationResult", leg: int = 0, last: float | None = None) -> "Figure":
+def foot_path_figure(result: SimulationResult, leg: int = 0, last: float | None = None) -> Figure:
     """Fig. 4.11: one foot's path in the body's X-Z plane (mm), relative to its attachment."""
     if not 0 <= leg < len(LEG_NAMES):
         raise InvalidInputError(f"leg must be in 0..5, got {leg}")
@@ -86,7 +86,7 @@ def foot_path_figure(result: "SimulationResult", leg: int = 0, last: float | Non
     return fig
 
 
-def phase_plane_figure(result: "SimulationResult", kind: str = "ipsilateral", last: float | None = None) -> "Figure":
+def phase_plane_figure(result: SimulationResult, kind: str = "ipsilateral", last: float | None = None) -> Figure:
     """Figs. 4.12-4.17: forward position of each leg against its neighbour's (mm)."""
     if kind not in PHASE_PLANE_PAIRS:
         raise InvalidInputError(f"kind must be one of {sorted(PHASE_PLANE_PAIRS)}, got {kind!r}")
@@ -106,7 +106,7 @@ def phase_plane_figure(result: "SimulationResult", kind: str = "ipsilateral", la
     return fig
 
 
-def body_movement_figure(result: "SimulationResult", last: float | None = None) -> "Figure":
+def body_movement_figure(result: SimulationResult, last: float | None = None) -> Figure:
     """Figs. 4.18-4.20: body height (mm) and yaw, pitch, roll (deg) against time."""
     keep = _window(result, last)
     fig = new_figure((7.0, 6.0))

@@ -6,7 +6,7 @@ ones the two legs of a segment. The recorder, its blueprint and the figures read
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 from stickinsect.insect import parameters
 

@@ -45,8 +45,9 @@ from __future__ import annotations
 import json
 import queue
 import threading
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 
@@ -410,7 +411,7 @@ class RerunRecorder:
             self._pending.put(None)  # the sending thread ends
             self.rec.disconnect()
 
-    def __enter__(self) -> "RerunRecorder":
+    def __enter__(self) -> RerunRecorder:
         return self
 
     def __exit__(self, *exc) -> None:
