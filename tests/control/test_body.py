@@ -41,7 +41,6 @@ def test_pid_signs_and_integral(stick_insect):
 
 
 def test_attitude_pd_opposes_roll_pitch_yaw(stick_insect):
-    angles = stick_insect.body_euler_angles(stick_insect.initial_configuration())
     joints = stick_insect.initial_configuration()[7:]
     for axis, (yaw, pitch, roll) in ((2, (0.05, 0, 0)), (1, (0, 0.05, 0)), (0, (0, 0, 0.05))):
         q = configuration_from_pose([0, 0, stick_insect.parameters.body_height], yaw, pitch, roll, joints)

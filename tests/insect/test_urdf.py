@@ -17,7 +17,7 @@ import pytest
 from reference import random_configuration
 
 import stickinsect.insect as insect
-import stickinsect.insect.urdf
+from stickinsect.insect import urdf
 from stickinsect.insect.parameters import DEFAULT_PARAMETERS, LEG_NAMES
 from stickinsect.sim.core import _core
 
@@ -28,7 +28,7 @@ REPOSITORY = Path(__file__).resolve().parents[2]
 def test_committed_urdf_is_a_fresh_generation():
     """urdf/stick_insect.urdf is byte-for-byte insect.urdf.urdf_text(): regenerate it (python -m insect.urdf) if not."""
     committed = insect.stick_insect_urdf().read_text(encoding="utf-8")
-    fresh = insect.urdf.urdf_text()
+    fresh = urdf.urdf_text()
     if committed != fresh:
         first = next(i for i, (a, b) in enumerate(zip(committed.splitlines(), fresh.splitlines())) if a != b)
         pytest.fail(f"urdf/stick_insect.urdf is stale from line {first + 1}; run `python -m insect.urdf`")
@@ -38,14 +38,14 @@ def test_committed_urdf_is_a_fresh_generation():
 def test_generation_follows_the_parameters():
     """A changed parameter changes the generated text, so the freshness test would catch a stale file."""
     committed = insect.stick_insect_urdf().read_text(encoding="utf-8")
-    assert insect.urdf.urdf_text(P.with_changes(alpha=math.radians(25.0))) != committed
-    assert insect.urdf.urdf_text(P.with_changes(attachment_x=(0.018, 0.003, -0.011))) != committed
+    assert urdf.urdf_text(P.with_changes(alpha=math.radians(25.0))) != committed
+    assert urdf.urdf_text(P.with_changes(attachment_x=(0.018, 0.003, -0.011))) != committed
 
 
 def test_written_urdf_loads_to_the_same_dynamics(tmp_path, stick_insect, rng):
     """write_urdf to a new path gives a model with the same M and feet as the committed file."""
-    path = insect.urdf.write_urdf(tmp_path / "insect.urdf")
-    assert path.read_text(encoding="utf-8") == insect.urdf.urdf_text()
+    path = urdf.write_urdf(tmp_path / "insect.urdf")
+    assert path.read_text(encoding="utf-8") == urdf.urdf_text()
     fresh = insect.load(urdf_path=path)
 
     q = random_configuration(stick_insect, rng)

@@ -22,7 +22,7 @@ import math
 import numpy as np
 import pinocchio as pin
 
-from stickinsect.insect.parameters import DEFAULT_PARAMETERS, InsectParameters
+from stickinsect.insect.parameters import InsectParameters
 
 SEED = 19920901
 MIRROR = np.diag([1.0, -1.0, 1.0])

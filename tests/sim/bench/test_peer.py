@@ -102,8 +102,6 @@ def test_the_peer_has_the_insects_masses_and_inertias(mujoco, peer, stick_insect
     T[:3, :3] = R.T
     expected = T.T @ M_pin @ T
     expected[peer.joint_dofs, peer.joint_dofs] += peer_module.ARMATURE
-    legs = np.ix_(peer.joint_dofs, peer.joint_dofs)
-    order = np.r_[0:6, peer.joint_dofs]
     # M's entries span 1e-3 (the mass, kg) down to 1e-14 (a tibia's inertia, kg m^2), and
     # the two libraries' sums differ by about 2e-21 absolute (cancellation): the whole at
     # 1e-15 of the largest entry, the legs' block (armature 1e-9 on its diagonal) at 1e-22,

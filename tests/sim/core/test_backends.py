@@ -131,7 +131,7 @@ def test_a_run_goes_on_across_backends():
         simulation.set_parameters(backend="python")
         return first, simulation.run()
 
-    (core_first, core_second), (python_first, python_second) = two_runs("core"), two_runs("python")
+    (core_first, core_second), (_, python_second) = two_runs("core"), two_runs("python")
     assert core_first.config.backend == "core" and core_second.config.backend == "python"
     for name in ("q", "v", "phases"):
         assert _relative(getattr(python_second, name), getattr(core_second, name)) <= AGREEMENT, name

@@ -114,8 +114,7 @@ def test_walk_converges_to_the_rigid_walk_as_stiffness_grows():
     assert errors[-1] < 0.1 * errors[0], errors
 
 
-def test_bad_parameters_are_refused(stick_insect):
-    robot, _ = stick_insect, stick_insect.initial_configuration()
+def test_bad_parameters_are_refused():
     with pytest.raises(InvalidInputError, match="stiffness"):
         CompliantContact(stiffness=0.0)
     with pytest.raises(InvalidInputError, match="damping"):

@@ -291,8 +291,8 @@ def test_blocks_normals_match_finite_differences():
         (0.015, 0.03, -0.02, 0.0, 5e-4),
     ])
     rng = np.random.default_rng(SEED)
-    # Points near the edges, on the faces and tops around them.
-    edges_x, edges_y = blocks.blocks[:, :2].ravel(), blocks.blocks[:, 2:4].ravel()
+    # Points near the x edges, on the faces and tops around them.
+    edges_x = blocks.blocks[:, :2].ravel()
     near = np.column_stack([
         rng.choice(edges_x, 400) + rng.uniform(-4e-4, 4e-4, 400),
         rng.uniform(-0.022, 0.012, 400),
