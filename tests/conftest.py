@@ -8,9 +8,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from reference import SEED, ThesisInsect
 
 import stickinsect.insect as insect
+from reference import SEED, ThesisInsect
 from stickinsect.insect.parameters import DEFAULT_PARAMETERS
 
 

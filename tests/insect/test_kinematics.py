@@ -8,6 +8,8 @@ import math
 import numpy as np
 import pinocchio as pin
 import pytest
+
+import stickinsect.insect as insect
 from reference import (
     MIRROR,
     ThesisInsect,
@@ -17,8 +19,6 @@ from reference import (
     ry,
     rz,
 )
-
-import stickinsect.insect as insect
 from stickinsect.insect.errors import InvalidInputError, UnreachableTargetError
 from stickinsect.insect.kinematics import foot_position_body, leg_inverse_kinematics, rotation_zyx
 from stickinsect.insect.parameters import DEFAULT_PARAMETERS, LEG_NAMES

@@ -12,6 +12,8 @@ import xml.etree.ElementTree as ElementTree
 import numpy as np
 import pinocchio as pin
 import pytest
+
+import stickinsect.insect as insect
 from reference import (
     ChainModel,
     assert_mass_matrix_close,
@@ -25,8 +27,6 @@ from reference import (
     velocity_blocks,
     velocity_map,
 )
-
-import stickinsect.insect as insect
 from stickinsect.insect.errors import InvalidInputError, ModelFileError, SingularJacobianError
 
 

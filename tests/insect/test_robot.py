@@ -12,6 +12,8 @@ import math
 import numpy as np
 import pinocchio as pin
 import pytest
+
+import stickinsect.insect as insect
 from reference import (
     assert_mass_matrix_close,
     assert_vector_close,
@@ -24,8 +26,6 @@ from reference import (
     velocity_blocks,
     velocity_map,
 )
-
-import stickinsect.insect as insect
 from stickinsect.insect.errors import (
     InvalidInputError,
     ModelFileError,

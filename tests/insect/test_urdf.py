@@ -14,9 +14,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from reference import random_configuration
 
 import stickinsect.insect as insect
+from reference import random_configuration
 from stickinsect.insect import urdf
 from stickinsect.insect.parameters import DEFAULT_PARAMETERS, LEG_NAMES
 from stickinsect.sim.core import _core

@@ -22,8 +22,8 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
-from core_parity import same_error
 
+from core_parity import same_error
 from stickinsect.control.body import BodyController, BodyGains
 from stickinsect.control.controller import WalkingController
 from stickinsect.control.forces import wrench as reference_wrench

@@ -7,8 +7,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from core_parity import Worst, pd_torque, same_error, standing_start
 
+from core_parity import Worst, pd_torque, same_error, standing_start
 from stickinsect.insect.errors import InvalidInputError, StickInsectError
 from stickinsect.sim.core import _core
 from stickinsect.sim.core.walk import core_contact_state

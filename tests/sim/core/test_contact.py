@@ -21,8 +21,8 @@ import math
 import numpy as np
 import pinocchio as pin
 import pytest
-from reference import standing_configuration
 
+from reference import standing_configuration
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError, SingularJacobianError, SolverError
 from stickinsect.sim.core import _core
 from stickinsect.sim.experiments.standing import holding_torque

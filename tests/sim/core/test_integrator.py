@@ -375,7 +375,6 @@ def test_steps_equal_the_reference(scene, scheme, dynamics, friction, stick_inse
 
 # --------------------------------------------------------------------------- whole walks
 from core_parity import Worst, pd_torque, same_error, standing_start
-
 from stickinsect.sim.config import SimulationConfig  # noqa: E402
 from stickinsect.sim.core.walk import core_contact_state
 from stickinsect.sim.physics.state import StepResult  # noqa: E402

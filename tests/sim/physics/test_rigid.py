@@ -6,8 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 import pytest
-from reference import standing_configuration
 
+from reference import standing_configuration
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError, SingularJacobianError, StickInsectError
 from stickinsect.sim.experiments.standing import holding_torque
 from stickinsect.sim.physics import contact_dynamics, forward_dynamics, impact
