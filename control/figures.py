@@ -171,7 +171,7 @@ def phase_plane_grid(
         raise InvalidInputError(f"kind must be 'ipsilateral' or 'contralateral', got {kind!r}")
     fig = new_figure((3.2 * len(ratios), 3.4))
     axes = fig.subplots(1, len(ratios), squeeze=False)[0]
-    for ax, r in zip(axes, ratios):
+    for ax, r in zip(axes, ratios, strict=True):
         _draw_phase_plane(ax, r, _PAIRS[kind], n_cycles, 200, theta0, foot_motion, 1.0, generator_kwargs)
     fig.suptitle(f"{kind.capitalize()} phase-plane diagrams (solid: oscillators, dotted: desired)")
     return fig
@@ -190,7 +190,7 @@ def _draw_gait(ax_pos, ax_bar, r, n_cycles, theta0, foot_motion, generator_kwarg
         row = 5 - leg
         # black bars = swing (foot in the air), as in the usual gait diagram
         edges = np.flatnonzero(np.diff(np.concatenate(([0], swing[:, leg].astype(int), [0]))))
-        spans = [(times[a], times[min(b, len(times) - 1)] - times[a]) for a, b in zip(edges[::2], edges[1::2])]
+        spans = [(times[a], times[min(b, len(times) - 1)] - times[a]) for a, b in zip(edges[::2], edges[1::2], strict=True)]
         ax_bar.broken_barh(spans, (row - 0.4, 0.8), color="k", gid=f"swing {LEG_NAMES[leg]}")
     ax_bar.set_yticks(range(6), LEG_NAMES[::-1])
     ax_bar.set_ylim(-0.6, 5.6)
@@ -230,7 +230,7 @@ def gait_grid(
     """Gait diagrams at several speeds, one row each (Fig. 2.5)."""
     fig = new_figure((7.0, 2.0 * len(ratios)))
     axes = fig.subplots(len(ratios), 1, squeeze=False)[:, 0]
-    for ax, r in zip(axes, ratios):
+    for ax, r in zip(axes, ratios, strict=True):
         _draw_gait(None, ax, r, n_cycles, theta0, "cosine", generator_kwargs)
     fig.suptitle("Generated gaits for several speeds")
     return fig

@@ -242,7 +242,7 @@ class FootPath:
         cos, sin, pi = math.cos, math.sin, math.pi
         position: list[float] = []
         velocity: list[float] = []
-        for (ax, ay, az), th, rate in zip(attach, theta, theta_rate):
+        for (ax, ay, az), th, rate in zip(attach, theta, theta_rate, strict=True):
             if th < 1.0:
                 position += (ax + L * (0.5 - th), ay, az - d * (1.0 - th) - HB)
                 velocity += (-L * rate, 0.0, d * rate)
@@ -260,7 +260,7 @@ class FootPath:
         if cached is None:
             cached = [
                 (float(p[0]), float(p[1] + side * self.stance_width), float(p[2]))
-                for p, side in zip(self.attachment_points, self.sides)
+                for p, side in zip(self.attachment_points, self.sides, strict=True)
             ]
             object.__setattr__(self, "_attachment_cache", cached)
         return cached

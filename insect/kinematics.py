@@ -147,7 +147,7 @@ def leg_inverse_kinematics(
     angles = np.array([theta1, theta2, theta3])
     if check_limits:
         for k, (angle, lower, upper) in enumerate(
-            zip(angles, parameters.joint_lower, parameters.joint_upper)
+            zip(angles, parameters.joint_lower, parameters.joint_upper, strict=True)
         ):
             if not lower <= angle <= upper:
                 raise UnreachableTargetError(

@@ -151,7 +151,7 @@ class InsectParameters:
         _check_positive("body_height", self.body_height)
         _check_positive("stance_width", self.stance_width)
         _check_positive("gravity", self.gravity)
-        for k, (lower, upper) in enumerate(zip(self.joint_lower, self.joint_upper)):
+        for k, (lower, upper) in enumerate(zip(self.joint_lower, self.joint_upper, strict=True)):
             if not lower < upper:
                 raise InvalidInputError(
                     f"joint {k + 1} limits must satisfy lower < upper, got {lower} >= {upper}"

@@ -80,7 +80,7 @@ def build_urdf(parameters: InsectParameters = DEFAULT_PARAMETERS):
     for leg, leg_name in enumerate(LEG_NAMES):
         side = parameters.side_sign(leg)
         names = [f"{leg_name}_{segment}" for segment in ("coxa", "femur", "tibia")]
-        for name, segment, colour in zip(names, parameters.segments, _LEG_COLOURS):
+        for name, segment, colour in zip(names, parameters.segments, _LEG_COLOURS, strict=True):
             links.append(_segment_link(yourdfpy, name, segment, colour, centred=False))
         origins = (
             _transform(parameters.leg_base_rotation(leg), parameters.attachment_point(leg)),

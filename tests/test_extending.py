@@ -22,12 +22,12 @@ def test_example_registers_a_part_and_walks_with_it(example):
     namespace: dict = {}
     try:
         exec(compile(example, str(PAGE), "exec"), namespace)
-        added = [set(registry) - names for registry, names in zip(registries, before)]
+        added = [set(registry) - names for registry, names in zip(registries, before, strict=True)]
         assert sum(len(names) for names in added) == 1, "each example registers exactly one part"
         assert "result" in namespace, "each example runs a simulation"
         if "floating" not in example:  # free fall is not a fall of a walk, but it ends low
             assert not namespace["result"].fell, namespace["result"].fall_reason
     finally:
-        for registry, names in zip(registries, before):
+        for registry, names in zip(registries, before, strict=True):
             for name in set(registry) - names:
                 del registry[name]

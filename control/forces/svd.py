@@ -175,7 +175,7 @@ class SVDForceDistributor(ForceDistributor):
                     tiny = True
                 break
             if drop_all:
-                gone = [i for i, n in zip(active, normals) if n < threshold]
+                gone = [i for i, n in zip(active, normals, strict=True) if n < threshold]
             else:
                 gone = [active[normals.index(lowest)]]
             dropped += gone

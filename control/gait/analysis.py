@@ -19,6 +19,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
+from itertools import pairwise
 from typing import NamedTuple
 
 import numpy as np
@@ -108,7 +109,7 @@ def gait_segments(r: float | Fraction) -> list[tuple[Fraction, Fraction, tuple[b
     windows = swing_windows(r)
     cuts = sorted({Fraction(0), Fraction(1)} | {x for w in windows for iv in w for x in iv})
     segments = []
-    for a, b in zip(cuts[:-1], cuts[1:]):
+    for a, b in pairwise(cuts):
         mid = (a + b) / 2
         stance = tuple(not any(s <= mid < e for s, e in w) for w in windows)
         segments.append((a, b, stance))
@@ -216,7 +217,7 @@ def legs_down_table() -> list[tuple[Fraction, Fraction, tuple[int, int], tuple[i
     cuts = [Fraction(0)] + critical_ratios() + [Fraction(1)]
     return [
         (lo, hi, legs_in_stance_range((lo + hi) / 2), legs_in_stance_range(hi))
-        for lo, hi in zip(cuts[:-1], cuts[1:])
+        for lo, hi in pairwise(cuts)
     ]
 
 

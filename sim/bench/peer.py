@@ -177,7 +177,7 @@ def peer_spec(
     for joint in spec.joints:
         if joint.type == mujoco.mjtJoint.mjJNT_HINGE:
             joint.armature = armature
-    for leg, frame in zip(robot.leg_names, robot.foot_frame_names):
+    for leg, frame in zip(robot.leg_names, robot.foot_frame_names, strict=True):
         spec.body(frame).add_geom(
             name=f"{leg}_foot", type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[foot_radius, 0.0, 0.0], solref=list(solref)
         )

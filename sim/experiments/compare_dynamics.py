@@ -48,7 +48,7 @@ def compare_thesis_and_exact(robot: LeggedRobot, q0, samples: int = 200, seed: i
             (float(np.linalg.norm(difference[:3])), float(np.linalg.norm(difference[3:])), int(thesis.released.sum()))
         )
     return [
-        ModeDifference(count, *(np.array(column) for column in zip(*rows)))
+        ModeDifference(count, *(np.array(column) for column in zip(*rows, strict=True)))
         for count, rows in sorted(by_count.items())
     ]
 

@@ -332,7 +332,7 @@ def sweep_plot(rows: list[SweepRow], path: str | Path) -> Path:
         r = np.array([row.r for row in group])
         walks = np.array([row.walks for row in group], dtype=bool)
         color, style = f"C{index}", "-" if method == "svd" else "--"  # qp dashed: visible over svd
-        for ax, (label, value) in zip(axes, panels):
+        for ax, (label, value) in zip(axes, panels, strict=True):
             y = np.array([value(row) for row in group], dtype=float)
             y[~np.isfinite(y)] = np.nan
             ax.plot(r, y, style, color=color, lw=1.0, label=f"{method}, {mode}", gid=f"{method}_{mode}")

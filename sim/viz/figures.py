@@ -95,7 +95,7 @@ def phase_plane_figure(result: SimulationResult, kind: str = "ipsilateral", last
     keep = _window(result, last)
     fig = new_figure((3.0 * len(pairs), 3.2))
     axes = np.atleast_1d(fig.subplots(1, len(pairs)))
-    for ax, (i, j) in zip(axes, pairs):
+    for ax, (i, j) in zip(axes, pairs, strict=True):
         ax.plot(actual[keep, i] * _MM, actual[keep, j] * _MM, "-", color="k", lw=0.8, label="actual")
         ax.plot(desired[keep, i] * _MM, desired[keep, j] * _MM, ":", color="tab:red", lw=1.2, label="desired")
         ax.set_xlabel(f"{LEG_NAMES[i]} (mm)")
@@ -115,7 +115,7 @@ def body_movement_figure(result: SimulationResult, last: float | None = None) ->
     axes[0].plot(t, result.body_height[keep] * _MM, color="k")
     axes[0].axhline(result.desired_body_height * _MM, color="tab:red", ls=":")
     axes[0].set_ylabel("height (mm)")
-    for ax, column, name in zip(axes[1:], range(3), ("yaw q4", "pitch q5", "roll q6")):
+    for ax, column, name in zip(axes[1:], range(3), ("yaw q4", "pitch q5", "roll q6"), strict=True):
         ax.plot(t, np.degrees(result.euler_zyx[keep, column]), color="k")
         ax.axhline(0.0, color="tab:red", ls=":")
         ax.set_ylabel(f"{name} (deg)")

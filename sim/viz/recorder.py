@@ -444,7 +444,7 @@ class RerunRecorder:
                 parent_frame=[_ROOT_FRAME] * T, child_frame=[self.drawing.root_link] * T,
             ),
         )
-        for name, qi in zip(self.drawing.joint_names, self.drawing.joint_q_indices):
+        for name, qi in zip(self.drawing.joint_names, self.drawing.joint_q_indices, strict=True):
             send(f"transforms/joints/{name}", self.drawing.joint_columns(name, q[:, qi]))
 
         per_foot = np.full(T, n)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from fractions import Fraction as F
+from itertools import pairwise
 
 import numpy as np
 import pytest
@@ -54,7 +55,7 @@ def test_legs_in_stance_range_at_key_ratios(r, expected):
 
 def test_exact_range_agrees_with_dense_sampling_between_critical_ratios():
     cuts = [F(0)] + gait.critical_ratios() + [F(1)]
-    for lo, hi in zip(cuts[:-1], cuts[1:]):
+    for lo, hi in pairwise(cuts):
         r = (lo + hi) / 2
         assert gait.legs_in_stance_range(r) == brute_force_legs_down(r)
 
@@ -116,7 +117,7 @@ def test_speed_fractions_of_thesis_4_4():
 def test_legs_down_table_covers_zero_to_one():
     table = gait.legs_down_table()
     assert table[0][0] == 0 and table[-1][1] == 1
-    assert all(a[1] == b[0] for a, b in zip(table[:-1], table[1:]))
+    assert all(a[1] == b[0] for a, b in pairwise(table))
     assert [row[1] for row in table] == [F(1, 9), F(1, 5), F(3, 11), F(3, 7), F(1)]
 
 

@@ -86,7 +86,7 @@ def test_leg_segment_centre_of_mass_is_mid_length():
 def test_cylinder_exceeds_thin_rod_by_three_r_squared_over_l_squared():
     """Segment.inertia's docstring claim: I_yy = m l^2/12 (1 + 3 r^2/l^2), i.e. 0.14 %, 0.50 %, 58 %."""
     stated = {"coxa": 0.58, "femur": 5.0e-3, "tibia": 1.4e-3}
-    for name, segment in zip(("coxa", "femur", "tibia"), DEFAULT_PARAMETERS.segments):
+    for name, segment in zip(("coxa", "femur", "tibia"), DEFAULT_PARAMETERS.segments, strict=True):
         rod = segment.mass * segment.length**2 / 12.0
         excess = segment.inertia[1, 1] / rod - 1.0
         assert excess == pytest.approx(3.0 * segment.radius**2 / segment.length**2, rel=1e-12)

@@ -30,7 +30,7 @@ def test_committed_urdf_is_a_fresh_generation():
     committed = insect.stick_insect_urdf().read_text(encoding="utf-8")
     fresh = urdf.urdf_text()
     if committed != fresh:
-        first = next(i for i, (a, b) in enumerate(zip(committed.splitlines(), fresh.splitlines())) if a != b)
+        first = next(i for i, (a, b) in enumerate(zip(committed.splitlines(), fresh.splitlines(), strict=False)) if a != b)
         pytest.fail(f"urdf/stick_insect.urdf is stale from line {first + 1}; run `python -m insect.urdf`")
     assert committed == fresh
 

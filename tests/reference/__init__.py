@@ -237,7 +237,7 @@ class ThesisInsect:
         p0 = np.array([self.p.attachment_x[leg % 3], self.p.attachment_y, 0.0])
         R_B0 = self.R_B0_left
         rotations, axes = [], []
-        for matrix, derivative, angle in zip((self.A3, self.A4, self.A5), (self.dA3, self.dA4, self.dA5), angles):
+        for matrix, derivative, angle in zip((self.A3, self.A4, self.A5), (self.dA3, self.dA4, self.dA5), angles, strict=True):
             R, dR = matrix(angle), derivative(angle)
             if side_right:  # mirror image in the body's x-z plane, same angles
                 R, dR = MIRROR @ R @ MIRROR, MIRROR @ dR @ MIRROR

@@ -35,7 +35,7 @@ def handle(arguments: argparse.Namespace) -> int:
     if arguments.output:
         write_text_atomic(arguments.output, table + "\n")
     if arguments.figures:
-        for case, run in zip(cases, runs):
+        for case, run in zip(cases, runs, strict=True):
             if case.dynamics == "exact" and case.method == "svd":
                 walks.write_figures(run, arguments.figures, f"walk_r{case.r:.2f}_{case.method}")
     return 0

@@ -66,7 +66,7 @@ def test_the_peer_has_a_free_base_a_floor_and_six_sphere_feet(mujoco, peer, stic
     floor = model.geom("floor")
     assert floor.type[0] == mujoco.mjtGeom.mjGEOM_PLANE and floor.bodyid[0] == 0
     assert model.geom_pos[floor.id, 2] == peer.floor_height == -peer_module.FOOT_RADIUS
-    for leg, geom in zip(stick_insect.leg_names, peer.foot_geoms):
+    for leg, geom in zip(stick_insect.leg_names, peer.foot_geoms, strict=True):
         assert model.geom(int(geom)).name == f"{leg}_foot"
         assert model.geom_type[geom] == mujoco.mjtGeom.mjGEOM_SPHERE
         assert model.geom_size[geom, 0] == peer_module.FOOT_RADIUS

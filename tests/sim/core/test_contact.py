@@ -184,7 +184,7 @@ def test_cartesian_system_equals_the_reference(stick_insect, core, rng):
             close(factor["factor"], np.tril(L), "Delassus Cholesky factor")
             a0 = system.solve_mass(rhs)
             for got, ref, name in zip(core.exact_solve(a0, mask), exact_solve(system, a0, drift, mask),
-                                      ("a", "xddot", "forces")):
+                                      ("a", "xddot", "forces"), strict=True):
                 close(got, ref, f"exact_solve {name}")
         core.reset(False)
         with pytest.raises(InvalidInputError, match="thesis"):
@@ -326,7 +326,7 @@ def test_velocity_jump_and_projection(stick_insect, core, rng):
                     rows = system.layout.contact_rows(mask)
                     for goal in (None, target.reshape(-1)[rows]):
                         for got, ref, name in zip(core.velocity_jump(v_new, mask, goal),
-                                                  velocity_jump(system, v_new, mask, goal), ("v+", "p")):
+                                                  velocity_jump(system, v_new, mask, goal), ("v+", "p"), strict=True):
                             close(got, ref, f"velocity_jump {name}")
                     # the projection hits its targets: J_c v+ = target (sticking feet)
                     got = core.project_velocity(v_new, mask, target, dynamics)
@@ -365,7 +365,7 @@ def test_friction_building_blocks(stick_insect, core, rng):
         if rows.size + sliders.size:
             for got, ref, name in zip(core.sliding_solve(a0, stick, slide, normals, directions, mu),
                                       py_friction.sliding_solve(system, a0, drift, stick, slide, normals, directions, mu),
-                                      ("a", "xddot", "forces")):
+                                      ("a", "xddot", "forces"), strict=True):
                 close(got, ref, f"sliding_solve {name}")
             rhs = rng.normal(size=A.shape[0])
             close(_core.solve_mixed(A, rhs), py_friction.solve_mixed(A, rhs), "solve_mixed")

@@ -280,7 +280,7 @@ def test_foot_path_touchdown_slope_is_settable(stick_insect, rng):
         core.touchdown_slope = -core.stride_length * r
         theta = rng.uniform(1.0, 2.0, 6)  # the slope acts in swing
         rates = rng.uniform(1.0, 5.0, 6)
-        for a, b in zip(core.desired(theta, rates), reference.desired_scalar(theta.tolist(), rates.tolist())):
+        for a, b in zip(core.desired(theta, rates), reference.desired_scalar(theta.tolist(), rates.tolist()), strict=True):
             np.testing.assert_array_equal(a, b)
 
 
@@ -289,7 +289,7 @@ def test_stance_plane_path(rng):
     for slope, depth in ((0.0, 0.0), (-4e-3, 0.0), (-12e-3, 2e-3), (3e-3, 1e-3)):
         reference = stance_plane_path(theta, 12e-3, 4e-3, slope, depth)
         core = np.array([_core.stance_plane_path(t, 12e-3, 4e-3, slope, depth) for t in theta]).T
-        for a, b in zip(core, reference):
+        for a, b in zip(core, reference, strict=True):
             np.testing.assert_allclose(a, b, rtol=1e-12, atol=1e-17)
 
 

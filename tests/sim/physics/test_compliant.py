@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from itertools import pairwise
+
 import numpy as np
 import pytest
 
@@ -110,7 +112,7 @@ def test_walk_converges_to_the_rigid_walk_as_stiffness_grows():
         compliant = _walk("compliant", stiffness)
         assert not compliant.fell
         errors.append(np.abs(compliant.q[:, :3] - rigid.q[:, :3]).max())
-    assert all(later < earlier for earlier, later in zip(errors, errors[1:])), errors
+    assert all(later < earlier for earlier, later in pairwise(errors)), errors
     assert errors[-1] < 0.1 * errors[0], errors
 
 

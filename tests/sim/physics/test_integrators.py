@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from itertools import pairwise
+
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -45,7 +47,7 @@ def test_first_order_convergence_and_energy(stick_insect, scheme):
         states.append((q1, v1))
         energy_errors.append(abs(mechanical_energy(robot, q1, v1) - energy0))
     differences = [
-        np.linalg.norm(np.r_[pin.difference(robot.model, a[0], b[0]), a[1] - b[1]]) for a, b in zip(states, states[1:])
+        np.linalg.norm(np.r_[pin.difference(robot.model, a[0], b[0]), a[1] - b[1]]) for a, b in pairwise(states)
     ]
     state_orders = np.log2(np.array(differences[:-1]) / np.array(differences[1:]))
     energy_orders = np.log2(np.array(energy_errors[:-1]) / np.array(energy_errors[1:]))

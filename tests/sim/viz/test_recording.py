@@ -214,7 +214,7 @@ def test_recorded_values(stick_insect, run, batch_data):
     # Trails end at the current sample and span at most the window.
     trace = batch_data["/world/feet/trace/actual"]
     times = np.array(batch_data["/world/feet/actual"]["time"])
-    for row_time, strips in zip(trace["time"], trace["LineStrips3D:strips"]):
+    for row_time, strips in zip(trace["time"], trace["LineStrips3D:strips"], strict=True):
         i = int(np.argmin(abs(times - row_time)))
         np.testing.assert_allclose(strips[0][-1], run["foot_positions"][i, 0], atol=1e-7)
         assert len(strips[0]) <= 2.0 * 50 + 2
@@ -231,7 +231,7 @@ def test_streaming_equals_record_run(batch_data, stream_data):
             if component.endswith(("frame", "time")) or isinstance(a[component][0], str):
                 assert a[component] == b[component], (path, component)
                 continue
-            for x, y in zip(a[component], b[component]):
+            for x, y in zip(a[component], b[component], strict=True):
                 if isinstance(x, list) and x and isinstance(x[0], list) and x[0] and isinstance(x[0][0], list):
                     assert [len(s) for s in x] == [len(s) for s in y], (path, component)
                     x, y = [v for s in x for v in s], [v for s in y for v in s]
@@ -353,8 +353,8 @@ def test_push_arrow_exactly_in_push_window(walk):
     assert in_window.sum() == 10  # 50 ms at one sample per 5 ms
     assert [len(v) for v in push["Arrows3D:vectors"]] == in_window.astype(int).tolist()
     assert [len(v) for v in push["Arrows3D:origins"]] == in_window.astype(int).tolist()
-    vectors = np.array([v[0] for v, on in zip(push["Arrows3D:vectors"], in_window) if on])
-    origins = np.array([v[0] for v, on in zip(push["Arrows3D:origins"], in_window) if on])
+    vectors = np.array([v[0] for v, on in zip(push["Arrows3D:vectors"], in_window, strict=True) if on])
+    origins = np.array([v[0] for v, on in zip(push["Arrows3D:origins"], in_window, strict=True) if on])
     np.testing.assert_allclose(vectors, np.tile(WALK.push_vector * 1.0, (10, 1)), atol=1e-9)  # 1 m/N: 10 mm per 10 mN
     np.testing.assert_allclose(vectors, result.push_force[in_window], atol=1e-9)
     np.testing.assert_allclose(origins, result.q[in_window, :3], atol=1e-7)  # the body origin
