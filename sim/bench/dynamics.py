@@ -15,6 +15,8 @@ and the ratio of the second to the third, the issue's figure (target <= 3).
 
 from __future__ import annotations
 
+from functools import partial
+
 import numpy as np
 import pinocchio as pin
 
@@ -52,12 +54,12 @@ def bench_dynamics(calls: int) -> list[BenchRow]:
         models, datas = pinocchio_contacts(robot, mask)
         pin.initConstraintDynamics(model, data, models, datas)
 
-        def exact_with_terms() -> object:
+        def exact_with_terms(tau: np.ndarray = tau, mask: np.ndarray = mask) -> object:  # this stance's, bound now
             return contact_dynamics(robot, robot.compute_terms(q, v), tau, mask)
 
-        dynamics_only = time_call(lambda: contact_dynamics(robot, terms, tau, mask), calls)
+        dynamics_only = time_call(partial(contact_dynamics, robot, terms, tau, mask), calls)
         with_terms = time_call(exact_with_terms, calls)
-        reference = time_call(lambda: pin.constraintDynamics(model, data, q, v, tau, models, datas, settings), calls)
+        reference = time_call(partial(pin.constraintDynamics, model, data, q, v, tau, models, datas, settings), calls)
         case = f"{count} feet down"
         rows += [
             BenchRow("dynamics", f"exact, {case} (terms given)", dynamics_only),

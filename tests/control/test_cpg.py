@@ -64,7 +64,10 @@ def test_G_is_the_jacobian_of_the_phase_difference_field(loops_hold, sigma_max):
     for _ in range(5):
         gains = random_gains(rng, loops_hold)
         phi = desired_phase_differences(r) - rng.uniform(-0.3, 0.3, 7)  # away from the wrap
-        field = lambda p: D @ oscillator_rates(p, r, 0.25, gains, sigma_max)
+
+        def field(p, gains=gains):  # this draw's gains, bound now
+            return D @ oscillator_rates(p, r, 0.25, gains, sigma_max)
+
         h = 1e-6
         J = np.column_stack([(field(phi + h * e) - field(phi - h * e)) / (2 * h) for e in np.eye(7)])
         psi = desired_phase_differences(r) - phi

@@ -116,7 +116,7 @@ def test_foot_jacobians_and_drift_are_derivatives_along_the_motion(quadruped, rn
         velocity = central_difference(quadruped.foot_positions, quadruped.model, q, v, 1e-6)
         J = quadruped.foot_jacobians(q)
         np.testing.assert_allclose(J @ v, velocity, rtol=0, atol=1e-7 * np.max(np.abs(velocity)))
-        rate = central_difference(lambda x: quadruped.foot_jacobians(x) @ v, quadruped.model, q, v, 1e-6)
+        rate = central_difference(lambda x, v=v: quadruped.foot_jacobians(x) @ v, quadruped.model, q, v, 1e-6)
         drift = quadruped.foot_drift_accelerations(q, v)
         np.testing.assert_allclose(drift, rate, rtol=0, atol=1e-6 * np.max(np.abs(rate)))
         terms = quadruped.compute_terms(q, v)

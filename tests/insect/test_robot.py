@@ -158,7 +158,7 @@ def test_foot_drift_is_the_rate_of_jv_along_the_motion(stick_insect, rng):
     """Jdot v (classical acceleration at vdot = 0) equals d/de [J(integrate(q, e v)) v]."""
     for _ in range(5):
         q, v = random_configuration(stick_insect, rng), random_velocity(stick_insect, rng)
-        numeric = central_difference(lambda x: stick_insect.foot_jacobians(x) @ v, stick_insect.model, q, v, 1e-6)
+        numeric = central_difference(lambda x, v=v: stick_insect.foot_jacobians(x) @ v, stick_insect.model, q, v, 1e-6)
         drift = stick_insect.foot_drift_accelerations(q, v)
         np.testing.assert_allclose(drift, numeric, rtol=0, atol=1e-6 * np.max(np.abs(numeric)))
 

@@ -252,10 +252,10 @@ def test_input_checks_raise_the_reference_errors():
                 lambda: _core.check_inputs(feet, [True] * 3, np.zeros(5)), InvalidInputError)
     for frame in (np.diag([1.0, 1.0, 1.1]), np.array([[1.0, 1e-7, 0], [0, 1, 0], [0, 0, 1]]),
                   np.full((3, 3), math.nan), -np.eye(3) * 2):
-        same_error(lambda: reference_wrench.check_ground_frame(frame), lambda: _core.check_ground_frame(frame), InvalidInputError)
+        same_error(lambda frame=frame: reference_wrench.check_ground_frame(frame), lambda frame=frame: _core.check_ground_frame(frame), InvalidInputError)
     _core.check_ground_frame(_random_rotation(np.random.default_rng(3), 1.0))  # a rotation passes
     for ell in (0.0, -0.02, math.nan, math.inf):
-        same_error(lambda: reference_wrench.check_length_scale(ell), lambda: _core.check_length_scale(ell), InvalidInputError)
+        same_error(lambda ell=ell: reference_wrench.check_length_scale(ell), lambda ell=ell: _core.check_length_scale(ell), InvalidInputError)
 
 
 # ---------------------------------------------------------------------- the SVD distribution
@@ -457,7 +457,7 @@ def test_svd_grows_beyond_its_preallocated_feet(rng):
 def test_svd_errors_equal_the_reference():
     same_error(lambda: SVDForceDistributor(drop="least_negative"), lambda: _core.SvdDistributor(6, drop="least_negative"), InvalidInputError)
     for ell in (0.0, -1.0, math.nan):
-        same_error(lambda: SVDForceDistributor(ell), lambda: _core.SvdDistributor(6, ell), InvalidInputError)
+        same_error(lambda ell=ell: SVDForceDistributor(ell), lambda ell=ell: _core.SvdDistributor(6, ell), InvalidInputError)
     reference, core = SVDForceDistributor(), _core.SvdDistributor(6)
     feet = np.zeros((6, 3))
     feet[2, 1] = math.inf

@@ -252,8 +252,8 @@ def test_step_errors_equal_the_reference(stick_insect, core_robot):
     for changes in cases:
         args = dict(tau=tau, dt=DT, external_force=None) | changes
         same_error(
-            lambda: reference.step(q, v, args["tau"], state, args["dt"], external_force=args["external_force"]),
-            lambda: core.step(q, v, args["tau"], core_state, args["dt"], args["external_force"]), StickInsectError,
+            lambda args=args: reference.step(q, v, args["tau"], state, args["dt"], external_force=args["external_force"]),
+            lambda args=args: core.step(q, v, args["tau"], core_state, args["dt"], args["external_force"]), StickInsectError,
         )
     with pytest.raises(InvalidInputError, match="in_contact must be a boolean array of shape"):
         core.step(q, v, tau, _core.ContactState(np.ones(5, bool), np.zeros((5, 3))), DT)

@@ -196,7 +196,7 @@ def test_cartesian_system_equals_the_reference(stick_insect, core, rng):
 def test_exact_and_thesis_dynamics_on_every_contact_set(stick_insect, core, rng, normals_kind):
     """Both modes, unilateral and bilateral, no friction: all 64 contact sets of 0..6 feet."""
     robot = stick_insect
-    for trial in range(3):
+    for _ in range(3):
         q, v, terms, tau = random_state(robot, rng, rng.random(6) < 0.7)
         normals = ground(normals_kind, 6, rng)
         core.set_state(q, v)
@@ -474,7 +474,7 @@ def test_a_quadruped_with_its_own_leg_layout(solo12, rng):
     robot = solo12
     core = make_core(robot)
     n = robot.n_feet
-    for trial in range(3):
+    for _ in range(3):
         mask = rng.random(n) < 0.7
         q, v, terms, tau = random_state(robot, rng, mask, spread=0.03)
         core.set_state(q, v)

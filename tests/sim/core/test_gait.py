@@ -205,25 +205,25 @@ def test_cpg_configure(rng):
 def test_cpg_errors():
     theta = np.array([0.5, 0.25, 0.0, 0.0, 0.75, 0.5])
     for r in (0.0, -0.1, 1.5, 1.0 + 1e-16 * 3, math.nan, math.inf, -math.inf, -0.0):
-        _same_error(lambda: _core.Cpg(6, r, 0.25), lambda: PatternGenerator(r=r))
+        _same_error(lambda r=r: _core.Cpg(6, r, 0.25), lambda r=r: PatternGenerator(r=r))
         core = _core.Cpg(6, 0.5, 0.25)
-        _same_error(lambda: core.set_speed(r), lambda: PatternGenerator(r=0.5).set_speed(r))
+        _same_error(lambda core=core, r=r: core.set_speed(r), lambda r=r: PatternGenerator(r=0.5).set_speed(r))
     for t_swing in (0.0, -1.0, math.nan, math.inf):
-        _same_error(lambda: _core.Cpg(6, 0.5, t_swing), lambda: PatternGenerator(t_swing=t_swing))
-        _same_error(lambda: _core.Cpg(6, 0.5, 0.25).set_t_swing(t_swing),
-                    lambda: setattr(PatternGenerator(), "t_swing", t_swing))
+        _same_error(lambda t_swing=t_swing: _core.Cpg(6, 0.5, t_swing), lambda t_swing=t_swing: PatternGenerator(t_swing=t_swing))
+        _same_error(lambda t_swing=t_swing: _core.Cpg(6, 0.5, 0.25).set_t_swing(t_swing),
+                    lambda t_swing=t_swing: setattr(PatternGenerator(), "t_swing", t_swing))
     for value in (0.0, -2.0, math.nan, math.inf):
-        _same_error(lambda: _core.Cpg(6, 0.5, 0.25, sigma_max=value), lambda: PatternGenerator(sigma_max=value))
-        _same_error(lambda: _core.Cpg(6, 0.5, 0.25, gain=value), lambda: PatternGenerator(gains=value))
-        _same_error(lambda: _core.Cpg(6, 0.5, 0.25).set_gain(value), lambda: setattr(PatternGenerator(), "gains", value))
+        _same_error(lambda value=value: _core.Cpg(6, 0.5, 0.25, sigma_max=value), lambda value=value: PatternGenerator(sigma_max=value))
+        _same_error(lambda value=value: _core.Cpg(6, 0.5, 0.25, gain=value), lambda value=value: PatternGenerator(gains=value))
+        _same_error(lambda value=value: _core.Cpg(6, 0.5, 0.25).set_gain(value), lambda value=value: setattr(PatternGenerator(), "gains", value))
     # the default gain 0.25 r / t_swing underflows to 0
     _same_error(lambda: _core.Cpg(6, 1e-300, 1e300), lambda: PatternGenerator(r=1e-300, t_swing=1e300))
     for bad in (theta[:5], np.append(theta, 0.0), np.array([0.5, np.nan, 0.0, 0.0, 0.75, 0.5]),
                 np.array([np.inf, -np.inf, np.nan, 1e-5, 3.0, 1e9])):
-        _same_error(lambda: _core.Cpg(6, 0.5, 0.25, theta0=bad), lambda: PatternGenerator(theta0=bad))
-        _same_error(lambda: _core.Cpg(6, 0.5, 0.25).reset(bad), lambda: PatternGenerator().reset(bad))
+        _same_error(lambda bad=bad: _core.Cpg(6, 0.5, 0.25, theta0=bad), lambda bad=bad: PatternGenerator(theta0=bad))
+        _same_error(lambda bad=bad: _core.Cpg(6, 0.5, 0.25).reset(bad), lambda bad=bad: PatternGenerator().reset(bad))
     for dt in (0.0, -1e-3, math.nan, math.inf):
-        _same_error(lambda: _core.Cpg(6, 0.5, 0.25).step(dt), lambda: PatternGenerator().step(dt))
+        _same_error(lambda dt=dt: _core.Cpg(6, 0.5, 0.25).step(dt), lambda dt=dt: PatternGenerator().step(dt))
     from stickinsect.control.gait.cpg import pattern_generator_from_config
 
     _same_error(lambda: _core.Cpg(4, 0.5, 0.25), lambda: pattern_generator_from_config(ControllerConfig(), 4))
@@ -304,11 +304,11 @@ def test_foot_path_errors(stick_insect):
     ]
     for change in changes:
         arguments = {**good, **change}
-        _same_error(lambda: _core.FootPath(**arguments), lambda: FootPath(**arguments))
+        _same_error(lambda arguments=arguments: _core.FootPath(**arguments), lambda arguments=arguments: FootPath(**arguments))
     reference = FootPath(**good)
     core = _core.FootPath(**good)
     for theta in (np.zeros(5), np.array([0.5, np.nan, 0.0, np.inf, 1.0, -np.inf])):
-        _same_error(lambda: core.relative(theta), lambda: reference.relative(theta))
+        _same_error(lambda theta=theta: core.relative(theta), lambda theta=theta: reference.relative(theta))
     _same_error(lambda: core.desired_checked(np.zeros(6), np.zeros(4)), lambda: reference.desired(np.zeros(6), np.zeros(4)))
 
 
@@ -358,9 +358,9 @@ def test_foot_velocities_body(rng):
 def test_leg_controller_errors():
     for arguments in ((-1.0, 100.0, 1e-5, 1e-3), (1.0, math.nan, 1e-5, 1e-3), (1.0, 1.0, math.inf, 1e-3),
                       (1.0, 1.0, 1e-5, -1e-3)):
-        _same_error(lambda: _core.LegController(*arguments), lambda: LegController(*arguments))
+        _same_error(lambda arguments=arguments: _core.LegController(*arguments), lambda arguments=arguments: LegController(*arguments))
     for mode in ("never", "Swing", "it's", ""):
-        _same_error(lambda: _core.LegController(1.0, 1.0, 1.0, 1.0, mode), lambda: LegController(1.0, 1.0, 1.0, 1.0, mode))
+        _same_error(lambda mode=mode: _core.LegController(1.0, 1.0, 1.0, 1.0, mode), lambda mode=mode: LegController(1.0, 1.0, 1.0, 1.0, mode))
 
 
 # ---------------------------------------------------------------------------------------

@@ -587,8 +587,8 @@ def test_step_errors_equal_the_reference(stick_insect, core_robot):
     for changes, _ in cases:
         args = dict(tau=tau, dt=DT, external_force=None) | changes
         same_error(
-            lambda: reference.step(q, v, args["tau"], state, args["dt"], external_force=args["external_force"]),
-            lambda: core.step(q, v, args["tau"], core_state, args["dt"], args["external_force"]),
+            lambda args=args: reference.step(q, v, args["tau"], state, args["dt"], external_force=args["external_force"]),
+            lambda args=args: core.step(q, v, args["tau"], core_state, args["dt"], args["external_force"]),
             StickInsectError,
         )
     bad_state = _core.ContactState(np.ones(5, bool), np.zeros((5, 3)))
@@ -604,8 +604,8 @@ def test_constructor_errors_equal_the_reference(stick_insect, core_robot):
                    dict(contact_tolerance=float("nan"))):
         args = dict(scheme="semi_implicit", dynamics="exact", friction=None, contact_tolerance=1e-9) | kwargs
         same_error(
-            lambda: RigidIntegrator(stick_insect, **args),
-            lambda: _core.RigidIntegrator(core_robot, args["scheme"], args["dynamics"], _core.FlatGround(), True,
+            lambda args=args: RigidIntegrator(stick_insect, **args),
+            lambda args=args: _core.RigidIntegrator(core_robot, args["scheme"], args["dynamics"], _core.FlatGround(), True,
                                           args["contact_tolerance"], args["friction"]),
             StickInsectError,
         )

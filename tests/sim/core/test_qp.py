@@ -89,6 +89,16 @@ def demanding_wrench(rng, weight=1.0):
     return np.concatenate([force, torque])
 
 
+def scaled_objective(P, q, F):
+    """The QP's objective 0.5 x' P x + q' x as a function of the forces f (N), x = f / F scaled."""
+
+    def objective(f):
+        x = f.ravel() / F
+        return 0.5 * x @ P @ x + q @ x
+
+    return objective
+
+
 def compare(ref, core, feet, in_contact, wrench, frame=None, *, with_solver=False):
     frame_arg = np.eye(3) if frame is None else frame
     rtol = bound(ref, feet, in_contact, wrench)
@@ -134,7 +144,7 @@ def compare(ref, core, feet, in_contact, wrench, frame=None, *, with_solver=Fals
         # (the reference's own uncertainty; different warm-start histories also change the
         # iteration counts). What the QP determines is held tight: its objective value.
         P, q, F = ref._scaled_problem(np.asarray(feet, float), np.asarray(in_contact, bool), np.asarray(wrench, float))
-        objective = lambda f: 0.5 * (f.ravel() / F) @ P @ (f.ravel() / F) + q @ (f.ravel() / F)
+        objective = scaled_objective(P, q, F)
         difference = abs(objective(got["forces"]) - objective(expected.forces))
         WORST["ADMM objective"] = max(WORST.get("ADMM objective", 0.0), difference)
         WORST["ADMM forces"] = max(WORST.get("ADMM forces", 0.0), np.abs(got["forces"] - expected.forces).max() / scale)
@@ -334,7 +344,7 @@ def test_solver_path_matches_the_reference_and_the_closed_form(rng):
             continue
         assert solved["iterations"] > 0
         P, q, F = ref._scaled_problem(feet, in_contact, wrench)
-        objective = lambda f: 0.5 * (f.ravel() / F) @ P @ (f.ravel() / F) + q @ (f.ravel() / F)
+        objective = scaled_objective(P, q, F)
         assert objective(solved["forces"]) >= objective(closed.forces) - 1e-12  # the closed form is the optimum
         assert objective(solved["forces"]) - objective(closed.forces) <= 1e-6
         np.testing.assert_allclose(solved["forces"], closed.forces, rtol=0, atol=0.1 * np.abs(closed.forces).max())
