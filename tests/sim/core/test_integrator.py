@@ -7,14 +7,20 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from core_parity import Worst, pd_torque, same_error, standing_start
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.core import _core
+from stickinsect.sim.core.walk import core_contact_state
 from stickinsect.sim.physics import touchdown as reference_touchdown
 from stickinsect.sim.physics.blocks import Blocks
 from stickinsect.sim.physics.ground import FlatGround, Slope
 from stickinsect.sim.physics.heightfield import HeightField
-from stickinsect.sim.physics.state import ContactState
+from stickinsect.sim.physics.inputs import body_wrench_force
+from stickinsect.sim.physics.integrators import RigidIntegrator
+from stickinsect.sim.physics.state import ContactState, StepResult
 from stickinsect.sim.physics.terrain_spec import terrain_from_spec
+from stickinsect.sim.simulation import Simulation
 
 #: One of each terrain kind, as the run's specs build them (bumps and steps), plus raw ones.
 TERRAINS = {
@@ -278,9 +284,6 @@ def test_locate_touchdown_with_no_free_foot(stick_insect, core_robot):
 
 
 # --------------------------------------------------------------------------- the rigid integrator
-from stickinsect.sim.physics.inputs import body_wrench_force  # noqa: E402
-from stickinsect.sim.physics.integrators import RigidIntegrator  # noqa: E402
-
 DT = 1e-4
 
 
@@ -374,13 +377,6 @@ def test_steps_equal_the_reference(scene, scheme, dynamics, friction, stick_inse
 
 
 # --------------------------------------------------------------------------- whole walks
-from core_parity import Worst, pd_torque, same_error, standing_start
-from stickinsect.sim.config import SimulationConfig  # noqa: E402
-from stickinsect.sim.core.walk import core_contact_state
-from stickinsect.sim.physics.state import StepResult  # noqa: E402
-from stickinsect.sim.simulation import Simulation  # noqa: E402
-
-
 class CoreContactModel:
     """The core's RigidIntegrator behind the reference's ContactModel.step, for a Simulation."""
 
