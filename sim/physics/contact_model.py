@@ -82,7 +82,7 @@ class ContactModel(ABC):
         ``contact_stiffness`` and ``contact_damping``.
         """
 
-    @classmethod
+    @classmethod  # noqa: B027  a hook, not abstract: the default accepts every configuration
     def check_config(cls, config: Any) -> None:
         """Raise :class:`InvalidInputError` for a configuration this model cannot run.
 
