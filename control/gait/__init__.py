@@ -139,4 +139,4 @@ def register_gait_generator(name: str, factory: GaitGeneratorFactory) -> None:
 
 
 # Register the thesis's generator (its module imports the names above).
-from stickinsect.control.gait import cpg as _cpg  # noqa: E402,F401
+from stickinsect.control.gait import cpg as _cpg  # noqa: E402,F401  imported to register; cpg imports the names above

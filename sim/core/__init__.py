@@ -20,7 +20,7 @@ from __future__ import annotations
 #: Python reference.
 BACKENDS = ("core", "python")
 
-from stickinsect.sim.core.coverage import unsupported_reason  # noqa: E402
-from stickinsect.sim.core.walk import CoreWalk  # noqa: E402
+from stickinsect.sim.core.coverage import unsupported_reason  # noqa: E402  after BACKENDS: sim.config, which these reach, imports it
+from stickinsect.sim.core.walk import CoreWalk  # noqa: E402  likewise
 
 __all__ = ["BACKENDS", "CoreWalk", "unsupported_reason"]

@@ -437,7 +437,9 @@ def serve(
         except OSError as error:
             raise InvalidInputError(f"cannot listen on {host}:{port}: {error}") from None
         # A signal shuts the server down as EXIT does; shutdown() blocks, so not in the handler.
-        on_signal = lambda name: threading.Thread(target=websocket_server.shutdown, daemon=True).start()  # noqa: E731
+        def on_signal(name: str) -> None:
+            threading.Thread(target=websocket_server.shutdown, daemon=True).start()
+
         with websocket_server, stop_on_signals(on_signal) as stop:
             simulation_server.on_exit = lambda: threading.Thread(target=websocket_server.shutdown).start()
             print(f"serving {_url(host, websocket_server.socket.getsockname()[1])}", flush=True)

@@ -380,7 +380,7 @@ class RerunRecorder:
                     return
                 if self._sender_error is None:
                     self._send_columns(completed)
-            except BaseException as error:  # noqa: BLE001 - handed to the caller's thread
+            except BaseException as error:  # every error, handed to the caller's thread
                 self._sender_error = error
             finally:
                 self._pending.task_done()

@@ -13,16 +13,15 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import rerun as rr  # a dependency of the package (rerun-sdk), so no importorskip
 
-rr = pytest.importorskip("rerun")
-
-from stickinsect.insect.errors import InvalidInputError  # noqa: E402
-from stickinsect.sim import Simulation, SimulationConfig  # noqa: E402
-from stickinsect.sim.bench.recording import synthetic_run  # noqa: E402
-from stickinsect.sim.derived import quaternion_matrices, support_polygon  # noqa: E402
-from stickinsect.sim.physics import Blocks, HeightField  # noqa: E402
-from stickinsect.sim.viz import RerunRecorder, Sample, record_run, replay, replay_command  # noqa: E402
-from stickinsect.sim.viz.style import GROUND_HIGH_COLOUR, GROUND_LOW_COLOUR  # noqa: E402
+from stickinsect.insect.errors import InvalidInputError
+from stickinsect.sim import Simulation, SimulationConfig
+from stickinsect.sim.bench.recording import synthetic_run
+from stickinsect.sim.derived import quaternion_matrices, support_polygon
+from stickinsect.sim.physics import Blocks, HeightField
+from stickinsect.sim.viz import RerunRecorder, Sample, record_run, replay, replay_command
+from stickinsect.sim.viz.style import GROUND_HIGH_COLOUR, GROUND_LOW_COLOUR
 
 CONFIG = {"r": 0.1, "dt": 1e-4, "integrator": "exact", "legs": ["L1", "L2"], "nested": {"gain": 3.5}}
 RATE = 200.0
@@ -406,7 +405,10 @@ def test_ground_mesh_static_once_on_the_terrain(walk):
     assert normals[:, 2].min() > 0.0
     # Coloured by height: base and top step at the two ends of the scale.
     colours = np.array(mesh["Mesh3D:vertex_colors"], dtype=np.uint32)
-    rgba = lambda c: (c[0] << 24) | (c[1] << 16) | (c[2] << 8) | 255  # noqa: E731
+
+    def rgba(c: tuple[int, ...]) -> int:
+        return (c[0] << 24) | (c[1] << 16) | (c[2] << 8) | 255
+
     assert colours[np.argmin(vertices[:, 2])] == rgba(GROUND_LOW_COLOUR)
     assert colours[np.argmax(vertices[:, 2])] == rgba(GROUND_HIGH_COLOUR)
 
