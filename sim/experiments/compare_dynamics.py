@@ -55,7 +55,8 @@ def compare_thesis_and_exact(robot: LeggedRobot, q0, samples: int = 200, seed: i
 
 def differences_markdown(differences: list[ModeDifference]) -> str:
     lines = [
-        "| feet down | samples | linear, median (m/s^2) | linear, max | angular, median (rad/s^2) | angular, max | thesis lift-offs per sample |",
+        "| feet down | samples | linear, median (m/s^2) | linear, max | angular, median (rad/s^2) | angular, max "
+        "| thesis lift-offs per sample |",
         "| --- | ---: | ---: | ---: | ---: | ---: | ---: |",
     ]
     for d in differences:

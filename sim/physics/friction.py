@@ -117,13 +117,13 @@ def frictional_active_set(
     """Unilateral contact with Coulomb friction: the outer loop of slip.
 
     ``solve(active, slide, directions) -> (per_foot_force, per_foot_motion, payload)``.
-    The unilateral loop (:func:`~stickinsect.sim.physics.unilateral.active_set`) runs with the current sliding set; a held
-    sticking foot whose force leaves the cone then starts to slide, with ``d`` the
-    direction of its required tangential force (the cone's nearest edge), and the loop
-    repeats until every sticking foot is inside its cone. At most N rounds: a foot never
-    returns from sliding to sticking here (re-sticking is the integrator's decision,
-    when the slip velocity reverses). ``may_slip`` (default all) limits which held
-    feet the cone is applied to; the others stick whatever their force.
+    The unilateral loop (:func:`~stickinsect.sim.physics.unilateral.active_set`) runs with
+    the current sliding set; a held sticking foot whose force leaves the cone then starts to
+    slide, with ``d`` the direction of its required tangential force (the cone's nearest
+    edge), and the loop repeats until every sticking foot is inside its cone. At most N
+    rounds: a foot never returns from sliding to sticking here (re-sticking is the
+    integrator's decision, when the slip velocity reverses). ``may_slip`` (default all)
+    limits which held feet the cone is applied to; the others stick whatever their force.
     """
     may_slip = mask if may_slip is None else may_slip & mask
     initially_sliding = sliding & mask

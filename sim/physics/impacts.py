@@ -110,9 +110,10 @@ def impact(
     terms : ModelTerms, optional
         Terms at (q, v) (only M and the feet's Jacobians are used).
     friction, sliding, slip_directions
-        Coulomb friction as in :func:`~stickinsect.sim.physics.rigid.contact_dynamics`, for the impulse (exact dynamics):
-        a foot whose impulse would leave the cone slides through the impact, keeping
-        a tangential velocity, with its impulse on the cone's edge.
+        Coulomb friction as in :func:`~stickinsect.sim.physics.rigid.contact_dynamics`, for
+        the impulse (exact dynamics): a foot whose impulse would leave the cone slides
+        through the impact, keeping a tangential velocity, with its impulse on the cone's
+        edge.
     may_slip : array_like of bool, shape (N,), optional
         The feet whose impulse the cone limits (default: all held feet). The integrator
         passes the touching feet: a foot already standing has no normal impulse to
@@ -198,7 +199,8 @@ def project_velocity(
     Parameters
     ----------
     system : CartesianSystem
-        From :func:`~stickinsect.sim.physics.rigid.contact_dynamics` at the current state (its factorisations are reused).
+        From :func:`~stickinsect.sim.physics.rigid.contact_dynamics` at the current state
+        (its factorisations are reused).
     target_foot_velocities : ndarray, shape (N, 3)
         Wanted velocities; only the rows of grounded feet are used (others may be NaN).
     sliding : ndarray of bool, shape (N,), optional

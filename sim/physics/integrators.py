@@ -1,8 +1,8 @@
 """Time stepping of the non-smooth walking dynamics (thesis 3.4 and future work 5.2.1).
 
-The rigid contact model (``"rigid"``): one :meth:`RigidIntegrator.step` advances (q, v) by ``dt`` with the torque held constant
-(zero-order hold), and owns the contact bookkeeping (:class:`ContactState`: which feet
-are down and where they were put down). Within a step:
+The rigid contact model (``"rigid"``): one :meth:`RigidIntegrator.step` advances (q, v) by
+``dt`` with the torque held constant (zero-order hold), and owns the contact bookkeeping
+(:class:`ContactState`: which feet are down and where they were put down). Within a step:
 
 1. Touchdown (3.2.1, step 1): a free foot at or below the ground and moving down, or
    one located to reach the ground at this instant, gets the impact (3.8).

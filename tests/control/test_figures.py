@@ -94,6 +94,9 @@ def test_figures_render_to_png(tmp_path):
 
 
 def test_controller_modules_do_not_import_matplotlib():
-    code = "import sys, stickinsect.control.gait.cpg, stickinsect.control.gait.analysis, stickinsect.control.figures; print('matplotlib' in sys.modules)"
+    code = (
+        "import sys, stickinsect.control.gait.cpg, stickinsect.control.gait.analysis, stickinsect.control.figures; "
+        "print('matplotlib' in sys.modules)"
+    )
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert result.stdout.strip() == "False"

@@ -334,8 +334,8 @@ def test_svd_nearly_collinear_feet_equal_the_reference(rng, solver, offset):
     threshold (offset / l ~ 1e-10) to exactly rank 5. The default solver hands pivots near the
     threshold to JacobiSVD, so its rank decisions are dgelsd's; the COD's own pivoted QR
     decides there by itself (offsets 1e-13..1e-10 m: it differs by up to 1e-9 and may drop
-    other legs), so it is not held to the reference there. Forces: atol 1e-11 of the largest, for cond(A) up to ~1e3 at offset 1e-5 m
-    (measured worst 9e-13)."""
+    other legs), so it is not held to the reference there. Forces: atol 1e-11 of the largest,
+    for cond(A) up to ~1e3 at offset 1e-5 m (measured worst 9e-13)."""
     reference = SVDForceDistributor()
     core = _core.SvdDistributor(6, solver=solver)
     for _ in range(100):

@@ -1,4 +1,5 @@
-"""The simulation server (sim.service.server, sim.service.protocol) and its client (sim.service.client), over a real WebSocket.
+"""The simulation server (sim.service.server, sim.service.protocol) and its client
+(sim.service.client), over a real WebSocket.
 
 A server process runs on a loopback port for the whole module; every test drives it
 through :class:`SimulationClient` (or a raw WebSocket) and checks the physics it reports
