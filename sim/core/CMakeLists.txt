@@ -67,3 +67,10 @@ target_link_libraries(_core PRIVATE osqp_core)
 # site-packages/stickinsect/sim/core/ -> site-packages/cmeel.prefix/lib.
 set_target_properties(_core PROPERTIES INSTALL_RPATH "$ORIGIN/../../../cmeel.prefix/lib")
 install(TARGETS _core LIBRARY DESTINATION stickinsect/sim/core)
+
+# Type stubs (_core.pyi) for the type checker (.ci/check runs mypy on them with the package) and
+# for editors: nanobind's stubgen imports the module from the build tree (whose runpath finds
+# libpinocchio) and writes the signatures and docstrings of the bindings; installed beside _core.
+nanobind_add_stub(_core_stub MODULE _core OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/_core.pyi"
+                  PYTHON_PATH $<TARGET_FILE_DIR:_core> DEPENDS _core)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/_core.pyi" DESTINATION stickinsect/sim/core)
