@@ -143,7 +143,7 @@ class BodyController:
         height_rate = r20 * vx + r21 * vy + r22 * vz  # q3' = (R v_lin)_z
         angles = zyx_euler_angles(terms.body_rotation)  # (q4, q5, q6) of (A.1)
         yaw, pitch, roll = angles.tolist()
-        yaw_rate, pitch_rate, roll_rate = zyx_euler_rates(angles, (wx, wy, wz)).tolist()
+        yaw_rate, pitch_rate, roll_rate = zyx_euler_rates(angles, np.array([wx, wy, wz])).tolist()
         vertical = (
             k.kp_height * height_error
             - k.kd_height * height_rate

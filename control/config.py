@@ -9,6 +9,7 @@ compensation in swing only).
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, fields, replace
+from typing import Any
 
 from stickinsect.control.body import FEEDFORWARD_MODES, INERTIA_MODES, MASS_MODES, BodyGains
 from stickinsect.control.footpath import DEFAULT_LIFT_HEIGHT, DEFAULT_STRIDE_LENGTH
@@ -145,7 +146,7 @@ class ControllerConfig:
     def thesis(cls, **changes) -> ControllerConfig:
         """The thesis's literal reading of 4.2: m_B and I_cB of the body alone, the weight
         term of (4.9) as feed-forward, leg gravity compensation in swing only (4.3)."""
-        base = dict(
+        base: dict[str, Any] = dict(
             body_feedforward="thesis", body_mass_model="body", body_inertia_model="body", leg_gravity_compensation="swing"
         )
         base.update(changes)

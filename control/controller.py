@@ -248,6 +248,8 @@ class WalkingController:
             return stance
         # "stable": feet still down after their swing began keep carrying the body while
         # the stance feet alone leave the centre of mass near or outside their polygon.
+        if terms.centre_of_mass is None:
+            raise InvalidInputError("the 'stable' support rule needs the terms' centre_of_mass, got None")
         margin = stability_margin(terms.centre_of_mass[:2], terms.foot_positions[stance, :2])
         return in_contact if margin < self.config.support_margin else stance
 

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -158,7 +159,7 @@ class FootPath:
         InvalidInputError
             If W or H_B is None and the robot has no ``parameters`` to take it from.
         """
-        parameters = getattr(robot, "parameters", None)
+        parameters: Any = getattr(robot, "parameters", None)  # InsectParameters, if the robot has them
         if parameters is None and (stance_width is None or body_height is None):
             raise InvalidInputError(
                 f"a robot without insect parameters needs stance_width and body_height, "

@@ -226,7 +226,7 @@ class LeggedRobot:
 
     def _leg_chain(self, frame_id: int) -> list[int]:
         """Velocity indices of the joints between the root and a foot frame."""
-        indices = []
+        indices: list[int] = []
         joint_id = self.model.frames[frame_id].parentJoint
         while joint_id > 1:  # 0 is the universe, 1 the free-flyer root
             joint = self.model.joints[joint_id]

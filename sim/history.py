@@ -121,7 +121,7 @@ class History:
 
     def __init__(self, capacity: int, sizes: dict[str, int]) -> None:
         self.count = 0
-        self.buffers = {
+        self.buffers: dict[str, np.ndarray] = {
             quantity.name: np.empty((capacity, *quantity.sample_shape(sizes)), dtype=quantity.dtype)
             for quantity in RECORDED
         }

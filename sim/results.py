@@ -5,7 +5,8 @@ from __future__ import annotations
 
 import dataclasses
 import json
-from typing import Any
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -16,6 +17,16 @@ from stickinsect.sim.output_files import write_text_atomic
 
 class _ResultMethods:
     """What a :class:`SimulationResult` offers beyond its fields."""
+
+    if TYPE_CHECKING:
+        # The fields are made at run time, one per RECORDED row and tally: a type checker
+        # sees the run's config as what it is and the others as Any, through these.
+        config: SimulationConfig
+        metrics: dict[str, Any]
+
+        def __init__(self, **fields: Any) -> None: ...
+
+        def __getattr__(self, name: str) -> Any: ...
 
     @property
     def body_height(self) -> np.ndarray:
@@ -28,7 +39,7 @@ class _ResultMethods:
         the metrics (among them ``stopped`` and ``stop_reason``)."""
         return {"config": self.config.to_summary_dict(), **self.metrics}
 
-    def write_summary(self, path) -> None:
+    def write_summary(self, path: str | Path) -> None:
         """Write :meth:`summary` as indented JSON with sorted keys, atomically
         (:func:`~stickinsect.sim.output_files.write_text_atomic`)."""
         write_text_atomic(path, json.dumps(self.summary(), indent=2, sort_keys=True) + "\n")
@@ -64,7 +75,7 @@ def _docstring() -> str:
     """
 
 
-_TALLIES: list[tuple[str, type] | tuple[str, type, Any]] = [
+_TALLIES: list[tuple[str, Any] | tuple[str, Any, Any]] = [  # (name, type or its text, field)
     ("desired_body_height", float),
     ("path_speed", float),
     ("attachment_points", np.ndarray),
@@ -84,12 +95,15 @@ _TALLIES: list[tuple[str, type] | tuple[str, type, Any]] = [
     ("metrics", dict, dataclasses.field(default_factory=dict)),
 ]
 
-SimulationResult = dataclasses.make_dataclass(
-    "SimulationResult",
-    [("config", SimulationConfig), *((q.name, np.ndarray) for q in RECORDED), *_TALLIES],
-    bases=(_ResultMethods,),
-    namespace={"__doc__": _docstring()},
-)
-SimulationResult.__module__ = __name__
+if TYPE_CHECKING:
+    SimulationResult = _ResultMethods
+else:
+    SimulationResult = dataclasses.make_dataclass(
+        "SimulationResult",
+        [("config", SimulationConfig), *((q.name, np.ndarray) for q in RECORDED), *_TALLIES],
+        bases=(_ResultMethods,),
+        namespace={"__doc__": _docstring()},
+    )
+    SimulationResult.__module__ = __name__
 
 __all__ = ["SimulationResult"]

@@ -308,7 +308,8 @@ class Simulation:
             self.q, self.v, output.tau, self.contact, config.dt, terms=terms, external_force=external
         )
         self.q, self.v, self.contact = result.q, result.v, result.state
-        tally.slip_events += int(np.count_nonzero(result.slips))
+        if result.slips is not None:  # None: the contact model has no friction
+            tally.slip_events += int(np.count_nonzero(result.slips))
         return result.terms, result.forces
 
     def _result(self, config: SimulationConfig, history: History, tally: _Tally, wall: float) -> SimulationResult:

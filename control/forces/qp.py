@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import scipy.sparse as sparse
@@ -145,7 +146,7 @@ class QPForceDistributor(ForceDistributor):
         self._grasp = np.zeros((6, 3 * self.n_feet))
         self._previous = np.zeros(3 * self.n_feet)  # scaled forces of the last answer
         self._previous_dual: np.ndarray | None = None
-        self._solver = None
+        self._solver: Any = None  # osqp.OSQP (untyped), made on the first solve
         self._ext = None  # OSQP's extension solver object, called directly when available
         self._ground_frame: np.ndarray | None = None
         self._bounds_key: tuple | None = None  # (in_contact bytes, force scale) of _bounds_value
@@ -186,7 +187,7 @@ class QPForceDistributor(ForceDistributor):
         """(lower, upper) of the constraints; the same (read-only) arrays while the
         contact set and the force scale stay the same."""
         key = (in_contact.tobytes(), force_scale)
-        if key == self._bounds_key:
+        if key == self._bounds_key and self._bounds_value is not None:
             return self._bounds_value
         lower, upper = self._compute_bounds(in_contact, force_scale)
         lower.flags.writeable = False
@@ -278,7 +279,7 @@ class QPForceDistributor(ForceDistributor):
             # The bounds are sent even when unchanged: OSQP's bound update also resets
             # internal state (its rho vector), and the answers must not depend on that.
             kwargs = {"q": q, "l": lower, "u": upper, "Px": P[self._P_rows, self._P_cols]}
-            if not np.array_equal(frame, self._ground_frame):
+            if self._ground_frame is None or not np.array_equal(frame, self._ground_frame):
                 kwargs["Ax"] = self._dense_constraints(frame)[self._A_rows, self._A_cols]
                 self._ground_frame = frame.copy()
             if self._ext is None:
@@ -485,6 +486,7 @@ def distribute_qp_detailed(
         if distributor is None:
             settings = QPSettings(mu=mu, max_normal_force=max_normal_force)
     if distributor is None:
+        settings = settings if settings is not None else QPSettings(mu=mu, max_normal_force=max_normal_force)
         key = (feet.shape[0], settings)
         distributor = _QP_CACHE.get(key)
         if distributor is None:

@@ -90,7 +90,7 @@ def swing_windows(r: float | Fraction) -> tuple[tuple[tuple[Fraction, Fraction],
     """
     rv = exact_r(r)
     period = 1 + rv
-    out = []
+    out: list[tuple[tuple[Fraction, Fraction], ...]] = []
     for o in steady_state_offsets(rv):
         start = ((1 - o) % period) / period
         end = start + rv / period

@@ -29,6 +29,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -64,8 +65,8 @@ class MujocoPeer:
     leg order, ``floor_height`` the floor's z (m).
     """
 
-    model: object
-    data: object
+    model: Any  # mujoco.MjModel (mujoco is optional and untyped)
+    data: Any  # mujoco.MjData
     initial_qpos: np.ndarray
     joint_qpos: np.ndarray
     joint_dofs: np.ndarray
@@ -141,7 +142,7 @@ class MujocoPeer:
 
     def foot_contacts(self) -> np.ndarray:
         """Whether each foot touches the floor (a MuJoCo contact with it), leg order."""
-        touching = set()
+        touching: set[int] = set()
         for k in range(self.data.ncon):
             contact = self.data.contact[k]
             touching.update((int(contact.geom1), int(contact.geom2)))

@@ -14,6 +14,7 @@ from __future__ import annotations
 import argparse
 from collections.abc import Callable
 from fractions import Fraction
+from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -87,7 +88,7 @@ def add_config_options(parser: argparse.ArgumentParser) -> None:
             "--" + name.replace("_", "-"),
             dest=name,
             default=argparse.SUPPRESS,
-            type=argument_type(lambda text, name=name, meta=meta: meta.parse(name, text)),
+            type=argument_type(partial(meta.parse, name)),
             metavar=_metavar(meta),
             help=meta.describe(defaults[name]).replace("%", "%%"),
         )

@@ -208,7 +208,7 @@ class CoreWalk:
         simulation.q = walk.q
         simulation.v = walk.v
         simulation.time = walk.time
-        contact = walk.contact
+        contact: Any = walk.contact  # the core's ContactState
         simulation.contact = ContactState(contact.in_contact, contact.anchors, contact.sliding, contact.slip_directions)
 
 

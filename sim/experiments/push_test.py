@@ -115,7 +115,7 @@ def push_table(trials: list[PushTrial], config: SimulationConfig, weight: float)
         + " | ".join(f"{robust_limit(trials, method) * 1e3:g}" for method in methods)
         + " |"
     )
-    reasons = sorted({trial.fall_reason.split(":")[0] for trial in trials if trial.fell})
+    reasons = sorted({trial.fall_reason.split(":")[0] for trial in trials if trial.fell and trial.fall_reason is not None})
     if reasons:
         lines += ["", "Falls: " + "; ".join(reasons) + "."]
     return "\n".join(lines)

@@ -98,7 +98,8 @@ def standing_drift(
     for _ in range(steps):
         tau = holding_torque(robot, terms, joint_reference, state.in_contact, kp, kd)
         result = integrator.step(q, v, tau, state, dt, terms=terms)
-        q, v, state, terms = result.q, result.v, result.state, result.terms
+        q, v, state = result.q, result.v, result.state
+        terms = result.terms if result.terms is not None else robot.compute_terms(q, v)  # rigid: given
         liftoffs += int(result.liftoffs.sum())
         grounded = state.in_contact
         if grounded.any():

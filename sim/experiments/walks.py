@@ -9,7 +9,7 @@ the summaries next to what the thesis reports; :func:`write_figures` redraws Fig
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 from pathlib import Path
@@ -58,7 +58,7 @@ def walk_cases(
     return [WalkCase(r, m, d, duration) for d in dynamics for r in ratios for m in methods]
 
 
-def run_walks(cases: list[WalkCase], processes: int = 2) -> list[SimulationResult]:
+def run_walks(cases: Sequence[WalkCase], processes: int = 2) -> list[SimulationResult]:
     """The result of every case, in order (each run is deterministic)."""
     return map_in_processes(_run_case, cases, processes)
 

@@ -50,7 +50,8 @@ class Layout:
 
     def partition(self, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(free rows, constrained rows) of ``x`` for a contact mask."""
-        return self.blocks(mask)[:2]
+        free, constrained = self.blocks(mask)[:2]
+        return free, constrained
 
     def blocks(self, mask: np.ndarray) -> tuple[np.ndarray, ...]:
         """(free, constrained, and broadcast index pairs of the ff, cf, fc, cc blocks)."""
@@ -199,7 +200,10 @@ class CartesianSystem:
         found = self._factors.get(key)
         if found is None:
             free, constrained, ff, *_ = self.layout.blocks(mask)
-            factor, info = dpotrf(self.Lambda[ff], lower=1, clean=0)
+            Lambda = self.Lambda
+            if Lambda is None:
+                raise SolverError("the free block's factor needs Lambda, which thesis dynamics does not build")
+            factor, info = dpotrf(Lambda[ff], lower=1, clean=0)
             if info != 0:
                 raise SolverError(f"Lambda_ff is not positive definite (LAPACK dpotrf info {info})")
             found = (free, constrained, factor)

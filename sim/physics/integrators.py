@@ -152,7 +152,7 @@ class RigidIntegrator(ContactModel):
         )
         state.put_down(touching & result.in_contact, self.ground.surface_points(feet))
         state.lift(result.released)
-        if result.sliding is not None:
+        if result.sliding is not None and result.slip_directions is not None:  # friction: set together
             state.set_sliding(result.sliding, result.slip_directions)
         terms = self.robot.compute_terms(terms.q, result.v)
         return terms, touching & result.in_contact, result.impulses, result.released & ~touching
@@ -265,7 +265,7 @@ class RigidIntegrator(ContactModel):
             if np.count_nonzero(dynamics.released):
                 state.lift(dynamics.released)
                 liftoffs |= dynamics.released
-            if dynamics.sliding is not None:
+            if dynamics.sliding is not None and dynamics.slip_directions is not None:  # friction: set together
                 state.set_sliding(dynamics.sliding, dynamics.slip_directions)
                 slips |= dynamics.slipped
             h = remaining

@@ -33,8 +33,10 @@ class ContactState:
 
     in_contact: np.ndarray
     anchors: np.ndarray
-    sliding: np.ndarray | None = None
-    slip_directions: np.ndarray | None = None
+    # None in the constructor means "none sliding"; __post_init__ makes it an array, which
+    # is what every reader gets, hence the declared type.
+    sliding: np.ndarray = None  # type: ignore[assignment]  # None -> zeros in __post_init__
+    slip_directions: np.ndarray = None  # type: ignore[assignment]  # None -> zeros in __post_init__
 
     def __post_init__(self) -> None:
         n = self.in_contact.size

@@ -111,7 +111,7 @@ def locate_touchdown(
             continue
         s = first_root(c0, c1, c2, horizon)
         if s < best or (s == best and which is not None):
-            if s < best:
+            if s < best or which is None:  # (which is None only when s < best)
                 which = np.zeros(free.size, dtype=bool)
             best = s
             which[k] = True

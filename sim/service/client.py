@@ -54,7 +54,9 @@ class ServerError(StickInsectError):
 
     @classmethod
     def from_reply(cls, reply: dict[str, Any]) -> ServerError:
-        error = reply.get("error") if isinstance(reply.get("error"), dict) else {}
+        error = reply.get("error")
+        if not isinstance(error, dict):
+            error = {}
         return cls(str(error.get("type", "UnknownError")), str(error.get("message", "")), reply)
 
 
@@ -150,9 +152,9 @@ class SimulationClient:
             raise ConnectionRefusedError(f"{url} refused the connection: HTTP {status}, {reason}") from None
         self._lock = threading.Condition()
         self._tag = 0
-        self._pending: dict[int, Future] = {}
+        self._pending: dict[int | None, Future] = {}  # by tag (None: a reply without one)
         self._events: collections.deque[dict[str, Any]] = collections.deque()
-        self._done: dict[int, dict[str, Any]] = {}
+        self._done: dict[int | None, dict[str, Any]] = {}
         self._sim_tag: int | None = None
         self._closed_error: StickInsectError | ConnectionError | None = None
         self._reader = threading.Thread(target=self._read, name="stickinsect-client", daemon=True)
@@ -232,7 +234,7 @@ class SimulationClient:
             arrived = self._lock.wait_for(lambda: tag in self._done or self._closed_error is not None, timeout)
             if not arrived:
                 raise TimeoutError(f"no DONE for the SIM of tag {tag} within {timeout} s")
-            if tag not in self._done:
+            if tag not in self._done and self._closed_error is not None:  # the wait ended on it
                 raise self._closed_error
             done = self._done[tag]
         if done.get("ok") is False:

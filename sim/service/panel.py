@@ -295,7 +295,7 @@ class ControlPanel:
             self._show(float(latest["time"]), latest["state"], bool(latest.get("running", True)))
         elif ended:
             self.sync()
-            if self.last_run.get("ok") is False:
+            if self.last_run is not None and self.last_run.get("ok") is False:
                 self._fail(str(self.last_run.get("error", {}).get("message", "the run failed")))
         return messages
 

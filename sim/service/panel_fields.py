@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from stickinsect.insect.errors import InvalidInputError
 from stickinsect.insect.parameters import DEFAULT_PARAMETERS, LEG_NAMES, SEGMENT_NAMES, InsectParameters
 from stickinsect.insect.schema import Setting
 from stickinsect.sim.config import SimulationConfig, field_setting
@@ -129,6 +130,8 @@ def default_settings() -> tuple[PanelSetting, ...]:
 
     def field(name: str, live: bool) -> PanelSetting:
         config_name = TABLE_FIELDS[name]
+        if config_name is None:  # a setting of the server itself, which the callers below do not pass
+            raise InvalidInputError(f"{name!r} sets no configuration field")
         schema = field_setting(config_name)
         return PanelSetting(name, _label(name, schema), defaults[config_name], schema, live)
 

@@ -108,6 +108,7 @@ def start_server(
         command += ["--time-interval", repr(float(time_interval))]
     command += list(arguments)
     process = subprocess.Popen(command, stdout=subprocess.PIPE, text=True)
+    assert process.stdout is not None  # stdout=PIPE
     line = process.stdout.readline()
     if not line.startswith("serving ws://"):
         process.kill()

@@ -187,7 +187,7 @@ class SimulationServer:
             message = decode(text)
             tag, command = message.get("tag"), message.get("command")  # echoed even when wrong
             check_request(message)
-            handler = getattr(self, f"_command_{command.lower()}")
+            handler = getattr(self, f"_command_{message['command'].lower()}")  # check_request: a known command
             fields, after = handler(message)
             return self._reply(tag, command, **fields), after
         except StickInsectError as error:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -61,7 +62,7 @@ class RobotDrawing:
         self.robot_name = urdf.name
         self.root_link = urdf.root_link().name
 
-    def joint_columns(self, name: str, angles: np.ndarray) -> list:
+    def joint_columns(self, name: str, angles: np.ndarray) -> Any:  # rerun's ComponentColumnList
         """Transform3D columns of one URDF joint at the given angles (the URDF helper's maths)."""
         import rerun as rr
 

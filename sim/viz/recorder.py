@@ -211,7 +211,7 @@ class RerunRecorder:
 
         self.rec = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id)
         blueprint = default_blueprint(robot.leg_names, self.drawing.robot_name) if send_blueprint else None
-        sinks = []
+        sinks: list[Any] = []  # rerun's FileSink, GrpcSink, GrpcServerSink
         if self.save_path is not None:
             self.save_path.parent.mkdir(parents=True, exist_ok=True)
             sinks.append(rr.FileSink(str(self.save_path)))
@@ -490,7 +490,7 @@ class RerunRecorder:
         both = np.concatenate([d["foot_positions"], d["desired_foot_positions"]], axis=1)  # (T, 2n, 3)
         rows, trails = trail_rows(t, both, self._trace_state, self.trace_rate, self.trace_update_rate, self.trace_window)
         if len(rows):
-            row_times = [time_column(t[rows])]
+            row_times: list[Any] | None = [time_column(t[rows])]
             for label, legs in (("actual", range(n)), ("desired", range(n, 2 * n))):
                 strips = [trail[:, k] for trail in trails for k in legs]
                 send(f"world/feet/trace/{label}", component_columns(rr.LineStrips3D, np.full(len(rows), n), strips=line_strips(strips, 3, rr.components.LineStrip3DBatch)), row_times)

@@ -12,7 +12,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Mapping, Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -69,15 +69,25 @@ def _sample_docstring() -> str:
     """
 
 
-Sample = dataclasses.make_dataclass(
-    "Sample",
-    [
-        *((name, Any) for name in _REQUIRED),
-        *((name, Any, dataclasses.field(default=None)) for name in SAMPLE_FIELDS if name not in _REQUIRED),
-    ],
-    namespace={"__doc__": _sample_docstring()},
-)
-Sample.__module__ = __name__
+if TYPE_CHECKING:
+
+    class Sample:
+        """The fields are made at run time from FIELDS: a type checker sees them as Any."""
+
+        def __init__(self, **fields: Any) -> None: ...
+
+        def __getattr__(self, name: str) -> Any: ...
+
+else:
+    Sample = dataclasses.make_dataclass(
+        "Sample",
+        [
+            *((name, Any) for name in _REQUIRED),
+            *((name, Any, dataclasses.field(default=None)) for name in SAMPLE_FIELDS if name not in _REQUIRED),
+        ],
+        namespace={"__doc__": _sample_docstring()},
+    )
+    Sample.__module__ = __name__
 
 
 def make_sample(values: Mapping[str, Any]) -> Sample:

@@ -40,4 +40,5 @@ def leg_colour(k: int) -> tuple[int, int, int]:
 
 def lighter(colour, amount: float = 0.55) -> tuple[int, int, int]:
     """``colour`` moved ``amount`` of the way to white."""
-    return tuple(int(c + (255 - c) * amount) for c in colour)
+    red, green, blue = (int(c + (255 - c) * amount) for c in colour)
+    return red, green, blue

@@ -17,7 +17,7 @@ from stickinsect.sim.experiments.push_test import DEFAULT_FORCES, DEFAULT_PUSH_T
 
 
 def add_parser(subparsers) -> None:
-    methods = field_setting("method").allowed()
+    methods = field_setting("method").allowed() or ()  # a registry: never None
     parser = subparsers.add_parser("push-test", help="which pushes the walk survives, per method")
     parser.add_argument("--methods", type=comma_separated(str), default=list(methods),
                         help=f"comma-separated force distributions (default {','.join(methods)})")

@@ -46,7 +46,7 @@ def handle(arguments: argparse.Namespace) -> int:
             simulation.stop(reason)
 
     def stop_if_signalled(running: Simulation) -> None:  # a signal that came before the run began
-        if stop.received:
+        if stop.name is not None:  # received
             running.stop(stop.name)
 
     with stop_on_signals(stop_walk) as stop:

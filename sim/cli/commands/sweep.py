@@ -18,7 +18,7 @@ from stickinsect.sim.output_files import write_text_atomic
 
 
 def add_parser(subparsers) -> None:
-    methods = field_setting("method").allowed()
+    methods = field_setting("method").allowed() or ()  # a registry: never None
     defaults = ",".join(ratio_label(r) for r in DEFAULT_RATIOS)
     parser = subparsers.add_parser("sweep", help="walk over a range of speeds r and tabulate stability")
     parser.add_argument("--ratios", type=argument_type(comma_separated(parse_number)), default=list(DEFAULT_RATIOS),
