@@ -143,7 +143,7 @@ class ControllerConfig:
         self.qp_settings(None)
 
     @classmethod
-    def thesis(cls, **changes) -> ControllerConfig:
+    def thesis(cls, **changes: Any) -> ControllerConfig:
         """The thesis's literal reading of 4.2: m_B and I_cB of the body alone, the weight
         term of (4.9) as feed-forward, leg gravity compensation in swing only (4.3)."""
         base: dict[str, Any] = dict(
@@ -152,7 +152,7 @@ class ControllerConfig:
         base.update(changes)
         return cls(**base)
 
-    def with_changes(self, **changes) -> ControllerConfig:
+    def with_changes(self, **changes: Any) -> ControllerConfig:
         """A copy with some fields replaced."""
         unknown = set(changes) - {f.name for f in fields(self)}
         if unknown:

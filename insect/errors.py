@@ -48,7 +48,7 @@ class SingularJacobianError(StickInsectError):
 class UnreachableTargetError(StickInsectError):
     """A foot target lies outside its leg's workspace or joint limits."""
 
-    def __init__(self, leg: str, target, reason: str) -> None:
+    def __init__(self, leg: str, target: object, reason: str) -> None:  # target: the point (m), shown
         self.leg = leg
         self.target = target
         super().__init__(f"leg {leg}: foot target {target} is unreachable: {reason}")

@@ -15,8 +15,10 @@ condition and for checking reachability.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.insect.errors import InvalidInputError, UnreachableTargetError
 from stickinsect.insect.parameters import LEG_NAMES, InsectParameters
@@ -67,7 +69,7 @@ def _leg_index(leg: int | str) -> int:
 
 
 def foot_position_body(
-    parameters: InsectParameters, leg: int | str, joint_angles
+    parameters: InsectParameters, leg: int | str, joint_angles: Sequence[float] | np.ndarray
 ) -> np.ndarray:
     """Foot position ``^B p_E`` (m) of one leg in body coordinates, by the chain (3.9)."""
     index = _leg_index(leg)
@@ -84,7 +86,7 @@ def foot_position_body(
 def leg_inverse_kinematics(
     parameters: InsectParameters,
     leg: int | str,
-    foot_position,
+    foot_position: npt.ArrayLike,
     check_limits: bool = True,
 ) -> np.ndarray:
     """Joint angles (theta1, theta2, theta3) that put a foot at a point in body coordinates.

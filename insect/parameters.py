@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 import numpy as np
 
@@ -157,7 +158,7 @@ class InsectParameters:
                     f"joint {k + 1} limits must satisfy lower < upper, got {lower} >= {upper}"
                 )
 
-    def with_changes(self, **changes) -> InsectParameters:
+    def with_changes(self, **changes: Any) -> InsectParameters:
         """A copy with some fields replaced (the parameters themselves are immutable)."""
         return replace(self, **changes)
 

@@ -8,10 +8,15 @@ centre of mass projected on the ground.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from stickinsect.control.stability import support_polygon as planar_hull
 from stickinsect.insect.robot import zyx_euler_angles
+
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.insect.robot import LeggedRobot
 
 
 def quaternion_matrices(quaternions_xyzw: np.ndarray) -> np.ndarray:
@@ -67,7 +72,7 @@ def support_polygon(foot_positions: np.ndarray, in_contact: np.ndarray) -> np.nd
     return points[[first[xy] for xy in map(tuple, planar_hull(points[:, :2]).tolist())]]
 
 
-def com_projection(robot, q: np.ndarray) -> np.ndarray:
+def com_projection(robot: LeggedRobot, q: np.ndarray) -> np.ndarray:
     """The centre of mass (T, 3) projected on the ground plane z = 0, of configurations (T, nq)."""
     import pinocchio as pin
 
@@ -85,4 +90,5 @@ __all__ = [
     "quaternion_matrices",
     "support_polygon",
     "world_to_body",
+
 ]

@@ -12,9 +12,12 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, NamedTuple
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
+
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.insect.robot import LeggedRobot
 
 
 class StepSample(NamedTuple):
@@ -111,7 +114,7 @@ RECORDED_NAMES: tuple[str, ...] = tuple(quantity.name for quantity in RECORDED)
 RECORDER_FIELDS: tuple[str, ...] = tuple(quantity.name for quantity in RECORDED if quantity.recorded)
 
 
-def robot_sizes(robot) -> dict[str, int]:
+def robot_sizes(robot: LeggedRobot) -> dict[str, int]:
     """The numbers the table's shapes name: ``nq``, ``nv`` and ``feet``."""
     return {"nq": int(robot.nq), "nv": int(robot.nv), "feet": int(robot.n_feet)}
 

@@ -6,6 +6,7 @@ import signal
 import threading
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
+from types import FrameType
 
 #: The signals that end a command the way STOP ends a run.
 STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
@@ -59,7 +60,7 @@ def stop_on_signals(on_stop: Callable[[str], None]) -> Iterator[SignalStop]:
         yield stop
         return
 
-    def handle(signal_number: int, frame) -> None:
+    def handle(signal_number: int, frame: FrameType | None) -> None:
         if stop.signal_number is None:
             stop.signal_number = signal_number
         on_stop(signal.Signals(signal_number).name)

@@ -3,8 +3,15 @@ controller's choice of distributor from its configuration (``method``, ``fallbac
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
+import numpy.typing as npt
+
 from stickinsect.control.forces.interface import DISTRIBUTORS, Distribution, ForceDistributor
 from stickinsect.insect.errors import InvalidInputError, SolverError
+
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.control.config import ControllerConfig
 
 __all__ = ["FallbackDistributor", "distributor_from_config"]
 
@@ -23,7 +30,9 @@ class FallbackDistributor(ForceDistributor):
         self.primary = primary
         self.secondary = secondary
 
-    def distribute(self, feet, in_contact, wrench, ground_frame=None) -> Distribution:
+    def distribute(
+        self, feet: npt.ArrayLike, in_contact: npt.ArrayLike, wrench: npt.ArrayLike, ground_frame: npt.ArrayLike | None = None
+    ) -> Distribution:
         """``primary.distribute(...)``, or on a :class:`SolverError` ``secondary``'s, flagged."""
         try:
             return self.primary.distribute(feet, in_contact, wrench, ground_frame)
@@ -33,7 +42,7 @@ class FallbackDistributor(ForceDistributor):
             return distribution
 
 
-def distributor_from_config(config, n_feet: int, weight: float) -> ForceDistributor:
+def distributor_from_config(config: ControllerConfig, n_feet: int, weight: float) -> ForceDistributor:
     """``DISTRIBUTORS[config.method]``, wrapped with the SVD as fallback when
     ``config.fallback_to_svd`` (and the method is not the SVD itself).
 
@@ -49,3 +58,4 @@ def distributor_from_config(config, n_feet: int, weight: float) -> ForceDistribu
     if config.fallback_to_svd and config.method != "svd":
         distributor = FallbackDistributor(distributor, DISTRIBUTORS["svd"](config, n_feet, weight))
     return distributor
+

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.insect.errors import InvalidInputError
 
@@ -79,7 +80,9 @@ class ForceDistributor(ABC):
     """
 
     @abstractmethod
-    def distribute(self, feet, in_contact, wrench, ground_frame=None) -> Distribution:
+    def distribute(
+        self, feet: npt.ArrayLike, in_contact: npt.ArrayLike, wrench: npt.ArrayLike, ground_frame: npt.ArrayLike | None = None
+    ) -> Distribution:
         """Ground forces on the feet in contact that best produce ``wrench`` (see the class)."""
 
 

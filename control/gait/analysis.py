@@ -23,6 +23,7 @@ from itertools import pairwise
 from typing import NamedTuple
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.control.gait.theory import EDGES, LEG_NAMES
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
@@ -303,9 +304,9 @@ def _circular_mean_fraction(x: np.ndarray) -> float:
 
 def analyse_history(
     times: Sequence[float],
-    phases=None,
+    phases: npt.ArrayLike | None = None,
     *,
-    stance=None,
+    stance: npt.ArrayLike | None = None,
     t_start: float | None = None,
     n_last_cycles: int = 3,
 ) -> GaitStatistics:

@@ -2,11 +2,16 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from stickinsect.sim.bench.timing import BenchRow
 from stickinsect.sim.physics import DYNAMICS_MODES
 
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.sim.config import SimulationConfig
 
-def _best_rate(config, repeats: int = 3) -> tuple[float, str]:
+
+def _best_rate(config: SimulationConfig, repeats: int = 3) -> tuple[float, str]:
     """The best steps per second of ``repeats`` runs, and the backend that ran them."""
     from stickinsect.sim.simulation import Simulation
 
@@ -23,7 +28,6 @@ def bench_loop(calls: int) -> list[BenchRow]:
     import time
     from pathlib import Path
 
-    from stickinsect.sim.config import SimulationConfig
     from stickinsect.sim.simulation import Simulation
     from stickinsect.sim.viz import RerunRecorder
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import tempfile
 import time
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -14,8 +14,11 @@ from stickinsect.sim.bench.timing import BenchRow, time_call
 from stickinsect.sim.derived import quaternion_matrices
 from stickinsect.sim.viz import RerunRecorder, record_run
 
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.insect.stick_insect import StickInsect
 
-def synthetic_run(robot, duration: float = 2.0, rate: float = 200.0, seed: int = 0) -> dict[str, Any]:
+
+def synthetic_run(robot: StickInsect, duration: float = 2.0, rate: float = 200.0, seed: int = 0) -> dict[str, Any]:
     """A fake run for tests and benchmarks: joints on sinusoids, feet by kinematics,
     forces and phases made up, grounded feet sliding in the last tenth of their stance,
     a sideways push of 10 mN over the second tenth of the run. Arrays with a leading
@@ -73,7 +76,7 @@ def bench_recording(calls: int) -> list:
         ]
         counter = iter(range(10**9))
 
-        def append_one():
+        def append_one() -> None:
             recorder.append(**fields_per_sample[next(counter) % len(fields_per_sample)])
 
         append_us = time_call(append_one, calls)
@@ -107,3 +110,4 @@ def bench_recording(calls: int) -> list:
         )
     )
     return rows
+

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
-from typing import NoReturn
+from typing import Any, NoReturn
 
 from stickinsect.insect.errors import StickInsectError
 from stickinsect.sim.cli.commands import COMMANDS
@@ -16,7 +16,7 @@ class Parser(argparse.ArgumentParser):
     are of this class too. Options are never abbreviated: with 60 fields, a prefix such
     as ``--height`` would silently pick one of several."""
 
-    def __init__(self, *args, **kwargs) -> None:
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
         kwargs.setdefault("allow_abbrev", False)
         super().__init__(*args, **kwargs)
 

@@ -14,6 +14,7 @@ same initial condition to ``settle`` seconds after the push.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from stickinsect.insect.errors import InvalidInputError
@@ -50,9 +51,9 @@ def _trial(arguments: tuple[SimulationConfig, float, float, float]) -> PushTrial
 
 def push_trials(
     config: SimulationConfig,
-    methods=METHODS,
-    forces=DEFAULT_FORCES,
-    push_times=DEFAULT_PUSH_TIMES,
+    methods: Sequence[str] = METHODS,
+    forces: Sequence[float] = DEFAULT_FORCES,
+    push_times: Sequence[float] = DEFAULT_PUSH_TIMES,
     settle: float = 1.0,
     processes: int = 2,
 ) -> list[PushTrial]:

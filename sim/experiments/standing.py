@@ -6,6 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.insect.robot import LeggedRobot, ModelTerms
 from stickinsect.sim.physics import RigidIntegrator
@@ -56,12 +57,12 @@ def holding_torque(
 
 def standing_drift(
     robot: LeggedRobot,
-    q0,
+    q0: np.ndarray,
     duration: float = 10.0,
     dt: float = 1e-4,
     scheme: str = "semi_implicit",
     dynamics: str = "exact",
-    body_velocity=None,
+    body_velocity: npt.ArrayLike | None = None,
     kp: float | None = None,
     kd: float | None = None,
 ) -> StandingDrift:

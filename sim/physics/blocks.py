@@ -149,7 +149,9 @@ class Blocks(VectorisedTerrain):
         normals /= np.sqrt(1.0 + minus_slope * minus_slope)[:, None]
         return normals
 
-    def _mesh_lines(self, x_range: tuple[float, float], y_range: tuple[float, float], resolution: float):
+    def _mesh_lines(
+        self, x_range: tuple[float, float], y_range: tuple[float, float], resolution: float
+    ) -> tuple[np.ndarray, np.ndarray]:
         """The regular grid plus each block's edges and the outer edges of its bevels."""
         x_min, x_max, y_min, y_max = self.blocks[:, :4].T
         x_edges = np.concatenate([x_min - self.bevel, x_min, x_max, x_max + self.bevel])

@@ -118,7 +118,17 @@ class CompliantIntegrator(ContactModel):
         if config.dynamics != "exact":
             raise InvalidInputError("contact_model 'compliant' has its own dynamics; it needs dynamics 'exact'")
 
-    def _forces(self, feet, normals, depth, anchors, pressing, sliding, slide_force, h):
+    def _forces(
+        self,
+        feet: np.ndarray,
+        normals: np.ndarray,
+        depth: np.ndarray,
+        anchors: np.ndarray,
+        pressing: np.ndarray,
+        sliding: np.ndarray,
+        slide_force: np.ndarray,
+        h: float,
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Per-foot ``f(p, a)`` (N, 3) and the matrices ``h K + D`` (N, 3, 3)."""
         contact = self.contact
         n_outer = np.einsum("ki,kj->kij", normals, normals)
@@ -136,9 +146,9 @@ class CompliantIntegrator(ContactModel):
 
     def step(
         self,
-        q,
-        v,
-        tau,
+        q: np.ndarray,
+        v: np.ndarray,
+        tau: np.ndarray,
         state: ContactState,
         dt: float,
         terms: ModelTerms | None = None,

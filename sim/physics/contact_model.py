@@ -90,16 +90,16 @@ class ContactModel(ABC):
         there and not at the start of a run. The default accepts every configuration.
         """
 
-    def initial_state(self, q, tolerance: float = 1e-6) -> ContactState:
+    def initial_state(self, q: np.ndarray, tolerance: float = 1e-6) -> ContactState:
         """Feet within ``tolerance`` (m) of the ground at ``q`` start on it, anchored below themselves."""
         return ContactState.from_feet(self.robot.foot_positions(q), self.ground, tolerance)
 
     @abstractmethod
     def step(
         self,
-        q,
-        v,
-        tau,
+        q: np.ndarray,
+        v: np.ndarray,
+        tau: np.ndarray,
         state: ContactState,
         dt: float,
         terms: ModelTerms | None = None,

@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pinocchio as pin
 
 from stickinsect.insect.robot import LeggedRobot
 
 
-def mechanical_energy(robot: LeggedRobot, q, v) -> float:
+def mechanical_energy(robot: LeggedRobot, q: np.ndarray, v: np.ndarray) -> float:
     """Kinetic plus gravitational potential energy (J), ``1/2 v^T M v + sum m g z_c``."""
     model, data = robot.model, robot.data
     kinetic = pin.computeKineticEnergy(model, data, q, v)

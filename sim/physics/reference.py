@@ -3,13 +3,15 @@ and timed against (``pinocchio.constraintDynamics``, ``pinocchio.impulseDynamics
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 import pinocchio as pin
 
 from stickinsect.insect.robot import LeggedRobot
 
 
-def pinocchio_contacts(robot: LeggedRobot, mask: np.ndarray):
+def pinocchio_contacts(robot: LeggedRobot, mask: np.ndarray) -> tuple[list[Any], list[Any]]:
     """(models, datas) of Pinocchio 3D point contacts at the feet in ``mask``, world-aligned,
     with zero Baumgarte gains: the reference that the ``exact`` dynamics is checked and timed against
     (``pinocchio.constraintDynamics``, ``pinocchio.impulseDynamics``)."""

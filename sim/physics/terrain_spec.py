@@ -19,8 +19,10 @@ Lengths in metres, angles in radians.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from functools import lru_cache
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -58,7 +60,9 @@ def parse_spec(spec: str) -> tuple[str, dict[str, str]]:
     return kind, options
 
 
-def _take(options: dict[str, str], spec: str, name: str, default=None, kind=float):
+def _take(
+    options: dict[str, str], spec: str, name: str, default: float | None = None, kind: Callable[[str], Any] = float
+) -> Any:
     if name not in options:
         if default is None:
             raise InvalidInputError(f"terrain spec {spec!r} needs {name}=...")

@@ -7,6 +7,9 @@ tolerances below decide "pulls" and "penetrates", scaled by the robot's weight a
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import Any
+
 import numpy as np
 
 from stickinsect.sim.physics.cartesian import up_normals
@@ -19,7 +22,13 @@ ACCELERATION_TOLERANCE = 1e-9
 VELOCITY_TOLERANCE = 1e-9
 
 
-def active_set(candidates, solve, normals, force_tolerance, motion_tolerance):
+def active_set(
+    candidates: np.ndarray,
+    solve: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray, Any]],
+    normals: np.ndarray,
+    force_tolerance: float,
+    motion_tolerance: float,
+) -> tuple[np.ndarray, Any]:  # (held feet, the payload of their solve)
     """Unilateral contact set: no held foot pulls, no released foot penetrates.
 
     ``solve(mask) -> (per_foot_force (N,3), per_foot_motion (N,3), payload)``. The loop

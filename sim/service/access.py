@@ -13,8 +13,10 @@ import hmac
 import ipaddress
 import os
 import re
+from collections.abc import Iterable
 from dataclasses import dataclass
 from http import HTTPStatus
+from typing import Any
 from urllib.parse import parse_qs, urlsplit
 
 from stickinsect.insect.errors import InvalidInputError
@@ -62,7 +64,7 @@ class AccessPolicy:
             presented = parse_qs(urlsplit(path).query).get("token", [""])[0]
         return hmac.compare_digest(presented.strip().encode(), self.token.encode())
 
-    def check(self, connection, request):
+    def check(self, connection: Any, request: Any) -> Any:  # websockets' ServerConnection, Request, Response | None
         """``websockets``' ``process_request``: None to accept, else a 403 or 401 response."""
         if not self.origin_allowed(request.headers.get("Origin")):
             return connection.respond(HTTPStatus.FORBIDDEN, "Origin not allowed (stickinsect serve --allow-origin)\n")
@@ -71,7 +73,7 @@ class AccessPolicy:
         return None
 
 
-def access_policy(host: str, token: str | None = None, allowed_origins=()) -> AccessPolicy:
+def access_policy(host: str, token: str | None = None, allowed_origins: Iterable[str] = ()) -> AccessPolicy:
     """The policy of a server listening on ``host``.
 
     Parameters

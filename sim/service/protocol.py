@@ -13,9 +13,10 @@ from __future__ import annotations
 import json
 import math
 import re
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.insect.errors import (
     InvalidInputError,
@@ -30,7 +31,11 @@ from stickinsect.insect.stick_insect import configuration_from_pose
 from stickinsect.sim.config import field_settings
 from stickinsect.sim.service.data_files import DataDirectory, served_terrain
 
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.insect.robot import LeggedRobot
+
 COMMANDS = ("EXIT", "RESET", "SIM", "STOP", "STATE")
+
 #: Simulated seconds between UPDATE messages unless a SIM or STATE sets ``time_interval``.
 DEFAULT_TIME_INTERVAL = 0.05
 #: The ``time_interval`` of SIM and STATE, a setting of the server itself.
@@ -167,13 +172,13 @@ def state_vector(value: Any) -> np.ndarray:
     return np.array([number(item, f"state[{k}]") for k, item in enumerate(value)])
 
 
-def configuration_from_state(state) -> np.ndarray:
+def configuration_from_state(state: npt.ArrayLike) -> np.ndarray:
     """Pinocchio's configuration (25,) of the 24 thesis coordinates."""
     state = np.asarray(state, dtype=float)
     return configuration_from_pose(state[0:3], state[3], state[4], state[5], state[6:])
 
 
-def state_from_configuration(robot, q) -> np.ndarray:
+def state_from_configuration(robot: LeggedRobot, q: npt.ArrayLike) -> np.ndarray:
     """The 24 thesis coordinates of a configuration: position, ZYX angles, joints."""
     q = np.asarray(q, dtype=float)
     return np.concatenate([q[0:3], robot.body_euler_angles(q), q[7:]])

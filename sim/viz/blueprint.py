@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Any
 
 from stickinsect.sim.viz.pairs import PHASE_PLANE_PAIRS
 
 
 def default_blueprint(
     leg_names: Sequence[str] = ("L1", "L2", "L3", "R1", "R2", "R3"), robot_name: str = "stick_insect"
-):
+) -> Any:  # rerun.blueprint.Blueprint
     """The default layout: 3D view and phase planes left, tabs of time series right
     (body, feet, legs, gait, slip and push, configuration)."""
     import rerun.blueprint as rrb
@@ -22,7 +23,7 @@ def default_blueprint(
         line_grid=rrb.LineGrid3D(visible=True, spacing=0.01),
     )
 
-    def plane(kind, a, b):
+    def plane(kind: str, a: str, b: str) -> Any:
         return rrb.Spatial2DView(
             name=f"{a} vs {b}",
             origin=f"/phase_planes/{kind}/{a}_{b}",

@@ -3,13 +3,17 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.viz.columns import component_columns
 from stickinsect.sim.viz.style import GROUND_HIGH_COLOUR, GROUND_LOW_COLOUR
+
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.insect.robot import LeggedRobot
+    from stickinsect.sim.physics.ground import Terrain
 
 
 class RobotDrawing:
@@ -31,7 +35,7 @@ class RobotDrawing:
         The URDF's robot name and root link (the body).
     """
 
-    def __init__(self, robot) -> None:
+    def __init__(self, robot: LeggedRobot) -> None:
         import rerun as rr
 
         model = robot.model
@@ -80,7 +84,10 @@ class RobotDrawing:
         )
 
 
-def ground_mesh(terrain, x_range, y_range, resolution):
+def ground_mesh(
+    terrain: Terrain, x_range: tuple[float, float], y_range: tuple[float, float], resolution: float
+
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """The terrain's display mesh: vertices (V, 3), triangles (T, 3), vertex normals, and
     vertex colours (V, 3) from low to high ground.
 

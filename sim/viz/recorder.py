@@ -289,10 +289,10 @@ class RerunRecorder:
         push_label = f"push ({self.push_scale * 10.0:g} mm per 10 mN)"  # 10 mN * push_scale m/N, in mm
         rec.log("world/push", rr.Arrows3D.from_fields(colors=[PUSH_COLOUR], radii=0.0004, labels=[push_label]), static=True)
         if self.ground_mesh is not None:
-            vertices, triangles, normals, colours = self.ground_mesh
+            vertices, triangles, normals, vertex_colours = self.ground_mesh
             rec.log(
                 "world/ground",
-                rr.Mesh3D(vertex_positions=vertices, triangle_indices=triangles, vertex_normals=normals, vertex_colors=colours),
+                rr.Mesh3D(vertex_positions=vertices, triangle_indices=triangles, vertex_normals=normals, vertex_colors=vertex_colours),
                 static=True,
             )
 

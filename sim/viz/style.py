@@ -38,7 +38,7 @@ def leg_colour(k: int) -> tuple[int, int, int]:
     return LEG_COLOURS[k % len(LEG_COLOURS)]
 
 
-def lighter(colour, amount: float = 0.55) -> tuple[int, int, int]:
+def lighter(colour: tuple[int, int, int], amount: float = 0.55) -> tuple[int, int, int]:
     """``colour`` moved ``amount`` of the way to white."""
     red, green, blue = (int(c + (255 - c) * amount) for c in colour)
     return red, green, blue

@@ -22,7 +22,9 @@ class TrailState:
         self.last_row_bin = -(2**62)
 
 
-def trail_rows(times, values, state: TrailState, vertex_rate: float, row_rate: float, window: float):
+def trail_rows(
+    times: np.ndarray, values: np.ndarray, state: TrailState, vertex_rate: float, row_rate: float, window: float
+) -> tuple[np.ndarray, list[np.ndarray]]:
     """Rows of a trail: (row sample indices, list of (n_i, ...) vertex arrays).
 
     A sample is a trail vertex when it is the first in its ``1/vertex_rate`` bin of time,

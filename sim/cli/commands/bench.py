@@ -7,7 +7,7 @@ import argparse
 from stickinsect.insect.errors import InvalidInputError
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser("bench", help="print microseconds per call of every stage")
     parser.add_argument("--stage", action="append", help="only this stage (repeatable)")
     parser.add_argument("--calls", type=int, default=2000, help="calls per timing (default 2000)")

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser("compare-dynamics", help="thesis (3.7) vs exact body accelerations on random stances")
     parser.add_argument("--samples", type=int, default=200, help="random states (default 200)")
     parser.add_argument("--seed", type=int, default=0, help="random seed (default 0)")

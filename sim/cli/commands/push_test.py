@@ -16,7 +16,7 @@ from stickinsect.sim.config import field_setting
 from stickinsect.sim.experiments.push_test import DEFAULT_FORCES, DEFAULT_PUSH_TIMES
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
     methods = field_setting("method").allowed() or ()  # a registry: never None
     parser = subparsers.add_parser("push-test", help="which pushes the walk survives, per method")
     parser.add_argument("--methods", type=comma_separated(str), default=list(methods),

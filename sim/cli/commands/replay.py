@@ -10,7 +10,7 @@ from pathlib import Path
 from stickinsect.insect.errors import InvalidInputError
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
         "replay", help="open a saved .rrd recording in the viewer (verified first; a file cut short is repaired)"
     )

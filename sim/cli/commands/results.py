@@ -9,7 +9,7 @@ from stickinsect.sim.cli.options import add_output_option, check_output_options
 from stickinsect.sim.output_files import check_output_directory, write_text_atomic
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser("results", help="rerun the thesis's walks (4.4) and tabulate them")
     parser.add_argument("--duration", type=float, default=10.0, help="simulated seconds per walk (default 10)")
     parser.add_argument("--processes", type=int, default=2, help="walks run in parallel (default 2)")

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 import time
+from typing import TYPE_CHECKING
 
 from stickinsect.sim.cli.options import (
     add_config_options,
@@ -14,8 +15,11 @@ from stickinsect.sim.cli.options import (
 )
 from stickinsect.sim.signals import SignalStop, stop_on_signals
 
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.sim.results import SimulationResult
 
-def add_parser(subparsers) -> None:
+
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser("run", help="walk, optionally recorded to Rerun")
     add_output_option(parser, "--save", "write the recording to this .rrd file")
     add_output_option(parser, "--summary", "write the summary JSON here, atomically")
@@ -90,7 +94,7 @@ def handle(arguments: argparse.Namespace) -> int:
     return 1 if result.fell else 0
 
 
-def summary_line(result) -> str:
+def summary_line(result: SimulationResult) -> str:
     """One line: walked or fell, mean and path speed (mm/s), height error (mm), steps/s."""
     metrics = result.metrics
     status = f"FELL ({result.fall_reason})" if result.fell else "walked"
@@ -109,3 +113,4 @@ def _serve_until(stop: SignalStop) -> None:
     print("serving the recording to the web viewer; Ctrl-C to stop", flush=True)
     while not stop.received:
         time.sleep(0.2)
+

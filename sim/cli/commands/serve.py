@@ -9,7 +9,7 @@ from stickinsect.sim.service.protocol import DEFAULT_TIME_INTERVAL
 from stickinsect.sim.service.server import DEFAULT_HOST, DEFAULT_PORT
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser("serve", help="serve the simulation over a WebSocket (Table 4.3 commands)")
     parser.add_argument("--host", default=DEFAULT_HOST,
                         help=f"interface to listen on (default {DEFAULT_HOST}: this machine only)")

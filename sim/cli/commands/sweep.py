@@ -17,7 +17,7 @@ from stickinsect.sim.experiments.sweep import DEFAULT_RATIOS, ratio_label
 from stickinsect.sim.output_files import write_text_atomic
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
     methods = field_setting("method").allowed() or ()  # a registry: never None
     defaults = ",".join(ratio_label(r) for r in DEFAULT_RATIOS)
     parser = subparsers.add_parser("sweep", help="walk over a range of speeds r and tabulate stability")

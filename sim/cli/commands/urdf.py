@@ -6,7 +6,7 @@ import argparse
 from pathlib import Path
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser("urdf", help="regenerate urdf/stick_insect.urdf from the parameters")
     parser.add_argument("--output", type=Path, default=None, help="file to write (default: the package's)")
     parser.set_defaults(handler=handle)
