@@ -20,8 +20,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.control.body import BodyController
 from stickinsect.control.config import ControllerConfig
@@ -32,6 +34,9 @@ from stickinsect.control.legs import LegController
 from stickinsect.control.stability import stability_margin
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
 from stickinsect.insect.robot import ModelTerms
+
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.insect.robot import LeggedRobot
 
 #: Grid of cycle points on which :meth:`WalkingController.start_phases` searches.
 START_PHASE_SAMPLES = 2000
@@ -109,7 +114,12 @@ class WalkingController:
     """
 
     def __init__(
-        self, robot, config: ControllerConfig | None = None, theta0=None, *, ground_friction: float | None = None
+        self,
+        robot: LeggedRobot,
+        config: ControllerConfig | None = None,
+        theta0: npt.ArrayLike | None = None,
+        *,
+        ground_friction: float | None = None,
     ) -> None:
         self.robot = robot
         self.config = config if config is not None else ControllerConfig()
@@ -194,7 +204,7 @@ class WalkingController:
         forward, lift, _, _ = stance_plane_path(theta, self.config.stride_length, self.config.lift_height)
         return theta[int(np.argmin((forward**2 + lift**2).sum(axis=1)))]
 
-    def reset(self, theta0=None) -> None:
+    def reset(self, theta0: npt.ArrayLike | None = None) -> None:
         """Restart: phases to ``theta0`` (default :meth:`start_phases`), integral and counters
         to 0, a fresh force distributor (no warm start)."""
         self.gait_generator.reset(self.start_phases() if theta0 is None else theta0)
@@ -223,7 +233,7 @@ class WalkingController:
         if self.config.swing_profile == "matched":
             self.foot_path = replace(self.foot_path, touchdown_slope=-self.config.stride_length * r)
 
-    def set_gains(self, **changes) -> None:
+    def set_gains(self, **changes: Any) -> None:
         """Change any :class:`ControllerConfig` fields between or during runs.
 
         The phases and the height integral are kept; the gait generator takes the changed
@@ -253,7 +263,7 @@ class WalkingController:
         margin = stability_margin(terms.centre_of_mass[:2], terms.foot_positions[stance, :2])
         return in_contact if margin < self.config.support_margin else stance
 
-    def step(self, terms: ModelTerms, in_contact, dt: float) -> ControlOutput:
+    def step(self, terms: ModelTerms, in_contact: npt.ArrayLike, dt: float) -> ControlOutput:
         """Torques for the state of ``terms`` at the current phase; then advance the generator.
 
         Parameters

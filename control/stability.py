@@ -31,12 +31,13 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
 
 
 # ---------------------------------------------------------------------- checks
-def _points(points_xy, name: str) -> np.ndarray:
+def _points(points_xy: npt.ArrayLike, name: str) -> np.ndarray:
     """``points_xy`` as a finite float array of shape (N, 2)."""
     points = np.asarray(points_xy, dtype=float)
     if points.ndim == 1 and points.size == 0:
@@ -48,7 +49,7 @@ def _points(points_xy, name: str) -> np.ndarray:
     return points
 
 
-def _point(com_xy, name: str = "com_xy") -> np.ndarray:
+def _point(com_xy: npt.ArrayLike, name: str = "com_xy") -> np.ndarray:
     point = np.asarray(com_xy, dtype=float)
     if point.shape != (2,):
         raise InvalidInputError(f"{name} must have shape (2,), got {point.shape}")
@@ -58,12 +59,12 @@ def _point(com_xy, name: str = "com_xy") -> np.ndarray:
 
 
 # ---------------------------------------------------------------------- the polygon
-def _cross(o, a, b) -> float:
+def _cross(o: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:
     """z of ``(a - o) x (b - o)``: > 0 when o -> a -> b turns counter-clockwise."""
     return float((a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]))
 
 
-def support_polygon(points_xy) -> np.ndarray:
+def support_polygon(points_xy: npt.ArrayLike) -> np.ndarray:
     """The convex hull of points in the plane, counter-clockwise (Andrew's monotone chain).
 
     The points are sorted by (x, y); the lower hull is built left to right and the upper
@@ -138,7 +139,7 @@ def _margin_of_hull(c: np.ndarray, hull: np.ndarray) -> float:
     return -min(_segment_distance(c, hull[i], following[i]) for i in range(k))
 
 
-def stability_margin(com_xy, support_points_xy) -> float:
+def stability_margin(com_xy: npt.ArrayLike, support_points_xy: npt.ArrayLike) -> float:
     """The static stability margin ``s(c, P)`` (m) of the module notes.
 
     Parameters
@@ -166,7 +167,7 @@ def stability_margin(com_xy, support_points_xy) -> float:
     return _margin_of_hull(c, support_polygon(_points(support_points_xy, "support_points_xy")))
 
 
-def stability_margins(com_xy, feet, in_contact) -> np.ndarray:
+def stability_margins(com_xy: npt.ArrayLike, feet: npt.ArrayLike, in_contact: npt.ArrayLike) -> np.ndarray:
     """``s(c_t, P_t)`` at every sample of a run's histories.
 
     Parameters

@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.insect.kinematics import leg_inverse_kinematics, rotation_zyx
 from stickinsect.insect.parameters import DEFAULT_PARAMETERS, LEG_NAMES, InsectParameters
@@ -12,7 +13,9 @@ from stickinsect.insect.resources import stick_insect_urdf
 from stickinsect.insect.robot import LeggedRobot
 
 
-def configuration_from_pose(position, yaw: float, pitch: float, roll: float, joint_angles) -> np.ndarray:
+def configuration_from_pose(
+    position: npt.ArrayLike, yaw: float, pitch: float, roll: float, joint_angles: npt.ArrayLike
+) -> np.ndarray:
     """A Pinocchio configuration from the thesis's coordinates q1..q24.
 
     ``position`` is (q1, q2, q3), the angles are the ZYX Euler angles (q4, q5, q6) of
@@ -51,12 +54,12 @@ class StickInsect(LeggedRobot):
         )
         self.parameters = parameters
 
-    def inverse_kinematics(self, leg: int | str, foot_position_body, check_limits: bool = True) -> np.ndarray:
+    def inverse_kinematics(self, leg: int | str, foot_position_body: npt.ArrayLike, check_limits: bool = True) -> np.ndarray:
         """Joint angles of one leg for a foot position in body coordinates (see
         :func:`insect.kinematics.leg_inverse_kinematics`)."""
         return leg_inverse_kinematics(self.parameters, leg, foot_position_body, check_limits)
 
-    def configuration_for_feet(self, foot_positions_body, body_height: float) -> np.ndarray:
+    def configuration_for_feet(self, foot_positions_body: npt.ArrayLike, body_height: float) -> np.ndarray:
         """A level configuration with the body at ``body_height`` and feet where asked."""
         feet = np.asarray(foot_positions_body, dtype=float).reshape(len(LEG_NAMES), 3)
         angles = [self.inverse_kinematics(leg, feet[leg]) for leg in range(len(LEG_NAMES))]

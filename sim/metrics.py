@@ -10,9 +10,12 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.sim.results import SimulationResult
 
 
 def second_half(time: np.ndarray) -> np.ndarray:
@@ -50,12 +53,12 @@ class Metric:
     windowed: bool = False
 
 
-def _mean_forward_speed(result, window) -> float:
+def _mean_forward_speed(result: SimulationResult, window: np.ndarray) -> float:
     x, t = result.q[window, 0], result.time[window]
     return float((x[-1] - x[0]) / (t[-1] - t[0]))
 
 
-def _height_rms_error(result, window) -> float:
+def _height_rms_error(result: SimulationResult, window: np.ndarray) -> float:
     error = result.body_height[window] - result.desired_body_height
     return float(np.sqrt(np.mean(error**2)))
 
@@ -99,7 +102,7 @@ METRICS: tuple[Metric, ...] = (
 )
 
 
-def run_metrics(result) -> dict[str, Any]:
+def run_metrics(result: SimulationResult) -> dict[str, Any]:
     """The summary's metrics (:data:`METRICS`) of a result, windowed ones over its second half."""
     window = second_half(result.time)
     enough = int(window.sum()) >= 2

@@ -11,8 +11,10 @@ more feet not in a line) the minimum-norm answer does not depend on ``l``.
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
+import numpy.typing as npt
 from scipy.linalg import lapack
 
 from stickinsect.control.forces.interface import Distribution, ForceDistributor, register_distributor
@@ -24,6 +26,9 @@ from stickinsect.control.forces.wrench import (
     wrench_residual,
 )
 from stickinsect.insect.errors import InvalidInputError, SolverError
+
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.control.config import ControllerConfig
 
 __all__ = [
     "NEGATIVE_TOLERANCE",
@@ -107,7 +112,9 @@ class SVDForceDistributor(ForceDistributor):
             self._workspace[k] = workspace
         return workspace
 
-    def distribute(self, feet, in_contact, wrench, ground_frame=None) -> Distribution:
+    def distribute(
+        self, feet: npt.ArrayLike, in_contact: npt.ArrayLike, wrench: npt.ArrayLike, ground_frame: npt.ArrayLike | None = None
+    ) -> Distribution:
         """Ground forces (N, 3) for the feet in contact that best produce ``wrench``.
 
         Parameters
@@ -126,7 +133,7 @@ class SVDForceDistributor(ForceDistributor):
         normal = _UNIT_Z if ground_frame is None else check_ground_frame(ground_frame)[:, 2]
         return self._distribute(feet, in_contact, wrench, normal)
 
-    def _distribute(self, feet, in_contact, wrench, normal) -> Distribution:
+    def _distribute(self, feet: np.ndarray, in_contact: np.ndarray, wrench: np.ndarray, normal: np.ndarray) -> Distribution:
         """The distribution for checked inputs: ``feet`` (N, 3), ``in_contact`` (N,) bool,
         ``wrench`` (6,), ``normal`` (3,) the ground normal in body coordinates.
 
@@ -206,10 +213,10 @@ _DEFAULT_SVD = SVDForceDistributor()
 
 
 def distribute_svd_detailed(
-    feet,
-    in_contact,
-    wrench,
-    ground_frame=None,
+    feet: npt.ArrayLike,
+    in_contact: npt.ArrayLike,
+    wrench: npt.ArrayLike,
+    ground_frame: npt.ArrayLike | None = None,
     length_scale: float = DEFAULT_LENGTH_SCALE,
     drop: str = "most_negative",
 ) -> Distribution:
@@ -221,7 +228,7 @@ def distribute_svd_detailed(
     return distributor.distribute(feet, in_contact, wrench, ground_frame)
 
 
-def distribute_svd(feet, in_contact, wrench) -> np.ndarray:
+def distribute_svd(feet: npt.ArrayLike, in_contact: npt.ArrayLike, wrench: npt.ArrayLike) -> np.ndarray:
     """Ground forces (N, 3) by minimum-norm least squares with leg dropping (4.7, 4.2.3).
 
     ``feet`` (N, 3): foot positions in body coordinates relative to the body's centre of
@@ -232,7 +239,7 @@ def distribute_svd(feet, in_contact, wrench) -> np.ndarray:
     return _DEFAULT_SVD.distribute(feet, in_contact, wrench).forces
 
 
-def svd_from_config(config, n_feet: int, weight: float) -> SVDForceDistributor:
+def svd_from_config(config: ControllerConfig, n_feet: int, weight: float) -> SVDForceDistributor:
     """The ``"svd"`` factory: ``config.length_scale`` and ``config.svd_drop`` (any number of feet)."""
     return SVDForceDistributor(config.length_scale, config.svd_drop)
 

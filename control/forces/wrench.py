@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
 
@@ -41,7 +42,7 @@ _IDENTITY_FRAME = np.eye(3)  # the default ground frame (level body); read-only
 _IDENTITY_FRAME.flags.writeable = False
 
 
-def check_inputs(feet, in_contact, wrench) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def check_inputs(feet: npt.ArrayLike, in_contact: npt.ArrayLike, wrench: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``feet`` (N, 3), ``in_contact`` (N,) bool and ``wrench`` (6,) as arrays, checked for shape and finiteness."""
     feet = np.asarray(feet, dtype=float)
     in_contact = np.asarray(in_contact, dtype=bool)
@@ -63,7 +64,7 @@ def check_inputs(feet, in_contact, wrench) -> tuple[np.ndarray, np.ndarray, np.n
     return feet, in_contact, wrench
 
 
-def check_ground_frame(ground_frame) -> np.ndarray:
+def check_ground_frame(ground_frame: npt.ArrayLike | None) -> np.ndarray:
     """``ground_frame`` (``^B R_I``) as a checked rotation; None: the identity (a level body)."""
     if ground_frame is None:
         return _IDENTITY_FRAME
@@ -117,7 +118,7 @@ def fill_grasp(matrix: np.ndarray, scaled_feet: np.ndarray) -> None:
     blocks[3:] = np.einsum("abj,kj->akb", _MINUS_LEVI_CIVITA, scaled_feet)
 
 
-def wrench_of_forces(feet, forces) -> np.ndarray:
+def wrench_of_forces(feet: npt.ArrayLike, forces: npt.ArrayLike) -> np.ndarray:
     """The wrench ``[sum f_i; sum p_i x f_i]`` that ground forces put on the body (4.5-4.7)."""
     feet = np.asarray(feet, dtype=float)
     forces = np.asarray(forces, dtype=float)
@@ -132,7 +133,8 @@ def wrench_of_forces(feet, forces) -> np.ndarray:
     return wrench
 
 
-def wrench_residual(feet, forces, wrench, length_scale: float = DEFAULT_LENGTH_SCALE) -> float:
+def wrench_residual(
+    feet: npt.ArrayLike, forces: npt.ArrayLike, wrench: npt.ArrayLike, length_scale: float = DEFAULT_LENGTH_SCALE) -> float:
     """``||[sum f - f^B; (sum p x f - tau^B) / l]||`` in N: how far the forces miss the wrench."""
     error = wrench_of_forces(feet, forces) - np.asarray(wrench, dtype=float)
     error[3:] /= length_scale

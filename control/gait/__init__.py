@@ -21,9 +21,10 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from collections.abc import Callable
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.insect.errors import InvalidInputError
 
@@ -81,7 +82,7 @@ class GaitGenerator(ABC):
         """Set the speed ratio r = t_swing / t_stance in (0, 1]; the phases stay."""
 
     @abstractmethod
-    def reset(self, phases=None) -> None:
+    def reset(self, phases: npt.ArrayLike | None = None) -> None:
         """Set the period-2 phases (None: the generator's default) and the clock to 0."""
 
     def phases_and_rates(self, nominal: bool = False) -> tuple[list[float], list[float]]:
@@ -93,7 +94,7 @@ class GaitGenerator(ABC):
         """
         return self.phases.tolist(), self.rates.tolist()
 
-    def steady_phases(self, cycle_fraction) -> np.ndarray | None:
+    def steady_phases(self, cycle_fraction: np.ndarray) -> np.ndarray | None:
         """Phases of the generator's steady pattern at cycle fractions ``s`` in [0, 1),
         shape ``(len(s), n_legs)``, or None if it has none (then a walk starts from
         :meth:`reset`'s default)."""
@@ -108,7 +109,7 @@ class GaitGenerator(ABC):
         """
         return {}
 
-    def configure(self, config) -> None:
+    def configure(self, config: ControllerConfig) -> None:
         """Take changed settings of a running walk (a ``ControllerConfig``); phases stay.
 
         The default applies ``config.r`` through :meth:`set_speed`.
@@ -140,3 +141,6 @@ def register_gait_generator(name: str, factory: GaitGeneratorFactory) -> None:
 
 # Register the thesis's generator (its module imports the names above).
 from stickinsect.control.gait import cpg as _cpg  # noqa: E402,F401  imported to register; cpg imports the names above
+
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.control.config import ControllerConfig

@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -246,7 +247,9 @@ def build_peer(
     return peer
 
 
-def _best_rates(runs, reset, steps: int, repeats: int = 5) -> list[float]:
+def _best_rates(
+    runs: Sequence[Callable[[int], object]], reset: Callable[[], object], steps: int, repeats: int = 5
+) -> list[float]:
     """Steps per second of each of ``runs`` over ``steps`` steps, each run after
     ``reset()``, best of ``repeats``; the runs alternate, so a busy machine slows them alike."""
     best = [0.0] * len(runs)

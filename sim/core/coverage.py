@@ -8,6 +8,8 @@ backend section). The check is by exact type: a subclass may change any method.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from stickinsect.control import WalkingController
 from stickinsect.control.forces import FallbackDistributor
 from stickinsect.control.forces.qp import QPForceDistributor
@@ -19,11 +21,14 @@ from stickinsect.sim.physics.blocks import Blocks
 from stickinsect.sim.physics.ground import FlatGround, Slope
 from stickinsect.sim.physics.heightfield import HeightField
 
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.sim.simulation import Simulation
+
 #: The terrains the core has (sim/core/src: plane_terrain, height_field, blocks).
 CORE_TERRAINS = (FlatGround, Slope, HeightField, Blocks)
 
 
-def _distributor_reason(distributor) -> str | None:
+def _distributor_reason(distributor: object) -> str | None:
     if type(distributor) is FallbackDistributor:
         return _distributor_reason(distributor.primary) or _distributor_reason(distributor.secondary)
     if type(distributor) is SVDForceDistributor:
@@ -34,7 +39,7 @@ def _distributor_reason(distributor) -> str | None:
     return f"force distributor {type(distributor).__name__}"
 
 
-def _patched(part) -> str | None:
+def _patched(part: object) -> str | None:
     """The name of a method of ``part`` replaced on the instance (a monkeypatch the core would not see)."""
     for name, value in vars(part).items():
         if callable(value) and callable(getattr(type(part), name, None)):
@@ -42,7 +47,7 @@ def _patched(part) -> str | None:
     return None
 
 
-def unsupported_reason(simulation) -> str | None:
+def unsupported_reason(simulation: Simulation) -> str | None:
     """Why ``simulation`` (a :class:`~stickinsect.sim.simulation.Simulation`) cannot run on the
     core, or None when it can. The reason names the part that needs the Python backend."""
     controller = simulation.controller

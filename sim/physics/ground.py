@@ -27,6 +27,7 @@ import math
 from abc import ABC, abstractmethod
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.insect.errors import InvalidInputError
 
@@ -172,7 +173,9 @@ class FlatGround(Terrain):
     def is_flat(self) -> bool:
         return True
 
-    def _mesh_lines(self, x_range: tuple[float, float], y_range: tuple[float, float], resolution: float):
+    def _mesh_lines(
+        self, x_range: tuple[float, float], y_range: tuple[float, float], resolution: float
+    ) -> tuple[np.ndarray, np.ndarray]:
         """A plane needs only the corners: two triangles."""
         return np.array(x_range), np.array(y_range)
 
@@ -222,7 +225,9 @@ class Slope(VectorisedTerrain):
     def is_flat(self) -> bool:
         return not self._gradient.any()
 
-    def _mesh_lines(self, x_range: tuple[float, float], y_range: tuple[float, float], resolution: float):
+    def _mesh_lines(
+        self, x_range: tuple[float, float], y_range: tuple[float, float], resolution: float
+    ) -> tuple[np.ndarray, np.ndarray]:
         """A plane needs only the corners: two triangles."""
         return np.array(x_range), np.array(y_range)
 
@@ -230,7 +235,7 @@ class Slope(VectorisedTerrain):
         return f"Slope(angle_x={self.angle_x}, angle_y={self.angle_y}, height={self.height0})"
 
 
-def float_array(name: str, value) -> np.ndarray:
+def float_array(name: str, value: npt.ArrayLike) -> np.ndarray:
     """``value`` as a float array (a copy), if it is an array of numbers."""
     try:
         return np.array(value, dtype=float)

@@ -201,7 +201,9 @@ class HeightField(VectorisedTerrain):
         normals /= np.sqrt(np.einsum("ij,ij->i", normals, normals))[:, None]
         return normals
 
-    def _mesh_lines(self, x_range: tuple[float, float], y_range: tuple[float, float], resolution: float):
+    def _mesh_lines(
+        self, x_range: tuple[float, float], y_range: tuple[float, float], resolution: float
+    ) -> tuple[np.ndarray, np.ndarray]:
         """The regular grid plus the field's node lines in the rectangle."""
         ny, nx = self.grid.shape
         nodes_x = self.origin[0] + self.spacing[0] * np.arange(nx)

@@ -9,8 +9,10 @@ what it must be.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 
 import numpy as np
+import numpy.typing as npt
 import pinocchio as pin
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
@@ -19,7 +21,7 @@ from stickinsect.insect.schema import finite_float
 from stickinsect.sim.physics.cartesian import layout_of
 
 
-def contact_mask(robot: LeggedRobot, in_contact) -> np.ndarray:
+def contact_mask(robot: LeggedRobot, in_contact: np.ndarray | Iterable[bool | str | int]) -> np.ndarray:
     """The contact set as a boolean array in leg order.
 
     Accepts a boolean array of length N, or an iterable of leg indices and/or leg names.
@@ -54,7 +56,7 @@ def contact_mask(robot: LeggedRobot, in_contact) -> np.ndarray:
     return mask
 
 
-def check_torque(robot: LeggedRobot, tau) -> np.ndarray:
+def check_torque(robot: LeggedRobot, tau: npt.ArrayLike) -> np.ndarray:
     """``tau`` as a float array of length nv, finite, with zero body entries.
 
     Raises
@@ -76,7 +78,7 @@ def check_torque(robot: LeggedRobot, tau) -> np.ndarray:
     return tau
 
 
-def check_normals(robot: LeggedRobot, normals) -> np.ndarray:
+def check_normals(robot: LeggedRobot, normals: npt.ArrayLike | None) -> np.ndarray:
     """Ground normals at the feet as an (N, 3) array; None: +z at every foot (shared array)."""
     if normals is None:
         return layout_of(robot).up
@@ -86,7 +88,7 @@ def check_normals(robot: LeggedRobot, normals) -> np.ndarray:
     return normals
 
 
-def check_time_step(dt) -> float:
+def check_time_step(dt: float) -> float:
     """``dt`` as a float, after checking it is finite and positive.
 
     Raises
@@ -102,7 +104,9 @@ def check_time_step(dt) -> float:
     return dt
 
 
-def body_wrench_force(robot: LeggedRobot, q: np.ndarray, force, torque=None) -> np.ndarray:
+def body_wrench_force(
+    robot: LeggedRobot, q: np.ndarray, force: npt.ArrayLike, torque: npt.ArrayLike | None = None
+) -> np.ndarray:
     """The generalized force (nv) of a wrench on the body at its origin, inertial frame.
 
     Pinocchio's free-flyer velocity is the body twist in body axes, so the power
@@ -117,7 +121,7 @@ def body_wrench_force(robot: LeggedRobot, q: np.ndarray, force, torque=None) -> 
     return generalized
 
 
-def applied_force(robot: LeggedRobot, tau, external_force=None) -> np.ndarray:
+def applied_force(robot: LeggedRobot, tau: npt.ArrayLike, external_force: npt.ArrayLike | None = None) -> np.ndarray:
     """The generalized force a step holds: ``tau`` (checked: finite, zero on the body)
     plus an optional ``external_force`` (nv, may act on the body, e.g. a push).
 

@@ -19,12 +19,14 @@ import contextlib
 import json
 import os
 import threading
+from collections.abc import Iterable
 from concurrent.futures import Future
 from concurrent.futures import TimeoutError as FutureTimeout
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.insect.errors import StickInsectError
 
@@ -60,7 +62,7 @@ class ServerError(StickInsectError):
         return cls(str(error.get("type", "UnknownError")), str(error.get("message", "")), reply)
 
 
-def _state_array(values) -> np.ndarray:
+def _state_array(values: Iterable[float | None]) -> np.ndarray:
     """A reply's state as floats (null, a non-finite number on the wire, as NaN)."""
     return np.array([np.nan if value is None else value for value in values], dtype=float)
 
@@ -192,7 +194,7 @@ class SimulationClient:
         """STOP: end the run; the reply comes after the run's DONE message."""
         return self._request("STOP")
 
-    def state(self, state=None, **parameters: Any) -> Reply:
+    def state(self, state: npt.ArrayLike | None = None, **parameters: Any) -> Reply:
         """STATE: read the state; with ``state`` (24 numbers) pose the insect; with
         keywords (any SimulationConfig/ControllerConfig field, tuples as lists, ``time_step``,
         ``time_interval``) change settings. Parameters may change during a run."""
@@ -250,7 +252,7 @@ class SimulationClient:
     def __enter__(self) -> SimulationClient:
         return self
 
-    def __exit__(self, *exc) -> None:
+    def __exit__(self, *exc: object) -> None:
         self.close()
 
     def _request(self, command: str, **fields: Any) -> Reply:

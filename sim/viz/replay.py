@@ -12,7 +12,7 @@ from stickinsect.sim.viz.rrd_files import check_is_recording, repair_recording, 
 from stickinsect.sim.viz.viewer import rerun_executable
 
 
-def playable_recording(path, repair: bool = True) -> tuple[Path, str | None]:
+def playable_recording(path: str | Path, repair: bool = True) -> tuple[Path, str | None]:
     """The file to open for ``path``: itself if it verifies (``rerun rrd verify``:
     footer and all), else, with ``repair``, a repaired copy
     (:func:`~stickinsect.sim.viz.rrd_files.repair_recording`); and a note saying what
@@ -34,13 +34,13 @@ def playable_recording(path, repair: bool = True) -> tuple[Path, str | None]:
     return repaired, f"{str(path)!r} does not verify ({problem}); opening the repaired copy {str(repaired)!r}"
 
 
-def replay_command(path) -> list[str]:
+def replay_command(path: str | Path) -> list[str]:
     """The command that opens a saved recording in the viewer (after checking that the
     file is a recording; :func:`playable_recording` also verifies it)."""
     return [*rerun_executable(), str(check_is_recording(path))]
 
 
-def replay(path, wait: bool = True, repair: bool = True) -> int | subprocess.Popen:
+def replay(path: str | Path, wait: bool = True, repair: bool = True) -> int | subprocess.Popen:
     """Open a saved ``.rrd`` in the Rerun viewer, verified first (:func:`playable_recording`:
     a file cut short is repaired to ``<stem>.repaired.rrd`` and opened with a warning).
 
