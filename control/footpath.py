@@ -22,11 +22,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.insect.robot import LeggedRobot
 
 #: Default stride L (m): neighbouring coxae are 14 mm apart, so 12 mm strides keep the
 #: feet of neighbouring legs 2 mm apart at the closest, and keep the legs' joints inside
@@ -38,7 +42,7 @@ DEFAULT_LIFT_HEIGHT = 4.0e-3
 
 
 def stance_plane_path(
-    theta, stride_length: float, lift_height: float, touchdown_slope: float = 0.0, touchdown_depth: float = 0.0
+    theta: npt.ArrayLike, stride_length: float, lift_height: float, touchdown_slope: float = 0.0, touchdown_depth: float = 0.0
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """The forward and vertical parts of (4.1) and their derivatives in theta, any shape.
 
@@ -141,7 +145,7 @@ class FootPath:
     @classmethod
     def from_robot(
         cls,
-        robot,
+        robot: LeggedRobot,
         stride_length: float = DEFAULT_STRIDE_LENGTH,
         lift_height: float = DEFAULT_LIFT_HEIGHT,
         stance_width: float | None = None,
@@ -172,7 +176,7 @@ class FootPath:
             touchdown_slope, touchdown_depth,
         )
 
-    def relative(self, theta) -> tuple[np.ndarray, np.ndarray]:
+    def relative(self, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(4.1): the foot relative to its attachment point, and its derivative in theta.
 
         Parameters
@@ -205,7 +209,7 @@ class FootPath:
         derivative[:, 2] = d_vertical
         return position, derivative
 
-    def desired(self, theta, theta_rate) -> tuple[np.ndarray, np.ndarray]:
+    def desired(self, theta: np.ndarray, theta_rate: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Desired feet in body coordinates relative to the centre of mass, and their velocity.
 
         Parameters

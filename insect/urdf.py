@@ -16,7 +16,9 @@ every axis flips sign there and equal angles give mirror-image poses.
 from __future__ import annotations
 
 import argparse
+from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -32,7 +34,7 @@ _BODY_COLOUR = (0.45, 0.55, 0.25, 1.0)
 _LEG_COLOURS = ((0.55, 0.45, 0.25, 1.0), (0.40, 0.50, 0.20, 1.0), (0.30, 0.40, 0.15, 1.0))
 
 
-def _transform(rotation: np.ndarray | None = None, translation=(0.0, 0.0, 0.0)) -> np.ndarray:
+def _transform(rotation: np.ndarray | None = None, translation: Sequence[float] | np.ndarray = (0.0, 0.0, 0.0)) -> np.ndarray:
     matrix = np.eye(4)
     if rotation is not None:
         matrix[:3, :3] = rotation
@@ -49,7 +51,9 @@ def _rotation_x(angle: float) -> np.ndarray:
 _CYLINDER_ALONG_X = np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])
 
 
-def _segment_link(yourdfpy, name: str, segment: Segment, colour, centred: bool):
+def _segment_link(
+    yourdfpy: Any, name: str, segment: Segment, colour: tuple[float, float, float, float], centred: bool
+) -> Any:  # yourdfpy (an untyped module) and its Link
     """A link whose inertial and cylinder visual describe ``segment``.
 
     ``centred`` puts the segment's middle at the link origin (the body); otherwise the
@@ -70,7 +74,7 @@ def _segment_link(yourdfpy, name: str, segment: Segment, colour, centred: bool):
     return yourdfpy.Link(name=name, inertial=inertial, visuals=[visual])
 
 
-def build_urdf(parameters: InsectParameters = DEFAULT_PARAMETERS):
+def build_urdf(parameters: InsectParameters = DEFAULT_PARAMETERS) -> Any:  # yourdfpy.URDF
     """The stick insect as a ``yourdfpy.URDF`` object."""
     import yourdfpy  # heavy (trimesh); only the generator needs it
 

@@ -30,11 +30,15 @@ import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from stickinsect.sim.bench.timing import BenchRow
+
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.insect.robot import LeggedRobot
+    from stickinsect.insect.stick_insect import StickInsect
 
 #: Stages whose rows are whole steps of a simulation loop (microseconds per step): the
 #: peer's ratio is taken against each of their rows present in the run.
@@ -159,12 +163,12 @@ def _index(addresses: np.ndarray) -> slice | np.ndarray:
 
 
 def peer_spec(
-    robot,
+    robot: LeggedRobot,
     dt: float,
     foot_radius: float = FOOT_RADIUS,
     solref: tuple[float, float] = SOLREF,
     armature: float = ARMATURE,
-):
+) -> Any:  # mujoco.MjSpec
     """The ``mujoco.MjSpec`` of the peer: ``robot``'s URDF, a free joint ``root`` on its
     base link, a sphere of ``foot_radius`` centred on each foot frame (massless: inertia
     comes from the URDF only), a floor plane touching the spheres at the thesis pose
@@ -191,7 +195,7 @@ def peer_spec(
 
 
 def build_peer(
-    robot=None,
+    robot: StickInsect | None = None,
     dt: float | None = None,
     foot_radius: float = FOOT_RADIUS,
     solref: tuple[float, float] = SOLREF,

@@ -10,6 +10,8 @@ construction serves the contact forces (3.7) and the impact impulses (3.8).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
@@ -21,7 +23,7 @@ from stickinsect.sim.physics.unilateral import active_set
 _DIRECTION_ITERATIONS = 8
 
 
-def check_friction(mu) -> float | None:
+def check_friction(mu: float | None) -> float | None:
     """The Coulomb coefficient ``mu`` as a float (None: no-slip feet, the thesis's).
 
     Raises
@@ -60,7 +62,9 @@ def unit_tangential(forces: np.ndarray, normals: np.ndarray) -> np.ndarray:
     return np.divide(tangential, norms[:, None], out=np.zeros_like(tangential), where=norms[:, None] > 0.0)
 
 
-def mixed_system(system: CartesianSystem, stick, slide, normals, directions, mu):
+def mixed_system(
+    system: CartesianSystem, stick: np.ndarray, slide: np.ndarray, normals: np.ndarray, directions: np.ndarray, mu: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """The constraint rows of sticking and sliding feet and their force directions.
 
     A sticking foot contributes its three rows of ``J`` to both ``C`` (the constrained
@@ -92,7 +96,7 @@ def solve_mixed(A: np.ndarray, rhs: np.ndarray) -> np.ndarray:
         raise SolverError(f"contact system with sliding feet is singular: {error}") from error
 
 
-def mixed_forces(n_feet, rows, sliders, W, lam) -> np.ndarray:
+def mixed_forces(n_feet: int, rows: np.ndarray, sliders: np.ndarray, W: np.ndarray, lam: np.ndarray) -> np.ndarray:
     """Per-foot forces (N, 3) from the unknowns of :func:`mixed_system`."""
     forces = np.zeros((n_feet, 3))
     forces.reshape(-1)[rows] = lam[: rows.size]
@@ -100,7 +104,16 @@ def mixed_forces(n_feet, rows, sliders, W, lam) -> np.ndarray:
     return forces
 
 
-def sliding_solve(system, a0, drift, stick, slide, normals, directions, mu):
+def sliding_solve(
+    system: CartesianSystem,
+    a0: np.ndarray,
+    drift: np.ndarray,
+    stick: np.ndarray,
+    slide: np.ndarray,
+    normals: np.ndarray,
+    directions: np.ndarray,
+    mu: float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``(vdot, xddot, forces)`` as :func:`stickinsect.sim.physics.rigid.exact_solve`, with some feet sliding."""
     layout = system.layout
     rows, sliders, C, W, M_inverse_BT, A = mixed_system(system, stick, slide, normals, directions, mu)
@@ -112,8 +125,17 @@ def sliding_solve(system, a0, drift, stick, slide, normals, directions, mu):
 
 
 def frictional_active_set(
-    mask, sliding, directions, normals, mu, solve, force_tolerance, motion_tolerance, unilateral, may_slip=None
-):
+    mask: np.ndarray,
+    sliding: np.ndarray,
+    directions: np.ndarray,
+    normals: np.ndarray,
+    mu: float,
+    solve: Callable[[np.ndarray, np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray, Any]],
+    force_tolerance: float,
+    motion_tolerance: float,
+    unilateral: bool,
+    may_slip: np.ndarray | None = None,
+) -> tuple[np.ndarray, Any, np.ndarray, np.ndarray]:
     """Unilateral contact with Coulomb friction: the outer loop of slip.
 
     ``solve(active, slide, directions) -> (per_foot_force, per_foot_motion, payload)``.
@@ -130,8 +152,8 @@ def frictional_active_set(
     slide = initially_sliding.copy()
     directions = directions.copy()
 
-    def solve_set(slide):
-        def solve_active(active):
+    def solve_set(slide: np.ndarray) -> tuple[np.ndarray, Any, np.ndarray]:
+        def solve_active(active: np.ndarray) -> tuple[np.ndarray, np.ndarray, Any]:
             return solve(active, slide & active, directions)
 
         if unilateral and mask.any():
@@ -166,7 +188,9 @@ def frictional_active_set(
     return final, payload, slide, directions
 
 
-def friction_state(mask, sliding, directions):
+def friction_state(
+    mask: np.ndarray, sliding: np.ndarray | None, directions: np.ndarray | None
+) -> tuple[np.ndarray, np.ndarray]:
     """(sliding feet within ``mask``, slip directions (N, 3) with NaN read as zero); defaults: none sliding."""
     n = mask.size
     sliding = np.zeros(n, dtype=bool) if sliding is None else np.asarray(sliding, dtype=bool) & mask

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
@@ -106,7 +107,7 @@ class HeightField(VectorisedTerrain):
         x_range: tuple[float, float],
         y_range: tuple[float, float],
         spacing: float,
-        **kwargs,
+        **kwargs: Any,
     ) -> HeightField:
         """The field of ``z = f(x, y)`` sampled over a rectangle.
 
@@ -136,7 +137,7 @@ class HeightField(VectorisedTerrain):
         y_range: tuple[float, float],
         spacing: float,
         seed: int,
-        **kwargs,
+        **kwargs: Any,
     ) -> HeightField:
         """Smooth random bumps: a sum of plane waves, the same for the same ``seed``.
 

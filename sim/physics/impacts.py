@@ -12,8 +12,10 @@ of the grounded feet (:func:`project_velocity`).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.insect.robot import LeggedRobot, ModelTerms
 from stickinsect.sim.physics.cartesian import CartesianSystem, layout_of, scatter_feet
@@ -25,7 +27,7 @@ from stickinsect.sim.physics.friction import (
     mixed_system,
     solve_mixed,
 )
-from stickinsect.sim.physics.inputs import check_normals, contact_mask
+from stickinsect.sim.physics.inputs import ContactMaskLike, check_normals, contact_mask
 from stickinsect.sim.physics.rigid import check_dynamics, check_friction_dynamics
 from stickinsect.sim.physics.unilateral import FORCE_TOLERANCE, VELOCITY_TOLERANCE, active_set
 
@@ -79,18 +81,18 @@ def velocity_jump(
 
 def impact(
     robot: LeggedRobot,
-    q,
-    v,
-    in_contact,
+    q: np.ndarray,
+    v: np.ndarray,
+    in_contact: ContactMaskLike,
     dynamics: str = "exact",
     *,
     terms: ModelTerms | None = None,
     unilateral: bool = True,
-    normals=None,
+    normals: npt.ArrayLike | None = None,
     friction: float | None = None,
-    sliding=None,
-    slip_directions=None,
-    may_slip=None,
+    sliding: np.ndarray | None = None,
+    slip_directions: np.ndarray | None = None,
+    may_slip: np.ndarray | None = None,
 ) -> ImpactResult:
     """Post-impact velocity when the feet ``in_contact`` are held on the ground (3.8).
 
@@ -142,7 +144,7 @@ def impact(
         implied = system.J_inverse.T @ (terms.M @ (v_after - v))
         return ImpactResult(v_after, scatter_feet(mask, implied[constrained]), mask, np.zeros_like(mask))
 
-    def solve(active):
+    def solve(active: np.ndarray) -> tuple[np.ndarray, np.ndarray, Any]:
         v_after, constrained_impulses = velocity_jump(system, v, active, None)
         rows = system.layout.contact_rows(active)
         impulses = np.zeros((mask.size, 3))
@@ -156,7 +158,7 @@ def impact(
     if friction is not None:
         sliding, slip_directions = friction_state(mask, sliding, slip_directions)
 
-        def solve_sliding(active, slide, directions):
+        def solve_sliding(active: np.ndarray, slide: np.ndarray, directions: np.ndarray) -> tuple[np.ndarray, np.ndarray, Any]:
             if not slide.any():
                 return solve(active)
             rows, sliders, C, W, M_inverse_BT, A = mixed_system(system, active & ~slide, slide, normals, directions, friction)

@@ -20,8 +20,12 @@ from stickinsect.insect.robot import LeggedRobot
 from stickinsect.insect.schema import finite_float
 from stickinsect.sim.physics.cartesian import layout_of
 
+#: What a contact set may be given as: a boolean mask (N,) in leg order, or the names or
+#: indices of the feet down.
+ContactMaskLike = np.ndarray | Iterable[bool] | Iterable[str] | Iterable[int]
 
-def contact_mask(robot: LeggedRobot, in_contact: np.ndarray | Iterable[bool | str | int]) -> np.ndarray:
+
+def contact_mask(robot: LeggedRobot, in_contact: ContactMaskLike) -> np.ndarray:
     """The contact set as a boolean array in leg order.
 
     Accepts a boolean array of length N, or an iterable of leg indices and/or leg names.

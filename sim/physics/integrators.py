@@ -126,7 +126,9 @@ class RigidIntegrator(ContactModel):
             )
 
     # ------------------------------------------------------------------ helpers
-    def _touchdown(self, terms: ModelTerms, state: ContactState, due: np.ndarray | None):
+    def _touchdown(
+        self, terms: ModelTerms, state: ContactState, due: np.ndarray | None
+    ) -> tuple[ModelTerms, np.ndarray, np.ndarray | None, np.ndarray]:
         """Step 1 of 3.2.1: impact for free feet at the ground moving down. Returns
         (terms, touched mask, impulses, released mask); impulses None if no foot touched."""
         feet = terms.foot_positions
@@ -174,7 +176,9 @@ class RigidIntegrator(ContactModel):
         moving = state.sliding
         state.slip_directions[moving] = -slip[moving] / speed[moving, None]
 
-    def _advance(self, terms: ModelTerms, dynamics: ContactDynamicsResult, state: ContactState, h: float):
+    def _advance(
+        self, terms: ModelTerms, dynamics: ContactDynamicsResult, state: ContactState, h: float
+    ) -> tuple[np.ndarray, np.ndarray]:
         """One scheme update over ``h`` with the dynamics evaluated at the start."""
         model = self.robot.model
         q, v = terms.q, terms.v
@@ -193,9 +197,9 @@ class RigidIntegrator(ContactModel):
     # ------------------------------------------------------------------ step
     def step(
         self,
-        q,
-        v,
-        tau,
+        q: np.ndarray,
+        v: np.ndarray,
+        tau: np.ndarray,
         state: ContactState,
         dt: float,
         terms: ModelTerms | None = None,

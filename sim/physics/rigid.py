@@ -49,14 +49,16 @@ Impacts (3.8) are in :mod:`.impacts`, friction in :mod:`.friction`.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.insect.robot import LeggedRobot, ModelTerms
 from stickinsect.sim.physics.cartesian import CartesianSystem, cartesian_acceleration, layout_of, scatter_feet
 from stickinsect.sim.physics.friction import check_friction, friction_state, frictional_active_set, sliding_solve
-from stickinsect.sim.physics.inputs import check_normals, check_torque, contact_mask
+from stickinsect.sim.physics.inputs import ContactMaskLike, check_normals, check_torque, contact_mask
 from stickinsect.sim.physics.unilateral import ACCELERATION_TOLERANCE, FORCE_TOLERANCE, active_set
 
 #: The rigid-contact dynamics (the config's ``dynamics``): see the module docstring.
@@ -152,7 +154,17 @@ def exact_solve(
 
 
 
-def exact_dynamics(robot, terms, tau, mask, unilateral, normals, mu=None, sliding=None, directions=None) -> ContactDynamicsResult:
+def exact_dynamics(
+    robot: LeggedRobot,
+    terms: ModelTerms,
+    tau: np.ndarray,
+    mask: np.ndarray,
+    unilateral: bool,
+    normals: np.ndarray,
+    mu: float | None = None,
+    sliding: np.ndarray | None = None,
+    directions: np.ndarray | None = None,
+) -> ContactDynamicsResult:
     """The exact dynamics (module docstring) on checked inputs: unilateral, with friction if ``mu``."""
     system = CartesianSystem(robot, terms, with_inertia=True)
     layout = system.layout
@@ -164,7 +176,7 @@ def exact_dynamics(robot, terms, tau, mask, unilateral, normals, mu=None, slidin
     if mu is not None:
         sliding, directions = friction_state(mask, sliding, directions)
 
-        def solve_sliding(active, slide, slide_directions):
+        def solve_sliding(active: np.ndarray, slide: np.ndarray, slide_directions: np.ndarray) -> tuple[np.ndarray, np.ndarray, Any]:
             if not slide.any():
                 a, xddot, forces = exact_solve(system, a0, drift, active)
             else:
@@ -176,7 +188,7 @@ def exact_dynamics(robot, terms, tau, mask, unilateral, normals, mu=None, slidin
         )
         friction = {"sliding": slide, "slip_directions": directions, "slipped": slide & ~sliding}
     else:
-        def solve(active):
+        def solve(active: np.ndarray) -> tuple[np.ndarray, np.ndarray, Any]:
             a, xddot, forces = exact_solve(system, a0, drift, active)
             return forces, xddot[6:].reshape(-1, 3), (a, xddot, forces)
 
@@ -199,7 +211,9 @@ def exact_dynamics(robot, terms, tau, mask, unilateral, normals, mu=None, slidin
 
 
 # ---------------------------------------------------------------------------- thesis
-def thesis_dynamics(robot, terms, tau, mask, normals) -> ContactDynamicsResult:
+def thesis_dynamics(
+    robot: LeggedRobot, terms: ModelTerms, tau: np.ndarray, mask: np.ndarray, normals: np.ndarray
+) -> ContactDynamicsResult:
     """Eq. 3.7 with step 3 of the scheme in 3.2.1."""
     system = CartesianSystem(robot, terms, with_inertia=False)
     P = system.J_inverse
@@ -232,15 +246,15 @@ def thesis_dynamics(robot, terms, tau, mask, normals) -> ContactDynamicsResult:
 def contact_dynamics(
     robot: LeggedRobot,
     terms: ModelTerms,
-    tau,
-    in_contact,
+    tau: npt.ArrayLike,
+    in_contact: ContactMaskLike,
     dynamics: str = "exact",
     *,
     unilateral: bool = True,
-    normals=None,
+    normals: npt.ArrayLike | None = None,
     friction: float | None = None,
-    sliding=None,
-    slip_directions=None,
+    sliding: np.ndarray | None = None,
+    slip_directions: np.ndarray | None = None,
 ) -> ContactDynamicsResult:
     """Generalized acceleration and contact forces from precomputed model terms.
 
@@ -296,7 +310,16 @@ def contact_dynamics(
 
 
 def solve_contact_dynamics(
-    robot, terms, tau, mask, dynamics, unilateral=True, normals=None, friction=None, sliding=None, slip_directions=None
+    robot: LeggedRobot,
+    terms: ModelTerms,
+    tau: np.ndarray,
+    mask: np.ndarray,
+    dynamics: str,
+    unilateral: bool = True,
+    normals: np.ndarray | None = None,
+    friction: float | None = None,
+    sliding: np.ndarray | None = None,
+    slip_directions: np.ndarray | None = None,
 ) -> ContactDynamicsResult:
     """:func:`contact_dynamics` on checked inputs (``normals`` None: +z)."""
     if normals is None:
@@ -308,10 +331,10 @@ def solve_contact_dynamics(
 
 def forward_dynamics(
     robot: LeggedRobot,
-    q,
-    v,
-    tau,
-    in_contact,
+    q: np.ndarray,
+    v: np.ndarray,
+    tau: npt.ArrayLike,
+    in_contact: ContactMaskLike,
     mode: str = "exact",
     *,
     terms: ModelTerms | None = None,

@@ -31,9 +31,9 @@ import html
 import math
 import os
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import ipywidgets as widgets
 import numpy as np
@@ -43,6 +43,9 @@ from stickinsect.insect.parameters import DEFAULT_PARAMETERS, InsectParameters
 from stickinsect.sim.config import SimulationConfig, field_setting
 from stickinsect.sim.service.panel_fields import DegreeOfFreedom, default_settings, degrees_of_freedom
 from stickinsect.sim.service.protocol import STATE_SIZE, TABLE_FIELDS
+
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.sim.service.client import SimulationClient
 
 #: Height (px) of the embedded viewer.
 VIEWER_HEIGHT = 480
@@ -73,7 +76,7 @@ def _slider(dof: DegreeOfFreedom) -> widgets.FloatSlider:
 
 
 # --------------------------------------------------------------- Control Settings
-def _button(description: str, style: str, tooltip: str, action) -> widgets.Button:
+def _button(description: str, style: str, tooltip: str, action: Callable[[], object]) -> widgets.Button:
     button = widgets.Button(description=description, button_style=style, tooltip=tooltip, layout=_BUTTON_LAYOUT)
     button.on_click(lambda _: action())
     return button
@@ -168,7 +171,9 @@ class ControlPanel:
         The last DONE message (``fell``, ``fall_reason``, ``metrics``).
     """
 
-    def __init__(self, client, viewer_url: str | None = None, parameters: InsectParameters = DEFAULT_PARAMETERS):
+    def __init__(
+        self, client: SimulationClient, viewer_url: str | None = None, parameters: InsectParameters = DEFAULT_PARAMETERS
+    ) -> None:
         self.client = client
         self.time = 0.0
         self.running = False
@@ -337,7 +342,7 @@ class ControlPanel:
             await asyncio.sleep(period)
 
     # ------------------------------------------------------------------ plumbing
-    def _run(self, command, *args, **kwargs) -> bool:
+    def _run(self, command: Callable[..., Any], *args: Any, **kwargs: Any) -> bool:
         """Send one command; show its reply, or its error in the status line."""
         try:
             reply = command(*args, **kwargs)
@@ -377,7 +382,7 @@ class ControlPanel:
         self.error = message
         self._refresh_status()
 
-    def _show(self, sim_time: float, state, running: bool) -> None:
+    def _show(self, sim_time: float, state: Sequence[float], running: bool) -> None:
         """Show a state from the server, without echoing it back as STATE."""
         self.time, self.running = float(sim_time), bool(running)
         self._state = np.asarray(state, dtype=float).reshape(STATE_SIZE).copy()
@@ -396,7 +401,7 @@ class ControlPanel:
         finally:
             self._syncing = previous
 
-    def _set_quietly(self, widget: widgets.Widget, value) -> None:
+    def _set_quietly(self, widget: widgets.Widget, value: Any) -> None:
         with self._synchronising():
             widget.value = value
 
