@@ -19,9 +19,10 @@ With the linear profile the phase-plane diagram is made of straight segments of 
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.control.footpath import stance_plane_path
 from stickinsect.control.gait.cpg import PatternGenerator
@@ -53,7 +54,7 @@ _PAIRS = {"ipsilateral": IPSILATERAL_PAIRS[0][::-1], "contralateral": CONTRALATE
 FOOT_MOTIONS = ("cosine", "linear")
 
 
-def foot_position(theta, L: float = 1.0, foot_motion: str = "cosine") -> np.ndarray:
+def foot_position(theta: npt.ArrayLike, L: float = 1.0, foot_motion: str = "cosine") -> np.ndarray:
     """Horizontal (forward) foot position for period-2 phases ``theta`` (see module doc).
 
     ``"cosine"`` is the forward part of the foot path (4.1)
@@ -71,8 +72,8 @@ def simulate_oscillators(
     r: float,
     n_cycles: float = 8.0,
     steps_per_cycle: int = 200,
-    theta0=None,
-    **generator_kwargs,
+    theta0: npt.ArrayLike | None = None,
+    **generator_kwargs: Any,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Run the pattern generator alone for ``n_cycles`` uncoupled cycle times.
 
@@ -83,7 +84,7 @@ def simulate_oscillators(
     return pg.record(n_cycles * pg.cycle_time, dt)
 
 
-def new_figure(figsize) -> Figure:
+def new_figure(figsize: tuple[float, float]) -> Figure:
     """A pyplot-free figure on the Agg canvas (no global state, no GUI backend)."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -93,7 +94,7 @@ def new_figure(figsize) -> Figure:
     return fig
 
 
-def _draw_phase_plane(ax, r, pair, n_cycles, steps_per_cycle, theta0, foot_motion, L, generator_kwargs):
+def _draw_phase_plane(ax: Any, r: float, pair: tuple[int, int], n_cycles: float, steps_per_cycle: int, theta0: npt.ArrayLike | None, foot_motion: str, L: float, generator_kwargs: dict[str, Any]) -> None:
     i, j = pair
     if not (1 <= i <= 6 and 1 <= j <= 6 and i != j):
         raise InvalidInputError(f"pair must be two different legs in 1..6, got {pair}")
@@ -120,11 +121,11 @@ def phase_plane_figure(
     kind: str = "ipsilateral",
     pair: tuple[int, int] | None = None,
     n_cycles: float = 8.0,
-    theta0=None,
+    theta0: npt.ArrayLike | None = None,
     foot_motion: str = "cosine",
     L: float = 1.0,
     steps_per_cycle: int = 200,
-    **generator_kwargs,
+    **generator_kwargs: Any,
 ) -> Figure:
     """Phase-plane diagram (2.2.1) of two legs from a simulated oscillator run (Figs. 2.3, 2.4).
 
@@ -162,9 +163,9 @@ def phase_plane_grid(
     kind: str = "ipsilateral",
     ratios: Sequence[float] = THESIS_RATIOS,
     n_cycles: float = 8.0,
-    theta0=None,
+    theta0: npt.ArrayLike | None = None,
     foot_motion: str = "cosine",
-    **generator_kwargs,
+    **generator_kwargs: Any,
 ) -> Figure:
     """Phase-plane diagrams at several r side by side: Fig. 2.3 (ipsilateral) or 2.4."""
     if kind not in _PAIRS:
@@ -177,7 +178,7 @@ def phase_plane_grid(
     return fig
 
 
-def _draw_gait(ax_pos, ax_bar, r, n_cycles, theta0, foot_motion, generator_kwargs):
+def _draw_gait(ax_pos: Any, ax_bar: Any, r: float, n_cycles: float, theta0: npt.ArrayLike | None, foot_motion: str, generator_kwargs: dict[str, Any]) -> None:
     times, theta = simulate_oscillators(r, n_cycles, theta0=theta0, **generator_kwargs)
     if ax_pos is not None:
         for leg in range(6):
@@ -202,10 +203,10 @@ def _draw_gait(ax_pos, ax_bar, r, n_cycles, theta0, foot_motion, generator_kwarg
 def gait_figure(
     r: float,
     n_cycles: float = 6.0,
-    theta0=None,
+    theta0: npt.ArrayLike | None = None,
     foot_motion: str = "cosine",
     show_positions: bool = True,
-    **generator_kwargs,
+    **generator_kwargs: Any,
 ) -> Figure:
     """Generated gait at r from a simulated oscillator run (Fig. 2.5).
 
@@ -224,8 +225,8 @@ def gait_figure(
 def gait_grid(
     ratios: Sequence[float] = THESIS_RATIOS,
     n_cycles: float = 6.0,
-    theta0=None,
-    **generator_kwargs,
+    theta0: npt.ArrayLike | None = None,
+    **generator_kwargs: Any,
 ) -> Figure:
     """Gait diagrams at several speeds, one row each (Fig. 2.5)."""
     fig = new_figure((7.0, 2.0 * len(ratios)))

@@ -30,6 +30,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import numpy.typing as npt
 import pinocchio as pin
 
 from stickinsect.insect.errors import (
@@ -283,7 +284,7 @@ class LeggedRobot:
         return np.where(self.attachment_points[:, 1] >= 0.0, 1.0, -1.0)
 
     # ------------------------------------------------------------------ checks
-    def check_configuration(self, q) -> np.ndarray:
+    def check_configuration(self, q: npt.ArrayLike) -> np.ndarray:
         """``q`` as a float array, after checking its size, finiteness and quaternion.
 
         Raises
@@ -304,7 +305,7 @@ class LeggedRobot:
             )
         return q
 
-    def check_velocity(self, v, name: str = "velocity") -> np.ndarray:
+    def check_velocity(self, v: npt.ArrayLike, name: str = "velocity") -> np.ndarray:
         """``v`` as a float array, after checking its size and finiteness."""
         v = np.asarray(v, dtype=float)
         if v.shape != (self.nv,):
@@ -325,7 +326,7 @@ class LeggedRobot:
             raise SingularJacobianError(self.leg_names[leg], sigma_min[leg], self.singular_tolerance)
 
     # ------------------------------------------------------------------ terms
-    def compute_terms(self, q, v) -> ModelTerms:
+    def compute_terms(self, q: npt.ArrayLike, v: npt.ArrayLike) -> ModelTerms:
         """All the model terms at (q, v) from one pass of Pinocchio's algorithms.
 
         ``computeAllTerms`` gives M, the nonlinear effects, the joint Jacobians, the
@@ -363,24 +364,24 @@ class LeggedRobot:
             centre_of_mass=data.com[0].copy(),  # computeAllTerms computes it with Jcom
         )
 
-    def mass_matrix(self, q) -> np.ndarray:
+    def mass_matrix(self, q: npt.ArrayLike) -> np.ndarray:
         """``M(q)`` (nv x nv), symmetric, by the composite rigid body algorithm."""
         q = self.check_configuration(q)
         M = pin.crba(self.model, self.data, q)
         return np.triu(M) + np.triu(M, 1).T
 
-    def nonlinear_effects(self, q, v) -> np.ndarray:
+    def nonlinear_effects(self, q: npt.ArrayLike, v: npt.ArrayLike) -> np.ndarray:
         """``V(q, v) + G(q)`` of (3.1), by RNEA at zero acceleration."""
         q = self.check_configuration(q)
         v = self.check_velocity(v)
         return pin.nonLinearEffects(self.model, self.data, q, v).copy()
 
-    def gravity(self, q) -> np.ndarray:
+    def gravity(self, q: npt.ArrayLike) -> np.ndarray:
         """``G(q)`` of (3.31)."""
         q = self.check_configuration(q)
         return pin.computeGeneralizedGravity(self.model, self.data, q).copy()
 
-    def foot_positions(self, q) -> np.ndarray:
+    def foot_positions(self, q: npt.ArrayLike) -> np.ndarray:
         """Feet in the inertial frame, shape (N, 3), in leg order."""
         q = self.check_configuration(q)
         pin.framesForwardKinematics(self.model, self.data, q)
@@ -392,7 +393,7 @@ class LeggedRobot:
         root = self.data.oMi[1]
         return (feet - root.translation) @ root.rotation
 
-    def foot_jacobians(self, q) -> np.ndarray:
+    def foot_jacobians(self, q: npt.ArrayLike) -> np.ndarray:
         """Linear foot Jacobians, inertial-frame axes, shape (N, 3, nv)."""
         q = self.check_configuration(q)
         pin.computeJointJacobians(self.model, self.data, q)
@@ -401,7 +402,7 @@ class LeggedRobot:
             [pin.getFrameJacobian(self.model, self.data, f, _LWA)[:3] for f in self.foot_frame_ids]
         )
 
-    def foot_drift_accelerations(self, q, v) -> np.ndarray:
+    def foot_drift_accelerations(self, q: npt.ArrayLike, v: npt.ArrayLike) -> np.ndarray:
         """``Jdot v`` of every foot (3.6), shape (N, 3): classical acceleration at zero vdot."""
         q = self.check_configuration(q)
         v = self.check_velocity(v)
@@ -414,18 +415,18 @@ class LeggedRobot:
         )
 
     # ------------------------------------------------------------------ body attitude
-    def body_euler_angles(self, q) -> np.ndarray:
+    def body_euler_angles(self, q: npt.ArrayLike) -> np.ndarray:
         """(yaw q4, pitch q5, roll q6) of the body (A.1)."""
         q = self.check_configuration(q)
         return zyx_euler_angles(pin.Quaternion(q[3:7]).toRotationMatrix())
 
-    def body_euler_rates(self, q, v) -> np.ndarray:
+    def body_euler_rates(self, q: npt.ArrayLike, v: npt.ArrayLike) -> np.ndarray:
         """(yaw', pitch', roll') of the body from the twist ``v[3:6]``."""
         v = self.check_velocity(v)
         return zyx_euler_rates(self.body_euler_angles(q), v[3:6])
 
     # ------------------------------------------------------------------ cartesian coordinates
-    def cartesian_coordinates(self, q) -> np.ndarray:
+    def cartesian_coordinates(self, q: npt.ArrayLike) -> np.ndarray:
         """``x`` of (3.10): body position, ZYX angles (q4, q5, q6), then feet in I."""
         q = self.check_configuration(q)
         feet = self.foot_positions(q)
@@ -438,7 +439,7 @@ class LeggedRobot:
         J[6:] = terms.foot_jacobians.reshape(3 * self.n_feet, self.nv)
         return J
 
-    def cartesian_velocity(self, terms: ModelTerms, v=None) -> np.ndarray:
+    def cartesian_velocity(self, terms: ModelTerms, v: np.ndarray | None = None) -> np.ndarray:
         """``xdot = J v`` (3.5)."""
         v = terms.v if v is None else v
         return np.concatenate([v[:6], (terms.foot_jacobians @ v).ravel()])
@@ -467,7 +468,7 @@ class LeggedRobot:
             self.check_legs_regular(terms.leg_jacobians)
         return inverses
 
-    def apply_jacobian_inverse(self, terms: ModelTerms, xdot, leg_inverses=None) -> np.ndarray:
+    def apply_jacobian_inverse(self, terms: ModelTerms, xdot: npt.ArrayLike, leg_inverses: np.ndarray | None = None) -> np.ndarray:
         """``J^-1 xdot`` through the 3x3 leg blocks: body twist, then joint rates.
 
         With ``xdot = (b, f)``, ``v_body = b`` and each leg's rates are
@@ -483,7 +484,7 @@ class LeggedRobot:
         v[self.leg_velocity_indices] = np.einsum("kij,kj->ki", inverses, feet - body_part)
         return v
 
-    def jacobian_inverse(self, terms: ModelTerms, leg_inverses=None) -> np.ndarray:
+    def jacobian_inverse(self, terms: ModelTerms, leg_inverses: np.ndarray | None = None) -> np.ndarray:
         """``J^-1`` (nv x nv) assembled from the blocks: ``[[I, 0], [-D^-1 J_b, D^-1]]``.
 
         Rows are generalized velocities (body twist, then Pinocchio's joint order),

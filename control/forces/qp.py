@@ -14,9 +14,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import numpy.typing as npt
 import scipy.sparse as sparse
 from scipy.linalg import lapack
 
@@ -30,6 +31,9 @@ from stickinsect.control.forces.wrench import (
     wrench_residual,
 )
 from stickinsect.insect.errors import InvalidInputError, SolverError
+
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.control.config import ControllerConfig
 
 __all__ = [
     "QP_BACKENDS",
@@ -157,7 +161,7 @@ class QPForceDistributor(ForceDistributor):
         self.inaccurate_solves = 0
 
     # ------------------------------------------------------------------ problem data
-    def _scaled_problem(self, feet, in_contact, wrench):
+    def _scaled_problem(self, feet: np.ndarray, in_contact: np.ndarray, wrench: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
         """(P dense, q, force scale) of the QP over all feet, in scaled forces."""
         s = self.settings
         ell = s.length_scale
@@ -210,7 +214,7 @@ class QPForceDistributor(ForceDistributor):
         return lower, upper
 
     # ------------------------------------------------------------------ direct OSQP
-    def _setup_osqp(self, P: np.ndarray, q, frame, lower, upper) -> None:
+    def _setup_osqp(self, P: np.ndarray, q: np.ndarray, frame: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> None:
         import osqp
 
         N = self.n_feet
@@ -272,7 +276,7 @@ class QPForceDistributor(ForceDistributor):
         indptr = np.concatenate([[0], np.cumsum(np.bincount(cols, minlength=3 * N))])
         return sparse.csc_matrix((dense[rows, cols], rows, indptr), shape=(8 * N, 3 * N))
 
-    def _solve_osqp(self, P, q, frame, lower, upper) -> tuple[np.ndarray, str, int]:
+    def _solve_osqp(self, P: np.ndarray, q: np.ndarray, frame: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> tuple[np.ndarray, str, int]:
         if self._solver is None:
             self._setup_osqp(P, q, frame, lower, upper)
         else:
@@ -315,7 +319,7 @@ class QPForceDistributor(ForceDistributor):
         return np.array(x, dtype=float), status, iterations
 
     # ------------------------------------------------------------------ qpsolvers
-    def _solve_qpsolvers(self, P, q, frame, in_contact, force_scale) -> tuple[np.ndarray, str, int]:
+    def _solve_qpsolvers(self, P: np.ndarray, q: np.ndarray, frame: np.ndarray, in_contact: np.ndarray, force_scale: float) -> tuple[np.ndarray, str, int]:
         import qpsolvers
 
         s = self.settings
@@ -358,7 +362,7 @@ class QPForceDistributor(ForceDistributor):
         return x, "solved", iterations
 
     # ------------------------------------------------------------------ public
-    def distribute(self, feet, in_contact, wrench, ground_frame=None) -> Distribution:
+    def distribute(self, feet: npt.ArrayLike, in_contact: npt.ArrayLike, wrench: npt.ArrayLike, ground_frame: npt.ArrayLike | None = None) -> Distribution:
         """Ground forces (N, 3) for the feet in contact that best produce ``wrench``.
 
         Same arguments as :meth:`SVDForceDistributor.distribute`.
@@ -375,7 +379,7 @@ class QPForceDistributor(ForceDistributor):
         frame = check_ground_frame(ground_frame)
         return self._distribute(feet, in_contact, wrench, frame)
 
-    def _distribute(self, feet, in_contact, wrench, frame) -> Distribution:
+    def _distribute(self, feet: np.ndarray, in_contact: np.ndarray, wrench: np.ndarray, frame: np.ndarray) -> Distribution:
         N = self.n_feet
         if not in_contact.any():
             self._previous[:] = 0.0
@@ -405,7 +409,7 @@ class QPForceDistributor(ForceDistributor):
             )
         return self._result(x, feet, in_contact, wrench, frame, force_scale, status, iterations)
 
-    def _unconstrained_optimum(self, P, q, in_contact, frame, force_scale) -> np.ndarray | None:
+    def _unconstrained_optimum(self, P: np.ndarray, q: np.ndarray, in_contact: np.ndarray, frame: np.ndarray, force_scale: float) -> np.ndarray | None:
         """The minimiser of the QP's objective without its inequalities, if it meets them.
 
         The objective is strictly convex (the force regularisation makes P positive
@@ -432,7 +436,7 @@ class QPForceDistributor(ForceDistributor):
                 return None
         return x
 
-    def _result(self, x, feet, in_contact, wrench, frame, force_scale, status, iterations) -> Distribution:
+    def _result(self, x: np.ndarray, feet: np.ndarray, in_contact: np.ndarray, wrench: np.ndarray, frame: np.ndarray, force_scale: float, status: str, iterations: int) -> Distribution:
         """The distribution of the scaled solution ``x``; it becomes the next warm start."""
         N = self.n_feet
         self._previous[:] = x
@@ -463,13 +467,13 @@ _QP_DEFAULT_CACHE: dict[tuple, QPForceDistributor] = {}
 
 
 def distribute_qp_detailed(
-    feet,
-    in_contact,
-    wrench,
+    feet: npt.ArrayLike,
+    in_contact: npt.ArrayLike,
+    wrench: npt.ArrayLike,
     mu: float | None = None,
     *,
     max_normal_force: float | None = None,
-    ground_frame=None,
+    ground_frame: npt.ArrayLike | None = None,
     settings: QPSettings | None = None,
 ) -> Distribution:
     """The QP distribution with diagnostics, on a cached warm-started OSQP workspace.
@@ -496,7 +500,7 @@ def distribute_qp_detailed(
     return distributor._distribute(feet, in_contact, wrench, check_ground_frame(ground_frame))
 
 
-def distribute_qp(feet, in_contact, wrench, mu: float | None = None) -> np.ndarray:
+def distribute_qp(feet: npt.ArrayLike, in_contact: npt.ArrayLike, wrench: npt.ArrayLike, mu: float | None = None) -> np.ndarray:
     """Ground forces (N, 3) by the QP: normal forces >= 0, optional friction pyramid ``mu``.
 
     Same arguments and result as :func:`distribute_svd`; level ground normal (body z).
@@ -509,7 +513,7 @@ def distribute_qp(feet, in_contact, wrench, mu: float | None = None) -> np.ndarr
     return distribute_qp_detailed(feet, in_contact, wrench, mu).forces
 
 
-def qp_from_config(config, n_feet: int, weight: float) -> QPForceDistributor:
+def qp_from_config(config: ControllerConfig, n_feet: int, weight: float) -> QPForceDistributor:
     """The ``"qp"`` factory: ``config.qp_settings(weight)`` for ``n_feet`` feet, forces in
     units of the body ``weight`` (N); the friction pyramid is ``config.qp_friction``."""
     return QPForceDistributor(n_feet, config.qp_settings(weight))

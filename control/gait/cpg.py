@@ -11,9 +11,11 @@ Registered as the gait generator ``"cpg"``.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.control.gait import GaitGenerator, register_gait_generator
 from stickinsect.control.gait.theory import (
@@ -32,6 +34,9 @@ from stickinsect.control.gait.theory import (
     wrap_difference,
 )
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.control.config import ControllerConfig
 
 __all__ = ["DEFAULT_GAIN_RATIO", "DEFAULT_THETA0", "PatternGenerator", "pattern_generator_from_config"]
 
@@ -56,7 +61,7 @@ N_OSCILLATORS = len(DEFAULT_THETA0)
 # ---------------------------------------------------------------------------------------
 # Fast stepper
 # ---------------------------------------------------------------------------------------
-def _make_rk4(period: float, omega: float, sigma: float, g: Mapping[tuple[int, int], float], phid: np.ndarray):
+def _make_rk4(period: float, omega: float, sigma: float, g: Mapping[tuple[int, int], float], phid: np.ndarray) -> tuple[Callable[..., Any], Callable[..., Any]]:
     """Build an unrolled RK4 step on the transformed phases, in plain floats.
 
     Constants are bound as default arguments (local-variable speed); one call is one step.
@@ -146,7 +151,7 @@ class PatternGenerator(GaitGenerator):
         t_swing: float = 0.25,
         gains: GainsLike = None,
         sigma_max: float | None = None,
-        theta0=None,
+        theta0: npt.ArrayLike | None = None,
     ) -> None:
         self._r = check_r(r)
         self._t_swing = check_positive(t_swing, "t_swing")
@@ -160,7 +165,7 @@ class PatternGenerator(GaitGenerator):
 
     # -- parameters ----------------------------------------------------------------------
     @staticmethod
-    def _parse_gains(gains: GainsLike):
+    def _parse_gains(gains: GainsLike) -> dict[tuple[int, int], float] | float | None:
         if gains is None:
             return None
         if isinstance(gains, Mapping):
@@ -291,11 +296,11 @@ class PatternGenerator(GaitGenerator):
         """phi_d at the current r (contralateral sign +), shape (7,)."""
         return self._phid.copy()
 
-    def _set_theta(self, theta) -> None:
+    def _set_theta(self, theta: npt.ArrayLike) -> None:
         self._tilde = [float(x) for x in transformed_phase(theta, self._r)]
         self._first_stage = None
 
-    def reset(self, phases=None) -> None:
+    def reset(self, phases: npt.ArrayLike | None = None) -> None:
         """Set the period-2 phases (default :data:`DEFAULT_THETA0`) and the time to 0."""
         th = np.asarray(DEFAULT_THETA0 if phases is None else phases, dtype=float)
         if th.shape != (N_OSCILLATORS,):
@@ -305,7 +310,7 @@ class PatternGenerator(GaitGenerator):
         self._set_theta(th)
         self._time = 0.0
 
-    def restore(self, transformed_phase, time: float) -> None:
+    def restore(self, transformed_phase: npt.ArrayLike, time: float) -> None:
         """Put the network back in a state read from :attr:`transformed_phase` and
         :attr:`time` (the compiled core hands its state back so)."""
         tilde = np.asarray(transformed_phase, dtype=float)
@@ -315,12 +320,12 @@ class PatternGenerator(GaitGenerator):
         self._first_stage = None
         self._time = float(time)
 
-    def steady_phases(self, cycle_fraction) -> np.ndarray:
+    def steady_phases(self, cycle_fraction: np.ndarray) -> np.ndarray:
         """The steady pattern (phi = phi_d, 2.10, 2.11) at cycle fractions ``s``, shape
         ``(len(s), 6)``; leg 1 touches down at s = 0 (:func:`theory.steady_state_phases`)."""
         return steady_state_phases(self._r, cycle_fraction)
 
-    def configure(self, config) -> None:
+    def configure(self, config: ControllerConfig) -> None:
         """Take a changed ``r``, ``t_swing`` or ``cpg_gain`` of ``config``; phases stay.
 
         Raises
@@ -349,14 +354,14 @@ class PatternGenerator(GaitGenerator):
         return other
 
     # -- dynamics ------------------------------------------------------------------------
-    def transformed_derivative(self, theta_tilde) -> np.ndarray:
+    def transformed_derivative(self, theta_tilde: npt.ArrayLike) -> np.ndarray:
         """d theta~/dt of (2.2) at transformed phases ``theta_tilde`` (6,)."""
         tt = np.asarray(theta_tilde, dtype=float)
         if tt.shape != (6,):
             raise InvalidInputError(f"theta_tilde must have shape (6,), got {tt.shape}")
         return np.array(self._rates(*(float(x) for x in tt)))
 
-    def derivative(self, theta) -> np.ndarray:
+    def derivative(self, theta: npt.ArrayLike) -> np.ndarray:
         """d theta/dt for period-2 phases ``theta`` (6,): (2.12) plus coupling.
 
         ``d theta/dt = d theta~/dt`` in stance and ``(d theta~/dt)/r`` in swing.
@@ -411,7 +416,7 @@ class PatternGenerator(GaitGenerator):
         return times, period2_phase(tildes, self._r)
 
 
-def pattern_generator_from_config(config, n_legs: int) -> PatternGenerator:
+def pattern_generator_from_config(config: ControllerConfig, n_legs: int) -> PatternGenerator:
     """The ``"cpg"`` factory: the oscillators with ``config``'s r, t_swing, gain and sigma_max.
 
     Raises

@@ -28,8 +28,10 @@ from __future__ import annotations
 import math
 import warnings
 from collections.abc import Mapping
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError, TheoremWarning
 from stickinsect.insect.parameters import CONTRALATERAL_PAIRS, IPSILATERAL_PAIRS, LEG_NAMES, NEIGHBOUR_PAIRS
@@ -102,7 +104,7 @@ def check_positive(value: object, name: str) -> float:
 # ---------------------------------------------------------------------------------------
 # Coupling function (2.8)
 # ---------------------------------------------------------------------------------------
-def coupling_function(s, sigma_max: float):
+def coupling_function(s: float | np.ndarray, sigma_max: float) -> Any:
     """Coupling function H of (2.8), ``H(s) = sin(pi/2 * s / sigma_max)``.
 
     Parameters
@@ -123,7 +125,7 @@ def coupling_function(s, sigma_max: float):
     return np.sin(0.5 * np.pi * np.asarray(s, dtype=float) / sigma)
 
 
-def coupling_function_integral(s, sigma_max: float):
+def coupling_function_integral(s: float | np.ndarray, sigma_max: float) -> Any:
     """Integral of H from 0 to ``s``: ``(2 sigma_max / pi) (1 - cos(pi s / (2 sigma_max)))``.
 
     It is even in ``s``, so the Lyapunov function built from it is continuous across the
@@ -310,7 +312,7 @@ def ipsilateral_difference(r: float) -> float:
     return rv + (1.0 - rv) / 8.0
 
 
-def desired_phase_differences(r: float, current=None) -> np.ndarray:
+def desired_phase_differences(r: float, current: npt.ArrayLike | None = None) -> np.ndarray:
     """Desired phase differences phi_d (2.10, 2.11) in the order (21, 32, 54, 65, 41, 52, 63).
 
     Parameters
@@ -342,7 +344,7 @@ def desired_phase_differences(r: float, current=None) -> np.ndarray:
     return out
 
 
-def transformed_phase(theta, r: float):
+def transformed_phase(theta: npt.ArrayLike, r: float) -> Any:  # an array for an array, a float for a float
     """Period-2 phase theta (2.12) -> period-(1+r) transformed phase theta~.
 
     ``theta~ = theta`` in stance, ``1 + r (theta - 1)`` in swing: the inverse of (2.13) as
@@ -354,7 +356,7 @@ def transformed_phase(theta, r: float):
     return float(out) if out.ndim == 0 else out
 
 
-def period2_phase(theta_tilde, r: float):
+def period2_phase(theta_tilde: npt.ArrayLike, r: float) -> Any:  # likewise
     """Transformed phase theta~ (period 1+r) -> period-2 phase theta; (2.13) as printed."""
     rv = check_r(r)
     out = period2_phase_of_wrapped(np.mod(np.asarray(theta_tilde, dtype=float), 1.0 + rv), rv)
@@ -371,7 +373,7 @@ def period2_phase_of_wrapped(theta_tilde: np.ndarray, r: float) -> np.ndarray:
     return np.minimum(out, _BELOW_TWO)  # rounding must not reach 2
 
 
-def wrap_difference(x, period: float, lower: float = 0.0):
+def wrap_difference(x: npt.ArrayLike, period: float, lower: float = 0.0) -> Any:
     """Wrap ``x`` into ``[lower, lower + period)``."""
     return lower + np.mod(np.asarray(x, dtype=float) - lower, period)
 
@@ -379,7 +381,7 @@ def wrap_difference(x, period: float, lower: float = 0.0):
 # ---------------------------------------------------------------------------------------
 # The oscillator equations (2.2), reference implementation
 # ---------------------------------------------------------------------------------------
-def steady_state_phases(r: float, cycle_fraction) -> np.ndarray:
+def steady_state_phases(r: float, cycle_fraction: npt.ArrayLike) -> np.ndarray:
     """Period-2 phases of the ideal steady pattern (phi = phi_d, 2.10, 2.11) at cycle
     fractions ``s`` in [0, 1); leg 1 touches down at s = 0. Returns shape ``(len(s), 6)``."""
     phid = desired_phase_differences(r)
@@ -391,7 +393,7 @@ def steady_state_phases(r: float, cycle_fraction) -> np.ndarray:
 
 
 def oscillator_rates(
-    phi,
+    phi: npt.ArrayLike,
     r: float,
     t_swing: float,
     gains: Gains,
@@ -434,7 +436,7 @@ def oscillator_rates(
     return rates
 
 
-def lyapunov_function(phi, r: float, gains: Gains, sigma_max: float | None = None) -> float:
+def lyapunov_function(phi: npt.ArrayLike, r: float, gains: Gains, sigma_max: float | None = None) -> float:
     """V(psi) of the proof of Theorem 2.1: ``sum_e Lambda_ee * integral_0^psi_e H``.
 
     ``psi = phi_d - phi`` wrapped to [-P/2, P/2). Along trajectories
