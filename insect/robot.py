@@ -387,7 +387,7 @@ class LeggedRobot:
         pin.framesForwardKinematics(self.model, self.data, q)
         return np.array([self.data.oMf[frame_id].translation for frame_id in self.foot_frame_ids])
 
-    def foot_positions_body(self, q) -> np.ndarray:
+    def foot_positions_body(self, q: npt.ArrayLike) -> np.ndarray:
         """Feet in body coordinates relative to the body frame's origin, shape (N, 3)."""
         feet = self.foot_positions(q)
         root = self.data.oMi[1]

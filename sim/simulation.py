@@ -25,9 +25,10 @@ import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.control import WalkingController
 from stickinsect.insect import StickInsect, load
@@ -41,8 +42,12 @@ from stickinsect.sim.physics.ground import Terrain
 from stickinsect.sim.physics.terrain_spec import terrain_from_spec
 from stickinsect.sim.results import SimulationResult
 
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.control.controller import ControlOutput
+    from stickinsect.insect.robot import LeggedRobot, ModelTerms
 
-def make_contact_model(robot, config: SimulationConfig, ground: Terrain) -> ContactModel:
+
+def make_contact_model(robot: LeggedRobot, config: SimulationConfig, ground: Terrain) -> ContactModel:
     """The contact model a configuration names (``config.contact_model``, from :data:`CONTACT_MODELS`)."""
     return CONTACT_MODELS[config.contact_model].from_config(robot, config, ground)
 
@@ -71,7 +76,7 @@ class Simulation:
         self,
         config: SimulationConfig | None = None,
         robot: StickInsect | None = None,
-        recorder=None,
+        recorder: Any = None,
         ground: Terrain | None = None,
     ) -> None:
         self.robot = robot if robot is not None else load()
@@ -136,7 +141,7 @@ class Simulation:
         self._stop_reason = reason
         self._stop_requested = True
 
-    def set_state(self, q, v=None) -> None:
+    def set_state(self, q: npt.ArrayLike, v: npt.ArrayLike | None = None) -> None:
         """STATE: put the insect in configuration ``q`` (and velocity ``v``, default zero).
 
         Feet within the ground's contact tolerance start on the ground.
@@ -222,7 +227,7 @@ class Simulation:
         return self._result(config, history, tally, time.perf_counter() - start_wall)
 
     # ------------------------------------------------------------------ the loop's steps
-    def _loop(self, config: SimulationConfig, n_steps: int, history: History, tally: _Tally, bar, callback) -> None:
+    def _loop(self, config: SimulationConfig, n_steps: int, history: History, tally: _Tally, bar: Any, callback: Callable[[Simulation], object] | None) -> None:
         """Steps 0..n_steps: control, sample every ``record_every`` steps, then advance."""
         steady_from = second_half_start(n_steps)
         every = config.record_every
@@ -248,7 +253,7 @@ class Simulation:
             terms, forces = self._advance(config, terms, output, pushing, tally)
             self.time = start_time + (step + 1) * config.dt
 
-    def _loop_core(self, config: SimulationConfig, n_steps: int, history: History, tally: _Tally, bar, callback) -> None:
+    def _loop_core(self, config: SimulationConfig, n_steps: int, history: History, tally: _Tally, bar: Any, callback: Callable[[Simulation], object] | None) -> None:
         """:meth:`_loop` on the compiled core: it runs the steps between samples with the GIL
         released and writes the samples into the same buffers; the recorder, the callback,
         the progress bar and STOP act at every sample as before. A callback sees the state
@@ -285,13 +290,13 @@ class Simulation:
                 self._core_stale = self._state_replaced = False
                 walk = CoreWalk(self, config, tally, step=walk.step, start_time=start_time, row=history.count)
 
-    def _control(self, config: SimulationConfig, terms):
+    def _control(self, config: SimulationConfig, terms: ModelTerms) -> ControlOutput:
         """The controller's output at the current state (the speed ratio follows a ramp)."""
         if config.ramp_r_to is not None:
             self.controller.set_r(config.r_at(self.time))
         return self.controller.step(terms, self.contact.in_contact, config.dt)
 
-    def _sample(self, config: SimulationConfig, history: History, terms, output, forces, pushing: bool) -> str | None:
+    def _sample(self, config: SimulationConfig, history: History, terms: ModelTerms, output: ControlOutput, forces: np.ndarray, pushing: bool) -> str | None:
         """Record the current step (history and recorder); returns the fall's reason, if any."""
         euler = self.robot.body_euler_angles(self.q)
         push = config.push_vector if pushing else _NO_PUSH
@@ -300,7 +305,7 @@ class Simulation:
             self.recorder.append(**history.latest())
         return self._fall_reason(terms.body_position[2], euler)
 
-    def _advance(self, config: SimulationConfig, terms, output, pushing: bool, tally: _Tally):
+    def _advance(self, config: SimulationConfig, terms: ModelTerms, output: ControlOutput, pushing: bool, tally: _Tally) -> tuple[ModelTerms, np.ndarray]:
         """One integrator step under the controller's torques (and the push); returns the
         new state's model terms and the contact forces of the step."""
         external = body_wrench_force(self.robot, self.q, config.push_vector) if pushing else None
@@ -310,7 +315,8 @@ class Simulation:
         self.q, self.v, self.contact = result.q, result.v, result.state
         if result.slips is not None:  # None: the contact model has no friction
             tally.slip_events += int(np.count_nonzero(result.slips))
-        return result.terms, result.forces
+        terms = result.terms if result.terms is not None else self.robot.compute_terms(self.q, self.v)  # models give them
+        return terms, result.forces
 
     def _result(self, config: SimulationConfig, history: History, tally: _Tally, wall: float) -> SimulationResult:
         """The run's result: its arrays, tallies and metrics."""
@@ -363,7 +369,7 @@ class _Tally:
     stopped: bool = False
     stop_reason: str | None = None
 
-    def count(self, output, in_contact: np.ndarray, steady: bool) -> None:
+    def count(self, output: ControlOutput, in_contact: np.ndarray, steady: bool) -> None:
         self.legs_dropped += output.legs_dropped
         self.fallbacks += int(output.fallback_used)
         if steady:
@@ -372,7 +378,7 @@ class _Tally:
             self.force_residual = max(self.force_residual, output.distribution.residual)
 
 
-def _progress_bar(total: int, enabled: bool):
+def _progress_bar(total: int, enabled: bool) -> Any:  # a tqdm bar, or None
     """A tqdm bar on standard error when asked for and standard error is a terminal."""
     if not enabled or not sys.stderr.isatty():
         return None
@@ -381,7 +387,7 @@ def _progress_bar(total: int, enabled: bool):
     return tqdm(total=total, unit="step", unit_scale=True, file=sys.stderr, leave=False)
 
 
-def simulate(config: SimulationConfig | None = None, duration: float | None = None, **kwargs) -> SimulationResult:
+def simulate(config: SimulationConfig | None = None, duration: float | None = None, **kwargs: Any) -> SimulationResult:
     """One run from the initial condition: ``Simulation(config).run(duration)``."""
     return Simulation(config, **kwargs).run(duration)
 

@@ -11,7 +11,7 @@ Registered as the gait generator ``"cpg"``.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -69,11 +69,11 @@ def _make_rk4(period: float, omega: float, sigma: float, g: Mapping[tuple[int, i
     hp = 0.5 * period
     c21, c32, c54, c65, c41, c52, c63 = (float(x) + hp for x in phid)  # phi_d + P/2
 
-    def rates(t1, t2, t3, t4, t5, t6, P=period, hp=hp, k=0.5 * math.pi / sigma, w=omega,
-              c21=c21, c32=c32, c54=c54, c65=c65, c41=c41, c52=c52, c63=c63,
-              g12=g[1, 2], g21=g[2, 1], g23=g[2, 3], g32=g[3, 2], g45=g[4, 5], g54=g[5, 4],
-              g56=g[5, 6], g65=g[6, 5], g14=g[1, 4], g41=g[4, 1], g25=g[2, 5], g52=g[5, 2],
-              g36=g[3, 6], g63=g[6, 3], sin=math.sin):
+    def rates(t1: float, t2: float, t3: float, t4: float, t5: float, t6: float, P: float = period, hp: float = hp, k: float = 0.5 * math.pi / sigma, w: float = omega,
+              c21: float = c21, c32: float = c32, c54: float = c54, c65: float = c65, c41: float = c41, c52: float = c52, c63: float = c63,
+              g12: float = g[1, 2], g21: float = g[2, 1], g23: float = g[2, 3], g32: float = g[3, 2], g45: float = g[4, 5], g54: float = g[5, 4],
+              g56: float = g[5, 6], g65: float = g[6, 5], g14: float = g[1, 4], g41: float = g[4, 1], g25: float = g[2, 5], g52: float = g[5, 2],
+              g36: float = g[3, 6], g63: float = g[6, 3], sin: Callable[[float], float] = math.sin) -> tuple[float, float, float, float, float, float]:
         # psi_ij = wrap(phi_ij_d - (t_i - t_j)) into [-P/2, P/2), then H(psi_ij)
         h21 = sin(k * ((c21 - t2 + t1) % P - hp))
         h32 = sin(k * ((c32 - t3 + t2) % P - hp))
@@ -91,7 +91,7 @@ def _make_rk4(period: float, omega: float, sigma: float, g: Mapping[tuple[int, i
             w + g65 * h65 + g63 * h63,
         )
 
-    def step(t, dt, first_stage=None, P=period, f=rates):
+    def step(t: Sequence[float], dt: float, first_stage: Sequence[float] | None = None, P: float = period, f: Callable[..., tuple[float, ...]] = rates) -> list[float]:
         # first_stage: f(*t) if phases_and_rates() computed it already.
         t1, t2, t3, t4, t5, t6 = t
         h2 = 0.5 * dt
@@ -390,7 +390,7 @@ class PatternGenerator(GaitGenerator):
         theta = period2_phase_of_wrapped(tilde, self._r)  # theta~ stays in [0, 1 + r)
         return theta.tolist(), np.where(tilde < 1.0, tilde_rates, tilde_rates / self._r).tolist()
 
-    def step(self, dt: float, sensed=None) -> None:
+    def step(self, dt: float, sensed: Any = None) -> None:
         """Advance one fixed step of ``dt`` seconds (classical RK4 on theta~).
 
         ``sensed`` is ignored: the oscillators run open loop (chapter 2). RK4's first

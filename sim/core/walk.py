@@ -12,7 +12,7 @@ which the walk is then rebuilt.
 from __future__ import annotations
 
 from functools import lru_cache
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -21,6 +21,13 @@ from stickinsect.control.forces.qp import QPForceDistributor
 from stickinsect.sim.core import _core
 from stickinsect.sim.physics import CompliantIntegrator, ContactState
 
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.control.config import ControllerConfig
+    from stickinsect.control.forces.qp import QPSettings
+    from stickinsect.insect.robot import LeggedRobot
+    from stickinsect.sim.config import SimulationConfig
+    from stickinsect.sim.simulation import Simulation
+
 
 @lru_cache(maxsize=8)
 def _core_robot(urdf_path: str, foot_frames: tuple[str, ...], singular_tolerance: float) -> _core.Robot:
@@ -28,7 +35,7 @@ def _core_robot(urdf_path: str, foot_frames: tuple[str, ...], singular_tolerance
     return _core.Robot(urdf_path, list(foot_frames), singular_tolerance)
 
 
-def core_robot(robot) -> _core.Robot:
+def core_robot(robot: LeggedRobot) -> _core.Robot:
     """The core's model of ``robot`` (an :class:`~stickinsect.insect.robot.LeggedRobot`)."""
     return _core_robot(str(robot.urdf_path), tuple(robot.foot_frame_names), robot.singular_tolerance)
 
@@ -38,7 +45,7 @@ def core_contact_state(state: ContactState) -> _core.ContactState:
     return _core.ContactState(state.in_contact, state.anchors, state.sliding, state.slip_directions)
 
 
-def _qp_settings(settings) -> _core.QpSettings:
+def _qp_settings(settings: QPSettings) -> _core.QpSettings:
     core = _core.QpSettings()
     for name in ("mu", "max_normal_force", "force_regularisation", "length_scale", "force_scale", "backend",
                  "eps_abs", "eps_rel", "max_iter", "polishing"):
@@ -47,7 +54,7 @@ def _qp_settings(settings) -> _core.QpSettings:
     return core
 
 
-def _distribution(distributor) -> dict[str, Any]:
+def _distribution(distributor: Any) -> dict[str, Any]:
     """The core's distribution arguments for the Python distributor (svd, qp, or qp with the SVD
     as fallback; :func:`~stickinsect.sim.core.coverage.unsupported_reason` has checked the kind)."""
     fallback = type(distributor) is FallbackDistributor
@@ -61,7 +68,7 @@ def _distribution(distributor) -> dict[str, Any]:
     return dict(method="svd", length_scale=svd.length_scale, svd_drop=svd.drop, qp=None, fallback_to_svd=False)
 
 
-def _feet(contact_model) -> dict[str, Any]:
+def _feet(contact_model: Any) -> dict[str, Any]:
     """The core's contact-model arguments for the Python one (rigid or compliant)."""
     if type(contact_model) is CompliantIntegrator:
         contact = contact_model.contact
@@ -75,7 +82,7 @@ def _feet(contact_model) -> dict[str, Any]:
                 tangential_damping=None)
 
 
-def _gait_generator(generator, config) -> _core.Cpg:
+def _gait_generator(generator: Any, config: ControllerConfig) -> _core.Cpg:
     """The core's CPG in the Python generator's state (built as pattern_generator_from_config)."""
     cpg = _core.Cpg(generator.n_legs, generator.r, generator.t_swing, config.cpg_gain, config.cpg_sigma_max)
     cpg.restore(generator.transformed_phase, generator.time)
@@ -101,7 +108,7 @@ class CoreWalk:
         The first buffer row the walk writes.
     """
 
-    def __init__(self, simulation, config, tally, step: int, start_time: float, row: int) -> None:
+    def __init__(self, simulation: Simulation, config: SimulationConfig, tally: Any, step: int, start_time: float, row: int) -> None:
         robot, controller = simulation.robot, simulation.controller
         contact_model = simulation.contact_model
         c = controller.config
@@ -185,24 +192,25 @@ class CoreWalk:
         callback); a walk rebuilt after STATE then starts at the next step."""
         self._walk.complete_step()
 
-    def store(self, simulation, tally) -> None:
+    def store(self, simulation: Simulation, tally: Any) -> None:
         """Put the walk's state into ``simulation``'s objects and its counts into ``tally``."""
         self.store_state(simulation)
         walk = self._walk
         controller = simulation.controller
         controller.set_r(walk.r)
-        controller.gait_generator.restore(walk.transformed_phases, walk.gait_time)
+        generator: Any = controller.gait_generator  # a PatternGenerator (coverage.py checks it)
+        generator.restore(walk.transformed_phases, walk.gait_time)
         controller.body_controller.height_integral = walk.height_integral
         controller.ground_height = walk.ground_height
         self.store_tally(tally)
 
-    def store_tally(self, tally) -> None:
+    def store_tally(self, tally: Any) -> None:
         """Put the walk's counts and fall reason into ``tally``."""
         for name, value in self._walk.tally.items():
             setattr(tally, name, value)
         tally.fall_reason = self._walk.fall_reason
 
-    def store_state(self, simulation) -> None:
+    def store_state(self, simulation: Simulation) -> None:
         """Put the walk's mechanical state (q, v, contact, time) into ``simulation``."""
         walk = self._walk
         simulation.q = walk.q

@@ -25,11 +25,11 @@ from __future__ import annotations
 
 import sys
 import threading
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from concurrent.futures import Future
 from pathlib import Path
 from time import sleep as pause
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -55,6 +55,9 @@ from stickinsect.sim.service.protocol import (
     state_vector,
 )
 from stickinsect.sim.signals import stop_on_signals
+
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.sim.simulation import Simulation
 
 DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 8765
@@ -88,7 +91,7 @@ class SimulationServer:
 
     def __init__(
         self,
-        simulation=None,
+        simulation: Simulation | None = None,
         time_interval: float = DEFAULT_TIME_INTERVAL,
         grace: float = CLIENT_GRACE,
         data_directory: DataDirectory | None = None,
@@ -196,24 +199,24 @@ class SimulationServer:
             print(f"stickinsect serve: internal error on {describe(text)}: {error!r}", file=sys.stderr, flush=True)
             return self._error_reply(tag, command, error), None
 
-    def _command_exit(self, message: dict[str, Any]):
+    def _command_exit(self, message: dict[str, Any]) -> tuple[dict[str, Any], Callable[[], object] | None]:
         self._end_run()
         return self._parameters(), self.on_exit
 
-    def _command_reset(self, message: dict[str, Any]):
+    def _command_reset(self, message: dict[str, Any]) -> tuple[dict[str, Any], Callable[[], object] | None]:
         self._require_idle("RESET")
         with self._lock:
             self.simulation.reset()
         self._record_pose()
         return self._parameters(), None
 
-    def _command_stop(self, message: dict[str, Any]):
+    def _command_stop(self, message: dict[str, Any]) -> tuple[dict[str, Any], Callable[[], object] | None]:
         if not self._running:
             raise ProtocolError("STOP without a run in progress; send SIM first")
         self._end_run()
         return self._parameters(), None
 
-    def _command_state(self, message: dict[str, Any]):
+    def _command_state(self, message: dict[str, Any]) -> tuple[dict[str, Any], Callable[[], object] | None]:
         changes, time_interval = requested_changes(message, self.data_directory)
         if "state" in message:
             self._require_idle("STATE with a state")
@@ -222,7 +225,7 @@ class SimulationServer:
             self._call(lambda: self._apply(changes, time_interval))
         return self._parameters(), None
 
-    def _command_sim(self, message: dict[str, Any]):
+    def _command_sim(self, message: dict[str, Any]) -> tuple[dict[str, Any], Callable[[], object] | None]:
         tag = message["tag"]
         self._require_idle("SIM")
         changes, time_interval = requested_changes(message, self.data_directory)
@@ -273,7 +276,7 @@ class SimulationServer:
         interval, tolerance = self.time_interval, 0.5 * simulation.config.dt
         next_update = simulation.time + interval
 
-        def between_steps(simulation) -> None:
+        def between_steps(simulation: Simulation) -> None:
             nonlocal next_update
             with self._lock:
                 if self._stop_requested:
@@ -316,7 +319,7 @@ class SimulationServer:
             self._worker = None
 
     # ------------------------------------------------------------------ the connection
-    def _send(self, connection, message: dict[str, Any]) -> None:
+    def _send(self, connection: Any, message: dict[str, Any]) -> None:
         with self._send_lock:
             connection.send(encode(message))
 
@@ -332,7 +335,7 @@ class SimulationServer:
         except ConnectionClosed:
             pass
 
-    def handle(self, connection) -> None:
+    def handle(self, connection: Any) -> None:
         """Serve one WebSocket connection (the ``websockets.sync.server.serve`` handler).
 
         A second client, while one is connected, gets an error reply (ProtocolError,
@@ -380,7 +383,7 @@ def serve(
     connect_url: str | None = None,
     time_interval: float = DEFAULT_TIME_INTERVAL,
     token: str | None = None,
-    allowed_origins=(),
+    allowed_origins: Iterable[str] = (),
     data_dir: str | Path | None = None,
 ) -> int:
     """Serve a simulation until EXIT, SIGINT or SIGTERM; returns the exit code: 0 after
