@@ -3,15 +3,12 @@ controller's choice of distributor from its configuration (``method``, ``fallbac
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import Any
 
 import numpy.typing as npt
 
 from stickinsect.control.forces.interface import DISTRIBUTORS, Distribution, ForceDistributor
 from stickinsect.insect.errors import InvalidInputError, SolverError
-
-if TYPE_CHECKING:  # annotations only
-    from stickinsect.control.config import ControllerConfig
 
 __all__ = ["FallbackDistributor", "distributor_from_config"]
 
@@ -42,7 +39,7 @@ class FallbackDistributor(ForceDistributor):
             return distribution
 
 
-def distributor_from_config(config: ControllerConfig, n_feet: int, weight: float) -> ForceDistributor:
+def distributor_from_config(config: Any, n_feet: int, weight: float) -> ForceDistributor:
     """``DISTRIBUTORS[config.method]``, wrapped with the SVD as fallback when
     ``config.fallback_to_svd`` (and the method is not the SVD itself).
 

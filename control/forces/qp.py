@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -31,9 +31,6 @@ from stickinsect.control.forces.wrench import (
     wrench_residual,
 )
 from stickinsect.insect.errors import InvalidInputError, SolverError
-
-if TYPE_CHECKING:  # annotations only
-    from stickinsect.control.config import ControllerConfig
 
 __all__ = [
     "QP_BACKENDS",
@@ -513,7 +510,7 @@ def distribute_qp(feet: npt.ArrayLike, in_contact: npt.ArrayLike, wrench: npt.Ar
     return distribute_qp_detailed(feet, in_contact, wrench, mu).forces
 
 
-def qp_from_config(config: ControllerConfig, n_feet: int, weight: float) -> QPForceDistributor:
+def qp_from_config(config: Any, n_feet: int, weight: float) -> QPForceDistributor:
     """The ``"qp"`` factory: ``config.qp_settings(weight)`` for ``n_feet`` feet, forces in
     units of the body ``weight`` (N); the friction pyramid is ``config.qp_friction``."""
     return QPForceDistributor(n_feet, config.qp_settings(weight))

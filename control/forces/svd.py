@@ -11,7 +11,7 @@ more feet not in a line) the minimum-norm answer does not depend on ``l``.
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -26,9 +26,6 @@ from stickinsect.control.forces.wrench import (
     wrench_residual,
 )
 from stickinsect.insect.errors import InvalidInputError, SolverError
-
-if TYPE_CHECKING:  # annotations only
-    from stickinsect.control.config import ControllerConfig
 
 __all__ = [
     "NEGATIVE_TOLERANCE",
@@ -239,7 +236,7 @@ def distribute_svd(feet: npt.ArrayLike, in_contact: npt.ArrayLike, wrench: npt.A
     return _DEFAULT_SVD.distribute(feet, in_contact, wrench).forces
 
 
-def svd_from_config(config: ControllerConfig, n_feet: int, weight: float) -> SVDForceDistributor:
+def svd_from_config(config: Any, n_feet: int, weight: float) -> SVDForceDistributor:
     """The ``"svd"`` factory: ``config.length_scale`` and ``config.svd_drop`` (any number of feet)."""
     return SVDForceDistributor(config.length_scale, config.svd_drop)
 

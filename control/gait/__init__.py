@@ -12,7 +12,7 @@ generator for four legs) register a factory under a new name::
     register_gait_generator("mine", lambda config, n_legs: MyGenerator(n_legs))
 
 and are chosen with ``ControllerConfig(gait="mine")``. The factory is
-``factory(config: ControllerConfig, n_legs: int) -> GaitGenerator``.
+``factory(config: Any, n_legs: int) -> GaitGenerator``.
 Modules: :mod:`.theory` (the equations of chapter 2), :mod:`.cpg` (the oscillators),
 :mod:`.analysis` (exact gait counts of the ideal pattern and of recorded runs).
 """
@@ -21,7 +21,7 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from collections.abc import Callable
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -109,7 +109,7 @@ class GaitGenerator(ABC):
         """
         return {}
 
-    def configure(self, config: ControllerConfig) -> None:
+    def configure(self, config: Any) -> None:
         """Take changed settings of a running walk (a ``ControllerConfig``); phases stay.
 
         The default applies ``config.r`` through :meth:`set_speed`.
@@ -117,7 +117,7 @@ class GaitGenerator(ABC):
         self.set_speed(config.r)
 
 
-#: ``factory(config: ControllerConfig, n_legs: int) -> GaitGenerator``.
+#: ``factory(config: Any, n_legs: int) -> GaitGenerator``.
 GaitGeneratorFactory = Callable[[Any, int], GaitGenerator]
 
 #: The gait generators ``ControllerConfig.gait`` can name: name -> factory.
@@ -141,6 +141,3 @@ def register_gait_generator(name: str, factory: GaitGeneratorFactory) -> None:
 
 # Register the thesis's generator (its module imports the names above).
 from stickinsect.control.gait import cpg as _cpg  # noqa: E402,F401  imported to register; cpg imports the names above
-
-if TYPE_CHECKING:  # annotations only
-    from stickinsect.control.config import ControllerConfig

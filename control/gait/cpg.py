@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping, Sequence
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -34,9 +34,6 @@ from stickinsect.control.gait.theory import (
     wrap_difference,
 )
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
-
-if TYPE_CHECKING:  # annotations only
-    from stickinsect.control.config import ControllerConfig
 
 __all__ = ["DEFAULT_GAIN_RATIO", "DEFAULT_THETA0", "PatternGenerator", "pattern_generator_from_config"]
 
@@ -325,7 +322,7 @@ class PatternGenerator(GaitGenerator):
         ``(len(s), 6)``; leg 1 touches down at s = 0 (:func:`theory.steady_state_phases`)."""
         return steady_state_phases(self._r, cycle_fraction)
 
-    def configure(self, config: ControllerConfig) -> None:
+    def configure(self, config: Any) -> None:
         """Take a changed ``r``, ``t_swing`` or ``cpg_gain`` of ``config``; phases stay.
 
         Raises
@@ -416,7 +413,7 @@ class PatternGenerator(GaitGenerator):
         return times, period2_phase(tildes, self._r)
 
 
-def pattern_generator_from_config(config: ControllerConfig, n_legs: int) -> PatternGenerator:
+def pattern_generator_from_config(config: Any, n_legs: int) -> PatternGenerator:
     """The ``"cpg"`` factory: the oscillators with ``config``'s r, t_swing, gain and sigma_max.
 
     Raises

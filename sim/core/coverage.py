@@ -8,7 +8,7 @@ backend section). The check is by exact type: a subclass may change any method.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import Any
 
 from stickinsect.control import WalkingController
 from stickinsect.control.forces import FallbackDistributor
@@ -20,9 +20,6 @@ from stickinsect.sim.physics import CompliantIntegrator, RigidIntegrator
 from stickinsect.sim.physics.blocks import Blocks
 from stickinsect.sim.physics.ground import FlatGround, Slope
 from stickinsect.sim.physics.heightfield import HeightField
-
-if TYPE_CHECKING:  # annotations only
-    from stickinsect.sim.simulation import Simulation
 
 #: The terrains the core has (sim/core/src: plane_terrain, height_field, blocks).
 CORE_TERRAINS = (FlatGround, Slope, HeightField, Blocks)
@@ -47,7 +44,7 @@ def _patched(part: object) -> str | None:
     return None
 
 
-def unsupported_reason(simulation: Simulation) -> str | None:
+def unsupported_reason(simulation: Any) -> str | None:  # a Simulation (which imports this module)
     """Why ``simulation`` (a :class:`~stickinsect.sim.simulation.Simulation`) cannot run on the
     core, or None when it can. The reason names the part that needs the Python backend."""
     controller = simulation.controller

@@ -25,8 +25,6 @@ if TYPE_CHECKING:  # annotations only
     from stickinsect.control.config import ControllerConfig
     from stickinsect.control.forces.qp import QPSettings
     from stickinsect.insect.robot import LeggedRobot
-    from stickinsect.sim.config import SimulationConfig
-    from stickinsect.sim.simulation import Simulation
 
 
 @lru_cache(maxsize=8)
@@ -108,7 +106,7 @@ class CoreWalk:
         The first buffer row the walk writes.
     """
 
-    def __init__(self, simulation: Simulation, config: SimulationConfig, tally: Any, step: int, start_time: float, row: int) -> None:
+    def __init__(self, simulation: Any, config: Any, tally: Any, step: int, start_time: float, row: int) -> None:
         robot, controller = simulation.robot, simulation.controller
         contact_model = simulation.contact_model
         c = controller.config
@@ -192,7 +190,7 @@ class CoreWalk:
         callback); a walk rebuilt after STATE then starts at the next step."""
         self._walk.complete_step()
 
-    def store(self, simulation: Simulation, tally: Any) -> None:
+    def store(self, simulation: Any, tally: Any) -> None:
         """Put the walk's state into ``simulation``'s objects and its counts into ``tally``."""
         self.store_state(simulation)
         walk = self._walk
@@ -210,7 +208,7 @@ class CoreWalk:
             setattr(tally, name, value)
         tally.fall_reason = self._walk.fall_reason
 
-    def store_state(self, simulation: Simulation) -> None:
+    def store_state(self, simulation: Any) -> None:
         """Put the walk's mechanical state (q, v, contact, time) into ``simulation``."""
         walk = self._walk
         simulation.q = walk.q

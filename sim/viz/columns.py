@@ -11,12 +11,13 @@ from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 #: Name of the timeline every temporal entity is indexed by (a duration, seconds).
 TIMELINE = "sim_time"
 
 
-def line_strips(strips: Sequence[np.ndarray], dim: int, batch_type):
+def line_strips(strips: Sequence[np.ndarray], dim: int, batch_type: Any) -> Any:
     """Line strips as one Arrow list array (much faster than rerun's per-strip conversion)."""
     import pyarrow as pa
 
@@ -33,20 +34,20 @@ class _Column:
 
     __slots__ = ("descriptor", "array")
 
-    def __init__(self, descriptor, array) -> None:
+    def __init__(self, descriptor: Any, array: Any) -> None:
         self.descriptor, self.array = descriptor, array
 
-    def component_descriptor(self):
+    def component_descriptor(self) -> Any:
         return self.descriptor
 
-    def as_arrow_array(self):
+    def as_arrow_array(self) -> Any:
         return self.array
 
 
 _DESCRIPTORS: dict[tuple[str, str], tuple[Any, Any]] = {}
 
 
-def _to_arrow(value, datatype):
+def _to_arrow(value: Any, datatype: Any) -> Any:
     import pyarrow as pa
 
     if isinstance(value, pa.Array):
@@ -61,7 +62,7 @@ def _to_arrow(value, datatype):
     raise TypeError(f"no fast conversion to {datatype}")
 
 
-def component_columns(archetype, lengths, **values) -> list:
+def component_columns(archetype: Any, lengths: npt.ArrayLike, **values: Any) -> list:
     """``archetype.columns(**values).partition(lengths)``, 5-10 times faster.
 
     Rerun's converters cost ~0.1-0.2 ms a call in Python; here the Arrow arrays are built
@@ -87,7 +88,7 @@ def component_columns(archetype, lengths, **values) -> list:
 
 
 
-def time_column(times: np.ndarray):
+def time_column(times: np.ndarray) -> Any:
     """The :data:`TIMELINE` column of sample times (s)."""
     import rerun as rr
 

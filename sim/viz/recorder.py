@@ -47,9 +47,10 @@ import queue
 import threading
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.viz.blueprint import default_blueprint
@@ -73,6 +74,11 @@ from stickinsect.sim.viz.style import (
 )
 from stickinsect.sim.viz.trails import TrailState, trail_rows
 from stickinsect.sim.viz.viewer import CONNECT_TIMEOUT, check_viewer_reachable, rerun_executable, viewer_address
+
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.insect.robot import LeggedRobot
+    from stickinsect.sim.physics.ground import Terrain
+    from stickinsect.sim.results import SimulationResult
 
 #: Application id of every recording.
 APPLICATION_ID = "stickinsect"
@@ -137,7 +143,7 @@ class RerunRecorder:
 
     def __init__(
         self,
-        robot,
+        robot: LeggedRobot,
         config: Mapping[str, Any] | Any | None = None,
         *,
         save_path: str | Path | None = None,
@@ -156,7 +162,7 @@ class RerunRecorder:
         push_scale: float = PUSH_ARROW_LENGTH_PER_NEWTON,
         slip_scale: float = SLIP_ARROW_SECONDS,
         send_blueprint: bool = True,
-        terrain=None,
+        terrain: Terrain | None = None,
         ground_x_range: tuple[float, float] = GROUND_X_RANGE,
         ground_y_range: tuple[float, float] = GROUND_Y_RANGE,
         ground_resolution: float = GROUND_RESOLUTION,
@@ -331,7 +337,7 @@ class RerunRecorder:
                 static=True,
             )
 
-    def _phase_planes(self):
+    def _phase_planes(self) -> list[tuple[str, int, int]]:
         """(entity path, leg index a, leg index b) of every phase-plane diagram."""
         return [
             (f"phase_planes/{kind}/{self.leg_names[i]}_{self.leg_names[j]}", i, j)
@@ -340,7 +346,7 @@ class RerunRecorder:
         ]
 
     # ------------------------------------------------------------------ streaming
-    def append(self, sample: Sample | None = None, /, **values) -> None:
+    def append(self, sample: Sample | None = None, /, **values: Any) -> None:
         """Buffer one sample: a :class:`Sample`, or its fields as keyword arguments.
 
         Arrays are copied, so the caller may reuse its buffers. Nothing is checked or sent
@@ -414,7 +420,7 @@ class RerunRecorder:
     def __enter__(self) -> RerunRecorder:
         return self
 
-    def __exit__(self, *exc) -> None:
+    def __exit__(self, *exc: object) -> None:
         self.close()
 
     # ------------------------------------------------------------------ arrays -> columns
@@ -429,10 +435,10 @@ class RerunRecorder:
         T = len(t)
         times = [time_column(t)]
 
-        def send(path, columns, index=times):
+        def send(path: str, columns: Any, index: Any = times) -> None:  # index: rerun time columns
             rec.send_columns(path, indexes=index, columns=columns)
 
-        def scalars(path, values):
+        def scalars(path: str, values: npt.ArrayLike) -> None:
             values = np.asarray(values, dtype=float).reshape(T, -1)
             send(path, component_columns(rr.Scalars, np.full(T, values.shape[1]), scalars=values.ravel()))
 
@@ -523,7 +529,7 @@ class RerunRecorder:
 
 
 
-def _config_dict(config) -> dict[str, Any]:
+def _config_dict(config: Any) -> dict[str, Any]:
     if config is None:
         return {}
     if hasattr(config, "to_dict"):
@@ -534,7 +540,7 @@ def _config_dict(config) -> dict[str, Any]:
         raise InvalidInputError(f"the run configuration must be JSON-serialisable: {error}") from None
 
 
-def _json_default(value):
+def _json_default(value: Any) -> Any:
     if isinstance(value, np.ndarray):
         return value.tolist()
     if isinstance(value, (np.floating, np.integer, np.bool_)):
@@ -545,7 +551,7 @@ def _json_default(value):
 
 
 
-def record_run(result, robot, config=None, *, terrain=None, **recorder_options) -> RerunRecorder:
+def record_run(result: SimulationResult | Mapping[str, Any], robot: LeggedRobot, config: Any = None, *, terrain: Terrain | None = None, **recorder_options: Any) -> RerunRecorder:
     """Write a finished run (arrays with a leading time axis) to Rerun in one go.
 
     ``result`` has the :class:`Sample` fields as attributes or keys (``time``, ``q``,

@@ -20,12 +20,15 @@ import stickinsect.sim.derived as derived
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.history import RECORDED, Quantity, robot_sizes
 
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.insect.robot import LeggedRobot
 
-def _no_take(step) -> None:  # a derived field is not taken from a step
+
+def _no_take(step: object) -> None:  # a derived field is not taken from a step
     raise NotImplementedError
 
 
-def _field(name, shape, dtype, unit, frame, description) -> Quantity:
+def _field(name: str, shape: tuple[str | int, ...], dtype: type, unit: str, frame: str, description: str) -> Quantity:
     return Quantity(name, shape, dtype, unit, frame, description, _no_take, recorded=False)
 
 
@@ -118,7 +121,7 @@ def stack_samples(samples: Sequence[Sample]) -> dict[str, Any]:
     return arrays
 
 
-def result_arrays(result) -> dict[str, Any]:
+def result_arrays(result: Any) -> dict[str, Any]:
     """The :class:`Sample` fields of a result (object attributes or a mapping) as arrays."""
     get = result.get if isinstance(result, Mapping) else (lambda key, default=None: getattr(result, key, default))
     arrays: dict[str, Any] = {}
@@ -140,16 +143,16 @@ def result_arrays(result) -> dict[str, Any]:
     return arrays
 
 
-def _shaped(value, shape, name, dtype=float):
+def _shaped(value: Any, shape: tuple[int, ...], name: str, dtype: type = float) -> np.ndarray | None:
     if value is None:
         return None
-    array = np.asarray(value, dtype=dtype)
+    array: np.ndarray = np.asarray(value, dtype=dtype)
     if array.size != math.prod(shape):
         raise InvalidInputError(f"{name} must have shape {shape}, got {array.shape}")
     return array.reshape(shape)
 
 
-def complete(arrays: Mapping[str, Any], robot, attachment_x: np.ndarray) -> dict[str, Any]:
+def complete(arrays: Mapping[str, Any], robot: LeggedRobot, attachment_x: np.ndarray) -> dict[str, Any]:
     """Every sample field of consecutive samples (leading time axis T), shapes checked,
     the missing ones derived (:mod:`stickinsect.sim.derived`) or defaulted.
 
@@ -163,11 +166,11 @@ def complete(arrays: Mapping[str, Any], robot, attachment_x: np.ndarray) -> dict
     if np.any(np.diff(t) < 0) or not np.all(np.isfinite(t)):
         raise InvalidInputError("sample times must be finite and non-decreasing")
 
-    def given(name: str):
+    def given(name: str) -> Any:
         field = FIELDS[name]
         return _shaped(arrays.get(name), (T, *field.sample_shape(sizes)), name, field.dtype)
 
-    def given_or(name: str, default):
+    def given_or(name: str, default: Any) -> Any:
         value = given(name)
         return default() if value is None else value
 
@@ -212,7 +215,7 @@ def complete(arrays: Mapping[str, Any], robot, attachment_x: np.ndarray) -> dict
     return values
 
 
-def _polygons(polygons, feet: np.ndarray, in_contact: np.ndarray) -> list[np.ndarray]:
+def _polygons(polygons: Any, feet: np.ndarray, in_contact: np.ndarray) -> list[np.ndarray]:
     """The support polygons given (a list, or NaN-padded (T, N, 3)), or derived."""
     T = len(feet)
     if polygons is None:
