@@ -20,6 +20,7 @@ if TYPE_CHECKING:  # annotations only
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``run`` subcommand's parser to ``subparsers``, with :func:`handle` as its handler."""
     parser = subparsers.add_parser("run", help="walk, optionally recorded to Rerun")
     add_output_option(parser, "--save", "write the recording to this .rrd file")
     add_output_option(parser, "--summary", "write the summary JSON here, atomically")
