@@ -36,7 +36,10 @@ def test_help_shows_help_unit_range_choices_and_default(capsys):
     text = help_text(capsys)
     assert "--r FLOAT speed ratio r = t_swing / t_stance (2.9) (in (0, 1]; default 0.3333333333333333)" in text
     assert "--leg-kp FLOAT leg PD proportional gain K_p (4.2) (unit 1/s^2; in [0, 1e+08]; default 10000.0)" in text
-    assert "--dt FLOAT time step (the thesis's Euler: 1e-4; the default gains need at most 2e-4) (unit s; in [1e-06, 0.01]; default 0.0001)" in text
+    assert (
+        "--dt FLOAT time step (the thesis's Euler: 1e-4; the default gains need at most 2e-4) "
+        "(unit s; in [1e-06, 0.01]; default 0.0001)"
+    ) in text
     assert "--method {svd,qp}" in text and "(one of svd, qp; default svd)" in text
     assert "--qp-wrench-weights X,X,X,X,X,X" in text and "6 comma-separated numbers; default 1.0,1.0,1.0,1.0,1.0,1.0" in text
     assert "--friction NONE|FLOAT" in text and "--preset {beyond,thesis}" in text
