@@ -37,10 +37,12 @@ or no lag of the group): a run too short, fallen early, or with a leg held down 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
+from itertools import pairwise
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.control.gait.analysis import circular_mean_fraction
 from stickinsect.control.gait.theory import CONTRALATERAL_EDGES, IPSILATERAL_EDGES
@@ -65,7 +67,7 @@ class GaitDescriptors:
     contralateral_phase_lag: float
 
 
-def gait_events(time: Sequence[float], in_contact, foot_positions=None, min_travel: float = 0.0) -> GaitEvents:
+def gait_events(time: Sequence[float], in_contact: npt.ArrayLike, foot_positions: npt.ArrayLike | None = None, min_travel: float = 0.0) -> GaitEvents:
     """The lift-offs and touchdowns of a sampled history of contact flags.
 
     Parameters
@@ -143,7 +145,7 @@ def phase_lags(events: GaitEvents, pairs: Sequence[tuple[int, int]], t_start: fl
     for i, j in pairs:
         lifts = _in_window(events.liftoffs[i - 1], t_start, t_end)
         other = events.liftoffs[j - 1]
-        for start, end in zip(lifts[:-1], lifts[1:]):
+        for start, end in pairwise(lifts):
             k = np.searchsorted(other, start, side="left")
             if k < other.size and other[k] < end:
                 when.append(start)
@@ -169,8 +171,8 @@ def descriptors(events: GaitEvents, t_start: float = -math.inf, t_end: float = m
     )
 
 
-def gait_descriptors(time: Sequence[float], in_contact, t_start: float = -math.inf, t_end: float = math.inf,
-                     foot_positions=None, min_travel: float = 0.0) -> GaitDescriptors:
+def gait_descriptors(time: Sequence[float], in_contact: npt.ArrayLike, t_start: float = -math.inf, t_end: float = math.inf,
+                     foot_positions: npt.ArrayLike | None = None, min_travel: float = 0.0) -> GaitDescriptors:
     """:func:`descriptors` of the events of a sampled history (:func:`gait_events`)."""
     return descriptors(gait_events(time, in_contact, foot_positions, min_travel), t_start, t_end)
 

@@ -28,6 +28,7 @@ from dataclasses import dataclass
 from typing import Any, Callable, Iterator
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.control import WalkingController
 from stickinsect.insect import StickInsect, load
@@ -41,8 +42,12 @@ from stickinsect.sim.physics.ground import Terrain
 from stickinsect.sim.physics.terrain_spec import terrain_from_spec
 from stickinsect.sim.results import SimulationResult
 
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.control.controller import ControlOutput
+    from stickinsect.insect.robot import LeggedRobot, ModelTerms
 
-def make_contact_model(robot, config: SimulationConfig, ground: Terrain) -> ContactModel:
+
+def make_contact_model(robot: LeggedRobot, config: SimulationConfig, ground: Terrain) -> ContactModel:
     """The contact model a configuration names (``config.contact_model``, from :data:`CONTACT_MODELS`)."""
     return CONTACT_MODELS[config.contact_model].from_config(robot, config, ground)
 
@@ -71,7 +76,7 @@ class Simulation:
         self,
         config: SimulationConfig | None = None,
         robot: StickInsect | None = None,
-        recorder=None,
+        recorder: Any = None,
         ground: Terrain | None = None,
     ) -> None:
         self.robot = robot if robot is not None else load()
@@ -137,7 +142,7 @@ class Simulation:
         self._stop_reason = reason
         self._stop_requested = True
 
-    def set_state(self, q, v=None) -> None:
+    def set_state(self, q: npt.ArrayLike, v: npt.ArrayLike | None = None) -> None:
         """STATE: put the insect in configuration ``q`` (and velocity ``v``, default zero).
 
         Feet within the ground's contact tolerance start on the ground.
@@ -179,7 +184,7 @@ class Simulation:
         self,
         duration: float | None = None,
         progress: bool = False,
-        callback: Callable[["Simulation"], None] | None = None,
+        callback: Callable[[Simulation], None] | None = None,
     ) -> SimulationResult:
         """SIM: integrate for ``duration`` seconds (default ``config.duration``) or until
         :meth:`stop`, a fall, or a failure of the numerics (the loop of 4.3).
@@ -314,7 +319,7 @@ class Simulation:
             self.controller.set_r(config.r_at(self.time))
         return self.controller.step(terms, self.contact.in_contact, config.dt, forces[:, 2])
 
-    def _sample(self, config: SimulationConfig, history: History, terms, output, forces, pushing: bool) -> str | None:
+    def _sample(self, config: SimulationConfig, history: History, terms: ModelTerms, output: ControlOutput, forces: np.ndarray, pushing: bool) -> str | None:
         """Record the current step (history and recorder); returns the fall's reason, if any."""
         euler = self.robot.body_euler_angles(self.q)
         push = config.push_vector if pushing else _NO_PUSH
@@ -325,7 +330,7 @@ class Simulation:
             return output.gait_failure
         return self._fall_reason(terms.body_position[2], euler)
 
-    def _advance(self, config: SimulationConfig, terms, output, pushing: bool, tally: "_Tally"):
+    def _advance(self, config: SimulationConfig, terms: ModelTerms, output: ControlOutput, pushing: bool, tally: _Tally) -> tuple[ModelTerms, np.ndarray]:
         """One integrator step under the controller's torques (and the push); returns the
         new state's model terms and the contact forces of the step."""
         external = body_wrench_force(self.robot, self.q, config.push_vector) if pushing else None
@@ -335,12 +340,14 @@ class Simulation:
             self.q, self.v, output.tau, self.contact, config.dt, terms=terms, external_force=external
         )
         self.q, self.v, self.contact = result.q, result.v, result.state
-        tally.slip_events += int(np.count_nonzero(result.slips))
+        if result.slips is not None:  # None: the contact model has no friction
+            tally.slip_events += int(np.count_nonzero(result.slips))
         if result.state.holding.any():
             tally.note_hold(self.time, config.dt)
-        return result.terms, result.forces
+        terms = result.terms if result.terms is not None else self.robot.compute_terms(self.q, self.v)  # models give them
+        return terms, result.forces
 
-    def _result(self, config: SimulationConfig, history: History, tally: "_Tally", wall: float) -> SimulationResult:
+    def _result(self, config: SimulationConfig, history: History, tally: _Tally, wall: float) -> SimulationResult:
         """The run's result: its arrays, tallies and metrics."""
         foot_path, controller_config = self.controller.foot_path, self.controller.config
         result = SimulationResult(
@@ -413,7 +420,7 @@ class _Tally:
             self.block_held_from_s = t
         self.block_held_until_s = t + dt
 
-    def count(self, output, in_contact: np.ndarray, steady: bool) -> None:
+    def count(self, output: ControlOutput, in_contact: np.ndarray, steady: bool) -> None:
         self.legs_dropped += output.legs_dropped
         self.fallbacks += int(output.fallback_used)
         if steady:
@@ -444,7 +451,7 @@ def _progress_bar(total: int, enabled: bool):
     return tqdm(total=total, unit="step", unit_scale=True, file=sys.stderr, leave=False)
 
 
-def simulate(config: SimulationConfig | None = None, duration: float | None = None, **kwargs) -> SimulationResult:
+def simulate(config: SimulationConfig | None = None, duration: float | None = None, **kwargs: Any) -> SimulationResult:
     """One run from the initial condition: ``Simulation(config).run(duration)``.
 
     Parameters

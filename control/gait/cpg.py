@@ -11,9 +11,11 @@ Registered as the gait generator ``"cpg"``.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.control.gait.interface import GaitGenerator, register_gait_generator
 from stickinsect.control.gait.theory import (
@@ -56,7 +58,7 @@ N_OSCILLATORS = len(DEFAULT_THETA0)
 # ---------------------------------------------------------------------------------------
 # Fast stepper
 # ---------------------------------------------------------------------------------------
-def _make_rk4(period: float, omega: float, sigma: float, g: Mapping[tuple[int, int], float], phid: np.ndarray):
+def _make_rk4(period: float, omega: float, sigma: float, g: Mapping[tuple[int, int], float], phid: np.ndarray) -> tuple[Callable[..., Any], Callable[..., Any]]:
     """Build an unrolled RK4 step on the transformed phases, in plain floats.
 
     Constants are bound as default arguments (local-variable speed); one call is one step.
@@ -64,11 +66,11 @@ def _make_rk4(period: float, omega: float, sigma: float, g: Mapping[tuple[int, i
     hp = 0.5 * period
     c21, c32, c54, c65, c41, c52, c63 = (float(x) + hp for x in phid)  # phi_d + P/2
 
-    def rates(t1, t2, t3, t4, t5, t6, P=period, hp=hp, k=0.5 * math.pi / sigma, w=omega,
-              c21=c21, c32=c32, c54=c54, c65=c65, c41=c41, c52=c52, c63=c63,
-              g12=g[1, 2], g21=g[2, 1], g23=g[2, 3], g32=g[3, 2], g45=g[4, 5], g54=g[5, 4],
-              g56=g[5, 6], g65=g[6, 5], g14=g[1, 4], g41=g[4, 1], g25=g[2, 5], g52=g[5, 2],
-              g36=g[3, 6], g63=g[6, 3], sin=math.sin):
+    def rates(t1: float, t2: float, t3: float, t4: float, t5: float, t6: float, P: float = period, hp: float = hp, k: float = 0.5 * math.pi / sigma, w: float = omega,
+              c21: float = c21, c32: float = c32, c54: float = c54, c65: float = c65, c41: float = c41, c52: float = c52, c63: float = c63,
+              g12: float = g[1, 2], g21: float = g[2, 1], g23: float = g[2, 3], g32: float = g[3, 2], g45: float = g[4, 5], g54: float = g[5, 4],
+              g56: float = g[5, 6], g65: float = g[6, 5], g14: float = g[1, 4], g41: float = g[4, 1], g25: float = g[2, 5], g52: float = g[5, 2],
+              g36: float = g[3, 6], g63: float = g[6, 3], sin: Callable[[float], float] = math.sin) -> tuple[float, float, float, float, float, float]:
         # psi_ij = wrap(phi_ij_d - (t_i - t_j)) into [-P/2, P/2), then H(psi_ij)
         h21 = sin(k * ((c21 - t2 + t1) % P - hp))
         h32 = sin(k * ((c32 - t3 + t2) % P - hp))
@@ -86,7 +88,7 @@ def _make_rk4(period: float, omega: float, sigma: float, g: Mapping[tuple[int, i
             w + g65 * h65 + g63 * h63,
         )
 
-    def step(t, dt, first_stage=None, P=period, f=rates):
+    def step(t: Sequence[float], dt: float, first_stage: Sequence[float] | None = None, P: float = period, f: Callable[..., tuple[float, ...]] = rates) -> list[float]:
         # first_stage: f(*t) if phases_and_rates() computed it already.
         t1, t2, t3, t4, t5, t6 = t
         h2 = 0.5 * dt
@@ -146,7 +148,7 @@ class PatternGenerator(GaitGenerator):
         t_swing: float = 0.25,
         gains: GainsLike = None,
         sigma_max: float | None = None,
-        theta0=None,
+        theta0: npt.ArrayLike | None = None,
     ) -> None:
         self._r = check_r(r)
         self._t_swing = check_positive(t_swing, "t_swing")
@@ -160,7 +162,7 @@ class PatternGenerator(GaitGenerator):
 
     # -- parameters ----------------------------------------------------------------------
     @staticmethod
-    def _parse_gains(gains: GainsLike):
+    def _parse_gains(gains: GainsLike) -> dict[tuple[int, int], float] | float | None:
         if gains is None:
             return None
         if isinstance(gains, Mapping):
@@ -291,11 +293,11 @@ class PatternGenerator(GaitGenerator):
         """phi_d at the current r (contralateral sign +), shape (7,)."""
         return self._phid.copy()
 
-    def _set_theta(self, theta) -> None:
+    def _set_theta(self, theta: npt.ArrayLike) -> None:
         self._tilde = [float(x) for x in transformed_phase(theta, self._r)]
         self._first_stage = None
 
-    def reset(self, phases=None) -> None:
+    def reset(self, phases: npt.ArrayLike | None = None) -> None:
         """Set the period-2 phases (default :data:`DEFAULT_THETA0`) and the time to 0."""
         th = np.asarray(DEFAULT_THETA0 if phases is None else phases, dtype=float)
         if th.shape != (N_OSCILLATORS,):
@@ -305,7 +307,7 @@ class PatternGenerator(GaitGenerator):
         self._set_theta(th)
         self._time = 0.0
 
-    def restore(self, transformed_phase, time: float) -> None:
+    def restore(self, transformed_phase: npt.ArrayLike, time: float) -> None:
         """Put the network back in a state read from :attr:`transformed_phase` and
         :attr:`time` (the compiled core hands its state back so)."""
         tilde = np.asarray(transformed_phase, dtype=float)
@@ -315,12 +317,12 @@ class PatternGenerator(GaitGenerator):
         self._first_stage = None
         self._time = float(time)
 
-    def steady_phases(self, cycle_fraction) -> np.ndarray:
+    def steady_phases(self, cycle_fraction: np.ndarray) -> np.ndarray:
         """The steady pattern (phi = phi_d, 2.10, 2.11) at cycle fractions ``s``, shape
         ``(len(s), 6)``; leg 1 touches down at s = 0 (:func:`theory.steady_state_phases`)."""
         return steady_state_phases(self._r, cycle_fraction)
 
-    def configure(self, config) -> None:
+    def configure(self, config: Any) -> None:
         """Take a changed ``r``, ``t_swing`` or ``cpg_gain`` of ``config``; phases stay.
 
         Raises
@@ -338,7 +340,7 @@ class PatternGenerator(GaitGenerator):
         if config.cpg_gain != self._gains_spec:
             self.gains = config.cpg_gain
 
-    def copy(self) -> "PatternGenerator":
+    def copy(self) -> PatternGenerator:
         """An independent generator with the same parameters, state and time."""
         other = object.__new__(PatternGenerator)
         other.__dict__.update(self.__dict__)
@@ -349,14 +351,14 @@ class PatternGenerator(GaitGenerator):
         return other
 
     # -- dynamics ------------------------------------------------------------------------
-    def transformed_derivative(self, theta_tilde) -> np.ndarray:
+    def transformed_derivative(self, theta_tilde: npt.ArrayLike) -> np.ndarray:
         """d theta~/dt of (2.2) at transformed phases ``theta_tilde`` (6,)."""
         tt = np.asarray(theta_tilde, dtype=float)
         if tt.shape != (6,):
             raise InvalidInputError(f"theta_tilde must have shape (6,), got {tt.shape}")
         return np.array(self._rates(*(float(x) for x in tt)))
 
-    def derivative(self, theta) -> np.ndarray:
+    def derivative(self, theta: npt.ArrayLike) -> np.ndarray:
         """d theta/dt for period-2 phases ``theta`` (6,): (2.12) plus coupling.
 
         ``d theta/dt = d theta~/dt`` in stance and ``(d theta~/dt)/r`` in swing.
@@ -385,7 +387,7 @@ class PatternGenerator(GaitGenerator):
         theta = period2_phase_of_wrapped(tilde, self._r)  # theta~ stays in [0, 1 + r)
         return theta.tolist(), np.where(tilde < 1.0, tilde_rates, tilde_rates / self._r).tolist()
 
-    def step(self, dt: float, sensed=None) -> None:
+    def step(self, dt: float, sensed: Any = None) -> None:
         """Advance one fixed step of ``dt`` seconds (classical RK4 on theta~).
 
         ``sensed`` is ignored: the oscillators run open loop (chapter 2). RK4's first
@@ -411,7 +413,7 @@ class PatternGenerator(GaitGenerator):
         return times, period2_phase(tildes, self._r)
 
 
-def pattern_generator_from_config(config, n_legs: int) -> PatternGenerator:
+def pattern_generator_from_config(config: Any, n_legs: int) -> PatternGenerator:
     """The ``"cpg"`` factory: the oscillators with ``config``'s r, t_swing, gain and sigma_max.
 
     Raises

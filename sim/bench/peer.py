@@ -28,11 +28,17 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from stickinsect.sim.bench.timing import BenchRow
+
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.insect.robot import LeggedRobot
+    from stickinsect.insect.stick_insect import StickInsect
 
 #: Stages whose rows are whole steps of a simulation loop (microseconds per step): the
 #: peer's ratio is taken against each of their rows present in the run.
@@ -65,8 +71,8 @@ class MujocoPeer:
     leg order, ``floor_height`` the floor's z (m).
     """
 
-    model: object
-    data: object
+    model: Any  # mujoco.MjModel (mujoco is optional and untyped)
+    data: Any  # mujoco.MjData
     initial_qpos: np.ndarray
     joint_qpos: np.ndarray
     joint_dofs: np.ndarray
@@ -142,7 +148,7 @@ class MujocoPeer:
 
     def foot_contacts(self) -> np.ndarray:
         """Whether each foot touches the floor (a MuJoCo contact with it), leg order."""
-        touching = set()
+        touching: set[int] = set()
         for k in range(self.data.ncon):
             contact = self.data.contact[k]
             touching.update((int(contact.geom1), int(contact.geom2)))
@@ -158,12 +164,12 @@ def _index(addresses: np.ndarray) -> slice | np.ndarray:
 
 
 def peer_spec(
-    robot,
+    robot: LeggedRobot,
     dt: float,
     foot_radius: float = FOOT_RADIUS,
     solref: tuple[float, float] = SOLREF,
     armature: float = ARMATURE,
-):
+) -> Any:  # mujoco.MjSpec
     """The ``mujoco.MjSpec`` of the peer: ``robot``'s URDF, a free joint ``root`` on its
     base link, a sphere of ``foot_radius`` centred on each foot frame (massless: inertia
     comes from the URDF only), a floor plane touching the spheres at the thesis pose
@@ -178,7 +184,7 @@ def peer_spec(
     for joint in spec.joints:
         if joint.type == mujoco.mjtJoint.mjJNT_HINGE:
             joint.armature = armature
-    for leg, frame in zip(robot.leg_names, robot.foot_frame_names):
+    for leg, frame in zip(robot.leg_names, robot.foot_frame_names, strict=True):
         spec.body(frame).add_geom(
             name=f"{leg}_foot", type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[foot_radius, 0.0, 0.0], solref=list(solref)
         )
@@ -190,7 +196,7 @@ def peer_spec(
 
 
 def build_peer(
-    robot=None,
+    robot: StickInsect | None = None,
     dt: float | None = None,
     foot_radius: float = FOOT_RADIUS,
     solref: tuple[float, float] = SOLREF,
@@ -246,7 +252,9 @@ def build_peer(
     return peer
 
 
-def _best_rates(runs, reset, steps: int, repeats: int = 5) -> list[float]:
+def _best_rates(
+    runs: Sequence[Callable[[int], object]], reset: Callable[[], object], steps: int, repeats: int = 5
+) -> list[float]:
     """Steps per second of each of ``runs`` over ``steps`` steps, each run after
     ``reset()``, best of ``repeats``; the runs alternate, so a busy machine slows them alike."""
     best = [0.0] * len(runs)

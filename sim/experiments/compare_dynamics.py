@@ -28,7 +28,7 @@ class ModeDifference:
     thesis_releases: np.ndarray  # feet the thesis's rule lifts off, per sample
 
 
-def compare_thesis_and_exact(robot: LeggedRobot, q0, samples: int = 200, seed: int = 0, spread: float = 0.02) -> list[ModeDifference]:
+def compare_thesis_and_exact(robot: LeggedRobot, q0: np.ndarray, samples: int = 200, seed: int = 0, spread: float = 0.02) -> list[ModeDifference]:
     """Body-acceleration differences between the ``thesis`` and ``exact`` modes."""
     rng = np.random.default_rng(seed)
     reference = q0[robot.leg_configuration_indices.ravel()]
@@ -48,7 +48,7 @@ def compare_thesis_and_exact(robot: LeggedRobot, q0, samples: int = 200, seed: i
             (float(np.linalg.norm(difference[:3])), float(np.linalg.norm(difference[3:])), int(thesis.released.sum()))
         )
     return [
-        ModeDifference(count, *(np.array(column) for column in zip(*rows)))
+        ModeDifference(count, *(np.array(column) for column in zip(*rows, strict=True)))
         for count, rows in sorted(by_count.items())
     ]
 
@@ -56,7 +56,8 @@ def compare_thesis_and_exact(robot: LeggedRobot, q0, samples: int = 200, seed: i
 def differences_markdown(differences: list[ModeDifference]) -> str:
     """A markdown table of the thesis-vs-exact body accelerations (m/s^2, rad/s^2), one row per number of feet down."""
     lines = [
-        "| feet down | samples | linear, median (m/s^2) | linear, max | angular, median (rad/s^2) | angular, max | thesis lift-offs per sample |",
+        "| feet down | samples | linear, median (m/s^2) | linear, max | angular, median (rad/s^2) | angular, max "
+        "| thesis lift-offs per sample |",
         "| --- | ---: | ---: | ---: | ---: | ---: | ---: |",
     ]
     for d in differences:

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
@@ -106,7 +107,7 @@ class HeightField(VectorisedTerrain):
         x_range: tuple[float, float],
         y_range: tuple[float, float],
         spacing: float,
-        **kwargs,
+        **kwargs: Any,
     ) -> HeightField:
         """The field of ``z = f(x, y)`` sampled over a rectangle.
 
@@ -136,7 +137,7 @@ class HeightField(VectorisedTerrain):
         y_range: tuple[float, float],
         spacing: float,
         seed: int,
-        **kwargs,
+        **kwargs: Any,
     ) -> HeightField:
         """Smooth random bumps: a sum of plane waves, the same for the same ``seed``.
 
@@ -201,7 +202,9 @@ class HeightField(VectorisedTerrain):
         normals /= np.sqrt(np.einsum("ij,ij->i", normals, normals))[:, None]
         return normals
 
-    def _mesh_lines(self, x_range: tuple[float, float], y_range: tuple[float, float], resolution: float):
+    def _mesh_lines(
+        self, x_range: tuple[float, float], y_range: tuple[float, float], resolution: float
+    ) -> tuple[np.ndarray, np.ndarray]:
         """The regular grid plus the field's node lines in the rectangle."""
         ny, nx = self.grid.shape
         nodes_x = self.origin[0] + self.spacing[0] * np.arange(nx)

@@ -1,8 +1,8 @@
 """Time stepping of the non-smooth walking dynamics (thesis 3.4 and future work 5.2.1).
 
-The rigid contact model (``"rigid"``): one :meth:`RigidIntegrator.step` advances (q, v) by ``dt`` with the torque held constant
-(zero-order hold), and owns the contact bookkeeping (:class:`ContactState`: which feet
-are down and where they were put down). Within a step:
+The rigid contact model (``"rigid"``): one :meth:`RigidIntegrator.step` advances (q, v) by
+``dt`` with the torque held constant (zero-order hold), and owns the contact bookkeeping
+(:class:`ContactState`: which feet are down and where they were put down). Within a step:
 
 1. Touchdown (3.2.1, step 1): a free foot at or below the ground and moving down, or
    one located to reach the ground at this instant, gets the impact (3.8).
@@ -107,7 +107,7 @@ class RigidIntegrator(ContactModel):
         self.max_substeps = 2 * robot.n_feet + 4
 
     @classmethod
-    def from_config(cls, robot: LeggedRobot, config: Any, ground: Terrain) -> "RigidIntegrator":
+    def from_config(cls, robot: LeggedRobot, config: Any, ground: Terrain) -> RigidIntegrator:
         """The config's ``scheme``, ``dynamics`` and ``friction`` on ``ground``."""
         return cls(robot, scheme=config.scheme, dynamics=config.dynamics, ground=ground, friction=config.friction)
 
@@ -127,7 +127,9 @@ class RigidIntegrator(ContactModel):
             )
 
     # ------------------------------------------------------------------ helpers
-    def _touchdown(self, terms: ModelTerms, state: ContactState, due: np.ndarray | None):
+    def _touchdown(
+        self, terms: ModelTerms, state: ContactState, due: np.ndarray | None
+    ) -> tuple[ModelTerms, np.ndarray, np.ndarray | None, np.ndarray]:
         """Step 1 of 3.2.1: impact for free feet at the ground moving down. Returns
         (terms, touched mask, impulses, released mask); impulses None if no foot touched."""
         feet = terms.foot_positions
@@ -153,7 +155,7 @@ class RigidIntegrator(ContactModel):
         )
         state.put_down(touching & result.in_contact, self.ground.surface_points(feet))
         state.lift(result.released)
-        if result.sliding is not None:
+        if result.sliding is not None and result.slip_directions is not None:  # friction: set together
             state.set_sliding(result.sliding, result.slip_directions)
         terms = self.robot.compute_terms(terms.q, result.v)
         return terms, touching & result.in_contact, result.impulses, result.released & ~touching
@@ -175,7 +177,9 @@ class RigidIntegrator(ContactModel):
         moving = state.sliding
         state.slip_directions[moving] = -slip[moving] / speed[moving, None]
 
-    def _advance(self, terms: ModelTerms, dynamics: ContactDynamicsResult, state: ContactState, h: float):
+    def _advance(
+        self, terms: ModelTerms, dynamics: ContactDynamicsResult, state: ContactState, h: float
+    ) -> tuple[np.ndarray, np.ndarray]:
         """One scheme update over ``h`` with the dynamics evaluated at the start."""
         model = self.robot.model
         q, v = terms.q, terms.v
@@ -194,9 +198,9 @@ class RigidIntegrator(ContactModel):
     # ------------------------------------------------------------------ step
     def step(
         self,
-        q,
-        v,
-        tau,
+        q: np.ndarray,
+        v: np.ndarray,
+        tau: np.ndarray,
         state: ContactState,
         dt: float,
         terms: ModelTerms | None = None,
@@ -267,7 +271,7 @@ class RigidIntegrator(ContactModel):
             if np.count_nonzero(dynamics.released):
                 state.lift(dynamics.released)
                 liftoffs |= dynamics.released
-            if dynamics.sliding is not None:
+            if dynamics.sliding is not None and dynamics.slip_directions is not None:  # friction: set together
                 state.set_sliding(dynamics.sliding, dynamics.slip_directions)
                 slips |= dynamics.slipped
             h = remaining

@@ -38,9 +38,11 @@ class ContactState:
 
     in_contact: np.ndarray
     anchors: np.ndarray
-    sliding: np.ndarray | None = None
-    slip_directions: np.ndarray | None = None
-    held: np.ndarray | None = None
+    # None in the constructor means "none sliding"; __post_init__ makes it an array, which
+    # is what every reader gets, hence the declared type.
+    sliding: np.ndarray = None  # type: ignore[assignment]  # None -> zeros in __post_init__
+    slip_directions: np.ndarray = None  # type: ignore[assignment]  # None -> zeros in __post_init__
+    held: np.ndarray = None  # type: ignore[assignment]  # None -> none held, in __post_init__
 
     def __post_init__(self) -> None:
         n = self.in_contact.size
@@ -57,14 +59,14 @@ class ContactState:
         return self.held & self.in_contact
 
     @classmethod
-    def airborne(cls, n_feet: int) -> "ContactState":
+    def airborne(cls, n_feet: int) -> ContactState:
         """No foot on the ground."""
         return cls(np.zeros(n_feet, dtype=bool), np.full((n_feet, 3), np.nan))
 
     @classmethod
     def from_feet(
         cls, foot_positions: np.ndarray, ground: Terrain | None = None, tolerance: float = 1e-6
-    ) -> "ContactState":
+    ) -> ContactState:
         """Feet within ``tolerance`` (m) of the ground are grounded, anchored below themselves."""
         ground = FlatGround() if ground is None else ground
         foot_positions = np.asarray(foot_positions, dtype=float)
@@ -73,7 +75,7 @@ class ContactState:
         anchors[down] = ground.surface_points(foot_positions[down]) if down.any() else anchors[down]
         return cls(down, anchors)
 
-    def copy(self) -> "ContactState":
+    def copy(self) -> ContactState:
         """An independent copy (every array copied)."""
         return ContactState(
             self.in_contact.copy(), self.anchors.copy(), self.sliding.copy(), self.slip_directions.copy(),

@@ -19,12 +19,14 @@ import contextlib
 import json
 import os
 import threading
+from collections.abc import Iterable
 from concurrent.futures import Future
 from concurrent.futures import TimeoutError as FutureTimeout
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.insect.errors import StickInsectError
 
@@ -53,13 +55,15 @@ class ServerError(StickInsectError):
         super().__init__(f"{error_type}: {message}")
 
     @classmethod
-    def from_reply(cls, reply: dict[str, Any]) -> "ServerError":
+    def from_reply(cls, reply: dict[str, Any]) -> ServerError:
         """The error a failed reply carries (its ``error.type`` and ``error.message``)."""
-        error = reply.get("error") if isinstance(reply.get("error"), dict) else {}
+        error = reply.get("error")
+        if not isinstance(error, dict):
+            error = {}
         return cls(str(error.get("type", "UnknownError")), str(error.get("message", "")), reply)
 
 
-def _state_array(values) -> np.ndarray:
+def _state_array(values: Iterable[float | None]) -> np.ndarray:
     """A reply's state as floats (null, a non-finite number on the wire, as NaN)."""
     return np.array([np.nan if value is None else value for value in values], dtype=float)
 
@@ -92,7 +96,7 @@ class Reply:
     raw: dict
 
     @classmethod
-    def from_message(cls, message: dict[str, Any]) -> "Reply":
+    def from_message(cls, message: dict[str, Any]) -> Reply:
         """The reply of a decoded server message; ``state`` as a float array (SI units, the server's state vector)."""
         return cls(
             tag=int(message["tag"]),
@@ -152,9 +156,9 @@ class SimulationClient:
             raise ConnectionRefusedError(f"{url} refused the connection: HTTP {status}, {reason}") from None
         self._lock = threading.Condition()
         self._tag = 0
-        self._pending: dict[int, Future] = {}
+        self._pending: dict[int | None, Future] = {}  # by tag (None: a reply without one)
         self._events: collections.deque[dict[str, Any]] = collections.deque()
-        self._done: dict[int, dict[str, Any]] = {}
+        self._done: dict[int | None, dict[str, Any]] = {}
         self._sim_tag: int | None = None
         self._closed_error: StickInsectError | ConnectionError | None = None
         self._reader = threading.Thread(target=self._read, name="stickinsect-client", daemon=True)
@@ -192,7 +196,7 @@ class SimulationClient:
         """STOP: end the run; the reply comes after the run's DONE message."""
         return self._request("STOP")
 
-    def state(self, state=None, **parameters: Any) -> Reply:
+    def state(self, state: npt.ArrayLike | None = None, **parameters: Any) -> Reply:
         """STATE: read the state; with ``state`` (24 numbers) pose the insect; with
         keywords (any SimulationConfig/ControllerConfig field, tuples as lists, ``time_step``,
         ``time_interval``) change settings. Parameters may change during a run."""
@@ -234,7 +238,7 @@ class SimulationClient:
             arrived = self._lock.wait_for(lambda: tag in self._done or self._closed_error is not None, timeout)
             if not arrived:
                 raise TimeoutError(f"no DONE for the SIM of tag {tag} within {timeout} s")
-            if tag not in self._done:
+            if tag not in self._done and self._closed_error is not None:  # the wait ended on it
                 raise self._closed_error
             done = self._done[tag]
         if done.get("ok") is False:
@@ -247,10 +251,10 @@ class SimulationClient:
         self._exit_stack.close()
         self._reader.join(self.timeout)
 
-    def __enter__(self) -> "SimulationClient":
+    def __enter__(self) -> SimulationClient:
         return self
 
-    def __exit__(self, *exc) -> None:
+    def __exit__(self, *exc: object) -> None:
         self.close()
 
     def _request(self, command: str, **fields: Any) -> Reply:

@@ -46,10 +46,12 @@ from __future__ import annotations
 import json
 import queue
 import threading
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Any, Mapping
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.viz.blueprint import default_blueprint
@@ -79,6 +81,11 @@ from stickinsect.sim.viz.viewer import (
     rerun_executable,
     viewer_address,
 )
+
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.insect.robot import LeggedRobot
+    from stickinsect.sim.physics.ground import Terrain
+    from stickinsect.sim.results import SimulationResult
 
 #: Application id of every recording.
 APPLICATION_ID = "stickinsect"
@@ -143,7 +150,7 @@ class RerunRecorder:
 
     def __init__(
         self,
-        robot,
+        robot: LeggedRobot,
         config: Mapping[str, Any] | Any | None = None,
         *,
         save_path: str | Path | None = None,
@@ -162,7 +169,7 @@ class RerunRecorder:
         push_scale: float = PUSH_ARROW_LENGTH_PER_NEWTON,
         slip_scale: float = SLIP_ARROW_SECONDS,
         send_blueprint: bool = True,
-        terrain=None,
+        terrain: Terrain | None = None,
         ground_x_range: tuple[float, float] = GROUND_X_RANGE,
         ground_y_range: tuple[float, float] = GROUND_Y_RANGE,
         ground_resolution: float = GROUND_RESOLUTION,
@@ -219,7 +226,7 @@ class RerunRecorder:
 
         self.rec = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id)
         blueprint = default_blueprint(robot.leg_names, self.drawing.robot_name) if send_blueprint else None
-        sinks = []
+        sinks: list[Any] = []  # rerun's FileSink, GrpcSink, GrpcServerSink
         if self.save_path is not None:
             self.save_path.parent.mkdir(parents=True, exist_ok=True)
             sinks.append(rr.FileSink(str(self.save_path)))
@@ -308,10 +315,10 @@ class RerunRecorder:
         push_label = f"push ({self.push_scale * 10.0:g} mm per 10 mN)"  # 10 mN * push_scale m/N, in mm
         rec.log("world/push", rr.Arrows3D.from_fields(colors=[PUSH_COLOUR], radii=0.0004, labels=[push_label]), static=True)
         if self.ground_mesh is not None:
-            vertices, triangles, normals, colours = self.ground_mesh
+            vertices, triangles, normals, vertex_colours = self.ground_mesh
             rec.log(
                 "world/ground",
-                rr.Mesh3D(vertex_positions=vertices, triangle_indices=triangles, vertex_normals=normals, vertex_colors=colours),
+                rr.Mesh3D(vertex_positions=vertices, triangle_indices=triangles, vertex_normals=normals, vertex_colors=vertex_colours),
                 static=True,
             )
 
@@ -367,7 +374,7 @@ class RerunRecorder:
             ),
         )
 
-    def _phase_planes(self):
+    def _phase_planes(self) -> list[tuple[str, int, int]]:
         """(entity path, leg index a, leg index b) of every phase-plane diagram."""
         return [
             (f"phase_planes/{kind}/{self.leg_names[i]}_{self.leg_names[j]}", i, j)
@@ -376,7 +383,7 @@ class RerunRecorder:
         ]
 
     # ------------------------------------------------------------------ streaming
-    def append(self, sample: Sample | None = None, /, **values) -> None:
+    def append(self, sample: Sample | None = None, /, **values: Any) -> None:
         """Buffer one sample: a :class:`Sample`, or its fields as keyword arguments.
 
         Arrays are copied, so the caller may reuse its buffers. Nothing is checked or sent
@@ -416,7 +423,7 @@ class RerunRecorder:
                     return
                 if self._sender_error is None:
                     self._send_columns(completed)
-            except BaseException as error:  # noqa: BLE001 - handed to the caller's thread
+            except BaseException as error:  # every error, handed to the caller's thread
                 self._sender_error = error
             finally:
                 self._pending.task_done()
@@ -467,10 +474,10 @@ class RerunRecorder:
         self.close_error = "; ".join(problems)
         self._rr.unregister_shutdown()
 
-    def __enter__(self) -> "RerunRecorder":
+    def __enter__(self) -> RerunRecorder:
         return self
 
-    def __exit__(self, *exc) -> None:
+    def __exit__(self, *exc: object) -> None:
         self.close()
 
     # ------------------------------------------------------------------ arrays -> columns
@@ -485,10 +492,10 @@ class RerunRecorder:
         T = len(t)
         times = [time_column(t)]
 
-        def send(path, columns, index=times):
+        def send(path: str, columns: Any, index: Any = times) -> None:  # index: rerun time columns
             rec.send_columns(path, indexes=index, columns=columns)
 
-        def scalars(path, values):
+        def scalars(path: str, values: npt.ArrayLike) -> None:
             values = np.asarray(values, dtype=float).reshape(T, -1)
             send(path, component_columns(rr.Scalars, np.full(T, values.shape[1]), scalars=values.ravel()))
 
@@ -500,7 +507,7 @@ class RerunRecorder:
                 parent_frame=[_ROOT_FRAME] * T, child_frame=[self.drawing.root_link] * T,
             ),
         )
-        for name, qi in zip(self.drawing.joint_names, self.drawing.joint_q_indices):
+        for name, qi in zip(self.drawing.joint_names, self.drawing.joint_q_indices, strict=True):
             send(f"transforms/joints/{name}", self.drawing.joint_columns(name, q[:, qi]))
 
         per_foot = np.full(T, n)
@@ -546,7 +553,7 @@ class RerunRecorder:
         both = np.concatenate([d["foot_positions"], d["desired_foot_positions"]], axis=1)  # (T, 2n, 3)
         rows, trails = trail_rows(t, both, self._trace_state, self.trace_rate, self.trace_update_rate, self.trace_window)
         if len(rows):
-            row_times = [time_column(t[rows])]
+            row_times: list[Any] | None = [time_column(t[rows])]
             for label, legs in (("actual", range(n)), ("desired", range(n, 2 * n))):
                 strips = [trail[:, k] for trail in trails for k in legs]
                 send(f"world/feet/trace/{label}", component_columns(rr.LineStrips3D, np.full(len(rows), n), strips=line_strips(strips, 3, rr.components.LineStrip3DBatch)), row_times)
@@ -579,7 +586,7 @@ class RerunRecorder:
 
 
 
-def _config_dict(config) -> dict[str, Any]:
+def _config_dict(config: Any) -> dict[str, Any]:
     if config is None:
         return {}
     if hasattr(config, "to_dict"):
@@ -590,7 +597,7 @@ def _config_dict(config) -> dict[str, Any]:
         raise InvalidInputError(f"the run configuration must be JSON-serialisable: {error}") from None
 
 
-def _json_default(value):
+def _json_default(value: Any) -> Any:
     if isinstance(value, np.ndarray):
         return value.tolist()
     if isinstance(value, (np.floating, np.integer, np.bool_)):
@@ -601,7 +608,7 @@ def _json_default(value):
 
 
 
-def record_run(result, robot, config=None, *, terrain=None, **recorder_options) -> RerunRecorder:
+def record_run(result: SimulationResult | Mapping[str, Any], robot: LeggedRobot, config: Any = None, *, terrain: Terrain | None = None, **recorder_options: Any) -> RerunRecorder:
     """Write a finished run (arrays with a leading time axis) to Rerun in one go.
 
     ``result`` has the :class:`Sample` fields as attributes or keys (``time``, ``q``,

@@ -131,7 +131,7 @@ def finished_within(call: Callable[[], object], timeout: float) -> bool:
     def run() -> None:
         try:
             call()
-        except BaseException as error:  # noqa: BLE001 - handed to the caller's thread
+        except BaseException as error:  # every error, handed to the caller's thread
             raised.append(error)
 
     thread = threading.Thread(target=run, name="stickinsect-rerun-call", daemon=True)

@@ -7,7 +7,7 @@ import argparse
 from stickinsect.insect.errors import InvalidInputError
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``bench`` subcommand's parser to ``subparsers``, with :func:`handle` as its handler."""
     parser = subparsers.add_parser("bench", help="print microseconds per call of every stage")
     parser.add_argument("--stage", action="append", help="only this stage (repeatable)")

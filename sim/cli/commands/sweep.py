@@ -13,13 +13,13 @@ from stickinsect.sim.cli.options import (
     parse_number,
 )
 from stickinsect.sim.config import field_setting
-from stickinsect.sim.output_files import write_text_atomic
 from stickinsect.sim.experiments.sweep import DEFAULT_RATIOS, ratio_label
+from stickinsect.sim.output_files import write_text_atomic
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``sweep`` subcommand's parser to ``subparsers``, with :func:`handle` as its handler."""
-    methods = field_setting("method").allowed()
+    methods = field_setting("method").allowed() or ()  # a registry: never None
     defaults = ",".join(ratio_label(r) for r in DEFAULT_RATIOS)
     parser = subparsers.add_parser("sweep", help="walk over a range of speeds r and tabulate stability")
     parser.add_argument("--ratios", type=argument_type(comma_separated(parse_number)), default=list(DEFAULT_RATIOS),

@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
+from itertools import pairwise
+
 import numpy as np
 import pytest
 
 from stickinsect.insect.errors import InvalidInputError
+from stickinsect.sim import SimulationConfig, simulate
 from stickinsect.sim.experiments.standing import holding_torque
 from stickinsect.sim.physics import CompliantContact, CompliantIntegrator, ContactState, mechanical_energy
-from stickinsect.sim import SimulationConfig, simulate
 
 DT = 1e-4
 
@@ -110,12 +112,11 @@ def test_walk_converges_to_the_rigid_walk_as_stiffness_grows():
         compliant = _walk("compliant", stiffness)
         assert not compliant.fell
         errors.append(np.abs(compliant.q[:, :3] - rigid.q[:, :3]).max())
-    assert all(later < earlier for earlier, later in zip(errors, errors[1:])), errors
+    assert all(later < earlier for earlier, later in pairwise(errors)), errors
     assert errors[-1] < 0.1 * errors[0], errors
 
 
-def test_bad_parameters_are_refused(stick_insect):
-    robot, _ = stick_insect, stick_insect.initial_configuration()
+def test_bad_parameters_are_refused():
     with pytest.raises(InvalidInputError, match="stiffness"):
         CompliantContact(stiffness=0.0)
     with pytest.raises(InvalidInputError, match="damping"):

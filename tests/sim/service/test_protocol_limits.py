@@ -11,13 +11,13 @@ import pytest
 
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.service.protocol import (
-    encode,
     ERROR_TYPES,
     INTERNAL_ERROR,
     MAX_DURATION,
     MAX_MESSAGE_CHARS,
     MAX_NESTING,
     decode,
+    encode,
     nesting_depth,
 )
 from stickinsect.sim.service.server import SimulationServer

@@ -1,4 +1,5 @@
-"""The simulation server (sim.service.server, sim.service.protocol) and its client (sim.service.client), over a real WebSocket.
+"""The simulation server (sim.service.server, sim.service.protocol) and its client
+(sim.service.client), over a real WebSocket.
 
 A server process runs on a loopback port for the whole module; every test drives it
 through :class:`SimulationClient` (or a raw WebSocket) and checks the physics it reports
@@ -16,8 +17,8 @@ import numpy as np
 import pytest
 from websockets.sync.client import connect
 
-from stickinsect.sim.service.client import ServerError, SimulationClient
 from stickinsect.sim.config import field_settings
+from stickinsect.sim.service.client import ServerError, SimulationClient
 from stickinsect.sim.service.processes import start_server
 from stickinsect.sim.service.protocol import (
     DEFAULT_TIME_INTERVAL,
