@@ -39,7 +39,6 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import numpy.typing as npt
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
 
@@ -61,7 +60,7 @@ def stance_plane_path(
     lift_height: float,
     touchdown_slope: float = 0.0,
     touchdown_depth: float = 0.0,
-    offsets: "PathOffsets | None" = None,
+    offsets: PathOffsets | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """The forward and vertical parts of (4.1) and their derivatives in theta, any shape.
 
@@ -138,7 +137,7 @@ class PathOffsets:
             object.__setattr__(self, name, values)
 
     @classmethod
-    def zeros(cls, n_legs: int) -> "PathOffsets":
+    def zeros(cls, n_legs: int) -> PathOffsets:
         """No move: the thesis's path for ``n_legs`` legs."""
         zero = (0.0,) * n_legs
         return cls(zero, zero, zero, zero)
@@ -324,7 +323,7 @@ class FootPath:
         position: list[float] = []
         velocity: list[float] = []
         for (ax, ay, az), th, rate, a, p, h, e in zip(
-            attach, theta, theta_rate, offsets.aep, offsets.pep, offsets.lift, offsets.depth
+            attach, theta, theta_rate, offsets.aep, offsets.pep, offsets.lift, offsets.depth, strict=True
         ):
             depth = d + e
             if th < 1.0:

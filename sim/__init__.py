@@ -8,9 +8,9 @@ Layers, each importing only those before it:
 
 from __future__ import annotations
 
+from stickinsect.sim.batch import Batch, simulate_many
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.physics import forward_dynamics
 from stickinsect.sim.simulation import Simulation, SimulationResult, simulate
-from stickinsect.sim.batch import Batch, simulate_many
 
 __all__ = ["Batch", "Simulation", "SimulationConfig", "SimulationResult", "forward_dynamics", "simulate", "simulate_many"]

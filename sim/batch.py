@@ -22,7 +22,7 @@ index once every world's steps are done. A configuration that cannot start raise
 from __future__ import annotations
 
 import os
-from typing import Iterable, Sequence
+from collections.abc import Iterable, Sequence
 
 import numpy as np
 
@@ -134,7 +134,7 @@ class Batch:
             [walk.native for walk in walks], [run.history.buffers for run in runs], int(samples),
             [run.n_steps for run in runs], [second_half_start(run.n_steps) for run in runs],
         )
-        for k, i in enumerate(stepped):
+        for k in range(len(stepped)):
             runs[k].history.count = walks[k].row
         for k in failed:  # the world's state and tallies as the failed step left them
             walks[k].store(self.simulations[stepped[k]], runs[k].tally)

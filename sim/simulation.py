@@ -23,9 +23,10 @@ import dataclasses
 import math
 import sys
 import time
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
-from typing import Any, Callable, Iterator
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import numpy.typing as npt
@@ -201,7 +202,7 @@ class Simulation:
         self.run_steps(run, callback)
         return self.end_run(run)
 
-    def begin_run(self, duration: float | None = None, progress: bool = False) -> "Run":
+    def begin_run(self, duration: float | None = None, progress: bool = False) -> Run:
         """The start of :meth:`run`: check the duration, allocate the history and the tallies,
         and name the backend (:attr:`backend_reason`). :class:`~stickinsect.sim.batch.Batch`
         steps such runs itself and ends them with :meth:`end_run`."""
@@ -222,12 +223,12 @@ class Simulation:
             start_wall=time.perf_counter(),
         )
 
-    def core_walk(self, run: "Run") -> CoreWalk:
+    def core_walk(self, run: Run) -> CoreWalk:
         """The core's walk of ``run`` (from :meth:`begin_run`) from the current state, at its step 0."""
         self._core_stale = self._state_replaced = False
         return CoreWalk(self, run.config, run.tally, step=0, start_time=self.time, row=0)
 
-    def run_steps(self, run: "Run", callback: Callable[["Simulation"], None] | None = None) -> None:
+    def run_steps(self, run: Run, callback: Callable[[Simulation], None] | None = None) -> None:
         """The loop of :meth:`run` on the backend :meth:`begin_run` named, the numerics'
         failures recorded as falls (:func:`falls_recorded`)."""
         loop = self._loop if self.backend_reason is not None else self._loop_core
@@ -240,14 +241,14 @@ class Simulation:
             if self.recorder is not None:
                 self.recorder.flush()
 
-    def end_run(self, run: "Run") -> SimulationResult:
+    def end_run(self, run: Run) -> SimulationResult:
         """The end of :meth:`run`: the result of ``run``'s history and tallies."""
         if self._stop_requested:
             run.tally.stopped, run.tally.stop_reason = True, self._stop_reason
         return self._result(run.config, run.history, run.tally, time.perf_counter() - run.start_wall)
 
     # ------------------------------------------------------------------ the loop's steps
-    def _loop(self, run: "Run", callback) -> None:
+    def _loop(self, run: Run, callback) -> None:
         """Steps 0..n_steps: control, sample every ``record_every`` steps, then advance."""
         config, n_steps, history, tally, bar = run.config, run.n_steps, run.history, run.tally, run.bar
         steady_from = second_half_start(n_steps)
@@ -274,7 +275,7 @@ class Simulation:
             terms, forces = self._advance(config, terms, output, pushing, tally)
             self.time = start_time + (step + 1) * config.dt
 
-    def _loop_core(self, run: "Run", callback) -> None:
+    def _loop_core(self, run: Run, callback) -> None:
         """:meth:`_loop` on the compiled core: it runs the steps between samples with the GIL
         released and writes the samples into the same buffers; the recorder, the callback,
         the progress bar and STOP act at every sample as before. A callback sees the state
@@ -382,7 +383,7 @@ _NO_PUSH = np.zeros(3)
 
 
 @contextmanager
-def falls_recorded(tally: "_Tally") -> Iterator[None]:
+def falls_recorded(tally: _Tally) -> Iterator[None]:
     """The numerics' failures inside as falls with a named reason in ``tally`` (a fall is a
     result, not a crash): a singular leg, a state that is not finite, a solver that failed."""
     try:

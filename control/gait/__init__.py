@@ -22,16 +22,15 @@ Modules: :mod:`.interface` (the interface and the registry), :mod:`.theory` (the
 
 from __future__ import annotations
 
+# Importing the generators registers them, the thesis's first: choices list "cpg", "hybrid", "rules".
+from stickinsect.control.gait import cpg as _cpg  # noqa: F401
+from stickinsect.control.gait import hybrid as _hybrid  # noqa: F401
+from stickinsect.control.gait import rules as _rules  # noqa: F401
 from stickinsect.control.gait.interface import (
     GAIT_GENERATORS,
     GaitGenerator,
     GaitGeneratorFactory,
     register_gait_generator,
 )
-
-# Importing the generators registers them, the thesis's first: choices list "cpg", "rules", "hybrid".
-from stickinsect.control.gait import cpg as _cpg  # noqa: E402,F401,I001
-from stickinsect.control.gait import rules as _rules  # noqa: E402,F401
-from stickinsect.control.gait import hybrid as _hybrid  # noqa: E402,F401
 
 __all__ = ["GAIT_GENERATORS", "GaitGenerator", "GaitGeneratorFactory", "register_gait_generator"]

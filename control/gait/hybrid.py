@@ -32,8 +32,8 @@ import math
 import numpy as np
 
 from stickinsect.control.footpath import PathOffsets
-from stickinsect.control.gait.interface import GaitGenerator, register_gait_generator
 from stickinsect.control.gait.cpg import PatternGenerator, pattern_generator_from_config
+from stickinsect.control.gait.interface import GaitGenerator, register_gait_generator
 from stickinsect.control.gait.sensed import Sensed
 from stickinsect.control.gait.theory import check_positive
 from stickinsect.control.gait.watchdog import MIN_CARRYING_FEET, GaitWatchdog
@@ -148,7 +148,7 @@ class ReflexOscillators(GaitGenerator):
         """The oscillators' :meth:`~PatternGenerator.phases_and_rates`, with 0 for a waiting leg."""
         theta, rates = self.oscillators.phases_and_rates(nominal)
         waiting = self._gated | self._searching
-        return theta, [0.0 if wait else rate for rate, wait in zip(rates, waiting)]
+        return theta, [0.0 if wait else rate for rate, wait in zip(rates, waiting, strict=True)]
 
     def set_speed(self, r: float) -> None:
         """The oscillators' :meth:`~PatternGenerator.set_speed`; the watchdog's bound follows."""

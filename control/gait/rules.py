@@ -64,8 +64,8 @@ import math
 import numpy as np
 
 from stickinsect.control.footpath import PathOffsets
-from stickinsect.control.gait.interface import GaitGenerator, register_gait_generator
 from stickinsect.control.gait.cpg import DEFAULT_THETA0
+from stickinsect.control.gait.interface import GaitGenerator, register_gait_generator
 from stickinsect.control.gait.sensed import Sensed
 from stickinsect.control.gait.theory import check_positive, check_r, steady_state_phases
 from stickinsect.control.gait.watchdog import GaitWatchdog

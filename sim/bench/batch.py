@@ -9,7 +9,7 @@ of the cores the batch got, the CPU rate whether a world costs what it costs alo
 from __future__ import annotations
 
 import time
-from typing import Callable
+from collections.abc import Callable
 
 from stickinsect.sim.bench.timing import BenchRow, cpu_seconds
 
@@ -49,7 +49,7 @@ def bench_batch(calls: int) -> list[BenchRow]:
         configs = [config.replace(seed=k) for k in range(n)]
         single = None
         for threads in THREADS:
-            rate, cpu_rate = _best_rates(lambda: Batch(configs, threads=threads),
+            rate, cpu_rate = _best_rates(lambda configs=configs, threads=threads: Batch(configs, threads=threads),
                                          lambda b: sum(r.steps for r in b.results()), repeats=2)
             single = rate if threads == 1 else single
             note = (f"{rate:.0f} steps/s, {rate / single:.2f}x 1 thread; "

@@ -175,7 +175,7 @@ class CoreWalk:
         return self._walk.fall_reason
 
     @property
-    def native(self) -> "_core.Walk":
+    def native(self) -> _core.Walk:
         """The core's walk itself (for :class:`~stickinsect.sim.batch.Batch`'s pool of threads)."""
         return self._walk
 

@@ -50,7 +50,7 @@ class EnvConfig:
     def __post_init__(self) -> None:
         validate(self)
 
-    def replace(self, **changes: Any) -> "EnvConfig":
+    def replace(self, **changes: Any) -> EnvConfig:
         """A copy with ``changes``; SimulationConfig's fields go to ``simulation``."""
         own = {f.name for f in dataclasses.fields(self)}
         mine = {k: v for k, v in changes.items() if k in own}

@@ -55,7 +55,7 @@ def configs():
 def test_each_world_is_its_run_alone_bit_for_bit(configs, threads):
     batched = simulate_many(configs, threads=threads)
     assert len(batched) == len(configs)
-    for config, result in zip(configs, batched):
+    for config, result in zip(configs, batched, strict=True):
         _assert_identical(simulate(config), result)
 
 
@@ -64,7 +64,7 @@ def test_worlds_fall_at_different_times_and_the_others_finish(configs):
     fallen = [r for r in results if r.fell]
     assert len(fallen) == 2 and all("too low" in r.fall_reason for r in fallen)
     assert fallen[0].time[-1] < fallen[1].time[-1]  # the damped legs hold a little longer
-    for config, result in zip(configs, results):
+    for config, result in zip(configs, results, strict=True):
         if not result.fell:
             assert result.time[-1] == pytest.approx(config.duration)
 

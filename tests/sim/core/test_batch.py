@@ -15,7 +15,7 @@ from stickinsect.sim.simulation import Simulation
 def _walks(n: int, duration: float = 0.02):
     simulations = [Simulation(SimulationConfig(duration=duration, seed=k)) for k in range(n)]
     runs = [s.begin_run() for s in simulations]
-    return [s.core_walk(r).native for s, r in zip(simulations, runs)], runs
+    return [s.core_walk(r).native for s, r in zip(simulations, runs, strict=True)], runs
 
 
 @pytest.mark.parametrize("threads", [1, 2, 5])
@@ -26,7 +26,7 @@ def test_every_walk_runs_its_samples_once_per_round(threads):
     failed = pool.run(walks, [r.history.buffers for r in runs], 2, [r.n_steps for r in runs], [0] * 7)
     assert failed == [] and [w.row for w in walks] == [2] * 7 and not any(w.finished for w in walks)
     pool.run(walks, [r.history.buffers for r in runs], 100, [r.n_steps for r in runs], [0] * 7)
-    assert all(w.finished and w.step == r.n_steps for w, r in zip(walks, runs))
+    assert all(w.finished and w.step == r.n_steps for w, r in zip(walks, runs, strict=True))
 
 
 def test_bad_rounds_are_refused():

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-import stickinsect.envs  # noqa: F401  (registers StickInsect-v0)
+import stickinsect.envs
 from stickinsect.sim.envs import EnvConfig, StickInsectEnv
 from stickinsect.sim.simulation import simulate
 

@@ -50,7 +50,7 @@ def test_the_vector_env_is_n_single_envs_bit_for_bit():
         observation, reward, terminated, truncated, _ = vector.step(action)
         rows.append(observation)
         rewards.append(reward)
-        ends.append(list(zip(terminated, truncated)))
+        ends.append(list(zip(terminated, truncated, strict=True)))
     rows, rewards = np.array(rows), np.array(rewards)
     assert any(t for step in ends for _, t in step)  # the time limit passed: autoresets happened
     for i in range(n):
