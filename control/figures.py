@@ -18,15 +18,16 @@ With the linear profile the phase-plane diagram is made of straight segments of 
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Sequence
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-
-from stickinsect.insect.errors import InvalidInputError
+import numpy.typing as npt
 
 from stickinsect.control.footpath import stance_plane_path
 from stickinsect.control.gait.cpg import PatternGenerator
 from stickinsect.control.gait.theory import steady_state_phases
+from stickinsect.insect.errors import InvalidInputError
 from stickinsect.insect.parameters import CONTRALATERAL_PAIRS, IPSILATERAL_PAIRS, LEG_NAMES
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -53,7 +54,7 @@ _PAIRS = {"ipsilateral": IPSILATERAL_PAIRS[0][::-1], "contralateral": CONTRALATE
 FOOT_MOTIONS = ("cosine", "linear")
 
 
-def foot_position(theta, L: float = 1.0, foot_motion: str = "cosine") -> np.ndarray:
+def foot_position(theta: npt.ArrayLike, L: float = 1.0, foot_motion: str = "cosine") -> np.ndarray:
     """Horizontal (forward) foot position for period-2 phases ``theta`` (see module doc).
 
     ``"cosine"`` is the forward part of the foot path (4.1)
@@ -71,8 +72,8 @@ def simulate_oscillators(
     r: float,
     n_cycles: float = 8.0,
     steps_per_cycle: int = 200,
-    theta0=None,
-    **generator_kwargs,
+    theta0: npt.ArrayLike | None = None,
+    **generator_kwargs: Any,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Run the pattern generator alone for ``n_cycles`` uncoupled cycle times.
 
@@ -83,7 +84,7 @@ def simulate_oscillators(
     return pg.record(n_cycles * pg.cycle_time, dt)
 
 
-def new_figure(figsize) -> "Figure":
+def new_figure(figsize: tuple[float, float]) -> Figure:
     """A pyplot-free figure on the Agg canvas (no global state, no GUI backend)."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -93,7 +94,7 @@ def new_figure(figsize) -> "Figure":
     return fig
 
 
-def _draw_phase_plane(ax, r, pair, n_cycles, steps_per_cycle, theta0, foot_motion, L, generator_kwargs):
+def _draw_phase_plane(ax: Any, r: float, pair: tuple[int, int], n_cycles: float, steps_per_cycle: int, theta0: npt.ArrayLike | None, foot_motion: str, L: float, generator_kwargs: dict[str, Any]) -> None:
     i, j = pair
     if not (1 <= i <= 6 and 1 <= j <= 6 and i != j):
         raise InvalidInputError(f"pair must be two different legs in 1..6, got {pair}")
@@ -120,12 +121,12 @@ def phase_plane_figure(
     kind: str = "ipsilateral",
     pair: tuple[int, int] | None = None,
     n_cycles: float = 8.0,
-    theta0=None,
+    theta0: npt.ArrayLike | None = None,
     foot_motion: str = "cosine",
     L: float = 1.0,
     steps_per_cycle: int = 200,
-    **generator_kwargs,
-) -> "Figure":
+    **generator_kwargs: Any,
+) -> Figure:
     """Phase-plane diagram (2.2.1) of two legs from a simulated oscillator run (Figs. 2.3, 2.4).
 
     Parameters
@@ -162,22 +163,22 @@ def phase_plane_grid(
     kind: str = "ipsilateral",
     ratios: Sequence[float] = THESIS_RATIOS,
     n_cycles: float = 8.0,
-    theta0=None,
+    theta0: npt.ArrayLike | None = None,
     foot_motion: str = "cosine",
-    **generator_kwargs,
-) -> "Figure":
+    **generator_kwargs: Any,
+) -> Figure:
     """Phase-plane diagrams at several r side by side: Fig. 2.3 (ipsilateral) or 2.4."""
     if kind not in _PAIRS:
         raise InvalidInputError(f"kind must be 'ipsilateral' or 'contralateral', got {kind!r}")
     fig = new_figure((3.2 * len(ratios), 3.4))
     axes = fig.subplots(1, len(ratios), squeeze=False)[0]
-    for ax, r in zip(axes, ratios):
+    for ax, r in zip(axes, ratios, strict=True):
         _draw_phase_plane(ax, r, _PAIRS[kind], n_cycles, 200, theta0, foot_motion, 1.0, generator_kwargs)
     fig.suptitle(f"{kind.capitalize()} phase-plane diagrams (solid: oscillators, dotted: desired)")
     return fig
 
 
-def _draw_gait(ax_pos, ax_bar, r, n_cycles, theta0, foot_motion, generator_kwargs):
+def _draw_gait(ax_pos: Any, ax_bar: Any, r: float, n_cycles: float, theta0: npt.ArrayLike | None, foot_motion: str, generator_kwargs: dict[str, Any]) -> None:
     times, theta = simulate_oscillators(r, n_cycles, theta0=theta0, **generator_kwargs)
     if ax_pos is not None:
         for leg in range(6):
@@ -190,7 +191,7 @@ def _draw_gait(ax_pos, ax_bar, r, n_cycles, theta0, foot_motion, generator_kwarg
         row = 5 - leg
         # black bars = swing (foot in the air), as in the usual gait diagram
         edges = np.flatnonzero(np.diff(np.concatenate(([0], swing[:, leg].astype(int), [0]))))
-        spans = [(times[a], times[min(b, len(times) - 1)] - times[a]) for a, b in zip(edges[::2], edges[1::2])]
+        spans = [(times[a], times[min(b, len(times) - 1)] - times[a]) for a, b in zip(edges[::2], edges[1::2], strict=True)]
         ax_bar.broken_barh(spans, (row - 0.4, 0.8), color="k", gid=f"swing {LEG_NAMES[leg]}")
     ax_bar.set_yticks(range(6), LEG_NAMES[::-1])
     ax_bar.set_ylim(-0.6, 5.6)
@@ -202,11 +203,11 @@ def _draw_gait(ax_pos, ax_bar, r, n_cycles, theta0, foot_motion, generator_kwarg
 def gait_figure(
     r: float,
     n_cycles: float = 6.0,
-    theta0=None,
+    theta0: npt.ArrayLike | None = None,
     foot_motion: str = "cosine",
     show_positions: bool = True,
-    **generator_kwargs,
-) -> "Figure":
+    **generator_kwargs: Any,
+) -> Figure:
     """Generated gait at r from a simulated oscillator run (Fig. 2.5).
 
     Top: each foot's horizontal position against time; bottom: the gait diagram, a black
@@ -224,13 +225,13 @@ def gait_figure(
 def gait_grid(
     ratios: Sequence[float] = THESIS_RATIOS,
     n_cycles: float = 6.0,
-    theta0=None,
-    **generator_kwargs,
-) -> "Figure":
+    theta0: npt.ArrayLike | None = None,
+    **generator_kwargs: Any,
+) -> Figure:
     """Gait diagrams at several speeds, one row each (Fig. 2.5)."""
     fig = new_figure((7.0, 2.0 * len(ratios)))
     axes = fig.subplots(len(ratios), 1, squeeze=False)[:, 0]
-    for ax, r in zip(axes, ratios):
+    for ax, r in zip(axes, ratios, strict=True):
         _draw_gait(None, ax, r, n_cycles, theta0, "cosine", generator_kwargs)
     fig.suptitle("Generated gaits for several speeds")
     return fig

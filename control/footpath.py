@@ -36,10 +36,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.insect.robot import LeggedRobot
 
 #: Default stride L (m): neighbouring coxae are 14 mm apart, so 12 mm strides keep the
 #: feet of neighbouring legs 2 mm apart at the closest, and keep the legs' joints inside
@@ -56,7 +60,7 @@ def stance_plane_path(
     lift_height: float,
     touchdown_slope: float = 0.0,
     touchdown_depth: float = 0.0,
-    offsets: "PathOffsets | None" = None,
+    offsets: PathOffsets | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """The forward and vertical parts of (4.1) and their derivatives in theta, any shape.
 
@@ -133,7 +137,7 @@ class PathOffsets:
             object.__setattr__(self, name, values)
 
     @classmethod
-    def zeros(cls, n_legs: int) -> "PathOffsets":
+    def zeros(cls, n_legs: int) -> PathOffsets:
         """No move: the thesis's path for ``n_legs`` legs."""
         zero = (0.0,) * n_legs
         return cls(zero, zero, zero, zero)
@@ -210,14 +214,14 @@ class FootPath:
     @classmethod
     def from_robot(
         cls,
-        robot,
+        robot: LeggedRobot,
         stride_length: float = DEFAULT_STRIDE_LENGTH,
         lift_height: float = DEFAULT_LIFT_HEIGHT,
         stance_width: float | None = None,
         body_height: float | None = None,
         touchdown_slope: float = 0.0,
         touchdown_depth: float = 0.0,
-    ) -> "FootPath":
+    ) -> FootPath:
         """The path for any :class:`~stickinsect.insect.LeggedRobot`'s N legs.
 
         The attachment points and sides are the robot's (``robot.attachment_points``,
@@ -228,7 +232,7 @@ class FootPath:
         InvalidInputError
             If W or H_B is None and the robot has no ``parameters`` to take it from.
         """
-        parameters = getattr(robot, "parameters", None)
+        parameters: Any = getattr(robot, "parameters", None)  # InsectParameters, if the robot has them
         if parameters is None and (stance_width is None or body_height is None):
             raise InvalidInputError(
                 f"a robot without insect parameters needs stance_width and body_height, "
@@ -319,7 +323,7 @@ class FootPath:
         position: list[float] = []
         velocity: list[float] = []
         for (ax, ay, az), th, rate, a, p, h, e in zip(
-            attach, theta, theta_rate, offsets.aep, offsets.pep, offsets.lift, offsets.depth
+            attach, theta, theta_rate, offsets.aep, offsets.pep, offsets.lift, offsets.depth, strict=True
         ):
             depth = d + e
             if th < 1.0:
@@ -356,7 +360,7 @@ class FootPath:
         if cached is None:
             cached = [
                 (float(p[0]), float(p[1] + side * self.stance_width), float(p[2]))
-                for p, side in zip(self.attachment_points, self.sides)
+                for p, side in zip(self.attachment_points, self.sides, strict=True)
             ]
             object.__setattr__(self, "_attachment_cache", cached)
         return cached

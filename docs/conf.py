@@ -103,6 +103,7 @@ nitpick_ignore_regex = [
 nitpick_ignore = [
     ("py:class", "Figure"),
     ("py:class", "Fraction"),
+    ("py:class", "Path"),  # pathlib's, in `str | Path` annotations autodoc leaves unqualified
     ("py:class", "stickinsect.sim.experiments.pool.Job"),
     ("py:class", "stickinsect.sim.experiments.pool.Result"),
 ]

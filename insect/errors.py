@@ -61,7 +61,7 @@ class UnreachableTargetError(StickInsectError):
         joint's range (deg), or a point on the coxa axis.
     """
 
-    def __init__(self, leg: str, target, reason: str) -> None:
+    def __init__(self, leg: str, target: object, reason: str) -> None:  # target: the point (m), shown
         self.leg = leg
         self.target = target
         self.reason = reason

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 import numpy as np
 
@@ -152,13 +153,13 @@ class InsectParameters:
         _check_positive("body_height", self.body_height)
         _check_positive("stance_width", self.stance_width)
         _check_positive("gravity", self.gravity)
-        for k, (lower, upper) in enumerate(zip(self.joint_lower, self.joint_upper)):
+        for k, (lower, upper) in enumerate(zip(self.joint_lower, self.joint_upper, strict=True)):
             if not lower < upper:
                 raise InvalidInputError(
                     f"joint {k + 1} limits must satisfy lower < upper, got {lower} >= {upper}"
                 )
 
-    def with_changes(self, **changes) -> "InsectParameters":
+    def with_changes(self, **changes: Any) -> InsectParameters:
         """A copy with some fields replaced (the parameters themselves are immutable)."""
         return replace(self, **changes)
 

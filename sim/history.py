@@ -10,10 +10,14 @@ is one row here.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Callable, NamedTuple
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
+
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.insect.robot import LeggedRobot
 
 
 class StepSample(NamedTuple):
@@ -110,7 +114,7 @@ RECORDED_NAMES: tuple[str, ...] = tuple(quantity.name for quantity in RECORDED)
 RECORDER_FIELDS: tuple[str, ...] = tuple(quantity.name for quantity in RECORDED if quantity.recorded)
 
 
-def robot_sizes(robot) -> dict[str, int]:
+def robot_sizes(robot: LeggedRobot) -> dict[str, int]:
     """The numbers the table's shapes name: ``nq``, ``nv`` and ``feet``."""
     return {"nq": int(robot.nq), "nv": int(robot.nv), "feet": int(robot.n_feet)}
 
@@ -120,7 +124,7 @@ class History:
 
     def __init__(self, capacity: int, sizes: dict[str, int]) -> None:
         self.count = 0
-        self.buffers = {
+        self.buffers: dict[str, np.ndarray] = {
             quantity.name: np.empty((capacity, *quantity.sample_shape(sizes)), dtype=quantity.dtype)
             for quantity in RECORDED
         }

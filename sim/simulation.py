@@ -23,10 +23,13 @@ import dataclasses
 import math
 import sys
 import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.control import WalkingController
 from stickinsect.insect import StickInsect, load
@@ -40,8 +43,12 @@ from stickinsect.sim.physics.ground import Terrain
 from stickinsect.sim.physics.terrain_spec import terrain_from_spec
 from stickinsect.sim.results import SimulationResult
 
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.control.controller import ControlOutput
+    from stickinsect.insect.robot import LeggedRobot, ModelTerms
 
-def make_contact_model(robot, config: SimulationConfig, ground: Terrain) -> ContactModel:
+
+def make_contact_model(robot: LeggedRobot, config: SimulationConfig, ground: Terrain) -> ContactModel:
     """The contact model a configuration names (``config.contact_model``, from :data:`CONTACT_MODELS`)."""
     return CONTACT_MODELS[config.contact_model].from_config(robot, config, ground)
 
@@ -70,7 +77,7 @@ class Simulation:
         self,
         config: SimulationConfig | None = None,
         robot: StickInsect | None = None,
-        recorder=None,
+        recorder: Any = None,
         ground: Terrain | None = None,
     ) -> None:
         self.robot = robot if robot is not None else load()
@@ -136,7 +143,7 @@ class Simulation:
         self._stop_reason = reason
         self._stop_requested = True
 
-    def set_state(self, q, v=None) -> None:
+    def set_state(self, q: npt.ArrayLike, v: npt.ArrayLike | None = None) -> None:
         """STATE: put the insect in configuration ``q`` (and velocity ``v``, default zero).
 
         Feet within the ground's contact tolerance start on the ground.
@@ -178,7 +185,7 @@ class Simulation:
         self,
         duration: float | None = None,
         progress: bool = False,
-        callback: Callable[["Simulation"], None] | None = None,
+        callback: Callable[[Simulation], None] | None = None,
     ) -> SimulationResult:
         """SIM: integrate for ``duration`` seconds (default ``config.duration``) or until
         :meth:`stop`, a fall, or a failure of the numerics (the loop of 4.3).
@@ -191,6 +198,14 @@ class Simulation:
         callback : callable, optional
             Called with the simulation after every recorded sample (a GUI's hook).
         """
+        run = self.begin_run(duration, progress)
+        self.run_steps(run, callback)
+        return self.end_run(run)
+
+    def begin_run(self, duration: float | None = None, progress: bool = False) -> Run:
+        """The start of :meth:`run`: check the duration, allocate the history and the tallies,
+        and name the backend (:attr:`backend_reason`). :class:`~stickinsect.sim.batch.Batch`
+        steps such runs itself and ends them with :meth:`end_run`."""
         duration = self.config.duration if duration is None else float(duration)
         if not (math.isfinite(duration) and duration > 0.0):
             raise InvalidInputError(f"duration must be a finite positive number, got {duration!r}")
@@ -198,32 +213,44 @@ class Simulation:
         self._stop_requested = False
         config = self.config  # the run's; set_parameters during it acts on the controller and integrator
         n_steps = int(round(duration / config.dt))
-        history = History(n_steps // config.record_every + 2, robot_sizes(self.robot))
-        tally = _Tally(min_legs_down=self.robot.n_feet)
-        bar = _progress_bar(n_steps, enabled=progress)
-        start_wall = time.perf_counter()
         self.backend_reason = unsupported_reason(self) if config.backend == "core" else "backend 'python' asked for"
+        return Run(
+            config=config,
+            n_steps=n_steps,
+            history=History(n_steps // config.record_every + 2, robot_sizes(self.robot)),
+            tally=_Tally(min_legs_down=self.robot.n_feet),
+            bar=_progress_bar(n_steps, enabled=progress),
+            start_wall=time.perf_counter(),
+        )
+
+    def core_walk(self, run: Run) -> CoreWalk:
+        """The core's walk of ``run`` (from :meth:`begin_run`) from the current state, at its step 0."""
+        self._core_stale = self._state_replaced = False
+        return CoreWalk(self, run.config, run.tally, step=0, start_time=self.time, row=0)
+
+    def run_steps(self, run: Run, callback: Callable[[Simulation], None] | None = None) -> None:
+        """The loop of :meth:`run` on the backend :meth:`begin_run` named, the numerics'
+        failures recorded as falls (:func:`falls_recorded`)."""
         loop = self._loop if self.backend_reason is not None else self._loop_core
         try:
-            loop(config, n_steps, history, tally, bar, callback)
-        except SingularJacobianError as error:
-            tally.fall_reason = f"leg {error.leg} singular: {error}"
-        except NonFiniteError as error:
-            tally.fall_reason = f"state not finite: {error}"
-        except SolverError as error:
-            tally.fall_reason = f"solver failed: {error}"
+            with falls_recorded(run.tally):
+                loop(run, callback)
         finally:
-            if bar is not None:
-                bar.close()
+            if run.bar is not None:
+                run.bar.close()
             if self.recorder is not None:
                 self.recorder.flush()
+
+    def end_run(self, run: Run) -> SimulationResult:
+        """The end of :meth:`run`: the result of ``run``'s history and tallies."""
         if self._stop_requested:
-            tally.stopped, tally.stop_reason = True, self._stop_reason
-        return self._result(config, history, tally, time.perf_counter() - start_wall)
+            run.tally.stopped, run.tally.stop_reason = True, self._stop_reason
+        return self._result(run.config, run.history, run.tally, time.perf_counter() - run.start_wall)
 
     # ------------------------------------------------------------------ the loop's steps
-    def _loop(self, config: SimulationConfig, n_steps: int, history: History, tally: "_Tally", bar, callback) -> None:
+    def _loop(self, run: Run, callback) -> None:
         """Steps 0..n_steps: control, sample every ``record_every`` steps, then advance."""
+        config, n_steps, history, tally, bar = run.config, run.n_steps, run.history, run.tally, run.bar
         steady_from = second_half_start(n_steps)
         every = config.record_every
         flush_every = max(1, int(round(0.5 / config.record_interval)))
@@ -248,17 +275,17 @@ class Simulation:
             terms, forces = self._advance(config, terms, output, pushing, tally)
             self.time = start_time + (step + 1) * config.dt
 
-    def _loop_core(self, config: SimulationConfig, n_steps: int, history: History, tally: "_Tally", bar, callback) -> None:
+    def _loop_core(self, run: Run, callback) -> None:
         """:meth:`_loop` on the compiled core: it runs the steps between samples with the GIL
         released and writes the samples into the same buffers; the recorder, the callback,
         the progress bar and STOP act at every sample as before. A callback sees the state
         at each sample (one sample a call); without one, a flush's worth of samples a call."""
+        config, n_steps, history, tally, bar = run.config, run.n_steps, run.history, run.tally, run.bar
         steady_from = second_half_start(n_steps)
         flush_every = max(1, int(round(0.5 / config.record_interval)))
         per_call = 1 if callback is not None else flush_every
         start_time = self.time  # times are start + k dt, as in _loop
-        self._core_stale = self._state_replaced = False
-        walk = CoreWalk(self, config, tally, step=0, start_time=start_time, row=0)
+        walk = self.core_walk(run)
         while not walk.finished:
             first = history.count
             try:
@@ -293,7 +320,7 @@ class Simulation:
             self.controller.set_r(config.r_at(self.time))
         return self.controller.step(terms, self.contact.in_contact, config.dt, forces[:, 2])
 
-    def _sample(self, config: SimulationConfig, history: History, terms, output, forces, pushing: bool) -> str | None:
+    def _sample(self, config: SimulationConfig, history: History, terms: ModelTerms, output: ControlOutput, forces: np.ndarray, pushing: bool) -> str | None:
         """Record the current step (history and recorder); returns the fall's reason, if any."""
         euler = self.robot.body_euler_angles(self.q)
         push = config.push_vector if pushing else _NO_PUSH
@@ -304,7 +331,7 @@ class Simulation:
             return output.gait_failure
         return self._fall_reason(terms.body_position[2], euler)
 
-    def _advance(self, config: SimulationConfig, terms, output, pushing: bool, tally: "_Tally"):
+    def _advance(self, config: SimulationConfig, terms: ModelTerms, output: ControlOutput, pushing: bool, tally: _Tally) -> tuple[ModelTerms, np.ndarray]:
         """One integrator step under the controller's torques (and the push); returns the
         new state's model terms and the contact forces of the step."""
         external = body_wrench_force(self.robot, self.q, config.push_vector) if pushing else None
@@ -314,12 +341,14 @@ class Simulation:
             self.q, self.v, output.tau, self.contact, config.dt, terms=terms, external_force=external
         )
         self.q, self.v, self.contact = result.q, result.v, result.state
-        tally.slip_events += int(np.count_nonzero(result.slips))
+        if result.slips is not None:  # None: the contact model has no friction
+            tally.slip_events += int(np.count_nonzero(result.slips))
         if result.state.holding.any():
             tally.note_hold(self.time, config.dt)
-        return result.terms, result.forces
+        terms = result.terms if result.terms is not None else self.robot.compute_terms(self.q, self.v)  # models give them
+        return terms, result.forces
 
-    def _result(self, config: SimulationConfig, history: History, tally: "_Tally", wall: float) -> SimulationResult:
+    def _result(self, config: SimulationConfig, history: History, tally: _Tally, wall: float) -> SimulationResult:
         """The run's result: its arrays, tallies and metrics."""
         foot_path, controller_config = self.controller.foot_path, self.controller.config
         result = SimulationResult(
@@ -353,6 +382,20 @@ class Simulation:
 _NO_PUSH = np.zeros(3)
 
 
+@contextmanager
+def falls_recorded(tally: _Tally) -> Iterator[None]:
+    """The numerics' failures inside as falls with a named reason in ``tally`` (a fall is a
+    result, not a crash): a singular leg, a state that is not finite, a solver that failed."""
+    try:
+        yield
+    except SingularJacobianError as error:
+        tally.fall_reason = f"leg {error.leg} singular: {error}"
+    except NonFiniteError as error:
+        tally.fall_reason = f"state not finite: {error}"
+    except SolverError as error:
+        tally.fall_reason = f"solver failed: {error}"
+
+
 @dataclass
 class _Tally:
     """Counts and extremes of a run, taken at every step (the second half's for the
@@ -378,13 +421,26 @@ class _Tally:
             self.block_held_from_s = t
         self.block_held_until_s = t + dt
 
-    def count(self, output, in_contact: np.ndarray, steady: bool) -> None:
+    def count(self, output: ControlOutput, in_contact: np.ndarray, steady: bool) -> None:
         self.legs_dropped += output.legs_dropped
         self.fallbacks += int(output.fallback_used)
         if steady:
             self.min_legs_down = min(self.min_legs_down, int(in_contact.sum()))
             self.max_joint_torque = max(self.max_joint_torque, float(np.abs(output.tau).max()))
             self.force_residual = max(self.force_residual, output.distribution.residual)
+
+
+@dataclass
+class Run:
+    """A run in progress (:meth:`Simulation.begin_run`): its configuration, its number of steps,
+    its buffers, its tallies, its progress bar (or None) and its start on the wall clock (s)."""
+
+    config: SimulationConfig
+    n_steps: int
+    history: History
+    tally: _Tally
+    bar: Any
+    start_wall: float
 
 
 def _progress_bar(total: int, enabled: bool):
@@ -396,7 +452,7 @@ def _progress_bar(total: int, enabled: bool):
     return tqdm(total=total, unit="step", unit_scale=True, file=sys.stderr, leave=False)
 
 
-def simulate(config: SimulationConfig | None = None, duration: float | None = None, **kwargs) -> SimulationResult:
+def simulate(config: SimulationConfig | None = None, duration: float | None = None, **kwargs: Any) -> SimulationResult:
     """One run from the initial condition: ``Simulation(config).run(duration)``.
 
     Parameters
@@ -418,4 +474,4 @@ def simulate(config: SimulationConfig | None = None, duration: float | None = No
     return Simulation(config, **kwargs).run(duration)
 
 
-__all__ = ["Simulation", "SimulationConfig", "SimulationResult", "run_metrics", "simulate"]
+__all__ = ["Run", "Simulation", "SimulationConfig", "SimulationResult", "falls_recorded", "run_metrics", "simulate"]

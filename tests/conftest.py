@@ -12,9 +12,9 @@ import threading
 
 import numpy as np
 import pytest
-from reference import SEED, ThesisInsect
 
 import stickinsect.insect as insect
+from reference import SEED, ThesisInsect
 from stickinsect.insect.parameters import DEFAULT_PARAMETERS
 
 

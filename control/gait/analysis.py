@@ -16,16 +16,18 @@ whose windows only touch (one lands as the other lifts) never swing together.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import NamedTuple, Sequence
+from itertools import pairwise
+from typing import NamedTuple
 
 import numpy as np
-
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError
-from stickinsect.insect.schema import finite_float
+import numpy.typing as npt
 
 from stickinsect.control.gait.theory import EDGES, LEG_NAMES
+from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.insect.schema import finite_float
 
 __all__ = [
     "ADJACENT_PAIRS",
@@ -90,7 +92,7 @@ def swing_windows(r: float | Fraction) -> tuple[tuple[tuple[Fraction, Fraction],
     """
     rv = exact_r(r)
     period = 1 + rv
-    out = []
+    out: list[tuple[tuple[Fraction, Fraction], ...]] = []
     for o in steady_state_offsets(rv):
         start = ((1 - o) % period) / period
         end = start + rv / period
@@ -109,7 +111,7 @@ def gait_segments(r: float | Fraction) -> list[tuple[Fraction, Fraction, tuple[b
     windows = swing_windows(r)
     cuts = sorted({Fraction(0), Fraction(1)} | {x for w in windows for iv in w for x in iv})
     segments = []
-    for a, b in zip(cuts[:-1], cuts[1:]):
+    for a, b in pairwise(cuts):
         mid = (a + b) / 2
         stance = tuple(not any(s <= mid < e for s, e in w) for w in windows)
         segments.append((a, b, stance))
@@ -234,7 +236,7 @@ def legs_down_table() -> list[tuple[Fraction, Fraction, tuple[int, int], tuple[i
     cuts = [Fraction(0)] + critical_ratios() + [Fraction(1)]
     return [
         (lo, hi, legs_in_stance_range((lo + hi) / 2), legs_in_stance_range(hi))
-        for lo, hi in zip(cuts[:-1], cuts[1:])
+        for lo, hi in pairwise(cuts)
     ]
 
 
@@ -321,9 +323,9 @@ def circular_mean_fraction(x: np.ndarray) -> float:
 
 def analyse_history(
     times: Sequence[float],
-    phases=None,
+    phases: npt.ArrayLike | None = None,
     *,
-    stance=None,
+    stance: npt.ArrayLike | None = None,
     t_start: float | None = None,
     n_last_cycles: int = 3,
 ) -> GaitStatistics:

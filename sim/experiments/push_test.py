@@ -14,6 +14,7 @@ same initial condition to ``settle`` seconds after the push.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from stickinsect.insect.errors import InvalidInputError
@@ -50,9 +51,9 @@ def _trial(arguments: tuple[SimulationConfig, float, float, float]) -> PushTrial
 
 def push_trials(
     config: SimulationConfig,
-    methods=METHODS,
-    forces=DEFAULT_FORCES,
-    push_times=DEFAULT_PUSH_TIMES,
+    methods: Sequence[str] = METHODS,
+    forces: Sequence[float] = DEFAULT_FORCES,
+    push_times: Sequence[float] = DEFAULT_PUSH_TIMES,
     settle: float = 1.0,
     processes: int = 2,
 ) -> list[PushTrial]:
@@ -115,7 +116,7 @@ def push_table(trials: list[PushTrial], config: SimulationConfig, weight: float)
         + " | ".join(f"{robust_limit(trials, method) * 1e3:g}" for method in methods)
         + " |"
     )
-    reasons = sorted({trial.fall_reason.split(":")[0] for trial in trials if trial.fell})
+    reasons = sorted({trial.fall_reason.split(":")[0] for trial in trials if trial.fell and trial.fall_reason is not None})
     if reasons:
         lines += ["", "Falls: " + "; ".join(reasons) + "."]
     return "\n".join(lines)

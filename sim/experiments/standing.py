@@ -6,6 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.insect.robot import LeggedRobot, ModelTerms
 from stickinsect.sim.physics import RigidIntegrator
@@ -56,12 +57,12 @@ def holding_torque(
 
 def standing_drift(
     robot: LeggedRobot,
-    q0,
+    q0: np.ndarray,
     duration: float = 10.0,
     dt: float = 1e-4,
     scheme: str = "semi_implicit",
     dynamics: str = "exact",
-    body_velocity=None,
+    body_velocity: npt.ArrayLike | None = None,
     kp: float | None = None,
     kd: float | None = None,
 ) -> StandingDrift:
@@ -98,7 +99,8 @@ def standing_drift(
     for _ in range(steps):
         tau = holding_torque(robot, terms, joint_reference, state.in_contact, kp, kd)
         result = integrator.step(q, v, tau, state, dt, terms=terms)
-        q, v, state, terms = result.q, result.v, result.state, result.terms
+        q, v, state = result.q, result.v, result.state
+        terms = result.terms if result.terms is not None else robot.compute_terms(q, v)  # rigid: given
         liftoffs += int(result.liftoffs.sum())
         grounded = state.in_contact
         if grounded.any():

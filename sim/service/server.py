@@ -25,10 +25,11 @@ from __future__ import annotations
 
 import sys
 import threading
-from time import sleep as pause
+from collections.abc import Callable, Iterable
 from concurrent.futures import Future
 from pathlib import Path
-from typing import Any, Callable
+from time import sleep as pause
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -36,7 +37,6 @@ from stickinsect.insect.errors import InvalidInputError, StickInsectError
 from stickinsect.sim.service.access import access_policy
 from stickinsect.sim.service.data_files import DataDirectory
 from stickinsect.sim.service.lifecycle import close_within
-from stickinsect.sim.signals import stop_on_signals
 from stickinsect.sim.service.protocol import (
     DEFAULT_TIME_INTERVAL,
     DURATION,
@@ -49,11 +49,15 @@ from stickinsect.sim.service.protocol import (
     describe,
     encode,
     error_fields,
-    seconds,
     requested_changes,
+    seconds,
     state_from_configuration,
     state_vector,
 )
+from stickinsect.sim.signals import stop_on_signals
+
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.sim.simulation import Simulation
 
 #: The interface ``stickinsect serve`` listens on by default: loopback, this machine only.
 DEFAULT_HOST = "127.0.0.1"
@@ -89,7 +93,7 @@ class SimulationServer:
 
     def __init__(
         self,
-        simulation=None,
+        simulation: Simulation | None = None,
         time_interval: float = DEFAULT_TIME_INTERVAL,
         grace: float = CLIENT_GRACE,
         data_directory: DataDirectory | None = None,
@@ -192,7 +196,7 @@ class SimulationServer:
             message = decode(text)
             tag, command = message.get("tag"), message.get("command")  # echoed even when wrong
             check_request(message)
-            handler = getattr(self, f"_command_{command.lower()}")
+            handler = getattr(self, f"_command_{message['command'].lower()}")  # check_request: a known command
             fields, after = handler(message)
             return self._reply(tag, command, **fields), after
         except StickInsectError as error:
@@ -201,24 +205,24 @@ class SimulationServer:
             print(f"stickinsect serve: internal error on {describe(text)}: {error!r}", file=sys.stderr, flush=True)
             return self._error_reply(tag, command, error), None
 
-    def _command_exit(self, message: dict[str, Any]):
+    def _command_exit(self, message: dict[str, Any]) -> tuple[dict[str, Any], Callable[[], object] | None]:
         self._end_run()
         return self._parameters(), self.on_exit
 
-    def _command_reset(self, message: dict[str, Any]):
+    def _command_reset(self, message: dict[str, Any]) -> tuple[dict[str, Any], Callable[[], object] | None]:
         self._require_idle("RESET")
         with self._lock:
             self.simulation.reset()
         self._record_pose()
         return self._parameters(), None
 
-    def _command_stop(self, message: dict[str, Any]):
+    def _command_stop(self, message: dict[str, Any]) -> tuple[dict[str, Any], Callable[[], object] | None]:
         if not self._running:
             raise ProtocolError("STOP without a run in progress; send SIM first")
         self._end_run()
         return self._parameters(), None
 
-    def _command_state(self, message: dict[str, Any]):
+    def _command_state(self, message: dict[str, Any]) -> tuple[dict[str, Any], Callable[[], object] | None]:
         changes, time_interval = requested_changes(message, self.data_directory)
         if "state" in message:
             self._require_idle("STATE with a state")
@@ -227,7 +231,7 @@ class SimulationServer:
             self._call(lambda: self._apply(changes, time_interval))
         return self._parameters(), None
 
-    def _command_sim(self, message: dict[str, Any]):
+    def _command_sim(self, message: dict[str, Any]) -> tuple[dict[str, Any], Callable[[], object] | None]:
         tag = message["tag"]
         self._require_idle("SIM")
         changes, time_interval = requested_changes(message, self.data_directory)
@@ -278,7 +282,7 @@ class SimulationServer:
         interval, tolerance = self.time_interval, 0.5 * simulation.config.dt
         next_update = simulation.time + interval
 
-        def between_steps(simulation) -> None:
+        def between_steps(simulation: Simulation) -> None:
             nonlocal next_update
             with self._lock:
                 if self._stop_requested:
@@ -321,7 +325,7 @@ class SimulationServer:
             self._worker = None
 
     # ------------------------------------------------------------------ the connection
-    def _send(self, connection, message: dict[str, Any]) -> None:
+    def _send(self, connection: Any, message: dict[str, Any]) -> None:
         with self._send_lock:
             connection.send(encode(message))
 
@@ -337,7 +341,7 @@ class SimulationServer:
         except ConnectionClosed:
             pass
 
-    def handle(self, connection) -> None:
+    def handle(self, connection: Any) -> None:
         """Serve one WebSocket connection (the ``websockets.sync.server.serve`` handler).
 
         A second client, while one is connected, gets an error reply (ProtocolError,
@@ -385,7 +389,7 @@ def serve(
     connect_url: str | None = None,
     time_interval: float = DEFAULT_TIME_INTERVAL,
     token: str | None = None,
-    allowed_origins=(),
+    allowed_origins: Iterable[str] = (),
     data_dir: str | Path | None = None,
 ) -> int:
     """Serve a simulation until EXIT, SIGINT or SIGTERM; returns the exit code: 0 after
@@ -442,7 +446,9 @@ def serve(
         except OSError as error:
             raise InvalidInputError(f"cannot listen on {host}:{port}: {error}") from None
         # A signal shuts the server down as EXIT does; shutdown() blocks, so not in the handler.
-        on_signal = lambda name: threading.Thread(target=websocket_server.shutdown, daemon=True).start()  # noqa: E731
+        def on_signal(name: str) -> None:
+            threading.Thread(target=websocket_server.shutdown, daemon=True).start()
+
         with websocket_server, stop_on_signals(on_signal) as stop:
             simulation_server.on_exit = lambda: threading.Thread(target=websocket_server.shutdown).start()
             print(f"serving {_url(host, websocket_server.socket.getsockname()[1])}", flush=True)

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
+from typing import Any
 
 from stickinsect.sim.viz.pairs import PHASE_PLANE_PAIRS
 from stickinsect.sim.viz.style import EYE_LOOK_TARGET, EYE_POSITION
@@ -16,14 +17,14 @@ def default_blueprint(
     robot_name: str = "stick_insect",
     body_entity: str = "/stick_insect/visual_geometries/body/body_visual",
     signal_names: Sequence[str] = (),
-):
+) -> Any:  # rerun.blueprint.Blueprint
     """The default layout: the 3D view over the gait diagram left, tabs right (coordination,
     body, feet, phase planes, legs, gait, slip and push, configuration).
 
     The 3D view opens on the insect (:data:`~stickinsect.sim.viz.style.EYE_POSITION`) and
     its eye tracks ``body_entity``, the body's visual (``RobotDrawing.body_entity``: an entity
-    drawn in the body's frame; its parent entity has none and stays at the origin). The gait diagram is a state timeline,
-    one lane per leg (``/gait/<leg>``) and one for a block (``/gait/block``), of the last
+    drawn in the body's frame; its parent entity has none and stays at the origin). The gait
+    diagram is a state timeline, one lane per leg (``/gait/<leg>``) and one for a block (``/gait/block``), of the last
     :data:`GAIT_DIAGRAM_WINDOW` seconds. ``signal_names``: the gait generator's signals
     (``/plots/signals/<name>``), one time series each in the Coordination tab, above the
     event log (``/events``).
@@ -48,7 +49,7 @@ def default_blueprint(
         time_view=rrb.TimeAxis(view_range=_cursor_window(before, after)),
     )
 
-    def plane(kind, a, b):
+    def plane(kind: str, a: str, b: str) -> Any:
         return rrb.Spatial2DView(
             name=f"{a} vs {b}",
             origin=f"/phase_planes/{kind}/{a}_{b}",
@@ -110,7 +111,7 @@ def default_blueprint(
     )
 
 
-def _cursor_window(before: float, after: float):
+def _cursor_window(before: float, after: float) -> Any:  # rerun.TimeRange
     """The time-axis range from ``before`` seconds before the time cursor to ``after`` after it."""
     import rerun as rr
 

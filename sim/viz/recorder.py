@@ -52,10 +52,12 @@ from __future__ import annotations
 import json
 import queue
 import threading
+from collections.abc import Callable, Mapping
 from pathlib import Path
-from typing import Any, Callable, Mapping
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.viz.blueprint import default_blueprint
@@ -89,6 +91,11 @@ from stickinsect.sim.viz.viewer import (
     rerun_executable,
     viewer_address,
 )
+
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.insect.robot import LeggedRobot
+    from stickinsect.sim.physics.ground import Terrain
+    from stickinsect.sim.results import SimulationResult
 
 #: Application id of every recording.
 APPLICATION_ID = "stickinsect"
@@ -161,7 +168,7 @@ class RerunRecorder:
 
     def __init__(
         self,
-        robot,
+        robot: LeggedRobot,
         config: Mapping[str, Any] | Any | None = None,
         *,
         save_path: str | Path | None = None,
@@ -181,7 +188,7 @@ class RerunRecorder:
         slip_scale: float = SLIP_ARROW_SECONDS,
         send_blueprint: bool = True,
         signals: Callable[[], Mapping[str, Any]] | None = None,
-        terrain=None,
+        terrain: Terrain | None = None,
         ground_x_range: tuple[float, float] = GROUND_X_RANGE,
         ground_y_range: tuple[float, float] = GROUND_Y_RANGE,
         ground_resolution: float = GROUND_RESOLUTION,
@@ -246,7 +253,7 @@ class RerunRecorder:
             default_blueprint(robot.leg_names, self.drawing.robot_name, self.drawing.body_entity, self.signal_names)
             if send_blueprint else None
         )
-        sinks = []
+        sinks: list[Any] = []  # rerun's FileSink, GrpcSink, GrpcServerSink
         if self.save_path is not None:
             self.save_path.parent.mkdir(parents=True, exist_ok=True)
             sinks.append(rr.FileSink(str(self.save_path)))
@@ -350,7 +357,10 @@ class RerunRecorder:
             vertices, triangles, normals, vertex_colours = self.ground_mesh  # `colours` stays the legs'
             rec.log(
                 "world/ground",
-                rr.Mesh3D(vertex_positions=vertices, triangle_indices=triangles, vertex_normals=normals, vertex_colors=vertex_colours),
+                rr.Mesh3D(
+                    vertex_positions=vertices, triangle_indices=triangles, vertex_normals=normals,
+                    vertex_colors=vertex_colours,
+                ),
                 static=True,
             )
 
@@ -385,7 +395,8 @@ class RerunRecorder:
             )
         rec.log("plots/cpg/phase", series(names=list(legs), colors=colours), static=True)
         for name in self.signal_names:
-            rec.log(f"plots/signals/{name}", series(names=[f"{leg} {name}" for leg in legs], colors=colours), static=True)
+            names = [f"{leg} {name}" for leg in legs]
+            rec.log(f"plots/signals/{name}", series(names=names, colors=colours), static=True)
         rec.log("plots/slipping_feet", series(names=["sliding feet"], colors=[SLIP_COLOUR]), static=True)
         rec.log("plots/push_force", series(names=["push (mN)"], colors=[PUSH_COLOUR]), static=True)
         for path, _, _ in self._phase_planes():
@@ -423,7 +434,7 @@ class RerunRecorder:
             ),
         )
 
-    def _phase_planes(self):
+    def _phase_planes(self) -> list[tuple[str, int, int]]:
         """(entity path, leg index a, leg index b) of every phase-plane diagram."""
         return [
             (f"phase_planes/{kind}/{self.leg_names[i]}_{self.leg_names[j]}", i, j)
@@ -432,7 +443,7 @@ class RerunRecorder:
         ]
 
     # ------------------------------------------------------------------ streaming
-    def append(self, sample: Sample | None = None, /, **values) -> None:
+    def append(self, sample: Sample | None = None, /, **values: Any) -> None:
         """Buffer one sample: a :class:`Sample`, or its fields as keyword arguments.
 
         Arrays are copied, so the caller may reuse its buffers. Nothing is checked or sent
@@ -460,14 +471,18 @@ class RerunRecorder:
             return
         samples, self._buffer = self._buffer, []
         signals, self._signal_buffer = self._signal_buffer, []
-        self._pending.put((complete(stack_samples(samples), self.robot, self.drawing.attachment_x), self._stack_signals(signals)))
+        completed = complete(stack_samples(samples), self.robot, self.drawing.attachment_x)
+        self._pending.put((completed, self._stack_signals(signals)))
 
     def _stack_signals(self, rows: list[dict[str, np.ndarray]]) -> dict[str, np.ndarray]:
         """The buffered signals as name -> (T, N) arrays."""
         if not rows:
             return {}
         try:
-            return {name: np.array([row[name] for row in rows]).reshape(len(rows), self.n_feet) for name in self.signal_names}
+            return {
+                name: np.array([row[name] for row in rows]).reshape(len(rows), self.n_feet)
+                for name in self.signal_names
+            }
         except (KeyError, ValueError) as error:
             raise InvalidInputError(
                 f"the gait generator's signals must keep the names {self.signal_names} with one value per leg "
@@ -487,7 +502,7 @@ class RerunRecorder:
                     return
                 if self._sender_error is None:
                     self._send_columns(*completed)
-            except BaseException as error:  # noqa: BLE001 - handed to the caller's thread
+            except BaseException as error:  # every error, handed to the caller's thread
                 self._sender_error = error
             finally:
                 self._pending.task_done()
@@ -538,10 +553,10 @@ class RerunRecorder:
         self.close_error = "; ".join(problems)
         self._rr.unregister_shutdown()
 
-    def __enter__(self) -> "RerunRecorder":
+    def __enter__(self) -> RerunRecorder:
         return self
 
-    def __exit__(self, *exc) -> None:
+    def __exit__(self, *exc: object) -> None:
         self.close()
 
     # ------------------------------------------------------------------ arrays -> columns
@@ -557,10 +572,10 @@ class RerunRecorder:
         T = len(t)
         times = [time_column(t)]
 
-        def send(path, columns, index=times):
+        def send(path: str, columns: Any, index: Any = times) -> None:  # index: rerun time columns
             rec.send_columns(path, indexes=index, columns=columns)
 
-        def scalars(path, values):
+        def scalars(path: str, values: npt.ArrayLike) -> None:
             values = np.asarray(values, dtype=float).reshape(T, -1)
             send(path, component_columns(rr.Scalars, np.full(T, values.shape[1]), scalars=values.ravel()))
 
@@ -572,7 +587,7 @@ class RerunRecorder:
                 parent_frame=[_ROOT_FRAME] * T, child_frame=[self.drawing.root_link] * T,
             ),
         )
-        for name, qi in zip(self.drawing.joint_names, self.drawing.joint_q_indices):
+        for name, qi in zip(self.drawing.joint_names, self.drawing.joint_q_indices, strict=True):
             send(f"transforms/joints/{name}", self.drawing.joint_columns(name, q[:, qi]))
 
         per_foot = np.full(T, n)
@@ -618,7 +633,7 @@ class RerunRecorder:
         both = np.concatenate([d["foot_positions"], d["desired_foot_positions"]], axis=1)  # (T, 2n, 3)
         rows, trails = trail_rows(t, both, self._trace_state, self.trace_rate, self.trace_update_rate, self.trace_window)
         if len(rows):
-            row_times = [time_column(t[rows])]
+            row_times: list[Any] | None = [time_column(t[rows])]
             for label, legs in (("actual", range(n)), ("desired", range(n, 2 * n))):
                 strips = [trail[:, k] for trail in trails for k in legs]
                 send(f"world/feet/trace/{label}", component_columns(rr.LineStrips3D, np.full(len(rows), n), strips=line_strips(strips, 3, rr.components.LineStrip3DBatch)), row_times)
@@ -650,7 +665,9 @@ class RerunRecorder:
         scalars("plots/push_force", np.linalg.norm(push, axis=1) * 1e3)
         self.samples_sent += T
 
-    def _send_gait(self, t: np.ndarray, in_contact: np.ndarray, in_stance: np.ndarray, signals: Mapping[str, np.ndarray]) -> None:
+    def _send_gait(
+        self, t: np.ndarray, in_contact: np.ndarray, in_stance: np.ndarray, signals: Mapping[str, np.ndarray]
+    ) -> None:
         """The gait diagram's state changes, the signals and their events, of samples at ``t``."""
         rr, rec = self._rr, self.rec
         states = gait_states(in_contact, in_stance)
@@ -661,7 +678,9 @@ class RerunRecorder:
             if len(rows):
                 rec.send_columns(
                     f"gait/{leg}", indexes=[time_column(t[rows])],
-                    columns=component_columns(rr.StateChange, np.ones(len(rows), int), state=[GAIT_STATES[c] for c in states[rows, k]]),
+                    columns=component_columns(
+                        rr.StateChange, np.ones(len(rows), int), state=[GAIT_STATES[c] for c in states[rows, k]]
+                    ),
                 )
         for name, values in signals.items():
             rec.send_columns(
@@ -677,12 +696,13 @@ class RerunRecorder:
                 rec.send_columns(
                     f"events/{name}", indexes=[time_column(t[rows])],
                     columns=component_columns(rr.TextLog, np.ones(len(rows), int),
-                                              text=[f"{name} {self.leg_names[k]}" for k in legs], level=["WARN"] * len(rows)),
+                                              text=[f"{name} {self.leg_names[k]}" for k in legs],
+                                              level=["WARN"] * len(rows)),
                 )
 
 
 
-def _config_dict(config) -> dict[str, Any]:
+def _config_dict(config: Any) -> dict[str, Any]:
     if config is None:
         return {}
     if hasattr(config, "to_dict"):
@@ -693,7 +713,7 @@ def _config_dict(config) -> dict[str, Any]:
         raise InvalidInputError(f"the run configuration must be JSON-serialisable: {error}") from None
 
 
-def _json_default(value):
+def _json_default(value: Any) -> Any:
     if isinstance(value, np.ndarray):
         return value.tolist()
     if isinstance(value, (np.floating, np.integer, np.bool_)):
@@ -704,7 +724,7 @@ def _json_default(value):
 
 
 
-def record_run(result, robot, config=None, *, terrain=None, **recorder_options) -> RerunRecorder:
+def record_run(result: SimulationResult | Mapping[str, Any], robot: LeggedRobot, config: Any = None, *, terrain: Terrain | None = None, **recorder_options: Any) -> RerunRecorder:
     """Write a finished run (arrays with a leading time axis) to Rerun in one go.
 
     ``result`` has the :class:`Sample` fields as attributes or keys (``time``, ``q``,

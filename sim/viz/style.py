@@ -57,6 +57,7 @@ def gait_state_colours(k: int) -> list[tuple[int, int, int]]:
     return [leg_colour(k), SWING_COLOUR, HELD_COLOUR, REACHING_COLOUR]
 
 
-def lighter(colour, amount: float = 0.55) -> tuple[int, int, int]:
+def lighter(colour: tuple[int, int, int], amount: float = 0.55) -> tuple[int, int, int]:
     """``colour`` moved ``amount`` of the way to white."""
-    return tuple(int(c + (255 - c) * amount) for c in colour)
+    red, green, blue = (int(c + (255 - c) * amount) for c in colour)
+    return red, green, blue

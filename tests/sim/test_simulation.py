@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError, StickInsectError
-from stickinsect.sim.cli.main import main
 from stickinsect.sim import Simulation, SimulationConfig
+from stickinsect.sim.cli.main import main
 from stickinsect.sim.simulation import simulate
 
 SUMMARY_KEYS = {

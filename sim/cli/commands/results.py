@@ -9,7 +9,7 @@ from stickinsect.sim.cli.options import add_output_option, check_output_options
 from stickinsect.sim.output_files import check_output_directory, write_text_atomic
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``results`` subcommand's parser to ``subparsers``, with :func:`handle` as its handler."""
     parser = subparsers.add_parser("results", help="rerun the thesis's walks (4.4) and tabulate them")
     parser.add_argument("--duration", type=float, default=10.0, help="simulated seconds per walk (default 10)")
@@ -37,7 +37,7 @@ def handle(arguments: argparse.Namespace) -> int:
     if arguments.output:
         write_text_atomic(arguments.output, table + "\n")
     if arguments.figures:
-        for case, run in zip(cases, runs):
+        for case, run in zip(cases, runs, strict=True):
             if case.dynamics == "exact" and case.method == "svd":
                 walks.write_figures(run, arguments.figures, f"walk_r{case.r:.2f}_{case.method}")
     return 0

@@ -5,12 +5,21 @@ from __future__ import annotations
 import argparse
 import sys
 import time
+from typing import TYPE_CHECKING
 
-from stickinsect.sim.cli.options import add_config_options, add_output_option, check_output_options, config_from_arguments
+from stickinsect.sim.cli.options import (
+    add_config_options,
+    add_output_option,
+    check_output_options,
+    config_from_arguments,
+)
 from stickinsect.sim.signals import SignalStop, stop_on_signals
 
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.sim.results import SimulationResult
 
-def add_parser(subparsers) -> None:
+
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``run`` subcommand's parser to ``subparsers``, with :func:`handle` as its handler."""
     parser = subparsers.add_parser("run", help="walk, optionally recorded to Rerun")
     add_output_option(parser, "--save", "write the recording to this .rrd file")
@@ -42,7 +51,7 @@ def handle(arguments: argparse.Namespace) -> int:
             simulation.stop(reason)
 
     def stop_if_signalled(running: Simulation) -> None:  # a signal that came before the run began
-        if stop.received:
+        if stop.name is not None:  # received
             running.stop(stop.name)
 
     with stop_on_signals(stop_walk) as stop:
@@ -87,7 +96,7 @@ def handle(arguments: argparse.Namespace) -> int:
     return 1 if result.fell else 0
 
 
-def summary_line(result) -> str:
+def summary_line(result: SimulationResult) -> str:
     """One line: walked or fell, mean and path speed (mm/s), height error (mm), steps/s."""
     metrics = result.metrics
     status = f"FELL ({result.fall_reason})" if result.fell else "walked"
@@ -106,3 +115,4 @@ def _serve_until(stop: SignalStop) -> None:
     print("serving the recording to the web viewer; Ctrl-C to stop", flush=True)
     while not stop.received:
         time.sleep(0.2)
+

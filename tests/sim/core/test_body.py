@@ -23,6 +23,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
+from core_parity import same_error
 from stickinsect.control.body import BodyController, BodyGains
 from stickinsect.control.controller import WalkingController
 from stickinsect.control.forces import wrench as reference_wrench
@@ -31,7 +32,6 @@ from stickinsect.control.stability import stability_margin, support_polygon
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
 from stickinsect.insect.robot import zyx_euler_rates
 from stickinsect.sim.core import _core
-from core_parity import same_error
 
 MODES = list(itertools.product(("model", "thesis"), ("total", "body"), ("composite", "body")))
 LENGTH_SCALES = (0.005, 0.02, 0.1, 1.0)
@@ -252,10 +252,10 @@ def test_input_checks_raise_the_reference_errors():
                 lambda: _core.check_inputs(feet, [True] * 3, np.zeros(5)), InvalidInputError)
     for frame in (np.diag([1.0, 1.0, 1.1]), np.array([[1.0, 1e-7, 0], [0, 1, 0], [0, 0, 1]]),
                   np.full((3, 3), math.nan), -np.eye(3) * 2):
-        same_error(lambda: reference_wrench.check_ground_frame(frame), lambda: _core.check_ground_frame(frame), InvalidInputError)
+        same_error(lambda frame=frame: reference_wrench.check_ground_frame(frame), lambda frame=frame: _core.check_ground_frame(frame), InvalidInputError)
     _core.check_ground_frame(_random_rotation(np.random.default_rng(3), 1.0))  # a rotation passes
     for ell in (0.0, -0.02, math.nan, math.inf):
-        same_error(lambda: reference_wrench.check_length_scale(ell), lambda: _core.check_length_scale(ell), InvalidInputError)
+        same_error(lambda ell=ell: reference_wrench.check_length_scale(ell), lambda ell=ell: _core.check_length_scale(ell), InvalidInputError)
 
 
 # ---------------------------------------------------------------------- the SVD distribution
@@ -334,8 +334,8 @@ def test_svd_nearly_collinear_feet_equal_the_reference(rng, solver, offset):
     threshold (offset / l ~ 1e-10) to exactly rank 5. The default solver hands pivots near the
     threshold to JacobiSVD, so its rank decisions are dgelsd's; the COD's own pivoted QR
     decides there by itself (offsets 1e-13..1e-10 m: it differs by up to 1e-9 and may drop
-    other legs), so it is not held to the reference there. Forces: atol 1e-11 of the largest, for cond(A) up to ~1e3 at offset 1e-5 m
-    (measured worst 9e-13)."""
+    other legs), so it is not held to the reference there. Forces: atol 1e-11 of the largest,
+    for cond(A) up to ~1e3 at offset 1e-5 m (measured worst 9e-13)."""
     reference = SVDForceDistributor()
     core = _core.SvdDistributor(6, solver=solver)
     for _ in range(100):
@@ -457,7 +457,7 @@ def test_svd_grows_beyond_its_preallocated_feet(rng):
 def test_svd_errors_equal_the_reference():
     same_error(lambda: SVDForceDistributor(drop="least_negative"), lambda: _core.SvdDistributor(6, drop="least_negative"), InvalidInputError)
     for ell in (0.0, -1.0, math.nan):
-        same_error(lambda: SVDForceDistributor(ell), lambda: _core.SvdDistributor(6, ell), InvalidInputError)
+        same_error(lambda ell=ell: SVDForceDistributor(ell), lambda ell=ell: _core.SvdDistributor(6, ell), InvalidInputError)
     reference, core = SVDForceDistributor(), _core.SvdDistributor(6)
     feet = np.zeros((6, 3))
     feet[2, 1] = math.inf

@@ -21,8 +21,8 @@ import math
 import numpy as np
 import pinocchio as pin
 import pytest
-from reference import standing_configuration
 
+from reference import standing_configuration
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError, SingularJacobianError, SolverError
 from stickinsect.sim.core import _core
 from stickinsect.sim.experiments.standing import holding_torque
@@ -184,7 +184,7 @@ def test_cartesian_system_equals_the_reference(stick_insect, core, rng):
             close(factor["factor"], np.tril(L), "Delassus Cholesky factor")
             a0 = system.solve_mass(rhs)
             for got, ref, name in zip(core.exact_solve(a0, mask), exact_solve(system, a0, drift, mask),
-                                      ("a", "xddot", "forces")):
+                                      ("a", "xddot", "forces"), strict=True):
                 close(got, ref, f"exact_solve {name}")
         core.reset(False)
         with pytest.raises(InvalidInputError, match="thesis"):
@@ -196,7 +196,7 @@ def test_cartesian_system_equals_the_reference(stick_insect, core, rng):
 def test_exact_and_thesis_dynamics_on_every_contact_set(stick_insect, core, rng, normals_kind):
     """Both modes, unilateral and bilateral, no friction: all 64 contact sets of 0..6 feet."""
     robot = stick_insect
-    for trial in range(3):
+    for _ in range(3):
         q, v, terms, tau = random_state(robot, rng, rng.random(6) < 0.7)
         normals = ground(normals_kind, 6, rng)
         core.set_state(q, v)
@@ -326,7 +326,7 @@ def test_velocity_jump_and_projection(stick_insect, core, rng):
                     rows = system.layout.contact_rows(mask)
                     for goal in (None, target.reshape(-1)[rows]):
                         for got, ref, name in zip(core.velocity_jump(v_new, mask, goal),
-                                                  velocity_jump(system, v_new, mask, goal), ("v+", "p")):
+                                                  velocity_jump(system, v_new, mask, goal), ("v+", "p"), strict=True):
                             close(got, ref, f"velocity_jump {name}")
                     # the projection hits its targets: J_c v+ = target (sticking feet)
                     got = core.project_velocity(v_new, mask, target, dynamics)
@@ -365,7 +365,7 @@ def test_friction_building_blocks(stick_insect, core, rng):
         if rows.size + sliders.size:
             for got, ref, name in zip(core.sliding_solve(a0, stick, slide, normals, directions, mu),
                                       py_friction.sliding_solve(system, a0, drift, stick, slide, normals, directions, mu),
-                                      ("a", "xddot", "forces")):
+                                      ("a", "xddot", "forces"), strict=True):
                 close(got, ref, f"sliding_solve {name}")
             rhs = rng.normal(size=A.shape[0])
             close(_core.solve_mixed(A, rhs), py_friction.solve_mixed(A, rhs), "solve_mixed")
@@ -474,7 +474,7 @@ def test_a_quadruped_with_its_own_leg_layout(solo12, rng):
     robot = solo12
     core = make_core(robot)
     n = robot.n_feet
-    for trial in range(3):
+    for _ in range(3):
         mask = rng.random(n) < 0.7
         q, v, terms, tau = random_state(robot, rng, mask, spread=0.03)
         core.set_state(q, v)

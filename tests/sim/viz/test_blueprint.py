@@ -6,11 +6,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-rrb = pytest.importorskip("rerun.blueprint")
-
-from stickinsect.sim.viz.blueprint import GAIT_DIAGRAM_WINDOW, default_blueprint  # noqa: E402
-from stickinsect.sim.viz.geometry import RobotDrawing  # noqa: E402
-from stickinsect.sim.viz.style import EYE_LOOK_TARGET, EYE_POSITION  # noqa: E402
+from stickinsect.sim.viz.blueprint import GAIT_DIAGRAM_WINDOW, default_blueprint
+from stickinsect.sim.viz.geometry import RobotDrawing
+from stickinsect.sim.viz.style import EYE_LOOK_TARGET, EYE_POSITION
 
 
 def _views(container) -> list:

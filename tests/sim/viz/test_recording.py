@@ -13,17 +13,16 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import rerun as rr  # a dependency of the package (rerun-sdk), so no importorskip
 
-rr = pytest.importorskip("rerun")
-
-from stickinsect.insect.errors import InvalidInputError  # noqa: E402
-from stickinsect.sim.physics import Blocks, HeightField  # noqa: E402
-from stickinsect.sim.bench.recording import synthetic_run  # noqa: E402
-from stickinsect.sim.derived import quaternion_matrices, support_polygon  # noqa: E402
-from stickinsect.sim.viz import RerunRecorder, Sample, record_run, replay, replay_command  # noqa: E402
-from stickinsect.sim.viz.gait_diagram import gait_states  # noqa: E402
-from stickinsect.sim.viz.style import GAIT_STATES, GROUND_HIGH_COLOUR, GROUND_LOW_COLOUR  # noqa: E402
-from stickinsect.sim import Simulation, SimulationConfig  # noqa: E402
+from stickinsect.insect.errors import InvalidInputError
+from stickinsect.sim import Simulation, SimulationConfig
+from stickinsect.sim.bench.recording import synthetic_run
+from stickinsect.sim.derived import quaternion_matrices, support_polygon
+from stickinsect.sim.physics import Blocks, HeightField
+from stickinsect.sim.viz import RerunRecorder, Sample, record_run, replay, replay_command
+from stickinsect.sim.viz.gait_diagram import gait_states
+from stickinsect.sim.viz.style import GAIT_STATES, GROUND_HIGH_COLOUR, GROUND_LOW_COLOUR
 
 CONFIG = {"r": 0.1, "dt": 1e-4, "integrator": "exact", "legs": ["L1", "L2"], "nested": {"gain": 3.5}}
 RATE = 200.0
@@ -215,7 +214,7 @@ def test_recorded_values(stick_insect, run, batch_data):
     # Trails end at the current sample and span at most the window.
     trace = batch_data["/world/feet/trace/actual"]
     times = np.array(batch_data["/world/feet/actual"]["time"])
-    for row_time, strips in zip(trace["time"], trace["LineStrips3D:strips"]):
+    for row_time, strips in zip(trace["time"], trace["LineStrips3D:strips"], strict=True):
         i = int(np.argmin(abs(times - row_time)))
         np.testing.assert_allclose(strips[0][-1], run["foot_positions"][i, 0], atol=1e-7)
         assert len(strips[0]) <= 2.0 * 50 + 2
@@ -235,7 +234,7 @@ def test_streaming_equals_record_run(batch_data, stream_data):
             ):
                 assert a[component] == b[component], (path, component)
                 continue
-            for x, y in zip(a[component], b[component]):
+            for x, y in zip(a[component], b[component], strict=True):
                 if isinstance(x, list) and x and isinstance(x[0], list) and x[0] and isinstance(x[0][0], list):
                     assert [len(s) for s in x] == [len(s) for s in y], (path, component)
                     x, y = [v for s in x for v in s], [v for s in y for v in s]
@@ -357,8 +356,8 @@ def test_push_arrow_exactly_in_push_window(walk):
     assert in_window.sum() == 10  # 50 ms at one sample per 5 ms
     assert [len(v) for v in push["Arrows3D:vectors"]] == in_window.astype(int).tolist()
     assert [len(v) for v in push["Arrows3D:origins"]] == in_window.astype(int).tolist()
-    vectors = np.array([v[0] for v, on in zip(push["Arrows3D:vectors"], in_window) if on])
-    origins = np.array([v[0] for v, on in zip(push["Arrows3D:origins"], in_window) if on])
+    vectors = np.array([v[0] for v, on in zip(push["Arrows3D:vectors"], in_window, strict=True) if on])
+    origins = np.array([v[0] for v, on in zip(push["Arrows3D:origins"], in_window, strict=True) if on])
     np.testing.assert_allclose(vectors, np.tile(WALK.push_vector * 1.0, (10, 1)), atol=1e-9)  # 1 m/N: 10 mm per 10 mN
     np.testing.assert_allclose(vectors, result.push_force[in_window], atol=1e-9)
     np.testing.assert_allclose(origins, result.q[in_window, :3], atol=1e-7)  # the body origin
@@ -410,7 +409,10 @@ def test_ground_mesh_static_once_on_the_terrain(walk):
     assert normals[:, 2].min() > 0.0
     # Coloured by height: base and top step at the two ends of the scale.
     colours = np.array(mesh["Mesh3D:vertex_colors"], dtype=np.uint32)
-    rgba = lambda c: (c[0] << 24) | (c[1] << 16) | (c[2] << 8) | 255  # noqa: E731
+
+    def rgba(c: tuple[int, ...]) -> int:
+        return (c[0] << 24) | (c[1] << 16) | (c[2] << 8) | 255
+
     assert colours[np.argmin(vertices[:, 2])] == rgba(GROUND_LOW_COLOUR)
     assert colours[np.argmax(vertices[:, 2])] == rgba(GROUND_HIGH_COLOUR)
 
@@ -541,7 +543,8 @@ def test_signals_are_plotted_and_stumbles_are_events(stick_insect, run, tmp_path
     events = _sorted_rows(data["/events/stumble"])
     onsets = [k for k in range(SAMPLES) if k % 50 == 10]  # the flag turns on at k, stays on at k + 1
     np.testing.assert_allclose(events["time"], np.array(run["time"])[onsets])
-    assert [row[0] for row in events["TextLog:text"]] == [f"stumble {stick_insect.leg_names[(k // 50) % 6]}" for k in onsets]
+    legs = [stick_insect.leg_names[(k // 50) % 6] for k in onsets]
+    assert [row[0] for row in events["TextLog:text"]] == [f"stumble {leg}" for leg in legs]
     assert "/events/pep_shift" not in data  # only the event signals make events
 
 
@@ -570,7 +573,8 @@ def test_plots_keep_the_leg_colours_with_a_ground_mesh(stick_insect, tmp_path):
     from stickinsect.sim.viz.style import leg_colour
 
     path = tmp_path / "ground.rrd"
-    RerunRecorder(stick_insect, None, save_path=path, send_blueprint=False, terrain=Blocks.staircase(1e-3, 0.02, 2, 0.0, 0.1)).close()
+    steps = Blocks.staircase(1e-3, 0.02, 2, 0.0, 0.1)
+    RerunRecorder(stick_insect, None, save_path=path, send_blueprint=False, terrain=steps).close()
     data = read_recording(path)
     expected = [int.from_bytes(bytes([*leg_colour(k), 255]), "big") for k in range(6)]
     assert data["/plots/cpg/phase"]["static"]["SeriesLines:colors"] == expected
