@@ -39,3 +39,14 @@ def thesis_insect():
 def rng():
     """A derandomized generator: every test sees the same numbers on every run."""
     return np.random.default_rng(SEED)
+
+
+@pytest.fixture(scope="session")
+def ray_cluster() -> str:
+    """A local Ray with two CPUs for the whole test session (the sweeps run on it, and
+    command-line sweeps in subprocesses join it by ``--address``): its address."""
+    from stickinsect.sim.experiments.ray_runner import RunOptions, connect
+
+    ray = connect(RunOptions(workers=2))
+    yield ray.get_runtime_context().gcs_address
+    ray.shutdown()

@@ -8,19 +8,23 @@ bisection would report an accident. Instead every force of a grid is tried at se
 push times spread over a gait cycle, and the table gives, per method and force, how many
 of those walks survive; the *robust limit* is the largest force up to which every push
 of the grid, at every phase, was survived. Each trial is a deterministic run from the
-same initial condition to ``settle`` seconds after the push.
+same initial condition to ``settle`` seconds after the push, run as Ray tasks
+(:func:`~stickinsect.sim.experiments.ray_runner.run_cases`, which keeps each finished trial
+in the results file).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
+from typing import Any
 
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.config import SimulationConfig
-from stickinsect.sim.experiments.pool import map_in_processes
+from stickinsect.sim.experiments.ray_runner import RunOptions, run_cases
 from stickinsect.sim.experiments.walks import METHODS
-from stickinsect.sim.simulation import simulate
+from stickinsect.sim.simulation import SimulationResult
 
 #: Push forces tried by default (N): 2.7 to 32 times the insect's weight (9.4 mN).
 DEFAULT_FORCES = (0.025, 0.05, 0.075, 0.1, 0.15, 0.2, 0.3)
@@ -39,13 +43,17 @@ class PushTrial:
     fall_reason: str | None
 
 
-def _trial(arguments: tuple[SimulationConfig, float, float, float]) -> PushTrial:
-    config, force, push_time, settle = arguments
-    config = config.replace(
-        push_force=force, push_time=push_time, duration=push_time + config.push_duration + settle
+def trial_config(config: SimulationConfig, force: float, push_time: float, settle: float) -> SimulationConfig:
+    """``config`` pushed with ``force`` (N) at ``push_time`` (s), run to ``settle`` s after the push."""
+    return config.replace(push_force=force, push_time=push_time, duration=push_time + config.push_duration + settle)
+
+
+def trial_fields(result: SimulationResult) -> dict[str, Any]:
+    """The :class:`PushTrial` of a pushed walk, as the results file's row."""
+    config = result.config
+    return dataclasses.asdict(
+        PushTrial(config.controller.method, config.push_force, config.push_time, result.fell, result.fall_reason)
     )
-    result = simulate(config)
-    return PushTrial(config.controller.method, force, push_time, result.fell, result.fall_reason)
 
 
 def push_trials(
@@ -54,9 +62,10 @@ def push_trials(
     forces=DEFAULT_FORCES,
     push_times=DEFAULT_PUSH_TIMES,
     settle: float = 1.0,
-    processes: int = 2,
+    options: RunOptions = RunOptions(),
 ) -> list[PushTrial]:
-    """Every (method, force, push time) walk of ``config``, in that order.
+    """Every (method, force, push time) walk of ``config``, in that order, on Ray
+    (``options``: :class:`~stickinsect.sim.experiments.ray_runner.RunOptions`).
 
     Raises
     ------
@@ -71,13 +80,13 @@ def push_trials(
             raise InvalidInputError(f"push times must be finite and >= 0 s, got {push_time!r}")
     if not (math.isfinite(settle) and settle > 0.0):
         raise InvalidInputError(f"settle must be a finite time > 0 s, got {settle!r}")
-    jobs = [
-        (config.replace(method=method), float(force), float(push_time), settle)
+    configs = [
+        trial_config(config.replace(method=method), float(force), float(push_time), settle)
         for method in methods
         for force in forces
         for push_time in push_times
     ]
-    return map_in_processes(_trial, jobs, processes)
+    return [PushTrial(**outcome.record["row"]) for outcome in run_cases(configs, trial_fields, options)]
 
 
 def robust_limit(trials: list[PushTrial], method: str) -> float:

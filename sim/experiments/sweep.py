@@ -2,9 +2,9 @@
 
 The thesis (4.4) reports that its controller walks at r = 1/10, 1/3 and 1/2 but not
 faster. :func:`sweep` walks every combination of speed ratio r, force-distribution
-method and dynamics mode from the thesis's initial condition (through
-:func:`~stickinsect.sim.experiments.walks.run_walks`, one process per walk) and condenses each run into a
-:class:`SweepRow`: whether it walks, how well it keeps the path speed and the attitude,
+method and dynamics mode from the thesis's initial condition (as Ray tasks,
+:func:`~stickinsect.sim.experiments.ray_runner.run_cases`, each finished case kept in the results
+file) and condenses each run, where it ran, into a :class:`SweepRow`: whether it walks, how well it keeps the path speed and the attitude,
 and the static stability margin (:mod:`stickinsect.control.stability`) of the whole insect's centre
 of mass over its support polygon. :func:`sweep_markdown` and :func:`sweep_plot` tabulate
 and draw the rows (``stickinsect sweep`` is :mod:`stickinsect.sim.cli.commands.sweep`).
@@ -17,6 +17,7 @@ the part before the fall.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from fractions import Fraction
@@ -28,7 +29,8 @@ import numpy as np
 
 from stickinsect.control import stability_margins
 from stickinsect.insect.errors import InvalidInputError
-from stickinsect.sim.experiments.walks import METHODS, WalkCase, nearest_fraction_label, run_walks
+from stickinsect.sim.experiments.ray_runner import RunOptions, run_cases
+from stickinsect.sim.experiments.walks import METHODS, WalkCase, nearest_fraction_label
 from stickinsect.sim.config import SimulationConfig, field_settings
 from stickinsect.sim.metrics import second_half
 from stickinsect.sim.simulation import SimulationResult
@@ -54,7 +56,7 @@ class SweepCase(WalkCase):
     ----------
     changes : tuple of (name, value)
         Passed to :meth:`SimulationConfig.replace` after r, method and dynamics (kept as
-        a tuple so that the case stays hashable and picklable for the process pool).
+        a tuple so that the case stays hashable).
     """
 
     changes: tuple[tuple[str, Any], ...] = ()
@@ -183,6 +185,11 @@ def sweep_row(result: SimulationResult, robot: "StickInsect | None" = None) -> S
     )
 
 
+def sweep_row_fields(result: SimulationResult) -> dict[str, Any]:
+    """:func:`sweep_row` as the results file's row (a dict of the fields), made in the Ray task."""
+    return dataclasses.asdict(sweep_row(result))
+
+
 # ---------------------------------------------------------------------- the sweep
 def sweep_cases(
     ratios: Iterable[float],
@@ -228,7 +235,7 @@ def sweep(
     methods: Iterable[str] = METHODS,
     dynamics: Iterable[str] = ("exact",),
     duration: float = 20.0,
-    processes: int = 2,
+    options: RunOptions = RunOptions(),
     **config_changes: Any,
 ) -> list[SweepRow]:
     """Walk every (r, method, dynamics) for ``duration`` s and condense each run.
@@ -241,8 +248,10 @@ def sweep(
     dynamics : iterable of {"exact", "thesis"}
     duration : float
         Simulated seconds per walk.
-    processes : int
-        Walks run in parallel (:func:`~stickinsect.sim.experiments.walks.run_walks`).
+    options : RunOptions
+        Where the walks run and where their results are kept
+        (:class:`~stickinsect.sim.experiments.ray_runner.RunOptions`: Ray workers or cluster,
+        results file, resume).
     **config_changes
         Any other field of :class:`SimulationConfig` or its controller (``qp_friction``,
         ``dt``, ...), applied to every walk.
@@ -251,11 +260,17 @@ def sweep(
     -------
     list of SweepRow
         In the order of :func:`sweep_cases`. Each run is deterministic, so a row equals
-        that of ``simulate(case.config())``.
+        that of ``sweep_row(simulate(case.config()))``, whether it ran now or was read back
+        from the results file.
+
+    Raises
+    ------
+    SweepStopped
+        SIGINT or SIGTERM ended the sweep (:func:`~stickinsect.sim.experiments.ray_runner.run_cases`).
     """
     cases = sweep_cases(ratios, methods, dynamics, duration, **config_changes)
-    robot = _robot()
-    return [sweep_row(result, robot) for result in run_walks(cases, processes=processes)]
+    outcomes = run_cases([case.config() for case in cases], sweep_row_fields, options)
+    return [SweepRow(**outcome.record["row"]) for outcome in outcomes]
 
 
 # ---------------------------------------------------------------------- output
@@ -368,5 +383,6 @@ __all__ = [
     "sweep_markdown",
     "sweep_plot",
     "sweep_row",
+    "sweep_row_fields",
     "write_sweep",
 ]

@@ -1,9 +1,10 @@
 """``stickinsect results``: the thesis's walks (4.4) rerun, as a markdown table and figures.
 
 :func:`run_walks` runs every combination of speed ratio, force-distribution method and
-dynamics mode from the thesis's initial condition; :func:`results_markdown` tabulates
-the summaries next to what the thesis reports; :func:`write_figures` redraws Figs.
-4.8-4.20 from the runs. The runs are independent, so they are spread over processes.
+dynamics mode from the thesis's initial condition, as Ray tasks
+(:func:`~stickinsect.sim.experiments.ray_runner.run_cases`); :func:`results_markdown`
+tabulates the summaries next to what the thesis reports; :func:`write_figures` redraws
+Figs. 4.8-4.20 from the runs.
 """
 
 from __future__ import annotations
@@ -12,13 +13,13 @@ import math
 from dataclasses import dataclass
 from fractions import Fraction
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any, Callable, Iterable
 
 from stickinsect.control import DISTRIBUTORS
 from stickinsect.sim.config import SimulationConfig
-from stickinsect.sim.experiments.pool import map_in_processes
+from stickinsect.sim.experiments.ray_runner import CaseOutcome, RunOptions, run_cases
 from stickinsect.sim.physics import DYNAMICS_MODES as DYNAMICS
-from stickinsect.sim.simulation import SimulationResult, simulate
+from stickinsect.sim.simulation import SimulationResult
 
 #: The thesis's three speeds (4.4).
 THESIS_RATIOS = (0.1, 1.0 / 3.0, 0.5)
@@ -43,10 +44,6 @@ class WalkCase:
         return SimulationConfig(duration=self.duration, dynamics=self.dynamics).replace(r=self.r, method=self.method)
 
 
-def _run_case(case: WalkCase) -> SimulationResult:
-    return simulate(case.config())
-
-
 def walk_cases(
     ratios: Iterable[float] = THESIS_RATIOS,
     methods: Iterable[str] = METHODS,
@@ -57,9 +54,12 @@ def walk_cases(
     return [WalkCase(r, m, d, duration) for d in dynamics for r in ratios for m in methods]
 
 
-def run_walks(cases: list[WalkCase], processes: int = 2) -> list[SimulationResult]:
-    """The result of every case, in order (each run is deterministic)."""
-    return map_in_processes(_run_case, cases, processes)
+def run_walks(cases: list[WalkCase], options: RunOptions = RunOptions(),
+              keep: Callable[[WalkCase], bool] | None = None) -> list[CaseOutcome]:
+    """Every case's outcome (its summary, and its whole run where ``keep(case)``), in
+    order, through :func:`~stickinsect.sim.experiments.ray_runner.run_cases`."""
+    kept = {case.config() for case in cases if keep is not None and keep(case)}
+    return run_cases([case.config() for case in cases], options=options, keep=kept.__contains__)
 
 
 def nearest_fraction_label(r: float) -> str:

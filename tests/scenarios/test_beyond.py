@@ -20,9 +20,9 @@ BEYOND = {key: value for key, value in SimulationConfig.beyond_thesis().to_dict(
 
 
 @pytest.fixture(scope="module")
-def speed_range():
+def speed_range(ray_cluster):
     """QP in exact dynamics on mu = 0.5 feet, 20 s at the slowest, a middle and the tripod speed."""
-    return sweep([0.1, 0.6, 1.0], methods=("qp",), duration=20.0, processes=2, **BEYOND)
+    return sweep([0.1, 0.6, 1.0], methods=("qp",), duration=20.0, **BEYOND)
 
 
 @pytest.mark.parametrize("index", [0, 1, 2])

@@ -3,16 +3,19 @@
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
 from stickinsect.sim.cli.options import (
     add_config_options,
+    add_output_option,
     argument_type,
+    check_output_options,
     comma_separated,
     config_from_arguments,
     parse_number,
 )
+from stickinsect.sim.cli.ray_options import add_ray_options, report_stop, run_options
 from stickinsect.sim.config import field_setting
+from stickinsect.sim.output_files import write_text_atomic
 from stickinsect.sim.experiments.push_test import DEFAULT_FORCES, DEFAULT_PUSH_TIMES
 
 
@@ -28,22 +31,29 @@ def add_parser(subparsers) -> None:
                         help="comma-separated push start times in s, phases of the gait "
                              f"(default {','.join(f'{t:g}' for t in DEFAULT_PUSH_TIMES)})")
     parser.add_argument("--settle", type=float, default=1.0, help="seconds simulated after the push (default 1)")
-    parser.add_argument("--processes", type=int, default=2, help="walks in parallel (default 2)")
-    parser.add_argument("--output", type=Path, default=None, help="write the markdown table here")
+    add_ray_options(parser, "push-test.jsonl")
+    add_output_option(parser, "--output", "write the markdown table here, atomically")
     add_config_options(parser)
     parser.set_defaults(handler=handle)
 
 
 def handle(arguments: argparse.Namespace) -> int:
+    """Every trial on Ray, print the table; SIGINT or SIGTERM keeps the finished trials in
+    ``--results`` and exits 130 or 143."""
     from stickinsect.insect import load
     from stickinsect.sim.experiments.push_test import push_table, push_trials
+    from stickinsect.sim.experiments.ray_runner import SweepStopped
 
+    check_output_options(arguments, "--output", "--results")
     config = config_from_arguments(arguments)
-    trials = push_trials(config, methods=arguments.methods, forces=arguments.forces, push_times=arguments.push_times,
-                         settle=arguments.settle, processes=arguments.processes)
+    try:
+        trials = push_trials(config, methods=arguments.methods, forces=arguments.forces,
+                             push_times=arguments.push_times, settle=arguments.settle, options=run_options(arguments))
+    except SweepStopped as stopped:
+        return report_stop(stopped, arguments)
     robot = load()
     table = push_table(trials, config, robot.total_mass * robot.gravity_magnitude)
     print(table)
     if arguments.output:
-        arguments.output.write_text(table + "\n", encoding="utf-8")
+        write_text_atomic(arguments.output, table + "\n")
     return 0

@@ -6,13 +6,15 @@ import argparse
 from pathlib import Path
 
 from stickinsect.sim.cli.options import add_output_option, check_output_options
+from stickinsect.sim.cli.ray_options import add_ray_options, report_stop, run_options
+from stickinsect.sim.experiments.walks import WalkCase
 from stickinsect.sim.output_files import check_output_directory, write_text_atomic
 
 
 def add_parser(subparsers) -> None:
     parser = subparsers.add_parser("results", help="rerun the thesis's walks (4.4) and tabulate them")
     parser.add_argument("--duration", type=float, default=10.0, help="simulated seconds per walk (default 10)")
-    parser.add_argument("--processes", type=int, default=2, help="walks run in parallel (default 2)")
+    add_ray_options(parser, "results.jsonl")
     add_output_option(parser, "--output", "write the markdown table here, atomically")
     parser.add_argument("--figures", type=Path, default=None,
                         help="write Figs. 4.8-4.20 (PNG) in this directory (checked before the walks; created if "
@@ -21,21 +23,32 @@ def add_parser(subparsers) -> None:
 
 
 def handle(arguments: argparse.Namespace) -> int:
+    """The walks on Ray, print the table, draw the figures of the walks run now; SIGINT or
+    SIGTERM keeps the finished walks in ``--results`` and exits 130 or 143."""
     from stickinsect.sim.experiments import walks
+    from stickinsect.sim.experiments.ray_runner import SweepStopped
 
-    check_output_options(arguments, "--output")
+    check_output_options(arguments, "--output", "--results")
     if arguments.figures:
         check_output_directory(arguments.figures, "--figures")
     # The thesis's three speeds in both dynamics, and the tripod r = 1 it could not walk.
     cases = walks.walk_cases(duration=arguments.duration)
     cases += walks.walk_cases(ratios=(1.0,), dynamics=walks.DYNAMICS, duration=arguments.duration)
-    runs = walks.run_walks(cases, processes=arguments.processes)
-    table = walks.results_markdown([run.summary() for run in runs])
+    try:
+        outcomes = walks.run_walks(cases, run_options(arguments), keep=_has_figures if arguments.figures else None)
+    except SweepStopped as stopped:
+        return report_stop(stopped, arguments)
+    table = walks.results_markdown([outcome.record["summary"] for outcome in outcomes])
     print(table)
     if arguments.output:
         write_text_atomic(arguments.output, table + "\n")
     if arguments.figures:
-        for case, run in zip(cases, runs):
-            if case.dynamics == "exact" and case.method == "svd":
-                walks.write_figures(run, arguments.figures, f"walk_r{case.r:.2f}_{case.method}")
+        for case, outcome in zip(cases, outcomes):
+            if outcome.result is not None:  # None: read back from --results, drawn when it ran
+                walks.write_figures(outcome.result, arguments.figures, f"walk_r{case.r:.2f}_{case.method}")
     return 0
+
+
+def _has_figures(case: WalkCase) -> bool:
+    """The walks whose figures are drawn: exact dynamics, the thesis's SVD."""
+    return case.dynamics == "exact" and case.method == "svd"

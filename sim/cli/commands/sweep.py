@@ -12,6 +12,7 @@ from stickinsect.sim.cli.options import (
     parse_assignment,
     parse_number,
 )
+from stickinsect.sim.cli.ray_options import add_ray_options, report_stop, run_options
 from stickinsect.sim.config import field_setting
 from stickinsect.sim.output_files import write_text_atomic
 from stickinsect.sim.experiments.sweep import DEFAULT_RATIOS, ratio_label
@@ -28,7 +29,7 @@ def add_parser(subparsers) -> None:
     parser.add_argument("--dynamics", type=comma_separated(str), default=["exact"],
                         help="comma-separated dynamics modes, exact and/or thesis (default exact)")
     parser.add_argument("--duration", type=float, default=20.0, help="simulated seconds per walk (default 20)")
-    parser.add_argument("--processes", type=int, default=2, help="walks run in parallel (default 2)")
+    add_ray_options(parser, "sweep.jsonl")
     add_output_option(parser, "--output", "write the markdown table here, atomically")
     add_output_option(parser, "--plot", "write the plot (PNG) here")
     parser.add_argument("--set", dest="changes", action="append", type=argument_type(parse_assignment), default=[],
@@ -39,11 +40,17 @@ def add_parser(subparsers) -> None:
 
 
 def handle(arguments: argparse.Namespace) -> int:
+    """Walk every case on Ray, print the table; SIGINT or SIGTERM keeps the finished cases
+    in ``--results`` and exits 130 or 143."""
+    from stickinsect.sim.experiments.ray_runner import SweepStopped
     from stickinsect.sim.experiments.sweep import sweep, sweep_markdown, write_sweep
 
-    check_output_options(arguments, "--output", "--plot")
-    rows = sweep(arguments.ratios, methods=arguments.methods, dynamics=arguments.dynamics,
-                 duration=arguments.duration, processes=arguments.processes, **dict(arguments.changes))
+    check_output_options(arguments, "--output", "--plot", "--results")
+    try:
+        rows = sweep(arguments.ratios, methods=arguments.methods, dynamics=arguments.dynamics,
+                     duration=arguments.duration, options=run_options(arguments), **dict(arguments.changes))
+    except SweepStopped as stopped:
+        return report_stop(stopped, arguments)
     table = sweep_markdown(rows)
     print(table)
     if arguments.output:

@@ -3,6 +3,8 @@ fields' schema, and the run it starts."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from stickinsect.insect.errors import InvalidInputError
@@ -23,12 +25,15 @@ def test_the_subcommand_parses_every_option(tmp_path):
     parser = parser_with_sweep()
     arguments = parser.parse_args([
         "sweep", "--ratios", "1/3, 0.5,1", "--methods", "qp", "--dynamics", "exact,thesis", "--duration", "2",
-        "--processes", "1", "--output", str(tmp_path / "s.md"), "--plot", str(tmp_path / "s.png"),
+        "--workers", "1", "--address", "127.0.0.1:6379", "--results", str(tmp_path / "s.jsonl"), "--resume",
+        "--batch-size", "3", "--output", str(tmp_path / "s.md"), "--plot", str(tmp_path / "s.png"),
         "--set", "qp_friction=0.5", "--set", "fallback_to_svd=true", "--set", "max_normal_force=None",
         "--set", "qp_backend=qpsolvers", "--set", "seed=3", "--set", "dt=1e-4", "--set", "qp-wrench-weights=1,1,1,2,2,1/2",
     ])
     assert arguments.ratios == [1.0 / 3.0, 0.5, 1.0]
-    assert (arguments.methods, arguments.dynamics, arguments.duration, arguments.processes) == (["qp"], ["exact", "thesis"], 2.0, 1)
+    assert (arguments.methods, arguments.dynamics, arguments.duration) == (["qp"], ["exact", "thesis"], 2.0)
+    assert (arguments.workers, arguments.address, arguments.results, arguments.resume, arguments.batch_size) == (
+        1, "127.0.0.1:6379", tmp_path / "s.jsonl", True, 3)
     assert arguments.output == tmp_path / "s.md" and arguments.plot == tmp_path / "s.png"
     assert dict(arguments.changes) == {
         "qp_friction": 0.5, "fallback_to_svd": True, "max_normal_force": None, "qp_backend": "qpsolvers", "seed": 3,
@@ -36,7 +41,9 @@ def test_the_subcommand_parses_every_option(tmp_path):
     }
     defaults = parser.parse_args(["sweep"])
     assert defaults.ratios == list(DEFAULT_RATIOS) and ratio_label(defaults.ratios[2]) == "1/3"
-    assert (defaults.methods, defaults.dynamics, defaults.duration, defaults.processes) == (["svd", "qp"], ["exact"], 20.0, 2)
+    assert (defaults.methods, defaults.dynamics, defaults.duration) == (["svd", "qp"], ["exact"], 20.0)
+    assert (defaults.workers, defaults.address, defaults.results, defaults.resume, defaults.batch_size) == (
+        2, None, Path("sweep.jsonl"), False, None)
     assert (defaults.output, defaults.plot, defaults.changes) == (None, None, [])
 
 
@@ -74,9 +81,9 @@ def test_bad_set_values_name_the_value_and_the_limit(text, message, capsys):
     assert err.count("\n") == 1 and message in err
 
 
-def test_the_subcommand_runs_prints_and_writes(tmp_path, capsys):
+def test_the_subcommand_runs_prints_and_writes(tmp_path, capsys, ray_cluster):
     arguments = parser_with_sweep().parse_args([
-        "sweep", "--ratios", "1/2", "--methods", "svd", "--duration", "0.05", "--processes", "1",
+        "sweep", "--ratios", "1/2", "--methods", "svd", "--duration", "0.05", "--results", str(tmp_path / "s.jsonl"),
         "--output", str(tmp_path / "s.md"), "--plot", str(tmp_path / "s.png"), "--set", "record_interval=0.01",
     ])
     assert arguments.handler(arguments) == 0
@@ -84,6 +91,7 @@ def test_the_subcommand_runs_prints_and_writes(tmp_path, capsys):
     assert printed.startswith("| r | method |") and "| 1/2 | svd | exact | yes |" in printed
     assert (tmp_path / "s.md").read_text(encoding="utf-8") == printed
     assert (tmp_path / "s.png").exists()
+    assert len((tmp_path / "s.jsonl").read_text(encoding="utf-8").splitlines()) == 1
 
 
 def test_the_subcommand_rejects_a_ratio_above_one():

@@ -28,10 +28,10 @@ def test_robust_limit_is_the_last_force_before_any_fall():
     assert "body too tilted" in table
 
 
-def test_a_trial_is_the_walk_simulate_gives():
+def test_a_trial_is_the_walk_simulate_gives(ray_cluster):
     """Each trial is the deterministic run of its configuration with the push set."""
     config = SimulationConfig(record_interval=1e-3)
-    (trial,) = push_trials(config, methods=("svd",), forces=(0.02,), push_times=(0.02,), settle=0.03, processes=1)
+    (trial,) = push_trials(config, methods=("svd",), forces=(0.02,), push_times=(0.02,), settle=0.03)
     direct = simulate(config.replace(push_force=0.02, push_time=0.02, duration=0.02 + config.push_duration + 0.03))
     assert trial.fell == direct.fell and trial.method == "svd" and trial.force == 0.02
 
@@ -39,4 +39,4 @@ def test_a_trial_is_the_walk_simulate_gives():
 @pytest.mark.parametrize("kwargs", [{"forces": (0.0,)}, {"push_times": (-1.0,)}, {"settle": 0.0}])
 def test_bad_trial_settings_are_refused(kwargs):
     with pytest.raises(InvalidInputError):
-        push_trials(SimulationConfig(), processes=1, **kwargs)
+        push_trials(SimulationConfig(), **kwargs)

@@ -13,6 +13,7 @@ import pytest
 import stickinsect.insect as insect
 from stickinsect.control.stability import stability_margins
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.sim.experiments.ray_runner import RunOptions
 from stickinsect.sim.simulation import simulate
 from stickinsect.sim.experiments.sweep import (
     SweepRow,
@@ -32,9 +33,9 @@ RATIOS = (0.5, 1.0)
 
 
 @pytest.fixture(scope="module")
-def rows() -> list[SweepRow]:
-    """A short sweep, two walks at a time."""
-    return sweep(RATIOS, methods=("svd", "qp"), duration=DURATION, processes=2)
+def rows(ray_cluster) -> list[SweepRow]:
+    """A short sweep on the tests' local Ray, one walk per task."""
+    return sweep(RATIOS, methods=("svd", "qp"), duration=DURATION, options=RunOptions(batch_size=1))
 
 
 @pytest.fixture(scope="module")
@@ -166,7 +167,7 @@ def test_config_changes_reach_every_case_and_bad_ones_are_rejected():
 @pytest.mark.parametrize("r", [0.0, -0.5, 1.5])
 def test_a_ratio_outside_0_1_is_rejected_naming_it_and_the_limit(r):
     with pytest.raises(InvalidInputError) as raised:
-        sweep([0.5, r], duration=DURATION, processes=1)
+        sweep([0.5, r], duration=DURATION)
     assert f"got {r}" in str(raised.value) and "(0, 1]" in str(raised.value)
 
 
@@ -176,11 +177,11 @@ def test_a_nan_ratio_is_rejected():
 
 
 @pytest.mark.long
-def test_above_one_half_the_walk_leaves_its_support_polygon_yet_does_not_fall():
+def test_above_one_half_the_walk_leaves_its_support_polygon_yet_does_not_fall(ray_cluster):
     """Issue 7, measured on 10-s walks: at r = 1/2 the centre of mass stays more than 2 mm
     inside the support polygon; at r = 1 it is outside it for a large share of the second
     half (46 % when measured), on one or two feet, and the rigid no-slip feet still carry it."""
-    half, tripod = sweep([0.5, 1.0], methods=("svd",), duration=10.0, processes=2)
+    half, tripod = sweep([0.5, 1.0], methods=("svd",), duration=10.0)
     assert half.walks and half.min_legs_down == 3
     assert half.min_stability_margin > 2e-3 and half.outside_fraction == 0.0
     assert tripod.walks and tripod.min_legs_down <= 2
