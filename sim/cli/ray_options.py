@@ -28,7 +28,7 @@ def add_ray_options(parser: argparse.ArgumentParser, results: str) -> None:
     parser.add_argument("--resume", action="store_true",
                         help="skip the cases already in --results (matched by their full configuration)")
     parser.add_argument("--batch-size", type=int, default=None, metavar="N",
-                        help=f"walks per Ray task (default: about 4 tasks per worker, at most {MAX_DEFAULT_BATCH})")
+                        help=f"walks per Ray task (default: about 4 tasks per CPU of the Ray, at most {MAX_DEFAULT_BATCH})")
 
 
 def run_options(arguments: argparse.Namespace) -> RunOptions:

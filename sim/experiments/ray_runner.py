@@ -58,15 +58,15 @@ class RunOptions:
         already initialised in this process.
     address : str or None
         A running Ray cluster to join (``HOST:PORT`` of its head, or ``"auto"``); None
-        starts a local one.
+        starts a local one (unless ``RAY_ADDRESS`` is set, as for ``ray.init``).
     results : Path or None
         The JSON-lines results file (:mod:`~stickinsect.sim.experiments.results_file`);
         None keeps no file.
     resume : bool
         Skip the cases already in ``results`` (matched by their whole configuration).
     batch_size : int or None
-        Cases per Ray task; None: ``ceil(cases / (BATCHES_PER_WORKER workers))``, at most
-        ``MAX_DEFAULT_BATCH``.
+        Cases per Ray task; None: ``ceil(cases / (BATCHES_PER_WORKER CPUs))`` with the CPUs
+        of the Ray in use, at most ``MAX_DEFAULT_BATCH``.
     progress : bool
         Show a progress bar of the cases (tqdm, standard error).
     """
@@ -159,17 +159,18 @@ def connect(options: RunOptions) -> Any:
     output on the driver, no usage statistics sent, and bound to loopback (Ray's
     single-machine mode) so that nothing of it is reachable from the network.
     """
+    address = options.address or os.environ.get("RAY_ADDRESS")  # ray.init's own default, honoured here too
     os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
-    if options.address is None and "ray" not in sys.modules:
+    if address is None and "ray" not in sys.modules:
         os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")  # read when ray is imported
     import ray
 
     if not ray.is_initialized():
-        if options.address is None:
+        if address is None:
             ray.init(num_cpus=options.workers, include_dashboard=False, logging_level=logging.WARNING,
                      log_to_driver=False)
         else:
-            ray.init(address=options.address, logging_level=logging.WARNING, log_to_driver=False)
+            ray.init(address=address, logging_level=logging.WARNING, log_to_driver=False)
     return ray
 
 
@@ -228,7 +229,8 @@ def _run_todo(todo: list[tuple[str, SimulationConfig]], condense: Condense | Non
     from tqdm import tqdm
 
     ray = connect(options)  # before the signal handlers: ray.init installs its own SIGTERM handler
-    size = options.batch_size or default_batch_size(len(todo), options.workers)
+    workers = max(1, int(ray.cluster_resources().get("CPU", options.workers)))  # a cluster's, or ours
+    size = options.batch_size or default_batch_size(len(todo), workers)
     remote = _remote_batch()
     pending = {}
     for start in range(0, len(todo), size):

@@ -41,6 +41,9 @@ DOCUMENTED = [
     "bench --stage loop --stage peer --calls 3000",
     "run --r 0.33 --duration 10 --backend python",
     "urdf",
+    "sweep --ratios 0.1,0.2,1/3,0.5,0.6,0.7,0.8,0.9,1 --duration 10 --results sweep.jsonl",
+    "sweep --ratios 0.1,0.2,1/3,0.5,0.6,0.7,0.8,0.9,1 --duration 10 --results sweep.jsonl --resume",
+    "sweep --ratios 0.1,0.2,1/3,0.5,0.6,0.7,0.8,0.9,1 --address HEAD-HOST:6379 --results sweep.jsonl",
 ]
 
 
