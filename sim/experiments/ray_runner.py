@@ -18,9 +18,11 @@ batch it runs, bit for bit.
 
 from __future__ import annotations
 
+import ipaddress
 import logging
 import math
 import os
+import socket
 import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -41,6 +43,8 @@ BATCHES_PER_WORKER = 4
 MAX_DEFAULT_BATCH = 8
 #: How often (s) the driver looks for a stop signal while it waits for a batch.
 POLL_INTERVAL = 0.2
+#: How long (s) a cluster's head has to accept a connection before joining it is given up.
+CONNECT_TIMEOUT = 5.0
 
 #: A condensed row of a case, from its result (a module-level function, so that it pickles).
 Condense = Callable[[SimulationResult], dict[str, Any]]
@@ -57,8 +61,9 @@ class RunOptions:
         number of batches running at once; ignored when joining a cluster or when Ray is
         already initialised in this process.
     address : str or None
-        A running Ray cluster to join (``HOST:PORT`` of its head, or ``"auto"``); None
-        starts a local one (unless ``RAY_ADDRESS`` is set, as for ``ray.init``).
+        A running Ray cluster to join (``HOST:PORT`` of its head, or any address
+        ``ray.init`` takes); None starts a local one (unless ``RAY_ADDRESS`` is set, as for
+        ``ray.init``).
     results : Path or None
         The JSON-lines results file (:mod:`~stickinsect.sim.experiments.results_file`);
         None keeps no file.
@@ -158,20 +163,63 @@ def connect(options: RunOptions) -> Any:
     The local one is started quiet and small: no dashboard, warnings only, no worker
     output on the driver, no usage statistics sent, and bound to loopback (Ray's
     single-machine mode) so that nothing of it is reachable from the network.
+
+    Raises
+    ------
+    InvalidInputError
+        Nothing accepts a connection at a ``HOST:PORT`` address within ``CONNECT_TIMEOUT`` s.
     """
     address = options.address or os.environ.get("RAY_ADDRESS")  # ray.init's own default, honoured here too
     os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
-    if address is None and "ray" not in sys.modules:
-        os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")  # read when ray is imported
+    if (address is None or _on_loopback(address)) and "ray" not in sys.modules:
+        # Single-machine mode (read when ray is imported): Ray keeps to loopback instead of
+        # rewriting 127.0.0.1 to this machine's network address (where a head started on
+        # loopback does not listen).
+        os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")
     import ray
 
     if not ray.is_initialized():
-        if address is None:
-            ray.init(num_cpus=options.workers, include_dashboard=False, logging_level=logging.WARNING,
-                     log_to_driver=False)
+        if address is not None:
+            _check_answers(address)
+        if address is None:  # "local": a new Ray, never one that `ray start` left running here
+            ray.init(address="local", num_cpus=options.workers, include_dashboard=False,
+                     logging_level=logging.WARNING, log_to_driver=False)
         else:
             ray.init(address=address, logging_level=logging.WARNING, log_to_driver=False)
     return ray
+
+
+def _host_and_port(address: str) -> tuple[str, int] | None:
+    """``(host, port)`` of a ``HOST:PORT`` address; None for ``"auto"``, ``ray://...`` and the like."""
+    host, colon, port = address.rpartition(":")
+    return (host.strip("[]"), int(port)) if colon and host and "/" not in host and port.isdigit() else None
+
+
+def _on_loopback(address: str) -> bool:
+    parts = _host_and_port(address)
+    if parts is None:
+        return False
+    try:
+        return parts[0] == "localhost" or ipaddress.ip_address(parts[0]).is_loopback
+    except ValueError:  # a host name
+        return False
+
+
+def _check_answers(address: str) -> None:
+    """Raise :class:`InvalidInputError` unless something accepts a connection at ``address``
+    within ``CONNECT_TIMEOUT`` s: ``ray.init`` waits for an absent head for minutes, deaf
+    to SIGTERM."""
+    parts = _host_and_port(address)
+    if parts is None:
+        return
+    try:
+        socket.create_connection(parts, timeout=CONNECT_TIMEOUT).close()
+    except OSError as error:
+        reason = error.strerror or str(error) or type(error).__name__
+        raise InvalidInputError(
+            f"no Ray cluster answers at {address!r} within {CONNECT_TIMEOUT:g} s ({reason}); start one with "
+            f"`ray start --head` or leave out --address for a local one"
+        ) from None
 
 
 def default_batch_size(cases: int, workers: int) -> int:

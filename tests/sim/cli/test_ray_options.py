@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import json
 import signal
+import socket
 import subprocess
 import time
 from pathlib import Path
@@ -48,9 +49,9 @@ def _start_and_wait_for(command: list[str], path: Path, cases: int) -> subproces
 @pytest.mark.parametrize("command", ["sweep", "push-test", "results"])
 def test_every_many_walk_command_has_the_ray_options(command):
     arguments = build_parser().parse_args([command, "--workers", "3", "--results", "x.jsonl", "--resume",
-                                           "--address", "auto", "--batch-size", "2"])
+                                           "--address", "head:6379", "--batch-size", "2"])
     assert (arguments.workers, arguments.results, arguments.resume, arguments.address, arguments.batch_size) == (
-        3, Path("x.jsonl"), True, "auto", 2)
+        3, Path("x.jsonl"), True, "head:6379", 2)
     assert build_parser().parse_args([command]).results == Path(f"{command}.jsonl")
 
 
@@ -85,3 +86,15 @@ def test_a_stop_signal_keeps_the_finished_cases_and_exits_with_the_signals_code(
     assert f"stopped by {name} after" in stderr and "--resume" in stderr
     kept = _keys(results)
     assert 2 <= len(kept) < len(_expected_keys()) and set(kept) <= set(_expected_keys())
+
+
+def test_an_address_where_no_cluster_answers_is_an_error_before_any_walk(tmp_path, stickinsect_command):
+    with socket.socket() as probe:  # a port that nothing listens on once the probe is closed
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    results = tmp_path / "sweep.jsonl"
+    finished = subprocess.run([*stickinsect_command, *SWEEP, "--address", f"127.0.0.1:{port}", "--results",
+                               str(results)], capture_output=True, text=True, timeout=60.0)
+    assert finished.returncode == 2
+    assert f"no Ray cluster answers at '127.0.0.1:{port}' within 5 s" in finished.stderr
+    assert finished.stderr.count("\n") == 1 and results.read_text(encoding="utf-8") == ""
