@@ -34,7 +34,8 @@ def _deterministic(record: dict) -> dict:
 
 
 def text(record: dict) -> str:
-    """A record without its timings as the results file writes it (tuples and lists alike)."""
+    """A record without its timings as the results file writes it (tuples and lists alike,
+    a NaN equal to a NaN: the summary's gait descriptors of a short walk are NaN)."""
     return json.dumps(_deterministic(record), sort_keys=True)
 
 
@@ -51,7 +52,7 @@ def _lines(path) -> list[dict]:
 def test_outcomes_equal_the_sequential_runs_bit_for_bit_in_case_order(ray_cluster, sequential, tmp_path):
     path = tmp_path / "runs.jsonl"
     outcomes = run_cases(CONFIGS, sweep_row_fields, RunOptions(results=path, batch_size=3))
-    assert [_deterministic(outcome.record) for outcome in outcomes] == sequential
+    assert [text(outcome.record) for outcome in outcomes] == list(map(text, sequential))  # NaN as NaN
     assert all(outcome.result is None for outcome in outcomes)  # none asked to be kept
     # Every case once in the file (in the order the batches ended), the same records read back from JSON.
     assert sorted(map(text, _lines(path))) == sorted(map(text, sequential))
@@ -72,9 +73,12 @@ def test_resume_skips_the_cases_in_the_file_matched_by_configuration(ray_cluster
     configs = [CONFIGS[3], CONFIGS[1], CONFIGS[2], CONFIGS[0], CONFIGS[3]]
     outcomes = run_cases(configs, sweep_row_fields, RunOptions(results=path, resume=True))
     lines = _lines(path)
-    assert lines[:2] == first and len(lines) == 4
+    def exact(record: dict) -> str:  # timings included: a rerun would differ
+        return json.dumps(record, sort_keys=True)
+
+    assert list(map(exact, lines[:2])) == list(map(exact, first)) and len(lines) == 4
     assert sorted(case_key(line["config"]) for line in lines) == sorted(case_key(config) for config in CONFIGS)
-    assert [outcome.record for outcome in outcomes[1::2]] == [first[1], first[0]]  # read back, not rerun
+    assert [exact(outcome.record) for outcome in outcomes[1::2]] == [exact(first[1]), exact(first[0])]  # read back
     assert [text(outcome.record) for outcome in outcomes] == [text(sequential[i]) for i in (3, 1, 2, 0, 3)]
     # Everything done: nothing runs, nothing is appended.
     run_cases(CONFIGS, sweep_row_fields, RunOptions(results=path, resume=True))
