@@ -73,12 +73,14 @@ def test_resume_skips_the_cases_in_the_file_matched_by_configuration(ray_cluster
     configs = [CONFIGS[3], CONFIGS[1], CONFIGS[2], CONFIGS[0], CONFIGS[3]]
     outcomes = run_cases(configs, sweep_row_fields, RunOptions(results=path, resume=True))
     lines = _lines(path)
+
     def exact(record: dict) -> str:  # timings included: a rerun would differ
         return json.dumps(record, sort_keys=True)
 
     assert list(map(exact, lines[:2])) == list(map(exact, first)) and len(lines) == 4
     assert sorted(case_key(line["config"]) for line in lines) == sorted(case_key(config) for config in CONFIGS)
-    assert [exact(outcome.record) for outcome in outcomes[1::2]] == [exact(first[1]), exact(first[0])]  # read back
+    done = {case_key(line["config"]): exact(line) for line in first}  # in the order their batches ended
+    assert [exact(outcome.record) for outcome in outcomes[1::2]] == [done[case_key(CONFIGS[i])] for i in (1, 0)]
     assert [text(outcome.record) for outcome in outcomes] == [text(sequential[i]) for i in (3, 1, 2, 0, 3)]
     # Everything done: nothing runs, nothing is appended.
     run_cases(CONFIGS, sweep_row_fields, RunOptions(results=path, resume=True))
