@@ -20,6 +20,7 @@ from stickinsect.sim.experiments.push_test import DEFAULT_FORCES, DEFAULT_PUSH_T
 
 
 def add_parser(subparsers) -> None:
+    """Add the ``push-test`` subcommand's parser to ``subparsers``, with :func:`handle` as its handler."""
     methods = field_setting("method").allowed()
     parser = subparsers.add_parser("push-test", help="which pushes the walk survives, per method")
     parser.add_argument("--methods", type=comma_separated(str), default=list(methods),
@@ -38,8 +39,9 @@ def add_parser(subparsers) -> None:
 
 
 def handle(arguments: argparse.Namespace) -> int:
-    """Every trial on Ray, print the table; SIGINT or SIGTERM keeps the finished trials in
-    ``--results`` and exits 130 or 143."""
+    """Run the push trials for each method on Ray and print (or write) which pushes the walk
+    survives; exit code 0, or 130 / 143 when SIGINT / SIGTERM stops them (the finished trials
+    kept in ``--results``)."""
     from stickinsect.insect import load
     from stickinsect.sim.experiments.push_test import push_table, push_trials
     from stickinsect.sim.experiments.ray_runner import SweepStopped

@@ -12,6 +12,7 @@ from stickinsect.sim.output_files import check_output_directory, write_text_atom
 
 
 def add_parser(subparsers) -> None:
+    """Add the ``results`` subcommand's parser to ``subparsers``, with :func:`handle` as its handler."""
     parser = subparsers.add_parser("results", help="rerun the thesis's walks (4.4) and tabulate them")
     parser.add_argument("--duration", type=float, default=10.0, help="simulated seconds per walk (default 10)")
     add_ray_options(parser, "results.jsonl")
@@ -23,8 +24,9 @@ def add_parser(subparsers) -> None:
 
 
 def handle(arguments: argparse.Namespace) -> int:
-    """The walks on Ray, print the table, draw the figures of the walks run now; SIGINT or
-    SIGTERM keeps the finished walks in ``--results`` and exits 130 or 143."""
+    """Rerun the thesis's walks (4.4) on Ray, write the table and the figures of the walks run
+    now; exit code 0, or 130 / 143 when SIGINT / SIGTERM stops them (the finished walks kept in
+    ``--results``)."""
     from stickinsect.sim.experiments import walks
     from stickinsect.sim.experiments.ray_runner import SweepStopped
 

@@ -19,6 +19,7 @@ from stickinsect.sim.experiments.sweep import DEFAULT_RATIOS, ratio_label
 
 
 def add_parser(subparsers) -> None:
+    """Add the ``sweep`` subcommand's parser to ``subparsers``, with :func:`handle` as its handler."""
     methods = field_setting("method").allowed()
     defaults = ",".join(ratio_label(r) for r in DEFAULT_RATIOS)
     parser = subparsers.add_parser("sweep", help="walk over a range of speeds r and tabulate stability")
@@ -40,8 +41,8 @@ def add_parser(subparsers) -> None:
 
 
 def handle(arguments: argparse.Namespace) -> int:
-    """Walk every case on Ray, print the table; SIGINT or SIGTERM keeps the finished cases
-    in ``--results`` and exits 130 or 143."""
+    """Walk over the speeds r on Ray and write the stability table (and plot); exit code 0, or
+    130 / 143 when SIGINT / SIGTERM stops the sweep (the finished cases kept in ``--results``)."""
     from stickinsect.sim.experiments.ray_runner import SweepStopped
     from stickinsect.sim.experiments.sweep import sweep, sweep_markdown, write_sweep
 
