@@ -1,7 +1,7 @@
 """Independent walks run as Ray tasks, each finished case kept in a results file as it ends.
 
-``stickinsect sweep``, ``push-test`` and ``results`` give their cases (full
-:class:`SimulationConfig`s) to :func:`run_cases`. It starts a local Ray (``ray.init``:
+``stickinsect sweep``, ``push-test`` and ``results`` give their cases (each a full
+:class:`~stickinsect.sim.config.SimulationConfig`) to :func:`run_cases`. It starts a local Ray (``ray.init``:
 nothing beyond ``pip install``, no dashboard, ``workers`` CPUs, listening on loopback
 only) or joins a running cluster (``address``, e.g. one started by ``ray start --head``),
 cuts the cases into batches and sends each batch to one Ray task, :func:`run_batch`.

@@ -9,7 +9,7 @@ reader opens). A kill in the middle of a ``write`` can leave at most one torn la
 
 A line is ``{"config": ..., "summary": ..., "row": ...}``: the case's configuration as
 given (:meth:`SimulationConfig.to_dict`, every field), the run's summary
-(:meth:`SimulationResult.summary`) and the command's own condensed row (a sweep's
+(``SimulationResult.summary()``) and the command's own condensed row (a sweep's
 :class:`~stickinsect.sim.experiments.sweep.SweepRow`, a push trial), or None. A case is
 known by its whole configuration (:func:`case_key`), never by its index, so a resumed sweep
 with other cases or another order still skips exactly the cases already run.
@@ -40,7 +40,7 @@ class ResultsFile:
     ----------
     path : str or Path
     resume : bool
-        Keep the records already in the file (:attr:`records`) and append after them;
+        Keep the records already in the file (``records``) and append after them;
         otherwise the file is emptied. A missing file starts empty either way.
 
     Attributes
