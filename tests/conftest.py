@@ -73,3 +73,14 @@ def mute_viewer():
     yield make
     for item in listeners + accepted:
         item.close()
+
+
+@pytest.fixture(scope="session")
+def ray_cluster() -> str:
+    """A local Ray with two CPUs for the whole test session (the sweeps run on it, and
+    command-line sweeps in subprocesses join it by ``--address``): its address."""
+    from stickinsect.sim.experiments.ray_runner import RunOptions, connect
+
+    ray = connect(RunOptions(workers=2))
+    yield ray.get_runtime_context().gcs_address
+    ray.shutdown()
