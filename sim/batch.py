@@ -191,6 +191,18 @@ def simulate_many(configs: Iterable[SimulationConfig], threads: int | None = Non
     ``simulate(config)`` (but for ``wall_time_s``: here the batch's). Configurations the core
     does not cover run on the Python backend in the calling thread. A world that fails
     numerically ends as a fall with the reason, the others finish.
+
+    Parameters
+    ----------
+    configs : iterable of SimulationConfig
+        One world each, run for its ``duration`` (s) from its initial condition.
+    threads : int, optional
+        The core's threads (None: :func:`default_threads`, the cores this process may use).
+
+    Returns
+    -------
+    list of SimulationResult
+        In the order of ``configs``.
     """
     return Batch(configs, threads=threads).results()
 
