@@ -28,8 +28,10 @@ of flygym's hybrid controller (a CPG with stumbling and retraction corrections):
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.control.footpath import PathOffsets
 from stickinsect.control.gait.cpg import PatternGenerator, pattern_generator_from_config
@@ -54,6 +56,15 @@ class Reflexes:
         On a negative or non-finite value, ``stumble_retreat`` outside [0, 1), or a maximum
         lift below one stumble's.
     """
+
+    # The validated parameters, set together by __init__ (declared for the type checker).
+    gate_margin: float
+    stumble_lift: float
+    stumble_max_lift: float
+    stumble_retreat: float
+    search_speed: float
+    search_depth: float
+    search_reach: float
 
     def __init__(
         self,
@@ -155,7 +166,7 @@ class ReflexOscillators(GaitGenerator):
         self.oscillators.set_speed(r)
         self.watchdog.deadlock_time = self._deadlock_cycles * self.oscillators.cycle_time
 
-    def configure(self, config) -> None:
+    def configure(self, config: Any) -> None:
         """The oscillators take ``config`` (:meth:`PatternGenerator.configure`), the reflexes
         its ``hybrid_*`` fields."""
         self.oscillators.configure(config)
@@ -163,12 +174,12 @@ class ReflexOscillators(GaitGenerator):
         self._lift = check_positive(config.lift_height, "lift_height")
         self.watchdog.deadlock_time = self._deadlock_cycles * self.oscillators.cycle_time
 
-    def reset(self, phases=None) -> None:
+    def reset(self, phases: npt.ArrayLike | None = None) -> None:
         """The oscillators' reset; the reflexes' state cleared."""
         self.oscillators.reset(phases)
         self._reset_reflexes()
 
-    def steady_phases(self, cycle_fraction) -> np.ndarray:
+    def steady_phases(self, cycle_fraction: np.ndarray) -> np.ndarray:
         """The oscillators' steady pattern (2.10, 2.11)."""
         return self.oscillators.steady_phases(cycle_fraction)
 
@@ -276,7 +287,7 @@ class ReflexOscillators(GaitGenerator):
         return True
 
 
-def reflexes_from_config(config) -> Reflexes:
+def reflexes_from_config(config: Any) -> Reflexes:
     """The :class:`Reflexes` of a ``ControllerConfig``'s ``hybrid_*`` fields."""
     return Reflexes(
         gate_margin=config.hybrid_gate_margin,
@@ -289,7 +300,7 @@ def reflexes_from_config(config) -> Reflexes:
     )
 
 
-def hybrid_from_config(config, n_legs: int) -> ReflexOscillators:
+def hybrid_from_config(config: Any, n_legs: int) -> ReflexOscillators:
     """The ``"hybrid"`` factory: the ``"cpg"`` factory's oscillators with ``config``'s reflexes."""
     return ReflexOscillators(
         pattern_generator_from_config(config, n_legs), lift_height=config.lift_height,

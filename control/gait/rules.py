@@ -60,8 +60,10 @@ The step pattern, hence the emergent r, comes from the rules.
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.control.footpath import PathOffsets
 from stickinsect.control.gait.cpg import DEFAULT_THETA0
@@ -108,6 +110,20 @@ class RuleWeights:
         A swing that reaches its end without ground goes on reaching down at this speed (m/s)
         down to this depth below the stance line (m); then the stance starts anyway.
     """
+
+    # The validated parameters, set together by __init__ (declared for the type checker).
+    rule1: float
+    rule1_backward: float
+    rule2: float
+    rule2_range: float
+    rule3: float
+    rule3_start: float
+    contralateral: float
+    min_stroke: float
+    touchdown_phase: float
+    max_posterior: float
+    search_speed: float
+    search_depth: float
 
     def __init__(
         self,
@@ -237,7 +253,7 @@ class CoordinationRules(GaitGenerator):
         self._r = check_r(r)
         self.watchdog.deadlock_time = self._watchdog().deadlock_time
 
-    def configure(self, config) -> None:
+    def configure(self, config: Any) -> None:
         """Take ``config``'s r, t_swing, touchdown depth and rule parameters; the state stays.
 
         Raises
@@ -257,7 +273,7 @@ class CoordinationRules(GaitGenerator):
         self.set_speed(config.r)
 
     # -- state ---------------------------------------------------------------------------
-    def reset(self, phases=None) -> None:
+    def reset(self, phases: npt.ArrayLike | None = None) -> None:
         """Start from period-2 phases of the thesis's path (default the CPG's
         :data:`~stickinsect.control.gait.cpg.DEFAULT_THETA0`): a stance leg at theta keeps its
         desired foot ``L (1/2 - theta)``, a swinging one its swing; the clock goes to 0."""
@@ -303,7 +319,7 @@ class CoordinationRules(GaitGenerator):
         return PathOffsets(tuple(self._aep.tolist()), tuple(self._pep.tolist()), zero,
                            tuple(self._touchdown_depth.tolist()))
 
-    def steady_phases(self, cycle_fraction) -> np.ndarray:
+    def steady_phases(self, cycle_fraction: np.ndarray) -> np.ndarray:
         """The CPG's steady pattern (2.10, 2.11) at the commanded r: the walk starts from the
         point of it nearest the initial feet, so both generators start alike; the rules then
         make their own pattern."""
@@ -413,7 +429,7 @@ class CoordinationRules(GaitGenerator):
         self._theta[leg] = 0.0
 
 
-def weights_from_config(config) -> RuleWeights:
+def weights_from_config(config: Any) -> RuleWeights:
     """The :class:`RuleWeights` of a ``ControllerConfig``'s ``rules_*`` fields."""
     return RuleWeights(
         rule1=config.rules_rule1,
@@ -431,7 +447,7 @@ def weights_from_config(config) -> RuleWeights:
     )
 
 
-def rules_from_config(config, n_legs: int) -> CoordinationRules:
+def rules_from_config(config: Any, n_legs: int) -> CoordinationRules:
     """The ``"rules"`` factory: ``config``'s r, t_swing, stride and rule parameters.
 
     Raises
