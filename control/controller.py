@@ -273,7 +273,9 @@ class WalkingController:
         margin = stability_margin(terms.centre_of_mass[:2], terms.foot_positions[stance, :2])
         return in_contact if margin < self.config.support_margin else stance
 
-    def step(self, terms: ModelTerms, in_contact, dt: float, normal_loads=None) -> ControlOutput:
+    def step(
+        self, terms: ModelTerms, in_contact: npt.ArrayLike, dt: float, normal_loads: npt.ArrayLike | None = None
+    ) -> ControlOutput:
         """Torques for the state of ``terms`` at the current phase; then advance the generator.
 
         Parameters

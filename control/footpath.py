@@ -39,6 +39,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
 
@@ -55,7 +56,7 @@ DEFAULT_LIFT_HEIGHT = 4.0e-3
 
 
 def stance_plane_path(
-    theta,
+    theta: npt.ArrayLike,
     stride_length: float,
     lift_height: float,
     touchdown_slope: float = 0.0,
@@ -83,6 +84,13 @@ def stance_plane_path(
         (m; add ``-H_B`` for the attachment point), and their derivatives in theta (m).
     """
     theta = np.asarray(theta, dtype=float)
+    # H, d and the offsets are scalars without offsets, per-leg arrays (theta's last axis) with them.
+    H: float | np.ndarray
+    d: float | np.ndarray
+    a: float | np.ndarray
+    p: float | np.ndarray
+    h: float | np.ndarray
+    e: float | np.ndarray
     L, H, m, d = stride_length, lift_height, touchdown_slope, touchdown_depth
     swing = theta >= 1.0
     angle = math.pi * (theta - 1.0)
@@ -245,7 +253,7 @@ class FootPath:
             touchdown_slope, touchdown_depth,
         )
 
-    def relative(self, theta, offsets: PathOffsets | None = None) -> tuple[np.ndarray, np.ndarray]:
+    def relative(self, theta: npt.ArrayLike, offsets: PathOffsets | None = None) -> tuple[np.ndarray, np.ndarray]:
         """(4.1): the foot relative to its attachment point, and its derivative in theta.
 
         Parameters
@@ -262,7 +270,7 @@ class FootPath:
         derivative : ndarray, shape (N, 3)
             ``dx_d/dtheta``.
         """
-        theta = np.mod(np.asarray(theta, dtype=float), 2.0)
+        theta = np.asarray(theta, dtype=float) % 2.0  # wrapped into [0, 2)
         n_legs = self.sides.shape[0]
         if theta.shape != (n_legs,):
             raise InvalidInputError(f"theta must have shape ({n_legs},), got {theta.shape}")
@@ -280,7 +288,9 @@ class FootPath:
         derivative[:, 2] = d_vertical
         return position, derivative
 
-    def desired(self, theta, theta_rate, offsets: PathOffsets | None = None) -> tuple[np.ndarray, np.ndarray]:
+    def desired(
+        self, theta: npt.ArrayLike, theta_rate: npt.ArrayLike, offsets: PathOffsets | None = None
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Desired feet in body coordinates relative to the centre of mass, and their velocity.
 
         Parameters

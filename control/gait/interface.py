@@ -11,7 +11,9 @@ from collections.abc import Callable
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
+from stickinsect.control.footpath import PathOffsets
 from stickinsect.insect.errors import InvalidInputError
 
 __all__ = ["GAIT_GENERATORS", "GaitGenerator", "GaitGeneratorFactory", "register_gait_generator"]
@@ -78,7 +80,7 @@ class GaitGenerator(ABC):
         """Set the speed ratio r = t_swing / t_stance in (0, 1]; the phases stay."""
 
     @abstractmethod
-    def reset(self, phases=None) -> None:
+    def reset(self, phases: npt.ArrayLike | None = None) -> None:
         """Set the period-2 phases (None: the generator's default) and the clock to 0."""
 
     def phases_and_rates(self, nominal: bool = False) -> tuple[list[float], list[float]]:
@@ -90,7 +92,7 @@ class GaitGenerator(ABC):
         """
         return self.phases.tolist(), self.rates.tolist()
 
-    def steady_phases(self, cycle_fraction) -> np.ndarray | None:
+    def steady_phases(self, cycle_fraction: np.ndarray) -> np.ndarray | None:
         """Phases of the generator's steady pattern at cycle fractions ``s`` in [0, 1),
         shape ``(len(s), n_legs)``, or None if it has none (then a walk starts from
         :meth:`reset`'s default)."""
@@ -105,7 +107,7 @@ class GaitGenerator(ABC):
         """
         return {}
 
-    def path_offsets(self):
+    def path_offsets(self) -> PathOffsets | None:
         """Per-leg moves of the foot path (a :class:`~stickinsect.control.footpath.PathOffsets`)
         for the phases of :meth:`phases_and_rates`, or None (default): the thesis's path (4.1)."""
         return None
@@ -116,7 +118,7 @@ class GaitGenerator(ABC):
         the run ends with it as its fall reason, never a hang."""
         return None
 
-    def configure(self, config) -> None:
+    def configure(self, config: Any) -> None:
         """Take changed settings of a running walk (a ``ControllerConfig``); phases stay.
 
         The default applies ``config.r`` through :meth:`set_speed`.

@@ -16,11 +16,16 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.control.stability import stability_margin
 from stickinsect.insect.errors import InvalidInputError
+
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.insect.robot import ModelTerms
 
 __all__ = ["OBSTRUCTION_LAG", "OBSTRUCTION_LIFT", "OBSTRUCTION_WINDOW", "Sensed", "sense"]
 
@@ -92,7 +97,7 @@ class Sensed:
         """Number of legs."""
         return int(self.in_contact.shape[0])
 
-    def support_margin(self, carrying) -> float:
+    def support_margin(self, carrying: npt.ArrayLike) -> float:
         """The static stability margin (m, ``control.stability``) of the centre of mass over the
         feet ``carrying`` (bool mask, shape (N,)), both projected on the ground plane (world x-y)."""
         carrying = np.asarray(carrying, dtype=bool)
@@ -104,13 +109,13 @@ class Sensed:
 
 
 def sense(
-    terms,
-    in_contact,
-    normal_loads,
+    terms: ModelTerms,
+    in_contact: npt.ArrayLike,
+    normal_loads: npt.ArrayLike | None,
     time: float,
-    phases,
-    desired_feet,
-    attachment_points,
+    phases: npt.ArrayLike,
+    desired_feet: npt.ArrayLike,
+    attachment_points: npt.ArrayLike,
     stride_length: float,
     lift_height: float,
     body_height: float,

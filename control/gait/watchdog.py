@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import numpy.typing as npt
 
 from stickinsect.insect.errors import InvalidInputError
 
@@ -53,7 +54,7 @@ class GaitWatchdog:
         self.short_of_support = 0.0
         self.failure: str | None = None
 
-    def update(self, dt: float, swinging, carrying) -> str | None:
+    def update(self, dt: float, swinging: npt.ArrayLike, carrying: npt.ArrayLike) -> str | None:
         """Advance the timers by ``dt`` (s) with the legs ``swinging`` and the feet ``carrying``
         (bool masks); returns the failure (kept once found) or None."""
         if self.failure is not None:
