@@ -26,13 +26,13 @@ from collections.abc import Iterable, Sequence
 
 import numpy as np
 
-from stickinsect.insect import load
+from stickinsect.insect import StickInsect, load
 from stickinsect.insect.errors import InvalidInputError, StickInsectError
 from stickinsect.sim.config import SimulationConfig
-from stickinsect.sim.core import _core
+from stickinsect.sim.core import CoreWalk, _core
 from stickinsect.sim.metrics import second_half_start
 from stickinsect.sim.results import SimulationResult
-from stickinsect.sim.simulation import Simulation, falls_recorded
+from stickinsect.sim.simulation import Run, Simulation, falls_recorded
 
 
 def default_threads() -> int:
@@ -60,14 +60,17 @@ class Batch:
         If ``threads`` < 1, or naming the index of a configuration that cannot start.
     """
 
-    def __init__(self, configs: Iterable[SimulationConfig], threads: int | None = None, robot=None) -> None:
+    def __init__(
+        self, configs: Iterable[SimulationConfig], threads: int | None = None, robot: StickInsect | None = None
+    ) -> None:
         threads = default_threads() if threads is None else threads
         if not (isinstance(threads, int) and threads >= 1):
             raise InvalidInputError(f"threads must be an integer >= 1, got {threads!r}")
         self.robot = robot if robot is not None else load()
         self._pool = _core.Batch(threads)
         self.simulations: list[Simulation] = []
-        self._runs, self._walks = [], []
+        self._runs: list[Run] = []
+        self._walks: list[CoreWalk | None] = []  # None: the world runs on the Python backend
         self._failed: set[int] = set()  # worlds whose numerics failed: their fall reason is in their tally
         self._ran: set[int] = set()  # Python-backend worlds whose run is done
         for config in configs:
@@ -82,13 +85,20 @@ class Batch:
         return len(self.simulations)
 
     def _add(self, config: SimulationConfig) -> None:
-        self.simulations.append(None)
-        self._runs.append(None)
-        self._walks.append(None)
-        self.reset(len(self.simulations) - 1, config)
+        simulation, run, walk = self._start(len(self.simulations), config)
+        self.simulations.append(simulation)
+        self._runs.append(run)
+        self._walks.append(walk)
 
     def reset(self, index: int, config: SimulationConfig) -> None:
         """Replace world ``index`` by a new run of ``config`` from its initial condition."""
+        self.simulations[index], self._runs[index], self._walks[index] = self._start(index, config)
+        self._failed.discard(index)
+        self._ran.discard(index)
+
+    def _start(self, index: int, config: SimulationConfig) -> tuple[Simulation, Run, CoreWalk | None]:
+        """World ``index``'s simulation of ``config``, its run begun, and its core walk (None
+        on the Python backend)."""
         if not isinstance(config, SimulationConfig):
             raise InvalidInputError(f"configuration {index} must be a SimulationConfig, got {type(config).__name__}")
         try:
@@ -96,11 +106,8 @@ class Batch:
             run = simulation.begin_run()
         except InvalidInputError as error:
             raise InvalidInputError(f"configuration {index}: {error}") from error
-        self.simulations[index], self._runs[index] = simulation, run
         on_core = simulation.backend_reason is None
-        self._walks[index] = simulation.core_walk(run) if on_core else None
-        self._failed.discard(index)
-        self._ran.discard(index)
+        return simulation, run, simulation.core_walk(run) if on_core else None
 
     def on_core(self, index: int) -> bool:
         """World ``index`` runs on the core (else on the Python backend, in :meth:`results`)."""
@@ -127,8 +134,13 @@ class Batch:
         if not (isinstance(samples, (int, np.integer)) and samples >= 1):
             raise InvalidInputError(f"samples must be an integer >= 1, got {samples!r}")
         chosen = range(len(self)) if indices is None else indices
-        stepped = [i for i in chosen if self._walks[i] is not None and not self.finished(i)]
-        walks = [self._walks[i] for i in stepped]
+        stepped: list[int] = []  # the unfinished core worlds, and their walks
+        walks: list[CoreWalk] = []
+        for i in chosen:
+            walk = self._walks[i]
+            if walk is not None and not self.finished(i):
+                stepped.append(i)
+                walks.append(walk)
         runs = [self._runs[i] for i in stepped]
         failed = self._pool.run(
             [walk.native for walk in walks], [run.history.buffers for run in runs], int(samples),
@@ -153,7 +165,7 @@ class Batch:
         history = self._runs[index].history
         return {name: buffer[history.count - 1] for name, buffer in history.buffers.items()}
 
-    def walk(self, index: int):
+    def walk(self, index: int) -> CoreWalk | None:
         """World ``index``'s core walk (:class:`~stickinsect.sim.core.CoreWalk`; None on Python)."""
         return self._walks[index]
 

@@ -248,7 +248,7 @@ class Simulation:
         return self._result(run.config, run.history, run.tally, time.perf_counter() - run.start_wall)
 
     # ------------------------------------------------------------------ the loop's steps
-    def _loop(self, run: Run, callback) -> None:
+    def _loop(self, run: Run, callback: Callable[[Simulation], None] | None) -> None:
         """Steps 0..n_steps: control, sample every ``record_every`` steps, then advance."""
         config, n_steps, history, tally, bar = run.config, run.n_steps, run.history, run.tally, run.bar
         steady_from = second_half_start(n_steps)
@@ -275,7 +275,7 @@ class Simulation:
             terms, forces = self._advance(config, terms, output, pushing, tally)
             self.time = start_time + (step + 1) * config.dt
 
-    def _loop_core(self, run: Run, callback) -> None:
+    def _loop_core(self, run: Run, callback: Callable[[Simulation], None] | None) -> None:
         """:meth:`_loop` on the compiled core: it runs the steps between samples with the GIL
         released and writes the samples into the same buffers; the recorder, the callback,
         the progress bar and STOP act at every sample as before. A callback sees the state
@@ -312,7 +312,7 @@ class Simulation:
                 self._core_stale = self._state_replaced = False
                 walk = CoreWalk(self, config, tally, step=walk.step, start_time=start_time, row=history.count)
 
-    def _control(self, config: SimulationConfig, terms, forces: np.ndarray):
+    def _control(self, config: SimulationConfig, terms: ModelTerms, forces: np.ndarray) -> ControlOutput:
         """The controller's output at the current state (the speed ratio follows a ramp);
         ``forces`` are the ground's forces of the step that led here (N, world frame): their
         vertical parts are the feet's sensed loads."""
@@ -443,7 +443,7 @@ class Run:
     start_wall: float
 
 
-def _progress_bar(total: int, enabled: bool):
+def _progress_bar(total: int, enabled: bool) -> Any:  # a tqdm bar (tqdm is untyped) or None
     """A tqdm bar on standard error when asked for and standard error is a terminal."""
     if not enabled or not sys.stderr.isatty():
         return None

@@ -4,13 +4,16 @@ the reward; docs/envs.md explains them)."""
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import gymnasium as gym
 import numpy as np
 
 from stickinsect.sim.envs.config import EnvConfig
 from stickinsect.sim.envs.worlds import ACTION_SIZE, Worlds, observation_bounds
+
+if TYPE_CHECKING:  # annotations only
+    from stickinsect.sim.results import SimulationResult
 
 #: The largest seed a reset draws for the simulation's start phases (SimulationConfig.seed).
 SEED_BOUND = 2**31 - 1
@@ -61,7 +64,7 @@ class StickInsectEnv(gym.Env):
         terminated, truncated = self._worlds.ended(0)
         return self._worlds.observation(0), self._worlds.reward(0), terminated, truncated, self._worlds.info(0)
 
-    def result(self):
+    def result(self) -> SimulationResult:
         """The episode so far as a :class:`~stickinsect.sim.results.SimulationResult`."""
         return self._worlds.batch.result(0)
 

@@ -10,6 +10,7 @@ observation, reward 0.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from typing import Any
 
 import numpy as np
@@ -67,7 +68,7 @@ class StickInsectVectorEnv(VectorEnv):
         for i in going:
             self._worlds.act(i, actions[i])
         self._worlds.advance(going)
-        for i in restarting:
+        for i in restarting.tolist():  # plain ints, as the worlds take
             self._worlds.reset(i, draw_seed(self._rngs[i]))
         rewards = np.zeros(n)
         terminated, truncated = np.zeros(n, dtype=bool), np.zeros(n, dtype=bool)
@@ -78,7 +79,7 @@ class StickInsectVectorEnv(VectorEnv):
         self._ended = terminated | truncated
         return observations, rewards, terminated, truncated, self._infos(range(n))
 
-    def _infos(self, indices) -> dict[str, np.ndarray]:
+    def _infos(self, indices: Iterable[int]) -> dict[str, np.ndarray]:
         infos = [self._worlds.info(i) for i in indices]
         return {"time": np.array([info["time"] for info in infos]), "r": np.array([info["r"] for info in infos])}
 

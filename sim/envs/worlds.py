@@ -28,6 +28,7 @@ import numpy as np
 
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.batch import Batch
+from stickinsect.sim.core import CoreWalk
 from stickinsect.sim.envs.config import EnvConfig
 
 #: Action entries: r, the force (3) and the torque (3) of the wrench correction.
@@ -104,7 +105,14 @@ class Worlds:
         r = self.r0 + a[0] * self.config.r_range
         if not 0.0 < r <= 1.0:
             raise InvalidInputError(f"commanded r {r} is outside (0, 1]: lower r_range ({self.config.r_range})")
-        self.batch.walk(index).command(r, a[1:] * self.wrench_scale)
+        self._walk(index).command(r, a[1:] * self.wrench_scale)
+
+    def _walk(self, index: int) -> CoreWalk:
+        """World ``index``'s core walk (every world runs on the core: :meth:`__init__` checks)."""
+        walk = self.batch.walk(index)
+        if walk is None:
+            raise InvalidInputError(f"world {index} runs on the Python backend; StickInsect-v0 needs the core")
+        return walk
 
     def advance(self, indices: list[int]) -> None:
         """One control period of the worlds ``indices`` (on the batch's threads)."""
@@ -120,7 +128,7 @@ class Worlds:
         s = self.batch.latest(index)
         x = float(s["q"][0])
         progress, self._x[index] = x - self._x[index], x
-        work = float(np.abs(self.batch.walk(index).tau[6:] * s["v"][6:]).sum()) * self.config.control_period
+        work = float(np.abs(self._walk(index).tau[6:] * s["v"][6:]).sum()) * self.config.control_period
         c = self.config
         return (c.progress_weight * progress - c.energy_weight * work / self.weight) / self.d_ref
 
