@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
+from functools import partial
+from typing import TypeVar
 
 from stickinsect.sim.bench.timing import BenchRow, cpu_seconds
 
@@ -17,8 +19,11 @@ from stickinsect.sim.bench.timing import BenchRow, cpu_seconds
 WORLDS = (1, 2, 8, 64)
 THREADS = (1, 2)
 
+#: What a timed run steps (a simulation or a batch).
+Subject = TypeVar("Subject")
 
-def _best_rates(make: Callable[[], object], run: Callable[[object], int], repeats: int) -> tuple[float, float]:
+
+def _best_rates(make: Callable[[], Subject], run: Callable[[Subject], int], repeats: int) -> tuple[float, float]:
     """(steps per wall second, steps per CPU second) of the repeat with the best wall rate;
     ``make`` builds what ``run`` steps (not timed), ``run`` returns the steps it took."""
     best = (0.0, 0.0)
@@ -47,11 +52,10 @@ def bench_batch(calls: int) -> list[BenchRow]:
                      f"{alone:.0f} steps/s, {alone_cpu:.0f} per CPU s")]
     for n in WORLDS:
         configs = [config.replace(seed=k) for k in range(n)]
-        single = None
-        for threads in THREADS:
-            rate, cpu_rate = _best_rates(lambda configs=configs, threads=threads: Batch(configs, threads=threads),
-                                         lambda b: sum(r.steps for r in b.results()), repeats=2)
-            single = rate if threads == 1 else single
+        timed = [_best_rates(partial(Batch, configs, threads=threads),
+                             lambda b: sum(r.steps for r in b.results()), repeats=2) for threads in THREADS]
+        single = timed[0][0]  # THREADS[0] is 1 thread
+        for threads, (rate, cpu_rate) in zip(THREADS, timed, strict=True):
             note = (f"{rate:.0f} steps/s, {rate / single:.2f}x 1 thread; "
                     f"{cpu_rate:.0f} per CPU s, {cpu_rate / alone_cpu:.2f}x alone's")
             rows.append(BenchRow("batch", f"{n} worlds, {threads} thread{'s' * (threads > 1)}: one step",

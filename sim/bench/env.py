@@ -4,14 +4,20 @@ policy, one environment and the vector environment (N = 8, 64) on the batched co
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
+from functools import partial
+from typing import TYPE_CHECKING
 
 from stickinsect.sim.bench.timing import BenchRow, cpu_seconds
+
+if TYPE_CHECKING:  # annotations only; bench_env imports the environments when it runs
+    from stickinsect.sim.envs import StickInsectEnv, StickInsectVectorEnv
 
 #: The vector environments' sizes.
 VECTOR_SIZES = (8, 64)
 
 
-def _random_policy_rate(env, steps: int) -> tuple[float, float]:
+def _random_policy_rate(env: StickInsectEnv | StickInsectVectorEnv, steps: int) -> tuple[float, float]:
     """Environment steps per wall and per CPU second of ``steps`` random actions (seeded) after
     a reset, an ended episode reset at once (the vector environment resets its own at the next step)."""
     env.reset(seed=0)
@@ -24,7 +30,7 @@ def _random_policy_rate(env, steps: int) -> tuple[float, float]:
         if single and (terminated or truncated):
             env.reset()
     wall, cpu = time.perf_counter() - start, cpu_seconds() - cpu
-    count = steps * (1 if single else env.num_envs)
+    count = steps * getattr(env, "num_envs", 1)  # one step of each of the vector's environments
     return count / wall, count / max(cpu, 1e-9)
 
 
@@ -37,8 +43,8 @@ def bench_env(calls: int) -> list[BenchRow]:
     steps = max(20, calls // 10)
     period = EnvConfig().control_period
     rows = []
-    cases = [("single", lambda: StickInsectEnv())]
-    cases += [(f"vector N = {n}", lambda n=n: StickInsectVectorEnv(n)) for n in VECTOR_SIZES]
+    cases: list[tuple[str, Callable[[], StickInsectEnv | StickInsectVectorEnv]]] = [("single", StickInsectEnv)]
+    cases += [(f"vector N = {n}", partial(StickInsectVectorEnv, n)) for n in VECTOR_SIZES]
     for name, make in cases:
         env = make()
         rate, cpu_rate = _random_policy_rate(env, steps)
