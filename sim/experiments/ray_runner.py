@@ -155,7 +155,7 @@ def _batch_outcomes(configs: list[SimulationConfig], condense: Condense | None,
 
 
 @lru_cache(maxsize=1)
-def _remote_batch():
+def _remote_batch() -> Any:
     import ray
 
     return ray.remote(num_cpus=1)(_batch_outcomes)
@@ -312,7 +312,7 @@ def _run_todo(todo: list[tuple[str, SimulationConfig]], condense: Condense | Non
         if stop.received:
             for reference in pending:
                 ray.cancel(reference, force=True)
-            raise SweepStopped(stop.name, stop.exit_code, len(outcomes), total)
+            raise SweepStopped(str(stop.name), stop.exit_code, len(outcomes), total)  # received: named
     finally:
         bar.close()
 
