@@ -133,9 +133,8 @@ class ReflexOscillators(GaitGenerator):
         self._depth = np.zeros(n)
         self._gated = np.zeros(n, dtype=bool)
         self._searching = np.zeros(n, dtype=bool)
-        self._stumbled = np.zeros(n, dtype=bool)  # this step
+        self._stumble_counts = np.zeros(n)  # per leg, since the reset: a one-step flag is missed between samples
         self._stumble_point = np.full(n, -1.0)  # swing progress of the last stumble (-1: none this swing)
-        self._stumbles = 0
         osc = self.oscillators
         self.watchdog = GaitWatchdog(self._deadlock_cycles * osc.cycle_time, self._support_time)
 
@@ -190,16 +189,17 @@ class ReflexOscillators(GaitGenerator):
                            tuple(self._depth.tolist()))
 
     def signals(self) -> dict[str, np.ndarray]:
-        """0/1 flags ``gated``, ``searching`` and ``stumble`` (this step) per leg, and the path's
+        """0/1 flags ``gated`` and ``searching`` per leg, ``stumbles`` (each leg's count since the
+        reset, so that a recorder sampling every few steps sees every one), and the path's
         ``extra_lift``, ``search_depth`` and ``search_reach`` (m)."""
         return {"gated": self._gated.astype(float), "searching": self._searching.astype(float),
-                "stumble": self._stumbled.astype(float), "extra_lift": self._extra_lift.copy(),
+                "stumbles": self._stumble_counts.copy(), "extra_lift": self._extra_lift.copy(),
                 "search_depth": self._depth.copy(), "search_reach": self._reach.copy()}
 
     @property
     def stumbles(self) -> int:
         """Stumble responses since the last reset."""
-        return self._stumbles
+        return int(self._stumble_counts.sum())
 
     def failure(self) -> str | None:
         """The watchdog's failure (a deadlock or lost support), or None."""
@@ -225,7 +225,6 @@ class ReflexOscillators(GaitGenerator):
         period, r = osc.period, osc.r
         stance_before = before < 1.0
         carrying = sensed.in_contact & stance_before
-        self._stumbled[:] = False
         changed = False
         for i in range(self.n_legs):
             if stance_before[i] and (after[i] >= 1.0 or self._gated[i]):
@@ -281,8 +280,7 @@ class ReflexOscillators(GaitGenerator):
         lowest = math.asin(min(1.0, height / new_lift)) / math.pi
         retreated = min(max(progress - reflexes.stumble_retreat, lowest), progress)
         self._stumble_point[leg] = progress
-        self._stumbled[leg] = True
-        self._stumbles += 1
+        self._stumble_counts[leg] += 1.0
         tilde[leg] = 1.0 + r * retreated  # theta~ runs over [1, 1 + r) in swing (2.13)
         return True
 

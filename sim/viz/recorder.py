@@ -42,7 +42,7 @@ mm and degrees):
 ``/config``                                the run configuration, TextDocument (static)
 ``/events/block``                          the block (``block_leg``): TextLog at its start and end
 ``/events/<signal>``                       TextLog at each sample where an :data:`EVENT_SIGNALS`
-                                           signal of a leg goes up (e.g. ``stumble R1``)
+                                           signal of a leg goes up (e.g. ``stumbles R1``)
 =========================================  =============================================
 """
 
@@ -104,7 +104,7 @@ _ROOT_FRAME = "tf#/"  # the implicit frame of entity "/", the 3D view's origin
 CLOSE_TIMEOUT = 5.0
 #: Signals (per leg: a 0/1 flag, or a count of events) whose going up is an event in
 #: ``/events/<name>``. A flag set for one step only is seen when a sample falls on that step.
-EVENT_SIGNALS = ("stumble",)
+EVENT_SIGNALS = ("stumbles",)
 
 
 class RerunRecorder:

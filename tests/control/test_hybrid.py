@@ -75,7 +75,7 @@ def test_a_stumble_lifts_higher_and_retries_without_lowering_the_foot():
     before = _desired(hybrid)
     hybrid.step(DT, constructed(np.zeros(6), obstructed=[False] * 4 + [True, False]))
     after = _desired(hybrid)
-    assert hybrid.signals()["stumble"][4] == 1.0 and hybrid.stumbles == 1
+    assert hybrid.signals()["stumbles"][4] == 1.0 and hybrid.stumbles == 1
     assert hybrid.path_offsets().lift[4] == pytest.approx(2e-3)
     # Set back by the retreat, 0.2, but not below where the higher swing is as high as before.
     lowest = 1.0 + math.asin(H * math.sin(math.pi * 0.4) / (H + 2e-3)) / math.pi

@@ -519,9 +519,9 @@ class _Signals:
 
     def __call__(self) -> dict[str, np.ndarray]:
         k, self.calls = self.calls, self.calls + 1
-        stumble = np.zeros(self.n)
-        stumble[(k // 50) % self.n] = float(k % 50 in (10, 11))  # one leg's, on for two samples every 50
-        return {"pep_shift": 1e-3 * np.arange(self.n) + 1e-6 * k, "stumble": stumble}
+        stumbles = np.zeros(self.n)
+        stumbles[(k // 50) % self.n] = float(k % 50 in (10, 11))  # one leg's, on for two samples every 50
+        return {"pep_shift": 1e-3 * np.arange(self.n) + 1e-6 * k, "stumbles": stumbles}
 
 
 def test_signals_are_plotted_and_stumbles_are_events(stick_insect, run, tmp_path):
@@ -529,7 +529,7 @@ def test_signals_are_plotted_and_stumbles_are_events(stick_insect, run, tmp_path
     source = _Signals(stick_insect.n_feet)
     recorder = RerunRecorder(stick_insect, CONFIG, save_path=path, signals=source)
     source.calls = 0  # the recorder called it once to learn the names
-    assert recorder.signal_names == ("pep_shift", "stumble")
+    assert recorder.signal_names == ("pep_shift", "stumbles")
     for i in range(SAMPLES):
         recorder.append(**{key: value[i] for key, value in run.items()})
         if i % 37 == 36:
@@ -540,16 +540,16 @@ def test_signals_are_plotted_and_stumbles_are_events(stick_insect, run, tmp_path
     reference = _Signals(stick_insect.n_feet)
     np.testing.assert_allclose(shifts["Scalars:scalars"], [reference()["pep_shift"] for _ in range(SAMPLES)])
     np.testing.assert_allclose(shifts["time"], run["time"])
-    events = _sorted_rows(data["/events/stumble"])
+    events = _sorted_rows(data["/events/stumbles"])
     onsets = [k for k in range(SAMPLES) if k % 50 == 10]  # the flag turns on at k, stays on at k + 1
     np.testing.assert_allclose(events["time"], np.array(run["time"])[onsets])
     legs = [stick_insect.leg_names[(k // 50) % 6] for k in onsets]
-    assert [row[0] for row in events["TextLog:text"]] == [f"stumble {leg}" for leg in legs]
+    assert [row[0] for row in events["TextLog:text"]] == [f"stumbles {leg}" for leg in legs]
     assert "/events/pep_shift" not in data  # only the event signals make events
 
 
 def test_no_signals_without_a_source(batch_data):
-    assert not any(path.startswith("/plots/signals") or path == "/events/stumble" for path in batch_data)
+    assert not any(path.startswith("/plots/signals") or path == "/events/stumbles" for path in batch_data)
 
 
 def test_feet_names_do_not_cover_the_legs(batch_data):
