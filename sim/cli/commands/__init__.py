@@ -10,6 +10,7 @@ from __future__ import annotations
 from stickinsect.sim.cli.commands import (
     bench,
     compare_dynamics,
+    coordination,
     push_test,
     replay,
     results,
@@ -20,6 +21,6 @@ from stickinsect.sim.cli.commands import (
 )
 
 #: The subcommands in the order ``stickinsect --help`` lists them.
-COMMANDS = (run, results, sweep, push_test, compare_dynamics, serve, replay, bench, urdf)
+COMMANDS = (run, results, sweep, push_test, coordination, compare_dynamics, serve, replay, bench, urdf)
 
 __all__ = ["COMMANDS"]

@@ -1,0 +1,180 @@
+"""The coordination experiments (sim.experiments.coordination): lag courses, the recovery
+measure on a constructed gait, the bisection, the tables, and tiny walks."""
+
+from __future__ import annotations
+
+import math
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from stickinsect.control.gait.theory import ipsilateral_difference
+from stickinsect.insect.errors import InvalidInputError
+from stickinsect.sim import SimulationConfig
+from stickinsect.sim.experiments import coordination
+from stickinsect.sim.experiments.coordination import (
+    BumpTrial,
+    StepTrial,
+    Variant,
+    bumps_markdown,
+    gait_speed_configs,
+    gait_speed_markdown,
+    gait_speed_rows,
+    lag_courses,
+    lag_error,
+    recovery_config,
+    recovery_markdown,
+    recovery_row,
+    step_heights,
+    step_markdown,
+    step_spec,
+    stood_on_top,
+)
+from stickinsect.sim.gait_events import GaitEvents
+
+DT = 5e-3
+T_END = 10.5
+#: Lift-off offsets (cycles) of L1..R3 in the CPG's designed pattern at r = 1/3 (2.10, 2.11):
+#: a back-to-front wave with lag 0.3125 on each side, the right side half a cycle on.
+LAG = ipsilateral_difference(1.0 / 3.0) / (4.0 / 3.0)
+OFFSETS = np.array([2 * LAG, LAG, 0.0, 2 * LAG + 0.5, LAG + 0.5, 0.5]) % 1.0
+SWING = 0.25  # s of the 1 s cycle at r = 1/3 (t_swing = 0.25 s)
+L = 0.012
+
+
+def _liftoffs(leg: int, shifts: dict[float, float]) -> np.ndarray:
+    """Leg ``leg``'s lift-offs at offset + n s, those near a key of ``shifts`` moved to its value."""
+    lifts = np.arange(OFFSETS[leg], T_END, 1.0)
+    for nominal, actual in shifts.items():
+        lifts[np.argmin(np.abs(lifts - nominal))] = actual
+    return lifts
+
+
+def _walk(l2_shifts: dict[float, float], height_bump: float = 0.0):
+    """A constructed blocked walk at r = 1/3: contact flags and feet of the pattern above, L2's
+    lift-offs moved by ``l2_shifts``, the block holding L2 from 3.0 to 3.4 s, and the body
+    raised by ``height_bump`` m between 3.5 and 3.6 s."""
+    time = np.arange(0.0, T_END + DT / 2, DT)
+    contact = np.ones((time.size, 6), dtype=bool)
+    feet = np.zeros((time.size, 6, 3))
+    for leg in range(6):
+        for lift in _liftoffs(leg, l2_shifts if leg == 1 else {}):
+            swinging = (time > lift) & (time <= lift + SWING)
+            contact[swinging, leg] = False
+            feet[time > lift, leg, 0] += L * np.clip((time[time > lift] - lift) / SWING, 0.0, 1.0)
+    q = np.zeros((time.size, 7))
+    q[:, 2] = 0.02 + height_bump * ((time >= 3.5) & (time < 3.6))
+    config = SimulationConfig(block_leg="L2", block_time=3.0, block_duration=0.4).replace(r=1.0 / 3.0)
+    return SimpleNamespace(config=config, time=time, in_contact=contact, foot_positions=feet, q=q,
+                           euler_zyx=np.zeros((time.size, 3)), block_held_from_s=3.0, block_held_until_s=3.4,
+                           fell=False, fall_reason=None)
+
+
+def test_lag_error_is_the_circular_deviation():
+    assert lag_error(np.array([0.98, 0.02, 0.5]), 0.02) == pytest.approx([-0.04, 0.0, 0.48])
+
+
+def test_lag_courses_give_each_cycle_its_end_and_lag():
+    events = GaitEvents(liftoffs=(np.array([0.3, 1.3, 2.3]), np.array([0.0, 1.0, 2.0, 3.0])) + (np.zeros(0),) * 4,
+                        touchdowns=(np.zeros(0),) * 6)
+    (course,) = lag_courses(events, [(2, 1)])
+    assert course.start == pytest.approx([0.0, 1.0, 2.0])
+    assert course.end == pytest.approx([1.0, 2.0, 3.0])
+    assert course.lag == pytest.approx([0.3, 0.3, 0.3])
+
+
+def test_an_undisturbed_pattern_has_its_designed_lags_and_no_recovery_to_make():
+    row = recovery_row(_walk({}))
+    assert row.steady_ipsilateral_lag == pytest.approx(LAG, abs=1e-2)
+    assert row.steady_contralateral_lag == pytest.approx(0.5, abs=1e-2)
+    assert row.recovery_s == 0.0 and row.off_cycles == 0
+    assert row.steady_spread < 0.02 and row.max_lag_error < 0.02  # the 5 ms sampling
+
+
+def test_recovery_ends_with_the_last_cycle_off_by_more_than_the_tolerance():
+    """L2 held to 3.45 s and late by 0.0875 cycles once more (4.40 s for 4.3125 s): the last cycle
+    off is L2's own from 4.40 s, over L1's lift-off at 4.625 s, which ends at its next lift-off,
+    5.3125 s; a shift of 0.03 cycles later on (6.3425 s) is within the tolerance."""
+    row = recovery_row(_walk({3.3125: 3.45, 4.3125: 4.40, 6.3125: 6.3425}), tolerance=0.05)
+    assert row.recovery_s == pytest.approx(5.3125 - 3.4, abs=2 * DT)
+    # the largest: L2's lift-off at 3.45 s, 0.1375 cycles late after L3's (3.0 s) and R2's (2.8125 s)
+    assert row.max_lag_error == pytest.approx(0.1375, abs=0.01)
+    assert row.off_cycles >= 4
+    tighter = recovery_row(_walk({3.3125: 3.45, 4.3125: 4.40, 6.3125: 6.3425}), tolerance=0.02)
+    assert tighter.recovery_s > row.recovery_s  # the 0.03 shift now counts
+
+
+def test_a_lasting_phase_shift_is_not_a_recovery():
+    shifts = {3.3125 + n: 3.5125 + n for n in range(8)}  # L2 stays 0.2 cycles late
+    row = recovery_row(_walk(shifts))
+    assert math.isnan(row.recovery_s)
+    assert row.max_lag_error == pytest.approx(0.2, abs=0.02)
+    assert "not recovered" in recovery_markdown([row])
+
+
+def test_excursions_are_measured_from_the_steady_mean():
+    row = recovery_row(_walk({}, height_bump=1e-3))
+    assert row.height_excursion == pytest.approx(1e-3)
+    assert row.height_excursion_steady == pytest.approx(0.0, abs=1e-15) and row.pitch_excursion == 0.0
+
+
+def test_a_walk_without_a_block_has_no_recovery():
+    walk = _walk({})
+    walk.config = walk.config.replace(block_leg=None)
+    with pytest.raises(InvalidInputError, match="block"):
+        recovery_row(walk)
+
+
+def test_speed_walks_last_two_nominal_cycles_per_half_and_at_least_four_seconds():
+    configs = gait_speed_configs(SimulationConfig(), ["cpg"], ratios=(0.1, 1.0 / 3.0, 1.0))
+    assert [c.duration for c in configs] == pytest.approx([4 * 2.75, 4.0, 4.0])
+    assert {c.controller.gait for c in configs} == {"cpg"}
+    with pytest.raises(InvalidInputError, match="unknown gait generator 'none'"):
+        gait_speed_configs(SimulationConfig(), ["none"])
+
+
+def test_a_speed_row_has_the_designed_values_beside_the_measured():
+    (row,) = gait_speed_rows(SimulationConfig(), ["cpg"], ratios=(1.0,), cycles=0.05, min_duration=0.1, processes=1)
+    assert row.gait == "cpg" and row.r == 1.0 and not row.fell
+    assert row.designed_duty_factor == 0.5 and row.designed_step_period_s == pytest.approx(0.5)
+    assert row.designed_ipsilateral_phase_lag == pytest.approx(0.5)
+    assert "| cpg | 1 | yes |" in gait_speed_markdown([row])
+
+
+def test_recovery_config_walks_the_block_and_the_cycles_after_it():
+    config = recovery_config(SimulationConfig(), "cpg", "R3", block_time=2.0, block_duration=0.25, after_cycles=3.0)
+    assert (config.block_leg, config.block_time, config.block_duration) == ("R3", 2.0, 0.25)
+    assert config.duration == pytest.approx(2.25 + 3.0)
+
+
+def test_the_bisection_brackets_the_largest_step(monkeypatch):
+    def fake_trial(variant, base, height, start=0.025):
+        climbed = height <= 3e-3
+        return StepTrial(variant.label, height, climbed, 6 if climbed else 3, False, None)
+
+    monkeypatch.setattr(coordination, "step_trial", fake_trial)
+    (result,) = step_heights(SimulationConfig(), [Variant("cpg", "cpg")], high=8e-3, iterations=4, processes=1)
+    assert [trial.height for trial in result.trials] == pytest.approx([8e-3, 4e-3, 2e-3, 3e-3, 3.5e-3])
+    assert result.climbed == pytest.approx(3e-3) and result.failed == pytest.approx(3.5e-3)
+    assert "| cpg | 3.00 | 3.50 | 2.00: yes, 3.00: yes, 3.50: x 3/6" in step_markdown([result])
+    with pytest.raises(InvalidInputError, match="low < high"):
+        step_heights(SimulationConfig(), [Variant("cpg", "cpg")], low=5e-3, high=4e-3)
+
+
+def test_feet_stood_on_top_only_where_the_ground_is_the_steps_top():
+    config = SimulationConfig(terrain=step_spec(2e-3, start=0.0))
+    feet = np.full((2, 6, 3), -0.01)  # the right feet before the step
+    feet[:, :3, 0] = 0.01  # L1, L2, L3 over it (x >= 0)
+    result = SimpleNamespace(config=config, in_contact=np.array([[True] * 6, [False] * 6]), foot_positions=feet)
+    assert stood_on_top(result, 2e-3).tolist() == [True] * 3 + [False] * 3
+
+
+def test_a_bumps_walk_reports_its_progress():
+    (trial,) = coordination.bump_trials(SimulationConfig(), [Variant("cpg", "cpg")], amplitude=5e-4, seeds=(3,),
+                                        duration=0.2, processes=1)
+    assert trial.seed == 3 and not trial.fell and trial.label == "cpg"
+    assert math.isfinite(trial.progress)
+    table = bumps_markdown([trial, BumpTrial("cpg", 4, 0.1, False, True, "body too low: 1 mm")])
+    assert f"| cpg | {int(trial.completed)}/2 |" in table
+    assert "body too low" in table
