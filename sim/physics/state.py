@@ -53,7 +53,7 @@ class ContactState:
 
     @property
     def holding(self) -> np.ndarray:
-        """The feet held down now: :attr:`held` and in contact."""
+        """The feet held down now: ``held`` and in contact."""
         return self.held & self.in_contact
 
     @classmethod
