@@ -58,7 +58,7 @@ from stickinsect.sim.experiments.pool import map_in_processes
 from stickinsect.sim.experiments.walks import nearest_fraction_label
 from stickinsect.sim.gait_events import GaitEvents, gait_events, phase_lags
 from stickinsect.sim.physics.terrain_spec import terrain_from_spec
-from stickinsect.sim.simulation import SimulationResult, simulate
+from stickinsect.sim.simulation import Simulation, SimulationResult, simulate
 
 #: Speed ratios of the gait-versus-speed experiment: the thesis's 1/10, 1/3, 1/2 and on to the tripod.
 SPEED_RATIOS = (0.1, 0.2, 1.0 / 3.0, 0.5, 0.75, 1.0)
@@ -551,10 +551,31 @@ class StepTrial:
     fall_reason: str | None
 
 
+class _StopOnTop:
+    """A run's callback (:meth:`Simulation.run`) that stops the walk once every foot has stood on
+    ground at least 99 % of ``height`` high, as :func:`stood_on_top` counts: the rest of the walk
+    cannot change whether the step was climbed, unless it falls, which the walk's end would show."""
+
+    def __init__(self, height: float, terrain: str) -> None:
+        self.height, self.ground, self.stood = height, terrain_from_spec(terrain), None
+
+    def __call__(self, simulation: Simulation) -> None:
+        down = simulation.contact.in_contact
+        if self.stood is None:
+            self.stood = np.zeros(down.size, dtype=bool)
+        if down.any():
+            feet = simulation.robot.foot_positions(simulation.q)[down]
+            self.stood[down] |= self.ground.heights(feet) >= 0.99 * self.height
+        if self.stood.all():
+            simulation.stop("every foot on the step")
+
+
 def step_trial(variant: Variant, base: SimulationConfig, height: float, start: float = 0.025) -> StepTrial:
-    """Walk ``variant`` at the step of ``height`` (m)."""
+    """Walk ``variant`` at the step of ``height`` (m), until every foot has stood on its top or
+    the walk's duration (:func:`step_duration`) is over."""
     config = variant.config(base).replace(terrain=step_spec(height, start))
-    result = simulate(config.replace(duration=step_duration(config, start)))
+    config = config.replace(duration=step_duration(config, start))
+    result = Simulation(config).run(callback=_StopOnTop(height, config.terrain))
     on_top = stood_on_top(result, height)
     return StepTrial(variant.label, height, bool(on_top.all() and not result.fell), int(on_top.sum()),
                      result.fell, result.fall_reason)
@@ -588,7 +609,7 @@ def _bisect(job: _Bisection) -> StepResult:
     low, high = job.low, job.high
     if not trials[0].climbed:
         for _ in range(job.iterations):
-            middle = 0.5 * (low + high)
+            middle = round(0.5 * (low + high), 6)  # whole micrometres: readable terrain specs
             trials.append(step_trial(job.variant, job.base, middle, job.start))
             if trials[-1].climbed:
                 low, climbed = middle, middle

@@ -9,6 +9,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
+from stickinsect.control.gait.hybrid import reflexes_from_config
 from stickinsect.control.gait.theory import ipsilateral_difference
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim import SimulationConfig
@@ -170,6 +171,16 @@ def test_feet_stood_on_top_only_where_the_ground_is_the_steps_top():
     assert stood_on_top(result, 2e-3).tolist() == [True] * 3 + [False] * 3
 
 
+def test_the_hybrid_is_also_tried_without_its_responses():
+    variants = coordination.default_variants(["cpg", "hybrid"])
+    assert [v.label for v in variants] == ["cpg", "hybrid", "hybrid, no stumble/search"]
+    assert variants[2].changes == coordination.RESPONSES_OFF
+    reflexes = reflexes_from_config(variants[2].config(SimulationConfig()).controller)
+    assert reflexes.stumble_lift == reflexes.stumble_max_lift == reflexes.stumble_retreat == 0.0  # no stumble response
+    assert reflexes.search_speed == 0.0  # no search
+    assert reflexes.gate_margin == reflexes_from_config(SimulationConfig().controller).gate_margin  # the gate stays
+
+
 def test_a_bumps_walk_reports_its_progress():
     (trial,) = coordination.bump_trials(SimulationConfig(), [Variant("cpg", "cpg")], amplitude=5e-4, seeds=(3,),
                                         duration=0.2, processes=1)
@@ -178,3 +189,22 @@ def test_a_bumps_walk_reports_its_progress():
     table = bumps_markdown([trial, BumpTrial("cpg", 4, 0.1, False, True, "body too low: 1 mm")])
     assert f"| cpg | {int(trial.completed)}/2 |" in table
     assert "body too low" in table
+
+
+# ----------------------------------------------------------------------------------- the doc's claims (long)
+@pytest.mark.long
+def test_the_cpg_walks_its_designed_lags_at_every_speed():
+    """docs/coordination.md, gait versus speed: the CPG's measured lags are its designed ones
+    (2.10, 2.11) at every r from 0.1 to 1 (measured: within 0.002 cycles), and its duty factor is
+    1 / (1 + r) up to r = 1/2 (within 0.001); above it the feet touch down late, so the
+    contact-measured stance is shorter (0.556 for 0.571 at r = 3/4, 0.423 for 0.5 at r = 1). The
+    bounds are 5 times the worst measured error."""
+    rows = gait_speed_rows(SimulationConfig(), ["cpg"], cycles=1.5, min_duration=3.0)
+    for row in rows:
+        assert not row.fell, row
+        assert abs(row.ipsilateral_phase_lag - row.designed_ipsilateral_phase_lag) < 0.01, row
+        assert abs(row.contralateral_phase_lag - 0.5) < 0.01, row
+        assert abs(row.speed_ratio - 1.0) < 0.02, row
+        if row.r <= 0.5:
+            assert abs(row.duty_factor - row.designed_duty_factor) < 0.005, row
+            assert abs(row.emergent_r - row.r) < 0.02, row
