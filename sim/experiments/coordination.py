@@ -11,7 +11,7 @@ shows the tables and figures (:mod:`stickinsect.sim.experiments.coordination_fig
    cycles) beside the CPG's designed values (duty factor ``1 / (1 + r)``; lags
    ``(r + (1 - r)/8) / (1 + r)`` (2.10) and 1/2 (2.11)), and the *emergent* speed ratio
    ``1 / duty - 1``: the mean swing over the mean stance time, the r the walk actually has. A walk
-   lasts ``max(min_duration, 2 cycles T)`` with ``T = (1 + r) t_swing / r`` the nominal step
+   lasts ``max(min_duration, 2 cycles T)`` (by default 3 s and 1.5 cycles) with ``T = (1 + r) t_swing / r`` the nominal step
    period, so its second half holds ``cycles`` nominal cycles.
 2. **Recovery after a block** (:func:`recovery_rows`): a foot held on the ground (``block_leg``,
    by default L2 for 0.3 s from t = 3 s) mid-walk. The *steady* lag of each leg pair is the
@@ -135,7 +135,7 @@ class GaitSpeedRow:
     designed_contralateral_phase_lag: float = 0.5
 
 
-def speed_duration(config: SimulationConfig, cycles: float = 2.0, min_duration: float = 4.0) -> float:
+def speed_duration(config: SimulationConfig, cycles: float = 1.5, min_duration: float = 3.0) -> float:
     """A walk's length (s): its second half holds ``cycles`` nominal cycles, and at least ``min_duration``."""
     return max(min_duration, 2.0 * cycles * nominal_cycle(config))
 
@@ -162,7 +162,7 @@ def _speed_walk(config: SimulationConfig) -> GaitSpeedRow:
 
 
 def gait_speed_configs(base: SimulationConfig, gaits: Iterable[str], ratios: Iterable[float] = SPEED_RATIOS,
-                       cycles: float = 2.0, min_duration: float = 4.0) -> list[SimulationConfig]:
+                       cycles: float = 1.5, min_duration: float = 3.0) -> list[SimulationConfig]:
     """The walks of :func:`gait_speed_rows`, gait-major then r."""
     configs = []
     for gait in _check_gaits(gaits):
@@ -173,7 +173,7 @@ def gait_speed_configs(base: SimulationConfig, gaits: Iterable[str], ratios: Ite
 
 
 def gait_speed_rows(base: SimulationConfig, gaits: Iterable[str], ratios: Iterable[float] = SPEED_RATIOS,
-                    cycles: float = 2.0, min_duration: float = 4.0, processes: int = 2) -> list[GaitSpeedRow]:
+                    cycles: float = 1.5, min_duration: float = 3.0, processes: int = 2) -> list[GaitSpeedRow]:
     """Experiment 1 (module docstring): one row per gait and r, from ``base`` with those set.
 
     Raises
@@ -192,15 +192,20 @@ def _number(value: float | None, scale: float = 1.0, digits: int = 3) -> str:
 
 
 def gait_speed_markdown(rows: Sequence[GaitSpeedRow]) -> str:
-    """The rows as a markdown table, measured / designed (the CPG's pattern, 2.10, 2.11)."""
+    """The rows as a markdown table, measured / designed (the CPG's pattern, 2.10, 2.11); a walk
+    that fell shows its fall instead of the descriptors of a second half that is partly the fall."""
     lines = [
         "| gait | r | walks | speed / path | step period (s) | duty factor | emergent r | ipsi lag | contra lag |",
         "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |",
     ]
     for row in rows:
+        label = f"| {row.gait} | {nearest_fraction_label(row.r)} |"
+        if row.fell:
+            lines.append(f"{label} no: {row.fall_reason} (at {row.duration:.2f} s) | | | | | | |")
+            continue
         lines.append(
-            f"| {row.gait} | {nearest_fraction_label(row.r)} | {'yes' if not row.fell else f'no: {row.fall_reason}'} "
-            f"| {_number(row.speed_ratio)} | {_number(row.step_period_s, digits=2)} / {row.designed_step_period_s:.2f} "
+            f"{label} yes | {_number(row.speed_ratio)} "
+            f"| {_number(row.step_period_s, digits=2)} / {row.designed_step_period_s:.2f} "
             f"| {_number(row.duty_factor)} / {row.designed_duty_factor:.3f} | {_number(row.emergent_r)} / {row.r:.3f} "
             f"| {_number(row.ipsilateral_phase_lag)} / {row.designed_ipsilateral_phase_lag:.3f} "
             f"| {_number(row.contralateral_phase_lag)} / {row.designed_contralateral_phase_lag:.3f} |"
@@ -281,7 +286,7 @@ class RecoveryCase:
 
 
 def recovery_config(base: SimulationConfig, gait: str, leg: str = "L2", block_time: float = 3.0,
-                    block_duration: float = 0.3, after_cycles: float = 4.0) -> SimulationConfig:
+                    block_duration: float = 0.3, after_cycles: float = 6.0) -> SimulationConfig:
     """``base`` with ``gait``, the block, and a duration of ``after_cycles`` nominal cycles past the block.
 
     Raises
@@ -433,7 +438,7 @@ def _recovery_walk(case: RecoveryCase) -> tuple[RecoveryRow, SimulationResult]:
 
 
 def recovery_walks(base: SimulationConfig, gaits: Iterable[str], leg: str = "L2", block_time: float = 3.0,
-                   block_duration: float = 0.3, after_cycles: float = 4.0, steady_cycles: float = 2.0,
+                   block_duration: float = 0.3, after_cycles: float = 6.0, steady_cycles: float = 2.0,
                    tolerance: float = 0.05, before_liftoff: float | None = None,
                    processes: int = 2) -> list[tuple[RecoveryRow, SimulationResult]]:
     """Experiment 2 (module docstring): each gait's blocked walk, its row and its result (for the
@@ -619,7 +624,7 @@ def _bisect(job: _Bisection) -> StepResult:
 
 
 def step_heights(base: SimulationConfig, variants: Sequence[Variant], low: float = 0.0, high: float = 8e-3,
-                 iterations: int = 4, start: float = 0.025, processes: int = 2) -> list[StepResult]:
+                 iterations: int = 2, start: float = 0.025, processes: int = 2) -> list[StepResult]:
     """Experiment 3a (module docstring): each variant's largest step, bisected in
     ``(low, high]`` (m) with ``iterations`` halvings after a first trial at ``high``.
 
@@ -680,8 +685,8 @@ def _bump_walk(job: tuple[Variant, SimulationConfig]) -> BumpTrial:
                      result.fell, result.fall_reason)
 
 
-def bump_trials(base: SimulationConfig, variants: Sequence[Variant], amplitude: float = 1.5e-3,
-                seeds: Iterable[int] = (0, 1, 2, 3), duration: float = 4.0, wavelength: float = 0.02,
+def bump_trials(base: SimulationConfig, variants: Sequence[Variant], amplitude: float = 2.5e-3,
+                seeds: Iterable[int] = (0, 1, 2), duration: float = 3.0, wavelength: float = 0.02,
                 processes: int = 2) -> list[BumpTrial]:
     """Experiment 3b (module docstring): each variant over the bumps of every seed, variant-major.
 

@@ -1,5 +1,6 @@
 """The figures of ``docs/coordination.md``, drawn from the rows and walks of
-:mod:`stickinsect.sim.experiments.coordination` (matplotlib, the Agg backend: no display needed).
+:mod:`stickinsect.sim.experiments.coordination` (pyplot-free matplotlib figures,
+:func:`stickinsect.control.figures.new_figure`).
 
 * :func:`gait_speed_figure`: duty factor, emergent r and both phase lags against r, one marker
   series per gait, the CPG's designed values (2.10, 2.11) as lines.
@@ -18,6 +19,7 @@ from typing import Sequence
 
 import numpy as np
 
+from stickinsect.control.figures import new_figure
 from stickinsect.control.gait.theory import ipsilateral_difference
 from stickinsect.insect.parameters import LEG_NAMES
 from stickinsect.sim.experiments.coordination import (
@@ -33,19 +35,11 @@ from stickinsect.sim.simulation import SimulationResult
 _MARKERS = "osD^v<>"
 
 
-def _pyplot():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
 def gait_speed_figure(rows: Sequence[GaitSpeedRow]):
-    """Duty factor, emergent r, ipsilateral and contralateral lag (cycles) against r (2 x 2)."""
-    plt = _pyplot()
-    figure, axes = plt.subplots(2, 2, figsize=(9.0, 6.5), sharex=True)
+    """Duty factor, emergent r, ipsilateral and contralateral lag (cycles) against r (2 x 2); the
+    walks that fell are left out (their second half is partly the fall)."""
+    figure = new_figure((9.0, 6.5))
+    axes = figure.subplots(2, 2, sharex=True)
     r = np.linspace(0.1, 1.0, 91)
     designed = {
         (0, 0): ("duty factor", 1.0 / (1.0 + r), "duty_factor"),
@@ -60,24 +54,24 @@ def gait_speed_figure(rows: Sequence[GaitSpeedRow]):
         ax.plot(r, curve, "k-", lw=1.0, label="CPG designed")
         for k, gait in enumerate(gaits):
             group = [row for row in rows if row.gait == gait]
-            ax.plot([row.r for row in group], [getattr(row, field) for row in group], _MARKERS[k % len(_MARKERS)],
+            values = [math.nan if row.fell else getattr(row, field) for row in group]  # a fall's half is no gait
+            ax.plot([row.r for row in group], values, _MARKERS[k % len(_MARKERS)],
                     ls="--", lw=0.7, label=gait, mfc="none" if k else None)
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
     for ax in axes[1]:
         ax.set_xlabel("commanded r = t_swing / t_stance")
     axes[0, 0].legend(fontsize=8)
-    figure.suptitle("Gait versus speed: measured over each walk's second half")
-    figure.tight_layout()
+    figure.suptitle("Gait versus speed: measured over each walk's second half (walks that fell not drawn)")
     return figure
 
 
 def recovery_figure(walks: Sequence[tuple[RecoveryRow, SimulationResult]], tolerance: float = 0.05,
                     steady_cycles: float = 2.0):
     """Per walk (a column): the pairs' lag deviations (top), the body height and attitude (bottom)."""
-    plt = _pyplot()
     columns = len(walks)
-    figure, axes = plt.subplots(2, columns, figsize=(4.2 * columns, 6.0), sharex=True, squeeze=False)
+    figure = new_figure((4.2 * columns, 6.0))
+    axes = figure.subplots(2, columns, sharex=True, squeeze=False)
     for c, (row, result) in enumerate(walks):
         start, end = block_window(result)
         top, bottom = axes[0, c], axes[1, c]
@@ -102,14 +96,13 @@ def recovery_figure(walks: Sequence[tuple[RecoveryRow, SimulationResult]], toler
     axes[0, 0].legend(fontsize=6, ncol=2)
     axes[1, 0].legend(fontsize=7)
     figure.suptitle(f"Recovery after blocking {walks[0][0].block_leg} (shaded); grey band: +-{tolerance:g} cycles")
-    figure.tight_layout()
     return figure
 
 
 def obstacle_figure(steps: Sequence[StepResult], bumps: Sequence[BumpTrial], amplitude: float | None = None):
     """The largest step climbed per variant (bars; a cross at the lowest failed), and the bumps walks completed."""
-    plt = _pyplot()
-    figure, (left, right) = plt.subplots(1, 2, figsize=(10.0, 3.8))
+    figure = new_figure((10.0, 3.8))
+    left, right = figure.subplots(1, 2)
     labels = [step.label for step in steps]
     x = np.arange(len(labels))
     left.bar(x, [1e3 * (step.climbed or 0.0) for step in steps], color="tab:green", label="climbed")
@@ -129,16 +122,14 @@ def obstacle_figure(steps: Sequence[StepResult], bumps: Sequence[BumpTrial], amp
     right.set_title("Random bumps" + (f", amplitude {amplitude * 1e3:g} mm" if amplitude else ""), fontsize=10)
     for ax in (left, right):
         ax.grid(alpha=0.3, axis="y")
-    figure.tight_layout()
     return figure
 
 
 def save(figure, path: str | Path) -> Path:
-    """Write ``figure`` as a PNG (90 dpi, as the other figures of ``docs/figures``) and close it."""
+    """Write ``figure`` as a PNG (90 dpi, as the other figures of ``docs/figures``); returns the path."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     figure.savefig(path, dpi=90)
-    _pyplot().close(figure)
     return path
 
 

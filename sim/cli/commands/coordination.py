@@ -33,15 +33,15 @@ def add_parser(subparsers) -> None:
                         help="comma-separated gait generators (default: every registered one)")
     parser.add_argument("--ratios", type=argument_type(comma_separated(parse_number)), default=list(SPEED_RATIOS),
                         help=f"speed: comma-separated r in (0, 1], fractions allowed (default {ratios})")
-    parser.add_argument("--cycles", type=float, default=2.0,
-                        help="speed: nominal cycles in each walk's second half (default 2)")
-    parser.add_argument("--min-duration", type=float, default=4.0,
-                        help="speed: the shortest walk, in s (default 4)")
+    parser.add_argument("--cycles", type=float, default=1.5,
+                        help="speed: nominal cycles in each walk's second half (default 1.5)")
+    parser.add_argument("--min-duration", type=float, default=3.0,
+                        help="speed: the shortest walk, in s (default 3)")
     parser.add_argument("--steady-cycles", type=float, default=2.0,
                         help="recovery: nominal cycles before the block over which the steady lags are taken "
                              "(default 2)")
-    parser.add_argument("--after-cycles", type=float, default=4.0,
-                        help="recovery: nominal cycles walked after the block (default 4)")
+    parser.add_argument("--after-cycles", type=float, default=6.0,
+                        help="recovery: nominal cycles walked after the block (default 6)")
     parser.add_argument("--before-liftoff", type=float, default=None,
                         help="recovery: start the block this many s before the leg's first lift-off from --block-time "
                              "on (in the walk without it) instead of at --block-time")
@@ -49,13 +49,13 @@ def add_parser(subparsers) -> None:
                         help="recovery: a lag is back within this many cycles of its steady value (default 0.05)")
     parser.add_argument("--step-high", type=float, default=8e-3,
                         help="obstacles: the highest step tried, in m (default 0.008)")
-    parser.add_argument("--iterations", type=int, default=4, help="obstacles: bisection halvings (default 4)")
-    parser.add_argument("--amplitude", type=float, default=1.5e-3,
-                        help="obstacles: the bumps' amplitude, in m (default 0.0015)")
-    parser.add_argument("--seeds", type=argument_type(comma_separated(int)), default=[0, 1, 2, 3],
-                        help="obstacles: comma-separated terrain seeds of the bumps (default 0,1,2,3)")
-    parser.add_argument("--bump-duration", type=float, default=4.0,
-                        help="obstacles: seconds of each bumps walk (default 4)")
+    parser.add_argument("--iterations", type=int, default=2, help="obstacles: bisection halvings (default 2)")
+    parser.add_argument("--amplitude", type=float, default=2.5e-3,
+                        help="obstacles: the bumps' amplitude, in m (default 0.0025)")
+    parser.add_argument("--seeds", type=argument_type(comma_separated(int)), default=[0, 1, 2],
+                        help="obstacles: comma-separated terrain seeds of the bumps (default 0,1,2)")
+    parser.add_argument("--bump-duration", type=float, default=3.0,
+                        help="obstacles: seconds of each bumps walk (default 3)")
     parser.add_argument("--processes", type=int, default=2, help="walks in parallel (default 2)")
     add_output_option(parser, "--output", "write the markdown table(s) here, atomically")
     add_output_option(parser, "--figure", "write the figure (PNG) here")

@@ -127,9 +127,9 @@ def test_a_walk_without_a_block_has_no_recovery():
         recovery_row(walk)
 
 
-def test_speed_walks_last_two_nominal_cycles_per_half_and_at_least_four_seconds():
+def test_speed_walks_last_one_and_a_half_nominal_cycles_per_half_and_at_least_three_seconds():
     configs = gait_speed_configs(SimulationConfig(), ["cpg"], ratios=(0.1, 1.0 / 3.0, 1.0))
-    assert [c.duration for c in configs] == pytest.approx([4 * 2.75, 4.0, 4.0])
+    assert [c.duration for c in configs] == pytest.approx([3 * 2.75, 3.0, 3.0])
     assert {c.controller.gait for c in configs} == {"cpg"}
     with pytest.raises(InvalidInputError, match="unknown gait generator 'none'"):
         gait_speed_configs(SimulationConfig(), ["none"])
