@@ -41,6 +41,11 @@ DOCUMENTED = [
     "bench --stage loop --stage peer --calls 3000",
     "run --r 0.33 --duration 10 --backend python",
     "urdf",
+    "coordination speed --output speed.md --figure docs/figures/coordination_speed.png",
+    "coordination recovery --after-cycles 4",
+    "coordination recovery --before-liftoff 0.1 --figure docs/figures/coordination_recovery.png",
+    "coordination obstacles --preset beyond --body-height-reference feet "
+    "--figure docs/figures/coordination_obstacles.png",
 ]
 
 

@@ -208,3 +208,54 @@ def test_the_cpg_walks_its_designed_lags_at_every_speed():
         if row.r <= 0.5:
             assert abs(row.duty_factor - row.designed_duty_factor) < 0.005, row
             assert abs(row.emergent_r - row.r) < 0.02, row
+
+
+@pytest.mark.long
+def test_the_rules_make_their_own_lags_and_lose_the_support_above_one_half():
+    """docs/coordination.md: the rules do not alternate the sides (contralateral lag 0.19 at r = 0.1
+    and 0.66 at r = 1/2, against the CPG's 1/2 to 0.002), and at r = 1 they lose the support
+    within a second (measured at 0.84 s). The bound, 0.1 cycles from 1/2, is 50 times the CPG's
+    error and half the smaller of the two measured deviations."""
+    rows = gait_speed_rows(SimulationConfig(), ["rules"], ratios=(0.1, 0.5, 1.0))
+    for row in rows[:2]:
+        assert not row.fell, row
+        assert abs(row.contralateral_phase_lag - 0.5) > 0.1, row
+        assert abs(row.speed_ratio - 1.0) < 0.02, row
+    assert rows[2].fell and rows[2].fall_reason.startswith("gait lost support"), rows[2]
+
+
+@pytest.mark.long
+def test_the_block_at_three_seconds_meets_the_cpg_in_mid_stance_and_the_rules_fall():
+    """The README's block (L2, 3 s, 0.3 s) at r = 1/3: L2 is in mid-stance then for the CPG and
+    the hybrid, so no lag moves (measured: at most 0.005 cycles, recovery 0); the rules lose the
+    support (measured: at 4.32 s, pitch 14 deg)."""
+    rows = coordination.recovery_rows(SimulationConfig(), ["cpg", "rules", "hybrid"], after_cycles=4.0)
+    cpg, rules, hybrid = rows
+    for row in (cpg, hybrid):
+        assert not row.fell and row.recovery_s == 0.0 and row.max_lag_error < 0.05, row
+    assert rules.fell and rules.fall_reason.startswith("gait lost support"), rules
+
+
+@pytest.mark.long
+def test_the_block_over_the_liftoff_is_recovered_from_by_the_cpg_within_a_cycle():
+    """docs/coordination.md: with L2 held from 0.1 s before its lift-off, the open-loop CPG's lags
+    are back within 0.05 cycles 0.98 s after the block (bound: 1.5 s, a cycle and a half at
+    r = 1/3), the body tilting by less than 10 deg (measured 5.8); the rules lose the support."""
+    cpg, rules = coordination.recovery_rows(SimulationConfig(), ["cpg", "rules"], before_liftoff=0.1)
+    assert not cpg.fell and cpg.recovery_s < 1.5 and cpg.off_cycles > 0, cpg
+    assert max(cpg.roll_excursion, cpg.pitch_excursion) < math.radians(10.0), cpg
+    assert rules.fell and rules.fall_reason.startswith("gait lost support"), rules
+
+
+@pytest.mark.long
+def test_the_step_heights_of_the_doc():
+    """docs/coordination.md, obstacles: the CPG and the hybrid climb a 4 mm step and not a 6 mm
+    one, the rules 2 mm and not 4 mm, and the hybrid without its stumble and search responses
+    not even 2 mm (each trial is deterministic: these are the table's walks)."""
+    base = SimulationConfig.beyond_thesis().replace(body_height_reference="feet")
+    variants = {variant.label: variant for variant in coordination.default_variants(["cpg", "rules", "hybrid"])}
+    expected = [("cpg", 4e-3, True), ("cpg", 6e-3, False), ("rules", 2e-3, True), ("rules", 4e-3, False),
+                ("hybrid", 4e-3, True), ("hybrid, no stumble/search", 2e-3, False)]
+    for label, height, climbed in expected:
+        trial = coordination.step_trial(variants[label], base, height)
+        assert trial.climbed == climbed, trial
