@@ -44,6 +44,11 @@ DOCUMENTED = [
     "sweep --ratios 0.1,0.2,1/3,0.5,0.6,0.7,0.8,0.9,1 --duration 10 --results sweep.jsonl",
     "sweep --ratios 0.1,0.2,1/3,0.5,0.6,0.7,0.8,0.9,1 --duration 10 --results sweep.jsonl --resume",
     "sweep --ratios 0.1,0.2,1/3,0.5,0.6,0.7,0.8,0.9,1 --address HEAD-HOST:6379 --results sweep.jsonl",
+    "coordination speed --output speed.md --figure docs/figures/coordination_speed.png",
+    "coordination recovery --after-cycles 4",
+    "coordination recovery --before-liftoff 0.1 --figure docs/figures/coordination_recovery.png",
+    "coordination obstacles --preset beyond --body-height-reference feet "
+    "--figure docs/figures/coordination_obstacles.png",
 ]
 
 
