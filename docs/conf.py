@@ -99,13 +99,13 @@ nitpick_ignore_regex = [
     (r"py:class", r"tuple\[float"),
 ]
 # Annotations imported only under TYPE_CHECKING, which autodoc cannot evaluate to full names.
-# The type variables of sim.experiments.pool are not classes.
+# The type variables of sim.experiments.ray_runner are not classes.
 nitpick_ignore = [
     ("py:class", "Figure"),
     ("py:class", "Fraction"),
     ("py:class", "Path"),  # pathlib's, in `str | Path` annotations autodoc leaves unqualified
-    ("py:class", "stickinsect.sim.experiments.pool.Job"),
-    ("py:class", "stickinsect.sim.experiments.pool.Result"),
+    ("py:class", "stickinsect.sim.experiments.ray_runner.Item"),
+    ("py:class", "stickinsect.sim.experiments.ray_runner.Outcome"),
 ]
 
 html_theme = "alabaster"

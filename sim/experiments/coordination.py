@@ -37,14 +37,15 @@ shows the tables and figures (:mod:`stickinsect.sim.experiments.coordination_fig
    every height tried, so a break of that assumption is visible.
 
 Walks are independent and deterministic, so they are spread over processes
-(:func:`~stickinsect.sim.experiments.pool.map_in_processes`) with the same results as in one.
+(Ray tasks, :func:`~stickinsect.sim.experiments.ray_runner.map_tasks`) with the same results as in one.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
-from typing import Any, Iterable, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -54,7 +55,7 @@ from stickinsect.control.gait.theory import CONTRALATERAL_EDGES, IPSILATERAL_EDG
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.insect.parameters import LEG_NAMES
 from stickinsect.sim.config import SimulationConfig
-from stickinsect.sim.experiments.pool import map_in_processes
+from stickinsect.sim.experiments.ray_runner import RunOptions, map_tasks
 from stickinsect.sim.experiments.walks import nearest_fraction_label
 from stickinsect.sim.gait_events import GaitEvents, gait_events, phase_lags
 from stickinsect.sim.physics.terrain_spec import terrain_from_spec
@@ -184,7 +185,7 @@ def gait_speed_rows(base: SimulationConfig, gaits: Iterable[str], ratios: Iterab
     _check_positive(cycles, "cycles")
     _check_positive(min_duration, "min_duration", "s")
     configs = gait_speed_configs(base, gaits, ratios, cycles, min_duration)
-    return map_in_processes(_speed_walk, configs, processes)
+    return map_tasks(_speed_walk, configs, RunOptions(workers=processes))
 
 
 def _number(value: float | None, scale: float = 1.0, digits: int = 3) -> str:
@@ -253,7 +254,7 @@ class RecoveryRow:
 
     gait: str
     r: float
-    block_leg: str
+    block_leg: str | None
     held_from_s: float | None
     held_until_s: float | None
     fell: bool
@@ -458,7 +459,7 @@ def recovery_walks(base: SimulationConfig, gaits: Iterable[str], leg: str = "L2"
                 f"the steady window ({steady_cycles:g} cycles of {nominal_cycle(case.config):g} s) must end at the "
                 f"block's start ({block_time:g} s) and begin after the walk's, got a longer window"
             )
-    return map_in_processes(_recovery_walk, cases, processes)
+    return map_tasks(_recovery_walk, cases, RunOptions(workers=processes))
 
 
 def recovery_rows(*args: Any, **kwargs: Any) -> list[RecoveryRow]:
@@ -562,16 +563,18 @@ class _StopOnTop:
     cannot change whether the step was climbed, unless it falls, which the walk's end would show."""
 
     def __init__(self, height: float, terrain: str) -> None:
-        self.height, self.ground, self.stood = height, terrain_from_spec(terrain), None
+        self.height, self.ground = height, terrain_from_spec(terrain)
+        self.stood: np.ndarray | None = None  # per foot, sized at the first call
 
     def __call__(self, simulation: Simulation) -> None:
         down = simulation.contact.in_contact
         if self.stood is None:
             self.stood = np.zeros(down.size, dtype=bool)
+        stood = self.stood
         if down.any():
             feet = simulation.robot.foot_positions(simulation.q)[down]
-            self.stood[down] |= self.ground.heights(feet) >= 0.99 * self.height
-        if self.stood.all():
+            stood[down] |= self.ground.heights(feet) >= 0.99 * self.height
+        if stood.all():
             simulation.stop("every foot on the step")
 
 
@@ -638,7 +641,7 @@ def step_heights(base: SimulationConfig, variants: Sequence[Variant], low: float
     if iterations < 0:
         raise InvalidInputError(f"iterations must be >= 0, got {iterations!r}")
     jobs = [_Bisection(variant, base, float(low), float(high), int(iterations), float(start)) for variant in variants]
-    return map_in_processes(_bisect, jobs, processes)
+    return map_tasks(_bisect, jobs, RunOptions(workers=processes))
 
 
 def step_markdown(results: Sequence[StepResult]) -> str:
@@ -697,7 +700,7 @@ def bump_trials(base: SimulationConfig, variants: Sequence[Variant], amplitude: 
     """
     jobs = [(variant, variant.config(base).replace(terrain=bumps_spec(amplitude, seed, wavelength), duration=duration))
             for variant in variants for seed in seeds]
-    return map_in_processes(_bump_walk, jobs, processes)
+    return map_tasks(_bump_walk, jobs, RunOptions(workers=processes))
 
 
 def bumps_markdown(trials: Sequence[BumpTrial]) -> str:
@@ -705,7 +708,7 @@ def bumps_markdown(trials: Sequence[BumpTrial]) -> str:
     lines = ["| variant | completed | progress per seed | falls |", "| --- | ---: | --- | --- |"]
     for label in dict.fromkeys(trial.label for trial in trials):
         group = [trial for trial in trials if trial.label == label]
-        falls = sorted({trial.fall_reason.split(":")[0] for trial in group if trial.fell})
+        falls = sorted({trial.fall_reason.split(":")[0] for trial in group if trial.fell and trial.fall_reason is not None})
         lines.append(
             f"| {label} | {sum(trial.completed for trial in group)}/{len(group)} | "
             + ", ".join(f"{trial.seed}: {trial.progress:.2f}" for trial in group)

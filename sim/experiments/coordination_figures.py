@@ -14,8 +14,9 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -32,10 +33,13 @@ from stickinsect.sim.experiments.coordination import (
 )
 from stickinsect.sim.simulation import SimulationResult
 
+if TYPE_CHECKING:  # annotations only: matplotlib is imported when a figure is drawn
+    from matplotlib.figure import Figure
+
 _MARKERS = "osD^v<>"
 
 
-def gait_speed_figure(rows: Sequence[GaitSpeedRow]):
+def gait_speed_figure(rows: Sequence[GaitSpeedRow]) -> Figure:
     """Duty factor, emergent r, ipsilateral and contralateral lag (cycles) against r (2 x 2); the
     walks that fell are left out (their second half is partly the fall)."""
     figure = new_figure((9.0, 6.5))
@@ -67,7 +71,7 @@ def gait_speed_figure(rows: Sequence[GaitSpeedRow]):
 
 
 def recovery_figure(walks: Sequence[tuple[RecoveryRow, SimulationResult]], tolerance: float = 0.05,
-                    steady_cycles: float = 2.0):
+                    steady_cycles: float = 2.0) -> Figure:
     """Per walk (a column): the pairs' lag deviations (top), the body height and attitude (bottom)."""
     columns = len(walks)
     figure = new_figure((4.2 * columns, 6.0))
@@ -99,7 +103,7 @@ def recovery_figure(walks: Sequence[tuple[RecoveryRow, SimulationResult]], toler
     return figure
 
 
-def obstacle_figure(steps: Sequence[StepResult], bumps: Sequence[BumpTrial], amplitude: float | None = None):
+def obstacle_figure(steps: Sequence[StepResult], bumps: Sequence[BumpTrial], amplitude: float | None = None) -> Figure:
     """The largest step climbed per variant (bars; a cross at the lowest failed), and the bumps walks completed."""
     figure = new_figure((10.0, 3.8))
     left, right = figure.subplots(1, 2)
@@ -108,7 +112,7 @@ def obstacle_figure(steps: Sequence[StepResult], bumps: Sequence[BumpTrial], amp
     left.bar(x, [1e3 * (step.climbed or 0.0) for step in steps], color="tab:green", label="climbed")
     failed = [(k, 1e3 * step.failed) for k, step in enumerate(steps) if step.failed is not None]
     if failed:
-        left.plot(*zip(*failed), "rx", ms=9, label="lowest not climbed")
+        left.plot(*zip(*failed, strict=True), "rx", ms=9, label="lowest not climbed")
     left.set_xticks(x, labels, rotation=15, fontsize=8)
     left.set_ylabel("step height (mm)")
     left.set_title("Largest single step climbed", fontsize=10)
@@ -125,7 +129,7 @@ def obstacle_figure(steps: Sequence[StepResult], bumps: Sequence[BumpTrial], amp
     return figure
 
 
-def save(figure, path: str | Path) -> Path:
+def save(figure: Figure, path: str | Path) -> Path:
     """Write ``figure`` as a PNG (90 dpi, as the other figures of ``docs/figures``); returns the path."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)

@@ -28,7 +28,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.batch import simulate_many
@@ -49,6 +49,8 @@ CONNECT_TIMEOUT = 5.0
 
 #: A condensed row of a case, from its result (a module-level function, so that it pickles).
 Condense = Callable[[SimulationResult], dict[str, Any]]
+Item = TypeVar("Item")
+Outcome = TypeVar("Outcome")
 
 
 @dataclass(frozen=True)
@@ -275,6 +277,22 @@ def run_cases(
     return [outcomes[key] for key in keys]
 
 
+def map_tasks(function: Callable[[Item], Outcome], items: Sequence[Item],
+              options: RunOptions = RunOptions()) -> list[Outcome]:
+    """``[function(item) for item in items]``, each call one Ray task, in the order of ``items``.
+
+    For experiments whose unit of work is more than one walk (a bisection, a walk and its
+    analysis); ``function`` must be a module-level function and the items picklable. With
+    one worker and no address the calls run here, in order, without starting Ray.
+    """
+    items = list(items)
+    if options.workers == 1 and options.address is None:
+        return [function(item) for item in items]
+    ray = connect(options)
+    remote = ray.remote(num_cpus=1)(function)
+    return list(ray.get([remote.remote(item) for item in items]))
+
+
 def _run_todo(todo: list[tuple[str, SimulationConfig]], condense: Condense | None, options: RunOptions,
               keep: Callable[[SimulationConfig], bool] | None, outcomes: dict[str, CaseOutcome],
               results: ResultsFile | None, total: int) -> None:
@@ -324,6 +342,7 @@ __all__ = [
     "RunOptions",
     "SweepStopped",
     "case_record",
+    "map_tasks",
     "connect",
     "default_batch_size",
     "run_batch",

@@ -21,7 +21,7 @@ from stickinsect.sim.output_files import write_text_atomic
 EXPERIMENTS = ("speed", "recovery", "obstacles")
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
     ratios = ",".join(ratio_label(r) for r in SPEED_RATIOS)
     parser = subparsers.add_parser("coordination", help="compare the gait generators: gait versus speed, recovery "
                                                          "after a block, obstacles")
