@@ -144,11 +144,7 @@ class BodyController:
         angles = zyx_euler_angles(terms.body_rotation)  # (q4, q5, q6) of (A.1)
         yaw, pitch, roll = angles.tolist()
         yaw_rate, pitch_rate, roll_rate = zyx_euler_rates(angles, np.array([wx, wy, wz])).tolist()
-        vertical = (
-            k.kp_height * height_error
-            - k.kd_height * height_rate
-            + k.ki_height * self.height_integral
-        )
+        vertical = k.kp_height * height_error - k.kd_height * height_rate + k.ki_height * self.height_integral
         # alpha in inertial axes: roll about x, pitch about y, yaw about z (4.10).
         kp, kd = -k.kp_attitude, k.kd_attitude
         a0 = kp * roll - kd * roll_rate

@@ -75,153 +75,327 @@ class ControllerConfig:
     """
 
     # Gait generator (chapter 2)
-    gait: str = setting("cpg", choices=lambda: tuple(GAIT_GENERATORS),
-                        help="gait generator (control.gait registry): cpg, the coupled oscillators of chapter 2; "
-                             "rules, Dean's and Cruse's coordination rules; hybrid, the oscillators with reflexes")
-    r: float = setting(1.0 / 3.0, minimum=0.0, maximum=1.0, exclusive_minimum=True,
-                       help="speed ratio r = t_swing / t_stance (2.9)")
-    t_swing: float = setting(0.25, unit="s", minimum=0.0, maximum=10.0, exclusive_minimum=True,
-                             help="swing duration t_swing (2.12); at most 10 s, 40 times the insect's")
-    cpg_gain: float | None = setting(None, kind=float, unit="1/s", minimum=0.0, maximum=50.0, exclusive_minimum=True,
-                                     help="coupling gain g_ij of (2.2), all equal; None: 0.25 r / t_swing; at most "
-                                          "50 1/s: three couplings at the coarsest dt (1e-2 s) give 3 g dt = 1.5, "
-                                          "inside RK4's stability bound 2.78")
-    cpg_sigma_max: float | None = setting(None, kind=float, minimum=0.0, maximum=1.0, exclusive_minimum=True,
-                                          help="sigma_max of the coupling function (2.8); None: (1 + r) / 4; "
-                                               "at most 1, half the phases' period 2")
-    # Feedback gait generators (control.gait.rules, control.gait.hybrid; docs/coordination.md)
-    rules_rule1: float = setting(0.5, minimum=0.0, maximum=1.0,
-                                 help="rules: rule 1's posterior PEP shift while the posterior (or, scaled, contralateral) "
-                                      "leg swings, fraction of L (form: Cruse 1990, Dean 1991 I; value: this project's)")
-    rules_rule1_backward: float = setting(0.5, minimum=0.0, maximum=1.0,
-                                          help="rules: rule 1 also from the anterior on the posterior leg, relative to "
-                                               "rules_rule1 (Walknet's front-to-middle, middle-to-hind rule 1, "
-                                               "Schilling et al. 2013; value: this project's)")
-    rules_rule2: float = setting(0.2, minimum=0.0, maximum=1.0,
-                                 help="rules: rule 2's anterior PEP shift at the posterior leg's touchdown, fraction of L "
-                                      "(form: Dean 1991 I, Schilling et al. 2013; value: this project's)")
-    rules_rule2_range: float = setting(0.25, minimum=0.0, maximum=1.0, exclusive_minimum=True,
-                                       help="rules: the sender's stroke after touchdown over which rule 2 fades to 0, "
-                                            "fraction of L (this project's choice)")
-    rules_rule3: float = setting(0.2, minimum=0.0, maximum=1.0,
-                                 help="rules: rule 3's largest anterior PEP shift as the anterior leg nears its PEP, "
-                                      "fraction of L (form: Cruse 1990, Dean 1991 I; value: this project's)")
-    rules_rule3_start: float = setting(0.5, minimum=0.0, maximum=1.0,
-                                       help="rules: the anterior leg's stance progress from which rule 3 acts "
-                                            "(Walknet's position threshold, Schilling et al. 2013; value: this project's)")
-    rules_contralateral: float = setting(0.5, minimum=0.0, maximum=1.0,
-                                         help="rules: contralateral rules' strength relative to the ipsilateral "
-                                              "(weaker: Dean 1991 II; value: this project's)")
-    rules_min_stroke: float = setting(0.25, minimum=0.0, maximum=1.0, exclusive_minimum=True,
-                                      help="rules: shortest stance, fraction of L: no PEP comes nearer the AEP "
-                                           "(Walknet's minimum swing distance; value: this project's)")
-    rules_max_posterior: float = setting(0.5, minimum=0.0, maximum=1.0,
-                                         help="rules: the farthest a PEP moves back of -L/2, fraction of L (the legs' "
-                                              "workspace; this project's choice)")
-    rules_touchdown_phase: float = setting(1.5, minimum=1.0, maximum=2.0,
-                                           help="rules: ground contact ends a swing from this phase on (earlier: the foot "
-                                                "leaving the ground or an obstacle)")
-    hybrid_gate_margin: float = setting(1e-3, unit="m", minimum=-LEG_REACH, maximum=LEG_REACH,
-                                        help="hybrid: a leg lifts only if the CoM stays this far inside the other "
-                                             "carrying feet's support polygon (and >= 3 carry)")
-    hybrid_stumble_lift: float = setting(2e-3, unit="m", minimum=0.0, maximum=LEG_REACH,
-                                         help="hybrid: extra lift per stumble of an obstructed swing")
-    hybrid_stumble_max_lift: float = setting(6e-3, unit="m", minimum=0.0, maximum=LEG_REACH,
-                                             help="hybrid: the stumbles' largest extra lift")
-    hybrid_stumble_retreat: float = setting(0.2, minimum=0.0, maximum=1.0,
-                                            help="hybrid: a stumble sets the swing back by this fraction (the retry)")
-    gait_search_speed: float = setting(16e-3, unit="m/s", minimum=0.0, maximum=1.0,
-                                         help="rules, hybrid: speed at which a foot with no ground at its swing's end "
-                                              "reaches down (hybrid: and forward; 0: no search; at most 1 m/s, 60 times the walk)")
-    gait_search_depth: float = setting(6e-3, unit="m", minimum=0.0, maximum=LEG_REACH,
-                                         help="rules, hybrid: how far below the stance line a search reaches")
-    gait_search_reach: float = setting(3e-3, unit="m", minimum=0.0, maximum=LEG_REACH,
-                                         help="hybrid: how far forward of the AEP a search reaches")
-    gait_deadlock_cycles: float = setting(1.0, minimum=0.0, maximum=100.0, exclusive_minimum=True,
-                                          help="rules, hybrid: the run fails (gait deadlock) when no leg swings for this "
-                                               "many nominal cycles t_swing (1 + 1/r); at most 100, a bounded wait")
-    gait_support_time: float = setting(0.1, unit="s", minimum=0.0, maximum=10.0, exclusive_minimum=True,
-                                       help="rules, hybrid: the run fails (lost support) when fewer than three feet "
-                                            "carry the body for longer than this (at most 10 s)")
-    phase_rate: str = setting("cpg", choices=PHASE_RATES,
-                              help="foot velocity from the generator's phase rate (cpg) or (2.12) alone (nominal)")
-    phase_start: str = setting("steady", choices=PHASE_STARTS,
-                               help="start the oscillators on the steady pattern nearest the initial feet, "
-                                    "or at the generator's default phases")
-    # Foot path (4.1)
-    stride_length: float = setting(DEFAULT_STRIDE_LENGTH, unit="m", minimum=0.0, maximum=2.0 * LEG_REACH,
-                                   help="stride length L (4.1); at most the diameter of a leg's reach, "
-                                        "2 x (coxa + femur + tibia) = 2 x 25.6 mm")
-    lift_height: float = setting(DEFAULT_LIFT_HEIGHT, unit="m", minimum=0.0, maximum=LEG_REACH,
-                                 help="swing lift height H (4.1); at most a leg's reach, coxa + femur + tibia = 25.6 mm")
-    stance_width: float | None = setting(None, kind=float, unit="m", minimum=0.0, maximum=MAX_ROBOT_LENGTH,
-                                         exclusive_minimum=True,
-                                         help="lateral foot distance W (4.1); None: the insect's (14 mm); at most 1 m")
-    body_height: float | None = setting(None, kind=float, unit="m", minimum=0.0, maximum=MAX_ROBOT_LENGTH,
-                                        exclusive_minimum=True,
-                                        help="desired body height H_B (4.1, 4.8); None: the insect's (8 mm); "
-                                             "at most 1 m")
-    swing_profile: str = setting("thesis", choices=SWING_PROFILES,
-                                 help="swing path: the thesis's (4.1), or matched to land the foot at rest")
-    touchdown_depth: float = setting(0.0, unit="m", minimum=0.0, maximum=LEG_REACH,
-                                     help="the swing ends this far below the stance line (reach for the ground); "
-                                          "at most a leg's reach, 25.6 mm")
-    # Leg control (4.2-4.4)
-    leg_kp: float = setting(1.0e4, unit="1/s^2", minimum=0.0, maximum=1.0e4 * GAIN_SCALE**2,
-                            help="leg PD proportional gain K_p (4.2)")
-    leg_kd: float = setting(100.0, unit="1/s", minimum=0.0, maximum=100.0 * GAIN_SCALE,
-                            help="leg PD derivative gain K_d (4.2)")
-    leg_gravity_compensation: str = setting("always", choices=GRAVITY_COMPENSATION_MODES,
-                                            help="when G_l(q) is added to a leg's torque (4.3; the thesis's: swing)")
-    # Body control (4.9, 4.10)
-    body_height_reference: str = setting("world", choices=HEIGHT_REFERENCES,
-                                         help="H_B above z = 0 (world) or above the supporting feet (feet)")
-    height_kp: float = setting(400.0, unit="1/s^2", minimum=0.0, maximum=400.0 * GAIN_SCALE**2,
-                               help="body height gain K_p (4.9)")
-    height_kd: float = setting(40.0, unit="1/s", minimum=0.0, maximum=40.0 * GAIN_SCALE,
-                               help="body height gain K_d (4.9)")
-    height_ki: float = setting(2000.0, unit="1/s^3", minimum=0.0, maximum=2000.0 * GAIN_SCALE**3,
-                               help="body height integral gain K_i (4.9)")
-    height_integral_limit: float = setting(2.5e-3, unit="m s", minimum=0.0, maximum=MAX_ROBOT_LENGTH,
-                                           help="bound of the height error's integral; at most 1 m s")
-    attitude_kp: float = setting(400.0, unit="1/s^2", minimum=0.0, maximum=400.0 * GAIN_SCALE**2,
-                                 help="body attitude gain K_p (4.10)")
-    attitude_kd: float = setting(40.0, unit="1/s", minimum=0.0, maximum=40.0 * GAIN_SCALE,
-                                 help="body attitude gain K_d (4.10)")
-    body_feedforward: str = setting("model", choices=FEEDFORWARD_MODES,
-                                    help="the weight term of (4.9): the model's gravity (model) or m_B g (thesis)")
-    body_mass_model: str = setting("total", choices=MASS_MODES,
-                                   help="the mass m_B of (4.9): the whole insect's (total) or the body's (body)")
-    body_inertia_model: str = setting("composite", choices=INERTIA_MODES,
-                                      help="the inertia I_cB of (4.10): the composite one (composite) or the body's")
-    # Force distribution (4.7)
-    method: str = setting("svd", choices=lambda: tuple(DISTRIBUTORS),
-                          help="ground-force distribution (4.7, control.forces registry): the thesis's svd, or qp")
-    svd_drop: str = setting("most_negative", choices=SVD_DROPS,
-                            help="which feet with a negative normal force the SVD drops before solving again")
-    length_scale: float = setting(DEFAULT_LENGTH_SCALE, unit="m", minimum=0.0, maximum=1.0, exclusive_minimum=True,
-                                  help="torque rows of (4.7) are divided by this length (1.0, the largest: the literal "
-                                       "pseudo-inverse)")
-    qp_friction: float | None = setting(None, kind=float, minimum=0.0, maximum=100.0,
-                                        help="the QP's friction pyramid coefficient; None: the ground's friction; "
-                                             "at most 100")
-    max_normal_force: float | None = setting(None, kind=float, unit="N", minimum=0.0, maximum=1.0e4,
-                                             exclusive_minimum=True,
-                                             help="the QP's bound on each normal force; None: none; at most 10 kN "
-                                                  "(ANYmal weighs 0.3 kN)")
-    qp_wrench_weights: tuple[float, float, float, float, float, float] = setting(
-        (1.0, 1.0, 1.0, 1.0, 1.0, 1.0), minimum=0.0, maximum=1.0e6,
-        help="the QP's weights of the wrench error (force xyz, torque xyz); at most 1e6, within OSQP's scaling"
+    gait: str = setting(
+        "cpg",
+        choices=lambda: tuple(GAIT_GENERATORS),
+        help="gait generator (control.gait registry): cpg, the coupled oscillators of chapter 2; "
+        "rules, Dean's and Cruse's coordination rules; hybrid, the oscillators with reflexes",
     )
-    qp_force_regularisation: float = setting(1e-5, minimum=0.0, maximum=1.0e6,
-                                             help="the QP's weight of the forces' squared norm; at most 1e6")
+    r: float = setting(
+        1.0 / 3.0, minimum=0.0, maximum=1.0, exclusive_minimum=True, help="speed ratio r = t_swing / t_stance (2.9)"
+    )
+    t_swing: float = setting(
+        0.25,
+        unit="s",
+        minimum=0.0,
+        maximum=10.0,
+        exclusive_minimum=True,
+        help="swing duration t_swing (2.12); at most 10 s, 40 times the insect's",
+    )
+    cpg_gain: float | None = setting(
+        None,
+        kind=float,
+        unit="1/s",
+        minimum=0.0,
+        maximum=50.0,
+        exclusive_minimum=True,
+        help="coupling gain g_ij of (2.2), all equal; None: 0.25 r / t_swing; at most "
+        "50 1/s: three couplings at the coarsest dt (1e-2 s) give 3 g dt = 1.5, "
+        "inside RK4's stability bound 2.78",
+    )
+    cpg_sigma_max: float | None = setting(
+        None,
+        kind=float,
+        minimum=0.0,
+        maximum=1.0,
+        exclusive_minimum=True,
+        help="sigma_max of the coupling function (2.8); None: (1 + r) / 4; at most 1, half the phases' period 2",
+    )
+    # Feedback gait generators (control.gait.rules, control.gait.hybrid; docs/coordination.md)
+    rules_rule1: float = setting(
+        0.5,
+        minimum=0.0,
+        maximum=1.0,
+        help="rules: rule 1's posterior PEP shift while the posterior (or, scaled, contralateral) "
+        "leg swings, fraction of L (form: Cruse 1990, Dean 1991 I; value: this project's)",
+    )
+    rules_rule1_backward: float = setting(
+        0.5,
+        minimum=0.0,
+        maximum=1.0,
+        help="rules: rule 1 also from the anterior on the posterior leg, relative to "
+        "rules_rule1 (Walknet's front-to-middle, middle-to-hind rule 1, "
+        "Schilling et al. 2013; value: this project's)",
+    )
+    rules_rule2: float = setting(
+        0.2,
+        minimum=0.0,
+        maximum=1.0,
+        help="rules: rule 2's anterior PEP shift at the posterior leg's touchdown, fraction of L "
+        "(form: Dean 1991 I, Schilling et al. 2013; value: this project's)",
+    )
+    rules_rule2_range: float = setting(
+        0.25,
+        minimum=0.0,
+        maximum=1.0,
+        exclusive_minimum=True,
+        help="rules: the sender's stroke after touchdown over which rule 2 fades to 0, "
+        "fraction of L (this project's choice)",
+    )
+    rules_rule3: float = setting(
+        0.2,
+        minimum=0.0,
+        maximum=1.0,
+        help="rules: rule 3's largest anterior PEP shift as the anterior leg nears its PEP, "
+        "fraction of L (form: Cruse 1990, Dean 1991 I; value: this project's)",
+    )
+    rules_rule3_start: float = setting(
+        0.5,
+        minimum=0.0,
+        maximum=1.0,
+        help="rules: the anterior leg's stance progress from which rule 3 acts "
+        "(Walknet's position threshold, Schilling et al. 2013; value: this project's)",
+    )
+    rules_contralateral: float = setting(
+        0.5,
+        minimum=0.0,
+        maximum=1.0,
+        help="rules: contralateral rules' strength relative to the ipsilateral "
+        "(weaker: Dean 1991 II; value: this project's)",
+    )
+    rules_min_stroke: float = setting(
+        0.25,
+        minimum=0.0,
+        maximum=1.0,
+        exclusive_minimum=True,
+        help="rules: shortest stance, fraction of L: no PEP comes nearer the AEP "
+        "(Walknet's minimum swing distance; value: this project's)",
+    )
+    rules_max_posterior: float = setting(
+        0.5,
+        minimum=0.0,
+        maximum=1.0,
+        help="rules: the farthest a PEP moves back of -L/2, fraction of L (the legs' workspace; this project's choice)",
+    )
+    rules_touchdown_phase: float = setting(
+        1.5,
+        minimum=1.0,
+        maximum=2.0,
+        help="rules: ground contact ends a swing from this phase on (earlier: the foot "
+        "leaving the ground or an obstacle)",
+    )
+    hybrid_gate_margin: float = setting(
+        1e-3,
+        unit="m",
+        minimum=-LEG_REACH,
+        maximum=LEG_REACH,
+        help="hybrid: a leg lifts only if the CoM stays this far inside the other "
+        "carrying feet's support polygon (and >= 3 carry)",
+    )
+    hybrid_stumble_lift: float = setting(
+        2e-3, unit="m", minimum=0.0, maximum=LEG_REACH, help="hybrid: extra lift per stumble of an obstructed swing"
+    )
+    hybrid_stumble_max_lift: float = setting(
+        6e-3, unit="m", minimum=0.0, maximum=LEG_REACH, help="hybrid: the stumbles' largest extra lift"
+    )
+    hybrid_stumble_retreat: float = setting(
+        0.2, minimum=0.0, maximum=1.0, help="hybrid: a stumble sets the swing back by this fraction (the retry)"
+    )
+    gait_search_speed: float = setting(
+        16e-3,
+        unit="m/s",
+        minimum=0.0,
+        maximum=1.0,
+        help="rules, hybrid: speed at which a foot with no ground at its swing's end "
+        "reaches down (hybrid: and forward; 0: no search; at most 1 m/s, 60 times the walk)",
+    )
+    gait_search_depth: float = setting(
+        6e-3,
+        unit="m",
+        minimum=0.0,
+        maximum=LEG_REACH,
+        help="rules, hybrid: how far below the stance line a search reaches",
+    )
+    gait_search_reach: float = setting(
+        3e-3, unit="m", minimum=0.0, maximum=LEG_REACH, help="hybrid: how far forward of the AEP a search reaches"
+    )
+    gait_deadlock_cycles: float = setting(
+        1.0,
+        minimum=0.0,
+        maximum=100.0,
+        exclusive_minimum=True,
+        help="rules, hybrid: the run fails (gait deadlock) when no leg swings for this "
+        "many nominal cycles t_swing (1 + 1/r); at most 100, a bounded wait",
+    )
+    gait_support_time: float = setting(
+        0.1,
+        unit="s",
+        minimum=0.0,
+        maximum=10.0,
+        exclusive_minimum=True,
+        help="rules, hybrid: the run fails (lost support) when fewer than three feet "
+        "carry the body for longer than this (at most 10 s)",
+    )
+    phase_rate: str = setting(
+        "cpg", choices=PHASE_RATES, help="foot velocity from the generator's phase rate (cpg) or (2.12) alone (nominal)"
+    )
+    phase_start: str = setting(
+        "steady",
+        choices=PHASE_STARTS,
+        help="start the oscillators on the steady pattern nearest the initial feet, "
+        "or at the generator's default phases",
+    )
+    # Foot path (4.1)
+    stride_length: float = setting(
+        DEFAULT_STRIDE_LENGTH,
+        unit="m",
+        minimum=0.0,
+        maximum=2.0 * LEG_REACH,
+        help="stride length L (4.1); at most the diameter of a leg's reach, 2 x (coxa + femur + tibia) = 2 x 25.6 mm",
+    )
+    lift_height: float = setting(
+        DEFAULT_LIFT_HEIGHT,
+        unit="m",
+        minimum=0.0,
+        maximum=LEG_REACH,
+        help="swing lift height H (4.1); at most a leg's reach, coxa + femur + tibia = 25.6 mm",
+    )
+    stance_width: float | None = setting(
+        None,
+        kind=float,
+        unit="m",
+        minimum=0.0,
+        maximum=MAX_ROBOT_LENGTH,
+        exclusive_minimum=True,
+        help="lateral foot distance W (4.1); None: the insect's (14 mm); at most 1 m",
+    )
+    body_height: float | None = setting(
+        None,
+        kind=float,
+        unit="m",
+        minimum=0.0,
+        maximum=MAX_ROBOT_LENGTH,
+        exclusive_minimum=True,
+        help="desired body height H_B (4.1, 4.8); None: the insect's (8 mm); at most 1 m",
+    )
+    swing_profile: str = setting(
+        "thesis", choices=SWING_PROFILES, help="swing path: the thesis's (4.1), or matched to land the foot at rest"
+    )
+    touchdown_depth: float = setting(
+        0.0,
+        unit="m",
+        minimum=0.0,
+        maximum=LEG_REACH,
+        help="the swing ends this far below the stance line (reach for the ground); at most a leg's reach, 25.6 mm",
+    )
+    # Leg control (4.2-4.4)
+    leg_kp: float = setting(
+        1.0e4, unit="1/s^2", minimum=0.0, maximum=1.0e4 * GAIN_SCALE**2, help="leg PD proportional gain K_p (4.2)"
+    )
+    leg_kd: float = setting(
+        100.0, unit="1/s", minimum=0.0, maximum=100.0 * GAIN_SCALE, help="leg PD derivative gain K_d (4.2)"
+    )
+    leg_gravity_compensation: str = setting(
+        "always",
+        choices=GRAVITY_COMPENSATION_MODES,
+        help="when G_l(q) is added to a leg's torque (4.3; the thesis's: swing)",
+    )
+    # Body control (4.9, 4.10)
+    body_height_reference: str = setting(
+        "world", choices=HEIGHT_REFERENCES, help="H_B above z = 0 (world) or above the supporting feet (feet)"
+    )
+    height_kp: float = setting(
+        400.0, unit="1/s^2", minimum=0.0, maximum=400.0 * GAIN_SCALE**2, help="body height gain K_p (4.9)"
+    )
+    height_kd: float = setting(
+        40.0, unit="1/s", minimum=0.0, maximum=40.0 * GAIN_SCALE, help="body height gain K_d (4.9)"
+    )
+    height_ki: float = setting(
+        2000.0, unit="1/s^3", minimum=0.0, maximum=2000.0 * GAIN_SCALE**3, help="body height integral gain K_i (4.9)"
+    )
+    height_integral_limit: float = setting(
+        2.5e-3,
+        unit="m s",
+        minimum=0.0,
+        maximum=MAX_ROBOT_LENGTH,
+        help="bound of the height error's integral; at most 1 m s",
+    )
+    attitude_kp: float = setting(
+        400.0, unit="1/s^2", minimum=0.0, maximum=400.0 * GAIN_SCALE**2, help="body attitude gain K_p (4.10)"
+    )
+    attitude_kd: float = setting(
+        40.0, unit="1/s", minimum=0.0, maximum=40.0 * GAIN_SCALE, help="body attitude gain K_d (4.10)"
+    )
+    body_feedforward: str = setting(
+        "model",
+        choices=FEEDFORWARD_MODES,
+        help="the weight term of (4.9): the model's gravity (model) or m_B g (thesis)",
+    )
+    body_mass_model: str = setting(
+        "total", choices=MASS_MODES, help="the mass m_B of (4.9): the whole insect's (total) or the body's (body)"
+    )
+    body_inertia_model: str = setting(
+        "composite",
+        choices=INERTIA_MODES,
+        help="the inertia I_cB of (4.10): the composite one (composite) or the body's",
+    )
+    # Force distribution (4.7)
+    method: str = setting(
+        "svd",
+        choices=lambda: tuple(DISTRIBUTORS),
+        help="ground-force distribution (4.7, control.forces registry): the thesis's svd, or qp",
+    )
+    svd_drop: str = setting(
+        "most_negative",
+        choices=SVD_DROPS,
+        help="which feet with a negative normal force the SVD drops before solving again",
+    )
+    length_scale: float = setting(
+        DEFAULT_LENGTH_SCALE,
+        unit="m",
+        minimum=0.0,
+        maximum=1.0,
+        exclusive_minimum=True,
+        help="torque rows of (4.7) are divided by this length (1.0, the largest: the literal pseudo-inverse)",
+    )
+    qp_friction: float | None = setting(
+        None,
+        kind=float,
+        minimum=0.0,
+        maximum=100.0,
+        help="the QP's friction pyramid coefficient; None: the ground's friction; at most 100",
+    )
+    max_normal_force: float | None = setting(
+        None,
+        kind=float,
+        unit="N",
+        minimum=0.0,
+        maximum=1.0e4,
+        exclusive_minimum=True,
+        help="the QP's bound on each normal force; None: none; at most 10 kN (ANYmal weighs 0.3 kN)",
+    )
+    qp_wrench_weights: tuple[float, float, float, float, float, float] = setting(
+        (1.0, 1.0, 1.0, 1.0, 1.0, 1.0),
+        minimum=0.0,
+        maximum=1.0e6,
+        help="the QP's weights of the wrench error (force xyz, torque xyz); at most 1e6, within OSQP's scaling",
+    )
+    qp_force_regularisation: float = setting(
+        1e-5, minimum=0.0, maximum=1.0e6, help="the QP's weight of the forces' squared norm; at most 1e6"
+    )
     qp_backend: str = setting("osqp", choices=QP_BACKENDS, help="OSQP set up once (osqp), or through qpsolvers")
     fallback_to_svd: bool = setting(False, help="on a solver failure use the SVD's answer (counted) instead of failing")
-    support_legs: str = setting("stance", choices=SUPPORT_LEGS,
-                                help="which feet carry the body: stance, contact (4.2.3 literally) or stable")
-    support_margin: float = setting(2e-3, unit="m", minimum=-LEG_REACH, maximum=LEG_REACH,
-                                    help="with support_legs=stable: the CoM margin below which lifting feet still carry; "
-                                         "within a leg's reach, 25.6 mm")
+    support_legs: str = setting(
+        "stance", choices=SUPPORT_LEGS, help="which feet carry the body: stance, contact (4.2.3 literally) or stable"
+    )
+    support_margin: float = setting(
+        2e-3,
+        unit="m",
+        minimum=-LEG_REACH,
+        maximum=LEG_REACH,
+        help="with support_legs=stable: the CoM margin below which lifting feet still carry; "
+        "within a leg's reach, 25.6 mm",
+    )
 
     def __post_init__(self) -> None:
         validate(self)
@@ -234,7 +408,10 @@ class ControllerConfig:
         """The thesis's literal reading of 4.2: m_B and I_cB of the body alone, the weight
         term of (4.9) as feed-forward, leg gravity compensation in swing only (4.3)."""
         base: dict[str, Any] = dict(
-            body_feedforward="thesis", body_mass_model="body", body_inertia_model="body", leg_gravity_compensation="swing"
+            body_feedforward="thesis",
+            body_mass_model="body",
+            body_inertia_model="body",
+            leg_gravity_compensation="swing",
         )
         base.update(changes)
         return cls(**base)

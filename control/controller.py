@@ -144,9 +144,7 @@ class WalkingController:
         self._nv = int(robot.nv)
         self._body_dofs = self._nv - self._leg_indices_flat.size  # the free flyer's 6
         # The legs' velocities are usually v[6:] in leg order: then slices, not fancy indexing.
-        self._legs_are_tail = bool(
-            np.array_equal(self._leg_indices_flat, np.arange(self._body_dofs, self._nv))
-        )
+        self._legs_are_tail = bool(np.array_equal(self._leg_indices_flat, np.arange(self._body_dofs, self._nv)))
         self._body_inertia = np.array(robot.model.inertias[1].inertia)
         factory = GAIT_GENERATORS.get(self.config.gait)
         if factory is None:
@@ -170,7 +168,9 @@ class WalkingController:
         self.foot_path = FootPath.from_robot(
             self.robot, c.stride_length, c.lift_height, c.stance_width, c.body_height, slope, c.touchdown_depth
         )
-        self.leg_controller = LegController(c.leg_kp, c.leg_kd, self.leg_mass, self.body_mass, c.leg_gravity_compensation)
+        self.leg_controller = LegController(
+            c.leg_kp, c.leg_kd, self.leg_mass, self.body_mass, c.leg_gravity_compensation
+        )
         integral = getattr(self, "body_controller", None)
         self.body_controller = BodyController(
             body_height=self.foot_path.body_height,
@@ -350,8 +350,18 @@ class WalkingController:
         sensed = None
         if generator.senses:
             path = self.foot_path
-            sensed = sense(terms, in_contact, normal_loads, self.time, theta, desired, path.attachment_points,
-                           path.stride_length, path.lift_height, path.body_height)
+            sensed = sense(
+                terms,
+                in_contact,
+                normal_loads,
+                self.time,
+                theta,
+                desired,
+                path.attachment_points,
+                path.stride_length,
+                path.lift_height,
+                path.body_height,
+            )
         generator.step(dt, sensed=sensed if sensed is not None else {"in_contact": in_contact})
         self.steps += 1
         self.time += dt

@@ -94,7 +94,17 @@ def new_figure(figsize: tuple[float, float]) -> Figure:
     return fig
 
 
-def _draw_phase_plane(ax: Any, r: float, pair: tuple[int, int], n_cycles: float, steps_per_cycle: int, theta0: npt.ArrayLike | None, foot_motion: str, L: float, generator_kwargs: dict[str, Any]) -> None:
+def _draw_phase_plane(
+    ax: Any,
+    r: float,
+    pair: tuple[int, int],
+    n_cycles: float,
+    steps_per_cycle: int,
+    theta0: npt.ArrayLike | None,
+    foot_motion: str,
+    L: float,
+    generator_kwargs: dict[str, Any],
+) -> None:
     i, j = pair
     if not (1 <= i <= 6 and 1 <= j <= 6 and i != j):
         raise InvalidInputError(f"pair must be two different legs in 1..6, got {pair}")
@@ -178,12 +188,26 @@ def phase_plane_grid(
     return fig
 
 
-def _draw_gait(ax_pos: Any, ax_bar: Any, r: float, n_cycles: float, theta0: npt.ArrayLike | None, foot_motion: str, generator_kwargs: dict[str, Any]) -> None:
+def _draw_gait(
+    ax_pos: Any,
+    ax_bar: Any,
+    r: float,
+    n_cycles: float,
+    theta0: npt.ArrayLike | None,
+    foot_motion: str,
+    generator_kwargs: dict[str, Any],
+) -> None:
     times, theta = simulate_oscillators(r, n_cycles, theta0=theta0, **generator_kwargs)
     if ax_pos is not None:
         for leg in range(6):
-            ax_pos.plot(times, foot_position(theta[:, leg], 1.0, foot_motion) + 1.5 * (5 - leg),
-                        "-", lw=1.0, color="k", gid=f"position {LEG_NAMES[leg]}")
+            ax_pos.plot(
+                times,
+                foot_position(theta[:, leg], 1.0, foot_motion) + 1.5 * (5 - leg),
+                "-",
+                lw=1.0,
+                color="k",
+                gid=f"position {LEG_NAMES[leg]}",
+            )
         ax_pos.set_yticks([1.5 * (5 - leg) for leg in range(6)], LEG_NAMES)
         ax_pos.set_title(f"foot positions, r = {r:g}")
     swing = np.mod(theta, 2.0) >= 1.0
@@ -191,7 +215,9 @@ def _draw_gait(ax_pos: Any, ax_bar: Any, r: float, n_cycles: float, theta0: npt.
         row = 5 - leg
         # black bars = swing (foot in the air), as in the usual gait diagram
         edges = np.flatnonzero(np.diff(np.concatenate(([0], swing[:, leg].astype(int), [0]))))
-        spans = [(times[a], times[min(b, len(times) - 1)] - times[a]) for a, b in zip(edges[::2], edges[1::2], strict=True)]
+        spans = [
+            (times[a], times[min(b, len(times) - 1)] - times[a]) for a, b in zip(edges[::2], edges[1::2], strict=True)
+        ]
         ax_bar.broken_barh(spans, (row - 0.4, 0.8), color="k", gid=f"swing {LEG_NAMES[leg]}")
     ax_bar.set_yticks(range(6), LEG_NAMES[::-1])
     ax_bar.set_ylim(-0.6, 5.6)

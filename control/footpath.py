@@ -106,9 +106,7 @@ def stance_plane_path(
         L * (0.5 - theta) + a * (1.0 - theta) + p * theta,
     )
     vertical = np.where(swing, H * sin_a - d * s, -d * (1.0 - theta))
-    d_forward = np.where(
-        swing, 0.5 * math.pi * (L + a - p) * sin_a + m * (6.0 * s * s - 6.0 * s + 1.0), -L - a + p
-    )
+    d_forward = np.where(swing, 0.5 * math.pi * (L + a - p) * sin_a + m * (6.0 * s * s - 6.0 * s + 1.0), -L - a + p)
     d_vertical = np.where(swing, math.pi * H * cos_a - d, d)
     return forward, vertical, d_forward, d_vertical
 
@@ -202,7 +200,14 @@ class FootPath:
     touchdown_depth: float = 0.0
 
     def __post_init__(self) -> None:
-        for name in ("stride_length", "lift_height", "stance_width", "body_height", "touchdown_slope", "touchdown_depth"):
+        for name in (
+            "stride_length",
+            "lift_height",
+            "stance_width",
+            "body_height",
+            "touchdown_slope",
+            "touchdown_depth",
+        ):
             object.__setattr__(self, name, float(getattr(self, name)))
         object.__setattr__(self, "attachment_points", np.array(self.attachment_points, dtype=float))
         object.__setattr__(self, "sides", np.array(self.sides, dtype=float))
@@ -249,8 +254,14 @@ class FootPath:
         width = parameters.stance_width if stance_width is None else stance_width
         height = parameters.body_height if body_height is None else body_height
         return cls(
-            stride_length, lift_height, width, height, robot.attachment_points, robot.side_signs,
-            touchdown_slope, touchdown_depth,
+            stride_length,
+            lift_height,
+            width,
+            height,
+            robot.attachment_points,
+            robot.side_signs,
+            touchdown_slope,
+            touchdown_depth,
         )
 
     def relative(self, theta: npt.ArrayLike, offsets: PathOffsets | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -374,4 +385,3 @@ class FootPath:
             ]
             object.__setattr__(self, "_attachment_cache", cached)
         return cached
-

@@ -55,7 +55,9 @@ def leg_pd_forces(
     return effective_mass[:, None] * (kp * (desired - actual) + kd * (desired_velocity - actual_velocity))
 
 
-def leg_torques(leg_jacobians_body: np.ndarray, forces: np.ndarray, gravity_legs: np.ndarray, compensate: np.ndarray) -> np.ndarray:
+def leg_torques(
+    leg_jacobians_body: np.ndarray, forces: np.ndarray, gravity_legs: np.ndarray, compensate: np.ndarray
+) -> np.ndarray:
     """``tau_l_i`` of (4.3), shape (N, 3): ``J_l_i^T F_i`` plus ``G_l_i`` where ``compensate``."""
     torques = (forces[:, None, :] @ leg_jacobians_body)[:, 0, :]
     return torques + np.where(compensate[:, None], gravity_legs, 0.0)
@@ -76,12 +78,16 @@ class LegController:
         Which legs get ``G_l`` (see the module notes).
     """
 
-    def __init__(self, kp: float, kd: float, leg_mass: float, body_mass: float, gravity_compensation: str = "always") -> None:
+    def __init__(
+        self, kp: float, kd: float, leg_mass: float, body_mass: float, gravity_compensation: str = "always"
+    ) -> None:
         for name, value in (("kp", kp), ("kd", kd), ("leg_mass", leg_mass), ("body_mass", body_mass)):
             if not (math.isfinite(value) and value >= 0.0):
                 raise InvalidInputError(f"{name} must be a finite number >= 0, got {value!r}")
         if gravity_compensation not in GRAVITY_COMPENSATION_MODES:
-            raise InvalidInputError(f"gravity_compensation must be one of {GRAVITY_COMPENSATION_MODES}, got {gravity_compensation!r}")
+            raise InvalidInputError(
+                f"gravity_compensation must be one of {GRAVITY_COMPENSATION_MODES}, got {gravity_compensation!r}"
+            )
         self.kp = float(kp)
         self.kd = float(kd)
         self.leg_mass = float(leg_mass)

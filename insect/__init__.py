@@ -48,9 +48,7 @@ __all__ = [
 ]
 
 
-def load(
-    parameters: InsectParameters = DEFAULT_PARAMETERS, urdf_path: str | Path | None = None
-) -> StickInsect:
+def load(parameters: InsectParameters = DEFAULT_PARAMETERS, urdf_path: str | Path | None = None) -> StickInsect:
     """The stick insect, loaded from ``urdf/stick_insect.urdf`` into Pinocchio.
 
     The 24-DOF model of Table 3.1 on a free-flyer root: ``q`` is the body's position in the

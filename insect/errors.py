@@ -42,8 +42,7 @@ class SingularJacobianError(StickInsectError):
         self.sigma_min = float(sigma_min)
         self.limit = float(limit)
         super().__init__(
-            f"leg {leg}: Jacobian is singular (smallest singular value "
-            f"{sigma_min:.3e} m below the limit {limit:.3e} m)"
+            f"leg {leg}: Jacobian is singular (smallest singular value {sigma_min:.3e} m below the limit {limit:.3e} m)"
         )
 
 

@@ -155,9 +155,7 @@ class InsectParameters:
         _check_positive("gravity", self.gravity)
         for k, (lower, upper) in enumerate(zip(self.joint_lower, self.joint_upper, strict=True)):
             if not lower < upper:
-                raise InvalidInputError(
-                    f"joint {k + 1} limits must satisfy lower < upper, got {lower} >= {upper}"
-                )
+                raise InvalidInputError(f"joint {k + 1} limits must satisfy lower < upper, got {lower} >= {upper}")
 
     def with_changes(self, **changes: Any) -> InsectParameters:
         """A copy with some fields replaced (the parameters themselves are immutable)."""
@@ -184,9 +182,7 @@ class InsectParameters:
 
     def attachment_point(self, leg: int) -> np.ndarray:
         """``^B p_0`` of leg ``leg`` (A.2): the coxa attachment point in body coordinates."""
-        return np.array(
-            [self.attachment_x[leg % 3], self.side_sign(leg) * self.attachment_y, 0.0]
-        )
+        return np.array([self.attachment_x[leg % 3], self.side_sign(leg) * self.attachment_y, 0.0])
 
     def leg_base_rotation(self, leg: int) -> np.ndarray:
         """``^B R_0`` of leg ``leg``.

@@ -194,9 +194,7 @@ class LeggedRobot:
             raise InvalidInputError(f"singular_tolerance must be positive, got {singular_tolerance}")
         self.singular_tolerance = float(singular_tolerance)
         self.foot_frame_ids = tuple(self._frame_id(name) for name in self.foot_frame_names)
-        self.leg_velocity_indices = np.array(
-            [self._leg_chain(frame_id) for frame_id in self.foot_frame_ids], dtype=int
-        )
+        self.leg_velocity_indices = np.array([self._leg_chain(frame_id) for frame_id in self.foot_frame_ids], dtype=int)
         used = self.leg_velocity_indices.ravel()
         if len(set(used.tolist())) != used.size or 6 + used.size != self.model.nv:
             raise InvalidInputError(
@@ -235,9 +233,7 @@ class LeggedRobot:
             joint_id = self.model.parents[joint_id]
         if len(indices) != 3:
             name = self.model.frames[frame_id].name
-            raise InvalidInputError(
-                f"foot {name!r} hangs off {len(indices)} joint velocities; point-foot legs need 3"
-            )
+            raise InvalidInputError(f"foot {name!r} hangs off {len(indices)} joint velocities; point-foot legs need 3")
         return sorted(indices)
 
     # ------------------------------------------------------------------ sizes
@@ -403,9 +399,7 @@ class LeggedRobot:
         q = self.check_configuration(q)
         pin.computeJointJacobians(self.model, self.data, q)
         pin.updateFramePlacements(self.model, self.data)
-        return np.array(
-            [pin.getFrameJacobian(self.model, self.data, f, _LWA)[:3] for f in self.foot_frame_ids]
-        )
+        return np.array([pin.getFrameJacobian(self.model, self.data, f, _LWA)[:3] for f in self.foot_frame_ids])
 
     def foot_drift_accelerations(self, q: npt.ArrayLike, v: npt.ArrayLike) -> np.ndarray:
         """``Jdot v`` of every foot (3.6), shape (N, 3): classical acceleration at zero vdot."""
@@ -413,10 +407,7 @@ class LeggedRobot:
         v = self.check_velocity(v)
         pin.forwardKinematics(self.model, self.data, q, v, np.zeros(self.nv))
         return np.array(
-            [
-                pin.getFrameClassicalAcceleration(self.model, self.data, f, _LWA).linear
-                for f in self.foot_frame_ids
-            ]
+            [pin.getFrameClassicalAcceleration(self.model, self.data, f, _LWA).linear for f in self.foot_frame_ids]
         )
 
     # ------------------------------------------------------------------ body attitude
@@ -473,7 +464,9 @@ class LeggedRobot:
             self.check_legs_regular(terms.leg_jacobians)
         return inverses
 
-    def apply_jacobian_inverse(self, terms: ModelTerms, xdot: npt.ArrayLike, leg_inverses: np.ndarray | None = None) -> np.ndarray:
+    def apply_jacobian_inverse(
+        self, terms: ModelTerms, xdot: npt.ArrayLike, leg_inverses: np.ndarray | None = None
+    ) -> np.ndarray:
         """``J^-1 xdot`` through the 3x3 leg blocks: body twist, then joint rates.
 
         With ``xdot = (b, f)``, ``v_body = b`` and each leg's rates are

@@ -155,7 +155,9 @@ class Setting:
         if self.kind is float and isinstance(value, int) and not isinstance(value, bool):
             value = float(value)
         if self.kind is tuple and isinstance(value, list):
-            value = tuple(float(item) if isinstance(item, int) and not isinstance(item, bool) else item for item in value)
+            value = tuple(
+                float(item) if isinstance(item, int) and not isinstance(item, bool) else item for item in value
+            )
         return self.check(name, value)
 
     def describe(self, default: Any) -> str:

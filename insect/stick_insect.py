@@ -54,7 +54,9 @@ class StickInsect(LeggedRobot):
         )
         self.parameters = parameters
 
-    def inverse_kinematics(self, leg: int | str, foot_position_body: npt.ArrayLike, check_limits: bool = True) -> np.ndarray:
+    def inverse_kinematics(
+        self, leg: int | str, foot_position_body: npt.ArrayLike, check_limits: bool = True
+    ) -> np.ndarray:
         """Joint angles of one leg for a foot position in body coordinates (see
         :func:`insect.kinematics.leg_inverse_kinematics`)."""
         return leg_inverse_kinematics(self.parameters, leg, foot_position_body, check_limits)

@@ -34,7 +34,9 @@ _BODY_COLOUR = (0.45, 0.55, 0.25, 1.0)
 _LEG_COLOURS = ((0.55, 0.45, 0.25, 1.0), (0.40, 0.50, 0.20, 1.0), (0.30, 0.40, 0.15, 1.0))
 
 
-def _transform(rotation: np.ndarray | None = None, translation: Sequence[float] | np.ndarray = (0.0, 0.0, 0.0)) -> np.ndarray:
+def _transform(
+    rotation: np.ndarray | None = None, translation: Sequence[float] | np.ndarray = (0.0, 0.0, 0.0)
+) -> np.ndarray:
     matrix = np.eye(4)
     if rotation is not None:
         matrix[:3, :3] = rotation
@@ -60,15 +62,11 @@ def _segment_link(
     segment runs from the origin along +x (a leg segment, COM at l/2).
     """
     centre = np.zeros(3) if centred else segment.center_of_mass
-    inertial = yourdfpy.Inertial(
-        origin=_transform(translation=centre), mass=segment.mass, inertia=segment.inertia
-    )
+    inertial = yourdfpy.Inertial(origin=_transform(translation=centre), mass=segment.mass, inertia=segment.inertia)
     visual = yourdfpy.Visual(
         name=f"{name}_visual",
         origin=_transform(_CYLINDER_ALONG_X, centre),
-        geometry=yourdfpy.Geometry(
-            cylinder=yourdfpy.Cylinder(radius=segment.radius, length=segment.length)
-        ),
+        geometry=yourdfpy.Geometry(cylinder=yourdfpy.Cylinder(radius=segment.radius, length=segment.length)),
         material=yourdfpy.Material(name=f"{name}_colour", color=yourdfpy.Color(rgba=np.array(colour))),
     )
     return yourdfpy.Link(name=name, inertial=inertial, visuals=[visual])
@@ -141,9 +139,7 @@ def write_urdf(path: Path | None = None, parameters: InsectParameters = DEFAULT_
 
 def main(argv: list[str] | None = None) -> int:
     """``python -m stickinsect.insect.urdf``: write the URDF (``--output``, default the package's); exit code 0."""
-    parser = argparse.ArgumentParser(
-        prog="python -m insect.urdf", description="Generate the stick insect's URDF."
-    )
+    parser = argparse.ArgumentParser(prog="python -m insect.urdf", description="Generate the stick insect's URDF.")
     parser.add_argument("--output", type=Path, default=None, help="file to write")
     arguments = parser.parse_args(argv)
     print(write_urdf(arguments.output))

@@ -13,4 +13,12 @@ from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.physics import forward_dynamics
 from stickinsect.sim.simulation import Simulation, SimulationResult, simulate
 
-__all__ = ["Batch", "Simulation", "SimulationConfig", "SimulationResult", "forward_dynamics", "simulate", "simulate_many"]
+__all__ = [
+    "Batch",
+    "Simulation",
+    "SimulationConfig",
+    "SimulationResult",
+    "forward_dynamics",
+    "simulate",
+    "simulate_many",
+]

@@ -143,8 +143,11 @@ class Batch:
                 walks.append(walk)
         runs = [self._runs[i] for i in stepped]
         failed = self._pool.run(
-            [walk.native for walk in walks], [run.history.buffers for run in runs], int(samples),
-            [run.n_steps for run in runs], [second_half_start(run.n_steps) for run in runs],
+            [walk.native for walk in walks],
+            [run.history.buffers for run in runs],
+            int(samples),
+            [run.n_steps for run in runs],
+            [second_half_start(run.n_steps) for run in runs],
         )
         for k in range(len(stepped)):
             runs[k].history.count = walks[k].row

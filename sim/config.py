@@ -84,58 +84,133 @@ class SimulationConfig:
     """
 
     controller: ControllerConfig = field(default_factory=ControllerConfig)
-    backend: str = setting("core", choices=BACKENDS,
-                           help="the compiled core (the whole step in C++), or the Python reference; a configuration "
-                                "the core does not cover runs on Python (the summary's backend says which ran)")
-    dynamics: str = setting("exact", choices=DYNAMICS_MODES,
-                            help="rigid-contact dynamics: exact (KKT-equivalent) or thesis (Eq. 3.7 literally)")
+    backend: str = setting(
+        "core",
+        choices=BACKENDS,
+        help="the compiled core (the whole step in C++), or the Python reference; a configuration "
+        "the core does not cover runs on Python (the summary's backend says which ran)",
+    )
+    dynamics: str = setting(
+        "exact",
+        choices=DYNAMICS_MODES,
+        help="rigid-contact dynamics: exact (KKT-equivalent) or thesis (Eq. 3.7 literally)",
+    )
     scheme: str = setting("semi_implicit", choices=SCHEMES, help="time-stepping scheme (3.4, 5.2.1)")
-    dt: float = setting(1e-4, unit="s", minimum=MIN_DT, maximum=MAX_DT,
-                         help="time step (the thesis's Euler: 1e-4; the default gains need at most 2e-4)")
-    duration: float = setting(10.0, unit="s", minimum=0.0, maximum=MAX_DURATION, exclusive_minimum=True,
-                              help=f"length of a run (at most an hour, and at most {MAX_RECORDED_SAMPLES:,} recorded "
-                                   "samples, duration / record_interval: the history is kept whole in memory, "
-                                   "about 1.1 kB a sample)")
-    record_interval: float = setting(5e-3, unit="s", minimum=MIN_DT, maximum=MAX_DURATION,
-                                     help="time between recorded samples; at least dt")
-    seed: int | None = setting(None, kind=int, minimum=0, maximum=MAX_SEED,
-                               help="None: the controller's start phases; an integer draws random phases from it")
-    fall_height: float = setting(3.0e-3, unit="m", minimum=0.0, maximum=MAX_ROBOT_LENGTH, exclusive_minimum=True,
-                                 help="the body counts as fallen below this height (its underside touches)")
-    fall_tilt: float = setting(math.radians(45.0), unit="rad", minimum=0.0, maximum=math.pi, exclusive_minimum=True,
-                               help="the body counts as fallen when |roll| or |pitch| exceeds this")
-    contact_model: str = setting("rigid", choices=lambda: tuple(CONTACT_MODELS),
-                                 help="feet as constant coordinates (rigid, 3.4) or spring-dampers (compliant, 5.2.2)")
-    friction: float | None = setting(None, kind=float, minimum=0.0, maximum=MAX_FRICTION,
-                                     help="Coulomb coefficient mu of the ground; None: feet never slip (the thesis's)")
-    contact_stiffness: float = setting(DEFAULT_STIFFNESS, unit="N/m", minimum=0.0, maximum=1.0e9,
-                                       exclusive_minimum=True,
-                                       help="compliant feet: spring stiffness k_n per foot (the step is linearly "
-                                            "implicit in it; at most 1e9, steel on steel)")
-    contact_damping: float = setting(DEFAULT_DAMPING, unit="N s/m", minimum=0.0, maximum=1.0e6,
-                                     help="compliant feet: damping c_n per foot (at most 1e6)")
-    terrain: str = setting("flat", help="the ground: flat, slope:angle=A, steps:height=H,depth=D, bumps:amplitude=A, "
-                                        "heightfield:path=F.npy,spacing=S")
-    start_pose: str = setting("thesis", choices=START_POSES,
-                              help="the thesis's initial condition (4.4), or the feet on their paths (gait)")
-    ramp_r_to: float | None = setting(None, kind=float, minimum=0.0, maximum=1.0, exclusive_minimum=True,
-                                      help="a speed ramp: r goes linearly to this value; None: no ramp")
+    dt: float = setting(
+        1e-4,
+        unit="s",
+        minimum=MIN_DT,
+        maximum=MAX_DT,
+        help="time step (the thesis's Euler: 1e-4; the default gains need at most 2e-4)",
+    )
+    duration: float = setting(
+        10.0,
+        unit="s",
+        minimum=0.0,
+        maximum=MAX_DURATION,
+        exclusive_minimum=True,
+        help=f"length of a run (at most an hour, and at most {MAX_RECORDED_SAMPLES:,} recorded "
+        "samples, duration / record_interval: the history is kept whole in memory, "
+        "about 1.1 kB a sample)",
+    )
+    record_interval: float = setting(
+        5e-3, unit="s", minimum=MIN_DT, maximum=MAX_DURATION, help="time between recorded samples; at least dt"
+    )
+    seed: int | None = setting(
+        None,
+        kind=int,
+        minimum=0,
+        maximum=MAX_SEED,
+        help="None: the controller's start phases; an integer draws random phases from it",
+    )
+    fall_height: float = setting(
+        3.0e-3,
+        unit="m",
+        minimum=0.0,
+        maximum=MAX_ROBOT_LENGTH,
+        exclusive_minimum=True,
+        help="the body counts as fallen below this height (its underside touches)",
+    )
+    fall_tilt: float = setting(
+        math.radians(45.0),
+        unit="rad",
+        minimum=0.0,
+        maximum=math.pi,
+        exclusive_minimum=True,
+        help="the body counts as fallen when |roll| or |pitch| exceeds this",
+    )
+    contact_model: str = setting(
+        "rigid",
+        choices=lambda: tuple(CONTACT_MODELS),
+        help="feet as constant coordinates (rigid, 3.4) or spring-dampers (compliant, 5.2.2)",
+    )
+    friction: float | None = setting(
+        None,
+        kind=float,
+        minimum=0.0,
+        maximum=MAX_FRICTION,
+        help="Coulomb coefficient mu of the ground; None: feet never slip (the thesis's)",
+    )
+    contact_stiffness: float = setting(
+        DEFAULT_STIFFNESS,
+        unit="N/m",
+        minimum=0.0,
+        maximum=1.0e9,
+        exclusive_minimum=True,
+        help="compliant feet: spring stiffness k_n per foot (the step is linearly "
+        "implicit in it; at most 1e9, steel on steel)",
+    )
+    contact_damping: float = setting(
+        DEFAULT_DAMPING,
+        unit="N s/m",
+        minimum=0.0,
+        maximum=1.0e6,
+        help="compliant feet: damping c_n per foot (at most 1e6)",
+    )
+    terrain: str = setting(
+        "flat",
+        help="the ground: flat, slope:angle=A, steps:height=H,depth=D, bumps:amplitude=A, "
+        "heightfield:path=F.npy,spacing=S",
+    )
+    start_pose: str = setting(
+        "thesis", choices=START_POSES, help="the thesis's initial condition (4.4), or the feet on their paths (gait)"
+    )
+    ramp_r_to: float | None = setting(
+        None,
+        kind=float,
+        minimum=0.0,
+        maximum=1.0,
+        exclusive_minimum=True,
+        help="a speed ramp: r goes linearly to this value; None: no ramp",
+    )
     ramp_start: float = setting(0.0, unit="s", minimum=0.0, maximum=MAX_DURATION, help="start of the speed ramp")
     ramp_duration: float = setting(10.0, unit="s", minimum=0.0, maximum=MAX_DURATION, help="length of the speed ramp")
     push_time: float = setting(1.0, unit="s", minimum=0.0, maximum=MAX_DURATION, help="when the push starts")
-    push_force: float = setting(0.0, unit="N", minimum=0.0, maximum=MAX_PUSH_FORCE,
-                                help="the push's horizontal force; 0: no push")
-    push_angle: float = setting(math.pi / 2, unit="rad", minimum=-2.0 * math.pi, maximum=2.0 * math.pi,
-                                help="the push's direction from the walking direction")
-    push_duration: float = setting(0.01, unit="s", minimum=0.0, maximum=MAX_DURATION, exclusive_minimum=True,
-                                   help="how long the push lasts")
-    block_leg: str | None = setting(None, kind=str, choices=LEG_NAMES,
-                                    help="a foot held on the ground (it cannot lift off, does not slide) from "
-                                         "block_time for block_duration, from its next touchdown if it is in the "
-                                         "air then; None: no block (runs with one use the Python backend)")
+    push_force: float = setting(
+        0.0, unit="N", minimum=0.0, maximum=MAX_PUSH_FORCE, help="the push's horizontal force; 0: no push"
+    )
+    push_angle: float = setting(
+        math.pi / 2,
+        unit="rad",
+        minimum=-2.0 * math.pi,
+        maximum=2.0 * math.pi,
+        help="the push's direction from the walking direction",
+    )
+    push_duration: float = setting(
+        0.01, unit="s", minimum=0.0, maximum=MAX_DURATION, exclusive_minimum=True, help="how long the push lasts"
+    )
+    block_leg: str | None = setting(
+        None,
+        kind=str,
+        choices=LEG_NAMES,
+        help="a foot held on the ground (it cannot lift off, does not slide) from "
+        "block_time for block_duration, from its next touchdown if it is in the "
+        "air then; None: no block (runs with one use the Python backend)",
+    )
     block_time: float = setting(3.0, unit="s", minimum=0.0, maximum=MAX_DURATION, help="when the block starts")
-    block_duration: float = setting(0.3, unit="s", minimum=0.0, maximum=MAX_DURATION, exclusive_minimum=True,
-                                    help="how long the block lasts")
+    block_duration: float = setting(
+        0.3, unit="s", minimum=0.0, maximum=MAX_DURATION, exclusive_minimum=True, help="how long the block lasts"
+    )
 
     def __post_init__(self) -> None:
         validate(self)
@@ -222,7 +297,9 @@ class SimulationConfig:
             if old in values:
                 value = values.pop(old)
                 if new in values and values[new] != value:
-                    raise InvalidInputError(f"{old} (the former name of {new}) is {value!r} but {new} is {values[new]!r}")
+                    raise InvalidInputError(
+                        f"{old} (the former name of {new}) is {value!r} but {new} is {values[new]!r}"
+                    )
                 values.setdefault(new, value)
         return cls().replace(**values)
 

@@ -90,5 +90,4 @@ __all__ = [
     "quaternion_matrices",
     "support_polygon",
     "world_to_body",
-
 ]

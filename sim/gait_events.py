@@ -67,7 +67,12 @@ class GaitDescriptors:
     contralateral_phase_lag: float
 
 
-def gait_events(time: Sequence[float], in_contact: npt.ArrayLike, foot_positions: npt.ArrayLike | None = None, min_travel: float = 0.0) -> GaitEvents:
+def gait_events(
+    time: Sequence[float],
+    in_contact: npt.ArrayLike,
+    foot_positions: npt.ArrayLike | None = None,
+    min_travel: float = 0.0,
+) -> GaitEvents:
     """The lift-offs and touchdowns of a sampled history of contact flags.
 
     Parameters
@@ -123,8 +128,9 @@ def _in_window(times: np.ndarray, t_start: float, t_end: float) -> np.ndarray:
     return times[(times >= t_start) & (times <= t_end)]
 
 
-def cycles(events: GaitEvents, foot: int, t_start: float = -math.inf,
-           t_end: float = math.inf) -> tuple[np.ndarray, np.ndarray]:
+def cycles(
+    events: GaitEvents, foot: int, t_start: float = -math.inf, t_end: float = math.inf
+) -> tuple[np.ndarray, np.ndarray]:
     """The complete cycles of ``foot`` (0-based) in the window: their lengths (s) and stance
     fractions, one entry per pair of consecutive lift-offs in ``[t_start, t_end]``."""
     lifts = _in_window(events.liftoffs[foot], t_start, t_end)
@@ -136,8 +142,9 @@ def cycles(events: GaitEvents, foot: int, t_start: float = -math.inf,
     return lengths, (ends - last_touchdown) / lengths
 
 
-def phase_lags(events: GaitEvents, pairs: Sequence[tuple[int, int]], t_start: float = -math.inf,
-               t_end: float = math.inf) -> tuple[np.ndarray, np.ndarray]:
+def phase_lags(
+    events: GaitEvents, pairs: Sequence[tuple[int, int]], t_start: float = -math.inf, t_end: float = math.inf
+) -> tuple[np.ndarray, np.ndarray]:
     """The lags (in cycles, [0, 1)) of the leg pairs (thesis numbering (i, j), module
     docstring) over the window, pooled: the lift-off time of each lag's cycle of leg i, and
     the lag. For a time course of the coordination (e.g. recovery after a perturbation)."""
@@ -171,8 +178,14 @@ def descriptors(events: GaitEvents, t_start: float = -math.inf, t_end: float = m
     )
 
 
-def gait_descriptors(time: Sequence[float], in_contact: npt.ArrayLike, t_start: float = -math.inf, t_end: float = math.inf,
-                     foot_positions: npt.ArrayLike | None = None, min_travel: float = 0.0) -> GaitDescriptors:
+def gait_descriptors(
+    time: Sequence[float],
+    in_contact: npt.ArrayLike,
+    t_start: float = -math.inf,
+    t_end: float = math.inf,
+    foot_positions: npt.ArrayLike | None = None,
+    min_travel: float = 0.0,
+) -> GaitDescriptors:
     """:func:`descriptors` of the events of a sampled history (:func:`gait_events`)."""
     return descriptors(gait_events(time, in_contact, foot_positions, min_travel), t_start, t_end)
 

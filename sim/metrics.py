@@ -73,8 +73,13 @@ def _gait_descriptor(name: str) -> Callable[[Any, np.ndarray], float]:
     """A descriptor of :mod:`stickinsect.sim.gait_events` over the window, from the contact
     flags; hops of a foot shorter than half the stride length L are not steps."""
     return lambda result, window: getattr(
-        gait_descriptors(result.time, result.in_contact, t_start=float(result.time[window][0]),
-                         foot_positions=result.foot_positions, min_travel=0.5 * result.config.controller.stride_length),
+        gait_descriptors(
+            result.time,
+            result.in_contact,
+            t_start=float(result.time[window][0]),
+            foot_positions=result.foot_positions,
+            min_travel=0.5 * result.config.controller.stride_length,
+        ),
         name,
     )
 
@@ -84,47 +89,109 @@ METRICS: tuple[Metric, ...] = (
     Metric("fell", "-", "the run ended in a fall", lambda r, w: r.fell),
     Metric("fall_reason", "-", "why it fell (None: it did not)", lambda r, w: r.fall_reason),
     Metric("stopped", "-", "the run was stopped before its end (STOP, SIGINT, SIGTERM)", lambda r, w: r.stopped),
-    Metric("stop_reason", "-", "what stopped it: STOP, SIGINT, SIGTERM (None: not stopped)",
-           lambda r, w: r.stop_reason),
-    Metric("duration_s", "s", "simulated time of the last sample",
-           lambda r, w: float(r.time[-1]) if r.time.size else 0.0),
+    Metric(
+        "stop_reason", "-", "what stopped it: STOP, SIGINT, SIGTERM (None: not stopped)", lambda r, w: r.stop_reason
+    ),
+    Metric(
+        "duration_s", "s", "simulated time of the last sample", lambda r, w: float(r.time[-1]) if r.time.size else 0.0
+    ),
     Metric("path_speed", "m/s", "the foot path's speed L r / T_swing (4.1)", lambda r, w: float(r.path_speed)),
-    Metric("min_legs_down", "-", "fewest feet on the ground at any step of the second half",
-           lambda r, w: int(r.min_legs_down)),
+    Metric(
+        "min_legs_down",
+        "-",
+        "fewest feet on the ground at any step of the second half",
+        lambda r, w: int(r.min_legs_down),
+    ),
     Metric("slip_events", "-", "times a grounded foot started to slide", lambda r, w: int(r.slip_events)),
-    Metric("max_joint_torque", "N m", "largest |tau| of any leg joint in the second half",
-           lambda r, w: float(r.max_joint_torque)),
-    Metric("force_residual", "N", "largest wrench error of the force distribution in the second half",
-           lambda r, w: float(r.force_residual)),
-    Metric("legs_dropped", "-", "feet the force distribution dropped, over all steps", lambda r, w: int(r.legs_dropped)),
+    Metric(
+        "max_joint_torque",
+        "N m",
+        "largest |tau| of any leg joint in the second half",
+        lambda r, w: float(r.max_joint_torque),
+    ),
+    Metric(
+        "force_residual",
+        "N",
+        "largest wrench error of the force distribution in the second half",
+        lambda r, w: float(r.force_residual),
+    ),
+    Metric(
+        "legs_dropped", "-", "feet the force distribution dropped, over all steps", lambda r, w: int(r.legs_dropped)
+    ),
     Metric("fallbacks", "-", "steps the QP fell back to the SVD", lambda r, w: int(r.fallbacks)),
-    Metric("backend_reason", "-", "why the Python backend ran (None: the compiled core did; the config's backend says which)",
-           lambda r, w: r.backend_reason),
-    Metric("block_held_from_s", "s", "when the block (block_leg) began to hold its foot (None: it never did)",
-           lambda r, w: r.block_held_from_s),
-    Metric("block_held_until_s", "s", "when the block let its foot go (the end of the last step it held it)",
-           lambda r, w: r.block_held_until_s),
+    Metric(
+        "backend_reason",
+        "-",
+        "why the Python backend ran (None: the compiled core did; the config's backend says which)",
+        lambda r, w: r.backend_reason,
+    ),
+    Metric(
+        "block_held_from_s",
+        "s",
+        "when the block (block_leg) began to hold its foot (None: it never did)",
+        lambda r, w: r.block_held_from_s,
+    ),
+    Metric(
+        "block_held_until_s",
+        "s",
+        "when the block let its foot go (the end of the last step it held it)",
+        lambda r, w: r.block_held_until_s,
+    ),
     Metric("steps", "-", "integration steps taken", lambda r, w: int(r.steps)),
     Metric("wall_time_s", "s", "wall-clock time of the run", lambda r, w: float(r.wall_time_s)),
-    Metric("steps_per_second", "1/s", "steps per wall-clock second",
-           lambda r, w: float(r.steps / r.wall_time_s) if r.wall_time_s > 0 else 0.0),
-    Metric("mean_forward_speed", "m/s", "mean forward (x) speed of the body over the second half",
-           _mean_forward_speed, windowed=True),
-    Metric("height_rms_error", "m", "rms of the body height's error from H_B over the second half",
-           _height_rms_error, windowed=True),
+    Metric(
+        "steps_per_second",
+        "1/s",
+        "steps per wall-clock second",
+        lambda r, w: float(r.steps / r.wall_time_s) if r.wall_time_s > 0 else 0.0,
+    ),
+    Metric(
+        "mean_forward_speed",
+        "m/s",
+        "mean forward (x) speed of the body over the second half",
+        _mean_forward_speed,
+        windowed=True,
+    ),
+    Metric(
+        "height_rms_error",
+        "m",
+        "rms of the body height's error from H_B over the second half",
+        _height_rms_error,
+        windowed=True,
+    ),
     Metric("max_abs_yaw", "rad", "largest |yaw| over the second half", _max_abs_angle(0), windowed=True),
     Metric("max_abs_pitch", "rad", "largest |pitch| over the second half", _max_abs_angle(1), windowed=True),
     Metric("max_abs_roll", "rad", "largest |roll| over the second half", _max_abs_angle(2), windowed=True),
-    Metric("step_period_s", "s", "mean time between a foot's lift-offs over the second half (NaN: no complete step)",
-           _gait_descriptor("step_period_s"), windowed=True),
-    Metric("duty_factor", "-", "mean stance fraction of the feet's steps over the second half (NaN: no complete step)",
-           _gait_descriptor("duty_factor"), windowed=True),
-    Metric("ipsilateral_phase_lag", "cycle", "circular mean lag of an anterior foot's lift-off after its posterior "
-           "neighbour's, over the second half (sim/gait_events.py; NaN: none)",
-           _gait_descriptor("ipsilateral_phase_lag"), windowed=True),
-    Metric("contralateral_phase_lag", "cycle", "circular mean lag of a left foot's lift-off after its right "
-           "neighbour's, over the second half (sim/gait_events.py; NaN: none)",
-           _gait_descriptor("contralateral_phase_lag"), windowed=True),
+    Metric(
+        "step_period_s",
+        "s",
+        "mean time between a foot's lift-offs over the second half (NaN: no complete step)",
+        _gait_descriptor("step_period_s"),
+        windowed=True,
+    ),
+    Metric(
+        "duty_factor",
+        "-",
+        "mean stance fraction of the feet's steps over the second half (NaN: no complete step)",
+        _gait_descriptor("duty_factor"),
+        windowed=True,
+    ),
+    Metric(
+        "ipsilateral_phase_lag",
+        "cycle",
+        "circular mean lag of an anterior foot's lift-off after its posterior "
+        "neighbour's, over the second half (sim/gait_events.py; NaN: none)",
+        _gait_descriptor("ipsilateral_phase_lag"),
+        windowed=True,
+    ),
+    Metric(
+        "contralateral_phase_lag",
+        "cycle",
+        "circular mean lag of a left foot's lift-off after its right "
+        "neighbour's, over the second half (sim/gait_events.py; NaN: none)",
+        _gait_descriptor("contralateral_phase_lag"),
+        windowed=True,
+    ),
 )
 
 

@@ -180,7 +180,6 @@ class Simulation:
         self.config = new_config
         self._core_stale = True
 
-
     def run(
         self,
         duration: float | None = None,
@@ -320,18 +319,30 @@ class Simulation:
             self.controller.set_r(config.r_at(self.time))
         return self.controller.step(terms, self.contact.in_contact, config.dt, forces[:, 2])
 
-    def _sample(self, config: SimulationConfig, history: History, terms: ModelTerms, output: ControlOutput, forces: np.ndarray, pushing: bool) -> str | None:
+    def _sample(
+        self,
+        config: SimulationConfig,
+        history: History,
+        terms: ModelTerms,
+        output: ControlOutput,
+        forces: np.ndarray,
+        pushing: bool,
+    ) -> str | None:
         """Record the current step (history and recorder); returns the fall's reason, if any."""
         euler = self.robot.body_euler_angles(self.q)
         push = config.push_vector if pushing else _NO_PUSH
-        history.append(StepSample(self.time, terms, output, self.contact, forces, euler, push, self.controller.config.r))
+        history.append(
+            StepSample(self.time, terms, output, self.contact, forces, euler, push, self.controller.config.r)
+        )
         if self.recorder is not None:
             self.recorder.append(**history.latest())
         if output.gait_failure is not None:  # the gait generator's deadlock or lost support
             return output.gait_failure
         return self._fall_reason(terms.body_position[2], euler)
 
-    def _advance(self, config: SimulationConfig, terms: ModelTerms, output: ControlOutput, pushing: bool, tally: _Tally) -> tuple[ModelTerms, np.ndarray]:
+    def _advance(
+        self, config: SimulationConfig, terms: ModelTerms, output: ControlOutput, pushing: bool, tally: _Tally
+    ) -> tuple[ModelTerms, np.ndarray]:
         """One integrator step under the controller's torques (and the push); returns the
         new state's model terms and the contact forces of the step."""
         external = body_wrench_force(self.robot, self.q, config.push_vector) if pushing else None
@@ -345,7 +356,9 @@ class Simulation:
             tally.slip_events += int(np.count_nonzero(result.slips))
         if result.state.holding.any():
             tally.note_hold(self.time, config.dt)
-        terms = result.terms if result.terms is not None else self.robot.compute_terms(self.q, self.v)  # models give them
+        terms = (
+            result.terms if result.terms is not None else self.robot.compute_terms(self.q, self.v)
+        )  # models give them
         return terms, result.forces
 
     def _result(self, config: SimulationConfig, history: History, tally: _Tally, wall: float) -> SimulationResult:
@@ -356,7 +369,9 @@ class Simulation:
             **history.arrays(),
             desired_body_height=foot_path.body_height,
             path_speed=foot_path.stride_length * controller_config.r / controller_config.t_swing,
-            attachment_points=np.array([self.robot.parameters.attachment_point(leg) for leg in range(self.robot.n_feet)]),
+            attachment_points=np.array(
+                [self.robot.parameters.attachment_point(leg) for leg in range(self.robot.n_feet)]
+            ),
             fell=tally.fall_reason is not None,
             backend_reason=self.backend_reason,
             wall_time_s=wall,

@@ -122,7 +122,9 @@ def test_installed_distribution_has_one_top_level_name():
 
 def test_every_source_package_is_installed():
     # scikit-build-core copies the root's parts under stickinsect/ (pyproject's force-include).
-    included = tomllib.loads((REPOSITORY / "pyproject.toml").read_text())["tool"]["scikit-build"]["wheel"]["force-include"]
+    included = tomllib.loads((REPOSITORY / "pyproject.toml").read_text())["tool"]["scikit-build"]["wheel"][
+        "force-include"
+    ]
     for part in (*SUBPACKAGES, "urdf", "__init__.py", "__main__.py", "envs.py"):
         assert included.get(part) == f"stickinsect/{part}", f"{part} is not installed as stickinsect/{part}"
     folders = {_module_name(init) for top in SUBPACKAGES for init in (REPOSITORY / top).rglob("__init__.py")}
@@ -139,8 +141,10 @@ def test_imports_flow_one_way(module):
             continue
         allowed = RANKS[other] < RANKS[part] and not (other == "sim.bench" and part != "sim.cli")
         assert allowed, f"{module} ({part}) imports {imported} ({other})"
-    assert "stickinsect.sim" not in _imports(module, MODULES[module]) or part == "sim.cli" or not module.startswith(
-        "stickinsect.sim."
+    assert (
+        "stickinsect.sim" not in _imports(module, MODULES[module])
+        or part == "sim.cli"
+        or not module.startswith("stickinsect.sim.")
     ), f"{module} imports the package stickinsect.sim (its front door) from inside it"
 
 

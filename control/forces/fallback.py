@@ -28,7 +28,11 @@ class FallbackDistributor(ForceDistributor):
         self.secondary = secondary
 
     def distribute(
-        self, feet: npt.ArrayLike, in_contact: npt.ArrayLike, wrench: npt.ArrayLike, ground_frame: npt.ArrayLike | None = None
+        self,
+        feet: npt.ArrayLike,
+        in_contact: npt.ArrayLike,
+        wrench: npt.ArrayLike,
+        ground_frame: npt.ArrayLike | None = None,
     ) -> Distribution:
         """``primary.distribute(...)``, or on a :class:`SolverError` ``secondary``'s, flagged."""
         try:
@@ -55,4 +59,3 @@ def distributor_from_config(config: Any, n_feet: int, weight: float) -> ForceDis
     if config.fallback_to_svd and config.method != "svd":
         distributor = FallbackDistributor(distributor, DISTRIBUTORS["svd"](config, n_feet, weight))
     return distributor
-

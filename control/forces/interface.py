@@ -81,7 +81,11 @@ class ForceDistributor(ABC):
 
     @abstractmethod
     def distribute(
-        self, feet: npt.ArrayLike, in_contact: npt.ArrayLike, wrench: npt.ArrayLike, ground_frame: npt.ArrayLike | None = None
+        self,
+        feet: npt.ArrayLike,
+        in_contact: npt.ArrayLike,
+        wrench: npt.ArrayLike,
+        ground_frame: npt.ArrayLike | None = None,
     ) -> Distribution:
         """Ground forces on the feet in contact that best produce ``wrench`` (see the class)."""
 

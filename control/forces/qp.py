@@ -48,7 +48,6 @@ USABLE_STATUSES = ("solved", "solved inaccurate")
 QP_BACKENDS = ("osqp", "qpsolvers")
 
 
-
 @dataclass(frozen=True)
 class QPSettings:
     """The force-distribution QP.
@@ -105,7 +104,9 @@ class QPSettings:
             raise InvalidInputError(f"max_normal_force must be positive or None, got {self.max_normal_force!r}")
         weights = np.asarray(self.wrench_weights, dtype=float)
         if weights.shape != (6,) or not np.isfinite(weights).all() or (weights < 0).any() or not (weights > 0).any():
-            raise InvalidInputError(f"wrench_weights must be 6 non-negative numbers, not all zero; got {self.wrench_weights!r}")
+            raise InvalidInputError(
+                f"wrench_weights must be 6 non-negative numbers, not all zero; got {self.wrench_weights!r}"
+            )
         if not (math.isfinite(self.force_regularisation) and self.force_regularisation > 0.0):
             raise InvalidInputError(f"force_regularisation must be positive, got {self.force_regularisation!r}")
         check_length_scale(self.length_scale)
@@ -168,7 +169,9 @@ class QPForceDistributor(ForceDistributor):
         self.inaccurate_solves = 0
 
     # ------------------------------------------------------------------ problem data
-    def _scaled_problem(self, feet: np.ndarray, in_contact: np.ndarray, wrench: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
+    def _scaled_problem(
+        self, feet: np.ndarray, in_contact: np.ndarray, wrench: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, float]:
         """(P dense, q, force scale) of the QP over all feet, in scaled forces."""
         s = self.settings
         ell = s.length_scale
@@ -221,7 +224,9 @@ class QPForceDistributor(ForceDistributor):
         return lower, upper
 
     # ------------------------------------------------------------------ direct OSQP
-    def _setup_osqp(self, P: np.ndarray, q: np.ndarray, frame: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> None:
+    def _setup_osqp(
+        self, P: np.ndarray, q: np.ndarray, frame: np.ndarray, lower: np.ndarray, upper: np.ndarray
+    ) -> None:
         import osqp
 
         N = self.n_feet
@@ -283,7 +288,9 @@ class QPForceDistributor(ForceDistributor):
         indptr = np.concatenate([[0], np.cumsum(np.bincount(cols, minlength=3 * N))])
         return sparse.csc_matrix((dense[rows, cols], rows, indptr), shape=(8 * N, 3 * N))
 
-    def _solve_osqp(self, P: np.ndarray, q: np.ndarray, frame: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> tuple[np.ndarray, str, int]:
+    def _solve_osqp(
+        self, P: np.ndarray, q: np.ndarray, frame: np.ndarray, lower: np.ndarray, upper: np.ndarray
+    ) -> tuple[np.ndarray, str, int]:
         if self._solver is None:
             self._setup_osqp(P, q, frame, lower, upper)
         else:
@@ -326,7 +333,9 @@ class QPForceDistributor(ForceDistributor):
         return np.array(x, dtype=float), status, iterations
 
     # ------------------------------------------------------------------ qpsolvers
-    def _solve_qpsolvers(self, P: np.ndarray, q: np.ndarray, frame: np.ndarray, in_contact: np.ndarray, force_scale: float) -> tuple[np.ndarray, str, int]:
+    def _solve_qpsolvers(
+        self, P: np.ndarray, q: np.ndarray, frame: np.ndarray, in_contact: np.ndarray, force_scale: float
+    ) -> tuple[np.ndarray, str, int]:
         import qpsolvers
 
         s = self.settings
@@ -369,7 +378,13 @@ class QPForceDistributor(ForceDistributor):
         return x, "solved", iterations
 
     # ------------------------------------------------------------------ public
-    def distribute(self, feet: npt.ArrayLike, in_contact: npt.ArrayLike, wrench: npt.ArrayLike, ground_frame: npt.ArrayLike | None = None) -> Distribution:
+    def distribute(
+        self,
+        feet: npt.ArrayLike,
+        in_contact: npt.ArrayLike,
+        wrench: npt.ArrayLike,
+        ground_frame: npt.ArrayLike | None = None,
+    ) -> Distribution:
         """Ground forces (N, 3) for the feet in contact that best produce ``wrench``.
 
         Same arguments as :meth:`SVDForceDistributor.distribute`.
@@ -386,19 +401,26 @@ class QPForceDistributor(ForceDistributor):
         frame = check_ground_frame(ground_frame)
         return self._distribute(feet, in_contact, wrench, frame)
 
-    def _distribute(self, feet: np.ndarray, in_contact: np.ndarray, wrench: np.ndarray, frame: np.ndarray) -> Distribution:
+    def _distribute(
+        self, feet: np.ndarray, in_contact: np.ndarray, wrench: np.ndarray, frame: np.ndarray
+    ) -> Distribution:
         N = self.n_feet
         if not in_contact.any():
             self._previous[:] = 0.0
             return Distribution(
-                np.zeros((N, 3)), 0, np.zeros(N, dtype=bool),
-                wrench_residual(feet, np.zeros((N, 3)), wrench, self.settings.length_scale), "qp",
+                np.zeros((N, 3)),
+                0,
+                np.zeros(N, dtype=bool),
+                wrench_residual(feet, np.zeros((N, 3)), wrench, self.settings.length_scale),
+                "qp",
             )
         P, q, force_scale = self._scaled_problem(feet, in_contact, wrench)
         x = self._unconstrained_optimum(P, q, in_contact, frame, force_scale)
         if x is not None:
             self._previous_dual = np.zeros(8 * N)  # no constraint active: zero multipliers
-            return self._result(x, feet, in_contact, wrench, frame, force_scale, "solved", 0)  # 0 iterations: closed form
+            return self._result(
+                x, feet, in_contact, wrench, frame, force_scale, "solved", 0
+            )  # 0 iterations: closed form
         if self.settings.backend == "osqp":
             lower, upper = self._bounds(in_contact, force_scale)
             x, status, iterations = self._solve_osqp(P, q, frame, lower, upper)
@@ -416,7 +438,9 @@ class QPForceDistributor(ForceDistributor):
             )
         return self._result(x, feet, in_contact, wrench, frame, force_scale, status, iterations)
 
-    def _unconstrained_optimum(self, P: np.ndarray, q: np.ndarray, in_contact: np.ndarray, frame: np.ndarray, force_scale: float) -> np.ndarray | None:
+    def _unconstrained_optimum(
+        self, P: np.ndarray, q: np.ndarray, in_contact: np.ndarray, frame: np.ndarray, force_scale: float
+    ) -> np.ndarray | None:
         """The minimiser of the QP's objective without its inequalities, if it meets them.
 
         The objective is strictly convex (the force regularisation makes P positive
@@ -443,7 +467,17 @@ class QPForceDistributor(ForceDistributor):
                 return None
         return x
 
-    def _result(self, x: np.ndarray, feet: np.ndarray, in_contact: np.ndarray, wrench: np.ndarray, frame: np.ndarray, force_scale: float, status: str, iterations: int) -> Distribution:
+    def _result(
+        self,
+        x: np.ndarray,
+        feet: np.ndarray,
+        in_contact: np.ndarray,
+        wrench: np.ndarray,
+        frame: np.ndarray,
+        force_scale: float,
+        status: str,
+        iterations: int,
+    ) -> Distribution:
         """The distribution of the scaled solution ``x``; it becomes the next warm start."""
         N = self.n_feet
         self._previous[:] = x
@@ -507,7 +541,9 @@ def distribute_qp_detailed(
     return distributor._distribute(feet, in_contact, wrench, check_ground_frame(ground_frame))
 
 
-def distribute_qp(feet: npt.ArrayLike, in_contact: npt.ArrayLike, wrench: npt.ArrayLike, mu: float | None = None) -> np.ndarray:
+def distribute_qp(
+    feet: npt.ArrayLike, in_contact: npt.ArrayLike, wrench: npt.ArrayLike, mu: float | None = None
+) -> np.ndarray:
     """Ground forces (N, 3) by the QP: normal forces >= 0, optional friction pyramid ``mu``.
 
     Same arguments and result as :func:`distribute_svd`; level ground normal (body z).

@@ -110,7 +110,11 @@ class SVDForceDistributor(ForceDistributor):
         return workspace
 
     def distribute(
-        self, feet: npt.ArrayLike, in_contact: npt.ArrayLike, wrench: npt.ArrayLike, ground_frame: npt.ArrayLike | None = None
+        self,
+        feet: npt.ArrayLike,
+        in_contact: npt.ArrayLike,
+        wrench: npt.ArrayLike,
+        ground_frame: npt.ArrayLike | None = None,
     ) -> Distribution:
         """Ground forces (N, 3) for the feet in contact that best produce ``wrench``.
 
@@ -130,7 +134,9 @@ class SVDForceDistributor(ForceDistributor):
         normal = _UNIT_Z if ground_frame is None else check_ground_frame(ground_frame)[:, 2]
         return self._distribute(feet, in_contact, wrench, normal)
 
-    def _distribute(self, feet: np.ndarray, in_contact: np.ndarray, wrench: np.ndarray, normal: np.ndarray) -> Distribution:
+    def _distribute(
+        self, feet: np.ndarray, in_contact: np.ndarray, wrench: np.ndarray, normal: np.ndarray
+    ) -> Distribution:
         """The distribution for checked inputs: ``feet`` (N, 3), ``in_contact`` (N,) bool,
         ``wrench`` (6,), ``normal`` (3,) the ground normal in body coordinates.
 

@@ -42,7 +42,9 @@ _IDENTITY_FRAME = np.eye(3)  # the default ground frame (level body); read-only
 _IDENTITY_FRAME.flags.writeable = False
 
 
-def check_inputs(feet: npt.ArrayLike, in_contact: npt.ArrayLike, wrench: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def check_inputs(
+    feet: npt.ArrayLike, in_contact: npt.ArrayLike, wrench: npt.ArrayLike
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``feet`` (N, 3), ``in_contact`` (N,) bool and ``wrench`` (6,) as arrays, checked for shape and finiteness."""
     feet = np.asarray(feet, dtype=float)
     in_contact = np.asarray(in_contact, dtype=bool)
@@ -50,9 +52,7 @@ def check_inputs(feet: npt.ArrayLike, in_contact: npt.ArrayLike, wrench: npt.Arr
     if feet.ndim != 2 or feet.shape[1] != 3:
         raise InvalidInputError(f"feet must have shape (N, 3), got {feet.shape}")
     if in_contact.shape != (feet.shape[0],):
-        raise InvalidInputError(
-            f"in_contact must have shape ({feet.shape[0]},) to match feet, got {in_contact.shape}"
-        )
+        raise InvalidInputError(f"in_contact must have shape ({feet.shape[0]},) to match feet, got {in_contact.shape}")
     if wrench.shape != (6,):
         raise InvalidInputError(f"wrench must have shape (6,), got {wrench.shape}")
     # One finite sum is finite exactly when no entry is NaN or inf (barring overflow,
@@ -134,7 +134,8 @@ def wrench_of_forces(feet: npt.ArrayLike, forces: npt.ArrayLike) -> np.ndarray:
 
 
 def wrench_residual(
-    feet: npt.ArrayLike, forces: npt.ArrayLike, wrench: npt.ArrayLike, length_scale: float = DEFAULT_LENGTH_SCALE) -> float:
+    feet: npt.ArrayLike, forces: npt.ArrayLike, wrench: npt.ArrayLike, length_scale: float = DEFAULT_LENGTH_SCALE
+) -> float:
     """``||[sum f - f^B; (sum p x f - tau^B) / l]||`` in N: how far the forces miss the wrench."""
     error = wrench_of_forces(feet, forces) - np.asarray(wrench, dtype=float)
     error[3:] /= length_scale

@@ -234,10 +234,7 @@ def legs_down_table() -> list[tuple[Fraction, Fraction, tuple[int, int], tuple[i
         (min, max) legs down; at ``r = r_hi`` itself, ``range_at_r_hi``.
     """
     cuts = [Fraction(0)] + critical_ratios() + [Fraction(1)]
-    return [
-        (lo, hi, legs_in_stance_range((lo + hi) / 2), legs_in_stance_range(hi))
-        for lo, hi in pairwise(cuts)
-    ]
+    return [(lo, hi, legs_in_stance_range((lo + hi) / 2), legs_in_stance_range(hi)) for lo, hi in pairwise(cuts)]
 
 
 class Thresholds(NamedTuple):

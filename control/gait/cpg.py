@@ -58,7 +58,9 @@ N_OSCILLATORS = len(DEFAULT_THETA0)
 # ---------------------------------------------------------------------------------------
 # Fast stepper
 # ---------------------------------------------------------------------------------------
-def _make_rk4(period: float, omega: float, sigma: float, g: Mapping[tuple[int, int], float], phid: np.ndarray) -> tuple[Callable[..., Any], Callable[..., Any]]:
+def _make_rk4(
+    period: float, omega: float, sigma: float, g: Mapping[tuple[int, int], float], phid: np.ndarray
+) -> tuple[Callable[..., Any], Callable[..., Any]]:
     """Build an unrolled RK4 step on the transformed phases, in plain floats.
 
     Constants are bound as default arguments (local-variable speed); one call is one step.
@@ -66,11 +68,40 @@ def _make_rk4(period: float, omega: float, sigma: float, g: Mapping[tuple[int, i
     hp = 0.5 * period
     c21, c32, c54, c65, c41, c52, c63 = (float(x) + hp for x in phid)  # phi_d + P/2
 
-    def rates(t1: float, t2: float, t3: float, t4: float, t5: float, t6: float, P: float = period, hp: float = hp, k: float = 0.5 * math.pi / sigma, w: float = omega,
-              c21: float = c21, c32: float = c32, c54: float = c54, c65: float = c65, c41: float = c41, c52: float = c52, c63: float = c63,
-              g12: float = g[1, 2], g21: float = g[2, 1], g23: float = g[2, 3], g32: float = g[3, 2], g45: float = g[4, 5], g54: float = g[5, 4],
-              g56: float = g[5, 6], g65: float = g[6, 5], g14: float = g[1, 4], g41: float = g[4, 1], g25: float = g[2, 5], g52: float = g[5, 2],
-              g36: float = g[3, 6], g63: float = g[6, 3], sin: Callable[[float], float] = math.sin) -> tuple[float, float, float, float, float, float]:
+    def rates(
+        t1: float,
+        t2: float,
+        t3: float,
+        t4: float,
+        t5: float,
+        t6: float,
+        P: float = period,
+        hp: float = hp,
+        k: float = 0.5 * math.pi / sigma,
+        w: float = omega,
+        c21: float = c21,
+        c32: float = c32,
+        c54: float = c54,
+        c65: float = c65,
+        c41: float = c41,
+        c52: float = c52,
+        c63: float = c63,
+        g12: float = g[1, 2],
+        g21: float = g[2, 1],
+        g23: float = g[2, 3],
+        g32: float = g[3, 2],
+        g45: float = g[4, 5],
+        g54: float = g[5, 4],
+        g56: float = g[5, 6],
+        g65: float = g[6, 5],
+        g14: float = g[1, 4],
+        g41: float = g[4, 1],
+        g25: float = g[2, 5],
+        g52: float = g[5, 2],
+        g36: float = g[3, 6],
+        g63: float = g[6, 3],
+        sin: Callable[[float], float] = math.sin,
+    ) -> tuple[float, float, float, float, float, float]:
         # psi_ij = wrap(phi_ij_d - (t_i - t_j)) into [-P/2, P/2), then H(psi_ij)
         h21 = sin(k * ((c21 - t2 + t1) % P - hp))
         h32 = sin(k * ((c32 - t3 + t2) % P - hp))
@@ -88,7 +119,13 @@ def _make_rk4(period: float, omega: float, sigma: float, g: Mapping[tuple[int, i
             w + g65 * h65 + g63 * h63,
         )
 
-    def step(t: Sequence[float], dt: float, first_stage: Sequence[float] | None = None, P: float = period, f: Callable[..., tuple[float, ...]] = rates) -> list[float]:
+    def step(
+        t: Sequence[float],
+        dt: float,
+        first_stage: Sequence[float] | None = None,
+        P: float = period,
+        f: Callable[..., tuple[float, ...]] = rates,
+    ) -> list[float]:
         # first_stage: f(*t) if phases_and_rates() computed it already.
         t1, t2, t3, t4, t5, t6 = t
         h2 = 0.5 * dt

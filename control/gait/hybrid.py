@@ -76,9 +76,15 @@ class Reflexes:
         search_depth: float = 6e-3,
         search_reach: float = 3e-3,
     ) -> None:
-        values = dict(gate_margin=gate_margin, stumble_lift=stumble_lift, stumble_max_lift=stumble_max_lift,
-                      stumble_retreat=stumble_retreat, search_speed=search_speed, search_depth=search_depth,
-                      search_reach=search_reach)
+        values = dict(
+            gate_margin=gate_margin,
+            stumble_lift=stumble_lift,
+            stumble_max_lift=stumble_max_lift,
+            stumble_retreat=stumble_retreat,
+            search_speed=search_speed,
+            search_depth=search_depth,
+            search_reach=search_reach,
+        )
         for name, value in values.items():
             if not math.isfinite(value):
                 raise NonFiniteError(f"reflex parameter {name} must be finite, got {value!r}")
@@ -185,16 +191,22 @@ class ReflexOscillators(GaitGenerator):
     def path_offsets(self) -> PathOffsets:
         """The stumbles' extra lift and the search's reach forward and down."""
         zero = (0.0,) * self.n_legs
-        return PathOffsets(tuple(self._reach.tolist()), zero, tuple(self._extra_lift.tolist()),
-                           tuple(self._depth.tolist()))
+        return PathOffsets(
+            tuple(self._reach.tolist()), zero, tuple(self._extra_lift.tolist()), tuple(self._depth.tolist())
+        )
 
     def signals(self) -> dict[str, np.ndarray]:
         """0/1 flags ``gated`` and ``searching`` per leg, ``stumbles`` (each leg's count since the
         reset, so that a recorder sampling every few steps sees every one), and the path's
         ``extra_lift``, ``search_depth`` and ``search_reach`` (m)."""
-        return {"gated": self._gated.astype(float), "searching": self._searching.astype(float),
-                "stumbles": self._stumble_counts.copy(), "extra_lift": self._extra_lift.copy(),
-                "search_depth": self._depth.copy(), "search_reach": self._reach.copy()}
+        return {
+            "gated": self._gated.astype(float),
+            "searching": self._searching.astype(float),
+            "stumbles": self._stumble_counts.copy(),
+            "extra_lift": self._extra_lift.copy(),
+            "search_depth": self._depth.copy(),
+            "search_reach": self._reach.copy(),
+        }
 
     @property
     def stumbles(self) -> int:
@@ -215,8 +227,9 @@ class ReflexOscillators(GaitGenerator):
             If ``sensed`` is not a :class:`Sensed` of the oscillators' legs (or ``dt`` is bad).
         """
         if not isinstance(sensed, Sensed) or sensed.n_legs != self.n_legs:
-            raise InvalidInputError(f"the reflexes read the senses: sensed must be a Sensed of {self.n_legs} legs, "
-                                    f"got {sensed!r}")
+            raise InvalidInputError(
+                f"the reflexes read the senses: sensed must be a Sensed of {self.n_legs} legs, got {sensed!r}"
+            )
         osc = self.oscillators
         before = osc.phases
         osc.step(dt)  # validates dt
@@ -242,8 +255,9 @@ class ReflexOscillators(GaitGenerator):
         """Load-gated lift-off: hold ``leg`` at its stance's end while the others cannot carry."""
         others = carrying.copy()
         others[leg] = False
-        able = (np.count_nonzero(others) >= MIN_CARRYING_FEET
-                and sensed.support_margin(others) >= self.reflexes.gate_margin)
+        able = (
+            np.count_nonzero(others) >= MIN_CARRYING_FEET and sensed.support_margin(others) >= self.reflexes.gate_margin
+        )
         self._gated[leg] = not able
         if able:  # lift-off: the search's reach is dropped where the path does not depend on it
             self._reach[leg] = self._depth[leg] = 0.0
@@ -255,7 +269,7 @@ class ReflexOscillators(GaitGenerator):
     def _search(self, leg: int, tilde: np.ndarray, sensed: Sensed, dt: float, period: float) -> bool:
         """At the swing's end without ground: hold the phase and reach down and forward."""
         reflexes = self.reflexes
-        done = (self._depth[leg] >= reflexes.search_depth and self._reach[leg] >= reflexes.search_reach)
+        done = self._depth[leg] >= reflexes.search_depth and self._reach[leg] >= reflexes.search_reach
         if sensed.in_contact[leg] or done or reflexes.search_speed == 0.0:
             self._searching[leg] = False
             self._extra_lift[leg] = 0.0  # the stance does not depend on it
@@ -301,8 +315,10 @@ def reflexes_from_config(config: Any) -> Reflexes:
 def hybrid_from_config(config: Any, n_legs: int) -> ReflexOscillators:
     """The ``"hybrid"`` factory: the ``"cpg"`` factory's oscillators with ``config``'s reflexes."""
     return ReflexOscillators(
-        pattern_generator_from_config(config, n_legs), lift_height=config.lift_height,
-        reflexes=reflexes_from_config(config), deadlock_cycles=config.gait_deadlock_cycles,
+        pattern_generator_from_config(config, n_legs),
+        lift_height=config.lift_height,
+        reflexes=reflexes_from_config(config),
+        deadlock_cycles=config.gait_deadlock_cycles,
         support_time=config.gait_support_time,
     )
 

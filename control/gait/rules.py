@@ -140,8 +140,20 @@ class RuleWeights:
         search_speed: float = 16e-3,
         search_depth: float = 6e-3,
     ) -> None:
-        values = dict(max_posterior=max_posterior, search_speed=search_speed, search_depth=search_depth, rule1=rule1, rule1_backward=rule1_backward, rule2=rule2, rule2_range=rule2_range, rule3=rule3, rule3_start=rule3_start,
-                      contralateral=contralateral, min_stroke=min_stroke, touchdown_phase=touchdown_phase)
+        values = dict(
+            max_posterior=max_posterior,
+            search_speed=search_speed,
+            search_depth=search_depth,
+            rule1=rule1,
+            rule1_backward=rule1_backward,
+            rule2=rule2,
+            rule2_range=rule2_range,
+            rule3=rule3,
+            rule3_start=rule3_start,
+            contralateral=contralateral,
+            min_stroke=min_stroke,
+            touchdown_phase=touchdown_phase,
+        )
         for name, value in values.items():
             if not math.isfinite(value):
                 raise NonFiniteError(f"rule parameter {name} must be finite, got {value!r}")
@@ -181,7 +193,9 @@ POSTERIOR, ANTERIOR, CONTRALATERAL = "posterior", "anterior", "contralateral"
 def _pairs() -> list[tuple[int, int, str]]:
     """``(sender, receiver, relation)`` for every neighbour pair both ways (0-based legs);
     the relation is the sender's place relative to the receiver."""
-    ipsi = [(p - 1, a - 1, POSTERIOR) for p, a in IPSILATERAL_PAIRS] + [(a - 1, p - 1, ANTERIOR) for p, a in IPSILATERAL_PAIRS]
+    ipsi = [(p - 1, a - 1, POSTERIOR) for p, a in IPSILATERAL_PAIRS] + [
+        (a - 1, p - 1, ANTERIOR) for p, a in IPSILATERAL_PAIRS
+    ]
     contra = [(i - 1, j - 1, CONTRALATERAL) for i, j in CONTRALATERAL_PAIRS]
     return ipsi + contra + [(j, i, CONTRALATERAL) for i, j, _ in contra]
 
@@ -316,8 +330,9 @@ class CoordinationRules(GaitGenerator):
         """The AEP and PEP offsets that put the path's ends where this stance started and where
         the stance ends (or ended) (the module's docstring)."""
         zero = (0.0,) * N_LEGS
-        return PathOffsets(tuple(self._aep.tolist()), tuple(self._pep.tolist()), zero,
-                           tuple(self._touchdown_depth.tolist()))
+        return PathOffsets(
+            tuple(self._aep.tolist()), tuple(self._pep.tolist()), zero, tuple(self._touchdown_depth.tolist())
+        )
 
     def steady_phases(self, cycle_fraction: np.ndarray) -> np.ndarray:
         """The CPG's steady pattern (2.10, 2.11) at the commanded r: the walk starts from the
@@ -329,9 +344,13 @@ class CoordinationRules(GaitGenerator):
         """Per leg: ``pep_shift`` (m, forward positive; the clipped sum), each rule's share
         ``rule1``, ``rule2``, ``rule3`` (m), and the 0/1 flag ``searching``."""
         pep = self._pep_positions(self._shifts.sum(axis=0))
-        return {"pep_shift": pep + 0.5 * self._stride, "rule1": self._shifts[0].copy(),
-                "rule2": self._shifts[1].copy(), "rule3": self._shifts[2].copy(),
-                "searching": self._searching.astype(float)}
+        return {
+            "pep_shift": pep + 0.5 * self._stride,
+            "rule1": self._shifts[0].copy(),
+            "rule2": self._shifts[1].copy(),
+            "rule3": self._shifts[2].copy(),
+            "searching": self._searching.astype(float),
+        }
 
     def failure(self) -> str | None:
         """The watchdog's failure (a deadlock or lost support), or None."""
@@ -377,7 +396,9 @@ class CoordinationRules(GaitGenerator):
         if not 0.0 < dt < math.inf:
             raise InvalidInputError(f"dt must be a finite number > 0, got {dt!r}")
         if not isinstance(sensed, Sensed) or sensed.n_legs != N_LEGS:
-            raise InvalidInputError(f"the rules read the senses: sensed must be a Sensed of {N_LEGS} legs, got {sensed!r}")
+            raise InvalidInputError(
+                f"the rules read the senses: sensed must be a Sensed of {N_LEGS} legs, got {sensed!r}"
+            )
         L = self._stride
         self._shifts = self.pep_shifts(sensed)
         pep = self._pep_positions(self._shifts.sum(axis=0))
@@ -458,8 +479,12 @@ def rules_from_config(config: Any, n_legs: int) -> CoordinationRules:
     if n_legs != N_LEGS:
         raise InvalidInputError(f"the coordination rules couple {N_LEGS} legs, the robot has {n_legs}")
     return CoordinationRules(
-        r=config.r, t_swing=config.t_swing, stride_length=config.stride_length, weights=weights_from_config(config),
-        deadlock_cycles=config.gait_deadlock_cycles, support_time=config.gait_support_time,
+        r=config.r,
+        t_swing=config.t_swing,
+        stride_length=config.stride_length,
+        weights=weights_from_config(config),
+        deadlock_cycles=config.gait_deadlock_cycles,
+        support_time=config.gait_support_time,
         touchdown_depth=config.touchdown_depth,
     )
 

@@ -80,14 +80,30 @@ class Sensed:
 
     def __post_init__(self) -> None:
         n_legs = self.in_contact.shape[0]
-        shapes = {"feet": (n_legs, 3), "stroke": (n_legs,), "height": (n_legs,), "normal_loads": (n_legs,), "obstructed": (n_legs,),
-                  "centre_of_mass": (3,), "rotation": (3, 3)}
+        shapes = {
+            "feet": (n_legs, 3),
+            "stroke": (n_legs,),
+            "height": (n_legs,),
+            "normal_loads": (n_legs,),
+            "obstructed": (n_legs,),
+            "centre_of_mass": (3,),
+            "rotation": (3, 3),
+        }
         for name, shape in shapes.items():
             if getattr(self, name).shape != shape:
                 raise InvalidInputError(f"Sensed.{name} must have shape {shape}, got {getattr(self, name).shape}")
         if not math.isfinite(self.time):
             raise InvalidInputError(f"Sensed.time must be finite, got {self.time!r}")
-        for name in ("feet", "stroke", "height", "in_contact", "normal_loads", "obstructed", "centre_of_mass", "rotation"):
+        for name in (
+            "feet",
+            "stroke",
+            "height",
+            "in_contact",
+            "normal_loads",
+            "obstructed",
+            "centre_of_mass",
+            "rotation",
+        ):
             value = np.array(getattr(self, name))  # a copy: the caller's arrays stay writable
             value.setflags(write=False)
             object.__setattr__(self, name, value)

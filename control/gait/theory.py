@@ -173,8 +173,7 @@ def validate_gains(gains: Gains) -> dict[tuple[int, int], float]:
             raise InvalidInputError(f"gain key {key!r} is not a leg pair (i, j)") from exc
         if len(key) != 2 or pair not in _NEIGHBOUR_PAIRS:
             raise InvalidInputError(
-                f"gain key {key!r} is not a nearest-neighbour pair of Fig. 2.2c "
-                f"(allowed: {sorted(_NEIGHBOUR_PAIRS)})"
+                f"gain key {key!r} is not a nearest-neighbour pair of Fig. 2.2c (allowed: {sorted(_NEIGHBOUR_PAIRS)})"
             )
         out[pair] = check_positive(value, f"gain g_{pair[0]}{pair[1]}")
     for i, j in EDGES:

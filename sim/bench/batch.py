@@ -48,16 +48,26 @@ def bench_batch(calls: int) -> list[BenchRow]:
     duration = max(0.05, calls * 5e-5)
     config = SimulationConfig(duration=duration)
     alone, alone_cpu = _best_rates(lambda: Simulation(config), lambda s: s.run().steps, repeats=3)
-    rows = [BenchRow("batch", "one world alone (Simulation.run)", 1e6 / alone,
-                     f"{alone:.0f} steps/s, {alone_cpu:.0f} per CPU s")]
+    rows = [
+        BenchRow(
+            "batch", "one world alone (Simulation.run)", 1e6 / alone, f"{alone:.0f} steps/s, {alone_cpu:.0f} per CPU s"
+        )
+    ]
     for n in WORLDS:
         configs = [config.replace(seed=k) for k in range(n)]
-        timed = [_best_rates(partial(Batch, configs, threads=threads),
-                             lambda b: sum(r.steps for r in b.results()), repeats=2) for threads in THREADS]
+        timed = [
+            _best_rates(
+                partial(Batch, configs, threads=threads), lambda b: sum(r.steps for r in b.results()), repeats=2
+            )
+            for threads in THREADS
+        ]
         single = timed[0][0]  # THREADS[0] is 1 thread
         for threads, (rate, cpu_rate) in zip(THREADS, timed, strict=True):
-            note = (f"{rate:.0f} steps/s, {rate / single:.2f}x 1 thread; "
-                    f"{cpu_rate:.0f} per CPU s, {cpu_rate / alone_cpu:.2f}x alone's")
-            rows.append(BenchRow("batch", f"{n} worlds, {threads} thread{'s' * (threads > 1)}: one step",
-                                 1e6 / rate, note))
+            note = (
+                f"{rate:.0f} steps/s, {rate / single:.2f}x 1 thread; "
+                f"{cpu_rate:.0f} per CPU s, {cpu_rate / alone_cpu:.2f}x alone's"
+            )
+            rows.append(
+                BenchRow("batch", f"{n} worlds, {threads} thread{'s' * (threads > 1)}: one step", 1e6 / rate, note)
+            )
     return rows

@@ -37,22 +37,64 @@ def bench_control(calls: int) -> list[BenchRow]:
     wrench = terms.gravity[:6].copy()
     rows = []
     for n, contact in CONTACT_SETS.items():
-        rows.append(BenchRow("control", f"distribute_svd, {n} feet", time_call(partial(distribute_svd, feet, contact, wrench), calls), "target <= 30"))
+        rows.append(
+            BenchRow(
+                "control",
+                f"distribute_svd, {n} feet",
+                time_call(partial(distribute_svd, feet, contact, wrench), calls),
+                "target <= 30",
+            )
+        )
     for n, contact in CONTACT_SETS.items():
-        rows.append(BenchRow("control", f"distribute_qp, {n} feet (closed form: nothing binds)", time_call(partial(distribute_qp, feet, contact, wrench), calls), "target <= 150"))
+        rows.append(
+            BenchRow(
+                "control",
+                f"distribute_qp, {n} feet (closed form: nothing binds)",
+                time_call(partial(distribute_qp, feet, contact, wrench), calls),
+                "target <= 150",
+            )
+        )
     # One side down with the body held level needs a pulling foot: the normal-force
     # constraints bind, so OSQP iterates (the cases above are solved in closed form).
     left_side = np.array([1, 1, 1, 0, 0, 0], bool)
     left_feet = feet.copy()
     left_feet[1, 1] += 1e-3  # the middle foot 1 mm out: the least-squares answer pulls
-    rows.append(BenchRow("control", "distribute_qp, 3 feet on one side (constraints bind)", time_call(lambda: distribute_qp(left_feet, left_side, wrench), calls), "target <= 150"))
+    rows.append(
+        BenchRow(
+            "control",
+            "distribute_qp, 3 feet on one side (constraints bind)",
+            time_call(lambda: distribute_qp(left_feet, left_side, wrench), calls),
+            "target <= 150",
+        )
+    )
     slow = QPForceDistributor(6, QPSettings(backend="qpsolvers"))
     for n in (3, 6):
         contact = CONTACT_SETS[n]
-        rows.append(BenchRow("control", f"QP via qpsolvers.solve_problem, {n} feet", time_call(partial(slow.distribute, feet, contact, wrench), max(50, calls // 10)), "closed form when nothing binds"))
-    rows.append(BenchRow("control", "QP via qpsolvers.solve_problem, 3 feet on one side (binds)", time_call(lambda: slow.distribute(left_feet, left_side, wrench), max(50, calls // 10)), "rebuilds OSQP each call"))
+        rows.append(
+            BenchRow(
+                "control",
+                f"QP via qpsolvers.solve_problem, {n} feet",
+                time_call(partial(slow.distribute, feet, contact, wrench), max(50, calls // 10)),
+                "closed form when nothing binds",
+            )
+        )
+    rows.append(
+        BenchRow(
+            "control",
+            "QP via qpsolvers.solve_problem, 3 feet on one side (binds)",
+            time_call(lambda: slow.distribute(left_feet, left_side, wrench), max(50, calls // 10)),
+            "rebuilds OSQP each call",
+        )
+    )
     for method, target in (("svd", "target <= 60"), ("qp", "")):
         controller = WalkingController(robot, ControllerConfig(method=method))
         contact = CONTACT_SETS[6]
-        rows.append(BenchRow("control", f"controller step ({method}, 6 feet)", time_call(partial(controller.step, terms, contact, 1e-4), calls), target))
+        rows.append(
+            BenchRow(
+                "control",
+                f"controller step ({method}, 6 feet)",
+                time_call(partial(controller.step, terms, contact, 1e-4), calls),
+                target,
+            )
+        )
     return rows

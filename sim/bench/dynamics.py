@@ -65,6 +65,8 @@ def bench_dynamics(calls: int) -> list[BenchRow]:
             BenchRow("dynamics", f"exact, {case} (terms given)", dynamics_only),
             BenchRow("dynamics", f"exact + compute_terms, {case}", with_terms),
             BenchRow("dynamics", f"pinocchio.constraintDynamics, {case}", reference),
-            BenchRow("dynamics", f"ratio exact+terms / constraintDynamics, {case}", with_terms / reference, "x, target <= 3"),
+            BenchRow(
+                "dynamics", f"ratio exact+terms / constraintDynamics, {case}", with_terms / reference, "x, target <= 3"
+            ),
         ]
     return rows

@@ -48,7 +48,12 @@ def bench_env(calls: int) -> list[BenchRow]:
     for name, make in cases:
         env = make()
         rate, cpu_rate = _random_policy_rate(env, steps)
-        rows.append(BenchRow("env", f"{name}: one env step ({period * 1e3:g} ms)", 1e6 / rate,
-                             f"{rate:.0f} env steps/s ({cpu_rate:.0f} per CPU s), "
-                             f"{rate * period:.2f} simulated s per wall s"))
+        rows.append(
+            BenchRow(
+                "env",
+                f"{name}: one env step ({period * 1e3:g} ms)",
+                1e6 / rate,
+                f"{rate:.0f} env steps/s ({cpu_rate:.0f} per CPU s), {rate * period:.2f} simulated s per wall s",
+            )
+        )
     return rows

@@ -37,11 +37,13 @@ def bench_loop(calls: int) -> list[BenchRow]:
         for dynamics in DYNAMICS_MODES
         for method in ("svd", "qp")  # the built-in distributions; a registered one has no bench
     }
-    cases.update({  # issue 7's worlds: finite friction on rigid feet, compliant feet, a height field
-        "beyond_thesis (qp, mu 0.5)": SimulationConfig.beyond_thesis(duration=duration),
-        "compliant + svd": SimulationConfig(duration=duration, contact_model="compliant"),
-        "exact + svd on bumps": SimulationConfig(duration=duration, terrain="bumps:amplitude=5e-4"),
-    })
+    cases.update(
+        {  # issue 7's worlds: finite friction on rigid feet, compliant feet, a height field
+            "beyond_thesis (qp, mu 0.5)": SimulationConfig.beyond_thesis(duration=duration),
+            "compliant + svd": SimulationConfig(duration=duration, contact_model="compliant"),
+            "exact + svd on bumps": SimulationConfig(duration=duration, terrain="bumps:amplitude=5e-4"),
+        }
+    )
     rows = []
     rates: dict[tuple[str, str], float] = {}
     for name, config in cases.items():
@@ -60,7 +62,9 @@ def bench_loop(calls: int) -> list[BenchRow]:
             recorded = []
             for _ in range(3):
                 simulation.reset()
-                recorder = RerunRecorder(simulation.robot, simulation.config.to_dict(), save_path=Path(directory) / "bench.rrd")
+                recorder = RerunRecorder(
+                    simulation.robot, simulation.config.to_dict(), save_path=Path(directory) / "bench.rrd"
+                )
                 simulation.recorder = recorder
                 start = time.perf_counter()
                 result = simulation.run()
@@ -68,6 +72,12 @@ def bench_loop(calls: int) -> list[BenchRow]:
                 recorded.append(result.steps / (time.perf_counter() - start))
             with_recording = max(recorded)
             slowdown = rates["exact + svd", backend] / with_recording - 1.0
-            rows.append(BenchRow("loop", f"{backend}: exact + svd, recorded to .rrd: one step", 1e6 / with_recording,
-                                 f"{with_recording:.0f} steps/s, {100 * slowdown:+.1f} % vs unrecorded (target <= 10 %)"))
+            rows.append(
+                BenchRow(
+                    "loop",
+                    f"{backend}: exact + svd, recorded to .rrd: one step",
+                    1e6 / with_recording,
+                    f"{with_recording:.0f} steps/s, {100 * slowdown:+.1f} % vs unrecorded (target <= 10 %)",
+                )
+            )
     return rows

@@ -16,8 +16,14 @@ def bench_model(calls: int) -> list[BenchRow]:
     v = np.random.default_rng(0).normal(scale=0.05, size=robot.nv)
     terms = robot.compute_terms(q, v)
     rows = [
-        BenchRow("model", "compute_terms (M, nle, G, feet, J, Jdot v)", time_call(lambda: robot.compute_terms(q, v), calls)),
-        BenchRow("model", "leg Jacobian inverses + singularity check", time_call(lambda: robot.leg_jacobian_inverses(terms), calls)),
+        BenchRow(
+            "model", "compute_terms (M, nle, G, feet, J, Jdot v)", time_call(lambda: robot.compute_terms(q, v), calls)
+        ),
+        BenchRow(
+            "model",
+            "leg Jacobian inverses + singularity check",
+            time_call(lambda: robot.leg_jacobian_inverses(terms), calls),
+        ),
     ]
     total = rows[0].microseconds + rows[1].microseconds
     rows.append(BenchRow("model", "total per step", total, "target <= 40"))
@@ -26,6 +32,12 @@ def bench_model(calls: int) -> list[BenchRow]:
 
     workspace = _core.ModelTermsWorkspace(core_robot(robot))
     core = time_call(lambda: workspace.compute(q, v), calls)
-    rows.append(BenchRow("model", "core: compute_terms from Python (numpy views)", core,
-                         f"target <= 12; {rows[0].microseconds / core:.1f}x the Python one"))
+    rows.append(
+        BenchRow(
+            "model",
+            "core: compute_terms from Python (numpy views)",
+            core,
+            f"target <= 12; {rows[0].microseconds / core:.1f}x the Python one",
+        )
+    )
     return rows

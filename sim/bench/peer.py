@@ -90,7 +90,11 @@ class MujocoPeer:
         qpos, dofs = _index(self.joint_qpos), _index(self.joint_dofs)
         self._views = isinstance(qpos, slice) and isinstance(dofs, slice)
         if self._views:
-            self._qpos, self._qvel, self._torque = self.data.qpos[qpos], self.data.qvel[dofs], self.data.qfrc_applied[dofs]
+            self._qpos, self._qvel, self._torque = (
+                self.data.qpos[qpos],
+                self.data.qvel[dofs],
+                self.data.qfrc_applied[dofs],
+            )
         self._scratch = np.empty(self.joint_dofs.size)
 
     def reset(self) -> None:
@@ -189,7 +193,10 @@ def peer_spec(
             name=f"{leg}_foot", type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[foot_radius, 0.0, 0.0], solref=list(solref)
         )
     spec.worldbody.add_geom(
-        name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0.0, 0.0, 1.0], pos=[0.0, 0.0, -foot_radius],
+        name="floor",
+        type=mujoco.mjtGeom.mjGEOM_PLANE,
+        size=[0.0, 0.0, 1.0],
+        pos=[0.0, 0.0, -foot_radius],
         solref=list(solref),
     )
     return spec
@@ -295,10 +302,18 @@ def bench_peer(calls: int) -> list[BenchRow]:
     with_pd, held = _best_rates([peer.run, peer.run_held], settle, steps)
     version = f"MuJoCo {mujoco.__version__}"
     return [
-        BenchRow("peer", PEER_CASE, 1e6 / with_pd,
-                 f"{with_pd:.0f} steps/s, real-time factor {with_pd * peer.model.opt.timestep:.2f}, {version}"),
-        BenchRow("peer", "MuJoCo mj_step alone (holding torque fixed): one step", 1e6 / held,
-                 f"{held:.0f} steps/s, dt {peer.model.opt.timestep:g} s"),
+        BenchRow(
+            "peer",
+            PEER_CASE,
+            1e6 / with_pd,
+            f"{with_pd:.0f} steps/s, real-time factor {with_pd * peer.model.opt.timestep:.2f}, {version}",
+        ),
+        BenchRow(
+            "peer",
+            "MuJoCo mj_step alone (holding torque fixed): one step",
+            1e6 / held,
+            f"{held:.0f} steps/s, dt {peer.model.opt.timestep:g} s",
+        ),
     ]
 
 
@@ -314,18 +329,35 @@ def peer_ratios(rows: list[BenchRow]) -> list[BenchRow]:
         return [BenchRow("peer", "ratio our loop / MuJoCo", math.nan, "skipped: no peer timing")]
     loops = [row for row in rows if row.stage in LOOP_STAGES and math.isfinite(row.microseconds)]
     if not loops:
-        return [BenchRow("peer", "ratio our loop / MuJoCo", math.nan, f"no row of {' or '.join(LOOP_STAGES)} in this run")]
+        return [
+            BenchRow("peer", "ratio our loop / MuJoCo", math.nan, f"no row of {' or '.join(LOOP_STAGES)} in this run")
+        ]
     ratios = []
     for row in loops:
         ratio = row.microseconds / peer.microseconds  # = MuJoCo's steps/s over ours
-        ratios.append(BenchRow(
-            "peer", f"ratio {row.stage} '{row.case}' / MuJoCo + PD", ratio,
-            f"x: {1e6 / row.microseconds:.0f} against {1e6 / peer.microseconds:.0f} steps/s",
-        ))
+        ratios.append(
+            BenchRow(
+                "peer",
+                f"ratio {row.stage} '{row.case}' / MuJoCo + PD",
+                ratio,
+                f"x: {1e6 / row.microseconds:.0f} against {1e6 / peer.microseconds:.0f} steps/s",
+            )
+        )
     return ratios
 
 
 __all__ = [
-    "ARMATURE", "FOOT_RADIUS", "KD", "KP", "LOOP_STAGES", "PEER_CASE", "SETTLE_STEPS", "SOLREF",
-    "MujocoPeer", "bench_peer", "build_peer", "peer_ratios", "peer_spec",
+    "ARMATURE",
+    "FOOT_RADIUS",
+    "KD",
+    "KP",
+    "LOOP_STAGES",
+    "PEER_CASE",
+    "SETTLE_STEPS",
+    "SOLREF",
+    "MujocoPeer",
+    "bench_peer",
+    "build_peer",
+    "peer_ratios",
+    "peer_spec",
 ]

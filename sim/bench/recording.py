@@ -72,7 +72,8 @@ def bench_recording(calls: int) -> list:
     with tempfile.TemporaryDirectory() as folder:
         recorder = RerunRecorder(robot, {"bench": True}, save_path=Path(folder) / "stream.rrd")
         fields_per_sample = [
-            {key: (value[i] if not np.isscalar(value) else value) for key, value in run.items()} for i in range(min(T, 100))
+            {key: (value[i] if not np.isscalar(value) else value) for key, value in run.items()}
+            for i in range(min(T, 100))
         ]
         counter = iter(range(10**9))
 
@@ -101,13 +102,21 @@ def bench_recording(calls: int) -> list:
         start = time.perf_counter()
         record_run(run, robot, {"bench": True}, save_path=Path(folder) / "run.rrd")
         elapsed = time.perf_counter() - start
-        rows.append(BenchRow("recording", f"record_run, 10 s at 200 Hz ({T} samples)", elapsed * 1e6, f"{elapsed * 1e6 / T:.1f} us per sample"))
+        rows.append(
+            BenchRow(
+                "recording",
+                f"record_run, 10 s at 200 Hz ({T} samples)",
+                elapsed * 1e6,
+                f"{elapsed * 1e6 / T:.1f} us per sample",
+            )
+        )
     per_sample = rows[0].microseconds + rows[1].microseconds
     rows.append(
         BenchRow(
-            "recording", "streaming per sample (append + flush)", per_sample,
+            "recording",
+            "streaming per sample (append + flush)",
+            per_sample,
             f"{per_sample / 50:.2f} us per 1e-4 s step at 1 sample per 50 steps",
         )
     )
     return rows
-

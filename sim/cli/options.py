@@ -78,9 +78,13 @@ def add_config_options(parser: argparse.ArgumentParser) -> None:
     An option not given leaves no attribute (``argparse.SUPPRESS``), so
     :func:`config_from_arguments` can tell it from the preset's value.
     """
-    parser.add_argument("--preset", choices=sorted(PRESETS), default="thesis",
-                        help="the configuration the other options change (default thesis: SimulationConfig(); "
-                             "beyond: SimulationConfig.beyond_thesis())")
+    parser.add_argument(
+        "--preset",
+        choices=sorted(PRESETS),
+        default="thesis",
+        help="the configuration the other options change (default thesis: SimulationConfig(); "
+        "beyond: SimulationConfig.beyond_thesis())",
+    )
     defaults = SimulationConfig().to_dict()
     group = parser.add_argument_group("configuration (every field of SimulationConfig and ControllerConfig)")
     for name, meta in field_settings().items():
@@ -116,8 +120,13 @@ def config_from_arguments(arguments: argparse.Namespace) -> SimulationConfig:
 def add_output_option(parser: argparse.ArgumentParser, flag: str, what: str) -> None:
     """Add an output path option (``--summary``); its help says that it is checked before
     any walk and that a missing directory is created (:func:`check_output_options`)."""
-    parser.add_argument(flag, type=Path, default=None, metavar="PATH",
-                        help=f"{what} (checked before any walk; a missing directory is created)")
+    parser.add_argument(
+        flag,
+        type=Path,
+        default=None,
+        metavar="PATH",
+        help=f"{what} (checked before any walk; a missing directory is created)",
+    )
 
 
 def check_output_options(arguments: argparse.Namespace, *flags: str) -> None:

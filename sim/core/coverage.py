@@ -65,8 +65,13 @@ def unsupported_reason(simulation: Any) -> str | None:  # a Simulation (which im
         return f"terrain {type(simulation.ground).__name__}"
     if simulation.config.block_leg is not None:
         return f"the block of {simulation.config.block_leg} (the core has no held, bilateral contacts)"
-    for part in (controller, controller.gait_generator, controller.force_distributor, simulation.contact_model,
-                 simulation.ground):
+    for part in (
+        controller,
+        controller.gait_generator,
+        controller.force_distributor,
+        simulation.contact_model,
+        simulation.ground,
+    ):
         name = _patched(part)
         if name is not None:
             return f"{type(part).__name__}.{name} replaced on the instance"

@@ -45,8 +45,18 @@ def core_contact_state(state: ContactState) -> _core.ContactState:
 
 def _qp_settings(settings: QPSettings) -> _core.QpSettings:
     core = _core.QpSettings()
-    for name in ("mu", "max_normal_force", "force_regularisation", "length_scale", "force_scale", "backend",
-                 "eps_abs", "eps_rel", "max_iter", "polishing"):
+    for name in (
+        "mu",
+        "max_normal_force",
+        "force_regularisation",
+        "length_scale",
+        "force_scale",
+        "backend",
+        "eps_abs",
+        "eps_rel",
+        "max_iter",
+        "polishing",
+    ):
         setattr(core, name, getattr(settings, name))
     core.wrench_weights = tuple(float(w) for w in settings.wrench_weights)
     return core
@@ -61,8 +71,13 @@ def _distribution(distributor: Any) -> dict[str, Any]:
     if type(primary) is QPForceDistributor:
         settings = primary.settings
         svd_drop = svd.drop if fallback else "most_negative"
-        return dict(method="qp", length_scale=settings.length_scale, svd_drop=svd_drop,
-                    qp=_qp_settings(settings), fallback_to_svd=fallback)
+        return dict(
+            method="qp",
+            length_scale=settings.length_scale,
+            svd_drop=svd_drop,
+            qp=_qp_settings(settings),
+            fallback_to_svd=fallback,
+        )
     return dict(method="svd", length_scale=svd.length_scale, svd_drop=svd.drop, qp=None, fallback_to_svd=False)
 
 
@@ -70,14 +85,30 @@ def _feet(contact_model: Any) -> dict[str, Any]:
     """The core's contact-model arguments for the Python one (rigid or compliant)."""
     if type(contact_model) is CompliantIntegrator:
         contact = contact_model.contact
-        return dict(contact_model="compliant", scheme="semi_implicit", dynamics="exact", locate_touchdown=True,
-                    contact_tolerance=0.0, friction=contact.friction, stiffness=contact.stiffness,
-                    damping=contact.damping, tangential_stiffness=contact.tangential_stiffness,
-                    tangential_damping=contact.tangential_damping)
-    return dict(contact_model="rigid", scheme=contact_model.scheme, dynamics=contact_model.dynamics,
-                locate_touchdown=contact_model.locate_touchdown, contact_tolerance=contact_model.contact_tolerance,
-                friction=contact_model.friction, stiffness=0.0, damping=0.0, tangential_stiffness=None,
-                tangential_damping=None)
+        return dict(
+            contact_model="compliant",
+            scheme="semi_implicit",
+            dynamics="exact",
+            locate_touchdown=True,
+            contact_tolerance=0.0,
+            friction=contact.friction,
+            stiffness=contact.stiffness,
+            damping=contact.damping,
+            tangential_stiffness=contact.tangential_stiffness,
+            tangential_damping=contact.tangential_damping,
+        )
+    return dict(
+        contact_model="rigid",
+        scheme=contact_model.scheme,
+        dynamics=contact_model.dynamics,
+        locate_touchdown=contact_model.locate_touchdown,
+        contact_tolerance=contact_model.contact_tolerance,
+        friction=contact_model.friction,
+        stiffness=0.0,
+        damping=0.0,
+        tangential_stiffness=None,
+        tangential_damping=None,
+    )
 
 
 def _gait_generator(generator: Any, config: ControllerConfig) -> _core.Cpg:
@@ -115,21 +146,38 @@ class CoreWalk:
         legs = controller.leg_controller
         gains = body.gains
         body_controller = _core.BodyController(
-            body.body_height, body.body_mass, body.total_mass, body.body_inertia, body.gravity,
-            kp_height=gains.kp_height, kd_height=gains.kd_height, ki_height=gains.ki_height,
-            kp_attitude=gains.kp_attitude, kd_attitude=gains.kd_attitude, integral_limit=gains.integral_limit,
-            feedforward=body.feedforward, mass=body.mass_mode, inertia=body.inertia_mode,
+            body.body_height,
+            body.body_mass,
+            body.total_mass,
+            body.body_inertia,
+            body.gravity,
+            kp_height=gains.kp_height,
+            kd_height=gains.kd_height,
+            ki_height=gains.ki_height,
+            kp_attitude=gains.kp_attitude,
+            kd_attitude=gains.kd_attitude,
+            integral_limit=gains.integral_limit,
+            feedforward=body.feedforward,
+            mass=body.mass_mode,
+            inertia=body.inertia_mode,
         )
         body_controller.height_integral = body.height_integral
         self._walk = _core.Walk(
             robot=core_robot(robot),
             gait_generator=_gait_generator(controller.gait_generator, c),
             foot_path=_core.FootPath(
-                foot_path.stride_length, foot_path.lift_height, foot_path.stance_width, foot_path.body_height,
-                foot_path.attachment_points, foot_path.sides, foot_path.touchdown_slope, foot_path.touchdown_depth,
+                foot_path.stride_length,
+                foot_path.lift_height,
+                foot_path.stance_width,
+                foot_path.body_height,
+                foot_path.attachment_points,
+                foot_path.sides,
+                foot_path.touchdown_slope,
+                foot_path.touchdown_depth,
             ),
-            leg_controller=_core.LegController(legs.kp, legs.kd, legs.leg_mass, legs.body_mass,
-                                               legs.gravity_compensation),
+            leg_controller=_core.LegController(
+                legs.kp, legs.kd, legs.leg_mass, legs.body_mass, legs.gravity_compensation
+            ),
             body_controller=body_controller,
             **_distribution(controller.force_distributor),
             support_legs=c.support_legs,
@@ -242,7 +290,6 @@ class CoreWalk:
 
 
 #: The tallies the core counts (sim.simulation._Tally's fields but the reasons).
-_TALLIED = ("steps", "legs_dropped", "fallbacks", "slip_events", "min_legs_down", "max_joint_torque",
-            "force_residual")
+_TALLIED = ("steps", "legs_dropped", "fallbacks", "slip_events", "min_legs_down", "max_joint_torque", "force_residual")
 
 __all__ = ["CoreWalk", "core_contact_state", "core_robot"]

@@ -34,18 +34,33 @@ class EnvConfig:
     """What defines the environment StickInsect-v0 (beside the seed)."""
 
     simulation: SimulationConfig = field(default_factory=SimulationConfig)
-    control_period: float = setting(0.01, unit="s", minimum=0.0, exclusive_minimum=True,
-                                    help="time between actions (the run's record_interval: one sample per action)")
-    time_limit: float = setting(5.0, unit="s", minimum=0.0, exclusive_minimum=True,
-                                help="an episode is truncated after this long (the run's duration)")
-    r_range: float = setting(0.2, minimum=0.0, maximum=1.0,
-                             help="action[0] = +-1 commands r = r0 +- r_range (r0: the simulation's r)")
-    force_fraction: float = setting(0.25, minimum=0.0,
-                                    help="action[1:7] = +-1 adds +-fraction m g per force axis and +-fraction m g "
-                                         "length_scale per torque axis to the body wrench (4.9, 4.10)")
+    control_period: float = setting(
+        0.01,
+        unit="s",
+        minimum=0.0,
+        exclusive_minimum=True,
+        help="time between actions (the run's record_interval: one sample per action)",
+    )
+    time_limit: float = setting(
+        5.0,
+        unit="s",
+        minimum=0.0,
+        exclusive_minimum=True,
+        help="an episode is truncated after this long (the run's duration)",
+    )
+    r_range: float = setting(
+        0.2, minimum=0.0, maximum=1.0, help="action[0] = +-1 commands r = r0 +- r_range (r0: the simulation's r)"
+    )
+    force_fraction: float = setting(
+        0.25,
+        minimum=0.0,
+        help="action[1:7] = +-1 adds +-fraction m g per force axis and +-fraction m g "
+        "length_scale per torque axis to the body wrench (4.9, 4.10)",
+    )
     progress_weight: float = setting(1.0, minimum=0.0, help="reward per path length d_ref of forward progress")
-    energy_weight: float = setting(0.05, minimum=0.0,
-                                   help="reward per path length d_ref of the joints' |work| / (m g), subtracted")
+    energy_weight: float = setting(
+        0.05, minimum=0.0, help="reward per path length d_ref of the joints' |work| / (m g), subtracted"
+    )
 
     def __post_init__(self) -> None:
         validate(self)

@@ -38,8 +38,9 @@ class StickInsectVectorEnv(VectorEnv):
 
     metadata = {"render_modes": [], "autoreset_mode": AutoresetMode.NEXT_STEP}
 
-    def __init__(self, num_envs: int = 1, config: EnvConfig | None = None, threads: int | None = None,
-                 **changes: Any) -> None:
+    def __init__(
+        self, num_envs: int = 1, config: EnvConfig | None = None, threads: int | None = None, **changes: Any
+    ) -> None:
         self.config = (config or EnvConfig()).replace(**changes)
         self.num_envs = num_envs
         self._worlds = Worlds(self.config, num_envs, threads=threads)
@@ -50,8 +51,9 @@ class StickInsectVectorEnv(VectorEnv):
         self._rngs = [seeding.np_random()[0] for _ in range(num_envs)]
         self._ended = np.zeros(num_envs, dtype=bool)
 
-    def reset(self, *, seed: int | list[int | None] | None = None,
-              options: dict | None = None) -> tuple[np.ndarray, dict]:
+    def reset(
+        self, *, seed: int | list[int | None] | None = None, options: dict | None = None
+    ) -> tuple[np.ndarray, dict]:
         if seed is None or isinstance(seed, int):  # an int seeds world i with seed + i (as SyncVectorEnv)
             seed = [None if seed is None else seed + i for i in range(self.num_envs)]
         for i, s in enumerate(seed):

@@ -69,15 +69,20 @@ class Worlds:
         self.batch = Batch([config.run_config(seed=0)] * n, threads=threads)
         simulation = self.batch.simulations[0]
         if not self.batch.on_core(0):
-            raise InvalidInputError(f"StickInsect-v0 needs the core backend; this configuration runs on Python: "
-                                    f"{simulation.backend_reason}")
+            raise InvalidInputError(
+                f"StickInsect-v0 needs the core backend; this configuration runs on Python: {simulation.backend_reason}"
+            )
         robot = simulation.robot
         self.nq, self.nv, self.n_feet = robot.nq, robot.nv, robot.n_feet
         self.r0 = config.simulation.controller.r
         weight = robot.total_mass * robot.gravity_magnitude  # m g (N)
-        self.wrench_scale = config.force_fraction * weight * np.repeat([1.0, config.simulation.controller.length_scale], 3)
+        self.wrench_scale = (
+            config.force_fraction * weight * np.repeat([1.0, config.simulation.controller.length_scale], 3)
+        )
         self.weight = weight
-        self.d_ref = config.simulation.controller.stride_length / config.simulation.controller.t_swing * config.control_period
+        self.d_ref = (
+            config.simulation.controller.stride_length / config.simulation.controller.t_swing * config.control_period
+        )
         self._x = np.zeros(n)
 
     def __len__(self) -> int:

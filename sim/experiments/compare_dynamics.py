@@ -28,7 +28,9 @@ class ModeDifference:
     thesis_releases: np.ndarray  # feet the thesis's rule lifts off, per sample
 
 
-def compare_thesis_and_exact(robot: LeggedRobot, q0: np.ndarray, samples: int = 200, seed: int = 0, spread: float = 0.02) -> list[ModeDifference]:
+def compare_thesis_and_exact(
+    robot: LeggedRobot, q0: np.ndarray, samples: int = 200, seed: int = 0, spread: float = 0.02
+) -> list[ModeDifference]:
     """Body-acceleration differences between the ``thesis`` and ``exact`` modes."""
     rng = np.random.default_rng(seed)
     reference = q0[robot.leg_configuration_indices.ravel()]

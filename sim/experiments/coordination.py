@@ -106,8 +106,9 @@ def nominal_cycle(config: SimulationConfig) -> float:
 
 def _events(result: SimulationResult) -> GaitEvents:
     """The run's lift-offs and touchdowns, hops shorter than L/2 dropped (as the summary's)."""
-    return gait_events(result.time, result.in_contact, result.foot_positions,
-                       min_travel=0.5 * result.config.controller.stride_length)
+    return gait_events(
+        result.time, result.in_contact, result.foot_positions, min_travel=0.5 * result.config.controller.stride_length
+    )
 
 
 # ----------------------------------------------------------------------------------- 1. gait versus speed
@@ -147,13 +148,19 @@ def gait_speed_row(result: SimulationResult) -> GaitSpeedRow:
     r = config.controller.r
     duty = metrics["duty_factor"]
     return GaitSpeedRow(
-        gait=config.controller.gait, r=r, duration=metrics["duration_s"], fell=result.fell,
-        fall_reason=result.fall_reason, speed_ratio=metrics["mean_forward_speed"] / metrics["path_speed"],
-        step_period_s=metrics["step_period_s"], duty_factor=duty,
+        gait=config.controller.gait,
+        r=r,
+        duration=metrics["duration_s"],
+        fell=result.fell,
+        fall_reason=result.fall_reason,
+        speed_ratio=metrics["mean_forward_speed"] / metrics["path_speed"],
+        step_period_s=metrics["step_period_s"],
+        duty_factor=duty,
         emergent_r=1.0 / duty - 1.0 if math.isfinite(duty) and duty > 0.0 else math.nan,
         ipsilateral_phase_lag=metrics["ipsilateral_phase_lag"],
         contralateral_phase_lag=metrics["contralateral_phase_lag"],
-        designed_step_period_s=nominal_cycle(config), designed_duty_factor=1.0 / (1.0 + r),
+        designed_step_period_s=nominal_cycle(config),
+        designed_duty_factor=1.0 / (1.0 + r),
         designed_ipsilateral_phase_lag=ipsilateral_difference(r) / (1.0 + r),
     )
 
@@ -162,8 +169,13 @@ def _speed_walk(config: SimulationConfig) -> GaitSpeedRow:
     return gait_speed_row(simulate(config))
 
 
-def gait_speed_configs(base: SimulationConfig, gaits: Iterable[str], ratios: Iterable[float] = SPEED_RATIOS,
-                       cycles: float = 1.5, min_duration: float = 3.0) -> list[SimulationConfig]:
+def gait_speed_configs(
+    base: SimulationConfig,
+    gaits: Iterable[str],
+    ratios: Iterable[float] = SPEED_RATIOS,
+    cycles: float = 1.5,
+    min_duration: float = 3.0,
+) -> list[SimulationConfig]:
     """The walks of :func:`gait_speed_rows`, gait-major then r."""
     configs = []
     for gait in _check_gaits(gaits):
@@ -173,8 +185,14 @@ def gait_speed_configs(base: SimulationConfig, gaits: Iterable[str], ratios: Ite
     return configs
 
 
-def gait_speed_rows(base: SimulationConfig, gaits: Iterable[str], ratios: Iterable[float] = SPEED_RATIOS,
-                    cycles: float = 1.5, min_duration: float = 3.0, processes: int = 2) -> list[GaitSpeedRow]:
+def gait_speed_rows(
+    base: SimulationConfig,
+    gaits: Iterable[str],
+    ratios: Iterable[float] = SPEED_RATIOS,
+    cycles: float = 1.5,
+    min_duration: float = 3.0,
+    processes: int = 2,
+) -> list[GaitSpeedRow]:
     """Experiment 1 (module docstring): one row per gait and r, from ``base`` with those set.
 
     Raises
@@ -226,8 +244,9 @@ class LagCourse:
     lag: np.ndarray
 
 
-def lag_courses(events: GaitEvents, pairs: Sequence[tuple[int, int]] = IPSILATERAL_EDGES + CONTRALATERAL_EDGES
-                ) -> list[LagCourse]:
+def lag_courses(
+    events: GaitEvents, pairs: Sequence[tuple[int, int]] = IPSILATERAL_EDGES + CONTRALATERAL_EDGES
+) -> list[LagCourse]:
     """Each pair's cycles and lags over the whole run (:func:`~stickinsect.sim.gait_events.phase_lags`)."""
     courses = []
     for pair in pairs:
@@ -286,8 +305,14 @@ class RecoveryCase:
     before_liftoff: float | None = None
 
 
-def recovery_config(base: SimulationConfig, gait: str, leg: str = "L2", block_time: float = 3.0,
-                    block_duration: float = 0.3, after_cycles: float = 6.0) -> SimulationConfig:
+def recovery_config(
+    base: SimulationConfig,
+    gait: str,
+    leg: str = "L2",
+    block_time: float = 3.0,
+    block_duration: float = 0.3,
+    after_cycles: float = 6.0,
+) -> SimulationConfig:
     """``base`` with ``gait``, the block, and a duration of ``after_cycles`` nominal cycles past the block.
 
     Raises
@@ -320,8 +345,10 @@ def block_before_liftoff(config: SimulationConfig, before: float) -> SimulationC
     lifts = _events(free).liftoffs[LEG_NAMES.index(config.block_leg)]
     lifts = lifts[lifts >= config.block_time]
     if not lifts.size:
-        raise InvalidInputError(f"leg {config.block_leg} does not lift off within 1.5 cycles of "
-                                f"{config.block_time:g} s in the walk without the block")
+        raise InvalidInputError(
+            f"leg {config.block_leg} does not lift off within 1.5 cycles of "
+            f"{config.block_time:g} s in the walk without the block"
+        )
     start = max(0.0, float(lifts[0]) - before)
     return config.replace(block_time=start, duration=config.duration + start - config.block_time)
 
@@ -418,15 +445,26 @@ def recovery_row(result: SimulationResult, steady_cycles: float = 2.0, tolerance
     steady_lags = {deviation.course.pair: deviation.steady_lag for deviation in deviations}
     group = lambda edges: circular_mean_fraction(np.array([steady_lags[e] for e in edges]))  # noqa: E731
     return RecoveryRow(
-        gait=config.controller.gait, r=config.controller.r, block_leg=config.block_leg,
-        held_from_s=result.block_held_from_s, held_until_s=result.block_held_until_s,
-        fell=result.fell, fall_reason=result.fall_reason, fall_time_s=float(time[-1]) if result.fell else None,
-        steady_ipsilateral_lag=group(IPSILATERAL_EDGES), steady_contralateral_lag=group(CONTRALATERAL_EDGES),
-        steady_spread=spread, max_lag_error=worst,
+        gait=config.controller.gait,
+        r=config.controller.r,
+        block_leg=config.block_leg,
+        held_from_s=result.block_held_from_s,
+        held_until_s=result.block_held_until_s,
+        fell=result.fell,
+        fall_reason=result.fall_reason,
+        fall_time_s=float(time[-1]) if result.fell else None,
+        steady_ipsilateral_lag=group(IPSILATERAL_EDGES),
+        steady_contralateral_lag=group(CONTRALATERAL_EDGES),
+        steady_spread=spread,
+        max_lag_error=worst,
         recovery_s=max(0.0, back - held_until) if confirmed and not result.fell else math.nan,
-        off_cycles=off, height_excursion=excursions[0], height_excursion_steady=excursions[1],
-        roll_excursion=excursions[2], roll_excursion_steady=excursions[3],
-        pitch_excursion=excursions[4], pitch_excursion_steady=excursions[5],
+        off_cycles=off,
+        height_excursion=excursions[0],
+        height_excursion_steady=excursions[1],
+        roll_excursion=excursions[2],
+        roll_excursion_steady=excursions[3],
+        pitch_excursion=excursions[4],
+        pitch_excursion_steady=excursions[5],
     )
 
 
@@ -438,10 +476,18 @@ def _recovery_walk(case: RecoveryCase) -> tuple[RecoveryRow, SimulationResult]:
     return recovery_row(result, case.steady_cycles, case.tolerance), result
 
 
-def recovery_walks(base: SimulationConfig, gaits: Iterable[str], leg: str = "L2", block_time: float = 3.0,
-                   block_duration: float = 0.3, after_cycles: float = 6.0, steady_cycles: float = 2.0,
-                   tolerance: float = 0.05, before_liftoff: float | None = None,
-                   processes: int = 2) -> list[tuple[RecoveryRow, SimulationResult]]:
+def recovery_walks(
+    base: SimulationConfig,
+    gaits: Iterable[str],
+    leg: str = "L2",
+    block_time: float = 3.0,
+    block_duration: float = 0.3,
+    after_cycles: float = 6.0,
+    steady_cycles: float = 2.0,
+    tolerance: float = 0.05,
+    before_liftoff: float | None = None,
+    processes: int = 2,
+) -> list[tuple[RecoveryRow, SimulationResult]]:
     """Experiment 2 (module docstring): each gait's blocked walk, its row and its result (for the
     figures); with ``before_liftoff`` (s) the block starts that long before the leg's lift-off
     (:func:`block_before_liftoff`).
@@ -451,8 +497,15 @@ def recovery_walks(base: SimulationConfig, gaits: Iterable[str], leg: str = "L2"
     InvalidInputError
         As :func:`recovery_config`, or ``steady_cycles`` longer than the walk before the block.
     """
-    cases = [RecoveryCase(recovery_config(base, gait, leg, block_time, block_duration, after_cycles),
-                          steady_cycles, tolerance, before_liftoff) for gait in _check_gaits(gaits)]
+    cases = [
+        RecoveryCase(
+            recovery_config(base, gait, leg, block_time, block_duration, after_cycles),
+            steady_cycles,
+            tolerance,
+            before_liftoff,
+        )
+        for gait in _check_gaits(gaits)
+    ]
     for case in cases:
         if steady_cycles * nominal_cycle(case.config) > block_time:
             raise InvalidInputError(
@@ -476,7 +529,7 @@ def recovery_markdown(rows: Sequence[RecoveryRow]) -> str:
     ]
     deg = 180.0 / math.pi
     for row in rows:
-        held = ("-" if row.held_from_s is None else f"{row.held_from_s:.3f}-{row.held_until_s:.3f}")
+        held = "-" if row.held_from_s is None else f"{row.held_from_s:.3f}-{row.held_until_s:.3f}"
         walks = "yes" if not row.fell else f"no at {row.fall_time_s:.2f} s: {row.fall_reason}"
         recovery = _number(row.recovery_s, digits=2) if math.isfinite(row.recovery_s) else "not recovered"
         lines.append(
@@ -585,8 +638,14 @@ def step_trial(variant: Variant, base: SimulationConfig, height: float, start: f
     config = config.replace(duration=step_duration(config, start))
     result = Simulation(config).run(callback=_StopOnTop(height, config.terrain))
     on_top = stood_on_top(result, height)
-    return StepTrial(variant.label, height, bool(on_top.all() and not result.fell), int(on_top.sum()),
-                     result.fell, result.fall_reason)
+    return StepTrial(
+        variant.label,
+        height,
+        bool(on_top.all() and not result.fell),
+        int(on_top.sum()),
+        result.fell,
+        result.fall_reason,
+    )
 
 
 @dataclass(frozen=True)
@@ -626,8 +685,15 @@ def _bisect(job: _Bisection) -> StepResult:
     return StepResult(job.variant.label, job.variant.gait, climbed, failed, tuple(trials))
 
 
-def step_heights(base: SimulationConfig, variants: Sequence[Variant], low: float = 0.0, high: float = 8e-3,
-                 iterations: int = 2, start: float = 0.025, processes: int = 2) -> list[StepResult]:
+def step_heights(
+    base: SimulationConfig,
+    variants: Sequence[Variant],
+    low: float = 0.0,
+    high: float = 8e-3,
+    iterations: int = 2,
+    start: float = 0.025,
+    processes: int = 2,
+) -> list[StepResult]:
     """Experiment 3a (module docstring): each variant's largest step, bisected in
     ``(low, high]`` (m) with ``iterations`` halvings after a first trial at ``high``.
 
@@ -646,16 +712,19 @@ def step_heights(base: SimulationConfig, variants: Sequence[Variant], low: float
 
 def step_markdown(results: Sequence[StepResult]) -> str:
     """The largest step per variant, and every height tried (mm: climbed, or x with the feet on top)."""
-    lines = ["| variant | largest step climbed (mm) | lowest not climbed (mm) | trials (mm: climbed / x feet on top) |",
-             "| --- | ---: | ---: | --- |"]
+    lines = [
+        "| variant | largest step climbed (mm) | lowest not climbed (mm) | trials (mm: climbed / x feet on top) |",
+        "| --- | ---: | ---: | --- |",
+    ]
     for result in results:
         tried = ", ".join(
-            f"{trial.height * 1e3:.2f}: " + ("yes" if trial.climbed else f"x {trial.feet_on_top}/6"
-                                             + (" fell" if trial.fell else ""))
+            f"{trial.height * 1e3:.2f}: "
+            + ("yes" if trial.climbed else f"x {trial.feet_on_top}/6" + (" fell" if trial.fell else ""))
             for trial in sorted(result.trials, key=lambda trial: trial.height)
         )
-        lines.append(f"| {result.label} | {_number(result.climbed, 1e3, 2)} | {_number(result.failed, 1e3, 2)} "
-                     f"| {tried} |")
+        lines.append(
+            f"| {result.label} | {_number(result.climbed, 1e3, 2)} | {_number(result.failed, 1e3, 2)} | {tried} |"
+        )
     return "\n".join(lines)
 
 
@@ -684,13 +753,25 @@ def _bump_walk(job: tuple[Variant, SimulationConfig]) -> BumpTrial:
     distance = controller.stride_length * controller.r / controller.t_swing * config.duration
     progress = float(result.q[-1, 0] - result.q[0, 0]) / distance
     seed = int(config.terrain.rsplit("seed=", 1)[1])
-    return BumpTrial(variant.label, seed, progress, bool(not result.fell and progress >= MIN_PROGRESS),
-                     result.fell, result.fall_reason)
+    return BumpTrial(
+        variant.label,
+        seed,
+        progress,
+        bool(not result.fell and progress >= MIN_PROGRESS),
+        result.fell,
+        result.fall_reason,
+    )
 
 
-def bump_trials(base: SimulationConfig, variants: Sequence[Variant], amplitude: float = 2.5e-3,
-                seeds: Iterable[int] = (0, 1, 2), duration: float = 3.0, wavelength: float = 0.02,
-                processes: int = 2) -> list[BumpTrial]:
+def bump_trials(
+    base: SimulationConfig,
+    variants: Sequence[Variant],
+    amplitude: float = 2.5e-3,
+    seeds: Iterable[int] = (0, 1, 2),
+    duration: float = 3.0,
+    wavelength: float = 0.02,
+    processes: int = 2,
+) -> list[BumpTrial]:
     """Experiment 3b (module docstring): each variant over the bumps of every seed, variant-major.
 
     Raises
@@ -698,8 +779,11 @@ def bump_trials(base: SimulationConfig, variants: Sequence[Variant], amplitude: 
     InvalidInputError
         A bad amplitude, seed or duration (the terrain and the configuration check them).
     """
-    jobs = [(variant, variant.config(base).replace(terrain=bumps_spec(amplitude, seed, wavelength), duration=duration))
-            for variant in variants for seed in seeds]
+    jobs = [
+        (variant, variant.config(base).replace(terrain=bumps_spec(amplitude, seed, wavelength), duration=duration))
+        for variant in variants
+        for seed in seeds
+    ]
     return map_tasks(_bump_walk, jobs, RunOptions(workers=processes))
 
 
@@ -708,7 +792,9 @@ def bumps_markdown(trials: Sequence[BumpTrial]) -> str:
     lines = ["| variant | completed | progress per seed | falls |", "| --- | ---: | --- | --- |"]
     for label in dict.fromkeys(trial.label for trial in trials):
         group = [trial for trial in trials if trial.label == label]
-        falls = sorted({trial.fall_reason.split(":")[0] for trial in group if trial.fell and trial.fall_reason is not None})
+        falls = sorted(
+            {trial.fall_reason.split(":")[0] for trial in group if trial.fell and trial.fall_reason is not None}
+        )
         lines.append(
             f"| {label} | {sum(trial.completed for trial in group)}/{len(group)} | "
             + ", ".join(f"{trial.seed}: {trial.progress:.2f}" for trial in group)
@@ -718,11 +804,44 @@ def bumps_markdown(trials: Sequence[BumpTrial]) -> str:
 
 
 __all__ = [
-    "block_before_liftoff", "block_window", "bump_trials", "bumps_markdown", "bumps_spec", "BumpTrial",
-    "CONFIRM_CYCLES", "default_gaits", "default_variants", "gait_speed_configs", "gait_speed_markdown",
-    "gait_speed_row", "gait_speed_rows", "GaitSpeedRow", "lag_courses", "lag_deviations", "lag_error", "LagCourse",
-    "LagDeviation", "MIN_PROGRESS", "nominal_cycle", "recovery_config", "recovery_markdown", "recovery_row",
-    "recovery_rows", "recovery_walks", "RecoveryCase", "RecoveryRow", "RESPONSES_OFF", "speed_duration",
-    "SPEED_RATIOS", "step_duration", "step_heights", "step_markdown", "step_spec", "step_trial", "StepResult",
-    "StepTrial", "stood_on_top", "Variant",
+    "block_before_liftoff",
+    "block_window",
+    "bump_trials",
+    "bumps_markdown",
+    "bumps_spec",
+    "BumpTrial",
+    "CONFIRM_CYCLES",
+    "default_gaits",
+    "default_variants",
+    "gait_speed_configs",
+    "gait_speed_markdown",
+    "gait_speed_row",
+    "gait_speed_rows",
+    "GaitSpeedRow",
+    "lag_courses",
+    "lag_deviations",
+    "lag_error",
+    "LagCourse",
+    "LagDeviation",
+    "MIN_PROGRESS",
+    "nominal_cycle",
+    "recovery_config",
+    "recovery_markdown",
+    "recovery_row",
+    "recovery_rows",
+    "recovery_walks",
+    "RecoveryCase",
+    "RecoveryRow",
+    "RESPONSES_OFF",
+    "speed_duration",
+    "SPEED_RATIOS",
+    "step_duration",
+    "step_heights",
+    "step_markdown",
+    "step_spec",
+    "step_trial",
+    "StepResult",
+    "StepTrial",
+    "stood_on_top",
+    "Variant",
 ]

@@ -48,8 +48,11 @@ def gait_speed_figure(rows: Sequence[GaitSpeedRow]) -> Figure:
     designed = {
         (0, 0): ("duty factor", 1.0 / (1.0 + r), "duty_factor"),
         (0, 1): ("emergent r = 1/duty - 1", r, "emergent_r"),
-        (1, 0): ("ipsilateral lag (cycles)", np.array([ipsilateral_difference(x) for x in r]) / (1.0 + r),
-                 "ipsilateral_phase_lag"),
+        (1, 0): (
+            "ipsilateral lag (cycles)",
+            np.array([ipsilateral_difference(x) for x in r]) / (1.0 + r),
+            "ipsilateral_phase_lag",
+        ),
         (1, 1): ("contralateral lag (cycles)", np.full_like(r, 0.5), "contralateral_phase_lag"),
     }
     gaits = list(dict.fromkeys(row.gait for row in rows))
@@ -59,8 +62,15 @@ def gait_speed_figure(rows: Sequence[GaitSpeedRow]) -> Figure:
         for k, gait in enumerate(gaits):
             group = [row for row in rows if row.gait == gait]
             values = [math.nan if row.fell else getattr(row, field) for row in group]  # a fall's half is no gait
-            ax.plot([row.r for row in group], values, _MARKERS[k % len(_MARKERS)],
-                    ls="--", lw=0.7, label=gait, mfc="none" if k else None)
+            ax.plot(
+                [row.r for row in group],
+                values,
+                _MARKERS[k % len(_MARKERS)],
+                ls="--",
+                lw=0.7,
+                label=gait,
+                mfc="none" if k else None,
+            )
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
     for ax in axes[1]:
@@ -70,8 +80,9 @@ def gait_speed_figure(rows: Sequence[GaitSpeedRow]) -> Figure:
     return figure
 
 
-def recovery_figure(walks: Sequence[tuple[RecoveryRow, SimulationResult]], tolerance: float = 0.05,
-                    steady_cycles: float = 2.0) -> Figure:
+def recovery_figure(
+    walks: Sequence[tuple[RecoveryRow, SimulationResult]], tolerance: float = 0.05, steady_cycles: float = 2.0
+) -> Figure:
     """Per walk (a column): the pairs' lag deviations (top), the body height and attitude (bottom)."""
     columns = len(walks)
     figure = new_figure((4.2 * columns, 6.0))
@@ -81,8 +92,14 @@ def recovery_figure(walks: Sequence[tuple[RecoveryRow, SimulationResult]], toler
         top, bottom = axes[0, c], axes[1, c]
         for deviation in lag_deviations(result, steady_cycles):
             i, j = deviation.course.pair
-            top.plot(deviation.course.end, deviation.error, ".-", lw=0.7, ms=3,
-                     label=f"{LEG_NAMES[j - 1]} after {LEG_NAMES[i - 1]}")
+            top.plot(
+                deviation.course.end,
+                deviation.error,
+                ".-",
+                lw=0.7,
+                ms=3,
+                label=f"{LEG_NAMES[j - 1]} after {LEG_NAMES[i - 1]}",
+            )
         top.axhspan(-tolerance, tolerance, color="0.85", zorder=0)
         recovery = row.recovery_s
         title = f"{row.gait}: " + (f"back in {recovery:.2f} s" if math.isfinite(recovery) else "not recovered")

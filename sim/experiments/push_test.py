@@ -121,11 +121,11 @@ def push_table(trials: list[PushTrial], config: SimulationConfig, weight: float)
             cells.append(f"{sum(not trial.fell for trial in group)}/{len(group)}")
         lines.append(f"| {force * 1e3:g} | {force / weight:.1f} | " + " | ".join(cells) + " |")
     lines.append(
-        "| robust limit (mN) | | "
-        + " | ".join(f"{robust_limit(trials, method) * 1e3:g}" for method in methods)
-        + " |"
+        "| robust limit (mN) | | " + " | ".join(f"{robust_limit(trials, method) * 1e3:g}" for method in methods) + " |"
     )
-    reasons = sorted({trial.fall_reason.split(":")[0] for trial in trials if trial.fell and trial.fall_reason is not None})
+    reasons = sorted(
+        {trial.fall_reason.split(":")[0] for trial in trials if trial.fell and trial.fall_reason is not None}
+    )
     if reasons:
         lines += ["", "Falls: " + "; ".join(reasons) + "."]
     return "\n".join(lines)

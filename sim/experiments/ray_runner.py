@@ -142,12 +142,14 @@ def run_batch(configs: Sequence[SimulationConfig]) -> list[SimulationResult]:
 def case_record(config: SimulationConfig, result: SimulationResult, condense: Condense | None) -> dict[str, Any]:
     """The results file's line of a case: ``config`` as given, the run's ``summary`` and
     the command's ``row`` (``condense(result)``, or None)."""
-    return {"config": config.to_dict(), "summary": result.summary(),
-            "row": None if condense is None else condense(result)}
+    return {
+        "config": config.to_dict(),
+        "summary": result.summary(),
+        "row": None if condense is None else condense(result),
+    }
 
 
-def _batch_outcomes(configs: list[SimulationConfig], condense: Condense | None,
-                    keep: list[bool]) -> list[CaseOutcome]:
+def _batch_outcomes(configs: list[SimulationConfig], condense: Condense | None, keep: list[bool]) -> list[CaseOutcome]:
     """A Ray task: run the batch and condense each run where it ran, so that only the
     records (and the runs asked for) travel back."""
     return [
@@ -189,8 +191,13 @@ def connect(options: RunOptions) -> Any:
         if address is not None:
             _check_answers(address)
         if address is None:  # "local": a new Ray, never one that `ray start` left running here
-            ray.init(address="local", num_cpus=options.workers, include_dashboard=False,
-                     logging_level=logging.WARNING, log_to_driver=False)
+            ray.init(
+                address="local",
+                num_cpus=options.workers,
+                include_dashboard=False,
+                logging_level=logging.WARNING,
+                log_to_driver=False,
+            )
         else:
             ray.init(address=address, logging_level=logging.WARNING, log_to_driver=False)
     return ray
@@ -277,8 +284,9 @@ def run_cases(
     return [outcomes[key] for key in keys]
 
 
-def map_tasks(function: Callable[[Item], Outcome], items: Sequence[Item],
-              options: RunOptions = RunOptions()) -> list[Outcome]:
+def map_tasks(
+    function: Callable[[Item], Outcome], items: Sequence[Item], options: RunOptions = RunOptions()
+) -> list[Outcome]:
     """``[function(item) for item in items]``, each call one Ray task, in the order of ``items``.
 
     For experiments whose unit of work is more than one walk (a bisection, a walk and its
@@ -293,9 +301,15 @@ def map_tasks(function: Callable[[Item], Outcome], items: Sequence[Item],
     return list(ray.get([remote.remote(item) for item in items]))
 
 
-def _run_todo(todo: list[tuple[str, SimulationConfig]], condense: Condense | None, options: RunOptions,
-              keep: Callable[[SimulationConfig], bool] | None, outcomes: dict[str, CaseOutcome],
-              results: ResultsFile | None, total: int) -> None:
+def _run_todo(
+    todo: list[tuple[str, SimulationConfig]],
+    condense: Condense | None,
+    options: RunOptions,
+    keep: Callable[[SimulationConfig], bool] | None,
+    outcomes: dict[str, CaseOutcome],
+    results: ResultsFile | None,
+    total: int,
+) -> None:
     """Send the cases not done yet in batches, record each batch as it returns."""
     from tqdm import tqdm
 
@@ -305,7 +319,7 @@ def _run_todo(todo: list[tuple[str, SimulationConfig]], condense: Condense | Non
     remote = _remote_batch()
     pending = {}
     for start in range(0, len(todo), size):
-        batch = todo[start:start + size]
+        batch = todo[start : start + size]
         configs = [config for _, config in batch]
         flags = [bool(keep and keep(config)) for config in configs]
         pending[remote.remote(configs, condense, flags)] = [key for key, _ in batch]

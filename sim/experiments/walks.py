@@ -57,8 +57,9 @@ def walk_cases(
     return [WalkCase(r, m, d, duration) for d in dynamics for r in ratios for m in methods]
 
 
-def run_walks(cases: list[WalkCase], options: RunOptions = RunOptions(),
-              keep: Callable[[WalkCase], bool] | None = None) -> list[CaseOutcome]:
+def run_walks(
+    cases: list[WalkCase], options: RunOptions = RunOptions(), keep: Callable[[WalkCase], bool] | None = None
+) -> list[CaseOutcome]:
     """Every case's outcome (its summary, and its whole run where ``keep(case)``), in
     order, through :func:`~stickinsect.sim.experiments.ray_runner.run_cases`."""
     kept = {case.config() for case in cases if keep is not None and keep(case)}

@@ -116,13 +116,15 @@ class Blocks(VectorisedTerrain):
         start_x = checked_finite("start_x", start_x)
         base_height = checked_finite("base_height", base_height)
         k = np.arange(n_steps)
-        blocks = np.column_stack([
-            start_x + k * step_depth,
-            start_x + (k + 1) * step_depth,
-            np.full(n_steps, -width / 2),
-            np.full(n_steps, width / 2),
-            base_height + (k + 1) * step_height,
-        ])
+        blocks = np.column_stack(
+            [
+                start_x + k * step_depth,
+                start_x + (k + 1) * step_depth,
+                np.full(n_steps, -width / 2),
+                np.full(n_steps, width / 2),
+                base_height + (k + 1) * step_height,
+            ]
+        )
         return cls(blocks, base_height=base_height, bevel=bevel)
 
     def _levels(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

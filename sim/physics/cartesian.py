@@ -28,6 +28,7 @@ from stickinsect.insect.robot import LeggedRobot, ModelTerms
 _UP = np.array([0.0, 0.0, 1.0])
 _layout_up: dict[int, np.ndarray] = {}  # the default (+z) normals array per foot count
 
+
 # ---------------------------------------------------------------------------- index layout
 class Layout:
     """Index arrays and constants of one robot (computed once per robot).
@@ -39,7 +40,7 @@ class Layout:
     def __init__(self, robot: LeggedRobot) -> None:
         n, nv = robot.n_feet, robot.nv
         self.n_feet, self.nv = n, nv
-        x_columns = (6 + 3 * np.arange(n)[:, None] + np.arange(3)[None, :])  # (N, 3)
+        x_columns = 6 + 3 * np.arange(n)[:, None] + np.arange(3)[None, :]  # (N, 3)
         self.foot_rows = x_columns  # rows of x holding foot k
         self.up = _layout_up.setdefault(n, np.broadcast_to(_UP, (n, 3)))
         self.gravity = robot.gravity_magnitude
@@ -240,5 +241,3 @@ def scatter_feet(mask: np.ndarray, rows: np.ndarray) -> np.ndarray:
     out = np.zeros((mask.size, 3))
     out[mask] = rows.reshape(-1, 3)
     return out
-
-

@@ -101,7 +101,9 @@ class CompliantIntegrator(ContactModel):
     their tangential anchors, ``sliding`` those on the edge of the friction cone.
     """
 
-    def __init__(self, robot: LeggedRobot, contact: CompliantContact | None = None, ground: Terrain | None = None) -> None:
+    def __init__(
+        self, robot: LeggedRobot, contact: CompliantContact | None = None, ground: Terrain | None = None
+    ) -> None:
         super().__init__(robot, ground)
         self.contact = CompliantContact() if contact is None else contact
 

@@ -14,4 +14,3 @@ def mechanical_energy(robot: LeggedRobot, q: np.ndarray, v: np.ndarray) -> float
     kinetic = pin.computeKineticEnergy(model, data, q, v)
     potential = pin.computePotentialEnergy(model, data, q)
     return float(kinetic + potential)
-

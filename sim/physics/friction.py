@@ -63,7 +63,12 @@ def unit_tangential(forces: np.ndarray, normals: np.ndarray) -> np.ndarray:
 
 
 def mixed_system(
-    system: CartesianSystem, stick: np.ndarray, slide: np.ndarray, normals: np.ndarray, directions: np.ndarray, mu: float
+    system: CartesianSystem,
+    stick: np.ndarray,
+    slide: np.ndarray,
+    normals: np.ndarray,
+    directions: np.ndarray,
+    mu: float,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """The constraint rows of sticking and sliding feet and their force directions.
 
@@ -200,5 +205,3 @@ def friction_state(
     sliding = np.zeros(n, dtype=bool) if sliding is None else np.asarray(sliding, dtype=bool) & mask
     directions = np.zeros((n, 3)) if directions is None else np.nan_to_num(np.asarray(directions, dtype=float))
     return sliding, directions
-
-

@@ -158,10 +158,14 @@ def impact(
     if friction is not None:
         sliding, slip_directions = friction_state(mask, sliding, slip_directions)
 
-        def solve_sliding(active: np.ndarray, slide: np.ndarray, directions: np.ndarray) -> tuple[np.ndarray, np.ndarray, Any]:
+        def solve_sliding(
+            active: np.ndarray, slide: np.ndarray, directions: np.ndarray
+        ) -> tuple[np.ndarray, np.ndarray, Any]:
             if not slide.any():
                 return solve(active)
-            rows, sliders, C, W, M_inverse_BT, A = mixed_system(system, active & ~slide, slide, normals, directions, friction)
+            rows, sliders, C, W, M_inverse_BT, A = mixed_system(
+                system, active & ~slide, slide, normals, directions, friction
+            )
             lam = solve_mixed(A, -(C @ v))
             v_after = v + M_inverse_BT @ lam
             impulses = mixed_forces(mask.size, rows, sliders, W, lam)
@@ -170,8 +174,16 @@ def impact(
             return impulses, foot_velocities.reshape(-1, 3), (v_after, impulses)
 
         final, (v_after, impulses), slide, directions = frictional_active_set(
-            mask, sliding, slip_directions, normals, friction, solve_sliding, impulse_tolerance, VELOCITY_TOLERANCE,
-            unilateral, None if may_slip is None else contact_mask(robot, may_slip),
+            mask,
+            sliding,
+            slip_directions,
+            normals,
+            friction,
+            solve_sliding,
+            impulse_tolerance,
+            VELOCITY_TOLERANCE,
+            unilateral,
+            None if may_slip is None else contact_mask(robot, may_slip),
         )
         return ImpactResult(v_after, impulses, final, mask & ~final, slide, directions, slide & ~sliding)
     if unilateral and mask.any():
@@ -221,9 +233,7 @@ def project_velocity(
         zero = np.zeros((slide.size, 3))
         rows, sliders, C, _, M_inverse_CT, A = mixed_system(system, in_contact & ~slide, slide, normals, zero, 0.0)
         targets = np.reshape(target_foot_velocities, (-1, 3))
-        target = np.concatenate(
-            [targets.reshape(-1)[rows], np.einsum("ki,ki->k", normals[sliders], targets[sliders])]
-        )
+        target = np.concatenate([targets.reshape(-1)[rows], np.einsum("ki,ki->k", normals[sliders], targets[sliders])])
         return v + M_inverse_CT @ solve_mixed(A, target - C @ v)
     target = np.reshape(target_foot_velocities, -1)[rows]
     if dynamics == "thesis" or not system.with_inertia:
@@ -231,5 +241,3 @@ def project_velocity(
         xdot[6 + rows] = target
         return system.J_inverse @ xdot
     return velocity_jump(system, v, in_contact, target)[0]
-
-

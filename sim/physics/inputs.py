@@ -143,5 +143,3 @@ def applied_force(robot: LeggedRobot, tau: npt.ArrayLike, external_force: npt.Ar
     if not np.all(np.isfinite(external_force)):
         raise NonFiniteError(f"external_force holds non-finite values: {external_force.tolist()}")
     return tau + external_force
-
-

@@ -149,9 +149,18 @@ class RigidIntegrator(ContactModel):
         # resting on the ground unloaded, to chatter in and out of contact. Whether it
         # lifts off is decided by the contact forces right after (unilateral active set).
         result = impact(
-            self.robot, terms.q, terms.v, held, self.dynamics, terms=terms,
-            unilateral=False, normals=normals, friction=self.friction,
-            sliding=state.sliding, slip_directions=state.slip_directions, may_slip=touching & ~state.held,
+            self.robot,
+            terms.q,
+            terms.v,
+            held,
+            self.dynamics,
+            terms=terms,
+            unilateral=False,
+            normals=normals,
+            friction=self.friction,
+            sliding=state.sliding,
+            slip_directions=state.slip_directions,
+            may_slip=touching & ~state.held,
         )
         state.put_down(touching & result.in_contact, self.ground.surface_points(feet))
         state.lift(result.released)
@@ -190,8 +199,13 @@ class RigidIntegrator(ContactModel):
         # of a sliding foot only the normal component.
         target = (state.anchors - terms.foot_positions) / h
         v_new = project_velocity(
-            dynamics.system, v_new, state.in_contact, target, self.dynamics,
-            sliding=state.sliding, normals=ground_normals(self.ground, terms.foot_positions),
+            dynamics.system,
+            v_new,
+            state.in_contact,
+            target,
+            self.dynamics,
+            sliding=state.sliding,
+            normals=ground_normals(self.ground, terms.foot_positions),
         )
         return pin.integrate(model, q, v_new * h), v_new
 
@@ -265,8 +279,17 @@ class RigidIntegrator(ContactModel):
                 break
             normals = ground_normals(self.ground, terms.foot_positions)
             dynamics = solve_contact_dynamics(
-                robot, terms, tau, state.in_contact, self.dynamics, True, normals,
-                self.friction, state.sliding, state.slip_directions, state.holding,
+                robot,
+                terms,
+                tau,
+                state.in_contact,
+                self.dynamics,
+                True,
+                normals,
+                self.friction,
+                state.sliding,
+                state.slip_directions,
+                state.holding,
             )
             if np.count_nonzero(dynamics.released):
                 state.lift(dynamics.released)
@@ -277,8 +300,13 @@ class RigidIntegrator(ContactModel):
             h = remaining
             if self.locate_touchdown:
                 h, due = locate_touchdown(
-                    terms, dynamics.cartesian_acceleration, ~state.in_contact, remaining,
-                    self.ground, self.scheme, self.contact_tolerance,
+                    terms,
+                    dynamics.cartesian_acceleration,
+                    ~state.in_contact,
+                    remaining,
+                    self.ground,
+                    self.scheme,
+                    self.contact_tolerance,
                 )
             q_new, v_new = self._advance(terms, dynamics, state, h)
             forces += h * dynamics.forces
@@ -301,4 +329,3 @@ class RigidIntegrator(ContactModel):
             terms=terms,
             dynamics=dynamics,
         )
-

@@ -21,7 +21,11 @@ def pinocchio_contacts(robot: LeggedRobot, mask: np.ndarray) -> tuple[list[Any],
         frame = model.frames[robot.foot_frame_ids[k]]
         models.append(
             pin.RigidConstraintModel(
-                pin.ContactType.CONTACT_3D, model, frame.parentJoint, frame.placement, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+                pin.ContactType.CONTACT_3D,
+                model,
+                frame.parentJoint,
+                frame.placement,
+                pin.ReferenceFrame.LOCAL_WORLD_ALIGNED,
             )
         )
     datas = pin.StdVec_RigidConstraintData()

@@ -113,7 +113,6 @@ class ContactDynamicsResult:
     slipped: np.ndarray | None = None
 
 
-
 def check_dynamics(dynamics: str) -> None:
     """Raise :class:`InvalidInputError` unless ``dynamics`` is one of :data:`DYNAMICS_MODES`."""
     if dynamics not in DYNAMICS_MODES:
@@ -153,7 +152,6 @@ def exact_solve(
     return a, cartesian_acceleration(system, a, drift, rows), forces
 
 
-
 def exact_dynamics(
     robot: LeggedRobot,
     terms: ModelTerms,
@@ -178,19 +176,32 @@ def exact_dynamics(
     if mu is not None:
         sliding, directions = friction_state(mask, sliding, directions)
 
-        def solve_sliding(active: np.ndarray, slide: np.ndarray, slide_directions: np.ndarray) -> tuple[np.ndarray, np.ndarray, Any]:
+        def solve_sliding(
+            active: np.ndarray, slide: np.ndarray, slide_directions: np.ndarray
+        ) -> tuple[np.ndarray, np.ndarray, Any]:
             if not slide.any():
                 a, xddot, forces = exact_solve(system, a0, drift, active)
             else:
-                a, xddot, forces = sliding_solve(system, a0, drift, active & ~slide, slide, normals, slide_directions, mu)
+                a, xddot, forces = sliding_solve(
+                    system, a0, drift, active & ~slide, slide, normals, slide_directions, mu
+                )
             return forces, xddot[6:].reshape(-1, 3), (a, xddot, forces)
 
         final, (a, xddot, forces), slide, directions = frictional_active_set(
-            mask, sliding, directions, normals, mu, solve_sliding, force_tolerance, motion_tolerance, unilateral,
+            mask,
+            sliding,
+            directions,
+            normals,
+            mu,
+            solve_sliding,
+            force_tolerance,
+            motion_tolerance,
+            unilateral,
             kept=held,
         )
         friction = {"sliding": slide, "slip_directions": directions, "slipped": slide & ~sliding}
     else:
+
         def solve(active: np.ndarray) -> tuple[np.ndarray, np.ndarray, Any]:
             a, xddot, forces = exact_solve(system, a0, drift, active)
             return forces, xddot[6:].reshape(-1, 3), (a, xddot, forces)
@@ -315,8 +326,9 @@ def contact_dynamics(
     friction = check_friction_dynamics(check_friction(friction), dynamics)
     if sliding is not None:
         sliding = contact_mask(robot, sliding)
-    return solve_contact_dynamics(robot, terms, tau, mask, dynamics, unilateral, normals, friction, sliding, slip_directions)
-
+    return solve_contact_dynamics(
+        robot, terms, tau, mask, dynamics, unilateral, normals, friction, sliding, slip_directions
+    )
 
 
 def solve_contact_dynamics(
@@ -387,5 +399,3 @@ def forward_dynamics(
         terms = robot.compute_terms(q, v)
     result = contact_dynamics(robot, terms, tau, in_contact, mode, unilateral=unilateral)
     return result.a, result.forces
-
-

@@ -78,7 +78,10 @@ class ContactState:
     def copy(self) -> ContactState:
         """An independent copy (every array copied)."""
         return ContactState(
-            self.in_contact.copy(), self.anchors.copy(), self.sliding.copy(), self.slip_directions.copy(),
+            self.in_contact.copy(),
+            self.anchors.copy(),
+            self.sliding.copy(),
+            self.slip_directions.copy(),
             self.held.copy(),
         )
 
@@ -143,4 +146,3 @@ class StepResult:
     slips: np.ndarray | None = None
     terms: ModelTerms | None = field(default=None, repr=False)
     dynamics: ContactDynamicsResult | None = field(default=None, repr=False)
-

@@ -130,7 +130,9 @@ def _build(spec: str) -> Terrain:
         try:
             heights = np.load(path, allow_pickle=False)
         except (OSError, ValueError, EOFError) as error:  # EOFError: an empty or truncated file
-            raise ModelFileError(f"terrain height field {str(path)!r} cannot be read: {error or 'empty file'}") from None
+            raise ModelFileError(
+                f"terrain height field {str(path)!r} cannot be read: {error or 'empty file'}"
+            ) from None
         if not isinstance(heights, np.ndarray):  # an .npz archive
             raise ModelFileError(f"terrain height field {str(path)!r} is not a .npy array")
         spacing = _take(options, spec, "spacing")

@@ -118,4 +118,3 @@ def locate_touchdown(
     if which is None and best == horizon:
         return horizon, None
     return best, which
-

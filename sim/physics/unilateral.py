@@ -60,9 +60,7 @@ def active_set(
             normal_motion = np.einsum("ki,ki->k", per_foot_motion, normals).tolist()
         held = active.tolist()
         pulling = [k for k in feet if held[k] and releasable[k] and normal_force[k] < -force_tolerance]
-        penetrating = [
-            k for k in feet if is_candidate[k] and not held[k] and normal_motion[k] < -motion_tolerance
-        ]
+        penetrating = [k for k in feet if is_candidate[k] and not held[k] and normal_motion[k] < -motion_tolerance]
         if not (pulling or penetrating):
             return active, payload
         merit = (-sum(normal_force[k] for k in pulling), -sum(normal_motion[k] for k in penetrating))
@@ -74,5 +72,3 @@ def active_set(
             active[min(penetrating, key=normal_motion.__getitem__)] = True
     _, active, payload = min(seen.values(), key=lambda entry: entry[0])
     return active, payload
-
-

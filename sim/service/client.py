@@ -187,8 +187,13 @@ class SimulationClient:
         (:meth:`updates`, :meth:`wait_done`). Settings left ``None`` keep their values.
         """
         fields = {
-            "duration": duration, "time_step": time_step, "time_interval": time_interval,
-            "r": r, "leg_kp": leg_kp, "leg_kd": leg_kd, "method": method,
+            "duration": duration,
+            "time_step": time_step,
+            "time_interval": time_interval,
+            "r": r,
+            "leg_kp": leg_kp,
+            "leg_kd": leg_kd,
+            "method": method,
         }
         return self._request("SIM", **{name: value for name, value in fields.items() if value is not None})
 

@@ -38,7 +38,9 @@ class DataDirectory:
         if not root.is_dir():
             raise InvalidInputError(f"--data-dir must be an existing directory, got {str(path)!r}")
         if "," in str(root) or "=" in str(root):
-            raise InvalidInputError(f"--data-dir cannot hold ',' or '=' (terrain specs split on them), got {str(root)!r}")
+            raise InvalidInputError(
+                f"--data-dir cannot hold ',' or '=' (terrain specs split on them), got {str(root)!r}"
+            )
         self.root = root
 
     def resolve(self, name: str) -> Path:

@@ -20,12 +20,17 @@ from stickinsect.sim.viz.viewer import finished_within
 RECORDER_CLOSE_TIMEOUT = 10.0
 
 
-def close_within(close: Callable[[], None], timeout: float = RECORDER_CLOSE_TIMEOUT, what: str = "the recording") -> None:
+def close_within(
+    close: Callable[[], None], timeout: float = RECORDER_CLOSE_TIMEOUT, what: str = "the recording"
+) -> None:
     """Call ``close()``, waiting at most ``timeout`` seconds; after that, warn and go on
     (``close`` goes on in a daemon thread). An exception it raises is raised here."""
     if not finished_within(close, timeout):
-        print(f"stickinsect serve: warning: {what} did not close within {timeout:g} s; it may be incomplete",
-              file=sys.stderr, flush=True)
+        print(
+            f"stickinsect serve: warning: {what} did not close within {timeout:g} s; it may be incomplete",
+            file=sys.stderr,
+            flush=True,
+        )
 
 
 __all__ = ["RECORDER_CLOSE_TIMEOUT", "close_within"]

@@ -203,14 +203,25 @@ class ControlPanel:
             field.observe(lambda change, name=name: self._on_setting(name, change["new"]), names="value")
         r = self._settings["r"]
         self.r_slider = widgets.FloatSlider(
-            value=r.default, min=r.schema.minimum, max=r.schema.maximum, step=0.01, description="r slider",
-            continuous_update=False, style=_DESCRIPTION_STYLE, layout=_FIELD_LAYOUT,
+            value=r.default,
+            min=r.schema.minimum,
+            max=r.schema.maximum,
+            step=0.01,
+            description="r slider",
+            continuous_update=False,
+            style=_DESCRIPTION_STYLE,
+            layout=_FIELD_LAYOUT,
         )
         self.r_slider.observe(self._on_r_slider, names="value")
         method = field_setting("method")
-        self.method = widgets.Dropdown(options=method.allowed(), value=SimulationConfig().controller.method,
-                                       description="method", tooltip=method.help,
-                                       style=_DESCRIPTION_STYLE, layout=_FIELD_LAYOUT)
+        self.method = widgets.Dropdown(
+            options=method.allowed(),
+            value=SimulationConfig().controller.method,
+            description="method",
+            tooltip=method.help,
+            style=_DESCRIPTION_STYLE,
+            layout=_FIELD_LAYOUT,
+        )
         self.method.observe(self._on_method, names="value")
         self.reset_button = _button("RESET", "", "back to the initial condition (4.4)", self.reset)
         self.sim_button = _button("SIM", "success", "run for the duration with these settings", self.sim)
@@ -223,22 +234,36 @@ class ControlPanel:
 
     def _layout(self, graphics: widgets.Widget) -> widgets.Widget:
         def panel(title: str, body: widgets.Widget) -> widgets.Widget:
-            return widgets.VBox([widgets.HTML(f"<h3 style='margin:4px 0'>{title}</h3>"), body],
-                                layout=widgets.Layout(border="1px solid #ccc", padding="6px", margin="4px"))
+            return widgets.VBox(
+                [widgets.HTML(f"<h3 style='margin:4px 0'>{title}</h3>"), body],
+                layout=widgets.Layout(border="1px solid #ccc", padding="6px", margin="4px"),
+            )
 
         s = self.settings
-        control = widgets.VBox([
-            s["r"], self.r_slider, s["leg_kp"], s["leg_kd"], self.method,
-            s["time_step"], s["time_interval"], s["duration"],
-            widgets.HBox([self.reset_button, self.sim_button, self.stop_button], layout=_FIELD_LAYOUT),
-            self.status,
-        ])
+        control = widgets.VBox(
+            [
+                s["r"],
+                self.r_slider,
+                s["leg_kp"],
+                s["leg_kd"],
+                self.method,
+                s["time_step"],
+                s["time_interval"],
+                s["duration"],
+                widgets.HBox([self.reset_button, self.sim_button, self.stop_button], layout=_FIELD_LAYOUT),
+                self.status,
+            ]
+        )
         legs = widgets.GridBox(self.sliders, layout=widgets.Layout(grid_template_columns="repeat(3, 250px)"))
-        return widgets.VBox([
-            panel("Graphics", graphics),
-            widgets.HBox([panel("Control Settings", control), panel("Legs", legs)],
-                         layout=widgets.Layout(flex_flow="row wrap")),
-        ])
+        return widgets.VBox(
+            [
+                panel("Graphics", graphics),
+                widgets.HBox(
+                    [panel("Control Settings", control), panel("Legs", legs)],
+                    layout=widgets.Layout(flex_flow="row wrap"),
+                ),
+            ]
+        )
 
     def _ipython_display_(self) -> None:
         from IPython.display import display

@@ -140,8 +140,9 @@ def default_settings() -> tuple[PanelSetting, ...]:
         field("leg_kp", live=True),
         field("leg_kd", live=True),
         field("time_step", live=False),
-        PanelSetting("time_interval", _label("update every", TIME_INTERVAL), DEFAULT_TIME_INTERVAL, TIME_INTERVAL,
-                     live=False),
+        PanelSetting(
+            "time_interval", _label("update every", TIME_INTERVAL), DEFAULT_TIME_INTERVAL, TIME_INTERVAL, live=False
+        ),
         PanelSetting("duration", _label("duration", DURATION), defaults["duration"], DURATION, live=False),
     )
 

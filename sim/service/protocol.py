@@ -40,15 +40,22 @@ COMMANDS = ("EXIT", "RESET", "SIM", "STOP", "STATE")
 DEFAULT_TIME_INTERVAL = 0.05
 #: The ``time_interval`` of SIM and STATE, a setting of the server itself; it must also be
 #: at least the run's ``dt`` (:meth:`~stickinsect.sim.config.SimulationConfig.check_interval`).
-TIME_INTERVAL = Setting(float, "simulated seconds between UPDATE messages (at least dt)", unit="s", minimum=0.0,
-                        exclusive_minimum=True, maximum=field_settings()["duration"].maximum)
+TIME_INTERVAL = Setting(
+    float,
+    "simulated seconds between UPDATE messages (at least dt)",
+    unit="s",
+    minimum=0.0,
+    exclusive_minimum=True,
+    maximum=field_settings()["duration"].maximum,
+)
 #: The longest SIM the server runs (s): the run's history is held in memory, about
 #: 40 kB per simulated second, so an hour is about 140 MB. The configuration's own
 #: ``duration`` maximum, when it declares one, is the limit instead.
 MAX_DURATION = field_settings()["duration"].maximum or 3600.0
 #: The ``duration`` of a SIM (the configuration's ``duration`` when it is not given).
-DURATION = Setting(float, "simulated seconds a SIM runs for", unit="s", minimum=0.0, exclusive_minimum=True,
-                   maximum=MAX_DURATION)
+DURATION = Setting(
+    float, "simulated seconds a SIM runs for", unit="s", minimum=0.0, exclusive_minimum=True, maximum=MAX_DURATION
+)
 #: The longest request, in characters; a longer one is a :class:`ProtocolError`.
 #: (``websockets`` closes the connection, code 1009, on a frame over :data:`MAX_FRAME_BYTES`.)
 MAX_MESSAGE_CHARS = 65536
@@ -91,7 +98,12 @@ class ProtocolError(StickInsectError):
 #: The ``error.type`` a client can receive, most specific first (``docs/server.md``);
 #: any other exception is reported as ``InternalError`` with a message that hides it.
 ERROR_TYPES: tuple[type[Exception], ...] = (
-    ProtocolError, NonFiniteError, InvalidInputError, SingularJacobianError, UnreachableTargetError, SolverError,
+    ProtocolError,
+    NonFiniteError,
+    InvalidInputError,
+    SingularJacobianError,
+    UnreachableTargetError,
+    SolverError,
 )
 #: The ``error.type`` of any exception not in :data:`ERROR_TYPES` (its message hidden).
 INTERNAL_ERROR = "InternalError"

@@ -104,7 +104,8 @@ class SimulationServer:
             simulation = Simulation()
         self.simulation = simulation
         self.time_interval = simulation.config.check_interval(
-            "time_interval", seconds(time_interval, "time_interval", TIME_INTERVAL))
+            "time_interval", seconds(time_interval, "time_interval", TIME_INTERVAL)
+        )
         self.grace = float(grace)
         self.data_directory = data_directory
         #: Called (with no arguments) after the reply to EXIT has been sent.
@@ -435,7 +436,10 @@ def serve(
         from stickinsect.sim.viz import RerunRecorder
 
         simulation.recorder = RerunRecorder(
-            simulation.robot, simulation.resolved_config.to_dict(), save_path=save_path, connect_url=connect_url,
+            simulation.robot,
+            simulation.resolved_config.to_dict(),
+            save_path=save_path,
+            connect_url=connect_url,
             terrain=simulation.ground,
         )
     try:
@@ -445,6 +449,7 @@ def serve(
             )
         except OSError as error:
             raise InvalidInputError(f"cannot listen on {host}:{port}: {error}") from None
+
         # A signal shuts the server down as EXIT does; shutdown() blocks, so not in the handler.
         def on_signal(name: str) -> None:
             threading.Thread(target=websocket_server.shutdown, daemon=True).start()

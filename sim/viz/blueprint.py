@@ -38,7 +38,9 @@ def default_blueprint(
         contents=["+ /world/**", "+ /transforms/**", "+ /tf_static", f"+ /{robot_name}/**"],
         line_grid=rrb.LineGrid3D(visible=True, spacing=0.01),
         eye_controls=rrb.EyeControls3D(
-            position=EYE_POSITION, look_target=EYE_LOOK_TARGET, eye_up=(0.0, 0.0, 1.0),
+            position=EYE_POSITION,
+            look_target=EYE_LOOK_TARGET,
+            eye_up=(0.0, 0.0, 1.0),
             tracking_entity=body_entity,
         ),
     )
@@ -119,7 +121,6 @@ def _cursor_window(before: float, after: float) -> Any:  # rerun.TimeRange
         start=rr.TimeRangeBoundary.cursor_relative(seconds=-before),
         end=rr.TimeRangeBoundary.cursor_relative(seconds=after),
     )
-
 
 
 __all__ = ["GAIT_DIAGRAM_WINDOW", "default_blueprint"]

@@ -23,7 +23,11 @@ def line_strips(strips: Sequence[np.ndarray], dim: int, batch_type: Any) -> Any:
 
     lengths = np.fromiter((len(s) for s in strips), dtype=np.int32, count=len(strips))
     offsets = np.concatenate([[0], np.cumsum(lengths)]).astype(np.int32)
-    flat = np.concatenate([np.asarray(s, dtype=np.float32).reshape(-1) for s in strips]) if strips else np.empty(0, np.float32)
+    flat = (
+        np.concatenate([np.asarray(s, dtype=np.float32).reshape(-1) for s in strips])
+        if strips
+        else np.empty(0, np.float32)
+    )
     datatype = batch_type._ARROW_DATATYPE
     inner = pa.FixedSizeListArray.from_arrays(pa.array(flat, type=pa.float32()), type=datatype.value_type)
     return pa.ListArray.from_arrays(pa.array(offsets, type=pa.int32()), inner, type=datatype)
@@ -58,7 +62,10 @@ def _to_arrow(value: Any, datatype: Any) -> Any:
         flat = np.ascontiguousarray(value, dtype=np.float32).reshape(-1)
         return pa.FixedSizeListArray.from_arrays(pa.array(flat, type=pa.float32()), type=datatype)
     if pa.types.is_floating(datatype):
-        return pa.array(np.ascontiguousarray(value, dtype=np.float64 if datatype == pa.float64() else np.float32).reshape(-1), type=datatype)
+        return pa.array(
+            np.ascontiguousarray(value, dtype=np.float64 if datatype == pa.float64() else np.float32).reshape(-1),
+            type=datatype,
+        )
     raise TypeError(f"no fast conversion to {datatype}")
 
 
@@ -86,13 +93,13 @@ def component_columns(archetype: Any, lengths: npt.ArrayLike, **values: Any) -> 
     return columns
 
 
-
-
 def time_column(times: np.ndarray) -> Any:
     """The :data:`TIMELINE` column of sample times (s)."""
     import rerun as rr
 
-    return rr.TimeColumn(TIMELINE, duration=np.round(np.asarray(times, dtype=float) * 1e9).astype(np.int64).astype("timedelta64[ns]"))
+    return rr.TimeColumn(
+        TIMELINE, duration=np.round(np.asarray(times, dtype=float) * 1e9).astype(np.int64).astype("timedelta64[ns]")
+    )
 
 
 __all__ = ["TIMELINE", "component_columns", "line_strips", "time_column"]

@@ -34,7 +34,9 @@ _MM = 1e3
 def forward_positions(result: SimulationResult) -> tuple[np.ndarray, np.ndarray]:
     """(actual, desired) forward foot positions relative to the attachment points, (T, 6) m."""
     attachment = result.attachment_points[:, 0]
-    return forward_of(result.foot_positions_body, attachment), forward_of(result.desired_foot_positions_body, attachment)
+    return forward_of(result.foot_positions_body, attachment), forward_of(
+        result.desired_foot_positions_body, attachment
+    )
 
 
 def _window(result: SimulationResult, last: float | None) -> np.ndarray:

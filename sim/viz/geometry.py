@@ -80,16 +80,17 @@ class RobotDrawing:
         result = inner.compute_transform_columns(angles.tolist(), clamp=False)
         T = len(angles)
         return component_columns(
-            rr.Transform3D, np.ones(T, int),
+            rr.Transform3D,
+            np.ones(T, int),
             translation=np.asarray(result["translations"], dtype=float),
             quaternion=np.asarray(result["quaternions_xyzw"], dtype=float),
-            parent_frame=[result["parent_frame"]] * T, child_frame=[result["child_frame"]] * T,
+            parent_frame=[result["parent_frame"]] * T,
+            child_frame=[result["child_frame"]] * T,
         )
 
 
 def ground_mesh(
     terrain: Terrain, x_range: tuple[float, float], y_range: tuple[float, float], resolution: float
-
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """The terrain's display mesh: vertices (V, 3), triangles (T, 3), vertex normals, and
     vertex colours (V, 3) from low to high ground.
@@ -111,7 +112,6 @@ def ground_mesh(
     low, high = np.array(GROUND_LOW_COLOUR, float), np.array(GROUND_HIGH_COLOUR, float)
     colours = np.round(low + fraction[:, None] * (high - low)).astype(np.uint8)
     return vertices, triangles.astype(np.uint32), normals, colours
-
 
 
 __all__ = ["RobotDrawing", "ground_mesh"]

@@ -46,7 +46,6 @@ mm and degrees):
 =========================================  =============================================
 """
 
-
 from __future__ import annotations
 
 import json
@@ -251,7 +250,8 @@ class RerunRecorder:
         self.rec = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id)
         blueprint = (
             default_blueprint(robot.leg_names, self.drawing.robot_name, self.drawing.body_entity, self.signal_names)
-            if send_blueprint else None
+            if send_blueprint
+            else None
         )
         sinks: list[Any] = []  # rerun's FileSink, GrpcSink, GrpcServerSink
         if self.save_path is not None:
@@ -263,8 +263,12 @@ class RerunRecorder:
                 rr.spawn(port=grpc_port, connect=False, recording=self.rec, executable_path=rerun_executable()[0])
             except RuntimeError as error:
                 raise InvalidInputError(f"the Rerun viewer could not be started: {error}") from None
-            check_viewer_reachable(spawned_url, connect_timeout, what="spawned Rerun viewer",
-                                   hint="it needs a display; use --save and replay the file elsewhere")
+            check_viewer_reachable(
+                spawned_url,
+                connect_timeout,
+                what="spawned Rerun viewer",
+                hint="it needs a display; use --save and replay the file elsewhere",
+            )
             sinks.append(rr.GrpcSink(spawned_url))
         if connect_url:
             check_viewer_reachable(connect_url, connect_timeout)
@@ -335,7 +339,11 @@ class RerunRecorder:
             rr.Points3D.from_fields(colors=colours, radii=0.0006, labels=list(legs), show_labels=False),
             static=True,
         )
-        rec.log("world/feet/desired", rr.Points3D.from_fields(colors=[lighter(c) for c in colours], radii=0.0004), static=True)
+        rec.log(
+            "world/feet/desired",
+            rr.Points3D.from_fields(colors=[lighter(c) for c in colours], radii=0.0004),
+            static=True,
+        )
         rec.log("world/feet/trace/actual", rr.LineStrips3D.from_fields(colors=colours, radii=0.00015), static=True)
         rec.log(
             "world/feet/trace/desired",
@@ -358,29 +366,44 @@ class RerunRecorder:
             rec.log(
                 "world/ground",
                 rr.Mesh3D(
-                    vertex_positions=vertices, triangle_indices=triangles, vertex_normals=normals,
+                    vertex_positions=vertices,
+                    triangle_indices=triangles,
+                    vertex_normals=normals,
                     vertex_colors=vertex_colours,
                 ),
                 static=True,
             )
 
         series = rr.SeriesLines
-        rec.log("plots/body/height", series(names=["height (mm)", "desired (mm)"], colors=[ACTUAL_COLOUR, DESIRED_COLOUR]), static=True)
+        rec.log(
+            "plots/body/height",
+            series(names=["height (mm)", "desired (mm)"], colors=[ACTUAL_COLOUR, DESIRED_COLOUR]),
+            static=True,
+        )
         rec.log(
             "plots/body/euler",
-            series(names=["yaw (deg)", "pitch (deg)", "roll (deg)"], colors=[(220, 60, 60), (60, 170, 60), (60, 90, 220)]),
+            series(
+                names=["yaw (deg)", "pitch (deg)", "roll (deg)"], colors=[(220, 60, 60), (60, 170, 60), (60, 90, 220)]
+            ),
             static=True,
         )
         for k, leg in enumerate(legs):
             colour = leg_colour(k)
             rec.log(
                 f"plots/feet/forward/{leg}",
-                series(names=[f"{leg} actual (mm)", f"{leg} desired (mm)"], colors=[colour, DESIRED_COLOUR], widths=[2.0, 1.0]),
+                series(
+                    names=[f"{leg} actual (mm)", f"{leg} desired (mm)"],
+                    colors=[colour, DESIRED_COLOUR],
+                    widths=[2.0, 1.0],
+                ),
                 static=True,
             )
             rec.log(
                 f"plots/joints/{leg}",
-                series(names=[f"{n} (deg)" for n in self.drawing.leg_joint_names[k]], colors=[(220, 60, 60), (60, 170, 60), (60, 90, 220)]),
+                series(
+                    names=[f"{n} (deg)" for n in self.drawing.leg_joint_names[k]],
+                    colors=[(220, 60, 60), (60, 170, 60), (60, 90, 220)],
+                ),
                 static=True,
             )
             rec.log(
@@ -400,10 +423,16 @@ class RerunRecorder:
         rec.log("plots/slipping_feet", series(names=["sliding feet"], colors=[SLIP_COLOUR]), static=True)
         rec.log("plots/push_force", series(names=["push (mN)"], colors=[PUSH_COLOUR]), static=True)
         for path, _, _ in self._phase_planes():
-            rec.log(f"{path}/trace", rr.LineStrips2D.from_fields(colors=[ACTUAL_COLOUR, DESIRED_COLOUR], radii=0.05), static=True)
+            rec.log(
+                f"{path}/trace",
+                rr.LineStrips2D.from_fields(colors=[ACTUAL_COLOUR, DESIRED_COLOUR], radii=0.05),
+                static=True,
+            )
             rec.log(
                 f"{path}/now",
-                rr.Points2D.from_fields(colors=[ACTUAL_COLOUR, DESIRED_COLOUR], radii=0.3, labels=["actual", "desired"]),
+                rr.Points2D.from_fields(
+                    colors=[ACTUAL_COLOUR, DESIRED_COLOUR], radii=0.3, labels=["actual", "desired"]
+                ),
                 static=True,
             )
 
@@ -417,8 +446,9 @@ class RerunRecorder:
         end = start + float(self.config["block_duration"])
         held = f"{leg} held"
         self.rec.log(
-            "gait/block", self._rr.StateConfiguration(values=[held, "free"], colors=[BLOCK_COLOUR, (0, 0, 0)],
-                                                      visible=[True, False]), static=True,
+            "gait/block",
+            self._rr.StateConfiguration(values=[held, "free"], colors=[BLOCK_COLOUR, (0, 0, 0)], visible=[True, False]),
+            static=True,
         )
         self.rec.send_columns(
             "gait/block",
@@ -544,8 +574,10 @@ class RerunRecorder:
         """
         if finished_within(self.rec.disconnect, self.close_timeout):
             return
-        problems = [f"{', '.join(self._viewer_urls)} did not take the end of the recording within "
-                    f"{self.close_timeout:g} s (a viewer that stopped reading); its connection was left behind"]
+        problems = [
+            f"{', '.join(self._viewer_urls)} did not take the end of the recording within "
+            f"{self.close_timeout:g} s (a viewer that stopped reading); its connection was left behind"
+        ]
         if self.save_path is not None:
             problems.append(f"{self.save_path} may lack its footer (stickinsect replay repairs it)")
         if self.close_error:
@@ -583,27 +615,43 @@ class RerunRecorder:
         send(
             "transforms/body",
             component_columns(
-                rr.Transform3D, np.ones(T, int), translation=q[:, :3], quaternion=q[:, 3:7],
-                parent_frame=[_ROOT_FRAME] * T, child_frame=[self.drawing.root_link] * T,
+                rr.Transform3D,
+                np.ones(T, int),
+                translation=q[:, :3],
+                quaternion=q[:, 3:7],
+                parent_frame=[_ROOT_FRAME] * T,
+                child_frame=[self.drawing.root_link] * T,
             ),
         )
         for name, qi in zip(self.drawing.joint_names, self.drawing.joint_q_indices, strict=True):
             send(f"transforms/joints/{name}", self.drawing.joint_columns(name, q[:, qi]))
 
         per_foot = np.full(T, n)
-        send("world/feet/actual", component_columns(rr.Points3D, per_foot, positions=d["foot_positions"].reshape(-1, 3)))
-        send("world/feet/desired", component_columns(rr.Points3D, per_foot, positions=d["desired_foot_positions"].reshape(-1, 3)))
+        send(
+            "world/feet/actual", component_columns(rr.Points3D, per_foot, positions=d["foot_positions"].reshape(-1, 3))
+        )
+        send(
+            "world/feet/desired",
+            component_columns(rr.Points3D, per_foot, positions=d["desired_foot_positions"].reshape(-1, 3)),
+        )
         send(
             "world/contact_forces",
             component_columns(
-                rr.Arrows3D, per_foot, origins=d["foot_positions"].reshape(-1, 3), vectors=(d["contact_forces"] * self.force_scale).reshape(-1, 3)
+                rr.Arrows3D,
+                per_foot,
+                origins=d["foot_positions"].reshape(-1, 3),
+                vectors=(d["contact_forces"] * self.force_scale).reshape(-1, 3),
             ),
         )
         polygons = d["support_polygon"]
         closed = [np.vstack([poly, poly[:1]]) for poly in polygons if len(poly)]
         send(
             "world/support_polygon",
-            component_columns(rr.LineStrips3D, [1 if len(poly) else 0 for poly in polygons], strips=line_strips(closed, 3, rr.components.LineStrip3DBatch)),
+            component_columns(
+                rr.LineStrips3D,
+                [1 if len(poly) else 0 for poly in polygons],
+                strips=line_strips(closed, 3, rr.components.LineStrip3DBatch),
+            ),
         )
         send("world/com_projection", component_columns(rr.Points3D, np.ones(T, int), positions=d["com_projection"]))
 
@@ -626,19 +674,36 @@ class RerunRecorder:
         pushing = np.any(push != 0.0, axis=1)
         send(
             "world/push",
-            component_columns(rr.Arrows3D, pushing.astype(int), origins=q[pushing, :3], vectors=push[pushing] * self.push_scale),
+            component_columns(
+                rr.Arrows3D, pushing.astype(int), origins=q[pushing, :3], vectors=push[pushing] * self.push_scale
+            ),
         )
 
         # Foot traces (3D) and phase-plane trails (2D): rows at trace_update_rate.
         both = np.concatenate([d["foot_positions"], d["desired_foot_positions"]], axis=1)  # (T, 2n, 3)
-        rows, trails = trail_rows(t, both, self._trace_state, self.trace_rate, self.trace_update_rate, self.trace_window)
+        rows, trails = trail_rows(
+            t, both, self._trace_state, self.trace_rate, self.trace_update_rate, self.trace_window
+        )
         if len(rows):
             row_times: list[Any] | None = [time_column(t[rows])]
             for label, legs in (("actual", range(n)), ("desired", range(n, 2 * n))):
                 strips = [trail[:, k] for trail in trails for k in legs]
-                send(f"world/feet/trace/{label}", component_columns(rr.LineStrips3D, np.full(len(rows), n), strips=line_strips(strips, 3, rr.components.LineStrip3DBatch)), row_times)
-        plane = np.concatenate([d["horizontal_foot_positions_body"], d["desired_horizontal_foot_positions_body"]], axis=1) * 1e3  # (T, 2n) mm
-        rows, trails = trail_rows(t, plane, self._phase_state, self.trace_rate, self.trace_update_rate, self.phase_plane_window)
+                send(
+                    f"world/feet/trace/{label}",
+                    component_columns(
+                        rr.LineStrips3D,
+                        np.full(len(rows), n),
+                        strips=line_strips(strips, 3, rr.components.LineStrip3DBatch),
+                    ),
+                    row_times,
+                )
+        plane = (
+            np.concatenate([d["horizontal_foot_positions_body"], d["desired_horizontal_foot_positions_body"]], axis=1)
+            * 1e3
+        )  # (T, 2n) mm
+        rows, trails = trail_rows(
+            t, plane, self._phase_state, self.trace_rate, self.trace_update_rate, self.phase_plane_window
+        )
         row_times = [time_column(t[rows])] if len(rows) else None
         for path, i, j in self._phase_planes():
             # 2D views point y down: plot -x_b so the neighbour's forward position points up.
@@ -649,14 +714,29 @@ class RerunRecorder:
                 for trail in trails:
                     strips.append(trail[:, [i, j]] * [1.0, -1.0])
                     strips.append(trail[:, [n + i, n + j]] * [1.0, -1.0])
-                send(f"{path}/trace", component_columns(rr.LineStrips2D, np.full(len(rows), 2), strips=line_strips(strips, 2, rr.components.LineStrip2DBatch)), row_times)
+                send(
+                    f"{path}/trace",
+                    component_columns(
+                        rr.LineStrips2D,
+                        np.full(len(rows), 2),
+                        strips=line_strips(strips, 2, rr.components.LineStrip2DBatch),
+                    ),
+                    row_times,
+                )
 
         # Time series.
         scalars("plots/body/height", np.stack([d["body_height"], d["desired_body_height"]], axis=1) * 1e3)
         scalars("plots/body/euler", np.degrees(d["euler_zyx"]))
         joint_angles = np.degrees(q[:, self.drawing.joint_q_indices]).reshape(T, n, 3)
         for k, leg in enumerate(self.leg_names):
-            scalars(f"plots/feet/forward/{leg}", np.stack([d["horizontal_foot_positions_body"][:, k], d["desired_horizontal_foot_positions_body"][:, k]], axis=1) * 1e3)
+            scalars(
+                f"plots/feet/forward/{leg}",
+                np.stack(
+                    [d["horizontal_foot_positions_body"][:, k], d["desired_horizontal_foot_positions_body"][:, k]],
+                    axis=1,
+                )
+                * 1e3,
+            )
             scalars(f"plots/joints/{leg}", joint_angles[:, k])
             scalars(f"plots/gait/{leg}", np.stack([d["in_contact"][:, k], d["in_stance"][:, k]], axis=1).astype(float))
         scalars("plots/cpg/phase", d["phases"])
@@ -677,14 +757,16 @@ class RerunRecorder:
             rows = np.flatnonzero(changed[:, k])
             if len(rows):
                 rec.send_columns(
-                    f"gait/{leg}", indexes=[time_column(t[rows])],
+                    f"gait/{leg}",
+                    indexes=[time_column(t[rows])],
                     columns=component_columns(
                         rr.StateChange, np.ones(len(rows), int), state=[GAIT_STATES[c] for c in states[rows, k]]
                     ),
                 )
         for name, values in signals.items():
             rec.send_columns(
-                f"plots/signals/{name}", indexes=[time_column(t)],
+                f"plots/signals/{name}",
+                indexes=[time_column(t)],
                 columns=component_columns(rr.Scalars, np.full(len(t), self.n_feet), scalars=values.ravel()),
             )
             if name not in EVENT_SIGNALS:
@@ -694,12 +776,15 @@ class RerunRecorder:
             rows, legs = np.nonzero(on)
             if len(rows):
                 rec.send_columns(
-                    f"events/{name}", indexes=[time_column(t[rows])],
-                    columns=component_columns(rr.TextLog, np.ones(len(rows), int),
-                                              text=[f"{name} {self.leg_names[k]}" for k in legs],
-                                              level=["WARN"] * len(rows)),
+                    f"events/{name}",
+                    indexes=[time_column(t[rows])],
+                    columns=component_columns(
+                        rr.TextLog,
+                        np.ones(len(rows), int),
+                        text=[f"{name} {self.leg_names[k]}" for k in legs],
+                        level=["WARN"] * len(rows),
+                    ),
                 )
-
 
 
 def _config_dict(config: Any) -> dict[str, Any]:
@@ -723,8 +808,14 @@ def _json_default(value: Any) -> Any:
     raise TypeError(f"{type(value).__name__} is not JSON-serialisable")
 
 
-
-def record_run(result: SimulationResult | Mapping[str, Any], robot: LeggedRobot, config: Any = None, *, terrain: Terrain | None = None, **recorder_options: Any) -> RerunRecorder:
+def record_run(
+    result: SimulationResult | Mapping[str, Any],
+    robot: LeggedRobot,
+    config: Any = None,
+    *,
+    terrain: Terrain | None = None,
+    **recorder_options: Any,
+) -> RerunRecorder:
     """Write a finished run (arrays with a leading time axis) to Rerun in one go.
 
     ``result`` has the :class:`Sample` fields as attributes or keys (``time``, ``q``,
@@ -743,7 +834,6 @@ def record_run(result: SimulationResult | Mapping[str, Any], robot: LeggedRobot,
     finally:
         recorder.close()
     return recorder
-
 
 
 __all__ = ["APPLICATION_ID", "EVENT_SIGNALS", "RerunRecorder", "record_run"]

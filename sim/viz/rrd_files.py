@@ -42,8 +42,9 @@ def check_is_recording(path: str | Path) -> Path:
 
 def _rrd_tool(arguments: list[str], timeout: float) -> subprocess.CompletedProcess:
     try:
-        return subprocess.run([*rerun_executable(), "rrd", *arguments], capture_output=True, text=True,
-                              timeout=timeout, check=False)
+        return subprocess.run(
+            [*rerun_executable(), "rrd", *arguments], capture_output=True, text=True, timeout=timeout, check=False
+        )
     except subprocess.TimeoutExpired:
         raise InvalidInputError(f"rerun rrd {arguments[0]} did not finish within {timeout:g} s") from None
     except OSError as error:
@@ -56,8 +57,11 @@ def verify_recording(path: str | Path, timeout: float = TOOL_TIMEOUT) -> str | N
     checked = _rrd_tool(["verify", str(path)], timeout)
     if checked.returncode == 0:
         return None
-    lines = [line.strip() for line in (checked.stderr + checked.stdout).splitlines()
-             if line.strip() and not line.startswith("Error: Verification failed")]
+    lines = [
+        line.strip()
+        for line in (checked.stderr + checked.stdout).splitlines()
+        if line.strip() and not line.startswith("Error: Verification failed")
+    ]
     return "; ".join(lines[:3]) or f"rerun rrd verify exited with code {checked.returncode}"
 
 

@@ -34,22 +34,44 @@ def _field(name: str, shape: tuple[str | int, ...], dtype: type, unit: str, fram
 
 #: Fields a recording derives when they are not given (beyond the run's recorded ones).
 DERIVED_FIELDS: tuple[Quantity, ...] = (
-    _field("desired_foot_positions", ("feet", 3), float, "m", "world",
-           "desired feet (derived from desired_foot_positions_body)"),
+    _field(
+        "desired_foot_positions",
+        ("feet", 3),
+        float,
+        "m",
+        "world",
+        "desired feet (derived from desired_foot_positions_body)",
+    ),
     _field("body_height", (), float, "m", "world", "body height (derived: q[2])"),
     _field("desired_body_height", (), float, "m", "world", "H_B (default NaN)"),
-    _field("horizontal_foot_positions_body", ("feet",), float, "m", "body",
-           "forward foot position relative to its attachment point (derived from the feet and q)"),
-    _field("desired_horizontal_foot_positions_body", ("feet",), float, "m", "body",
-           "the desired ones (derived from the desired feet)"),
-    _field("support_polygon", ("k", 3), float, "m", "world",
-           "convex hull of the grounded feet, k = 0..N corners in order (derived)"),
+    _field(
+        "horizontal_foot_positions_body",
+        ("feet",),
+        float,
+        "m",
+        "body",
+        "forward foot position relative to its attachment point (derived from the feet and q)",
+    ),
+    _field(
+        "desired_horizontal_foot_positions_body",
+        ("feet",),
+        float,
+        "m",
+        "body",
+        "the desired ones (derived from the desired feet)",
+    ),
+    _field(
+        "support_polygon",
+        ("k", 3),
+        float,
+        "m",
+        "world",
+        "convex hull of the grounded feet, k = 0..N corners in order (derived)",
+    ),
     _field("com_projection", (3,), float, "m", "world", "centre of mass on the ground, z = 0 (derived from q)"),
 )
 #: Every sample field, by name: the recorded quantities a recorder receives, then the derived ones.
-FIELDS: dict[str, Quantity] = {
-    field.name: field for field in (*(q for q in RECORDED if q.recorded), *DERIVED_FIELDS)
-}
+FIELDS: dict[str, Quantity] = {field.name: field for field in (*(q for q in RECORDED if q.recorded), *DERIVED_FIELDS)}
 #: The names of :data:`FIELDS`, in order.
 SAMPLE_FIELDS: tuple[str, ...] = tuple(FIELDS)
 _REQUIRED = ("time", "q")
@@ -97,7 +119,9 @@ else:
 def make_sample(values: Mapping[str, Any]) -> Sample:
     """A :class:`Sample` of keyword fields, arrays copied (the caller may reuse its buffers)."""
     try:
-        return Sample(**{key: (np.array(value) if isinstance(value, np.ndarray) else value) for key, value in values.items()})
+        return Sample(
+            **{key: (np.array(value) if isinstance(value, np.ndarray) else value) for key, value in values.items()}
+        )
     except TypeError as error:
         raise InvalidInputError(f"bad sample fields {sorted(values)}: {error}; fields are {SAMPLE_FIELDS}") from None
 
@@ -228,4 +252,13 @@ def _polygons(polygons: Any, feet: np.ndarray, in_contact: np.ndarray) -> list[n
     return [np.asarray(poly, dtype=float).reshape(-1, 3) for poly in polygons]
 
 
-__all__ = ["DERIVED_FIELDS", "FIELDS", "SAMPLE_FIELDS", "Sample", "complete", "make_sample", "result_arrays", "stack_samples"]
+__all__ = [
+    "DERIVED_FIELDS",
+    "FIELDS",
+    "SAMPLE_FIELDS",
+    "Sample",
+    "complete",
+    "make_sample",
+    "result_arrays",
+    "stack_samples",
+]

@@ -46,7 +46,6 @@ REACHING_COLOUR = (255, 0, 200)
 BLOCK_COLOUR = (200, 30, 30)
 
 
-
 def leg_colour(k: int) -> tuple[int, int, int]:
     """Colour of leg ``k`` (cycling for more than six legs)."""
     return LEG_COLOURS[k % len(LEG_COLOURS)]

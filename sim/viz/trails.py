@@ -60,5 +60,4 @@ def trail_rows(
     return rows, trails
 
 
-
 __all__ = ["TrailState", "trail_rows"]

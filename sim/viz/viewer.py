@@ -91,8 +91,11 @@ def check_viewer_reachable(
             stream.sendall(HTTP2_GREETING)
             header = _receive(stream, _FRAME_HEADER_BYTES, deadline)
         except OSError as error:
-            reason = "it accepted the connection but sent no gRPC (HTTP/2) greeting" if isinstance(
-                error, TimeoutError) else _reason(error)
+            reason = (
+                "it accepted the connection but sent no gRPC (HTTP/2) greeting"
+                if isinstance(error, TimeoutError)
+                else _reason(error)
+            )
             raise InvalidInputError(f"no {what} answers at {url!r} within {timeout:g} s ({reason}); {hint}") from None
     if len(header) < _FRAME_HEADER_BYTES or header[3] != _SETTINGS_FRAME:
         raise InvalidInputError(

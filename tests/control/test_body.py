@@ -11,8 +11,12 @@ from stickinsect.insect.stick_insect import configuration_from_pose
 
 def _controller(stick_insect, **kwargs):
     return BodyController(
-        stick_insect.parameters.body_height, stick_insect.body_mass, stick_insect.total_mass,
-        stick_insect.model.inertias[1].inertia, stick_insect.gravity_magnitude, **kwargs,
+        stick_insect.parameters.body_height,
+        stick_insect.body_mass,
+        stick_insect.total_mass,
+        stick_insect.model.inertias[1].inertia,
+        stick_insect.gravity_magnitude,
+        **kwargs,
     )
 
 

@@ -166,7 +166,9 @@ def test_steady_start_phases_are_on_the_steady_pattern_nearest_the_initial_feet(
 
     def distance(theta):
         swing = theta >= 1.0
-        forward = np.where(swing, -0.5 * config.stride_length * np.cos(np.pi * (theta - 1)), config.stride_length * (0.5 - theta))
+        forward = np.where(
+            swing, -0.5 * config.stride_length * np.cos(np.pi * (theta - 1)), config.stride_length * (0.5 - theta)
+        )
         lift = np.where(swing, config.lift_height * np.sin(np.pi * (theta - 1)), 0.0)
         return (forward**2 + lift**2).sum(axis=-1)
 

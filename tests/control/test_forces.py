@@ -43,10 +43,12 @@ def stances(draw, min_feet=1):
     contact = rng.random(6) < 0.6
     while contact.sum() < min_feet:
         contact[rng.integers(6)] = True
-    wrench = np.concatenate([
-        WEIGHT * np.array([rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(0.5, 1.5)]),
-        WEIGHT * rng.uniform(-5e-3, 5e-3, 3),
-    ])
+    wrench = np.concatenate(
+        [
+            WEIGHT * np.array([rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(0.5, 1.5)]),
+            WEIGHT * rng.uniform(-5e-3, 5e-3, 3),
+        ]
+    )
     return feet, contact, wrench
 
 
@@ -57,15 +59,17 @@ def _scale(wrench):
 def test_wrench_of_forces_is_4_7():
     rng = np.random.default_rng(0)
     forces = rng.normal(size=(6, 3))
-    assert np.allclose(wrench_of_forces(NOMINAL_FEET, forces),
-                       np.concatenate([forces.sum(0), np.cross(NOMINAL_FEET, forces).sum(0)]))
+    assert np.allclose(
+        wrench_of_forces(NOMINAL_FEET, forces), np.concatenate([forces.sum(0), np.cross(NOMINAL_FEET, forces).sum(0)])
+    )
 
 
 def test_svd_is_exact_minimum_norm_with_all_feet():
     forces = distribute_svd(NOMINAL_FEET, np.ones(6, bool), GRAVITY_WRENCH)
     assert np.allclose(wrench_of_forces(NOMINAL_FEET, forces), GRAVITY_WRENCH, atol=1e-15)
-    reference = np.linalg.pinv(np.vstack([np.hstack([np.eye(3)] * 6),
-                                          np.hstack([np.cross(np.eye(3), p) .T * -1 for p in NOMINAL_FEET])]))
+    reference = np.linalg.pinv(
+        np.vstack([np.hstack([np.eye(3)] * 6), np.hstack([np.cross(np.eye(3), p).T * -1 for p in NOMINAL_FEET])])
+    )
     assert np.allclose(forces.ravel(), reference @ GRAVITY_WRENCH, atol=1e-12 * WEIGHT)
 
 

@@ -137,8 +137,10 @@ def test_deterministic():
         hybrid = _hybrid([0.5, 0.25, 0.1, 0.1, 0.75, 0.5])
         for k in range(2000):
             theta = hybrid.phases
-            hybrid.step(1e-3, constructed(np.zeros(6), in_contact=theta < 1.0, obstructed=np.abs(theta - 1.4) < 0.01,
-                                          time=k * 1e-3))
+            hybrid.step(
+                1e-3,
+                constructed(np.zeros(6), in_contact=theta < 1.0, obstructed=np.abs(theta - 1.4) < 0.01, time=k * 1e-3),
+            )
         runs.append((hybrid.phases, hybrid.path_offsets()))
     assert np.array_equal(runs[0][0], runs[1][0]) and runs[0][1] == runs[1][1]
 

@@ -23,7 +23,10 @@ def random_stances(rng, n: int):
         if not in_contact.any():
             in_contact[rng.integers(6)] = True
         wrench = np.concatenate(
-            ([0.0, 0.0, WEIGHT] + rng.uniform(-0.2, 0.2, 3) * WEIGHT * [1, 1, 0], rng.uniform(-0.2, 0.2, 3) * WEIGHT * 0.02)
+            (
+                [0.0, 0.0, WEIGHT] + rng.uniform(-0.2, 0.2, 3) * WEIGHT * [1, 1, 0],
+                rng.uniform(-0.2, 0.2, 3) * WEIGHT * 0.02,
+            )
         )
         yield feet, in_contact, wrench
 

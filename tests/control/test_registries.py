@@ -100,7 +100,9 @@ def test_the_pseudo_inverse_meets_the_gravity_wrench_on_six_feet(outside_parts, 
     wrench = gravity_wrench(stick_insect)
     distributor = DISTRIBUTORS["pinv"](ControllerConfig(method="pinv"), 6, wrench[2])
     distribution = distributor.distribute(NOMINAL_FEET, np.ones(6, bool), wrench)
-    np.testing.assert_allclose(wrench_of_forces(NOMINAL_FEET, distribution.forces), wrench, rtol=0, atol=1e-12 * wrench[2])
+    np.testing.assert_allclose(
+        wrench_of_forces(NOMINAL_FEET, distribution.forces), wrench, rtol=0, atol=1e-12 * wrench[2]
+    )
     assert (distribution.forces[:, 2] > 0).all()  # the level stance needs no pull
 
 
@@ -230,7 +232,9 @@ def test_the_controller_computes_leg_and_body_torques_for_solo12s_four_feet(outs
     assert out.tau.shape == (solo12.nv,) and (out.tau[:6] == 0).all()
     assert out.leg_torques.shape == out.body_torques.shape == (4, 3)
     # Level, at rest, at the desired height: the wrench is the weight (the model's gravity).
-    np.testing.assert_allclose(out.wrench[:3], [0, 0, solo12.total_mass * solo12.gravity_magnitude], rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(
+        out.wrench[:3], [0, 0, solo12.total_mass * solo12.gravity_magnitude], rtol=1e-9, atol=1e-9
+    )
     np.testing.assert_allclose(
         wrench_of_forces(terms.foot_positions_body, out.forces), out.wrench, atol=1e-9 * out.wrench[2]
     )

@@ -99,8 +99,9 @@ def test_a_swinging_posterior_leg_keeps_the_anterior_leg_down_past_its_nominal_p
     rules.step(1e-4, constructed(stroke, in_contact=[True, False, True, True, True, True]))
     assert rules.phases[0] < 1.0
     assert rules.signals()["pep_shift"][0] == pytest.approx(-W.rule1 * L)
-    assert rules.posterior_limit == pytest.approx(-0.5 * L - min(W.rule1 * (1 + W.rule1_backward + W.contralateral),
-                                                                  W.max_posterior) * L)
+    assert rules.posterior_limit == pytest.approx(
+        -0.5 * L - min(W.rule1 * (1 + W.rule1_backward + W.contralateral), W.max_posterior) * L
+    )
 
 
 def test_a_swing_ends_at_the_sensed_touchdown_where_the_foot_is():

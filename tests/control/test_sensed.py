@@ -86,8 +86,17 @@ def test_support_margin_is_the_stability_margin_on_the_ground():
 
 def test_sensed_checks_shapes():
     with pytest.raises(InvalidInputError):
-        Sensed(0.0, np.zeros((6, 3)), np.zeros(5), np.zeros(6), np.zeros(6, bool), np.zeros(6), np.zeros(6, bool),
-               np.zeros(3), np.eye(3))
+        Sensed(
+            0.0,
+            np.zeros((6, 3)),
+            np.zeros(5),
+            np.zeros(6),
+            np.zeros(6, bool),
+            np.zeros(6),
+            np.zeros(6, bool),
+            np.zeros(3),
+            np.eye(3),
+        )
 
 
 def test_the_controller_builds_the_senses_only_for_a_generator_that_reads_them():

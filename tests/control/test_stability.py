@@ -193,18 +193,38 @@ def test_margins_of_a_history_equal_the_margin_of_each_sample(rng):
         (lambda: stability_margin([0.0, 0.0, 0.0], SQUARE), InvalidInputError, "com_xy must have shape (2,)"),
         (lambda: stability_margin([0.0, 0.0], [[math.nan, 0.0]]), NonFiniteError, "support_points_xy"),
         (lambda: stability_margin([0.0, 0.0], [1.0, 2.0, 3.0]), InvalidInputError, "support_points_xy"),
-        (lambda: stability_margins(np.zeros((3, 2)), np.zeros((4, 6, 3)), np.ones((4, 6), bool)),
-         InvalidInputError, "feet must have shape (3, N, 3)"),
-        (lambda: stability_margins(np.zeros((3, 2)), np.zeros((3, 6, 3)), np.ones((3, 5), bool)),
-         InvalidInputError, "in_contact must have shape (3, 6)"),
-        (lambda: stability_margins(np.zeros((3, 2)), np.zeros((3, 6, 3)), np.ones((3, 6))),
-         InvalidInputError, "boolean"),
-        (lambda: stability_margins(np.zeros(3), np.zeros((3, 6, 3)), np.ones((3, 6), bool)),
-         InvalidInputError, "com_xy must have shape (T, 2)"),
-        (lambda: stability_margins(np.array([[0.0, 0.0], [math.nan, 0.0]]), np.zeros((2, 6, 3)),
-                                   np.ones((2, 6), bool)), NonFiniteError, "samples [1]"),
-        (lambda: stability_margins(np.zeros((2, 2)), np.full((2, 6, 3), math.nan), np.ones((2, 6), bool)),
-         NonFiniteError, "feet"),
+        (
+            lambda: stability_margins(np.zeros((3, 2)), np.zeros((4, 6, 3)), np.ones((4, 6), bool)),
+            InvalidInputError,
+            "feet must have shape (3, N, 3)",
+        ),
+        (
+            lambda: stability_margins(np.zeros((3, 2)), np.zeros((3, 6, 3)), np.ones((3, 5), bool)),
+            InvalidInputError,
+            "in_contact must have shape (3, 6)",
+        ),
+        (
+            lambda: stability_margins(np.zeros((3, 2)), np.zeros((3, 6, 3)), np.ones((3, 6))),
+            InvalidInputError,
+            "boolean",
+        ),
+        (
+            lambda: stability_margins(np.zeros(3), np.zeros((3, 6, 3)), np.ones((3, 6), bool)),
+            InvalidInputError,
+            "com_xy must have shape (T, 2)",
+        ),
+        (
+            lambda: stability_margins(
+                np.array([[0.0, 0.0], [math.nan, 0.0]]), np.zeros((2, 6, 3)), np.ones((2, 6), bool)
+            ),
+            NonFiniteError,
+            "samples [1]",
+        ),
+        (
+            lambda: stability_margins(np.zeros((2, 2)), np.full((2, 6, 3), math.nan), np.ones((2, 6), bool)),
+            NonFiniteError,
+            "feet",
+        ),
     ],
 )
 def test_bad_input_raises_and_names_the_value(call, error, words):

@@ -78,8 +78,9 @@ def test_mirror_symmetry_right_leg_is_the_mirrored_left_leg(stick_insect, rng):
     """With equal angles, each right foot and leg Jacobian (body axes) mirror the left one in the x-z plane."""
     for _ in range(5):
         angles = random_leg_angles(rng, 3)
-        q = np.concatenate([[0.01, -0.02, 0.008], random_configuration(stick_insect, rng)[3:7],
-                            angles.ravel(), angles.ravel()])
+        q = np.concatenate(
+            [[0.01, -0.02, 0.008], random_configuration(stick_insect, rng)[3:7], angles.ravel(), angles.ravel()]
+        )
         feet = stick_insect.foot_positions_body(q)
         terms = stick_insect.compute_terms(q, np.zeros(stick_insect.nv))
         jacobians = terms.leg_jacobians_body

@@ -57,7 +57,11 @@ def test_legs_are_three_joints_each_in_the_robots_order(quadruped):
     prefixes = {"solo12": ("FL", "FR", "HL", "HR"), "anymal": ("LF", "RF", "LH", "RH")}
     name = "solo12" if "solo" in str(quadruped.urdf_path) else "anymal"
     for leg, prefix in enumerate(prefixes[name]):
-        joints = [model.names[j] for j in range(2, model.njoints) if model.joints[j].idx_v in quadruped.leg_velocity_indices[leg]]
+        joints = [
+            model.names[j]
+            for j in range(2, model.njoints)
+            if model.joints[j].idx_v in quadruped.leg_velocity_indices[leg]
+        ]
         assert sorted(joints) == sorted(f"{prefix}_{part}" for part in ("HAA", "HFE", "KFE")), joints
 
 

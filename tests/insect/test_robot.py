@@ -295,6 +295,12 @@ def test_leg_near_straight_is_regular_above_the_tolerance(stick_insect):
 
 def test_every_error_is_a_stick_insect_error():
     """All the project's exceptions share the StickInsectError base, so callers can catch the family."""
-    for error in (InvalidInputError, ModelFileError, NonFiniteError, SingularJacobianError,
-                  insect.UnreachableTargetError, insect.SolverError):
+    for error in (
+        InvalidInputError,
+        ModelFileError,
+        NonFiniteError,
+        SingularJacobianError,
+        insect.UnreachableTargetError,
+        insect.SolverError,
+    ):
         assert issubclass(error, StickInsectError)

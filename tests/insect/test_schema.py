@@ -33,8 +33,13 @@ def meta(name):
 def test_kinds_and_nullability_come_from_the_declaration():
     kinds = {field.name: (m.kind, m.nullable) for field, m in settings(Example)}
     assert kinds == {
-        "gain": (float, False), "length": (float, False), "steps": (int, False), "limit": (float, True),
-        "name": (str, False), "flag": (bool, False), "weights": (tuple, False),
+        "gain": (float, False),
+        "length": (float, False),
+        "steps": (int, False),
+        "limit": (float, True),
+        "name": (str, False),
+        "flag": (bool, False),
+        "weights": (tuple, False),
     }
     assert meta("weights").length == 3
 

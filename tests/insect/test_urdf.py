@@ -30,7 +30,9 @@ def test_committed_urdf_is_a_fresh_generation():
     committed = insect.stick_insect_urdf().read_text(encoding="utf-8")
     fresh = urdf.urdf_text()
     if committed != fresh:
-        first = next(i for i, (a, b) in enumerate(zip(committed.splitlines(), fresh.splitlines(), strict=False)) if a != b)
+        first = next(
+            i for i, (a, b) in enumerate(zip(committed.splitlines(), fresh.splitlines(), strict=False)) if a != b
+        )
         pytest.fail(f"urdf/stick_insect.urdf is stale from line {first + 1}; run `python -m insect.urdf`")
     assert committed == fresh
 
@@ -75,8 +77,12 @@ def test_urdf_masses_inertias_and_com_are_table_3_1():
         mass = float(inertial.find("mass").get("value"))
         origin = np.array([float(x) for x in inertial.find("origin").get("xyz").split()])
         element = inertial.find("inertia")
-        tensor = np.array([[float(element.get(f"i{a}{b}" if f"i{a}{b}" in element.attrib else f"i{b}{a}"))
-                            for b in "xyz"] for a in "xyz"])
+        tensor = np.array(
+            [
+                [float(element.get(f"i{a}{b}" if f"i{a}{b}" in element.attrib else f"i{b}{a}")) for b in "xyz"]
+                for a in "xyz"
+            ]
+        )
         assert mass == pytest.approx(segment.mass, rel=1e-15), name
         np.testing.assert_allclose(origin, com, rtol=0, atol=1e-15, err_msg=name)
         np.testing.assert_allclose(tensor, segment.inertia, rtol=1e-15, atol=0, err_msg=name)
@@ -118,7 +124,9 @@ def test_stick_insect_urdf_path_exists():
 def test_urdf_is_found_from_an_installed_package(tmp_path):
     """Laid out as pyproject.toml installs it (urdf/ as stickinsect/urdf), stick_insect_urdf() finds the file."""
     # scikit-build-core's force-include: source (file or folder) -> its place in the wheel.
-    included = tomllib.loads((REPOSITORY / "pyproject.toml").read_text())["tool"]["scikit-build"]["wheel"]["force-include"]
+    included = tomllib.loads((REPOSITORY / "pyproject.toml").read_text())["tool"]["scikit-build"]["wheel"][
+        "force-include"
+    ]
     site = tmp_path / "site"
     for source, destination in included.items():
         target = site / destination

@@ -162,8 +162,7 @@ def assert_mass_matrix_close(actual, expected, rtol):
     error = np.abs(actual - expected) / scale
     worst = np.unravel_index(np.argmax(error), error.shape)
     assert error[worst] <= rtol, (
-        f"M differs at {worst}: {actual[worst]:.6e} vs {expected[worst]:.6e} "
-        f"(relative {error[worst]:.3e} > {rtol:g})"
+        f"M differs at {worst}: {actual[worst]:.6e} vs {expected[worst]:.6e} (relative {error[worst]:.3e} > {rtol:g})"
     )
 
 
@@ -189,8 +188,14 @@ class ThesisInsect:
     # -- Appendix A, printed matrices and their derivatives
     @staticmethod
     def A1(yaw, pitch, roll):
-        c4, s4, c5, s5, c6, s6 = (math.cos(yaw), math.sin(yaw), math.cos(pitch), math.sin(pitch),
-                                  math.cos(roll), math.sin(roll))
+        c4, s4, c5, s5, c6, s6 = (
+            math.cos(yaw),
+            math.sin(yaw),
+            math.cos(pitch),
+            math.sin(pitch),
+            math.cos(roll),
+            math.sin(roll),
+        )
         return np.array(
             [
                 [c4 * c5, c4 * s5 * s6 - s4 * c6, c4 * s5 * c6 + s4 * s6],
@@ -237,7 +242,9 @@ class ThesisInsect:
         p0 = np.array([self.p.attachment_x[leg % 3], self.p.attachment_y, 0.0])
         R_B0 = self.R_B0_left
         rotations, axes = [], []
-        for matrix, derivative, angle in zip((self.A3, self.A4, self.A5), (self.dA3, self.dA4, self.dA5), angles, strict=True):
+        for matrix, derivative, angle in zip(
+            (self.A3, self.A4, self.A5), (self.dA3, self.dA4, self.dA5), angles, strict=True
+        ):
             R, dR = matrix(angle), derivative(angle)
             if side_right:  # mirror image in the body's x-z plane, same angles
                 R, dR = MIRROR @ R @ MIRROR, MIRROR @ dR @ MIRROR
@@ -494,4 +501,3 @@ def standing_configuration(robot) -> np.ndarray:
     if hasattr(robot, "parameters"):
         return robot.initial_configuration()
     return solo_standing(robot)
-

@@ -15,8 +15,11 @@ pytestmark = pytest.mark.long
 
 #: The attitude bound the issue asks us to state: roll and pitch over the second half.
 ATTITUDE_BOUND = math.radians(5.0)
-BEYOND = {key: value for key, value in SimulationConfig.beyond_thesis().to_dict().items()
-          if key in ("friction", "start_pose", "support_legs", "swing_profile", "fallback_to_svd")}
+BEYOND = {
+    key: value
+    for key, value in SimulationConfig.beyond_thesis().to_dict().items()
+    if key in ("friction", "start_pose", "support_legs", "swing_profile", "fallback_to_svd")
+}
 
 
 @pytest.fixture(scope="module")

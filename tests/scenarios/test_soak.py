@@ -28,8 +28,10 @@ def test_a_ten_minute_walk_keeps_walking_and_its_memory_bounded():
     gc.collect()
     growth = _resident_bytes() - before
     history = sum(value.nbytes for value in vars(result).values() if hasattr(value, "nbytes"))
-    print(f"10-minute walk: {result.steps} steps in {result.wall_time_s:.0f} s on {result.config.backend}; "
-          f"RSS growth {growth / 2**20:.1f} MiB, of which the result's arrays {history / 2**20:.1f} MiB")
+    print(
+        f"10-minute walk: {result.steps} steps in {result.wall_time_s:.0f} s on {result.config.backend}; "
+        f"RSS growth {growth / 2**20:.1f} MiB, of which the result's arrays {history / 2**20:.1f} MiB"
+    )
     assert result.config.backend == "core"
     assert not result.fell, result.fall_reason
     assert result.time[-1] - result.time[0] == pytest.approx(600.0)

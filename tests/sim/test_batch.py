@@ -17,8 +17,7 @@ from stickinsect.sim.simulation import simulate
 C = SimulationConfig
 #: Limp legs and no height feedback: the body sinks and falls (test_simulation's fall), the
 #: leg damping setting how soon.
-LIMP = dict(height_kp=0.0, height_kd=0.0, height_ki=0.0, leg_kp=0.0, body_feedforward="thesis",
-            body_mass_model="body")
+LIMP = dict(height_kp=0.0, height_kd=0.0, height_ki=0.0, leg_kp=0.0, body_feedforward="thesis", body_mass_model="body")
 
 
 def _assert_identical(alone, batched) -> None:
@@ -36,7 +35,9 @@ def _assert_identical(alone, batched) -> None:
     timed = {"steps_per_second", "real_time_factor", "wall_time_s"}
     for key, value in alone.metrics.items():
         if key not in timed:
-            assert batched.metrics[key] == value or (value != value and batched.metrics[key] != batched.metrics[key]), key
+            assert batched.metrics[key] == value or (value != value and batched.metrics[key] != batched.metrics[key]), (
+                key
+            )
 
 
 @pytest.fixture(scope="module")

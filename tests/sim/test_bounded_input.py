@@ -18,15 +18,18 @@ from stickinsect.sim.physics.terrain_spec import terrain_from_spec
 from stickinsect.sim.simulation import Simulation
 
 
-@pytest.mark.parametrize("changes, limit", [
-    ({"duration": 1e9}, "3600"),
-    ({"duration": 1e6}, "3600"),
-    ({"duration": 3000.0, "record_interval": 1e-3}, f"{MAX_RECORDED_SAMPLES:,}"),
-    ({"stride_length": 1e9}, "0.0512"),
-    ({"lift_height": 1.0}, "0.0256"),
-    ({"touchdown_depth": 1.0}, "0.0256"),
-    ({"support_margin": -1.0}, "-0.0256"),
-])
+@pytest.mark.parametrize(
+    "changes, limit",
+    [
+        ({"duration": 1e9}, "3600"),
+        ({"duration": 1e6}, "3600"),
+        ({"duration": 3000.0, "record_interval": 1e-3}, f"{MAX_RECORDED_SAMPLES:,}"),
+        ({"stride_length": 1e9}, "0.0512"),
+        ({"lift_height": 1.0}, "0.0256"),
+        ({"touchdown_depth": 1.0}, "0.0256"),
+        ({"support_margin": -1.0}, "-0.0256"),
+    ],
+)
 def test_unbounded_work_is_refused_naming_the_limit(changes, limit):
     with pytest.raises(InvalidInputError, match=limit.replace(".", r"\.")):
         SimulationConfig().replace(**changes)
@@ -39,16 +42,22 @@ UNBOUNDED_ALLOWED: dict[str, str] = {}
 def test_every_number_in_the_schema_has_a_range():
     """Walks both configurations' schema: a number without a minimum and a maximum is
     unbounded input (issue 16) unless allowed above with its reason."""
-    unbounded = [name for name, meta in field_settings().items()
-                 if meta.kind in (int, float, tuple) and (meta.minimum is None or meta.maximum is None)]
+    unbounded = [
+        name
+        for name, meta in field_settings().items()
+        if meta.kind in (int, float, tuple) and (meta.minimum is None or meta.maximum is None)
+    ]
     assert sorted(set(unbounded) - set(UNBOUNDED_ALLOWED)) == []
 
 
-@pytest.mark.parametrize("dt, message", [
-    (0.0, "dt must be in [1e-06, 0.01] s, got 0.0"),
-    (1e-9, "dt must be in [1e-06, 0.01] s, got 1e-09"),
-    (0.1, "dt must be in [1e-06, 0.01] s, got 0.1"),
-])
+@pytest.mark.parametrize(
+    "dt, message",
+    [
+        (0.0, "dt must be in [1e-06, 0.01] s, got 0.0"),
+        (1e-9, "dt must be in [1e-06, 0.01] s, got 1e-09"),
+        (0.1, "dt must be in [1e-06, 0.01] s, got 0.1"),
+    ],
+)
 def test_the_time_step_has_one_range_in_the_api_the_cli_and_the_server(dt, message, capsys):
     from stickinsect.sim.service.server import SimulationServer
 
@@ -87,8 +96,9 @@ def test_the_longest_duration_at_the_default_interval_is_allowed():
     assert SimulationConfig(duration=MAX_DURATION).duration == MAX_DURATION
 
 
-@pytest.mark.parametrize("argument", ["--duration=1e9", "--stride-length=1e9", "--seed=-1",
-                                      "--terrain=bumps:amplitude=0.001,seed=-1"])
+@pytest.mark.parametrize(
+    "argument", ["--duration=1e9", "--stride-length=1e9", "--seed=-1", "--terrain=bumps:amplitude=0.001,seed=-1"]
+)
 def test_the_cli_refuses_in_one_line(capsys, argument):
     assert main(["run", argument, "--quiet"]) == 2
     error = capsys.readouterr().err
@@ -100,11 +110,14 @@ def test_a_negative_terrain_seed_is_refused_naming_it():
         terrain_from_spec("bumps:amplitude=0.001,seed=-1")
 
 
-@pytest.mark.parametrize("content, error", [
-    (b"", ModelFileError),
-    (b"\x93NUMPY\x01\x00", ModelFileError),  # a header cut short
-    (None, NonFiniteError),  # a readable array of NaN
-])
+@pytest.mark.parametrize(
+    "content, error",
+    [
+        (b"", ModelFileError),
+        (b"\x93NUMPY\x01\x00", ModelFileError),  # a header cut short
+        (None, NonFiniteError),  # a readable array of NaN
+    ],
+)
 def test_a_bad_heightfield_file_names_its_path(tmp_path, content, error):
     path = tmp_path / "ground.npy"
     if content is None:

@@ -29,7 +29,9 @@ class ListRecorder:
 @pytest.fixture(scope="module")
 def recorded_run():
     recorder = ListRecorder()
-    simulation = Simulation(SimulationConfig(duration=0.6, push_force=0.01, push_time=0.1, push_duration=0.1), recorder=recorder)
+    simulation = Simulation(
+        SimulationConfig(duration=0.6, push_force=0.01, push_time=0.1, push_duration=0.1), recorder=recorder
+    )
     return simulation, simulation.run(), recorder
 
 

@@ -14,9 +14,21 @@ from stickinsect.sim.cli.main import main
 from stickinsect.sim.simulation import simulate
 
 SUMMARY_KEYS = {
-    "config", "fell", "fall_reason", "duration_s", "mean_forward_speed", "path_speed",
-    "height_rms_error", "max_abs_roll", "max_abs_pitch", "max_abs_yaw", "min_legs_down",
-    "legs_dropped", "steps", "wall_time_s", "steps_per_second",
+    "config",
+    "fell",
+    "fall_reason",
+    "duration_s",
+    "mean_forward_speed",
+    "path_speed",
+    "height_rms_error",
+    "max_abs_roll",
+    "max_abs_pitch",
+    "max_abs_yaw",
+    "min_legs_down",
+    "legs_dropped",
+    "steps",
+    "wall_time_s",
+    "steps_per_second",
 }
 CONFIG_KEYS = {"r", "t_swing", "stride_length", "lift_height", "body_height", "method", "dynamics", "dt"}
 
@@ -141,8 +153,13 @@ def test_a_fall_is_a_result_with_its_reason():
     legs' 9 % of the weight: the body sinks until it is too low.
     """
     config = SimulationConfig(duration=1.0).replace(
-        height_kp=0.0, height_kd=0.0, height_ki=0.0, leg_kp=0.0, leg_kd=0.0,
-        body_feedforward="thesis", body_mass_model="body",
+        height_kp=0.0,
+        height_kd=0.0,
+        height_ki=0.0,
+        leg_kp=0.0,
+        leg_kd=0.0,
+        body_feedforward="thesis",
+        body_mass_model="body",
     )
     result = Simulation(config).run()
     assert result.fell
@@ -155,8 +172,9 @@ def test_a_fall_is_a_result_with_its_reason():
 def test_a_deadlocked_gait_generator_ends_the_run_with_its_reason():
     """The hybrid's load gate asking for a support margin no polygon has: no leg may lift, and
     the run ends as a fall named by the generator's watchdog after its bound, never a hang."""
-    config = SimulationConfig(duration=2.0).replace(gait="hybrid", r=1.0, hybrid_gate_margin=0.02,
-                                                    gait_deadlock_cycles=0.2)
+    config = SimulationConfig(duration=2.0).replace(
+        gait="hybrid", r=1.0, hybrid_gate_margin=0.02, gait_deadlock_cycles=0.2
+    )
     result = Simulation(config).run()
     assert result.fell and result.fall_reason.startswith("gait deadlock")
     assert result.metrics["duration_s"] < 1.0
@@ -165,8 +183,13 @@ def test_a_deadlocked_gait_generator_ends_the_run_with_its_reason():
 
 @pytest.mark.parametrize(
     "changes, error",
-    [({"dt": 0.0}, InvalidInputError), ({"dt": -1e-4}, InvalidInputError), ({"dynamics": "magic"}, InvalidInputError),
-     ({"r": 1.5}, StickInsectError), ({"duration": math.nan}, InvalidInputError)],
+    [
+        ({"dt": 0.0}, InvalidInputError),
+        ({"dt": -1e-4}, InvalidInputError),
+        ({"dynamics": "magic"}, InvalidInputError),
+        ({"r": 1.5}, StickInsectError),
+        ({"duration": math.nan}, InvalidInputError),
+    ],
 )
 def test_bad_configuration_raises_the_projects_error(changes, error):
     """Bad configuration values are rejected with the project's own exception."""
@@ -264,8 +287,11 @@ def test_speed_ramp_moves_the_desired_feet_continuously():
     move much faster than in a steady walk at the ramp's top speed: the coupling speeds
     the phases up a little while their differences follow r, but a jump of even 0.5 mm
     between two 5 ms samples would double the measured speed."""
-    ramp = Simulation(SimulationConfig(duration=3.0).replace(
-        r=0.1, ramp_r_to=1.0, ramp_start=0.5, ramp_duration=2.0, swing_profile="matched")).run()
+    ramp = Simulation(
+        SimulationConfig(duration=3.0).replace(
+            r=0.1, ramp_r_to=1.0, ramp_start=0.5, ramp_duration=2.0, swing_profile="matched"
+        )
+    ).run()
     steady = Simulation(SimulationConfig(duration=1.0).replace(r=1.0, swing_profile="matched")).run()
     assert not ramp.fell
     np.testing.assert_allclose(ramp.r[[0, -1]], [0.1, 1.0])
@@ -278,11 +304,14 @@ def test_speed_ramp_moves_the_desired_feet_continuously():
     assert fastest(ramp) <= 1.2 * fastest(steady)
 
 
-@pytest.mark.parametrize(("changes", "message"), [
-    ({"block_leg": "L7"}, "block_leg must be one of ('L1', 'L2', 'L3', 'R1', 'R2', 'R3'), got 'L7'"),
-    ({"block_duration": 0.0}, "block_duration must be in (0, 3600] s, got 0.0"),
-    ({"block_time": -1.0}, "block_time must be in [0, 3600] s, got -1.0"),
-])
+@pytest.mark.parametrize(
+    ("changes", "message"),
+    [
+        ({"block_leg": "L7"}, "block_leg must be one of ('L1', 'L2', 'L3', 'R1', 'R2', 'R3'), got 'L7'"),
+        ({"block_duration": 0.0}, "block_duration must be in (0, 3600] s, got 0.0"),
+        ({"block_time": -1.0}, "block_time must be in [0, 3600] s, got -1.0"),
+    ],
+)
 def test_a_block_out_of_range_names_the_value_and_the_limit(changes, message):
     with pytest.raises(InvalidInputError) as error:
         SimulationConfig(**changes)

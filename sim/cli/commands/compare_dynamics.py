@@ -7,7 +7,9 @@ import argparse
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``compare-dynamics`` subcommand's parser to ``subparsers``, with :func:`handle` as its handler."""
-    parser = subparsers.add_parser("compare-dynamics", help="thesis (3.7) vs exact body accelerations on random stances")
+    parser = subparsers.add_parser(
+        "compare-dynamics", help="thesis (3.7) vs exact body accelerations on random stances"
+    )
     parser.add_argument("--samples", type=int, default=200, help="random states (default 200)")
     parser.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     parser.set_defaults(handler=handle)

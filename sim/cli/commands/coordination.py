@@ -23,39 +23,70 @@ EXPERIMENTS = ("speed", "recovery", "obstacles")
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
     ratios = ",".join(ratio_label(r) for r in SPEED_RATIOS)
-    parser = subparsers.add_parser("coordination", help="compare the gait generators: gait versus speed, recovery "
-                                                         "after a block, obstacles")
-    parser.add_argument("experiment", choices=EXPERIMENTS,
-                        help="speed: duty factor and phase lags against r; recovery: a foot held down mid-walk "
-                             "(--block-leg, default L2, --block-time, --block-duration); obstacles: the largest step "
-                             "and bumps at the configuration's r")
-    parser.add_argument("--gaits", type=comma_separated(str), default=None,
-                        help="comma-separated gait generators (default: every registered one)")
-    parser.add_argument("--ratios", type=argument_type(comma_separated(parse_number)), default=list(SPEED_RATIOS),
-                        help=f"speed: comma-separated r in (0, 1], fractions allowed (default {ratios})")
-    parser.add_argument("--cycles", type=float, default=1.5,
-                        help="speed: nominal cycles in each walk's second half (default 1.5)")
-    parser.add_argument("--min-duration", type=float, default=3.0,
-                        help="speed: the shortest walk, in s (default 3)")
-    parser.add_argument("--steady-cycles", type=float, default=2.0,
-                        help="recovery: nominal cycles before the block over which the steady lags are taken "
-                             "(default 2)")
-    parser.add_argument("--after-cycles", type=float, default=6.0,
-                        help="recovery: nominal cycles walked after the block (default 6)")
-    parser.add_argument("--before-liftoff", type=float, default=None,
-                        help="recovery: start the block this many s before the leg's first lift-off from --block-time "
-                             "on (in the walk without it) instead of at --block-time")
-    parser.add_argument("--tolerance", type=float, default=0.05,
-                        help="recovery: a lag is back within this many cycles of its steady value (default 0.05)")
-    parser.add_argument("--step-high", type=float, default=8e-3,
-                        help="obstacles: the highest step tried, in m (default 0.008)")
+    parser = subparsers.add_parser(
+        "coordination", help="compare the gait generators: gait versus speed, recovery after a block, obstacles"
+    )
+    parser.add_argument(
+        "experiment",
+        choices=EXPERIMENTS,
+        help="speed: duty factor and phase lags against r; recovery: a foot held down mid-walk "
+        "(--block-leg, default L2, --block-time, --block-duration); obstacles: the largest step "
+        "and bumps at the configuration's r",
+    )
+    parser.add_argument(
+        "--gaits",
+        type=comma_separated(str),
+        default=None,
+        help="comma-separated gait generators (default: every registered one)",
+    )
+    parser.add_argument(
+        "--ratios",
+        type=argument_type(comma_separated(parse_number)),
+        default=list(SPEED_RATIOS),
+        help=f"speed: comma-separated r in (0, 1], fractions allowed (default {ratios})",
+    )
+    parser.add_argument(
+        "--cycles", type=float, default=1.5, help="speed: nominal cycles in each walk's second half (default 1.5)"
+    )
+    parser.add_argument("--min-duration", type=float, default=3.0, help="speed: the shortest walk, in s (default 3)")
+    parser.add_argument(
+        "--steady-cycles",
+        type=float,
+        default=2.0,
+        help="recovery: nominal cycles before the block over which the steady lags are taken (default 2)",
+    )
+    parser.add_argument(
+        "--after-cycles", type=float, default=6.0, help="recovery: nominal cycles walked after the block (default 6)"
+    )
+    parser.add_argument(
+        "--before-liftoff",
+        type=float,
+        default=None,
+        help="recovery: start the block this many s before the leg's first lift-off from --block-time "
+        "on (in the walk without it) instead of at --block-time",
+    )
+    parser.add_argument(
+        "--tolerance",
+        type=float,
+        default=0.05,
+        help="recovery: a lag is back within this many cycles of its steady value (default 0.05)",
+    )
+    parser.add_argument(
+        "--step-high", type=float, default=8e-3, help="obstacles: the highest step tried, in m (default 0.008)"
+    )
     parser.add_argument("--iterations", type=int, default=2, help="obstacles: bisection halvings (default 2)")
-    parser.add_argument("--amplitude", type=float, default=2.5e-3,
-                        help="obstacles: the bumps' amplitude, in m (default 0.0025)")
-    parser.add_argument("--seeds", type=argument_type(comma_separated(int)), default=[0, 1, 2],
-                        help="obstacles: comma-separated terrain seeds of the bumps (default 0,1,2)")
-    parser.add_argument("--bump-duration", type=float, default=3.0,
-                        help="obstacles: seconds of each bumps walk (default 3)")
+    parser.add_argument(
+        "--amplitude", type=float, default=2.5e-3, help="obstacles: the bumps' amplitude, in m (default 0.0025)"
+    )
+    parser.add_argument(
+        "--seeds",
+        type=argument_type(comma_separated(int)),
+        default=[0, 1, 2],
+        help="obstacles: comma-separated terrain seeds of the bumps (default 0,1,2)",
+    )
+    parser.add_argument(
+        "--bump-duration", type=float, default=3.0, help="obstacles: seconds of each bumps walk (default 3)"
+    )
     parser.add_argument("--processes", type=int, default=2, help="walks in parallel (default 2)")
     add_output_option(parser, "--output", "write the markdown table(s) here, atomically")
     add_output_option(parser, "--figure", "write the figure (PNG) here")
@@ -71,26 +102,36 @@ def handle(arguments: argparse.Namespace) -> int:
     base = config_from_arguments(arguments)
     gaits = arguments.gaits if arguments.gaits is not None else experiments.default_gaits()
     if arguments.experiment == "speed":
-        rows = experiments.gait_speed_rows(base, gaits, arguments.ratios, arguments.cycles,
-                                           arguments.min_duration, processes=arguments.processes)
+        rows = experiments.gait_speed_rows(
+            base, gaits, arguments.ratios, arguments.cycles, arguments.min_duration, processes=arguments.processes
+        )
         table = experiments.gait_speed_markdown(rows)
         figure = figures.gait_speed_figure(rows) if arguments.figure else None
     elif arguments.experiment == "recovery":
         walks = experiments.recovery_walks(
-            base.replace(block_leg=None), gaits, leg=base.block_leg or "L2", block_time=base.block_time,
-            block_duration=base.block_duration, after_cycles=arguments.after_cycles,
-            steady_cycles=arguments.steady_cycles, tolerance=arguments.tolerance,
-            before_liftoff=arguments.before_liftoff, processes=arguments.processes,
+            base.replace(block_leg=None),
+            gaits,
+            leg=base.block_leg or "L2",
+            block_time=base.block_time,
+            block_duration=base.block_duration,
+            after_cycles=arguments.after_cycles,
+            steady_cycles=arguments.steady_cycles,
+            tolerance=arguments.tolerance,
+            before_liftoff=arguments.before_liftoff,
+            processes=arguments.processes,
         )
         table = experiments.recovery_markdown([row for row, _ in walks])
-        figure = (figures.recovery_figure(walks, arguments.tolerance, arguments.steady_cycles)
-                  if arguments.figure else None)
+        figure = (
+            figures.recovery_figure(walks, arguments.tolerance, arguments.steady_cycles) if arguments.figure else None
+        )
     else:
         variants = experiments.default_variants(gaits)
-        steps = experiments.step_heights(base, variants, high=arguments.step_high, iterations=arguments.iterations,
-                                         processes=arguments.processes)
-        bumps = experiments.bump_trials(base, variants, arguments.amplitude, arguments.seeds,
-                                        arguments.bump_duration, processes=arguments.processes)
+        steps = experiments.step_heights(
+            base, variants, high=arguments.step_high, iterations=arguments.iterations, processes=arguments.processes
+        )
+        bumps = experiments.bump_trials(
+            base, variants, arguments.amplitude, arguments.seeds, arguments.bump_duration, processes=arguments.processes
+        )
         table = experiments.step_markdown(steps) + "\n\n" + experiments.bumps_markdown(bumps)
         figure = figures.obstacle_figure(steps, bumps, arguments.amplitude) if arguments.figure else None
     print(table)

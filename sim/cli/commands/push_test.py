@@ -23,14 +23,25 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``push-test`` subcommand's parser to ``subparsers``, with :func:`handle` as its handler."""
     methods = field_setting("method").allowed() or ()  # a registry: never None
     parser = subparsers.add_parser("push-test", help="which pushes the walk survives, per method")
-    parser.add_argument("--methods", type=comma_separated(str), default=list(methods),
-                        help=f"comma-separated force distributions (default {','.join(methods)})")
-    parser.add_argument("--forces", type=argument_type(comma_separated(parse_number)), default=list(DEFAULT_FORCES),
-                        help=f"comma-separated push forces in N (default {','.join(f'{f:g}' for f in DEFAULT_FORCES)})")
-    parser.add_argument("--push-times", type=argument_type(comma_separated(parse_number)),
-                        default=list(DEFAULT_PUSH_TIMES),
-                        help="comma-separated push start times in s, phases of the gait "
-                             f"(default {','.join(f'{t:g}' for t in DEFAULT_PUSH_TIMES)})")
+    parser.add_argument(
+        "--methods",
+        type=comma_separated(str),
+        default=list(methods),
+        help=f"comma-separated force distributions (default {','.join(methods)})",
+    )
+    parser.add_argument(
+        "--forces",
+        type=argument_type(comma_separated(parse_number)),
+        default=list(DEFAULT_FORCES),
+        help=f"comma-separated push forces in N (default {','.join(f'{f:g}' for f in DEFAULT_FORCES)})",
+    )
+    parser.add_argument(
+        "--push-times",
+        type=argument_type(comma_separated(parse_number)),
+        default=list(DEFAULT_PUSH_TIMES),
+        help="comma-separated push start times in s, phases of the gait "
+        f"(default {','.join(f'{t:g}' for t in DEFAULT_PUSH_TIMES)})",
+    )
     parser.add_argument("--settle", type=float, default=1.0, help="seconds simulated after the push (default 1)")
     add_ray_options(parser, "push-test.jsonl")
     add_output_option(parser, "--output", "write the markdown table here, atomically")
@@ -49,8 +60,14 @@ def handle(arguments: argparse.Namespace) -> int:
     check_output_options(arguments, "--output", "--results")
     config = config_from_arguments(arguments)
     try:
-        trials = push_trials(config, methods=arguments.methods, forces=arguments.forces,
-                             push_times=arguments.push_times, settle=arguments.settle, options=run_options(arguments))
+        trials = push_trials(
+            config,
+            methods=arguments.methods,
+            forces=arguments.forces,
+            push_times=arguments.push_times,
+            settle=arguments.settle,
+            options=run_options(arguments),
+        )
     except SweepStopped as stopped:
         return report_stop(stopped, arguments)
     robot = load()

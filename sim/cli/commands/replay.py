@@ -16,9 +16,12 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         "replay", help="open a saved .rrd recording in the viewer (verified first; a file cut short is repaired)"
     )
     parser.add_argument("recording", type=Path)
-    parser.add_argument("--no-repair", action="store_true",
-                        help="refuse a recording that does not verify instead of opening a repaired copy "
-                             "(<name>.repaired.rrd, written by rerun rrd optimize)")
+    parser.add_argument(
+        "--no-repair",
+        action="store_true",
+        help="refuse a recording that does not verify instead of opening a repaired copy "
+        "(<name>.repaired.rrd, written by rerun rrd optimize)",
+    )
     parser.set_defaults(handler=handle)
 
 
@@ -35,7 +38,10 @@ def handle(arguments: argparse.Namespace) -> int:
     except OSError as error:
         raise InvalidInputError(f"the Rerun viewer cannot be started: {error}") from None
     if code != 0:
-        print(f"stickinsect replay: error: the viewer exited with code {code} (it needs a display; "
-              f"'rerun rrd verify {playable}' checks the file without one)", file=sys.stderr)
+        print(
+            f"stickinsect replay: error: the viewer exited with code {code} (it needs a display; "
+            f"'rerun rrd verify {playable}' checks the file without one)",
+            file=sys.stderr,
+        )
         return code if code > 0 else 1
     return 0

@@ -17,9 +17,12 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--duration", type=float, default=10.0, help="simulated seconds per walk (default 10)")
     add_ray_options(parser, "results.jsonl")
     add_output_option(parser, "--output", "write the markdown table here, atomically")
-    parser.add_argument("--figures", type=Path, default=None,
-                        help="write Figs. 4.8-4.20 (PNG) in this directory (checked before the walks; created if "
-                             "missing)")
+    parser.add_argument(
+        "--figures",
+        type=Path,
+        default=None,
+        help="write Figs. 4.8-4.20 (PNG) in this directory (checked before the walks; created if missing)",
+    )
     parser.set_defaults(handler=handle)
 
 

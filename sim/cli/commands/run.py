@@ -24,11 +24,18 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser("run", help="walk, optionally recorded to Rerun")
     add_output_option(parser, "--save", "write the recording to this .rrd file")
     add_output_option(parser, "--summary", "write the summary JSON here, atomically")
-    parser.add_argument("--spawn", action="store_true",
-                        help="open a local Rerun viewer (an error before the walk if it does not start, e.g. no display)")
-    parser.add_argument("--connect", default=None, metavar="URL",
-                        help="stream to a running Rerun viewer, rerun+http://HOST:PORT/proxy (an error before the walk "
-                             "if nothing answers there within 3 s)")
+    parser.add_argument(
+        "--spawn",
+        action="store_true",
+        help="open a local Rerun viewer (an error before the walk if it does not start, e.g. no display)",
+    )
+    parser.add_argument(
+        "--connect",
+        default=None,
+        metavar="URL",
+        help="stream to a running Rerun viewer, rerun+http://HOST:PORT/proxy (an error before the walk "
+        "if nothing answers there within 3 s)",
+    )
     parser.add_argument("--serve-web", action="store_true", help="serve the browser viewer")
     parser.add_argument("--quiet", action="store_true", help="no progress bar or summary line")
     add_config_options(parser)
@@ -87,8 +94,7 @@ def handle(arguments: argparse.Namespace) -> int:
             if recorder is not None:
                 recorder.close()
     if recorder is not None and recorder.close_error is not None:
-        print(f"stickinsect run: error: the recording was not delivered whole: {recorder.close_error}",
-              file=sys.stderr)
+        print(f"stickinsect run: error: the recording was not delivered whole: {recorder.close_error}", file=sys.stderr)
     if result.stopped:
         return stop.exit_code
     if recorder is not None and recorder.close_error is not None:
@@ -115,4 +121,3 @@ def _serve_until(stop: SignalStop) -> None:
     print("serving the recording to the web viewer; Ctrl-C to stop", flush=True)
     while not stop.received:
         time.sleep(0.2)
-

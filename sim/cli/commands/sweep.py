@@ -23,20 +23,37 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     methods = field_setting("method").allowed() or ()  # a registry: never None
     defaults = ",".join(ratio_label(r) for r in DEFAULT_RATIOS)
     parser = subparsers.add_parser("sweep", help="walk over a range of speeds r and tabulate stability")
-    parser.add_argument("--ratios", type=argument_type(comma_separated(parse_number)), default=list(DEFAULT_RATIOS),
-                        help=f"comma-separated r in (0, 1], fractions allowed (default {defaults})")
-    parser.add_argument("--methods", type=comma_separated(str), default=list(methods),
-                        help=f"comma-separated force distributions (default {','.join(methods)})")
-    parser.add_argument("--dynamics", type=comma_separated(str), default=["exact"],
-                        help="comma-separated dynamics modes, exact and/or thesis (default exact)")
+    parser.add_argument(
+        "--ratios",
+        type=argument_type(comma_separated(parse_number)),
+        default=list(DEFAULT_RATIOS),
+        help=f"comma-separated r in (0, 1], fractions allowed (default {defaults})",
+    )
+    parser.add_argument(
+        "--methods",
+        type=comma_separated(str),
+        default=list(methods),
+        help=f"comma-separated force distributions (default {','.join(methods)})",
+    )
+    parser.add_argument(
+        "--dynamics",
+        type=comma_separated(str),
+        default=["exact"],
+        help="comma-separated dynamics modes, exact and/or thesis (default exact)",
+    )
     parser.add_argument("--duration", type=float, default=20.0, help="simulated seconds per walk (default 20)")
     add_ray_options(parser, "sweep.jsonl")
     add_output_option(parser, "--output", "write the markdown table here, atomically")
     add_output_option(parser, "--plot", "write the plot (PNG) here")
-    parser.add_argument("--set", dest="changes", action="append", type=argument_type(parse_assignment), default=[],
-                        metavar="NAME=VALUE",
-                        help="any configuration field, parsed as its --NAME option, e.g. --set qp_friction=0.5 "
-                             "(repeatable)")
+    parser.add_argument(
+        "--set",
+        dest="changes",
+        action="append",
+        type=argument_type(parse_assignment),
+        default=[],
+        metavar="NAME=VALUE",
+        help="any configuration field, parsed as its --NAME option, e.g. --set qp_friction=0.5 (repeatable)",
+    )
     parser.set_defaults(handler=handle)
 
 
@@ -48,8 +65,14 @@ def handle(arguments: argparse.Namespace) -> int:
 
     check_output_options(arguments, "--output", "--plot", "--results")
     try:
-        rows = sweep(arguments.ratios, methods=arguments.methods, dynamics=arguments.dynamics,
-                     duration=arguments.duration, options=run_options(arguments), **dict(arguments.changes))
+        rows = sweep(
+            arguments.ratios,
+            methods=arguments.methods,
+            dynamics=arguments.dynamics,
+            duration=arguments.duration,
+            options=run_options(arguments),
+            **dict(arguments.changes),
+        )
     except SweepStopped as stopped:
         return report_stop(stopped, arguments)
     table = sweep_markdown(rows)

@@ -14,7 +14,12 @@ def test_the_stage_has_a_row_per_batch_and_thread_count(monkeypatch):
     monkeypatch.setattr(batch_module, "WORLDS", (1, 3))
     rows = bench.run(["batch"], calls=1000)
     cases = [row.case for row in rows]
-    assert cases == ["one world alone (Simulation.run)", "1 worlds, 1 thread: one step", "1 worlds, 2 threads: one step",
-                     "3 worlds, 1 thread: one step", "3 worlds, 2 threads: one step"]
+    assert cases == [
+        "one world alone (Simulation.run)",
+        "1 worlds, 1 thread: one step",
+        "1 worlds, 2 threads: one step",
+        "3 worlds, 1 thread: one step",
+        "3 worlds, 2 threads: one step",
+    ]
     assert all(math.isfinite(row.microseconds) and row.microseconds > 0 for row in rows)
     assert "1.00x 1 thread" in rows[1].note and "x alone's" in rows[4].note and "per CPU s" in rows[0].note

@@ -233,7 +233,9 @@ def test_no_ratio_without_the_peer_and_a_reason_without_loop_rows():
 
 def test_without_mujoco_the_row_says_skipped(monkeypatch):
     monkeypatch.setitem(sys.modules, "mujoco", None)  # import mujoco now raises ImportError
-    monkeypatch.setattr("stickinsect.sim.bench.loop.bench_loop", lambda calls: [_loop_row("exact + svd: one step", 4000.0)])
+    monkeypatch.setattr(
+        "stickinsect.sim.bench.loop.bench_loop", lambda calls: [_loop_row("exact + svd: one step", 4000.0)]
+    )
     rows = bench.run(["loop", "peer"], calls=10)
     assert [r.stage for r in rows] == ["loop", "peer", "peer"]
     assert rows[1].note == peer_module.SKIPPED and "pip install 'stickinsect[bench]'" in rows[1].note
@@ -244,7 +246,9 @@ def test_without_mujoco_the_row_says_skipped(monkeypatch):
 
 def test_the_bench_times_the_peer_in_the_same_run_as_the_loop(mujoco, monkeypatch):
     # The loop stage stubbed (its real runs take seconds); the peer really timed.
-    monkeypatch.setattr("stickinsect.sim.bench.loop.bench_loop", lambda calls: [_loop_row("exact + svd: one step", 4000.0)])
+    monkeypatch.setattr(
+        "stickinsect.sim.bench.loop.bench_loop", lambda calls: [_loop_row("exact + svd: one step", 4000.0)]
+    )
     rows = bench.run(["loop", "peer"], calls=10)
     assert [r.case for r in rows] == [
         "exact + svd: one step",

@@ -7,8 +7,26 @@ from stickinsect.sim.cli.main import main
 
 def test_a_tiny_speed_experiment_prints_and_writes_its_table_and_figure(tmp_path, capsys):
     table, figure = tmp_path / "speed.md", tmp_path / "figures" / "speed.png"
-    code = main(["coordination", "speed", "--gaits", "cpg", "--ratios", "1", "--cycles", "0.1", "--min-duration", "0.2",
-                 "--processes", "1", "--output", str(table), "--figure", str(figure)])
+    code = main(
+        [
+            "coordination",
+            "speed",
+            "--gaits",
+            "cpg",
+            "--ratios",
+            "1",
+            "--cycles",
+            "0.1",
+            "--min-duration",
+            "0.2",
+            "--processes",
+            "1",
+            "--output",
+            str(table),
+            "--figure",
+            str(figure),
+        ]
+    )
     assert code == 0
     printed = capsys.readouterr().out
     assert "| cpg | 1 | yes |" in printed

@@ -41,7 +41,10 @@ def test_help_shows_help_unit_range_choices_and_default(capsys):
         "(unit s; in [1e-06, 0.01]; default 0.0001)"
     ) in text
     assert "--method {svd,qp}" in text and "(one of svd, qp; default svd)" in text
-    assert "--qp-wrench-weights X,X,X,X,X,X" in text and "6 comma-separated numbers; default 1.0,1.0,1.0,1.0,1.0,1.0" in text
+    assert (
+        "--qp-wrench-weights X,X,X,X,X,X" in text
+        and "6 comma-separated numbers; default 1.0,1.0,1.0,1.0,1.0,1.0" in text
+    )
     assert "--friction NONE|FLOAT" in text and "--preset {beyond,thesis}" in text
     unwrapped = "".join(text.split())  # argparse also breaks lines at hyphens
     for name, meta in field_settings().items():  # every help line is the schema's
@@ -66,9 +69,21 @@ def test_tuples_and_nullable_fields():
 
 def test_preset_beyond_is_beyond_thesis_plus_the_options():
     assert run_config("--preset", "beyond") == SimulationConfig.beyond_thesis()
-    config = run_config("--preset", "beyond", "--r", "0.5", "--friction", "none", "--qp-wrench-weights", "1,1,1,2,2,2",
-                        "--duration", "3")
-    assert config == SimulationConfig.beyond_thesis(r=0.5, friction=None, qp_wrench_weights=(1, 1, 1, 2, 2, 2), duration=3.0)
+    config = run_config(
+        "--preset",
+        "beyond",
+        "--r",
+        "0.5",
+        "--friction",
+        "none",
+        "--qp-wrench-weights",
+        "1,1,1,2,2,2",
+        "--duration",
+        "3",
+    )
+    assert config == SimulationConfig.beyond_thesis(
+        r=0.5, friction=None, qp_wrench_weights=(1, 1, 1, 2, 2, 2), duration=3.0
+    )
     assert config.controller.method == "qp" and config.controller.support_legs == "stable"
     assert run_config("--preset", "thesis", "--method", "qp") == SimulationConfig().replace(method="qp")
 
@@ -79,21 +94,27 @@ def test_block_options_carry_the_block():
     assert run_config("--block-leg", "none").block_leg is None
 
 
-@pytest.mark.parametrize(("options", "message"), [
-    (["--r", "1.5"], "argument --r: r must be in (0, 1], got 1.5"),
-    (["--r", "fast"], "argument --r: r must be a number, got 'fast'"),
-    (["--dt", "0"], "argument --dt: dt must be in [1e-06, 0.01] s, got 0.0"),
-    (["--method", "newton"], "argument --method: method must be one of ('svd', 'qp'), got 'newton'"),
-    (["--seed", "1.5"], "argument --seed: seed must be a whole number, got '1.5'"),
-    (["--friction", "none", "--leg-kp", "-1"], "argument --leg-kp: leg_kp must be in [0, 1e+08] 1/s^2, got -1.0"),
-    (["--qp-wrench-weights", "1,1,1"], "qp_wrench_weights must hold 6 numbers, got 3"),
-    (["--qp-wrench-weights", "1,1,1,1,1,-2"], "qp_wrench_weights[5] must be in [0, 1e+06], got -2.0"),
-    (["--block-leg", "L4"], "block_leg must be one of ('L1', 'L2', 'L3', 'R1', 'R2', 'R3'), got 'L4'"),
-    (["--block-duration", "-0.3"], "block_duration must be in (0, 3600] s, got -0.3"),
-    (["--fallback-to-svd", "maybe"], "fallback_to_svd must be true or false, got 'maybe'"),
-    (["--preset", "fastest"], "argument --preset: invalid choice: 'fastest'"),
-    (["--record-interval", "1e-5", "--duration", "0.01"], "record_interval 1e-05 must be at least dt 0.0001 s (one step)"),
-])
+@pytest.mark.parametrize(
+    ("options", "message"),
+    [
+        (["--r", "1.5"], "argument --r: r must be in (0, 1], got 1.5"),
+        (["--r", "fast"], "argument --r: r must be a number, got 'fast'"),
+        (["--dt", "0"], "argument --dt: dt must be in [1e-06, 0.01] s, got 0.0"),
+        (["--method", "newton"], "argument --method: method must be one of ('svd', 'qp'), got 'newton'"),
+        (["--seed", "1.5"], "argument --seed: seed must be a whole number, got '1.5'"),
+        (["--friction", "none", "--leg-kp", "-1"], "argument --leg-kp: leg_kp must be in [0, 1e+08] 1/s^2, got -1.0"),
+        (["--qp-wrench-weights", "1,1,1"], "qp_wrench_weights must hold 6 numbers, got 3"),
+        (["--qp-wrench-weights", "1,1,1,1,1,-2"], "qp_wrench_weights[5] must be in [0, 1e+06], got -2.0"),
+        (["--block-leg", "L4"], "block_leg must be one of ('L1', 'L2', 'L3', 'R1', 'R2', 'R3'), got 'L4'"),
+        (["--block-duration", "-0.3"], "block_duration must be in (0, 3600] s, got -0.3"),
+        (["--fallback-to-svd", "maybe"], "fallback_to_svd must be true or false, got 'maybe'"),
+        (["--preset", "fastest"], "argument --preset: invalid choice: 'fastest'"),
+        (
+            ["--record-interval", "1e-5", "--duration", "0.01"],
+            "record_interval 1e-05 must be at least dt 0.0001 s (one step)",
+        ),
+    ],
+)
 def test_bad_values_are_one_line_and_exit_code_2(options, message, capsys):
     assert main(["run", "--quiet", *options]) == 2
     err = capsys.readouterr().err

@@ -21,8 +21,19 @@ from stickinsect.sim.experiments.sweep import sweep_cases
 RATIOS = (0.1, 0.2, 0.25, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0)
 DURATION = 0.4
 #: The sweep's cases: one walk per Ray task, so the results file grows case by case.
-SWEEP = ["sweep", "--ratios", ",".join(map(str, RATIOS)), "--methods", "svd,qp", "--duration", str(DURATION),
-         "--batch-size", "1", "--set", "record_interval=0.01"]
+SWEEP = [
+    "sweep",
+    "--ratios",
+    ",".join(map(str, RATIOS)),
+    "--methods",
+    "svd,qp",
+    "--duration",
+    str(DURATION),
+    "--batch-size",
+    "1",
+    "--set",
+    "record_interval=0.01",
+]
 
 
 def _expected_keys() -> list[str]:
@@ -48,10 +59,16 @@ def _start_and_wait_for(command: list[str], path: Path, cases: int) -> subproces
 
 @pytest.mark.parametrize("command", ["sweep", "push-test", "results"])
 def test_every_many_walk_command_has_the_ray_options(command):
-    arguments = build_parser().parse_args([command, "--workers", "3", "--results", "x.jsonl", "--resume",
-                                           "--address", "head:6379", "--batch-size", "2"])
+    arguments = build_parser().parse_args(
+        [command, "--workers", "3", "--results", "x.jsonl", "--resume", "--address", "head:6379", "--batch-size", "2"]
+    )
     assert (arguments.workers, arguments.results, arguments.resume, arguments.address, arguments.batch_size) == (
-        3, Path("x.jsonl"), True, "head:6379", 2)
+        3,
+        Path("x.jsonl"),
+        True,
+        "head:6379",
+        2,
+    )
     assert build_parser().parse_args([command]).results == Path(f"{command}.jsonl")
 
 
@@ -93,8 +110,12 @@ def test_an_address_where_no_cluster_answers_is_an_error_before_any_walk(tmp_pat
         probe.bind(("127.0.0.1", 0))
         port = probe.getsockname()[1]
     results = tmp_path / "sweep.jsonl"
-    finished = subprocess.run([*stickinsect_command, *SWEEP, "--address", f"127.0.0.1:{port}", "--results",
-                               str(results)], capture_output=True, text=True, timeout=60.0)
+    finished = subprocess.run(
+        [*stickinsect_command, *SWEEP, "--address", f"127.0.0.1:{port}", "--results", str(results)],
+        capture_output=True,
+        text=True,
+        timeout=60.0,
+    )
     assert finished.returncode == 2
     assert f"no Ray cluster answers at '127.0.0.1:{port}' within 5 s" in finished.stderr
     assert finished.stderr.count("\n") == 1 and results.read_text(encoding="utf-8") == ""

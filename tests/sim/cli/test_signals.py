@@ -18,8 +18,17 @@ def test_a_signal_during_run_writes_the_summary_and_closes_the_recording(
     tmp_path, stickinsect_command, rerun_command, signal_number, exit_code
 ):
     recording, summary = tmp_path / "x.rrd", tmp_path / "x.json"
-    command = [*stickinsect_command, "run", "--duration", "10", "--save", str(recording),
-               "--summary", str(summary), "--quiet"]
+    command = [
+        *stickinsect_command,
+        "run",
+        "--duration",
+        "10",
+        "--save",
+        str(recording),
+        "--summary",
+        str(summary),
+        "--quiet",
+    ]
     process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         deadline = time.monotonic() + 30.0
@@ -35,8 +44,9 @@ def test_a_signal_during_run_writes_the_summary_and_closes_the_recording(
     content = json.loads(summary.read_text(encoding="utf-8"))
     assert content["stopped"] is True and content["stop_reason"] == signal.Signals(signal_number).name
     assert content["duration_s"] < 10.0
-    verified = subprocess.run([*rerun_command, "rrd", "verify", str(recording)], capture_output=True, text=True,
-                              timeout=30.0)
+    verified = subprocess.run(
+        [*rerun_command, "rrd", "verify", str(recording)], capture_output=True, text=True, timeout=30.0
+    )
     assert verified.returncode == 0, verified.stderr
 
 

@@ -50,10 +50,14 @@ def test_a_port_that_accepts_and_never_speaks_grpc_is_refused_within_a_bound(
     """Before the greeting check, Rerun waited for ever in ``set_sinks`` (issue 16)."""
     url = mute_viewer()
     summary = tmp_path / "s.json"
-    arguments = ["run", "--duration", "0.5", "--quiet", "--summary", str(summary)] if command == "run" else [
-        "serve", "--port", "0"]
-    completed, elapsed = _run_headless([*stickinsect_command, *arguments, "--connect", url], headless_environment,
-                                       tmp_path)
+    arguments = (
+        ["run", "--duration", "0.5", "--quiet", "--summary", str(summary)]
+        if command == "run"
+        else ["serve", "--port", "0"]
+    )
+    completed, elapsed = _run_headless(
+        [*stickinsect_command, *arguments, "--connect", url], headless_environment, tmp_path
+    )
     assert completed.returncode == 2, completed.stderr
     assert f"no Rerun viewer answers at {url!r}" in completed.stderr and "gRPC (HTTP/2) greeting" in completed.stderr
     assert "Traceback" not in completed.stderr and not summary.exists()

@@ -125,6 +125,7 @@ def test_a_monkeypatched_part_runs_on_python():
 def test_a_run_goes_on_across_backends():
     """A walk on the core, then one more run on Python, is the two runs on Python: the core
     hands its whole state back (q, v, contact, phases, height integral, r)."""
+
     def two_runs(first_backend: str):
         simulation = Simulation(C(duration=0.1, backend=first_backend))
         first = simulation.run()
@@ -151,7 +152,9 @@ def test_state_during_a_core_run_acts_from_the_next_sample():
     assert result.config.backend == "core"
     assert result.r[result.time < changed[0] + 1e-12].max() == pytest.approx(1 / 3)
     assert np.all(result.r[result.time > changed[0] + 1e-12] == 0.5)
-    reference = Simulation(C(duration=0.1, record_interval=1e-2, backend="python")).run(callback=_python_change(changed[0]))
+    reference = Simulation(C(duration=0.1, record_interval=1e-2, backend="python")).run(
+        callback=_python_change(changed[0])
+    )
     np.testing.assert_allclose(result.q, reference.q, rtol=0, atol=AGREEMENT)
 
 

@@ -56,10 +56,20 @@ def _core_controller(py: BodyController) -> _core.BodyController:
     """The core's controller from the reference's constructor arguments."""
     g = py.gains
     return _core.BodyController(
-        py.body_height, py.body_mass, py.total_mass, py.body_inertia, py.gravity,
-        kp_height=g.kp_height, kd_height=g.kd_height, ki_height=g.ki_height, kp_attitude=g.kp_attitude,
-        kd_attitude=g.kd_attitude, integral_limit=g.integral_limit,
-        feedforward=py.feedforward, mass=py.mass_mode, inertia=py.inertia_mode,
+        py.body_height,
+        py.body_mass,
+        py.total_mass,
+        py.body_inertia,
+        py.gravity,
+        kp_height=g.kp_height,
+        kd_height=g.kd_height,
+        ki_height=g.ki_height,
+        kp_attitude=g.kp_attitude,
+        kd_attitude=g.kd_attitude,
+        integral_limit=g.integral_limit,
+        feedforward=py.feedforward,
+        mass=py.mass_mode,
+        inertia=py.inertia_mode,
     )
 
 
@@ -91,10 +101,12 @@ def _random_rotation(rng, tilt):
 
 def _wrench(rng, weight, torque=5e-3, lateral=0.3):
     """Around the weight, with torques up to ``torque`` * weight * 1 m: large enough to drop legs."""
-    return np.concatenate([
-        weight * np.array([rng.uniform(-lateral, lateral), rng.uniform(-lateral, lateral), rng.uniform(0.3, 1.5)]),
-        weight * rng.uniform(-torque, torque, 3),
-    ])
+    return np.concatenate(
+        [
+            weight * np.array([rng.uniform(-lateral, lateral), rng.uniform(-lateral, lateral), rng.uniform(0.3, 1.5)]),
+            weight * rng.uniform(-torque, torque, 3),
+        ]
+    )
 
 
 def _assert_same_distribution(expected, got, wrench, length_scale, force_atol=None):
@@ -116,8 +128,14 @@ def _assert_same_distribution(expected, got, wrench, length_scale, force_atol=No
 # ---------------------------------------------------------------------- the body controller
 @pytest.mark.parametrize("feedforward, mass, inertia", MODES)
 def test_wrench_and_integral_equal_the_reference_bitwise(stick_insect, rng, feedforward, mass, inertia):
-    gains = BodyGains(kp_height=rng.uniform(100, 600), kd_height=rng.uniform(10, 60), ki_height=rng.uniform(0, 4000),
-                      kp_attitude=rng.uniform(100, 600), kd_attitude=rng.uniform(10, 60), integral_limit=2e-5)
+    gains = BodyGains(
+        kp_height=rng.uniform(100, 600),
+        kd_height=rng.uniform(10, 60),
+        ki_height=rng.uniform(0, 4000),
+        kp_attitude=rng.uniform(100, 600),
+        kd_attitude=rng.uniform(10, 60),
+        integral_limit=2e-5,
+    )
     reference = _py_controller(stick_insect, feedforward, mass, inertia, gains)
     core = _core_controller(reference)
     assert core.mass == reference.mass
@@ -158,9 +176,12 @@ def test_wrench_holds_the_insect_at_rest(stick_insect):
     terms = stick_insect.compute_terms(q, np.zeros(stick_insect.nv))
     height = float(terms.body_position[2])
     thesis = _core_controller(_py_controller(stick_insect, "thesis", "total", "body", height=height))
-    np.testing.assert_allclose(_core_wrench(thesis, terms, 1e-3, 0.0),
-                               [0, 0, stick_insect.total_mass * stick_insect.gravity_magnitude, 0, 0, 0],
-                               rtol=1e-15, atol=1e-18)
+    np.testing.assert_allclose(
+        _core_wrench(thesis, terms, 1e-3, 0.0),
+        [0, 0, stick_insect.total_mass * stick_insect.gravity_magnitude, 0, 0, 0],
+        rtol=1e-15,
+        atol=1e-18,
+    )
     assert thesis.height_integral == 0.0
     model = _core_controller(_py_controller(stick_insect, height=height))
     np.testing.assert_allclose(_core_wrench(model, terms, 0.0, 0.0), terms.gravity[:6], rtol=1e-15, atol=1e-18)
@@ -177,7 +198,11 @@ def test_euler_rates_equal_the_reference(rng):
         omega = rng.normal(size=3)
         np.testing.assert_array_equal(_core.zyx_euler_rates(angles, omega), zyx_euler_rates(angles, omega))
     singular = np.array([0.1, math.pi / 2, 0.2])
-    same_error(lambda: zyx_euler_rates(singular, np.ones(3)), lambda: _core.zyx_euler_rates(singular, np.ones(3)), InvalidInputError)
+    same_error(
+        lambda: zyx_euler_rates(singular, np.ones(3)),
+        lambda: _core.zyx_euler_rates(singular, np.ones(3)),
+        InvalidInputError,
+    )
 
 
 def test_wrench_at_pitch_90_degrees_is_refused_as_in_the_reference(stick_insect):
@@ -189,19 +214,27 @@ def test_wrench_at_pitch_90_degrees_is_refused_as_in_the_reference(stick_insect)
     same_error(lambda: reference.wrench(terms), lambda: _core_wrench(core, terms, 0.0, 0.0), InvalidInputError)
 
 
-@pytest.mark.parametrize("name", ["kp_height", "kd_height", "ki_height", "kp_attitude", "kd_attitude", "integral_limit"])
+@pytest.mark.parametrize(
+    "name", ["kp_height", "kd_height", "ki_height", "kp_attitude", "kd_attitude", "integral_limit"]
+)
 @pytest.mark.parametrize("value", [-1.0, math.nan, -1e-5])
 def test_bad_gains_are_refused_with_the_reference_message(stick_insect, name, value):
     inertia = np.eye(3)
-    same_error(lambda: BodyGains(**{name: value}),
-                lambda: _core.BodyController(0.01, 1e-3, 1e-3, inertia, 9.81, **{name: value}), InvalidInputError)
+    same_error(
+        lambda: BodyGains(**{name: value}),
+        lambda: _core.BodyController(0.01, 1e-3, 1e-3, inertia, 9.81, **{name: value}),
+        InvalidInputError,
+    )
 
 
 @pytest.mark.parametrize("mode", [{"feedforward": "gravity"}, {"mass": "legs"}, {"inertia": "total"}])
 def test_bad_modes_are_refused_with_the_reference_message(mode):
     inertia = np.eye(3)
-    same_error(lambda: BodyController(0.01, 1e-3, 1e-3, inertia, 9.81, **mode),
-                lambda: _core.BodyController(0.01, 1e-3, 1e-3, inertia, 9.81, **mode), InvalidInputError)
+    same_error(
+        lambda: BodyController(0.01, 1e-3, 1e-3, inertia, 9.81, **mode),
+        lambda: _core.BodyController(0.01, 1e-3, 1e-3, inertia, 9.81, **mode),
+        InvalidInputError,
+    )
 
 
 # ---------------------------------------------------------------------- the wrench helpers
@@ -211,51 +244,91 @@ def test_wrench_helpers_equal_the_reference(stick_insect, rng):
         forces = rng.normal(scale=3e-3, size=(k, 3))
         wrench = rng.normal(scale=3e-3, size=6)
         for ell in LENGTH_SCALES:
-            np.testing.assert_array_equal(np.abs(_core.grasp_matrix(feet, ell)),
-                                          np.abs(reference_wrench.grasp_matrix(feet, ell)))  # +-0 aside
+            np.testing.assert_array_equal(
+                np.abs(_core.grasp_matrix(feet, ell)), np.abs(reference_wrench.grasp_matrix(feet, ell))
+            )  # +-0 aside
             np.testing.assert_array_equal(_core.grasp_matrix(feet, ell), reference_wrench.grasp_matrix(feet, ell) + 0.0)
             expected = reference_wrench.wrench_residual(feet, forces, wrench, ell)
             np.testing.assert_allclose(_core.wrench_residual(feet, forces, wrench, ell), expected, rtol=1e-14)
-        np.testing.assert_allclose(_core.wrench_of_forces(feet, forces), reference_wrench.wrench_of_forces(feet, forces),
-                                   rtol=1e-14, atol=1e-19)
+        np.testing.assert_allclose(
+            _core.wrench_of_forces(feet, forces),
+            reference_wrench.wrench_of_forces(feet, forces),
+            rtol=1e-14,
+            atol=1e-19,
+        )
     # (4.11) on the robot's own leg Jacobians.
     q, v = _state(stick_insect, rng)
     jacobians = stick_insect.compute_terms(q, v).leg_jacobians_body
     forces = rng.normal(scale=3e-3, size=(6, 3))
-    np.testing.assert_allclose(_core.torques_from_forces(list(jacobians), forces),
-                               reference_wrench.torques_from_forces(jacobians, forces), rtol=1e-14, atol=1e-20)
+    np.testing.assert_allclose(
+        _core.torques_from_forces(list(jacobians), forces),
+        reference_wrench.torques_from_forces(jacobians, forces),
+        rtol=1e-14,
+        atol=1e-20,
+    )
 
 
 def test_wrench_of_forces_is_force_and_moment_sum(rng):
     """Physics (4.5-4.7): sum f and sum p x f."""
     feet = rng.normal(size=(5, 3))
     forces = rng.normal(size=(5, 3))
-    np.testing.assert_allclose(_core.wrench_of_forces(feet, forces),
-                               np.concatenate([forces.sum(0), np.cross(feet, forces).sum(0)]), rtol=1e-13, atol=1e-14)
+    np.testing.assert_allclose(
+        _core.wrench_of_forces(feet, forces),
+        np.concatenate([forces.sum(0), np.cross(feet, forces).sum(0)]),
+        rtol=1e-13,
+        atol=1e-14,
+    )
 
 
 def test_input_checks_raise_the_reference_errors():
     feet = np.zeros((3, 3))
     wrench = np.zeros(6)
-    same_error(lambda: reference_wrench.check_inputs(feet, [True, False], wrench),
-                lambda: _core.check_inputs(feet, [True, False], wrench), InvalidInputError)
+    same_error(
+        lambda: reference_wrench.check_inputs(feet, [True, False], wrench),
+        lambda: _core.check_inputs(feet, [True, False], wrench),
+        InvalidInputError,
+    )
     bad = feet.copy()
     bad[1, 2] = math.nan
-    same_error(lambda: reference_wrench.check_inputs(bad, [True] * 3, wrench),
-                lambda: _core.check_inputs(bad, [True] * 3, wrench), NonFiniteError)
+    same_error(
+        lambda: reference_wrench.check_inputs(bad, [True] * 3, wrench),
+        lambda: _core.check_inputs(bad, [True] * 3, wrench),
+        NonFiniteError,
+    )
     bad_wrench = np.array([0.0, 1e-5, math.inf, 0.1, -2.5e-3, 1e20])
-    same_error(lambda: reference_wrench.check_inputs(feet, [True] * 3, bad_wrench),
-                lambda: _core.check_inputs(feet, [True] * 3, bad_wrench), NonFiniteError)
-    same_error(lambda: reference_wrench.check_inputs(np.zeros((3, 2)), [True] * 3, wrench),
-                lambda: _core.check_inputs(np.zeros((3, 2)), [True] * 3, wrench), InvalidInputError)
-    same_error(lambda: reference_wrench.check_inputs(feet, [True] * 3, np.zeros(5)),
-                lambda: _core.check_inputs(feet, [True] * 3, np.zeros(5)), InvalidInputError)
-    for frame in (np.diag([1.0, 1.0, 1.1]), np.array([[1.0, 1e-7, 0], [0, 1, 0], [0, 0, 1]]),
-                  np.full((3, 3), math.nan), -np.eye(3) * 2):
-        same_error(lambda frame=frame: reference_wrench.check_ground_frame(frame), lambda frame=frame: _core.check_ground_frame(frame), InvalidInputError)
+    same_error(
+        lambda: reference_wrench.check_inputs(feet, [True] * 3, bad_wrench),
+        lambda: _core.check_inputs(feet, [True] * 3, bad_wrench),
+        NonFiniteError,
+    )
+    same_error(
+        lambda: reference_wrench.check_inputs(np.zeros((3, 2)), [True] * 3, wrench),
+        lambda: _core.check_inputs(np.zeros((3, 2)), [True] * 3, wrench),
+        InvalidInputError,
+    )
+    same_error(
+        lambda: reference_wrench.check_inputs(feet, [True] * 3, np.zeros(5)),
+        lambda: _core.check_inputs(feet, [True] * 3, np.zeros(5)),
+        InvalidInputError,
+    )
+    for frame in (
+        np.diag([1.0, 1.0, 1.1]),
+        np.array([[1.0, 1e-7, 0], [0, 1, 0], [0, 0, 1]]),
+        np.full((3, 3), math.nan),
+        -np.eye(3) * 2,
+    ):
+        same_error(
+            lambda frame=frame: reference_wrench.check_ground_frame(frame),
+            lambda frame=frame: _core.check_ground_frame(frame),
+            InvalidInputError,
+        )
     _core.check_ground_frame(_random_rotation(np.random.default_rng(3), 1.0))  # a rotation passes
     for ell in (0.0, -0.02, math.nan, math.inf):
-        same_error(lambda ell=ell: reference_wrench.check_length_scale(ell), lambda ell=ell: _core.check_length_scale(ell), InvalidInputError)
+        same_error(
+            lambda ell=ell: reference_wrench.check_length_scale(ell),
+            lambda ell=ell: _core.check_length_scale(ell),
+            InvalidInputError,
+        )
 
 
 # ---------------------------------------------------------------------- the SVD distribution
@@ -299,8 +372,12 @@ def test_svd_equals_the_reference_on_random_feet_and_wrenches(rng, drop):
             contact = rng.random(n) < 0.8
             wrench = rng.normal(scale=1e-2, size=6) * np.array([1, 1, 1, 0.02, 0.02, 0.02])
             wrench[2] = abs(wrench[2])
-            _assert_same_distribution(reference.distribute(feet, contact, wrench),
-                                      core.distribute(feet, contact, wrench), wrench, length_scale)
+            _assert_same_distribution(
+                reference.distribute(feet, contact, wrench),
+                core.distribute(feet, contact, wrench),
+                wrench,
+                length_scale,
+            )
 
 
 @pytest.mark.parametrize("drop", DROPS)
@@ -317,18 +394,34 @@ def test_svd_rank_deficient_supports_equal_the_reference(rng, drop, length_scale
         level_line = np.array([[x, 0.0165, -0.008] for x in (0.017, 0.003, -0.011, 0.024, -0.02, 0.0)])
         pair = rng.normal(scale=0.015, size=(6, 3))
         coincident = np.repeat(rng.normal(scale=0.015, size=(3, 3)), 2, axis=0)
-        for feet, contact in ((pair, [1, 0, 0, 1, 0, 0]), (pair, [0, 0, 1, 0, 0, 0]), (line, [1] * 6),
-                              (line, [1, 1, 1, 0, 0, 0]), (level_line, [1] * 6), (level_line, [0, 1, 1, 0, 1, 0]),
-                              (coincident, [1] * 6), (coincident, [1, 1, 0, 0, 1, 1])):
+        for feet, contact in (
+            (pair, [1, 0, 0, 1, 0, 0]),
+            (pair, [0, 0, 1, 0, 0, 0]),
+            (line, [1] * 6),
+            (line, [1, 1, 1, 0, 0, 0]),
+            (level_line, [1] * 6),
+            (level_line, [0, 1, 1, 0, 1, 0]),
+            (coincident, [1] * 6),
+            (coincident, [1, 1, 0, 0, 1, 1]),
+        ):
             contact = np.array(contact, bool)
-            _assert_same_distribution(reference.distribute(feet, contact, wrench),
-                                      core.distribute(feet, contact, wrench), wrench, length_scale)
+            _assert_same_distribution(
+                reference.distribute(feet, contact, wrench),
+                core.distribute(feet, contact, wrench),
+                wrench,
+                length_scale,
+            )
 
 
-@pytest.mark.parametrize("solver, offset", [
-    (solver, offset) for solver in SOLVERS for offset in (1e-3, 1e-5, 1e-7, 1e-9, 1e-10, 1e-11, 1e-12, 1e-13, 1e-15, 0.0)
-    if not (solver == "complete_orthogonal" and 1e-13 <= offset <= 1e-10)  # the COD's own rank decisions
-])
+@pytest.mark.parametrize(
+    "solver, offset",
+    [
+        (solver, offset)
+        for solver in SOLVERS
+        for offset in (1e-3, 1e-5, 1e-7, 1e-9, 1e-10, 1e-11, 1e-12, 1e-13, 1e-15, 0.0)
+        if not (solver == "complete_orthogonal" and 1e-13 <= offset <= 1e-10)  # the COD's own rank decisions
+    ],
+)
 def test_svd_nearly_collinear_feet_equal_the_reference(rng, solver, offset):
     """Four feet with one ``offset`` (m) off a line: from well-posed through dgelsd's rank
     threshold (offset / l ~ 1e-10) to exactly rank 5. The default solver hands pivots near the
@@ -346,8 +439,13 @@ def test_svd_nearly_collinear_feet_equal_the_reference(rng, solver, offset):
         feet[2] += offset * across / np.linalg.norm(across)
         wrench = np.r_[rng.normal(scale=1e-3, size=2), 9.4e-3, rng.normal(scale=2e-5, size=3)]
         contact = np.ones(4, bool)
-        _assert_same_distribution(reference.distribute(feet, contact, wrench), core.distribute(feet, contact, wrench),
-                                  wrench, 0.02, force_atol=1e-11)
+        _assert_same_distribution(
+            reference.distribute(feet, contact, wrench),
+            core.distribute(feet, contact, wrench),
+            wrench,
+            0.02,
+            force_atol=1e-11,
+        )
 
 
 @pytest.mark.parametrize("drop", DROPS)
@@ -360,8 +458,9 @@ def test_svd_mirror_symmetric_stance_equals_the_reference(stick_insect, drop):
     reference = SVDForceDistributor(drop=drop)
     core = _core.SvdDistributor(6, drop=drop)
     dropped = 0
-    for fx, tau, fz in itertools.product(np.linspace(-0.5, 0.5, 5) * weight, np.linspace(-4e-4, 4e-4, 17),
-                                         (0.5 * weight, weight)):
+    for fx, tau, fz in itertools.product(
+        np.linspace(-0.5, 0.5, 5) * weight, np.linspace(-4e-4, 4e-4, 17), (0.5 * weight, weight)
+    ):
         for contact in ([1] * 6, [1, 1, 0, 1, 1, 0], [0, 1, 1, 0, 1, 1], [1, 0, 1, 1, 0, 1]):
             contact = np.array(contact, bool)
             wrench = np.array([fx, 0.0, fz, 0.0, tau, 0.0])
@@ -405,7 +504,7 @@ def test_svd_zero_normal_forces_are_never_negative(rng):
         y = rng.normal(size=6)
         y[2] = 3.0 + abs(y[2])  # mostly upward forces
         zero = int(rng.integers(n))
-        column = matrix[:, 3 * zero:3 * zero + 3] @ normal
+        column = matrix[:, 3 * zero : 3 * zero + 3] @ normal
         y -= column * (column @ y) / (column @ column)  # x = A^T y has x_zero . n = 0
         x = (matrix.T @ y).reshape(n, 3)
         if (np.delete(x[:, 2], zero) <= 0.0).any():
@@ -450,25 +549,41 @@ def test_svd_grows_beyond_its_preallocated_feet(rng):
         feet = rng.normal(scale=0.02, size=(n, 3))
         wrench = _wrench(rng, 9.4e-3)
         contact = np.ones(n, bool)
-        _assert_same_distribution(reference.distribute(feet, contact, wrench), core.distribute(feet, contact, wrench),
-                                  wrench, 0.02)
+        _assert_same_distribution(
+            reference.distribute(feet, contact, wrench), core.distribute(feet, contact, wrench), wrench, 0.02
+        )
 
 
 def test_svd_errors_equal_the_reference():
-    same_error(lambda: SVDForceDistributor(drop="least_negative"), lambda: _core.SvdDistributor(6, drop="least_negative"), InvalidInputError)
+    same_error(
+        lambda: SVDForceDistributor(drop="least_negative"),
+        lambda: _core.SvdDistributor(6, drop="least_negative"),
+        InvalidInputError,
+    )
     for ell in (0.0, -1.0, math.nan):
-        same_error(lambda ell=ell: SVDForceDistributor(ell), lambda ell=ell: _core.SvdDistributor(6, ell), InvalidInputError)
+        same_error(
+            lambda ell=ell: SVDForceDistributor(ell), lambda ell=ell: _core.SvdDistributor(6, ell), InvalidInputError
+        )
     reference, core = SVDForceDistributor(), _core.SvdDistributor(6)
     feet = np.zeros((6, 3))
     feet[2, 1] = math.inf
     wrench = np.ones(6)
-    same_error(lambda: reference.distribute(feet, np.ones(6, bool), wrench),
-                lambda: core.distribute(feet, np.ones(6, bool), wrench), NonFiniteError)
-    same_error(lambda: reference.distribute(np.zeros((6, 3)), np.ones(5, bool), wrench),
-                lambda: core.distribute(np.zeros((6, 3)), np.ones(5, bool), wrench), InvalidInputError)
+    same_error(
+        lambda: reference.distribute(feet, np.ones(6, bool), wrench),
+        lambda: core.distribute(feet, np.ones(6, bool), wrench),
+        NonFiniteError,
+    )
+    same_error(
+        lambda: reference.distribute(np.zeros((6, 3)), np.ones(5, bool), wrench),
+        lambda: core.distribute(np.zeros((6, 3)), np.ones(5, bool), wrench),
+        InvalidInputError,
+    )
     skew = np.eye(3) + 1e-3
-    same_error(lambda: reference.distribute(np.zeros((6, 3)), np.ones(6, bool), wrench, skew),
-                lambda: core.distribute(np.zeros((6, 3)), np.ones(6, bool), wrench, skew), InvalidInputError)
+    same_error(
+        lambda: reference.distribute(np.zeros((6, 3)), np.ones(6, bool), wrench, skew),
+        lambda: core.distribute(np.zeros((6, 3)), np.ones(6, bool), wrench, skew),
+        InvalidInputError,
+    )
     assert core.drop == "most_negative" and core.length_scale == 0.02
 
 
@@ -498,8 +613,11 @@ def test_stability_margin_equals_the_reference(rng):
     inside = outside = 0
     bitwise = total = 0
     for points in _point_sets(rng):
-        for com in (rng.normal(scale=0.01, size=2), points.mean(axis=0) if len(points) else np.zeros(2),
-                    points[0] if len(points) else np.ones(2)):
+        for com in (
+            rng.normal(scale=0.01, size=2),
+            points.mean(axis=0) if len(points) else np.zeros(2),
+            points[0] if len(points) else np.ones(2),
+        ):
             expected = stability_margin(com, points)
             got = _core.stability_margin(com, points)
             if math.isinf(expected):
@@ -527,10 +645,14 @@ def test_stability_errors_equal_the_reference():
     points = np.zeros((3, 2))
     bad = points.copy()
     bad[0, 1] = math.nan
-    same_error(lambda: stability_margin(np.zeros(2), bad), lambda: _core.stability_margin(np.zeros(2), bad),
-                NonFiniteError)
-    same_error(lambda: stability_margin(np.array([math.inf, 0.0]), points),
-                lambda: _core.stability_margin(np.array([math.inf, 0.0]), points), NonFiniteError)
+    same_error(
+        lambda: stability_margin(np.zeros(2), bad), lambda: _core.stability_margin(np.zeros(2), bad), NonFiniteError
+    )
+    same_error(
+        lambda: stability_margin(np.array([math.inf, 0.0]), points),
+        lambda: _core.stability_margin(np.array([math.inf, 0.0]), points),
+        NonFiniteError,
+    )
     same_error(lambda: support_polygon(bad), lambda: _core.support_polygon(bad), NonFiniteError)
 
 
@@ -544,7 +666,8 @@ def test_support_rule_equals_the_controllers(stick_insect, rng, rule):
         margin = rng.uniform(-5e-3, 8e-3)
         controller = SimpleNamespace(config=SimpleNamespace(support_legs=rule, support_margin=margin))
         for contact_bits, stance_bits in itertools.islice(
-                itertools.product(itertools.product((0, 1), repeat=6), repeat=2), trial, None, 97):
+            itertools.product(itertools.product((0, 1), repeat=6), repeat=2), trial, None, 97
+        ):
             in_contact = np.array(contact_bits, bool)
             in_stance = np.array(stance_bits, bool)
             expected = WalkingController._support(controller, terms, in_contact, in_stance)
@@ -579,8 +702,9 @@ def _lockstep(stick_insect, duration, **controller_changes):
         ground_before = controller.ground_height
         output = original(terms, in_contact, dt, normal_loads)
         in_contact = np.asarray(in_contact, bool)
-        support = _core.support_legs(c.support_legs, terms.centre_of_mass, terms.foot_positions, in_contact,
-                                     output.in_stance, c.support_margin)
+        support = _core.support_legs(
+            c.support_legs, terms.centre_of_mass, terms.foot_positions, in_contact, output.in_stance, c.support_margin
+        )
         if c.body_height_reference == "feet" and support.any():
             ground = float(terms.foot_positions[support, 2].mean())
         else:
@@ -589,7 +713,9 @@ def _lockstep(stick_insect, duration, **controller_changes):
         np.testing.assert_array_equal(wrench, output.wrench)
         assert body.height_integral == controller.body_controller.height_integral
         got = distributor.distribute(terms.foot_positions_body, support, wrench, terms.body_rotation.T)
-        record["worst"] = max(record["worst"], _assert_same_distribution(output.distribution, got, wrench, c.length_scale))
+        record["worst"] = max(
+            record["worst"], _assert_same_distribution(output.distribution, got, wrench, c.length_scale)
+        )
         record["steps"] += 1
         record["drops"] += got["legs_dropped"]
         return output
@@ -601,12 +727,20 @@ def _lockstep(stick_insect, duration, **controller_changes):
     return record
 
 
-@pytest.mark.parametrize("changes", [
-    {},
-    {"support_legs": "stable", "svd_drop": "all_negative", "body_height_reference": "feet"},
-    {"support_legs": "contact", "length_scale": 0.05, "body_feedforward": "thesis", "body_mass_model": "body",
-     "body_inertia_model": "body"},
-])
+@pytest.mark.parametrize(
+    "changes",
+    [
+        {},
+        {"support_legs": "stable", "svd_drop": "all_negative", "body_height_reference": "feet"},
+        {
+            "support_legs": "contact",
+            "length_scale": 0.05,
+            "body_feedforward": "thesis",
+            "body_mass_model": "body",
+            "body_inertia_model": "body",
+        },
+    ],
+)
 def test_core_parts_follow_a_reference_walk_step_by_step(stick_insect, changes):
     """The core's support rule, wrench and SVD distribution at every step of a 0.15 s walk of the
     reference (the start's load transfer and the first lift-offs, with legs dropped): wrench and

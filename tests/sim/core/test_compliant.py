@@ -22,14 +22,21 @@ DT = 1e-4
 
 @pytest.fixture(scope="module")
 def core_robot(stick_insect):
-    return _core.Robot(str(stick_insect.urdf_path), list(stick_insect.foot_frame_names), stick_insect.singular_tolerance)
+    return _core.Robot(
+        str(stick_insect.urdf_path), list(stick_insect.foot_frame_names), stick_insect.singular_tolerance
+    )
 
 
 def _core_integrator(core_robot, reference):
     """The core model of a reference CompliantIntegrator: the constructor mapping of its fields."""
     c = reference.contact
     return _core.CompliantIntegrator(
-        core_robot, c.stiffness, c.damping, c.tangential_stiffness, c.tangential_damping, c.friction,
+        core_robot,
+        c.stiffness,
+        c.damping,
+        c.tangential_stiffness,
+        c.tangential_damping,
+        c.friction,
         _core.terrain_from_reference(reference.ground),
     )
 
@@ -118,8 +125,9 @@ PARAMETERS = {
 
 @pytest.mark.parametrize("name", sorted(PARAMETERS))
 def test_parameters_equal_the_reference(name, stick_insect, core_robot):
-    reference = CompliantIntegrator(stick_insect, CompliantContact(**PARAMETERS[name]),
-                                    terrain_from_spec("slope:angle=0.1,angle_y=-0.05"))
+    reference = CompliantIntegrator(
+        stick_insect, CompliantContact(**PARAMETERS[name]), terrain_from_spec("slope:angle=0.1,angle_y=-0.05")
+    )
     core = _core_integrator(core_robot, reference)
     assert core.k_t == reference.contact.k_t and core.c_t == reference.contact.c_t
     assert core.friction == reference.contact.friction
@@ -201,18 +209,35 @@ def test_initial_state_equals_the_reference(stick_insect, core_robot):
 @pytest.mark.parametrize(
     "changes",
     [
-        dict(stiffness=-1.0), dict(stiffness=0.0), dict(stiffness=float("inf")), dict(damping=-0.5),
-        dict(damping=float("nan")), dict(tangential_stiffness=-2.0), dict(tangential_stiffness=float("inf")),
-        dict(tangential_damping=-1e-3), dict(friction=-0.5), dict(friction=float("inf")),
+        dict(stiffness=-1.0),
+        dict(stiffness=0.0),
+        dict(stiffness=float("inf")),
+        dict(damping=-0.5),
+        dict(damping=float("nan")),
+        dict(tangential_stiffness=-2.0),
+        dict(tangential_stiffness=float("inf")),
+        dict(tangential_damping=-1e-3),
+        dict(friction=-0.5),
+        dict(friction=float("inf")),
         dict(stiffness=0.0, damping=-1.0),
     ],
 )
 def test_constructor_errors_equal_the_reference(changes, stick_insect, core_robot):
-    args = dict(stiffness=500.0, damping=0.5, tangential_stiffness=None, tangential_damping=None, friction=None) | changes
+    args = (
+        dict(stiffness=500.0, damping=0.5, tangential_stiffness=None, tangential_damping=None, friction=None) | changes
+    )
     same_error(
         lambda: CompliantIntegrator(stick_insect, CompliantContact(**args)),
-        lambda: _core.CompliantIntegrator(core_robot, args["stiffness"], args["damping"], args["tangential_stiffness"],
-                                          args["tangential_damping"], args["friction"], _core.FlatGround()), StickInsectError,
+        lambda: _core.CompliantIntegrator(
+            core_robot,
+            args["stiffness"],
+            args["damping"],
+            args["tangential_stiffness"],
+            args["tangential_damping"],
+            args["friction"],
+            _core.FlatGround(),
+        ),
+        StickInsectError,
     )
 
 
@@ -220,7 +245,12 @@ def test_defaults_and_nan_as_none(stick_insect, core_robot):
     reference = CompliantIntegrator(stick_insect)
     core = _core.CompliantIntegrator(core_robot)
     assert (core.stiffness, core.damping, core.k_t, core.c_t, core.friction) == (
-        reference.contact.stiffness, reference.contact.damping, reference.contact.k_t, reference.contact.c_t, None)
+        reference.contact.stiffness,
+        reference.contact.damping,
+        reference.contact.k_t,
+        reference.contact.c_t,
+        None,
+    )
     # NaN is "none" (the config's None as a double), as the rigid integrator's friction.
     nan = float("nan")
     core = _core.CompliantIntegrator(core_robot, 300.0, 0.2, nan, nan, nan)
@@ -231,8 +261,11 @@ def test_defaults_and_nan_as_none(stick_insect, core_robot):
 def test_check_config_equals_the_reference():
     from types import SimpleNamespace
 
-    same_error(lambda: CompliantIntegrator.check_config(SimpleNamespace(dynamics="thesis")),
-                lambda: _core.CompliantIntegrator.check_config("thesis"), InvalidInputError)
+    same_error(
+        lambda: CompliantIntegrator.check_config(SimpleNamespace(dynamics="thesis")),
+        lambda: _core.CompliantIntegrator.check_config("thesis"),
+        InvalidInputError,
+    )
     CompliantIntegrator.check_config(SimpleNamespace(dynamics="exact"))
     _core.CompliantIntegrator.check_config("exact")
 
@@ -245,15 +278,24 @@ def test_step_errors_equal_the_reference(stick_insect, core_robot):
     tau = np.zeros(stick_insect.nv)
     core_state = core_contact_state(state)
     cases = [
-        dict(dt=0.0), dict(dt=-1e-4), dict(dt=float("nan")), dict(dt=float("inf")),
-        dict(tau=np.ones(stick_insect.nv)), dict(tau=np.r_[np.zeros(6), np.full(18, np.nan)]),
-        dict(tau=np.zeros(5)), dict(external_force=np.zeros(5)), dict(external_force=np.r_[np.nan, np.zeros(23)]),
+        dict(dt=0.0),
+        dict(dt=-1e-4),
+        dict(dt=float("nan")),
+        dict(dt=float("inf")),
+        dict(tau=np.ones(stick_insect.nv)),
+        dict(tau=np.r_[np.zeros(6), np.full(18, np.nan)]),
+        dict(tau=np.zeros(5)),
+        dict(external_force=np.zeros(5)),
+        dict(external_force=np.r_[np.nan, np.zeros(23)]),
     ]
     for changes in cases:
         args = dict(tau=tau, dt=DT, external_force=None) | changes
         same_error(
-            lambda args=args: reference.step(q, v, args["tau"], state, args["dt"], external_force=args["external_force"]),
-            lambda args=args: core.step(q, v, args["tau"], core_state, args["dt"], args["external_force"]), StickInsectError,
+            lambda args=args: reference.step(
+                q, v, args["tau"], state, args["dt"], external_force=args["external_force"]
+            ),
+            lambda args=args: core.step(q, v, args["tau"], core_state, args["dt"], args["external_force"]),
+            StickInsectError,
         )
     with pytest.raises(InvalidInputError, match="in_contact must be a boolean array of shape"):
         core.step(q, v, tau, _core.ContactState(np.ones(5, bool), np.zeros((5, 3))), DT)

@@ -106,7 +106,9 @@ def random_state(robot, rng, mask, spread=0.05, speed=0.1, push=0.003):
     v = rng.normal(scale=speed, size=robot.nv)
     terms = robot.compute_terms(q, v)
     tau = holding_torque(robot, terms, q0[robot.leg_configuration_indices.ravel()], mask, 0.0, 0.0)
-    tau = tau + np.r_[np.zeros(6), rng.normal(scale=robot.total_mass * robot.gravity_magnitude * push, size=robot.nv - 6)]
+    tau = (
+        tau + np.r_[np.zeros(6), rng.normal(scale=robot.total_mass * robot.gravity_magnitude * push, size=robot.nv - 6)]
+    )
     return q, v, terms, tau
 
 
@@ -183,8 +185,9 @@ def test_cartesian_system_equals_the_reference(stick_insect, core, rng):
             close(factor["delassus"], J_c @ M_inverse_J_cT, "Delassus")
             close(factor["factor"], np.tril(L), "Delassus Cholesky factor")
             a0 = system.solve_mass(rhs)
-            for got, ref, name in zip(core.exact_solve(a0, mask), exact_solve(system, a0, drift, mask),
-                                      ("a", "xddot", "forces"), strict=True):
+            for got, ref, name in zip(
+                core.exact_solve(a0, mask), exact_solve(system, a0, drift, mask), ("a", "xddot", "forces"), strict=True
+            ):
                 close(got, ref, f"exact_solve {name}")
         core.reset(False)
         with pytest.raises(InvalidInputError, match="thesis"):
@@ -221,10 +224,28 @@ def test_exact_dynamics_with_friction(stick_insect, core, rng, normals_kind, mu)
         core.set_state(q, v)
         for unilateral in (True, False):
             sliding, directions = (None, None) if trial % 2 else random_slip(6, mask, rng, normals)
-            ref = contact_dynamics(robot, terms, tau, mask, "exact", unilateral=unilateral, normals=normals,
-                                   friction=mu, sliding=sliding, slip_directions=directions)
-            got = core.contact_dynamics(tau, mask, "exact", unilateral=unilateral, normals=normals, friction=mu,
-                                        sliding=sliding, slip_directions=directions)
+            ref = contact_dynamics(
+                robot,
+                terms,
+                tau,
+                mask,
+                "exact",
+                unilateral=unilateral,
+                normals=normals,
+                friction=mu,
+                sliding=sliding,
+                slip_directions=directions,
+            )
+            got = core.contact_dynamics(
+                tau,
+                mask,
+                "exact",
+                unilateral=unilateral,
+                normals=normals,
+                friction=mu,
+                sliding=sliding,
+                slip_directions=directions,
+            )
             compare_dynamics(got, ref, f"friction unilateral={unilateral}", core.weight)
             slid += int(ref.slipped.sum())
     assert slid > 0, "the states should make some foot start to slide"
@@ -293,10 +314,30 @@ def test_impacts_with_friction(stick_insect, core, rng, mu):
         sliding, directions = random_slip(6, mask & ~touching, rng, normals)
         core.set_state(q, v)
         for unilateral, may_slip in ((False, touching), (True, None)):
-            ref = impact(robot, q, v, mask, "exact", terms=terms, unilateral=unilateral, normals=normals, friction=mu,
-                         sliding=sliding, slip_directions=directions, may_slip=may_slip)
-            got = core.impact(mask, "exact", unilateral=unilateral, normals=normals, friction=mu, sliding=sliding,
-                              slip_directions=directions, may_slip=may_slip)
+            ref = impact(
+                robot,
+                q,
+                v,
+                mask,
+                "exact",
+                terms=terms,
+                unilateral=unilateral,
+                normals=normals,
+                friction=mu,
+                sliding=sliding,
+                slip_directions=directions,
+                may_slip=may_slip,
+            )
+            got = core.impact(
+                mask,
+                "exact",
+                unilateral=unilateral,
+                normals=normals,
+                friction=mu,
+                sliding=sliding,
+                slip_directions=directions,
+                may_slip=may_slip,
+            )
             compare_impact(got, ref, f"impact friction unilateral={unilateral}")
             slid += int(ref.slipped.sum())
     assert slid > 0
@@ -325,8 +366,12 @@ def test_velocity_jump_and_projection(stick_insect, core, rng):
                 if dynamics == "exact" and mask.any():
                     rows = system.layout.contact_rows(mask)
                     for goal in (None, target.reshape(-1)[rows]):
-                        for got, ref, name in zip(core.velocity_jump(v_new, mask, goal),
-                                                  velocity_jump(system, v_new, mask, goal), ("v+", "p"), strict=True):
+                        for got, ref, name in zip(
+                            core.velocity_jump(v_new, mask, goal),
+                            velocity_jump(system, v_new, mask, goal),
+                            ("v+", "p"),
+                            strict=True,
+                        ):
                             close(got, ref, f"velocity_jump {name}")
                     # the projection hits its targets: J_c v+ = target (sticking feet)
                     got = core.project_velocity(v_new, mask, target, dynamics)
@@ -350,8 +395,11 @@ def test_friction_building_blocks(stick_insect, core, rng):
         close(_core.tangential_parts(vectors, normals), py_friction.tangential_parts(vectors, normals), "tangential")
         close(_core.unit_tangential(vectors, normals), py_friction.unit_tangential(vectors, normals), "unit_tangential")
         for mu in (0.0, 0.3, 1.0, 5.0):
-            same_mask(_core.outside_cone(vectors, normals, mu, held),
-                      py_friction.outside_cone(vectors, normals, mu, held), "outside_cone")
+            same_mask(
+                _core.outside_cone(vectors, normals, mu, held),
+                py_friction.outside_cone(vectors, normals, mu, held),
+                "outside_cone",
+            )
         stick = rng.random(6) < 0.5
         slide = ~stick & (rng.random(6) < 0.7)
         directions = py_friction.unit_tangential(rng.normal(size=(6, 3)), normals)
@@ -363,9 +411,12 @@ def test_friction_building_blocks(stick_insect, core, rng):
         for name, ref in (("C", C), ("W", W), ("M_inverse_BT", M_inverse_BT), ("A", A)):
             close(got[name], ref, f"mixed_system {name}")
         if rows.size + sliders.size:
-            for got, ref, name in zip(core.sliding_solve(a0, stick, slide, normals, directions, mu),
-                                      py_friction.sliding_solve(system, a0, drift, stick, slide, normals, directions, mu),
-                                      ("a", "xddot", "forces"), strict=True):
+            for got, ref, name in zip(
+                core.sliding_solve(a0, stick, slide, normals, directions, mu),
+                py_friction.sliding_solve(system, a0, drift, stick, slide, normals, directions, mu),
+                ("a", "xddot", "forces"),
+                strict=True,
+            ):
                 close(got, ref, f"sliding_solve {name}")
             rhs = rng.normal(size=A.shape[0])
             close(_core.solve_mixed(A, rhs), py_friction.solve_mixed(A, rhs), "solve_mixed")
@@ -377,8 +428,10 @@ def _synthetic_solver(n, rng, coupling=1.0):
     table = {}
 
     def solve(active, slide=None, directions=None):
-        key = (np.asarray(active, dtype=bool).tobytes(),
-               None if slide is None else np.asarray(slide, dtype=bool).tobytes())
+        key = (
+            np.asarray(active, dtype=bool).tobytes(),
+            None if slide is None else np.asarray(slide, dtype=bool).tobytes(),
+        )
         if key not in table:
             force = rng.normal(size=(n, 3)) + np.array([0.0, 0.0, 0.3])
             motion = rng.normal(size=(n, 3)) * coupling
@@ -407,17 +460,21 @@ def test_active_set_loops_equal_the_reference(rng):
         # a returned set that still pulls or penetrates is the fallback after a revisit
         force, motion, _ = solve(final_ref)
         normal_force, normal_motion = np.einsum("ki,ki->k", force, normals), np.einsum("ki,ki->k", motion, normals)
-        revisits += bool(((final_ref & (normal_force < -0.05)) | (candidates & ~final_ref & (normal_motion < -0.05))).any())
+        revisits += bool(
+            ((final_ref & (normal_force < -0.05)) | (candidates & ~final_ref & (normal_motion < -0.05))).any()
+        )
         mu = float(rng.uniform(0.0, 1.0))
         sliding = candidates & (rng.random(n) < 0.3)
         directions = py_friction.unit_tangential(rng.normal(size=(n, 3)), normals)
         may_slip = None if trial % 3 else rng.random(n) < 0.5
         for unilateral in (True, False):
             fsolve = _synthetic_solver(n, np.random.default_rng(1000 + trial))
-            ref = py_friction.frictional_active_set(candidates, sliding, directions, normals, mu, fsolve, 0.05, 0.05,
-                                                    unilateral, may_slip)
-            got = _core.frictional_active_set(candidates, sliding, directions, normals, mu, fsolve, 0.05, 0.05,
-                                              unilateral, may_slip)
+            ref = py_friction.frictional_active_set(
+                candidates, sliding, directions, normals, mu, fsolve, 0.05, 0.05, unilateral, may_slip
+            )
+            got = _core.frictional_active_set(
+                candidates, sliding, directions, normals, mu, fsolve, 0.05, 0.05, unilateral, may_slip
+            )
             same_mask(got[0], ref[0], "frictional final")
             assert got[1][0] == ref[1][0]
             same_mask(got[2], ref[2], "frictional slide")
@@ -481,7 +538,9 @@ def test_a_quadruped_with_its_own_leg_layout(solo12, rng):
         for m in all_masks(n):
             for dynamics, mu in (("exact", None), ("exact", 0.3), ("thesis", None)):
                 ref = contact_dynamics(robot, terms, tau, m, dynamics, friction=mu)
-                compare_dynamics(core.contact_dynamics(tau, m, dynamics, friction=mu), ref, f"solo12 {dynamics}", core.weight)
+                compare_dynamics(
+                    core.contact_dynamics(tau, m, dynamics, friction=mu), ref, f"solo12 {dynamics}", core.weight
+                )
             for dynamics in ("exact", "thesis"):
                 compare_impact(core.impact(m, dynamics), impact(robot, q, v, m, dynamics, terms=terms), "solo12 impact")
 
@@ -498,10 +557,17 @@ def test_dense_mass_factor_fallback(stick_insect, rng):
         normals = ground(NORMALS[trial], 6, rng)
         for dynamics, mu in (("exact", None), ("exact", 0.2), ("thesis", None)):
             ref = contact_dynamics(robot, terms, tau, mask, dynamics, normals=normals, friction=mu)
-            compare_dynamics(dense.contact_dynamics(tau, mask, dynamics, normals=normals, friction=mu), ref,
-                             f"dense {dynamics}", dense.weight)
-        compare_impact(dense.impact(mask, "exact", normals=normals),
-                       impact(robot, q, v, mask, "exact", terms=terms, normals=normals), "dense impact")
+            compare_dynamics(
+                dense.contact_dynamics(tau, mask, dynamics, normals=normals, friction=mu),
+                ref,
+                f"dense {dynamics}",
+                dense.weight,
+            )
+        compare_impact(
+            dense.impact(mask, "exact", normals=normals),
+            impact(robot, q, v, mask, "exact", terms=terms, normals=normals),
+            "dense impact",
+        )
         dense.reset(True)
         close(dense.solve_mass(tau), np.linalg.solve(terms.M, tau), "dense solve_mass")
 

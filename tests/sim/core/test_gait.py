@@ -89,7 +89,10 @@ def test_cpg_gains_sigma_and_step_sizes(r, rng):
     reference, core = _pair(r, theta0, gain=3.0, sigma_max=0.4, t_swing=0.1)
     _compare_run(reference, core, rng, steps=200, dt=5e-3)
     # every g_ij different (the loop conditions of Theorem 2.1 broken: the reference warns)
-    mapping = {pair: float(rng.uniform(0.5, 4.0)) for pair in validate_gains({e: 1.0 for e in ((2, 1), (3, 2), (5, 4), (6, 5), (4, 1), (5, 2), (6, 3))})}
+    mapping = {
+        pair: float(rng.uniform(0.5, 4.0))
+        for pair in validate_gains({e: 1.0 for e in ((2, 1), (3, 2), (5, 4), (6, 5), (4, 1), (5, 2), (6, 3))})
+    }
     gains = np.zeros((6, 6))
     for (i, j), value in mapping.items():
         gains[i - 1, j - 1] = value
@@ -106,7 +109,12 @@ def test_cpg_default_start_and_constants(rng):
         core = _core.Cpg(6, r, 0.25)
         np.testing.assert_array_equal(core.phases, reference.phases)
         assert (core.r, core.t_swing, core.omega, core.period, core.sigma_max, core.cycle_time) == (
-            reference.r, reference.t_swing, reference.omega, reference.period, reference.sigma_max, reference.cycle_time
+            reference.r,
+            reference.t_swing,
+            reference.omega,
+            reference.period,
+            reference.sigma_max,
+            reference.cycle_time,
         )
         np.testing.assert_array_equal(core.desired_differences, reference.desired_differences)
         expected = np.zeros((6, 6))
@@ -122,7 +130,9 @@ def test_cpg_rates_function(r, rng):
     for _ in range(300):
         # random transformed phases, also outside [0, 1 + r) (the wrap of the differences)
         tilde = rng.uniform(-3.0, 3.0, 6)
-        np.testing.assert_allclose(core.transformed_derivative(tilde), reference.transformed_derivative(tilde), rtol=1e-13, atol=0)
+        np.testing.assert_allclose(
+            core.transformed_derivative(tilde), reference.transformed_derivative(tilde), rtol=1e-13, atol=0
+        )
 
 
 def test_cpg_edge_phases():
@@ -209,17 +219,34 @@ def test_cpg_errors():
         core = _core.Cpg(6, 0.5, 0.25)
         _same_error(lambda core=core, r=r: core.set_speed(r), lambda r=r: PatternGenerator(r=0.5).set_speed(r))
     for t_swing in (0.0, -1.0, math.nan, math.inf):
-        _same_error(lambda t_swing=t_swing: _core.Cpg(6, 0.5, t_swing), lambda t_swing=t_swing: PatternGenerator(t_swing=t_swing))
-        _same_error(lambda t_swing=t_swing: _core.Cpg(6, 0.5, 0.25).set_t_swing(t_swing),
-                    lambda t_swing=t_swing: setattr(PatternGenerator(), "t_swing", t_swing))
+        _same_error(
+            lambda t_swing=t_swing: _core.Cpg(6, 0.5, t_swing),
+            lambda t_swing=t_swing: PatternGenerator(t_swing=t_swing),
+        )
+        _same_error(
+            lambda t_swing=t_swing: _core.Cpg(6, 0.5, 0.25).set_t_swing(t_swing),
+            lambda t_swing=t_swing: setattr(PatternGenerator(), "t_swing", t_swing),
+        )
     for value in (0.0, -2.0, math.nan, math.inf):
-        _same_error(lambda value=value: _core.Cpg(6, 0.5, 0.25, sigma_max=value), lambda value=value: PatternGenerator(sigma_max=value))
-        _same_error(lambda value=value: _core.Cpg(6, 0.5, 0.25, gain=value), lambda value=value: PatternGenerator(gains=value))
-        _same_error(lambda value=value: _core.Cpg(6, 0.5, 0.25).set_gain(value), lambda value=value: setattr(PatternGenerator(), "gains", value))
+        _same_error(
+            lambda value=value: _core.Cpg(6, 0.5, 0.25, sigma_max=value),
+            lambda value=value: PatternGenerator(sigma_max=value),
+        )
+        _same_error(
+            lambda value=value: _core.Cpg(6, 0.5, 0.25, gain=value), lambda value=value: PatternGenerator(gains=value)
+        )
+        _same_error(
+            lambda value=value: _core.Cpg(6, 0.5, 0.25).set_gain(value),
+            lambda value=value: setattr(PatternGenerator(), "gains", value),
+        )
     # the default gain 0.25 r / t_swing underflows to 0
     _same_error(lambda: _core.Cpg(6, 1e-300, 1e300), lambda: PatternGenerator(r=1e-300, t_swing=1e300))
-    for bad in (theta[:5], np.append(theta, 0.0), np.array([0.5, np.nan, 0.0, 0.0, 0.75, 0.5]),
-                np.array([np.inf, -np.inf, np.nan, 1e-5, 3.0, 1e9])):
+    for bad in (
+        theta[:5],
+        np.append(theta, 0.0),
+        np.array([0.5, np.nan, 0.0, 0.0, 0.75, 0.5]),
+        np.array([np.inf, -np.inf, np.nan, 1e-5, 3.0, 1e9]),
+    ):
         _same_error(lambda bad=bad: _core.Cpg(6, 0.5, 0.25, theta0=bad), lambda bad=bad: PatternGenerator(theta0=bad))
         _same_error(lambda bad=bad: _core.Cpg(6, 0.5, 0.25).reset(bad), lambda bad=bad: PatternGenerator().reset(bad))
     for dt in (0.0, -1e-3, math.nan, math.inf):
@@ -229,7 +256,9 @@ def test_cpg_errors():
     _same_error(lambda: _core.Cpg(4, 0.5, 0.25), lambda: pattern_generator_from_config(ControllerConfig(), 4))
     bad_gains = np.ones((6, 6))
     bad_gains[4, 1] = -1.0  # g_52
-    mapping = {pair: 1.0 for pair in validate_gains({e: 1.0 for e in ((2, 1), (3, 2), (5, 4), (6, 5), (4, 1), (5, 2), (6, 3))})}
+    mapping = {
+        pair: 1.0 for pair in validate_gains({e: 1.0 for e in ((2, 1), (3, 2), (5, 4), (6, 5), (4, 1), (5, 2), (6, 3))})
+    }
     mapping[5, 2] = -1.0
     _same_error(lambda: _core.Cpg(6, 0.5, 0.25, gains=bad_gains), lambda: PatternGenerator(gains=mapping))
 
@@ -240,9 +269,16 @@ def test_cpg_errors():
 def _paths(stick_insect, r, profile, depth):
     slope = -ControllerConfig().stride_length * r if profile == "matched" else 0.0
     reference = FootPath.from_robot(stick_insect, touchdown_slope=slope, touchdown_depth=depth)
-    core = _core.FootPath(reference.stride_length, reference.lift_height, reference.stance_width, reference.body_height,
-                          reference.attachment_points, reference.sides, reference.touchdown_slope,
-                          reference.touchdown_depth)
+    core = _core.FootPath(
+        reference.stride_length,
+        reference.lift_height,
+        reference.stance_width,
+        reference.body_height,
+        reference.attachment_points,
+        reference.sides,
+        reference.touchdown_slope,
+        reference.touchdown_depth,
+    )
     return reference, core
 
 
@@ -280,7 +316,9 @@ def test_foot_path_touchdown_slope_is_settable(stick_insect, rng):
         core.touchdown_slope = -core.stride_length * r
         theta = rng.uniform(1.0, 2.0, 6)  # the slope acts in swing
         rates = rng.uniform(1.0, 5.0, 6)
-        for a, b in zip(core.desired(theta, rates), reference.desired_scalar(theta.tolist(), rates.tolist()), strict=True):
+        for a, b in zip(
+            core.desired(theta, rates), reference.desired_scalar(theta.tolist(), rates.tolist()), strict=True
+        ):
             np.testing.assert_array_equal(a, b)
 
 
@@ -293,23 +331,40 @@ def test_stance_plane_path(rng):
             np.testing.assert_allclose(a, b, rtol=1e-12, atol=1e-17)
 
 
-@pytest.mark.filterwarnings("ignore:invalid value encountered in remainder:RuntimeWarning")  # the reference's np.mod(inf, 2)
+@pytest.mark.filterwarnings(
+    "ignore:invalid value encountered in remainder:RuntimeWarning"
+)  # the reference's np.mod(inf, 2)
 def test_foot_path_errors(stick_insect):
-    good = dict(stride_length=12e-3, lift_height=4e-3, stance_width=14e-3, body_height=8e-3,
-                attachment_points=stick_insect.attachment_points, sides=stick_insect.side_signs)
+    good = dict(
+        stride_length=12e-3,
+        lift_height=4e-3,
+        stance_width=14e-3,
+        body_height=8e-3,
+        attachment_points=stick_insect.attachment_points,
+        sides=stick_insect.side_signs,
+    )
     changes = [
-        {"stride_length": -1e-3}, {"lift_height": math.nan}, {"stance_width": math.inf}, {"body_height": 0.0},
-        {"body_height": -0.0}, {"touchdown_depth": -1e-9}, {"attachment_points": stick_insect.attachment_points[:5]},
+        {"stride_length": -1e-3},
+        {"lift_height": math.nan},
+        {"stance_width": math.inf},
+        {"body_height": 0.0},
+        {"body_height": -0.0},
+        {"touchdown_depth": -1e-9},
+        {"attachment_points": stick_insect.attachment_points[:5]},
         {"attachment_points": np.zeros((6, 2))},
     ]
     for change in changes:
         arguments = {**good, **change}
-        _same_error(lambda arguments=arguments: _core.FootPath(**arguments), lambda arguments=arguments: FootPath(**arguments))
+        _same_error(
+            lambda arguments=arguments: _core.FootPath(**arguments), lambda arguments=arguments: FootPath(**arguments)
+        )
     reference = FootPath(**good)
     core = _core.FootPath(**good)
     for theta in (np.zeros(5), np.array([0.5, np.nan, 0.0, np.inf, 1.0, -np.inf])):
         _same_error(lambda theta=theta: core.relative(theta), lambda theta=theta: reference.relative(theta))
-    _same_error(lambda: core.desired_checked(np.zeros(6), np.zeros(4)), lambda: reference.desired(np.zeros(6), np.zeros(4)))
+    _same_error(
+        lambda: core.desired_checked(np.zeros(6), np.zeros(4)), lambda: reference.desired(np.zeros(6), np.zeros(4))
+    )
 
 
 # ---------------------------------------------------------------------------------------
@@ -331,17 +386,34 @@ def test_leg_torques_random(mode, rng):
     core = _core.LegController(1.0e4, 100.0, 2e-5, 1.2e-3, mode)
     assert core.gravity_compensation == mode
     for _ in range(300):
-        desired, desired_velocity, actual, actual_velocity, gravity = (rng.normal(scale=s, size=(6, 3)) for s in (1e-2, 0.1, 1e-2, 0.1, 1e-4))
+        desired, desired_velocity, actual, actual_velocity, gravity = (
+            rng.normal(scale=s, size=(6, 3)) for s in (1e-2, 0.1, 1e-2, 0.1, 1e-4)
+        )
         jacobians = rng.normal(scale=1e-2, size=(6, 3, 3))
         in_contact, in_stance = rng.random(6) < 0.5, rng.random(6) < 0.6
-        expected = reference.torques(desired, desired_velocity, actual, actual_velocity, jacobians, gravity, in_contact, in_stance)
-        got = core.torques(desired, desired_velocity, actual, actual_velocity, list(jacobians), gravity,
-                           in_contact.tolist(), in_stance.tolist())
-        forces = np.where(in_contact, 0.3e-3, 2e-5)[:, None] * (1e4 * np.abs(desired - actual) + 100 * np.abs(desired_velocity - actual_velocity))
+        expected = reference.torques(
+            desired, desired_velocity, actual, actual_velocity, jacobians, gravity, in_contact, in_stance
+        )
+        got = core.torques(
+            desired,
+            desired_velocity,
+            actual,
+            actual_velocity,
+            list(jacobians),
+            gravity,
+            in_contact.tolist(),
+            in_stance.tolist(),
+        )
+        forces = np.where(in_contact, 0.3e-3, 2e-5)[:, None] * (
+            1e4 * np.abs(desired - actual) + 100 * np.abs(desired_velocity - actual_velocity)
+        )
         assert np.all(np.abs(got - expected) <= _torque_tolerance(forces, jacobians, gravity))
         np.testing.assert_allclose(got, expected, rtol=1e-10, atol=1e-14 * np.abs(expected).max())
         for k in range(6):
-            assert core.compensated(bool(in_contact[k]), bool(in_stance[k])) == reference.compensated(in_contact, in_stance)[k]
+            assert (
+                core.compensated(bool(in_contact[k]), bool(in_stance[k]))
+                == reference.compensated(in_contact, in_stance)[k]
+            )
             assert core.effective_mass(bool(in_contact[k])) == (0.25 * 1.2e-3 if in_contact[k] else 2e-5)
 
 
@@ -356,11 +428,21 @@ def test_foot_velocities_body(rng):
 
 
 def test_leg_controller_errors():
-    for arguments in ((-1.0, 100.0, 1e-5, 1e-3), (1.0, math.nan, 1e-5, 1e-3), (1.0, 1.0, math.inf, 1e-3),
-                      (1.0, 1.0, 1e-5, -1e-3)):
-        _same_error(lambda arguments=arguments: _core.LegController(*arguments), lambda arguments=arguments: LegController(*arguments))
+    for arguments in (
+        (-1.0, 100.0, 1e-5, 1e-3),
+        (1.0, math.nan, 1e-5, 1e-3),
+        (1.0, 1.0, math.inf, 1e-3),
+        (1.0, 1.0, 1e-5, -1e-3),
+    ):
+        _same_error(
+            lambda arguments=arguments: _core.LegController(*arguments),
+            lambda arguments=arguments: LegController(*arguments),
+        )
     for mode in ("never", "Swing", "it's", ""):
-        _same_error(lambda mode=mode: _core.LegController(1.0, 1.0, 1.0, 1.0, mode), lambda mode=mode: LegController(1.0, 1.0, 1.0, 1.0, mode))
+        _same_error(
+            lambda mode=mode: _core.LegController(1.0, 1.0, 1.0, 1.0, mode),
+            lambda mode=mode: LegController(1.0, 1.0, 1.0, 1.0, mode),
+        )
 
 
 # ---------------------------------------------------------------------------------------
@@ -381,8 +463,16 @@ def test_controller_leg_torques(stick_insect, rng, changes):
     controller = WalkingController(stick_insect, config, theta0=theta0)
     path = controller.foot_path
     cpg = _core.Cpg(6, config.r, config.t_swing, config.cpg_gain, config.cpg_sigma_max, theta0)
-    foot_path = _core.FootPath(path.stride_length, path.lift_height, path.stance_width, path.body_height,
-                               path.attachment_points, path.sides, path.touchdown_slope, path.touchdown_depth)
+    foot_path = _core.FootPath(
+        path.stride_length,
+        path.lift_height,
+        path.stance_width,
+        path.body_height,
+        path.attachment_points,
+        path.sides,
+        path.touchdown_slope,
+        path.touchdown_depth,
+    )
     legs = controller.leg_controller
     leg_controller = _core.LegController(legs.kp, legs.kd, legs.leg_mass, legs.body_mass, legs.gravity_compensation)
     q0 = stick_insect.initial_configuration()
@@ -403,8 +493,16 @@ def test_controller_leg_torques(stick_insect, rng, changes):
         np.testing.assert_allclose(desired_velocity, out.desired_feet_velocity_body, rtol=1e-12, atol=1e-16)
         jacobians = list(terms.leg_jacobians_body)
         feet_velocity = _core.LegController.foot_velocities_body(jacobians, terms.v[6:].reshape(6, 3))
-        torques = leg_controller.torques(desired, desired_velocity, terms.foot_positions_body, feet_velocity, jacobians,
-                                         terms.gravity[6:].reshape(6, 3), in_contact.tolist(), (theta < 1.0).tolist())
+        torques = leg_controller.torques(
+            desired,
+            desired_velocity,
+            terms.foot_positions_body,
+            feet_velocity,
+            jacobians,
+            terms.gravity[6:].reshape(6, 3),
+            in_contact.tolist(),
+            (theta < 1.0).tolist(),
+        )
         # PD terms of opposite signs cancel: the bound is relative to the largest torque
         np.testing.assert_allclose(torques, out.leg_torques, rtol=1e-10, atol=1e-12 * np.abs(out.leg_torques).max())
         cpg.step(dt)

@@ -207,12 +207,22 @@ def test_contact_state_constructors(rng):
 # --------------------------------------------------------------------------- touchdown location
 @pytest.fixture(scope="module")
 def core_robot(stick_insect):
-    return _core.Robot(str(stick_insect.urdf_path), list(stick_insect.foot_frame_names), stick_insect.singular_tolerance)
+    return _core.Robot(
+        str(stick_insect.urdf_path), list(stick_insect.foot_frame_names), stick_insect.singular_tolerance
+    )
 
 
 def test_first_root_equals_the_reference(rng):
-    cases = [(1e-4, -0.1, 0.0, 1e-3), (1e-4, -0.1, 5.0, 1e-3), (1e-4, 0.1, -500.0, 1e-3), (1e-4, -0.2, 100.0, 1e-3),
-             (1e-4, -0.1, 1e-301, 1e-3), (1e-4, 0.0, 0.0, 1e-3), (1e-4, -0.1, 50.0, 2e-3), (1e-6, -1e-3, 1e-6, 1e-3)]
+    cases = [
+        (1e-4, -0.1, 0.0, 1e-3),
+        (1e-4, -0.1, 5.0, 1e-3),
+        (1e-4, 0.1, -500.0, 1e-3),
+        (1e-4, -0.2, 100.0, 1e-3),
+        (1e-4, -0.1, 1e-301, 1e-3),
+        (1e-4, 0.0, 0.0, 1e-3),
+        (1e-4, -0.1, 50.0, 2e-3),
+        (1e-6, -1e-3, 1e-6, 1e-3),
+    ]
     for _ in range(3000):
         c0 = 10 ** rng.uniform(-7, -3)
         c1 = rng.normal() * 10 ** rng.uniform(-3, 0)
@@ -228,8 +238,15 @@ def test_first_root_equals_the_reference(rng):
 
 
 #: Where the robot stands on each terrain (body x, y), so that feet meet its features.
-_STANDS = {"flat": (0.0, 0.0), "flat_raised": (0.0, 0.0), "slope_xy": (0.0, 0.0), "steps": (0.02, 0.0),
-           "blocks": (0.01, 0.0), "bumps": (0.05, 0.02), "field": (0.0, 0.0)}
+_STANDS = {
+    "flat": (0.0, 0.0),
+    "flat_raised": (0.0, 0.0),
+    "slope_xy": (0.0, 0.0),
+    "steps": (0.02, 0.0),
+    "blocks": (0.01, 0.0),
+    "bumps": (0.05, 0.02),
+    "field": (0.0, 0.0),
+}
 
 
 def _near_ground(robot, terrain, rng, x_y=(0.0, 0.0)):
@@ -290,8 +307,14 @@ DT = 1e-4
 def _core_integrator(robot, core_robot, reference):
     friction = reference.friction
     return _core.RigidIntegrator(
-        core_robot, reference.scheme, reference.dynamics, _core.terrain_from_reference(reference.ground),
-        reference.locate_touchdown, reference.contact_tolerance, friction, list(robot.leg_names),
+        core_robot,
+        reference.scheme,
+        reference.dynamics,
+        _core.terrain_from_reference(reference.ground),
+        reference.locate_touchdown,
+        reference.contact_tolerance,
+        friction,
+        list(robot.leg_names),
     )
 
 
@@ -335,7 +358,9 @@ def _run(robot, core_robot, reference, duration, x=0.0, push=None, free_running=
         expected = reference.step(q, v, pd_torque(robot, q0, q, v, t, *motion), state, DT, external_force=external)
         if free_running:
             core_external = None if external is None else _core.body_wrench_force(core_robot, core_q, push[2])
-            got = core.step(core_q, core_v, pd_torque(robot, q0, core_q, core_v, t, *motion), core_state, DT, core_external)
+            got = core.step(
+                core_q, core_v, pd_torque(robot, q0, core_q, core_v, t, *motion), core_state, DT, core_external
+            )
         else:
             got = core.step(q, v, pd_torque(robot, q0, q, v, t, *motion), core_contact_state(state), DT, external)
         _compare(got, expected, worst, rtol, weight)
@@ -361,8 +386,9 @@ SCENES = {
 @pytest.mark.parametrize("dynamics,friction", [("exact", None), ("exact", 0.5), ("thesis", None)])
 def test_steps_equal_the_reference(scene, scheme, dynamics, friction, stick_insect, core_robot):
     spec, x = SCENES[scene]
-    reference = RigidIntegrator(stick_insect, scheme=scheme, dynamics=dynamics, ground=terrain_from_spec(spec),
-                                friction=friction)
+    reference = RigidIntegrator(
+        stick_insect, scheme=scheme, dynamics=dynamics, ground=terrain_from_spec(spec), friction=friction
+    )
     # With friction the contact dynamics of a foot that starts to slide solve a nonsymmetric mixed
     # system by LU (numpy's LAPACK vs Eigen's PartialPivLU) after a fixed-point slip iteration:
     # at the hopping states of these runs (|vdot| ~ 3e4; measured at 87 ms of the steps run, past
@@ -386,14 +412,21 @@ class CoreContactModel:
     def step(self, q, v, tau, state, dt, terms=None, external_force=None):
         if external_force is not None:  # the push: the core's wrench at the core's state
             force = _rotation(q) @ external_force[:3]
-            np.testing.assert_allclose(_core.body_wrench_force(self.core_robot, q, force), external_force,
-                                       rtol=1e-15, atol=1e-20)
+            np.testing.assert_allclose(
+                _core.body_wrench_force(self.core_robot, q, force), external_force, rtol=1e-15, atol=1e-20
+            )
         got = self.core.step(q, v, tau, core_contact_state(state), dt, external_force)
         self.steps += 1
         end = got["state"]
         return StepResult(
-            q=got["q"], v=got["v"], forces=got["forces"], impulses=got["impulses"], touchdowns=got["touchdowns"],
-            liftoffs=got["liftoffs"], substeps=got["substeps"], slips=got["slips"],
+            q=got["q"],
+            v=got["v"],
+            forces=got["forces"],
+            impulses=got["impulses"],
+            touchdowns=got["touchdowns"],
+            liftoffs=got["liftoffs"],
+            substeps=got["substeps"],
+            slips=got["slips"],
             state=ContactState(end.in_contact, end.anchors, end.sliding, end.slip_directions),
             terms=self.robot.compute_terms(got["q"], got["v"]),
         )
@@ -418,8 +451,9 @@ WALKS = {
     "flat": SimulationConfig(),
     "flat_euler_thesis": SimulationConfig(scheme="euler", dynamics="thesis"),
     "slope_friction": SimulationConfig(terrain="slope:angle=0.05", friction=0.5),
-    "steps_push": SimulationConfig(terrain="steps:height=0.001,depth=0.02,start=0.01", push_force=3e-3,
-                                   push_time=0.1, push_duration=0.02),
+    "steps_push": SimulationConfig(
+        terrain="steps:height=0.001,depth=0.02,start=0.01", push_force=3e-3, push_time=0.1, push_duration=0.02
+    ),
     "bumps_euler_friction": SimulationConfig(terrain="bumps:amplitude=0.0005", scheme="euler", friction=0.5),
 }
 
@@ -463,11 +497,13 @@ WALKS = {
     "flat": SimulationConfig(),
     "flat_euler_thesis": SimulationConfig(scheme="euler", dynamics="thesis"),
     "slope_friction": SimulationConfig(terrain="slope:angle=0.05", friction=0.5),
-    "steps_push": SimulationConfig(terrain="steps:height=0.001,depth=0.02,start=0.01", push_force=3e-3,
-                                   push_time=0.1, push_duration=0.02),
+    "steps_push": SimulationConfig(
+        terrain="steps:height=0.001,depth=0.02,start=0.01", push_force=3e-3, push_time=0.1, push_duration=0.02
+    ),
     "bumps_euler_friction": SimulationConfig(terrain="bumps:amplitude=0.0005", scheme="euler", friction=0.5),
-    "bumps_thesis_push": SimulationConfig(terrain="bumps:amplitude=0.0005", dynamics="thesis", push_force=3e-3,
-                                          push_time=0.05, push_duration=0.02),
+    "bumps_thesis_push": SimulationConfig(
+        terrain="bumps:amplitude=0.0005", dynamics="thesis", push_force=3e-3, push_time=0.05, push_duration=0.02
+    ),
 }
 
 
@@ -529,8 +565,13 @@ def test_one_second_walks_equal_the_reference(name, core_robot):
 @pytest.mark.parametrize("scheme", ["euler", "semi_implicit"])
 def test_steps_without_touchdown_location_equal_the_reference(scheme, stick_insect, core_robot):
     """locate_touchdown=False: touchdowns noticed at the start of the next step (the thesis's)."""
-    reference = RigidIntegrator(stick_insect, scheme=scheme, ground=terrain_from_spec(SCENES["bumps"][0]),
-                                locate_touchdown=False, contact_tolerance=1e-7)
+    reference = RigidIntegrator(
+        stick_insect,
+        scheme=scheme,
+        ground=terrain_from_spec(SCENES["bumps"][0]),
+        locate_touchdown=False,
+        contact_tolerance=1e-7,
+    )
     worst, events = _run(stick_insect, core_robot, reference, 0.1)
     print(worst, events)
     assert events["touchdowns"] > 5 and events["split"] == 0
@@ -540,11 +581,13 @@ def test_steps_without_touchdown_location_equal_the_reference(scheme, stick_inse
 def test_pushed_steps_equal_the_reference(dynamics, friction, stick_insect, core_robot):
     """A push (body_wrench_force, with a torque) held over part of the run."""
     weight = stick_insect.total_mass * 9.81
-    reference = RigidIntegrator(stick_insect, dynamics=dynamics, ground=terrain_from_spec(SCENES["slope"][0]),
-                                friction=friction)
+    reference = RigidIntegrator(
+        stick_insect, dynamics=dynamics, ground=terrain_from_spec(SCENES["slope"][0]), friction=friction
+    )
     push = (0.02, 0.05, np.array([0.2 * weight, -0.5 * weight, 0.1 * weight]))
-    worst, events = _run(stick_insect, core_robot, reference, 0.06, push=push, rtol=2e-11 if friction else 1e-12,
-                         motion=(0.0, 0.05))
+    worst, events = _run(
+        stick_insect, core_robot, reference, 0.06, push=push, rtol=2e-11 if friction else 1e-12, motion=(0.0, 0.05)
+    )
     print(worst, events)
 
 
@@ -552,11 +595,16 @@ def test_body_wrench_force_equals_the_reference(stick_insect, core_robot, rng):
     for _ in range(50):
         q, _ = _near_ground(stick_insect, FlatGround(), rng)
         force, torque = rng.normal(size=3), rng.normal(size=3)
-        np.testing.assert_allclose(_core.body_wrench_force(core_robot, q, force),
-                                   body_wrench_force(stick_insect, q, force), rtol=1e-15, atol=1e-15)
+        np.testing.assert_allclose(
+            _core.body_wrench_force(core_robot, q, force),
+            body_wrench_force(stick_insect, q, force),
+            rtol=1e-15,
+            atol=1e-15,
+        )
         expected = body_wrench_force(stick_insect, q, force, torque)
-        np.testing.assert_allclose(_core.body_wrench_force(core_robot, q, force, torque), expected, rtol=1e-15,
-                                   atol=1e-15)
+        np.testing.assert_allclose(
+            _core.body_wrench_force(core_robot, q, force, torque), expected, rtol=1e-15, atol=1e-15
+        )
         assert np.count_nonzero(expected[6:]) == 0 and np.abs(expected[3:6]).max() > 0
 
 
@@ -583,7 +631,9 @@ def test_step_errors_equal_the_reference(stick_insect, core_robot):
     for changes, _ in cases:
         args = dict(tau=tau, dt=DT, external_force=None) | changes
         same_error(
-            lambda args=args: reference.step(q, v, args["tau"], state, args["dt"], external_force=args["external_force"]),
+            lambda args=args: reference.step(
+                q, v, args["tau"], state, args["dt"], external_force=args["external_force"]
+            ),
             lambda args=args: core.step(q, v, args["tau"], core_state, args["dt"], args["external_force"]),
             StickInsectError,
         )
@@ -595,14 +645,27 @@ def test_step_errors_equal_the_reference(stick_insect, core_robot):
 def test_constructor_errors_equal_the_reference(stick_insect, core_robot):
     from stickinsect.insect.errors import StickInsectError
 
-    for kwargs in (dict(scheme="rk4"), dict(dynamics="soft"), dict(friction=-0.5), dict(friction=float("inf")),
-                   dict(dynamics="thesis", friction=0.5), dict(contact_tolerance=-1.0),
-                   dict(contact_tolerance=float("nan"))):
+    for kwargs in (
+        dict(scheme="rk4"),
+        dict(dynamics="soft"),
+        dict(friction=-0.5),
+        dict(friction=float("inf")),
+        dict(dynamics="thesis", friction=0.5),
+        dict(contact_tolerance=-1.0),
+        dict(contact_tolerance=float("nan")),
+    ):
         args = dict(scheme="semi_implicit", dynamics="exact", friction=None, contact_tolerance=1e-9) | kwargs
         same_error(
             lambda args=args: RigidIntegrator(stick_insect, **args),
-            lambda args=args: _core.RigidIntegrator(core_robot, args["scheme"], args["dynamics"], _core.FlatGround(), True,
-                                          args["contact_tolerance"], args["friction"]),
+            lambda args=args: _core.RigidIntegrator(
+                core_robot,
+                args["scheme"],
+                args["dynamics"],
+                _core.FlatGround(),
+                True,
+                args["contact_tolerance"],
+                args["friction"],
+            ),
             StickInsectError,
         )
     # NaN friction is "none" (the config's None as a double).

@@ -11,7 +11,9 @@ from stickinsect.sim.core import _core
 
 @pytest.fixture(scope="module")
 def core_robot(stick_insect):
-    return _core.Robot(str(stick_insect.urdf_path), list(stick_insect.foot_frame_names), stick_insect.singular_tolerance)
+    return _core.Robot(
+        str(stick_insect.urdf_path), list(stick_insect.foot_frame_names), stick_insect.singular_tolerance
+    )
 
 
 def _state(robot, rng):
@@ -28,8 +30,16 @@ def test_terms_equal_the_reference(stick_insect, core_robot, rng):
         q, v = _state(stick_insect, rng)
         reference = stick_insect.compute_terms(q, v)
         core = core_robot.compute_terms(q, v)
-        for name in ("M", "nonlinear_effects", "gravity", "body_rotation", "body_position", "foot_positions",
-                     "foot_drift", "centre_of_mass"):
+        for name in (
+            "M",
+            "nonlinear_effects",
+            "gravity",
+            "body_rotation",
+            "body_position",
+            "foot_positions",
+            "foot_drift",
+            "centre_of_mass",
+        ):
             np.testing.assert_array_equal(core[name], getattr(reference, name), err_msg=name)
         np.testing.assert_array_equal(core["foot_jacobians"], reference.foot_jacobians.reshape(-1, stick_insect.nv))
         np.testing.assert_array_equal(np.array(core["leg_jacobians"]), reference.leg_jacobians)

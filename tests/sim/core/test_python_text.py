@@ -11,9 +11,32 @@ from stickinsect.sim.core import _core
 
 
 def test_float_repr(rng):
-    values = [0.0, -0.0, 0.5, 2.0, 1.0 / 3.0, 1e16, 1e15, 1.5e16, 123456789012345678.0, 1e-4, 1e-5, 0.00012, 5e-324,
-              1.7976931348623157e308, math.nan, math.inf, -math.inf, 1e22, 1.5e-7, 100.0, -2.5e-10, 0.1 + 0.2,
-              123.456, 9.81]
+    values = [
+        0.0,
+        -0.0,
+        0.5,
+        2.0,
+        1.0 / 3.0,
+        1e16,
+        1e15,
+        1.5e16,
+        123456789012345678.0,
+        1e-4,
+        1e-5,
+        0.00012,
+        5e-324,
+        1.7976931348623157e308,
+        math.nan,
+        math.inf,
+        -math.inf,
+        1e22,
+        1.5e-7,
+        100.0,
+        -2.5e-10,
+        0.1 + 0.2,
+        123.456,
+        9.81,
+    ]
     values += list(rng.normal(size=50) * 10.0 ** rng.integers(-30, 30, 50))
     for value in values:
         assert _core.python_repr(value) == repr(float(value))

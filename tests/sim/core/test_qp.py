@@ -45,14 +45,26 @@ def bound(ref, feet, in_contact, wrench):
     """10 cond(P) eps: what two backward-stable solves of the reference's P may differ by."""
     if not np.asarray(in_contact).any():
         return 1e-15
-    P, _, _ = ref._scaled_problem(*(np.asarray(a, dtype=t) for a, t in ((feet, float), (in_contact, bool), (wrench, float))))
+    P, _, _ = ref._scaled_problem(
+        *(np.asarray(a, dtype=t) for a, t in ((feet, float), (in_contact, bool), (wrench, float)))
+    )
     return max(10.0 * np.linalg.cond(P) * np.finfo(float).eps, 1e-12)
 
 
 def core_settings(settings: QPSettings) -> _core.QpSettings:
     out = _core.QpSettings()
-    for name in ("mu", "max_normal_force", "force_regularisation", "length_scale", "force_scale", "backend",
-                 "eps_abs", "eps_rel", "max_iter", "polishing"):
+    for name in (
+        "mu",
+        "max_normal_force",
+        "force_regularisation",
+        "length_scale",
+        "force_scale",
+        "backend",
+        "eps_abs",
+        "eps_rel",
+        "max_iter",
+        "polishing",
+    ):
         setattr(out, name, getattr(settings, name))
     out.wrench_weights = tuple(settings.wrench_weights)
     return out
@@ -118,13 +130,17 @@ def compare(ref, core, feet, in_contact, wrench, frame=None, *, with_solver=Fals
     assert got["status"] in USABLE_STATUSES and expected.status in USABLE_STATUSES
     assert got["method"] == "qp" and got["legs_dropped"] == 0 and not got["dropped_mask"].any()
     assert got["dropped_mask"].shape == (feet.shape[0],)
-    force_scale = ref.settings.force_scale or max(np.abs(np.asarray(wrench)[:3]).max(), np.abs(np.asarray(wrench)[3:]).max() / ref.settings.length_scale, 1e-300)
+    force_scale = ref.settings.force_scale or max(
+        np.abs(np.asarray(wrench)[:3]).max(), np.abs(np.asarray(wrench)[3:]).max() / ref.settings.length_scale, 1e-300
+    )
     check_constraints(ref.settings, got["forces"], in_contact, frame_arg, 1e-5 * force_scale)
     closed = expected.iterations == 0
     assert (got["iterations"] == 0) == closed  # the same choice of closed form or OSQP
     polished = not closed and ref._ext.info.status_polish == 1 and core.polish_status == 1
     scale = max(np.abs(expected.forces).max(), 1e-300)
-    wrench_size = np.abs(np.asarray(wrench)[:3]).max() + np.abs(np.asarray(wrench)[3:]).max() / ref.settings.length_scale
+    wrench_size = (
+        np.abs(np.asarray(wrench)[:3]).max() + np.abs(np.asarray(wrench)[3:]).max() / ref.settings.length_scale
+    )
     if polished:
         # OSQP's polish solves the KKT system on the active set its ADMM answer suggests; where
         # the two ADMM answers differ (below) the active sets can too: recorded, held like ADMM's.
@@ -136,7 +152,9 @@ def compare(ref, core, feet, in_contact, wrench, frame=None, *, with_solver=Fals
         WORST[key] = max(WORST.get(key, 0.0), np.abs(got["forces"] - expected.forces).max() / scale)
         np.testing.assert_allclose(got["forces"], expected.forces, rtol=0, atol=rtol * scale)
         np.testing.assert_allclose(got["residual"], expected.residual, rtol=1e-9, atol=rtol * wrench_size)
-        np.testing.assert_allclose(core.previous, ref._previous, rtol=0, atol=rtol * max(np.abs(ref._previous).max(), 1.0))
+        np.testing.assert_allclose(
+            core.previous, ref._previous, rtol=0, atol=rtol * max(np.abs(ref._previous).max(), 1.0)
+        )
     else:
         # An ADMM answer (polished or not): each meets OSQP's tolerances
         # only, and the objective is flat (curvature eps = 1e-5) along the internal forces, so
@@ -224,7 +242,9 @@ def test_scaled_problem_is_numpys(rng):
             P, q, scale = ref._scaled_problem(feet, in_contact, wrench)
             core_P, core_q, core_scale = core.scaled_problem(feet, in_contact, wrench)
             assert core_scale == scale
-            WORST["P, q bits differing"] = WORST.get("P, q bits differing", 0) + int((core_P != P).sum() + (core_q != q).sum())
+            WORST["P, q bits differing"] = WORST.get("P, q bits differing", 0) + int(
+                (core_P != P).sum() + (core_q != q).sum()
+            )
             np.testing.assert_allclose(core_P, P, rtol=1e-15, atol=1e-300)
             np.testing.assert_allclose(core_q, q, rtol=1e-15, atol=1e-15 * np.abs(q).max())
 
@@ -264,7 +284,9 @@ def test_osqp_sequences_match_the_reference(settings, rng):
         got = core.distribute_with_solver(feet, in_contact, wrench, frame)
         assert got["iterations"] == expected.iterations and got["status"] == expected.status
         scale = max(np.abs(expected.forces).max(), 1e-300)
-        WORST["OSQP sequences"] = max(WORST.get("OSQP sequences", 0.0), np.abs(got["forces"] - expected.forces).max() / scale)
+        WORST["OSQP sequences"] = max(
+            WORST.get("OSQP sequences", 0.0), np.abs(got["forces"] - expected.forces).max() / scale
+        )
         np.testing.assert_allclose(got["forces"], expected.forces, rtol=0, atol=1e-12 * scale)
         np.testing.assert_array_equal(core.previous, ref._previous)  # the scaled answer, before any clipping
         np.testing.assert_array_equal(core.previous_dual, ref._previous_dual)
@@ -362,7 +384,9 @@ def test_reset_is_a_fresh_distributor(rng):
         feet, wrench = random_feet(rng), demanding_wrench(rng)
         expected = fresh.distribute(feet, np.ones(N, dtype=bool), wrench)
         got = core.distribute(feet, np.ones(N, dtype=bool), wrench, np.eye(3))
-        np.testing.assert_allclose(got["forces"], expected.forces, rtol=0, atol=FORCE_RTOL * np.abs(expected.forces).max())
+        np.testing.assert_allclose(
+            got["forces"], expected.forces, rtol=0, atol=FORCE_RTOL * np.abs(expected.forces).max()
+        )
         assert (got["iterations"] == 0) == (expected.iterations == 0)
 
 
@@ -384,9 +408,16 @@ def test_inaccurate_and_failed_solves(rng):
 @pytest.mark.parametrize(
     "kwargs",
     [
-        {"mu": -1.0}, {"mu": float("nan")}, {"max_normal_force": 0.0}, {"wrench_weights": (0.0,) * 6},
-        {"wrench_weights": (1.0, 1.0, -1.0, 1.0, 1.0, 1.0)}, {"force_regularisation": 0.0},
-        {"length_scale": -0.02}, {"force_scale": float("inf")}, {"backend": "cvxopt"}, {"max_iter": 0},
+        {"mu": -1.0},
+        {"mu": float("nan")},
+        {"max_normal_force": 0.0},
+        {"wrench_weights": (0.0,) * 6},
+        {"wrench_weights": (1.0, 1.0, -1.0, 1.0, 1.0, 1.0)},
+        {"force_regularisation": 0.0},
+        {"length_scale": -0.02},
+        {"force_scale": float("inf")},
+        {"backend": "cvxopt"},
+        {"max_iter": 0},
     ],
 )
 def test_settings_errors_match(kwargs):

@@ -24,7 +24,7 @@ def test_the_observation_is_q_v_flags_loads_phases(worlds):
     nq, nv, n = worlds.nq, worlds.nv, worlds.n_feet
     assert observation.shape == (nq + nv + 5 * n,)
     np.testing.assert_array_equal(observation[:nq], sample["q"])
-    np.testing.assert_array_equal(observation[nq + nv:nq + nv + n], sample["in_contact"])
+    np.testing.assert_array_equal(observation[nq + nv : nq + nv + n], sample["in_contact"])
     np.testing.assert_array_equal(observation[-n:], sample["phases"])
     low, high = observation_bounds(nq, nv, n)
     assert np.all(low <= observation) and np.all(observation <= high)

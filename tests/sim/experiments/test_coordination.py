@@ -67,9 +67,18 @@ def _walk(l2_shifts: dict[float, float], height_bump: float = 0.0):
     q = np.zeros((time.size, 7))
     q[:, 2] = 0.02 + height_bump * ((time >= 3.5) & (time < 3.6))
     config = SimulationConfig(block_leg="L2", block_time=3.0, block_duration=0.4).replace(r=1.0 / 3.0)
-    return SimpleNamespace(config=config, time=time, in_contact=contact, foot_positions=feet, q=q,
-                           euler_zyx=np.zeros((time.size, 3)), block_held_from_s=3.0, block_held_until_s=3.4,
-                           fell=False, fall_reason=None)
+    return SimpleNamespace(
+        config=config,
+        time=time,
+        in_contact=contact,
+        foot_positions=feet,
+        q=q,
+        euler_zyx=np.zeros((time.size, 3)),
+        block_held_from_s=3.0,
+        block_held_until_s=3.4,
+        fell=False,
+        fall_reason=None,
+    )
 
 
 def test_lag_error_is_the_circular_deviation():
@@ -77,8 +86,10 @@ def test_lag_error_is_the_circular_deviation():
 
 
 def test_lag_courses_give_each_cycle_its_end_and_lag():
-    events = GaitEvents(liftoffs=(np.array([0.3, 1.3, 2.3]), np.array([0.0, 1.0, 2.0, 3.0])) + (np.zeros(0),) * 4,
-                        touchdowns=(np.zeros(0),) * 6)
+    events = GaitEvents(
+        liftoffs=(np.array([0.3, 1.3, 2.3]), np.array([0.0, 1.0, 2.0, 3.0])) + (np.zeros(0),) * 4,
+        touchdowns=(np.zeros(0),) * 6,
+    )
     (course,) = lag_courses(events, [(2, 1)])
     assert course.start == pytest.approx([0.0, 1.0, 2.0])
     assert course.end == pytest.approx([1.0, 2.0, 3.0])
@@ -182,8 +193,9 @@ def test_the_hybrid_is_also_tried_without_its_responses():
 
 
 def test_a_bumps_walk_reports_its_progress():
-    (trial,) = coordination.bump_trials(SimulationConfig(), [Variant("cpg", "cpg")], amplitude=5e-4, seeds=(3,),
-                                        duration=0.2, processes=1)
+    (trial,) = coordination.bump_trials(
+        SimulationConfig(), [Variant("cpg", "cpg")], amplitude=5e-4, seeds=(3,), duration=0.2, processes=1
+    )
     assert trial.seed == 3 and not trial.fell and trial.label == "cpg"
     assert math.isfinite(trial.progress)
     table = bumps_markdown([trial, BumpTrial("cpg", 4, 0.1, False, True, "body too low: 1 mm")])
@@ -254,8 +266,14 @@ def test_the_step_heights_of_the_doc():
     not even 2 mm (each trial is deterministic: these are the table's walks)."""
     base = SimulationConfig.beyond_thesis().replace(body_height_reference="feet")
     variants = {variant.label: variant for variant in coordination.default_variants(["cpg", "rules", "hybrid"])}
-    expected = [("cpg", 4e-3, True), ("cpg", 6e-3, False), ("rules", 2e-3, True), ("rules", 4e-3, False),
-                ("hybrid", 4e-3, True), ("hybrid, no stumble/search", 2e-3, False)]
+    expected = [
+        ("cpg", 4e-3, True),
+        ("cpg", 6e-3, False),
+        ("rules", 2e-3, True),
+        ("rules", 4e-3, False),
+        ("hybrid", 4e-3, True),
+        ("hybrid, no stumble/search", 2e-3, False),
+    ]
     for label, height, climbed in expected:
         trial = coordination.step_trial(variants[label], base, height)
         assert trial.climbed == climbed, trial

@@ -15,10 +15,14 @@ def _trial(method, force, time, fell):
 
 def test_robust_limit_is_the_last_force_before_any_fall():
     trials = [
-        _trial("qp", 0.1, 1.0, False), _trial("qp", 0.1, 1.2, False),
-        _trial("qp", 0.2, 1.0, False), _trial("qp", 0.2, 1.2, True),   # one phase fails at 0.2
-        _trial("qp", 0.3, 1.0, False), _trial("qp", 0.3, 1.2, False),  # non-monotone: not counted
-        _trial("svd", 0.1, 1.0, True), _trial("svd", 0.1, 1.2, False),
+        _trial("qp", 0.1, 1.0, False),
+        _trial("qp", 0.1, 1.2, False),
+        _trial("qp", 0.2, 1.0, False),
+        _trial("qp", 0.2, 1.2, True),  # one phase fails at 0.2
+        _trial("qp", 0.3, 1.0, False),
+        _trial("qp", 0.3, 1.2, False),  # non-monotone: not counted
+        _trial("svd", 0.1, 1.0, True),
+        _trial("svd", 0.1, 1.2, False),
     ]
     assert robust_limit(trials, "qp") == 0.1
     assert robust_limit(trials, "svd") == 0.0

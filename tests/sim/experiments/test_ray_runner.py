@@ -25,8 +25,11 @@ from stickinsect.sim.simulation import simulate
 
 #: Summary entries that time the run (wall clock), so differ between two runs of a case.
 TIMINGS = ("wall_time_s", "steps_per_second")
-CONFIGS = [SimulationConfig(duration=0.1, record_interval=0.01).replace(r=r, method=method)
-           for r in (0.5, 1.0) for method in ("svd", "qp")]
+CONFIGS = [
+    SimulationConfig(duration=0.1, record_interval=0.01).replace(r=r, method=method)
+    for r in (0.5, 1.0)
+    for method in ("svd", "qp")
+]
 
 
 def _deterministic(record: dict) -> dict:
@@ -112,11 +115,14 @@ def test_the_default_batch_gives_each_worker_several_batches(cases, workers, siz
     assert default_batch_size(cases, workers) == size
 
 
-@pytest.mark.parametrize(("options", "message"), [
-    ({"workers": 0}, "workers must be >= 1, got 0"),
-    ({"batch_size": 0}, "batch size must be >= 1 case, got 0"),
-    ({"resume": True}, "resume needs a results file"),
-])
+@pytest.mark.parametrize(
+    ("options", "message"),
+    [
+        ({"workers": 0}, "workers must be >= 1, got 0"),
+        ({"batch_size": 0}, "batch size must be >= 1 case, got 0"),
+        ({"resume": True}, "resume needs a results file"),
+    ],
+)
 def test_bad_options_are_refused_naming_the_value(options, message):
     with pytest.raises(InvalidInputError, match=message):
         RunOptions(**options)

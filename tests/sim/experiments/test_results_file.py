@@ -53,7 +53,7 @@ def test_a_torn_last_line_is_dropped_and_the_file_continues_clean(tmp_path):
 
 def test_a_line_that_is_not_a_record_is_refused_naming_it(tmp_path):
     path = tmp_path / "runs.jsonl"
-    path.write_text(json.dumps(_record(0.5)) + "\n{\"no config\": 1}\n", encoding="utf-8")
+    path.write_text(json.dumps(_record(0.5)) + '\n{"no config": 1}\n', encoding="utf-8")
     with pytest.raises(InvalidInputError, match="runs.jsonl.*line 2"):
         ResultsFile(path, resume=True)
 

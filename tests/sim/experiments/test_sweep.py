@@ -47,7 +47,10 @@ def direct():
 
 def test_rows_come_in_case_order_and_equal_a_direct_run_bit_for_bit(rows, direct):
     assert [(row.r, row.method, row.dynamics) for row in rows] == [
-        (0.5, "svd", "exact"), (0.5, "qp", "exact"), (1.0, "svd", "exact"), (1.0, "qp", "exact"),
+        (0.5, "svd", "exact"),
+        (0.5, "qp", "exact"),
+        (1.0, "svd", "exact"),
+        (1.0, "qp", "exact"),
     ]
     case, result = direct
     row = rows[3]
@@ -89,9 +92,19 @@ def test_optional_summary_metrics_are_the_runs_or_none(direct):
     for name in ("slip_events", "force_residual", "max_joint_torque"):
         expected = result.metrics.get(name)
         assert getattr(row, name) == (None if expected is None else float(expected))
-    assert sweep_row(dataclasses.replace(result, metrics={
-        k: v for k, v in result.metrics.items() if k not in ("slip_events", "force_residual", "max_joint_torque")
-    })).slip_events is None
+    assert (
+        sweep_row(
+            dataclasses.replace(
+                result,
+                metrics={
+                    k: v
+                    for k, v in result.metrics.items()
+                    if k not in ("slip_events", "force_residual", "max_joint_torque")
+                },
+            )
+        ).slip_events
+        is None
+    )
 
 
 def test_markdown_has_one_line_per_row_and_the_columns(rows):
@@ -99,9 +112,21 @@ def test_markdown_has_one_line_per_row_and_the_columns(rows):
     assert len(table) == 2 + len(rows)
     header = [cell.strip() for cell in table[0].strip("|").split("|")]
     assert header == [
-        "r", "method", "dynamics", "walks", "speed error (%)", "max roll (deg)", "max pitch (deg)",
-        "min margin (mm)", "mean margin (mm)", "CoM outside (%)", "min legs down", "SVD drops", "slips",
-        "force residual", "max joint torque (uN m)",
+        "r",
+        "method",
+        "dynamics",
+        "walks",
+        "speed error (%)",
+        "max roll (deg)",
+        "max pitch (deg)",
+        "min margin (mm)",
+        "mean margin (mm)",
+        "CoM outside (%)",
+        "min legs down",
+        "SVD drops",
+        "slips",
+        "force residual",
+        "max joint torque (uN m)",
     ]
     cells = [cell.strip() for cell in table[2].strip("|").split("|")]
     assert len(cells) == len(header)
@@ -117,8 +142,15 @@ def test_markdown_has_one_line_per_row_and_the_columns(rows):
 
 def test_markdown_of_a_fall_and_of_the_optional_metrics(rows):
     fallen = dataclasses.replace(
-        rows[0], r=1.0 / 3.0, walks=False, fall_reason="body too low", fall_time=1.25,
-        min_stability_margin=-math.inf, slip_events=3.0, force_residual=0.0125, max_joint_torque=1.5e-4,
+        rows[0],
+        r=1.0 / 3.0,
+        walks=False,
+        fall_reason="body too low",
+        fall_time=1.25,
+        min_stability_margin=-math.inf,
+        slip_events=3.0,
+        force_residual=0.0125,
+        max_joint_torque=1.5e-4,
     )
     missing = dataclasses.replace(rows[0], slip_events=None, force_residual=None, max_joint_torque=None)
     cells = [cell.strip() for cell in sweep_markdown([fallen]).splitlines()[2].strip("|").split("|")]
@@ -130,7 +162,9 @@ def test_markdown_of_a_fall_and_of_the_optional_metrics(rows):
     assert cells[12:] == ["-", "-", "-"]
 
 
-@pytest.mark.parametrize(("r", "label"), [(0.1, "1/10"), (1.0 / 3.0, "1/3"), (0.5, "1/2"), (1.0, "1"), (0.123, "0.123")])
+@pytest.mark.parametrize(
+    ("r", "label"), [(0.1, "1/10"), (1.0 / 3.0, "1/3"), (0.5, "1/2"), (1.0, "1"), (0.123, "0.123")]
+)
 def test_ratio_labels_are_fractions_where_r_is_one(r, label):
     assert ratio_label(r) == label
 
@@ -145,13 +179,23 @@ def test_plot_and_table_are_written(rows, tmp_path):
 
 
 def test_config_changes_reach_every_case_and_bad_ones_are_rejected():
-    cases = sweep_cases([1.0 / 3.0, 0.5], methods=("qp",), dynamics=("exact", "thesis"), duration=2.0, qp_friction=0.5, seed=3)
+    cases = sweep_cases(
+        [1.0 / 3.0, 0.5], methods=("qp",), dynamics=("exact", "thesis"), duration=2.0, qp_friction=0.5, seed=3
+    )
     assert [(case.dynamics, case.r) for case in cases] == [
-        ("exact", 1.0 / 3.0), ("exact", 0.5), ("thesis", 1.0 / 3.0), ("thesis", 0.5),
+        ("exact", 1.0 / 3.0),
+        ("exact", 0.5),
+        ("thesis", 1.0 / 3.0),
+        ("thesis", 0.5),
     ]
     for case in cases:
         config = case.config()
-        assert (config.controller.qp_friction, config.seed, config.duration, config.controller.method) == (0.5, 3, 2.0, "qp")
+        assert (config.controller.qp_friction, config.seed, config.duration, config.controller.method) == (
+            0.5,
+            3,
+            2.0,
+            "qp",
+        )
     with pytest.raises(InvalidInputError, match="unknown configuration fields \\['no_such_field'\\]"):
         sweep_cases([0.5], no_such_field=0.5)
     with pytest.raises(InvalidInputError, match="\\['r'\\] are swept"):

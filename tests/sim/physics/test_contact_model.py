@@ -48,8 +48,16 @@ class Floating(ContactModel):
         n = robot.n_feet
         none = np.zeros(n, dtype=bool)
         return StepResult(
-            q=q_new, v=v_new, state=state.copy(), forces=np.zeros((n, 3)), impulses=np.zeros((n, 3)),
-            touchdowns=none, liftoffs=none, slips=none, substeps=1, terms=robot.compute_terms(q_new, v_new),
+            q=q_new,
+            v=v_new,
+            state=state.copy(),
+            forces=np.zeros((n, 3)),
+            impulses=np.zeros((n, 3)),
+            touchdowns=none,
+            liftoffs=none,
+            slips=none,
+            substeps=1,
+            terms=robot.compute_terms(q_new, v_new),
         )
 
 

@@ -65,7 +65,7 @@ def test_sliding_solution_is_consistent_and_on_the_cone(stick_insect, mu):
     assert (tangential[~sliding] <= mu * normal[~sliding] * (1 + 1e-8) + 1e-15).all()
     scale = np.abs(terms.M @ result.a).max()
     assert np.abs(_residual(robot, terms, tau, result)).max() < 1e-9 * scale
-    foot_accelerations = (terms.foot_jacobians @ result.a + terms.foot_drift)
+    foot_accelerations = terms.foot_jacobians @ result.a + terms.foot_drift
     held = result.in_contact
     assert np.abs(foot_accelerations[held & ~result.sliding]).max(initial=0) < 1e-9
     assert np.abs(foot_accelerations[held & result.sliding, 2]).max(initial=0) < 1e-9

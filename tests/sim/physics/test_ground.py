@@ -245,16 +245,18 @@ def test_height_field_repr():
 def test_block_heights_top_base_and_bevel():
     block = single_block()
     rise = 1e-3 + 5e-4
-    points = points_xy([
-        [0.01, 0.0],  # top
-        [0.0, 0.01],  # on the corner: still the top
-        [-0.1, 0.0],  # base
-        [0.0205, 0.0],  # far beyond the bevel
-        [-1e-4, 0.0],  # halfway down the -x face
-        [0.02 + 5e-5, 0.005],  # a quarter down the +x face
-        [0.01, 0.01 + 1.5e-4],  # three quarters down the +y face
-        [0.02 + 5e-5, 0.01 + 1e-4],  # corner: the farther of the two distances counts
-    ])
+    points = points_xy(
+        [
+            [0.01, 0.0],  # top
+            [0.0, 0.01],  # on the corner: still the top
+            [-0.1, 0.0],  # base
+            [0.0205, 0.0],  # far beyond the bevel
+            [-1e-4, 0.0],  # halfway down the -x face
+            [0.02 + 5e-5, 0.005],  # a quarter down the +x face
+            [0.01, 0.01 + 1.5e-4],  # three quarters down the +y face
+            [0.02 + 5e-5, 0.01 + 1e-4],  # corner: the farther of the two distances counts
+        ]
+    )
     expected = [1e-3, 1e-3, -5e-4, -5e-4, 1e-3 - rise / 2, 1e-3 - rise / 4, 1e-3 - 0.75 * rise, 1e-3 - rise / 2]
     np.testing.assert_allclose(block.heights(points), expected, rtol=1e-12)
     assert not block.is_flat
@@ -285,18 +287,22 @@ def test_block_normals_on_the_edges_are_the_top():
 
 def test_blocks_normals_match_finite_differences():
     # A platform, a higher block on it, and a lower one overlapping its corner.
-    blocks = Blocks([
-        (0.0, 0.02, -0.01, 0.01, 1e-3),
-        (0.005, 0.01, 0.0, 0.004, 1.8e-3),
-        (0.015, 0.03, -0.02, 0.0, 5e-4),
-    ])
+    blocks = Blocks(
+        [
+            (0.0, 0.02, -0.01, 0.01, 1e-3),
+            (0.005, 0.01, 0.0, 0.004, 1.8e-3),
+            (0.015, 0.03, -0.02, 0.0, 5e-4),
+        ]
+    )
     rng = np.random.default_rng(SEED)
     # Points near the x edges, on the faces and tops around them.
     edges_x = blocks.blocks[:, :2].ravel()
-    near = np.column_stack([
-        rng.choice(edges_x, 400) + rng.uniform(-4e-4, 4e-4, 400),
-        rng.uniform(-0.022, 0.012, 400),
-    ])
+    near = np.column_stack(
+        [
+            rng.choice(edges_x, 400) + rng.uniform(-4e-4, 4e-4, 400),
+            rng.uniform(-0.022, 0.012, 400),
+        ]
+    )
     points = points_xy(near)
     heights = blocks.heights(points)
     # Keep off the kinks: where a face meets a top, the base or another face.
@@ -336,7 +342,8 @@ def test_highest_block_wins():
 def test_staircase():
     stairs = Blocks.staircase(1e-3, 0.02, 3, start_x=0.01, width=0.04, base_height=-1e-3, bevel=1e-4)
     np.testing.assert_allclose(
-        stairs.blocks, [[0.01, 0.03, -0.02, 0.02, 0.0], [0.03, 0.05, -0.02, 0.02, 1e-3], [0.05, 0.07, -0.02, 0.02, 2e-3]]
+        stairs.blocks,
+        [[0.01, 0.03, -0.02, 0.02, 0.0], [0.03, 0.05, -0.02, 0.02, 1e-3], [0.05, 0.07, -0.02, 0.02, 2e-3]],
     )
     treads = points_xy([[0.0, 0.0], [0.02, 0.01], [0.04, -0.019], [0.06, 0.0], [0.0702, 0.0], [0.04, 0.0202]])
     np.testing.assert_allclose(stairs.heights(treads), [-1e-3, 0.0, 1e-3, 2e-3, -1e-3, -1e-3], atol=1e-15)

@@ -26,8 +26,9 @@ def test_each_kind_builds_its_terrain_with_the_given_values():
     assert slope.height(0.05, 0.0) == pytest.approx(0.05 * math.tan(0.1))
     steps = terrain_from_spec("steps:height=0.001,depth=0.02,n=2,start=0.01")
     assert isinstance(steps, Blocks)
-    np.testing.assert_allclose(steps.heights(np.array([[0.0, 0, 0], [0.02, 0, 0], [0.04, 0, 0], [0.1, 0, 0]])),
-                               [0.0, 0.001, 0.002, 0.0])
+    np.testing.assert_allclose(
+        steps.heights(np.array([[0.0, 0, 0], [0.02, 0, 0], [0.04, 0, 0], [0.1, 0, 0]])), [0.0, 0.001, 0.002, 0.0]
+    )
     bumps = terrain_from_spec("bumps:amplitude=5e-4,seed=3")
     again = terrain_from_spec("bumps:amplitude=5e-4,seed=3")
     assert isinstance(bumps, HeightField)

@@ -35,16 +35,50 @@ COMMANDS = {"STATE": 45, "SIM": 20, "RESET": 10, "STOP": 10, "EXIT": 5, "state":
 PARAMETERS = sorted(field_settings()) + ["bogus"]
 FIELDS = list(TABLE_FIELDS) + ["state", "parameters", "duration", "bogus"]
 STRINGS = [
-    "", "svd", "qp", "exact", "thesis", "gait", "flat", "fast", "\u0000", "\ud7ff" * 3, "x" * 300,
-    "bumps:amplitude=0.001", "bumps:amplitude=0.001,seed=-1", "slope:angle=0.05", "steps:height=0.002,depth=0.02",
-    "heightfield:path=/etc/passwd,spacing=0.001", "heightfield:path=/dev/zero,spacing=0.001",
-    "heightfield:path=fifo.npy,spacing=0.001", "heightfield:path=../outside.npy,spacing=0.001",
-    "heightfield:path=link_out.npy,spacing=0.001", "heightfield:path=flat.npy,spacing=0.001",
-    "heightfield:path=empty.npy,spacing=0.001", "heightfield:path=flat.npy", "heightfield:",
+    "",
+    "svd",
+    "qp",
+    "exact",
+    "thesis",
+    "gait",
+    "flat",
+    "fast",
+    "\u0000",
+    "\ud7ff" * 3,
+    "x" * 300,
+    "bumps:amplitude=0.001",
+    "bumps:amplitude=0.001,seed=-1",
+    "slope:angle=0.05",
+    "steps:height=0.002,depth=0.02",
+    "heightfield:path=/etc/passwd,spacing=0.001",
+    "heightfield:path=/dev/zero,spacing=0.001",
+    "heightfield:path=fifo.npy,spacing=0.001",
+    "heightfield:path=../outside.npy,spacing=0.001",
+    "heightfield:path=link_out.npy,spacing=0.001",
+    "heightfield:path=flat.npy,spacing=0.001",
+    "heightfield:path=empty.npy,spacing=0.001",
+    "heightfield:path=flat.npy",
+    "heightfield:",
 ]
 #: Text that is not strict JSON or breaks a limit, spliced in for a value.
-RAW_VALUES = ["NaN", "Infinity", "-Infinity", "1e999", "-1e400", "9" * 4301, "1" * 4300, "[" * 700 + "]" * 700,
-              '"' + "y" * (MAX_MESSAGE_CHARS + 10) + '"', "1e-300", "5e-324", "1e308", "1e9", "-0", "tru", "nul"]
+RAW_VALUES = [
+    "NaN",
+    "Infinity",
+    "-Infinity",
+    "1e999",
+    "-1e400",
+    "9" * 4301,
+    "1" * 4300,
+    "[" * 700 + "]" * 700,
+    '"' + "y" * (MAX_MESSAGE_CHARS + 10) + '"',
+    "1e-300",
+    "5e-324",
+    "1e308",
+    "1e9",
+    "-0",
+    "tru",
+    "nul",
+]
 #: The cases of issue 16, sent as they are.
 FIXED_CASES = [
     '{"tag": ' + "[" * 600 + "]" * 600 + ', "command": "STATE"}',
@@ -145,8 +179,9 @@ class Session:
         try:
             self.websocket.send(payload)
             while True:
-                reply = json.loads(self.websocket.recv(timeout=15.0),
-                                   parse_constant=lambda name: pytest.fail(f"{name} in a reply"))
+                reply = json.loads(
+                    self.websocket.recv(timeout=15.0), parse_constant=lambda name: pytest.fail(f"{name} in a reply")
+                )
                 if reply["command"] not in ("UPDATE", "DONE"):
                     return reply
         except ConnectionClosed:
@@ -187,8 +222,16 @@ def test_fuzzed_messages_get_documented_replies_and_leave_the_server_sound(fuzz_
         stop = session.request(json.dumps({"tag": 3, "command": "STOP"}))
         # The run may end by itself between the STATE and the STOP (seen on a loaded machine).
         assert stop["ok"] or "STOP without a run in progress" in stop["error"]["message"], stop
-    restore = session.request(json.dumps({"tag": 4, "command": "STATE", "parameters": baseline["parameters"],
-                                          "time_interval": baseline["time_interval"]}))
+    restore = session.request(
+        json.dumps(
+            {
+                "tag": 4,
+                "command": "STATE",
+                "parameters": baseline["parameters"],
+                "time_interval": baseline["time_interval"],
+            }
+        )
+    )
     assert restore["ok"], restore
     reset = session.request(json.dumps({"tag": 5, "command": "RESET"}))
     state = session.request(json.dumps({"tag": 6, "command": "STATE"}))
@@ -199,5 +242,7 @@ def test_fuzzed_messages_get_documented_replies_and_leave_the_server_sound(fuzz_
     assert state["state"] == baseline["state"]
     assert rss_after - rss_before < 150 * 1024, f"RSS grew from {rss_before} to {rss_after} KiB"
     with capsys.disabled():
-        print(f"\nfuzz: {len(payloads)} messages in {elapsed:.1f} s, {outcomes}; "
-              f"server RSS {rss_before / 1024:.0f} -> {rss_after / 1024:.0f} MiB")
+        print(
+            f"\nfuzz: {len(payloads)} messages in {elapsed:.1f} s, {outcomes}; "
+            f"server RSS {rss_before / 1024:.0f} -> {rss_after / 1024:.0f} MiB"
+        )

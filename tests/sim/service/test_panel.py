@@ -51,6 +51,7 @@ class Recorder:
     def __getattr__(self, name):
         attribute = getattr(self._client, name)
         if name in ("reset", "sim", "stop", "state", "exit"):
+
             def recorded(*args, **kwargs):
                 self.calls.append((name, dict(kwargs, args=args)))
                 return attribute(*args, **kwargs)
@@ -106,8 +107,14 @@ def test_settings_come_from_the_schema_and_the_servers_constants(panel):
 
     config = SimulationConfig()
     defaults = {setting.name: setting.default for setting in default_settings()}
-    assert defaults == {"r": config.controller.r, "leg_kp": config.controller.leg_kp, "leg_kd": config.controller.leg_kd,
-                        "time_step": config.dt, "time_interval": DEFAULT_TIME_INTERVAL, "duration": config.duration}
+    assert defaults == {
+        "r": config.controller.r,
+        "leg_kp": config.controller.leg_kp,
+        "leg_kd": config.controller.leg_kd,
+        "time_step": config.dt,
+        "time_interval": DEFAULT_TIME_INTERVAL,
+        "duration": config.duration,
+    }
     assert tuple(panel.method.options) == field_setting("method").allowed()
     assert (panel.r_slider.min, panel.r_slider.max) == (0.0, 1.0)
     labels = {setting.name: setting.label for setting in default_settings()}

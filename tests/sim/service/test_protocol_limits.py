@@ -49,10 +49,13 @@ def test_brackets_inside_strings_do_not_nest():
     assert decode('{"tag": 1, "command": "' + "[" * 50 + '"}')["command"] == "[" * 50
 
 
-@pytest.mark.parametrize("text", [
-    '{"tag": ' + "9" * 5000 + ', "command": "STATE"}',
-    '{"tag": 1, "command": "STATE", "r": ' + "1" * 4301 + "}",
-])
+@pytest.mark.parametrize(
+    "text",
+    [
+        '{"tag": ' + "9" * 5000 + ', "command": "STATE"}',
+        '{"tag": 1, "command": "STATE", "r": ' + "1" * 4301 + "}",
+    ],
+)
 def test_integers_over_4300_digits_are_a_protocol_error(simulation_server, text):
     error = error_of(simulation_server, text)
     assert error["type"] == "ProtocolError" and "4300 digits" in error["message"]
@@ -85,8 +88,9 @@ def test_a_sim_longer_than_the_limit_is_refused_up_front(simulation_server, dura
 
 
 def test_a_configured_duration_over_the_limit_is_refused_by_sim(simulation_server):
-    reply, _ = simulation_server.handle_message(json.dumps(
-        {"tag": 1, "command": "STATE", "parameters": {"duration": 1e9}}))
+    reply, _ = simulation_server.handle_message(
+        json.dumps({"tag": 1, "command": "STATE", "parameters": {"duration": 1e9}})
+    )
     if reply["ok"]:  # the configuration itself allows it: SIM must still refuse
         error = error_of(simulation_server, json.dumps({"tag": 2, "command": "SIM"}))
         assert error["type"] == "InvalidInputError" and f"{MAX_DURATION:g}" in error["message"]
@@ -127,8 +131,12 @@ def test_a_time_interval_below_the_time_step_is_refused_naming_both(simulation_s
 
 def test_serve_refuses_a_time_interval_below_the_time_step_at_start_up():
     """In a process of its own: a server that accepted it would serve (until the timeout)."""
-    completed = subprocess.run([sys.executable, "-m", "stickinsect", "serve", "--port", "0", "--time-interval", "1e-300"],
-                               capture_output=True, text=True, timeout=60)
+    completed = subprocess.run(
+        [sys.executable, "-m", "stickinsect", "serve", "--port", "0", "--time-interval", "1e-300"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert completed.returncode == 2 and "time_interval 1e-300 must be at least dt 0.0001 s" in completed.stderr
 
 

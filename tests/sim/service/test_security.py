@@ -35,17 +35,30 @@ def test_files_inside_the_data_directory_are_served(data_dir):
     assert directory.resolve("link_in.npy") == data_dir / "flat.npy"
 
 
-@pytest.mark.parametrize("name", [
-    "", "/etc/passwd", "../outside.npy", "link_out.npy", "notes.txt", "empty.npy", "missing.npy", "fifo.npy",
-    ".", "maps/../../outside.npy", "/dev/zero",
-])
+@pytest.mark.parametrize(
+    "name",
+    [
+        "",
+        "/etc/passwd",
+        "../outside.npy",
+        "link_out.npy",
+        "notes.txt",
+        "empty.npy",
+        "missing.npy",
+        "fifo.npy",
+        ".",
+        "maps/../../outside.npy",
+        "/dev/zero",
+    ],
+)
 def test_anything_else_is_refused_with_one_message(data_dir, name):
     start = time.monotonic()
     with pytest.raises(InvalidInputError) as refusal:
         DataDirectory(data_dir).resolve(name)
     assert time.monotonic() - start < 1.0  # a FIFO is never opened
-    assert str(refusal.value) == (f"terrain file {name!r} is not a readable .npy file in the server's data "
-                                  "directory (give a path relative to it)")
+    assert str(refusal.value) == (
+        f"terrain file {name!r} is not a readable .npy file in the server's data directory (give a path relative to it)"
+    )
 
 
 def test_a_state_naming_a_server_file_is_refused_and_changes_nothing(data_dir):
@@ -60,17 +73,29 @@ def test_a_state_naming_a_server_file_is_refused_and_changes_nothing(data_dir):
     assert reply["parameters"]["terrain"].startswith(f"heightfield:path={data_dir}")
 
     unserved = SimulationServer()
-    reply, _ = unserved.handle_message(json.dumps(
-        {"tag": 1, "command": "STATE", "parameters": {"terrain": "heightfield:path=/etc/passwd,spacing=0.001"}}))
+    reply, _ = unserved.handle_message(
+        json.dumps(
+            {"tag": 1, "command": "STATE", "parameters": {"terrain": "heightfield:path=/etc/passwd,spacing=0.001"}}
+        )
+    )
     assert reply["error"]["type"] == "InvalidInputError" and "passwd" not in reply["error"]["message"]
     assert unserved.simulation.config.terrain == "flat"
 
 
 # ----------------------------------------------------------------------------- binding and token
-@pytest.mark.parametrize("host, loopback", [
-    ("127.0.0.1", True), ("127.1.2.3", True), ("::1", True), ("localhost", True),
-    ("0.0.0.0", False), ("::", False), ("192.168.1.5", False), ("crunching-host", False),
-])
+@pytest.mark.parametrize(
+    "host, loopback",
+    [
+        ("127.0.0.1", True),
+        ("127.1.2.3", True),
+        ("::1", True),
+        ("localhost", True),
+        ("0.0.0.0", False),
+        ("::", False),
+        ("192.168.1.5", False),
+        ("crunching-host", False),
+    ],
+)
 def test_a_host_off_loopback_requires_a_token(host, loopback, monkeypatch):
     monkeypatch.delenv(TOKEN_ENVIRONMENT, raising=False)
     assert is_loopback(host) is loopback
@@ -112,11 +137,19 @@ def test_the_token_opens_the_connection_by_header_environment_or_query(guarded_u
         assert json.loads(websocket.recv(timeout=10))["ok"] is True
 
 
-@pytest.mark.parametrize("origin, allowed", [
-    ("http://localhost:8888", True), ("http://127.0.0.1", True), ("https://[::1]:443", True), (LAB_ORIGIN, True),
-    ("http://evil.example", False), ("null", False), ("http://localhost.evil.example", False),
-    ("https://lab.example.org.evil.example", False),
-])
+@pytest.mark.parametrize(
+    "origin, allowed",
+    [
+        ("http://localhost:8888", True),
+        ("http://127.0.0.1", True),
+        ("https://[::1]:443", True),
+        (LAB_ORIGIN, True),
+        ("http://evil.example", False),
+        ("null", False),
+        ("http://localhost.evil.example", False),
+        ("https://lab.example.org.evil.example", False),
+    ],
+)
 def test_origins_are_checked_against_the_allow_list(guarded_url, origin, allowed):
     url = f"{guarded_url}/?token={TOKEN}"
     if allowed:

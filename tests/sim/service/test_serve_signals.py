@@ -60,8 +60,19 @@ def test_serve_refuses_an_unreachable_viewer_at_once():
     connect probe, 3 s), one line and exit code 2, instead of a server that cannot close."""
     started = time.monotonic()
     result = subprocess.run(
-        [sys.executable, "-m", "stickinsect", "serve", "--port", "0", "--connect", f"rerun+http://127.0.0.1:{dead_port()}/proxy"],
-        capture_output=True, text=True, timeout=60,
+        [
+            sys.executable,
+            "-m",
+            "stickinsect",
+            "serve",
+            "--port",
+            "0",
+            "--connect",
+            f"rerun+http://127.0.0.1:{dead_port()}/proxy",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=60,
     )
     assert result.returncode == 2 and "no Rerun viewer answers" in result.stderr
     assert time.monotonic() - started < 30.0

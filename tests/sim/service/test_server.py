@@ -192,7 +192,10 @@ def test_parameters_change_during_a_run(client, initial_parameters):
 def test_state_carries_a_block_to_the_run(client):
     reply = client.state(block_leg="L2", block_time=0.1, block_duration=0.05)
     assert {k: reply.raw["parameters"][k] for k in ("block_leg", "block_time", "block_duration")} == {
-        "block_leg": "L2", "block_time": 0.1, "block_duration": 0.05}
+        "block_leg": "L2",
+        "block_time": 0.1,
+        "block_duration": 0.05,
+    }
     client.sim(0.3)
     done = client.wait_done(timeout=60)
     assert done["metrics"]["block_held_until_s"] == pytest.approx(0.15, abs=2e-4)

@@ -121,8 +121,13 @@ def test_expected_entities_and_row_counts(stick_insect, batch_data):
     for leg in stick_insect.leg_names:
         per_sample += [f"/plots/feet/forward/{leg}", f"/plots/joints/{leg}", f"/plots/gait/{leg}"]
     pairs = [
-        "ipsilateral/L1_L2", "ipsilateral/L2_L3", "ipsilateral/R1_R2", "ipsilateral/R2_R3",
-        "contralateral/L1_R1", "contralateral/L2_R2", "contralateral/L3_R3",
+        "ipsilateral/L1_L2",
+        "ipsilateral/L2_L3",
+        "ipsilateral/R1_R2",
+        "ipsilateral/R2_R3",
+        "contralateral/L1_R1",
+        "contralateral/L2_R2",
+        "contralateral/L3_R3",
     ]
     per_sample += [f"/phase_planes/{pair}/now" for pair in pairs]
     for path in per_sample:
@@ -164,7 +169,9 @@ def test_joint_transforms_for_all_joints(stick_insect, run, batch_data):
         assert entry["Transform3D:parent_frame"][0] == [joint.parent_link]
         angle = run["q"][k, model.joints[model.getJointId(joint.name)].idx_q]
         expected = joint.compute_transform(angle, clamp=False)
-        np.testing.assert_allclose(entry["Transform3D:quaternion"][k][0], expected.quaternion.as_arrow_array().to_pylist()[0], atol=1e-6)
+        np.testing.assert_allclose(
+            entry["Transform3D:quaternion"][k][0], expected.quaternion.as_arrow_array().to_pylist()[0], atol=1e-6
+        )
         np.testing.assert_allclose(entry["Transform3D:translation"][k][0], joint.origin_xyz, atol=1e-7)
     body = batch_data["/transforms/body"]
     assert body["Transform3D:child_frame"][0] == ["body"]
@@ -205,12 +212,19 @@ def test_recorded_values(stick_insect, run, batch_data):
     # Slip markers at the sliding feet; the push from the body origin, 10 mm per 10 mN.
     for i in (0, 57, 123, 301):
         expected = run["foot_positions"][i][run["sliding"][i]].reshape(-1, 3)
-        np.testing.assert_allclose(np.array(batch_data["/world/feet/sliding"]["Points3D:positions"][i]).reshape(-1, 3), expected, atol=1e-7)
+        np.testing.assert_allclose(
+            np.array(batch_data["/world/feet/sliding"]["Points3D:positions"][i]).reshape(-1, 3), expected, atol=1e-7
+        )
     pushing = np.flatnonzero(run["push_force"].any(axis=1))
     push = batch_data["/world/push"]
     assert [len(v) for v in push["Arrows3D:vectors"]] == [int(i in pushing) for i in range(SAMPLES)]
-    np.testing.assert_allclose(np.array([push["Arrows3D:vectors"][i][0] for i in pushing]), run["push_force"][pushing] * 1.0, atol=1e-9)
-    np.testing.assert_allclose(np.array(batch_data["/plots/push_force"]["Scalars:scalars"])[:, 0], np.linalg.norm(run["push_force"], axis=1) * 1e3)
+    np.testing.assert_allclose(
+        np.array([push["Arrows3D:vectors"][i][0] for i in pushing]), run["push_force"][pushing] * 1.0, atol=1e-9
+    )
+    np.testing.assert_allclose(
+        np.array(batch_data["/plots/push_force"]["Scalars:scalars"])[:, 0],
+        np.linalg.norm(run["push_force"], axis=1) * 1e3,
+    )
     # Trails end at the current sample and span at most the window.
     trace = batch_data["/world/feet/trace/actual"]
     times = np.array(batch_data["/world/feet/actual"]["time"])
@@ -229,8 +243,12 @@ def test_streaming_equals_record_run(batch_data, stream_data):
         for component in a:
             assert len(a[component]) == len(b[component]), (path, component)
             first = a[component][0]
-            if component.endswith(("frame", "time")) or isinstance(first, str) or (
-                isinstance(first, list) and first and isinstance(first[0], str)  # e.g. StateChange:state
+            if (
+                component.endswith(("frame", "time"))
+                or isinstance(first, str)
+                or (
+                    isinstance(first, list) and first and isinstance(first[0], str)  # e.g. StateChange:state
+                )
             ):
                 assert a[component] == b[component], (path, component)
                 continue
@@ -264,7 +282,13 @@ def test_bad_input(stick_insect, tmp_path):
     with pytest.raises(InvalidInputError, match="push_scale"):
         RerunRecorder(stick_insect, {}, save_path=tmp_path / "x.rrd", push_scale=0.0)
     with pytest.raises(InvalidInputError, match="x_range"):
-        RerunRecorder(stick_insect, {}, save_path=tmp_path / "x.rrd", terrain=Blocks.staircase(1e-3, 0.02, 2, 0.0, 0.1), ground_x_range=(0.1, 0.0))
+        RerunRecorder(
+            stick_insect,
+            {},
+            save_path=tmp_path / "x.rrd",
+            terrain=Blocks.staircase(1e-3, 0.02, 2, 0.0, 0.1),
+            ground_x_range=(0.1, 0.0),
+        )
     recorder = RerunRecorder(stick_insect, {}, save_path=tmp_path / "bad.rrd")
     recorder.append(time=0.0, q=stick_insect.initial_configuration(), foot_positions=np.zeros((5, 3)))
     with pytest.raises(InvalidInputError, match="foot_positions"):
@@ -289,7 +313,9 @@ def test_minimal_samples_are_derived(stick_insect, tmp_path):
         recorder.append(time=i * 0.005, q=q, in_contact=np.ones(6, bool))
     recorder.close()
     data = read_recording(path)
-    np.testing.assert_allclose(np.array(data["/world/feet/actual"]["Points3D:positions"][0]), stick_insect.foot_positions(q), atol=1e-7)
+    np.testing.assert_allclose(
+        np.array(data["/world/feet/actual"]["Points3D:positions"][0]), stick_insect.foot_positions(q), atol=1e-7
+    )
     forward = np.array(data["/plots/feet/forward/L1"]["Scalars:scalars"])
     np.testing.assert_allclose(forward[:, 0], 0.0, atol=1e-6)  # initial feet level with the attachment points
     assert len(data["/world/support_polygon"]["LineStrips3D:strips"][0][0]) == 5  # four-corner hull of six feet, closed
@@ -312,7 +338,12 @@ def test_support_polygon_hull():
 # --------------------------------------------------------------------------- a real run
 # Slippery ground (feet slide), a push, and a staircase ahead (the ground mesh).
 WALK = SimulationConfig().replace(
-    duration=0.3, friction=0.05, start_pose="gait", push_force=0.01, push_time=0.1, push_duration=0.05,
+    duration=0.3,
+    friction=0.05,
+    start_pose="gait",
+    push_force=0.01,
+    push_time=0.1,
+    push_duration=0.05,
     terrain="steps:height=0.001,depth=0.02,n=3,start=0.025",
 )
 
@@ -422,7 +453,13 @@ def test_record_run_of_a_result_has_the_same_entities(walk):
     same slip markers, push arrows and ground as the live stream."""
     streamed, replayed = walk[2], walk[3]
     assert sorted(streamed) == sorted(replayed)
-    for path in ("/world/feet/sliding", "/world/feet/slip_velocity", "/world/push", "/plots/slipping_feet", "/plots/push_force"):
+    for path in (
+        "/world/feet/sliding",
+        "/world/feet/slip_velocity",
+        "/world/push",
+        "/plots/slipping_feet",
+        "/plots/push_force",
+    ):
         a, b = _sorted_rows(streamed[path]), _sorted_rows(replayed[path])
         assert a == b, path
     assert streamed["/world/ground"]["static"] == replayed["/world/ground"]["static"]

@@ -13,16 +13,20 @@ from stickinsect.sim.viz.samples import result_arrays
 from stickinsect.sim.viz.viewer import viewer_address
 
 
-@pytest.mark.parametrize("url, address", [
-    ("rerun+http://127.0.0.1:9876/proxy", ("127.0.0.1", 9876)),
-    ("rerun+https://viewer.example/proxy", ("viewer.example", 443)),
-])
+@pytest.mark.parametrize(
+    "url, address",
+    [
+        ("rerun+http://127.0.0.1:9876/proxy", ("127.0.0.1", 9876)),
+        ("rerun+https://viewer.example/proxy", ("viewer.example", 443)),
+    ],
+)
 def test_viewer_address_of_a_rerun_url(url, address):
     assert viewer_address(url) == address
 
 
-@pytest.mark.parametrize("url", ["notaurl", "http://127.0.0.1:9876/proxy", "rerun+http://:9876/proxy",
-                                 "rerun+http://127.0.0.1:99999/proxy"])
+@pytest.mark.parametrize(
+    "url", ["notaurl", "http://127.0.0.1:9876/proxy", "rerun+http://:9876/proxy", "rerun+http://127.0.0.1:99999/proxy"]
+)
 def test_a_malformed_url_is_refused_naming_it(url):
     with pytest.raises(InvalidInputError, match="expected a Rerun URL") as raised:
         viewer_address(url)
@@ -65,8 +69,9 @@ def test_close_is_bounded_when_the_viewer_stops_reading(stick_insect, mute_viewe
     from stickinsect.sim.simulation import simulate
 
     url = mute_viewer(greeting=True)
-    recorder = RerunRecorder(stick_insect, connect_url=url, save_path=tmp_path / "run.rrd", close_timeout=1.0,
-                             send_blueprint=False)
+    recorder = RerunRecorder(
+        stick_insect, connect_url=url, save_path=tmp_path / "run.rrd", close_timeout=1.0, send_blueprint=False
+    )
     arrays = result_arrays(simulate(duration=0.2))
     for _ in range(5):
         recorder._send(arrays)
