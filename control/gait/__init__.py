@@ -15,9 +15,10 @@ legs) register a factory under a new name::
 
 and are chosen with ``ControllerConfig(gait="mine")``. The factory is
 ``factory(config: ControllerConfig, n_legs: int) -> GaitGenerator``.
-Modules: :mod:`.interface` (the interface and the registry), :mod:`.theory` (the equations of chapter 2), :mod:`.cpg` (the oscillators),
-:mod:`.analysis` (exact gait counts of the ideal pattern and of recorded runs), :mod:`.sensed`
-(what the generators read), :mod:`.watchdog` (deadlock and support checks), :mod:`.rules`, :mod:`.hybrid`.
+Modules: :mod:`.interface` (the interface and the registry), :mod:`.theory` (the equations of
+chapter 2), :mod:`.cpg` (the oscillators), :mod:`.analysis` (exact gait counts of the ideal
+pattern and of recorded runs), :mod:`.sensed` (what the generators read), :mod:`.watchdog`
+(deadlock and support checks), :mod:`.rules`, :mod:`.hybrid`.
 """
 
 from __future__ import annotations

@@ -11,8 +11,9 @@ shows the tables and figures (:mod:`stickinsect.sim.experiments.coordination_fig
    cycles) beside the CPG's designed values (duty factor ``1 / (1 + r)``; lags
    ``(r + (1 - r)/8) / (1 + r)`` (2.10) and 1/2 (2.11)), and the *emergent* speed ratio
    ``1 / duty - 1``: the mean swing over the mean stance time, the r the walk actually has. A walk
-   lasts ``max(min_duration, 2 cycles T)`` (by default 3 s and 1.5 cycles) with ``T = (1 + r) t_swing / r`` the nominal step
-   period, so its second half holds ``cycles`` nominal cycles.
+   lasts ``max(min_duration, 2 cycles T)`` (by default 3 s and 1.5 cycles) with
+   ``T = (1 + r) t_swing / r`` the nominal step period, so its second half holds ``cycles``
+   nominal cycles.
 2. **Recovery after a block** (:func:`recovery_rows`): a foot held on the ground (``block_leg``,
    by default L2 for 0.3 s from t = 3 s) mid-walk. The *steady* lag of each leg pair is the
    circular mean of its lags (:func:`stickinsect.sim.gait_events.phase_lags`) over the cycles that

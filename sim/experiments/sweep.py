@@ -4,9 +4,10 @@ The thesis (4.4) reports that its controller walks at r = 1/10, 1/3 and 1/2 but 
 faster. :func:`sweep` walks every combination of speed ratio r, force-distribution
 method and dynamics mode from the thesis's initial condition (as Ray tasks,
 :func:`~stickinsect.sim.experiments.ray_runner.run_cases`, each finished case kept in the results
-file) and condenses each run, where it ran, into a :class:`SweepRow`: whether it walks, how well it keeps the path speed and the attitude,
-and the static stability margin (:mod:`stickinsect.control.stability`) of the whole insect's centre
-of mass over its support polygon. :func:`sweep_markdown` and :func:`sweep_plot` tabulate
+file) and condenses each run, where it ran, into a :class:`SweepRow`: whether it walks, how well
+it keeps the path speed and the attitude, and the static stability margin
+(:mod:`stickinsect.control.stability`) of the whole insect's centre of mass over its support
+polygon. :func:`sweep_markdown` and :func:`sweep_plot` tabulate
 and draw the rows (``stickinsect sweep`` is :mod:`stickinsect.sim.cli.commands.sweep`).
 ``docs/sweep.md`` explains the columns.
 
