@@ -106,7 +106,11 @@ nitpick_ignore = [
     ("py:class", "Path"),  # pathlib's, in `str | Path` annotations autodoc leaves unqualified
     ("py:class", "stickinsect.sim.experiments.ray_runner.Item"),
     ("py:class", "stickinsect.sim.experiments.ray_runner.Outcome"),
+    # The run loop's private tallies, named in the signatures of its step-wise API (sim.batch uses them).
+    ("py:class", "stickinsect.sim.simulation._Tally"),
 ]
+# Gymnasium (the envs extra, not a core dependency): no intersphinx without a network.
+nitpick_ignore_regex.append((r"py:.*", r"gymnasium(\..*)?"))
 
 html_theme = "alabaster"
 html_title = f"stickinsect {release}"

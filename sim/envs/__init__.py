@@ -1,10 +1,11 @@
 """Gymnasium environments: StickInsect-v0, the stick insect under the thesis's controller with
-a bounded correction to learn (:mod:`.worlds` defines the action, observation and reward), as a
-single environment (:mod:`.env`) and as a vector environment on the batched core
-(:mod:`.vector`). Importing this package registers StickInsect-v0 with ``gymnasium.make`` and
+a bounded correction to learn (:mod:`~stickinsect.sim.envs.worlds` defines the action, observation and reward), as a
+single environment (:mod:`~stickinsect.sim.envs.env`) and as a vector environment on the batched core
+(:mod:`~stickinsect.sim.envs.vector`). Importing this package registers StickInsect-v0 with ``gymnasium.make`` and
 ``gymnasium.make_vec`` (``vectorization_mode="vector_entry_point"``).
 
-Modules: :mod:`.config` (:class:`EnvConfig`), :mod:`.worlds`, :mod:`.env`, :mod:`.vector`.
+Modules: :mod:`~stickinsect.sim.envs.config` (:class:`EnvConfig`),
+:mod:`~stickinsect.sim.envs.worlds`, :mod:`~stickinsect.sim.envs.env`, :mod:`~stickinsect.sim.envs.vector`.
 """
 
 from __future__ import annotations

@@ -54,11 +54,19 @@ class StickInsectEnv(gym.Env):
         self.observation_space = observation_space(self._worlds)
 
     def reset(self, *, seed: int | None = None, options: dict | None = None) -> tuple[np.ndarray, dict]:
+        """Start an episode: a new world from random oscillator phases drawn from the seeded generator.
+
+        ``seed`` reseeds the environment's generator (Gymnasium's convention); ``options`` is unused.
+        Returns the first observation (module :mod:`~stickinsect.sim.envs.worlds`) and the info dict.
+        """
         super().reset(seed=seed)
         observation = self._worlds.reset(0, draw_seed(self.np_random))
         return observation, self._worlds.info(0)
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict]:
+        """Apply ``action`` (7 numbers in [-1, 1]) for one control period and return
+        ``(observation, reward, terminated, truncated, info)``: terminated on a fall, truncated at
+        the time limit (the action, observation and reward: :mod:`~stickinsect.sim.envs.worlds`)."""
         self._worlds.act(0, action)
         self._worlds.advance([0])
         terminated, truncated = self._worlds.ended(0)

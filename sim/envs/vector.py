@@ -54,6 +54,8 @@ class StickInsectVectorEnv(VectorEnv):
     def reset(
         self, *, seed: int | list[int | None] | None = None, options: dict | None = None
     ) -> tuple[np.ndarray, dict]:
+        """Start every world's episode; an int ``seed`` seeds world i with ``seed + i`` (as
+        Gymnasium's SyncVectorEnv), a list seeds each. Returns the stacked observations and infos."""
         if seed is None or isinstance(seed, int):  # an int seeds world i with seed + i (as SyncVectorEnv)
             seed = [None if seed is None else seed + i for i in range(self.num_envs)]
         for i, s in enumerate(seed):
@@ -64,6 +66,9 @@ class StickInsectVectorEnv(VectorEnv):
         return observations, self._infos(range(self.num_envs))
 
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict]:
+        """Step every world by one control period with its row of ``actions`` (N x 7, in [-1, 1]),
+        the worlds in the core's threads; a world that ended at the last step restarts instead
+        (next-step autoreset). Returns stacked observations, rewards, terminated, truncated, infos."""
         n = self.num_envs
         restarting = np.flatnonzero(self._ended)
         going = [i for i in range(n) if not self._ended[i]]

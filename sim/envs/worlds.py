@@ -16,8 +16,8 @@ phases (N, in [0, 2): stance below 1, 2.3). Bounded where the quantity is (quate
 phases); the rest unbounded, the state being finite (a failed step ends the episode at the last
 finite one).
 
-Reward: (Delta x - energy_weight |W| / (m g)) / d_ref per period, Delta x the body's forward
-progress (m, inertial x), |W| the joints' absolute mechanical work sum |tau_j qdot_j| over the
+Reward: ``(Delta x - energy_weight |W| / (m g)) / d_ref`` per period, Delta x the body's forward
+progress (m, inertial x), ``|W|`` the joints' absolute mechanical work ``sum |tau_j qdot_j|`` over the
 period (the sample's rates held, J), d_ref = L / t_swing * period (the foot path's travel at
 r = 1). Terminated on a fall (or failed numerics), truncated at the time limit.
 """

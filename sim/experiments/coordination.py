@@ -1,7 +1,7 @@
 """``stickinsect coordination``: three experiments that compare gait generators (issue 14 item 6).
 
 Each experiment walks every gait generator it is given (names of the registry
-:data:`stickinsect.control.gait.GAIT_GENERATORS`, e.g. ``cpg``, ``rules``, ``hybrid``) under the
+:data:`stickinsect.control.gait.interface.GAIT_GENERATORS`, e.g. ``cpg``, ``rules``, ``hybrid``) under the
 same configuration and condenses each walk into a row of plain numbers; ``docs/coordination.md``
 shows the tables and figures (:mod:`stickinsect.sim.experiments.coordination_figures`).
 
@@ -650,7 +650,7 @@ def step_trial(variant: Variant, base: SimulationConfig, height: float, start: f
 
 
 @dataclass(frozen=True)
-class StepResult:
+class StepHeightResult:
     """A variant's bisection: the highest step climbed and the lowest not climbed (m; None when
     no such trial), and every trial, in the order walked."""
 
@@ -671,7 +671,7 @@ class _Bisection:
     start: float
 
 
-def _bisect(job: _Bisection) -> StepResult:
+def _bisect(job: _Bisection) -> StepHeightResult:
     trials = [step_trial(job.variant, job.base, job.high, job.start)]
     climbed, failed = (job.high, None) if trials[0].climbed else (None, job.high)
     low, high = job.low, job.high
@@ -683,7 +683,7 @@ def _bisect(job: _Bisection) -> StepResult:
                 low, climbed = middle, middle
             else:
                 high, failed = middle, middle
-    return StepResult(job.variant.label, job.variant.gait, climbed, failed, tuple(trials))
+    return StepHeightResult(job.variant.label, job.variant.gait, climbed, failed, tuple(trials))
 
 
 def step_heights(
@@ -694,7 +694,7 @@ def step_heights(
     iterations: int = 2,
     start: float = 0.025,
     processes: int = 2,
-) -> list[StepResult]:
+) -> list[StepHeightResult]:
     """Experiment 3a (module docstring): each variant's largest step, bisected in
     ``(low, high]`` (m) with ``iterations`` halvings after a first trial at ``high``.
 
@@ -711,7 +711,7 @@ def step_heights(
     return map_tasks(_bisect, jobs, RunOptions(workers=processes))
 
 
-def step_markdown(results: Sequence[StepResult]) -> str:
+def step_markdown(results: Sequence[StepHeightResult]) -> str:
     """The largest step per variant, and every height tried (mm: climbed, or x with the feet on top)."""
     lines = [
         "| variant | largest step climbed (mm) | lowest not climbed (mm) | trials (mm: climbed / x feet on top) |",
@@ -841,7 +841,7 @@ __all__ = [
     "step_markdown",
     "step_spec",
     "step_trial",
-    "StepResult",
+    "StepHeightResult",
     "StepTrial",
     "stood_on_top",
     "Variant",

@@ -27,7 +27,7 @@ from stickinsect.sim.experiments.coordination import (
     BumpTrial,
     GaitSpeedRow,
     RecoveryRow,
-    StepResult,
+    StepHeightResult,
     block_window,
     lag_deviations,
 )
@@ -120,7 +120,9 @@ def recovery_figure(
     return figure
 
 
-def obstacle_figure(steps: Sequence[StepResult], bumps: Sequence[BumpTrial], amplitude: float | None = None) -> Figure:
+def obstacle_figure(
+    steps: Sequence[StepHeightResult], bumps: Sequence[BumpTrial], amplitude: float | None = None
+) -> Figure:
     """The largest step climbed per variant (bars; a cross at the lowest failed), and the bumps walks completed."""
     figure = new_figure((10.0, 3.8))
     left, right = figure.subplots(1, 2)

@@ -21,7 +21,7 @@ def default_blueprint(
     """The default layout: the 3D view over the gait diagram left, tabs right (coordination,
     body, feet, phase planes, legs, gait, slip and push, configuration).
 
-    The 3D view opens on the insect (:data:`~stickinsect.sim.viz.style.EYE_POSITION`) and
+    The 3D view opens on the insect (``stickinsect.sim.viz.style.EYE_POSITION``) and
     its eye tracks ``body_entity``, the body's visual (``RobotDrawing.body_entity``: an entity
     drawn in the body's frame; its parent entity has none and stays at the origin). The gait
     diagram is a state timeline, one lane per leg (``/gait/<leg>``) and one for a block (``/gait/block``), of the last

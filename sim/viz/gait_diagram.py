@@ -12,7 +12,9 @@ from __future__ import annotations
 
 import numpy as np
 
-STANCE, SWING, HELD, REACHING = range(4)  # indices into GAIT_STATES
+#: Indices into ``GAIT_STATES``: stance, swing, held (the foot down while the generator swings),
+#: reaching (the foot up while the generator is in stance).
+STANCE, SWING, HELD, REACHING = range(4)
 
 
 def gait_states(in_contact: np.ndarray, in_stance: np.ndarray) -> np.ndarray:

@@ -30,8 +30,8 @@ mm and degrees):
 ``/plots/joints/<leg>``                    the leg's three joint angles (deg), Legs panel
 ``/plots/gait/<leg>``                      in contact, in stance (0/1)
 ``/plots/cpg/phase``                       the six period-2 CPG phases
-``/plots/signals/<name>``                   the gait generator's signals (``signals=``), one per leg
-``/gait/<leg>``                             gait diagram lane: StateChange at each change of
+``/plots/signals/<name>``                  the gait generator's signals (``signals=``), one per leg
+``/gait/<leg>``                            gait diagram lane: StateChange at each change of
                                            stance / swing / held / reaching (:mod:`~.gait_diagram`)
 ``/gait/block``                            gait diagram lane of the block: ``<leg> held`` / ``free``
 ``/plots/slipping_feet``                   number of sliding feet
@@ -147,7 +147,7 @@ class RerunRecorder:
     send_blueprint : bool
         Send the default layout (:func:`default_blueprint`).
     signals : callable, optional
-        The gait generator's :meth:`~stickinsect.control.gait.GaitGenerator.signals` (e.g.
+        The gait generator's :meth:`~stickinsect.control.gait.interface.GaitGenerator.signals` (e.g.
         ``simulation.controller.gait_generator.signals``): called at each :meth:`append`, so
         its values are the sample's; each is plotted as ``/plots/signals/<name>`` and the
         :data:`EVENT_SIGNALS` flags also mark events. None or no signals: none are recorded.

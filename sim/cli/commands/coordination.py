@@ -22,6 +22,7 @@ EXPERIMENTS = ("speed", "recovery", "obstacles")
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``coordination`` subcommand's parser to ``subparsers``, with :func:`handle` as its handler."""
     ratios = ",".join(ratio_label(r) for r in SPEED_RATIOS)
     parser = subparsers.add_parser(
         "coordination", help="compare the gait generators: gait versus speed, recovery after a block, obstacles"
@@ -95,6 +96,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
 
 
 def handle(arguments: argparse.Namespace) -> int:
+    """Run the chosen experiment for each gait; print its table (or write ``--output``), draw ``--figure``."""
     from stickinsect.sim.experiments import coordination as experiments
     from stickinsect.sim.experiments import coordination_figures as figures
 
