@@ -187,11 +187,13 @@ def test_sim_runs_for_the_duration_and_the_body_walks_forward(panel, client):
 
 
 def test_sliders_show_the_run_without_echoing_it(panel, client):
-    panel.settings["duration"].value = 0.5
+    # 2 s: on the core that is 0.1-0.5 s of wall time, so poll often enough to see the run's
+    # updates while it runs (a 0.5 s run could end between two polls).
+    panel.settings["duration"].value = 2.0
     panel.sim_button.click()
     seen = []
     while panel.running:
-        time.sleep(0.05)
+        time.sleep(0.01)
         if any(message["command"] == "UPDATE" for message in panel.poll()) and panel.running:
             seen.append(panel.time)
             assert all(slider.disabled for slider in panel.sliders)
