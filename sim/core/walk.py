@@ -11,6 +11,7 @@ which the walk is then rebuilt.
 
 from __future__ import annotations
 
+import atexit
 from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
@@ -31,6 +32,11 @@ if TYPE_CHECKING:  # annotations only
 def _core_robot(urdf_path: str, foot_frames: tuple[str, ...], singular_tolerance: float) -> _core.Robot:
     """The core's model of a robot (built once per description: parsing the URDF costs ms)."""
     return _core.Robot(urdf_path, list(foot_frames), singular_tolerance)
+
+
+# Emptied at exit, before the interpreter tears nanobind down: a Robot still cached then was
+# reported as a leaked instance at the end of the test suite.
+atexit.register(_core_robot.cache_clear)
 
 
 def core_robot(robot: LeggedRobot) -> _core.Robot:
