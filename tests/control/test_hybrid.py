@@ -6,8 +6,8 @@ import math
 
 import numpy as np
 import pytest
-from gait_senses import ROBOT, constructed
 
+from gait_senses import ROBOT, constructed
 from stickinsect.control import ControllerConfig, PatternGenerator
 from stickinsect.control.footpath import FootPath
 from stickinsect.control.gait import GAIT_GENERATORS

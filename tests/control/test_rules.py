@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from gait_senses import ROBOT, constructed
 
+from gait_senses import ROBOT, constructed
 from stickinsect.control import ControllerConfig
 from stickinsect.control.footpath import FootPath
 from stickinsect.control.gait import GAIT_GENERATORS

@@ -9,6 +9,7 @@ import dataclasses
 import numpy as np
 import pytest
 
+from limp_insect import LIMP
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim import Batch, simulate_many
 from stickinsect.sim.config import SimulationConfig
@@ -17,7 +18,6 @@ from stickinsect.sim.simulation import simulate
 C = SimulationConfig
 #: Limp legs and no height feedback: the body sinks and falls (test_simulation's fall), the
 #: leg damping setting how soon.
-LIMP = dict(height_kp=0.0, height_kd=0.0, height_ki=0.0, leg_kp=0.0, body_feedforward="thesis", body_mass_model="body")
 
 
 def _assert_identical(alone, batched) -> None:
@@ -45,8 +45,8 @@ def configs():
     return [
         C(duration=0.15),
         C(duration=0.1, seed=3).replace(method="qp"),
-        C(duration=0.4).replace(**LIMP, leg_kd=0.0),  # falls
-        C(duration=0.4).replace(**LIMP, leg_kd=20.0),  # falls later
+        C(duration=0.4).replace(**LIMP),  # falls
+        C(duration=0.4).replace(**(LIMP | {"leg_kd": 20.0})),  # falls later
         C(duration=0.12, push_force=2e-3, push_time=0.02, push_duration=0.05),
         C(duration=0.05, backend="python"),  # the Python backend, in the calling thread
     ]

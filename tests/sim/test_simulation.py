@@ -8,6 +8,7 @@ import math
 import numpy as np
 import pytest
 
+from limp_insect import LIMP
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError, StickInsectError
 from stickinsect.sim import Simulation, SimulationConfig
 from stickinsect.sim.cli.main import main
@@ -152,15 +153,7 @@ def test_a_fall_is_a_result_with_its_reason():
     Limp legs, no height feedback, and the thesis's feed-forward m_B g, which misses the
     legs' 9 % of the weight: the body sinks until it is too low.
     """
-    config = SimulationConfig(duration=1.0).replace(
-        height_kp=0.0,
-        height_kd=0.0,
-        height_ki=0.0,
-        leg_kp=0.0,
-        leg_kd=0.0,
-        body_feedforward="thesis",
-        body_mass_model="body",
-    )
+    config = SimulationConfig(duration=1.0).replace(**LIMP)
     result = Simulation(config).run()
     assert result.fell
     assert result.fall_reason

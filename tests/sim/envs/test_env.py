@@ -10,18 +10,9 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import stickinsect.envs
+from limp_insect import LIMP
 from stickinsect.sim.envs import EnvConfig, StickInsectEnv
 from stickinsect.sim.simulation import simulate
-
-LIMP = dict(
-    height_kp=0.0,
-    height_kd=0.0,
-    height_ki=0.0,
-    leg_kp=0.0,
-    leg_kd=0.0,
-    body_feedforward="thesis",
-    body_mass_model="body",
-)
 
 
 def test_gymnasium_make_builds_it_and_check_env_passes():

@@ -8,17 +8,8 @@ import gymnasium as gym
 import numpy as np
 
 import stickinsect.envs  # noqa: F401  (registers StickInsect-v0)
+from limp_insect import LIMP
 from stickinsect.sim.envs import StickInsectEnv, StickInsectVectorEnv
-
-LIMP = dict(
-    height_kp=0.0,
-    height_kd=0.0,
-    height_ki=0.0,
-    leg_kp=0.0,
-    leg_kd=0.0,
-    body_feedforward="thesis",
-    body_mass_model="body",
-)
 
 
 def test_make_vec_builds_it_on_the_batch():
