@@ -39,7 +39,8 @@ from stickinsect.control.gait.interface import GaitGenerator, register_gait_gene
 from stickinsect.control.gait.sensed import Sensed
 from stickinsect.control.gait.theory import check_positive
 from stickinsect.control.gait.watchdog import MIN_CARRYING_FEET, GaitWatchdog
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.insect.errors import InvalidInputError
+from stickinsect.insect.schema import finite_float
 
 __all__ = ["Reflexes", "ReflexOscillators", "hybrid_from_config", "reflexes_from_config"]
 
@@ -76,7 +77,7 @@ class Reflexes:
         search_depth: float = 6e-3,
         search_reach: float = 3e-3,
     ) -> None:
-        values = dict(
+        given = dict(
             gate_margin=gate_margin,
             stumble_lift=stumble_lift,
             stumble_max_lift=stumble_max_lift,
@@ -85,9 +86,8 @@ class Reflexes:
             search_depth=search_depth,
             search_reach=search_reach,
         )
+        values = {name: finite_float(value, f"reflex parameter {name}") for name, value in given.items()}
         for name, value in values.items():
-            if not math.isfinite(value):
-                raise NonFiniteError(f"reflex parameter {name} must be finite, got {value!r}")
             if name != "gate_margin" and value < 0.0:
                 raise InvalidInputError(f"reflex parameter {name} must be >= 0, got {value!r}")
         if not stumble_retreat < 1.0:
@@ -96,7 +96,7 @@ class Reflexes:
             raise InvalidInputError(
                 f"stumble_max_lift ({stumble_max_lift!r} m) must be at least stumble_lift ({stumble_lift!r} m)"
             )
-        self.__dict__.update({name: float(value) for name, value in values.items()})
+        self.__dict__.update(values)
 
 
 class ReflexOscillators(GaitGenerator):

@@ -73,6 +73,7 @@ from stickinsect.control.gait.theory import check_positive, check_r, steady_stat
 from stickinsect.control.gait.watchdog import GaitWatchdog
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
 from stickinsect.insect.parameters import CONTRALATERAL_PAIRS, IPSILATERAL_PAIRS
+from stickinsect.insect.schema import finite_float
 
 __all__ = ["CoordinationRules", "RuleWeights", "rules_from_config", "weights_from_config"]
 
@@ -140,7 +141,7 @@ class RuleWeights:
         search_speed: float = 16e-3,
         search_depth: float = 6e-3,
     ) -> None:
-        values = dict(
+        given = dict(
             max_posterior=max_posterior,
             search_speed=search_speed,
             search_depth=search_depth,
@@ -154,9 +155,7 @@ class RuleWeights:
             min_stroke=min_stroke,
             touchdown_phase=touchdown_phase,
         )
-        for name, value in values.items():
-            if not math.isfinite(value):
-                raise NonFiniteError(f"rule parameter {name} must be finite, got {value!r}")
+        values = {name: finite_float(value, f"rule parameter {name}") for name, value in given.items()}
         for name in ("rule1", "rule2", "rule3"):
             if values[name] < 0.0:
                 raise InvalidInputError(f"rule weight {name} must be >= 0, got {values[name]!r}")
@@ -177,7 +176,7 @@ class RuleWeights:
             )
         if not 1.0 <= touchdown_phase < 2.0:
             raise InvalidInputError(f"touchdown_phase must lie in [1, 2), got {touchdown_phase!r}")
-        self.__dict__.update({name: float(value) for name, value in values.items()})
+        self.__dict__.update(values)
 
     @property
     def max_posterior_shift(self) -> float:

@@ -12,7 +12,7 @@ from stickinsect.control import ControllerConfig, PatternGenerator
 from stickinsect.control.footpath import FootPath
 from stickinsect.control.gait import GAIT_GENERATORS
 from stickinsect.control.gait.hybrid import Reflexes, ReflexOscillators
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.insect.errors import InvalidInputError, NonFiniteError
 
 L, H = 12e-3, 4e-3
 PATH = FootPath.from_robot(ROBOT)
@@ -150,6 +150,10 @@ def test_needs_the_senses_and_checks_its_parameters():
         _hybrid(None).step(DT, {"in_contact": np.ones(6, bool)})
     with pytest.raises(InvalidInputError):
         Reflexes(stumble_lift=3e-3, stumble_max_lift=2e-3)
+    with pytest.raises(NonFiniteError, match="reflex parameter search_depth must be finite, got nan"):
+        Reflexes(search_depth=math.nan)
+    with pytest.raises(InvalidInputError, match="reflex parameter gate_margin must be a real number"):
+        Reflexes(gate_margin="wide")
     with pytest.raises(InvalidInputError):
         ReflexOscillators(object())
 

@@ -10,7 +10,7 @@ from stickinsect.control import ControllerConfig
 from stickinsect.control.footpath import FootPath
 from stickinsect.control.gait import GAIT_GENERATORS
 from stickinsect.control.gait.rules import CoordinationRules, RuleWeights, rules_from_config
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.insect.errors import InvalidInputError, NonFiniteError
 
 L = 12e-3
 W = RuleWeights()
@@ -172,6 +172,10 @@ def test_step_needs_the_senses_and_rejects_bad_parameters():
         RuleWeights(rule1=-0.1)
     with pytest.raises(InvalidInputError):
         RuleWeights(touchdown_phase=2.0)
+    with pytest.raises(NonFiniteError, match="rule parameter rule2 must be finite, got inf"):
+        RuleWeights(rule2=np.inf)
+    with pytest.raises(InvalidInputError, match="rule parameter min_stroke must be a real number"):
+        RuleWeights(min_stroke=None)
 
 
 def test_lost_support_ends_with_a_named_failure():
