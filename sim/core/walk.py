@@ -49,7 +49,8 @@ def core_contact_state(state: ContactState) -> _core.ContactState:
     return _core.ContactState(state.in_contact, state.anchors, state.sliding, state.slip_directions)
 
 
-def _qp_settings(settings: QPSettings) -> _core.QpSettings:
+def core_qp_settings(settings: QPSettings) -> _core.QpSettings:
+    """The core's copy of a QP distributor's settings (:class:`~stickinsect.control.forces.qp.QPSettings`)."""
     core = _core.QpSettings()
     for name in (
         "mu",
@@ -81,7 +82,7 @@ def _distribution(distributor: Any) -> dict[str, Any]:
             method="qp",
             length_scale=settings.length_scale,
             svd_drop=svd_drop,
-            qp=_qp_settings(settings),
+            qp=core_qp_settings(settings),
             fallback_to_svd=fallback,
         )
     return dict(method="svd", length_scale=svd.length_scale, svd_drop=svd.drop, qp=None, fallback_to_svd=False)
@@ -298,4 +299,4 @@ class CoreWalk:
 #: The tallies the core counts (sim.simulation._Tally's fields but the reasons).
 _TALLIED = ("steps", "legs_dropped", "fallbacks", "slip_events", "min_legs_down", "max_joint_torque", "force_residual")
 
-__all__ = ["CoreWalk", "core_contact_state", "core_robot"]
+__all__ = ["CoreWalk", "core_contact_state", "core_qp_settings", "core_robot"]

@@ -28,6 +28,7 @@ import pytest
 from stickinsect.control.forces.qp import USABLE_STATUSES, QPForceDistributor, QPSettings
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError, SolverError
 from stickinsect.sim.core import _core
+from stickinsect.sim.core.walk import core_qp_settings
 
 N = 6
 FORCE_RTOL = 1e-9  # of the largest force, where no condition number is at hand (reset test)
@@ -51,27 +52,8 @@ def bound(ref, feet, in_contact, wrench):
     return max(10.0 * np.linalg.cond(P) * np.finfo(float).eps, 1e-12)
 
 
-def core_settings(settings: QPSettings) -> _core.QpSettings:
-    out = _core.QpSettings()
-    for name in (
-        "mu",
-        "max_normal_force",
-        "force_regularisation",
-        "length_scale",
-        "force_scale",
-        "backend",
-        "eps_abs",
-        "eps_rel",
-        "max_iter",
-        "polishing",
-    ):
-        setattr(out, name, getattr(settings, name))
-    out.wrench_weights = tuple(settings.wrench_weights)
-    return out
-
-
 def pair(settings: QPSettings, n_feet: int = N):
-    return QPForceDistributor(n_feet, settings), _core.QpDistributor(n_feet, core_settings(settings))
+    return QPForceDistributor(n_feet, settings), _core.QpDistributor(n_feet, core_qp_settings(settings))
 
 
 def random_feet(rng, n=N):
@@ -433,7 +415,7 @@ def test_settings_errors_match(kwargs):
 
 def test_settings_repr_and_qpsolvers_backend():
     for settings in SETTINGS:
-        assert repr(core_settings(settings)) == repr(settings)
+        assert repr(core_qp_settings(settings)) == repr(settings)
     settings = _core.QpSettings()
     settings.backend = "qpsolvers"
     with pytest.raises(Exception, match="only the 'osqp' backend"):
