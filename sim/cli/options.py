@@ -117,6 +117,18 @@ def config_from_arguments(arguments: argparse.Namespace) -> SimulationConfig:
     return PRESETS[arguments.preset]().replace(**config_changes(arguments))
 
 
+def add_methods_option(parser: argparse.ArgumentParser) -> None:
+    """Add ``--methods``: the force distributions (4.7) to compare, a comma list of the
+    registered ones (all of them by default)."""
+    methods = field_setting("method").allowed() or ()  # a registry: never None
+    parser.add_argument(
+        "--methods",
+        type=comma_separated(str),
+        default=list(methods),
+        help=f"comma-separated force distributions (default {','.join(methods)})",
+    )
+
+
 def add_output_option(parser: argparse.ArgumentParser, flag: str, what: str) -> None:
     """Add an output path option (``--summary``); its help says that it is checked before
     any walk and that a missing directory is created (:func:`check_output_options`)."""

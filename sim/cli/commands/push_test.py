@@ -6,6 +6,7 @@ import argparse
 
 from stickinsect.sim.cli.options import (
     add_config_options,
+    add_methods_option,
     add_output_option,
     argument_type,
     check_output_options,
@@ -14,21 +15,14 @@ from stickinsect.sim.cli.options import (
     parse_number,
 )
 from stickinsect.sim.cli.ray_options import add_ray_options, report_stop, run_options
-from stickinsect.sim.config import field_setting
 from stickinsect.sim.experiments.push_test import DEFAULT_FORCES, DEFAULT_PUSH_TIMES
 from stickinsect.sim.output_files import write_text_atomic
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``push-test`` subcommand's parser to ``subparsers``, with :func:`handle` as its handler."""
-    methods = field_setting("method").allowed() or ()  # a registry: never None
     parser = subparsers.add_parser("push-test", help="which pushes the walk survives, per method")
-    parser.add_argument(
-        "--methods",
-        type=comma_separated(str),
-        default=list(methods),
-        help=f"comma-separated force distributions (default {','.join(methods)})",
-    )
+    add_methods_option(parser)
     parser.add_argument(
         "--forces",
         type=argument_type(comma_separated(parse_number)),

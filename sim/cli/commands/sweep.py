@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 
 from stickinsect.sim.cli.options import (
+    add_methods_option,
     add_output_option,
     argument_type,
     check_output_options,
@@ -13,14 +14,12 @@ from stickinsect.sim.cli.options import (
     parse_number,
 )
 from stickinsect.sim.cli.ray_options import add_ray_options, report_stop, run_options
-from stickinsect.sim.config import field_setting
 from stickinsect.sim.experiments.sweep import DEFAULT_RATIOS, ratio_label
 from stickinsect.sim.output_files import write_text_atomic
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``sweep`` subcommand's parser to ``subparsers``, with :func:`handle` as its handler."""
-    methods = field_setting("method").allowed() or ()  # a registry: never None
     defaults = ",".join(ratio_label(r) for r in DEFAULT_RATIOS)
     parser = subparsers.add_parser("sweep", help="walk over a range of speeds r and tabulate stability")
     parser.add_argument(
@@ -29,12 +28,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         default=list(DEFAULT_RATIOS),
         help=f"comma-separated r in (0, 1], fractions allowed (default {defaults})",
     )
-    parser.add_argument(
-        "--methods",
-        type=comma_separated(str),
-        default=list(methods),
-        help=f"comma-separated force distributions (default {','.join(methods)})",
-    )
+    add_methods_option(parser)
     parser.add_argument(
         "--dynamics",
         type=comma_separated(str),
