@@ -37,6 +37,14 @@ LEG_REACH = DEFAULT_PARAMETERS.coxa.length + DEFAULT_PARAMETERS.femur.length + D
 #: to GAIN_SCALE^3) keep the same omega dt and damping rate x dt at the finest step, which
 #: explicit and semi-implicit Euler need below 2. Stiffer gains no step in range integrates.
 GAIN_SCALE = 100.0
+
+
+def _gain(default: float, order: int, help: str) -> Any:
+    """A feedback gain field in 1/s^order: at least 0, at most ``default * GAIN_SCALE**order``."""
+    unit = "1/s" if order == 1 else f"1/s^{order}"
+    return setting(default, unit=unit, minimum=0.0, maximum=default * GAIN_SCALE**order, help=help)
+
+
 #: The largest lengths of the robots this toolkit loads (m): ANYmal's legs are about
 #: 0.6 m long; the stick insect's own lengths are bounded by its reach (LEG_REACH).
 MAX_ROBOT_LENGTH = 1.0
@@ -289,12 +297,8 @@ class ControllerConfig:
         help="the swing ends this far below the stance line (reach for the ground); at most a leg's reach, 25.6 mm",
     )
     # Leg control (4.2-4.4)
-    leg_kp: float = setting(
-        1.0e4, unit="1/s^2", minimum=0.0, maximum=1.0e4 * GAIN_SCALE**2, help="leg PD proportional gain K_p (4.2)"
-    )
-    leg_kd: float = setting(
-        100.0, unit="1/s", minimum=0.0, maximum=100.0 * GAIN_SCALE, help="leg PD derivative gain K_d (4.2)"
-    )
+    leg_kp: float = _gain(1.0e4, 2, help="leg PD proportional gain K_p (4.2)")
+    leg_kd: float = _gain(100.0, 1, help="leg PD derivative gain K_d (4.2)")
     leg_gravity_compensation: str = setting(
         "always",
         choices=GRAVITY_COMPENSATION_MODES,
@@ -304,15 +308,9 @@ class ControllerConfig:
     body_height_reference: str = setting(
         "world", choices=HEIGHT_REFERENCES, help="H_B above z = 0 (world) or above the supporting feet (feet)"
     )
-    height_kp: float = setting(
-        400.0, unit="1/s^2", minimum=0.0, maximum=400.0 * GAIN_SCALE**2, help="body height gain K_p (4.9)"
-    )
-    height_kd: float = setting(
-        40.0, unit="1/s", minimum=0.0, maximum=40.0 * GAIN_SCALE, help="body height gain K_d (4.9)"
-    )
-    height_ki: float = setting(
-        2000.0, unit="1/s^3", minimum=0.0, maximum=2000.0 * GAIN_SCALE**3, help="body height integral gain K_i (4.9)"
-    )
+    height_kp: float = _gain(400.0, 2, help="body height gain K_p (4.9)")
+    height_kd: float = _gain(40.0, 1, help="body height gain K_d (4.9)")
+    height_ki: float = _gain(2000.0, 3, help="body height integral gain K_i (4.9)")
     height_integral_limit: float = setting(
         2.5e-3,
         unit="m s",
@@ -320,12 +318,8 @@ class ControllerConfig:
         maximum=MAX_ROBOT_LENGTH,
         help="bound of the height error's integral; at most 1 m s",
     )
-    attitude_kp: float = setting(
-        400.0, unit="1/s^2", minimum=0.0, maximum=400.0 * GAIN_SCALE**2, help="body attitude gain K_p (4.10)"
-    )
-    attitude_kd: float = setting(
-        40.0, unit="1/s", minimum=0.0, maximum=40.0 * GAIN_SCALE, help="body attitude gain K_d (4.10)"
-    )
+    attitude_kp: float = _gain(400.0, 2, help="body attitude gain K_p (4.10)")
+    attitude_kd: float = _gain(40.0, 1, help="body attitude gain K_d (4.10)")
     body_feedforward: str = setting(
         "model",
         choices=FEEDFORWARD_MODES,
