@@ -224,28 +224,11 @@ def test_exact_dynamics_with_friction(stick_insect, core, rng, normals_kind, mu)
         core.set_state(q, v)
         for unilateral in (True, False):
             sliding, directions = (None, None) if trial % 2 else random_slip(6, mask, rng, normals)
-            ref = contact_dynamics(
-                robot,
-                terms,
-                tau,
-                mask,
-                "exact",
-                unilateral=unilateral,
-                normals=normals,
-                friction=mu,
-                sliding=sliding,
-                slip_directions=directions,
+            options = dict(
+                unilateral=unilateral, normals=normals, friction=mu, sliding=sliding, slip_directions=directions
             )
-            got = core.contact_dynamics(
-                tau,
-                mask,
-                "exact",
-                unilateral=unilateral,
-                normals=normals,
-                friction=mu,
-                sliding=sliding,
-                slip_directions=directions,
-            )
+            ref = contact_dynamics(robot, terms, tau, mask, "exact", **options)
+            got = core.contact_dynamics(tau, mask, "exact", **options)
             compare_dynamics(got, ref, f"friction unilateral={unilateral}", core.weight)
             slid += int(ref.slipped.sum())
     assert slid > 0, "the states should make some foot start to slide"
@@ -314,13 +297,7 @@ def test_impacts_with_friction(stick_insect, core, rng, mu):
         sliding, directions = random_slip(6, mask & ~touching, rng, normals)
         core.set_state(q, v)
         for unilateral, may_slip in ((False, touching), (True, None)):
-            ref = impact(
-                robot,
-                q,
-                v,
-                mask,
-                "exact",
-                terms=terms,
+            options = dict(
                 unilateral=unilateral,
                 normals=normals,
                 friction=mu,
@@ -328,16 +305,8 @@ def test_impacts_with_friction(stick_insect, core, rng, mu):
                 slip_directions=directions,
                 may_slip=may_slip,
             )
-            got = core.impact(
-                mask,
-                "exact",
-                unilateral=unilateral,
-                normals=normals,
-                friction=mu,
-                sliding=sliding,
-                slip_directions=directions,
-                may_slip=may_slip,
-            )
+            ref = impact(robot, q, v, mask, "exact", terms=terms, **options)
+            got = core.impact(mask, "exact", **options)
             compare_impact(got, ref, f"impact friction unilateral={unilateral}")
             slid += int(ref.slipped.sum())
     assert slid > 0
