@@ -17,8 +17,6 @@ Imports flow one way, sim -> control -> insect.
 >>> result = stickinsect.simulate(stickinsect.SimulationConfig(duration=1.0))
 """
 
-from __future__ import annotations
-
 from stickinsect.insect import load, load_quadruped
 from stickinsect.insect.errors import (
     InvalidInputError,

@@ -4,8 +4,6 @@ The public names below are what :mod:`stickinsect.sim` and users import; the mod
 behind them may move.
 """
 
-from __future__ import annotations
-
 from stickinsect.control.config import ControllerConfig
 from stickinsect.control.controller import ControlOutput, WalkingController
 from stickinsect.control.forces import (
@@ -25,6 +23,11 @@ from stickinsect.control.gait.analysis import legs_in_stance_range
 from stickinsect.control.gait.cpg import PatternGenerator
 from stickinsect.control.gait.theory import coupling_matrix, lemma_factors, loop_matrix
 from stickinsect.control.stability import stability_margin, stability_margins, support_polygon
+
+if not __name__.startswith("stickinsect."):  # Python started in the checkout's root
+    from stickinsect.insect.checkout import bare_import_error
+
+    raise bare_import_error(__name__)
 
 __all__ = [
     "DISTRIBUTORS",

@@ -19,7 +19,7 @@ from stickinsect.control.forces.svd import SVD_DROPS
 from stickinsect.control.forces.wrench import DEFAULT_LENGTH_SCALE
 from stickinsect.control.gait import GAIT_GENERATORS
 from stickinsect.control.legs import GRAVITY_COMPENSATION_MODES
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.insect.errors import UnknownFieldError
 from stickinsect.insect.parameters import DEFAULT_PARAMETERS
 from stickinsect.insect.schema import setting, validate
 
@@ -411,10 +411,17 @@ class ControllerConfig:
         return cls(**base)
 
     def with_changes(self, **changes: Any) -> ControllerConfig:
-        """A copy with some fields replaced."""
-        unknown = set(changes) - {f.name for f in fields(self)}
-        if unknown:
-            raise InvalidInputError(f"unknown ControllerConfig fields: {sorted(unknown)}")
+        """A copy with some fields replaced.
+
+        Raises
+        ------
+        UnknownFieldError
+            A name of no field, with the closest names.
+        """
+        known = {f.name for f in fields(self)}
+        for name in changes:
+            if name not in known:
+                raise UnknownFieldError("ControllerConfig", name, known)
         return replace(self, **changes)
 
     def to_dict(self) -> dict:

@@ -7,6 +7,9 @@ message names the offending value and the limit it broke.
 
 from __future__ import annotations
 
+import difflib
+from collections.abc import Iterable
+
 
 class StickInsectError(Exception):
     """Base class of every error raised by this toolkit."""
@@ -18,6 +21,37 @@ class InvalidInputError(StickInsectError, ValueError):
 
 class NonFiniteError(InvalidInputError):
     """A state, torque or parameter holds NaN or infinity."""
+
+
+class UnknownFieldError(InvalidInputError, TypeError):
+    """A keyword names no field of a configuration (a TypeError too, as Python's own
+    unexpected keyword is); the message offers the closest names.
+
+    Attributes
+    ----------
+    name : str
+        The name given.
+    suggestions : list of str
+        The known names closest to it (:func:`difflib.get_close_matches`), best first.
+    """
+
+    def __init__(self, owner: str, name: str, known: Iterable[str], renamed: dict[str, str] | None = None) -> None:
+        self.name = name
+        self.suggestions = difflib.get_close_matches(name, sorted(known), n=3)
+        if renamed and name in renamed:
+            # A former name is read from old files only; a caller is told its new name.
+            self.suggestions = [renamed[name]]
+            hint = f"; it was renamed {renamed[name]!r}"
+        elif self.suggestions:
+            names = [repr(suggestion) for suggestion in self.suggestions]
+            hint = (
+                "; did you mean "
+                + (" or ".join(names) if len(names) < 3 else f"{names[0]}, {names[1]} or {names[2]}")
+                + "?"
+            )
+        else:
+            hint = ""
+        super().__init__(f"{owner} has no field {name!r}{hint}")
 
 
 class ModelFileError(StickInsectError, FileNotFoundError):

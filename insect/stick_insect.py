@@ -33,16 +33,16 @@ class StickInsect(LeggedRobot):
 
     Parameters
     ----------
-    parameters : InsectParameters
+    parameters : InsectParameters, optional
         The parameters the URDF was generated from (used for the closed-form inverse
-        kinematics and the nominal stance).
+        kinematics and the nominal stance); default (None): ``DEFAULT_PARAMETERS``, Table 3.1.
     urdf_path : Path, optional
         Defaults to the packaged ``urdf/stick_insect.urdf``.
     """
 
     def __init__(
         self,
-        parameters: InsectParameters = DEFAULT_PARAMETERS,
+        parameters: InsectParameters | None = None,
         urdf_path: str | Path | None = None,
         singular_tolerance: float = 1e-5,
     ) -> None:
@@ -52,7 +52,7 @@ class StickInsect(LeggedRobot):
             leg_names=LEG_NAMES,
             singular_tolerance=singular_tolerance,
         )
-        self.parameters = parameters
+        self.parameters = DEFAULT_PARAMETERS if parameters is None else parameters
 
     def inverse_kinematics(
         self, leg: int | str, foot_position_body: npt.ArrayLike, check_limits: bool = True

@@ -1,7 +1,7 @@
 """Generate ``urdf/stick_insect.urdf`` from :mod:`insect.parameters` with yourdfpy.
 
-Run ``python -m insect.urdf`` (or ``stickinsect urdf``) after changing a parameter; a
-test fails while the committed file and a fresh generation differ.
+Run ``python -m stickinsect.insect.urdf`` (or ``stickinsect urdf``) after changing a
+parameter; a test fails while the committed file and a fresh generation differ.
 
 Link frames are the thesis's frames (3.3.1): the root link ``body`` is frame B at the
 body's centre of mass; link ``<leg>_coxa`` is frame 1, ``<leg>_femur`` frame 2 and
@@ -139,7 +139,9 @@ def write_urdf(path: Path | None = None, parameters: InsectParameters = DEFAULT_
 
 def main(argv: list[str] | None = None) -> int:
     """``python -m stickinsect.insect.urdf``: write the URDF (``--output``, default the package's); exit code 0."""
-    parser = argparse.ArgumentParser(prog="python -m insect.urdf", description="Generate the stick insect's URDF.")
+    parser = argparse.ArgumentParser(
+        prog="python -m stickinsect.insect.urdf", description="Generate the stick insect's URDF."
+    )
     parser.add_argument("--output", type=Path, default=None, help="file to write")
     arguments = parser.parse_args(argv)
     print(write_urdf(arguments.output))

@@ -18,7 +18,7 @@ import numpy as np
 
 from stickinsect.control import ControllerConfig
 from stickinsect.control.config import MAX_ROBOT_LENGTH
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.insect.errors import InvalidInputError, UnknownFieldError
 from stickinsect.insect.parameters import LEG_NAMES
 from stickinsect.insect.schema import Setting, setting, settings, validate
 from stickinsect.sim.core import BACKENDS
@@ -72,7 +72,12 @@ FORMER_NAMES: dict[str, str] = {
 class SimulationConfig:
     """Everything that defines a run; with the same configuration a run is the same, bit
     for bit. Controller fields live in ``controller`` (:class:`ControllerConfig`) and may
-    be given flat to :meth:`replace`; each field's help says what it is.
+    be given flat, to the constructor as to :meth:`replace`:
+    ``SimulationConfig(r=0.5, duration=1.0)`` is
+    ``SimulationConfig(controller=ControllerConfig(r=0.5), duration=1.0)``; flat controller
+    fields apply on top of a ``controller`` given beside them. Each field's help says what
+    it is; a name of neither configuration raises
+    :class:`~stickinsect.insect.errors.UnknownFieldError` with the closest names.
 
     ``start_pose="thesis"`` is the thesis's initial condition (4.4): every foot on the
     ground level with its attachment point, up to L/2 from where the gait wants it, so
@@ -212,6 +217,17 @@ class SimulationConfig:
         0.3, unit="s", minimum=0.0, maximum=MAX_DURATION, exclusive_minimum=True, help="how long the block lasts"
     )
 
+    def __init__(self, controller: ControllerConfig | None = None, **fields: Any) -> None:
+        # Written out (the dataclass would make one taking only this class's own fields) so
+        # that controller fields may be given flat; dataclasses.replace calls it too.
+        controller_fields, own_fields = route_fields(fields)
+        base = ControllerConfig() if controller is None else controller
+        object.__setattr__(self, "controller", base.with_changes(**controller_fields) if controller_fields else base)
+        for own in dataclasses.fields(self):
+            if own.name != "controller":
+                object.__setattr__(self, own.name, own_fields.get(own.name, own.default))
+        self.__post_init__()
+
     def __post_init__(self) -> None:
         validate(self)
         CONTACT_MODELS[self.contact_model].check_config(self)
@@ -269,11 +285,15 @@ class SimulationConfig:
         return base.replace(**changes)
 
     def replace(self, **changes: Any) -> SimulationConfig:
-        """A copy with some fields replaced; controller fields may be given flat."""
-        controller_fields = {f.name for f in dataclasses.fields(ControllerConfig)}
-        controller_changes = {k: changes.pop(k) for k in list(changes) if k in controller_fields}
-        controller = dataclasses.replace(self.controller, **controller_changes)
-        return dataclasses.replace(self, controller=controller, **changes)
+        """A copy with some fields replaced; controller fields may be given flat (as to the
+        constructor, :func:`route_fields`).
+
+        Raises
+        ------
+        UnknownFieldError
+            A name of neither configuration, with the closest names.
+        """
+        return dataclasses.replace(self, **changes)
 
     def to_dict(self) -> dict[str, Any]:
         """Every parameter of the run, flat (controller fields at the top level)."""
@@ -301,7 +321,7 @@ class SimulationConfig:
                         f"{old} (the former name of {new}) is {value!r} but {new} is {values[new]!r}"
                     )
                 values.setdefault(new, value)
-        return cls().replace(**values)
+        return cls(**values)
 
     @property
     def record_every(self) -> int:
@@ -344,6 +364,27 @@ class SimulationConfig:
         return held
 
 
+def route_fields(fields: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
+    """Split flat configuration fields into the controller's (:class:`ControllerConfig`)
+    and the run's own (:class:`SimulationConfig`): the one routing of the constructor and
+    :meth:`SimulationConfig.replace`. No name is a field of both (a test guards it), so
+    the split is unambiguous.
+
+    Raises
+    ------
+    UnknownFieldError
+        A name of neither, with the closest names (or, for a former name, its new one).
+    """
+    controller_names = {f.name for f in dataclasses.fields(ControllerConfig)}
+    own_names = {f.name for f in dataclasses.fields(SimulationConfig)}
+    for name in fields:
+        if name not in controller_names and name not in own_names:
+            raise UnknownFieldError("SimulationConfig", name, controller_names | own_names, renamed=FORMER_NAMES)
+    controller_fields = {name: value for name, value in fields.items() if name in controller_names}
+    own_fields = {name: value for name, value in fields.items() if name not in controller_names}
+    return controller_fields, own_fields
+
+
 def field_settings() -> dict[str, Setting]:
     """Every field of a run's configuration, flat as :meth:`SimulationConfig.to_dict`
     (controller fields first), and its :class:`~stickinsect.insect.schema.Setting`: the
@@ -361,12 +402,12 @@ def field_setting(name: str) -> Setting:
 
     Raises
     ------
-    InvalidInputError
-        ``name`` is no field of the configuration; the message lists the fields.
+    UnknownFieldError
+        ``name`` is no field of the configuration; the message offers the closest names.
     """
     known = field_settings()
     if name not in known:
-        raise InvalidInputError(f"unknown configuration field {name!r}; fields are {', '.join(sorted(known))}")
+        raise UnknownFieldError("the configuration", name, known, renamed=FORMER_NAMES)
     return known[name]
 
 

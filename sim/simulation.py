@@ -467,26 +467,42 @@ def _progress_bar(total: int, enabled: bool) -> Any:  # a tqdm bar (tqdm is unty
     return tqdm(total=total, unit="step", unit_scale=True, file=sys.stderr, leave=False)
 
 
-def simulate(config: SimulationConfig | None = None, duration: float | None = None, **kwargs: Any) -> SimulationResult:
-    """One run from the initial condition: ``Simulation(config).run(duration)``.
+def simulate(
+    config: SimulationConfig | None = None,
+    *,
+    robot: StickInsect | None = None,
+    recorder: Any = None,
+    ground: Terrain | None = None,
+    **fields: Any,
+) -> SimulationResult:
+    """One run from the initial condition: ``Simulation(config.replace(**fields)).run()``.
 
     Parameters
     ----------
     config : SimulationConfig, optional
         Everything that defines the run; default ``SimulationConfig()``, the thesis's walk at
         r = 1/3 for 10 s.
-    duration : float, optional
-        Simulated time (s); default ``config.duration``.
-    **kwargs
-        ``robot``, ``recorder``, ``ground``: passed to :class:`Simulation`.
+    robot, recorder, ground
+        Passed to :class:`Simulation`.
+    **fields
+        Fields of the configuration, flat, set on ``config`` (:meth:`~stickinsect.sim.config.SimulationConfig.replace`):
+        ``simulate(r=0.5, duration=1.0)``; the run lasts ``duration``.
 
     Returns
     -------
     SimulationResult
         The time histories (SI units; positions in the inertial frame, feet also in the body
         frame), the tallies and the metrics; a fall is ``fell`` with ``fall_reason``.
+
+    Raises
+    ------
+    UnknownFieldError
+        A name of no field (nor ``robot``, ``recorder``, ``ground``), with the closest names.
     """
-    return Simulation(config, **kwargs).run(duration)
+    config = config if config is not None else SimulationConfig()
+    if fields:
+        config = config.replace(**fields)
+    return Simulation(config, robot=robot, recorder=recorder, ground=ground).run()
 
 
 __all__ = ["Run", "Simulation", "SimulationConfig", "SimulationResult", "falls_recorded", "run_metrics", "simulate"]

@@ -17,8 +17,6 @@ then ``ControllerConfig(method="mine")``. The factory is
 with ``weight`` the robot's weight (N), a natural force scale.
 """
 
-from __future__ import annotations
-
 from stickinsect.control.forces.interface import (
     DISTRIBUTORS,
     Distribution,

@@ -21,12 +21,8 @@ pattern and of recorded runs), :mod:`.sensed` (what the generators read), :mod:`
 (deadlock and support checks), :mod:`.rules`, :mod:`.hybrid`.
 """
 
-from __future__ import annotations
-
 # Importing the generators registers them, the thesis's first: choices list "cpg", "hybrid", "rules".
-from stickinsect.control.gait import cpg as _cpg  # noqa: F401
-from stickinsect.control.gait import hybrid as _hybrid  # noqa: F401
-from stickinsect.control.gait import rules as _rules  # noqa: F401
+from stickinsect.control.gait import cpg, hybrid, rules  # noqa: F401
 from stickinsect.control.gait.interface import (
     GAIT_GENERATORS,
     GaitGenerator,

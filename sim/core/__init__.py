@@ -14,8 +14,6 @@ Modules:
 - :mod:`.walk`: :class:`CoreWalk`, a walk's state and parts handed to the core and back.
 """
 
-from __future__ import annotations
-
 #: The backends a run can name (``SimulationConfig.backend``): the compiled core, or the
 #: Python reference.
 BACKENDS = ("core", "python")

@@ -8,8 +8,6 @@ Modules: :mod:`~stickinsect.sim.envs.config` (:class:`EnvConfig`),
 :mod:`~stickinsect.sim.envs.worlds`, :mod:`~stickinsect.sim.envs.env`, :mod:`~stickinsect.sim.envs.vector`.
 """
 
-from __future__ import annotations
-
 import gymnasium as gym
 
 from stickinsect.sim.envs.config import EnvConfig
@@ -25,5 +23,7 @@ if ENV_ID not in gym.registry:
         entry_point="stickinsect.sim.envs.env:StickInsectEnv",
         vector_entry_point="stickinsect.sim.envs.vector:StickInsectVectorEnv",
     )
+
+del gym  # used to register only: not a name of this package
 
 __all__ = ["ENV_ID", "EnvConfig", "StickInsectEnv", "StickInsectVectorEnv"]

@@ -19,8 +19,6 @@ Modules, each with one job:
 - :mod:`.reference`: Pinocchio's own contact models, the reference of tests and benches.
 """
 
-from __future__ import annotations
-
 from stickinsect.sim.physics.blocks import Blocks
 from stickinsect.sim.physics.compliant import CompliantContact, CompliantIntegrator
 from stickinsect.sim.physics.contact_model import CONTACT_MODELS, ContactModel, register_contact_model

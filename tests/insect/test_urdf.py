@@ -26,14 +26,15 @@ REPOSITORY = Path(__file__).resolve().parents[2]
 
 
 def test_committed_urdf_is_a_fresh_generation():
-    """urdf/stick_insect.urdf is byte-for-byte insect.urdf.urdf_text(): regenerate it (python -m insect.urdf) if not."""
+    """urdf/stick_insect.urdf is byte-for-byte insect.urdf.urdf_text(): regenerate it if not
+    (python -m stickinsect.insect.urdf)."""
     committed = insect.stick_insect_urdf().read_text(encoding="utf-8")
     fresh = urdf.urdf_text()
     if committed != fresh:
         first = next(
             i for i, (a, b) in enumerate(zip(committed.splitlines(), fresh.splitlines(), strict=False)) if a != b
         )
-        pytest.fail(f"urdf/stick_insect.urdf is stale from line {first + 1}; run `python -m insect.urdf`")
+        pytest.fail(f"urdf/stick_insect.urdf is stale from line {first + 1}; run `python -m stickinsect.insect.urdf`")
     assert committed == fresh
 
 

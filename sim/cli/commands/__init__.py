@@ -5,8 +5,6 @@ Each module has ``add_parser(subparsers)``, which adds its parser (with
 subcommand is a new module here and an entry in :data:`COMMANDS`.
 """
 
-from __future__ import annotations
-
 from stickinsect.sim.cli.commands import (
     bench,
     compare_dynamics,

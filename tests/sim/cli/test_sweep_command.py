@@ -123,7 +123,7 @@ def test_set_values_are_parsed_by_the_fields_schema(name, text, value):
 @pytest.mark.parametrize(
     ("text", "message"),
     [
-        ("mu=0.5", "unknown configuration field 'mu'; fields are attitude_kd, "),
+        ("mu=0.5", "the configuration has no field 'mu'; it was renamed 'qp_friction'"),
         ("seed=1.5", "seed must be a whole number, got '1.5'"),
         ("qp_friction=-1", "qp_friction must be in [0, 100], got -1.0"),
         ("qp_backend=cplex", "qp_backend must be one of ('osqp', 'qpsolvers'), got 'cplex'"),
