@@ -57,8 +57,9 @@ MAX_PUSH_FORCE = 1.0e4
 MAX_FRICTION = 100.0
 
 
-#: Fields renamed in version 0.2 (issue 12), former name -> name. Summaries keep the
-#: former keys too (:meth:`SimulationConfig.to_summary_dict`).
+#: Fields renamed in version 0.2 (issue 12), former name -> name. Read only: a summary or
+#: results file written before the rename reads back (:meth:`SimulationConfig.from_dict`);
+#: summaries are written with each field once, under its name.
 FORMER_NAMES: dict[str, str] = {
     "mu": "qp_friction",
     "body_mass": "body_mass_model",
@@ -301,17 +302,11 @@ class SimulationConfig:
         flat.update({f.name: getattr(self, f.name) for f in dataclasses.fields(self) if f.name != "controller"})
         return flat
 
-    def to_summary_dict(self) -> dict[str, Any]:
-        """:meth:`to_dict` plus the fields' former names (:data:`FORMER_NAMES`), so that
-        tools reading older summaries' keys keep working."""
-        flat = self.to_dict()
-        flat.update({old: flat[new] for old, new in FORMER_NAMES.items()})
-        return flat
-
     @classmethod
     def from_dict(cls, values: dict[str, Any]) -> SimulationConfig:
-        """The inverse of :meth:`to_dict` (and of :meth:`to_summary_dict`: a former name
-        stands for its field, and must agree with it where both are given)."""
+        """The inverse of :meth:`to_dict`, reading older files too: a former name
+        (:data:`FORMER_NAMES`) stands for its field, and must agree with it where both are
+        given (summaries before issue 25 wrote both)."""
         values = dict(values)
         for old, new in FORMER_NAMES.items():
             if old in values:

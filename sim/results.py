@@ -35,9 +35,10 @@ class _ResultMethods:
 
     def summary(self) -> dict[str, Any]:
         """The summary JSON's content (fixed keys, used by other tools): every parameter
-        of the run (``config``, defaults resolved, former field names kept as well) and
-        the metrics (among them ``stopped`` and ``stop_reason``)."""
-        return {"config": self.config.to_summary_dict(), **self.metrics}
+        of the run (``config``, defaults resolved, each field once under its name;
+        :meth:`~stickinsect.sim.config.SimulationConfig.from_dict` reads it back) and the metrics (among them
+        ``stopped`` and ``stop_reason``)."""
+        return {"config": self.config.to_dict(), **self.metrics}
 
     def write_summary(self, path: str | Path) -> None:
         """Write :meth:`summary` as indented JSON with sorted keys, atomically

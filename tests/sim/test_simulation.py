@@ -91,23 +91,26 @@ def test_summary_config_states_the_resolved_parameters(short_run):
     assert config["body_height"] == parameters.body_height == pytest.approx(8e-3)
     assert config["stance_width"] == parameters.stance_width
     assert config["qp_friction"] == simulation.config.friction
-    assert simulation.resolved_config.to_summary_dict() == config
+    assert simulation.resolved_config.to_dict() == config
     friction = Simulation(SimulationConfig(duration=0.2, friction=0.7)).resolved_config
     assert friction.controller.qp_friction == 0.7
     given = Simulation(SimulationConfig(friction=0.7).replace(qp_friction=0.3, body_height=9e-3)).resolved_config
     assert (given.controller.qp_friction, given.controller.body_height) == (0.3, 9e-3)
 
 
-def test_summary_keeps_the_former_field_names_and_reads_them_back(short_run):
-    """Fields renamed by issue 12 stand in the summary under both names, and an old
-    summary's keys (mu, body_mass, start_phases, integrator ...) read back into the config."""
+def test_summary_writes_each_field_once_and_reads_former_names_back(short_run):
+    """Each field stands once in the summary, under its name (issue 25: walk.json repeated
+    five under the names issue 12 retired); an old summary's keys (mu, body_mass,
+    start_phases, integrator ..., beside or instead of the new ones) still read back."""
     from stickinsect.sim.config import FORMER_NAMES
 
     _, result = short_run
     config = result.summary()["config"]
-    for old, new in FORMER_NAMES.items():
-        assert config[old] == config[new]
+    assert set(config) == set(SimulationConfig().to_dict())
+    assert set(config) & set(FORMER_NAMES) == set()
     assert SimulationConfig.from_dict(config) == result.config
+    old_style = dict(config, **{old: config[new] for old, new in FORMER_NAMES.items()})
+    assert SimulationConfig.from_dict(old_style) == result.config
     old = SimulationConfig.from_dict({"mu": 0.4, "start_phases": "generator", "integrator": "euler"})
     assert (old.controller.qp_friction, old.controller.phase_start, old.scheme) == (0.4, "generator", "euler")
     with pytest.raises(InvalidInputError, match="mu .the former name of qp_friction. is 0.4 but qp_friction is 0.5"):
