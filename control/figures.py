@@ -28,6 +28,7 @@ from stickinsect.control.footpath import stance_plane_path
 from stickinsect.control.gait.cpg import PatternGenerator
 from stickinsect.control.gait.theory import steady_state_phases
 from stickinsect.insect.errors import InvalidInputError
+from stickinsect.insect.extras import require
 from stickinsect.insect.parameters import CONTRALATERAL_PAIRS, IPSILATERAL_PAIRS, LEG_NAMES
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -85,7 +86,14 @@ def simulate_oscillators(
 
 
 def new_figure(figsize: tuple[float, float]) -> Figure:
-    """A pyplot-free figure on the Agg canvas (no global state, no GUI backend)."""
+    """A pyplot-free figure on the Agg canvas (no global state, no GUI backend).
+
+    Raises
+    ------
+    MissingExtraError
+        matplotlib is not installed (the ``figures`` extra).
+    """
+    require("matplotlib")
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 

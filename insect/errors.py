@@ -54,6 +54,11 @@ class UnknownFieldError(InvalidInputError, TypeError):
         super().__init__(f"{owner} has no field {name!r}{hint}")
 
 
+class MissingExtraError(StickInsectError, ModuleNotFoundError):
+    """A feature needs an optional dependency that is not installed; the message names the
+    ``pyproject.toml`` extra that brings it (:mod:`stickinsect.insect.extras`)."""
+
+
 class ModelFileError(StickInsectError, FileNotFoundError):
     """A robot description file is missing or cannot be parsed."""
 

@@ -31,6 +31,7 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 from stickinsect.insect.errors import InvalidInputError
+from stickinsect.insect.extras import require
 from stickinsect.sim.batch import simulate_many
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.experiments.results_file import ResultsFile, case_key
@@ -177,7 +178,10 @@ def connect(options: RunOptions) -> Any:
     ------
     InvalidInputError
         Nothing accepts a connection at a ``HOST:PORT`` address within ``CONNECT_TIMEOUT`` s.
+    MissingExtraError
+        Ray is not installed (the ``sweep`` extra).
     """
+    require("ray")
     address = options.address or os.environ.get("RAY_ADDRESS")  # ray.init's own default, honoured here too
     os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
     if (address is None or _on_loopback(address)) and "ray" not in sys.modules:

@@ -135,6 +135,9 @@ class SimulationClient:
     """
 
     def __init__(self, url: str = "ws://127.0.0.1:8765", timeout: float = 10.0, token: str | None = None) -> None:
+        from stickinsect.insect.extras import require
+
+        require("websockets")  # the server extra's
         from websockets.exceptions import InvalidStatus
         from websockets.sync.client import connect
 

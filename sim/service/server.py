@@ -423,7 +423,12 @@ def serve(
     InvalidInputError
         The address cannot be listened on (in use, unknown host, bad port), a host off
         loopback without a token, a data directory that is not one.
+    MissingExtraError
+        websockets is not installed (the ``server`` extra).
     """
+    from stickinsect.insect.extras import require
+
+    require("websockets")
     from websockets.sync.server import serve as websocket_serve
 
     if not 0 <= port <= 65535:

@@ -1,0 +1,51 @@
+"""The optional dependencies: which extra of ``pyproject.toml`` brings which module.
+
+The default install is what ``stickinsect run ... --save walk.rrd --summary walk.json``
+needs (Pinocchio, OSQP, NumPy, SciPy, Rerun, tqdm). Everything else is an extra, checked
+where it is used, never at import, so that a missing one is a one-line
+:class:`~stickinsect.insect.errors.MissingExtraError` naming the ``pip install`` that
+brings it instead of a traceback.
+"""
+
+import importlib.util
+
+from stickinsect.insect.errors import MissingExtraError
+
+#: The module each extra is checked by (example-robot-data, which has none: its
+#: distribution), the extra, and what needs it.
+EXTRAS: dict[str, tuple[str, str]] = {
+    "ray": ("sweep", "sweep, push-test, results and coordination on several workers run their walks on Ray"),
+    "websockets": ("server", "the simulation server and its client speak WebSocket"),
+    "matplotlib": ("figures", "figures are drawn with matplotlib"),
+    "example-robot-data": ("quadrupeds", "the quadrupeds' URDFs come from example-robot-data"),
+    "yourdfpy": ("urdf", "generating the stick insect's URDF uses yourdfpy"),
+    "qpsolvers": ("qpsolvers", "qp_backend='qpsolvers' solves through qpsolvers"),
+}
+
+
+def install_hint(extra: str) -> str:
+    """The command that installs ``extra``: ``pip install 'stickinsect[extra]'``."""
+    return f"pip install 'stickinsect[{extra}]'"
+
+
+def missing_extra(module: str) -> MissingExtraError:
+    """The error for the absent ``module`` of :data:`EXTRAS`: what needs it and the extra."""
+    extra, purpose = EXTRAS[module]
+    error = MissingExtraError(f"{purpose}, which is not installed: {install_hint(extra)}")
+    error.name = module
+    return error
+
+
+def require(module: str) -> None:
+    """Check that the optional ``module`` (a key of :data:`EXTRAS`) can be imported.
+
+    Raises
+    ------
+    MissingExtraError
+        It is not installed; the message names the extra.
+    """
+    if importlib.util.find_spec(module) is None:
+        raise missing_extra(module)
+
+
+__all__ = ["EXTRAS", "install_hint", "missing_extra", "require"]
