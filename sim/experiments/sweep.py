@@ -31,7 +31,7 @@ import numpy as np
 
 from stickinsect.control import stability_margins
 from stickinsect.insect.errors import InvalidInputError
-from stickinsect.sim.config import SimulationConfig, field_settings
+from stickinsect.sim.config import SimulationConfig, field_setting
 from stickinsect.sim.experiments.ray_runner import RunOptions, run_cases
 from stickinsect.sim.experiments.walks import METHODS, WalkCase, nearest_fraction_label
 from stickinsect.sim.metrics import second_half
@@ -216,10 +216,8 @@ def sweep_cases(
     swept = sorted(set(config_changes) & set(SWEPT_FIELDS))
     if swept:
         raise InvalidInputError(f"{swept} are swept; set them with the sweep's own arguments, not as changes")
-    known = field_settings()
-    unknown = sorted(set(config_changes) - set(known))
-    if unknown:
-        raise InvalidInputError(f"unknown configuration fields {unknown}; fields are {sorted(known)}")
+    for name in sorted(config_changes):
+        field_setting(name)  # an unknown name: UnknownFieldError with the closest names
     changes = tuple(sorted(config_changes.items()))
     cases = [
         SweepCase(float(r), method, mode, float(duration), changes)

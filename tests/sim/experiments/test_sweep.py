@@ -196,8 +196,8 @@ def test_config_changes_reach_every_case_and_bad_ones_are_rejected():
             2.0,
             "qp",
         )
-    with pytest.raises(InvalidInputError, match="unknown configuration fields \\['no_such_field'\\]"):
-        sweep_cases([0.5], no_such_field=0.5)
+    with pytest.raises(InvalidInputError, match="no field 'stance_widht'; did you mean 'stance_width'"):
+        sweep_cases([0.5], stance_widht=0.5)
     with pytest.raises(InvalidInputError, match="\\['r'\\] are swept"):
         sweep_cases([0.5], r=0.5)
     with pytest.raises(InvalidInputError, match="method"):
