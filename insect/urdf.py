@@ -1,7 +1,7 @@
 """Generate ``urdf/stick_insect.urdf`` from :mod:`insect.parameters` with yourdfpy.
 
-Run ``python -m insect.urdf`` (or ``stickinsect urdf``) after changing a parameter; a
-test fails while the committed file and a fresh generation differ.
+Run ``python -m stickinsect.insect.urdf`` (or ``stickinsect urdf``) after changing a
+parameter; a test fails while the committed file and a fresh generation differ.
 
 Link frames are the thesis's frames (3.3.1): the root link ``body`` is frame B at the
 body's centre of mass; link ``<leg>_coxa`` is frame 1, ``<leg>_femur`` frame 2 and
@@ -22,6 +22,7 @@ from typing import Any
 
 import numpy as np
 
+from stickinsect.insect.extras import require
 from stickinsect.insect.parameters import DEFAULT_PARAMETERS, LEG_NAMES, InsectParameters, Segment
 from stickinsect.insect.resources import stick_insect_urdf
 
@@ -73,7 +74,14 @@ def _segment_link(
 
 
 def build_urdf(parameters: InsectParameters = DEFAULT_PARAMETERS) -> Any:  # yourdfpy.URDF
-    """The stick insect as a ``yourdfpy.URDF`` object."""
+    """The stick insect as a ``yourdfpy.URDF`` object.
+
+    Raises
+    ------
+    MissingExtraError
+        yourdfpy is not installed (the ``urdf`` extra).
+    """
+    require("yourdfpy")
     import yourdfpy  # heavy (trimesh); only the generator needs it
 
     links = [_segment_link(yourdfpy, "body", parameters.body, _BODY_COLOUR, centred=True)]
@@ -124,9 +132,9 @@ def build_urdf(parameters: InsectParameters = DEFAULT_PARAMETERS) -> Any:  # you
 
 def urdf_text(parameters: InsectParameters = DEFAULT_PARAMETERS) -> str:
     """The URDF as a string, exactly as :func:`write_urdf` writes it."""
-    from lxml import etree
-
     tree = build_urdf(parameters).write_xml()
+    from lxml import etree  # yourdfpy's dependency: there once build_urdf has checked it
+
     return etree.tostring(tree, xml_declaration=True, pretty_print=True, encoding="utf-8").decode()
 
 
@@ -139,7 +147,9 @@ def write_urdf(path: Path | None = None, parameters: InsectParameters = DEFAULT_
 
 def main(argv: list[str] | None = None) -> int:
     """``python -m stickinsect.insect.urdf``: write the URDF (``--output``, default the package's); exit code 0."""
-    parser = argparse.ArgumentParser(prog="python -m insect.urdf", description="Generate the stick insect's URDF.")
+    parser = argparse.ArgumentParser(
+        prog="python -m stickinsect.insect.urdf", description="Generate the stick insect's URDF."
+    )
     parser.add_argument("--output", type=Path, default=None, help="file to write")
     arguments = parser.parse_args(argv)
     print(write_urdf(arguments.output))
