@@ -1,7 +1,8 @@
 """The optional dependencies: which extra of ``pyproject.toml`` brings which module.
 
-The default install is what ``stickinsect run ... --save walk.rrd --summary walk.json``
-needs (Pinocchio, OSQP, NumPy, SciPy, Rerun, tqdm). Everything else is an extra, checked
+The default install is the design card's parts (Pinocchio, example-robot-data, yourdfpy,
+qpsolvers, OSQP, NumPy, Rerun) and what ``stickinsect run ... --save walk.rrd --summary
+walk.json`` needs besides (SciPy, tqdm). Everything else is an extra, checked
 where it is used, never at import, so that a missing one is a one-line
 :class:`~stickinsect.insect.errors.MissingExtraError` naming the ``pip install`` that
 brings it instead of a traceback.
@@ -11,15 +12,11 @@ import importlib.util
 
 from stickinsect.insect.errors import MissingExtraError
 
-#: The module each extra is checked by (example-robot-data, which has none: its
-#: distribution), the extra, and what needs it.
+#: The module each extra is checked by, the extra, and what needs it.
 EXTRAS: dict[str, tuple[str, str]] = {
     "ray": ("sweep", "sweep, push-test, results and coordination on several workers run their walks on Ray"),
     "websockets": ("server", "the simulation server and its client speak WebSocket"),
     "matplotlib": ("figures", "figures are drawn with matplotlib"),
-    "example-robot-data": ("quadrupeds", "the quadrupeds' URDFs come from example-robot-data"),
-    "yourdfpy": ("urdf", "generating the stick insect's URDF uses yourdfpy"),
-    "qpsolvers": ("qpsolvers", "qp_backend='qpsolvers' solves through qpsolvers"),
 }
 
 

@@ -5,7 +5,6 @@ from __future__ import annotations
 from pathlib import Path
 
 from stickinsect.insect.errors import ModelFileError
-from stickinsect.insect.extras import missing_extra
 
 STICK_INSECT_URDF_NAME = "stick_insect.urdf"
 
@@ -42,8 +41,6 @@ def example_robot_urdf(name: str) -> Path:
     ------
     ModelFileError
         If the robot is unknown or the package's files cannot be found.
-    MissingExtraError
-        example-robot-data is not installed (the ``quadrupeds`` extra).
     """
     if name not in QUADRUPEDS:
         raise ModelFileError(f"unknown example robot {name!r}; known: {sorted(QUADRUPEDS)}")
@@ -52,8 +49,8 @@ def example_robot_urdf(name: str) -> Path:
     relative = QUADRUPEDS[name][0]
     try:
         files = metadata.files("example-robot-data") or []
-    except metadata.PackageNotFoundError:
-        raise missing_extra("example-robot-data") from None
+    except metadata.PackageNotFoundError as error:
+        raise ModelFileError("example-robot-data is not installed") from error
     for file in files:
         if file.as_posix().endswith("robots/" + relative):
             return Path(str(file.locate())).resolve()

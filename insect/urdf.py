@@ -22,7 +22,6 @@ from typing import Any
 
 import numpy as np
 
-from stickinsect.insect.extras import require
 from stickinsect.insect.parameters import DEFAULT_PARAMETERS, LEG_NAMES, InsectParameters, Segment
 from stickinsect.insect.resources import stick_insect_urdf
 
@@ -74,14 +73,7 @@ def _segment_link(
 
 
 def build_urdf(parameters: InsectParameters = DEFAULT_PARAMETERS) -> Any:  # yourdfpy.URDF
-    """The stick insect as a ``yourdfpy.URDF`` object.
-
-    Raises
-    ------
-    MissingExtraError
-        yourdfpy is not installed (the ``urdf`` extra).
-    """
-    require("yourdfpy")
+    """The stick insect as a ``yourdfpy.URDF`` object."""
     import yourdfpy  # heavy (trimesh); only the generator needs it
 
     links = [_segment_link(yourdfpy, "body", parameters.body, _BODY_COLOUR, centred=True)]
@@ -132,9 +124,9 @@ def build_urdf(parameters: InsectParameters = DEFAULT_PARAMETERS) -> Any:  # you
 
 def urdf_text(parameters: InsectParameters = DEFAULT_PARAMETERS) -> str:
     """The URDF as a string, exactly as :func:`write_urdf` writes it."""
-    tree = build_urdf(parameters).write_xml()
-    from lxml import etree  # yourdfpy's dependency: there once build_urdf has checked it
+    from lxml import etree
 
+    tree = build_urdf(parameters).write_xml()
     return etree.tostring(tree, xml_declaration=True, pretty_print=True, encoding="utf-8").decode()
 
 

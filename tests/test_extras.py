@@ -1,6 +1,6 @@
-"""The lighter default install (issue 25, item 10): README command 1 needs only the default
-dependencies; every other feature's dependency is an extra, checked where it is used (never
-at import) with an error that names the extra."""
+"""The lighter default install (issue 25, item 10): the default dependencies are the design
+card's parts and what README command 1 needs besides; every other feature's dependency is an
+extra, checked where it is used (never at import) with an error that names the extra."""
 
 from __future__ import annotations
 
@@ -9,7 +9,6 @@ import re
 import subprocess
 import sys
 import tomllib
-from importlib import metadata
 from pathlib import Path
 
 import pytest
@@ -19,25 +18,23 @@ from stickinsect.insect.extras import EXTRAS
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 PROJECT = tomllib.loads((REPOSITORY / "pyproject.toml").read_text(encoding="utf-8"))["project"]
-#: The Python modules of the extras (example-robot-data has none), hidden in the tests below.
-EXTRA_MODULES = sorted(name for name in EXTRAS if "-" not in name)
+#: The Python modules of the extras, hidden in the tests below.
+EXTRA_MODULES = sorted(EXTRAS)
 
 
 def _names(requirements: list[str]) -> set[str]:
     return {re.split(r"[\s;<>=!~\[]", requirement, maxsplit=1)[0] for requirement in requirements}
 
 
-def test_the_default_dependencies_are_command_1s():
-    assert _names(PROJECT["dependencies"]) == {"pin", "osqp", "numpy", "scipy", "rerun-sdk", "tqdm"}
+def test_the_default_dependencies_are_the_design_cards_and_command_1s():
+    card = {"pin", "example-robot-data", "yourdfpy", "qpsolvers", "osqp", "numpy", "rerun-sdk"}
+    assert _names(PROJECT["dependencies"]) == card | {"scipy", "tqdm"}
 
 
 def test_each_checked_module_is_in_the_extra_its_error_names():
     extras = PROJECT["optional-dependencies"]
     for module, (extra, _) in EXTRAS.items():
-        distribution = {"yourdfpy": "yourdfpy", "example-robot-data": "example-robot-data"}.get(
-            module, module.replace("_", "-")
-        )
-        assert distribution in _names(extras[extra]), (module, extra)
+        assert module in _names(extras[extra]), (module, extra)
     # `all` is every extra but the tools', and the test extra installs all of it.
     tools = {"all", "test", "lint", "docs"}
     assert extras["all"] == [f"stickinsect[{','.join(name for name in extras if name not in tools)}]"]
@@ -74,33 +71,13 @@ def test_the_server_and_its_client_name_the_server_extra(monkeypatch, tmp_path):
         _assert_names_extra(caught.value, "server")
 
 
-def test_figures_urdf_generation_and_qpsolvers_name_their_extras(monkeypatch):
+def test_figures_name_the_figures_extra(monkeypatch):
     from stickinsect.control.figures import new_figure
-    from stickinsect.control.forces import QPForceDistributor, QPSettings
-    from stickinsect.insect.urdf import build_urdf
 
-    for module, use, extra in (
-        ("matplotlib", lambda: new_figure((2.0, 2.0)), "figures"),
-        ("yourdfpy", build_urdf, "urdf"),
-        ("qpsolvers", lambda: QPForceDistributor(6, QPSettings(backend="qpsolvers")), "qpsolvers"),
-    ):
-        with monkeypatch.context() as patch:
-            _hidden(patch, module)
-            with pytest.raises(MissingExtraError) as caught:
-                use()
-            _assert_names_extra(caught.value, extra)
-
-
-def test_the_quadrupeds_name_the_quadrupeds_extra(monkeypatch):
-    from stickinsect.insect import load_quadruped
-
-    def not_installed(name: str) -> None:
-        raise metadata.PackageNotFoundError(name)
-
-    monkeypatch.setattr(metadata, "files", not_installed)
+    _hidden(monkeypatch, "matplotlib")
     with pytest.raises(MissingExtraError) as caught:
-        load_quadruped("solo12")
-    _assert_names_extra(caught.value, "quadrupeds")
+        new_figure((2.0, 2.0))
+    _assert_names_extra(caught.value, "figures")
 
 
 def test_a_cli_subcommand_without_its_extra_is_one_line_naming_it(monkeypatch, tmp_path, capsys):

@@ -31,7 +31,6 @@ from stickinsect.control.forces.wrench import (
     wrench_residual,
 )
 from stickinsect.insect.errors import InvalidInputError, SolverError
-from stickinsect.insect.extras import require
 
 __all__ = [
     "QP_BACKENDS",
@@ -155,8 +154,6 @@ class QPForceDistributor(ForceDistributor):
             raise InvalidInputError(f"n_feet must be >= 1, got {n_feet!r}")
         self.n_feet = int(n_feet)
         self.settings = settings if settings is not None else QPSettings()
-        if self.settings.backend == "qpsolvers":
-            require("qpsolvers")  # here, not in the solve: a missing extra fails before the run
         self._weights_sq = np.asarray(self.settings.wrench_weights, dtype=float) ** 2
         self._grasp = np.zeros((6, 3 * self.n_feet))
         self._previous = np.zeros(3 * self.n_feet)  # scaled forces of the last answer
