@@ -145,6 +145,13 @@ class SimulationConfig:
         exclusive_minimum=True,
         help="the body counts as fallen when |roll| or |pitch| exceeds this",
     )
+    support_load_share: float = setting(
+        0.05,
+        minimum=0.0,
+        maximum=1.0,
+        help="a foot carries the body when the ground pushes it up with at least this share of the "
+        "weight (the support metrics, the same for every gait generator)",
+    )
     contact_model: str = setting(
         "rigid",
         choices=lambda: tuple(CONTACT_MODELS),

@@ -65,6 +65,29 @@ def _height_rms_error(result: SimulationResult, window: np.ndarray) -> float:
     return float(np.sqrt(np.mean(error**2)))
 
 
+def loaded_feet(result: SimulationResult) -> np.ndarray:
+    """Feet carrying the body at each sample (T, N): the ground's upward (z) force on the foot
+    is at least ``config.support_load_share`` of the weight. One definition for every gait
+    generator: it reads the contact forces, not a generator's stance flag."""
+    threshold = result.config.support_load_share * result.body_weight
+    return np.asarray(result.contact_forces[:, :, 2] >= threshold)
+
+
+def _loaded_counts(result: SimulationResult, window: np.ndarray) -> np.ndarray:
+    return loaded_feet(result)[window].sum(axis=1)
+
+
+def _longest_under_three_loaded(result: SimulationResult, window: np.ndarray) -> float:
+    """Longest run of consecutive samples in ``window`` with fewer than three loaded feet,
+    as time: the samples' count times the record interval (its resolution)."""
+    short = _loaded_counts(result, window) < 3
+    longest = run = 0
+    for sample_short in short:
+        run = run + 1 if sample_short else 0
+        longest = max(longest, run)
+    return float(longest * result.config.record_interval)
+
+
 def _max_abs_angle(column: int) -> Callable[[Any, np.ndarray], float]:
     return lambda result, window: float(np.abs(result.euler_zyx[window]).max(axis=0)[column])
 
@@ -101,6 +124,27 @@ METRICS: tuple[Metric, ...] = (
         "-",
         "fewest feet on the ground at any step of the second half",
         lambda r, w: int(r.min_legs_down),
+    ),
+    Metric(
+        "min_loaded_feet",
+        "-",
+        "fewest feet carrying at least support_load_share of the weight at a sample of the second half",
+        lambda r, w: int(_loaded_counts(r, w).min()),
+        windowed=True,
+    ),
+    Metric(
+        "under_three_loaded_share",
+        "-",
+        "share of the second half's samples with fewer than three loaded feet",
+        lambda r, w: float(np.mean(_loaded_counts(r, w) < 3)),
+        windowed=True,
+    ),
+    Metric(
+        "longest_under_three_loaded_s",
+        "s",
+        "longest stretch of the second half with fewer than three loaded feet (resolution: record_interval)",
+        _longest_under_three_loaded,
+        windowed=True,
     ),
     Metric("slip_events", "-", "times a grounded foot started to slide", lambda r, w: int(r.slip_events)),
     Metric(
@@ -205,4 +249,4 @@ def run_metrics(result: SimulationResult) -> dict[str, Any]:
     }
 
 
-__all__ = ["METRICS", "Metric", "run_metrics", "second_half", "second_half_start"]
+__all__ = ["METRICS", "Metric", "loaded_feet", "run_metrics", "second_half", "second_half_start"]

@@ -77,6 +77,7 @@ def _docstring() -> str:
     is the wall-clock time (s) they took. ``legs_dropped`` sums, over every step, the legs
     the force distribution dropped (4.2.3), and ``fallbacks`` counts the steps on which the
     fallback distribution was used. ``desired_body_height`` is the foot path's H_B (m),
+    ``body_weight`` the robot's weight m g (N, body and legs; the support metrics' scale),
     ``path_speed`` its ground speed L r / t_swing (m/s), and ``attachment_points`` (N, 3) the
     legs' attachment points (m, body frame).
 
@@ -88,6 +89,7 @@ def _docstring() -> str:
 
 _TALLIES: list[tuple[str, Any] | tuple[str, Any, Any]] = [  # (name, type or its text, field)
     ("desired_body_height", float),
+    ("body_weight", float),
     ("path_speed", float),
     ("attachment_points", np.ndarray),
     ("fell", bool),

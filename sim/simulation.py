@@ -368,6 +368,7 @@ class Simulation:
             config=self._resolved(config),
             **history.arrays(),
             desired_body_height=foot_path.body_height,
+            body_weight=self.robot.total_mass * float(np.linalg.norm(self.robot.model.gravity.linear)),
             path_speed=foot_path.stride_length * controller_config.r / controller_config.t_swing,
             attachment_points=np.array(
                 [self.robot.parameters.attachment_point(leg) for leg in range(self.robot.n_feet)]

@@ -56,3 +56,39 @@ def test_a_new_metric_is_one_row(result, monkeypatch):
     row = Metric("final_x", "m", "body x at the end", lambda r, window: float(r.q[-1, 0]))
     monkeypatch.setattr(metrics_module, "METRICS", METRICS + (row,))
     assert run_metrics(result)["final_x"] == result.q[-1, 0]
+
+
+def test_loaded_feet_are_read_from_the_contact_forces(result):
+    """A foot carries the body when the ground's upward force on it is at least
+    support_load_share of the weight m g: the same rule for every generator."""
+    from stickinsect.insect import load
+    from stickinsect.sim.metrics import loaded_feet
+
+    robot = load()
+    assert result.body_weight == pytest.approx(robot.total_mass * 9.81, rel=1e-12)
+    threshold = result.config.support_load_share * result.body_weight
+    np.testing.assert_array_equal(loaded_feet(result), result.contact_forces[:, :, 2] >= threshold)
+    half = second_half(result.time)
+    counts = loaded_feet(result)[half].sum(axis=1)
+    assert result.metrics["min_loaded_feet"] == counts.min()
+    assert result.metrics["under_three_loaded_share"] == np.mean(counts < 3)
+
+
+def test_longest_stretch_under_three_loaded_feet_by_hand(result):
+    """Three samples short of support in a row, then one, then two: the longest is three
+    record intervals; a share of 1 makes every foot count as unloaded."""
+    import dataclasses
+
+    forces = np.zeros_like(result.contact_forces)
+    forces[:, :3, 2] = 0.5 * result.body_weight  # three feet carry everywhere
+    half = np.flatnonzero(second_half(result.time))
+    short = (0, 1, 2, 4, 6, 7)  # offsets in the window with only two feet carrying
+    for offset in short:
+        forces[half[offset], 2, 2] = 0.0
+    shorted = dataclasses.replace(result, contact_forces=forces)
+    metrics = run_metrics(shorted)
+    assert metrics["min_loaded_feet"] == 2
+    assert metrics["longest_under_three_loaded_s"] == pytest.approx(3 * result.config.record_interval)
+    assert metrics["under_three_loaded_share"] == pytest.approx(len(short) / len(half))
+    everything = dataclasses.replace(shorted, config=result.config.replace(support_load_share=1.0))
+    assert run_metrics(everything)["min_loaded_feet"] == 0
