@@ -3,18 +3,23 @@ policy, one environment and the vector environment (N = 8, 64) on the batched co
 
 from __future__ import annotations
 
+import importlib.util
+import math
 import time
 from collections.abc import Callable
 from functools import partial
 from typing import TYPE_CHECKING
 
-from stickinsect.sim.bench.timing import BenchRow, cpu_seconds
+from stickinsect.sim.bench.timing import BenchRow, cpu_seconds, missing_extra
 
 if TYPE_CHECKING:  # annotations only; bench_env imports the environments when it runs
     from stickinsect.sim.envs import StickInsectEnv, StickInsectVectorEnv
 
 #: The vector environments' sizes.
 VECTOR_SIZES = (8, 64)
+#: Case and note of the one row when gymnasium is missing.
+SKIPPED_CASE = "StickInsect-v0: one env step"
+SKIPPED = missing_extra("gymnasium", "envs")
 
 
 def _random_policy_rate(env: StickInsectEnv | StickInsectVectorEnv, steps: int) -> tuple[float, float]:
@@ -37,7 +42,9 @@ def _random_policy_rate(env: StickInsectEnv | StickInsectVectorEnv, steps: int) 
 def bench_env(calls: int) -> list[BenchRow]:
     """A random policy for ``calls`` / 10 steps (200 at 2000) on StickInsect-v0's default 10 ms
     control period, falls reset (their cost counted): single, and vector N = 8 and 64 on all
-    the cores (one action per environment per step)."""
+    the cores (one action per environment per step); a skipped row if gymnasium is not installed."""
+    if importlib.util.find_spec("gymnasium") is None:
+        return [BenchRow("env", SKIPPED_CASE, math.nan, SKIPPED)]
     from stickinsect.sim.envs import EnvConfig, StickInsectEnv, StickInsectVectorEnv
 
     steps = max(20, calls // 10)

@@ -2,13 +2,9 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from stickinsect.sim.bench.timing import BenchRow
+from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.physics import DYNAMICS_MODES
-
-if TYPE_CHECKING:  # annotations only
-    from stickinsect.sim.config import SimulationConfig
 
 
 def _best_rate(config: SimulationConfig, repeats: int = 3) -> tuple[float, str]:

@@ -34,7 +34,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from stickinsect.sim.bench.timing import BenchRow
+from stickinsect.sim.bench.timing import BenchRow, missing_extra
 
 if TYPE_CHECKING:  # annotations only
     from stickinsect.insect.robot import LeggedRobot
@@ -58,7 +58,7 @@ KD = 5.0e-6
 #: Case of the peer's row with the PD in the loop, the one the ratios are taken against.
 PEER_CASE = "MuJoCo mj_step + numpy PD: one step"
 #: Note of the rows when mujoco is missing.
-SKIPPED = "skipped: mujoco is not installed (pip install 'stickinsect[bench]')"
+SKIPPED = missing_extra("mujoco", "bench")
 
 
 @dataclass

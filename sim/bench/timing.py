@@ -35,6 +35,12 @@ def time_call(function: Callable[[], object], calls: int, repeats: int = 5) -> f
     return best * 1e6
 
 
+def missing_extra(package: str, extra: str) -> str:
+    """The note of a row skipped because an optional ``package`` is not installed, naming the
+    extra that installs it: ``skipped: mujoco is not installed (pip install 'stickinsect[bench]')``."""
+    return f"skipped: {package} is not installed (pip install 'stickinsect[{extra}]')"
+
+
 def cpu_seconds() -> float:
     """The process's CPU time so far (s): every thread's user and system time. Beside a wall
     rate on a machine other work loads, a rate per CPU second says what the work itself costs."""
@@ -42,4 +48,4 @@ def cpu_seconds() -> float:
     return usage.ru_utime + usage.ru_stime
 
 
-__all__ = ["BenchRow", "cpu_seconds", "time_call"]
+__all__ = ["BenchRow", "cpu_seconds", "missing_extra", "time_call"]

@@ -61,6 +61,23 @@ def parse_number(text: str) -> float:
         raise InvalidInputError(f"expected a number or a fraction like 1/3, got {text!r}") from None
 
 
+def parse_count(name: str, text: str) -> int:
+    """A whole number of at least 1 (``--calls``, ``--workers``) from text.
+
+    Raises
+    ------
+    InvalidInputError
+        ``text`` is no whole number, or below 1; the message names ``name``.
+    """
+    try:
+        count = int(text.strip())
+    except ValueError:
+        raise InvalidInputError(f"{name} must be a whole number, got {text!r}") from None
+    if count < 1:
+        raise InvalidInputError(f"{name} must be at least 1, got {count}")
+    return count
+
+
 def _metavar(meta: Setting) -> str:
     allowed = meta.allowed()
     if allowed is not None:
@@ -181,5 +198,6 @@ __all__ = [
     "config_changes",
     "config_from_arguments",
     "parse_assignment",
+    "parse_count",
     "parse_number",
 ]

@@ -4,6 +4,7 @@ of a random policy, single and vector. Speed is printed, never asserted: the tes
 from __future__ import annotations
 
 import math
+import sys
 
 from stickinsect.sim import bench
 from stickinsect.sim.bench import env as env_module
@@ -14,3 +15,11 @@ def test_the_stage_has_a_row_per_environment(monkeypatch):
     rows = bench.run(["env"], calls=200)
     assert [row.case for row in rows] == ["single: one env step (10 ms)", "vector N = 2: one env step (10 ms)"]
     assert all(math.isfinite(row.microseconds) and "env steps/s" in row.note for row in rows)
+
+
+def test_without_gymnasium_the_stage_is_one_row_naming_the_extra(monkeypatch):
+    monkeypatch.setitem(sys.modules, "gymnasium", None)  # import gymnasium now fails, as when not installed
+    rows = bench.run(["env"], calls=10)
+    assert len(rows) == 1 and rows[0].case == env_module.SKIPPED_CASE and math.isnan(rows[0].microseconds)
+    assert rows[0].note == "skipped: gymnasium is not installed (pip install 'stickinsect[envs]')"
+    assert "| env | StickInsect-v0: one env step | - | skipped: gymnasium" in bench.format_table(rows)
