@@ -13,6 +13,7 @@ from stickinsect.sim.cli.options import (
     check_output_options,
     config_from_arguments,
 )
+from stickinsect.sim.cli.progress import RunProgress, backend_note
 from stickinsect.sim.signals import SignalStop, stop_on_signals
 
 if TYPE_CHECKING:  # annotations only
@@ -57,12 +58,15 @@ def handle(arguments: argparse.Namespace) -> int:
         if simulation is not None:
             simulation.stop(reason)
 
-    def stop_if_signalled(running: Simulation) -> None:  # a signal that came before the run began
-        if stop.name is not None:  # received
+    def at_each_sample(running: Simulation) -> None:
+        if stop.name is not None:  # a signal that came before the run began
             running.stop(stop.name)
+        if progress is not None:
+            progress(running)
 
     with stop_on_signals(stop_walk) as stop:
         simulation = Simulation(config_from_arguments(arguments))
+        progress = None if arguments.quiet else RunProgress(simulation.config.duration)
         recorder = None
         if arguments.save or arguments.spawn or arguments.connect or arguments.serve_web:
             from stickinsect.sim.viz import RerunRecorder
@@ -81,7 +85,7 @@ def handle(arguments: argparse.Namespace) -> int:
             if recorder.web_url:
                 print(f"web viewer: {recorder.web_url} (listening: {recorder.web_binds})", flush=True)
         try:
-            result = simulation.run(progress=not arguments.quiet, callback=stop_if_signalled)
+            result = simulation.run(progress=not arguments.quiet, callback=at_each_sample)
             if arguments.summary:
                 result.write_summary(arguments.summary)
             if not arguments.quiet:
@@ -103,13 +107,14 @@ def handle(arguments: argparse.Namespace) -> int:
 
 
 def summary_line(result: SimulationResult) -> str:
-    """One line: walked or fell, mean and path speed (mm/s), height error (mm), steps/s."""
+    """One line: walked or fell, the backend (and why and how much slower when it is not the
+    core), mean and path speed (mm/s), height error (mm), steps/s."""
     metrics = result.metrics
     status = f"FELL ({result.fall_reason})" if result.fell else "walked"
     if result.stopped:
         status += f", stopped by {result.stop_reason}"
     return (
-        f"{status}: {metrics['duration_s']:.2f} s, mean forward speed "
+        f"{status}: {metrics['duration_s']:.2f} s on the {backend_note(result.backend_reason)}, mean forward speed "
         f"{metrics['mean_forward_speed'] * 1e3:.2f} mm/s (path speed {metrics['path_speed'] * 1e3:.2f} mm/s), "
         f"height rms error {metrics['height_rms_error'] * 1e3:.3f} mm, "
         f"{metrics['steps_per_second']:.0f} steps/s"

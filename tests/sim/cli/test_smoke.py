@@ -53,7 +53,7 @@ def test_smoke_run(stickinsect_command, tmp_path):
         ["run", "--duration", "0.01", "--summary", "walk.json", "--save", "walk.rrd"],
         tmp_path,
     )
-    assert completed.stdout.startswith("walked: 0.01 s, mean forward speed")
+    assert completed.stdout.startswith("walked: 0.01 s on the core backend, mean forward speed")
     assert json.loads((tmp_path / "walk.json").read_text())["duration_s"] == pytest.approx(0.01)
     assert (tmp_path / "walk.rrd").stat().st_size > 0
 
