@@ -7,12 +7,14 @@ import sys
 import time
 from typing import TYPE_CHECKING
 
+from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.cli.options import (
     add_config_options,
     add_output_option,
     check_output_options,
     config_from_arguments,
 )
+from stickinsect.sim.cli.ports import add_port_options, reserve_ports, web_viewer_url
 from stickinsect.sim.cli.progress import RunProgress, backend_note
 from stickinsect.sim.signals import SignalStop, stop_on_signals
 
@@ -37,7 +39,12 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         help="stream to a running Rerun viewer, rerun+http://HOST:PORT/proxy (an error before the walk "
         "if nothing answers there within 3 s)",
     )
-    parser.add_argument("--serve-web", action="store_true", help="serve the browser viewer")
+    parser.add_argument(
+        "--serve-web",
+        action="store_true",
+        help="serve the browser viewer while walking and after, until Ctrl-C (the page's URL is printed)",
+    )
+    add_port_options(parser)
     parser.add_argument("--quiet", action="store_true", help="no progress bar or summary line")
     add_config_options(parser)
     parser.set_defaults(handler=handle)
@@ -52,6 +59,8 @@ def handle(arguments: argparse.Namespace) -> int:
     from stickinsect.sim.simulation import Simulation
 
     check_output_options(arguments, "--save", "--summary")
+    # Rerun's page server has no bind address: it listens on every interface.
+    grpc_port, web_port = reserve_ports(arguments, web_host="0.0.0.0")
     simulation = None
 
     def stop_walk(reason: str) -> None:
@@ -71,19 +80,27 @@ def handle(arguments: argparse.Namespace) -> int:
         if arguments.save or arguments.spawn or arguments.connect or arguments.serve_web:
             from stickinsect.sim.viz import RerunRecorder
 
-            recorder = RerunRecorder(
-                simulation.robot,
-                simulation.resolved_config.to_dict(),
-                save_path=arguments.save,
-                spawn=arguments.spawn,
-                connect_url=arguments.connect,
-                serve_web=arguments.serve_web,
-                terrain=simulation.ground,
-                signals=simulation.controller.gait_generator.signals,
-            )
+            try:
+                recorder = RerunRecorder(
+                    simulation.robot,
+                    simulation.resolved_config.to_dict(),
+                    save_path=arguments.save,
+                    spawn=arguments.spawn,
+                    connect_url=arguments.connect,
+                    serve_web=arguments.serve_web,
+                    grpc_port=grpc_port,
+                    web_port=web_port,
+                    terrain=simulation.ground,
+                    signals=simulation.controller.gait_generator.signals,
+                )
+            except RuntimeError as error:  # a port taken since reserve_ports tried it
+                if "Address already in use" not in str(error):
+                    raise
+                raise InvalidInputError(f"the web viewer cannot listen: {error}") from None
             simulation.recorder = recorder
             if recorder.web_url:
-                print(f"web viewer: {recorder.web_url} (listening: {recorder.web_binds})", flush=True)
+                url = web_viewer_url(grpc_port, web_port)
+                print(f"web viewer: {url} (listening: {recorder.web_binds})", flush=True)
         try:
             result = simulation.run(progress=not arguments.quiet, callback=at_each_sample)
             if arguments.summary:
