@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import os
+import signal
 import sys
 from typing import Any, NoReturn
 
+import stickinsect
 from stickinsect.insect.errors import StickInsectError
 from stickinsect.sim.cli.commands import COMMANDS
 
@@ -27,6 +30,7 @@ class Parser(argparse.ArgumentParser):
 def build_parser() -> Parser:
     """The parser of ``stickinsect`` with every subcommand of :data:`COMMANDS`."""
     parser = Parser(prog="stickinsect", description="Simulate and control Marvin's (1992) walking stick insect.")
+    parser.add_argument("--version", action="version", version=f"stickinsect {stickinsect.__version__}")
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
     for command in COMMANDS:
         command.add_parser(subparsers)
@@ -49,6 +53,9 @@ def main(argv: list[str] | None = None) -> int:
     except StickInsectError as error:
         print(f"stickinsect {arguments.command}: error: {error}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # the reader left (stickinsect results FILE | head): nothing more to say
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # so the exit's flush is quiet
+        return 128 + signal.SIGPIPE
 
 
 if __name__ == "__main__":

@@ -12,7 +12,10 @@ default). ``--preset NAME`` starts from a named configuration
 from __future__ import annotations
 
 import argparse
-from collections.abc import Callable
+import dataclasses
+import math
+import sys
+from collections.abc import Callable, Mapping
 from fractions import Fraction
 from functools import partial
 from pathlib import Path
@@ -78,6 +81,78 @@ def parse_count(name: str, text: str) -> int:
     return count
 
 
+#: The fields whose options ``--help`` shows (``--help-all`` shows every field's).
+COMMON_FIELDS = ("r", "gait", "method", "dynamics", "backend", "duration")
+
+#: Units the command line shows in place of the API's (SI, radians), with the conversions
+#: to it and back: every table of the project gives angles in degrees, so the options take
+#: and show them so.
+CLI_UNITS: dict[str, tuple[str, Callable[[float], float], Callable[[float], float]]] = {
+    "rad": ("deg", math.degrees, math.radians),
+}
+
+
+def cli_setting(name: str) -> tuple[Setting, Callable[[float], float], Callable[[float], float]]:
+    """The field's :class:`~stickinsect.insect.schema.Setting` as the command line has it,
+    with the conversions from the API's unit to the command line's and back: an angle (unit
+    rad) in degrees, its range too; any other field as it is (both conversions the identity).
+
+    Raises
+    ------
+    InvalidInputError
+        ``name`` is no field of the configuration; the message lists the fields.
+    """
+    meta = field_setting(name)
+    if meta.unit not in CLI_UNITS or meta.kind is not float:
+        return meta, _same, _same
+    unit, shown, back = CLI_UNITS[meta.unit]
+    cli_meta = dataclasses.replace(
+        meta,
+        unit=unit,
+        minimum=None if meta.minimum is None else shown(meta.minimum),
+        maximum=None if meta.maximum is None else shown(meta.maximum),
+    )
+    return cli_meta, shown, back
+
+
+def _same(value: float) -> float:
+    return value
+
+
+def parse_field(name: str, text: str) -> Any:
+    """The value of the field ``name`` written on the command line, in the API's unit (an
+    angle given in degrees is returned in radians): parsed and range-checked by the field's
+    :meth:`~stickinsect.insect.schema.Setting.parse` in the command line's unit (:func:`cli_setting`).
+
+    Raises
+    ------
+    InvalidInputError
+        An unknown field or a bad value, naming it and the limit (in degrees for an angle).
+    """
+    meta, _, back = cli_setting(name)
+    value = meta.parse(name, text)
+    return back(value) if isinstance(value, float) else value
+
+
+def readable(value: Any) -> str:
+    """A default as the help shows it: numbers in ``%g`` (``0.25``, ``1e-06``), a simple
+    fraction that no short decimal is as one (``1/3``, not ``0.3333333333333333``), a tuple
+    comma-separated, None as ``none``, booleans as ``true``/``false``."""
+    if value is None:
+        return "none"
+    if isinstance(value, bool):
+        return str(value).lower()
+    if isinstance(value, tuple):
+        return ",".join(readable(item) for item in value)
+    if isinstance(value, float):
+        short = f"{value:g}"
+        fraction = Fraction(value).limit_denominator(12)
+        if float(short) != value and abs(float(fraction) - value) <= 1e-12 * abs(value):
+            return str(fraction)  # 1/3: no short decimal is it
+        return short
+    return str(value)
+
+
 def _metavar(meta: Setting) -> str:
     allowed = meta.allowed()
     if allowed is not None:
@@ -89,12 +164,49 @@ def _metavar(meta: Setting) -> str:
     return "NONE|" + meta.kind.__name__.upper() if meta.nullable else meta.kind.__name__.upper()
 
 
-def add_config_options(parser: argparse.ArgumentParser) -> None:
-    """Add ``--preset`` and one option per configuration field to ``parser``.
+class HelpAll(argparse.Action):
+    """``--help-all``: the help with every configuration field's option, which ``--help``
+    leaves out (60 fields; the short help names ``--help-all`` instead)."""
+
+    def __init__(self, option_strings: list[str], dest: str, **kwargs: Any) -> None:
+        super().__init__(option_strings, dest, nargs=0, default=argparse.SUPPRESS, **kwargs)
+
+    def __call__(self, parser: argparse.ArgumentParser, *args: Any, **kwargs: Any) -> None:
+        for action in parser._actions:
+            full = getattr(action, "full_help", None)
+            if full is not None:
+                action.help = full
+        parser.print_help()
+        parser.exit()
+
+
+def _refused(command: str, name: str, setter: str) -> Callable[[str], Any]:
+    """An option ``type`` that refuses the value: ``command`` sets the field ``name`` itself."""
+
+    def refuse(text: str) -> Any:
+        raise argparse.ArgumentTypeError(f"{command} sets {name} itself ({setter})")
+
+    return refuse
+
+
+def add_config_options(parser: argparse.ArgumentParser, set_by: Mapping[str, str] | None = None) -> None:
+    """Add ``--preset``, ``--set NAME=VALUE``, one option per configuration field (shown by
+    ``--help-all``, left out of ``--help``) and ``--help-all`` to ``parser``.
 
     An option not given leaves no attribute (``argparse.SUPPRESS``), so
-    :func:`config_from_arguments` can tell it from the preset's value.
+    :func:`config_from_arguments` can tell it from the preset's value. Angles are in degrees
+    (:func:`cli_setting`); defaults are shown readably (:func:`readable`).
+
+    Parameters
+    ----------
+    set_by : mapping, optional
+        Fields the subcommand sets itself, each with what sets it (``{"duration": "--settle"}``):
+        their options and ``--set`` are refused with that, not silently overridden. A field
+        whose setter is its own option (sweep's ``--duration``) gets no second option here.
     """
+    set_by = dict(set_by or {})
+    command = parser.prog.split()[-1]
+    parser.set_defaults(fields_set_by=set_by)
     parser.add_argument(
         "--preset",
         choices=sorted(PRESETS),
@@ -103,23 +215,74 @@ def add_config_options(parser: argparse.ArgumentParser) -> None:
         "beyond: SimulationConfig.beyond_thesis())",
     )
     defaults = SimulationConfig().to_dict()
-    group = parser.add_argument_group("configuration (every field of SimulationConfig and ControllerConfig)")
-    for name, meta in field_settings().items():
-        group.add_argument(
-            "--" + name.replace("_", "-"),
+    group = parser.add_argument_group(
+        "configuration",
+        "every field of SimulationConfig and ControllerConfig, as --NAME VALUE or --set NAME=VALUE; "
+        "angles in degrees; the common ones here, every one with --help-all",
+    )
+    group.add_argument(
+        "--set",
+        dest="changes",
+        action="append",
+        type=argument_type(parse_assignment),
+        default=[],
+        metavar="NAME=VALUE",
+        help="any configuration field, parsed as its --NAME option, e.g. --set qp_friction=0.5 (repeatable)",
+    )
+    group.add_argument("--help-all", action=HelpAll, help="show this help with every configuration field's option")
+    for name in field_settings():
+        flag = "--" + name.replace("_", "-")
+        if set_by.get(name) == flag:
+            continue  # the subcommand's own option of that name sets it
+        meta, shown_unit, _ = cli_setting(name)
+        parse = _refused(command, name, set_by[name]) if name in set_by else partial(parse_field, name)
+        default = shown_unit(defaults[name]) if isinstance(defaults[name], float) else defaults[name]
+        shown = f"set by {command}: {set_by[name]}" if name in set_by else meta.describe(readable(default))
+        common = name in COMMON_FIELDS and name not in set_by
+        action = group.add_argument(
+            flag,
             dest=name,
             default=argparse.SUPPRESS,
-            type=argument_type(partial(meta.parse, name)),
+            type=argument_type(parse),
             metavar=_metavar(meta),
-            help=meta.describe(defaults[name]).replace("%", "%%"),
+            help=shown.replace("%", "%%") if common else argparse.SUPPRESS,
         )
+        action.full_help = shown.replace("%", "%%")  # type: ignore[attr-defined]  # for --help-all
 
 
 def config_changes(arguments: argparse.Namespace) -> dict[str, Any]:
-    """The configuration fields given on the command line, by name (an option not given
-    is absent from ``arguments``, so ``--friction none`` is a change to None)."""
+    """The configuration fields given on the command line, by name: their options (an
+    option not given is absent from ``arguments``, so ``--friction none`` is a change to
+    None), then ``--set`` (the later wins).
+
+    Raises
+    ------
+    InvalidInputError
+        ``--set`` names a field the subcommand sets itself.
+    """
     given = vars(arguments)
-    return {name: given[name] for name in field_settings() if name in given}
+    set_by = given.get("fields_set_by", {})  # their options are the subcommand's own, or refused
+    changes = {name: given[name] for name in field_settings() if name in given and name not in set_by}
+    for name, value in given.get("changes", []):
+        if name in set_by:
+            raise InvalidInputError(f"--set {name}: {arguments.command} sets {name} itself ({set_by[name]})")
+        changes[name] = value
+    return changes
+
+
+def changes_from_default(arguments: argparse.Namespace) -> dict[str, Any]:
+    """The preset and the fields given on the command line as changes to ``SimulationConfig()``
+    (for an API that takes changes, as :func:`~stickinsect.sim.experiments.sweep.sweep` does);
+    the fields the subcommand sets itself are left out.
+
+    Raises
+    ------
+    InvalidInputError
+        As :func:`config_from_arguments`.
+    """
+    wanted, default = config_from_arguments(arguments).to_dict(), SimulationConfig().to_dict()
+    set_by = getattr(arguments, "fields_set_by", {})
+    return {name: wanted[name] for name in field_settings() if wanted[name] != default[name] and name not in set_by}
 
 
 def config_from_arguments(arguments: argparse.Namespace) -> SimulationConfig:
@@ -132,6 +295,30 @@ def config_from_arguments(arguments: argparse.Namespace) -> SimulationConfig:
         ``dt``, a compliant contact without the exact dynamics, ...).
     """
     return PRESETS[arguments.preset]().replace(**config_changes(arguments))
+
+
+class DeprecatedAlias(argparse.Action):
+    """A former spelling of an option (``coordination --processes``): hidden from the help,
+    it still sets the option's value, and warns on standard error with the spelling to use."""
+
+    def __init__(self, option_strings: list[str], dest: str, *, replacement: str, **kwargs: Any) -> None:
+        self.replacement = replacement
+        super().__init__(option_strings, dest, default=argparse.SUPPRESS, help=argparse.SUPPRESS, **kwargs)
+
+    def __call__(
+        self, parser: argparse.ArgumentParser, namespace: argparse.Namespace, values: Any, option: str | None = None
+    ) -> None:
+        print(f"{parser.prog}: warning: {option} is deprecated; use {self.replacement}", file=sys.stderr)
+        setattr(namespace, self.dest, values)
+
+
+def add_workers_option(parser: argparse.ArgumentParser, help: str, former: str | None = None) -> None:
+    """Add ``--workers N`` (at least 1, default 2: this machine's cores), and ``former`` as
+    its hidden deprecated alias (:class:`DeprecatedAlias`)."""
+    parse = argument_type(partial(parse_count, "workers"))
+    parser.add_argument("--workers", type=parse, default=2, metavar="N", help=help)
+    if former is not None:
+        parser.add_argument(former, dest="workers", type=parse, action=DeprecatedAlias, replacement="--workers")
 
 
 def add_methods_option(parser: argparse.ArgumentParser) -> None:
@@ -174,8 +361,8 @@ def check_output_options(arguments: argparse.Namespace, *flags: str) -> None:
 
 
 def parse_assignment(text: str) -> tuple[str, Any]:
-    """``NAME=VALUE`` (``sweep --set``) as ``(name, value)``, the value parsed by the
-    field's :meth:`~stickinsect.insect.schema.Setting.parse`.
+    """``NAME=VALUE`` (``--set``) as ``(name, value)``, the value parsed as the field's
+    option parses it (:func:`parse_field`: an angle in degrees).
 
     Raises
     ------
@@ -186,18 +373,27 @@ def parse_assignment(text: str) -> tuple[str, Any]:
     name = name.strip().replace("-", "_")
     if not equals or not name:
         raise InvalidInputError(f"expected NAME=VALUE, got {text!r}")
-    return name, field_setting(name).parse(name, value)
+    return name, parse_field(name, value)
 
 
 __all__ = [
+    "CLI_UNITS",
+    "COMMON_FIELDS",
+    "HelpAll",
     "add_config_options",
     "add_output_option",
+    "add_workers_option",
+    "DeprecatedAlias",
     "check_output_options",
     "argument_type",
+    "changes_from_default",
+    "cli_setting",
     "comma_separated",
     "config_changes",
     "config_from_arguments",
     "parse_assignment",
     "parse_count",
+    "parse_field",
     "parse_number",
+    "readable",
 ]

@@ -8,18 +8,15 @@ import argparse
 import sys
 from pathlib import Path
 
-from stickinsect.sim.cli.options import add_output_option
+from stickinsect.sim.cli.options import add_output_option, add_workers_option
 from stickinsect.sim.experiments.ray_runner import MAX_DEFAULT_BATCH, RunOptions, SweepStopped
 
 
 def add_ray_options(parser: argparse.ArgumentParser, results: str) -> None:
     """Add ``--workers``, ``--address``, ``--results`` (default ``results``), ``--resume``
     and ``--batch-size``."""
-    parser.add_argument(
-        "--workers",
-        type=int,
-        default=2,
-        help="CPUs of the local Ray, so batches of walks running at once (default 2; ignored with --address)",
+    add_workers_option(
+        parser, "CPUs of the local Ray, so batches of walks running at once (default 2; ignored with --address)"
     )
     parser.add_argument(
         "--address",

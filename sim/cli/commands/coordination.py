@@ -5,12 +5,15 @@ from __future__ import annotations
 
 import argparse
 
+from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.cli.options import (
     add_config_options,
     add_output_option,
+    add_workers_option,
     argument_type,
     check_output_options,
     comma_separated,
+    config_changes,
     config_from_arguments,
     parse_number,
 )
@@ -19,6 +22,17 @@ from stickinsect.sim.experiments.sweep import ratio_label
 from stickinsect.sim.output_files import write_text_atomic
 
 EXPERIMENTS = ("speed", "recovery", "obstacles")
+#: The fields every experiment sets itself, and what sets them.
+SET_BY = {
+    "gait": "--gaits",
+    "duration": "the experiment's walk lengths: --cycles and --min-duration, --after-cycles, --bump-duration",
+}
+#: The fields one experiment sets itself (the others take them from the configuration).
+SET_BY_EXPERIMENT: dict[str, dict[str, str]] = {
+    "speed": {"r": "--ratios"},
+    "recovery": {},
+    "obstacles": {"terrain": "a step of each height tried, then bumps of --amplitude and --seeds"},
+}
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
@@ -88,10 +102,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument(
         "--bump-duration", type=float, default=3.0, help="obstacles: seconds of each bumps walk (default 3)"
     )
-    parser.add_argument("--processes", type=int, default=2, help="walks in parallel (default 2)")
+    add_workers_option(parser, "walks in parallel, one process each (default 2)", former="--processes")
     add_output_option(parser, "--output", "write the markdown table(s) here, atomically")
     add_output_option(parser, "--figure", "write the figure (PNG) here")
-    add_config_options(parser)
+    add_config_options(parser, set_by=SET_BY)
     parser.set_defaults(handler=handle)
 
 
@@ -101,11 +115,14 @@ def handle(arguments: argparse.Namespace) -> int:
     from stickinsect.sim.experiments import coordination_figures as figures
 
     check_output_options(arguments, "--output", "--figure")
+    for name, setter in SET_BY_EXPERIMENT[arguments.experiment].items():
+        if name in config_changes(arguments):
+            raise InvalidInputError(f"coordination {arguments.experiment} sets {name} itself ({setter})")
     base = config_from_arguments(arguments)
     gaits = arguments.gaits if arguments.gaits is not None else experiments.default_gaits()
     if arguments.experiment == "speed":
         rows = experiments.gait_speed_rows(
-            base, gaits, arguments.ratios, arguments.cycles, arguments.min_duration, processes=arguments.processes
+            base, gaits, arguments.ratios, arguments.cycles, arguments.min_duration, processes=arguments.workers
         )
         table = experiments.gait_speed_markdown(rows)
         figure = figures.gait_speed_figure(rows) if arguments.figure else None
@@ -120,7 +137,7 @@ def handle(arguments: argparse.Namespace) -> int:
             steady_cycles=arguments.steady_cycles,
             tolerance=arguments.tolerance,
             before_liftoff=arguments.before_liftoff,
-            processes=arguments.processes,
+            processes=arguments.workers,
         )
         table = experiments.recovery_markdown([row for row, _ in walks])
         figure = (
@@ -129,10 +146,10 @@ def handle(arguments: argparse.Namespace) -> int:
     else:
         variants = experiments.default_variants(gaits)
         steps = experiments.step_heights(
-            base, variants, high=arguments.step_high, iterations=arguments.iterations, processes=arguments.processes
+            base, variants, high=arguments.step_high, iterations=arguments.iterations, processes=arguments.workers
         )
         bumps = experiments.bump_trials(
-            base, variants, arguments.amplitude, arguments.seeds, arguments.bump_duration, processes=arguments.processes
+            base, variants, arguments.amplitude, arguments.seeds, arguments.bump_duration, processes=arguments.workers
         )
         table = experiments.step_markdown(steps) + "\n\n" + experiments.bumps_markdown(bumps)
         figure = figures.obstacle_figure(steps, bumps, arguments.amplitude) if arguments.figure else None

@@ -18,6 +18,14 @@ from stickinsect.sim.cli.ray_options import add_ray_options, report_stop, run_op
 from stickinsect.sim.experiments.push_test import DEFAULT_FORCES, DEFAULT_PUSH_TIMES
 from stickinsect.sim.output_files import write_text_atomic
 
+#: The fields each trial sets (trial_config), and the option that does.
+TRIAL_FIELDS_SET_BY = {
+    "method": "--methods",
+    "push_force": "--forces",
+    "push_time": "--push-times",
+    "duration": "each trial runs to its push's end and then --settle s",
+}
+
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``push-test`` subcommand's parser to ``subparsers``, with :func:`handle` as its handler."""
@@ -39,7 +47,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--settle", type=float, default=1.0, help="seconds simulated after the push (default 1)")
     add_ray_options(parser, "push-test.jsonl")
     add_output_option(parser, "--output", "write the markdown table here, atomically")
-    add_config_options(parser)
+    add_config_options(parser, set_by=TRIAL_FIELDS_SET_BY)
     parser.set_defaults(handler=handle)
 
 

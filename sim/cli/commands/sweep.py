@@ -5,17 +5,21 @@ from __future__ import annotations
 import argparse
 
 from stickinsect.sim.cli.options import (
+    add_config_options,
     add_methods_option,
     add_output_option,
     argument_type,
+    changes_from_default,
     check_output_options,
     comma_separated,
-    parse_assignment,
     parse_number,
 )
 from stickinsect.sim.cli.ray_options import add_ray_options, report_stop, run_options
 from stickinsect.sim.experiments.sweep import DEFAULT_RATIOS, ratio_label
 from stickinsect.sim.output_files import write_text_atomic
+
+#: The fields the sweep sets itself, and its option that does (sweep_cases refuses them as changes).
+SWEPT_BY = {"r": "--ratios", "method": "--methods", "dynamics": "--dynamics", "duration": "--duration"}
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
@@ -39,15 +43,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     add_ray_options(parser, "sweep.jsonl")
     add_output_option(parser, "--output", "write the markdown table here, atomically")
     add_output_option(parser, "--plot", "write the plot (PNG) here")
-    parser.add_argument(
-        "--set",
-        dest="changes",
-        action="append",
-        type=argument_type(parse_assignment),
-        default=[],
-        metavar="NAME=VALUE",
-        help="any configuration field, parsed as its --NAME option, e.g. --set qp_friction=0.5 (repeatable)",
-    )
+    add_config_options(parser, set_by=SWEPT_BY)
     parser.set_defaults(handler=handle)
 
 
@@ -65,7 +61,7 @@ def handle(arguments: argparse.Namespace) -> int:
             dynamics=arguments.dynamics,
             duration=arguments.duration,
             options=run_options(arguments),
-            **dict(arguments.changes),
+            **changes_from_default(arguments),
         )
     except SweepStopped as stopped:
         return report_stop(stopped, arguments)

@@ -19,7 +19,7 @@ def test_a_tiny_speed_experiment_prints_and_writes_its_table_and_figure(tmp_path
             "0.1",
             "--min-duration",
             "0.2",
-            "--processes",
+            "--workers",
             "1",
             "--output",
             str(table),

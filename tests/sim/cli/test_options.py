@@ -4,13 +4,15 @@ presets; bad values as one-line errors with exit code 2."""
 from __future__ import annotations
 
 import dataclasses
+import math
+from fractions import Fraction
 
 import pytest
 
 from stickinsect.control import ControllerConfig
 from stickinsect.insect.schema import settings
 from stickinsect.sim.cli.main import build_parser, main
-from stickinsect.sim.cli.options import config_from_arguments
+from stickinsect.sim.cli.options import COMMON_FIELDS, cli_setting, config_from_arguments, readable
 from stickinsect.sim.config import PRESETS, SimulationConfig, field_settings
 
 
@@ -18,8 +20,8 @@ def run_config(*options: str) -> SimulationConfig:
     return config_from_arguments(build_parser().parse_args(["run", *options]))
 
 
-def help_text(capsys, command: str = "run") -> str:
-    assert main([command, "--help"]) == 0
+def help_text(capsys, command: str = "run", flag: str = "--help-all") -> str:
+    assert main([command, flag]) == 0
     return " ".join(capsys.readouterr().out.split())  # argparse wraps lines
 
 
@@ -32,28 +34,67 @@ def test_every_field_of_both_configs_is_an_option(capsys):
         assert f"--{name.replace('_', '-')} " in text
 
 
-def test_help_shows_help_unit_range_choices_and_default(capsys):
+def test_help_all_shows_help_unit_range_choices_and_a_readable_default(capsys):
     text = help_text(capsys)
-    assert "--r FLOAT speed ratio r = t_swing / t_stance (2.9) (in (0, 1]; default 0.3333333333333333)" in text
-    assert "--leg-kp FLOAT leg PD proportional gain K_p (4.2) (unit 1/s^2; in [0, 1e+08]; default 10000.0)" in text
+    assert "--r FLOAT speed ratio r = t_swing / t_stance (2.9) (in (0, 1]; default 1/3)" in text
+    assert "--leg-kp FLOAT leg PD proportional gain K_p (4.2) (unit 1/s^2; in [0, 1e+08]; default 10000)" in text
     assert (
         "--dt FLOAT time step (the thesis's Euler: 1e-4; the default gains need at most 2e-4) "
         "(unit s; in [1e-06, 0.01]; default 0.0001)"
     ) in text
     assert "--method {svd,qp}" in text and "(one of svd, qp; default svd)" in text
-    assert (
-        "--qp-wrench-weights X,X,X,X,X,X" in text
-        and "6 comma-separated numbers; default 1.0,1.0,1.0,1.0,1.0,1.0" in text
-    )
+    assert "--qp-wrench-weights X,X,X,X,X,X" in text and "6 comma-separated numbers; default 1,1,1,1,1,1" in text
     assert "--friction NONE|FLOAT" in text and "--preset {beyond,thesis}" in text
+    assert "0.3333333333333333" not in text
     unwrapped = "".join(text.split())  # argparse also breaks lines at hyphens
-    for name, meta in field_settings().items():  # every help line is the schema's
-        assert "".join(meta.describe(SimulationConfig().to_dict()[name]).split()) in unwrapped
+    for name in field_settings():  # every help line is the schema's, in the command line's units
+        meta, shown, _ = cli_setting(name)
+        default = SimulationConfig().to_dict()[name]
+        described = meta.describe(readable(shown(default) if isinstance(default, float) else default))
+        assert "".join(described.split()) in unwrapped
+
+
+def test_angles_are_degrees_on_the_command_line_and_radians_in_the_api(capsys):
+    text = help_text(capsys)
+    assert (
+        "--fall-tilt FLOAT the body counts as fallen when |roll| or |pitch| exceeds this "
+        "(unit deg; in (0, 180]; default 45)" in text
+    )
+    assert (
+        "--push-angle FLOAT the push's direction from the walking direction (unit deg; in [-360, 360]; default 90)"
+        in text
+    )
+    assert run_config("--fall-tilt", "45", "--push-angle", "90") == SimulationConfig()
+    assert run_config("--push-angle", "-30").push_angle == pytest.approx(-math.pi / 6, rel=1e-15)
+    assert run_config("--set", "fall_tilt=30").fall_tilt == pytest.approx(math.pi / 6, rel=1e-15)
+    assert main(["run", "--fall-tilt", "200"]) == 2
+    assert "argument --fall-tilt: fall_tilt must be in (0, 180] deg, got 200.0" in capsys.readouterr().err
+
+
+def test_help_is_short_and_names_help_all(capsys):
+    assert main(["run", "--help"]) == 0
+    out = capsys.readouterr().out
+    assert len(out.splitlines()) < 70  # was 361 lines with every field
+    text = " ".join(out.split())
+    assert "--help-all" in text and "--set NAME=VALUE" in text and "angles in degrees" in text
+    for name in COMMON_FIELDS:
+        assert f"--{name.replace('_', '-')} " in text
+    assert "--qp-wrench-weights" not in text  # every field: --help-all
+    assert run_config("--qp-wrench-weights", "1,1,1,2,2,2").controller.qp_wrench_weights[3] == 2.0  # still parsed
+
+
+@pytest.mark.parametrize("value", [1 / 3, 0.25, 1e-4, 10000.0, 2.5e-3, 2 / 3, 0.1, (1.0, 0.5), None, True])
+def test_readable_defaults_read_back_as_the_value(value):
+    text = readable(value)
+    assert len(text) <= 12
+    if isinstance(value, float):
+        assert float(Fraction(text)) == value
 
 
 def test_push_test_has_the_same_options(capsys):
     text = help_text(capsys, "push-test")
     assert "--qp-wrench-weights X,X,X,X,X,X" in text and "--preset {beyond,thesis}" in text and "--forces" in text
+    assert "--set NAME=VALUE" in text
 
 
 def test_no_option_is_the_default_configuration():

@@ -92,7 +92,7 @@ def test_smoke_coordination(stickinsect_command, tmp_path):
     completed = stickinsect(
         stickinsect_command,
         ["coordination", "speed", "--gaits", "cpg", "--ratios", "1", "--cycles", "0.1", "--min-duration", "0.05"]
-        + ["--processes", "1"],
+        + ["--workers", "1"],
         tmp_path,
     )
     assert "| cpg | 1 | yes |" in completed.stdout

@@ -3,6 +3,7 @@ fields' schema, and the run it starts."""
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import pytest
@@ -110,7 +111,7 @@ def test_the_subcommand_rejects_malformed_options(option, capsys):
         ("seed", "7", 7),
         ("qp_friction", "0.25", 0.25),
         ("qp_friction", "2/5", 0.4),
-        ("push_angle", "-1e-3", -1e-3),
+        ("push_angle", "-90", -math.pi / 2),  # degrees on the command line, radians in the API
         ("qp_backend", "osqp", "osqp"),
         ("qp_wrench_weights", "1,2,3,4,5,6", (1.0, 2.0, 3.0, 4.0, 5.0, 6.0)),
     ],
