@@ -115,8 +115,9 @@ def handle(arguments: argparse.Namespace) -> int:
     from stickinsect.sim.experiments import coordination_figures as figures
 
     check_output_options(arguments, "--output", "--figure")
+    given = config_changes(arguments)
     for name, setter in SET_BY_EXPERIMENT[arguments.experiment].items():
-        if name in config_changes(arguments):
+        if name in given:
             raise InvalidInputError(f"coordination {arguments.experiment} sets {name} itself ({setter})")
     base = config_from_arguments(arguments)
     gaits = arguments.gaits if arguments.gaits is not None else experiments.default_gaits()
