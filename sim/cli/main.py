@@ -11,6 +11,7 @@ from typing import Any, NoReturn
 import stickinsect
 from stickinsect.insect.errors import StickInsectError
 from stickinsect.sim.cli.commands import COMMANDS
+from stickinsect.sim.cli.extras import extra_providing
 
 
 class Parser(argparse.ArgumentParser):
@@ -39,7 +40,8 @@ def build_parser() -> Parser:
 
 def main(argv: list[str] | None = None) -> int:
     """Run one subcommand; its exit code. Bad input (on the command line or found by the
-    library) is one line on standard error and exit code 2, never a traceback."""
+    library), or a missing optional dependency (named with the extra that installs it), is
+    one line on standard error and exit code 2, never a traceback."""
     parser = build_parser()
     try:
         arguments = parser.parse_args(argv)
@@ -52,6 +54,16 @@ def main(argv: list[str] | None = None) -> int:
         return arguments.handler(arguments)
     except StickInsectError as error:
         print(f"stickinsect {arguments.command}: error: {error}", file=sys.stderr)
+        return 2
+    except ModuleNotFoundError as error:  # an optional dependency: name the extra that installs it
+        extra = extra_providing(error.name or "")
+        if extra is None:
+            raise
+        print(
+            f"stickinsect {arguments.command}: error: this needs {error.name}, which is not installed: "
+            f"pip install 'stickinsect[{extra}]'",
+            file=sys.stderr,
+        )
         return 2
     except BrokenPipeError:  # the reader left (stickinsect results FILE | head): nothing more to say
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # so the exit's flush is quiet

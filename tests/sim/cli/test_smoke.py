@@ -10,6 +10,7 @@ takes about a minute of CPU (three of its commands start a local Ray)."""
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import json
 import subprocess
 import sys
@@ -18,6 +19,7 @@ from pathlib import Path
 import pytest
 
 from stickinsect.sim import bench
+from stickinsect.sim.cli.extras import extra_providing
 from stickinsect.sim.cli.main import build_parser
 
 #: Seconds any one command may take before the test calls it a hang (each takes a few).
@@ -33,6 +35,12 @@ def stickinsect(command: list[str], arguments: list[str], cwd: Path, expect: int
     assert completed.returncode == expect, completed.stderr
     assert "Traceback" not in completed.stderr, completed.stderr
     return completed
+
+
+def needs(module: str) -> None:
+    """Skip, naming the extra that installs it, when the optional ``module`` is not installed."""
+    if importlib.util.find_spec(module) is None:
+        pytest.skip(f"{module} is not installed: pip install 'stickinsect[{extra_providing(module)}]'")
 
 
 def subcommands() -> list[str]:
@@ -59,6 +67,7 @@ def test_smoke_run(stickinsect_command, tmp_path):
 
 
 def test_smoke_results(stickinsect_command, tmp_path):
+    needs("ray")  # the walks run as Ray tasks
     completed = stickinsect(
         stickinsect_command,
         ["results", "--duration", "0.01", "--workers", "1", "--results", "r.jsonl", "--output", "r.md"],
@@ -69,6 +78,7 @@ def test_smoke_results(stickinsect_command, tmp_path):
 
 
 def test_smoke_sweep(stickinsect_command, tmp_path):
+    needs("ray")  # the walks run as Ray tasks
     completed = stickinsect(
         stickinsect_command,
         ["sweep", "--ratios", "1/2", "--methods", "svd", "--duration", "0.01", "--workers", "1"],
@@ -79,6 +89,7 @@ def test_smoke_sweep(stickinsect_command, tmp_path):
 
 
 def test_smoke_push_test(stickinsect_command, tmp_path):
+    needs("ray")  # the walks run as Ray tasks
     completed = stickinsect(
         stickinsect_command,
         ["push-test", "--methods", "svd", "--forces", "0.1", "--push-times", "0.05", "--settle", "0.01"]
