@@ -190,8 +190,8 @@ def _refused(command: str, name: str, setter: str) -> Callable[[str], Any]:
 
 
 def add_config_options(parser: argparse.ArgumentParser, set_by: Mapping[str, str] | None = None) -> None:
-    """Add ``--preset``, ``--set NAME=VALUE``, one option per configuration field (shown by
-    ``--help-all``, left out of ``--help``) and ``--help-all`` to ``parser``.
+    """Add ``--preset``, ``--set NAME=VALUE``, one option per configuration field (``--help``
+    shows those of :data:`COMMON_FIELDS`, ``--help-all`` every one) and ``--help-all`` to ``parser``.
 
     An option not given leaves no attribute (``argparse.SUPPRESS``), so
     :func:`config_from_arguments` can tell it from the preset's value. Angles are in degrees
@@ -234,9 +234,9 @@ def add_config_options(parser: argparse.ArgumentParser, set_by: Mapping[str, str
         flag = "--" + name.replace("_", "-")
         if set_by.get(name) == flag:
             continue  # the subcommand's own option of that name sets it
-        meta, shown_unit, _ = cli_setting(name)
+        meta, to_cli, _ = cli_setting(name)
         parse = _refused(command, name, set_by[name]) if name in set_by else partial(parse_field, name)
-        default = shown_unit(defaults[name]) if isinstance(defaults[name], float) else defaults[name]
+        default = to_cli(defaults[name]) if isinstance(defaults[name], float) else defaults[name]
         shown = f"set by {command}: {set_by[name]}" if name in set_by else meta.describe(readable(default))
         common = name in COMMON_FIELDS and name not in set_by
         action = group.add_argument(
