@@ -49,6 +49,10 @@ DOCUMENTED = [
     "coordination recovery --before-liftoff 0.1 --figure docs/figures/coordination_recovery.png",
     "coordination obstacles --preset beyond --body-height-reference feet "
     "--figure docs/figures/coordination_obstacles.png",
+    "replay walk.rrd --serve-web",
+    "replay walk.rrd --serve-web --web-port 9090 --grpc-port 9876",
+    "results results.jsonl",
+    "coordination recovery --workers 1 --set block_leg=L2 --block-time 3",
 ]
 
 
