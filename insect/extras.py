@@ -17,6 +17,10 @@ EXTRAS: dict[str, tuple[str, str]] = {
     "ray": ("sweep", "sweep, push-test, results and coordination on several workers run their walks on Ray"),
     "websockets": ("server", "the simulation server and its client speak WebSocket"),
     "matplotlib": ("figures", "figures are drawn with matplotlib"),
+    "gymnasium": ("envs", "the Gymnasium environments (stickinsect.envs, bench --stage env) need gymnasium"),
+    "ipywidgets": ("panel", "the notebook control panel is made of ipywidgets"),
+    "rerun_notebook": ("panel", "the notebook control panel shows the viewer through rerun-notebook"),
+    "mujoco": ("bench", "the bench's peer row steps MuJoCo"),
 }
 
 
@@ -25,10 +29,15 @@ def install_hint(extra: str) -> str:
     return f"pip install 'stickinsect[{extra}]'"
 
 
+def missing_extra_message(module: str) -> str:
+    """What needs the absent ``module`` of :data:`EXTRAS`, and the command that installs it."""
+    extra, purpose = EXTRAS[module]
+    return f"{purpose}, which is not installed: {install_hint(extra)}"
+
+
 def missing_extra(module: str) -> MissingExtraError:
     """The error for the absent ``module`` of :data:`EXTRAS`: what needs it and the extra."""
-    extra, purpose = EXTRAS[module]
-    error = MissingExtraError(f"{purpose}, which is not installed: {install_hint(extra)}")
+    error = MissingExtraError(missing_extra_message(module))
     error.name = module
     return error
 
@@ -45,4 +54,4 @@ def require(module: str) -> None:
         raise missing_extra(module)
 
 
-__all__ = ["EXTRAS", "install_hint", "missing_extra", "require"]
+__all__ = ["EXTRAS", "install_hint", "missing_extra", "missing_extra_message", "require"]

@@ -34,7 +34,7 @@ def test_the_default_dependencies_are_the_design_cards_and_command_1s():
 def test_each_checked_module_is_in_the_extra_its_error_names():
     extras = PROJECT["optional-dependencies"]
     for module, (extra, _) in EXTRAS.items():
-        assert module in _names(extras[extra]), (module, extra)
+        assert module.replace("_", "-") in _names(extras[extra]), (module, extra)
     # `all` is every extra but the tools', and the test extra installs all of it.
     tools = {"all", "test", "lint", "docs"}
     assert extras["all"] == [f"stickinsect[{','.join(name for name in extras if name not in tools)}]"]
@@ -93,7 +93,7 @@ def test_a_cli_subcommand_without_its_extra_is_one_line_naming_it(monkeypatch, t
 def test_command_1_runs_without_any_extra_and_nothing_imports_one(tmp_path):
     """README command 1, as a user runs it, in a Python where no extra's module can be
     imported; and every module of the package imports there (the checks are at use)."""
-    hidden = EXTRA_MODULES + ["mujoco", "gymnasium", "ipywidgets", "rerun_notebook"]
+    hidden = EXTRA_MODULES
     script = f"""
 import importlib, pkgutil, sys
 for name in {hidden!r}:

@@ -89,22 +89,12 @@ def test_simulate_takes_config_fields_and_runs_them():
     assert result.time[-1] == pytest.approx(0.02)
 
 
-#: Packages whose __init__ still defines code with its imports: xfail strictly, so that the
-#: mark has to go when they are cleaned (sim/bench is the CLI helper's, issue 25 item 1).
-NOT_YET_CLEAN = {"stickinsect.sim.bench": "sim/bench/__init__.py holds the bench's code and its imports"}
-
-
 def _public_packages() -> list:
     names = ["stickinsect"]
     for info in pkgutil.walk_packages(stickinsect.__path__, "stickinsect."):
         if info.ispkg and not any(part.startswith("_") for part in info.name.split(".")):
             names.append(info.name)
-    return [
-        pytest.param(name, marks=pytest.mark.xfail(strict=True, reason=NOT_YET_CLEAN[name]))
-        if name in NOT_YET_CLEAN
-        else name
-        for name in names
-    ]
+    return names
 
 
 @pytest.mark.parametrize("name", _public_packages())

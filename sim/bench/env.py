@@ -19,7 +19,7 @@ if TYPE_CHECKING:  # annotations only; bench_env imports the environments when i
 VECTOR_SIZES = (8, 64)
 #: Case and note of the one row when gymnasium is missing.
 SKIPPED_CASE = "StickInsect-v0: one env step"
-SKIPPED = missing_extra("gymnasium", "envs")
+SKIPPED = missing_extra("gymnasium")
 
 
 def _random_policy_rate(env: StickInsectEnv | StickInsectVectorEnv, steps: int) -> tuple[float, float]:

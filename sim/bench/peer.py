@@ -58,7 +58,7 @@ KD = 5.0e-6
 #: Case of the peer's row with the PD in the loop, the one the ratios are taken against.
 PEER_CASE = "MuJoCo mj_step + numpy PD: one step"
 #: Note of the rows when mujoco is missing.
-SKIPPED = missing_extra("mujoco", "bench")
+SKIPPED = missing_extra("mujoco")
 
 
 @dataclass

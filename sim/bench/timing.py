@@ -12,6 +12,8 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from stickinsect.insect.extras import EXTRAS, install_hint
+
 
 @dataclass(frozen=True)
 class BenchRow:
@@ -35,10 +37,11 @@ def time_call(function: Callable[[], object], calls: int, repeats: int = 5) -> f
     return best * 1e6
 
 
-def missing_extra(package: str, extra: str) -> str:
-    """The note of a row skipped because an optional ``package`` is not installed, naming the
-    extra that installs it: ``skipped: mujoco is not installed (pip install 'stickinsect[bench]')``."""
-    return f"skipped: {package} is not installed (pip install 'stickinsect[{extra}]')"
+def missing_extra(package: str) -> str:
+    """The note of a row skipped because the optional ``package`` (a key of
+    :data:`~stickinsect.insect.extras.EXTRAS`) is not installed, naming the extra that installs
+    it: ``skipped: mujoco is not installed (pip install 'stickinsect[bench]')``."""
+    return f"skipped: {package} is not installed ({install_hint(EXTRAS[package][0])})"
 
 
 def cpu_seconds() -> float:

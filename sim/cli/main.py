@@ -10,8 +10,8 @@ from typing import Any, NoReturn
 
 import stickinsect
 from stickinsect.insect.errors import StickInsectError
+from stickinsect.insect.extras import EXTRAS, missing_extra_message
 from stickinsect.sim.cli.commands import COMMANDS
-from stickinsect.sim.cli.extras import extra_providing
 
 
 class Parser(argparse.ArgumentParser):
@@ -56,14 +56,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"stickinsect {arguments.command}: error: {error}", file=sys.stderr)
         return 2
     except ModuleNotFoundError as error:  # an optional dependency: name the extra that installs it
-        extra = extra_providing(error.name or "")
-        if extra is None:
+        if error.name not in EXTRAS:
             raise
-        print(
-            f"stickinsect {arguments.command}: error: this needs {error.name}, which is not installed: "
-            f"pip install 'stickinsect[{extra}]'",
-            file=sys.stderr,
-        )
+        print(f"stickinsect {arguments.command}: error: {missing_extra_message(error.name)}", file=sys.stderr)
         return 2
     except BrokenPipeError:  # the reader left (stickinsect results FILE | head): nothing more to say
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # so the exit's flush is quiet
