@@ -144,7 +144,7 @@ class Setting:
             return self.check(name, tuple(_number(name, item) for item in stripped.split(",")))
         number = _number(name, stripped)
         if self.kind is int:
-            if number != int(number):
+            if not math.isfinite(number) or number != int(number):  # int(inf) would raise OverflowError
                 raise InvalidInputError(f"{name} must be a whole number, got {text!r}")
             number = int(number)
         return self.check(name, number)

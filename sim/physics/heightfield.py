@@ -1,13 +1,19 @@
-"""A terrain of heights sampled on a regular grid, bilinearly interpolated (uneven ground, issue 7)."""
+"""A terrain of heights sampled on a regular grid, bilinearly interpolated (uneven ground, issue 7),
+and the reading of a height field's ``.npy`` file."""
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from typing import Any
+import math
+import os
+import stat
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import IO, Any
 
 import numpy as np
 
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.insect.errors import InvalidInputError, ModelFileError, NonFiniteError
 from stickinsect.sim.physics.ground import (
     VectorisedTerrain,
     checked_positive,
@@ -19,6 +25,17 @@ from stickinsect.sim.physics.ground import (
 
 #: Plane waves summed by :meth:`HeightField.random`.
 _RANDOM_WAVES = 8
+
+#: The most nodes a height field has: 2000 x 2000, 2 m square at 1 mm. A field keeps about
+#: 48 bytes a node (its heights and the four coefficients of each padded cell), so at most
+#: about 200 MB.
+MAX_HEIGHTFIELD_NODES = 4_000_000
+#: The largest height-field file (bytes): the most nodes as float64, plus the header
+#: (numpy's readers refuse headers above 10 kB).
+MAX_HEIGHTFIELD_FILE_BYTES = MAX_HEIGHTFIELD_NODES * 8 + 16384
+#: The first bytes of every ``.npy`` file (``numpy.lib.format``); a ``.npz`` is a zip (``PK``).
+_NPY_MAGIC = b"\x93NUMPY"
+_EXPECTED = "a .npy file of a 2-D array of numbers (numpy.save(path, heights))"
 
 
 class HeightField(VectorisedTerrain):
@@ -54,7 +71,8 @@ class HeightField(VectorisedTerrain):
     Raises
     ------
     InvalidInputError
-        If ``heights`` is not 2-D with at least 2x2 nodes, a spacing is not positive,
+        If ``heights`` is not 2-D with at least 2x2 nodes (and at most
+        :data:`MAX_HEIGHTFIELD_NODES`), a spacing is not positive,
         ``origin`` is not two finite numbers, or ``outside`` is unknown.
     NonFiniteError
         If ``heights`` holds NaN or infinity.
@@ -72,6 +90,7 @@ class HeightField(VectorisedTerrain):
         grid = float_array("heights", heights)
         if grid.ndim != 2 or min(grid.shape) < 2:
             raise InvalidInputError(f"heights must be a 2-D (ny, nx) array of at least 2x2, got shape {grid.shape}")
+        check_node_count(grid.shape)  # before the coefficients, four times the heights
         bad = ~np.isfinite(grid)
         if bad.any():
             raise NonFiniteError(f"heights hold non-finite values at (row, column) {np.argwhere(bad)[:5].tolist()}")
@@ -117,8 +136,9 @@ class HeightField(VectorisedTerrain):
         ``kwargs`` (``outside``) go to the constructor.
         """
         spacing = checked_positive("spacing", spacing)
-        xs = grid_axis(*checked_range("x_range", x_range), spacing)
-        ys = grid_axis(*checked_range("y_range", y_range), spacing)
+        x_range, y_range = checked_range("x_range", x_range), checked_range("y_range", y_range)
+        check_node_count(tuple(math.ceil((hi - lo) / spacing - 1e-9) + 1 for lo, hi in (y_range, x_range)))
+        xs, ys = grid_axis(*x_range, spacing), grid_axis(*y_range, spacing)
         grid_x, grid_y = np.meshgrid(xs, ys)
         values = float_array("f(x, y)", f(grid_x, grid_y))
         try:
@@ -219,3 +239,98 @@ class HeightField(VectorisedTerrain):
             f"HeightField(<{self.grid.shape[0]}x{self.grid.shape[1]} heights>, spacing={tuple(self.spacing.tolist())}, "
             f"origin={tuple(self.origin.tolist())}, outside={self.outside!r})"
         )
+
+
+def check_node_count(shape: tuple[int, ...]) -> None:
+    """InvalidInputError if a grid of ``shape`` has more than :data:`MAX_HEIGHTFIELD_NODES` nodes."""
+    nodes = math.prod(shape)
+    if nodes > MAX_HEIGHTFIELD_NODES:
+        raise InvalidInputError(
+            f"a height field of shape {tuple(shape)} has {nodes:,} nodes, above the {MAX_HEIGHTFIELD_NODES:,} allowed"
+        )
+
+
+def load_height_file(path: str | Path) -> np.ndarray:
+    """The heights a ``.npy`` file holds, checked before its data is read
+    (:func:`check_height_file`).
+
+    Raises
+    ------
+    ModelFileError, InvalidInputError
+        As :func:`check_height_file`, or the data is cut short.
+    """
+    with _checked_height_file(path) as (file, what):
+        try:
+            return np.load(file, allow_pickle=False)
+        except (OSError, ValueError, EOFError) as error:  # data cut short
+            raise ModelFileError(f"{what} cannot be read: {error}") from None
+
+
+def check_height_file(path: str | Path) -> None:
+    """Check, reading its header only, that ``path`` is a height field's ``.npy`` file.
+
+    The file is opened without blocking (a FIFO would wait for a writer for ever) and
+    accepted only if it is a regular file of at most :data:`MAX_HEIGHTFIELD_FILE_BYTES` whose
+    header names a 2-D array of numbers of at most :data:`MAX_HEIGHTFIELD_NODES` nodes.
+
+    Raises
+    ------
+    ModelFileError
+        The path is empty, cannot be opened, is not a regular file, is not a ``.npy`` file
+        (a text file, a ``.npz`` archive), or its header is cut short.
+    InvalidInputError
+        The file or its array is larger than allowed, or the array is not 2-D numbers.
+    """
+    with _checked_height_file(path):
+        pass
+
+
+@contextmanager
+def _checked_height_file(path: str | Path) -> Iterator[tuple[IO[bytes], str]]:
+    """The open file at ``path`` (at its start) once :func:`check_height_file`'s checks pass,
+    and its name for messages."""
+    name = str(path)
+    what = f"terrain height field {name!r}"
+    if not name:
+        raise ModelFileError("terrain height field path is empty; give path=FILE.npy")
+    try:
+        descriptor = os.open(name, os.O_RDONLY | os.O_NONBLOCK | os.O_CLOEXEC)
+    except (OSError, ValueError) as error:  # ValueError: a NUL byte in the path
+        reason = error.strerror if isinstance(error, OSError) else "the path holds a NUL byte"
+        raise ModelFileError(f"{what} cannot be read: {reason}") from None
+    status = os.fstat(descriptor)
+    if not stat.S_ISREG(status.st_mode):
+        os.close(descriptor)
+        kind = "a directory" if stat.S_ISDIR(status.st_mode) else "not a regular file (a FIFO, socket or device)"
+        raise ModelFileError(f"{what} is {kind}; expected {_EXPECTED}")
+    with os.fdopen(descriptor, "rb") as file:
+        if status.st_size > MAX_HEIGHTFIELD_FILE_BYTES:
+            raise InvalidInputError(
+                f"{what} is {status.st_size:,} bytes, above the {MAX_HEIGHTFIELD_FILE_BYTES:,} a height field may have"
+            )
+        _check_header(file, what)
+        file.seek(0)
+        yield file, what
+
+
+def _check_header(file: IO[bytes], what: str) -> None:
+    """Check the ``.npy`` header at the start of ``file``: a 2-D array of numbers, not too large."""
+    start = file.read(len(_NPY_MAGIC))
+    if start != _NPY_MAGIC:
+        if not start:
+            raise ModelFileError(f"{what} is an empty file; expected {_EXPECTED}")
+        found = "a .npz archive" if start.startswith(b"PK") else "not a .npy file"
+        raise ModelFileError(f"{what} is {found}; expected {_EXPECTED}")
+    file.seek(0)
+    try:
+        version = np.lib.format.read_magic(file)
+        read_header = np.lib.format.read_array_header_1_0 if version == (1, 0) else np.lib.format.read_array_header_2_0
+        shape, _, dtype = read_header(file)
+    except (OSError, ValueError, EOFError) as error:  # a header cut short or garbled
+        raise ModelFileError(f"{what} has no readable .npy header ({error}); expected {_EXPECTED}") from None
+    if dtype.kind not in "biuf" or len(shape) != 2:
+        raise InvalidInputError(f"{what} holds a {dtype} array of shape {shape}; expected {_EXPECTED}")
+    try:
+        check_node_count(shape)
+    except InvalidInputError as error:
+        raise InvalidInputError(f"{what}: {error}") from None

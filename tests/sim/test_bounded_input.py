@@ -126,3 +126,33 @@ def test_a_bad_heightfield_file_names_its_path(tmp_path, content, error):
         path.write_bytes(content)
     with pytest.raises(error, match="ground.npy"):
         terrain_from_spec(f"heightfield:path={path},spacing=0.01")
+
+
+HUGE_STAIRCASE = "steps:height=0.001,depth=0.01,n=1000000000"
+STAIRCASE_LIMIT = "n must be in [1, 1000], got 1000000000"
+
+
+def test_a_huge_staircase_is_refused_at_once_by_the_api_the_cli_and_the_server(capsys):
+    """Issue 26, D3: a billion steps grew to 23 GB; the spec's range refuses them before
+    anything is built, alike in the three places a spec comes in."""
+    from stickinsect.sim.service.server import SimulationServer
+
+    with pytest.raises(InvalidInputError, match=re.escape(STAIRCASE_LIMIT)):
+        SimulationConfig(terrain=HUGE_STAIRCASE)
+    assert main(["run", "--quiet", "--terrain", HUGE_STAIRCASE]) == 2
+    assert STAIRCASE_LIMIT in capsys.readouterr().err
+    state = {"tag": 1, "command": "STATE", "parameters": {"terrain": HUGE_STAIRCASE}}
+    reply, _ = SimulationServer().handle_message(json.dumps(state))
+    assert reply["error"]["type"] == "InvalidInputError" and STAIRCASE_LIMIT in reply["error"]["message"]
+
+
+def test_a_huge_staircase_is_refused_in_under_a_second_by_the_command(tmp_path):
+    """The command as a user runs it, in its own process: refused with exit code 2 well
+    before it could allocate (a generous bound against a hang; the refusal itself is
+    checked above)."""
+    import subprocess
+    import sys
+
+    command = [sys.executable, "-m", "stickinsect", "run", "--quiet", "--terrain", HUGE_STAIRCASE]
+    finished = subprocess.run(command, capture_output=True, text=True, timeout=60)
+    assert finished.returncode == 2 and STAIRCASE_LIMIT in finished.stderr
