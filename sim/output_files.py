@@ -10,9 +10,14 @@ and renamed over the target (:func:`os.replace`), so a reader never sees half a 
 
 from __future__ import annotations
 
+import json
+import math
 import os
 import tempfile
 from pathlib import Path
+from typing import Any
+
+import numpy as np
 
 from stickinsect.insect.errors import InvalidInputError
 
@@ -107,4 +112,24 @@ def _umask() -> int:
     return mask
 
 
-__all__ = ["check_output_directory", "check_output_file", "write_text_atomic"]
+def jsonable(value: Any) -> Any:
+    """Plain JSON values: numpy to Python, non-finite floats to null (an undefined metric,
+    such as a speed over fewer than two samples, is ``null``, never a bare ``NaN``)."""
+    if isinstance(value, dict):
+        return {str(key): jsonable(item) for key, item in value.items()}
+    if isinstance(value, (list, tuple, np.ndarray)):
+        return [jsonable(item) for item in value]
+    if isinstance(value, (np.floating, np.integer, np.bool_)):
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def strict_json(value: Any, **options: Any) -> str:
+    """``value`` as strict JSON text (:func:`jsonable`; ``allow_nan=False`` guards the rest);
+    ``options`` go to :func:`json.dumps`."""
+    return json.dumps(jsonable(value), allow_nan=False, **options)
+
+
+__all__ = ["check_output_directory", "check_output_file", "jsonable", "strict_json", "write_text_atomic"]

@@ -4,7 +4,6 @@ row), its step-wise tallies and its metrics, and the summary JSON made from them
 from __future__ import annotations
 
 import dataclasses
-import json
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -12,7 +11,7 @@ import numpy as np
 
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.history import RECORDED
-from stickinsect.sim.output_files import write_text_atomic
+from stickinsect.sim.output_files import strict_json, write_text_atomic
 
 
 class _ResultMethods:
@@ -41,8 +40,9 @@ class _ResultMethods:
 
     def write_summary(self, path: str | Path) -> None:
         """Write :meth:`summary` as indented JSON with sorted keys, atomically
-        (:func:`~stickinsect.sim.output_files.write_text_atomic`)."""
-        write_text_atomic(path, json.dumps(self.summary(), indent=2, sort_keys=True) + "\n")
+        (:func:`~stickinsect.sim.output_files.write_text_atomic`); strict JSON, an undefined
+        metric ``null`` (:func:`~stickinsect.sim.output_files.strict_json`)."""
+        write_text_atomic(path, strict_json(self.summary(), indent=2, sort_keys=True) + "\n")
 
 
 def _docstring() -> str:

@@ -185,6 +185,7 @@ class Simulation:
         duration: float | None = None,
         progress: bool = False,
         callback: Callable[[Simulation], None] | None = None,
+        tick: Callable[[Simulation], None] | None = None,
     ) -> SimulationResult:
         """SIM: integrate for ``duration`` seconds (default ``config.duration``) or until
         :meth:`stop`, a fall, or a failure of the numerics (the loop of 4.3).
@@ -196,9 +197,14 @@ class Simulation:
             Show a progress bar on standard error (only on a terminal).
         callback : callable, optional
             Called with the simulation after every recorded sample (a GUI's hook).
+        tick : callable, optional
+            Called with the simulation, between two steps, whenever :data:`TICK_SECONDS` of
+            wall time have passed since the last call (a server's hook, to answer STOP and
+            STATE however far apart the samples are). Unlike ``callback``, when it is called
+            depends on the wall clock.
         """
         run = self.begin_run(duration, progress)
-        self.run_steps(run, callback)
+        self.run_steps(run, callback, tick)
         return self.end_run(run)
 
     def begin_run(self, duration: float | None = None, progress: bool = False) -> Run:
@@ -227,13 +233,18 @@ class Simulation:
         self._core_stale = self._state_replaced = False
         return CoreWalk(self, run.config, run.tally, step=0, start_time=self.time, row=0)
 
-    def run_steps(self, run: Run, callback: Callable[[Simulation], None] | None = None) -> None:
+    def run_steps(
+        self,
+        run: Run,
+        callback: Callable[[Simulation], None] | None = None,
+        tick: Callable[[Simulation], None] | None = None,
+    ) -> None:
         """The loop of :meth:`run` on the backend :meth:`begin_run` named, the numerics'
         failures recorded as falls (:func:`falls_recorded`)."""
         loop = self._loop if self.backend_reason is not None else self._loop_core
         try:
             with falls_recorded(run.tally):
-                loop(run, callback)
+                loop(run, callback, _Ticker(self, tick))
         finally:
             if run.bar is not None:
                 run.bar.close()
@@ -247,7 +258,7 @@ class Simulation:
         return self._result(run.config, run.history, run.tally, time.perf_counter() - run.start_wall)
 
     # ------------------------------------------------------------------ the loop's steps
-    def _loop(self, run: Run, callback: Callable[[Simulation], None] | None) -> None:
+    def _loop(self, run: Run, callback: Callable[[Simulation], None] | None, ticker: _Ticker) -> None:
         """Steps 0..n_steps: control, sample every ``record_every`` steps, then advance."""
         config, n_steps, history, tally, bar = run.config, run.n_steps, run.history, run.tally, run.bar
         steady_from = second_half_start(n_steps)
@@ -269,12 +280,13 @@ class Simulation:
                     callback(self)
                 if bar is not None:
                     bar.update(every)
+            ticker.tick_if_due()
             if tally.fall_reason is not None or self._stop_requested or step == n_steps:
                 break
             terms, forces = self._advance(config, terms, output, pushing, tally)
             self.time = start_time + (step + 1) * config.dt
 
-    def _loop_core(self, run: Run, callback: Callable[[Simulation], None] | None) -> None:
+    def _loop_core(self, run: Run, callback: Callable[[Simulation], None] | None, ticker: _Ticker) -> None:
         """:meth:`_loop` on the compiled core: it runs the steps between samples with the GIL
         released and writes the samples into the same buffers; the recorder, the callback,
         the progress bar and STOP act at every sample as before. A callback sees the state
@@ -288,7 +300,7 @@ class Simulation:
         while not walk.finished:
             first = history.count
             try:
-                walk.run(history.buffers, per_call, n_steps, steady_from)
+                walk.run(history.buffers, per_call, n_steps, steady_from, ticker.seconds_left())
             finally:
                 history.count = walk.row
                 walk.store(self, tally)  # the state and tallies, also when a step failed
@@ -301,6 +313,7 @@ class Simulation:
                     callback(self)
                 if bar is not None:
                     bar.update(config.record_every)
+            ticker.tick_if_due()
             if self._stop_requested:
                 break
             if self._core_stale:  # STATE changed the Python objects: the core goes on from them
@@ -396,6 +409,27 @@ class Simulation:
 
 _NO_PUSH = np.zeros(3)
 
+#: The longest a run goes on the wall clock without calling its ``tick`` (s): a server
+#: answers STOP and STATE within about this, whatever ``record_interval`` is.
+TICK_SECONDS = 0.05
+
+
+class _Ticker:
+    """A run's ``tick`` (:meth:`Simulation.run`), called when :data:`TICK_SECONDS` have passed."""
+
+    def __init__(self, simulation: Simulation, tick: Callable[[Simulation], None] | None) -> None:
+        self.simulation, self.tick = simulation, tick
+        self.due = time.perf_counter() + TICK_SECONDS
+
+    def seconds_left(self) -> float:
+        """Wall time until the next tick is due (infinite without a tick): the core's budget."""
+        return math.inf if self.tick is None else self.due - time.perf_counter()
+
+    def tick_if_due(self) -> None:
+        if self.tick is not None and time.perf_counter() >= self.due:
+            self.tick(self.simulation)
+            self.due = time.perf_counter() + TICK_SECONDS
+
 
 @contextmanager
 def falls_recorded(tally: _Tally) -> Iterator[None]:
@@ -489,4 +523,13 @@ def simulate(config: SimulationConfig | None = None, duration: float | None = No
     return Simulation(config, **kwargs).run(duration)
 
 
-__all__ = ["Run", "Simulation", "SimulationConfig", "SimulationResult", "falls_recorded", "run_metrics", "simulate"]
+__all__ = [
+    "TICK_SECONDS",
+    "Run",
+    "Simulation",
+    "SimulationConfig",
+    "SimulationResult",
+    "falls_recorded",
+    "run_metrics",
+    "simulate",
+]

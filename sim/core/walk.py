@@ -257,11 +257,19 @@ class CoreWalk:
         """The next buffer row: the samples written so far end there."""
         return self._walk.row
 
-    def run(self, buffers: dict[str, np.ndarray], max_samples: int, n_steps: int, steady_from: int) -> None:
+    def run(
+        self,
+        buffers: dict[str, np.ndarray],
+        max_samples: int,
+        n_steps: int,
+        steady_from: int,
+        max_seconds: float = float("inf"),
+    ) -> None:
         """Step (GIL released) until ``max_samples`` more samples are in ``buffers``, step
-        ``n_steps`` is done, or the body falls. Raises what the Python backend raises
+        ``n_steps`` is done, the body falls, or (a step done at least) ``max_seconds`` of wall
+        time have passed, between two steps. Raises what the Python backend raises
         (SingularJacobianError, NonFiniteError, SolverError), the state at the last whole step."""
-        self._walk.run(buffers, max_samples, n_steps, steady_from)
+        self._walk.run(buffers, max_samples, n_steps, steady_from, max_seconds)
 
     def complete_step(self) -> None:
         """Take the step the last sample's torques started (the Python loop takes it after the

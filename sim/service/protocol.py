@@ -29,6 +29,7 @@ from stickinsect.insect.errors import (
 from stickinsect.insect.schema import Setting
 from stickinsect.insect.stick_insect import configuration_from_pose
 from stickinsect.sim.config import field_settings
+from stickinsect.sim.output_files import strict_json
 from stickinsect.sim.service.data_files import DataDirectory, served_terrain
 
 if TYPE_CHECKING:  # annotations only
@@ -203,22 +204,9 @@ def state_from_configuration(robot: LeggedRobot, q: npt.ArrayLike) -> np.ndarray
     return np.concatenate([q[0:3], euler, q[7:]])
 
 
-def jsonable(value: Any) -> Any:
-    """Plain JSON values: numpy to Python, non-finite floats to null."""
-    if isinstance(value, dict):
-        return {str(key): jsonable(item) for key, item in value.items()}
-    if isinstance(value, (list, tuple, np.ndarray)):
-        return [jsonable(item) for item in value]
-    if isinstance(value, (np.floating, np.integer, np.bool_)):
-        value = value.item()
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    return value
-
-
 def encode(message: dict[str, Any]) -> str:
     """A message as strict JSON text (no NaN or Infinity, which browsers reject)."""
-    return json.dumps(jsonable(message), allow_nan=False)
+    return strict_json(message)
 
 
 _STRINGS = re.compile(r'"(?:[^"\\]|\\.)*"', re.DOTALL)

@@ -88,7 +88,9 @@ class SimulationServer:
     :meth:`handle` is the ``websockets.sync.server.serve`` handler. A SIM runs
     :meth:`Simulation.run` on a worker thread; everything that touches the simulation
     while it runs (parameter changes) is queued and executed by the worker between two
-    steps, in its ``callback``, so the simulation is only ever used by one thread.
+    steps, in its ``callback`` (every sample) and ``tick`` (at least every
+    :data:`~stickinsect.sim.simulation.TICK_SECONDS` of wall time, however far apart the
+    samples are), so the simulation is only ever used by one thread.
     """
 
     def __init__(
@@ -300,7 +302,7 @@ class SimulationServer:
 
         done: dict[str, Any] = {"tag": tag, "command": "DONE", "ok": True}
         try:
-            result = simulation.run(duration, callback=between_steps)
+            result = simulation.run(duration, callback=between_steps, tick=between_steps)
             done.update(fell=result.fell, fall_reason=result.fall_reason, metrics=result.metrics)
         except Exception as error:  # reported to the client in DONE
             if not isinstance(error, StickInsectError):

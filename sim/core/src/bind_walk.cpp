@@ -113,14 +113,16 @@ void bind_walk(nb::module_& m) {
           nb::keep_alive<1, 2>())
       .def(
           "run",
-          [](Walk& walk, nb::dict buffers, int max_samples, long n_steps, long steady_from) {
+          [](Walk& walk, nb::dict buffers, int max_samples, long n_steps, long steady_from, double max_seconds) {
             const SampleBuffers out = sample_buffers(buffers);
             nb::gil_scoped_release release;
-            walk.run(out, max_samples, n_steps, steady_from);
+            walk.run(out, max_samples, n_steps, steady_from, max_seconds);
           },
           "buffers"_a, "max_samples"_a, "n_steps"_a, "steady_from"_a,
+          "max_seconds"_a = std::numeric_limits<double>::infinity(),
           "Steps until max_samples samples are written into the buffers (from row .row on), step n_steps is "
-          "done, or the body falls; the GIL is released meanwhile.")
+          "done, the body falls, or (after a step at least) max_seconds of wall time have passed; the GIL is "
+          "released meanwhile.")
       .def(
           "complete_step",
           [](Walk& walk) {

@@ -1,6 +1,7 @@
 #include "walk.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -108,11 +109,17 @@ void Walk::complete_step() {
   advance(controller->output(), resume_pushing_);
 }
 
-void Walk::run(const SampleBuffers& buffers, int max_samples, long n_steps, long steady_from) {
+void Walk::run(const SampleBuffers& buffers, int max_samples, long n_steps, long steady_from, double max_seconds) {
   int written = 0;
   const int n = robot_.n_feet;
   complete_step();
+  const long first_step = step_;
+  const bool timed = std::isfinite(max_seconds);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                                std::chrono::duration<double>(timed ? max_seconds : 0.0));
   while (!finished) {
+    // Between two steps, before the control of the next: a pause here changes nothing of the run.
+    if (timed && step_ > first_step && std::chrono::steady_clock::now() >= deadline) break;
     const double t = time();
     tally.steps = step_;
     if (settings_.ramp) controller->set_r(r_at(t));

@@ -3,6 +3,7 @@
 // per call, so the Python side sees only the recorded samples.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -55,8 +56,11 @@ class Walk {
   /// Run steps from the current one until ``max_samples`` samples are written (at buffer rows
   /// ``row`` on), step ``n_steps`` is done, or the body falls. Throws the errors of the
   /// controller and integrator (SingularJacobianError, NonFiniteError, SolverError) with the
-  /// state left at the last completed step and ``row`` after the samples written.
-  void run(const SampleBuffers& buffers, int max_samples, long n_steps, long steady_from);
+  /// state left at the last completed step and ``row`` after the samples written. Returns
+  /// early, between two steps, once at least one step is done and ``max_seconds`` of wall
+  /// time have passed (a caller that must answer STOP and STATE between samples).
+  void run(const SampleBuffers& buffers, int max_samples, long n_steps, long steady_from,
+           double max_seconds = std::numeric_limits<double>::infinity());
 
   const Vector& q() const { return terms_->q; }
   const Vector& v() const { return terms_->v; }

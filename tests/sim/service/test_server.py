@@ -18,12 +18,12 @@ import pytest
 from websockets.sync.client import connect
 
 from stickinsect.sim.config import field_settings
+from stickinsect.sim.output_files import jsonable
 from stickinsect.sim.service.client import ServerError, SimulationClient
 from stickinsect.sim.service.processes import start_server
 from stickinsect.sim.service.protocol import (
     DEFAULT_TIME_INTERVAL,
     configuration_from_state,
-    jsonable,
     state_from_configuration,
 )
 from stickinsect.sim.simulation import Simulation
@@ -424,3 +424,20 @@ def test_state_and_stop_stay_prompt_during_a_run(url):
     latencies.sort()
     assert latencies[197] < 0.2, f"median {latencies[100]:.4f} s, p99 {latencies[197]:.4f} s"
     assert stop_latency < 1.0
+
+
+def test_state_and_stop_stay_prompt_however_far_apart_the_samples_are(client):
+    """Issue 26, D5: with record_interval 60 s in a 60 s SIM the worker called back once a
+    sample, so a STATE that changes a parameter took 20 s and STOP 21.6 s. The run ticks at
+    least every 50 ms of wall time (Simulation.run's tick); a generous liveness bound."""
+    client.state(record_interval=60.0)
+    client.sim(60.0)
+    start = time.perf_counter()
+    reply = client.state(r=0.5)  # queued for the worker: answered at its next tick
+    state_latency = time.perf_counter() - start
+    assert reply.running and reply.raw["parameters"]["r"] == 0.5
+    start = time.perf_counter()
+    stopped = client.stop()
+    stop_latency = time.perf_counter() - start
+    assert not stopped.running and 0.0 < stopped.time < 60.0
+    assert state_latency < 1.0 and stop_latency < 1.0, (state_latency, stop_latency)
