@@ -5,7 +5,8 @@ JSON lines rather than Parquet: a line is appended with one ``write`` on a file 
 sweep leaves every finished case readable and needs no new dependency (Parquet is written
 per row group and has its footer at the end, so a killed writer leaves a file that no
 reader opens). A kill in the middle of a ``write`` can leave at most one torn last line;
-:class:`ResultsFile` drops it when it opens the file to resume.
+:class:`ResultsFile` drops it when it opens the file to resume, and skips, with a warning
+naming it, a line that is not UTF-8 text (a damaged disk block, a binary file appended).
 
 A line is ``{"config": ..., "summary": ..., "row": ...}``: the case's configuration as
 given (:meth:`SimulationConfig.to_dict`, every field), the run's summary
@@ -19,11 +20,13 @@ from __future__ import annotations
 
 import json
 import os
+import warnings
 from pathlib import Path
 from typing import Any
 
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.config import SimulationConfig
+from stickinsect.sim.output_files import strict_json
 
 
 def case_key(config: SimulationConfig | dict[str, Any]) -> str:
@@ -55,6 +58,12 @@ class ResultsFile:
     InvalidInputError
         A line other than a torn last one is not a record (not JSON, or without a
         ``config``), naming the file and the line number; or the file cannot be opened.
+
+    Warns
+    -----
+    UserWarning
+        A line that is not UTF-8 text, naming the file and the line number; the line is
+        skipped (its case runs again).
     """
 
     def __init__(self, path: str | Path, resume: bool) -> None:
@@ -71,7 +80,16 @@ class ResultsFile:
     def _read_and_drop_a_torn_line(self) -> None:
         data = self.path.read_bytes()
         complete = data.rfind(b"\n") + 1  # a kill mid-write leaves a last line without its newline
-        for number, line in enumerate(data[:complete].decode("utf-8").splitlines(), start=1):
+        for number, raw in enumerate(data[:complete].splitlines(), start=1):
+            try:
+                line = raw.decode("utf-8")
+            except UnicodeDecodeError as error:
+                warnings.warn(
+                    f"the results file {str(self.path)!r} has a line that is not UTF-8 text at line {number} "
+                    f"(byte {error.start}); skipped, its case runs again",
+                    stacklevel=3,
+                )
+                continue
             if not line.strip():
                 continue
             try:
@@ -87,7 +105,7 @@ class ResultsFile:
 
     def append(self, record: dict[str, Any]) -> None:
         """Append ``record`` as one line and flush it to disk (``fsync``) before returning."""
-        line = (json.dumps(record, sort_keys=True) + "\n").encode("utf-8")
+        line = (strict_json(record, sort_keys=True) + "\n").encode("utf-8")
         written = 0
         while written < len(line):
             written += os.write(self._descriptor, line[written:])

@@ -61,3 +61,23 @@ def test_a_line_that_is_not_a_record_is_refused_naming_it(tmp_path):
 def test_a_file_that_cannot_be_opened_is_an_input_error(tmp_path):
     with pytest.raises(InvalidInputError, match="cannot open the results file"):
         ResultsFile(tmp_path / "missing" / "runs.jsonl", resume=False)
+
+
+def test_a_line_that_is_not_utf8_is_skipped_with_a_warning_naming_it(tmp_path):
+    """Issue 26, D8: invalid UTF-8 gave a UnicodeDecodeError traceback in sweep --resume and
+    results --resume; it is skipped as a torn line is, and said."""
+    path = tmp_path / "runs.jsonl"
+    whole = (json.dumps(_record(0.5)) + "\n").encode("utf-8")
+    path.write_bytes(b'{"config": "\xff\xfe"}\n' + whole)
+    with pytest.warns(UserWarning, match=r"runs.jsonl.*not UTF-8 text at line 1"):
+        results = ResultsFile(path, resume=True)
+    with results:
+        assert list(results.records) == [case_key(_record(0.5)["config"])]
+
+
+def test_an_undefined_metric_is_written_as_null(tmp_path):
+    path = tmp_path / "runs.jsonl"
+    record = {**_record(0.5), "summary": {"mean_forward_speed": float("nan")}}
+    with ResultsFile(path, resume=False) as results:
+        results.append(record)
+    assert json.loads(path.read_text(encoding="utf-8"))["summary"] == {"mean_forward_speed": None}
