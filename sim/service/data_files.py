@@ -3,18 +3,17 @@ server's data directory (``stickinsect serve --data-dir``), and only as a regula
 
 Without a data directory a client cannot name a file at all. Every refusal has the same
 message, which repeats only the name the client gave: it says nothing about whether
-anything exists outside the data directory.
+anything exists outside the data directory. Replies show a served file by the name the
+client gave (:func:`shown_terrain`), never by its real path on the server.
 """
 
 from __future__ import annotations
 
 import os
-import stat
 from pathlib import Path
 
-import numpy as np
-
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.insect.errors import InvalidInputError, StickInsectError
+from stickinsect.sim.physics.heightfield import check_height_file
 from stickinsect.sim.physics.terrain_spec import parse_spec
 
 
@@ -42,6 +41,9 @@ class DataDirectory:
                 f"--data-dir cannot hold ',' or '=' (terrain specs split on them), got {str(root)!r}"
             )
         self.root = root
+        #: The name a client last gave each served file, by its real path (as many as the
+        #: directory has files).
+        self._client_names: dict[str, str] = {}
 
     def resolve(self, name: str) -> Path:
         """The real path of the regular ``.npy`` file ``name`` (relative to the data
@@ -50,26 +52,31 @@ class DataDirectory:
         Raises
         ------
         InvalidInputError
-            Anything else: an absolute name, ``..``, a link out, a missing file, a FIFO or
-            directory, another suffix, a file numpy cannot read (never opened unless regular).
+            Anything else: an absolute name, ``..``, a NUL byte, a link out, a missing file, a
+            FIFO or directory, another suffix, a file that is not a height field's ``.npy``
+            (:func:`~stickinsect.sim.physics.heightfield.check_height_file`: opened without
+            blocking, its header read only).
         """
         refusal = InvalidInputError(
             f"terrain file {name!r} is not a readable .npy file in the server's data directory "
             "(give a path relative to it)"
         )
         relative = Path(name)
-        if not name or relative.is_absolute() or ".." in relative.parts:
+        if not name or "\0" in name or relative.is_absolute() or ".." in relative.parts:
             raise refusal
         path = Path(os.path.realpath(self.root / relative))
         if not path.is_relative_to(self.root) or path.suffix != ".npy":
             raise refusal
         try:
-            if not stat.S_ISREG(os.stat(path).st_mode):  # a FIFO would block the reader
-                raise refusal
-            np.load(path, mmap_mode="r", allow_pickle=False)  # reads the header only
-        except (OSError, ValueError, EOFError):
+            check_height_file(path)
+        except StickInsectError:
             raise refusal from None
+        self._client_names[str(path)] = name
         return path
+
+    def client_name(self, path: str) -> str:
+        """The name a client gave the served file at ``path`` (``path`` itself if none did)."""
+        return self._client_names.get(path, path)
 
 
 def served_terrain(spec: str, data_directory: DataDirectory | None) -> str:
@@ -90,7 +97,21 @@ def served_terrain(spec: str, data_directory: DataDirectory | None) -> str:
             "heightfield terrains name a file on the server, and this server serves none (start it with --data-dir DIR)"
         )
     options["path"] = str(data_directory.resolve(options.get("path", "")))
+    return _spec(options)
+
+
+def shown_terrain(spec: str, data_directory: DataDirectory | None) -> str:
+    """A served terrain spec as a reply shows it: a ``heightfield``'s path as the client
+    named it (:func:`served_terrain` the other way), other terrains unchanged."""
+    kind, options = parse_spec(spec)
+    if kind != "heightfield" or data_directory is None:
+        return spec
+    options["path"] = data_directory.client_name(options.get("path", ""))
+    return _spec(options)
+
+
+def _spec(options: dict[str, str]) -> str:
     return "heightfield:" + ",".join(f"{key}={value}" for key, value in options.items())
 
 
-__all__ = ["DataDirectory", "served_terrain"]
+__all__ = ["DataDirectory", "served_terrain", "shown_terrain"]

@@ -35,7 +35,7 @@ import numpy as np
 
 from stickinsect.insect.errors import InvalidInputError, StickInsectError
 from stickinsect.sim.service.access import access_policy
-from stickinsect.sim.service.data_files import DataDirectory
+from stickinsect.sim.service.data_files import DataDirectory, shown_terrain
 from stickinsect.sim.service.lifecycle import close_within
 from stickinsect.sim.service.protocol import (
     DEFAULT_TIME_INTERVAL,
@@ -182,7 +182,9 @@ class SimulationServer:
 
     def _parameters_now(self) -> dict[str, Any]:
         """The settings of a reply, read from the simulation (by the thread that owns it)."""
-        return {"parameters": self.simulation.resolved_config.to_dict(), "time_interval": self.time_interval}
+        parameters = self.simulation.resolved_config.to_dict()
+        parameters["terrain"] = shown_terrain(parameters["terrain"], self.data_directory)
+        return {"parameters": parameters, "time_interval": self.time_interval}
 
     def _parameters(self) -> dict[str, Any]:
         """The settings as last published: a reply during a run does not touch the simulation."""

@@ -15,6 +15,7 @@ from stickinsect.sim.service.access import TOKEN_ENVIRONMENT, access_policy, is_
 from stickinsect.sim.service.client import SimulationClient
 from stickinsect.sim.service.data_files import DataDirectory, served_terrain
 from stickinsect.sim.service.processes import start_server
+from stickinsect.sim.service.protocol import encode
 from stickinsect.sim.service.server import SimulationServer
 
 TOKEN = "a-test-token-0123456789"
@@ -49,6 +50,7 @@ def test_files_inside_the_data_directory_are_served(data_dir):
         ".",
         "maps/../../outside.npy",
         "/dev/zero",
+        "flat\0.npy",  # issue 26, D9: was an InternalError
     ],
 )
 def test_anything_else_is_refused_with_one_message(data_dir, name):
@@ -70,7 +72,7 @@ def test_a_state_naming_a_server_file_is_refused_and_changes_nothing(data_dir):
         if not ok:
             assert reply["error"]["type"] == "InvalidInputError"
             assert reply["error"]["message"].startswith(f"terrain file {path!r} is not a readable .npy file")
-    assert reply["parameters"]["terrain"].startswith(f"heightfield:path={data_dir}")
+    assert reply["parameters"]["terrain"] == "heightfield:path=flat.npy,spacing=0.001"
 
     unserved = SimulationServer()
     reply, _ = unserved.handle_message(
@@ -159,3 +161,22 @@ def test_origins_are_checked_against_the_allow_list(guarded_url, origin, allowed
         with pytest.raises(InvalidStatus) as refusal:
             connect(url, origin=origin, open_timeout=5.0)
         assert refusal.value.response.status_code == 403
+
+
+def test_an_accepted_file_is_shown_by_the_name_the_client_gave(data_dir):
+    """Issue 26, D9: the reply echoed the real absolute path behind the data directory (and
+    its links), which told a client the server's file layout; it echoes the client's name."""
+    server = SimulationServer(data_directory=DataDirectory(data_dir))
+    message = {"tag": 1, "command": "STATE", "parameters": {"terrain": "heightfield:path=link_in.npy,spacing=0.001"}}
+    reply, _ = server.handle_message(json.dumps(message))
+    assert reply["parameters"]["terrain"] == "heightfield:path=link_in.npy,spacing=0.001"
+    assert str(data_dir) not in encode(reply)
+    assert server.simulation.config.terrain == f"heightfield:path={data_dir / 'flat.npy'},spacing=0.001"
+
+
+def test_a_nul_byte_in_a_path_is_refused_at_the_server(data_dir):
+    server = SimulationServer(data_directory=DataDirectory(data_dir))
+    message = {"tag": 1, "command": "STATE", "parameters": {"terrain": "heightfield:path=fl\u0000at.npy,spacing=0.001"}}
+    reply, _ = server.handle_message(json.dumps(message))
+    assert reply["error"]["type"] == "InvalidInputError"
+    assert "is not a readable .npy file in the server's data directory" in reply["error"]["message"]
