@@ -25,8 +25,15 @@ import dataclasses
 from dataclasses import dataclass, field
 from typing import Any
 
+from stickinsect.insect.errors import InvalidInputError
 from stickinsect.insect.schema import setting, validate
-from stickinsect.sim.config import SimulationConfig
+from stickinsect.sim.config import MAX_DURATION, SimulationConfig
+
+#: The largest force fraction: a correction of ten times the insect's weight per axis
+#: already swamps the thesis's controller.
+MAX_FORCE_FRACTION = 10.0
+#: The largest reward weight.
+MAX_REWARD_WEIGHT = 1.0e6
 
 
 @dataclass(frozen=True)
@@ -38,6 +45,7 @@ class EnvConfig:
         0.01,
         unit="s",
         minimum=0.0,
+        maximum=MAX_DURATION,
         exclusive_minimum=True,
         help="time between actions (the run's record_interval: one sample per action)",
     )
@@ -45,25 +53,42 @@ class EnvConfig:
         5.0,
         unit="s",
         minimum=0.0,
+        maximum=MAX_DURATION,
         exclusive_minimum=True,
         help="an episode is truncated after this long (the run's duration)",
     )
     r_range: float = setting(
-        0.2, minimum=0.0, maximum=1.0, help="action[0] = +-1 commands r = r0 +- r_range (r0: the simulation's r)"
+        0.2,
+        minimum=0.0,
+        maximum=1.0,
+        help="action[0] = +-1 commands r = r0 +- r_range (r0: the simulation's r); r0 +- r_range must lie in (0, 1]",
     )
     force_fraction: float = setting(
         0.25,
         minimum=0.0,
+        maximum=MAX_FORCE_FRACTION,
         help="action[1:7] = +-1 adds +-fraction m g per force axis and +-fraction m g "
         "length_scale per torque axis to the body wrench (4.9, 4.10)",
     )
-    progress_weight: float = setting(1.0, minimum=0.0, help="reward per path length d_ref of forward progress")
+    progress_weight: float = setting(
+        1.0, minimum=0.0, maximum=MAX_REWARD_WEIGHT, help="reward per path length d_ref of forward progress"
+    )
     energy_weight: float = setting(
-        0.05, minimum=0.0, help="reward per path length d_ref of the joints' |work| / (m g), subtracted"
+        0.05,
+        minimum=0.0,
+        maximum=MAX_REWARD_WEIGHT,
+        help="reward per path length d_ref of the joints' |work| / (m g), subtracted",
     )
 
     def __post_init__(self) -> None:
         validate(self)
+        # Every action of the action space commands a valid r: checked here, not at a step.
+        r0 = self.simulation.controller.r
+        if not (r0 - self.r_range > 0.0 and r0 + self.r_range <= 1.0):
+            raise InvalidInputError(
+                f"r_range {self.r_range!r} around r0 {r0:.6g} commands r in [{r0 - self.r_range:.6g}, "
+                f"{r0 + self.r_range:.6g}]; r must stay in (0, 1], so r_range must be below {min(r0, 1.0 - r0):.6g}"
+            )
 
     def replace(self, **changes: Any) -> EnvConfig:
         """A copy with ``changes``; SimulationConfig's fields go to ``simulation``."""

@@ -18,9 +18,13 @@ from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
+from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.envs.config import EnvConfig
 from stickinsect.sim.envs.env import action_space, draw_seed, observation_space
-from stickinsect.sim.envs.worlds import Worlds
+from stickinsect.sim.envs.worlds import Worlds, checked_actions
+
+#: The most worlds a vector environment steps: each keeps its own simulation and history.
+MAX_NUM_ENVS = 4096
 
 
 class StickInsectVectorEnv(VectorEnv):
@@ -29,6 +33,7 @@ class StickInsectVectorEnv(VectorEnv):
     Parameters
     ----------
     num_envs : int
+        1 to :data:`MAX_NUM_ENVS`.
     config : EnvConfig, optional
     threads : int, optional
         The batch's threads (default: the cores this process may use).
@@ -41,6 +46,8 @@ class StickInsectVectorEnv(VectorEnv):
     def __init__(
         self, num_envs: int = 1, config: EnvConfig | None = None, threads: int | None = None, **changes: Any
     ) -> None:
+        if isinstance(num_envs, bool) or not isinstance(num_envs, int) or not 1 <= num_envs <= MAX_NUM_ENVS:
+            raise InvalidInputError(f"num_envs must be a whole number in [1, {MAX_NUM_ENVS}], got {num_envs!r}")
         self.config = (config or EnvConfig()).replace(**changes)
         self.num_envs = num_envs
         self._worlds = Worlds(self.config, num_envs, threads=threads)
@@ -58,6 +65,8 @@ class StickInsectVectorEnv(VectorEnv):
         Gymnasium's SyncVectorEnv), a list seeds each. Returns the stacked observations and infos."""
         if seed is None or isinstance(seed, int):  # an int seeds world i with seed + i (as SyncVectorEnv)
             seed = [None if seed is None else seed + i for i in range(self.num_envs)]
+        elif len(seed) != self.num_envs:
+            raise InvalidInputError(f"reset takes one seed per world: {self.num_envs}, got {len(seed)}")
         for i, s in enumerate(seed):
             if s is not None:  # None: world i's generator goes on
                 self._rngs[i] = seeding.np_random(s)[0]
@@ -70,6 +79,7 @@ class StickInsectVectorEnv(VectorEnv):
         the worlds in the core's threads; a world that ended at the last step restarts instead
         (next-step autoreset). Returns stacked observations, rewards, terminated, truncated, infos."""
         n = self.num_envs
+        actions = checked_actions(actions, (n,))  # all rows, before any world takes its own
         restarting = np.flatnonzero(self._ended)
         going = [i for i in range(n) if not self._ended[i]]
         for i in going:
@@ -91,4 +101,4 @@ class StickInsectVectorEnv(VectorEnv):
         return {"time": np.array([info["time"] for info in infos]), "r": np.array([info["r"] for info in infos])}
 
 
-__all__ = ["StickInsectVectorEnv"]
+__all__ = ["MAX_NUM_ENVS", "StickInsectVectorEnv"]

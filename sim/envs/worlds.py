@@ -47,6 +47,29 @@ def observation_bounds(nq: int, nv: int, n_feet: int) -> tuple[np.ndarray, np.nd
     return low, high
 
 
+def checked_actions(actions: object, leading: tuple[int, ...]) -> np.ndarray:
+    """``actions`` as a float array of shape ``leading + (7,)``, all of it checked before any
+    is used: real numbers (a complex action is refused, not cut to its real part), finite.
+
+    Raises
+    ------
+    InvalidInputError
+        Naming the shape expected and the one given, or the first entry that is not finite.
+    """
+    expected = (*leading, ACTION_SIZE)
+    array = np.asarray(actions)
+    if array.dtype.kind not in "biuf":
+        raise InvalidInputError(f"actions must be real numbers, got dtype {array.dtype} (shape {array.shape})")
+    if array.shape != expected:
+        raise InvalidInputError(f"actions must have shape {expected}, got {array.shape}")
+    array = array.astype(float)
+    bad = ~np.isfinite(array)
+    if bad.any():
+        where = tuple(int(k) for k in np.argwhere(bad)[0])
+        raise InvalidInputError(f"actions must be finite, got {array[where]} at index {where}")
+    return array
+
+
 class Worlds:
     """N episodes of StickInsect-v0 stepped together.
 
@@ -100,17 +123,10 @@ class Worlds:
         return self.batch.latest(index)
 
     def act(self, index: int, action: np.ndarray) -> None:
-        """Put ``action`` (clipped to [-1, 1]) into world ``index``'s controller."""
-        a = np.asarray(action, dtype=float)
-        if a.shape != (ACTION_SIZE,):
-            raise InvalidInputError(f"action must have shape ({ACTION_SIZE},), got {a.shape}")
-        if not np.isfinite(a).all():
-            raise InvalidInputError(f"action must be finite, got {a}")
-        a = np.clip(a, -1.0, 1.0)
-        r = self.r0 + a[0] * self.config.r_range
-        if not 0.0 < r <= 1.0:
-            raise InvalidInputError(f"commanded r {r} is outside (0, 1]: lower r_range ({self.config.r_range})")
-        self._walk(index).command(r, a[1:] * self.wrench_scale)
+        """Put ``action`` (checked by :func:`checked_actions`, clipped to [-1, 1]) into world
+        ``index``'s controller. Every r it commands is in (0, 1] (EnvConfig checks r_range)."""
+        a = np.clip(checked_actions(action, ()), -1.0, 1.0)
+        self._walk(index).command(self.r0 + a[0] * self.config.r_range, a[1:] * self.wrench_scale)
 
     def _walk(self, index: int) -> CoreWalk:
         """World ``index``'s core walk (every world runs on the core: :meth:`__init__` checks)."""
@@ -150,4 +166,4 @@ class Worlds:
         return {"time": float(s["time"]), "r": float(s["r"]), "fall_reason": self.batch.fall_reason(index)}
 
 
-__all__ = ["ACTION_SIZE", "Worlds", "observation_bounds"]
+__all__ = ["ACTION_SIZE", "Worlds", "checked_actions", "observation_bounds"]

@@ -21,7 +21,21 @@ def test_an_episode_samples_once_per_control_period():
     assert run.duration == 1.5 and run.seed == 7
 
 
-@pytest.mark.parametrize("changes", [{"control_period": 0.0}, {"r_range": 1.5}, {"energy_weight": -1.0}])
+@pytest.mark.parametrize(
+    "changes", [{"control_period": 0.0}, {"r_range": 1.5}, {"energy_weight": -1.0}, {"time_limit": 1e9}]
+)
 def test_bad_values_raise_the_projects_error(changes):
     with pytest.raises(InvalidInputError):
         EnvConfig().replace(**changes)
+
+
+@pytest.mark.parametrize("r_range, r", [(0.9, 1 / 3), (0.5, 0.6), (1 / 3, 1 / 3)])
+def test_an_r_range_that_commands_r_outside_its_range_is_refused_at_make(r_range, r):
+    """Issue 26, D10: r_range=0.9 was taken at make, then an action inside the env's own action
+    space raised (r = 1/3 - 0.9 < 0); now the configuration is refused naming the limit."""
+    with pytest.raises(InvalidInputError, match=f"r_range {r_range!r} around r0"):
+        EnvConfig().replace(r_range=r_range, r=r)
+
+
+def test_the_widest_r_range_inside_the_limit_is_accepted():
+    assert EnvConfig().replace(r_range=0.33).r_range == 0.33

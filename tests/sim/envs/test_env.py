@@ -87,3 +87,11 @@ def test_observations_are_finite_and_inside_their_box():
 def test_a_configuration_off_the_core_is_refused():
     with pytest.raises(stickinsect.InvalidInputError, match="core"):
         StickInsectEnv(backend="python")
+
+
+def test_a_complex_action_is_refused():
+    """Issue 26, D10: a complex action passed with numpy's ComplexWarning only."""
+    env = StickInsectEnv(time_limit=0.05)
+    env.reset(seed=0)
+    with pytest.raises(stickinsect.InvalidInputError, match="real numbers, got dtype complex128"):
+        env.step(np.zeros(7, dtype=complex))

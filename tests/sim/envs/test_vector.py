@@ -6,9 +6,11 @@ from __future__ import annotations
 
 import gymnasium as gym
 import numpy as np
+import pytest
 
 import stickinsect.envs  # noqa: F401  (registers StickInsect-v0)
 from limp_insect import LIMP
+from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.envs import StickInsectEnv, StickInsectVectorEnv
 
 
@@ -70,3 +72,37 @@ def test_a_fallen_world_terminates_and_restarts_at_the_next_step():
     assert terminated.all()
     _, rewards, terminated, _, infos = vector.step(np.zeros((2, 7)))
     assert (infos["time"] == 0.0).all() and (rewards == 0.0).all() and not terminated.any()
+
+
+@pytest.mark.parametrize(
+    "actions, words",
+    [
+        (np.zeros((5, 7)), r"shape \(3, 7\), got \(5, 7\)"),
+        (np.zeros((2, 7)), r"shape \(3, 7\), got \(2, 7\)"),
+        (np.zeros((3, 7), dtype=complex), "real numbers, got dtype complex128"),
+        (np.array([[0.0] * 7, [0.0] * 7, [0.0] * 6 + [np.nan]]), r"finite, got nan at index \(2, 6\)"),
+    ],
+)
+def test_a_wrong_action_is_refused_whole_before_any_world_moves(actions, words):
+    """Issue 26, D10: (5, 7) for 3 worlds was taken, (2, 7) raised IndexError, a NaN in row 2
+    raised after rows 0-1 had been applied, complex actions passed with a warning."""
+    vector = StickInsectVectorEnv(3, time_limit=0.05)
+    before, _ = vector.reset(seed=0)
+    with pytest.raises(InvalidInputError, match=words):
+        vector.step(actions)
+    after, *_ = vector.step(np.zeros((3, 7)))
+    reference = StickInsectVectorEnv(3, time_limit=0.05)
+    reference.reset(seed=0)
+    np.testing.assert_array_equal(after, reference.step(np.zeros((3, 7)))[0])  # nothing had moved
+
+
+@pytest.mark.parametrize("num_envs", [0, -1, 2.5, 10**9])
+def test_a_number_of_worlds_out_of_range_is_refused(num_envs):
+    with pytest.raises(InvalidInputError, match="num_envs must be a whole number in"):
+        StickInsectVectorEnv(num_envs)
+
+
+def test_a_seed_list_of_another_length_is_refused():
+    vector = StickInsectVectorEnv(2, time_limit=0.05)
+    with pytest.raises(InvalidInputError, match="one seed per world: 2, got 3"):
+        vector.reset(seed=[1, 2, 3])
