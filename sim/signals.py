@@ -1,4 +1,6 @@
-"""SIGINT and SIGTERM as a STOP: the handlers ``stickinsect run`` and ``serve`` install while they run."""
+"""SIGINT and SIGTERM as a STOP: the handlers ``stickinsect run`` and ``serve`` install while they run,
+and until then (from the first line of the command line's ``main``) a quiet exit with the
+signal's exit code."""
 
 from __future__ import annotations
 
@@ -44,6 +46,30 @@ class SignalStop:
 
 
 @contextmanager
+def exit_on_signals() -> Iterator[None]:
+    """Within the block, SIGINT and SIGTERM end the process at once with the shell's exit
+    code for them (130, 143) and no traceback: ``SystemExit`` is raised wherever the main
+    thread is (importing the commands, reading a file, building the simulation). The
+    command line installs it first; a command's :func:`stop_on_signals` overrides it while
+    there is a walk to stop. The previous handlers are restored when the block ends; outside
+    the main thread it installs nothing.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def leave(signal_number: int, frame: FrameType | None) -> None:
+        raise SystemExit(128 + signal_number)
+
+    previous = {number: signal.signal(number, leave) for number in STOP_SIGNALS}
+    try:
+        yield
+    finally:
+        for number, handler in previous.items():
+            signal.signal(number, handler)
+
+
+@contextmanager
 def stop_on_signals(on_stop: Callable[[str], None]) -> Iterator[SignalStop]:
     """Within the block, SIGINT and SIGTERM call ``on_stop(signal_name)`` (which must
     only set flags, e.g. :meth:`Simulation.stop`) instead of raising or killing the
@@ -73,4 +99,4 @@ def stop_on_signals(on_stop: Callable[[str], None]) -> Iterator[SignalStop]:
             signal.signal(number, handler)
 
 
-__all__ = ["STOP_SIGNALS", "SignalStop", "stop_on_signals"]
+__all__ = ["STOP_SIGNALS", "SignalStop", "exit_on_signals", "stop_on_signals"]

@@ -7,7 +7,7 @@ import sys
 from typing import Any, NoReturn
 
 from stickinsect.insect.errors import StickInsectError
-from stickinsect.sim.cli.commands import COMMANDS
+from stickinsect.sim.signals import exit_on_signals
 
 
 class Parser(argparse.ArgumentParser):
@@ -26,6 +26,8 @@ class Parser(argparse.ArgumentParser):
 
 def build_parser() -> Parser:
     """The parser of ``stickinsect`` with every subcommand of :data:`COMMANDS`."""
+    from stickinsect.sim.cli.commands import COMMANDS  # import-heavy: after main's signal handlers
+
     parser = Parser(prog="stickinsect", description="Simulate and control Marvin's (1992) walking stick insect.")
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
     for command in COMMANDS:
@@ -35,7 +37,14 @@ def build_parser() -> Parser:
 
 def main(argv: list[str] | None = None) -> int:
     """Run one subcommand; its exit code. Bad input (on the command line or found by the
-    library) is one line on standard error and exit code 2, never a traceback."""
+    library) is one line on standard error and exit code 2, never a traceback. SIGINT and
+    SIGTERM from here on end the command with 130 and 143 (:func:`exit_on_signals`; a walk
+    in progress is stopped and summarised instead)."""
+    with exit_on_signals():
+        return _run_command(argv)
+
+
+def _run_command(argv: list[str] | None) -> int:
     parser = build_parser()
     try:
         arguments = parser.parse_args(argv)

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import json
 import os
+import stat
 import warnings
 from pathlib import Path
 from typing import Any
@@ -57,7 +58,8 @@ class ResultsFile:
     ------
     InvalidInputError
         A line other than a torn last one is not a record (not JSON, or without a
-        ``config``), naming the file and the line number; or the file cannot be opened.
+        ``config``), naming the file and the line number; or the file cannot be opened or
+        is not a regular file (it is opened without blocking: a FIFO would wait for ever).
 
     Warns
     -----
@@ -69,16 +71,26 @@ class ResultsFile:
     def __init__(self, path: str | Path, resume: bool) -> None:
         self.path = Path(path)
         self.records: dict[str, dict[str, Any]] = {}
-        if resume and self.path.exists():
-            self._read_and_drop_a_torn_line()
         try:
-            flags = os.O_WRONLY | os.O_CREAT | os.O_APPEND | (0 if resume else os.O_TRUNC)
+            flags = os.O_RDWR | os.O_CREAT | os.O_APPEND | os.O_NONBLOCK | os.O_CLOEXEC
             self._descriptor = os.open(self.path, flags, 0o666)
         except OSError as error:
             raise InvalidInputError(f"cannot open the results file {str(self.path)!r}: {error.strerror}") from None
+        if not stat.S_ISREG(os.fstat(self._descriptor).st_mode):
+            os.close(self._descriptor)
+            raise InvalidInputError(f"the results file {str(self.path)!r} is not a regular file")
+        try:
+            if resume:
+                self._read_and_drop_a_torn_line()
+            else:
+                os.ftruncate(self._descriptor, 0)
+        except BaseException:
+            os.close(self._descriptor)
+            raise
 
     def _read_and_drop_a_torn_line(self) -> None:
-        data = self.path.read_bytes()
+        with open(self._descriptor, "rb", closefd=False) as file:
+            data = file.read()
         complete = data.rfind(b"\n") + 1  # a kill mid-write leaves a last line without its newline
         for number, raw in enumerate(data[:complete].splitlines(), start=1):
             try:
@@ -87,7 +99,7 @@ class ResultsFile:
                 warnings.warn(
                     f"the results file {str(self.path)!r} has a line that is not UTF-8 text at line {number} "
                     f"(byte {error.start}); skipped, its case runs again",
-                    stacklevel=3,
+                    stacklevel=4,
                 )
                 continue
             if not line.strip():
@@ -101,7 +113,7 @@ class ResultsFile:
                 ) from None
             self.records.setdefault(key, record)
         if complete < len(data):
-            os.truncate(self.path, complete)
+            os.ftruncate(self._descriptor, complete)
 
     def append(self, record: dict[str, Any]) -> None:
         """Append ``record`` as one line and flush it to disk (``fsync``) before returning."""

@@ -81,3 +81,14 @@ def test_an_undefined_metric_is_written_as_null(tmp_path):
     with ResultsFile(path, resume=False) as results:
         results.append(record)
     assert json.loads(path.read_text(encoding="utf-8"))["summary"] == {"mean_forward_speed": None}
+
+
+def test_a_fifo_as_results_file_is_refused_without_blocking(tmp_path):
+    """Issue 26, D4: no blocking open of a user's path (a FIFO waited for a reader for ever)."""
+    import os
+
+    path = tmp_path / "runs.jsonl"
+    os.mkfifo(path)
+    for resume in (False, True):
+        with pytest.raises(InvalidInputError, match="is not a regular file"):
+            ResultsFile(path, resume=resume)
