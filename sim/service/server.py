@@ -34,6 +34,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from stickinsect.insect.errors import InvalidInputError, StickInsectError
+from stickinsect.sim.output_files import check_output_file
 from stickinsect.sim.service.access import access_policy
 from stickinsect.sim.service.data_files import DataDirectory, shown_terrain
 from stickinsect.sim.service.lifecycle import close_within
@@ -426,13 +427,16 @@ def serve(
     ------
     InvalidInputError
         The address cannot be listened on (in use, unknown host, bad port), a host off
-        loopback without a token, a data directory that is not one.
+        loopback without a token, a data directory that is not one, a ``save_path`` that
+        cannot be written (:func:`~stickinsect.sim.output_files.check_output_file`).
     """
     from websockets.sync.server import serve as websocket_serve
 
     if not 0 <= port <= 65535:
         raise InvalidInputError(f"port must lie in 0..65535, got {port}")
     policy = access_policy(host, token, allowed_origins)
+    if save_path is not None:  # a directory or an unwritable folder: refused as `run` refuses it
+        save_path = check_output_file(save_path, "--save")
     data_directory = None if data_dir is None else DataDirectory(data_dir)
     simulation_server = SimulationServer(time_interval=time_interval, data_directory=data_directory)
     simulation = simulation_server.simulation

@@ -49,6 +49,7 @@ mm and degrees):
 from __future__ import annotations
 
 import json
+import os
 import queue
 import threading
 from collections.abc import Callable, Mapping
@@ -106,6 +107,13 @@ CLOSE_TIMEOUT = 5.0
 EVENT_SIGNALS = ("stumbles",)
 
 
+def partial_recording_path(path: Path) -> Path:
+    """Where a recording to ``path`` is written until it is closed: beside it (the rename is
+    atomic), named for this process (``walk.partial-1234.rrd``), still an ``.rrd``. A process
+    killed before closing leaves its recording there, ``path`` as it was."""
+    return path.with_name(f"{path.stem}.partial-{os.getpid()}{path.suffix or '.rrd'}")
+
+
 class RerunRecorder:
     """Streams a run to Rerun: buffered samples sent as columns.
 
@@ -117,7 +125,9 @@ class RerunRecorder:
         The run configuration (JSON-serialisable, or an object with ``to_dict()``); stored
         as the static TextDocument ``/config`` and the recording property ``run_config``.
     save_path : str or Path, optional
-        Write an ``.rrd`` file.
+        Write an ``.rrd`` file: to :func:`partial_recording_path` beside it while recording,
+        renamed over ``save_path`` by :meth:`close`, so a recorder refused at set-up (a
+        viewer that takes no data) leaves a file already there as it was.
     spawn : bool
         Start a local viewer (the ``rerun`` binary of :func:`rerun_executable`) and
         stream to it; :class:`InvalidInputError` if it does not listen within
@@ -254,9 +264,10 @@ class RerunRecorder:
             else None
         )
         sinks: list[Any] = []  # rerun's FileSink, GrpcSink, GrpcServerSink
-        if self.save_path is not None:
-            self.save_path.parent.mkdir(parents=True, exist_ok=True)
-            sinks.append(rr.FileSink(str(self.save_path)))
+        self._partial_path = None if self.save_path is None else partial_recording_path(self.save_path)
+        if self._partial_path is not None:
+            self._partial_path.parent.mkdir(parents=True, exist_ok=True)
+            sinks.append(rr.FileSink(str(self._partial_path)))  # the file is opened by set_sinks
         if spawn:
             spawned_url = f"rerun+http://127.0.0.1:{grpc_port}/proxy"
             try:
@@ -284,6 +295,8 @@ class RerunRecorder:
         # viewer that greets and then reads nothing would hold it for ever.
         if not finished_within(lambda: self.rec.set_sinks(*sinks, default_blueprint=blueprint), connect_timeout):
             self._rr.unregister_shutdown()  # Rerun's exit handler would wait for that connection too
+            if self._partial_path is not None:  # save_path is untouched (issue 26, D6)
+                self._partial_path.unlink(missing_ok=True)
             raise InvalidInputError(
                 f"{', '.join(self._viewer_urls)} accepted the connection but took no data within "
                 f"{connect_timeout:g} s; check that a Rerun viewer (rerun --serve-grpc) serves there"
@@ -562,6 +575,17 @@ class RerunRecorder:
         finally:
             self._pending.put(None)  # the sending thread ends
             self._disconnect()
+            self._publish_recording()
+
+    def _publish_recording(self) -> None:
+        """Rename the recording written beside ``save_path`` over it (atomic: same folder)."""
+        if self._partial_path is None or self.save_path is None:
+            return
+        try:
+            os.replace(self._partial_path, self.save_path)
+        except OSError as error:
+            problem = f"{self.save_path} could not be written ({error.strerror}); the recording is {self._partial_path}"
+            self.close_error = f"{self.close_error}; {problem}" if self.close_error else problem
 
     def _disconnect(self) -> None:
         """Close the sinks, waiting at most ``close_timeout`` seconds.
@@ -836,4 +860,4 @@ def record_run(
     return recorder
 
 
-__all__ = ["APPLICATION_ID", "EVENT_SIGNALS", "RerunRecorder", "record_run"]
+__all__ = ["APPLICATION_ID", "EVENT_SIGNALS", "RerunRecorder", "partial_recording_path", "record_run"]

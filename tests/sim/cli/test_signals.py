@@ -32,7 +32,8 @@ def test_a_signal_during_run_writes_the_summary_and_closes_the_recording(
     process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         deadline = time.monotonic() + 30.0
-        while not recording.exists() and time.monotonic() < deadline and process.poll() is None:
+        # The recording is written beside its path until it is closed (issue 26, D6).
+        while not any(tmp_path.glob("x.partial-*.rrd")) and time.monotonic() < deadline and process.poll() is None:
             time.sleep(0.05)
         time.sleep(1.0)  # the walk has begun
         process.send_signal(signal_number)
