@@ -88,7 +88,7 @@ from stickinsect.sim.viz.viewer import (
     CONNECT_TIMEOUT,
     check_viewer_reachable,
     finished_within,
-    rerun_executable,
+    spawn_viewer,
     viewer_address,
 )
 
@@ -129,8 +129,8 @@ class RerunRecorder:
         renamed over ``save_path`` by :meth:`close`, so a recorder refused at set-up (a
         viewer that takes no data) leaves a file already there as it was.
     spawn : bool
-        Start a local viewer (the ``rerun`` binary of :func:`rerun_executable`) and
-        stream to it; :class:`InvalidInputError` if it does not listen within
+        Start a local viewer (:func:`~stickinsect.sim.viz.viewer.spawn_viewer`, its gRPC
+        server on loopback) and stream to it; :class:`InvalidInputError` if it does not listen within
         ``connect_timeout`` (e.g. no display).
     connect_url : str, optional
         Stream to a running viewer or server over gRPC, e.g.
@@ -270,10 +270,7 @@ class RerunRecorder:
             sinks.append(rr.FileSink(str(self._partial_path)))  # the file is opened by set_sinks
         if spawn:
             spawned_url = f"rerun+http://127.0.0.1:{grpc_port}/proxy"
-            try:
-                rr.spawn(port=grpc_port, connect=False, recording=self.rec, executable_path=rerun_executable()[0])
-            except RuntimeError as error:
-                raise InvalidInputError(f"the Rerun viewer could not be started: {error}") from None
+            spawn_viewer(grpc_port)  # on loopback: rr.spawn's viewer listens on 0.0.0.0
             check_viewer_reachable(
                 spawned_url,
                 connect_timeout,

@@ -9,7 +9,7 @@ from pathlib import Path
 
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.viz.rrd_files import check_is_recording, repair_recording, verify_recording
-from stickinsect.sim.viz.viewer import rerun_executable
+from stickinsect.sim.viz.viewer import viewer_command
 
 
 def playable_recording(path: str | Path, repair: bool = True) -> tuple[Path, str | None]:
@@ -36,8 +36,9 @@ def playable_recording(path: str | Path, repair: bool = True) -> tuple[Path, str
 
 def replay_command(path: str | Path) -> list[str]:
     """The command that opens a saved recording in the viewer (after checking that the
-    file is a recording; :func:`playable_recording` also verifies it)."""
-    return [*rerun_executable(), str(check_is_recording(path))]
+    file is a recording; :func:`playable_recording` also verifies it). Its gRPC server
+    listens on loopback only (:func:`~stickinsect.sim.viz.viewer.viewer_command`)."""
+    return viewer_command(str(check_is_recording(path)))
 
 
 def replay(path: str | Path, wait: bool = True, repair: bool = True) -> int | subprocess.Popen:

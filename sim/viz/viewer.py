@@ -12,9 +12,11 @@ may still block (a viewer that goes silent mid-run).
 
 from __future__ import annotations
 
+import os
 import shutil
 import socket
 import ssl
+import subprocess
 import sys
 import threading
 import time
@@ -160,12 +162,46 @@ def rerun_executable() -> list[str]:
     return [found] if found else [sys.executable, "-m", "rerun"]
 
 
+#: The address the viewers this toolkit starts listen on for gRPC: loopback only (the
+#: ``rerun`` binary's default, ``--bind 0.0.0.0``, offers the recording to the network).
+VIEWER_BIND = "127.0.0.1"
+
+
+def viewer_command(*arguments: str) -> list[str]:
+    """The command of a viewer of :func:`rerun_executable` whose gRPC server listens on
+    loopback only (``--bind``), with ``arguments`` (a file, ``--port N``)."""
+    return [*rerun_executable(), "--bind", VIEWER_BIND, *arguments]
+
+
+def spawn_viewer(port: int) -> subprocess.Popen:
+    """Start a viewer, detached (its own session: a Ctrl-C of the run leaves it open), its
+    gRPC server on ``127.0.0.1:port``. Rerun 0.41's ``rr.spawn`` has no bind address (its
+    viewer listens on 0.0.0.0), so the binary is started with ``--bind`` as ``rr.spawn``
+    would start it; :func:`check_viewer_reachable` then waits for it to listen.
+
+    Raises
+    ------
+    InvalidInputError
+        The binary cannot be started.
+    """
+    command = viewer_command("--port", str(port), "--expect-data-soon", "--memory-limit", "75%")
+    try:
+        return subprocess.Popen(
+            command, stdin=subprocess.DEVNULL, start_new_session=True, env={**os.environ, "RERUN_APP_ONLY": "true"}
+        )
+    except OSError as error:
+        raise InvalidInputError(f"the Rerun viewer could not be started: {error.strerror}") from None
+
+
 __all__ = [
     "CONNECT_TIMEOUT",
     "HTTP2_GREETING",
+    "VIEWER_BIND",
     "VIEWER_SCHEMES",
     "check_viewer_reachable",
     "finished_within",
     "rerun_executable",
+    "spawn_viewer",
     "viewer_address",
+    "viewer_command",
 ]
