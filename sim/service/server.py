@@ -458,9 +458,14 @@ def serve(
         except OSError as error:
             raise InvalidInputError(f"cannot listen on {host}:{port}: {error}") from None
 
-        # A signal shuts the server down as EXIT does; shutdown() blocks, so not in the handler.
+        # A signal shuts the server down as EXIT does: the run stopped (its DONE sent while the
+        # client is still connected), then the server; both block, so not in the handler.
+        def shut_down() -> None:
+            simulation_server._end_run()
+            websocket_server.shutdown()
+
         def on_signal(name: str) -> None:
-            threading.Thread(target=websocket_server.shutdown, daemon=True).start()
+            threading.Thread(target=shut_down, daemon=True).start()
 
         with websocket_server, stop_on_signals(on_signal) as stop:
             simulation_server.on_exit = lambda: threading.Thread(target=websocket_server.shutdown).start()

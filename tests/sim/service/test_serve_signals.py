@@ -99,3 +99,31 @@ def test_serve_whose_viewer_goes_away_answers_exit_and_ends():
             service.process.kill()
         service.close(grace=10.0)
         proxy.close(grace=1.0)
+
+
+def test_a_signal_ends_a_sparse_run_at_once_and_its_done_reaches_the_client():
+    """Issue 26, D5: with record_interval 60 s, SIGTERM to the server took 19 s and the client
+    got no DONE. The run ticks every 50 ms, and the signal stops it (DONE sent) before the
+    server closes the connection."""
+    service = start_server()
+    try:
+        client = SimulationClient(service.url, timeout=20.0)
+        client.state(record_interval=60.0)
+        ack = client.sim(60.0)
+        time.sleep(0.5)  # the run is under way, between two samples
+        start = time.monotonic()
+        service.process.send_signal(signal.SIGTERM)
+        assert service.process.wait(timeout=30.0) == 143
+        elapsed = time.monotonic() - start
+        deadline = time.monotonic() + 10.0
+        done = []
+        while not done and time.monotonic() < deadline:
+            done = [message for message in client.updates() if message["command"] == "DONE"]
+            time.sleep(0.01)
+        client.close()
+    finally:
+        if service.process.poll() is None:
+            service.process.kill()
+        service.close(grace=10.0)
+    assert done and done[0]["tag"] == ack.tag and done[0]["stopped"] is True
+    assert elapsed < 10.0  # a bound against a hang; it was 19 s
