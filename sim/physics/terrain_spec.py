@@ -16,9 +16,9 @@ run's configuration (summary JSON, recording, CLI ``--terrain``).
 
 Lengths in metres, angles in radians. Every option has a range (:data:`OPTIONS`, one
 place: the CLI, the API and the server's STATE all read a spec here), so no spec makes
-unbounded work: at most :data:`MAX_STEPS` steps, :data:`MAX_HEIGHTFIELD_NODES` height-field
-nodes (:mod:`~stickinsect.sim.physics.heightfield`), lengths within
-:data:`MAX_TERRAIN_LENGTH`. An option given twice is refused, not overridden.
+unbounded work: at most :data:`MAX_STEPS` steps,
+:data:`~stickinsect.sim.physics.heightfield.MAX_HEIGHTFIELD_NODES` height-field nodes,
+lengths within :data:`MAX_TERRAIN_LENGTH`. An option given twice is refused, not overridden.
 """
 
 from __future__ import annotations
