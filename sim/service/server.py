@@ -34,8 +34,9 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from stickinsect.insect.errors import InvalidInputError, StickInsectError
+from stickinsect.sim.output_files import check_output_file
 from stickinsect.sim.service.access import access_policy
-from stickinsect.sim.service.data_files import DataDirectory
+from stickinsect.sim.service.data_files import DataDirectory, shown_terrain
 from stickinsect.sim.service.lifecycle import close_within
 from stickinsect.sim.service.protocol import (
     DEFAULT_TIME_INTERVAL,
@@ -88,7 +89,9 @@ class SimulationServer:
     :meth:`handle` is the ``websockets.sync.server.serve`` handler. A SIM runs
     :meth:`Simulation.run` on a worker thread; everything that touches the simulation
     while it runs (parameter changes) is queued and executed by the worker between two
-    steps, in its ``callback``, so the simulation is only ever used by one thread.
+    steps, in its ``callback`` (every sample) and ``tick`` (at least every
+    :data:`~stickinsect.sim.simulation.TICK_SECONDS` of wall time, however far apart the
+    samples are), so the simulation is only ever used by one thread.
     """
 
     def __init__(
@@ -180,7 +183,9 @@ class SimulationServer:
 
     def _parameters_now(self) -> dict[str, Any]:
         """The settings of a reply, read from the simulation (by the thread that owns it)."""
-        return {"parameters": self.simulation.resolved_config.to_dict(), "time_interval": self.time_interval}
+        parameters = self.simulation.resolved_config.to_dict()
+        parameters["terrain"] = shown_terrain(parameters["terrain"], self.data_directory)
+        return {"parameters": parameters, "time_interval": self.time_interval}
 
     def _parameters(self) -> dict[str, Any]:
         """The settings as last published: a reply during a run does not touch the simulation."""
@@ -300,7 +305,7 @@ class SimulationServer:
 
         done: dict[str, Any] = {"tag": tag, "command": "DONE", "ok": True}
         try:
-            result = simulation.run(duration, callback=between_steps)
+            result = simulation.run(duration, callback=between_steps, tick=between_steps)
             done.update(fell=result.fell, fall_reason=result.fall_reason, metrics=result.metrics)
         except Exception as error:  # reported to the client in DONE
             if not isinstance(error, StickInsectError):
@@ -422,7 +427,8 @@ def serve(
     ------
     InvalidInputError
         The address cannot be listened on (in use, unknown host, bad port), a host off
-        loopback without a token, a data directory that is not one.
+        loopback without a token, a data directory that is not one, a ``save_path`` that
+        cannot be written (:func:`~stickinsect.sim.output_files.check_output_file`).
     MissingExtraError
         websockets is not installed (the ``server`` extra).
     """
@@ -434,6 +440,8 @@ def serve(
     if not 0 <= port <= 65535:
         raise InvalidInputError(f"port must lie in 0..65535, got {port}")
     policy = access_policy(host, token, allowed_origins)
+    if save_path is not None:  # a directory or an unwritable folder: refused as `run` refuses it
+        save_path = check_output_file(save_path, "--save")
     data_directory = None if data_dir is None else DataDirectory(data_dir)
     simulation_server = SimulationServer(time_interval=time_interval, data_directory=data_directory)
     simulation = simulation_server.simulation
@@ -455,9 +463,14 @@ def serve(
         except OSError as error:
             raise InvalidInputError(f"cannot listen on {host}:{port}: {error}") from None
 
-        # A signal shuts the server down as EXIT does; shutdown() blocks, so not in the handler.
+        # A signal shuts the server down as EXIT does: the run stopped (its DONE sent while the
+        # client is still connected), then the server; both block, so not in the handler.
+        def shut_down() -> None:
+            simulation_server._end_run()
+            websocket_server.shutdown()
+
         def on_signal(name: str) -> None:
-            threading.Thread(target=websocket_server.shutdown, daemon=True).start()
+            threading.Thread(target=shut_down, daemon=True).start()
 
         with websocket_server, stop_on_signals(on_signal) as stop:
             simulation_server.on_exit = lambda: threading.Thread(target=websocket_server.shutdown).start()
