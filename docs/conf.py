@@ -56,6 +56,13 @@ templates_path = ["_templates"]
 # signatures and the classes' docstrings, each naming the Python class it ports. Its functions
 # carry signatures only, so _ext exempts the module from the missing-docstring check.
 autosummary_generate = True
+# The optional extras' packages are mocked, always: the site builds with the docs extra alone
+# (README command 3 in a fresh venv) and shows the same pages in a venv that has the extras.
+# Mocks, not imports moved into functions: gymnasium gives the environments their base classes
+# (gymnasium.Env, VectorEnv) and ipywidgets the panel's module-level layouts, which no lazy import
+# can defer; the docs extra stays Sphinx and myst-parser. mujoco (the bench extra) is imported
+# inside the peer's functions, and is here so that a module-level import would not break the site.
+autodoc_mock_imports = ["gymnasium", "ipywidgets", "rerun_notebook", "mujoco"]
 autosummary_ignore_module_all = True  # a package's page lists what it defines; re-exports are linked
 autodoc_default_options = {
     "members": True,

@@ -19,7 +19,9 @@ Pages:
 Reading the docstrings as written: a short name that is unambiguous (``ControllerConfig``) and a
 re-exported one (``stickinsect.control.ControllerConfig``) resolve to where the object is
 defined; a private base class is not shown; napoleon does not read the first line of an
-attribute's docstring as ``type: text``; nanobind's plain-text docstrings are not reST.
+attribute's docstring as ``type: text``; nanobind's plain-text docstrings are not reST; a class
+on a mocked base (an optional extra's, ``autodoc_mock_imports``) shows its own ``__init__``'s
+signature.
 """
 
 from __future__ import annotations
@@ -40,6 +42,7 @@ from sphinx.ext.napoleon.docstring import GoogleDocstring
 from sphinx.pycode import ModuleAnalyzer
 from sphinx.util import logging
 from sphinx.util.docutils import SphinxDirective
+from sphinx.util.inspect import signature, stringify_signature
 from sphinx.util.nodes import make_refnode, nested_parse_with_titles
 
 from stickinsect.insect.schema import settings
@@ -223,6 +226,18 @@ def _public_bases(app: Sphinx, name: str, obj: Any, options: Any, bases: list[ty
     bases[:] = [base for base in bases if not base.__name__.startswith("_")]
 
 
+def _signature_past_mocked_base(
+    app: Sphinx, what: str, name: str, obj: Any, options: Any, sig: str | None, return_annotation: str | None
+) -> tuple[str, str | None] | None:
+    """autodoc-process-signature: a class whose base is mocked (conf.py's ``autodoc_mock_imports``,
+    e.g. ``gymnasium.Env``) shows its own ``__init__``'s parameters, not the mock's
+    ``(*args, **kwargs)``, which autodoc finds first as the mock's ``__new__``."""
+    if what != "class" or not getattr(obj, "__sphinx_mock__", False) or "__init__" not in vars(obj):
+        return None
+    own = signature(obj.__init__, bound_method=True)
+    return stringify_signature(own, show_return_annotation=False, unqualified_typehints=True), return_annotation
+
+
 def _plain_text(app: Sphinx, what: str, name: str, obj: Any, options: Any, lines: list[str]) -> None:
     """nanobind's docstrings are plain text, not reST: ``(N, 3) array*`` is no emphasis."""
     if name.startswith(EXEMPT_MODULES):
@@ -247,6 +262,7 @@ def _schema_fields(app: Sphinx, what: str, name: str, obj: Any, options: Any, li
 def setup(app: Sphinx) -> dict[str, Any]:
     app.connect("autodoc-process-docstring", _schema_fields, priority=600)
     app.connect("autodoc-process-bases", _public_bases)
+    app.connect("autodoc-process-signature", _signature_past_mocked_base)
     app.connect("autodoc-process-docstring", _plain_text)
     GoogleDocstring._consume_inline_attribute = _prose_attribute  # type: ignore[method-assign]
     app.connect("missing-reference", _resolve_short_name)
