@@ -4,7 +4,8 @@ the same figures, cell by cell.
 
 Executing all six took 2 min 47 s here (``pytest tests/test_notebooks.py -m "long or not long"``,
 2 shared cores at a load of about 9, December 2026): 06 113 s and 04 22 s, so those two are
-``long`` (CI runs them), and the four others about 30 s together in the default run.
+``long`` (CI runs them), and the four others 30 s together in the default run (57 s in another
+run at a load of about 8: the kernels' start-up moves with the load).
 """
 
 from __future__ import annotations
