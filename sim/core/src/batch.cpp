@@ -1,24 +1,42 @@
 #include "batch.hpp"
 
 #include <string>
+#include <system_error>
 
 #include "errors.hpp"
 
 namespace stickinsect {
 
 WorkerPool::WorkerPool(int threads) {
-  if (threads < 1) throw InvalidInputError("threads must be >= 1, got " + std::to_string(threads));
+  if (threads < 1 || threads > MAX_THREADS)
+    throw InvalidInputError("threads must be in [1, " + std::to_string(MAX_THREADS) + "], got " +
+                            std::to_string(threads));
   workers_.reserve(threads - 1);
-  for (int k = 1; k < threads; ++k) workers_.emplace_back([this] { work(); });
+  for (int k = 1; k < threads; ++k) {
+    try {
+      workers_.emplace_back([this] { work(); });
+    } catch (const std::system_error& error) {
+      // No destructor runs for a constructor that throws: the started threads, waiting on wake_,
+      // must be stopped here (left alone they block the condition variable's destruction).
+      const std::size_t started = workers_.size();
+      stop();
+      throw CoreError("thread " + std::to_string(k + 1) + " of " + std::to_string(threads) +
+                      " could not be started (" + error.what() + "); the " + std::to_string(started) +
+                      " started were stopped");
+    }
+  }
 }
 
-WorkerPool::~WorkerPool() {
+WorkerPool::~WorkerPool() { stop(); }
+
+void WorkerPool::stop() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stopping_ = true;
   }
   wake_.notify_all();
   for (std::thread& worker : workers_) worker.join();
+  workers_.clear();
 }
 
 void WorkerPool::take_all() {

@@ -17,11 +17,15 @@
 
 namespace stickinsect {
 
+/// The most threads a pool takes (a bound on what a caller asks; machines have far fewer cores).
+constexpr int MAX_THREADS = 1024;
+
 /// A fixed pool of threads that runs job(0) ... job(n - 1), each index once, and returns when
 /// all are done. The calling thread is one of the ``threads``: a pool of one runs in the caller.
 class WorkerPool {
  public:
-  /// Raises InvalidInputError if threads < 1.
+  /// Raises InvalidInputError if threads is outside [1, MAX_THREADS], and CoreError if a thread
+  /// cannot be started (the threads already started are stopped and joined first).
   explicit WorkerPool(int threads);
   ~WorkerPool();
   WorkerPool(const WorkerPool&) = delete;
@@ -35,6 +39,7 @@ class WorkerPool {
  private:
   void work();      ///< a worker thread: wait for a round, take indices until none is left
   void take_all();  ///< take indices of the current round until none is left
+  void stop();      ///< wake every worker to return, and join them
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;
@@ -51,7 +56,7 @@ class WorkerPool {
 struct WalkTask {
   Walk* walk;
   SampleBuffers buffers;
-  int max_samples;
+  long max_samples;
   long n_steps;
   long steady_from;
 };

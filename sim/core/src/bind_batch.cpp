@@ -37,12 +37,18 @@ void check_per_world(std::size_t size, std::size_t n, const char* name) {
 }  // namespace
 
 void bind_batch(nb::module_& m) {
+  m.attr("MAX_THREADS") = MAX_THREADS;
   nb::class_<BatchRunner>(m, "Batch", "Many walks stepped together on a pool of C++ threads (sim.batch.Batch).")
-      .def(nb::init<int>(), "threads"_a, "A pool of ``threads`` threads, the calling one included.")
+      .def(
+          "__init__",
+          [](BatchRunner* self, long threads) {
+            new (self) BatchRunner(static_cast<int>(count_argument(threads, "threads", 1, MAX_THREADS)));
+          },
+          "threads"_a, "A pool of ``threads`` threads (at most MAX_THREADS), the calling one included.")
       .def_prop_ro("threads", [](const BatchRunner& b) { return b.pool.threads(); })
       .def(
           "run",
-          [](BatchRunner& batch, nb::list walks, nb::list buffers, int max_samples, const std::vector<long>& n_steps,
+          [](BatchRunner& batch, nb::list walks, nb::list buffers, long max_samples, const std::vector<long>& n_steps,
              const std::vector<long>& steady_from) {
             const std::size_t n = nb::len(walks);
             check_per_world(nb::len(buffers), n, "buffers");
@@ -52,10 +58,14 @@ void bind_batch(nb::module_& m) {
             tasks.reserve(n);
             std::set<Walk*> distinct;
             for (std::size_t i = 0; i < n; ++i) {
+              if (!nb::isinstance<Walk>(walks[i]))
+                throw InvalidInputError("walks[" + std::to_string(i) + "] must be a Walk, got " +
+                                        std::string(nb::type_name(walks[i].type()).c_str()));
               Walk* walk = nb::cast<Walk*>(walks[i]);
               if (!distinct.insert(walk).second)  // two threads on one world would race
                 throw InvalidInputError("walk " + std::to_string(i) + " appears twice in the batch");
-              tasks.push_back(WalkTask{walk, sample_buffers(nb::cast<nb::dict>(buffers[i])), max_samples, n_steps[i],
+              const long rows = walk->rows_needed(max_samples, n_steps[i], steady_from[i]);
+              tasks.push_back(WalkTask{walk, sample_buffers(buffers[i], walk->robot(), rows), max_samples, n_steps[i],
                                        steady_from[i]});
             }
             std::vector<std::exception_ptr> errors;
@@ -75,8 +85,8 @@ void bind_batch(nb::module_& m) {
           "released; returns the indices of the walks that raised (raise_error(i) raises walk i's error).")
       .def(
           "raise_error",
-          [](const BatchRunner& batch, std::size_t i) {
-            if (i >= batch.errors.size() || !batch.errors[i])
+          [](const BatchRunner& batch, long i) {
+            if (i < 0 || i >= static_cast<long>(batch.errors.size()) || !batch.errors[i])
               throw InvalidInputError("walk " + std::to_string(i) + " raised no error in the last run");
             std::rethrow_exception(batch.errors[i]);
           },

@@ -40,10 +40,9 @@ void bind_compliant(nb::module_& m) {
       .def_prop_ro("max_iterations", &CompliantIntegrator::max_iterations)
       .def(
           "step",
-          [](CompliantIntegrator& integrator, const Vector& q, const Vector& v, const Vector& tau,
-             const ContactState& state, double dt, std::optional<Vector> external_force) {
-            const StepResult& result =
-                step_from(integrator, q, v, tau, state, dt, external_force ? &*external_force : nullptr);
+          [](CompliantIntegrator& integrator, nb::handle q, nb::handle v, nb::handle tau, const ContactState& state,
+             double dt, nb::handle external_force) {
+            const StepResult& result = step_from(integrator, integrator.robot(), q, v, tau, state, dt, external_force);
             return step_result_dict(result);
           },
           nb::arg("q"), nb::arg("v"), nb::arg("tau"), nb::arg("state"), nb::arg("dt"),
@@ -51,23 +50,25 @@ void bind_compliant(nb::module_& m) {
           "One step from (q, v) (terms computed first) as a dict of arrays; state is not modified.")
       .def(
           "benchmark",
-          [](CompliantIntegrator& integrator, const Vector& q, const Vector& v, const Vector& tau, const ContactState& state,
-             double dt, int n) { return benchmark_steps(integrator, q, v, tau, state, dt, n); },
+          [](CompliantIntegrator& integrator, nb::handle q, nb::handle v, nb::handle tau, const ContactState& state,
+             double dt, long n) { return benchmark_steps(integrator, integrator.robot(), q, v, tau, state, dt, n); },
           nb::arg("q"), nb::arg("v"), nb::arg("tau"), nb::arg("state"), nb::arg("dt"), nb::arg("n"))
       .def(
           "run",
-          [](CompliantIntegrator& integrator, const Vector& q, const Vector& v, const Matrix& taus,
+          [](CompliantIntegrator& integrator, nb::handle q, nb::handle v, nb::handle torques,
              const ContactState& state, double dt) {
             // One chained step in C++ per row of taus, each from the last result's terms (the
             // integrator's own buffer, as a walk passes them): the final q, v, state and forces.
-            const int n = static_cast<int>(taus.rows());
+            const Robot& robot = integrator.robot();
+            const Matrix taus = matrix_argument(torques, "taus", ANY, robot.nv);
+            const Eigen::Index n = taus.rows();
             Vector tau(taus.cols());
             ModelTerms terms;
-            integrator.compute_terms(q, v, terms);
+            integrator.compute_terms(vector_argument(q, "q", robot.nq), vector_argument(v, "v", robot.nv), terms);
             ContactState current = state;
             const StepResult* result = nullptr;
             const ModelTerms* start = &terms;
-            for (int k = 0; k < n; ++k) {
+            for (Eigen::Index k = 0; k < n; ++k) {
               tau = taus.row(k).transpose();
               result = &integrator.step(*start, tau, current, dt);
               start = &result->terms;
@@ -82,9 +83,10 @@ void bind_compliant(nb::module_& m) {
           nb::arg("q"), nb::arg("v"), nb::arg("taus"), nb::arg("state"), nb::arg("dt"))
       .def(
           "initial_state",
-          [](CompliantIntegrator& integrator, const Vector& q, double tolerance) {
+          [](CompliantIntegrator& integrator, nb::handle q, double tolerance) {
             ModelTerms terms;
-            integrator.compute_terms(q, Vector::Zero(integrator.robot().nv), terms);
+            integrator.compute_terms(vector_argument(q, "q", integrator.robot().nq), Vector::Zero(integrator.robot().nv),
+                                     terms);
             return integrator.initial_state(terms, tolerance);
           },
           nb::arg("q"), nb::arg("tolerance") = 1e-6);

@@ -5,6 +5,7 @@
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
+#include <climits>
 #include <memory>
 
 #include "bind_arrays.hpp"
@@ -24,9 +25,12 @@ namespace stickinsect {
 
 namespace {
 
-std::optional<Mask> to_optional_mask(const nb::object& sequence) {
-  if (sequence.is_none()) return std::nullopt;
-  return truthy_mask(sequence);
+/// A mask argument that may be None (size ANY: the core's function checks it, with the reference's message).
+std::optional<Mask> optional_mask(nb::handle value, const char* name, long size = ANY) {
+  return optional_argument(value, mask_argument, name, size);
+}
+std::optional<FootMatrix> optional_feet(nb::handle value, const char* name, long rows = ANY) {
+  return optional_argument(value, feet_argument, name, rows);
 }
 
 nb::object rows_array(const std::vector<int>& rows) {
@@ -35,8 +39,10 @@ nb::object rows_array(const std::vector<int>& rows) {
   return nb::module_::import_("numpy").attr("array")(items, "dtype"_a = "int64");
 }
 
-const FootMatrix* pointer(const std::optional<FootMatrix>& matrix) { return matrix ? &*matrix : nullptr; }
-const Mask* pointer(const std::optional<Mask>& mask) { return mask ? &*mask : nullptr; }
+template <typename T>
+const T* pointer(const std::optional<T>& value) {
+  return value ? &*value : nullptr;
+}
 
 /// The sliding set, slip directions and new slips of a result with friction; None without.
 template <typename Result>
@@ -82,6 +88,7 @@ struct ContactCore {
   ModelData data;
   ModelTerms terms;
   bool has_state = false;
+  bool has_system = false;  ///< the system was reset at some state (its factors exist)
 
   void set_state(const Vector& q, const Vector& v) {
     compute_terms(*robot, data, q, v, terms);
@@ -89,25 +96,37 @@ struct ContactCore {
   }
   CartesianSystem& at_state(std::optional<bool> with_inertia) {
     if (!has_state) throw InvalidInputError("set_state(q, v) first");
-    if (with_inertia) system.reset(terms, *with_inertia);
+    if (with_inertia) {
+      system.reset(terms, *with_inertia);
+      has_system = true;
+    }
+    return system;
+  }
+  /// The system as last reset (by reset, contact_dynamics or impact): its factors must exist.
+  CartesianSystem& as_reset() {
+    at_state(std::nullopt);
+    if (!has_system) throw InvalidInputError("reset() first: the cartesian system is not set up");
     return system;
   }
 };
 
 // Python callable solve(mask) -> (force (N, 3), motion (N, 3), payload): the loops' test hook.
+// Its answer is checked as an argument would be: the loops index force and motion by foot.
 struct PythonSolve {
   nb::object function;
   void operator()(const Mask& active, SetSolution<nb::object>& out) const {
-    nb::tuple answer = nb::cast<nb::tuple>(function(mask_array(active)));
-    out.force = nb::cast<FootMatrix>(answer[0]);
-    out.motion = nb::cast<FootMatrix>(answer[1]);
-    out.payload = nb::borrow(answer[2]);
+    take(function(mask_array(active)), static_cast<long>(active.size()), out);
   }
   void operator()(const Mask& active, const Mask& slide, const FootMatrix& directions,
                   SetSolution<nb::object>& out) const {
-    nb::tuple answer = nb::cast<nb::tuple>(function(mask_array(active), mask_array(slide), directions));
-    out.force = nb::cast<FootMatrix>(answer[0]);
-    out.motion = nb::cast<FootMatrix>(answer[1]);
+    take(function(mask_array(active), mask_array(slide), directions), static_cast<long>(active.size()), out);
+  }
+  static void take(nb::handle answer, long n, SetSolution<nb::object>& out) {
+    if (!nb::isinstance<nb::tuple>(answer) || nb::len(answer) != 3)
+      throw InvalidInputError("solve must return a tuple (force, motion, payload), got " +
+                              std::string(nb::type_name(answer.type()).c_str()));
+    out.force = feet_argument(answer[0], "solve's force", n);
+    out.motion = feet_argument(answer[1], "solve's motion", n);
     out.payload = nb::borrow(answer[2]);
   }
 };
@@ -125,24 +144,55 @@ void bind_contact(nb::module_& m) {
       [](std::optional<double> mu, const std::string& d) { return check_friction_dynamics(mu, check_dynamics(d)); },
       "mu"_a.none(), "dynamics"_a);
   m.def(
-      "check_torque", [](int nv, const Vector& tau) { return check_torque(nv, tau); }, "nv"_a, "tau"_a);
+      "check_torque",
+      [](long nv, nb::handle tau) {
+        // tau[:6] is read: the body's six rows come first in any robot of the core.
+        return check_torque(static_cast<int>(count_argument(nv, "nv", 6, INT_MAX)), vector_argument(tau, "tau", ANY));
+      },
+      "nv"_a, "tau"_a);
   m.def(
-      "check_contact_mask", [](int n, nb::handle mask) { return mask_array(check_contact_mask(n, truthy_mask(mask))); },
+      "check_contact_mask",
+      [](long n, nb::handle mask) {
+        return mask_array(check_contact_mask(static_cast<int>(count_argument(n, "n_feet", 0, MAX_FEET)),
+                                             mask_argument(mask, "in_contact")));
+      },
       "n_feet"_a, "in_contact"_a);
-  m.def("tangential_parts", &tangential_parts, "vectors"_a, "normals"_a);
+  m.def(
+      "tangential_parts",
+      [](nb::handle vectors, nb::handle normals) {
+        const FootMatrix v = feet_argument(vectors, "vectors");
+        return tangential_parts(v, feet_argument(normals, "normals", v.rows()));
+      },
+      "vectors"_a, "normals"_a);
   m.def(
       "outside_cone",
-      [](const FootMatrix& f, const FootMatrix& n, double mu, nb::handle held) {
-        return mask_array(outside_cone(f, n, mu, truthy_mask(held)));
+      [](nb::handle forces, nb::handle normals, double mu, nb::handle held) {
+        const FootMatrix f = feet_argument(forces, "forces");
+        return mask_array(
+            outside_cone(f, feet_argument(normals, "normals", f.rows()), mu, mask_argument(held, "held", f.rows())));
       },
       "forces"_a, "normals"_a, "mu"_a, "held"_a);
-  m.def("unit_tangential", &unit_tangential, "forces"_a, "normals"_a);
-  m.def("solve_mixed", &solve_mixed, "A"_a, "rhs"_a);
+  m.def(
+      "unit_tangential",
+      [](nb::handle forces, nb::handle normals) {
+        const FootMatrix f = feet_argument(forces, "forces");
+        return unit_tangential(f, feet_argument(normals, "normals", f.rows()));
+      },
+      "forces"_a, "normals"_a);
+  m.def(
+      "solve_mixed",
+      [](nb::handle A, nb::handle rhs) {
+        const Vector b = vector_argument(rhs, "rhs", ANY);
+        return solve_mixed(matrix_argument(A, "A", b.size(), b.size()), b);
+      },
+      "A"_a, "rhs"_a);
   m.def(
       "active_set",
-      [](nb::handle candidates, nb::object solve, const FootMatrix& normals, double force_tolerance,
+      [](nb::handle candidates, nb::object solve, nb::handle normals, double force_tolerance,
          double motion_tolerance) {
-        auto [final_set, solution] = active_set<nb::object>(truthy_mask(candidates), PythonSolve{solve}, normals,
+        const Mask mask = mask_argument(candidates, "candidates");
+        const long n = count_argument(static_cast<long>(mask.size()), "the number of feet", 0, MAX_FEET);
+        auto [final_set, solution] = active_set<nb::object>(mask, PythonSolve{solve}, feet_argument(normals, "normals", n),
                                                             force_tolerance, motion_tolerance);
         return nb::make_tuple(mask_array(final_set), solution.payload);
       },
@@ -150,12 +200,15 @@ void bind_contact(nb::module_& m) {
       "unilateral.active_set with a Python solve(mask) -> (force, motion, payload).");
   m.def(
       "frictional_active_set",
-      [](nb::handle mask, nb::handle sliding, const FootMatrix& directions, const FootMatrix& normals, double mu,
-         nb::object solve, double force_tolerance, double motion_tolerance, bool unilateral, nb::object may_slip) {
-        const std::optional<Mask> may = to_optional_mask(may_slip);
-        auto set = frictional_active_set<nb::object>(truthy_mask(mask), truthy_mask(sliding), directions, normals, mu,
-                                                     PythonSolve{solve}, force_tolerance, motion_tolerance,
-                                                     unilateral, pointer(may));
+      [](nb::handle mask, nb::handle sliding, nb::handle directions, nb::handle normals, double mu, nb::object solve,
+         double force_tolerance, double motion_tolerance, bool unilateral, nb::handle may_slip) {
+        const Mask held = mask_argument(mask, "mask");
+        const long n = count_argument(static_cast<long>(held.size()), "the number of feet", 0, MAX_FEET);
+        const std::optional<Mask> may = optional_mask(may_slip, "may_slip", n);
+        auto set = frictional_active_set<nb::object>(
+            held, mask_argument(sliding, "sliding", n), feet_argument(directions, "directions", n),
+            feet_argument(normals, "normals", n), mu, PythonSolve{solve}, force_tolerance, motion_tolerance, unilateral,
+            pointer(may));
         return nb::make_tuple(mask_array(set.final), set.solution.payload, mask_array(set.slide), set.directions);
       },
       "mask"_a, "sliding"_a, "directions"_a, "normals"_a, "mu"_a, "solve"_a, "force_tolerance"_a,
@@ -169,68 +222,93 @@ void bind_contact(nb::module_& m) {
       .def_prop_ro("weight", [](const ContactCore& c) { return c.layout.weight; })
       .def_prop_ro("gravity", [](const ContactCore& c) { return c.layout.gravity; })
       .def_prop_ro("leg_names", [](const ContactCore& c) { return c.layout.leg_names; })
-      .def("set_state", &ContactCore::set_state, "q"_a, "v"_a, "Model terms at (q, v) (compute_terms).")
+      .def(
+          "set_state",
+          [](ContactCore& c, nb::handle q, nb::handle v) {
+            c.set_state(vector_argument(q, "q", c.robot->nq), vector_argument(v, "v", c.robot->nv));
+          },
+          "q"_a, "v"_a, "Model terms at (q, v) (compute_terms).")
       .def(
           "reset", [](ContactCore& c, bool with_inertia) { c.at_state(with_inertia); }, "with_inertia"_a = true,
           "CartesianSystem.reset at the current terms.")
       .def(
           "contact_dynamics",
-          [](ContactCore& c, const Vector& tau, nb::handle in_contact, const std::string& dynamics, bool unilateral,
-             std::optional<FootMatrix> normals, std::optional<double> friction, nb::object sliding,
-             std::optional<FootMatrix> slip_directions) {
+          [](ContactCore& c, nb::handle tau, nb::handle in_contact, const std::string& dynamics, bool unilateral,
+             nb::handle normals, std::optional<double> friction, nb::handle sliding, nb::handle slip_directions) {
             c.at_state(std::nullopt);
-            const std::optional<Mask> slide = to_optional_mask(sliding);
-            return dynamics_dict(contact_dynamics(c.system, c.terms, tau, truthy_mask(in_contact), dynamics, unilateral,
-                                                  pointer(normals), friction, pointer(slide),
-                                                  pointer(slip_directions)));
+            const long n = c.layout.n_feet;  // the masks' and normals' sizes the function checks itself
+            const std::optional<Mask> slide = optional_mask(sliding, "sliding");
+            const std::optional<FootMatrix> facing = optional_feet(normals, "normals");
+            const std::optional<FootMatrix> directions = optional_feet(slip_directions, "slip_directions", n);
+            nb::dict out = dynamics_dict(contact_dynamics(c.system, c.terms, vector_argument(tau, "tau", ANY),
+                                                          mask_argument(in_contact, "in_contact"), dynamics, unilateral,
+                                                          pointer(facing), friction, pointer(slide), pointer(directions)));
+            c.has_system = true;  // reset at the state by the dynamics
+            return out;
           },
           "tau"_a, "in_contact"_a, "dynamics"_a = "exact", "unilateral"_a = true, "normals"_a = nb::none(),
           "friction"_a = nb::none(), "sliding"_a = nb::none(), "slip_directions"_a = nb::none(),
           "rigid.contact_dynamics at the current state: a dict of the ContactDynamicsResult's members.")
       .def(
           "impact",
-          [](ContactCore& c, nb::handle in_contact, const std::string& dynamics, bool unilateral,
-             std::optional<FootMatrix> normals, std::optional<double> friction, nb::object sliding,
-             std::optional<FootMatrix> slip_directions, nb::object may_slip) {
+          [](ContactCore& c, nb::handle in_contact, const std::string& dynamics, bool unilateral, nb::handle normals,
+             std::optional<double> friction, nb::handle sliding, nb::handle slip_directions, nb::handle may_slip) {
             c.at_state(std::nullopt);
-            const std::optional<Mask> slide = to_optional_mask(sliding), may = to_optional_mask(may_slip);
-            return impact_dict(impact(c.system, c.terms, truthy_mask(in_contact), dynamics, unilateral, pointer(normals),
-                                      friction, pointer(slide), pointer(slip_directions), pointer(may)));
+            const long n = c.layout.n_feet;
+            const std::optional<Mask> slide = optional_mask(sliding, "sliding", n), may = optional_mask(may_slip, "may_slip");
+            const std::optional<FootMatrix> facing = optional_feet(normals, "normals");
+            const std::optional<FootMatrix> directions = optional_feet(slip_directions, "slip_directions", n);
+            nb::dict out = impact_dict(impact(c.system, c.terms, mask_argument(in_contact, "in_contact"), dynamics,
+                                              unilateral, pointer(facing), friction, pointer(slide), pointer(directions),
+                                              pointer(may)));
+            c.has_system = true;  // reset at the state by the impact
+            return out;
           },
           "in_contact"_a, "dynamics"_a = "exact", "unilateral"_a = true, "normals"_a = nb::none(),
           "friction"_a = nb::none(), "sliding"_a = nb::none(), "slip_directions"_a = nb::none(),
           "may_slip"_a = nb::none(), "impacts.impact at the current state (pre-impact v = the state's v).")
       .def(
           "project_velocity",
-          [](ContactCore& c, const Vector& v, nb::handle in_contact, const FootMatrix& target,
-             const std::string& dynamics, nb::object sliding, std::optional<FootMatrix> normals) {
-            const std::optional<Mask> slide = to_optional_mask(sliding);
-            return project_velocity(c.at_state(std::nullopt), v, truthy_mask(in_contact), target, check_dynamics(dynamics),
-                                    pointer(slide), pointer(normals));
+          [](ContactCore& c, nb::handle v, nb::handle in_contact, nb::handle target, const std::string& dynamics,
+             nb::handle sliding, nb::handle normals) {
+            CartesianSystem& s = c.as_reset();
+            const long n = c.layout.n_feet;
+            const std::optional<Mask> slide = optional_mask(sliding, "sliding", n);
+            const std::optional<FootMatrix> facing = optional_feet(normals, "normals", n);
+            return project_velocity(s, vector_argument(v, "v", c.layout.nv), mask_argument(in_contact, "in_contact", n),
+                                    feet_argument(target, "target_foot_velocities", n), check_dynamics(dynamics),
+                                    pointer(slide), pointer(facing));
           },
           "v"_a, "in_contact"_a, "target_foot_velocities"_a, "dynamics"_a = "exact", "sliding"_a = nb::none(),
           "normals"_a = nb::none(), "impacts.project_velocity with the system as last reset.")
+      .def("J_inverse", [](ContactCore& c) { return Matrix(c.as_reset().J_inverse()); })
+      .def("Lambda", [](ContactCore& c) { return Matrix(c.as_reset().Lambda()); })
       .def(
-          "J_inverse", [](ContactCore& c) { return Matrix(c.at_state(std::nullopt).J_inverse()); })
-      .def("Lambda", [](ContactCore& c) { return Matrix(c.at_state(std::nullopt).Lambda()); })
-      .def(
-          "solve_mass", [](ContactCore& c, const Vector& rhs) { return c.at_state(std::nullopt).solve_mass(rhs); },
+          "solve_mass",
+          [](ContactCore& c, nb::handle rhs) {
+            return c.as_reset().solve_mass(vector_argument(rhs, "rhs", c.layout.nv));
+          },
           "rhs"_a)
       .def(
           "cartesian_velocity",
-          [](ContactCore& c, const Vector& v) { return c.at_state(std::nullopt).cartesian_velocity(v); }, "v"_a)
+          [](ContactCore& c, nb::handle v) {
+            return c.as_reset().cartesian_velocity(vector_argument(v, "v", c.layout.nv));
+          },
+          "v"_a)
       .def(
           "cartesian_acceleration",
-          [](ContactCore& c, const Vector& a, nb::handle mask) {
-            CartesianSystem& s = c.at_state(std::nullopt);
+          [](ContactCore& c, nb::handle a, nb::handle mask) {
+            CartesianSystem& s = c.as_reset();
             const Vector drift = Eigen::Map<const Vector>(c.terms.foot_drift.data(), c.terms.foot_drift.size());
-            return cartesian_acceleration(s, a, drift, s.layout().contact_rows(truthy_mask(mask)));
+            return cartesian_acceleration(s, vector_argument(a, "a", c.layout.nv), drift,
+                                          s.layout().contact_rows(mask_argument(mask, "mask", c.layout.n_feet)));
           },
           "a"_a, "mask"_a)
       .def(
           "contact_factor",
           [](ContactCore& c, nb::handle mask) {
-            const ContactFactor& f = c.at_state(std::nullopt).contact_factor(truthy_mask(mask));
+            CartesianSystem& s = c.as_reset();
+            const ContactFactor& f = s.contact_factor(mask_argument(mask, "mask", c.layout.n_feet));
             nb::dict out;
             out["rows"] = rows_array(f.rows);
             out["J_c"] = f.J_c;
@@ -242,40 +320,50 @@ void bind_contact(nb::module_& m) {
           "mask"_a)
       .def(
           "velocity_jump",
-          [](ContactCore& c, const Vector& v, nb::handle mask, std::optional<Vector> target) {
+          [](ContactCore& c, nb::handle v, nb::handle mask, nb::handle target) {
+            CartesianSystem& s = c.as_reset();
+            const Mask held = mask_argument(mask, "mask", c.layout.n_feet);
+            const std::optional<Vector> values = optional_argument(target, vector_argument, "target", 3L * count(held));
             Vector v_after, impulses;
-            velocity_jump(c.at_state(std::nullopt), v, truthy_mask(mask), target ? &*target : nullptr, v_after, impulses);
+            velocity_jump(s, vector_argument(v, "v", c.layout.nv), held, pointer(values), v_after, impulses);
             return nb::make_tuple(v_after, impulses);
           },
           "v"_a, "mask"_a, "target"_a = nb::none())
       .def(
           "exact_solve",
-          [](ContactCore& c, const Vector& a0, nb::handle mask) {
+          [](ContactCore& c, nb::handle a0, nb::handle mask) {
+            CartesianSystem& s = c.as_reset();
             Vector a, xddot;
             FootMatrix forces;
             const Vector drift = Eigen::Map<const Vector>(c.terms.foot_drift.data(), c.terms.foot_drift.size());
-            exact_solve(c.at_state(std::nullopt), a0, drift, truthy_mask(mask), a, xddot, forces);
+            exact_solve(s, vector_argument(a0, "a0", c.layout.nv), drift, mask_argument(mask, "mask", c.layout.n_feet), a,
+                        xddot, forces);
             return nb::make_tuple(a, xddot, forces);
           },
           "a0"_a, "mask"_a)
       .def(
           "sliding_solve",
-          [](ContactCore& c, const Vector& a0, nb::handle stick, nb::handle slide, const FootMatrix& normals,
-             const FootMatrix& directions, double mu) {
+          [](ContactCore& c, nb::handle a0, nb::handle stick, nb::handle slide, nb::handle normals,
+             nb::handle directions, double mu) {
+            CartesianSystem& s = c.as_reset();
+            const long n = c.layout.n_feet;
             Vector a, xddot;
             FootMatrix forces;
             const Vector drift = Eigen::Map<const Vector>(c.terms.foot_drift.data(), c.terms.foot_drift.size());
-            sliding_solve(c.at_state(std::nullopt), a0, drift, truthy_mask(stick), truthy_mask(slide), normals, directions,
-                          mu, a, xddot, forces);
+            sliding_solve(s, vector_argument(a0, "a0", c.layout.nv), drift, mask_argument(stick, "stick", n),
+                          mask_argument(slide, "slide", n), feet_argument(normals, "normals", n),
+                          feet_argument(directions, "directions", n), mu, a, xddot, forces);
             return nb::make_tuple(a, xddot, forces);
           },
           "a0"_a, "stick"_a, "slide"_a, "normals"_a, "directions"_a, "mu"_a)
       .def(
           "mixed_system",
-          [](ContactCore& c, nb::handle stick, nb::handle slide, const FootMatrix& normals,
-             const FootMatrix& directions, double mu) {
+          [](ContactCore& c, nb::handle stick, nb::handle slide, nb::handle normals, nb::handle directions, double mu) {
+            CartesianSystem& s = c.as_reset();
+            const long n = c.layout.n_feet;
             MixedSystem mixed;
-            mixed_system(c.at_state(std::nullopt), truthy_mask(stick), truthy_mask(slide), normals, directions, mu, mixed);
+            mixed_system(s, mask_argument(stick, "stick", n), mask_argument(slide, "slide", n),
+                         feet_argument(normals, "normals", n), feet_argument(directions, "directions", n), mu, mixed);
             nb::dict out;
             out["rows"] = rows_array(mixed.rows);
             out["sliders"] = rows_array(mixed.sliders);

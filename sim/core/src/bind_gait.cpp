@@ -10,21 +10,17 @@
 
 #include <tuple>
 
+#include "bind_arrays.hpp"
 #include "bindings.hpp"
 #include "cpg.hpp"
-#include "python_text.hpp"
 #include "errors.hpp"
 #include "foot_path.hpp"
 #include "leg_controller.hpp"
+#include "python_text.hpp"
 
 namespace nb = nanobind;
 
 namespace stickinsect {
-
-namespace {
-
-
-}  // namespace
 
 void bind_gait(nb::module_& m) {
   using OptD = std::optional<double>;
@@ -93,11 +89,13 @@ void bind_gait(nb::module_& m) {
       .def(
           "desired",
           [](const FootPath& f, const Vector& theta, const Vector& rates) {
+            check_size("theta", theta.size(), f.n_legs());  // desired itself does not check (the walk's call)
+            check_size("rates", rates.size(), f.n_legs());
             FootMatrix position, velocity;
             f.desired(theta, rates, position, velocity);
             return std::make_pair(position, velocity);
           },
-          nb::arg("theta"), nb::arg("rates"), "desired_scalar (no checks; theta in [0, 2)).")
+          nb::arg("theta"), nb::arg("rates"), "desired_scalar (theta in [0, 2); the shapes checked only).")
       .def(
           "desired_checked",
           [](const FootPath& f, const Vector& theta, const Vector& rates) {
@@ -109,6 +107,7 @@ void bind_gait(nb::module_& m) {
       .def(
           "relative",
           [](const FootPath& f, const Vector& theta) {
+            check_size("theta", theta.size(), f.n_legs());
             FootMatrix position, derivative;
             f.relative(theta, position, derivative);
             return std::make_pair(position, derivative);
@@ -136,26 +135,31 @@ void bind_gait(nb::module_& m) {
       .def("compensated", &LegController::compensated, nb::arg("in_contact"), nb::arg("in_stance"))
       .def(
           "torques",
-          [](const LegController& c, const FootMatrix& desired, const FootMatrix& desired_velocity,
-             const FootMatrix& actual, const FootMatrix& actual_velocity, const std::vector<Matrix3>& jacobians,
-             const FootMatrix& gravity_legs, const Mask& in_contact, const Mask& in_stance) {
+          [](const LegController& c, nb::handle desired, nb::handle desired_velocity, nb::handle actual,
+             nb::handle actual_velocity, const std::vector<Matrix3>& jacobians, nb::handle gravity_legs,
+             nb::handle in_contact, nb::handle in_stance) {
+            const long n = static_cast<long>(jacobians.size());  // every per-leg argument has n rows
+            const FootMatrix x_d = feet_argument(desired, "desired", n);  // in order: the first wrong one is named
+            const FootMatrix xdot_d = feet_argument(desired_velocity, "desired_velocity", n);
+            const FootMatrix x = feet_argument(actual, "actual", n);
+            const FootMatrix xdot = feet_argument(actual_velocity, "actual_velocity", n);
+            const FootMatrix gravity = feet_argument(gravity_legs, "gravity_legs", n);
+            const Mask contact = mask_argument(in_contact, "in_contact", n);
             FootMatrix out;
-            c.torques(desired, desired_velocity, actual, actual_velocity, jacobians, gravity_legs, in_contact,
-                      in_stance, out);
+            c.torques(x_d, xdot_d, x, xdot, jacobians, gravity, contact, mask_argument(in_stance, "in_stance", n), out);
             return out;
           },
           nb::arg("desired"), nb::arg("desired_velocity"), nb::arg("actual"), nb::arg("actual_velocity"),
           nb::arg("leg_jacobians_body"), nb::arg("gravity_legs"), nb::arg("in_contact"), nb::arg("in_stance"))
       .def_static(
           "foot_velocities_body",
-          [](const std::vector<Matrix3>& jacobians, const FootMatrix& leg_rates) {
+          [](const std::vector<Matrix3>& jacobians, nb::handle leg_rates) {
             FootMatrix out;
-            LegController::foot_velocities_body(jacobians, leg_rates, out);
+            LegController::foot_velocities_body(
+                jacobians, feet_argument(leg_rates, "leg_rates", static_cast<long>(jacobians.size())), out);
             return out;
           },
           nb::arg("leg_jacobians_body"), nb::arg("leg_rates"));
-
-  // The message formatters, so that tests can hold them to Python's repr and numpy's str.
 }
 
 }  // namespace stickinsect

@@ -3,7 +3,11 @@
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
+#include <stdexcept>
+
+#include "bind_arrays.hpp"
 #include "bindings.hpp"
+#include "errors.hpp"
 #include "model_terms.hpp"
 
 namespace nb = nanobind;
@@ -24,8 +28,17 @@ struct TermsWorkspace {
 
 void bind_model(nb::module_& m) {
   nb::class_<Robot>(m, "Robot", "The robot as Pinocchio's C++ model (insect.robot.LeggedRobot).")
-      .def(nb::init<const std::string&, const std::vector<std::string>&, double>(), nb::arg("urdf_path"),
-           nb::arg("foot_frames"), nb::arg("singular_tolerance") = 1e-5)
+      .def(
+          "__init__",
+          [](Robot* self, const std::string& urdf_path, const std::vector<std::string>& foot_frames,
+             double singular_tolerance) {
+            try {
+              new (self) Robot(urdf_path, foot_frames, singular_tolerance);
+            } catch (const std::invalid_argument& error) {  // Pinocchio's and ours: a file or frame that is not there
+              throw InvalidInputError(error.what());
+            }
+          },
+          nb::arg("urdf_path"), nb::arg("foot_frames"), nb::arg("singular_tolerance") = 1e-5)
       .def_prop_ro("nq", [](const Robot& r) { return r.nq; })
       .def_prop_ro("nv", [](const Robot& r) { return r.nv; })
       .def_prop_ro("n_feet", [](const Robot& r) { return r.n_feet; })
@@ -34,10 +47,10 @@ void bind_model(nb::module_& m) {
       .def_prop_ro("attachment_points", [](const Robot& r) { return r.attachment_points; })
       .def(
           "compute_terms",
-          [](const Robot& robot, const Vector& q, const Vector& v) {
+          [](const Robot& robot, nb::handle q, nb::handle v) {
             ModelData data(robot);
             ModelTerms terms;
-            compute_terms(robot, data, q, v, terms);
+            compute_terms(robot, data, vector_argument(q, "q", robot.nq), vector_argument(v, "v", robot.nv), terms);
             nb::dict out;
             out["M"] = terms.M;
             out["nonlinear_effects"] = terms.nonlinear_effects;
@@ -56,7 +69,12 @@ void bind_model(nb::module_& m) {
             return out;
           },
           nb::arg("q"), nb::arg("v"), "The model terms at (q, v) as a dict of arrays (for tests).")
-      .def("integrate", &integrate, nb::arg("q"), nb::arg("dv"));
+      .def(
+          "integrate",
+          [](const Robot& robot, nb::handle q, nb::handle dv) {
+            return integrate(robot, vector_argument(q, "q", robot.nq), vector_argument(dv, "dv", robot.nv));
+          },
+          nb::arg("q"), nb::arg("dv"));
 
   nb::class_<ModelTerms>(m, "ModelTerms", "The model terms at one state (insect.robot.ModelTerms); views, read-only.")
       .def_ro("q", &ModelTerms::q)
@@ -76,6 +94,8 @@ void bind_model(nb::module_& m) {
       .def(
           "compute",
           [](TermsWorkspace& w, const Vector& q, const Vector& v) -> const ModelTerms& {
+            check_size("q", q.size(), w.robot.nq);  // typed (no conversion of ours): the benchmark's hot call
+            check_size("v", v.size(), w.robot.nv);
             compute_terms(w.robot, w.data, q, v, w.terms);
             return w.terms;
           },

@@ -7,6 +7,7 @@
 
 #include "bind_arrays.hpp"
 #include "bindings.hpp"
+#include "errors.hpp"
 #include "qp_distributor.hpp"
 
 namespace nb = nanobind;
@@ -15,9 +16,19 @@ namespace stickinsect {
 
 namespace {
 
-using BoolVector = Eigen::Matrix<bool, Eigen::Dynamic, 1>;
+/// The arguments of a distribution, checked and converted (n: the feet; ANY where the distributor
+/// checks them itself, with the reference's messages).
+struct Problem {
+  Problem(nb::handle feet_, nb::handle in_contact_, nb::handle wrench_, long n = ANY)
+      : feet(feet_argument(feet_, "feet", n)),
+        in_contact(mask_argument(in_contact_, "in_contact", n)),
+        wrench(vector_argument(wrench_, "wrench", 6)) {}
+  FootMatrix feet;
+  Mask in_contact;
+  Vector6 wrench;
+};
 
-Mask to_mask(const BoolVector& v) { return Mask(v.data(), v.data() + v.size()); }
+Matrix3 ground_frame_argument(nb::handle frame) { return matrix_argument(frame, "ground_frame", 3, 3); }
 
 }  // namespace
 
@@ -40,26 +51,32 @@ void bind_qp(nb::module_& m) {
 
   nb::class_<QpDistributor>(m, "QpDistributor",
                             "The QP force distribution on OSQP (control.forces.qp.QPForceDistributor).")
-      .def(nb::init<int, const QpSettings&>(), nb::arg("n_feet"), nb::arg("settings") = QpSettings())
+      .def(
+          "__init__",
+          [](QpDistributor* self, long n_feet, const QpSettings& settings) {
+            new (self) QpDistributor(static_cast<int>(at_most(n_feet, "n_feet", MAX_FEET)), settings);
+          },
+          nb::arg("n_feet"), nb::arg("settings") = QpSettings())
       .def(
           "distribute",
-          [](QpDistributor& self, const FootMatrix& feet, const BoolVector& in_contact, const Vector6& wrench,
-             const Matrix3& ground_frame) {
-            return distribution_dict(self.distribute(feet, to_mask(in_contact), wrench, ground_frame));
+          [](QpDistributor& self, nb::handle feet, nb::handle in_contact, nb::handle wrench, nb::handle ground_frame) {
+            const Problem p(feet, in_contact, wrench);
+            return distribution_dict(self.distribute(p.feet, p.in_contact, p.wrench, ground_frame_argument(ground_frame)));
           },
           nb::arg("feet"), nb::arg("in_contact"), nb::arg("wrench"), nb::arg("ground_frame"))
       .def(
           "distribute_with_solver",
-          [](QpDistributor& self, const FootMatrix& feet, const BoolVector& in_contact, const Vector6& wrench,
-             const Matrix3& ground_frame) {
-            return distribution_dict(self.distribute_with_solver(feet, to_mask(in_contact), wrench, ground_frame));
+          [](QpDistributor& self, nb::handle feet, nb::handle in_contact, nb::handle wrench, nb::handle ground_frame) {
+            const Problem p(feet, in_contact, wrench);
+            return distribution_dict(self.distribute_with_solver(p.feet, p.in_contact, p.wrench, ground_frame_argument(ground_frame)));
           },
           nb::arg("feet"), nb::arg("in_contact"), nb::arg("wrench"), nb::arg("ground_frame"),
           "The OSQP path even where the closed form would answer (for tests).")
       .def(
           "scaled_problem",
-          [](QpDistributor& self, const FootMatrix& feet, const BoolVector& in_contact, const Vector6& wrench) {
-            self.compute_scaled_problem(feet, to_mask(in_contact), wrench);
+          [](QpDistributor& self, nb::handle feet, nb::handle in_contact, nb::handle wrench) {
+            const Problem p(feet, in_contact, wrench, self.n_feet());  // unchecked by the distributor
+            self.compute_scaled_problem(p.feet, p.in_contact, p.wrench);
             return nb::make_tuple(Matrix(self.P()), Vector(self.q()), self.force_scale());
           },
           nb::arg("feet"), nb::arg("in_contact"), nb::arg("wrench"),

@@ -2,6 +2,7 @@
 #include <nanobind/eigen/dense.h>
 #include <nanobind/stl/string.h>
 
+#include "bind_arrays.hpp"
 #include "bindings.hpp"
 #include "python_text.hpp"
 
@@ -11,8 +12,8 @@ namespace stickinsect {
 
 void bind_text(nb::module_& m) {
   m.def("python_repr", &python_repr, nb::arg("x"));
-  m.def("numpy_str", &numpy_str, nb::arg("x"));
-  m.def("python_list", nb::overload_cast<const Eigen::VectorXd&>(&python_list), nb::arg("x"));
+  m.def("numpy_str", [](nb::handle x) { return numpy_str(vector_argument(x, "x", ANY)); }, nb::arg("x"));
+  m.def("python_list", [](nb::handle x) { return python_list(vector_argument(x, "x", ANY)); }, nb::arg("x"));
   m.def("python_str", &python_str, nb::arg("s"));
 }
 

@@ -8,10 +8,15 @@
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
+#include <climits>
 #include <memory>
+#include <string>
 
+#include "applied_force.hpp"
+#include "bind_arrays.hpp"
 #include "bindings.hpp"
 #include "compliant_integrator.hpp"
+#include "errors.hpp"
 #include "fallback_distributor.hpp"
 #include "qp_distributor.hpp"
 #include "svd_distributor.hpp"
@@ -21,26 +26,6 @@ namespace nb = nanobind;
 using namespace nb::literals;
 
 namespace stickinsect {
-
-namespace {
-
-template <typename T>
-T* buffer(const nb::dict& buffers, const char* name) {
-  auto array = nb::cast<nb::ndarray<T, nb::c_contig, nb::device::cpu>>(buffers[name]);
-  return array.data();
-}
-
-}  // namespace
-
-SampleBuffers sample_buffers(const nb::dict& b) {
-  return SampleBuffers{buffer<double>(b, "time"),           buffer<double>(b, "q"),
-                       buffer<double>(b, "v"),              buffer<double>(b, "phases"),
-                       buffer<double>(b, "contact_forces"), buffer<double>(b, "foot_positions"),
-                       buffer<double>(b, "foot_positions_body"), buffer<double>(b, "desired_foot_positions_body"),
-                       buffer<double>(b, "euler_zyx"),      buffer<double>(b, "push_force"),
-                       buffer<double>(b, "r"),              buffer<bool>(b, "in_stance"),
-                       buffer<bool>(b, "in_contact"),       buffer<bool>(b, "sliding")};
-}
 
 namespace {
 
@@ -55,6 +40,21 @@ std::unique_ptr<ForceDistributor> make_distributor(int n_feet, const std::string
   if (!fallback_to_svd) return distributor;
   return std::make_unique<FallbackDistributor>(std::move(distributor),
                                                std::make_unique<SvdDistributor>(n_feet, length_scale, svd_drop));
+}
+
+/// The most steps between two samples: a bound on the steps one run() takes per sample, so that a
+/// call returns (the configurations record at most every few thousand steps).
+constexpr long MAX_RECORD_EVERY = 10'000'000;
+
+/// The parts must be the robot's size: the walk indexes them by its feet.
+void check_parts(const Robot& robot, const Cpg& gait_generator, const FootPath& foot_path, const ContactState& contact) {
+  const auto refuse = [&](const char* part, long n) {
+    throw InvalidInputError(std::string(part) + " must have the robot's " + std::to_string(robot.n_feet) +
+                            " legs, got " + std::to_string(n));
+  };
+  if (gait_generator.n_legs() != robot.n_feet) refuse("gait_generator", gait_generator.n_legs());
+  if (foot_path.n_legs() != robot.n_feet) refuse("foot_path", foot_path.n_legs());
+  if (contact.n_feet() != robot.n_feet) refuse("contact", contact.n_feet());
 }
 
 }  // namespace
@@ -75,8 +75,9 @@ void bind_walk(nb::module_& m) {
              long record_every,
              double start_time, double fall_height, double fall_tilt, double push_force, const Vector3& push_vector,
              double push_time, double push_duration, double ramp_from, std::optional<double> ramp_r_to, double ramp_start,
-             double ramp_duration, const Vector& q, const Vector& v, const ContactState& contact, long step,
+             double ramp_duration, nb::handle q, nb::handle v, const ContactState& contact, long step,
              long row, nb::dict tally) {
+            check_parts(robot, gait_generator, foot_path, contact);
             ControllerSettings settings{support_rule_from_string(support_legs), support_margin, height_from_feet,
                                         nominal_phase_rate, matched_swing, stride_length, r};
             auto controller = std::make_unique<WalkingController>(
@@ -92,15 +93,16 @@ void bind_walk(nb::module_& m) {
                                                            tangential_damping, friction, std::move(ground));
             else
               throw InvalidInputError("the core has no contact model " + contact_model);
-            WalkSettings walk{dt, record_every, start_time, fall_height, fall_tilt, push_force, push_vector,
+            WalkSettings walk{check_time_step(dt), count_argument(record_every, "record_every", 1, MAX_RECORD_EVERY), start_time, fall_height, fall_tilt, push_force, push_vector,
                               push_time, push_duration, ramp_r_to.has_value(), ramp_from, ramp_r_to.value_or(ramp_from),
                               ramp_start, ramp_duration};
             Tally counts{nb::cast<long>(tally["steps"]),          nb::cast<int>(tally["legs_dropped"]),
                          nb::cast<int>(tally["fallbacks"]),      nb::cast<int>(tally["slip_events"]),
                          nb::cast<int>(tally["min_legs_down"]),  nb::cast<double>(tally["max_joint_torque"]),
                          nb::cast<double>(tally["force_residual"])};
-            new (self) Walk(robot, std::move(controller), std::move(feet), walk, q, v, contact, step, row,
-                            counts);
+            new (self) Walk(robot, std::move(controller), std::move(feet), walk, vector_argument(q, "q", robot.nq),
+                            vector_argument(v, "v", robot.nv), contact, count_argument(step, "step", 0, LONG_MAX),
+                            count_argument(row, "row", 0, LONG_MAX), counts);
           },
           "robot"_a, "gait_generator"_a, "foot_path"_a, "leg_controller"_a, "body_controller"_a, "method"_a,
           "length_scale"_a, "svd_drop"_a, "qp"_a.none(), "fallback_to_svd"_a, "support_legs"_a, "support_margin"_a,
@@ -113,8 +115,9 @@ void bind_walk(nb::module_& m) {
           nb::keep_alive<1, 2>())
       .def(
           "run",
-          [](Walk& walk, nb::dict buffers, int max_samples, long n_steps, long steady_from) {
-            const SampleBuffers out = sample_buffers(buffers);
+          [](Walk& walk, nb::handle buffers, long max_samples, long n_steps, long steady_from) {
+            const SampleBuffers out =
+                sample_buffers(buffers, walk.robot(), walk.rows_needed(max_samples, n_steps, steady_from));
             nb::gil_scoped_release release;
             walk.run(out, max_samples, n_steps, steady_from);
           },

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+
+#include "errors.hpp"
 
 namespace stickinsect {
 
@@ -108,8 +111,21 @@ void Walk::complete_step() {
   advance(controller->output(), resume_pushing_);
 }
 
-void Walk::run(const SampleBuffers& buffers, int max_samples, long n_steps, long steady_from) {
-  int written = 0;
+long Walk::rows_needed(long max_samples, long n_steps, long steady_from) const {
+  if (max_samples < 1) throw InvalidInputError("max_samples must be >= 1, got " + std::to_string(max_samples));
+  if (steady_from < 0) throw InvalidInputError("steady_from must be >= 0, got " + std::to_string(steady_from));
+  if (finished) return row;
+  const long first = step_ + (resume_ ? 1 : 0);  // run() first completes a step it stopped before
+  if (n_steps < first)
+    throw InvalidInputError("n_steps must be >= the walk's next step " + std::to_string(first) + ", got " +
+                            std::to_string(n_steps));
+  const long every = settings_.record_every;
+  const long samples = n_steps / every - (first + every - 1) / every + 1;  // steps k*every in [first, n_steps]
+  return row + std::min(max_samples, samples);
+}
+
+void Walk::run(const SampleBuffers& buffers, long max_samples, long n_steps, long steady_from) {
+  long written = 0;
   const int n = robot_.n_feet;
   complete_step();
   while (!finished) {

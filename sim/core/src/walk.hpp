@@ -56,7 +56,12 @@ class Walk {
   /// ``row`` on), step ``n_steps`` is done, or the body falls. Throws the errors of the
   /// controller and integrator (SingularJacobianError, NonFiniteError, SolverError) with the
   /// state left at the last completed step and ``row`` after the samples written.
-  void run(const SampleBuffers& buffers, int max_samples, long n_steps, long steady_from);
+  void run(const SampleBuffers& buffers, long max_samples, long n_steps, long steady_from);
+  /// The buffer rows run(max_samples, n_steps, steady_from) may write end before the returned row
+  /// (the buffers need that many). Raises InvalidInputError unless max_samples >= 1, steady_from
+  /// >= 0 and n_steps is not before the walk's next step (a run past n_steps would never end).
+  long rows_needed(long max_samples, long n_steps, long steady_from) const;
+  const Robot& robot() const { return robot_; }
 
   const Vector& q() const { return terms_->q; }
   const Vector& v() const { return terms_->v; }
