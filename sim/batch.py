@@ -34,6 +34,10 @@ from stickinsect.sim.metrics import second_half_start
 from stickinsect.sim.results import SimulationResult
 from stickinsect.sim.simulation import Run, Simulation, falls_recorded
 
+#: The most samples one :meth:`Batch.advance` asks of a world (the core counts them in a C long);
+#: a world stops at the end of its run before that anyway.
+MAX_SAMPLES = int(np.iinfo(np.int64).max)
+
 
 def default_threads() -> int:
     """The threads a batch uses by default: the cores this process may run on."""
@@ -50,22 +54,27 @@ class Batch:
     configs : iterable of SimulationConfig
         One world each, in order; each runs for its ``duration``.
     threads : int, optional
-        Threads of the pool, the calling one included (default :func:`default_threads`).
+        Threads of the pool, the calling one included (default :func:`default_threads`), at most
+        ``_core.MAX_THREADS``.
     robot : StickInsect, optional
         The robot every world uses (default ``insect.load()``, loaded once for all).
 
     Raises
     ------
     InvalidInputError
-        If ``threads`` < 1, or naming the index of a configuration that cannot start.
+        If ``threads`` is outside [1, ``_core.MAX_THREADS``], or naming the index of a
+        configuration that cannot start.
+    StickInsectError
+        If a thread cannot be started (the system's limit on threads or memory); the threads
+        already started are stopped first.
     """
 
     def __init__(
         self, configs: Iterable[SimulationConfig], threads: int | None = None, robot: StickInsect | None = None
     ) -> None:
         threads = default_threads() if threads is None else threads
-        if not (isinstance(threads, int) and threads >= 1):
-            raise InvalidInputError(f"threads must be an integer >= 1, got {threads!r}")
+        if not (isinstance(threads, int) and 1 <= threads <= _core.MAX_THREADS):
+            raise InvalidInputError(f"threads must be an integer in [1, {_core.MAX_THREADS}], got {threads!r}")
         self.robot = robot if robot is not None else load()
         self._pool = _core.Batch(threads)
         self.simulations: list[Simulation] = []
@@ -90,8 +99,15 @@ class Batch:
         self._runs.append(run)
         self._walks.append(walk)
 
+    def _world(self, index: object) -> int:
+        """``index`` checked: a world of this batch."""
+        if not (isinstance(index, (int, np.integer)) and not isinstance(index, bool) and 0 <= index < len(self)):
+            raise InvalidInputError(f"world index must be an integer in [0, {len(self) - 1}], got {index!r}")
+        return int(index)
+
     def reset(self, index: int, config: SimulationConfig) -> None:
         """Replace world ``index`` by a new run of ``config`` from its initial condition."""
+        index = self._world(index)
         self.simulations[index], self._runs[index], self._walks[index] = self._start(index, config)
         self._failed.discard(index)
         self._ran.discard(index)
@@ -111,11 +127,12 @@ class Batch:
 
     def on_core(self, index: int) -> bool:
         """World ``index`` runs on the core (else on the Python backend, in :meth:`results`)."""
-        return self._walks[index] is not None
+        return self._walks[self._world(index)] is not None
 
     def finished(self, index: int) -> bool:
         """World ``index``'s run is over: its last step is recorded, or it fell (on the Python
         backend: its run is done, in :meth:`results`)."""
+        index = self._world(index)
         walk = self._walks[index]
         if walk is None:
             return index in self._ran
@@ -131,9 +148,11 @@ class Batch:
         objects (a world whose step failed hands them over at once). Python-backend worlds are
         not stepped here (see :meth:`results`).
         """
-        if not (isinstance(samples, (int, np.integer)) and samples >= 1):
-            raise InvalidInputError(f"samples must be an integer >= 1, got {samples!r}")
-        chosen = range(len(self)) if indices is None else indices
+        if not (isinstance(samples, (int, np.integer)) and 1 <= samples <= MAX_SAMPLES):
+            raise InvalidInputError(f"samples must be an integer in [1, {MAX_SAMPLES}], got {samples!r}")
+        chosen = range(len(self)) if indices is None else [self._world(i) for i in indices]
+        if len(set(chosen)) != len(chosen):
+            raise InvalidInputError(f"indices must be distinct, got {list(chosen)}")
         stepped: list[int] = []  # the unfinished core worlds, and their walks
         walks: list[CoreWalk] = []
         for i in chosen:
@@ -164,16 +183,27 @@ class Batch:
 
     def latest(self, index: int) -> dict[str, np.ndarray]:
         """World ``index``'s last recorded sample: every recorded quantity
-        (:data:`~stickinsect.sim.history.RECORDED_NAMES`), views into its history's buffers."""
+        (:data:`~stickinsect.sim.history.RECORDED_NAMES`), views into its history's buffers.
+
+        Raises
+        ------
+        InvalidInputError
+            If ``index`` is no world's, or the world has recorded no sample yet (before its
+            first :meth:`advance`: its buffers hold no sample).
+        """
+        index = self._world(index)
         history = self._runs[index].history
+        if history.count == 0:
+            raise InvalidInputError(f"world {index} has recorded no sample yet: advance() first")
         return {name: buffer[history.count - 1] for name, buffer in history.buffers.items()}
 
     def walk(self, index: int) -> CoreWalk | None:
         """World ``index``'s core walk (:class:`~stickinsect.sim.core.CoreWalk`; None on Python)."""
-        return self._walks[index]
+        return self._walks[self._world(index)]
 
     def fall_reason(self, index: int) -> str | None:
         """Why world ``index`` fell (None while it stands)."""
+        index = self._world(index)
         walk = self._walks[index]
         if walk is None or index in self._failed:
             return self._runs[index].tally.fall_reason
@@ -181,6 +211,7 @@ class Batch:
 
     def result(self, index: int) -> SimulationResult:
         """World ``index``'s result so far (the samples recorded up to now)."""
+        index = self._world(index)
         simulation, run, walk = self.simulations[index], self._runs[index], self._walks[index]
         if walk is not None and index not in self._failed:
             walk.store(simulation, run.tally)  # the Python objects take the walk's state and tallies
@@ -222,4 +253,4 @@ def simulate_many(configs: Iterable[SimulationConfig], threads: int | None = Non
     return Batch(configs, threads=threads).results()
 
 
-__all__ = ["Batch", "default_threads", "simulate_many"]
+__all__ = ["MAX_SAMPLES", "Batch", "default_threads", "simulate_many"]

@@ -120,3 +120,34 @@ def test_bad_arguments_raise_the_projects_error():
         Batch([C(duration=0.1), {"duration": 0.1}], threads=1)
     with pytest.raises(InvalidInputError, match="samples"):
         Batch([C(duration=0.1)]).advance(0)
+
+
+def test_latest_before_any_sample_is_refused_not_uninitialised_memory():
+    """Issue 26, D10: latest(0) before advance read an empty buffer's row -1 (time 6.9e-310)."""
+    batch = Batch([C(duration=0.02)], threads=1)
+    with pytest.raises(InvalidInputError, match=r"world 0 has recorded no sample yet: advance\(\) first"):
+        batch.latest(0)
+    batch.advance(1)
+    assert batch.latest(0)["time"] == 0.0
+
+
+def test_advance_names_the_limit_and_refuses_indices_of_no_world():
+    """Issue 26, D10: advance(2**31) raised nanobind's TypeError and advance(1, [-1]) stepped the
+    last world. A count up to the limit runs the worlds to their end."""
+    config = C(duration=0.02)
+    batch = Batch([config, config.replace(seed=1)], threads=1)
+    limit = r"samples must be an integer in \[1, 9223372036854775807\], got 9223372036854775808"
+    with pytest.raises(InvalidInputError, match=limit):
+        batch.advance(2**63)
+    for indices, message in (([-1], r"\[0, 1\], got -1"), ([2], r"\[0, 1\], got 2"), ([0, 0], "distinct")):
+        with pytest.raises(InvalidInputError, match=message):
+            batch.advance(1, indices)
+    with pytest.raises(InvalidInputError, match=r"world index must be an integer in \[0, 1\], got 5"):
+        batch.latest(5)
+    assert batch.advance(2**31, [1]).keys() == {1} and batch.finished(1) and not batch.finished(0)
+    _assert_identical(simulate(config.replace(seed=1)), batch.result(1))
+
+
+def test_threads_above_the_cores_bound_are_refused():
+    with pytest.raises(InvalidInputError, match=r"threads must be an integer in \[1, 1024\], got 2000"):
+        Batch([C()], threads=2000)
