@@ -123,11 +123,13 @@ T* sample_buffer(const nb::dict& buffers, const char* name, const Shape& width, 
       throw InvalidInputError(wanted + ", got " + std::string(nb::type_name(value.type()).c_str()));
     const auto flag = [&](const char* name) { return PyObject_IsTrue(value.attr("flags").attr(name).ptr()) == 1; };
     throw InvalidInputError(wanted + ", got dtype " + text_of(value.attr("dtype")) +
-                            (flag("c_contiguous") ? "" : ", not C-contiguous") + (flag("writeable") ? "" : ", read-only"));
+                            (flag("c_contiguous") ? "" : ", not C-contiguous") +
+                            (flag("writeable") ? "" : ", read-only"));
   }
   Shape shape(array.ndim());
   for (std::size_t k = 0; k < shape.size(); ++k) shape[k] = static_cast<long>(array.shape(k));
-  if (!shape_matches(shape, expected) || shape[0] < rows) throw InvalidInputError(wanted + ", got " + shape_text(shape));
+  if (!shape_matches(shape, expected) || shape[0] < rows)
+    throw InvalidInputError(wanted + ", got " + shape_text(shape));
   return array.data();
 }
 
@@ -136,7 +138,8 @@ T* sample_buffer(const nb::dict& buffers, const char* name, const Shape& width, 
 long at_most(long value, const char* name, long high) {
   if (value < INT_MIN) return count_argument(value, name, INT_MIN, high);  // the core takes an int
   if (value > high)
-    throw InvalidInputError(std::string(name) + " must be <= " + std::to_string(high) + ", got " + std::to_string(value));
+    throw InvalidInputError(std::string(name) + " must be <= " + std::to_string(high) + ", got " +
+                            std::to_string(value));
   return value;
 }
 

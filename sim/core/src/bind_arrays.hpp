@@ -41,6 +41,14 @@ auto optional_argument(nanobind::handle value, Convert convert, const char* name
   if (value.is_none()) return std::nullopt;
   return convert(value, name, sizes...);
 }
+/// A binding of function(a, b) on two per-foot arrays that must have the same rows.
+template <typename Function>
+auto on_paired_feet(Function function, const char* first, const char* second) {
+  return [=](nanobind::handle a, nanobind::handle b) {
+    const FootMatrix x = feet_argument(a, first);
+    return function(x, feet_argument(b, second, x.rows()));
+  };
+}
 /// Refuse an Eigen-typed argument (where nanobind's conversion is kept for speed) of the wrong size.
 void check_size(const char* name, long size, long expected);
 /// Refuse a count outside [low, high] (a size a caller chooses: legs, threads, steps).

@@ -28,14 +28,16 @@ namespace {
 Vector6 to_wrench(nb::handle wrench) { return vector_argument(wrench, "wrench", 6); }
 
 /// The ModelTerms fields the body controller and the support rule read (the body's rows: the first six).
-ModelTerms terms_of(nb::handle v, nb::handle body_rotation, nb::handle body_position, nb::handle M, nb::handle gravity) {
+ModelTerms terms_of(nb::handle v, nb::handle body_rotation, nb::handle body_position, nb::handle M,
+                    nb::handle gravity) {
   ModelTerms terms;
   terms.v = vector_argument(v, "v", ANY);
   terms.body_rotation = matrix_argument(body_rotation, "body_rotation", 3, 3);
   terms.body_position = vector_argument(body_position, "body_position", 3);
   terms.M = matrix_argument(M, "M", terms.v.size(), terms.v.size());
   terms.gravity = vector_argument(gravity, "gravity", terms.v.size());
-  if (terms.v.size() < 6) throw InvalidInputError("v must have >= 6 entries (the body's), got " + python_shape(terms.v.size()));
+  if (terms.v.size() < 6)
+    throw InvalidInputError("v must have >= 6 entries (the body's), got " + python_shape(terms.v.size()));
   return terms;
 }
 
@@ -74,7 +76,8 @@ void bind_body(nb::module_& m) {
   m.def(
       "zyx_euler_rates",
       [](nb::handle angles, nb::handle omega) {
-        return zyx_euler_rates(vector_argument(angles, "angles", 3), vector_argument(omega, "angular_velocity_body", 3));
+        return zyx_euler_rates(vector_argument(angles, "angles", 3),
+                               vector_argument(omega, "angular_velocity_body", 3));
       },
       "angles"_a,
       "angular_velocity_body"_a);
@@ -96,13 +99,7 @@ void bind_body(nb::module_& m) {
       "grasp_matrix",
       [](nb::handle feet, double length_scale) { return grasp_matrix(feet_argument(feet, "feet"), length_scale); },
       "feet"_a, "length_scale"_a = 1.0);
-  m.def(
-      "wrench_of_forces",
-      [](nb::handle feet, nb::handle forces) {
-        const FootMatrix points = feet_argument(feet, "feet");
-        return wrench_of_forces(points, feet_argument(forces, "forces", points.rows()));
-      },
-      "feet"_a, "forces"_a);
+  m.def("wrench_of_forces", on_paired_feet(&wrench_of_forces, "feet", "forces"), "feet"_a, "forces"_a);
   m.def(
       "wrench_residual",
       [](nb::handle feet, nb::handle forces, nb::handle wrench, double length_scale) {
@@ -125,7 +122,8 @@ void bind_body(nb::module_& m) {
                              "Minimum-norm least squares of (4.7) with leg dropping (control.forces.svd).")
       .def(
           "__init__",
-          [](SvdDistributor* self, long n_feet, double length_scale, const std::string& drop, const std::string& solver) {
+          [](SvdDistributor* self, long n_feet, double length_scale, const std::string& drop,
+             const std::string& solver) {
             new (self) SvdDistributor(static_cast<int>(at_most(n_feet, "n_feet", MAX_FEET)), length_scale,
                                       drop, solver);
           },
@@ -148,8 +146,8 @@ void bind_body(nb::module_& m) {
 
   // ---------------------------------------------------------------- stability and support
   m.def(
-      "support_polygon", [](nb::handle points) { return support_polygon(matrix_argument(points, "points_xy", ANY, 2)); },
-      "points_xy"_a);
+      "support_polygon",
+      [](nb::handle points) { return support_polygon(matrix_argument(points, "points_xy", ANY, 2)); }, "points_xy"_a);
   m.def(
       "stability_margin",
       [](nb::handle com, nb::handle feet) {
@@ -166,7 +164,8 @@ void bind_body(nb::module_& m) {
         terms.centre_of_mass = vector_argument(centre_of_mass, "centre_of_mass", 3);
         terms.foot_positions = feet_argument(foot_positions, "foot_positions");
         const long n = terms.foot_positions.rows();
-        return mask_array(support_legs(support_rule_from_string(rule), terms, mask_argument(in_contact, "in_contact", n),
+        const Mask contact = mask_argument(in_contact, "in_contact", n);
+        return mask_array(support_legs(support_rule_from_string(rule), terms, contact,
                                        mask_argument(in_stance, "in_stance"), support_margin));
       },
       "rule"_a, "centre_of_mass"_a, "foot_positions"_a, "in_contact"_a, "in_stance"_a, "support_margin"_a,

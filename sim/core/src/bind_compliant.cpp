@@ -85,8 +85,8 @@ void bind_compliant(nb::module_& m) {
           "initial_state",
           [](CompliantIntegrator& integrator, nb::handle q, double tolerance) {
             ModelTerms terms;
-            integrator.compute_terms(vector_argument(q, "q", integrator.robot().nq), Vector::Zero(integrator.robot().nv),
-                                     terms);
+            const Robot& robot = integrator.robot();
+            integrator.compute_terms(vector_argument(q, "q", robot.nq), Vector::Zero(robot.nv), terms);
             return integrator.initial_state(terms, tolerance);
           },
           nb::arg("q"), nb::arg("tolerance") = 1e-6);

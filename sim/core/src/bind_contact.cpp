@@ -157,13 +157,7 @@ void bind_contact(nb::module_& m) {
                                              mask_argument(mask, "in_contact")));
       },
       "n_feet"_a, "in_contact"_a);
-  m.def(
-      "tangential_parts",
-      [](nb::handle vectors, nb::handle normals) {
-        const FootMatrix v = feet_argument(vectors, "vectors");
-        return tangential_parts(v, feet_argument(normals, "normals", v.rows()));
-      },
-      "vectors"_a, "normals"_a);
+  m.def("tangential_parts", on_paired_feet(&tangential_parts, "vectors", "normals"), "vectors"_a, "normals"_a);
   m.def(
       "outside_cone",
       [](nb::handle forces, nb::handle normals, double mu, nb::handle held) {
@@ -172,13 +166,7 @@ void bind_contact(nb::module_& m) {
             outside_cone(f, feet_argument(normals, "normals", f.rows()), mu, mask_argument(held, "held", f.rows())));
       },
       "forces"_a, "normals"_a, "mu"_a, "held"_a);
-  m.def(
-      "unit_tangential",
-      [](nb::handle forces, nb::handle normals) {
-        const FootMatrix f = feet_argument(forces, "forces");
-        return unit_tangential(f, feet_argument(normals, "normals", f.rows()));
-      },
-      "forces"_a, "normals"_a);
+  m.def("unit_tangential", on_paired_feet(&unit_tangential, "forces", "normals"), "forces"_a, "normals"_a);
   m.def(
       "solve_mixed",
       [](nb::handle A, nb::handle rhs) {
@@ -192,8 +180,9 @@ void bind_contact(nb::module_& m) {
          double motion_tolerance) {
         const Mask mask = mask_argument(candidates, "candidates");
         const long n = count_argument(static_cast<long>(mask.size()), "the number of feet", 0, MAX_FEET);
-        auto [final_set, solution] = active_set<nb::object>(mask, PythonSolve{solve}, feet_argument(normals, "normals", n),
-                                                            force_tolerance, motion_tolerance);
+        const FootMatrix facing = feet_argument(normals, "normals", n);
+        auto [final_set, solution] =
+            active_set<nb::object>(mask, PythonSolve{solve}, facing, force_tolerance, motion_tolerance);
         return nb::make_tuple(mask_array(final_set), solution.payload);
       },
       "candidates"_a, "solve"_a, "normals"_a, "force_tolerance"_a, "motion_tolerance"_a,
@@ -240,9 +229,9 @@ void bind_contact(nb::module_& m) {
             const std::optional<Mask> slide = optional_mask(sliding, "sliding");
             const std::optional<FootMatrix> facing = optional_feet(normals, "normals");
             const std::optional<FootMatrix> directions = optional_feet(slip_directions, "slip_directions", n);
-            nb::dict out = dynamics_dict(contact_dynamics(c.system, c.terms, vector_argument(tau, "tau", ANY),
-                                                          mask_argument(in_contact, "in_contact"), dynamics, unilateral,
-                                                          pointer(facing), friction, pointer(slide), pointer(directions)));
+            nb::dict out = dynamics_dict(contact_dynamics(
+                c.system, c.terms, vector_argument(tau, "tau", ANY), mask_argument(in_contact, "in_contact"), dynamics,
+                unilateral, pointer(facing), friction, pointer(slide), pointer(directions)));
             c.has_system = true;  // reset at the state by the dynamics
             return out;
           },
@@ -255,12 +244,13 @@ void bind_contact(nb::module_& m) {
              std::optional<double> friction, nb::handle sliding, nb::handle slip_directions, nb::handle may_slip) {
             c.at_state(std::nullopt);
             const long n = c.layout.n_feet;
-            const std::optional<Mask> slide = optional_mask(sliding, "sliding", n), may = optional_mask(may_slip, "may_slip");
+            const std::optional<Mask> slide = optional_mask(sliding, "sliding", n);
+            const std::optional<Mask> may = optional_mask(may_slip, "may_slip");
             const std::optional<FootMatrix> facing = optional_feet(normals, "normals");
             const std::optional<FootMatrix> directions = optional_feet(slip_directions, "slip_directions", n);
-            nb::dict out = impact_dict(impact(c.system, c.terms, mask_argument(in_contact, "in_contact"), dynamics,
-                                              unilateral, pointer(facing), friction, pointer(slide), pointer(directions),
-                                              pointer(may)));
+            nb::dict out =
+                impact_dict(impact(c.system, c.terms, mask_argument(in_contact, "in_contact"), dynamics, unilateral,
+                                   pointer(facing), friction, pointer(slide), pointer(directions), pointer(may)));
             c.has_system = true;  // reset at the state by the impact
             return out;
           },
@@ -336,8 +326,8 @@ void bind_contact(nb::module_& m) {
             Vector a, xddot;
             FootMatrix forces;
             const Vector drift = Eigen::Map<const Vector>(c.terms.foot_drift.data(), c.terms.foot_drift.size());
-            exact_solve(s, vector_argument(a0, "a0", c.layout.nv), drift, mask_argument(mask, "mask", c.layout.n_feet), a,
-                        xddot, forces);
+            const Vector start = vector_argument(a0, "a0", c.layout.nv);
+            exact_solve(s, start, drift, mask_argument(mask, "mask", c.layout.n_feet), a, xddot, forces);
             return nb::make_tuple(a, xddot, forces);
           },
           "a0"_a, "mask"_a)

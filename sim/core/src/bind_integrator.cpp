@@ -75,8 +75,9 @@ void bind_integrator(nb::module_& m) {
       .def(
           "__init__",
           [](HeightField* self, nb::handle heights, nb::handle spacing, nb::handle origin, const std::string& outside) {
-            new (self) HeightField(matrix_argument(heights, "heights", ANY, ANY), vector_argument(spacing, "spacing", 2),
-                                   vector_argument(origin, "origin", 2), outside);
+            new (self) HeightField(matrix_argument(heights, "heights", ANY, ANY),
+                                   vector_argument(spacing, "spacing", 2), vector_argument(origin, "origin", 2),
+                                   outside);
           },
           nb::arg("heights"), nb::arg("spacing"), nb::arg("origin"), nb::arg("outside") = "clamp");
   nb::class_<Blocks, Terrain>(m, "Blocks")
@@ -97,13 +98,16 @@ void bind_integrator(nb::module_& m) {
              const long n = count_argument(static_cast<long>(contact.size()), "the number of feet", 0, MAX_FEET);
              new (self) ContactState(contact, feet_argument(anchors, "anchors", n));
              if (!sliding.is_none()) self->sliding = mask_argument(sliding, "sliding", n);
-             if (!slip_directions.is_none()) self->slip_directions = feet_argument(slip_directions, "slip_directions", n);
+             if (!slip_directions.is_none())
+               self->slip_directions = feet_argument(slip_directions, "slip_directions", n);
            },
            nb::arg("in_contact"), nb::arg("anchors"), nb::arg("sliding") = nb::none(),
            nb::arg("slip_directions") = nb::none())
       .def_static(
           "airborne",
-          [](long n_feet) { return ContactState::airborne(static_cast<int>(count_argument(n_feet, "n_feet", 0, MAX_FEET))); },
+          [](long n_feet) {
+            return ContactState::airborne(static_cast<int>(count_argument(n_feet, "n_feet", 0, MAX_FEET)));
+          },
           nb::arg("n_feet"))
       .def_static(
           "from_feet",
@@ -205,8 +209,8 @@ void bind_integrator(nb::module_& m) {
           "initial_state",
           [](RigidIntegrator& integrator, nb::handle q, double tolerance) {
             ModelTerms terms;
-            integrator.compute_terms(vector_argument(q, "q", integrator.robot().nq), Vector::Zero(integrator.robot().nv),
-                                     terms);
+            const Robot& robot = integrator.robot();
+            integrator.compute_terms(vector_argument(q, "q", robot.nq), Vector::Zero(robot.nv), terms);
             return integrator.initial_state(terms, tolerance);
           },
           nb::arg("q"), nb::arg("tolerance") = 1e-6);

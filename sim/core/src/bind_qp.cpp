@@ -61,14 +61,16 @@ void bind_qp(nb::module_& m) {
           "distribute",
           [](QpDistributor& self, nb::handle feet, nb::handle in_contact, nb::handle wrench, nb::handle ground_frame) {
             const Problem p(feet, in_contact, wrench);
-            return distribution_dict(self.distribute(p.feet, p.in_contact, p.wrench, ground_frame_argument(ground_frame)));
+            const Matrix3 frame = ground_frame_argument(ground_frame);
+            return distribution_dict(self.distribute(p.feet, p.in_contact, p.wrench, frame));
           },
           nb::arg("feet"), nb::arg("in_contact"), nb::arg("wrench"), nb::arg("ground_frame"))
       .def(
           "distribute_with_solver",
           [](QpDistributor& self, nb::handle feet, nb::handle in_contact, nb::handle wrench, nb::handle ground_frame) {
             const Problem p(feet, in_contact, wrench);
-            return distribution_dict(self.distribute_with_solver(p.feet, p.in_contact, p.wrench, ground_frame_argument(ground_frame)));
+            const Matrix3 frame = ground_frame_argument(ground_frame);
+            return distribution_dict(self.distribute_with_solver(p.feet, p.in_contact, p.wrench, frame));
           },
           nb::arg("feet"), nb::arg("in_contact"), nb::arg("wrench"), nb::arg("ground_frame"),
           "The OSQP path even where the closed form would answer (for tests).")

@@ -47,7 +47,8 @@ std::unique_ptr<ForceDistributor> make_distributor(int n_feet, const std::string
 constexpr long MAX_RECORD_EVERY = 10'000'000;
 
 /// The parts must be the robot's size: the walk indexes them by its feet.
-void check_parts(const Robot& robot, const Cpg& gait_generator, const FootPath& foot_path, const ContactState& contact) {
+void check_parts(const Robot& robot, const Cpg& gait_generator, const FootPath& foot_path,
+                 const ContactState& contact) {
   const auto refuse = [&](const char* part, long n) {
     throw InvalidInputError(std::string(part) + " must have the robot's " + std::to_string(robot.n_feet) +
                             " legs, got " + std::to_string(n));
@@ -93,7 +94,8 @@ void bind_walk(nb::module_& m) {
                                                            tangential_damping, friction, std::move(ground));
             else
               throw InvalidInputError("the core has no contact model " + contact_model);
-            WalkSettings walk{check_time_step(dt), count_argument(record_every, "record_every", 1, MAX_RECORD_EVERY), start_time, fall_height, fall_tilt, push_force, push_vector,
+            const long every = count_argument(record_every, "record_every", 1, MAX_RECORD_EVERY);
+            WalkSettings walk{check_time_step(dt), every, start_time, fall_height, fall_tilt, push_force, push_vector,
                               push_time, push_duration, ramp_r_to.has_value(), ramp_from, ramp_r_to.value_or(ramp_from),
                               ramp_start, ramp_duration};
             Tally counts{nb::cast<long>(tally["steps"]),          nb::cast<int>(tally["legs_dropped"]),

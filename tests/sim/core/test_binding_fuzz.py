@@ -12,7 +12,6 @@ import os
 import signal
 import subprocess
 import sys
-import textwrap
 from collections import Counter
 from pathlib import Path
 
@@ -31,9 +30,10 @@ CHUNK_TIMEOUT_S = 120.0
 
 def run_plan(total: int, log: Path, command: list[str] | None = None) -> tuple[Counter[str], list[str], list[str]]:
     """Run calls 0 .. total - 1 in children of CHUNK calls each: (the outcomes counted, the
-    calls that killed or hung a child, the calls whose outcome is a defect). After a child dies,
-    the call its log names last is run alone (does it kill alone, or after the calls before
-    it?) and the plan goes on after it."""
+    calls that killed or hung a child, the calls whose outcome is a defect). A child that dies
+    names the call it died in (its log's last line); the call that did the harm may be an
+    earlier one (a heap overrun dies later), so the calls from the chunk's start are bisected
+    to the latest first call from which the child still dies. The plan goes on after the death."""
     command = command or [sys.executable, str(FUZZ)]
     counts: Counter[str] = Counter()
     deaths: list[str] = []
@@ -47,12 +47,28 @@ def run_plan(total: int, log: Path, command: list[str] | None = None) -> tuple[C
             defects += ended["defects"]
             start += count
             continue
-        index, description = log.read_text(encoding="utf-8").splitlines()[-1].split("\t", 1)
-        alone = _child(command, int(index), 1, total, log)
-        deaths.append(f"call {index} ({description}): {ended}; alone: {'ran' if isinstance(alone, dict) else alone}")
+        died, described = log.read_text(encoding="utf-8").splitlines()[-1].split("\t", 1)
+        dies, runs = start, int(died) + 1  # calls dies..died end a child, runs..died do not
+        while runs - dies > 1:
+            middle = (dies + runs) // 2
+            if isinstance(_child(command, middle, int(died) + 1 - middle, total, log), dict):
+                runs = middle
+            else:
+                dies = middle
+        _child(command, dies, 1, total, log)  # logs call dies's description before making it
+        culprit = log.read_text(encoding="utf-8").splitlines()[-1].split("\t", 1)[1]
+        deaths.append(f"call {died} ({described}): {ended}; it dies from call {dies} on ({culprit})")
         counts["death"] += 1
-        start = int(index) + 1
+        start = int(died) + 1
     return counts, deaths, defects
+
+
+#: glibc's checked malloc where it is installed: a write past an allocation aborts when the block
+#: is freed, in the call that overran it, not calls later.
+_MALLOC_DEBUG = Path("/lib/x86_64-linux-gnu/libc_malloc_debug.so.0")
+_MALLOC_CHECKS = (
+    {"LD_PRELOAD": str(_MALLOC_DEBUG), "GLIBC_TUNABLES": "glibc.malloc.check=3"} if _MALLOC_DEBUG.exists() else {}
+)
 
 
 def _child(command: list[str], start: int, count: int, total: int, log: Path) -> dict | str:
@@ -64,6 +80,7 @@ def _child(command: list[str], start: int, count: int, total: int, log: Path) ->
             text=True,
             timeout=CHUNK_TIMEOUT_S,
             cwd=FUZZ.parent,
+            env=os.environ | _MALLOC_CHECKS,
         )
     except subprocess.TimeoutExpired:
         return "hang"
@@ -93,28 +110,37 @@ def test_the_fuzz_of_every_binding_ends_no_process(tmp_path, capsys):
     assert counts["ok"] > 0 and counts["invalid"] > 0  # valid calls pass, spoiled ones are refused
 
 
-def test_a_child_killed_by_a_signal_is_found_with_its_call(tmp_path):
-    """The harness itself: a child that dies at call 7 is reported with that call, and the plan
-    goes on after it."""
-    crash = tmp_path / "crash.py"
-    crash.write_text(
-        textwrap.dedent(
-            """
-            import json, os, signal, sys
-            seed, start, count, total = (int(a) for a in sys.argv[1:5])
-            with open(sys.argv[5], "w") as log:
-                for index in range(start, start + count):
-                    log.write(f"{index}\\tcall {index}\\n")
-                    log.flush()
-                    if index == 7:
-                        os.kill(os.getpid(), signal.SIGSEGV)
-            print(json.dumps({"counts": {"ok": count}, "defects": []}))
-            """
-        ),
-        encoding="utf-8",
-    )
-    counts, deaths, defects = run_plan(12, tmp_path / "calls.log", [sys.executable, str(crash)])
-    assert deaths == ["call 7 (call 7): signal SIGSEGV; alone: signal SIGSEGV"]
+_FAKE_CHILD = """
+import json, os, signal, sys, time
+seed, start, count, total = (int(a) for a in sys.argv[1:5])
+harmed = False
+with open(sys.argv[5], "w") as log:
+    for index in range(start, start + count):
+        log.write(f"{index}\\tcall {index}\\n")
+        log.flush()
+        harmed = harmed or index == HARM
+        if index == DEATH and harmed:
+            os.kill(os.getpid(), signal.SIGSEGV) if KIND == "signal" else time.sleep(60)
+print(json.dumps({"counts": {"ok": count}, "defects": []}))
+"""
+
+
+@pytest.mark.parametrize(
+    ("harm", "kind", "death"),
+    [
+        (7, "signal", "call 7 (call 7): signal SIGSEGV; it dies from call 7 on (call 7)"),
+        (3, "signal", "call 7 (call 7): signal SIGSEGV; it dies from call 3 on (call 3)"),  # harm done earlier
+        (7, "sleep", "call 7 (call 7): hang; it dies from call 7 on (call 7)"),
+    ],
+)
+def test_a_child_that_dies_or_hangs_is_found_with_its_call(tmp_path, monkeypatch, harm, kind, death):
+    """The harness itself: a child that dies (or hangs) at call 7, after the harm of call
+    ``harm``, is reported with both calls, and the plan goes on after it."""
+    monkeypatch.setattr(sys.modules[__name__], "CHUNK_TIMEOUT_S", 2.0)
+    fake = tmp_path / "fake.py"
+    fake.write_text(f"HARM, DEATH, KIND = {harm}, 7, {kind!r}\n" + _FAKE_CHILD, encoding="utf-8")
+    counts, deaths, defects = run_plan(12, tmp_path / "calls.log", [sys.executable, str(fake)])
+    assert deaths == [death]
     assert counts == Counter({"ok": 4, "death": 1}) and defects == []
 
 
