@@ -25,25 +25,15 @@ import numpy as np
 from stickinsect.insect.errors import InvalidInputError, StickInsectError
 
 #: Names whose array arguments keep nanobind's typed conversion (a wrong ndim or dtype raises its
-#: TypeError; sizes are still checked): overloads told apart by type, lists of 3x3 Jacobians, and
-#: the benchmark's hot call.
+#: TypeError; sizes are still checked): the CPG's constructors, told apart by the gains' type;
+#: the lists of 3x3 leg Jacobians; the benchmark's hot call; the QP settings' 6-tuple field.
 TYPED_ARRAYS = frozenset(
     {
         "Cpg.__init__",
-        "Cpg.reset",
-        "Cpg.set_gains",
-        "Cpg.restore",
-        "Cpg.transformed_derivative",
-        "FootPath.__init__",
-        "FootPath.desired",
-        "FootPath.desired_checked",
-        "FootPath.relative",
         "LegController.torques",
         "LegController.foot_velocities_body",
         "torques_from_forces",
         "ModelTermsWorkspace.compute",
-        "Walk.__init__",
-        "Walk.wrench_correction=",
         "QpSettings.wrench_weights=",
     }
 )

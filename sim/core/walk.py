@@ -260,7 +260,10 @@ class CoreWalk:
     def run(self, buffers: dict[str, np.ndarray], max_samples: int, n_steps: int, steady_from: int) -> None:
         """Step (GIL released) until ``max_samples`` more samples are in ``buffers``, step
         ``n_steps`` is done, or the body falls. Raises what the Python backend raises
-        (SingularJacobianError, NonFiniteError, SolverError), the state at the last whole step."""
+        (SingularJacobianError, NonFiniteError, SolverError), the state at the last whole step,
+        and InvalidInputError, before any step, for a buffer that is not the run's (its dtype,
+        order, widths, or fewer rows than the samples to write) or max_samples < 1, n_steps
+        before the walk's next step, steady_from < 0."""
         self._walk.run(buffers, max_samples, n_steps, steady_from)
 
     def complete_step(self) -> None:

@@ -57,6 +57,7 @@ void bind_batch(nb::module_& m) {
             std::vector<WalkTask> tasks;
             tasks.reserve(n);
             std::set<Walk*> distinct;
+            std::set<const double*> outputs;
             for (std::size_t i = 0; i < n; ++i) {
               if (!nb::isinstance<Walk>(walks[i]))
                 throw InvalidInputError("walks[" + std::to_string(i) + "] must be a Walk, got " +
@@ -67,6 +68,8 @@ void bind_batch(nb::module_& m) {
               const long rows = walk->rows_needed(max_samples, n_steps[i], steady_from[i]);
               tasks.push_back(WalkTask{walk, sample_buffers(buffers[i], walk->robot(), rows), max_samples, n_steps[i],
                                        steady_from[i]});
+              if (!outputs.insert(tasks.back().buffers.time).second)  // two threads writing one buffer would race
+                throw InvalidInputError("buffers " + std::to_string(i) + " are another walk's in the batch");
             }
             std::vector<std::exception_ptr> errors;
             {

@@ -22,16 +22,35 @@ namespace nb = nanobind;
 
 namespace stickinsect {
 
+namespace {
+
+using OptD = std::optional<double>;
+using OptV = std::optional<Vector>;
+
+/// Initial phases: None (the default ones) or any array (the CPG checks the size).
+OptV phases_argument(nb::handle theta0, const char* name) {
+  return optional_argument(theta0, vector_argument, name, ANY);
+}
+
+}  // namespace
+
 void bind_gait(nb::module_& m) {
-  using OptD = std::optional<double>;
-  using OptV = std::optional<Vector>;
   nb::class_<Cpg>(m, "Cpg", "The six-oscillator CPG (control.gait.cpg.PatternGenerator).")
-      .def(nb::init<int, double, double, OptD, OptD, const OptV&>(), nb::arg("n_legs"), nb::arg("r"),
-           nb::arg("t_swing"), nb::arg("gain").none() = nb::none(), nb::arg("sigma_max").none() = nb::none(),
-           nb::arg("theta0").none() = nb::none())
-      .def(nb::init<int, double, double, const Cpg::Gains&, OptD, const OptV&>(), nb::arg("n_legs"), nb::arg("r"),
-           nb::arg("t_swing"), nb::arg("gains"), nb::arg("sigma_max").none() = nb::none(),
-           nb::arg("theta0").none() = nb::none())
+      .def(
+          "__init__",
+          [](Cpg* self, int n_legs, double r, double t_swing, OptD gain, OptD sigma_max, nb::handle theta0) {
+            new (self) Cpg(n_legs, r, t_swing, gain, sigma_max, phases_argument(theta0, "theta0"));
+          },
+          nb::arg("n_legs"), nb::arg("r"), nb::arg("t_swing"), nb::arg("gain").none() = nb::none(),
+          nb::arg("sigma_max").none() = nb::none(), nb::arg("theta0").none() = nb::none())
+      .def(  // the gains' type tells this overload from the one above: nanobind's conversion kept
+          "__init__",
+          [](Cpg* self, int n_legs, double r, double t_swing, const Cpg::Gains& gains, OptD sigma_max,
+             nb::handle theta0) {
+            new (self) Cpg(n_legs, r, t_swing, gains, sigma_max, phases_argument(theta0, "theta0"));
+          },
+          nb::arg("n_legs"), nb::arg("r"), nb::arg("t_swing"), nb::arg("gains"),
+          nb::arg("sigma_max").none() = nb::none(), nb::arg("theta0").none() = nb::none())
       .def_prop_ro("phases", [](const Cpg& c) { return Vector(c.phases()); })
       .def(
           "phases_and_rates",
@@ -52,14 +71,25 @@ void bind_gait(nb::module_& m) {
       .def("set_speed", &Cpg::set_speed, nb::arg("r"))
       .def("set_t_swing", &Cpg::set_t_swing, nb::arg("t_swing"))
       .def("set_gain", &Cpg::set_gain, nb::arg("gain").none())
-      .def("set_gains", &Cpg::set_gains, nb::arg("gains"))
       .def(
-          "reset", [](Cpg& c, const OptV& theta0) { theta0 ? c.reset(*theta0) : c.reset(); },
+          "set_gains", [](Cpg& c, nb::handle gains) { c.set_gains(matrix_argument(gains, "gains", 6, 6)); },
+          nb::arg("gains"))
+      .def(
+          "reset",
+          [](Cpg& c, nb::handle theta0) {
+            const OptV phases = phases_argument(theta0, "theta0");
+            phases ? c.reset(*phases) : c.reset();
+          },
           nb::arg("theta0").none() = nb::none())
       .def_static("default_phases", &Cpg::default_phases)
       .def("configure", &Cpg::configure, nb::arg("r"), nb::arg("t_swing"), nb::arg("gain").none(),
            nb::arg("sigma_max").none())
-      .def("transformed_derivative", &Cpg::transformed_derivative, nb::arg("theta_tilde"))
+      .def(
+          "transformed_derivative",
+          [](const Cpg& c, nb::handle theta_tilde) {
+            return c.transformed_derivative(vector_argument(theta_tilde, "theta_tilde", ANY));
+          },
+          nb::arg("theta_tilde"))
       .def_prop_ro("n_legs", &Cpg::n_legs)
       .def_prop_ro("r", &Cpg::r)
       .def_prop_ro("t_swing", &Cpg::t_swing)
@@ -70,14 +100,27 @@ void bind_gait(nb::module_& m) {
       .def_prop_ro("time", &Cpg::time)
       .def_prop_ro("gains", [](const Cpg& c) { return Matrix(c.gains()); })
       .def_prop_ro("transformed_phase", &Cpg::transformed_phases)
-      .def("restore", &Cpg::restore, nb::arg("transformed_phases"), nb::arg("time"))
+      .def(
+          "restore",
+          [](Cpg& c, nb::handle phases, double time) {
+            c.restore(vector_argument(phases, "transformed_phases", ANY), time);
+          },
+          nb::arg("transformed_phases"), nb::arg("time"))
       .def_prop_ro("desired_differences", &Cpg::desired_differences);
 
   nb::class_<FootPath>(m, "FootPath", "The foot path (4.1) (control.footpath.FootPath).")
-      .def(nb::init<double, double, double, double, const Matrix&, const Vector&, double, double>(),
-           nb::arg("stride_length"), nb::arg("lift_height"), nb::arg("stance_width"), nb::arg("body_height"),
-           nb::arg("attachment_points"), nb::arg("sides"), nb::arg("touchdown_slope") = 0.0,
-           nb::arg("touchdown_depth") = 0.0)
+      .def(
+          "__init__",
+          [](FootPath* self, double stride_length, double lift_height, double stance_width, double body_height,
+             nb::handle attachment_points, nb::handle sides, double touchdown_slope, double touchdown_depth) {
+            // any sizes: the foot path checks them against each other, with the reference's message
+            new (self) FootPath(stride_length, lift_height, stance_width, body_height,
+                                matrix_argument(attachment_points, "attachment_points", ANY, ANY),
+                                vector_argument(sides, "sides", ANY), touchdown_slope, touchdown_depth);
+          },
+          nb::arg("stride_length"), nb::arg("lift_height"), nb::arg("stance_width"), nb::arg("body_height"),
+          nb::arg("attachment_points"), nb::arg("sides"), nb::arg("touchdown_slope") = 0.0,
+          nb::arg("touchdown_depth") = 0.0)
       .def_rw("stride_length", &FootPath::stride_length)
       .def_rw("lift_height", &FootPath::lift_height)
       .def_rw("stance_width", &FootPath::stance_width)
@@ -88,28 +131,27 @@ void bind_gait(nb::module_& m) {
       .def_prop_ro("sides", [](const FootPath& f) { return f.sides; })
       .def(
           "desired",
-          [](const FootPath& f, const Vector& theta, const Vector& rates) {
-            check_size("theta", theta.size(), f.n_legs());  // desired itself does not check (the walk's call)
-            check_size("rates", rates.size(), f.n_legs());
-            FootMatrix position, velocity;
-            f.desired(theta, rates, position, velocity);
+          [](const FootPath& f, nb::handle theta, nb::handle rates) {
+            FootMatrix position, velocity;  // desired itself does not check (the walk's call)
+            const Vector phases = vector_argument(theta, "theta", f.n_legs());
+            f.desired(phases, vector_argument(rates, "rates", f.n_legs()), position, velocity);
             return std::make_pair(position, velocity);
           },
           nb::arg("theta"), nb::arg("rates"), "desired_scalar (theta in [0, 2); the shapes checked only).")
       .def(
           "desired_checked",
-          [](const FootPath& f, const Vector& theta, const Vector& rates) {
+          [](const FootPath& f, nb::handle theta, nb::handle rates) {
             FootMatrix position, velocity;
-            f.desired_checked(theta, rates, position, velocity);
+            const Vector phases = vector_argument(theta, "theta", ANY);  // checked by desired_checked
+            f.desired_checked(phases, vector_argument(rates, "rates", ANY), position, velocity);
             return std::make_pair(position, velocity);
           },
           nb::arg("theta"), nb::arg("rates"), "FootPath.desired (checked).")
       .def(
           "relative",
-          [](const FootPath& f, const Vector& theta) {
-            check_size("theta", theta.size(), f.n_legs());
+          [](const FootPath& f, nb::handle theta) {
             FootMatrix position, derivative;
-            f.relative(theta, position, derivative);
+            f.relative(vector_argument(theta, "theta", f.n_legs()), position, derivative);
             return std::make_pair(position, derivative);
           },
           nb::arg("theta"));

@@ -74,7 +74,7 @@ void bind_walk(nb::module_& m) {
              std::vector<std::string> leg_names, double stiffness, double damping,
              std::optional<double> tangential_stiffness, std::optional<double> tangential_damping, double dt,
              long record_every,
-             double start_time, double fall_height, double fall_tilt, double push_force, const Vector3& push_vector,
+             double start_time, double fall_height, double fall_tilt, double push_force, nb::handle push_vector,
              double push_time, double push_duration, double ramp_from, std::optional<double> ramp_r_to, double ramp_start,
              double ramp_duration, nb::handle q, nb::handle v, const ContactState& contact, long step,
              long row, nb::dict tally) {
@@ -95,7 +95,8 @@ void bind_walk(nb::module_& m) {
             else
               throw InvalidInputError("the core has no contact model " + contact_model);
             const long every = count_argument(record_every, "record_every", 1, MAX_RECORD_EVERY);
-            WalkSettings walk{check_time_step(dt), every, start_time, fall_height, fall_tilt, push_force, push_vector,
+            const Vector3 push = vector_argument(push_vector, "push_vector", 3);
+            WalkSettings walk{check_time_step(dt), every, start_time, fall_height, fall_tilt, push_force, push,
                               push_time, push_duration, ramp_r_to.has_value(), ramp_from, ramp_r_to.value_or(ramp_from),
                               ramp_start, ramp_duration};
             Tally counts{nb::cast<long>(tally["steps"]),          nb::cast<int>(tally["legs_dropped"]),
@@ -138,7 +139,9 @@ void bind_walk(nb::module_& m) {
           "Command the speed ratio r from the next step (WalkingController.set_r; a ramp overrides it).")
       .def_prop_rw(
           "wrench_correction", [](const Walk& w) { return w.controller->wrench_correction; },
-          [](Walk& w, const Vector6& correction) { w.controller->set_wrench_correction(correction); },
+          [](Walk& w, nb::handle correction) {
+            w.controller->set_wrench_correction(vector_argument(correction, "wrench_correction", 6));
+          },
           "A body wrench (force N, torque N m; body frame) added to the body controller's (4.9, 4.10) from "
           "the next step, before the distribution (4.7): a learned correction on top of the thesis's controller.")
       .def_ro("row", &Walk::row, "the next buffer row: the samples written so far end there")

@@ -46,6 +46,8 @@ def test_bad_rounds_are_refused():
         pool.run(walks, buffers, 1, [10], [0, 0])
     with pytest.raises(InvalidInputError, match="raised no error"):
         pool.raise_error(0)
+    with pytest.raises(InvalidInputError, match="buffers 1 are another walk's in the batch"):
+        pool.run(walks, [buffers[0], buffers[0]], 1, [10, 10], [0, 0])
 
 
 def test_a_thread_that_cannot_start_raises_and_stops_the_started_ones():

@@ -2,7 +2,8 @@
 raise the project's InvalidInputError naming the argument, and a seeded fuzz drives every bound
 name (tests/binding_fuzz.py) in child processes, none of which may die by a signal or hang.
 
-The fuzz runs CI_CALLS calls; ``STICKINSECT_FUZZ_CALLS=200000`` runs a full size (a few minutes).
+The fuzz runs CI_CALLS calls (about 15 s); ``STICKINSECT_FUZZ_CALLS=200000`` runs a full size (95 s
+here).
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ from stickinsect.sim.core import _core
 
 FUZZ = Path(__file__).parents[2] / "binding_fuzz.py"
 SEED = 26
-CI_CALLS = 20_000
+CI_CALLS = 50_000
 CHUNK = 5_000
 #: A chunk of CHUNK calls takes seconds; far past that, its child hangs.
 CHUNK_TIMEOUT_S = 120.0
