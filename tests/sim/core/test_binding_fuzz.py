@@ -2,7 +2,7 @@
 raise the project's InvalidInputError naming the argument, and a seeded fuzz drives every bound
 name (tests/binding_fuzz.py) in child processes, none of which may die by a signal or hang.
 
-The fuzz runs CI_CALLS calls (about 15 s); ``STICKINSECT_FUZZ_CALLS=200000`` runs a full size (95 s
+The fuzz runs CI_CALLS calls (about 15 s); ``STICKINSECT_FUZZ_CALLS=200000`` runs a full size (67 s
 here).
 """
 
