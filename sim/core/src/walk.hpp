@@ -59,8 +59,13 @@ class Walk {
   /// state left at the last completed step and ``row`` after the samples written. Returns
   /// early, between two steps, once at least one step is done and ``max_seconds`` of wall
   /// time have passed (a caller that must answer STOP and STATE between samples).
-  void run(const SampleBuffers& buffers, int max_samples, long n_steps, long steady_from,
+  void run(const SampleBuffers& buffers, long max_samples, long n_steps, long steady_from,
            double max_seconds = std::numeric_limits<double>::infinity());
+  /// The buffer rows run(max_samples, n_steps, steady_from) may write end before the returned row
+  /// (the buffers need that many). Raises InvalidInputError unless max_samples >= 1, steady_from
+  /// >= 0 and n_steps is not before the walk's next step (a run past n_steps would never end).
+  long rows_needed(long max_samples, long n_steps, long steady_from) const;
+  const Robot& robot() const { return robot_; }
 
   const Vector& q() const { return terms_->q; }
   const Vector& v() const { return terms_->v; }
