@@ -11,7 +11,8 @@ the saved ones::
     .venv/bin/python notebooks/execute.py                            # every notebook
     .venv/bin/python notebooks/execute.py notebooks/02_walks.ipynb   # some of them
 
-Needs the ``test`` extra (nbclient, ipykernel, and the notebooks' own imports).
+Needs the ``notebooks`` extra (nbclient, ipykernel, pillow and the notebooks' own imports:
+``pip install '.[notebooks]'``).
 """
 
 from __future__ import annotations

@@ -36,9 +36,9 @@ def test_each_checked_module_is_in_the_extra_its_error_names():
     for module, (extra, _) in EXTRAS.items():
         assert module.replace("_", "-") in _names(extras[extra]), (module, extra)
     # `all` is every extra but the tools', and the test extra installs all of it.
-    tools = {"all", "test", "lint", "docs"}
+    tools = {"all", "test", "lint", "docs", "notebooks"}
     assert extras["all"] == [f"stickinsect[{','.join(name for name in extras if name not in tools)}]"]
-    assert "stickinsect[all]" in extras["test"]
+    assert "stickinsect[all,notebooks]" in extras["test"]
 
 
 def _hidden(monkeypatch: pytest.MonkeyPatch, module: str) -> None:

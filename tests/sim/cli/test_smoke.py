@@ -18,8 +18,8 @@ from pathlib import Path
 
 import pytest
 
+from stickinsect.insect.extras import missing_extra_message
 from stickinsect.sim import bench
-from stickinsect.sim.cli.extras import extra_providing
 from stickinsect.sim.cli.main import build_parser
 
 #: Seconds any one command may take before the test calls it a hang (each takes a few).
@@ -40,7 +40,7 @@ def stickinsect(command: list[str], arguments: list[str], cwd: Path, expect: int
 def needs(module: str) -> None:
     """Skip, naming the extra that installs it, when the optional ``module`` is not installed."""
     if importlib.util.find_spec(module) is None:
-        pytest.skip(f"{module} is not installed: pip install 'stickinsect[{extra_providing(module)}]'")
+        pytest.skip(missing_extra_message(module))
 
 
 def subcommands() -> list[str]:
