@@ -6,7 +6,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from stickinsect.sim.viz.pairs import PHASE_PLANE_PAIRS
-from stickinsect.sim.viz.style import EYE_LOOK_TARGET, EYE_POSITION
+from stickinsect.sim.viz.style import EYE_LOOK_TARGET, EYE_POSITION, PHASE_PLANE_EXTENT
 
 #: Seconds of the run the gait diagram shows: this much before the time cursor, a little after.
 GAIT_DIAGRAM_WINDOW = (4.0, 0.5)
@@ -17,6 +17,7 @@ def default_blueprint(
     robot_name: str = "stick_insect",
     body_entity: str = "/stick_insect/visual_geometries/body/body_visual",
     signal_names: Sequence[str] = (),
+    events: bool = False,
 ) -> Any:  # rerun.blueprint.Blueprint
     """The default layout: the 3D view over the gait diagram left, tabs right (coordination,
     body, feet, phase planes, legs, gait, slip and push, configuration).
@@ -27,7 +28,12 @@ def default_blueprint(
     diagram is a state timeline, one lane per leg (``/gait/<leg>``) and one for a block (``/gait/block``), of the last
     :data:`GAIT_DIAGRAM_WINDOW` seconds. ``signal_names``: the gait generator's signals
     (``/plots/signals/<name>``), one time series each in the Coordination tab, above the
-    event log (``/events``).
+    event log (``/events``) if ``events`` (the run can have some: a block, a generator's stumble
+    signal; an empty log took half the tab).
+
+    The plots show no legend (drawn over the curves, it hid them): their names say which
+    series is which (hovering a curve names it too). The phase planes are two columns of
+    square views, each titled with its axes' legs.
     """
     import rerun.blueprint as rrb
 
@@ -53,9 +59,11 @@ def default_blueprint(
 
     def plane(kind: str, a: str, b: str) -> Any:
         return rrb.Spatial2DView(
-            name=f"{a} vs {b}",
+            name=f"{a} (x) vs {b} (y)",
             origin=f"/phase_planes/{kind}/{a}_{b}",
-            visual_bounds=rrb.VisualBounds2D(x_range=[-8.0, 8.0], y_range=[-8.0, 8.0]),
+            visual_bounds=rrb.VisualBounds2D(
+                x_range=[-PHASE_PLANE_EXTENT, PHASE_PLANE_EXTENT], y_range=[-PHASE_PLANE_EXTENT, PHASE_PLANE_EXTENT]
+            ),
         )
 
     ipsi, contra = (
@@ -63,40 +71,43 @@ def default_blueprint(
         for kind in ("ipsilateral", "contralateral")
     )
     planes = rrb.Tabs(
-        rrb.Horizontal(*ipsi, name="Ipsilateral (4.12-4.14)"),
-        rrb.Horizontal(*contra, name="Contralateral (4.15-4.17)"),
+        rrb.Grid(*ipsi, grid_columns=2, name="Ipsilateral (4.12-4.14)"),
+        rrb.Grid(*contra, grid_columns=2, name="Contralateral (4.15-4.17)"),
         name="Phase planes",
     )
     body = rrb.Vertical(
-        rrb.TimeSeriesView(name="Body height (mm)", origin="/plots/body/height"),
-        rrb.TimeSeriesView(name="Yaw, pitch, roll (deg)", origin="/plots/body/euler"),
+        _plot("Body height (mm): actual blue, desired grey", "/plots/body/height"),
+        _plot("Yaw red, pitch green, roll blue (deg)", "/plots/body/euler"),
         name="Body (4.18-4.20)",
     )
     feet = rrb.Vertical(
-        *[rrb.TimeSeriesView(name=f"{leg} forward (mm)", origin=f"/plots/feet/forward/{leg}") for leg in legs],
+        *[_plot(f"{leg} forward (mm): actual, desired grey", f"/plots/feet/forward/{leg}") for leg in legs],
         name="Feet (4.8-4.10)",
     )
     joints = rrb.Grid(
-        *[rrb.TimeSeriesView(name=f"{leg} joints (deg)", origin=f"/plots/joints/{leg}") for leg in legs],
+        *[_plot(f"{leg} joints 1 red, 2 green, 3 blue (deg)", f"/plots/joints/{leg}") for leg in legs],
         grid_columns=2,
         name="Legs",
     )
+    log = [rrb.TextLogView(name="Events (block, stumbles)", origin="/events")] if events else []
     coordination = rrb.Vertical(
-        *[rrb.TimeSeriesView(name=f"Signal {name}", origin=f"/plots/signals/{name}") for name in signal_names],
-        rrb.TimeSeriesView(name="CPG phases", origin="/plots/cpg/phase"),
-        rrb.TextLogView(name="Events (block, stumbles)", origin="/events"),
+        *[_plot(f"Signal {name} (legs' colours)", f"/plots/signals/{name}") for name in signal_names],
+        _plot("CPG phases (legs' colours, as in the gait diagram)", "/plots/cpg/phase"),
+        *log,
+        # The log's rows are a few lines: a quarter of the tab, not an equal share.
+        row_shares=[3] * (len(signal_names) + 1) + [1] * len(log),
         name="Coordination",
     )
     gait = rrb.Vertical(
         rrb.Grid(
-            *[rrb.TimeSeriesView(name=f"{leg} contact / stance", origin=f"/plots/gait/{leg}") for leg in legs],
+            *[_plot(f"{leg} in contact, in stance grey (0/1)", f"/plots/gait/{leg}") for leg in legs],
             grid_columns=2,
         ),
         name="Gait",
     )
     disturbances = rrb.Vertical(
-        rrb.TimeSeriesView(name="Sliding feet", origin="/plots/slipping_feet"),
-        rrb.TimeSeriesView(name="Push (mN)", origin="/plots/push_force"),
+        _plot("Sliding feet", "/plots/slipping_feet"),
+        _plot("Push (mN)", "/plots/push_force"),
         name="Slip / push",
     )
     config = rrb.TextDocumentView(name="Configuration", origin="/config")
@@ -111,6 +122,13 @@ def default_blueprint(
         rrb.SelectionPanel(state="collapsed"),
         rrb.TimePanel(state="collapsed"),
     )
+
+
+def _plot(name: str, origin: str) -> Any:  # rerun.blueprint.TimeSeriesView
+    """A time series view without a legend (its name says which series is which)."""
+    import rerun.blueprint as rrb
+
+    return rrb.TimeSeriesView(name=name, origin=origin, plot_legend=rrb.PlotLegend(visible=False))
 
 
 def _cursor_window(before: float, after: float) -> Any:  # rerun.TimeRange

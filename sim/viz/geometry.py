@@ -9,7 +9,7 @@ import numpy as np
 
 from stickinsect.insect.errors import InvalidInputError
 from stickinsect.sim.viz.columns import component_columns
-from stickinsect.sim.viz.style import GROUND_HIGH_COLOUR, GROUND_LOW_COLOUR
+from stickinsect.sim.viz.style import BODY_COLOUR, GROUND_HIGH_COLOUR, GROUND_LOW_COLOUR, insect_leg_colour
 
 if TYPE_CHECKING:  # annotations only
     from stickinsect.insect.robot import LeggedRobot
@@ -35,6 +35,10 @@ class RobotDrawing:
         The URDF's robot name and root link (the body).
     body_entity : str
         The entity of the body's visual, as the URDF loader draws it (in the frame ``root_link``).
+    link_colours : dict of str to (int, int, int)
+        The entity of every link's visual -> its colour in the 3D view: the body
+        :data:`~stickinsect.sim.viz.style.BODY_COLOUR`, a leg's links its
+        :func:`~stickinsect.sim.viz.style.insect_leg_colour`.
     """
 
     def __init__(self, robot: LeggedRobot) -> None:
@@ -67,7 +71,13 @@ class RobotDrawing:
             self._urdf_joints[name] = joint
         self.robot_name = urdf.name
         self.root_link = urdf.root_link().name
-        self.body_entity = urdf.get_visual_geometry_paths(urdf.root_link())[0]
+        body_visuals = urdf.get_visual_geometry_paths(urdf.root_link())
+        self.body_entity = body_visuals[0]
+        self.link_colours = dict.fromkeys(body_visuals, BODY_COLOUR)
+        for leg, names in enumerate(self.leg_joint_names):
+            for name in names:
+                visuals = urdf.get_visual_geometry_paths(self._urdf_joints[name].child_link)
+                self.link_colours.update(dict.fromkeys(visuals, insect_leg_colour(leg)))
 
     def joint_columns(self, name: str, angles: np.ndarray) -> Any:  # rerun's ComponentColumnList
         """Transform3D columns of one URDF joint at the given angles (the URDF helper's maths)."""

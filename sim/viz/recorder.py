@@ -68,12 +68,15 @@ from stickinsect.sim.viz.samples import Sample, complete, make_sample, result_ar
 from stickinsect.sim.viz.style import (
     ACTUAL_COLOUR,
     ARROW_LENGTH_PER_BODY_WEIGHT,
+    AXIS_COLOUR,
     BLOCK_COLOUR,
     DESIRED_COLOUR,
     GAIT_STATES,
     GROUND_RESOLUTION,
     GROUND_X_RANGE,
     GROUND_Y_RANGE,
+    PHASE_PLANE_EXTENT,
+    PHASE_PLANE_TICK,
     PUSH_ARROW_LENGTH_PER_NEWTON,
     PUSH_COLOUR,
     SLIP_ARROW_SECONDS,
@@ -249,7 +252,13 @@ class RerunRecorder:
 
         self.rec = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id)
         blueprint = (
-            default_blueprint(robot.leg_names, self.drawing.robot_name, self.drawing.body_entity, self.signal_names)
+            default_blueprint(
+                robot.leg_names,
+                self.drawing.robot_name,
+                self.drawing.body_entity,
+                self.signal_names,
+                events=self.config.get("block_leg") is not None or bool(set(EVENT_SIGNALS) & set(self.signal_names)),
+            )
             if send_blueprint
             else None
         )
@@ -330,6 +339,12 @@ class RerunRecorder:
         self._log_block()
         rec.log("/", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
         rec.log_file_from_path(self.drawing.urdf_path, static=True)
+        # The loader draws the URDF's cylinders as pale wireframes: solid and in strong colours
+        # instead, so the insect stands out on the ground (these static components replace its).
+        for path, colour in self.drawing.link_colours.items():
+            rec.log(
+                path, rr.Cylinders3D.from_fields(colors=[colour], fill_mode=rr.components.FillMode.Solid), static=True
+            )
 
         legs = self.leg_names
         colours = [leg_colour(k) for k in range(self.n_feet)]
@@ -422,19 +437,49 @@ class RerunRecorder:
             rec.log(f"plots/signals/{name}", series(names=names, colors=colours), static=True)
         rec.log("plots/slipping_feet", series(names=["sliding feet"], colors=[SLIP_COLOUR]), static=True)
         rec.log("plots/push_force", series(names=["push (mN)"], colors=[PUSH_COLOUR]), static=True)
-        for path, _, _ in self._phase_planes():
+        for path, i, j in self._phase_planes():
             rec.log(
                 f"{path}/trace",
                 rr.LineStrips2D.from_fields(colors=[ACTUAL_COLOUR, DESIRED_COLOUR], radii=0.05),
                 static=True,
             )
+            # Drawn next to each other, the two points' labels overlapped: on hover only.
             rec.log(
                 f"{path}/now",
                 rr.Points2D.from_fields(
-                    colors=[ACTUAL_COLOUR, DESIRED_COLOUR], radii=0.3, labels=["actual", "desired"]
+                    colors=[ACTUAL_COLOUR, DESIRED_COLOUR],
+                    radii=0.3,
+                    labels=["actual", "desired"],
+                    show_labels=False,
                 ),
                 static=True,
             )
+            self._log_phase_plane_axes(path, legs[i], legs[j])
+
+    def _log_phase_plane_axes(self, path: str, a: str, b: str) -> None:
+        """A phase plane's axes (a Spatial2DView draws none): the two axes through 0 with
+        ticks every :data:`PHASE_PLANE_TICK` mm, under ``<path>/axes``, and their titles, tick
+        values and the colours' key as labels under ``<path>/axes/labels``."""
+        rr, extent, tick = self._rr, PHASE_PLANE_EXTENT, PHASE_PLANE_TICK
+        ticks = np.arange(-extent + tick, extent, tick)
+        ticks = ticks[ticks != 0.0]
+        size = 0.2  # tick mark half-length (mm)
+        strips = [np.array([[-extent, 0.0], [extent, 0.0]]), np.array([[0.0, -extent], [0.0, extent]])]
+        strips += [np.array([[x, -size], [x, size]]) for x in ticks]
+        strips += [np.array([[-size, y], [size, y]]) for y in ticks]
+        self.rec.log(f"{path}/axes", rr.LineStrips2D(strips, colors=[AXIS_COLOUR], radii=0.03), static=True)
+        # 2D views point y down: the y axis's value at a point is minus its view coordinate.
+        # The titles sit above the x axis's right end and at the y axis's top, off the ticks;
+        # the colours' key in the bottom-left corner.
+        positions = [[extent - 3.0, -0.9], [0.3, -extent + 0.6], [-extent + 3.0, extent - 0.6]]
+        labels = [f"{a} forward (mm)", f"{b} forward (mm)", "actual blue, desired grey"]
+        positions += [[x, 0.8] for x in ticks] + [[0.3, -y] for y in ticks]
+        labels += [f"{x:g}" for x in ticks] + [f"{y:g}" for y in ticks]
+        self.rec.log(
+            f"{path}/axes/labels",
+            rr.Points2D(positions, labels=labels, colors=[AXIS_COLOUR], radii=0.0, show_labels=True),
+            static=True,
+        )
 
     def _log_block(self) -> None:
         """The block of the configuration (``block_leg``), as two TextLog entries under

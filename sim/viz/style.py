@@ -24,12 +24,25 @@ LEG_COLOURS = (
     (150, 90, 220),
 )
 ACTUAL_COLOUR = (30, 120, 220)
+#: Axes, ticks and their labels drawn in the phase planes.
+AXIS_COLOUR = (90, 90, 90)
+#: Half-width (mm) of each phase plane's axes and view, and its tick spacing (mm): a stroke of
+#: the thesis's walks spans about +-6 mm of forward foot position.
+PHASE_PLANE_EXTENT = 8.0
+PHASE_PLANE_TICK = 2.0
 DESIRED_COLOUR = (150, 150, 150)
 SLIP_COLOUR = (255, 0, 200)
 PUSH_COLOUR = (255, 120, 0)
-#: Ground mesh colours at its lowest and highest vertex (linear in between).
-GROUND_LOW_COLOUR = (120, 140, 110)
-GROUND_HIGH_COLOUR = (210, 185, 140)
+#: Ground mesh colours at its lowest and highest vertex (linear in between): pale, so that the
+#: dark insect stands out on it (the URDF's olive links on a grey-green ground did not).
+GROUND_LOW_COLOUR = (215, 215, 205)
+GROUND_HIGH_COLOUR = (225, 200, 150)
+#: The insect's links in the 3D view, drawn solid (the URDF loader's cylinders are wireframes):
+#: the body dark brown, each leg in its colour (:func:`insect_leg_colour`).
+BODY_COLOUR = (70, 45, 25)
+#: How far a leg's links are darkened from its colour, so that every leg stands out on the
+#: pale ground (a contrast ratio of at least 3, as WCAG asks of graphics).
+LEG_LINK_DARKENING = 0.45
 #: The 3D view's opening eye: it orbits ``EYE_LOOK_TARGET`` (m, world, near the standing body at
 #: the start) from ``EYE_POSITION`` (m, world: behind, to the right and above), about 0.1 m away,
 #: so the 72 mm body fills about half of the view; the eye then tracks the body.
@@ -54,6 +67,12 @@ def leg_colour(k: int) -> tuple[int, int, int]:
 def gait_state_colours(k: int) -> list[tuple[int, int, int]]:
     """Colours of :data:`GAIT_STATES` in leg ``k``'s lane of the gait diagram."""
     return [leg_colour(k), SWING_COLOUR, HELD_COLOUR, REACHING_COLOUR]
+
+
+def insect_leg_colour(k: int) -> tuple[int, int, int]:
+    """Colour of leg ``k``'s links in the 3D view: its colour, darkened by :data:`LEG_LINK_DARKENING`."""
+    red, green, blue = (int(c * (1.0 - LEG_LINK_DARKENING)) for c in leg_colour(k))
+    return red, green, blue
 
 
 def lighter(colour: tuple[int, int, int], amount: float = 0.55) -> tuple[int, int, int]:

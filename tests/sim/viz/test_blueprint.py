@@ -30,7 +30,9 @@ def body_entity(stick_insect) -> str:
 
 @pytest.fixture(scope="module")
 def views(stick_insect, body_entity):
-    blueprint = default_blueprint(stick_insect.leg_names, "stick_insect", body_entity, ("pep_shift", "rule1"))
+    blueprint = default_blueprint(
+        stick_insect.leg_names, "stick_insect", body_entity, ("pep_shift", "rule1"), events=True
+    )
     return {view.name: view for view in _views(blueprint.root_container)}
 
 
@@ -54,8 +56,46 @@ def test_the_gait_diagram_is_a_state_timeline_of_the_gait_lanes(views):
 
 
 def test_signals_and_events_have_their_views(views):
-    assert str(views["Signal pep_shift"].origin) == "/plots/signals/pep_shift"
-    assert str(views["Signal rule1"].origin) == "/plots/signals/rule1"
+    assert str(views["Signal pep_shift (legs' colours)"].origin) == "/plots/signals/pep_shift"
+    assert str(views["Signal rule1 (legs' colours)"].origin) == "/plots/signals/rule1"
     assert views["Events (block, stumbles)"].class_identifier == "TextLog"
-    without = {view.name for view in _views(default_blueprint().root_container)}
-    assert not any(name.startswith("Signal ") for name in without)
+    without = [view.class_identifier for view in _views(default_blueprint().root_container)]
+    assert "TextLog" not in without  # no events expected: no empty log
+    assert len(without) == len(views) - 3  # the two signals and the log
+
+
+def _container(blueprint, name: str):
+    """The container called ``name`` in a blueprint's tree (depth first)."""
+    stack = [blueprint.root_container]
+    while stack:
+        part = stack.pop()
+        if getattr(part, "name", None) == name and hasattr(part, "kind"):
+            return part
+        stack += [child for child in getattr(part, "contents", []) if hasattr(child, "contents")]
+    raise KeyError(name)
+
+
+def test_the_event_log_takes_a_small_share_of_its_tab():
+    coordination = _container(default_blueprint(signal_names=("rule1",), events=True), "Coordination")
+    assert [view.class_identifier for view in coordination.contents] == ["TimeSeries", "TimeSeries", "TextLog"]
+    assert coordination.row_shares[-1] < min(coordination.row_shares[:-1])
+
+
+def test_no_plot_draws_its_legend_over_the_curves(views):
+    plots = [view for view in views.values() if view.class_identifier == "TimeSeries"]
+    assert len(plots) == 2 + 2 + 6 + 6 + 1 + 6 + 2  # signals, body, feet, joints, CPG, gait, slip/push
+    for view in plots:
+        assert _arrow(view.properties["PlotLegend"].visible) == [False], view.name
+    # With the legend gone, the names say which series is which.
+    assert "desired grey" in views["L1 forward (mm): actual, desired grey"].name
+
+
+def test_phase_planes_are_two_columns_titled_with_their_axes(views):
+    blueprint = default_blueprint()
+    for name, count in (("Ipsilateral (4.12-4.14)", 4), ("Contralateral (4.15-4.17)", 3)):
+        grid = _container(blueprint, name)
+        assert str(grid.kind) == "Grid" and grid.grid_columns == 2
+        assert len(grid.contents) == count
+    plane = views["L1 (x) vs L2 (y)"]
+    assert str(plane.origin) == "/phase_planes/ipsilateral/L1_L2"
+    assert str(views["L3 (x) vs R3 (y)"].origin) == "/phase_planes/contralateral/L3_R3"

@@ -616,3 +616,73 @@ def test_plots_keep_the_leg_colours_with_a_ground_mesh(stick_insect, tmp_path):
     expected = [int.from_bytes(bytes([*leg_colour(k), 255]), "big") for k in range(6)]
     assert data["/plots/cpg/phase"]["static"]["SeriesLines:colors"] == expected
     assert data["/plots/gait/L1"]["static"]["SeriesLines:colors"][0] == expected[0]
+
+
+def _rgb(packed: int) -> np.ndarray:
+    """An RGBA colour packed as Rerun stores it (0xRRGGBBAA) as (R, G, B, A)."""
+    return np.array([(packed >> shift) & 0xFF for shift in (24, 16, 8, 0)])
+
+
+def _luminance(rgb) -> float:
+    """Relative luminance (0-1) of an sRGB colour, as WCAG computes it."""
+    c = np.asarray(rgb[:3], dtype=float) / 255.0
+    linear = np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+    return float(linear @ [0.2126, 0.7152, 0.0722])
+
+
+def test_the_insect_is_solid_opaque_and_stands_out_on_the_ground(stick_insect, batch_data):
+    """Every link is a solid, opaque cylinder (the URDF loader's own are wireframes), with a
+    contrast ratio of at least 3 (WCAG's for graphics) against both ends of the ground's colours."""
+    from stickinsect.sim.viz.geometry import RobotDrawing
+
+    links = RobotDrawing(stick_insect).link_colours
+    assert len(links) == 1 + 3 * stick_insect.n_feet  # the body and three links per leg
+    ground = [_luminance(GROUND_LOW_COLOUR), _luminance(GROUND_HIGH_COLOUR)]
+    for path in links:
+        static = batch_data[path]["static"]
+        assert static["Cylinders3D:fill_mode"] == [rr.components.FillMode.Solid.value], path
+        (colour,) = static["Cylinders3D:colors"]
+        assert _rgb(colour)[3] == 255, path
+        link = _luminance(_rgb(colour))
+        assert min((g + 0.05) / (link + 0.05) for g in ground) >= 3.0, path
+
+
+def test_phase_planes_have_labelled_axes_and_no_overlapping_labels(batch_data):
+    """Each phase plane has its two axes with ticks, titled with the legs' names; the current
+    points' labels (drawn side by side, they overlapped) show on hover only."""
+    from stickinsect.sim.viz.style import PHASE_PLANE_EXTENT
+
+    for a, b in (("L1", "L2"), ("R2", "R3"), ("L3", "R3")):
+        kind = "ipsilateral" if a[0] == b[0] else "contralateral"
+        path = f"/phase_planes/{kind}/{a}_{b}"
+        strips = batch_data[f"{path}/axes"]["static"]["LineStrips2D:strips"]
+        assert [[-PHASE_PLANE_EXTENT, 0.0], [PHASE_PLANE_EXTENT, 0.0]] in strips  # the x axis
+        assert [[0.0, -PHASE_PLANE_EXTENT], [0.0, PHASE_PLANE_EXTENT]] in strips  # the y axis
+        labels = batch_data[f"{path}/axes/labels"]["static"]
+        assert {f"{a} forward (mm)", f"{b} forward (mm)", "2", "-2"} <= set(labels["Points2D:labels"])
+        assert labels["Points2D:show_labels"] == [True]
+        assert batch_data[f"{path}/now"]["static"]["Points2D:show_labels"] == [False]
+
+
+def _blueprint_views(path: Path) -> list[str]:
+    """The class of every view in a recording's blueprint."""
+    reader = rr.chunk.RrdReader(path)
+    views = []
+    for chunk in reader.stream(store=reader.blueprints()[0]):
+        batch = chunk.to_record_batch()
+        if "ViewBlueprint:class_identifier" in batch.schema.names:
+            views.append(batch.column("ViewBlueprint:class_identifier").to_pylist()[-1][0])
+    return views
+
+
+def test_the_event_log_is_shown_only_when_the_run_can_have_events(stick_insect, files, tmp_path):
+    """A block (or a generator's stumble signal) gets the Events view; a plain walk, whose log
+    would stay empty, does not."""
+    assert "TextLog" not in _blueprint_views(files[0])
+    blocked = tmp_path / "block.rrd"
+    config = SimulationConfig(block_leg="L2", block_time=0.5, block_duration=0.3)
+    RerunRecorder(stick_insect, config, save_path=blocked).close()
+    assert "TextLog" in _blueprint_views(blocked)
+    stumbling = tmp_path / "stumbles.rrd"
+    RerunRecorder(stick_insect, None, save_path=stumbling, signals=lambda: {"stumbles": np.zeros(6)}).close()
+    assert "TextLog" in _blueprint_views(stumbling)
