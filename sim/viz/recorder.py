@@ -471,7 +471,7 @@ class RerunRecorder:
         # 2D views point y down: the y axis's value at a point is minus its view coordinate.
         # The titles sit above the x axis's right end and at the y axis's top, off the ticks;
         # the colours' key in the bottom-left corner.
-        positions = [[extent - 3.0, -0.9], [0.3, -extent + 0.6], [-extent + 3.0, extent - 0.6]]
+        positions = [[extent - 3.8, -0.9], [0.3, -extent + 0.6], [-extent + 4.2, extent - 0.6]]
         labels = [f"{a} forward (mm)", f"{b} forward (mm)", "actual blue, desired grey"]
         positions += [[x, 0.8] for x in ticks] + [[0.3, -y] for y in ticks]
         labels += [f"{x:g}" for x in ticks] + [f"{y:g}" for y in ticks]
