@@ -107,6 +107,9 @@ CLOSE_TIMEOUT = 5.0
 #: Signals (per leg: a 0/1 flag, or a count of events) whose going up is an event in
 #: ``/events/<name>``. A flag set for one step only is seen when a sample falls on that step.
 EVENT_SIGNALS = ("stumbles",)
+#: Samples a recorder with only a file output gathers before sending them (see
+#: :meth:`RerunRecorder.flush`): 5 s at the run loop's 200 samples/s. Live outputs get every flush.
+FILE_CHUNK_SAMPLES = 1000
 
 
 class RerunRecorder:
@@ -309,6 +312,10 @@ class RerunRecorder:
         self._log_static()
 
         self._buffer: list[Sample] = []
+        # Completed flushes waiting to be sent together (see flush), and their samples.
+        self._gathered: list[tuple[dict[str, Any], dict[str, np.ndarray]]] = []
+        self._gathered_samples = 0
+        self._chunk_samples = 1 if (spawn or connect_url or serve_web) else FILE_CHUNK_SAMPLES
         self._signal_buffer: list[dict[str, np.ndarray]] = []
         self._last_gait: np.ndarray | None = None  # the gait diagram's last states sent, per leg
         self._last_flags: dict[str, np.ndarray] = {}  # the event flags' last values sent
@@ -538,16 +545,25 @@ class RerunRecorder:
         """Send every buffered sample, as one column per entity.
 
         The samples are checked and completed here (a bad sample raises now); the columns
-        are built and sent on the recorder's sending thread. Raises what that thread met in
-        an earlier flush.
+        are built and sent on the recorder's sending thread. A recorder that only writes a
+        file gathers them until :data:`FILE_CHUNK_SAMPLES` are waiting (:meth:`close` sends the
+        rest): one chunk per entity per flush made a third of a walk's file chunk headers.
+        Raises what the sending thread met in an earlier flush.
         """
+        self._flush(final=False)
+
+    def _flush(self, final: bool) -> None:
+        """:meth:`flush`; ``final``: send what is gathered whatever its size (:meth:`close`)."""
         self._raise_sender_error()
-        if not self._buffer:
-            return
-        samples, self._buffer = self._buffer, []
-        signals, self._signal_buffer = self._signal_buffer, []
-        completed = complete(stack_samples(samples), self.robot, self.drawing.attachment_x)
-        self._pending.put((completed, self._stack_signals(signals)))
+        if self._buffer:
+            samples, self._buffer = self._buffer, []
+            signals, self._signal_buffer = self._signal_buffer, []
+            completed = complete(stack_samples(samples), self.robot, self.drawing.attachment_x)
+            self._gathered.append((completed, self._stack_signals(signals)))
+            self._gathered_samples += len(samples)
+        if self._gathered and (final or self._gathered_samples >= self._chunk_samples):
+            parts, self._gathered, self._gathered_samples = self._gathered, [], 0
+            self._pending.put((_concatenated([part for part, _ in parts]), _concatenated([sig for _, sig in parts])))
 
     def _stack_signals(self, rows: list[dict[str, np.ndarray]]) -> dict[str, np.ndarray]:
         """The buffered signals as name -> (T, N) arrays."""
@@ -599,7 +615,7 @@ class RerunRecorder:
             return
         self._closed = True
         try:
-            self.flush()
+            self._flush(final=True)
             self.wait()
             self.rec.flush(timeout_sec=self.close_timeout)
         except RuntimeError as error:  # Rerun's error for a timeout or a sink that failed
@@ -832,6 +848,18 @@ class RerunRecorder:
                 )
 
 
+def _concatenated(parts: list[dict[str, Any]]) -> dict[str, Any]:
+    """Arrays of consecutive samples, flush by flush, as one (lists, e.g. support polygons, joined)."""
+    if not parts:
+        return {}
+    return {
+        key: sum((part[key] for part in parts), [])
+        if isinstance(first, list)
+        else np.concatenate([p[key] for p in parts])
+        for key, first in parts[0].items()
+    }
+
+
 def _config_dict(config: Any) -> dict[str, Any]:
     if config is None:
         return {}
@@ -881,4 +909,4 @@ def record_run(
     return recorder
 
 
-__all__ = ["APPLICATION_ID", "EVENT_SIGNALS", "RerunRecorder", "record_run"]
+__all__ = ["APPLICATION_ID", "EVENT_SIGNALS", "FILE_CHUNK_SAMPLES", "RerunRecorder", "record_run"]

@@ -686,3 +686,31 @@ def test_the_event_log_is_shown_only_when_the_run_can_have_events(stick_insect, 
     stumbling = tmp_path / "stumbles.rrd"
     RerunRecorder(stick_insect, None, save_path=stumbling, signals=lambda: {"stumbles": np.zeros(6)}).close()
     assert "TextLog" in _blueprint_views(stumbling)
+
+
+def test_a_streamed_file_is_written_in_few_chunks(files, stick_insect, run, tmp_path):
+    """A recorder with only a file output gathers its flushes (of 37 or 50 samples here) into
+    chunks of FILE_CHUNK_SAMPLES: per flush, a 10 s walk was 1,641 chunks whose headers made a
+    third of the file. The content is the same (test_streaming_equals_record_run)."""
+    from stickinsect.sim.viz.recorder import FILE_CHUNK_SAMPLES
+
+    def chunks_per_entity(path: Path) -> collections.Counter:
+        return collections.Counter(
+            chunk.entity_path for chunk in rr.chunk.RrdReader(path).stream() if not chunk.is_static
+        )
+
+    assert SAMPLES < FILE_CHUNK_SAMPLES
+    assert set(chunks_per_entity(files[1]).values()) == {1}  # the whole stream in one chunk each
+    longer = tmp_path / "longer.rrd"
+    recorder = RerunRecorder(stick_insect, CONFIG, save_path=longer)
+    repeats = -(-(FILE_CHUNK_SAMPLES + 1) // SAMPLES)  # just over one chunk's samples
+    for k in range(repeats):
+        for i in range(SAMPLES):
+            fields = {key: value[i] for key, value in run.items()}
+            recorder.append(**fields | {"time": fields["time"] + k * DURATION})
+            if i % 50 == 49:
+                recorder.flush()
+        recorder.flush()
+    recorder.close()
+    assert recorder.samples_sent == repeats * SAMPLES
+    assert chunks_per_entity(longer)["/transforms/body"] == -(-repeats * SAMPLES // FILE_CHUNK_SAMPLES)
