@@ -90,12 +90,13 @@ def default_blueprint(
         name="Legs",
     )
     log = [rrb.TextLogView(name="Events (block, stumbles)", origin="/events")] if events else []
+    plots = [_plot(f"Signal {name} (legs' colours)", f"/plots/signals/{name}") for name in signal_names]
+    plots.append(_plot("CPG phases (legs' colours, as in the gait diagram)", "/plots/cpg/phase"))
     coordination = rrb.Vertical(
-        *[_plot(f"Signal {name} (legs' colours)", f"/plots/signals/{name}") for name in signal_names],
-        _plot("CPG phases (legs' colours, as in the gait diagram)", "/plots/cpg/phase"),
+        *plots,
         *log,
-        # The log's rows are a few lines: a quarter of the tab, not an equal share.
-        row_shares=[3] * (len(signal_names) + 1) + [1] * len(log),
+        # The log's rows are a few lines: a quarter of the tab, however many plots share the rest.
+        row_shares=[3] * len(plots) + [len(plots)] * len(log),
         name="Coordination",
     )
     gait = rrb.Vertical(

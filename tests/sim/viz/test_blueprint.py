@@ -75,10 +75,13 @@ def _container(blueprint, name: str):
     raise KeyError(name)
 
 
-def test_the_event_log_takes_a_small_share_of_its_tab():
-    coordination = _container(default_blueprint(signal_names=("rule1",), events=True), "Coordination")
-    assert [view.class_identifier for view in coordination.contents] == ["TimeSeries", "TimeSeries", "TextLog"]
-    assert coordination.row_shares[-1] < min(coordination.row_shares[:-1])
+@pytest.mark.parametrize("signals", [(), ("rule1",), ("pep_shift", "rule1", "rule2", "rule3", "searching")])
+def test_the_event_log_takes_a_quarter_of_its_tab(signals):
+    coordination = _container(default_blueprint(signal_names=signals, events=True), "Coordination")
+    assert [view.class_identifier for view in coordination.contents] == ["TimeSeries"] * (len(signals) + 1) + [
+        "TextLog"
+    ]
+    assert coordination.row_shares[-1] / sum(coordination.row_shares) == pytest.approx(0.25)
 
 
 def test_no_plot_draws_its_legend_over_the_curves(views):
