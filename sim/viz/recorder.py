@@ -547,7 +547,8 @@ class RerunRecorder:
         The samples are checked and completed here (a bad sample raises now); the columns
         are built and sent on the recorder's sending thread. A recorder that only writes a
         file gathers them until :data:`FILE_CHUNK_SAMPLES` are waiting (:meth:`close` sends the
-        rest): one chunk per entity per flush made a third of a walk's file chunk headers.
+        rest): a chunk per entity per flush gave a 10 s walk 1,684 chunks, their schemas
+        2.6 MiB of its 19.3 MiB.
         Raises what the sending thread met in an earlier flush.
         """
         self._flush(final=False)

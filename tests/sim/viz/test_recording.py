@@ -690,8 +690,8 @@ def test_the_event_log_is_shown_only_when_the_run_can_have_events(stick_insect, 
 
 def test_a_streamed_file_is_written_in_few_chunks(files, stick_insect, run, tmp_path):
     """A recorder with only a file output gathers its flushes (of 37 or 50 samples here) into
-    chunks of FILE_CHUNK_SAMPLES: per flush, a 10 s walk was 1,641 chunks whose headers made a
-    third of the file. The content is the same (test_streaming_equals_record_run)."""
+    chunks of FILE_CHUNK_SAMPLES: a chunk per entity per flush gave a 10 s walk 1,684 chunks,
+    each with its own schema. The content is the same (test_streaming_equals_record_run)."""
     from stickinsect.sim.viz.recorder import FILE_CHUNK_SAMPLES
 
     def chunks_per_entity(path: Path) -> collections.Counter:
