@@ -8,6 +8,10 @@ from typing import Any
 from stickinsect.sim.viz.pairs import PHASE_PLANE_PAIRS
 from stickinsect.sim.viz.style import EYE_LOOK_TARGET, EYE_POSITION, PHASE_PLANE_EXTENT
 
+#: Characters of a view's title that a cell of a 2-column grid in the tabs shows in a window 1600
+#: pixels wide (about: the font is proportional; measured in the web viewer, where longer titles
+#: were cut off, as "L1 vs L" once was).
+GRID_TITLE_CHARACTERS = 35
 #: Seconds of the run the gait diagram shows: this much before the time cursor, a little after.
 GAIT_DIAGRAM_WINDOW = (4.0, 0.5)
 
@@ -84,8 +88,9 @@ def default_blueprint(
         *[_plot(f"{leg} forward (mm): actual, desired grey", f"/plots/feet/forward/{leg}") for leg in legs],
         name="Feet (4.8-4.10)",
     )
+    # A grid cell's title shows about GRID_TITLE_CHARACTERS characters in a 1600-pixel window.
     joints = rrb.Grid(
-        *[_plot(f"{leg} joints 1 red, 2 green, 3 blue (deg)", f"/plots/joints/{leg}") for leg in legs],
+        *[_plot(f"{leg} (deg): 1 red, 2 green, 3 blue", f"/plots/joints/{leg}") for leg in legs],
         grid_columns=2,
         name="Legs",
     )
@@ -142,4 +147,4 @@ def _cursor_window(before: float, after: float) -> Any:  # rerun.TimeRange
     )
 
 
-__all__ = ["GAIT_DIAGRAM_WINDOW", "default_blueprint"]
+__all__ = ["GAIT_DIAGRAM_WINDOW", "GRID_TITLE_CHARACTERS", "default_blueprint"]

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from stickinsect.sim.viz.blueprint import GAIT_DIAGRAM_WINDOW, default_blueprint
+from stickinsect.sim.viz.blueprint import GAIT_DIAGRAM_WINDOW, GRID_TITLE_CHARACTERS, default_blueprint
 from stickinsect.sim.viz.geometry import RobotDrawing
 from stickinsect.sim.viz.style import EYE_LOOK_TARGET, EYE_POSITION
 
@@ -102,3 +102,14 @@ def test_phase_planes_are_two_columns_titled_with_their_axes(views):
     plane = views["L1 (x) vs L2 (y)"]
     assert str(plane.origin) == "/phase_planes/ipsilateral/L1_L2"
     assert str(views["L3 (x) vs R3 (y)"].origin) == "/phase_planes/contralateral/L3_R3"
+
+
+def test_titles_in_grids_are_not_cut_off():
+    """A 2-column grid's cells are narrow: their titles must fit (the phase planes' were cut
+    off when four stood abreast)."""
+    blueprint = default_blueprint(signal_names=("pep_shift",), events=True)
+    grids = [_container(blueprint, name) for name in ("Ipsilateral (4.12-4.14)", "Contralateral (4.15-4.17)", "Legs")]
+    grids.append(_container(blueprint, "Gait").contents[0])
+    titles = [view.name for grid in grids for view in grid.contents]
+    assert len(titles) == 4 + 3 + 6 + 6
+    assert max(map(len, titles)) <= GRID_TITLE_CHARACTERS, max(titles, key=len)
