@@ -11,7 +11,8 @@ Entity layout (see ``docs/recording.md``; lengths in the 3D scene are metres, pl
 mm and degrees):
 
 =========================================  =============================================
-``/<robot>/**``                            the links, from the URDF loader (static)
+``/<robot>/**``                            the links, from the URDF loader (static), then solid and in
+                                           :attr:`RobotDrawing.link_colours`
 ``/tf_static``                             the URDF's fixed joints (static, URDF loader)
 ``/transforms/body``                       body pose: frame ``tf#/`` (world) -> ``body``
 ``/transforms/joints/<joint>``             one Transform3D per leg joint (parent->child link)
@@ -39,6 +40,8 @@ mm and degrees):
 ``/phase_planes/<kind>/<A>_<B>/trace``     LineStrips2D (actual, desired), Figs 4.12-4.17
                                            (pairs of :mod:`stickinsect.sim.viz.pairs`, both sides)
 ``/phase_planes/<kind>/<A>_<B>/now``       Points2D (actual, desired)
+``/phase_planes/<kind>/<A>_<B>/axes``      LineStrips2D: the axes and ticks (static); ``.../labels``
+                                           Points2D: their titles, tick values, colours' key
 ``/config``                                the run configuration, TextDocument (static)
 ``/events/block``                          the block (``block_leg``): TextLog at its start and end
 ``/events/<signal>``                       TextLog at each sample where an :data:`EVENT_SIGNALS`
