@@ -12,7 +12,7 @@ mm and degrees):
 
 =========================================  =============================================
 ``/<robot>/**``                            the links, from the URDF loader (static), then solid and in
-                                           :attr:`RobotDrawing.link_colours`
+                                           ``RobotDrawing.link_colours``
 ``/tf_static``                             the URDF's fixed joints (static, URDF loader)
 ``/transforms/body``                       body pose: frame ``tf#/`` (world) -> ``body``
 ``/transforms/joints/<joint>``             one Transform3D per leg joint (parent->child link)
@@ -468,7 +468,7 @@ class RerunRecorder:
 
     def _log_phase_plane_axes(self, path: str, a: str, b: str) -> None:
         """A phase plane's axes (a Spatial2DView draws none): the two axes through 0 with
-        ticks every :data:`PHASE_PLANE_TICK` mm, under ``<path>/axes``, and their titles, tick
+        ticks every ``PHASE_PLANE_TICK`` mm, under ``<path>/axes``, and their titles, tick
         values and the colours' key as labels under ``<path>/axes/labels``."""
         rr, extent, tick = self._rr, PHASE_PLANE_EXTENT, PHASE_PLANE_TICK
         ticks = np.arange(-extent + tick, extent, tick)
