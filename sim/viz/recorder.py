@@ -11,7 +11,8 @@ Entity layout (see ``docs/recording.md``; lengths in the 3D scene are metres, pl
 mm and degrees):
 
 =========================================  =============================================
-``/<robot>/**``                            the links, from the URDF loader (static)
+``/<robot>/**``                            the links, from the URDF loader (static), then solid and in
+                                           ``RobotDrawing.link_colours``
 ``/tf_static``                             the URDF's fixed joints (static, URDF loader)
 ``/transforms/body``                       body pose: frame ``tf#/`` (world) -> ``body``
 ``/transforms/joints/<joint>``             one Transform3D per leg joint (parent->child link)
@@ -39,6 +40,8 @@ mm and degrees):
 ``/phase_planes/<kind>/<A>_<B>/trace``     LineStrips2D (actual, desired), Figs 4.12-4.17
                                            (pairs of :mod:`stickinsect.sim.viz.pairs`, both sides)
 ``/phase_planes/<kind>/<A>_<B>/now``       Points2D (actual, desired)
+``/phase_planes/<kind>/<A>_<B>/axes``      LineStrips2D: the axes and ticks (static); ``.../labels``
+                                           Points2D: their titles, tick values, colours' key
 ``/config``                                the run configuration, TextDocument (static)
 ``/events/block``                          the block (``block_leg``): TextLog at its start and end
 ``/events/<signal>``                       TextLog at each sample where an :data:`EVENT_SIGNALS`
@@ -69,12 +72,15 @@ from stickinsect.sim.viz.samples import Sample, complete, make_sample, result_ar
 from stickinsect.sim.viz.style import (
     ACTUAL_COLOUR,
     ARROW_LENGTH_PER_BODY_WEIGHT,
+    AXIS_COLOUR,
     BLOCK_COLOUR,
     DESIRED_COLOUR,
     GAIT_STATES,
     GROUND_RESOLUTION,
     GROUND_X_RANGE,
     GROUND_Y_RANGE,
+    PHASE_PLANE_EXTENT,
+    PHASE_PLANE_TICK,
     PUSH_ARROW_LENGTH_PER_NEWTON,
     PUSH_COLOUR,
     SLIP_ARROW_SECONDS,
@@ -105,6 +111,9 @@ CLOSE_TIMEOUT = 5.0
 #: Signals (per leg: a 0/1 flag, or a count of events) whose going up is an event in
 #: ``/events/<name>``. A flag set for one step only is seen when a sample falls on that step.
 EVENT_SIGNALS = ("stumbles",)
+#: Samples a recorder with only a file output gathers before sending them (see
+#: :meth:`RerunRecorder.flush`): 5 s at the run loop's 200 samples/s. Live outputs get every flush.
+FILE_CHUNK_SAMPLES = 1000
 
 
 def partial_recording_path(path: Path) -> Path:
@@ -259,7 +268,13 @@ class RerunRecorder:
 
         self.rec = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id)
         blueprint = (
-            default_blueprint(robot.leg_names, self.drawing.robot_name, self.drawing.body_entity, self.signal_names)
+            default_blueprint(
+                robot.leg_names,
+                self.drawing.robot_name,
+                self.drawing.body_entity,
+                self.signal_names,
+                events=self.config.get("block_leg") is not None or bool(set(EVENT_SIGNALS) & set(self.signal_names)),
+            )
             if send_blueprint
             else None
         )
@@ -310,6 +325,10 @@ class RerunRecorder:
         self._log_static()
 
         self._buffer: list[Sample] = []
+        # Completed flushes waiting to be sent together (see flush), and their samples.
+        self._gathered: list[tuple[dict[str, Any], dict[str, np.ndarray]]] = []
+        self._gathered_samples = 0
+        self._chunk_samples = 1 if (spawn or connect_url or serve_web) else FILE_CHUNK_SAMPLES
         self._signal_buffer: list[dict[str, np.ndarray]] = []
         self._last_gait: np.ndarray | None = None  # the gait diagram's last states sent, per leg
         self._last_flags: dict[str, np.ndarray] = {}  # the event flags' last values sent
@@ -340,6 +359,12 @@ class RerunRecorder:
         self._log_block()
         rec.log("/", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
         rec.log_file_from_path(self.drawing.urdf_path, static=True)
+        # The loader draws the URDF's cylinders as pale wireframes: solid and in strong colours
+        # instead, so the insect stands out on the ground (these static components replace its).
+        for path, colour in self.drawing.link_colours.items():
+            rec.log(
+                path, rr.Cylinders3D.from_fields(colors=[colour], fill_mode=rr.components.FillMode.Solid), static=True
+            )
 
         legs = self.leg_names
         colours = [leg_colour(k) for k in range(self.n_feet)]
@@ -432,19 +457,49 @@ class RerunRecorder:
             rec.log(f"plots/signals/{name}", series(names=names, colors=colours), static=True)
         rec.log("plots/slipping_feet", series(names=["sliding feet"], colors=[SLIP_COLOUR]), static=True)
         rec.log("plots/push_force", series(names=["push (mN)"], colors=[PUSH_COLOUR]), static=True)
-        for path, _, _ in self._phase_planes():
+        for path, i, j in self._phase_planes():
             rec.log(
                 f"{path}/trace",
                 rr.LineStrips2D.from_fields(colors=[ACTUAL_COLOUR, DESIRED_COLOUR], radii=0.05),
                 static=True,
             )
+            # Drawn next to each other, the two points' labels overlapped: on hover only.
             rec.log(
                 f"{path}/now",
                 rr.Points2D.from_fields(
-                    colors=[ACTUAL_COLOUR, DESIRED_COLOUR], radii=0.3, labels=["actual", "desired"]
+                    colors=[ACTUAL_COLOUR, DESIRED_COLOUR],
+                    radii=0.3,
+                    labels=["actual", "desired"],
+                    show_labels=False,
                 ),
                 static=True,
             )
+            self._log_phase_plane_axes(path, legs[i], legs[j])
+
+    def _log_phase_plane_axes(self, path: str, a: str, b: str) -> None:
+        """A phase plane's axes (a Spatial2DView draws none): the two axes through 0 with
+        ticks every ``PHASE_PLANE_TICK`` mm, under ``<path>/axes``, and their titles, tick
+        values and the colours' key as labels under ``<path>/axes/labels``."""
+        rr, extent, tick = self._rr, PHASE_PLANE_EXTENT, PHASE_PLANE_TICK
+        ticks = np.arange(-extent + tick, extent, tick)
+        ticks = ticks[ticks != 0.0]
+        size = 0.2  # tick mark half-length (mm)
+        strips = [np.array([[-extent, 0.0], [extent, 0.0]]), np.array([[0.0, -extent], [0.0, extent]])]
+        strips += [np.array([[x, -size], [x, size]]) for x in ticks]
+        strips += [np.array([[-size, y], [size, y]]) for y in ticks]
+        self.rec.log(f"{path}/axes", rr.LineStrips2D(strips, colors=[AXIS_COLOUR], radii=0.03), static=True)
+        # 2D views point y down: the y axis's value at a point is minus its view coordinate.
+        # The titles sit above the x axis's right end and at the y axis's top, off the ticks;
+        # the colours' key in the bottom-left corner.
+        positions = [[extent - 3.8, -0.9], [0.3, -extent + 0.6], [-extent + 4.2, extent - 0.6]]
+        labels = [f"{a} forward (mm)", f"{b} forward (mm)", "actual blue, desired grey"]
+        positions += [[x, 0.8] for x in ticks] + [[0.3, -y] for y in ticks]
+        labels += [f"{x:g}" for x in ticks] + [f"{y:g}" for y in ticks]
+        self.rec.log(
+            f"{path}/axes/labels",
+            rr.Points2D(positions, labels=labels, colors=[AXIS_COLOUR], radii=0.0, show_labels=True),
+            static=True,
+        )
 
     def _log_block(self) -> None:
         """The block of the configuration (``block_leg``), as two TextLog entries under
@@ -503,16 +558,26 @@ class RerunRecorder:
         """Send every buffered sample, as one column per entity.
 
         The samples are checked and completed here (a bad sample raises now); the columns
-        are built and sent on the recorder's sending thread. Raises what that thread met in
-        an earlier flush.
+        are built and sent on the recorder's sending thread. A recorder that only writes a
+        file gathers them until :data:`FILE_CHUNK_SAMPLES` are waiting (:meth:`close` sends the
+        rest): a chunk per entity per flush gave a 10 s walk 1,684 chunks, their schemas
+        2.6 MiB of its 19.3 MiB.
+        Raises what the sending thread met in an earlier flush.
         """
+        self._flush(final=False)
+
+    def _flush(self, final: bool) -> None:
+        """:meth:`flush`; ``final``: send what is gathered whatever its size (:meth:`close`)."""
         self._raise_sender_error()
-        if not self._buffer:
-            return
-        samples, self._buffer = self._buffer, []
-        signals, self._signal_buffer = self._signal_buffer, []
-        completed = complete(stack_samples(samples), self.robot, self.drawing.attachment_x)
-        self._pending.put((completed, self._stack_signals(signals)))
+        if self._buffer:
+            samples, self._buffer = self._buffer, []
+            signals, self._signal_buffer = self._signal_buffer, []
+            completed = complete(stack_samples(samples), self.robot, self.drawing.attachment_x)
+            self._gathered.append((completed, self._stack_signals(signals)))
+            self._gathered_samples += len(samples)
+        if self._gathered and (final or self._gathered_samples >= self._chunk_samples):
+            parts, self._gathered, self._gathered_samples = self._gathered, [], 0
+            self._pending.put((_concatenated([part for part, _ in parts]), _concatenated([sig for _, sig in parts])))
 
     def _stack_signals(self, rows: list[dict[str, np.ndarray]]) -> dict[str, np.ndarray]:
         """The buffered signals as name -> (T, N) arrays."""
@@ -564,7 +629,7 @@ class RerunRecorder:
             return
         self._closed = True
         try:
-            self.flush()
+            self._flush(final=True)
             self.wait()
             self.rec.flush(timeout_sec=self.close_timeout)
         except RuntimeError as error:  # Rerun's error for a timeout or a sink that failed
@@ -808,6 +873,18 @@ class RerunRecorder:
                 )
 
 
+def _concatenated(parts: list[dict[str, Any]]) -> dict[str, Any]:
+    """Arrays of consecutive samples, flush by flush, as one (lists, e.g. support polygons, joined)."""
+    if not parts:
+        return {}
+    return {
+        key: sum((part[key] for part in parts), [])
+        if isinstance(first, list)
+        else np.concatenate([p[key] for p in parts])
+        for key, first in parts[0].items()
+    }
+
+
 def _config_dict(config: Any) -> dict[str, Any]:
     if config is None:
         return {}
@@ -857,4 +934,11 @@ def record_run(
     return recorder
 
 
-__all__ = ["APPLICATION_ID", "EVENT_SIGNALS", "RerunRecorder", "partial_recording_path", "record_run"]
+__all__ = [
+    "APPLICATION_ID",
+    "EVENT_SIGNALS",
+    "FILE_CHUNK_SAMPLES",
+    "RerunRecorder",
+    "partial_recording_path",
+    "record_run",
+]
