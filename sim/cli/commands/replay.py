@@ -54,8 +54,8 @@ def handle(arguments: argparse.Namespace) -> int:
         print(f"stickinsect replay: warning: {note}", file=sys.stderr)
     command = replay_command(playable)
     if arguments.serve_web:
-        # The rerun CLI's own web viewer: --bind puts both servers on the loopback only.
-        command += ["--serve-web", "--bind", LOOPBACK, "--port", str(grpc_port), "--web-viewer-port", str(web_port)]
+        # The rerun CLI's own web viewer; replay_command's --bind puts both servers on the loopback only.
+        command += ["--serve-web", "--port", str(grpc_port), "--web-viewer-port", str(web_port)]
         return _serve(command, web_port, web_viewer_url(grpc_port, web_port))
     try:
         code = subprocess.run(command, check=False).returncode
