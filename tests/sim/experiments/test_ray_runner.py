@@ -21,6 +21,7 @@ from stickinsect.sim.experiments.ray_runner import (
 )
 from stickinsect.sim.experiments.results_file import case_key
 from stickinsect.sim.experiments.sweep import sweep_row_fields
+from stickinsect.sim.output_files import strict_json
 from stickinsect.sim.simulation import simulate
 
 #: Summary entries that time the run (wall clock), so differ between two runs of a case.
@@ -37,9 +38,9 @@ def _deterministic(record: dict) -> dict:
 
 
 def text(record: dict) -> str:
-    """A record without its timings as the results file writes it (tuples and lists alike,
-    a NaN equal to a NaN: the summary's gait descriptors of a short walk are NaN)."""
-    return json.dumps(_deterministic(record), sort_keys=True)
+    """A record without its timings as the results file writes it: strict JSON (tuples and lists
+    alike, an undefined number null: the summary's gait descriptors of a short walk are NaN)."""
+    return strict_json(_deterministic(record), sort_keys=True)
 
 
 @pytest.fixture(scope="module")
@@ -55,7 +56,7 @@ def _lines(path) -> list[dict]:
 def test_outcomes_equal_the_sequential_runs_bit_for_bit_in_case_order(ray_cluster, sequential, tmp_path):
     path = tmp_path / "runs.jsonl"
     outcomes = run_cases(CONFIGS, sweep_row_fields, RunOptions(results=path, batch_size=3))
-    assert [text(outcome.record) for outcome in outcomes] == list(map(text, sequential))  # NaN as NaN
+    assert [text(outcome.record) for outcome in outcomes] == list(map(text, sequential))
     assert all(outcome.result is None for outcome in outcomes)  # none asked to be kept
     # Every case once in the file (in the order the batches ended), the same records read back from JSON.
     assert sorted(map(text, _lines(path))) == sorted(map(text, sequential))
