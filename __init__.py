@@ -10,15 +10,19 @@ The front door. The three rooms are subpackages:
 * :mod:`stickinsect.sim` - the world: contact models, the run loop, recordings, the
   server, experiments, benchmarks and the command line.
 
-Imports flow one way, sim -> control -> insect.
+Imports flow one way, sim -> control -> insect. This front door imports a room when one of
+its names is first used, so ``import stickinsect.insect`` loads neither the compiled core nor
+:mod:`stickinsect.control`.
 
 >>> import stickinsect
 >>> robot = stickinsect.load()
 >>> result = stickinsect.simulate(stickinsect.SimulationConfig(duration=1.0))
 """
 
-from stickinsect.insect import load, load_quadruped
-from stickinsect.insect.errors import (
+from typing import TYPE_CHECKING
+
+from stickinsect._modules import lazy_exports
+from stickinsect.errors import (
     InvalidInputError,
     ModelFileError,
     NonFiniteError,
@@ -27,7 +31,10 @@ from stickinsect.insect.errors import (
     StickInsectError,
     UnreachableTargetError,
 )
-from stickinsect.sim import Simulation, SimulationConfig, SimulationResult, simulate, simulate_many
+
+if TYPE_CHECKING:  # what readers and type checkers see; at run time each comes on first use
+    from stickinsect.insect import load, load_quadruped
+    from stickinsect.sim import Simulation, SimulationConfig, SimulationResult, simulate, simulate_many
 
 #: The package's version (PEP 440), the same as ``pyproject.toml``'s.
 __version__ = "0.2.0"
@@ -49,3 +56,16 @@ __all__ = [
     "simulate",
     "simulate_many",
 ]
+
+__getattr__, __dir__ = lazy_exports(
+    __name__,
+    {
+        "load": "stickinsect.insect",
+        "load_quadruped": "stickinsect.insect",
+        "Simulation": "stickinsect.sim",
+        "SimulationConfig": "stickinsect.sim",
+        "SimulationResult": "stickinsect.sim",
+        "simulate": "stickinsect.sim",
+        "simulate_many": "stickinsect.sim",
+    },
+)

@@ -36,7 +36,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.insect.robot import ModelTerms, zyx_euler_angles, zyx_euler_rates
 
 FEEDFORWARD_MODES = ("model", "thesis")

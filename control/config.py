@@ -1,5 +1,5 @@
 """The walking controller's configuration: every gain and choice of chapter 4.2, each
-declared once with its unit, range, choices and help (:mod:`stickinsect.insect.schema`).
+declared once with its unit, range, choices and help (:mod:`stickinsect.schema`).
 
 ``docs/control.md`` gives the reasons for the defaults. :meth:`ControllerConfig.thesis`
 is the thesis's literal reading (body mass and inertia, weight feed-forward, gravity
@@ -19,9 +19,9 @@ from stickinsect.control.forces.svd import SVD_DROPS
 from stickinsect.control.forces.wrench import DEFAULT_LENGTH_SCALE
 from stickinsect.control.gait import GAIT_GENERATORS
 from stickinsect.control.legs import GRAVITY_COMPENSATION_MODES
-from stickinsect.insect.errors import UnknownFieldError
+from stickinsect.errors import UnknownFieldError
 from stickinsect.insect.parameters import DEFAULT_PARAMETERS
-from stickinsect.insect.schema import setting, validate
+from stickinsect.schema import setting, validate
 
 #: The stick insect's leg reach (m): coxa + femur + tibia, 1.7 + 12.3 + 11.6 = 25.6 mm
 #: (Table 3.1): no foot gets farther than this from its attachment point. The foot path's

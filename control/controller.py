@@ -33,7 +33,7 @@ from stickinsect.control.gait import GAIT_GENERATORS, GaitGenerator
 from stickinsect.control.gait.sensed import Sensed, sense
 from stickinsect.control.legs import LegController
 from stickinsect.control.stability import stability_margin
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.errors import InvalidInputError, NonFiniteError
 from stickinsect.insect.robot import ModelTerms
 
 if TYPE_CHECKING:  # annotations only

@@ -27,7 +27,7 @@ import numpy.typing as npt
 from stickinsect.control.footpath import stance_plane_path
 from stickinsect.control.gait.cpg import PatternGenerator
 from stickinsect.control.gait.theory import steady_state_phases
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.insect.extras import require
 from stickinsect.insect.parameters import CONTRALATERAL_PAIRS, IPSILATERAL_PAIRS, LEG_NAMES
 

@@ -27,7 +27,7 @@ import math
 
 import numpy as np
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 
 GRAVITY_COMPENSATION_MODES = ("always", "air", "swing")
 

@@ -33,7 +33,7 @@ import math
 import numpy as np
 import numpy.typing as npt
 
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.errors import InvalidInputError, NonFiniteError
 
 
 # ---------------------------------------------------------------------- checks

@@ -4,7 +4,7 @@
 an example-robot-data quadruped through the same :class:`LeggedRobot` machinery.
 """
 
-from stickinsect.insect.errors import (
+from stickinsect.errors import (
     InvalidInputError,
     ModelFileError,
     NonFiniteError,

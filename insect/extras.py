@@ -4,13 +4,13 @@ The default install is the design card's parts (Pinocchio, example-robot-data, y
 qpsolvers, OSQP, NumPy, Rerun) and what ``stickinsect run ... --save walk.rrd --summary
 walk.json`` needs besides (SciPy, tqdm). Everything else is an extra, checked
 where it is used, never at import, so that a missing one is a one-line
-:class:`~stickinsect.insect.errors.MissingExtraError` naming the ``pip install`` that
+:class:`~stickinsect.errors.MissingExtraError` naming the ``pip install`` that
 brings it instead of a traceback.
 """
 
 import importlib.util
 
-from stickinsect.insect.errors import MissingExtraError
+from stickinsect.errors import MissingExtraError
 
 #: The module each extra is checked by, the extra, and what needs it.
 EXTRAS: dict[str, tuple[str, str]] = {

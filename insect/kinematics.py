@@ -20,7 +20,7 @@ from collections.abc import Sequence
 import numpy as np
 import numpy.typing as npt
 
-from stickinsect.insect.errors import InvalidInputError, UnreachableTargetError
+from stickinsect.errors import InvalidInputError, UnreachableTargetError
 from stickinsect.insect.parameters import LEG_NAMES, InsectParameters
 
 MIRROR = np.diag([1.0, -1.0, 1.0])

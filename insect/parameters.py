@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 
 #: Leg names in the array order used everywhere (thesis legs 1..6).
 LEG_NAMES: tuple[str, ...] = ("L1", "L2", "L3", "R1", "R2", "R3")

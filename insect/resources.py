@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from stickinsect.insect.errors import ModelFileError
+from stickinsect.errors import ModelFileError
 
 STICK_INSECT_URDF_NAME = "stick_insect.urdf"
 

@@ -33,7 +33,7 @@ import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
 
-from stickinsect.insect.errors import (
+from stickinsect.errors import (
     InvalidInputError,
     ModelFileError,
     NonFiniteError,

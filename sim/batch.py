@@ -26,8 +26,8 @@ from collections.abc import Iterable, Sequence
 
 import numpy as np
 
+from stickinsect.errors import InvalidInputError, StickInsectError
 from stickinsect.insect import StickInsect, load
-from stickinsect.insect.errors import InvalidInputError, StickInsectError
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.core import CoreWalk, _core
 from stickinsect.sim.metrics import second_half_start

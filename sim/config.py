@@ -1,5 +1,5 @@
 """The run's configuration: everything that defines a walk, each field declared once with
-its unit, range, choices and help (:mod:`stickinsect.insect.schema`); with the same
+its unit, range, choices and help (:mod:`stickinsect.schema`); with the same
 configuration a run is the same, bit for bit.
 
 The CLI's options, the server's STATE parameters, ``sweep --set`` and the panel all read
@@ -18,15 +18,18 @@ import numpy as np
 
 from stickinsect.control import ControllerConfig
 from stickinsect.control.config import MAX_ROBOT_LENGTH
-from stickinsect.insect.errors import InvalidInputError, UnknownFieldError
+from stickinsect.errors import InvalidInputError, UnknownFieldError
 from stickinsect.insect.parameters import LEG_NAMES
-from stickinsect.insect.schema import Setting, setting, settings, validate
-from stickinsect.sim.core import BACKENDS
+from stickinsect.schema import Setting, setting, settings, validate
 from stickinsect.sim.physics import CONTACT_MODELS, DYNAMICS_MODES, SCHEMES
 from stickinsect.sim.physics.compliant import DEFAULT_DAMPING, DEFAULT_STIFFNESS
 from stickinsect.sim.physics.terrain_spec import terrain_from_spec
 
 START_POSES = ("thesis", "gait")
+
+#: The backends a run can name (``backend``): the compiled core (:mod:`stickinsect.sim.core`),
+#: or the Python reference.
+BACKENDS = ("core", "python")
 
 #: The longest run (s): an hour of simulated walking, about 15 minutes of wall time at
 #: the default step. A run's history is kept whole in memory (about 1.1 kB a sample for
@@ -78,7 +81,7 @@ class SimulationConfig:
     ``SimulationConfig(controller=ControllerConfig(r=0.5), duration=1.0)``; flat controller
     fields apply on top of a ``controller`` given beside them. Each field's help says what
     it is; a name of neither configuration raises
-    :class:`~stickinsect.insect.errors.UnknownFieldError` with the closest names.
+    :class:`~stickinsect.errors.UnknownFieldError` with the closest names.
 
     ``start_pose="thesis"`` is the thesis's initial condition (4.4): every foot on the
     ground level with its attachment point, up to L/2 from where the gait wants it, so
@@ -389,7 +392,7 @@ def route_fields(fields: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]
 
 def field_settings() -> dict[str, Setting]:
     """Every field of a run's configuration, flat as :meth:`SimulationConfig.to_dict`
-    (controller fields first), and its :class:`~stickinsect.insect.schema.Setting`: the
+    (controller fields first), and its :class:`~stickinsect.schema.Setting`: the
     one list the CLI's options, the server's STATE parameters, ``sweep --set`` and the
     panel read."""
     return {
@@ -400,7 +403,7 @@ def field_settings() -> dict[str, Setting]:
 
 
 def field_setting(name: str) -> Setting:
-    """The :class:`~stickinsect.insect.schema.Setting` of the field ``name``.
+    """The :class:`~stickinsect.schema.Setting` of the field ``name``.
 
     Raises
     ------

@@ -46,7 +46,7 @@ import numpy.typing as npt
 
 from stickinsect.control.gait.analysis import circular_mean_fraction
 from stickinsect.control.gait.theory import CONTRALATERAL_EDGES, IPSILATERAL_EDGES
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 
 
 @dataclass(frozen=True)

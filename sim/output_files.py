@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 
 
 def _writable_directory(directory: Path, what: str) -> None:

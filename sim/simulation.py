@@ -32,8 +32,8 @@ import numpy as np
 import numpy.typing as npt
 
 from stickinsect.control import WalkingController
+from stickinsect.errors import InvalidInputError, NonFiniteError, SingularJacobianError, SolverError
 from stickinsect.insect import StickInsect, load
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError, SingularJacobianError, SolverError
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.core import CoreWalk, unsupported_reason
 from stickinsect.sim.history import History, StepSample, robot_sizes

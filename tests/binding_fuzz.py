@@ -22,7 +22,7 @@ from typing import Any
 
 import numpy as np
 
-from stickinsect.insect.errors import InvalidInputError, StickInsectError
+from stickinsect.errors import InvalidInputError, StickInsectError
 
 #: Names whose array arguments keep nanobind's typed conversion (a wrong ndim or dtype raises its
 #: TypeError; sizes are still checked): the CPG's constructors, told apart by the gains' type;

@@ -3,7 +3,8 @@
 * The installed distribution puts exactly one top-level name, ``stickinsect``, into
   site-packages (read from ``importlib.metadata``, so it checks what pip installed).
 * Every package folder of the source tree is installed.
-* Imports flow sim -> control -> insect; inside sim, physics <- core <- simulation <-
+* Imports flow sim -> control -> insect -> the root's shared modules (errors, schema and
+  the import plumbing, which import no room); inside sim, physics <- core <- simulation <-
   {viz, service, experiments} <- {bench, cli}, and nothing but the CLI imports bench,
   nothing imports the CLI. Every import counts, including those inside functions, and the
   module graph has no cycle.
@@ -22,9 +23,13 @@ import pytest
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 SUBPACKAGES = ("insect", "control", "sim")
+#: The root's modules that every room may import (the front doors ``__init__`` and
+#: ``__main__`` and the envs entry are above the rooms, not checked here).
+ROOT_MODULES = ("errors", "schema", "_modules")
 
 #: Rank of each part; a module may import parts of lower rank and its own part only.
 RANKS = {
+    "root": -1,
     "insect": 0,
     "control": 1,
     "sim.physics": 2,
@@ -49,7 +54,7 @@ def _module_name(path: Path) -> str:
 
 
 def _sources() -> dict[str, Path]:
-    modules = {}
+    modules = {f"stickinsect.{name}": REPOSITORY / f"{name}.py" for name in ROOT_MODULES}
     for top in SUBPACKAGES:
         for path in sorted((REPOSITORY / top).rglob("*.py")):
             modules[_module_name(path)] = path
@@ -57,8 +62,10 @@ def _sources() -> dict[str, Path]:
 
 
 def _part(module: str) -> str:
-    """The layer of a module: ``insect``, ``control`` or ``sim.<layer>``."""
+    """The layer of a module: ``root``, ``insect``, ``control`` or ``sim.<layer>``."""
     parts = module.split(".")[1:]
+    if parts[0] in ROOT_MODULES:
+        return "root"
     if parts[-1] == "__main__":  # ``python -m``: an entry point, like the CLI
         return "sim.cli"
     if parts[0] != "sim":
@@ -125,7 +132,7 @@ def test_every_source_package_is_installed():
     included = tomllib.loads((REPOSITORY / "pyproject.toml").read_text())["tool"]["scikit-build"]["wheel"][
         "force-include"
     ]
-    for part in (*SUBPACKAGES, "urdf", "__init__.py", "__main__.py", "envs.py"):
+    for part in (*SUBPACKAGES, "urdf", "__init__.py", "__main__.py", "envs.py", *(f"{m}.py" for m in ROOT_MODULES)):
         assert included.get(part) == f"stickinsect/{part}", f"{part} is not installed as stickinsect/{part}"
     folders = {_module_name(init) for top in SUBPACKAGES for init in (REPOSITORY / top).rglob("__init__.py")}
     missing = sorted(name for name in folders if importlib.util.find_spec(name) is None)

@@ -21,7 +21,7 @@ from typing import Any
 
 import pytest
 
-from stickinsect.insect.schema import setting, settings
+from stickinsect.schema import setting, settings
 
 FRONT_DOORS = ("stickinsect", "stickinsect.control", "stickinsect.sim")
 

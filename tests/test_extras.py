@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from stickinsect.insect.errors import MissingExtraError, StickInsectError
+from stickinsect.errors import MissingExtraError, StickInsectError
 from stickinsect.insect.extras import EXTRAS
 
 REPOSITORY = Path(__file__).resolve().parents[1]

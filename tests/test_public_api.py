@@ -22,7 +22,7 @@ import pytest
 import stickinsect
 from stickinsect import InvalidInputError, Simulation, SimulationConfig, simulate
 from stickinsect.control import ControllerConfig
-from stickinsect.insect.errors import UnknownFieldError
+from stickinsect.errors import UnknownFieldError
 from stickinsect.sim.config import FORMER_NAMES, route_fields
 
 REPOSITORY = Path(__file__).resolve().parents[1]

@@ -8,7 +8,7 @@ from typing import Any
 import numpy.typing as npt
 
 from stickinsect.control.forces.interface import DISTRIBUTORS, Distribution, ForceDistributor
-from stickinsect.insect.errors import InvalidInputError, SolverError
+from stickinsect.errors import InvalidInputError, SolverError
 
 __all__ = ["FallbackDistributor", "distributor_from_config"]
 

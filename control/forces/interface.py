@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 
 __all__ = ["DISTRIBUTORS", "Distribution", "DistributorFactory", "ForceDistributor", "register_distributor"]
 

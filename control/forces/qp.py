@@ -30,7 +30,7 @@ from stickinsect.control.forces.wrench import (
     fill_grasp,
     wrench_residual,
 )
-from stickinsect.insect.errors import InvalidInputError, SolverError
+from stickinsect.errors import InvalidInputError, SolverError
 
 __all__ = [
     "QP_BACKENDS",

@@ -25,7 +25,7 @@ from stickinsect.control.forces.wrench import (
     check_length_scale,
     wrench_residual,
 )
-from stickinsect.insect.errors import InvalidInputError, SolverError
+from stickinsect.errors import InvalidInputError, SolverError
 
 __all__ = [
     "NEGATIVE_TOLERANCE",

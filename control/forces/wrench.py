@@ -15,7 +15,7 @@ import math
 import numpy as np
 import numpy.typing as npt
 
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.errors import InvalidInputError, NonFiniteError
 
 __all__ = [
     "DEFAULT_LENGTH_SCALE",

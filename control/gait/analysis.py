@@ -26,8 +26,8 @@ import numpy as np
 import numpy.typing as npt
 
 from stickinsect.control.gait.theory import EDGES, LEG_NAMES
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError
-from stickinsect.insect.schema import finite_float
+from stickinsect.errors import InvalidInputError, NonFiniteError
+from stickinsect.schema import finite_float
 
 __all__ = [
     "ADJACENT_PAIRS",
@@ -153,7 +153,7 @@ def legs_in_stance_range(r: float | Fraction) -> tuple[int, int]:
     ----------
     r : float or Fraction
         Speed ratio r = t_swing / t_stance (dimensionless), in (0, 1]; else
-        :class:`~stickinsect.insect.errors.InvalidInputError`.
+        :class:`~stickinsect.errors.InvalidInputError`.
 
     Returns
     -------

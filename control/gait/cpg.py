@@ -33,7 +33,7 @@ from stickinsect.control.gait.theory import (
     warn_if_loop_broken,
     wrap_difference,
 )
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.errors import InvalidInputError, NonFiniteError
 
 __all__ = ["DEFAULT_GAIN_RATIO", "DEFAULT_THETA0", "PatternGenerator", "pattern_generator_from_config"]
 

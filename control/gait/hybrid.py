@@ -39,8 +39,8 @@ from stickinsect.control.gait.interface import GaitGenerator, register_gait_gene
 from stickinsect.control.gait.sensed import Sensed
 from stickinsect.control.gait.theory import check_positive
 from stickinsect.control.gait.watchdog import MIN_CARRYING_FEET, GaitWatchdog
-from stickinsect.insect.errors import InvalidInputError
-from stickinsect.insect.schema import finite_float
+from stickinsect.errors import InvalidInputError
+from stickinsect.schema import finite_float
 
 __all__ = ["Reflexes", "ReflexOscillators", "hybrid_from_config", "reflexes_from_config"]
 

@@ -14,7 +14,7 @@ import numpy as np
 import numpy.typing as npt
 
 from stickinsect.control.footpath import PathOffsets
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 
 __all__ = ["GAIT_GENERATORS", "GaitGenerator", "GaitGeneratorFactory", "register_gait_generator"]
 

@@ -71,9 +71,9 @@ from stickinsect.control.gait.interface import GaitGenerator, register_gait_gene
 from stickinsect.control.gait.sensed import Sensed
 from stickinsect.control.gait.theory import check_positive, check_r, steady_state_phases
 from stickinsect.control.gait.watchdog import GaitWatchdog
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.errors import InvalidInputError, NonFiniteError
 from stickinsect.insect.parameters import CONTRALATERAL_PAIRS, IPSILATERAL_PAIRS
-from stickinsect.insect.schema import finite_float
+from stickinsect.schema import finite_float
 
 __all__ = ["CoordinationRules", "RuleWeights", "rules_from_config", "weights_from_config"]
 

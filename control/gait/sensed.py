@@ -22,7 +22,7 @@ import numpy as np
 import numpy.typing as npt
 
 from stickinsect.control.stability import stability_margin
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 
 if TYPE_CHECKING:  # annotations only
     from stickinsect.insect.robot import ModelTerms

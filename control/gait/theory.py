@@ -33,9 +33,9 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError, TheoremWarning
+from stickinsect.errors import InvalidInputError, NonFiniteError, TheoremWarning
 from stickinsect.insect.parameters import CONTRALATERAL_PAIRS, IPSILATERAL_PAIRS, LEG_NAMES, NEIGHBOUR_PAIRS
-from stickinsect.insect.schema import finite_float
+from stickinsect.schema import finite_float
 
 __all__ = [
     "EDGES",

@@ -15,7 +15,7 @@ import math
 import numpy as np
 import numpy.typing as npt
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 
 __all__ = ["MIN_CARRYING_FEET", "GaitWatchdog"]
 

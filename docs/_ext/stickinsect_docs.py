@@ -45,7 +45,7 @@ from sphinx.util.docutils import SphinxDirective
 from sphinx.util.inspect import signature, stringify_signature
 from sphinx.util.nodes import make_refnode, nested_parse_with_titles
 
-from stickinsect.insect.schema import settings
+from stickinsect.schema import settings
 
 LOGGER = logging.getLogger(__name__)
 PACKAGE = "stickinsect"
@@ -246,7 +246,7 @@ def _plain_text(app: Sphinx, what: str, name: str, obj: Any, options: Any, lines
 
 def _schema_fields(app: Sphinx, what: str, name: str, obj: Any, options: Any, lines: list[str]) -> None:
     """After napoleon: a configuration class lists each field's help, unit, range and default
-    from its :func:`~stickinsect.insect.schema.setting`, the one place they are declared."""
+    from its :func:`~stickinsect.schema.setting`, the one place they are declared."""
     if what != "class" or not dataclasses.is_dataclass(obj):
         return
     rows = list(settings(obj))

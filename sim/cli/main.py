@@ -9,7 +9,7 @@ import sys
 from typing import Any, NoReturn
 
 import stickinsect
-from stickinsect.insect.errors import StickInsectError
+from stickinsect.errors import StickInsectError
 from stickinsect.insect.extras import EXTRAS, missing_extra_message
 from stickinsect.sim.signals import exit_on_signals
 

@@ -3,8 +3,8 @@
 Every field of :class:`~stickinsect.sim.config.SimulationConfig` and of its
 :class:`~stickinsect.control.ControllerConfig` is an option named after it
 (``--qp-wrench-weights 1,1,1,2,2,2``), parsed by the field's
-:meth:`~stickinsect.insect.schema.Setting.parse` and described by its
-:meth:`~stickinsect.insect.schema.Setting.describe` (help, unit, range or choices,
+:meth:`~stickinsect.schema.Setting.parse` and described by its
+:meth:`~stickinsect.schema.Setting.describe` (help, unit, range or choices,
 default). ``--preset NAME`` starts from a named configuration
 (:data:`~stickinsect.sim.config.PRESETS`); the options given beside it override its fields.
 """
@@ -21,8 +21,8 @@ from functools import partial
 from pathlib import Path
 from typing import Any
 
-from stickinsect.insect.errors import InvalidInputError, StickInsectError
-from stickinsect.insect.schema import Setting
+from stickinsect.errors import InvalidInputError, StickInsectError
+from stickinsect.schema import Setting
 from stickinsect.sim.config import PRESETS, SimulationConfig, field_setting, field_settings
 from stickinsect.sim.output_files import check_output_file
 
@@ -93,7 +93,7 @@ CLI_UNITS: dict[str, tuple[str, Callable[[float], float], Callable[[float], floa
 
 
 def cli_setting(name: str) -> tuple[Setting, Callable[[float], float], Callable[[float], float]]:
-    """The field's :class:`~stickinsect.insect.schema.Setting` as the command line has it,
+    """The field's :class:`~stickinsect.schema.Setting` as the command line has it,
     with the conversions from the API's unit to the command line's and back: an angle (unit
     rad) in degrees, its range too; any other field as it is (both conversions the identity).
 
@@ -122,7 +122,7 @@ def _same(value: float) -> float:
 def parse_field(name: str, text: str) -> Any:
     """The value of the field ``name`` written on the command line, in the API's unit (an
     angle given in degrees is returned in radians): parsed and range-checked by the field's
-    :meth:`~stickinsect.insect.schema.Setting.parse` in the command line's unit (:func:`cli_setting`).
+    :meth:`~stickinsect.schema.Setting.parse` in the command line's unit (:func:`cli_setting`).
 
     Raises
     ------

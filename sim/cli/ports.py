@@ -6,7 +6,7 @@ Rerun 0.41 reports a taken port badly: a taken page port is ``RuntimeError: Fail
 server: Address already in use`` out of ``rr.serve_web_viewer``, and a taken gRPC port is no
 error at all (``rr.GrpcServerSink`` logs "sending on a disconnected channel" and the viewer
 stays empty). So the ports are tried here first, and a taken one is
-:class:`~stickinsect.insect.errors.InvalidInputError` naming the option and the port.
+:class:`~stickinsect.errors.InvalidInputError` naming the option and the port.
 """
 
 from __future__ import annotations
@@ -18,11 +18,12 @@ from contextlib import ExitStack
 from functools import partial
 from urllib.parse import quote
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.cli.options import argument_type
 
-#: Rerun's default ports: its gRPC server's and its web viewer's.
+#: Rerun's default port of its gRPC server.
 DEFAULT_GRPC_PORT = 9876
+#: Rerun's default port of its web viewer's page.
 DEFAULT_WEB_PORT = 9090
 #: The interface the recording's gRPC server listens on: this machine only (issue 16).
 LOOPBACK = "127.0.0.1"

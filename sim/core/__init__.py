@@ -14,11 +14,7 @@ Modules:
 - :mod:`.walk`: :class:`CoreWalk`, a walk's state and parts handed to the core and back.
 """
 
-#: The backends a run can name (``SimulationConfig.backend``): the compiled core, or the
-#: Python reference.
-BACKENDS = ("core", "python")
+from stickinsect.sim.core.coverage import unsupported_reason
+from stickinsect.sim.core.walk import CoreWalk
 
-from stickinsect.sim.core.coverage import unsupported_reason  # noqa: E402  after BACKENDS: sim.config, which these reach, imports it
-from stickinsect.sim.core.walk import CoreWalk  # noqa: E402  likewise
-
-__all__ = ["BACKENDS", "CoreWalk", "unsupported_reason"]
+__all__ = ["CoreWalk", "unsupported_reason"]

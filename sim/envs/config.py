@@ -1,5 +1,5 @@
 """The environment's configuration (:class:`EnvConfig`): the control period, the time limit,
-the action's ranges and the reward's weights, each declared once (:mod:`stickinsect.insect.schema`).
+the action's ranges and the reward's weights, each declared once (:mod:`stickinsect.schema`).
 
 The defaults and why (docs/envs.md has the whole design):
 
@@ -25,8 +25,8 @@ import dataclasses
 from dataclasses import dataclass, field
 from typing import Any
 
-from stickinsect.insect.errors import InvalidInputError
-from stickinsect.insect.schema import setting, validate
+from stickinsect.errors import InvalidInputError
+from stickinsect.schema import setting, validate
 from stickinsect.sim.config import MAX_DURATION, SimulationConfig
 
 #: The largest force fraction: a correction of ten times the insect's weight per axis

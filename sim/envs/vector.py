@@ -18,7 +18,7 @@ from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.envs.config import EnvConfig
 from stickinsect.sim.envs.env import action_space, draw_seed, observation_space
 from stickinsect.sim.envs.worlds import Worlds, checked_actions

@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.batch import Batch
 from stickinsect.sim.core import CoreWalk
 from stickinsect.sim.envs.config import EnvConfig

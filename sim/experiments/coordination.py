@@ -53,7 +53,7 @@ import numpy as np
 from stickinsect.control.gait import GAIT_GENERATORS
 from stickinsect.control.gait.analysis import circular_mean_fraction
 from stickinsect.control.gait.theory import CONTRALATERAL_EDGES, IPSILATERAL_EDGES, ipsilateral_difference
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.insect.parameters import LEG_NAMES
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.experiments.ray_runner import RunOptions, map_tasks

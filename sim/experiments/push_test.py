@@ -21,7 +21,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.experiments.ray_runner import RunOptions, run_cases
 from stickinsect.sim.experiments.walks import METHODS

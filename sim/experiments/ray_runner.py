@@ -30,7 +30,7 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any, TypeVar
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.insect.extras import require
 from stickinsect.sim.batch import simulate_many
 from stickinsect.sim.config import SimulationConfig

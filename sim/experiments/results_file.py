@@ -25,7 +25,7 @@ import warnings
 from pathlib import Path
 from typing import Any
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.output_files import strict_json
 

@@ -30,7 +30,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from stickinsect.control import stability_margins
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.config import SimulationConfig, field_setting
 from stickinsect.sim.experiments.ray_runner import RunOptions, run_cases
 from stickinsect.sim.experiments.walks import METHODS, WalkCase, nearest_fraction_label

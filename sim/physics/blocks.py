@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.errors import InvalidInputError, NonFiniteError
 from stickinsect.sim.physics.ground import (
     VectorisedTerrain,
     checked_finite,

@@ -22,7 +22,7 @@ from functools import lru_cache
 import numpy as np
 from scipy.linalg.lapack import dpotrf, dpotrs
 
-from stickinsect.insect.errors import SolverError
+from stickinsect.errors import SolverError
 from stickinsect.insect.robot import LeggedRobot, ModelTerms
 
 _UP = np.array([0.0, 0.0, 1.0])

@@ -24,7 +24,7 @@ from typing import Any
 
 import numpy as np
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.insect.robot import LeggedRobot, ModelTerms
 from stickinsect.sim.physics.ground import FlatGround, Terrain
 from stickinsect.sim.physics.state import ContactState, StepResult
@@ -55,10 +55,10 @@ class ContactModel(ABC):
       ``touchdowns``, ``liftoffs``, ``slips``; ``substeps``; and ``terms`` at the end.
     - Deterministic: the same inputs give the same result bit for bit; :meth:`step`
       changes nothing in the model.
-    - Errors: :class:`~stickinsect.insect.errors.InvalidInputError` or
-      :class:`~stickinsect.insect.errors.NonFiniteError` for bad inputs;
-      :class:`~stickinsect.insect.errors.SingularJacobianError` or
-      :class:`~stickinsect.insect.errors.SolverError` for a step that cannot be taken
+    - Errors: :class:`~stickinsect.errors.InvalidInputError` or
+      :class:`~stickinsect.errors.NonFiniteError` for bad inputs;
+      :class:`~stickinsect.errors.SingularJacobianError` or
+      :class:`~stickinsect.errors.SolverError` for a step that cannot be taken
       (the run loop reports them as a fall).
 
     Parameters

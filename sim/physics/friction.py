@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from stickinsect.insect.errors import InvalidInputError, SolverError
+from stickinsect.errors import InvalidInputError, SolverError
 from stickinsect.sim.physics.cartesian import CartesianSystem, cartesian_acceleration
 from stickinsect.sim.physics.unilateral import active_set
 

@@ -29,7 +29,7 @@ from abc import ABC, abstractmethod
 import numpy as np
 import numpy.typing as npt
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 
 #: Lines of a display mesh closer than this (m) to a regular grid line are dropped.
 _MESH_MERGE = 1e-9

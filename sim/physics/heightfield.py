@@ -13,7 +13,7 @@ from typing import IO, Any
 
 import numpy as np
 
-from stickinsect.insect.errors import InvalidInputError, ModelFileError, NonFiniteError
+from stickinsect.errors import InvalidInputError, ModelFileError, NonFiniteError
 from stickinsect.sim.physics.ground import (
     VectorisedTerrain,
     checked_positive,

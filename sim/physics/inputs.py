@@ -1,8 +1,8 @@
 """Checked inputs of the physics: contact sets, torques, ground normals, time steps and the
 generalized forces a step holds.
 
-Every check raises :class:`~stickinsect.insect.errors.InvalidInputError` (or
-:class:`~stickinsect.insect.errors.NonFiniteError`) with a message that names the value and
+Every check raises :class:`~stickinsect.errors.InvalidInputError` (or
+:class:`~stickinsect.errors.NonFiniteError`) with a message that names the value and
 what it must be.
 """
 
@@ -15,9 +15,9 @@ import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
 
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.errors import InvalidInputError, NonFiniteError
 from stickinsect.insect.robot import LeggedRobot
-from stickinsect.insect.schema import finite_float
+from stickinsect.schema import finite_float
 from stickinsect.sim.physics.cartesian import layout_of
 
 #: What a contact set may be given as: a boolean mask (N,) in leg order, or the names or

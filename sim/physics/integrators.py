@@ -39,7 +39,7 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
-from stickinsect.insect.errors import InvalidInputError, SolverError
+from stickinsect.errors import InvalidInputError, SolverError
 from stickinsect.insect.robot import LeggedRobot, ModelTerms
 from stickinsect.sim.physics.contact_model import ContactModel
 from stickinsect.sim.physics.friction import check_friction, tangential_parts

@@ -54,7 +54,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.insect.robot import LeggedRobot, ModelTerms
 from stickinsect.sim.physics.cartesian import CartesianSystem, cartesian_acceleration, layout_of, scatter_feet
 from stickinsect.sim.physics.friction import check_friction, friction_state, frictional_active_set, sliding_solve

@@ -27,8 +27,8 @@ import math
 from functools import lru_cache
 from typing import Any
 
-from stickinsect.insect.errors import InvalidInputError
-from stickinsect.insect.schema import Setting
+from stickinsect.errors import InvalidInputError
+from stickinsect.schema import Setting
 from stickinsect.sim.physics.blocks import Blocks
 from stickinsect.sim.physics.ground import FlatGround, Slope, Terrain
 from stickinsect.sim.physics.heightfield import HeightField, load_height_file
@@ -53,7 +53,7 @@ _LENGTH = Setting(float, "a length", unit="m", minimum=-MAX_TERRAIN_LENGTH, maxi
 _SIZE = Setting(float, "a size", unit="m", minimum=0.0, maximum=MAX_TERRAIN_LENGTH, exclusive_minimum=True)
 _ANGLE = Setting(float, "an inclination", unit="rad", minimum=-math.pi / 2, maximum=math.pi / 2)
 
-#: Each kind's options: the option's :class:`~stickinsect.insect.schema.Setting` (its
+#: Each kind's options: the option's :class:`~stickinsect.schema.Setting` (its
 #: range) and its default (None: required).
 OPTIONS: dict[str, dict[str, tuple[Setting, Any]]] = {
     "flat": {"height": (_LENGTH, 0.0)},

@@ -19,7 +19,7 @@ from http import HTTPStatus
 from typing import Any
 from urllib.parse import parse_qs, urlsplit
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 
 #: The environment variable that holds the token when ``--token`` is not given.
 TOKEN_ENVIRONMENT = "STICKINSECT_TOKEN"

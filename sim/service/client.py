@@ -28,7 +28,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from stickinsect.insect.errors import StickInsectError
+from stickinsect.errors import StickInsectError
 
 #: Fields that :meth:`SimulationClient.state` sends at the message's top level (Table 4.1
 #: names that are not configuration fields); every other keyword goes in ``parameters``.

@@ -12,7 +12,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from stickinsect.insect.errors import InvalidInputError, StickInsectError
+from stickinsect.errors import InvalidInputError, StickInsectError
 from stickinsect.sim.physics.heightfield import check_height_file
 from stickinsect.sim.physics.terrain_spec import parse_spec
 

@@ -38,7 +38,7 @@ from typing import TYPE_CHECKING, Any
 import ipywidgets as widgets
 import numpy as np
 
-from stickinsect.insect.errors import InvalidInputError, StickInsectError
+from stickinsect.errors import InvalidInputError, StickInsectError
 from stickinsect.insect.parameters import DEFAULT_PARAMETERS, InsectParameters
 from stickinsect.sim.config import SimulationConfig, field_setting
 from stickinsect.sim.service.panel_fields import DegreeOfFreedom, default_settings, degrees_of_freedom

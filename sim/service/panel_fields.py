@@ -7,9 +7,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.insect.parameters import DEFAULT_PARAMETERS, LEG_NAMES, SEGMENT_NAMES, InsectParameters
-from stickinsect.insect.schema import Setting
+from stickinsect.schema import Setting
 from stickinsect.sim.config import SimulationConfig, field_setting
 from stickinsect.sim.service.protocol import DEFAULT_TIME_INTERVAL, DURATION, TABLE_FIELDS, TIME_INTERVAL
 
@@ -101,7 +101,7 @@ class PanelSetting:
         Field label, with the unit.
     default : float
         Initial value.
-    schema : stickinsect.insect.schema.Setting
+    schema : stickinsect.schema.Setting
         The field's declaration: its range, unit and help; a value it refuses is shown
         in the status line and never sent.
     live : bool

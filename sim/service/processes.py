@@ -18,7 +18,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from stickinsect.insect.errors import StickInsectError
+from stickinsect.errors import StickInsectError
 
 
 @dataclass

@@ -2,9 +2,9 @@
 commands and fields a request may carry, their checks, and strict JSON.
 
 A configuration field in ``parameters`` is checked by its schema
-(:meth:`~stickinsect.insect.schema.Setting.coerce`, tuples as JSON lists); a value of the
+(:meth:`~stickinsect.schema.Setting.coerce`, tuples as JSON lists); a value of the
 wrong JSON type is a :class:`ProtocolError`, one out of its range an
-:class:`~stickinsect.insect.errors.InvalidInputError` that names the field, the value and
+:class:`~stickinsect.errors.InvalidInputError` that names the field, the value and
 the limit. ``docs/server.md`` is the reference.
 """
 
@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import numpy.typing as npt
 
-from stickinsect.insect.errors import (
+from stickinsect.errors import (
     InvalidInputError,
     NonFiniteError,
     SingularJacobianError,
@@ -26,8 +26,8 @@ from stickinsect.insect.errors import (
     StickInsectError,
     UnreachableTargetError,
 )
-from stickinsect.insect.schema import Setting
 from stickinsect.insect.stick_insect import configuration_from_pose
+from stickinsect.schema import Setting
 from stickinsect.sim.config import field_settings
 from stickinsect.sim.output_files import strict_json
 from stickinsect.sim.service.data_files import DataDirectory, served_terrain
@@ -159,7 +159,7 @@ _JSON_TYPES: dict[type, tuple[tuple[type, ...], str]] = {
 
 def parameter(name: str, value: Any) -> Any:
     """A configuration field's value from JSON, checked by the field's schema
-    (:meth:`~stickinsect.insect.schema.Setting.coerce`)."""
+    (:meth:`~stickinsect.schema.Setting.coerce`)."""
     known = field_settings()
     if name not in known:
         raise ProtocolError(f"unknown parameter {name!r}; parameters are {sorted(known)}")

@@ -33,7 +33,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from stickinsect.insect.errors import InvalidInputError, StickInsectError
+from stickinsect.errors import InvalidInputError, StickInsectError
 from stickinsect.sim.output_files import check_output_file
 from stickinsect.sim.service.access import access_policy
 from stickinsect.sim.service.data_files import DataDirectory, shown_terrain

@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from stickinsect.control.figures import new_figure
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.insect.parameters import LEG_NAMES
 from stickinsect.sim.derived import forward_positions as forward_of
 from stickinsect.sim.viz.pairs import PHASE_PLANE_PAIRS, pair_indices

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.viz.columns import component_columns
 from stickinsect.sim.viz.style import BODY_COLOUR, GROUND_HIGH_COLOUR, GROUND_LOW_COLOUR, insect_leg_colour
 

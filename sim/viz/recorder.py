@@ -62,7 +62,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import numpy.typing as npt
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.viz.blueprint import default_blueprint
 from stickinsect.sim.viz.columns import component_columns, line_strips, time_column
 from stickinsect.sim.viz.gait_diagram import changes, gait_states, rises

@@ -7,7 +7,7 @@ import subprocess
 import warnings
 from pathlib import Path
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.viz.rrd_files import check_is_recording, repair_recording, verify_recording
 from stickinsect.sim.viz.viewer import viewer_command
 

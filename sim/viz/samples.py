@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 import stickinsect.sim.derived as derived
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.history import RECORDED, Quantity, robot_sizes
 
 if TYPE_CHECKING:  # annotations only

@@ -24,7 +24,7 @@ from collections.abc import Callable
 from pathlib import Path
 from urllib.parse import urlsplit
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 
 #: URL schemes of Rerun's gRPC endpoints, with the port each implies.
 VIEWER_SCHEMES = {"rerun": 443, "rerun+https": 443, "rerun+http": 80}

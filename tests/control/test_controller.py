@@ -12,7 +12,7 @@ import pytest
 import stickinsect.insect as insect
 from stickinsect.control import ControllerConfig, WalkingController
 from stickinsect.control.forces import FallbackDistributor, QPForceDistributor, QPSettings
-from stickinsect.insect.errors import InvalidInputError, SolverError
+from stickinsect.errors import InvalidInputError, SolverError
 from stickinsect.sim.physics.reference import pinocchio_contacts
 
 ROBOT = insect.load()

@@ -22,7 +22,7 @@ from stickinsect.control.gait.theory import (
     loop_matrix,
     oscillator_rates,
 )
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError, TheoremWarning
+from stickinsect.errors import InvalidInputError, NonFiniteError, TheoremWarning
 
 D = difference_matrix()
 L = loop_matrix()

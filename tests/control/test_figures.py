@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from stickinsect.control import figures
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 
 
 def line_by_gid(fig, gid):

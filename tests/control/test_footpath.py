@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 import stickinsect.insect as insect
 from stickinsect.control.footpath import FootPath, nominal_phase_rates
 from stickinsect.control.gait.cpg import PatternGenerator
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 
 ROBOT = insect.load()
 PATH = FootPath.from_robot(ROBOT)

@@ -20,7 +20,7 @@ from stickinsect.control.forces import (
     wrench_of_forces,
     wrench_residual,
 )
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError, SolverError
+from stickinsect.errors import InvalidInputError, NonFiniteError, SolverError
 from stickinsect.sim.physics.reference import pinocchio_contacts
 
 ROBOT = insect.load()

@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 from stickinsect.control.gait import analysis as gait
 from stickinsect.control.gait.cpg import PatternGenerator
 from stickinsect.control.gait.theory import EDGES, desired_phase_differences
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.errors import InvalidInputError, NonFiniteError
 
 
 def brute_force_legs_down(r: F, n: int = 2000) -> tuple[int, int]:

@@ -12,7 +12,7 @@ from stickinsect.control import ControllerConfig, PatternGenerator
 from stickinsect.control.footpath import FootPath
 from stickinsect.control.gait import GAIT_GENERATORS
 from stickinsect.control.gait.hybrid import Reflexes, ReflexOscillators
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.errors import InvalidInputError, NonFiniteError
 
 L, H = 12e-3, 4e-3
 PATH = FootPath.from_robot(ROBOT)

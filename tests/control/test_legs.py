@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from stickinsect.control.legs import LegController, effective_masses, foot_velocities_body
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 
 
 def test_effective_mass_4_4():

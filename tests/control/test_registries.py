@@ -21,7 +21,7 @@ from stickinsect.control.forces import (
 )
 from stickinsect.control.gait import GAIT_GENERATORS, GaitGenerator, register_gait_generator
 from stickinsect.control.gait.cpg import DEFAULT_THETA0
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim import SimulationConfig, simulate
 
 PARAMETERS = insect.DEFAULT_PARAMETERS

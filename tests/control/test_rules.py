@@ -10,7 +10,7 @@ from stickinsect.control import ControllerConfig
 from stickinsect.control.footpath import FootPath
 from stickinsect.control.gait import GAIT_GENERATORS
 from stickinsect.control.gait.rules import CoordinationRules, RuleWeights, rules_from_config
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.errors import InvalidInputError, NonFiniteError
 
 L = 12e-3
 W = RuleWeights()

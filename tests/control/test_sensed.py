@@ -8,7 +8,7 @@ import pytest
 import stickinsect.insect as insect
 from stickinsect.control import ControllerConfig, WalkingController
 from stickinsect.control.gait.sensed import OBSTRUCTION_LAG, Sensed, sense
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 
 ROBOT = insect.load()
 L, H = 12e-3, 4e-3

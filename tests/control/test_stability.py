@@ -10,7 +10,7 @@ import pytest
 from scipy.spatial import ConvexHull
 
 from stickinsect.control.stability import stability_margin, stability_margins, support_polygon
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.errors import InvalidInputError, NonFiniteError
 
 SQUARE = np.array([[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]])
 SEED = 19920901

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from stickinsect.control.gait.watchdog import GaitWatchdog
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 
 NONE, ONE = np.zeros(6, bool), np.eye(6, dtype=bool)[0]
 FOUR = np.array([True, True, True, True, False, False])

@@ -19,7 +19,7 @@ from reference import (
     ry,
     rz,
 )
-from stickinsect.insect.errors import InvalidInputError, UnreachableTargetError
+from stickinsect.errors import InvalidInputError, UnreachableTargetError
 from stickinsect.insect.kinematics import foot_position_body, leg_inverse_kinematics, rotation_zyx
 from stickinsect.insect.parameters import DEFAULT_PARAMETERS, LEG_NAMES
 from stickinsect.insect.robot import zyx_euler_angles, zyx_euler_rates

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import stickinsect.insect as insect
-from stickinsect.insect.errors import InvalidInputError, StickInsectError
+from stickinsect.errors import InvalidInputError, StickInsectError
 from stickinsect.insect.parameters import DEFAULT_PARAMETERS, LEG_NAMES, InsectParameters, Segment
 
 MG, MM = 1e-6, 1e-3  # one milligram in kg, one millimetre in m

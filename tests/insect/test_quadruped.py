@@ -27,7 +27,7 @@ from reference import (
     velocity_blocks,
     velocity_map,
 )
-from stickinsect.insect.errors import InvalidInputError, ModelFileError, SingularJacobianError
+from stickinsect.errors import InvalidInputError, ModelFileError, SingularJacobianError
 
 
 @pytest.fixture(params=["solo12", "anymal"])

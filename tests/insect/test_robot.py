@@ -26,7 +26,7 @@ from reference import (
     velocity_blocks,
     velocity_map,
 )
-from stickinsect.insect.errors import (
+from stickinsect.errors import (
     InvalidInputError,
     ModelFileError,
     NonFiniteError,

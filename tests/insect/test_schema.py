@@ -6,8 +6,8 @@ from dataclasses import dataclass
 
 import pytest
 
-from stickinsect.insect.errors import InvalidInputError
-from stickinsect.insect.schema import setting, settings, validate
+from stickinsect.errors import InvalidInputError
+from stickinsect.schema import setting, settings, validate
 
 REGISTRY = {"alpha": 1}
 
@@ -89,7 +89,7 @@ def test_text_and_json_forms():
 
 
 def test_a_range_with_both_bounds_is_named_as_an_interval():
-    from stickinsect.insect.schema import Setting
+    from stickinsect.schema import Setting
 
     ratio = Setting(kind=float, help="r", minimum=0.0, maximum=1.0, exclusive_minimum=True)
     with pytest.raises(InvalidInputError, match=r"r must be in \(0, 1\], got 1.5"):

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from limp_insect import LIMP
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim import Batch, simulate_many
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.simulation import simulate

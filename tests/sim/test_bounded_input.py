@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from stickinsect.control.config import GAIN_SCALE, LEG_REACH
-from stickinsect.insect.errors import InvalidInputError, ModelFileError, NonFiniteError
+from stickinsect.errors import InvalidInputError, ModelFileError, NonFiniteError
 from stickinsect.sim.cli.main import main
 from stickinsect.sim.config import MAX_DT, MAX_DURATION, MAX_RECORDED_SAMPLES, MIN_DT, SimulationConfig, field_settings
 from stickinsect.sim.physics.terrain_spec import terrain_from_spec

@@ -10,7 +10,7 @@ import pytest
 
 from stickinsect.control.gait import analysis
 from stickinsect.control.gait.theory import ipsilateral_difference, steady_state_phases
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.gait_events import gait_descriptors, gait_events, phase_lags
 from stickinsect.sim.simulation import simulate

@@ -11,7 +11,7 @@ import sys
 
 import pytest
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.viz.recorder import RerunRecorder, partial_recording_path
 
 PREVIOUS = b"a previous recording (5.3 MB in the report) " * 100

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from limp_insect import LIMP
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError, StickInsectError
+from stickinsect.errors import InvalidInputError, NonFiniteError, StickInsectError
 from stickinsect.sim import Simulation, SimulationConfig
 from stickinsect.sim.cli.main import main
 from stickinsect.sim.simulation import simulate

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import argparse
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.cli.options import (
     add_config_options,
     add_output_option,

@@ -10,7 +10,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.cli.ports import LOOPBACK, add_port_options, reserve_ports, web_viewer_url
 from stickinsect.sim.signals import stop_on_signals
 

@@ -6,7 +6,7 @@ import argparse
 import json
 from pathlib import Path
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.cli.options import add_output_option, check_output_options
 from stickinsect.sim.cli.ray_options import add_ray_options, report_stop, run_options
 from stickinsect.sim.experiments.walks import WalkCase

@@ -1,4 +1,4 @@
-// The core's exceptions (errors.hpp) as the reference's (insect/errors.py): the same class and the
+// The core's exceptions (errors.hpp) as the reference's (errors.py): the same class and the
 // same message, so a walk on the core fails, or falls, as on the Python backend.
 #include <nanobind/nanobind.h>
 #include <nanobind/stl/string.h>
@@ -16,7 +16,7 @@ void bind_errors(nb::module_& m) {
   (void)m;  // the translator is process-wide; nothing is added to the module
   nb::register_exception_translator([](const std::exception_ptr& error, void*) {
     auto raise = [](const char* name, const char* message) {
-      nb::object cls = nb::module_::import_("stickinsect.insect.errors").attr(name);
+      nb::object cls = nb::module_::import_("stickinsect.errors").attr(name);
       PyErr_SetString(cls.ptr(), message);
     };
     try {
@@ -24,7 +24,7 @@ void bind_errors(nb::module_& m) {
     } catch (const SingularJacobianError& e) {
       const std::string message = e.what();  // "leg NAME: Jacobian is singular ..."
       const std::string leg = message.substr(4, message.find(':') - 4);
-      nb::object cls = nb::module_::import_("stickinsect.insect.errors").attr("SingularJacobianError");
+      nb::object cls = nb::module_::import_("stickinsect.errors").attr("SingularJacobianError");
       nb::object instance = cls(leg, e.sigma_min, e.tolerance);
       PyErr_SetObject(cls.ptr(), instance.ptr());
     } catch (const NonFiniteError& e) {

@@ -1,4 +1,4 @@
-// The core's exceptions: each maps to the Python reference's (insect/errors.py) in the
+// The core's exceptions: each maps to the Python reference's (errors.py) in the
 // binding, so a walk on the core fails, or falls, with the same class and message.
 #pragma once
 

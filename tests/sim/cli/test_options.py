@@ -10,7 +10,7 @@ from fractions import Fraction
 import pytest
 
 from stickinsect.control import ControllerConfig
-from stickinsect.insect.schema import settings
+from stickinsect.schema import settings
 from stickinsect.sim.cli.main import build_parser, main
 from stickinsect.sim.cli.options import COMMON_FIELDS, cli_setting, config_from_arguments, readable
 from stickinsect.sim.config import PRESETS, SimulationConfig, field_settings

@@ -9,7 +9,7 @@ import os
 
 import pytest
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.cli.main import main
 from stickinsect.sim.output_files import check_output_file, write_text_atomic
 from stickinsect.sim.simulation import Simulation

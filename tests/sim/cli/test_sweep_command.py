@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.cli.commands import sweep as sweep_command
 from stickinsect.sim.cli.main import Parser, main
 from stickinsect.sim.cli.options import parse_assignment

@@ -11,7 +11,7 @@ import textwrap
 
 import pytest
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.core import _core
 from stickinsect.sim.simulation import Simulation
@@ -57,7 +57,7 @@ def test_a_thread_that_cannot_start_raises_and_stops_the_started_ones():
     code = textwrap.dedent(
         """
         import re, resource
-        from stickinsect.insect.errors import StickInsectError
+        from stickinsect.errors import StickInsectError
         from stickinsect.sim.core import _core
 
         status = open("/proc/self/status").read()

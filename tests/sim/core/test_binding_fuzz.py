@@ -167,7 +167,7 @@ REPRODUCTIONS = {
 
 _SETUP = """
 import numpy as np
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.core import _core
 from stickinsect.sim.simulation import Simulation
@@ -238,7 +238,7 @@ def test_the_issues_reproductions_raise_invalid_input_naming_the_argument():
     ],
 )
 def test_wrong_arguments_name_the_argument_the_shape_and_the_one_given(call, message):
-    from stickinsect.insect.errors import InvalidInputError
+    from stickinsect.errors import InvalidInputError
 
     with pytest.raises(InvalidInputError) as error:
         call()

@@ -29,7 +29,7 @@ from stickinsect.control.controller import WalkingController
 from stickinsect.control.forces import wrench as reference_wrench
 from stickinsect.control.forces.svd import SVDForceDistributor
 from stickinsect.control.stability import stability_margin, support_polygon
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.errors import InvalidInputError, NonFiniteError
 from stickinsect.insect.robot import zyx_euler_rates
 from stickinsect.sim.core import _core
 

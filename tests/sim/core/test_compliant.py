@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from core_parity import Worst, pd_torque, same_error, standing_start
-from stickinsect.insect.errors import InvalidInputError, StickInsectError
+from stickinsect.errors import InvalidInputError, StickInsectError
 from stickinsect.sim.core import _core
 from stickinsect.sim.core.walk import core_contact_state
 from stickinsect.sim.physics.compliant import CompliantContact, CompliantIntegrator

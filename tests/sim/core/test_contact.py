@@ -23,7 +23,7 @@ import pinocchio as pin
 import pytest
 
 from reference import standing_configuration
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError, SingularJacobianError, SolverError
+from stickinsect.errors import InvalidInputError, NonFiniteError, SingularJacobianError, SolverError
 from stickinsect.sim.core import _core
 from stickinsect.sim.experiments.standing import holding_torque
 from stickinsect.sim.physics import friction as py_friction

@@ -22,7 +22,7 @@ from stickinsect.control.footpath import FootPath, stance_plane_path
 from stickinsect.control.gait.cpg import DEFAULT_THETA0, PatternGenerator
 from stickinsect.control.gait.theory import validate_gains
 from stickinsect.control.legs import LegController, foot_velocities_body
-from stickinsect.insect.errors import StickInsectError
+from stickinsect.errors import StickInsectError
 from stickinsect.sim.core import _core
 
 R_VALUES = (0.1, 1.0 / 3.0, 0.5, 1.0)

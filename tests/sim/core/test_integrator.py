@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from core_parity import Worst, pd_torque, same_error, standing_start
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.errors import InvalidInputError, NonFiniteError
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.core import _core
 from stickinsect.sim.core.walk import core_contact_state
@@ -609,7 +609,7 @@ def test_body_wrench_force_equals_the_reference(stick_insect, core_robot, rng):
 
 
 def test_step_errors_equal_the_reference(stick_insect, core_robot):
-    from stickinsect.insect.errors import StickInsectError
+    from stickinsect.errors import StickInsectError
 
     reference = RigidIntegrator(stick_insect)
     core = _core_integrator(stick_insect, core_robot, reference)
@@ -643,7 +643,7 @@ def test_step_errors_equal_the_reference(stick_insect, core_robot):
 
 
 def test_constructor_errors_equal_the_reference(stick_insect, core_robot):
-    from stickinsect.insect.errors import StickInsectError
+    from stickinsect.errors import StickInsectError
 
     for kwargs in (
         dict(scheme="rk4"),
@@ -674,7 +674,7 @@ def test_constructor_errors_equal_the_reference(stick_insect, core_robot):
 
 
 def test_singular_leg_raises_the_reference_error(stick_insect, core_robot):
-    from stickinsect.insect.errors import SingularJacobianError
+    from stickinsect.errors import SingularJacobianError
 
     q = stick_insect.initial_configuration()
     q[8:10] = 0.0, 0.0  # leg L1 stretched straight: its Jacobian is singular

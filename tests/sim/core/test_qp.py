@@ -26,7 +26,7 @@ import numpy as np
 import pytest
 
 from stickinsect.control.forces.qp import USABLE_STATUSES, QPForceDistributor, QPSettings
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError, SolverError
+from stickinsect.errors import InvalidInputError, NonFiniteError, SolverError
 from stickinsect.sim.core import _core
 from stickinsect.sim.core.walk import core_qp_settings
 

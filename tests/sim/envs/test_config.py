@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.envs import EnvConfig
 
 

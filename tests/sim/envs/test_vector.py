@@ -10,7 +10,7 @@ import pytest
 
 import stickinsect.envs  # noqa: F401  (registers StickInsect-v0)
 from limp_insect import LIMP
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.envs import StickInsectEnv, StickInsectVectorEnv
 
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.envs import EnvConfig
 from stickinsect.sim.envs.worlds import ACTION_SIZE, Worlds, observation_bounds
 

@@ -11,7 +11,7 @@ import pytest
 
 from stickinsect.control.gait.hybrid import reflexes_from_config
 from stickinsect.control.gait.theory import ipsilateral_difference
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim import SimulationConfig
 from stickinsect.sim.experiments import coordination
 from stickinsect.sim.experiments.coordination import (

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim import SimulationConfig, simulate
 from stickinsect.sim.experiments.push_test import PushTrial, push_table, push_trials, robust_limit
 

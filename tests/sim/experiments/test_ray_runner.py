@@ -9,7 +9,7 @@ import json
 import numpy as np
 import pytest
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.experiments.ray_runner import (
     MAX_DEFAULT_BATCH,

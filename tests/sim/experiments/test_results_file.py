@@ -7,7 +7,7 @@ import json
 
 import pytest
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.config import SimulationConfig
 from stickinsect.sim.experiments.results_file import ResultsFile, case_key
 

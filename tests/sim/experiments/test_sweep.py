@@ -12,7 +12,7 @@ import pytest
 
 import stickinsect.insect as insect
 from stickinsect.control.stability import stability_margins
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.errors import InvalidInputError, NonFiniteError
 from stickinsect.sim.experiments.ray_runner import RunOptions
 from stickinsect.sim.experiments.sweep import (
     SweepRow,

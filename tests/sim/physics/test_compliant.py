@@ -7,7 +7,7 @@ from itertools import pairwise
 import numpy as np
 import pytest
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim import SimulationConfig, simulate
 from stickinsect.sim.experiments.standing import holding_torque
 from stickinsect.sim.physics import CompliantContact, CompliantIntegrator, ContactState, mechanical_energy

@@ -7,7 +7,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim import SimulationConfig, simulate
 from stickinsect.sim.experiments.standing import holding_torque
 from stickinsect.sim.physics import (

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.insect.stick_insect import configuration_from_pose
 from stickinsect.sim.experiments.standing import holding_torque
 from stickinsect.sim.physics import (

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.errors import InvalidInputError, NonFiniteError
 from stickinsect.sim.physics import Blocks, ContactState, FlatGround, HeightField, RigidIntegrator, Slope, Terrain
 
 SEED = 7

@@ -9,7 +9,7 @@ import pinocchio as pin
 import pytest
 
 from reference import solo_standing
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError
+from stickinsect.errors import InvalidInputError, NonFiniteError
 from stickinsect.sim.experiments.standing import standing_drift
 from stickinsect.sim.physics import ContactState, FlatGround, RigidIntegrator, body_wrench_force, mechanical_energy
 

@@ -8,7 +8,7 @@ import pinocchio as pin
 import pytest
 
 from reference import standing_configuration
-from stickinsect.insect.errors import InvalidInputError, NonFiniteError, SingularJacobianError, StickInsectError
+from stickinsect.errors import InvalidInputError, NonFiniteError, SingularJacobianError, StickInsectError
 from stickinsect.sim.experiments.standing import holding_torque
 from stickinsect.sim.physics import contact_dynamics, forward_dynamics, impact
 from stickinsect.sim.physics.cartesian import CartesianSystem

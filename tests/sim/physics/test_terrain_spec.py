@@ -8,7 +8,7 @@ import os
 import numpy as np
 import pytest
 
-from stickinsect.insect.errors import InvalidInputError, ModelFileError
+from stickinsect.errors import InvalidInputError, ModelFileError
 from stickinsect.sim import SimulationConfig
 from stickinsect.sim.physics import Blocks, FlatGround, HeightField, Slope
 from stickinsect.sim.physics.heightfield import MAX_HEIGHTFIELD_FILE_BYTES

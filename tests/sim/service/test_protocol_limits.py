@@ -9,7 +9,7 @@ import sys
 
 import pytest
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.service.protocol import (
     ERROR_TYPES,
     INTERNAL_ERROR,

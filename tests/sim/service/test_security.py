@@ -10,7 +10,7 @@ import pytest
 from websockets.exceptions import InvalidStatus
 from websockets.sync.client import connect
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.service.access import TOKEN_ENVIRONMENT, access_policy, is_loopback
 from stickinsect.sim.service.client import SimulationClient
 from stickinsect.sim.service.data_files import DataDirectory, served_terrain

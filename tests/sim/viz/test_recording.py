@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 import rerun as rr  # a dependency of the package (rerun-sdk), so no importorskip
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim import Simulation, SimulationConfig
 from stickinsect.sim.bench.recording import synthetic_run
 from stickinsect.sim.derived import quaternion_matrices, support_polygon

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import pytest
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.cli.main import main
 from stickinsect.sim.viz import record_run
 from stickinsect.sim.viz.replay import playable_recording

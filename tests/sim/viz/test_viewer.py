@@ -7,7 +7,7 @@ import time
 
 import pytest
 
-from stickinsect.insect.errors import InvalidInputError
+from stickinsect.errors import InvalidInputError
 from stickinsect.sim.viz import RerunRecorder
 from stickinsect.sim.viz.samples import result_arrays
 from stickinsect.sim.viz.viewer import viewer_address
