@@ -19,17 +19,12 @@ import stickinsect
 DOCS = Path(__file__).resolve().parent
 sys.path.insert(0, str(DOCS / "_ext"))
 
-# `python -m stickinsect` and `python -m stickinsect.sim` run the CLI when imported, and the deprecated paths
+# `python -m stickinsect.sim` runs the CLI when imported, and the deprecated paths
 # `stickinsect.insect.errors` and `.schema` are the root's modules under a second name (which
 # would document each class twice); autosummary imports every submodule to list it, so these
 # stand in as mocks (autosummary skips a module marked `__sphinx_mock__`). The command line is
 # documented by `stickinsect.sim.cli`.
-for _name in (
-    "stickinsect.__main__",
-    "stickinsect.sim.__main__",
-    "stickinsect.insect.errors",
-    "stickinsect.insect.schema",
-):
+for _name in ("stickinsect.sim.__main__", "stickinsect.insect.errors", "stickinsect.insect.schema"):
     _stub = types.ModuleType(_name)
     _stub.__sphinx_mock__ = True  # type: ignore[attr-defined]
     sys.modules[_name] = _stub

@@ -1,3 +1,3 @@
-from stickinsect.sim.cli import main
+from stickinsect.__main__ import main
 
 raise SystemExit(main())

@@ -4,7 +4,9 @@ signal's exit code."""
 
 from __future__ import annotations
 
+import os
 import signal
+import sys
 import threading
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
@@ -46,19 +48,31 @@ class SignalStop:
 
 
 @contextmanager
-def exit_on_signals() -> Iterator[None]:
+def exit_on_signals(at_once: bool = False) -> Iterator[None]:
     """Within the block, SIGINT and SIGTERM end the process at once with the shell's exit
     code for them (130, 143) and no traceback: ``SystemExit`` is raised wherever the main
-    thread is (importing the commands, reading a file, building the simulation). The
-    command line installs it first; a command's :func:`stop_on_signals` overrides it while
-    there is a walk to stop. The previous handlers are restored when the block ends; outside
-    the main thread it installs nothing.
+    thread is (reading a file, building the simulation). The command line installs it first;
+    a command's :func:`stop_on_signals` overrides it while there is a walk to stop. The
+    previous handlers are restored when the block ends; outside the main thread it installs
+    nothing.
+
+    Parameters
+    ----------
+    at_once : bool
+        End the process without raising (``os._exit`` after flushing the standard streams),
+        for a block that has nothing to clean up and where an exception can be turned into
+        another: an extension module's initialisation reports any exception as its
+        ImportError (numpy's does, with a traceback), so the start-up's imports use this.
     """
     if threading.current_thread() is not threading.main_thread():
         yield
         return
 
     def leave(signal_number: int, frame: FrameType | None) -> None:
+        if at_once:
+            for stream in (sys.stdout, sys.stderr):
+                stream.flush()
+            os._exit(128 + signal_number)
         raise SystemExit(128 + signal_number)
 
     previous = {number: signal.signal(number, leave) for number in STOP_SIGNALS}

@@ -57,6 +57,19 @@ def test_the_root_and_its_shared_modules_load_no_room():
         assert rooms == [], f"import {module} loads {rooms}"
 
 
+def test_the_console_entry_loads_only_the_signal_handlers_before_running():
+    """The console script's module (pyproject's [project.scripts]) imports no command before
+    ``main`` installs the handlers (issue 26, D4)."""
+    assert set(_loaded_after("stickinsect.__main__")) <= {
+        "stickinsect",
+        "stickinsect._modules",
+        "stickinsect.errors",
+        "stickinsect.__main__",
+        "stickinsect.sim",
+        "stickinsect.sim.signals",
+    }
+
+
 def _type_checking_imports(init: Path) -> dict[str, str]:
     """Name -> module of the ``if TYPE_CHECKING:`` imports of a front door."""
     names = {}

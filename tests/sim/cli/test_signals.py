@@ -4,8 +4,10 @@ says so, the recording verifies, and the exit code is the signal's (128 + its nu
 from __future__ import annotations
 
 import json
+import os
 import signal
 import subprocess
+import sys
 import time
 
 import pytest
@@ -91,7 +93,6 @@ raise SystemExit(cli.main(["run", "--quiet", "--duration", "0.01"]))
 
 @pytest.mark.parametrize("name, exit_code", [("SIGINT", 130), ("SIGTERM", 143)])
 def test_a_signal_while_the_command_starts_ends_it_with_its_code(name, exit_code):
-    import sys
 
     finished = subprocess.run(
         [sys.executable, "-c", _SIGNAL_WHILE_IMPORTING, name], capture_output=True, text=True, timeout=60
@@ -109,3 +110,73 @@ def test_a_fifo_height_field_is_refused_at_once(tmp_path, stickinsect_command):
     command = [*stickinsect_command, "run", "--quiet", "--terrain", f"heightfield:path={fifo},spacing=0.01"]
     finished = subprocess.run(command, capture_output=True, text=True, timeout=60)
     assert finished.returncode == 2 and "is not a regular file" in finished.stderr, finished.stderr
+
+
+#: Delays (s) after the console script starts. The first part of them is the interpreter's own
+#: start (site and the .pth files, before any line of stickinsect runs; `python -c pass` takes
+#: about 0.05 s here, more on a loaded machine): delays within twice that are left out.
+_START_UP_DELAYS = (0.05, 0.1, 0.25, 0.4, 0.55, 0.7, 0.85, 1.0)
+
+
+@pytest.mark.parametrize("signal_number, exit_code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_a_signal_at_any_moment_of_the_start_up_ends_with_its_code(stickinsect_command, signal_number, exit_code):
+    """Issue 26, D4: the console script's imports (about 0.65 s of them, before the walk)
+    took a signal as a KeyboardInterrupt traceback, or SIGTERM's default death, until the
+    command line's main ran; its entry module now installs the handlers before anything heavy."""
+    began = time.monotonic()
+    subprocess.run([sys.executable, "-c", "pass"], check=True, timeout=60)
+    interpreter_start = time.monotonic() - began
+    delays = [delay for delay in _START_UP_DELAYS if delay > 2.0 * interpreter_start]
+    assert len(delays) >= 4, f"the interpreter alone takes {interpreter_start:.2f} s to start"
+    command = [*stickinsect_command, "run", "--quiet", "--duration", "60"]  # still walking at 1 s
+    for delay in delays:
+        process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        try:
+            time.sleep(delay)
+            process.send_signal(signal_number)
+            _, stderr = process.communicate(timeout=60.0)
+        finally:
+            process.kill()
+        assert (process.returncode, "Traceback" in stderr) == (exit_code, False), f"at {delay} s: {stderr}"
+
+
+#: A sitecustomize that raises a signal when a module's import begins: a start-up interrupted
+#: at an exact point, whatever the machine's speed.
+_SIGNAL_AT_IMPORT = """
+import os, signal, sys
+
+_module, _signal = os.environ["SIGNAL_AT_IMPORT"].split(":")
+
+
+class _RaiseAtImport:
+    def find_spec(self, name, path=None, target=None):
+        if name == _module:
+            sys.meta_path.remove(self)
+            signal.raise_signal(getattr(signal, _signal))
+        return None
+
+
+sys.meta_path.insert(0, _RaiseAtImport())
+"""
+
+
+@pytest.mark.parametrize(
+    "module",
+    [
+        "stickinsect.sim.cli",
+        "numpy",
+        "pinocchio",
+        "stickinsect.control",
+        "stickinsect.sim.simulation",
+        "stickinsect.sim.core._core",
+    ],
+)
+@pytest.mark.parametrize("name, exit_code", [("SIGINT", 130), ("SIGTERM", 143)])
+def test_a_signal_while_the_console_script_imports_a_module_ends_with_its_code(
+    tmp_path, stickinsect_command, module, name, exit_code
+):
+    (tmp_path / "sitecustomize.py").write_text(_SIGNAL_AT_IMPORT, encoding="utf-8")
+    environment = {**os.environ, "PYTHONPATH": str(tmp_path), "SIGNAL_AT_IMPORT": f"{module}:{name}"}
+    command = [*stickinsect_command, "run", "--quiet", "--duration", "0.01"]
+    finished = subprocess.run(command, capture_output=True, text=True, timeout=60, env=environment)
+    assert (finished.returncode, "Traceback" in finished.stderr) == (exit_code, False), finished.stderr
