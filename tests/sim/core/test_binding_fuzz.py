@@ -17,8 +17,8 @@ from collections import Counter
 from pathlib import Path
 
 import pytest
-from binding_fuzz import Pool, bound_names, plan, recipes, without_recipe
 
+from binding_fuzz import Pool, bound_names, plan, recipes, without_recipe
 from stickinsect.sim.core import _core
 
 FUZZ = Path(__file__).parents[2] / "binding_fuzz.py"
