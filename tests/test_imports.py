@@ -57,6 +57,17 @@ def test_the_root_and_its_shared_modules_load_no_room():
         assert rooms == [], f"import {module} loads {rooms}"
 
 
+def test_the_run_configuration_loads_without_the_core():
+    """BACKENDS lives with the configuration: sim.config took it from sim.core, which loaded
+    the compiled module (and needed BACKENDS defined above its imports to dodge the cycle)."""
+    loaded = _loaded_after("stickinsect.sim.config")
+    assert [name for name in loaded if name.startswith("stickinsect.sim.core")] == []
+    found = _python(
+        "from stickinsect.sim.config import BACKENDS, field_setting as s; print(s('backend').choices == BACKENDS)"
+    )
+    assert (found.returncode, found.stdout.strip()) == (0, "True"), found.stderr
+
+
 def test_the_console_entry_loads_only_the_signal_handlers_before_running():
     """The console script's module (pyproject's [project.scripts]) imports no command before
     ``main`` installs the handlers (issue 26, D4)."""
