@@ -1,4 +1,4 @@
-"""The configuration schema (insect.schema): one declaration per field, read by every front end."""
+"""The configuration schema (stickinsect.schema, at the root): one declaration per field, read by every front end."""
 
 from __future__ import annotations
 
