@@ -27,6 +27,8 @@ typo). Choices (``docs/control.md``):
 The thesis writes ``^B R_I I_cB [...]``; here the inertia multiplies the rotated vector,
 ``I_c (^B R_I [...])``, the form in which a body-axes inertia acts on a body-axes angular
 acceleration; the two agree to first order in the angles.
+
+C++ twin: ``sim/core/src/control/body.hpp``.
 """
 
 from __future__ import annotations

@@ -14,6 +14,8 @@ advances the pattern generator by ``dt``.
 Every gain and choice is a field of :class:`ControllerConfig`; ``docs/control.md`` gives
 the reasons for the defaults. :meth:`ControllerConfig.thesis` is the thesis's literal
 reading (body mass and inertia, weight feed-forward, gravity compensation in swing only).
+
+C++ twin: ``sim/core/src/control/controller.hpp``.
 """
 
 from __future__ import annotations

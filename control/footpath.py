@@ -30,6 +30,8 @@ still continuous at both changes for any offsets held across them: the stance en
 swing starts at ``-L/2 + p``, the swing ends and the stance starts at ``L/2 + a`` and
 ``-(d + e)``. ``a`` and ``e`` do not enter at theta = 1, nor ``p`` and ``h`` at theta = 0
 (= 2), so a generator may change them there without moving the foot.
+
+C++ twin: ``sim/core/src/control/footpath.hpp``.
 """
 
 from __future__ import annotations

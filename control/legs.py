@@ -19,6 +19,8 @@ a standing leg's weight and the body controller helps. Three choices here:
 ``"air"`` (feet not in contact) and ``"always"`` (every leg: then the ground forces that
 the body controller plans are exactly the forces the ground applies, see
 ``docs/control.md``).
+
+C++ twin: ``sim/core/src/control/legs.hpp``.
 """
 
 from __future__ import annotations

@@ -24,6 +24,8 @@ collinear set) give the segment between the extreme ones, ``s = -dist(c, segment
 foot gives ``s = -|c - p|``; no foot ``s = -inf``.
 
 Everything here is plain numpy on (x, y) coordinates in metres.
+
+C++ twin: ``sim/core/src/control/stability.hpp``.
 """
 
 from __future__ import annotations

@@ -20,6 +20,8 @@ velocity), so ``J = dx/dq`` is block lower triangular,
 with ``J_b`` the feet's dependence on the body twist and ``J_ii`` the 3x3 Jacobian of
 foot i with respect to its own leg's joints. ``J`` is invertible while every ``J_ii`` is,
 and ``J^-1 = [[I, 0], [-D^-1 J_b, D^-1]]`` is applied through the 3x3 blocks.
+
+C++ twin: ``sim/core/src/insect/robot.hpp``.
 """
 
 from __future__ import annotations

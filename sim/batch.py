@@ -17,6 +17,8 @@ finite, a solver that failed) ends with that fall reason, as alone, and the othe
 other error of a world's step is a bug, raised as :class:`StickInsectError` naming the world's
 index once every world's steps are done. A configuration that cannot start raises
 :class:`InvalidInputError` naming its index.
+
+C++ twin: ``sim/core/src/sim/batch.hpp``.
 """
 
 from __future__ import annotations

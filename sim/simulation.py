@@ -15,6 +15,8 @@ EXIT      (the caller's; nothing to release here)
 
 A run returns a :class:`SimulationResult` with the time histories and the metrics of
 the summary JSON. A fall is a result, not a crash: the run stops with the reason.
+
+C++ twin: ``sim/core/src/sim/simulation.hpp``.
 """
 
 from __future__ import annotations

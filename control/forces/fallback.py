@@ -1,5 +1,8 @@
 """A distributor that falls back to a second one when the first one's solver fails, and the
-controller's choice of distributor from its configuration (``method``, ``fallback_to_svd``)."""
+controller's choice of distributor from its configuration (``method``, ``fallback_to_svd``).
+
+C++ twin: ``sim/core/src/control/forces/fallback.hpp``.
+"""
 
 from __future__ import annotations
 

@@ -3,6 +3,8 @@ registry ``DISTRIBUTORS`` (re-exported by :mod:`stickinsect.control.forces`).
 
 A module of its own so that the distributors (``svd``, ``qp``, ``fallback``) import it
 without importing each other through the package.
+
+C++ twin: ``sim/core/src/control/forces/interface.hpp``.
 """
 
 from __future__ import annotations

@@ -8,6 +8,8 @@ persistent ``osqp.OSQP`` workspace with a fixed sparsity pattern that is updated
 warm-started. The QP is solved in forces divided by a force scale (the body weight in the
 controller, else the wrench's size) so that OSQP, a first-order method, sees numbers of
 order one. The ground's normal and tangents are the columns of ``ground_frame`` = ``^B R_I``.
+
+C++ twin: ``sim/core/src/control/forces/qp.hpp``.
 """
 
 from __future__ import annotations

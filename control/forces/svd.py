@@ -6,6 +6,8 @@ an SVD-based solver). A leg whose normal force comes out negative is dropped and
 system solved again, until every normal force is >= 0 (4.2.3). The wrench error is
 ``||[df; dtau / l]||`` (:mod:`.wrench`); where the wrench can be met exactly (three or
 more feet not in a line) the minimum-norm answer does not depend on ``l``.
+
+C++ twin: ``sim/core/src/control/forces/svd.hpp``.
 """
 
 from __future__ import annotations

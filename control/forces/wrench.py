@@ -6,6 +6,8 @@ Feet are in body coordinates relative to the body's centre of mass; the wrench i
 ``||[df; dtau / l]||`` with a length scale ``l`` (``DEFAULT_LENGTH_SCALE`` = 20 mm, about the
 feet's distance from the centre of mass): a torque error of ``tau`` counts as much as a force
 error of ``tau / l``.
+
+C++ twin: ``sim/core/src/control/forces/wrench.hpp``.
 """
 
 from __future__ import annotations

@@ -6,6 +6,8 @@ with classical RK4, in plain Python floats for speed. Changing ``r`` keeps ``the
 hence the desired foot position, continuous. The equations and the phase maps are in
 :mod:`stickinsect.control.gait.theory`; docs/cpg.md discusses the choices.
 Registered as the gait generator ``"cpg"``.
+
+C++ twin: ``sim/core/src/control/gait/cpg.hpp``.
 """
 
 from __future__ import annotations

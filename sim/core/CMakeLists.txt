@@ -25,8 +25,10 @@ find_package(nanobind CONFIG REQUIRED)
 
 # No -march=native: it changes Eigen's alignment, and Model/Data would no longer match the
 # wheel's library (compiled-core notes, pitfall 2).
-# One job per file under src/; a new part is a new file, picked up here.
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+# One job per file under src/, in folders that mirror the package (src/control/footpath.cpp is
+# control/footpath.py's twin; bind/ holds the bindings, common/ what every part shares); a new
+# part is a new file, picked up here. Includes are written from src/: "control/footpath.hpp".
+file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
 # NOMINSIZE: nanobind would add -Os after -O3, which halves the speed of the Eigen code.
 nanobind_add_module(_core NB_STATIC NOMINSIZE ${CORE_SOURCES})
 target_include_directories(_core PRIVATE src)

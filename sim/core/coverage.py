@@ -21,7 +21,7 @@ from stickinsect.sim.physics.blocks import Blocks
 from stickinsect.sim.physics.ground import FlatGround, Slope
 from stickinsect.sim.physics.heightfield import HeightField
 
-#: The terrains the core has (sim/core/src: plane_terrain, height_field, blocks).
+#: The terrains the core has (sim/core/src/sim/physics: plane_terrain, heightfield, blocks).
 CORE_TERRAINS = (FlatGround, Slope, HeightField, Blocks)
 
 

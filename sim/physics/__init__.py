@@ -11,7 +11,7 @@ Modules, each with one job:
 - :mod:`.rigid`: rigid-foot contact dynamics, exact and thesis (3.7);
 - :mod:`.impacts`: impacts (3.8) and the velocity projection;
 - :mod:`.touchdown`: when within a step a free foot reaches the ground;
-- :mod:`.integrators`: the ``"rigid"`` model, Euler and semi-implicit stepping (3.4);
+- :mod:`.rigid_integrator`: the ``"rigid"`` model, Euler and semi-implicit stepping (3.4);
 - :mod:`.compliant`: the ``"compliant"`` model, spring-damper feet (5.2.2);
 - :mod:`.energy`: the mechanical energy;
 - :mod:`.ground` (the terrain interface, flat ground, slope), :mod:`.heightfield`,
@@ -27,8 +27,8 @@ from stickinsect.sim.physics.ground import FlatGround, Slope, Terrain, Vectorise
 from stickinsect.sim.physics.heightfield import HeightField
 from stickinsect.sim.physics.impacts import ImpactResult, impact
 from stickinsect.sim.physics.inputs import body_wrench_force
-from stickinsect.sim.physics.integrators import SCHEMES, RigidIntegrator
 from stickinsect.sim.physics.rigid import DYNAMICS_MODES, ContactDynamicsResult, contact_dynamics, forward_dynamics
+from stickinsect.sim.physics.rigid_integrator import SCHEMES, RigidIntegrator
 from stickinsect.sim.physics.state import ContactState, StepResult
 from stickinsect.sim.physics.terrain_spec import terrain_from_spec
 

@@ -1,4 +1,7 @@
-"""A terrain of axis-aligned blocks and steps on a flat base, with bevelled faces (issue 7)."""
+"""A terrain of axis-aligned blocks and steps on a flat base, with bevelled faces (issue 7).
+
+C++ twin: ``sim/core/src/sim/physics/blocks.hpp``.
+"""
 
 from __future__ import annotations
 

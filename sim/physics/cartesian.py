@@ -13,6 +13,8 @@ coordinate (3.4); its rows of ``x`` are the *constrained* rows ``c``, every othe
 :class:`CartesianSystem` holds, per state, one Cholesky factorisation of ``M`` and one of
 the Delassus matrix ``G_c = J_c M^-1 J_c^T`` per contact set; the dense ``J^-1`` and
 ``Lambda = J^-T M J^-1`` are built on demand (:mod:`.rigid` explains their use).
+
+C++ twins: ``sim/core/src/sim/physics/cartesian.hpp``, ``sim/core/src/sim/physics/mass_factor.hpp``.
 """
 
 from __future__ import annotations

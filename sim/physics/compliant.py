@@ -26,6 +26,8 @@ A foot the contact state holds (``ContactState.held``, a block) keeps its spring
 whatever its depth: the spring may pull it down (bilateral) and never slips (no cone), so
 the foot stays within the spring's stretch of where it was held, ``|f| / k`` (a few um
 at the default stiffness), and is let go by the same rules when the hold ends.
+
+C++ twin: ``sim/core/src/sim/physics/compliant.hpp``.
 """
 
 from __future__ import annotations

@@ -10,11 +10,13 @@ with a :class:`ContactModel` subclass plus one :func:`register_contact_model` ca
 Built in (registered in :mod:`stickinsect.sim.physics`):
 
 ``"rigid"``
-    :class:`~stickinsect.sim.physics.integrators.RigidIntegrator`: feet as constant
+    :class:`~stickinsect.sim.physics.rigid_integrator.RigidIntegrator`: feet as constant
     coordinates (3.4) with impacts (3.8), in the thesis's or the exact dynamics (3.7).
 ``"compliant"``
     :class:`~stickinsect.sim.physics.compliant.CompliantIntegrator`: spring-damper feet
     (5.2.2, future work).
+
+C++ twin: ``sim/core/src/sim/physics/contact_model.hpp``.
 """
 
 from __future__ import annotations

@@ -5,6 +5,8 @@ foot whose required tangential force leaves the cone slides instead: only its no
 is constrained and the ground's force on it lies on the cone's edge, ``f = f_n (n + mu d)``,
 with ``d`` the unit direction of the friction force (opposite to the slip). The same
 construction serves the contact forces (3.7) and the impact impulses (3.8).
+
+C++ twin: ``sim/core/src/sim/physics/friction.hpp``.
 """
 
 from __future__ import annotations

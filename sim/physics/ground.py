@@ -19,6 +19,8 @@ quadratic in the clearance (:mod:`.touchdown`), which needs a foot moving sidewa
 see the ground rise gradually, never jump. The uneven terrains evaluate all points at once
 with numpy (some 10 microseconds for the six feet); :meth:`Terrain.mesh` gives a triangle
 mesh of the surface for display.
+
+C++ twins: ``sim/core/src/sim/physics/ground.hpp``, ``sim/core/src/sim/physics/plane_terrain.hpp``.
 """
 
 from __future__ import annotations

@@ -1,5 +1,8 @@
 """A terrain of heights sampled on a regular grid, bilinearly interpolated (uneven ground, issue 7),
-and the reading of a height field's ``.npy`` file."""
+and the reading of a height field's ``.npy`` file.
+
+C++ twin: ``sim/core/src/sim/physics/heightfield.hpp``.
+"""
 
 from __future__ import annotations
 

@@ -7,6 +7,8 @@ impulse ``Lambda (xdot+ - xdot-) = S_c^T p`` with ``xdot+_c = 0``, solved in ``v
 restitution), unilateral and with Coulomb friction as the contact forces of :mod:`.rigid`.
 The same jump with a nonzero target velocity is the semi-implicit integrator's projection
 of the grounded feet (:func:`project_velocity`).
+
+C++ twin: ``sim/core/src/sim/physics/impacts.hpp``.
 """
 
 from __future__ import annotations

@@ -4,6 +4,8 @@ generalized forces a step holds.
 Every check raises :class:`~stickinsect.insect.errors.InvalidInputError` (or
 :class:`~stickinsect.insect.errors.NonFiniteError`) with a message that names the value and
 what it must be.
+
+C++ twins: ``sim/core/src/sim/physics/applied_force.hpp``, ``sim/core/src/sim/physics/inputs.hpp``.
 """
 
 from __future__ import annotations

@@ -44,6 +44,8 @@ Two dynamics share these terms (:data:`DYNAMICS_MODES`, the config's ``dynamics`
 ``forward_dynamics`` is the fixed entry point used by other tools; ``contact_dynamics``
 is the fast one for the simulation loop, taking precomputed :class:`stickinsect.insect.robot.ModelTerms`.
 Impacts (3.8) are in :mod:`.impacts`, friction in :mod:`.friction`.
+
+C++ twin: ``sim/core/src/sim/physics/rigid.hpp``.
 """
 
 from __future__ import annotations

@@ -1,5 +1,8 @@
 """What a contact model carries from one step to the next (:class:`ContactState`) and what
-a step returns (:class:`StepResult`); positions and forces in the inertial frame I."""
+a step returns (:class:`StepResult`); positions and forces in the inertial frame I.
+
+C++ twin: ``sim/core/src/sim/physics/state.hpp``.
+"""
 
 from __future__ import annotations
 

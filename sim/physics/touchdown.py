@@ -4,6 +4,8 @@ The thesis notices a touchdown only at the start of the next step (3.2.1, step 1
 foot lands up to one step's travel inside the ground. The rigid integrator instead
 predicts each free foot's clearance over the step by the scheme's own quadratic in time
 and splits the step at the first root, so that feet land on the ground.
+
+C++ twin: ``sim/core/src/sim/physics/touchdown.hpp``.
 """
 
 from __future__ import annotations

@@ -3,6 +3,8 @@
 A held foot whose normal force (or impulse) would pull is released; a released foot whose
 normal motion would go into the ground is held again, until neither happens. The
 tolerances below decide "pulls" and "penetrates", scaled by the robot's weight and g.
+
+C++ twin: ``sim/core/src/sim/physics/unilateral.hpp``.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The core's pool of threads for batched walks (sim/core/src/batch.cpp, bind_batch.cpp): every
+"""The core's pool of threads for batched walks (sim/core/src/sim/batch.cpp, bind/batch.cpp): every
 walk runs once per round whatever the number of threads, a walk's error stays with it, and bad
 rounds are refused. Results against runs alone: tests/sim/test_batch.py."""
 

@@ -1,5 +1,5 @@
-"""The core's rigid contact dynamics, friction and impacts (sim/core/src/cartesian, unilateral,
-friction, contact_dynamics, impacts) against the Python reference (sim/physics/rigid.py,
+"""The core's rigid contact dynamics, friction and impacts (sim/core/src/sim/physics/: cartesian,
+unilateral, friction, rigid, impacts) against the Python reference (sim/physics/rigid.py,
 cartesian.py, unilateral.py, friction.py, impacts.py) and against Pinocchio's own KKT
 contact dynamics and impulse dynamics.
 

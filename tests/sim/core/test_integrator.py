@@ -1,6 +1,6 @@
 """The core's terrains, contact state, touchdown location and rigid integrator against the
 Python reference (sim/physics/ground.py, heightfield.py, blocks.py, state.py, touchdown.py,
-integrators.py)."""
+rigid_integrator.py)."""
 
 from __future__ import annotations
 
@@ -17,7 +17,7 @@ from stickinsect.sim.physics.blocks import Blocks
 from stickinsect.sim.physics.ground import FlatGround, Slope
 from stickinsect.sim.physics.heightfield import HeightField
 from stickinsect.sim.physics.inputs import body_wrench_force
-from stickinsect.sim.physics.integrators import RigidIntegrator
+from stickinsect.sim.physics.rigid_integrator import RigidIntegrator
 from stickinsect.sim.physics.state import ContactState, StepResult
 from stickinsect.sim.physics.terrain_spec import terrain_from_spec
 from stickinsect.sim.simulation import Simulation

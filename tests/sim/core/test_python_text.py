@@ -1,4 +1,4 @@
-"""The core's Python-style number text (python_text.cpp) equals Python's and numpy's, so the
+"""The core's Python-style number text (common/python_text.cpp) equals Python's and numpy's, so the
 core's error messages equal the reference's word for word."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Coulomb friction on rigid feet (sim.dynamics with ``friction``, sim.integrators)."""
+"""Coulomb friction on rigid feet (sim.dynamics with ``friction``, sim.physics.rigid_integrator)."""
 
 from __future__ import annotations
 

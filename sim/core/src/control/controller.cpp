@@ -1,0 +1,108 @@
+#include "control/controller.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "common/errors.hpp"
+
+namespace stickinsect {
+
+WalkingController::WalkingController(const Robot& robot, Cpg gait_generator_, FootPath foot_path_,
+                                     LegController leg_controller_, BodyController body_controller_,
+                                     std::unique_ptr<ForceDistributor> force_distributor_,
+                                     ControllerSettings settings_, double ground_height_)
+    : gait_generator(std::move(gait_generator_)),
+      foot_path(std::move(foot_path_)),
+      leg_controller(std::move(leg_controller_)),
+      body_controller(std::move(body_controller_)),
+      force_distributor(std::move(force_distributor_)),
+      settings(settings_),
+      ground_height(ground_height_),
+      robot_(robot) {
+  const int n = robot.n_feet;
+  output_.tau = Vector::Zero(robot.nv);
+  output_.phases.resize(n);
+  rates_.resize(n);
+  feet_velocity_.resize(n, 3);
+  gravity_legs_.resize(n, 3);
+  leg_rates_.resize(n, 3);
+  jacobians_body_.resize(n);
+}
+
+void WalkingController::set_r(double r) {
+  if (r == settings.r) return;
+  gait_generator.set_speed(r);  // validates r
+  settings.r = r;
+  if (settings.matched_swing) foot_path.touchdown_slope = -settings.stride_length * r;
+}
+
+void WalkingController::set_wrench_correction(const Vector6& correction) {
+  if (!std::isfinite(correction.squaredNorm())) {
+    std::ostringstream message;
+    message << "wrench correction is not finite: " << correction.transpose();
+    throw NonFiniteError(message.str());
+  }
+  wrench_correction = correction;
+}
+
+const ControlOutput& WalkingController::step(const ModelTerms& terms, const Mask& in_contact, double dt) {
+  const int n = robot_.n_feet;
+  if (static_cast<int>(in_contact.size()) != n)
+    throw InvalidInputError("in_contact must have shape (" + std::to_string(n) + ",)");
+  if (!(dt > 0.0 && std::isfinite(dt))) throw InvalidInputError("dt must be a finite number > 0");
+  ControlOutput& out = output_;
+  gait_generator.phases_and_rates(settings.nominal_phase_rate, out.phases, rates_);
+  out.in_stance.resize(n);
+  for (int k = 0; k < n; ++k) out.in_stance[k] = out.phases[k] < 1.0;
+  foot_path.desired(out.phases, rates_, out.desired_feet_body, out.desired_feet_velocity_body);
+
+  const FootMatrix feet = terms.foot_positions_body();
+  for (int k = 0; k < n; ++k) {
+    jacobians_body_[k] = terms.leg_jacobian_body(k);  // J_l (4.3)
+    const auto& legs = robot_.leg_velocity_indices[k];
+    for (int j = 0; j < 3; ++j) {
+      leg_rates_(k, j) = terms.v[legs[j]];
+      gravity_legs_(k, j) = terms.gravity[legs[j]];
+    }
+  }
+  LegController::foot_velocities_body(jacobians_body_, leg_rates_, feet_velocity_);  // J_l qdot_l
+  leg_controller.torques(out.desired_feet_body, out.desired_feet_velocity_body, feet, feet_velocity_, jacobians_body_,
+                         gravity_legs_, in_contact, out.in_stance, out.leg_torques);
+
+  const Mask carrying = support_legs(settings.support_legs, terms, in_contact, out.in_stance, settings.support_margin);
+  if (settings.height_from_feet) {
+    double sum = 0.0;
+    int count = 0;
+    for (int k = 0; k < n; ++k)
+      if (carrying[k]) sum += terms.foot_positions(k, 2), ++count;
+    if (count) ground_height = sum / count;
+  }
+  out.wrench = body_controller.wrench(terms, dt, ground_height);
+  // Only a non-zero correction is added: + 0 would turn a -0 entry into +0, and the thesis's
+  // controller stays bit for bit the reference's.
+  if (!wrench_correction.isZero(0.0)) out.wrench += wrench_correction;
+  // The ground frame ^B R_I is the transpose of ^I R_B; its last column the normal.
+  const Distribution distribution =
+      force_distributor->distribute(feet, carrying, out.wrench, terms.body_rotation.transpose());
+  out.forces = distribution.forces;
+  out.body_torques.resize(n, 3);
+  for (int k = 0; k < n; ++k)
+    out.body_torques.row(k) = -(out.forces.row(k) * jacobians_body_[k]);  // -J_l^T f (4.11)
+  out.tau.setZero();
+  for (int k = 0; k < n; ++k) {
+    const auto& legs = robot_.leg_velocity_indices[k];
+    for (int j = 0; j < 3; ++j) out.tau[legs[j]] = out.leg_torques(k, j) + out.body_torques(k, j);  // (4.12)
+  }
+  if (!std::isfinite(out.tau.squaredNorm())) {
+    std::ostringstream message;
+    message << "controller torques are not finite: " << out.tau.transpose();
+    throw NonFiniteError(message.str());
+  }
+  gait_generator.step(dt);
+  out.legs_dropped = distribution.legs_dropped;
+  out.fallback_used = distribution.fallback_used;
+  out.residual = distribution.residual;
+  return out;
+}
+
+}  // namespace stickinsect

@@ -1,0 +1,78 @@
+// Python twin: control/controller.py.
+// The walking controller of thesis chapter 4.2 (control/controller.py, the reference): pattern
+// generator -> foot paths (4.1) -> leg PD plus gravity (4.2-4.4) and body wrench (4.9, 4.10)
+// -> ground-force distribution (4.7) -> joint torques tau = tau_l + tau_B (4.11, 4.12).
+#pragma once
+
+#include <memory>
+
+#include "control/body.hpp"
+#include "control/gait/cpg.hpp"
+#include "control/footpath.hpp"
+#include "control/forces/interface.hpp"
+#include "control/legs.hpp"
+#include "insect/robot.hpp"
+#include "control/stability.hpp"
+
+namespace stickinsect {
+
+/// The controller's choices that are not its parts' (ControllerConfig fields).
+struct ControllerSettings {
+  SupportRule support_legs = SupportRule::stance;
+  double support_margin = 2e-3;         ///< m, the "stable" rule's margin
+  bool height_from_feet = false;        ///< body_height_reference == "feet"
+  bool nominal_phase_rate = false;      ///< phase_rate == "nominal"
+  bool matched_swing = false;           ///< swing_profile == "matched": touchdown slope follows r
+  double stride_length = 0.0;           ///< L (m), for the matched touchdown slope -L r
+  double r = 1.0 / 3.0;
+};
+
+/// What one controller step computed (control.controller.ControlOutput).
+struct ControlOutput {
+  Vector tau;                          ///< nv; the six body entries are zero
+  FootMatrix leg_torques, body_torques;
+  FootMatrix desired_feet_body, desired_feet_velocity_body;
+  Vector6 wrench;
+  FootMatrix forces;                   ///< planned ground forces, body coordinates
+  int legs_dropped = 0;
+  bool fallback_used = false;
+  double residual = 0.0;
+  Vector phases;                       ///< period-2 phases the torques were computed at
+  Mask in_stance;
+};
+
+class WalkingController {
+ public:
+  WalkingController(const Robot& robot, Cpg gait_generator, FootPath foot_path, LegController leg_controller,
+                    BodyController body_controller, std::unique_ptr<ForceDistributor> force_distributor,
+                    ControllerSettings settings, double ground_height);
+
+  /// Torques for the state of ``terms`` at the current phase, then the generator advances by dt.
+  const ControlOutput& step(const ModelTerms& terms, const Mask& in_contact, double dt);
+  /// The last step's output.
+  const ControlOutput& output() const { return output_; }
+  /// Change r (a speed ramp); the phases do not jump (WalkingController.set_r).
+  void set_r(double r);
+  /// Add ``correction`` (force N, torque N m, in the wrench's frame) to the body controller's wrench
+  /// from the next step on (zero by default: the thesis's controller). Raises NonFiniteError.
+  void set_wrench_correction(const Vector6& correction);
+
+  Vector6 wrench_correction = Vector6::Zero();
+
+  Cpg gait_generator;
+  FootPath foot_path;
+  LegController leg_controller;
+  BodyController body_controller;
+  std::unique_ptr<ForceDistributor> force_distributor;
+  ControllerSettings settings;
+  double ground_height;
+
+ private:
+  const Robot& robot_;
+  ControlOutput output_;
+  Vector rates_;
+  FootMatrix feet_velocity_, gravity_legs_, leg_rates_;
+  std::vector<Matrix3> jacobians_body_;
+};
+
+}  // namespace stickinsect
