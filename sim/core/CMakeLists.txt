@@ -32,6 +32,18 @@ file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/sr
 # NOMINSIZE: nanobind would add -Os after -O3, which halves the speed of the Eigen code.
 nanobind_add_module(_core NB_STATIC NOMINSIZE ${CORE_SOURCES})
 target_include_directories(_core PRIVATE src)
+# Our code compiles clean of these warnings; CI's build turns them into errors
+# (.ci/run sets STICKINSECT_WERROR=ON through SKBUILD_CMAKE_DEFINE), a local build only shows them.
+# nanobind's, Eigen's and Pinocchio's headers are system includes, so their warnings stay out.
+option(STICKINSECT_WERROR "Treat the core's compiler warnings as errors" OFF)
+set(CORE_WARNINGS -Wall -Wextra -Wshadow)
+if(STICKINSECT_WERROR)
+  list(APPEND CORE_WARNINGS -Werror)
+endif()
+target_compile_options(_core PRIVATE ${CORE_WARNINGS})
+# nanobind's headers come through its static library target: marked SYSTEM so that its own
+# -Wshadow findings are not ours.
+set_target_properties(nanobind-static PROPERTIES SYSTEM ON)
 target_link_libraries(_core PRIVATE pinocchio::pinocchio_default pinocchio::pinocchio_parsers)
 
 # OSQP, the QP solver of the reference (control/forces/qp.py), compiled from the C sources the osqp

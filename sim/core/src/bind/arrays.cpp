@@ -121,7 +121,9 @@ T* sample_buffer(const nb::dict& buffers, const char* name, const Shape& width, 
   if (!nb::try_cast(value, array, false)) {
     if (!nb::hasattr(value, "dtype") || !nb::hasattr(value, "flags"))
       throw InvalidInputError(wanted + ", got " + std::string(nb::type_name(value.type()).c_str()));
-    const auto flag = [&](const char* name) { return PyObject_IsTrue(value.attr("flags").attr(name).ptr()) == 1; };
+    const auto flag = [&](const char* flag_name) {
+      return PyObject_IsTrue(value.attr("flags").attr(flag_name).ptr()) == 1;
+    };
     throw InvalidInputError(wanted + ", got dtype " + text_of(value.attr("dtype")) +
                             (flag("c_contiguous") ? "" : ", not C-contiguous") +
                             (flag("writeable") ? "" : ", read-only"));

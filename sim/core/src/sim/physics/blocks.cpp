@@ -66,7 +66,7 @@ Vector3 Blocks::point_normal(const Vector3& p) const {
   // the lowest entry, scanned z, y, x (ties to a top over a face).
   Eigen::Index k = 0;
   double best = -INFINITY;
-  double levels[3];
+  double levels[3] = {0.0, 0.0, 0.0};  // set by the first row (the base), which always exists
   int axis = 2;
   for (Eigen::Index row = 0; row < reach_.rows(); ++row) {
     double row_levels[3];

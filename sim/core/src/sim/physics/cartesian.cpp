@@ -92,7 +92,12 @@ int cholesky_info(const Matrix& matrix) {
 
 void check_legs_regular(const Layout& layout, const std::vector<Matrix3>& leg_jacobians) {
   for (int leg = 0; leg < layout.n_feet; ++leg) {
+    // GCC (-O3) reports Eigen's 3 x 3 JacobiSVD's singular values as maybe uninitialized: a false
+    // positive (compute() writes all three), silenced here only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
     const double sigma_min = Eigen::JacobiSVD<Matrix3>(leg_jacobians[leg]).singularValues()(2);
+#pragma GCC diagnostic pop
     if (sigma_min < layout.singular_tolerance)
       throw SingularJacobianError(leg, sigma_min, layout.singular_tolerance,
                                   "leg " + layout.leg_names[leg] + ": Jacobian is singular (smallest singular value " +
