@@ -88,3 +88,27 @@ install(TARGETS _core LIBRARY DESTINATION stickinsect/sim/core)
 nanobind_add_stub(_core_stub MODULE _core OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/_core.pyi"
                   PYTHON_PATH $<TARGET_FILE_DIR:_core> DEPENDS _core)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/_core.pyi" DESTINATION stickinsect/sim/core)
+
+# The C++ unit tests (tests/: doctest, third_party/doctest), for what Python cannot reach cheaply:
+# the contact solve's active set, the settings structs' defaults, the allocations of a walk's
+# steps. Off in `pip install`; .ci/run configures a build of its own with the option on and runs
+# CTest there. The parts are compiled again, without the bindings, into a static library.
+option(STICKINSECT_UNIT_TESTS "Build the core's C++ unit tests (CTest)" OFF)
+if(STICKINSECT_UNIT_TESTS)
+  file(GLOB_RECURSE BIND_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/bind/*.cpp")
+  set(PART_SOURCES ${CORE_SOURCES})
+  list(REMOVE_ITEM PART_SOURCES ${BIND_SOURCES})
+  add_library(core_parts STATIC ${PART_SOURCES})
+  target_include_directories(core_parts PUBLIC src)
+  target_compile_options(core_parts PRIVATE ${CORE_WARNINGS})
+  target_link_libraries(core_parts PUBLIC pinocchio::pinocchio_default pinocchio::pinocchio_parsers osqp_core)
+  file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp")
+  add_executable(core_unit_tests ${UNIT_TEST_SOURCES})
+  target_include_directories(core_unit_tests SYSTEM PRIVATE third_party/doctest)
+  target_compile_options(core_unit_tests PRIVATE ${CORE_WARNINGS})
+  target_compile_definitions(core_unit_tests PRIVATE
+                             STICKINSECT_URDF="${CMAKE_CURRENT_SOURCE_DIR}/../../urdf/stick_insect.urdf")
+  target_link_libraries(core_unit_tests PRIVATE core_parts)
+  enable_testing()
+  add_test(NAME core_unit_tests COMMAND core_unit_tests)
+endif()
