@@ -23,7 +23,7 @@ namespace stickinsect {
 
 /// A dimension of any length in an expected shape (printed as N).
 constexpr long ANY = -1;
-/// The most feet (or legs) the core takes: its contact sets are 32-bit masks (cartesian.hpp), and
+/// The most feet (or legs) the core takes: its contact sets are 32-bit masks (sim/physics/cartesian.hpp), and
 /// the robots have 4 or 6.
 constexpr long MAX_FEET = 31;
 

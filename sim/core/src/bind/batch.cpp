@@ -1,6 +1,6 @@
-// Binding of the batched worlds (batch.hpp): a pool of C++ threads that runs many walks' steps
+// Binding of the batched worlds (sim/batch.hpp): a pool of C++ threads that runs many walks' steps
 // with the GIL released. A world's error stays with that world: run() returns the indices that
-// failed and raise_error(i) raises world i's error as the Python class (bind_errors.cpp).
+// failed and raise_error(i) raises world i's error as the Python class (bind/errors.cpp).
 #include <nanobind/stl/vector.h>
 
 #include <memory>

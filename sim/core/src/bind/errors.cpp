@@ -1,4 +1,4 @@
-// The core's exceptions (errors.hpp) as the reference's (insect/errors.py): the same class and the
+// The core's exceptions (common/errors.hpp) as the reference's (insect/errors.py): the same class and the
 // same message, so a walk on the core fails, or falls, as on the Python backend.
 #include <nanobind/nanobind.h>
 #include <nanobind/stl/string.h>

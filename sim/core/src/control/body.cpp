@@ -1,4 +1,4 @@
-// The body controller's desired wrench (control/body.py); see body_controller.hpp.
+// The body controller's desired wrench (control/body.py); see control/body.hpp.
 #include "control/body.hpp"
 
 #include <algorithm>

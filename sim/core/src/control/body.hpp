@@ -35,6 +35,7 @@ enum class MassMode { total, body };
 enum class InertiaMode { composite, body };
 /// The reference's mode strings; throw InvalidInputError with its messages otherwise.
 Feedforward feedforward_from_string(const std::string& feedforward);
+/// The mass and inertia modes likewise: "total"/"body", "composite"/"body".
 MassMode mass_mode_from_string(const std::string& mass);
 InertiaMode inertia_mode_from_string(const std::string& inertia);
 

@@ -41,8 +41,12 @@ struct ControlOutput {
   Mask in_stance;
 };
 
+/// The walking controller (WalkingController): one step() per time step, from the state to the
+/// joint torques.
 class WalkingController {
  public:
+  /// Owns its parts (copies, and the distributor); ground_height: the height H_B is measured above
+  /// at the start (with height_from_feet, then the supporting feet's mean).
   WalkingController(const Robot& robot, Cpg gait_generator, FootPath foot_path, LegController leg_controller,
                     BodyController body_controller, std::unique_ptr<ForceDistributor> force_distributor,
                     ControllerSettings settings, double ground_height);

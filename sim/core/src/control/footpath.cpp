@@ -1,4 +1,4 @@
-// The desired foot path (thesis 4.1): see foot_path.hpp.
+// The desired foot path (thesis 4.1): see control/footpath.hpp.
 #include "control/footpath.hpp"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The leg controller (thesis 4.2-4.4): see leg_controller.hpp.
+// The leg controller (thesis 4.2-4.4): see control/legs.hpp.
 #include "control/legs.hpp"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Static stability and the support rule (control/stability.py, control/controller.py); see stability.hpp.
+// Static stability and the support rule (control/stability.py, control/controller.py); see control/stability.hpp.
 #include "control/stability.hpp"
 
 #include <algorithm>

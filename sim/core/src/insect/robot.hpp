@@ -2,7 +2,7 @@
 // The robot and its model terms at one state: M and h of thesis eq. 3.1, G (3.31), the foot
 // Jacobians and drifts dJ v of (3.6), the leg blocks J_ii. Mirrors insect/robot.py's
 // LeggedRobot and ModelTerms (the reference); the member names are the Python ones.
-// Pinocchio stays behind this header (model_terms.cpp): its headers cost ~10 s per translation
+// Pinocchio stays behind this header (insect/robot.cpp): its headers cost ~10 s per translation
 // unit, so every other file sees the model only through Robot, ModelData and ModelTerms.
 #pragma once
 
@@ -17,8 +17,8 @@
 
 namespace stickinsect {
 
-struct PinocchioModel;  // pinocchio::Model (model_terms.cpp)
-struct PinocchioData;   // pinocchio::Data (model_terms.cpp)
+struct PinocchioModel;  // pinocchio::Model (insect/robot.cpp)
+struct PinocchioData;   // pinocchio::Data (insect/robot.cpp)
 
 /// The robot: Pinocchio's C++ model built from the URDF on a free-flyer root, and what the
 /// reference's LeggedRobot derives from it.
@@ -28,7 +28,7 @@ struct Robot {
         double singular_tolerance);
   ~Robot();
 
-  std::unique_ptr<PinocchioModel> pinocchio;  ///< the model itself, for model_terms.cpp
+  std::unique_ptr<PinocchioModel> pinocchio;  ///< the model itself, for insect/robot.cpp
   int nq = 0, nv = 0;
   std::vector<std::string> foot_frame_names;
   std::vector<std::size_t> feet;  ///< the foot frames' indices

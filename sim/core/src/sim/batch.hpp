@@ -1,5 +1,5 @@
 // Python twin: sim/batch.py.
-// Batched worlds: many independent walks (walk.hpp) stepped together by a small pool of C++
+// Batched worlds: many independent walks (sim/simulation.hpp) stepped together by a small pool of C++
 // threads (sim/batch.py's Batch). One task per world: a world's walk, its controller, its
 // contact model and its pinocchio::Data belong to it alone; the robot (the pinocchio::Model) is
 // shared read-only. So the result of a world does not depend on the thread that ran it or on

@@ -46,6 +46,8 @@ struct SampleBuffers {
   bool *in_stance, *in_contact, *sliding;
 };
 
+/// A run of the walking loop (Simulation._loop): the controller, the contact model and the state,
+/// stepped many steps per run() call, writing each recorded sample into the caller's buffers.
 class Walk {
  public:
   /// The walk from (q, v, contact) at step ``step`` of the run (a walk rebuilt mid-run continues

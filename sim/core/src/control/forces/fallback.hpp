@@ -10,8 +10,10 @@
 
 namespace stickinsect {
 
+/// A primary distributor with a secondary one for when it fails (FallbackDistributor).
 class FallbackDistributor : public ForceDistributor {
  public:
+  /// Owns both: primary first, secondary on a SolverError.
   FallbackDistributor(std::unique_ptr<ForceDistributor> primary, std::unique_ptr<ForceDistributor> secondary)
       : primary_(std::move(primary)), secondary_(std::move(secondary)) {}
 

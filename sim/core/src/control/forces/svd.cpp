@@ -1,4 +1,4 @@
-// The SVD force distribution (control/forces/svd.py); see svd_distributor.hpp.
+// The SVD force distribution (control/forces/svd.py); see control/forces/svd.hpp.
 #include "control/forces/svd.hpp"
 
 #include <algorithm>

@@ -40,6 +40,7 @@ constexpr double SVD_RCOND = 1e-10;
 enum class SvdDrop { most_negative, all_negative };
 /// "most_negative" or "all_negative"; throws InvalidInputError (the reference's message) otherwise.
 SvdDrop svd_drop_from_string(const std::string& drop);
+/// The drop rule's name, as svd.SVD_DROPS spells it.
 std::string to_string(SvdDrop drop);
 
 /// The Eigen decomposition that solves the minimum-norm least squares.

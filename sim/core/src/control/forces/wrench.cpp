@@ -1,4 +1,4 @@
-// The wrench side of the force distribution (control/forces/wrench.py); see wrench.hpp.
+// The wrench side of the force distribution (control/forces/wrench.py); see control/forces/wrench.hpp.
 #include "control/forces/wrench.hpp"
 
 #include <charconv>

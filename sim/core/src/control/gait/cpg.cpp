@@ -1,4 +1,4 @@
-// The central pattern generator (thesis 2.2, 2.8, 2.10-2.13): see cpg.hpp.
+// The central pattern generator (thesis 2.2, 2.8, 2.10-2.13): see control/gait/cpg.hpp.
 #include "control/gait/cpg.hpp"
 #include "common/python_text.hpp"
 

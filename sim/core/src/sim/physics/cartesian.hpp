@@ -77,7 +77,7 @@ void leg_jacobian_inverses(const Layout& layout, const ModelTerms& terms, std::v
 class CartesianSystem {
  public:
   /// structured_mass: M^-1 by legs-first block elimination when M's legs are independent
-  /// (mass_factor.hpp); false: the dense Cholesky, as the reference.
+  /// (sim/physics/mass_factor.hpp); false: the dense Cholesky, as the reference.
   explicit CartesianSystem(const Layout& layout, bool structured_mass = true);
 
   /// Point the system at a new state and drop the old factorisations. with_inertia: exact

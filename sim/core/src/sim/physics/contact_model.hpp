@@ -1,7 +1,7 @@
 // Python twin: sim/physics/contact_model.py.
 // The contact-model interface of the core (sim/physics/contact_model.py's ContactModel): what
-// the walk needs from a model of the feet on the ground. "rigid" (rigid_integrator.hpp) and
-// "compliant" (compliant_integrator.hpp) implement it.
+// the walk needs from a model of the feet on the ground. "rigid" (sim/physics/rigid_integrator.hpp) and
+// "compliant" (sim/physics/compliant.hpp) implement it.
 #pragma once
 
 #include "sim/physics/state.hpp"
@@ -9,6 +9,7 @@
 
 namespace stickinsect {
 
+/// A model of the feet on the ground that steps the robot (ContactModel): rigid or compliant.
 class ContactModel {
  public:
   virtual ~ContactModel() = default;

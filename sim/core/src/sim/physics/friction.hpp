@@ -42,6 +42,8 @@ struct MixedSystem {
   Matrix M_inverse_BT;   ///< M^-1 B^T (nv x (3 n_stick + n_slide))
   Matrix A;              ///< C M^-1 B^T
 };
+/// Fills out with the mixed system of the sticking (stick) and sliding (slide) feet, sliders
+/// pushing along -directions with mu (friction.mixed_system).
 void mixed_system(CartesianSystem& system, const Mask& stick, const Mask& slide, const FootMatrix& normals,
                   const FootMatrix& directions, double mu, MixedSystem& out);
 

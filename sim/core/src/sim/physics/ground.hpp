@@ -2,7 +2,7 @@
 // The ground the feet stand on (sim/physics/ground.py's Terrain): a surface z = h(x, y) in the
 // inertial frame with its unit upward normal n = (-dh/dx, -dh/dy, 1) / sqrt(1 + |grad h|^2).
 // A foot's clearance is its height above the terrain (positive in the air). The kinds live one
-// per file: plane_terrain.hpp (FlatGround, Slope), height_field.hpp, blocks.hpp.
+// per file: sim/physics/plane_terrain.hpp (FlatGround, Slope), sim/physics/heightfield.hpp, sim/physics/blocks.hpp.
 #pragma once
 
 #include "insect/robot.hpp"
@@ -46,7 +46,7 @@ inline double numpy_row_dot(double a0, double a1, double a2, double b0, double b
   return (a0 * b0 + a2 * b2) + a1 * b1;
 }
 
-/// ``str(list)`` of Python floats: "[1.0, 2.5]" (each as python_repr of contact_inputs.hpp).
+/// ``str(list)`` of Python floats: "[1.0, 2.5]" (each as python_repr of sim/physics/inputs.hpp).
 std::string repr_floats(const double* values, int size);
 
 /// ``value`` if finite, else InvalidInputError "<name> must be a finite number, got <value>"

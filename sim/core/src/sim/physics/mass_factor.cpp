@@ -1,4 +1,4 @@
-// The legs-first factorisation of M (see mass_factor.hpp).
+// The legs-first factorisation of M (see sim/physics/mass_factor.hpp).
 #include "sim/physics/mass_factor.hpp"
 
 namespace stickinsect {

@@ -20,6 +20,8 @@
 
 namespace stickinsect {
 
+/// The factorisation of M and its solves, legs first when the robot is a body with independent
+/// 3-joint legs (exploiting the block structure), else the dense Cholesky.
 class MassFactor {
  public:
   using Matrix6 = Eigen::Matrix<double, 6, 6>;

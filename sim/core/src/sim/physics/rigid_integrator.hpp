@@ -7,7 +7,7 @@
 //  2. Contact dynamics (3.7, or the exact form) at the current contact set; feet the dynamics
 //     release lift off.
 //  3. Touchdown location: if a free foot would reach the ground before the step ends (the
-//     scheme's own quadratic in time, touchdown.hpp), the step is split there, the impact applied
+//     scheme's own quadratic in time, sim/physics/touchdown.hpp), the step is split there, the impact applied
 //     at that instant and the rest taken with the new contact set.
 // Schemes: "euler" (3.4), q+ = q (+) dt v, v+ = v + dt vdot; "semi_implicit", v* = v + dt vdot
 // projected so that each grounded foot's velocity is (anchor - p) / dt (impacts' project_velocity),
