@@ -50,7 +50,8 @@ Vector vector_of(const double (&values)[N]) {
 
 /// The default walk, as sim/core/walk.py's CoreWalk builds it for Simulation().
 struct DefaultWalk {
-  Robot robot{STICKINSECT_URDF, {std::begin(default_walk::FOOT_FRAMES), std::end(default_walk::FOOT_FRAMES)},
+  Robot robot{STICKINSECT_URDF,
+              {std::begin(default_walk::FOOT_FRAMES), std::end(default_walk::FOOT_FRAMES)},
               default_walk::SINGULAR_TOLERANCE};
   std::unique_ptr<Walk> walk;
 
@@ -89,10 +90,17 @@ struct Buffers {
   std::vector<std::unique_ptr<bool[]>> flags;
   SampleBuffers pointers{};
   explicit Buffers(long rows) {
-    double** number_fields[] = {&pointers.time,           &pointers.q,         &pointers.v,
-                                &pointers.phases,         &pointers.contact_forces,
-                                &pointers.foot_positions, &pointers.foot_positions_body,
-                                &pointers.desired_feet_body, &pointers.euler_zyx, &pointers.push_force, &pointers.r};
+    double** number_fields[] = {&pointers.time,
+                                &pointers.q,
+                                &pointers.v,
+                                &pointers.phases,
+                                &pointers.contact_forces,
+                                &pointers.foot_positions,
+                                &pointers.foot_positions_body,
+                                &pointers.desired_feet_body,
+                                &pointers.euler_zyx,
+                                &pointers.push_force,
+                                &pointers.r};
     for (double** field : number_fields) {
       numbers.emplace_back(static_cast<std::size_t>(rows * WIDTH));
       *field = numbers.back().data();

@@ -8,9 +8,9 @@
 
 #include <optional>
 
+#include "control/forces/interface.hpp"
 #include "sim/physics/contact_model.hpp"
 #include "sim/physics/state.hpp"
-#include "control/forces/interface.hpp"
 #include "sim/simulation.hpp"
 
 namespace stickinsect {

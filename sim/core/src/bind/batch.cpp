@@ -8,10 +8,10 @@
 #include <set>
 #include <string>
 
-#include "sim/batch.hpp"
 #include "bind/arrays.hpp"
 #include "bind/bindings.hpp"
 #include "common/errors.hpp"
+#include "sim/batch.hpp"
 
 namespace nb = nanobind;
 using namespace nb::literals;

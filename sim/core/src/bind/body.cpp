@@ -12,11 +12,11 @@
 
 #include "bind/arrays.hpp"
 #include "bind/bindings.hpp"
-#include "control/body.hpp"
 #include "common/errors.hpp"
-#include "control/stability.hpp"
+#include "control/body.hpp"
 #include "control/forces/svd.hpp"
 #include "control/forces/wrench.hpp"
+#include "control/stability.hpp"
 
 namespace nb = nanobind;
 using namespace nb::literals;
@@ -45,8 +45,9 @@ ModelTerms terms_of(nb::handle v, nb::handle body_rotation, nb::handle body_posi
 
 void bind_body(nb::module_& m) {
   // ---------------------------------------------------------------- the body controller
-  nb::class_<BodyController>(m, "BodyController",
-                             "The desired body wrench (4.9, 4.10) with the height integral (control.body.BodyController).")
+  nb::class_<BodyController>(
+      m, "BodyController",
+      "The desired body wrench (4.9, 4.10) with the height integral (control.body.BodyController).")
       .def(
           "__init__",
           [](BodyController* self, double body_height, double body_mass, double total_mass, nb::handle body_inertia,
@@ -54,9 +55,9 @@ void bind_body(nb::module_& m) {
              double kd_attitude, double integral_limit, const std::string& feedforward, const std::string& mass,
              const std::string& inertia) {
             BodyGains gains{kp_height, kd_height, ki_height, kp_attitude, kd_attitude, integral_limit};
-            new (self) BodyController(body_height, body_mass, total_mass,
-                                      matrix_argument(body_inertia, "body_inertia", 3, 3), gravity, gains, feedforward,
-                                      mass, inertia);
+            new (self)
+                BodyController(body_height, body_mass, total_mass, matrix_argument(body_inertia, "body_inertia", 3, 3),
+                               gravity, gains, feedforward, mass, inertia);
           },
           "body_height"_a, "body_mass"_a, "total_mass"_a, "body_inertia"_a, "gravity"_a, "kp_height"_a = 400.0,
           "kd_height"_a = 40.0, "ki_height"_a = 2000.0, "kp_attitude"_a = 400.0, "kd_attitude"_a = 40.0,
@@ -79,8 +80,7 @@ void bind_body(nb::module_& m) {
         return zyx_euler_rates(vector_argument(angles, "angles", 3),
                                vector_argument(omega, "angular_velocity_body", 3));
       },
-      "angles"_a,
-      "angular_velocity_body"_a);
+      "angles"_a, "angular_velocity_body"_a);
 
   // ---------------------------------------------------------------- the wrench helpers
   m.def(
@@ -92,8 +92,8 @@ void bind_body(nb::module_& m) {
       },
       "feet"_a, "in_contact"_a, "wrench"_a);
   m.def(
-      "check_ground_frame",
-      [](nb::handle frame) { check_ground_frame(matrix_argument(frame, "ground_frame", 3, 3)); }, "ground_frame"_a);
+      "check_ground_frame", [](nb::handle frame) { check_ground_frame(matrix_argument(frame, "ground_frame", 3, 3)); },
+      "ground_frame"_a);
   m.def("check_length_scale", &check_length_scale, "length_scale"_a);
   m.def(
       "grasp_matrix",
@@ -124,8 +124,8 @@ void bind_body(nb::module_& m) {
           "__init__",
           [](SvdDistributor* self, long n_feet, double length_scale, const std::string& drop,
              const std::string& solver) {
-            new (self) SvdDistributor(static_cast<int>(at_most(n_feet, "n_feet", MAX_FEET)), length_scale,
-                                      drop, solver);
+            new (self)
+                SvdDistributor(static_cast<int>(at_most(n_feet, "n_feet", MAX_FEET)), length_scale, drop, solver);
           },
           "n_feet"_a, "length_scale"_a = DEFAULT_LENGTH_SCALE, "drop"_a = "most_negative", "solver"_a = "householder")
       .def(

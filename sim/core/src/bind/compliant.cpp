@@ -29,8 +29,8 @@ void bind_compliant(nb::module_& m) {
           },
           nb::arg("robot"), nb::arg("stiffness") = DEFAULT_COMPLIANT_STIFFNESS,
           nb::arg("damping") = DEFAULT_COMPLIANT_DAMPING, nb::arg("tangential_stiffness") = nb::none(),
-          nb::arg("tangential_damping") = nb::none(), nb::arg("friction") = nb::none(),
-          nb::arg("ground") = nb::none(), nb::keep_alive<1, 2>())
+          nb::arg("tangential_damping") = nb::none(), nb::arg("friction") = nb::none(), nb::arg("ground") = nb::none(),
+          nb::keep_alive<1, 2>())
       .def_static("check_config", &CompliantIntegrator::check_config, nb::arg("dynamics"))
       .def_prop_ro("stiffness", &CompliantIntegrator::stiffness)
       .def_prop_ro("damping", &CompliantIntegrator::damping)
@@ -55,8 +55,8 @@ void bind_compliant(nb::module_& m) {
           nb::arg("q"), nb::arg("v"), nb::arg("tau"), nb::arg("state"), nb::arg("dt"), nb::arg("n"))
       .def(
           "run",
-          [](CompliantIntegrator& integrator, nb::handle q, nb::handle v, nb::handle torques,
-             const ContactState& state, double dt) {
+          [](CompliantIntegrator& integrator, nb::handle q, nb::handle v, nb::handle torques, const ContactState& state,
+             double dt) {
             // One chained step in C++ per row of taus, each from the last result's terms (the
             // integrator's own buffer, as a walk passes them): the final q, v, state and forces.
             const Robot& robot = integrator.robot();

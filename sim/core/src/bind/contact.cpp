@@ -10,12 +10,12 @@
 
 #include "bind/arrays.hpp"
 #include "bind/bindings.hpp"
-#include "sim/physics/cartesian.hpp"
-#include "sim/physics/rigid.hpp"
-#include "sim/physics/inputs.hpp"
 #include "common/errors.hpp"
+#include "sim/physics/cartesian.hpp"
 #include "sim/physics/friction.hpp"
 #include "sim/physics/impacts.hpp"
+#include "sim/physics/inputs.hpp"
+#include "sim/physics/rigid.hpp"
 #include "sim/physics/unilateral.hpp"
 
 namespace nb = nanobind;
@@ -176,8 +176,7 @@ void bind_contact(nb::module_& m) {
       "A"_a, "rhs"_a);
   m.def(
       "active_set",
-      [](nb::handle candidates, nb::object solve, nb::handle normals, double force_tolerance,
-         double motion_tolerance) {
+      [](nb::handle candidates, nb::object solve, nb::handle normals, double force_tolerance, double motion_tolerance) {
         const Mask mask = mask_argument(candidates, "candidates");
         const long n = count_argument(static_cast<long>(mask.size()), "the number of feet", 0, MAX_FEET);
         const FootMatrix facing = feet_argument(normals, "normals", n);
@@ -194,14 +193,14 @@ void bind_contact(nb::module_& m) {
         const Mask held = mask_argument(mask, "mask");
         const long n = count_argument(static_cast<long>(held.size()), "the number of feet", 0, MAX_FEET);
         const std::optional<Mask> may = optional_mask(may_slip, "may_slip", n);
-        auto set = frictional_active_set<nb::object>(
-            held, mask_argument(sliding, "sliding", n), feet_argument(directions, "directions", n),
-            feet_argument(normals, "normals", n), mu, PythonSolve{solve}, force_tolerance, motion_tolerance, unilateral,
-            pointer(may));
+        auto set = frictional_active_set<nb::object>(held, mask_argument(sliding, "sliding", n),
+                                                     feet_argument(directions, "directions", n),
+                                                     feet_argument(normals, "normals", n), mu, PythonSolve{solve},
+                                                     force_tolerance, motion_tolerance, unilateral, pointer(may));
         return nb::make_tuple(mask_array(set.final), set.solution.payload, mask_array(set.slide), set.directions);
       },
-      "mask"_a, "sliding"_a, "directions"_a, "normals"_a, "mu"_a, "solve"_a, "force_tolerance"_a,
-      "motion_tolerance"_a, "unilateral"_a, "may_slip"_a = nb::none(),
+      "mask"_a, "sliding"_a, "directions"_a, "normals"_a, "mu"_a, "solve"_a, "force_tolerance"_a, "motion_tolerance"_a,
+      "unilateral"_a, "may_slip"_a = nb::none(),
       "friction.frictional_active_set with a Python solve(active, slide, directions) -> (force, motion, payload).");
 
   nb::class_<ContactCore>(m, "ContactCore",

@@ -12,11 +12,11 @@
 
 #include "bind/arrays.hpp"
 #include "bind/bindings.hpp"
-#include "control/gait/cpg.hpp"
 #include "common/errors.hpp"
-#include "control/footpath.hpp"
-#include "control/legs.hpp"
 #include "common/python_text.hpp"
+#include "control/footpath.hpp"
+#include "control/gait/cpg.hpp"
+#include "control/legs.hpp"
 
 namespace nb = nanobind;
 
@@ -180,7 +180,7 @@ void bind_gait(nb::module_& m) {
           [](const LegController& c, nb::handle desired, nb::handle desired_velocity, nb::handle actual,
              nb::handle actual_velocity, const std::vector<Matrix3>& jacobians, nb::handle gravity_legs,
              nb::handle in_contact, nb::handle in_stance) {
-            const long n = static_cast<long>(jacobians.size());  // every per-leg argument has n rows
+            const long n = static_cast<long>(jacobians.size());           // every per-leg argument has n rows
             const FootMatrix x_d = feet_argument(desired, "desired", n);  // in order: the first wrong one is named
             const FootMatrix xdot_d = feet_argument(desired_velocity, "desired_velocity", n);
             const FootMatrix x = feet_argument(actual, "actual", n);

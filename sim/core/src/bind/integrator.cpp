@@ -11,13 +11,13 @@
 
 #include "bind/arrays.hpp"
 #include "bind/bindings.hpp"
-#include "sim/physics/blocks.hpp"
-#include "sim/physics/state.hpp"
 #include "common/errors.hpp"
+#include "sim/physics/applied_force.hpp"
+#include "sim/physics/blocks.hpp"
 #include "sim/physics/heightfield.hpp"
 #include "sim/physics/plane_terrain.hpp"
-#include "sim/physics/applied_force.hpp"
 #include "sim/physics/rigid_integrator.hpp"
+#include "sim/physics/state.hpp"
 #include "sim/physics/touchdown.hpp"
 
 namespace nb = nanobind;
@@ -34,10 +34,9 @@ std::shared_ptr<Terrain> terrain_from_reference(nb::handle terrain) {
     return std::make_shared<Slope>(nb::cast<double>(terrain.attr("angle_x")), nb::cast<double>(terrain.attr("angle_y")),
                                    nb::cast<double>(terrain.attr("height0")));
   if (kind == "HeightField")
-    return std::make_shared<HeightField>(nb::cast<HeightField::Grid>(terrain.attr("grid")),
-                                         nb::cast<Eigen::Vector2d>(terrain.attr("spacing")),
-                                         nb::cast<Eigen::Vector2d>(terrain.attr("origin")),
-                                         nb::cast<std::string>(terrain.attr("outside")));
+    return std::make_shared<HeightField>(
+        nb::cast<HeightField::Grid>(terrain.attr("grid")), nb::cast<Eigen::Vector2d>(terrain.attr("spacing")),
+        nb::cast<Eigen::Vector2d>(terrain.attr("origin")), nb::cast<std::string>(terrain.attr("outside")));
   if (kind == "Blocks")
     return std::make_shared<Blocks>(nb::cast<Blocks::Table>(terrain.attr("blocks")),
                                     nb::cast<double>(terrain.attr("base_height")),
@@ -48,7 +47,6 @@ std::shared_ptr<Terrain> terrain_from_reference(nb::handle terrain) {
 }  // namespace
 
 void bind_integrator(nb::module_& m) {
-
   nb::class_<Terrain>(m, "Terrain", "A ground surface z = height(x, y) (sim.physics.ground.Terrain).")
       .def("height", &Terrain::height, nb::arg("x"), nb::arg("y"))
       .def("normal", &Terrain::normal, nb::arg("x"), nb::arg("y"))
@@ -67,17 +65,16 @@ void bind_integrator(nb::module_& m) {
           [](const Terrain& t, nb::handle points) { return t.surface_points(feet_argument(points, "points")); },
           nb::arg("points"))
       .def_prop_ro("is_flat", &Terrain::is_flat);
-  nb::class_<FlatGround, Terrain>(m, "FlatGround")
-      .def(nb::init<double>(), nb::arg("height") = 0.0);
+  nb::class_<FlatGround, Terrain>(m, "FlatGround").def(nb::init<double>(), nb::arg("height") = 0.0);
   nb::class_<Slope, Terrain>(m, "Slope")
       .def(nb::init<double, double, double>(), nb::arg("angle_x"), nb::arg("angle_y") = 0.0, nb::arg("height") = 0.0);
   nb::class_<HeightField, Terrain>(m, "HeightField")
       .def(
           "__init__",
           [](HeightField* self, nb::handle heights, nb::handle spacing, nb::handle origin, const std::string& outside) {
-            new (self) HeightField(matrix_argument(heights, "heights", ANY, ANY),
-                                   vector_argument(spacing, "spacing", 2), vector_argument(origin, "origin", 2),
-                                   outside);
+            new (self)
+                HeightField(matrix_argument(heights, "heights", ANY, ANY), vector_argument(spacing, "spacing", 2),
+                            vector_argument(origin, "origin", 2), outside);
           },
           nb::arg("heights"), nb::arg("spacing"), nb::arg("origin"), nb::arg("outside") = "clamp");
   nb::class_<Blocks, Terrain>(m, "Blocks")
@@ -91,18 +88,19 @@ void bind_integrator(nb::module_& m) {
         "The core terrain equal to a sim.physics terrain (FlatGround, Slope, HeightField, Blocks).");
 
   nb::class_<ContactState>(m, "ContactState", "Which feet are down and where (sim.physics.state.ContactState).")
-      .def("__init__",
-           [](ContactState* self, nb::handle in_contact, nb::handle anchors, nb::handle sliding,
-              nb::handle slip_directions) {
-             const Mask contact = mask_argument(in_contact, "in_contact");
-             const long n = count_argument(static_cast<long>(contact.size()), "the number of feet", 0, MAX_FEET);
-             new (self) ContactState(contact, feet_argument(anchors, "anchors", n));
-             if (!sliding.is_none()) self->sliding = mask_argument(sliding, "sliding", n);
-             if (!slip_directions.is_none())
-               self->slip_directions = feet_argument(slip_directions, "slip_directions", n);
-           },
-           nb::arg("in_contact"), nb::arg("anchors"), nb::arg("sliding") = nb::none(),
-           nb::arg("slip_directions") = nb::none())
+      .def(
+          "__init__",
+          [](ContactState* self, nb::handle in_contact, nb::handle anchors, nb::handle sliding,
+             nb::handle slip_directions) {
+            const Mask contact = mask_argument(in_contact, "in_contact");
+            const long n = count_argument(static_cast<long>(contact.size()), "the number of feet", 0, MAX_FEET);
+            new (self) ContactState(contact, feet_argument(anchors, "anchors", n));
+            if (!sliding.is_none()) self->sliding = mask_argument(sliding, "sliding", n);
+            if (!slip_directions.is_none())
+              self->slip_directions = feet_argument(slip_directions, "slip_directions", n);
+          },
+          nb::arg("in_contact"), nb::arg("anchors"), nb::arg("sliding") = nb::none(),
+          nb::arg("slip_directions") = nb::none())
       .def_static(
           "airborne",
           [](long n_feet) {
@@ -150,10 +148,10 @@ void bind_integrator(nb::module_& m) {
         TouchdownWorkspace workspace;
         double time = 0.0;
         Mask which;
-        const bool found = locate_touchdown(
-            terms, vector_argument(cartesian_acceleration, "cartesian_acceleration", robot.nv),
-            mask_argument(free, "free", robot.n_feet), horizon, ground, check_scheme(scheme), tolerance, time, which,
-            workspace);
+        const bool found =
+            locate_touchdown(terms, vector_argument(cartesian_acceleration, "cartesian_acceleration", robot.nv),
+                             mask_argument(free, "free", robot.n_feet), horizon, ground, check_scheme(scheme),
+                             tolerance, time, which, workspace);
         return nb::make_tuple(time, found ? mask_array(which) : nb::none());
       },
       nb::arg("robot"), nb::arg("q"), nb::arg("v"), nb::arg("cartesian_acceleration"), nb::arg("free"),
@@ -177,13 +175,12 @@ void bind_integrator(nb::module_& m) {
           [](RigidIntegrator* self, const Robot& robot, const std::string& scheme, const std::string& dynamics,
              std::shared_ptr<Terrain> ground, bool locate_touchdown, double contact_tolerance,
              std::optional<double> friction, std::vector<std::string> leg_names) {
-            new (self) RigidIntegrator(robot, scheme, dynamics, std::move(ground), locate_touchdown,
-                                       contact_tolerance, friction, std::move(leg_names));
+            new (self) RigidIntegrator(robot, scheme, dynamics, std::move(ground), locate_touchdown, contact_tolerance,
+                                       friction, std::move(leg_names));
           },
           nb::arg("robot"), nb::arg("scheme") = "semi_implicit", nb::arg("dynamics") = "exact",
           nb::arg("ground") = nb::none(), nb::arg("locate_touchdown") = true, nb::arg("contact_tolerance") = 1e-9,
-          nb::arg("friction") = nb::none(), nb::arg("leg_names") = std::vector<std::string>{},
-          nb::keep_alive<1, 2>())
+          nb::arg("friction") = nb::none(), nb::arg("leg_names") = std::vector<std::string>{}, nb::keep_alive<1, 2>())
       .def_prop_ro("max_substeps", &RigidIntegrator::max_substeps)
       .def_prop_ro("friction", &RigidIntegrator::friction)
       .def_prop_ro("contact_tolerance", &RigidIntegrator::contact_tolerance)

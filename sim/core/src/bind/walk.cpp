@@ -12,14 +12,14 @@
 #include <memory>
 #include <string>
 
-#include "sim/physics/applied_force.hpp"
 #include "bind/arrays.hpp"
 #include "bind/bindings.hpp"
-#include "sim/physics/compliant.hpp"
 #include "common/errors.hpp"
 #include "control/forces/fallback.hpp"
 #include "control/forces/qp.hpp"
 #include "control/forces/svd.hpp"
+#include "sim/physics/applied_force.hpp"
+#include "sim/physics/compliant.hpp"
 #include "sim/simulation.hpp"
 
 namespace nb = nanobind;
@@ -73,14 +73,18 @@ void bind_walk(nb::module_& m) {
              bool locate_touchdown, double contact_tolerance, std::optional<double> friction,
              std::vector<std::string> leg_names, double stiffness, double damping,
              std::optional<double> tangential_stiffness, std::optional<double> tangential_damping, double dt,
-             long record_every,
-             double start_time, double fall_height, double fall_tilt, double push_force, nb::handle push_vector,
-             double push_time, double push_duration, double ramp_from, std::optional<double> ramp_r_to, double ramp_start,
-             double ramp_duration, nb::handle q, nb::handle v, const ContactState& contact, long step,
-             long row, nb::dict tally) {
+             long record_every, double start_time, double fall_height, double fall_tilt, double push_force,
+             nb::handle push_vector, double push_time, double push_duration, double ramp_from,
+             std::optional<double> ramp_r_to, double ramp_start, double ramp_duration, nb::handle q, nb::handle v,
+             const ContactState& contact, long step, long row, nb::dict tally) {
             check_parts(robot, gait_generator, foot_path, contact);
-            ControllerSettings settings{support_rule_from_string(support_legs), support_margin, height_from_feet,
-                                        nominal_phase_rate, matched_swing, stride_length, r};
+            ControllerSettings settings{support_rule_from_string(support_legs),
+                                        support_margin,
+                                        height_from_feet,
+                                        nominal_phase_rate,
+                                        matched_swing,
+                                        stride_length,
+                                        r};
             auto controller = std::make_unique<WalkingController>(
                 robot, gait_generator, foot_path, leg_controller, body_controller,
                 make_distributor(robot.n_feet, method, length_scale, svd_drop, qp, fallback_to_svd), settings,
@@ -96,12 +100,23 @@ void bind_walk(nb::module_& m) {
               throw InvalidInputError("the core has no contact model " + contact_model);
             const long every = count_argument(record_every, "record_every", 1, MAX_RECORD_EVERY);
             const Vector3 push = vector_argument(push_vector, "push_vector", 3);
-            WalkSettings walk{check_time_step(dt), every, start_time, fall_height, fall_tilt, push_force, push,
-                              push_time, push_duration, ramp_r_to.has_value(), ramp_from, ramp_r_to.value_or(ramp_from),
-                              ramp_start, ramp_duration};
-            Tally counts{nb::cast<long>(tally["steps"]),          nb::cast<int>(tally["legs_dropped"]),
-                         nb::cast<int>(tally["fallbacks"]),      nb::cast<int>(tally["slip_events"]),
-                         nb::cast<int>(tally["min_legs_down"]),  nb::cast<double>(tally["max_joint_torque"]),
+            WalkSettings walk{check_time_step(dt),
+                              every,
+                              start_time,
+                              fall_height,
+                              fall_tilt,
+                              push_force,
+                              push,
+                              push_time,
+                              push_duration,
+                              ramp_r_to.has_value(),
+                              ramp_from,
+                              ramp_r_to.value_or(ramp_from),
+                              ramp_start,
+                              ramp_duration};
+            Tally counts{nb::cast<long>(tally["steps"]),           nb::cast<int>(tally["legs_dropped"]),
+                         nb::cast<int>(tally["fallbacks"]),        nb::cast<int>(tally["slip_events"]),
+                         nb::cast<int>(tally["min_legs_down"]),    nb::cast<double>(tally["max_joint_torque"]),
                          nb::cast<double>(tally["force_residual"])};
             new (self) Walk(robot, std::move(controller), std::move(feet), walk, vector_argument(q, "q", robot.nq),
                             vector_argument(v, "v", robot.nv), contact, count_argument(step, "step", 0, LONG_MAX),
@@ -109,11 +124,11 @@ void bind_walk(nb::module_& m) {
           },
           "robot"_a, "gait_generator"_a, "foot_path"_a, "leg_controller"_a, "body_controller"_a, "method"_a,
           "length_scale"_a, "svd_drop"_a, "qp"_a.none(), "fallback_to_svd"_a, "support_legs"_a, "support_margin"_a,
-          "height_from_feet"_a, "nominal_phase_rate"_a, "matched_swing"_a, "stride_length"_a, "r"_a,
-          "ground_height"_a, "ground"_a, "contact_model"_a, "scheme"_a, "dynamics"_a, "locate_touchdown"_a,
-          "contact_tolerance"_a, "friction"_a.none(), "leg_names"_a, "stiffness"_a, "damping"_a,
-          "tangential_stiffness"_a.none(), "tangential_damping"_a.none(), "dt"_a, "record_every"_a, "start_time"_a, "fall_height"_a,
-          "fall_tilt"_a, "push_force"_a, "push_vector"_a, "push_time"_a, "push_duration"_a, "ramp_from"_a, "ramp_r_to"_a.none(),
+          "height_from_feet"_a, "nominal_phase_rate"_a, "matched_swing"_a, "stride_length"_a, "r"_a, "ground_height"_a,
+          "ground"_a, "contact_model"_a, "scheme"_a, "dynamics"_a, "locate_touchdown"_a, "contact_tolerance"_a,
+          "friction"_a.none(), "leg_names"_a, "stiffness"_a, "damping"_a, "tangential_stiffness"_a.none(),
+          "tangential_damping"_a.none(), "dt"_a, "record_every"_a, "start_time"_a, "fall_height"_a, "fall_tilt"_a,
+          "push_force"_a, "push_vector"_a, "push_time"_a, "push_duration"_a, "ramp_from"_a, "ramp_r_to"_a.none(),
           "ramp_start"_a, "ramp_duration"_a, "q"_a, "v"_a, "contact"_a, "step"_a, "row"_a, "tally"_a,
           nb::keep_alive<1, 2>())
       .def(
@@ -154,7 +169,8 @@ void bind_walk(nb::module_& m) {
       .def_prop_ro("q", [](const Walk& w) { return Vector(w.q()); })
       .def_prop_ro("v", [](const Walk& w) { return Vector(w.v()); })
       .def_prop_ro("contact", [](const Walk& w) { return w.contact; })
-      .def_prop_ro("transformed_phases", [](const Walk& w) { return w.controller->gait_generator.transformed_phases(); })
+      .def_prop_ro("transformed_phases",
+                   [](const Walk& w) { return w.controller->gait_generator.transformed_phases(); })
       .def_prop_ro("gait_time", [](const Walk& w) { return w.controller->gait_generator.time(); })
       .def_prop_ro("height_integral", [](const Walk& w) { return w.controller->body_controller.height_integral; })
       .def_prop_ro("ground_height", [](const Walk& w) { return w.controller->ground_height; })

@@ -10,9 +10,9 @@
 namespace stickinsect {
 
 void BodyGains::validate() const {
-  const std::pair<const char*, double> values[] = {
-      {"kp_height", kp_height},     {"kd_height", kd_height},     {"ki_height", ki_height},
-      {"kp_attitude", kp_attitude}, {"kd_attitude", kd_attitude}, {"integral_limit", integral_limit}};
+  const std::pair<const char*, double> values[] = {{"kp_height", kp_height},     {"kd_height", kd_height},
+                                                   {"ki_height", ki_height},     {"kp_attitude", kp_attitude},
+                                                   {"kd_attitude", kd_attitude}, {"integral_limit", integral_limit}};
   for (const auto& [name, value] : values) {
     if (!(value >= 0.0 && !std::isnan(value))) {
       throw InvalidInputError(std::string(name) + " must be >= 0, got " + python_repr(value));
@@ -52,9 +52,9 @@ Vector3 zyx_euler_rates(const Vector3& angles, const Vector3& angular_velocity_b
   return {yaw_rate, pitch_rate, roll_rate};
 }
 
-BodyController::BodyController(double body_height_, double body_mass_, double total_mass_,
-                               const Matrix3& body_inertia_, double gravity_, const BodyGains& gains_,
-                               Feedforward feedforward_, MassMode mass_, InertiaMode inertia_)
+BodyController::BodyController(double body_height_, double body_mass_, double total_mass_, const Matrix3& body_inertia_,
+                               double gravity_, const BodyGains& gains_, Feedforward feedforward_, MassMode mass_,
+                               InertiaMode inertia_)
     : body_height(body_height_),
       body_mass(body_mass_),
       total_mass(total_mass_),
@@ -67,10 +67,9 @@ BodyController::BodyController(double body_height_, double body_mass_, double to
   gains.validate();
 }
 
-BodyController::BodyController(double body_height_, double body_mass_, double total_mass_,
-                               const Matrix3& body_inertia_, double gravity_, const BodyGains& gains_,
-                               const std::string& feedforward_, const std::string& mass_,
-                               const std::string& inertia_)
+BodyController::BodyController(double body_height_, double body_mass_, double total_mass_, const Matrix3& body_inertia_,
+                               double gravity_, const BodyGains& gains_, const std::string& feedforward_,
+                               const std::string& mass_, const std::string& inertia_)
     : BodyController(body_height_, body_mass_, total_mass_, body_inertia_, gravity_, gains_,
                      feedforward_from_string(feedforward_), mass_mode_from_string(mass_),
                      inertia_mode_from_string(inertia_)) {}

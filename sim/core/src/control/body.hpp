@@ -21,11 +21,11 @@ namespace stickinsect {
 /// Gains of (4.9, 4.10) (control.body.BodyGains; same defaults). validate() throws
 /// InvalidInputError with the reference's message for a negative or NaN gain.
 struct BodyGains {
-  double kp_height = 400.0;      ///< K_p (1/s^2) of the height PID (4.9)
-  double kd_height = 40.0;       ///< K_d (1/s)
-  double ki_height = 2000.0;     ///< K_i (1/s^3)
-  double kp_attitude = 400.0;    ///< K_p (1/s^2) of the attitude PD (4.10)
-  double kd_attitude = 40.0;     ///< K_d (1/s)
+  double kp_height = 400.0;        ///< K_p (1/s^2) of the height PID (4.9)
+  double kd_height = 40.0;         ///< K_d (1/s)
+  double ki_height = 2000.0;       ///< K_i (1/s^3)
+  double kp_attitude = 400.0;      ///< K_p (1/s^2) of the attitude PD (4.10)
+  double kd_attitude = 40.0;       ///< K_d (1/s)
   double integral_limit = 2.5e-3;  ///< bound (m s) on the height-error integral; inf for none
   void validate() const;
 };
@@ -49,12 +49,12 @@ class BodyController {
   /// body_height: H_B (m, the desired q3 of 4.8); body_mass, total_mass: m_B and the whole
   /// insect's (kg); body_inertia: the body's own rotational inertia about its CoM, body axes;
   /// gravity: g (m/s^2). Validates the gains.
-  BodyController(double body_height, double body_mass, double total_mass, const Matrix3& body_inertia,
-                 double gravity, const BodyGains& gains = BodyGains(), Feedforward feedforward = Feedforward::model,
+  BodyController(double body_height, double body_mass, double total_mass, const Matrix3& body_inertia, double gravity,
+                 const BodyGains& gains = BodyGains(), Feedforward feedforward = Feedforward::model,
                  MassMode mass = MassMode::total, InertiaMode inertia = InertiaMode::composite);
   /// The same with the reference's mode strings ("model"/"thesis", "total"/"body", "composite"/"body").
-  BodyController(double body_height, double body_mass, double total_mass, const Matrix3& body_inertia,
-                 double gravity, const BodyGains& gains, const std::string& feedforward, const std::string& mass,
+  BodyController(double body_height, double body_mass, double total_mass, const Matrix3& body_inertia, double gravity,
+                 const BodyGains& gains, const std::string& feedforward, const std::string& mass,
                  const std::string& inertia);
 
   /// The desired wrench (f^B, tau^B) on the body, body coordinates (4.9, 4.10). Uses the height

@@ -9,8 +9,8 @@ namespace stickinsect {
 
 WalkingController::WalkingController(const Robot& robot, Cpg gait_generator_, FootPath foot_path_,
                                      LegController leg_controller_, BodyController body_controller_,
-                                     std::unique_ptr<ForceDistributor> force_distributor_,
-                                     ControllerSettings settings_, double ground_height_)
+                                     std::unique_ptr<ForceDistributor> force_distributor_, ControllerSettings settings_,
+                                     double ground_height_)
     : gait_generator(std::move(gait_generator_)),
       foot_path(std::move(foot_path_)),
       leg_controller(std::move(leg_controller_)),
@@ -86,8 +86,7 @@ const ControlOutput& WalkingController::step(const ModelTerms& terms, const Mask
       force_distributor->distribute(feet, carrying, out.wrench, terms.body_rotation.transpose());
   out.forces = distribution.forces;
   out.body_torques.resize(n, 3);
-  for (int k = 0; k < n; ++k)
-    out.body_torques.row(k) = -(out.forces.row(k) * jacobians_body_[k]);  // -J_l^T f (4.11)
+  for (int k = 0; k < n; ++k) out.body_torques.row(k) = -(out.forces.row(k) * jacobians_body_[k]);  // -J_l^T f (4.11)
   out.tau.setZero();
   for (int k = 0; k < n; ++k) {
     const auto& legs = robot_.leg_velocity_indices[k];

@@ -7,37 +7,37 @@
 #include <memory>
 
 #include "control/body.hpp"
-#include "control/gait/cpg.hpp"
 #include "control/footpath.hpp"
 #include "control/forces/interface.hpp"
+#include "control/gait/cpg.hpp"
 #include "control/legs.hpp"
-#include "insect/robot.hpp"
 #include "control/stability.hpp"
+#include "insect/robot.hpp"
 
 namespace stickinsect {
 
 /// The controller's choices that are not its parts' (ControllerConfig fields).
 struct ControllerSettings {
   SupportRule support_legs = SupportRule::stance;
-  double support_margin = 2e-3;         ///< m, the "stable" rule's margin
-  bool height_from_feet = false;        ///< body_height_reference == "feet"
-  bool nominal_phase_rate = false;      ///< phase_rate == "nominal"
-  bool matched_swing = false;           ///< swing_profile == "matched": touchdown slope follows r
-  double stride_length = 0.0;           ///< L (m), for the matched touchdown slope -L r
+  double support_margin = 2e-3;     ///< m, the "stable" rule's margin
+  bool height_from_feet = false;    ///< body_height_reference == "feet"
+  bool nominal_phase_rate = false;  ///< phase_rate == "nominal"
+  bool matched_swing = false;       ///< swing_profile == "matched": touchdown slope follows r
+  double stride_length = 0.0;       ///< L (m), for the matched touchdown slope -L r
   double r = 1.0 / 3.0;
 };
 
 /// What one controller step computed (control.controller.ControlOutput).
 struct ControlOutput {
-  Vector tau;                          ///< nv; the six body entries are zero
+  Vector tau;  ///< nv; the six body entries are zero
   FootMatrix leg_torques, body_torques;
   FootMatrix desired_feet_body, desired_feet_velocity_body;
   Vector6 wrench;
-  FootMatrix forces;                   ///< planned ground forces, body coordinates
+  FootMatrix forces;  ///< planned ground forces, body coordinates
   int legs_dropped = 0;
   bool fallback_used = false;
   double residual = 0.0;
-  Vector phases;                       ///< period-2 phases the torques were computed at
+  Vector phases;  ///< period-2 phases the torques were computed at
   Mask in_stance;
 };
 

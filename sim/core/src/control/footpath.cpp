@@ -4,9 +4,9 @@
 #include <cmath>
 #include <string>
 
-#include "common/python_text.hpp"
 #include "common/errors.hpp"
 #include "common/python_math.hpp"
+#include "common/python_text.hpp"
 
 namespace stickinsect {
 
@@ -101,12 +101,11 @@ void FootPath::desired(const Vector& theta, const Vector& rates, FootMatrix& pos
 void FootPath::relative(const Vector& theta, FootMatrix& position, FootMatrix& derivative) const {
   const int n = n_legs();
   if (theta.size() != n)
-    throw InvalidInputError("theta must have shape (" + std::to_string(n) + ",), got (" +
-                            std::to_string(theta.size()) + ",)");
+    throw InvalidInputError("theta must have shape (" + std::to_string(n) + ",), got (" + std::to_string(theta.size()) +
+                            ",)");
   Vector wrapped(n);
   for (int k = 0; k < n; ++k) wrapped[k] = python_mod(theta[k], 2.0);
-  if (!wrapped.allFinite())
-    throw NonFiniteError("theta holds non-finite values: " + python_list(wrapped));
+  if (!wrapped.allFinite()) throw NonFiniteError("theta holds non-finite values: " + python_list(wrapped));
   position.resize(n, 3);
   derivative.resize(n, 3);
   for (int k = 0; k < n; ++k) {

@@ -20,8 +20,8 @@ struct StancePlanePoint {
 };
 
 /// footpath.stance_plane_path(theta, L, H, m, d) at one period-2 phase (not wrapped here).
-StancePlanePoint stance_plane_path(double theta, double stride_length, double lift_height,
-                                   double touchdown_slope = 0.0, double touchdown_depth = 0.0);
+StancePlanePoint stance_plane_path(double theta, double stride_length, double lift_height, double touchdown_slope = 0.0,
+                                   double touchdown_depth = 0.0);
 
 /// The path (4.1) of every foot (footpath.FootPath). In body axes relative to the leg's
 /// attachment point: stance x = L (1/2 - theta), z = -d (1 - theta) - H_B; swing (u = theta - 1)

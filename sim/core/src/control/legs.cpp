@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "common/python_text.hpp"
 #include "common/errors.hpp"
+#include "common/python_text.hpp"
 
 namespace stickinsect {
 
@@ -14,12 +14,14 @@ LegController::LegController(double kp_, double kd_, double leg_mass_, double bo
       {"kp", kp_}, {"kd", kd_}, {"leg_mass", leg_mass_}, {"body_mass", body_mass_}};
   for (const auto& [name, value] : numbers) {
     if (!(std::isfinite(value) && value >= 0.0))
-      throw InvalidInputError(std::string(name) + " must be a finite number >= 0, got " +
-                              python_repr(value));
+      throw InvalidInputError(std::string(name) + " must be a finite number >= 0, got " + python_repr(value));
   }
-  if (gravity_compensation_ == "always") gravity_compensation = GravityCompensation::always;
-  else if (gravity_compensation_ == "air") gravity_compensation = GravityCompensation::air;
-  else if (gravity_compensation_ == "swing") gravity_compensation = GravityCompensation::swing;
+  if (gravity_compensation_ == "always")
+    gravity_compensation = GravityCompensation::always;
+  else if (gravity_compensation_ == "air")
+    gravity_compensation = GravityCompensation::air;
+  else if (gravity_compensation_ == "swing")
+    gravity_compensation = GravityCompensation::swing;
   else
     throw InvalidInputError("gravity_compensation must be one of ('always', 'air', 'swing'), got " +
                             python_str(gravity_compensation_));

@@ -42,16 +42,15 @@ std::array<int, 3> leg_chain(const pinocchio::Model& model, pinocchio::FrameInde
     joint = model.parents[joint];
   }
   if (indices.size() != 3)
-    throw std::invalid_argument("foot " + model.frames[frame].name + " hangs off " +
-                                std::to_string(indices.size()) + " joint velocities; point-foot legs need 3");
+    throw std::invalid_argument("foot " + model.frames[frame].name + " hangs off " + std::to_string(indices.size()) +
+                                " joint velocities; point-foot legs need 3");
   std::sort(indices.begin(), indices.end());
   return {indices[0], indices[1], indices[2]};
 }
 
 }  // namespace
 
-Robot::Robot(const std::string& urdf_path, const std::vector<std::string>& foot_frames,
-             double singular_tolerance_)
+Robot::Robot(const std::string& urdf_path, const std::vector<std::string>& foot_frames, double singular_tolerance_)
     : pinocchio(std::make_unique<PinocchioModel>()), singular_tolerance(singular_tolerance_) {
   auto& model = pinocchio->model;
   pinocchio::urdf::buildModel(urdf_path, pinocchio::JointModelFreeFlyer(), model);

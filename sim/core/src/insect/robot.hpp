@@ -24,8 +24,7 @@ struct PinocchioData;   // pinocchio::Data (insect/robot.cpp)
 /// reference's LeggedRobot derives from it.
 struct Robot {
   /// Raises std::invalid_argument if a foot frame is missing or a leg has not 3 joints.
-  Robot(const std::string& urdf_path, const std::vector<std::string>& foot_frames,
-        double singular_tolerance);
+  Robot(const std::string& urdf_path, const std::vector<std::string>& foot_frames, double singular_tolerance);
   ~Robot();
 
   std::unique_ptr<PinocchioModel> pinocchio;  ///< the model itself, for insect/robot.cpp
@@ -38,28 +37,28 @@ struct Robot {
   double total_mass = 0.0;
   double body_mass = 0.0;
   double gravity_magnitude = 0.0;
-  Vector3 minus_weight;           ///< -m g: G = (-m g)^T J_com (3.31 summed over the links)
-  FootMatrix attachment_points;   ///< ^B p_0 of each leg (N x 3)
+  Vector3 minus_weight;          ///< -m g: G = (-m g)^T J_com (3.31 summed over the links)
+  FootMatrix attachment_points;  ///< ^B p_0 of each leg (N x 3)
   double singular_tolerance = 1e-5;
 };
 
 /// Everything one step needs from the model at (q, v) (insect.robot.ModelTerms).
 struct ModelTerms {
   Vector q, v;
-  Matrix M;                  ///< both triangles filled (3.1)
-  Vector nonlinear_effects;  ///< V(q, v) + G(q) (3.1)
-  Vector gravity;            ///< G(q) (3.31)
-  Matrix3 body_rotation;     ///< ^I R_B
-  Vector3 body_position;     ///< ^I p_B
-  FootMatrix foot_positions; ///< N x 3, inertial frame
-  Matrix foot_jacobians;     ///< 3N x nv, rows 3k..3k+2 are foot k's (inertial axes)
-  FootMatrix foot_drift;     ///< N x 3, dJ v (3.6)
+  Matrix M;                            ///< both triangles filled (3.1)
+  Vector nonlinear_effects;            ///< V(q, v) + G(q) (3.1)
+  Vector gravity;                      ///< G(q) (3.31)
+  Matrix3 body_rotation;               ///< ^I R_B
+  Vector3 body_position;               ///< ^I p_B
+  FootMatrix foot_positions;           ///< N x 3, inertial frame
+  Matrix foot_jacobians;               ///< 3N x nv, rows 3k..3k+2 are foot k's (inertial axes)
+  FootMatrix foot_drift;               ///< N x 3, dJ v (3.6)
   std::vector<Matrix3> leg_jacobians;  ///< J_ii, inertial axes
   Vector3 centre_of_mass;
 
-  FootMatrix foot_velocities() const;       ///< J v, N x 3
-  FootMatrix foot_positions_body() const;   ///< (p - p_B) R, N x 3
-  Matrix3 leg_jacobian_body(int leg) const; ///< J_l of (4.3): R^T J_ii
+  FootMatrix foot_velocities() const;        ///< J v, N x 3
+  FootMatrix foot_positions_body() const;    ///< (p - p_B) R, N x 3
+  Matrix3 leg_jacobian_body(int leg) const;  ///< J_l of (4.3): R^T J_ii
 };
 
 /// Pinocchio's workspace for a robot (pinocchio::Data): one per user of compute_terms.

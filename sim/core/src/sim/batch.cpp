@@ -20,9 +20,8 @@ WorkerPool::WorkerPool(int threads) {
       // must be stopped here (left alone they block the condition variable's destruction).
       const std::size_t started = workers_.size();
       stop();
-      throw CoreError("thread " + std::to_string(k + 1) + " of " + std::to_string(threads) +
-                      " could not be started (" + error.what() + "); the " + std::to_string(started) +
-                      " started were stopped");
+      throw CoreError("thread " + std::to_string(k + 1) + " of " + std::to_string(threads) + " could not be started (" +
+                      error.what() + "); the " + std::to_string(started) + " started were stopped");
     }
   }
 }

@@ -48,8 +48,8 @@ class WorkerPool {
   const std::function<void(int)>* job_ = nullptr;
   int n_ = 0;
   std::atomic<int> next_{0};
-  int busy_ = 0;          ///< workers still in the current round
-  long round_ = 0;        ///< incremented per run(): a worker joins each round once
+  int busy_ = 0;    ///< workers still in the current round
+  long round_ = 0;  ///< incremented per run(): a worker joins each round once
   bool stopping_ = false;
 };
 

@@ -63,8 +63,8 @@ std::optional<std::string> Walk::check_fall(double height, const Vector3& euler)
   const double tilt = std::max(std::abs(euler[1]), std::abs(euler[2]));
   if (tilt > settings_.fall_tilt) {
     constexpr double degrees = 180.0 / 3.141592653589793;
-    std::snprintf(message, sizeof message, "body too tilted: |pitch| or |roll| %.1f deg above %.1f deg",
-                  tilt * degrees, settings_.fall_tilt * degrees);
+    std::snprintf(message, sizeof message, "body too tilted: |pitch| or |roll| %.1f deg above %.1f deg", tilt * degrees,
+                  settings_.fall_tilt * degrees);
     return std::string(message);
   }
   return std::nullopt;
@@ -125,15 +125,15 @@ long Walk::rows_needed(long max_samples, long n_steps, long steady_from) const {
   return row + std::min(max_samples, samples);
 }
 
-void Walk::run(const SampleBuffers& buffers, long max_samples, long n_steps, long steady_from,
-               double max_seconds) {
+void Walk::run(const SampleBuffers& buffers, long max_samples, long n_steps, long steady_from, double max_seconds) {
   long written = 0;
   const int n = robot_.n_feet;
   complete_step();
   const long first_step = step_;
   const bool timed = std::isfinite(max_seconds);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                                std::chrono::duration<double>(timed ? max_seconds : 0.0));
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                             std::chrono::duration<double>(timed ? max_seconds : 0.0));
   while (!finished) {
     // Between two steps, before the control of the next: a pause here changes nothing of the run.
     if (timed && step_ > first_step && std::chrono::steady_clock::now() >= deadline) break;

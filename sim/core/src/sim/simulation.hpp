@@ -9,9 +9,9 @@
 #include <optional>
 #include <string>
 
-#include "sim/physics/applied_force.hpp"
 #include "control/controller.hpp"
 #include "insect/robot.hpp"
+#include "sim/physics/applied_force.hpp"
 #include "sim/physics/rigid_integrator.hpp"
 
 namespace stickinsect {
@@ -41,8 +41,8 @@ struct Tally {
 /// Where the recorded quantities of sample rows go: base pointers of C-contiguous buffers of
 /// shape (capacity, ...), one per sim.history.RECORDED row.
 struct SampleBuffers {
-  double *time, *q, *v, *phases, *contact_forces, *foot_positions, *foot_positions_body, *desired_feet_body,
-      *euler_zyx, *push_force, *r;
+  double *time, *q, *v, *phases, *contact_forces, *foot_positions, *foot_positions_body, *desired_feet_body, *euler_zyx,
+      *push_force, *r;
   bool *in_stance, *in_contact, *sliding;
 };
 
@@ -53,8 +53,7 @@ class Walk {
   /// The walk from (q, v, contact) at step ``step`` of the run (a walk rebuilt mid-run continues
   /// the run's step count and tally).
   Walk(const Robot& robot, std::unique_ptr<WalkingController> controller, std::unique_ptr<ContactModel> contact_model,
-       WalkSettings settings, const Vector& q, const Vector& v, ContactState contact, long step, long row,
-       Tally tally);
+       WalkSettings settings, const Vector& q, const Vector& v, ContactState contact, long step, long row, Tally tally);
 
   /// Run steps from the current one until ``max_samples`` samples are written (at buffer rows
   /// ``row`` on), step ``n_steps`` is done, or the body falls. Throws the errors of the
@@ -77,17 +76,17 @@ class Walk {
   void complete_step();
 
   double time() const { return settings_.start_time + step_ * settings_.dt; }
-  bool pushing(double t) const;   ///< SimulationConfig.pushing
-  double r_at(double t) const;    ///< SimulationConfig.r_at
+  bool pushing(double t) const;  ///< SimulationConfig.pushing
+  double r_at(double t) const;   ///< SimulationConfig.r_at
 
   std::unique_ptr<WalkingController> controller;
   std::unique_ptr<ContactModel> contact_model;
   ContactState contact;
-  FootMatrix forces;       ///< the ground's force on each foot over the last step (world)
+  FootMatrix forces;  ///< the ground's force on each foot over the last step (world)
   Tally tally;
-  long row = 0;            ///< the next buffer row
-  long step_ = 0;          ///< steps done in this run (the current step's index)
-  bool finished = false;   ///< step n_steps recorded, or fallen
+  long row = 0;           ///< the next buffer row
+  long step_ = 0;         ///< steps done in this run (the current step's index)
+  bool finished = false;  ///< step n_steps recorded, or fallen
   std::optional<std::string> fall_reason;
 
  private:

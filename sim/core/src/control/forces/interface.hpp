@@ -13,11 +13,11 @@ using Vector6 = Eigen::Matrix<double, 6, 1>;
 
 /// A force distribution with its diagnostics (control.forces.Distribution).
 struct Distribution {
-  FootMatrix forces;     ///< N x 3, body coordinates; zero rows for feet not used
-  int legs_dropped = 0;  ///< legs the SVD dropped for a negative normal force (0 for the QP)
-  Mask dropped_mask;     ///< which legs were dropped
-  double residual = 0.0; ///< ||[df; dtau / l]|| in N (wrench.wrench_residual)
-  std::string method;    ///< "svd", "qp", ...
+  FootMatrix forces;      ///< N x 3, body coordinates; zero rows for feet not used
+  int legs_dropped = 0;   ///< legs the SVD dropped for a negative normal force (0 for the QP)
+  Mask dropped_mask;      ///< which legs were dropped
+  double residual = 0.0;  ///< ||[df; dtau / l]|| in N (wrench.wrench_residual)
+  std::string method;     ///< "svd", "qp", ...
   std::string status = "solved";
   int iterations = 0;
   bool fallback_used = false;

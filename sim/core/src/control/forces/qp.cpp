@@ -134,7 +134,8 @@ void gram_products(const Matrix& weighted, const Matrix& grasp, const Vector6& s
   const double* x = scaled_wrench.data();
   const int blocked = n & ~3;
   for (int i = 0; i < n; ++i) {
-    const double a[6] = {weighted(i, 0), weighted(i, 1), weighted(i, 2), weighted(i, 3), weighted(i, 4), weighted(i, 5)};
+    const double a[6] = {weighted(i, 0), weighted(i, 1), weighted(i, 2),
+                         weighted(i, 3), weighted(i, 4), weighted(i, 5)};
     double sum;
     if (i < blocked) {
       double head = a[0] * x[0];
@@ -182,7 +183,8 @@ void QpSettings::validate() const {
   if (!(max_iter >= 1)) throw InvalidInputError("max_iter must be >= 1, got " + std::to_string(max_iter));
   // Not in the reference: the core solves through a persistent OSQP workspace only.
   if (backend != "osqp")
-    throw InvalidInputError("the compiled core's QP distributor has only the 'osqp' backend, got " + py_string(backend));
+    throw InvalidInputError("the compiled core's QP distributor has only the 'osqp' backend, got " +
+                            py_string(backend));
 }
 
 std::string QpSettings::repr() const {
@@ -282,8 +284,8 @@ void QpDistributor::check(const FootMatrix& feet, const Mask& in_contact, const 
     throw InvalidInputError("this distributor was built for " + std::to_string(n_feet_) + " feet, got " +
                             std::to_string(N));
   // wrench.check_ground_frame: R^T R = I to atol 1e-8 (rtol 1e-5 on the diagonal), in its order.
-  const double a = frame(0, 0), b = frame(0, 1), c = frame(0, 2), d = frame(1, 0), e = frame(1, 1),
-               f = frame(1, 2), g = frame(2, 0), h = frame(2, 1), i = frame(2, 2);
+  const double a = frame(0, 0), b = frame(0, 1), c = frame(0, 2), d = frame(1, 0), e = frame(1, 1), f = frame(1, 2),
+               g = frame(2, 0), h = frame(2, 1), i = frame(2, 2);
   const double diagonal[3] = {a * a + d * d + g * g - 1.0, b * b + e * e + h * h - 1.0, c * c + f * f + i * i - 1.0};
   const double off_diagonal[3] = {a * b + d * e + g * h, a * c + d * f + g * i, b * c + e * f + h * i};
   bool ok = true;

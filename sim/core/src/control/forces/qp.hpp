@@ -27,11 +27,11 @@ struct QpSettings {
   std::optional<double> mu;                ///< friction coefficient of the pyramid; none: no friction constraint
   std::optional<double> max_normal_force;  ///< upper bound on each normal force (N); none: unbounded
   std::array<double, 6> wrench_weights{{1.0, 1.0, 1.0, 1.0, 1.0, 1.0}};  ///< w_W of the scaled wrench error
-  double force_regularisation = 1e-5;      ///< eps
-  double length_scale = 0.02;              ///< l (m), wrench.DEFAULT_LENGTH_SCALE
-  std::optional<double> force_scale;       ///< F (N); none: the size of each call's scaled wrench
-  std::string backend = "osqp";            ///< the core has only "osqp" (a persistent OSQP workspace)
-  double eps_abs = 1e-7;                   ///< OSQP settings (the rest are OSQP's defaults)
+  double force_regularisation = 1e-5;                                    ///< eps
+  double length_scale = 0.02;                                            ///< l (m), wrench.DEFAULT_LENGTH_SCALE
+  std::optional<double> force_scale;  ///< F (N); none: the size of each call's scaled wrench
+  std::string backend = "osqp";       ///< the core has only "osqp" (a persistent OSQP workspace)
+  double eps_abs = 1e-7;              ///< OSQP settings (the rest are OSQP's defaults)
   double eps_rel = 1e-7;
   int max_iter = 4000;
   bool polishing = true;
@@ -83,7 +83,7 @@ class QpDistributor : public ForceDistributor {
   int inaccurate_solves() const { return inaccurate_solves_; }  ///< of which "solved inaccurate"
   /// OSQP's status_polish of the last solve (1 polished, -1 failed, 0 not performed / closed form).
   int polish_status() const { return polish_status_; }
-  const Vector& previous() const { return previous_; }          ///< scaled forces of the last answer (warm start)
+  const Vector& previous() const { return previous_; }  ///< scaled forces of the last answer (warm start)
   /// The dual warm start (8N), or none (the reference's _previous_dual is None).
   std::optional<Vector> previous_dual() const;
 
@@ -98,8 +98,7 @@ class QpDistributor : public ForceDistributor {
   void fill_constraint_values(const Matrix3& frame);
   void setup_osqp(const Matrix3& frame);
   void solve_osqp(const Matrix3& frame);
-  Distribution result(const FootMatrix& feet, const Mask& in_contact, const Vector6& wrench,
-                      const Matrix3& frame);
+  Distribution result(const FootMatrix& feet, const Mask& in_contact, const Vector6& wrench, const Matrix3& frame);
   [[noreturn]] void fail(const FootMatrix& feet, const Mask& in_contact, const Vector6& wrench) const;
 
   int n_feet_;
@@ -110,8 +109,8 @@ class QpDistributor : public ForceDistributor {
   Matrix P_;         ///< 3N x 3N
   Vector q_;         ///< 3N
   double force_scale_ = 1.0;
-  Vector x_;         ///< scaled forces of this call (3N)
-  Vector previous_;  ///< scaled forces of the last answer
+  Vector x_;              ///< scaled forces of this call (3N)
+  Vector previous_;       ///< scaled forces of the last answer
   Vector previous_dual_;  ///< 8N
   bool has_previous_dual_ = false;
   Eigen::LLT<Matrix, Eigen::Upper> llt_;  ///< the closed form: LAPACK dposv reads the upper triangle
@@ -120,8 +119,8 @@ class QpDistributor : public ForceDistributor {
   // The OSQP problem: P's upper triangle (dense, CSC), A of 8N rows with 6 entries per column.
   struct Osqp;                  ///< OSQP's solver and the CSC arrays (osqp.h stays in the .cpp)
   std::unique_ptr<Osqp> osqp_;  ///< set up on the first call the closed form does not answer
-  Vector lower_, upper_;  ///< 8N, clipped to +-OSQP_INFTY
-  Matrix3 ground_frame_;  ///< the frame A was last set for
+  Vector lower_, upper_;        ///< 8N, clipped to +-OSQP_INFTY
+  Matrix3 ground_frame_;        ///< the frame A was last set for
   std::string status_;
   int iterations_ = 0;
   int polish_status_ = 0;

@@ -30,7 +30,8 @@ SvdSolver svd_solver_from_string(const std::string& solver) {
   if (solver == "householder") return SvdSolver::householder;
   if (solver == "complete_orthogonal") return SvdSolver::complete_orthogonal;
   if (solver == "jacobi") return SvdSolver::jacobi;
-  throw InvalidInputError("solver must be one of ('householder', 'complete_orthogonal', 'jacobi'), got '" + solver + "'");
+  throw InvalidInputError("solver must be one of ('householder', 'complete_orthogonal', 'jacobi'), got '" + solver +
+                          "'");
 }
 
 SvdDistributor::Workspace::Workspace(int k)

@@ -55,11 +55,9 @@ class SvdDistributor : public ForceDistributor {
   /// numbers of feet work too, allocating on first use). length_scale: l of the wrench error
   /// (m, > 0); drop: the drop rule. Python: svd_from_config(config, n_feet, weight) =
   /// SVDForceDistributor(config.length_scale, config.svd_drop).
-  explicit SvdDistributor(int n_feet, double length_scale = DEFAULT_LENGTH_SCALE,
-                          SvdDrop drop = SvdDrop::most_negative,
+  explicit SvdDistributor(int n_feet, double length_scale = DEFAULT_LENGTH_SCALE, SvdDrop drop = SvdDrop::most_negative,
                           SvdSolver solver = SvdSolver::householder);
-  SvdDistributor(int n_feet, double length_scale, const std::string& drop,
-                 const std::string& solver = "householder");
+  SvdDistributor(int n_feet, double length_scale, const std::string& drop, const std::string& solver = "householder");
 
   /// The interface's call: checks the inputs and the ground frame (^B R_I), takes its last
   /// column as the ground normal in body axes.
@@ -78,10 +76,10 @@ class SvdDistributor : public ForceDistributor {
   /// The (4.7) matrix, right-hand side and decomposition of one number of feet.
   struct Workspace {
     explicit Workspace(int k);
-    Matrix matrix;      ///< 6 x 3k; identity rows written once, cross-product entries per solve
-    Vector rhs;         ///< 6
-    Vector solution;    ///< 3k
-    Vector error;       ///< 6
+    Matrix matrix;    ///< 6 x 3k; identity rows written once, cross-product entries per solve
+    Vector rhs;       ///< 6
+    Vector solution;  ///< 3k
+    Vector error;     ///< 6
     Eigen::Matrix<double, Eigen::Dynamic, 6> transposed;  ///< A^T, 3k x 6, then its QR in place
     Eigen::CompleteOrthogonalDecomposition<Matrix> cod;
     Eigen::JacobiSVD<Matrix> svd;

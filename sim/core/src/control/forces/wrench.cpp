@@ -35,7 +35,8 @@ void check_ground_frame(const Matrix3& frame) {
   for (double x : diagonal) ok = ok && std::abs(x) <= 1e-8 + 1e-5;
   for (double x : off_diagonal) ok = ok && std::abs(x) <= 1e-8;
   if (!ok) {
-    throw InvalidInputError("ground_frame must be a finite rotation matrix (orthonormal), got " + python_nested_list(frame));
+    throw InvalidInputError("ground_frame must be a finite rotation matrix (orthonormal), got " +
+                            python_nested_list(frame));
   }
 }
 
@@ -104,8 +105,8 @@ double wrench_residual(const FootMatrix& feet, const FootMatrix& forces, const V
 FootMatrix torques_from_forces(const std::vector<Matrix3>& leg_jacobians_body, const FootMatrix& forces) {
   const long n = forces.rows();
   if (static_cast<long>(leg_jacobians_body.size()) != n) {
-    throw InvalidInputError("leg_jacobians_body must have shape (" + std::to_string(n) + ", 3, 3) to match forces, got " +
-                            std::to_string(leg_jacobians_body.size()) + " legs");
+    throw InvalidInputError("leg_jacobians_body must have shape (" + std::to_string(n) +
+                            ", 3, 3) to match forces, got " + std::to_string(leg_jacobians_body.size()) + " legs");
   }
   FootMatrix torques(n, 3);
   for (long k = 0; k < n; ++k) {
@@ -118,14 +119,5 @@ FootMatrix torques_from_forces(const std::vector<Matrix3>& leg_jacobians_body, c
 }
 
 // ---------------------------------------------------------------------- Python formatting
-
-
-
-
-
-
-
-
-
 
 }  // namespace stickinsect

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "control/forces/interface.hpp"
 #include "common/python_text.hpp"
+#include "control/forces/interface.hpp"
 
 namespace stickinsect {
 
@@ -47,6 +47,5 @@ double wrench_residual(const FootMatrix& feet, const FootMatrix& forces, const V
 
 /// tau_B_i = -J_l_i^T f_i (4.11), N x 3 (one row per leg, in leg_velocity_indices order).
 FootMatrix torques_from_forces(const std::vector<Matrix3>& leg_jacobians_body, const FootMatrix& forces);
-
 
 }  // namespace stickinsect

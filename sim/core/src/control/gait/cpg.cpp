@@ -95,8 +95,8 @@ void Cpg::rebuild() {
   if (gain_kind_ == GainKind::pairs) {
     g_ = gain_pairs_;
   } else {
-    const double g = gain_kind_ == GainKind::scalar ? gain_scalar_
-                                                     : check_positive(CPG_DEFAULT_GAIN_RATIO * omega_, "gain g");
+    const double g =
+        gain_kind_ == GainKind::scalar ? gain_scalar_ : check_positive(CPG_DEFAULT_GAIN_RATIO * omega_, "gain g");
     g_.setZero();
     for (const auto& pair : PAIRS) {
       g_(pair[0] - 1, pair[1] - 1) = g;
@@ -167,8 +167,10 @@ void Cpg::step(double dt) {
   const State& t = tilde_;
   const double h2 = 0.5 * dt;
   State a, b, c, d, x;
-  if (has_first_stage_) a = first_stage_;
-  else tilde_rates(t, a);
+  if (has_first_stage_)
+    a = first_stage_;
+  else
+    tilde_rates(t, a);
   for (int i = 0; i < CPG_OSCILLATORS; ++i) x[i] = t[i] + h2 * a[i];
   tilde_rates(x, b);
   for (int i = 0; i < CPG_OSCILLATORS; ++i) x[i] = t[i] + h2 * b[i];

@@ -86,14 +86,14 @@ class Cpg {
   int n_legs() const { return CPG_OSCILLATORS; }
   double r() const { return r_; }
   double t_swing() const { return t_swing_; }
-  double omega() const { return omega_; }              ///< r / t_swing (2.9)
-  double period() const { return period_; }            ///< 1 + r
-  double sigma_max() const { return sigma_; }          ///< in use
+  double omega() const { return omega_; }      ///< r / t_swing (2.9)
+  double period() const { return period_; }    ///< 1 + r
+  double sigma_max() const { return sigma_; }  ///< in use
   double cycle_time() const { return period_ / omega_; }
-  double time() const { return time_; }                ///< since the last reset (s)
-  const Gains& gains() const { return g_; }            ///< the 14 g_ij now in use
-  Vector transformed_phases() const;                   ///< theta~ in [0, 1 + r]
-  Vector desired_differences() const;                  ///< phi_d (2.10, 2.11), order 21,32,54,65,41,52,63
+  double time() const { return time_; }      ///< since the last reset (s)
+  const Gains& gains() const { return g_; }  ///< the 14 g_ij now in use
+  Vector transformed_phases() const;         ///< theta~ in [0, 1 + r]
+  Vector desired_differences() const;        ///< phi_d (2.10, 2.11), order 21,32,54,65,41,52,63
 
  private:
   using State = std::array<double, CPG_OSCILLATORS>;

@@ -1,8 +1,8 @@
 // Checked step inputs (sim/physics/inputs.py): the same checks and messages.
 #include "sim/physics/applied_force.hpp"
 
-#include "sim/physics/inputs.hpp"
 #include "common/errors.hpp"
+#include "sim/physics/inputs.hpp"
 
 #include <Eigen/Geometry>
 

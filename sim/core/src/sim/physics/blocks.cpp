@@ -1,8 +1,8 @@
 // Blocks (sim/physics/blocks.py), the same levels and tie rules as the reference.
 #include "sim/physics/blocks.hpp"
 
-#include "sim/physics/inputs.hpp"
 #include "common/errors.hpp"
+#include "sim/physics/inputs.hpp"
 
 #include <cmath>
 

@@ -172,8 +172,8 @@ void CartesianSystem::reset(const ModelTerms& terms, bool with_inertia) {
 namespace {
 void factor_mass(MassFactor& factor, const Matrix& M) {
   if (!factor.compute(M))
-    throw SolverError("mass matrix is not positive definite (LAPACK dpotrf info " +
-                      std::to_string(cholesky_info(M)) + ")");
+    throw SolverError("mass matrix is not positive definite (LAPACK dpotrf info " + std::to_string(cholesky_info(M)) +
+                      ")");
 }
 }  // namespace
 

@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/physics/mass_factor.hpp"
 #include "insect/robot.hpp"
+#include "sim/physics/mass_factor.hpp"
 
 namespace stickinsect {
 
@@ -39,12 +39,12 @@ struct Layout {
 
   int n_feet = 0;
   int nv = 0;
-  double gravity = 0.0;             ///< |g|: scales the acceleration tolerance
-  double weight = 0.0;              ///< m |g|: scales the force / impulse tolerances
-  double singular_tolerance = 1e-5; ///< sigma_min limit of a leg block
+  double gravity = 0.0;              ///< |g|: scales the acceleration tolerance
+  double weight = 0.0;               ///< m |g|: scales the force / impulse tolerances
+  double singular_tolerance = 1e-5;  ///< sigma_min limit of a leg block
   std::vector<std::array<int, 3>> leg_velocity_indices;
   std::vector<std::string> leg_names;
-  FootMatrix up;                    ///< +z at every foot (the default normals)
+  FootMatrix up;  ///< +z at every foot (the default normals)
 
   /// Rows of the stacked foot Jacobian (3N x nv), and of xdot[6:], held by mask (3 per foot).
   void contact_rows(const Mask& mask, Rows& rows) const;
@@ -55,10 +55,10 @@ struct Layout {
 
 /// The Delassus factorisation of one contact set (CartesianSystem.contact_factor's tuple).
 struct ContactFactor {
-  Rows rows;              ///< rows of the stacked foot Jacobian held by the mask
-  Matrix J_c;             ///< those rows of J (3 n_c x nv)
-  Matrix M_inverse_J_cT;  ///< M^-1 J_c^T (nv x 3 n_c)
-  Matrix delassus;        ///< G_c = J_c M^-1 J_c^T
+  Rows rows;                  ///< rows of the stacked foot Jacobian held by the mask
+  Matrix J_c;                 ///< those rows of J (3 n_c x nv)
+  Matrix M_inverse_J_cT;      ///< M^-1 J_c^T (nv x 3 n_c)
+  Matrix delassus;            ///< G_c = J_c M^-1 J_c^T
   Eigen::LLT<Matrix> factor;  ///< Cholesky factor of G_c
 };
 
@@ -125,8 +125,8 @@ class CartesianSystem {
   Matrix Lambda_;
   bool Lambda_built_ = false;
   std::vector<Matrix3> leg_inverses_;
-  std::vector<ContactFactor> contacts_;           // indexed by mask_bits
-  std::vector<std::uint64_t> contact_generation_; // valid when == generation_
+  std::vector<ContactFactor> contacts_;            // indexed by mask_bits
+  std::vector<std::uint64_t> contact_generation_;  // valid when == generation_
   std::uint64_t generation_ = 1;
 };
 

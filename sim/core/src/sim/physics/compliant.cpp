@@ -2,12 +2,12 @@
 // release/slip loop and anchor updates, in the same order.
 #include "sim/physics/compliant.hpp"
 
-#include "sim/physics/applied_force.hpp"
-#include "sim/physics/inputs.hpp"
 #include "common/errors.hpp"
-#include "sim/physics/friction.hpp"
-#include "sim/physics/plane_terrain.hpp"
 #include "common/python_text.hpp"
+#include "sim/physics/applied_force.hpp"
+#include "sim/physics/friction.hpp"
+#include "sim/physics/inputs.hpp"
+#include "sim/physics/plane_terrain.hpp"
 
 #include <cmath>
 #include <limits>
@@ -47,8 +47,8 @@ CompliantIntegrator::CompliantIntegrator(const Robot& robot, double stiffness, d
                                          std::optional<double> tangential_damping, std::optional<double> friction,
                                          std::shared_ptr<const Terrain> terrain)
     : robot_(robot),
-      stiffness_(checked_stiffness(stiffness, damping, none_if_nan(tangential_stiffness),
-                                   none_if_nan(tangential_damping))),
+      stiffness_(
+          checked_stiffness(stiffness, damping, none_if_nan(tangential_stiffness), none_if_nan(tangential_damping))),
       damping_(damping),
       k_t_(none_if_nan(tangential_stiffness).value_or(stiffness)),
       c_t_(none_if_nan(tangential_damping).value_or(damping)),

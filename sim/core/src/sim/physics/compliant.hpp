@@ -18,8 +18,8 @@
 #include <string>
 
 #include "sim/physics/contact_model.hpp"
-#include "sim/physics/state.hpp"
 #include "sim/physics/ground.hpp"
+#include "sim/physics/state.hpp"
 
 namespace stickinsect {
 
@@ -39,7 +39,8 @@ class CompliantIntegrator : public ContactModel {
   /// terrain: the ground (FlatGround at 0 if null). Throws InvalidInputError with
   /// CompliantContact's messages.
   CompliantIntegrator(const Robot& robot, double stiffness = DEFAULT_COMPLIANT_STIFFNESS,
-                      double damping = DEFAULT_COMPLIANT_DAMPING, std::optional<double> tangential_stiffness = std::nullopt,
+                      double damping = DEFAULT_COMPLIANT_DAMPING,
+                      std::optional<double> tangential_stiffness = std::nullopt,
                       std::optional<double> tangential_damping = std::nullopt,
                       std::optional<double> friction = std::nullopt, std::shared_ptr<const Terrain> terrain = nullptr);
   CompliantIntegrator(const CompliantIntegrator&) = delete;

@@ -4,8 +4,8 @@
 // "compliant" (sim/physics/compliant.hpp) implement it.
 #pragma once
 
-#include "sim/physics/state.hpp"
 #include "insect/robot.hpp"
+#include "sim/physics/state.hpp"
 
 namespace stickinsect {
 

@@ -3,8 +3,8 @@
 
 #include <Eigen/LU>
 
-#include "sim/physics/inputs.hpp"
 #include "common/errors.hpp"
+#include "sim/physics/inputs.hpp"
 
 namespace stickinsect {
 

@@ -35,12 +35,12 @@ FootMatrix unit_tangential(const FootMatrix& forces, const FootMatrix& normals);
 /// B, a sliding foot n^T J_k to C and (n + mu d)^T J_k to B; the unknowns lam (3 per sticking
 /// foot, f_n per sliding one) solve A lam = rhs with A = C M^-1 B^T (not symmetric if mu d != 0).
 struct MixedSystem {
-  Rows rows;             ///< rows of the sticking feet in the stacked foot Jacobian
+  Rows rows;                 ///< rows of the sticking feet in the stacked foot Jacobian
   std::vector<int> sliders;  ///< sliding foot indices, ascending
-  Matrix C;              ///< constrained motion rows ((3 n_stick + n_slide) x nv)
-  FootMatrix W;          ///< n + mu d per slider (n_slide x 3)
-  Matrix M_inverse_BT;   ///< M^-1 B^T (nv x (3 n_stick + n_slide))
-  Matrix A;              ///< C M^-1 B^T
+  Matrix C;                  ///< constrained motion rows ((3 n_stick + n_slide) x nv)
+  FootMatrix W;              ///< n + mu d per slider (n_slide x 3)
+  Matrix M_inverse_BT;       ///< M^-1 B^T (nv x (3 n_stick + n_slide))
+  Matrix A;                  ///< C M^-1 B^T
 };
 /// Fills out with the mixed system of the sticking (stick) and sliding (slide) feet, sliders
 /// pushing along -directions with mu (friction.mixed_system).
@@ -115,8 +115,7 @@ FrictionalSet<Payload> frictional_active_set(const Mask& mask, const Mask& slidi
       solve(active, held_sliding, directions, solution);
     };
     if (unilateral && any_held) {
-      auto [final_set, solution] =
-          active_set<Payload>(mask, solve_active, normals, force_tolerance, motion_tolerance);
+      auto [final_set, solution] = active_set<Payload>(mask, solve_active, normals, force_tolerance, motion_tolerance);
       out.final = std::move(final_set);
       out.solution = std::move(solution);
     } else {

@@ -1,8 +1,8 @@
 // The Terrain interface's batch defaults and the message helpers (sim/physics/ground.py).
 #include "sim/physics/ground.hpp"
 
-#include "sim/physics/inputs.hpp"
 #include "common/errors.hpp"
+#include "sim/physics/inputs.hpp"
 
 #include <cmath>
 #include <cstdlib>

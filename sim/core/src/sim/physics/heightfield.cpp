@@ -1,8 +1,8 @@
 // HeightField (sim/physics/heightfield.py), the same arithmetic in the same order.
 #include "sim/physics/heightfield.hpp"
 
-#include "sim/physics/inputs.hpp"
 #include "common/errors.hpp"
+#include "sim/physics/inputs.hpp"
 
 #include <algorithm>
 #include <cmath>

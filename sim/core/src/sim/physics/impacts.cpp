@@ -1,9 +1,9 @@
 // Impacts and velocity jumps of rigid feet (impacts.py): thesis 3.8 and the integrator's projection.
 #include "sim/physics/impacts.hpp"
 
-#include "sim/physics/inputs.hpp"
 #include "common/errors.hpp"
 #include "sim/physics/friction.hpp"
+#include "sim/physics/inputs.hpp"
 #include "sim/physics/unilateral.hpp"
 
 namespace stickinsect {

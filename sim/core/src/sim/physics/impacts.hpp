@@ -18,11 +18,11 @@ namespace stickinsect {
 
 /// The outcome of an impact (3.8) (impacts.ImpactResult).
 struct ImpactResult {
-  Vector v;                    ///< post-impact generalized velocity
-  FootMatrix impulses;         ///< N x 3, the ground's impulse on each foot (N s, I); thesis: implied
-  Mask in_contact;             ///< feet held after the impact
-  Mask released;               ///< feet of the requested set let go (exact, unilateral)
-  bool has_friction = false;   ///< false: the reference's sliding/slip_directions/slipped are None
+  Vector v;                   ///< post-impact generalized velocity
+  FootMatrix impulses;        ///< N x 3, the ground's impulse on each foot (N s, I); thesis: implied
+  Mask in_contact;            ///< feet held after the impact
+  Mask released;              ///< feet of the requested set let go (exact, unilateral)
+  bool has_friction = false;  ///< false: the reference's sliding/slip_directions/slipped are None
   Mask sliding;
   FootMatrix slip_directions;
   Mask slipped;

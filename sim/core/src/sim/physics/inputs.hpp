@@ -5,11 +5,10 @@
 
 #include <string>
 
-#include "insect/robot.hpp"
 #include "common/python_text.hpp"
+#include "insect/robot.hpp"
 
 namespace stickinsect {
-
 
 /// A boolean mask of length N ("in_contact must be a boolean array of shape (N,) in leg order, got shape (n,)").
 const Mask& check_contact_mask(int n_feet, const Mask& in_contact, const char* name = "in_contact");

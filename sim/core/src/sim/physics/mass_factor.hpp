@@ -50,14 +50,14 @@ class MassFactor {
 
   int nv_;
   std::vector<std::array<int, 3>> legs_;
-  bool structured_ = true;   // the layout allows it
-  bool use_tree_ = false;    // this M has independent legs
+  bool structured_ = true;                        // the layout allows it
+  bool use_tree_ = false;                         // this M has independent legs
   std::vector<Eigen::LLT<Matrix3>> leg_factors_;  // D_k
-  std::vector<Matrix63> coupling_;                 // C_k = M(body, leg k)
-  std::vector<Matrix36> leg_body_;                 // E_k = D_k^-1 C_k^T
-  Eigen::LLT<Matrix6> schur_;                      // S = M_bb - sum C_k E_k
-  Eigen::LLT<Matrix> dense_;                       // fallback
-  mutable std::vector<Vector3> leg_rhs_;  // workspace: D_k^-1 r_k per leg
+  std::vector<Matrix63> coupling_;                // C_k = M(body, leg k)
+  std::vector<Matrix36> leg_body_;                // E_k = D_k^-1 C_k^T
+  Eigen::LLT<Matrix6> schur_;                     // S = M_bb - sum C_k E_k
+  Eigen::LLT<Matrix> dense_;                      // fallback
+  mutable std::vector<Vector3> leg_rhs_;          // workspace: D_k^-1 r_k per leg
 };
 
 }  // namespace stickinsect

@@ -1,8 +1,8 @@
 // FlatGround and Slope (sim/physics/ground.py), with the reference's checks and messages.
 #include "sim/physics/plane_terrain.hpp"
 
-#include "sim/physics/inputs.hpp"
 #include "common/errors.hpp"
+#include "sim/physics/inputs.hpp"
 
 #include <cmath>
 

@@ -1,9 +1,9 @@
 // Rigid-foot contact dynamics in the cartesian coordinates (rigid.py): thesis 3.2.1, Eqs. 3.4-3.7.
 #include "sim/physics/rigid.hpp"
 
-#include "sim/physics/inputs.hpp"
 #include "common/errors.hpp"
 #include "sim/physics/friction.hpp"
+#include "sim/physics/inputs.hpp"
 #include "sim/physics/unilateral.hpp"
 
 namespace stickinsect {
@@ -86,8 +86,8 @@ void exact_dynamics(CartesianSystem& system, const ModelTerms& terms, const Vect
       } else {
         Mask stick(n);
         for (int k = 0; k < n; ++k) stick[k] = active[k] && !slide[k];
-        sliding_solve(system, a0, drift, stick, slide, normals, slide_directions, *mu, out.payload.a,
-                      out.payload.xddot, out.force);
+        sliding_solve(system, a0, drift, stick, slide, normals, slide_directions, *mu, out.payload.a, out.payload.xddot,
+                      out.force);
       }
       feet_motion(out.payload.xddot, n, out.motion);
     };
@@ -108,8 +108,7 @@ void exact_dynamics(CartesianSystem& system, const ModelTerms& terms, const Vect
       feet_motion(out.payload.xddot, n, out.motion);
     };
     if (unilateral && count(mask) > 0) {
-      auto [final_set, solution] =
-          active_set<DynamicsPayload>(mask, solve, normals, force_tolerance, motion_tolerance);
+      auto [final_set, solution] = active_set<DynamicsPayload>(mask, solve, normals, force_tolerance, motion_tolerance);
       result.in_contact = std::move(final_set);
       result.a = std::move(solution.payload.a);
       result.cartesian_acceleration = std::move(solution.payload.xddot);
@@ -195,8 +194,8 @@ ContactDynamicsResult contact_dynamics(CartesianSystem& system, const ModelTerms
   friction = check_friction_dynamics(check_friction(friction), mode);
   if (sliding != nullptr) check_contact_mask(layout.n_feet, *sliding, "in_contact");
   ContactDynamicsResult result;
-  solve_contact_dynamics(system, terms, tau, in_contact, mode, unilateral, normals, friction, sliding,
-                         slip_directions, result);
+  solve_contact_dynamics(system, terms, tau, in_contact, mode, unilateral, normals, friction, sliding, slip_directions,
+                         result);
   return result;
 }
 

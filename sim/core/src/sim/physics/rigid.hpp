@@ -30,17 +30,17 @@ std::optional<double> check_friction_dynamics(std::optional<double> mu, Dynamics
 
 /// The outcome of one contact-dynamics evaluation (rigid.ContactDynamicsResult).
 struct ContactDynamicsResult {
-  Vector a;                       ///< vdot (nv): body twist rate, then joint accelerations
-  FootMatrix forces;              ///< N x 3, the ground's force on each foot (I), zero off contact
-  Mask in_contact;                ///< the contact set used (input minus released feet)
-  Mask released;                  ///< feet given as in contact and released
-  Vector cartesian_acceleration;  ///< xddot of (3.6) (nv)
-  Vector unbalanced_force;        ///< J^-T (M a + V + G - tau) on the free rows (thesis), else zero
+  Vector a;                           ///< vdot (nv): body twist rate, then joint accelerations
+  FootMatrix forces;                  ///< N x 3, the ground's force on each foot (I), zero off contact
+  Mask in_contact;                    ///< the contact set used (input minus released feet)
+  Mask released;                      ///< feet given as in contact and released
+  Vector cartesian_acceleration;      ///< xddot of (3.6) (nv)
+  Vector unbalanced_force;            ///< J^-T (M a + V + G - tau) on the free rows (thesis), else zero
   CartesianSystem* system = nullptr;  ///< the factorisations at this state (the caller's system)
-  bool has_friction = false;      ///< false: the reference's sliding/slip_directions/slipped are None
-  Mask sliding;                   ///< feet of in_contact that slide (all false without friction)
-  FootMatrix slip_directions;     ///< N x 3, unit direction d of the friction force of sliding feet
-  Mask slipped;                   ///< feet that were sticking on entry and started to slide here
+  bool has_friction = false;          ///< false: the reference's sliding/slip_directions/slipped are None
+  Mask sliding;                       ///< feet of in_contact that slide (all false without friction)
+  FootMatrix slip_directions;         ///< N x 3, unit direction d of the friction force of sliding feet
+  Mask slipped;                       ///< feet that were sticking on entry and started to slide here
 };
 
 /// (vdot, xddot, forces) for one contact set (rigid.exact_solve); drift is Jdot v of the feet (3N).

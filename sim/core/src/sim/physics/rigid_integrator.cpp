@@ -2,10 +2,10 @@
 // schemes and sliding updates, in the same order.
 #include "sim/physics/rigid_integrator.hpp"
 
-#include "sim/physics/applied_force.hpp"
-#include "sim/physics/inputs.hpp"
 #include "common/errors.hpp"
+#include "sim/physics/applied_force.hpp"
 #include "sim/physics/friction.hpp"
+#include "sim/physics/inputs.hpp"
 #include "sim/physics/plane_terrain.hpp"
 
 #include <cmath>
@@ -158,8 +158,8 @@ void RigidIntegrator::advance(const ModelTerms& terms, const ContactState& state
   // foot only the normal component.
   target_ = (state.anchors - terms.foot_positions) / h;
   const FootMatrix* normals = ground_normals(*ground_, terms.foot_positions, normals_);
-  v_new_ = project_velocity(*dynamics_.system, v_new_, state.in_contact, target_, dynamics_mode_, &state.sliding,
-                            normals);
+  v_new_ =
+      project_velocity(*dynamics_.system, v_new_, state.in_contact, target_, dynamics_mode_, &state.sliding, normals);
   dv_ = v_new_ * h;
   q_new_ = integrate(robot_, q, dv_);
 }

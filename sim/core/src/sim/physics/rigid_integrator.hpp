@@ -20,11 +20,11 @@
 #include <vector>
 
 #include "sim/physics/cartesian.hpp"
-#include "sim/physics/rigid.hpp"
 #include "sim/physics/contact_model.hpp"
-#include "sim/physics/state.hpp"
-#include "sim/physics/impacts.hpp"
 #include "sim/physics/ground.hpp"
+#include "sim/physics/impacts.hpp"
+#include "sim/physics/rigid.hpp"
+#include "sim/physics/state.hpp"
 #include "sim/physics/touchdown.hpp"
 
 namespace stickinsect {
@@ -45,9 +45,8 @@ class RigidIntegrator : public ContactModel {
                   std::vector<std::string> leg_names = {});
   /// The same from the config's strings ("euler" / "semi_implicit", "exact" / "thesis").
   RigidIntegrator(const Robot& robot, const std::string& scheme, const std::string& dynamics,
-                  std::shared_ptr<const Terrain> terrain, bool locate_touchdown = true,
-                  double contact_tolerance = 1e-9, std::optional<double> friction = std::nullopt,
-                  std::vector<std::string> leg_names = {});
+                  std::shared_ptr<const Terrain> terrain, bool locate_touchdown = true, double contact_tolerance = 1e-9,
+                  std::optional<double> friction = std::nullopt, std::vector<std::string> leg_names = {});
   RigidIntegrator(const RigidIntegrator&) = delete;
   RigidIntegrator& operator=(const RigidIntegrator&) = delete;
 

@@ -7,7 +7,9 @@
 namespace stickinsect {
 
 ContactState::ContactState(const Mask& in_contact_, const FootMatrix& anchors_)
-    : in_contact(in_contact_), anchors(anchors_), sliding(in_contact_.size(), false),
+    : in_contact(in_contact_),
+      anchors(anchors_),
+      sliding(in_contact_.size(), false),
       slip_directions(FootMatrix::Zero(static_cast<Eigen::Index>(in_contact_.size()), 3)) {}
 
 ContactState::ContactState(const Mask& in_contact_, const FootMatrix& anchors_, const Mask& sliding_,
@@ -15,8 +17,7 @@ ContactState::ContactState(const Mask& in_contact_, const FootMatrix& anchors_, 
     : in_contact(in_contact_), anchors(anchors_), sliding(sliding_), slip_directions(slip_directions_) {}
 
 ContactState ContactState::airborne(int n_feet) {
-  return ContactState(Mask(n_feet, false),
-                      FootMatrix::Constant(n_feet, 3, std::numeric_limits<double>::quiet_NaN()));
+  return ContactState(Mask(n_feet, false), FootMatrix::Constant(n_feet, 3, std::numeric_limits<double>::quiet_NaN()));
 }
 
 ContactState ContactState::from_feet(const FootMatrix& foot_positions, const Terrain& ground, double tolerance) {

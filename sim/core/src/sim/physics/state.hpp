@@ -10,10 +10,10 @@ namespace stickinsect {
 
 /// Which feet are on the ground and where they were put down.
 struct ContactState {
-  Mask in_contact;            ///< N
-  FootMatrix anchors;         ///< N x 3, the ground point of each grounded foot (NaN rows for free feet)
-  Mask sliding;               ///< N, grounded feet that slide (finite friction)
-  FootMatrix slip_directions; ///< N x 3, unit direction of the friction force on sliding feet (zero rows otherwise)
+  Mask in_contact;             ///< N
+  FootMatrix anchors;          ///< N x 3, the ground point of each grounded foot (NaN rows for free feet)
+  Mask sliding;                ///< N, grounded feet that slide (finite friction)
+  FootMatrix slip_directions;  ///< N x 3, unit direction of the friction force on sliding feet (zero rows otherwise)
 
   ContactState() = default;
   /// ``sliding`` all false and ``slip_directions`` zero (Python's defaults).

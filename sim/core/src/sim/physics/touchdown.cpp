@@ -83,11 +83,14 @@ bool locate_touchdown(const ModelTerms& terms, const Vector& cartesian_accelerat
       const auto normal = normals->row(k);
       const double scale = normal[2];
       ws.velocity[k] = numpy_row_dot(ws.velocities(k, 0), ws.velocities(k, 1), ws.velocities(k, 2), normal[0],
-                                     normal[1], normal[2]) / scale;
+                                     normal[1], normal[2]) /
+                       scale;
       ws.drift[k] = numpy_row_dot(terms.foot_drift(k, 0), terms.foot_drift(k, 1), terms.foot_drift(k, 2), normal[0],
-                                  normal[1], normal[2]) / scale;
-      ws.total[k] = numpy_row_dot(accelerations(k, 0), accelerations(k, 1), accelerations(k, 2), normal[0],
-                                  normal[1], normal[2]) / scale;
+                                  normal[1], normal[2]) /
+                    scale;
+      ws.total[k] = numpy_row_dot(accelerations(k, 0), accelerations(k, 1), accelerations(k, 2), normal[0], normal[1],
+                                  normal[2]) /
+                    scale;
     }
   }
   double best = horizon;
@@ -95,8 +98,7 @@ bool locate_touchdown(const ModelTerms& terms, const Vector& cartesian_accelerat
   for (int k = 0; k < n; ++k) {
     const double c0 = ws.clearance[k], c1 = ws.velocity[k];
     const double c2 = scheme == Scheme::euler ? 0.5 * ws.drift[k] : ws.total[k] - 0.5 * ws.drift[k];
-    if (!free[k] || c0 <= tolerance || c0 + horizon * (std::min(c1, 0.0) + horizon * std::min(c2, 0.0)) > 0.0)
-      continue;
+    if (!free[k] || c0 <= tolerance || c0 + horizon * (std::min(c1, 0.0) + horizon * std::min(c2, 0.0)) > 0.0) continue;
     const double s = first_root(c0, c1, c2, horizon);
     if (s < best || (s == best && found)) {
       if (s < best) which.assign(n, false);

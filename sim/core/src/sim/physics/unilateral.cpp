@@ -5,8 +5,7 @@ namespace stickinsect {
 
 Vector normal_components(const FootMatrix& vectors, const FootMatrix& normals) {
   Vector out(vectors.rows());
-  for (Eigen::Index k = 0; k < vectors.rows(); ++k)
-    out[k] = einsum_dot(vectors, normals, k);
+  for (Eigen::Index k = 0; k < vectors.rows(); ++k) out[k] = einsum_dot(vectors, normals, k);
   return out;
 }
 
