@@ -94,10 +94,14 @@ void check_legs_regular(const Layout& layout, const std::vector<Matrix3>& leg_ja
   for (int leg = 0; leg < layout.n_feet; ++leg) {
     // GCC (-O3) reports Eigen's 3 x 3 JacobiSVD's singular values as maybe uninitialized: a false
     // positive (compute() writes all three), silenced here only.
+#if defined(__GNUC__) && !defined(__clang__)  // clang has no such warning (nor this false positive)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
     const double sigma_min = Eigen::JacobiSVD<Matrix3>(leg_jacobians[leg]).singularValues()(2);
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
     if (sigma_min < layout.singular_tolerance)
       throw SingularJacobianError(leg, sigma_min, layout.singular_tolerance,
                                   "leg " + layout.leg_names[leg] + ": Jacobian is singular (smallest singular value " +
@@ -266,7 +270,7 @@ void CartesianSystem::cartesian_velocity(const Vector& v, Vector& xdot) const {
 }
 
 // ---------------------------------------------------------------------------- helpers
-void cartesian_acceleration(const CartesianSystem& system, const Vector& a, const VectorRef drift, const Rows& rows,
+void cartesian_acceleration(const CartesianSystem& system, const Vector& a, VectorRef drift, const Rows& rows,
                             Vector& xddot) {
   const int nv = system.layout().nv;
   xddot.resize(nv);
@@ -277,7 +281,7 @@ void cartesian_acceleration(const CartesianSystem& system, const Vector& a, cons
   for (int row : rows) feet[row] = 0.0;
 }
 
-Vector cartesian_acceleration(const CartesianSystem& system, const Vector& a, const VectorRef drift, const Rows& rows) {
+Vector cartesian_acceleration(const CartesianSystem& system, const Vector& a, VectorRef drift, const Rows& rows) {
   Vector xddot;
   cartesian_acceleration(system, a, drift, rows, xddot);
   return xddot;

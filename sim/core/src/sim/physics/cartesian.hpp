@@ -132,9 +132,9 @@ class CartesianSystem {
 
 /// xddot (3.6) for vdot = a: the body twist rate, then J a + Jdot v on the feet (drift is
 /// Jdot v of the feet, 3N), exactly zero on the rows held by the (sticking) contacts.
-void cartesian_acceleration(const CartesianSystem& system, const Vector& a, const VectorRef drift, const Rows& rows,
+void cartesian_acceleration(const CartesianSystem& system, const Vector& a, VectorRef drift, const Rows& rows,
                             Vector& xddot);
-Vector cartesian_acceleration(const CartesianSystem& system, const Vector& a, const VectorRef drift, const Rows& rows);
+Vector cartesian_acceleration(const CartesianSystem& system, const Vector& a, VectorRef drift, const Rows& rows);
 
 /// An (N, 3) array holding values (3 per foot in mask, in order) and zeros elsewhere.
 FootMatrix scatter_feet(const Mask& mask, const Vector& values);

@@ -98,9 +98,9 @@ FootMatrix mixed_forces(int n_feet, const Rows& rows, const std::vector<int>& sl
   return forces;
 }
 
-void sliding_solve(CartesianSystem& system, const Vector& a0, const VectorRef drift, const Mask& stick,
-                   const Mask& slide, const FootMatrix& normals, const FootMatrix& directions, double mu, Vector& a,
-                   Vector& xddot, FootMatrix& forces) {
+void sliding_solve(CartesianSystem& system, const Vector& a0, VectorRef drift, const Mask& stick, const Mask& slide,
+                   const FootMatrix& normals, const FootMatrix& directions, double mu, Vector& a, Vector& xddot,
+                   FootMatrix& forces) {
   MixedSystem mixed;
   mixed_system(system, stick, slide, normals, directions, mu, mixed);
   const int n_rows = static_cast<int>(mixed.rows.size());

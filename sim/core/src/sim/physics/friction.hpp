@@ -56,9 +56,9 @@ FootMatrix mixed_forces(int n_feet, const Rows& rows, const std::vector<int>& sl
                         const Vector& lam);
 
 /// (vdot, xddot, forces) as exact_solve, with the feet of slide sliding (friction.sliding_solve).
-void sliding_solve(CartesianSystem& system, const Vector& a0, const VectorRef drift, const Mask& stick,
-                   const Mask& slide, const FootMatrix& normals, const FootMatrix& directions, double mu, Vector& a,
-                   Vector& xddot, FootMatrix& forces);
+void sliding_solve(CartesianSystem& system, const Vector& a0, VectorRef drift, const Mask& stick, const Mask& slide,
+                   const FootMatrix& normals, const FootMatrix& directions, double mu, Vector& a, Vector& xddot,
+                   FootMatrix& forces);
 
 /// (sliding feet within mask, slip directions (N, 3) with NaN read as zero) (friction.friction_state);
 /// nullptr: none sliding, zero directions.

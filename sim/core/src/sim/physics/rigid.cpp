@@ -42,8 +42,8 @@ void feet_motion(const Vector& xddot, int n_feet, FootMatrix& motion) {
 }  // namespace
 
 // ---------------------------------------------------------------------------- exact
-void exact_solve(CartesianSystem& system, const Vector& a0, const VectorRef drift, const Mask& mask, Vector& a,
-                 Vector& xddot, FootMatrix& forces) {
+void exact_solve(CartesianSystem& system, const Vector& a0, VectorRef drift, const Mask& mask, Vector& a, Vector& xddot,
+                 FootMatrix& forces) {
   const Layout& layout = system.layout();
   forces.setZero(layout.n_feet, 3);
   if (count(mask) > 0) {

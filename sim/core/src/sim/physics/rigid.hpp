@@ -44,8 +44,8 @@ struct ContactDynamicsResult {
 };
 
 /// (vdot, xddot, forces) for one contact set (rigid.exact_solve); drift is Jdot v of the feet (3N).
-void exact_solve(CartesianSystem& system, const Vector& a0, const VectorRef drift, const Mask& mask, Vector& a,
-                 Vector& xddot, FootMatrix& forces);
+void exact_solve(CartesianSystem& system, const Vector& a0, VectorRef drift, const Mask& mask, Vector& a, Vector& xddot,
+                 FootMatrix& forces);
 
 /// The exact dynamics on checked inputs (rigid.exact_dynamics): resets system to terms.
 /// mu nullopt: no friction; sliding / directions nullptr: none sliding.
