@@ -25,11 +25,25 @@ find_package(nanobind CONFIG REQUIRED)
 
 # No -march=native: it changes Eigen's alignment, and Model/Data would no longer match the
 # wheel's library (compiled-core notes, pitfall 2).
-# One job per file under src/; a new part is a new file, picked up here.
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+# One job per file under src/, in folders that mirror the package (src/control/footpath.cpp is
+# control/footpath.py's twin; bind/ holds the bindings, common/ what every part shares); a new
+# part is a new file, picked up here. Includes are written from src/: "control/footpath.hpp".
+file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
 # NOMINSIZE: nanobind would add -Os after -O3, which halves the speed of the Eigen code.
 nanobind_add_module(_core NB_STATIC NOMINSIZE ${CORE_SOURCES})
 target_include_directories(_core PRIVATE src)
+# Our code compiles clean of these warnings; CI's build turns them into errors
+# (.ci/run sets STICKINSECT_WERROR=ON through SKBUILD_CMAKE_DEFINE), a local build only shows them.
+# nanobind's, Eigen's and Pinocchio's headers are system includes, so their warnings stay out.
+option(STICKINSECT_WERROR "Treat the core's compiler warnings as errors" OFF)
+set(CORE_WARNINGS -Wall -Wextra -Wshadow)
+if(STICKINSECT_WERROR)
+  list(APPEND CORE_WARNINGS -Werror)
+endif()
+target_compile_options(_core PRIVATE ${CORE_WARNINGS})
+# nanobind's headers come through its static library target: marked SYSTEM so that its own
+# -Wshadow findings are not ours.
+set_target_properties(nanobind-static PROPERTIES SYSTEM ON)
 target_link_libraries(_core PRIVATE pinocchio::pinocchio_default pinocchio::pinocchio_parsers)
 
 # OSQP, the QP solver of the reference (control/forces/qp.py), compiled from the C sources the osqp
@@ -74,3 +88,27 @@ install(TARGETS _core LIBRARY DESTINATION stickinsect/sim/core)
 nanobind_add_stub(_core_stub MODULE _core OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/_core.pyi"
                   PYTHON_PATH $<TARGET_FILE_DIR:_core> DEPENDS _core)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/_core.pyi" DESTINATION stickinsect/sim/core)
+
+# The C++ unit tests (tests/: doctest, third_party/doctest), for what Python cannot reach cheaply:
+# the contact solve's active set, the settings structs' defaults, the allocations of a walk's
+# steps. Off in `pip install`; .ci/run configures a build of its own with the option on and runs
+# CTest there. The parts are compiled again, without the bindings, into a static library.
+option(STICKINSECT_UNIT_TESTS "Build the core's C++ unit tests (CTest)" OFF)
+if(STICKINSECT_UNIT_TESTS)
+  file(GLOB_RECURSE BIND_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/bind/*.cpp")
+  set(PART_SOURCES ${CORE_SOURCES})
+  list(REMOVE_ITEM PART_SOURCES ${BIND_SOURCES})
+  add_library(core_parts STATIC ${PART_SOURCES})
+  target_include_directories(core_parts PUBLIC src)
+  target_compile_options(core_parts PRIVATE ${CORE_WARNINGS})
+  target_link_libraries(core_parts PUBLIC pinocchio::pinocchio_default pinocchio::pinocchio_parsers osqp_core)
+  file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp")
+  add_executable(core_unit_tests ${UNIT_TEST_SOURCES})
+  target_include_directories(core_unit_tests SYSTEM PRIVATE third_party/doctest)
+  target_compile_options(core_unit_tests PRIVATE ${CORE_WARNINGS})
+  target_compile_definitions(core_unit_tests PRIVATE
+                             STICKINSECT_URDF="${CMAKE_CURRENT_SOURCE_DIR}/../../urdf/stick_insect.urdf")
+  target_link_libraries(core_unit_tests PRIVATE core_parts)
+  enable_testing()
+  add_test(NAME core_unit_tests COMMAND core_unit_tests)
+endif()
