@@ -296,6 +296,15 @@ class ControllerConfig:
         maximum=LEG_REACH,
         help="the swing ends this far below the stance line (reach for the ground); at most a leg's reach, 25.6 mm",
     )
+    stroke_shift: tuple[float, float, float] = setting(
+        (0.0, -2.5e-3, -5.5e-3),
+        unit="m",
+        minimum=-LEG_REACH,
+        maximum=LEG_REACH,
+        help="forward moves of the front, middle and hind legs' strokes (4.1) on a six-legged robot "
+        "(others keep them centred): each tripod's triangle then holds the centre of mass with every "
+        "foot loaded through its stance at r = 1 (docs/beyond.md); the thesis: 0, 0, 0",
+    )
     # Leg control (4.2-4.4)
     leg_kp: float = _gain(1.0e4, 2, help="leg PD proportional gain K_p (4.2)")
     leg_kd: float = _gain(100.0, 1, help="leg PD derivative gain K_d (4.2)")
@@ -400,12 +409,14 @@ class ControllerConfig:
     @classmethod
     def thesis(cls, **changes: Any) -> ControllerConfig:
         """The thesis's literal reading of 4.2: m_B and I_cB of the body alone, the weight
-        term of (4.9) as feed-forward, leg gravity compensation in swing only (4.3)."""
+        term of (4.9) as feed-forward, leg gravity compensation in swing only (4.3), strokes
+        centred on the attachment points (4.1)."""
         base: dict[str, Any] = dict(
             body_feedforward="thesis",
             body_mass_model="body",
             body_inertia_model="body",
             leg_gravity_compensation="swing",
+            stroke_shift=(0.0, 0.0, 0.0),
         )
         base.update(changes)
         return cls(**base)
@@ -428,6 +439,7 @@ class ControllerConfig:
         """``dataclasses.asdict(self)``: plain, JSON-serialisable values."""
         data = asdict(self)
         data["qp_wrench_weights"] = list(self.qp_wrench_weights)
+        data["stroke_shift"] = list(self.stroke_shift)
         return data
 
     def body_gains(self) -> BodyGains:

@@ -166,7 +166,14 @@ class WalkingController:
         c = self.config
         slope = -c.stride_length * c.r if c.swing_profile == "matched" else 0.0
         self.foot_path = FootPath.from_robot(
-            self.robot, c.stride_length, c.lift_height, c.stance_width, c.body_height, slope, c.touchdown_depth
+            self.robot,
+            c.stride_length,
+            c.lift_height,
+            c.stance_width,
+            c.body_height,
+            slope,
+            c.touchdown_depth,
+            self._stroke_shifts(),
         )
         self.leg_controller = LegController(
             c.leg_kp, c.leg_kd, self.leg_mass, self.body_mass, c.leg_gravity_compensation
@@ -186,6 +193,13 @@ class WalkingController:
         if integral is not None:
             self.body_controller.height_integral = integral.height_integral
         self._build_distributor()
+
+    def _stroke_shifts(self) -> np.ndarray:
+        """Each leg's stroke shift (N,): ``config.stroke_shift`` by segment (front, middle,
+        hind of each side) on a six-legged robot, zeros on any other."""
+        if self.n_feet != 2 * len(self.config.stroke_shift):
+            return np.zeros(self.n_feet)
+        return np.tile(np.array(self.config.stroke_shift, dtype=float), 2)
 
     def _build_distributor(self) -> None:
         """A fresh distributor (no warm start) for ``config.method``; the QP's friction

@@ -188,6 +188,13 @@ class FootPath:
         reaches for the ground: it touches down before the swing ends even when the
         body rides high or pitched, or the ground is lower, instead of hovering above
         it while its tripod needs it.
+    stroke_shifts : ndarray, shape (N,), optional
+        Forward move of each leg's whole path (m, body x; None: zeros, the thesis's strokes
+        centred on the attachment points). With the thesis's strokes a tripod's triangle
+        (front and hind foot of one side, middle foot of the other) leaves the centre of
+        mass behind its middle-hind edge for the first sixth of its stance at r = 1, where
+        no other foot carries, so the body tips back and lifts the front foot; moving the
+        middle and hind strokes back keeps it inside (``docs/beyond.md``).
     """
 
     stride_length: float
@@ -198,6 +205,7 @@ class FootPath:
     sides: np.ndarray
     touchdown_slope: float = 0.0
     touchdown_depth: float = 0.0
+    stroke_shifts: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         for name in (
@@ -223,6 +231,10 @@ class FootPath:
                 f"attachment_points must have shape (N, 3) and sides (N,), got "
                 f"{self.attachment_points.shape} and {self.sides.shape}"
             )
+        shifts = np.zeros(n_legs) if self.stroke_shifts is None else np.array(self.stroke_shifts, dtype=float)
+        if shifts.shape != (n_legs,) or not np.isfinite(shifts).all():
+            raise InvalidInputError(f"stroke_shifts must be {n_legs} finite lengths (m), got {shifts.tolist()}")
+        object.__setattr__(self, "stroke_shifts", shifts)
 
     @classmethod
     def from_robot(
@@ -234,6 +246,7 @@ class FootPath:
         body_height: float | None = None,
         touchdown_slope: float = 0.0,
         touchdown_depth: float = 0.0,
+        stroke_shifts: npt.ArrayLike | None = None,
     ) -> FootPath:
         """The path for any :class:`~stickinsect.insect.LeggedRobot`'s N legs.
 
@@ -262,6 +275,7 @@ class FootPath:
             robot.side_signs,
             touchdown_slope,
             touchdown_depth,
+            None if stroke_shifts is None else np.asarray(stroke_shifts, dtype=float),
         )
 
     def relative(self, theta: npt.ArrayLike, offsets: PathOffsets | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -292,7 +306,7 @@ class FootPath:
         )
         position = np.empty((n_legs, 3))
         derivative = np.zeros((n_legs, 3))
-        position[:, 0] = forward
+        position[:, 0] = self.stroke_shifts + forward
         position[:, 1] = self.sides * self.stance_width
         position[:, 2] = vertical - self.body_height
         derivative[:, 0] = d_forward
@@ -380,8 +394,10 @@ class FootPath:
         cached = self.__dict__.get("_attachment_cache")
         if cached is None:
             cached = [
-                (float(p[0]), float(p[1] + side * self.stance_width), float(p[2]))
-                for p, side in zip(self.attachment_points, self.sides, strict=True)
+                (float(p[0] + shift), float(p[1] + side * self.stance_width), float(p[2]))
+                for p, side, shift in zip(
+                    self.attachment_points, self.sides, np.asarray(self.stroke_shifts), strict=True
+                )
             ]
             object.__setattr__(self, "_attachment_cache", cached)
         return cached

@@ -276,6 +276,13 @@ class SimulationConfig:
             )
 
     @classmethod
+    def thesis(cls, **changes: Any) -> SimulationConfig:
+        """The walks of version 0.2 before issue 22 (``--preset thesis``): the defaults with
+        the thesis's strokes (4.1) centred on the attachment points, ``stroke_shift = (0, 0,
+        0)``. ``changes`` as :meth:`replace`."""
+        return cls(stroke_shift=(0.0, 0.0, 0.0)).replace(**changes)
+
+    @classmethod
     def beyond_thesis(cls, **changes: Any) -> SimulationConfig:
         """The configuration that walks every r in (0, 1] on feet with finite friction
         (issue 7, ``docs/beyond.md``): the QP distribution over the stance feet, and the
@@ -416,7 +423,7 @@ def field_setting(name: str) -> Setting:
 #: Named whole configurations (``stickinsect run --preset NAME``; flags given beside a
 #: preset override its fields). Each entry makes its configuration when called.
 #:
-#: ``"thesis"`` is ``SimulationConfig()``: the thesis's walk (4.4) with this toolkit's
+#: ``"default"`` is ``SimulationConfig()``: the thesis's walk (4.4) with this toolkit's
 #: defaults: r = 1/3, t_swing = 0.25 s, L = 12 mm, the SVD distribution (4.7) dropping the
 #: most negative foot, the exact rigid-contact dynamics (the KKT-equivalent of 3.4) with
 #: the semi-implicit Euler step of 1e-4 s, rigid feet that never slip, flat ground, the
@@ -425,11 +432,16 @@ def field_setting(name: str) -> Setting:
 #: :class:`ControllerConfig` (``docs/control.md``), which differs from the literal reading
 #: :meth:`ControllerConfig.thesis` in the weight feed-forward (the model's gravity), the
 #: mass and inertia of (4.9, 4.10) (the whole insect's) and leg gravity compensation
-#: (always, not in swing only).
+#: (always, not in swing only), and in the strokes, the middle and hind ones moved back
+#: (``stroke_shift``, issue 22: a tripod keeps its three feet loaded at r = 1).
+#:
+#: ``"thesis"`` is :meth:`SimulationConfig.thesis`: the default with the thesis's strokes
+#: centred on the attachment points, the default walks before issue 22, bit for bit.
 #:
 #: ``"beyond"`` is :meth:`SimulationConfig.beyond_thesis`: the QP over the stance feet,
 #: the stable support rule, the matched swing, the gait start and mu = 0.5.
 PRESETS: dict[str, Callable[[], SimulationConfig]] = {
-    "thesis": SimulationConfig,
+    "default": SimulationConfig,
+    "thesis": SimulationConfig.thesis,
     "beyond": SimulationConfig.beyond_thesis,
 }

@@ -259,7 +259,10 @@ def recipes(p: Pool) -> dict[str, Callable[[], tuple[Callable[..., Any], list[An
         "Cpg.transformed_derivative": method("Cpg", "transformed_derivative", np.zeros(6)),
         "Cpg.restore": method("Cpg", "restore", np.zeros(6), 0.0),
         "FlatGround.__init__": function(c.FlatGround, 0.0),
-        "FootPath.__init__": lambda: (c.FootPath, [0.02, 0.01, 0.03, 0.02, np.zeros((n, 3)), np.ones(n)]),
+        "FootPath.__init__": lambda: (
+            c.FootPath,
+            [0.02, 0.01, 0.03, 0.02, np.zeros((n, 3)), np.ones(n), 0.0, 0.0, np.zeros(n)],
+        ),
         "FootPath.stride_length=": setter("FootPath", "stride_length", 0.02),
         "FootPath.lift_height=": setter("FootPath", "lift_height", 0.01),
         "FootPath.stance_width=": setter("FootPath", "stance_width", 0.03),

@@ -210,9 +210,9 @@ def add_config_options(parser: argparse.ArgumentParser, set_by: Mapping[str, str
     parser.add_argument(
         "--preset",
         choices=sorted(PRESETS),
-        default="thesis",
-        help="the configuration the other options change (default thesis: SimulationConfig(); "
-        "beyond: SimulationConfig.beyond_thesis())",
+        default="default",
+        help="the configuration the other options change (default: SimulationConfig(); thesis: "
+        "SimulationConfig.thesis(), the walks before issue 22; beyond: SimulationConfig.beyond_thesis())",
     )
     defaults = SimulationConfig().to_dict()
     group = parser.add_argument_group(

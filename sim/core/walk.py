@@ -181,6 +181,7 @@ class CoreWalk:
                 foot_path.sides,
                 foot_path.touchdown_slope,
                 foot_path.touchdown_depth,
+                foot_path.stroke_shifts,
             ),
             leg_controller=_core.LegController(
                 legs.kp, legs.kd, legs.leg_mass, legs.body_mass, legs.gravity_compensation

@@ -112,15 +112,17 @@ void bind_gait(nb::module_& m) {
       .def(
           "__init__",
           [](FootPath* self, double stride_length, double lift_height, double stance_width, double body_height,
-             nb::handle attachment_points, nb::handle sides, double touchdown_slope, double touchdown_depth) {
+             nb::handle attachment_points, nb::handle sides, double touchdown_slope, double touchdown_depth,
+             nb::handle stroke_shifts) {
             // any sizes: the foot path checks them against each other, with the reference's message
             new (self) FootPath(stride_length, lift_height, stance_width, body_height,
                                 matrix_argument(attachment_points, "attachment_points", ANY, ANY),
-                                vector_argument(sides, "sides", ANY), touchdown_slope, touchdown_depth);
+                                vector_argument(sides, "sides", ANY), touchdown_slope, touchdown_depth,
+                                stroke_shifts.is_none() ? Vector() : vector_argument(stroke_shifts, "stroke_shifts", ANY));
           },
           nb::arg("stride_length"), nb::arg("lift_height"), nb::arg("stance_width"), nb::arg("body_height"),
           nb::arg("attachment_points"), nb::arg("sides"), nb::arg("touchdown_slope") = 0.0,
-          nb::arg("touchdown_depth") = 0.0)
+          nb::arg("touchdown_depth") = 0.0, nb::arg("stroke_shifts").none() = nb::none())
       .def_rw("stride_length", &FootPath::stride_length)
       .def_rw("lift_height", &FootPath::lift_height)
       .def_rw("stance_width", &FootPath::stance_width)
@@ -129,6 +131,7 @@ void bind_gait(nb::module_& m) {
       .def_rw("touchdown_depth", &FootPath::touchdown_depth)
       .def_prop_ro("attachment_points", [](const FootPath& f) { return f.attachment_points; })
       .def_prop_ro("sides", [](const FootPath& f) { return f.sides; })
+      .def_prop_ro("stroke_shifts", [](const FootPath& f) { return f.stroke_shifts; })
       .def(
           "desired",
           [](const FootPath& f, nb::handle theta, nb::handle rates) {

@@ -34,7 +34,7 @@ StancePlanePoint stance_plane_path(double theta, double stride_length, double li
 
 FootPath::FootPath(double stride_length_, double lift_height_, double stance_width_, double body_height_,
                    const Matrix& attachment_points_, const Vector& sides_, double touchdown_slope_,
-                   double touchdown_depth_)
+                   double touchdown_depth_, const Vector& stroke_shifts_)
     : stride_length(stride_length_),
       lift_height(lift_height_),
       stance_width(stance_width_),
@@ -59,6 +59,10 @@ FootPath::FootPath(double stride_length_, double lift_height_, double stance_wid
                             std::to_string(attachment_points_.rows()) + ", " +
                             std::to_string(attachment_points_.cols()) + ") and (" + std::to_string(n) + ",)");
   attachment_points = attachment_points_;
+  stroke_shifts = stroke_shifts_.size() == 0 ? Vector::Zero(n) : stroke_shifts_;
+  if (stroke_shifts.size() != n || !stroke_shifts.allFinite())
+    throw InvalidInputError("stroke_shifts must be " + std::to_string(n) + " finite lengths (m), got " +
+                            python_list(stroke_shifts));
 }
 
 void FootPath::desired(const Vector& theta, const Vector& rates, FootMatrix& position, FootMatrix& velocity) const {
@@ -72,8 +76,8 @@ void FootPath::desired(const Vector& theta, const Vector& rates, FootMatrix& pos
   position.resize(n, 3);
   velocity.resize(n, 3);
   for (int k = 0; k < n; ++k) {
-    // _attachment_list: (p0, p1 + side W, p2)
-    const double ax = attachment_points(k, 0);
+    // _attachment_list: (p0 + stroke shift, p1 + side W, p2)
+    const double ax = attachment_points(k, 0) + stroke_shifts[k];
     const double ay = attachment_points(k, 1) + sides[k] * stance_width;
     const double az = attachment_points(k, 2);
     const double th = theta[k], rate = rates[k];
@@ -112,7 +116,7 @@ void FootPath::relative(const Vector& theta, FootMatrix& position, FootMatrix& d
   for (int k = 0; k < n; ++k) {
     const StancePlanePoint p =
         stance_plane_path(wrapped[k], stride_length, lift_height, touchdown_slope, touchdown_depth);
-    position(k, 0) = p.forward;
+    position(k, 0) = stroke_shifts[k] + p.forward;
     position(k, 1) = sides[k] * stance_width;
     position(k, 2) = p.vertical - body_height;
     derivative(k, 0) = p.d_forward;

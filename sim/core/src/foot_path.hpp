@@ -28,13 +28,15 @@ StancePlanePoint stance_plane_path(double theta, double stride_length, double li
 
 /// The path (4.1) of every foot (footpath.FootPath). In body axes relative to the leg's
 /// attachment point: stance x = L (1/2 - theta), z = -d (1 - theta) - H_B; swing (u = theta - 1)
-/// x = -L/2 cos(pi u) + m u (2u - 1)(u - 1), z = H sin(pi u) - d u - H_B; y = side * W.
+/// x = -L/2 cos(pi u) + m u (2u - 1)(u - 1), z = H sin(pi u) - d u - H_B; y = side * W; each
+/// leg's x moved forward by its stroke shift.
 struct FootPath {
-  /// FootPath(L, H, W, H_B, attachment_points (N x 3), sides (N), m, d) with the reference's
-  /// checks and messages (__post_init__): L, H, W, H_B, d finite and >= 0, H_B > 0, shapes.
+  /// FootPath(L, H, W, H_B, attachment_points (N x 3), sides (N), m, d, stroke_shifts (N or
+  /// empty: zeros)) with the reference's checks and messages (__post_init__): L, H, W, H_B, d
+  /// finite and >= 0, H_B > 0, shapes, the shifts finite.
   FootPath(double stride_length, double lift_height, double stance_width, double body_height,
            const Matrix& attachment_points, const Vector& sides, double touchdown_slope = 0.0,
-           double touchdown_depth = 0.0);
+           double touchdown_depth = 0.0, const Vector& stroke_shifts = Vector());
 
   double stride_length;          ///< L (m)
   double lift_height;            ///< H (m)
@@ -44,6 +46,7 @@ struct FootPath {
   Vector sides;                  ///< +1 left legs, -1 right legs (N)
   double touchdown_slope = 0.0;  ///< m (m per unit phase); settable (WalkingController.set_r)
   double touchdown_depth = 0.0;  ///< d (m)
+  Vector stroke_shifts;          ///< forward move of each leg's whole path (m, N; zeros: the thesis's)
 
   int n_legs() const { return static_cast<int>(sides.size()); }
 

@@ -44,7 +44,7 @@ def test_help_all_shows_help_unit_range_choices_and_a_readable_default(capsys):
     ) in text
     assert "--method {svd,qp}" in text and "(one of svd, qp; default svd)" in text
     assert "--qp-wrench-weights X,X,X,X,X,X" in text and "6 comma-separated numbers; default 1,1,1,1,1,1" in text
-    assert "--friction NONE|FLOAT" in text and "--preset {beyond,thesis}" in text
+    assert "--friction NONE|FLOAT" in text and "--preset {beyond,default,thesis}" in text
     assert "0.3333333333333333" not in text
     unwrapped = "".join(text.split())  # argparse also breaks lines at hyphens
     for name in field_settings():  # every help line is the schema's, in the command line's units
@@ -93,12 +93,14 @@ def test_readable_defaults_read_back_as_the_value(value):
 
 def test_push_test_has_the_same_options(capsys):
     text = help_text(capsys, "push-test")
-    assert "--qp-wrench-weights X,X,X,X,X,X" in text and "--preset {beyond,thesis}" in text and "--forces" in text
+    assert "--qp-wrench-weights X,X,X,X,X,X" in text and "--preset {beyond,default,thesis}" in text and "--forces" in text
     assert "--set NAME=VALUE" in text
 
 
 def test_no_option_is_the_default_configuration():
-    assert run_config() == SimulationConfig() == PRESETS["thesis"]()
+    assert run_config() == SimulationConfig() == PRESETS["default"]()
+    # The thesis preset is the defaults with the thesis's centred strokes (issue 22).
+    assert PRESETS["thesis"]() == SimulationConfig(stroke_shift=(0.0, 0.0, 0.0)) != SimulationConfig()
 
 
 def test_tuples_and_nullable_fields():
@@ -126,7 +128,7 @@ def test_preset_beyond_is_beyond_thesis_plus_the_options():
         r=0.5, friction=None, qp_wrench_weights=(1, 1, 1, 2, 2, 2), duration=3.0
     )
     assert config.controller.method == "qp" and config.controller.support_legs == "stable"
-    assert run_config("--preset", "thesis", "--method", "qp") == SimulationConfig().replace(method="qp")
+    assert run_config("--preset", "thesis", "--method", "qp") == SimulationConfig.thesis().replace(method="qp")
 
 
 def test_block_options_carry_the_block():

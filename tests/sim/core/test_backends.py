@@ -27,12 +27,14 @@ AGREEMENT = 1e-9
 C = SimulationConfig
 #: The configurations the issue names: every r, both distributions, friction, terrain, a
 #: push, the thesis dynamics, and the other scheme, a speed ramp, steps, a slope and the
-#: compliant feet.
+#: compliant feet; the thesis's centred strokes and other stroke shifts (issue 22).
 CASES = {
     "r=0.1": C().replace(r=0.1),
     "r=1/3": C(),
     "r=0.5": C().replace(r=0.5),
     "r=1": C().replace(r=1.0),
+    "thesis strokes r=1": C.thesis(r=1.0),
+    "stroke_shift r=0.75": C().replace(r=0.75, stroke_shift=(1e-3, -1e-3, -3e-3)),
     "qp": C().replace(method="qp"),
     "qp r=1": C().replace(method="qp", r=1.0),
     "beyond_thesis (qp, mu=0.5)": C.beyond_thesis(),
