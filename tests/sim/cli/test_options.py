@@ -93,7 +93,8 @@ def test_readable_defaults_read_back_as_the_value(value):
 
 def test_push_test_has_the_same_options(capsys):
     text = help_text(capsys, "push-test")
-    assert "--qp-wrench-weights X,X,X,X,X,X" in text and "--preset {beyond,default,thesis}" in text and "--forces" in text
+    assert "--qp-wrench-weights X,X,X,X,X,X" in text and "--forces" in text
+    assert "--preset {beyond,default,thesis}" in text
     assert "--set NAME=VALUE" in text
 
 
