@@ -24,6 +24,7 @@ from stickinsect.sim.physics import CompliantIntegrator, ContactState
 
 if TYPE_CHECKING:  # annotations only
     from stickinsect.control.config import ControllerConfig
+    from stickinsect.control.footpath import FootPath
     from stickinsect.control.forces.qp import QPSettings
     from stickinsect.insect.robot import LeggedRobot
 
@@ -42,6 +43,21 @@ atexit.register(_core_robot.cache_clear)
 def core_robot(robot: LeggedRobot) -> _core.Robot:
     """The core's model of ``robot`` (an :class:`~stickinsect.insect.robot.LeggedRobot`)."""
     return _core_robot(str(robot.urdf_path), tuple(robot.foot_frame_names), robot.singular_tolerance)
+
+
+def core_foot_path(foot_path: FootPath) -> _core.FootPath:
+    """The core's twin of a :class:`~stickinsect.control.footpath.FootPath` (every field)."""
+    return _core.FootPath(
+        foot_path.stride_length,
+        foot_path.lift_height,
+        foot_path.stance_width,
+        foot_path.body_height,
+        foot_path.attachment_points,
+        foot_path.sides,
+        foot_path.touchdown_slope,
+        foot_path.touchdown_depth,
+        foot_path.stroke_shifts,
+    )
 
 
 def core_contact_state(state: ContactState) -> _core.ContactState:
@@ -148,7 +164,6 @@ class CoreWalk:
         robot, controller = simulation.robot, simulation.controller
         contact_model = simulation.contact_model
         c = controller.config
-        foot_path = controller.foot_path
         body = controller.body_controller
         legs = controller.leg_controller
         gains = body.gains
@@ -172,17 +187,7 @@ class CoreWalk:
         self._walk = _core.Walk(
             robot=core_robot(robot),
             gait_generator=_gait_generator(controller.gait_generator, c),
-            foot_path=_core.FootPath(
-                foot_path.stride_length,
-                foot_path.lift_height,
-                foot_path.stance_width,
-                foot_path.body_height,
-                foot_path.attachment_points,
-                foot_path.sides,
-                foot_path.touchdown_slope,
-                foot_path.touchdown_depth,
-                foot_path.stroke_shifts,
-            ),
+            foot_path=core_foot_path(controller.foot_path),
             leg_controller=_core.LegController(
                 legs.kp, legs.kd, legs.leg_mass, legs.body_mass, legs.gravity_compensation
             ),

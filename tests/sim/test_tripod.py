@@ -52,7 +52,7 @@ def test_the_thesis_strokes_leave_the_centre_of_mass_outside_the_new_tripod(stic
 
 
 def test_the_shift_moves_each_segments_path_forward_on_both_backends(stick_insect):
-    from stickinsect.sim.core import _core
+    from stickinsect.sim.core.walk import core_foot_path
 
     shift = (1e-3, -2e-3, -4e-3)
     controller = WalkingController(stick_insect, ControllerConfig(stroke_shift=shift))
@@ -63,18 +63,7 @@ def test_the_shift_moves_each_segments_path_forward_on_both_backends(stick_insec
     np.testing.assert_allclose(moved[:, 0] - thesis[:, 0], np.tile(shift, 2), atol=1e-15)
     np.testing.assert_array_equal(moved[:, 1:], thesis[:, 1:])
     np.testing.assert_array_equal(velocity, thesis_velocity)
-    path = controller.foot_path
-    native = _core.FootPath(
-        path.stride_length,
-        path.lift_height,
-        path.stance_width,
-        path.body_height,
-        path.attachment_points,
-        path.sides,
-        path.touchdown_slope,
-        path.touchdown_depth,
-        path.stroke_shifts,
-    )
+    native = core_foot_path(controller.foot_path)
     core_position, core_velocity = native.desired(np.array(theta), np.array(rates))
     np.testing.assert_array_equal(core_position, moved)
     np.testing.assert_array_equal(core_velocity, velocity)

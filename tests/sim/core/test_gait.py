@@ -24,6 +24,7 @@ from stickinsect.control.gait.theory import validate_gains
 from stickinsect.control.legs import LegController, foot_velocities_body
 from stickinsect.insect.errors import StickInsectError
 from stickinsect.sim.core import _core
+from stickinsect.sim.core.walk import core_foot_path
 
 R_VALUES = (0.1, 1.0 / 3.0, 0.5, 1.0)
 PHASE_ATOL = 1e-12  # the brief's per-call agreement on phases in [0, 2)
@@ -463,16 +464,7 @@ def test_controller_leg_torques(stick_insect, rng, changes):
     controller = WalkingController(stick_insect, config, theta0=theta0)
     path = controller.foot_path
     cpg = _core.Cpg(6, config.r, config.t_swing, config.cpg_gain, config.cpg_sigma_max, theta0)
-    foot_path = _core.FootPath(
-        path.stride_length,
-        path.lift_height,
-        path.stance_width,
-        path.body_height,
-        path.attachment_points,
-        path.sides,
-        path.touchdown_slope,
-        path.touchdown_depth,
-    )
+    foot_path = core_foot_path(path)
     legs = controller.leg_controller
     leg_controller = _core.LegController(legs.kp, legs.kd, legs.leg_mass, legs.body_mass, legs.gravity_compensation)
     q0 = stick_insect.initial_configuration()
