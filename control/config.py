@@ -290,11 +290,12 @@ class ControllerConfig:
         "thesis", choices=SWING_PROFILES, help="swing path: the thesis's (4.1), or matched to land the foot at rest"
     )
     touchdown_depth: float = setting(
-        0.0,
+        3e-5,
         unit="m",
         minimum=0.0,
         maximum=LEG_REACH,
-        help="the swing ends this far below the stance line (reach for the ground); at most a leg's reach, 25.6 mm",
+        help="the swing ends this far below the stance line (reach for the ground: 30 um lands the feet "
+        "that would hover micrometres above it, docs/beyond.md; the thesis: 0); at most a leg's reach, 25.6 mm",
     )
     stroke_shift: tuple[float, float, float] = setting(
         (0.0, -2.5e-3, -5.5e-3),
@@ -410,13 +411,14 @@ class ControllerConfig:
     def thesis(cls, **changes: Any) -> ControllerConfig:
         """The thesis's literal reading of 4.2: m_B and I_cB of the body alone, the weight
         term of (4.9) as feed-forward, leg gravity compensation in swing only (4.3), strokes
-        centred on the attachment points (4.1)."""
+        centred on the attachment points and swings ending on the stance line (4.1)."""
         base: dict[str, Any] = dict(
             body_feedforward="thesis",
             body_mass_model="body",
             body_inertia_model="body",
             leg_gravity_compensation="swing",
             stroke_shift=(0.0, 0.0, 0.0),
+            touchdown_depth=0.0,
         )
         base.update(changes)
         return cls(**base)

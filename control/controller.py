@@ -215,7 +215,7 @@ class WalkingController:
         ``"steady"``: the point of the generator's steady pattern
         (:meth:`GaitGenerator.steady_phases`) that minimises the summed squared distance of
         the thesis's desired feet (4.1) from its initial feet, which sit on the ground level
-        with their attachment points (forward 0, vertical 0 relative to the stance line),
+        with their strokes' centres (forward 0, vertical 0 relative to the stance line),
         searched on a fixed grid of :data:`START_PHASE_SAMPLES` cycle points. None (the
         generator's default phases) for ``"generator"`` or a generator without a steady pattern.
         """
@@ -371,7 +371,7 @@ class WalkingController:
                 self.time,
                 theta,
                 desired,
-                path.attachment_points,
+                path.stroke_centres,
                 path.stride_length,
                 path.lift_height,
                 path.body_height,

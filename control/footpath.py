@@ -35,7 +35,7 @@ swing starts at ``-L/2 + p``, the swing ends and the stance starts at ``L/2 + a`
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -189,7 +189,7 @@ class FootPath:
         body rides high or pitched, or the ground is lower, instead of hovering above
         it while its tripod needs it.
     stroke_shifts : ndarray, shape (N,), optional
-        Forward move of each leg's whole path (m, body x; None: zeros, the thesis's strokes
+        Forward move of each leg's whole path (m, body x; empty: zeros, the thesis's strokes
         centred on the attachment points). With the thesis's strokes a tripod's triangle
         (front and hind foot of one side, middle foot of the other) leaves the centre of
         mass behind its middle-hind edge for the first sixth of its stance at r = 1, where
@@ -205,7 +205,7 @@ class FootPath:
     sides: np.ndarray
     touchdown_slope: float = 0.0
     touchdown_depth: float = 0.0
-    stroke_shifts: np.ndarray | None = None
+    stroke_shifts: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     def __post_init__(self) -> None:
         for name in (
@@ -231,7 +231,9 @@ class FootPath:
                 f"attachment_points must have shape (N, 3) and sides (N,), got "
                 f"{self.attachment_points.shape} and {self.sides.shape}"
             )
-        shifts = np.zeros(n_legs) if self.stroke_shifts is None else np.array(self.stroke_shifts, dtype=float)
+        shifts = np.array(self.stroke_shifts, dtype=float)
+        if shifts.size == 0:  # the default: the thesis's centred strokes
+            shifts = np.zeros(n_legs)
         if shifts.shape != (n_legs,) or not np.isfinite(shifts).all():
             raise InvalidInputError(f"stroke_shifts must be {n_legs} finite lengths (m), got {shifts.tolist()}")
         object.__setattr__(self, "stroke_shifts", shifts)
@@ -275,7 +277,7 @@ class FootPath:
             robot.side_signs,
             touchdown_slope,
             touchdown_depth,
-            None if stroke_shifts is None else np.asarray(stroke_shifts, dtype=float),
+            np.zeros(0) if stroke_shifts is None else np.asarray(stroke_shifts, dtype=float),
         )
 
     def relative(self, theta: npt.ArrayLike, offsets: PathOffsets | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -380,6 +382,14 @@ class FootPath:
                     (pi * lift * c - depth) * rate,
                 )
         return np.array(position).reshape(-1, 3), np.array(velocity).reshape(-1, 3)
+
+    @property
+    def stroke_centres(self) -> np.ndarray:
+        """Where each leg's stroke is centred (N, 3): its attachment point moved forward by
+        its stroke shift, body coordinates (the anchor of ``x_d``'s forward part)."""
+        centres = self.attachment_points.copy()
+        centres[:, 0] += self.stroke_shifts
+        return centres
 
     @property
     def _no_offsets(self) -> PathOffsets:

@@ -81,9 +81,10 @@ class SimulationConfig:
     :class:`~stickinsect.insect.errors.UnknownFieldError` with the closest names.
 
     ``start_pose="thesis"`` is the thesis's initial condition (4.4): every foot on the
-    ground level with its attachment point, up to L/2 from where the gait wants it, so
-    the legs lurch at the start; ``"gait"`` puts each foot where the foot path puts it at
-    the oscillators' start phases (stance feet down, swing feet in the air), a start
+    ground level with its attachment point (with ``stroke_shift``: with its stroke's
+    centre), up to L/2 from where the gait wants it, so the legs lurch at the start;
+    ``"gait"`` puts each foot where the foot path puts it at the oscillators' start phases
+    (stance feet down on the ground, swing feet in the air), a start
     without that lurch, which finite friction would turn into skids. A push is a
     horizontal force of ``push_force`` on the body's centre, ``push_angle`` from the
     walking direction (pi/2: to the left), from ``push_time`` for ``push_duration``.
@@ -278,9 +279,10 @@ class SimulationConfig:
     @classmethod
     def thesis(cls, **changes: Any) -> SimulationConfig:
         """The walks of version 0.2 before issue 22 (``--preset thesis``): the defaults with
-        the thesis's strokes (4.1) centred on the attachment points, ``stroke_shift = (0, 0,
-        0)``. ``changes`` as :meth:`replace`."""
-        return cls(stroke_shift=(0.0, 0.0, 0.0)).replace(**changes)
+        the thesis's foot path (4.1), strokes centred on the attachment points
+        (``stroke_shift = (0, 0, 0)``) and swings ending on the stance line
+        (``touchdown_depth = 0``). ``changes`` as :meth:`replace`."""
+        return cls(stroke_shift=(0.0, 0.0, 0.0), touchdown_depth=0.0).replace(**changes)
 
     @classmethod
     def beyond_thesis(cls, **changes: Any) -> SimulationConfig:
@@ -432,11 +434,13 @@ def field_setting(name: str) -> Setting:
 #: :class:`ControllerConfig` (``docs/control.md``), which differs from the literal reading
 #: :meth:`ControllerConfig.thesis` in the weight feed-forward (the model's gravity), the
 #: mass and inertia of (4.9, 4.10) (the whole insect's) and leg gravity compensation
-#: (always, not in swing only), and in the strokes, the middle and hind ones moved back
-#: (``stroke_shift``, issue 22: a tripod keeps its three feet loaded at r = 1).
+#: (always, not in swing only), and in the foot path: the middle and hind strokes moved
+#: back (``stroke_shift``) and swings reaching 30 um below the stance line
+#: (``touchdown_depth``), issue 22: a tripod keeps its three feet loaded at r = 1.
 #:
-#: ``"thesis"`` is :meth:`SimulationConfig.thesis`: the default with the thesis's strokes
-#: centred on the attachment points, the default walks before issue 22, bit for bit.
+#: ``"thesis"`` is :meth:`SimulationConfig.thesis`: the default with the thesis's foot path
+#: (centred strokes, swings ending on the stance line), the default walks before issue 22,
+#: bit for bit.
 #:
 #: ``"beyond"`` is :meth:`SimulationConfig.beyond_thesis`: the QP over the stance feet,
 #: the stable support rule, the matched swing, the gait start and mu = 0.5.

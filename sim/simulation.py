@@ -123,8 +123,23 @@ class Simulation:
         self.controller.reset(theta0)
         if self.config.start_pose == "gait":
             theta = self.controller.gait_generator.phases
-            feet, _ = self.controller.foot_path.desired(theta, np.zeros(self.robot.n_feet))
-            self.q = self.robot.configuration_for_feet(feet, self.controller.foot_path.body_height)
+            path = self.controller.foot_path
+            feet, _ = path.desired(theta, np.zeros(self.robot.n_feet))
+            # Stance feet on the ground, not touchdown_depth into it (the path's reach below
+            # the stance line is for a foot that has not found the ground yet).
+            feet[:, 2] = np.maximum(feet[:, 2], path.attachment_points[:, 2] - path.body_height)
+            self.q = self.robot.configuration_for_feet(feet, path.body_height)
+        elif self.controller.foot_path.stroke_shifts.any():
+            # The thesis's initial condition (4.4) with each foot at its stroke's centre.
+            path = self.controller.foot_path
+            feet = path.stroke_centres + np.column_stack(
+                (
+                    np.zeros(self.robot.n_feet),
+                    path.sides * path.stance_width,
+                    np.full(self.robot.n_feet, -path.body_height),
+                )
+            )
+            self.q = self.robot.configuration_for_feet(feet, path.body_height)
         else:
             self.q = self.robot.initial_configuration()
         # On uneven ground the body is raised by the highest ground under the feet: feet

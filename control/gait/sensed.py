@@ -154,7 +154,8 @@ def sense(
     desired_feet : ndarray, shape (N, 3)
         The foot path's desired feet (4.1) at those phases, body coordinates (m).
     attachment_points : ndarray, shape (N, 3)
-        ``^B p_0`` per leg (m).
+        ``^B p_0`` per leg (m), moved forward by its stroke shift (the controller passes
+        ``FootPath.stroke_centres``: ``stroke`` is then relative to the stroke's centre).
     stride_length, lift_height : float
         L and H (m), the scales of an obstruction.
     body_height : float

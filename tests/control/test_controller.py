@@ -40,10 +40,11 @@ def test_config_is_serialisable_and_validated():
 
 @pytest.mark.parametrize("method", ["svd", "qp"])
 def test_standing_controller_holds_the_insect_still(method):
-    """With a zero stride (standing) on centred strokes (the nominal stance is then the
-    initial pose), the default controller's torques give zero acceleration under Pinocchio's
-    contact dynamics."""
-    config = ControllerConfig(method=method, stride_length=0.0, lift_height=0.0, stroke_shift=(0.0, 0.0, 0.0))
+    """With a zero stride (standing) on the thesis's foot path (the nominal stance is then
+    the initial pose), the default controller's torques give zero acceleration under
+    Pinocchio's contact dynamics."""
+    thesis_path = {"stroke_shift": (0.0, 0.0, 0.0), "touchdown_depth": 0.0}
+    config = ControllerConfig(method=method, stride_length=0.0, lift_height=0.0, **thesis_path)
     controller = WalkingController(ROBOT, config)
     q = ROBOT.initial_configuration()
     terms = ROBOT.compute_terms(q, np.zeros(ROBOT.nv))

@@ -50,11 +50,19 @@ def test_same_configuration_gives_the_same_trajectory_bit_for_bit(short_run):
 
 
 def test_reset_returns_to_the_initial_condition(short_run):
-    """RESET: the thesis's initial condition, and a rerun from it repeats the first run."""
+    """RESET: the thesis's initial condition (each foot level with its stroke's centre, which
+    the thesis's centred strokes put level with its attachment point), and a rerun from it
+    repeats the first run."""
     simulation, first = short_run
     simulation.reset()
-    np.testing.assert_array_equal(simulation.q, simulation.robot.initial_configuration())
-    np.testing.assert_array_equal(simulation.v, np.zeros(simulation.robot.nv))
+    robot = simulation.robot
+    path = simulation.controller.foot_path
+    feet = robot.foot_positions(simulation.q) - simulation.q[:3]  # the body starts level
+    np.testing.assert_allclose(feet[:, 0], path.stroke_centres[:, 0], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(feet[:, 2], -path.body_height, rtol=0, atol=1e-9)
+    np.testing.assert_array_equal(simulation.v, np.zeros(robot.nv))
+    thesis = Simulation(SimulationConfig.thesis(duration=0.2))
+    np.testing.assert_array_equal(thesis.q, robot.initial_configuration())
     again = simulation.run()
     np.testing.assert_array_equal(again.q, first.q)
 

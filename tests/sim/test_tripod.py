@@ -5,7 +5,8 @@ centred on the attachment points (4.1), a tripod's support triangle leaves the c
 behind its middle-hind edge for the first sixth of its stance, so at r = 1, where no other foot
 carries, the body tips back about that edge and lifts the front foot (measured: L1 and R1 in
 the air for the first 46 % of their stance). ``stroke_shift`` moves the middle and hind strokes
-back (docs/beyond.md, "The tripod at r = 1").
+back, and ``touchdown_depth`` (30 um) lands the hind feet that then still hovered micrometres
+above the ground at r = 3/4 (docs/beyond.md, "The tripod at r = 1").
 """
 
 from __future__ import annotations
@@ -104,15 +105,15 @@ THESIS_WALK_END = [
 
 def test_the_thesis_preset_walks_as_the_defaults_did_before_issue_22():
     thesis = simulate(PRESETS["thesis"](), duration=1.0, r=1.0)
-    spelled_out = simulate(SimulationConfig(stroke_shift=(0.0, 0.0, 0.0), r=1.0, duration=1.0))
+    spelled_out = simulate(SimulationConfig(stroke_shift=(0.0, 0.0, 0.0), touchdown_depth=0.0, r=1.0, duration=1.0))
     assert thesis.config.backend == "core"
     np.testing.assert_array_equal(thesis.q, spelled_out.q)
     np.testing.assert_array_equal(thesis.contact_forces, spelled_out.contact_forces)
     assert thesis.q[-1, :7].tolist() == THESIS_WALK_END
 
 
-def _support_walk(r: float):
-    result = simulate(duration=6.0, r=r, record_interval=1e-3)
+def _support_walk(config: SimulationConfig, r: float):
+    result = simulate(config, duration=6.0, r=r, record_interval=1e-3)
     window = second_half(result.time)
     stance = float(result.in_stance[window].mean())
     contact = float(result.in_contact[window].mean())
@@ -120,12 +121,17 @@ def _support_walk(r: float):
 
 
 @pytest.mark.long
-@pytest.mark.parametrize("r", [1.0 / 3.0, 0.75, 1.0], ids=["r=1/3", "r=3/4", "r=1"])
-def test_the_cpg_walk_keeps_three_loaded_feet(r):
-    """Issue 22's Done-when for the CPG on the core (6 s, default configuration). Measured:
-    r = 1/3: 4 loaded feet at least, speed 0.993 of the path's; r = 3/4: 0.5 % of the samples
-    under three, longest 3 ms; r = 1: 3 at least, contact duty 0.501 for the stance's 0.500."""
-    result, metrics, stance, contact = _support_walk(r)
+@pytest.mark.parametrize(
+    ("preset", "r"),
+    [("default", 1.0 / 3.0), ("default", 0.75), ("default", 1.0), ("beyond", 1.0)],
+    ids=["r=1/3", "r=3/4", "r=1", "beyond r=1"],
+)
+def test_the_cpg_walk_keeps_three_loaded_feet(preset, r):
+    """Issue 22's Done-when for the CPG on the core (6 s, the preset's configuration). Measured:
+    at least 3 loaded feet at every sample of the default walks' second halves (4 at r = 1/3),
+    contact duty within 0.002 of the stance's, speed within 0.2 % of the path's, roll and pitch
+    below 0.05 deg; the beyond preset at r = 1: at least 3, contact duty 0.506, roll 0.09 deg."""
+    result, metrics, stance, contact = _support_walk(PRESETS[preset](), r)
     assert result.config.backend == "core" and metrics["backend_reason"] is None
     assert not metrics["fell"]
     assert abs(metrics["mean_forward_speed"] / metrics["path_speed"] - 1.0) <= 0.03, metrics

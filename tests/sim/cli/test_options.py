@@ -101,7 +101,8 @@ def test_push_test_has_the_same_options(capsys):
 def test_no_option_is_the_default_configuration():
     assert run_config() == SimulationConfig() == PRESETS["default"]()
     # The thesis preset is the defaults with the thesis's centred strokes (issue 22).
-    assert PRESETS["thesis"]() == SimulationConfig(stroke_shift=(0.0, 0.0, 0.0)) != SimulationConfig()
+    thesis = SimulationConfig(stroke_shift=(0.0, 0.0, 0.0), touchdown_depth=0.0)
+    assert PRESETS["thesis"]() == thesis != SimulationConfig()
 
 
 def test_tuples_and_nullable_fields():
