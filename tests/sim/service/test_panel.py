@@ -180,7 +180,9 @@ def test_sim_runs_for_the_duration_and_the_body_walks_forward(panel, client):
     assert f"t = {RUN:.3f} s" in panel.status.value and "stopped" in panel.status.value
     assert "last run: walked" in panel.status.value
     assert panel.settings["duration"].value == RUN  # a SIM's argument, not reset by the server's replies
-    assert reply.state[0] > x0 + 1e-3  # 24 mm/s at r = 1/2, for 0.2 s
+    # 24 mm/s at r = 1/2 for 0.2 s, less the lurch of the thesis's start pose (with the
+    # default foot path 3.5 mm back in the first 50 ms at r = 1/3, where the server reset).
+    assert reply.state[0] > x0 + 0.3e-3
     np.testing.assert_allclose(panel.state, reply.state)
     assert reply.raw["parameters"]["r"] == pytest.approx(0.5)
     assert panel.last_run["fell"] is False

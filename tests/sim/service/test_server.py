@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 from websockets.sync.client import connect
 
-from stickinsect.sim.config import field_settings
+from stickinsect.sim.config import SimulationConfig, field_settings
 from stickinsect.sim.output_files import jsonable
 from stickinsect.sim.service.client import ServerError, SimulationClient
 from stickinsect.sim.service.processes import start_server
@@ -62,7 +62,8 @@ def connect_client(url: str) -> SimulationClient:
 # ----------------------------------------------------------------------------- fixtures
 @pytest.fixture(scope="module")
 def initial_state(stick_insect) -> np.ndarray:
-    return thesis_state(stick_insect, stick_insect.initial_configuration())
+    """The thesis's initial condition with the default foot path (each foot at its stroke's centre)."""
+    return thesis_state(stick_insect, Simulation(SimulationConfig()).q)
 
 
 @pytest.fixture(scope="module")
