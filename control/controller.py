@@ -168,7 +168,14 @@ class WalkingController:
         c = self.config
         slope = -c.stride_length * c.r if c.swing_profile == "matched" else 0.0
         self.foot_path = FootPath.from_robot(
-            self.robot, c.stride_length, c.lift_height, c.stance_width, c.body_height, slope, c.touchdown_depth
+            self.robot,
+            c.stride_length,
+            c.lift_height,
+            c.stance_width,
+            c.body_height,
+            slope,
+            c.touchdown_depth,
+            self._stroke_shifts(),
         )
         self.leg_controller = LegController(
             c.leg_kp, c.leg_kd, self.leg_mass, self.body_mass, c.leg_gravity_compensation
@@ -189,6 +196,13 @@ class WalkingController:
             self.body_controller.height_integral = integral.height_integral
         self._build_distributor()
 
+    def _stroke_shifts(self) -> np.ndarray:
+        """Each leg's stroke shift (N,): ``config.stroke_shift`` by segment (front, middle,
+        hind of each side) on a six-legged robot, zeros on any other."""
+        if self.n_feet != 2 * len(self.config.stroke_shift):
+            return np.zeros(self.n_feet)
+        return np.tile(np.array(self.config.stroke_shift, dtype=float), 2)
+
     def _build_distributor(self) -> None:
         """A fresh distributor (no warm start) for ``config.method``; the QP's friction
         pyramid is ``config.qp_friction``, or the ground's friction when that is None."""
@@ -203,7 +217,7 @@ class WalkingController:
         ``"steady"``: the point of the generator's steady pattern
         (:meth:`GaitGenerator.steady_phases`) that minimises the summed squared distance of
         the thesis's desired feet (4.1) from its initial feet, which sit on the ground level
-        with their attachment points (forward 0, vertical 0 relative to the stance line),
+        with their strokes' centres (forward 0, vertical 0 relative to the stance line),
         searched on a fixed grid of :data:`START_PHASE_SAMPLES` cycle points. None (the
         generator's default phases) for ``"generator"`` or a generator without a steady pattern.
         """
@@ -359,7 +373,7 @@ class WalkingController:
                 self.time,
                 theta,
                 desired,
-                path.attachment_points,
+                path.stroke_centres,
                 path.stride_length,
                 path.lift_height,
                 path.body_height,

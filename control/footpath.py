@@ -37,7 +37,7 @@ C++ twin: ``sim/core/src/control/footpath.hpp``.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -190,6 +190,13 @@ class FootPath:
         reaches for the ground: it touches down before the swing ends even when the
         body rides high or pitched, or the ground is lower, instead of hovering above
         it while its tripod needs it.
+    stroke_shifts : ndarray, shape (N,), optional
+        Forward move of each leg's whole path (m, body x; empty: zeros, the thesis's strokes
+        centred on the attachment points). With the thesis's strokes a tripod's triangle
+        (front and hind foot of one side, middle foot of the other) leaves the centre of
+        mass behind its middle-hind edge for the first sixth of its stance at r = 1, where
+        no other foot carries, so the body tips back and lifts the front foot; moving the
+        middle and hind strokes back keeps it inside (``docs/beyond.md``).
     """
 
     stride_length: float
@@ -200,6 +207,7 @@ class FootPath:
     sides: np.ndarray
     touchdown_slope: float = 0.0
     touchdown_depth: float = 0.0
+    stroke_shifts: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     def __post_init__(self) -> None:
         for name in (
@@ -225,6 +233,12 @@ class FootPath:
                 f"attachment_points must have shape (N, 3) and sides (N,), got "
                 f"{self.attachment_points.shape} and {self.sides.shape}"
             )
+        shifts = np.array(self.stroke_shifts, dtype=float)
+        if shifts.size == 0:  # the default: the thesis's centred strokes
+            shifts = np.zeros(n_legs)
+        if shifts.shape != (n_legs,) or not np.isfinite(shifts).all():
+            raise InvalidInputError(f"stroke_shifts must be {n_legs} finite lengths (m), got {shifts.tolist()}")
+        object.__setattr__(self, "stroke_shifts", shifts)
 
     @classmethod
     def from_robot(
@@ -236,6 +250,7 @@ class FootPath:
         body_height: float | None = None,
         touchdown_slope: float = 0.0,
         touchdown_depth: float = 0.0,
+        stroke_shifts: npt.ArrayLike | None = None,
     ) -> FootPath:
         """The path for any :class:`~stickinsect.insect.LeggedRobot`'s N legs.
 
@@ -264,6 +279,7 @@ class FootPath:
             robot.side_signs,
             touchdown_slope,
             touchdown_depth,
+            np.zeros(0) if stroke_shifts is None else np.asarray(stroke_shifts, dtype=float),
         )
 
     def relative(self, theta: npt.ArrayLike, offsets: PathOffsets | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -294,7 +310,7 @@ class FootPath:
         )
         position = np.empty((n_legs, 3))
         derivative = np.zeros((n_legs, 3))
-        position[:, 0] = forward
+        position[:, 0] = self.stroke_shifts + forward
         position[:, 1] = self.sides * self.stance_width
         position[:, 2] = vertical - self.body_height
         derivative[:, 0] = d_forward
@@ -370,6 +386,14 @@ class FootPath:
         return np.array(position).reshape(-1, 3), np.array(velocity).reshape(-1, 3)
 
     @property
+    def stroke_centres(self) -> np.ndarray:
+        """Where each leg's stroke is centred (N, 3): its attachment point moved forward by
+        its stroke shift, body coordinates (the anchor of ``x_d``'s forward part)."""
+        centres = self.attachment_points.copy()
+        centres[:, 0] += self.stroke_shifts
+        return centres
+
+    @property
     def _no_offsets(self) -> PathOffsets:
         cached = self.__dict__.get("_zero_offsets")
         if cached is None:
@@ -382,8 +406,10 @@ class FootPath:
         cached = self.__dict__.get("_attachment_cache")
         if cached is None:
             cached = [
-                (float(p[0]), float(p[1] + side * self.stance_width), float(p[2]))
-                for p, side in zip(self.attachment_points, self.sides, strict=True)
+                (float(p[0] + shift), float(p[1] + side * self.stance_width), float(p[2]))
+                for p, side, shift in zip(
+                    self.attachment_points, self.sides, np.asarray(self.stroke_shifts), strict=True
+                )
             ]
             object.__setattr__(self, "_attachment_cache", cached)
         return cached

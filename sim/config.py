@@ -84,9 +84,10 @@ class SimulationConfig:
     :class:`~stickinsect.errors.UnknownFieldError` with the closest names.
 
     ``start_pose="thesis"`` is the thesis's initial condition (4.4): every foot on the
-    ground level with its attachment point, up to L/2 from where the gait wants it, so
-    the legs lurch at the start; ``"gait"`` puts each foot where the foot path puts it at
-    the oscillators' start phases (stance feet down, swing feet in the air), a start
+    ground level with its attachment point (with ``stroke_shift``: with its stroke's
+    centre), up to L/2 from where the gait wants it, so the legs lurch at the start;
+    ``"gait"`` puts each foot where the foot path puts it at the oscillators' start phases
+    (stance feet down on the ground, swing feet in the air), a start
     without that lurch, which finite friction would turn into skids. A push is a
     horizontal force of ``push_force`` on the body's centre, ``push_angle`` from the
     walking direction (pi/2: to the left), from ``push_time`` for ``push_duration``.
@@ -279,6 +280,14 @@ class SimulationConfig:
             )
 
     @classmethod
+    def thesis(cls, **changes: Any) -> SimulationConfig:
+        """The walks of version 0.2 before issue 22 (``--preset thesis``): the defaults with
+        the thesis's foot path (4.1), strokes centred on the attachment points
+        (``stroke_shift = (0, 0, 0)``) and swings ending on the stance line
+        (``touchdown_depth = 0``). ``changes`` as :meth:`replace`."""
+        return cls(stroke_shift=(0.0, 0.0, 0.0), touchdown_depth=0.0).replace(**changes)
+
+    @classmethod
     def beyond_thesis(cls, **changes: Any) -> SimulationConfig:
         """The configuration that walks every r in (0, 1] on feet with finite friction
         (issue 7, ``docs/beyond.md``): the QP distribution over the stance feet, and the
@@ -419,7 +428,7 @@ def field_setting(name: str) -> Setting:
 #: Named whole configurations (``stickinsect run --preset NAME``; flags given beside a
 #: preset override its fields). Each entry makes its configuration when called.
 #:
-#: ``"thesis"`` is ``SimulationConfig()``: the thesis's walk (4.4) with this toolkit's
+#: ``"default"`` is ``SimulationConfig()``: the thesis's walk (4.4) with this toolkit's
 #: defaults: r = 1/3, t_swing = 0.25 s, L = 12 mm, the SVD distribution (4.7) dropping the
 #: most negative foot, the exact rigid-contact dynamics (the KKT-equivalent of 3.4) with
 #: the semi-implicit Euler step of 1e-4 s, rigid feet that never slip, flat ground, the
@@ -428,11 +437,18 @@ def field_setting(name: str) -> Setting:
 #: :class:`ControllerConfig` (``docs/control.md``), which differs from the literal reading
 #: :meth:`ControllerConfig.thesis` in the weight feed-forward (the model's gravity), the
 #: mass and inertia of (4.9, 4.10) (the whole insect's) and leg gravity compensation
-#: (always, not in swing only).
+#: (always, not in swing only), and in the foot path: the middle and hind strokes moved
+#: back (``stroke_shift``) and swings reaching 30 um below the stance line
+#: (``touchdown_depth``), issue 22: a tripod keeps its three feet loaded at r = 1.
+#:
+#: ``"thesis"`` is :meth:`SimulationConfig.thesis`: the default with the thesis's foot path
+#: (centred strokes, swings ending on the stance line), the default walks before issue 22,
+#: bit for bit.
 #:
 #: ``"beyond"`` is :meth:`SimulationConfig.beyond_thesis`: the QP over the stance feet,
 #: the stable support rule, the matched swing, the gait start and mu = 0.5.
 PRESETS: dict[str, Callable[[], SimulationConfig]] = {
-    "thesis": SimulationConfig,
+    "default": SimulationConfig,
+    "thesis": SimulationConfig.thesis,
     "beyond": SimulationConfig.beyond_thesis,
 }
