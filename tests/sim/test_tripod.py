@@ -82,7 +82,7 @@ def test_a_robot_without_three_legs_a_side_keeps_its_strokes_centred(solo12, mon
 
 def test_bad_stroke_shifts_name_the_value_and_the_limit(stick_insect):
     from stickinsect.control.footpath import FootPath
-    from stickinsect.insect.errors import InvalidInputError
+    from stickinsect.errors import InvalidInputError
 
     with pytest.raises(InvalidInputError, match="stroke_shift"):
         ControllerConfig(stroke_shift=(0.0, 0.0, 1.0))

@@ -53,6 +53,7 @@ def header_text() -> str:
         f"constexpr double STANCE_WIDTH = {_number(path.stance_width)}, BODY_HEIGHT = {_number(path.body_height)};",
         f"constexpr double ATTACHMENT_POINTS[] = {{{_list(path.attachment_points)}}};  // 6 x 3, row-major",
         f"constexpr double SIDES[] = {{{_list(path.sides)}}};",
+        f"constexpr double STROKE_SHIFTS[] = {{{_list(path.stroke_shifts)}}};",
         f"constexpr double KP = {_number(legs.kp)}, KD = {_number(legs.kd)};",
         f"constexpr double LEG_MASS = {_number(legs.leg_mass)}, BODY_MASS = {_number(legs.body_mass)};",
         f'constexpr const char* GRAVITY_COMPENSATION = "{legs.gravity_compensation}";',

@@ -61,7 +61,7 @@ struct DefaultWalk {
     gait_generator.restore(vector_of(TRANSFORMED_PHASES), GENERATOR_TIME);
     const FootPath foot_path(STRIDE_LENGTH, LIFT_HEIGHT, STANCE_WIDTH, BODY_HEIGHT,
                              Eigen::Map<const Eigen::Matrix<double, 6, 3, Eigen::RowMajor>>(ATTACHMENT_POINTS),
-                             vector_of(SIDES), TOUCHDOWN_SLOPE, TOUCHDOWN_DEPTH);
+                             vector_of(SIDES), TOUCHDOWN_SLOPE, TOUCHDOWN_DEPTH, vector_of(STROKE_SHIFTS));
     const LegController legs(KP, KD, LEG_MASS, BODY_MASS, GRAVITY_COMPENSATION);
     const BodyController body(BODY_HEIGHT, BODY_MASS, TOTAL_MASS,
                               Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(BODY_INERTIA), GRAVITY,

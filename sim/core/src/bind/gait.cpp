@@ -115,10 +115,11 @@ void bind_gait(nb::module_& m) {
              nb::handle attachment_points, nb::handle sides, double touchdown_slope, double touchdown_depth,
              nb::handle stroke_shifts) {
             // any sizes: the foot path checks them against each other, with the reference's message
-            new (self) FootPath(stride_length, lift_height, stance_width, body_height,
-                                matrix_argument(attachment_points, "attachment_points", ANY, ANY),
-                                vector_argument(sides, "sides", ANY), touchdown_slope, touchdown_depth,
-                                stroke_shifts.is_none() ? Vector() : vector_argument(stroke_shifts, "stroke_shifts", ANY));
+            new (self)
+                FootPath(stride_length, lift_height, stance_width, body_height,
+                         matrix_argument(attachment_points, "attachment_points", ANY, ANY),
+                         vector_argument(sides, "sides", ANY), touchdown_slope, touchdown_depth,
+                         stroke_shifts.is_none() ? Vector() : vector_argument(stroke_shifts, "stroke_shifts", ANY));
           },
           nb::arg("stride_length"), nb::arg("lift_height"), nb::arg("stance_width"), nb::arg("body_height"),
           nb::arg("attachment_points"), nb::arg("sides"), nb::arg("touchdown_slope") = 0.0,
