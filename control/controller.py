@@ -30,7 +30,7 @@ from stickinsect.control.config import ControllerConfig
 from stickinsect.control.footpath import FootPath, stance_plane_path
 from stickinsect.control.forces import Distribution, ForceDistributor, distributor_from_config
 from stickinsect.control.gait import GAIT_GENERATORS, GaitGenerator
-from stickinsect.control.gait.sensed import Sensed, sense
+from stickinsect.control.gait.sensed import SUPPORT_LOAD_SHARE, Sensed, sense
 from stickinsect.control.legs import LegController
 from stickinsect.control.stability import stability_margin
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
@@ -107,6 +107,9 @@ class WalkingController:
     ground_friction : float, optional
         The ground's friction coefficient: the QP's friction pyramid when
         ``config.qp_friction`` is None (None: no pyramid).
+    support_load_share : float, optional
+        The share of the weight from which a foot carries the body, for a sensing generator's
+        watchdog (``Sensed.carrying``); a simulation passes its ``support_load_share``.
 
     Attributes
     ----------
@@ -129,8 +132,10 @@ class WalkingController:
         theta0: npt.ArrayLike | None = None,
         *,
         ground_friction: float | None = None,
+        support_load_share: float = SUPPORT_LOAD_SHARE,
     ) -> None:
         self.robot = robot
+        self.support_load_share = support_load_share
         self.config = config if config is not None else ControllerConfig()
         self.ground_friction = ground_friction
         self.n_feet = int(robot.n_feet)
@@ -361,6 +366,7 @@ class WalkingController:
                 path.stride_length,
                 path.lift_height,
                 path.body_height,
+                self.support_load_share * self.weight,
             )
         generator.step(dt, sensed=sensed if sensed is not None else {"in_contact": in_contact})
         self.steps += 1

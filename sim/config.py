@@ -18,6 +18,7 @@ import numpy as np
 
 from stickinsect.control import ControllerConfig
 from stickinsect.control.config import MAX_ROBOT_LENGTH
+from stickinsect.control.gait.sensed import SUPPORT_LOAD_SHARE
 from stickinsect.insect.errors import InvalidInputError, UnknownFieldError
 from stickinsect.insect.parameters import LEG_NAMES
 from stickinsect.insect.schema import Setting, setting, settings, validate
@@ -146,11 +147,11 @@ class SimulationConfig:
         help="the body counts as fallen when |roll| or |pitch| exceeds this",
     )
     support_load_share: float = setting(
-        0.05,
+        SUPPORT_LOAD_SHARE,
         minimum=0.0,
         maximum=1.0,
         help="a foot carries the body when the ground pushes it up with at least this share of the "
-        "weight (the support metrics, the same for every gait generator)",
+        "weight (the support metrics and the rules' and hybrid's watchdog, the same for every gait generator)",
     )
     contact_model: str = setting(
         "rigid",

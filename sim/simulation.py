@@ -115,7 +115,12 @@ class Simulation:
     # ------------------------------------------------------------------ Table 4.3
     def reset(self) -> None:
         """RESET: the thesis's initial condition (4.4), oscillators at their start phases."""
-        self.controller = WalkingController(self.robot, self.config.controller, ground_friction=self.config.friction)
+        self.controller = WalkingController(
+            self.robot,
+            self.config.controller,
+            ground_friction=self.config.friction,
+            support_load_share=self.config.support_load_share,
+        )
         self.contact_model = make_contact_model(self.robot, self.config, self.ground)
         theta0 = None
         if self.config.seed is not None:
@@ -177,6 +182,7 @@ class Simulation:
             self.contact_model = make_contact_model(self.robot, new_config, self.ground)
             # The same feet stay down, sticking where they are.
             self.contact = ContactState(self.contact.in_contact.copy(), self.contact.anchors.copy())
+        self.controller.support_load_share = new_config.support_load_share  # the watchdog's and the metrics' share
         self.config = new_config
         self._core_stale = True
 

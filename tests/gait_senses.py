@@ -11,12 +11,24 @@ ROBOT = insect.load()
 WIDTH, BODY_HEIGHT = 14e-3, 8e-3
 
 
+#: The load (N) from which a constructed foot carries: 5 % of the insect's weight.
+LOAD_THRESHOLD = 0.05 * ROBOT.total_mass * ROBOT.gravity_magnitude
+#: A constructed foot's load on the ground: the weight shared by six feet (carrying).
+FOOT_LOAD = ROBOT.total_mass * ROBOT.gravity_magnitude / 6.0
+
+
 def constructed(
-    stroke, in_contact=None, obstructed=None, time: float = 0.0, centre_of_mass=(0.0, 0.0, 0.0), height=None
+    stroke,
+    in_contact=None,
+    obstructed=None,
+    time: float = 0.0,
+    centre_of_mass=(0.0, 0.0, 0.0),
+    height=None,
+    loads=None,
 ) -> Sensed:
     """Senses of feet at forward positions ``stroke`` (m, relative to the attachment points), ``height``
     above the stance line (default on it), a level body; all feet on the ground unless ``in_contact``
-    says otherwise."""
+    says otherwise, each carrying :data:`FOOT_LOAD` unless ``loads`` (N) says otherwise."""
     stroke = np.asarray(stroke, dtype=float)
     height = np.zeros(6) if height is None else np.asarray(height, dtype=float)
     attach = ROBOT.attachment_points
@@ -31,8 +43,9 @@ def constructed(
         stroke,
         height,
         contact,
-        np.where(contact, 0.3e-3, 0.0),
+        np.where(contact, FOOT_LOAD, 0.0) if loads is None else np.asarray(loads, dtype=float),
         blocked,
         np.asarray(centre_of_mass, dtype=float),
         np.eye(3),
+        LOAD_THRESHOLD,
     )

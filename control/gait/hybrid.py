@@ -249,7 +249,7 @@ class ReflexOscillators(GaitGenerator):
         if changed:
             osc.restore(tilde, osc.time)
         swinging = osc.phases >= 1.0
-        self.watchdog.update(dt, swinging, sensed.in_contact & ~swinging)
+        self.watchdog.update(dt, swinging, sensed.carrying)
 
     def _gate(self, leg: int, tilde: np.ndarray, carrying: np.ndarray, sensed: Sensed) -> bool:
         """Load-gated lift-off: hold ``leg`` at its stance's end while the others cannot carry."""

@@ -423,7 +423,7 @@ class CoordinationRules(GaitGenerator):
                 theta[i] += rates[i] * dt
         self._time += dt
         swinging = theta >= 1.0
-        self.watchdog.update(dt, swinging, sensed.in_contact & ~swinging)
+        self.watchdog.update(dt, swinging, sensed.carrying)
 
     def _search(self, leg: int, dt: float) -> None:
         """No ground at the swing's end: hold there and reach down (the depth offset grows at

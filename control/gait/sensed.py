@@ -27,7 +27,13 @@ from stickinsect.insect.errors import InvalidInputError
 if TYPE_CHECKING:  # annotations only
     from stickinsect.insect.robot import ModelTerms
 
-__all__ = ["OBSTRUCTION_LAG", "OBSTRUCTION_LIFT", "OBSTRUCTION_WINDOW", "Sensed", "sense"]
+__all__ = ["OBSTRUCTION_LAG", "OBSTRUCTION_LIFT", "OBSTRUCTION_WINDOW", "SUPPORT_LOAD_SHARE", "Sensed", "sense"]
+
+#: A foot carries the body when the ground pushes it up with at least this share of the weight
+#: (5 %: a foot merely touching, or a swing foot dragging, carries less). The default of
+#: ``SimulationConfig.support_load_share``, the one setting that both the support metrics
+#: (``sim.metrics.loaded_feet``) and the feedback generators' watchdog read.
+SUPPORT_LOAD_SHARE = 0.05
 
 #: A swinging foot is obstructed when it lags its desired forward position by more than this
 #: fraction of the stride L (a quarter stride, 3 mm at the default L: several times the leg
@@ -66,6 +72,9 @@ class Sensed:
         The whole insect's centre of mass in body coordinates (m).
     rotation : ndarray, shape (3, 3)
         ``^I R_B`` (A.1): body axes in the inertial frame, to project onto the ground.
+    load_threshold : float
+        The normal load (N, >= 0) from which a foot carries the body: the support share of
+        the weight (:data:`SUPPORT_LOAD_SHARE`), the support metrics' own definition.
     """
 
     time: float
@@ -77,6 +86,7 @@ class Sensed:
     obstructed: np.ndarray
     centre_of_mass: np.ndarray
     rotation: np.ndarray
+    load_threshold: float
 
     def __post_init__(self) -> None:
         n_legs = self.in_contact.shape[0]
@@ -94,6 +104,8 @@ class Sensed:
                 raise InvalidInputError(f"Sensed.{name} must have shape {shape}, got {getattr(self, name).shape}")
         if not math.isfinite(self.time):
             raise InvalidInputError(f"Sensed.time must be finite, got {self.time!r}")
+        if not (math.isfinite(self.load_threshold) and self.load_threshold >= 0.0):
+            raise InvalidInputError(f"Sensed.load_threshold must be a finite load >= 0 N, got {self.load_threshold!r}")
         for name in (
             "feet",
             "stroke",
@@ -112,6 +124,13 @@ class Sensed:
     def n_legs(self) -> int:
         """Number of legs."""
         return int(self.in_contact.shape[0])
+
+    @property
+    def carrying(self) -> np.ndarray:
+        """Feet that carry the body (bool, shape (N,)): their normal load is at least
+        ``load_threshold``, whatever phase the generator gives them (a foot still loaded after
+        its swing began carries; a swing foot dragging on the ground does not)."""
+        return np.asarray(self.normal_loads >= self.load_threshold)
 
     def support_margin(self, carrying: npt.ArrayLike) -> float:
         """The static stability margin (m, ``control.stability``) of the centre of mass over the
@@ -135,6 +154,7 @@ def sense(
     stride_length: float,
     lift_height: float,
     body_height: float,
+    load_threshold: float,
 ) -> Sensed:
     """Build the step's :class:`Sensed` from the state.
 
@@ -159,6 +179,8 @@ def sense(
         L and H (m), the scales of an obstruction.
     body_height : float
         H_B (m): the stance line lies this far below the attachment points (4.1).
+    load_threshold : float
+        The normal load (N) from which a foot carries the body (:attr:`Sensed.load_threshold`).
 
     Raises
     ------
@@ -198,4 +220,5 @@ def sense(
         obstructed=in_window & (lagging | held_down),
         centre_of_mass=com,
         rotation=rotation,
+        load_threshold=float(load_threshold),
     )

@@ -2,7 +2,15 @@
 
 A generator that gates or holds its legs can deadlock (no leg may swing) or, by lifting too
 many, leave fewer than three feet to carry the body (no support polygon: three is the least
-that stands on point feet, ``control.stability``). :class:`GaitWatchdog` times both and names
+that stands on point feet, ``control.stability``). A foot carries by its sensed normal load
+(``Sensed.carrying``: at least ``support_load_share`` of the weight), the support metrics'
+definition (``sim.metrics.loaded_feet``), not by the generator's stance flag: a foot still
+loaded after its swing began carries, a dragging swing foot does not.
+
+The watchdog serves the generators that sense (rules, hybrid): it ends their run. The CPG
+runs open loop and reads no loads, so nothing inside it could react to lost support; it is
+measured by the same definition after the run instead (the summaries' ``min_loaded_feet``,
+``under_three_loaded_share``, ``longest_under_three_loaded_s``). :class:`GaitWatchdog` times both and names
 the first that lasts longer than its bound; the generator reports it as its
 :meth:`~stickinsect.control.gait.interface.GaitGenerator.failure` and the run ends with it as the fall's
 reason.
@@ -32,7 +40,7 @@ class GaitWatchdog:
         The longest time (s) no leg may be in its swing phase.
     support_time : float
         The longest time (s) fewer than :data:`MIN_CARRYING_FEET` feet may carry the body
-        (on the ground and in the stance phase).
+        (``Sensed.carrying``: loaded with at least the support share of the weight).
 
     Raises
     ------
@@ -55,8 +63,9 @@ class GaitWatchdog:
         self.failure: str | None = None
 
     def update(self, dt: float, swinging: npt.ArrayLike, carrying: npt.ArrayLike) -> str | None:
-        """Advance the timers by ``dt`` (s) with the legs ``swinging`` and the feet ``carrying``
-        (bool masks); returns the failure (kept once found) or None."""
+        """Advance the timers by ``dt`` (s) with the legs ``swinging`` (the generator's phase)
+        and the feet ``carrying`` (bool masks; ``Sensed.carrying``, by load); returns the
+        failure (kept once found) or None."""
         if self.failure is not None:
             return self.failure
         self.since_swing = 0.0 if np.any(swinging) else self.since_swing + dt

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from gait_senses import ROBOT, constructed
+from gait_senses import FOOT_LOAD, LOAD_THRESHOLD, ROBOT, constructed
 from stickinsect.control import ControllerConfig, PatternGenerator
 from stickinsect.control.footpath import FootPath
 from stickinsect.control.gait import GAIT_GENERATORS
@@ -165,6 +165,15 @@ def test_a_gate_that_never_opens_ends_in_a_named_deadlock():
     for _ in range(int(math.ceil(0.8 * hybrid.oscillators.cycle_time / 1e-3))):
         hybrid.step(1e-3, constructed(np.zeros(6), in_contact=[True] * 6, centre_of_mass=(0.05, 0.0, 0.0)))
     assert hybrid.failure() is not None and hybrid.failure().startswith("gait deadlock")
+
+
+def test_support_is_counted_by_load_not_by_the_stance_flag():
+    hybrid = _hybrid([0.5, 0.25, 0.1, 0.1, 0.75, 0.5])
+    hybrid.watchdog.support_time = 0.01
+    loads = np.array([FOOT_LOAD, FOOT_LOAD] + [0.5 * LOAD_THRESHOLD] * 4)  # all stance, two loaded
+    for _ in range(200):
+        hybrid.step(DT, constructed(np.zeros(6), loads=loads))
+    assert "gait lost support: 2 feet" in hybrid.failure()
 
 
 @pytest.mark.long

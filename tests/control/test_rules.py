@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from gait_senses import ROBOT, constructed
+from gait_senses import FOOT_LOAD, LOAD_THRESHOLD, ROBOT, constructed
 from stickinsect.control import ControllerConfig
 from stickinsect.control.footpath import FootPath
 from stickinsect.control.gait import GAIT_GENERATORS
@@ -184,6 +184,23 @@ def test_lost_support_ends_with_a_named_failure():
     for _ in range(30):
         rules.step(1e-3, constructed(np.full(6, QUIET), in_contact=[False] * 4 + [True] * 2))
     assert "gait lost support" in rules.failure() and "2 feet" in rules.failure()
+
+
+def test_support_is_counted_by_load_not_by_the_stance_flag():
+    # Every leg in stance and on the ground, but only two feet loaded: lost support.
+    rules = CoordinationRules(support_time=0.01)
+    rules.reset(np.full(6, 0.3))
+    unloaded = np.array([FOOT_LOAD, FOOT_LOAD] + [0.5 * LOAD_THRESHOLD] * 4)
+    for _ in range(30):
+        rules.step(1e-3, constructed(np.full(6, QUIET), loads=unloaded))
+    assert "gait lost support: 2 feet" in rules.failure()
+    # Four legs swinging but their feet still loaded (the swings just began): supported.
+    rules.reset([1.1, 1.1, 1.1, 1.1, 0.3, 0.3])
+    for _ in range(30):
+        rules.step(
+            1e-3, constructed(np.full(6, QUIET), in_contact=[False] * 4 + [True] * 2, loads=np.full(6, FOOT_LOAD))
+        )
+    assert rules.failure() is None or "lost support" not in rules.failure()
 
 
 @pytest.mark.long

@@ -18,10 +18,10 @@ def _terms():
     return ROBOT.compute_terms(ROBOT.initial_configuration(), np.zeros(ROBOT.nv))
 
 
-def _sense(phases, desired, in_contact=None, loads=None):
+def _sense(phases, desired, in_contact=None, loads=None, load_threshold=0.0):
     terms = _terms()
     contact = np.ones(6, bool) if in_contact is None else in_contact
-    return sense(terms, contact, loads, 1.5, phases, desired, ROBOT.attachment_points, L, H, 8e-3)
+    return sense(terms, contact, loads, 1.5, phases, desired, ROBOT.attachment_points, L, H, 8e-3, load_threshold)
 
 
 def test_sense_reports_the_state_in_body_coordinates():
@@ -48,6 +48,35 @@ def test_unknown_loads_are_zero_and_shapes_are_checked():
         _sense(np.zeros(5), feet)
     with pytest.raises(InvalidInputError):
         _sense(np.zeros(6), feet, loads=np.zeros(4))
+
+
+def test_a_foot_carries_by_its_load_not_by_its_phase_or_contact():
+    feet = _terms().foot_positions_body
+    loads = np.array([0.0, 0.4, 0.5, 0.6, 2.0, 0.49])
+    phases = np.array([0.5, 0.5, 1.2, 1.7, 0.2, 0.9])  # the swing feet 2 and 3 still loaded
+    sensed = _sense(phases, feet, loads=loads, load_threshold=0.5)
+    assert sensed.carrying.tolist() == [False, False, True, True, True, False]
+    with pytest.raises(InvalidInputError, match="load_threshold"):
+        _sense(phases, feet, loads=loads, load_threshold=-1.0)
+
+
+def test_the_controller_senses_carrying_at_the_simulations_share_of_the_weight():
+    terms = _terms()
+    weight = ROBOT.total_mass * ROBOT.gravity_magnitude
+    loads = np.array([0.04, 0.06, 0.2, 0.0, 0.11, 0.09]) * weight
+    default = WalkingController(ROBOT, ControllerConfig(gait="rules"))
+    sensed = default.step(terms, np.ones(6, bool), 1e-4, loads).sensed
+    assert sensed.load_threshold == pytest.approx(0.05 * weight)
+    assert sensed.carrying.tolist() == [False, True, True, False, True, True]
+    strict = WalkingController(ROBOT, ControllerConfig(gait="rules"), support_load_share=0.1)
+    assert strict.step(terms, np.ones(6, bool), 1e-4, loads).sensed.carrying.tolist() == [
+        False,
+        False,
+        True,
+        False,
+        True,
+        False,
+    ]
 
 
 def test_a_swinging_foot_lagging_its_path_is_obstructed_only_mid_swing():
@@ -96,6 +125,7 @@ def test_sensed_checks_shapes():
             np.zeros(6, bool),
             np.zeros(3),
             np.eye(3),
+            0.0,
         )
 
 

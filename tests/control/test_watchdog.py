@@ -41,3 +41,13 @@ def test_bounds_are_checked():
         GaitWatchdog(0.0, 1.0)
     with pytest.raises(InvalidInputError):
         GaitWatchdog(1.0, float("nan"))
+
+
+def test_the_watchdog_reads_the_simulations_support_share_the_metrics_one():
+    from stickinsect.sim import Simulation, SimulationConfig
+
+    simulation = Simulation(SimulationConfig(gait="rules", support_load_share=0.2, duration=0.01))
+    assert simulation.controller.support_load_share == 0.2
+    simulation.set_parameters(support_load_share=0.1)
+    assert simulation.controller.support_load_share == 0.1
+    assert SimulationConfig().support_load_share == 0.05
