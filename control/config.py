@@ -135,6 +135,13 @@ class ControllerConfig:
         "rules_rule1 (Walknet's front-to-middle, middle-to-hind rule 1, "
         "Schilling et al. 2013; value: this project's)",
     )
+    rules_rule1_stance: float = setting(
+        0.25,
+        minimum=0.0,
+        maximum=1.0,
+        help="rules: rule 1 also acts in the sender's early stance, this fraction of the nominal stance "
+        "time t_swing / r after its touchdown (Walknet's ratio 0.25, Schilling et al. 2013)",
+    )
     rules_rule2: float = setting(
         0.2,
         minimum=0.0,
@@ -183,7 +190,8 @@ class ControllerConfig:
         0.5,
         minimum=0.0,
         maximum=1.0,
-        help="rules: the farthest a PEP moves back of -L/2, fraction of L (the legs' workspace; this project's choice)",
+        help="rules: the farthest a PEP moves back of -L/2, fraction of L (the legs' workspace: a leg that rule 1 "
+        "keeps down waits there and every stance, hence the body, with it; this project's choice)",
     )
     rules_touchdown_phase: float = setting(
         1.5,

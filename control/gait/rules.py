@@ -6,9 +6,13 @@ accomplish coordination". Here no oscillator runs. Each leg is in stance or swin
 * a stance ends when the foot, moving back relative to the body, reaches its posterior extreme
   position (PEP): ``x_i <= PEP_i`` with ``x_i`` the sensed foot's forward position relative to
   its attachment point (``Sensed.stroke``);
-* a swing ends at the sensed touchdown (the foot on the ground in the swing's second half,
-  ``theta >= touchdown_phase``); a foot that finds no ground by the swing's end goes on reaching
-  down there (``search_speed``, down to ``search_depth``; then its stance starts anyway).
+* a swing ends at the sensed touchdown (the foot carries, ``Sensed.carrying``, in the swing's
+  second half, ``theta >= touchdown_phase``: a dragging swing foot is not a touchdown); a foot
+  that finds no load by the swing's end goes on reaching down there (``search_speed``, down to
+  ``search_depth``; then its stance starts anyway);
+* no lift-off is forced: a leg that rule 1 would keep behind the workspace limit ``x_min``, or
+  whose load is needed (the load rule: it carries and fewer than three other feet do), waits
+  there, and every stance with it (the stance speed is 0 while it waits, so the body waits too).
 
 The neighbours shift the PEP (Cruse 1990, TINS 13:15-21; Dean 1991, Biol. Cybern. 64:393-402
 and 403-411; Walknet, Schilling et al. 2013, Biol. Cybern. 107:397-419), with ``L`` the stride,
@@ -16,7 +20,8 @@ and 403-411; Walknet, Schilling et al. 2013, Biol. Cybern. 107:397-419), with ``
 PEP ``-L/2`` and ``u_j = (AEP_j - x_j)/L`` its progress since its own touchdown at ``AEP_j``:
 
     rule 1 (a swinging posterior leg inhibits the anterior leg's lift-off):
-        dPEP_i -= w1 L                                   while the sender swings;
+        dPEP_i -= w1 L                                   while the sender swings, and for
+                                                         e1 t_swing / r after its touchdown;
     rule 2 (a posterior leg's touchdown excites the anterior leg's lift-off):
         dPEP_i += w2 L max(0, 1 - u_j / u2)              in the sender's early stance;
     rule 3 (an anterior leg's stance progress excites the posterior leg's lift-off):
@@ -70,7 +75,7 @@ from stickinsect.control.gait.cpg import DEFAULT_THETA0
 from stickinsect.control.gait.interface import GaitGenerator, register_gait_generator
 from stickinsect.control.gait.sensed import Sensed
 from stickinsect.control.gait.theory import check_positive, check_r, steady_state_phases
-from stickinsect.control.gait.watchdog import GaitWatchdog
+from stickinsect.control.gait.watchdog import MIN_CARRYING_FEET, GaitWatchdog
 from stickinsect.insect.errors import InvalidInputError, NonFiniteError
 from stickinsect.insect.parameters import CONTRALATERAL_PAIRS, IPSILATERAL_PAIRS
 from stickinsect.insect.schema import finite_float
@@ -94,6 +99,10 @@ class RuleWeights:
         ``b`` in [0, 1]: rule 1 also from the anterior ipsilateral leg on the posterior one,
         at ``b w1`` (Walknet's rule 1 from the front to the middle and the middle to the hind
         leg, Schilling et al. 2013).
+    rule1_stance : float
+        ``e1`` in [0, 1]: rule 1 also acts in the sender's early stance, for this fraction of the
+        nominal stance time ``t_swing / r`` after its touchdown (Walknet's ratio 0.25, Schilling
+        et al. 2013; the new stance leg has not yet taken its load).
     rule2_range : float
         ``u2`` (> 0): the part of the sender's stroke after its touchdown over which rule 2 fades.
     rule3_start : float
@@ -115,6 +124,7 @@ class RuleWeights:
     # The validated parameters, set together by __init__ (declared for the type checker).
     rule1: float
     rule1_backward: float
+    rule1_stance: float
     rule2: float
     rule2_range: float
     rule3: float
@@ -130,6 +140,7 @@ class RuleWeights:
         self,
         rule1: float = 0.5,
         rule1_backward: float = 0.5,
+        rule1_stance: float = 0.25,
         rule2: float = 0.2,
         rule2_range: float = 0.25,
         rule3: float = 0.2,
@@ -147,6 +158,7 @@ class RuleWeights:
             search_depth=search_depth,
             rule1=rule1,
             rule1_backward=rule1_backward,
+            rule1_stance=rule1_stance,
             rule2=rule2,
             rule2_range=rule2_range,
             rule3=rule3,
@@ -165,6 +177,8 @@ class RuleWeights:
             raise InvalidInputError(f"rule3_start must lie in [0, 1), got {rule3_start!r}")
         if not 0.0 <= rule1_backward <= 1.0:
             raise InvalidInputError(f"rule1_backward must lie in [0, 1], got {rule1_backward!r}")
+        if not 0.0 <= rule1_stance <= 1.0:
+            raise InvalidInputError(f"rule1_stance must lie in [0, 1], got {rule1_stance!r}")
         if not 0.0 <= contralateral <= 1.0:
             raise InvalidInputError(f"contralateral must lie in [0, 1], got {contralateral!r}")
         if not 0.0 < min_stroke < 1.0:
@@ -305,6 +319,9 @@ class CoordinationRules(GaitGenerator):
         self._theta = np.where(stance, L * theta / (0.5 * L - self.posterior_limit), theta)
         self._shifts = np.zeros((3, N_LEGS))
         self._searching = np.zeros(N_LEGS, dtype=bool)
+        # Time since each stance began (s); a start in stance counts as long ago (no early stance).
+        self._stance_time = np.full(N_LEGS, math.inf)
+        self._holding = False  # a leg waits at the workspace limit: every stance waits with it
         self._time = 0.0
         self.watchdog = self._watchdog()
 
@@ -315,8 +332,10 @@ class CoordinationRules(GaitGenerator):
 
     @property
     def rates(self) -> np.ndarray:
-        """d theta/dt (1/s): ``v / (AEP_i - x_min)`` in stance, ``1 / t_swing`` in swing."""
-        stance_rate = self.speed / (0.5 * self._stride + self._aep - self.posterior_limit)
+        """d theta/dt (1/s): ``v / (AEP_i - x_min)`` in stance (0 while a leg waits at the
+        workspace limit: the body waits with it), ``1 / t_swing`` in swing."""
+        speed = 0.0 if self._holding else self.speed
+        stance_rate = speed / (0.5 * self._stride + self._aep - self.posterior_limit)
         swing_rate = np.where(self._searching, 0.0, 1.0 / self._t_swing)  # a searching foot only reaches down
         return np.where(self._theta < 1.0, stance_rate, swing_rate)
 
@@ -366,16 +385,26 @@ class CoordinationRules(GaitGenerator):
         since_touchdown = (0.5 * L + self._aep - x) / L  # u_j
         rule2 = np.where(stance, np.maximum(0.0, 1.0 - since_touchdown / w.rule2_range), 0.0)
         rule3 = np.where(stance, np.clip((progress - w.rule3_start) / (1.0 - w.rule3_start), 0.0, 1.0), 0.0)
+        early_stance = stance & (self._stance_time < w.rule1_stance * self._t_swing / self._r)
         shifts = np.zeros((3, N_LEGS))
         for sender, receiver, relation in self._pairs:
             scale = L * (w.contralateral if relation == CONTRALATERAL else 1.0)
-            if not stance[sender]:  # rule 1, weaker from the front (b)
+            if not stance[sender] or early_stance[sender]:  # rule 1, weaker from the front (b)
                 shifts[0, receiver] -= w.rule1 * scale * (w.rule1_backward if relation == ANTERIOR else 1.0)
             if relation != ANTERIOR:  # rule 2: from behind and across
                 shifts[1, receiver] += w.rule2 * scale * rule2[sender]
             if relation != POSTERIOR:  # rule 3: from the front and across
                 shifts[2, receiver] += w.rule3 * scale * rule3[sender]
         return shifts
+
+    def _kept_down(self, sensed: Sensed) -> np.ndarray:
+        """Legs that may not lift (bool, (6,)): rule 1 would keep them down past the workspace
+        limit ``x_min``, or the load rule: the leg carries and fewer than three other feet do,
+        so its load is needed for support (Cruse's load rule, Schilling et al. 2013)."""
+        inhibited = -0.5 * self._stride + self._shifts.sum(axis=0) < self.posterior_limit
+        carrying = sensed.carrying
+        others = np.count_nonzero(carrying) - carrying.astype(int)
+        return inhibited | (carrying & (others < MIN_CARRYING_FEET))
 
     def _pep_positions(self, shift: np.ndarray) -> np.ndarray:
         """``PEP_i`` (m, relative to the attachment point) for the summed shifts."""
@@ -401,21 +430,29 @@ class CoordinationRules(GaitGenerator):
         L = self._stride
         self._shifts = self.pep_shifts(sensed)
         pep = self._pep_positions(self._shifts.sum(axis=0))
+        theta = self._theta
+        stance = theta < 1.0
+        # No lift-off against rule 1 or the load rule: a leg kept down waits at the workspace
+        # limit, and the other stances (hence the body) wait with it rather than leave it behind.
+        kept_down = self._kept_down(sensed)
+        self._holding = False
+        self._holding = bool(np.any(stance & kept_down & (theta + self.rates * dt >= 1.0)))  # at the free rates
         rates = self.rates
         x_min = self.posterior_limit
-        theta = self._theta
+        self._stance_time[stance] += dt
         for i in range(N_LEGS):
             if theta[i] < 1.0:
                 aep = 0.5 * L + self._aep[i]
                 desired = aep - (aep - x_min) * theta[i]
-                if sensed.stroke[i] <= pep[i] or theta[i] + rates[i] * dt >= 1.0:
+                reached = sensed.stroke[i] <= pep[i] or theta[i] + rates[i] * dt >= 1.0
+                if reached and not kept_down[i]:
                     # Lift-off: the swing starts where the stance's desired foot is.
                     self._pep[i] = desired + 0.5 * L
                     self._aep[i] = self._touchdown_depth[i] = 0.0  # (neither enters at theta = 1)
                     theta[i] = 1.0
                 else:
                     theta[i] += rates[i] * dt
-            elif sensed.in_contact[i] and theta[i] >= self.weights.touchdown_phase:
+            elif sensed.carrying[i] and theta[i] >= self.weights.touchdown_phase:
                 self._touchdown(i, sensed)
             elif self._searching[i] or theta[i] + rates[i] * dt >= 2.0:
                 self._search(i, dt)
@@ -443,10 +480,14 @@ class CoordinationRules(GaitGenerator):
         L = self._stride
         self._searching[leg] = False
         if sensed is not None:  # else: the path's end, x = L/2 + a, z = -(d + e), e the search's depth
-            self._aep[leg] = float(sensed.stroke[leg]) - 0.5 * L
+            # (at least a shortest stance ahead of x_min: a foot tripped back there still gets a stance)
+            self._aep[leg] = (
+                max(float(sensed.stroke[leg]), self.posterior_limit + self.weights.min_stroke * L) - 0.5 * L
+            )
             self._touchdown_depth[leg] = -float(sensed.height[leg]) - self._depth  # -(d + e) = the foot's height
         self._pep[leg] = self.posterior_limit + 0.5 * L
         self._theta[leg] = 0.0
+        self._stance_time[leg] = 0.0
 
 
 def weights_from_config(config: Any) -> RuleWeights:
@@ -454,6 +495,7 @@ def weights_from_config(config: Any) -> RuleWeights:
     return RuleWeights(
         rule1=config.rules_rule1,
         rule1_backward=config.rules_rule1_backward,
+        rule1_stance=config.rules_rule1_stance,
         rule2=config.rules_rule2,
         rule2_range=config.rules_rule2_range,
         rule3=config.rules_rule3,

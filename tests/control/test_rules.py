@@ -134,6 +134,63 @@ def test_a_swing_that_finds_no_ground_reaches_down_at_the_nominal_aep_then_stand
     assert desired[5, 2] - ROBOT.attachment_points[5, 2] == pytest.approx(-8e-3 - W.search_depth)
 
 
+def test_a_touchdown_counts_only_when_the_foot_is_loaded():
+    rules = _rules([0.3, 0.3, 0.3, 0.3, 0.3, 1.6])
+    loads = np.full(6, FOOT_LOAD)
+    loads[5] = 0.5 * LOAD_THRESHOLD  # R3 on the ground past theta 1.5, dragging: not loaded
+    rules.step(1e-4, constructed(np.full(6, QUIET), loads=loads))
+    assert rules.phases[5] > 1.6
+    loads[5] = LOAD_THRESHOLD  # now it carries: the stance starts
+    rules.step(1e-4, constructed(np.full(6, QUIET), loads=loads))
+    assert rules.phases[5] == 0.0
+
+
+def test_rule1_acts_in_the_senders_early_stance_too():
+    rules = _rules([0.3, 0.3, 0.3, 0.3, 0.3, 1.9])
+    loaded = constructed(np.full(6, QUIET))
+    rules.step(1e-3, loaded)  # R3 touches down
+    assert rules.phases[5] == 0.0
+    window = W.rule1_stance * 0.25 * 3  # e1 t_swing / r
+    rules.step(1e-3, loaded)
+    assert rules.pep_shifts(loaded)[0][4] == pytest.approx(-W.rule1 * L)  # on R2, its anterior leg
+    for _ in range(int(window / 1e-3) + 1):
+        rules.step(1e-3, loaded)
+    assert rules.pep_shifts(loaded)[0][4] == 0.0  # the early stance is over
+
+
+def test_no_lift_off_against_rule1_the_leg_and_the_body_wait_at_the_workspace_limit():
+    rules = CoordinationRules(r=1 / 3, t_swing=0.25, stride_length=L, weights=RuleWeights(max_posterior=0.3))
+    rules.reset([0.3, 1.3, 0.3, 0.3, 0.3, 0.3])  # L2 swings: rule 1 keeps L1 down past x_min
+    stroke = np.full(6, QUIET)
+    stroke[0] = rules.posterior_limit  # L1 at the workspace limit
+    contact = [True, False, True, True, True, True]
+    rules._theta[0] = 1.0 - 1e-9
+    rules.step(1e-4, constructed(stroke, in_contact=contact))
+    assert rules.phases[0] < 1.0  # not lifted
+    assert (rules.rates[[0, 2, 3, 4, 5]] == 0.0).all() and rules.rates[1] > 0.0  # every stance waits
+    while rules.phases[1] < 1.9:  # L2 swings on, then lands
+        rules.step(1e-3, constructed(stroke, in_contact=contact))
+    rules.step(1e-3, constructed(stroke))
+    for _ in range(int(W.rule1_stance * 0.75 / 1e-3) + 2):  # its early stance passes
+        rules.step(1e-3, constructed(stroke))
+        if rules.phases[0] >= 1.0:
+            break
+    assert rules.phases[0] == 1.0  # released: L1 lifts
+
+
+def test_load_rule_a_leg_whose_load_is_needed_does_not_lift():
+    rules = _rules([0.3, 1.3, 0.3, 1.3, 0.3, 1.3])  # L2, R1, R3 swing
+    stroke = np.full(6, QUIET)
+    stroke[0] = -0.5 * L - 1e-6  # L1 past its nominal PEP (rule 1 from L2 keeps it anyway)
+    stroke[2] = rules.posterior_limit - 1e-6  # L3 past every PEP
+    contact = [True, False, True, False, True, False]
+    rules.step(1e-4, constructed(stroke, in_contact=contact))
+    assert rules.phases[2] < 1.0  # L3, L1 and R2 are the only carrying feet: L3 stays
+    rules.reset([0.3, 1.3, 0.3, 0.3, 0.3, 1.3])  # R1 carries too: L3 may go
+    rules.step(1e-4, constructed(stroke, in_contact=[True, False, True, True, True, False]))
+    assert rules.phases[2] == 1.0
+
+
 def test_the_stance_moves_the_foot_back_at_the_cpgs_speed():
     rules = _rules([0.1, 0.3, 0.5, 0.2, 0.7, 0.9])
     _, velocity = _desired(rules)
