@@ -27,7 +27,7 @@ from stickinsect.sim.physics import CONTACT_MODELS, DYNAMICS_MODES, SCHEMES
 from stickinsect.sim.physics.compliant import DEFAULT_DAMPING, DEFAULT_STIFFNESS
 from stickinsect.sim.physics.terrain_spec import terrain_from_spec
 
-START_POSES = ("thesis", "gait")
+START_POSES = ("thesis", "gait", "random")
 
 #: The longest run (s): an hour of simulated walking, about 15 minutes of wall time at
 #: the default step. A run's history is kept whole in memory (about 1.1 kB a sample for
@@ -85,7 +85,10 @@ class SimulationConfig:
     ground level with its attachment point, up to L/2 from where the gait wants it, so
     the legs lurch at the start; ``"gait"`` puts each foot where the foot path puts it at
     the oscillators' start phases (stance feet down, swing feet in the air), a start
-    without that lurch, which finite friction would turn into skids. A push is a
+    without that lurch, which finite friction would turn into skids; ``"random"`` (the
+    protocol of varied start postures used to test Walknet, Dean 1992 III) puts every foot on
+    the ground at a point of its stroke ``[-L/2, L/2]`` drawn uniformly from ``seed``, each
+    leg in stance at the matching phase (``theta = 1/2 - x/L``). A push is a
     horizontal force of ``push_force`` on the body's centre, ``push_angle`` from the
     walking direction (pi/2: to the left), from ``push_time`` for ``push_duration``.
     """
@@ -187,7 +190,10 @@ class SimulationConfig:
         "heightfield:path=F.npy,spacing=S",
     )
     start_pose: str = setting(
-        "thesis", choices=START_POSES, help="the thesis's initial condition (4.4), or the feet on their paths (gait)"
+        "thesis",
+        choices=START_POSES,
+        help="the thesis's initial condition (4.4), the feet on their paths (gait), or every foot on the ground "
+        "at a point of its stroke drawn uniformly from seed (random; needs a seed)",
     )
     ramp_r_to: float | None = setting(
         None,

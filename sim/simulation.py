@@ -123,10 +123,15 @@ class Simulation:
         )
         self.contact_model = make_contact_model(self.robot, self.config, self.ground)
         theta0 = None
-        if self.config.seed is not None:
+        if self.config.start_pose == "random":
+            if self.config.seed is None:
+                raise InvalidInputError("start_pose='random' draws the feet from seed: give a seed (an integer >= 0)")
+            # Every leg in stance, its foot uniformly on its stroke: x = L (1/2 - theta) (4.1).
+            theta0 = np.random.default_rng(self.config.seed).uniform(0.0, 1.0, self.robot.n_feet)
+        elif self.config.seed is not None:
             theta0 = np.random.default_rng(self.config.seed).uniform(0.0, 2.0, self.robot.n_feet)
         self.controller.reset(theta0)
-        if self.config.start_pose == "gait":
+        if self.config.start_pose in ("gait", "random"):
             theta = self.controller.gait_generator.phases
             feet, _ = self.controller.foot_path.desired(theta, np.zeros(self.robot.n_feet))
             self.q = self.robot.configuration_for_feet(feet, self.controller.foot_path.body_height)
