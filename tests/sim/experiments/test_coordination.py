@@ -223,36 +223,46 @@ def test_the_cpg_walks_its_designed_lags_at_every_speed():
 
 
 @pytest.mark.long
-def test_the_rules_make_their_own_lags_and_lose_the_support_above_one_half():
-    """docs/coordination.md: the rules do not alternate the sides (contralateral lag 0.19 at r = 0.1
-    and 0.66 at r = 1/2, against the CPG's 1/2 to 0.002), and at r = 1 they lose the support
-    within a second (measured at 0.84 s). The bound, 0.1 cycles from 1/2, is 50 times the CPG's
-    error and half the smaller of the two measured deviations."""
-    rows = gait_speed_rows(SimulationConfig(), ["rules"], ratios=(0.1, 0.5, 1.0))
-    for row in rows[:2]:
-        assert not row.fell, row
-        assert abs(row.contralateral_phase_lag - 0.5) > 0.1, row
-        assert abs(row.speed_ratio - 1.0) < 0.02, row
-    assert rows[2].fell and rows[2].fall_reason.startswith("gait lost support"), rows[2]
+def test_the_rules_keep_their_support_at_every_speed():
+    """docs/coordination.md, support: with the loaded touchdown, rule 1 in early stance and no
+    forced lift-off (the leg and the body wait at the workspace limit), the rules walk 6 s at
+    r = 1/3, 3/4 and 1 without losing support, at the path speed (measured: 0.989, 0.997, 0.993
+    of it), never on fewer than two loaded feet; below three in 1.3 % and 2.3 % of the second
+    half's samples at r = 1/3 and 3/4 (bound 5 %; at r = 1 still 25 %, issue 22's tripod)."""
+    from stickinsect.sim import simulate_many
+
+    configs = [SimulationConfig(duration=6.0, backend="python").replace(gait="rules", r=r) for r in (1 / 3, 0.75, 1.0)]
+    results = simulate_many(configs)
+    for result in results:
+        metrics = result.metrics
+        assert not result.fell, result.fall_reason
+        assert abs(metrics["mean_forward_speed"] / result.path_speed - 1.0) < 0.02, metrics
+        assert metrics["min_loaded_feet"] >= 2, metrics
+    for result in results[:2]:
+        assert result.metrics["under_three_loaded_share"] < 0.05, result.metrics
 
 
 @pytest.mark.long
-def test_the_block_at_three_seconds_meets_the_cpg_in_mid_stance_and_the_rules_fall():
+def test_the_block_at_three_seconds_meets_the_cpg_in_mid_stance_and_the_rules_survive_it():
     """The README's block (L2, 3 s, 0.3 s) at r = 1/3: L2 is in mid-stance then for the CPG and
-    the hybrid, so no lag moves (measured: at most 0.005 cycles, recovery 0); the rules lose the
-    support (measured: at 4.32 s, pitch 14 deg)."""
+    the hybrid, so no lag moves (measured: at most 0.005 cycles, recovery 0); the rules, which
+    fell at 4.32 s (pitch 14 deg) before issue 22's changes, walk on (measured: height within
+    0.11 mm, roll 0.3 deg, pitch 0.6 deg; bounds 1 mm and 3 deg)."""
     rows = coordination.recovery_rows(SimulationConfig(), ["cpg", "rules", "hybrid"], after_cycles=4.0)
     cpg, rules, hybrid = rows
     for row in (cpg, hybrid):
         assert not row.fell and row.recovery_s == 0.0 and row.max_lag_error < 0.05, row
-    assert rules.fell and rules.fall_reason.startswith("gait lost support"), rules
+    assert not rules.fell, rules
+    assert rules.height_excursion < 1e-3, rules
+    assert max(rules.roll_excursion, rules.pitch_excursion) < math.radians(3.0), rules
 
 
 @pytest.mark.long
 def test_the_block_over_the_liftoff_is_recovered_from_by_the_cpg_within_a_cycle():
     """docs/coordination.md: with L2 held from 0.1 s before its lift-off, the open-loop CPG's lags
     are back within 0.05 cycles 0.98 s after the block (bound: 1.5 s, a cycle and a half at
-    r = 1/3), the body tilting by less than 10 deg (measured 5.8); the rules lose the support."""
+    r = 1/3), the body tilting by less than 10 deg (measured 5.8); the rules still lose the support
+    (measured at 4.20 s, with issue 22's loaded touchdown and hold at the workspace limit)."""
     cpg, rules = coordination.recovery_rows(SimulationConfig(), ["cpg", "rules"], before_liftoff=0.1)
     assert not cpg.fell and cpg.recovery_s < 1.5 and cpg.off_cycles > 0, cpg
     assert max(cpg.roll_excursion, cpg.pitch_excursion) < math.radians(10.0), cpg
