@@ -8,16 +8,10 @@ environment should be added in order to enable the insect to adjust to obstacles
 of flygym's hybrid controller (a CPG with stumbling and retraction corrections):
 
 * **Load-gated lift-off.** A stance leg whose oscillator reaches the end of its stance lifts only
-  if the other feet can take its load: at least three of them carry the body (``Sensed.carrying``:
-  loaded, whatever their phase, the support metrics' definition) and the centre of mass lies at
-  least ``gate_margin`` inside their support polygon (``control.stability``). Until then its
-  oscillator waits at the stance's end (theta~ held just below 1); the coupling (2.2) pulls the
-  network along when it goes on.
-* **Touchdown reset.** A swinging foot that carries from the middle of its swing on
-  (:data:`TOUCHDOWN_PROGRESS`) has touched down early: its oscillator is reset to the stance's
-  start and the path's AEP and depth to where the foot is (the rules' touchdown), so the stance
-  starts at the foot instead of pushing it on along the swing. A phase reset on a sensory
-  event, not only a hold: the leg's rhythm follows its foot.
+  if the other feet can take its load: at least three of them carry the body (on the ground, in
+  stance) and the centre of mass lies at least ``gate_margin`` inside their support polygon
+  (``control.stability``). Until then its oscillator waits at the stance's end (theta~ held just
+  below 1); the coupling (2.2) pulls the network along when it goes on.
 * **Stumble.** A swinging foot the senses report obstructed (``Sensed.obstructed``) is lifted
   higher, by ``stumble_lift`` more per stumble up to ``stumble_max_lift``, and retried: its phase
   goes back by ``stumble_retreat`` of the swing (the foot moves back and up: the retreat never
@@ -52,10 +46,6 @@ __all__ = ["Reflexes", "ReflexOscillators", "hybrid_from_config", "reflexes_from
 
 #: How far below a phase boundary a waiting oscillator is held (in theta~, 1/unit phase).
 HOLD_EPSILON = 1e-9
-#: From this part of its swing on, a foot that carries has touched down: its oscillator is
-#: reset to the stance's start (earlier loads are the foot leaving the ground, or obstacles;
-#: the rules' ``touchdown_phase`` 1.5).
-TOUCHDOWN_PROGRESS = 0.5
 
 
 class Reflexes:
@@ -118,8 +108,6 @@ class ReflexOscillators(GaitGenerator):
         The network that sets the rhythm (owned from now on).
     lift_height : float
         The foot path's H (m): a stumble's retreat keeps the desired foot at least as high.
-    stride_length, touchdown_depth : float
-        The foot path's L and d (m): a touchdown reset starts the stance where the foot is.
     reflexes : Reflexes, optional
     deadlock_cycles, support_time : float
         The watchdog's bounds (:class:`~stickinsect.control.gait.rules.CoordinationRules`).
@@ -132,8 +120,6 @@ class ReflexOscillators(GaitGenerator):
         oscillators: PatternGenerator,
         lift_height: float = 4e-3,
         reflexes: Reflexes | None = None,
-        stride_length: float = 12e-3,
-        touchdown_depth: float = 0.0,
         deadlock_cycles: float = 1.0,
         support_time: float = 0.1,
     ) -> None:
@@ -141,8 +127,6 @@ class ReflexOscillators(GaitGenerator):
             raise InvalidInputError(f"oscillators must be a PatternGenerator, got {type(oscillators).__name__}")
         self.oscillators = oscillators
         self._lift = check_positive(lift_height, "lift_height")
-        self._stride = check_positive(stride_length, "stride_length")
-        self._touchdown_depth = float(touchdown_depth)
         self.reflexes = reflexes if reflexes is not None else Reflexes()
         self._deadlock_cycles = check_positive(deadlock_cycles, "deadlock_cycles")
         self._support_time = check_positive(support_time, "support_time")
@@ -155,7 +139,6 @@ class ReflexOscillators(GaitGenerator):
         self._depth = np.zeros(n)
         self._gated = np.zeros(n, dtype=bool)
         self._searching = np.zeros(n, dtype=bool)
-        self._touchdowns = np.zeros(n)  # touchdown resets per leg since the reset
         self._stumble_counts = np.zeros(n)  # per leg, since the reset: a one-step flag is missed between samples
         self._stumble_point = np.full(n, -1.0)  # swing progress of the last stumble (-1: none this swing)
         osc = self.oscillators
@@ -194,8 +177,6 @@ class ReflexOscillators(GaitGenerator):
         self.oscillators.configure(config)
         self.reflexes = reflexes_from_config(config)
         self._lift = check_positive(config.lift_height, "lift_height")
-        self._stride = check_positive(config.stride_length, "stride_length")
-        self._touchdown_depth = float(config.touchdown_depth)
         self.watchdog.deadlock_time = self._deadlock_cycles * self.oscillators.cycle_time
 
     def reset(self, phases: npt.ArrayLike | None = None) -> None:
@@ -215,15 +196,13 @@ class ReflexOscillators(GaitGenerator):
         )
 
     def signals(self) -> dict[str, np.ndarray]:
-        """0/1 flags ``gated`` and ``searching`` per leg, ``stumbles`` and ``touchdowns`` (each
-        leg's count of stumbles and touchdown resets since the reset, so that a recorder sampling
-        every few steps sees every one), and the path's
+        """0/1 flags ``gated`` and ``searching`` per leg, ``stumbles`` (each leg's count since the
+        reset, so that a recorder sampling every few steps sees every one), and the path's
         ``extra_lift``, ``search_depth`` and ``search_reach`` (m)."""
         return {
             "gated": self._gated.astype(float),
             "searching": self._searching.astype(float),
             "stumbles": self._stumble_counts.copy(),
-            "touchdowns": self._touchdowns.copy(),
             "extra_lift": self._extra_lift.copy(),
             "search_depth": self._depth.copy(),
             "search_reach": self._reach.copy(),
@@ -258,7 +237,7 @@ class ReflexOscillators(GaitGenerator):
         after = osc.phases
         period, r = osc.period, osc.r
         stance_before = before < 1.0
-        carrying = sensed.carrying  # by load, whatever the phase: the watchdog's and the metrics' support
+        carrying = sensed.in_contact & stance_before
         changed = False
         for i in range(self.n_legs):
             if stance_before[i] and (after[i] >= 1.0 or self._gated[i]):
@@ -267,8 +246,6 @@ class ReflexOscillators(GaitGenerator):
                 changed |= self._search(i, tilde, sensed, dt, period)
             elif not stance_before[i] and sensed.obstructed[i]:
                 changed |= self._stumble(i, tilde, after[i] - 1.0, r)
-            elif not stance_before[i] and sensed.carrying[i] and after[i] - 1.0 >= TOUCHDOWN_PROGRESS:
-                changed |= self._touch_down(i, tilde, sensed)
         if changed:
             osc.restore(tilde, osc.time)
         swinging = osc.phases >= 1.0
@@ -302,17 +279,6 @@ class ReflexOscillators(GaitGenerator):
         self._depth[leg] = min(self._depth[leg] + step, reflexes.search_depth)
         self._reach[leg] = min(self._reach[leg] + step, reflexes.search_reach)
         tilde[leg] = period - HOLD_EPSILON
-        return True
-
-    def _touch_down(self, leg: int, tilde: np.ndarray, sensed: Sensed) -> bool:
-        """A loaded touchdown before the swing's end: reset the oscillator to the stance's
-        start, the path's AEP and depth to where the foot is (so the desired foot does not jump)."""
-        self._reach[leg] = float(sensed.stroke[leg]) - 0.5 * self._stride
-        self._depth[leg] = -float(sensed.height[leg]) - self._touchdown_depth
-        self._extra_lift[leg] = 0.0  # the stance does not depend on it
-        self._stumble_point[leg] = -1.0
-        tilde[leg] = 0.0
-        self._touchdowns[leg] += 1.0
         return True
 
     def _stumble(self, leg: int, tilde: np.ndarray, progress: float, r: float) -> bool:
@@ -352,8 +318,6 @@ def hybrid_from_config(config: Any, n_legs: int) -> ReflexOscillators:
         pattern_generator_from_config(config, n_legs),
         lift_height=config.lift_height,
         reflexes=reflexes_from_config(config),
-        stride_length=config.stride_length,
-        touchdown_depth=config.touchdown_depth,
         deadlock_cycles=config.gait_deadlock_cycles,
         support_time=config.gait_support_time,
     )

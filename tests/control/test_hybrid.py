@@ -70,40 +70,6 @@ def test_load_gate_needs_three_other_carrying_feet():
     assert hybrid.phases[0] < 1.0
 
 
-def test_load_gate_counts_a_loaded_foot_whatever_its_phase():
-    # R1 and R2 have begun their swings but their feet are still down and loaded: with L2, L3
-    # and R3 they carry, so L1 may lift.
-    phases = [1.0 - 1e-7, 0.3, 0.3, 1.01, 1.01, 0.3]
-    forward = constructed(np.zeros(6)).feet[[1, 3, 4]].mean(axis=0)  # outside L2, L3, R3 alone
-    unloaded = np.array([FOOT_LOAD, FOOT_LOAD, FOOT_LOAD, 0.0, 0.0, FOOT_LOAD])
-    gated = _hybrid(phases)
-    gated.step(DT, constructed(np.zeros(6), centre_of_mass=forward, loads=unloaded))
-    assert gated.phases[0] < 1.0 and gated.signals()["gated"][0] == 1.0
-    hybrid = _hybrid(phases)
-    hybrid.step(DT, constructed(np.zeros(6), centre_of_mass=forward))
-    assert hybrid.phases[0] >= 1.0 and hybrid.signals()["gated"][0] == 0.0
-
-
-def test_a_loaded_touchdown_late_in_the_swing_resets_the_phase_to_the_stance_start():
-    hybrid = _hybrid([0.3, 0.3, 0.3, 0.3, 0.3, 1.7])
-    airborne = [True] * 5 + [False]
-    hybrid.step(DT, constructed(np.zeros(6), in_contact=airborne))
-    assert hybrid.phases[5] > 1.7
-    stroke = np.zeros(6)
-    stroke[5] = 0.3 * L  # R3 lands short of the AEP L/2
-    loads = np.full(6, FOOT_LOAD)
-    loads[5] = 0.5 * LOAD_THRESHOLD  # touching, not loaded: still swinging
-    hybrid.step(DT, constructed(stroke, loads=loads))
-    assert hybrid.phases[5] > 1.7 and hybrid.signals()["touchdowns"][5] == 0.0
-    landing = constructed(stroke)
-    hybrid.step(DT, landing)  # loaded: the stance starts where the foot is
-    assert hybrid.phases[5] < 1e-3 and hybrid.signals()["touchdowns"][5] == 1.0
-    assert np.allclose(_desired(hybrid)[5], landing.feet[5], rtol=0, atol=2e-6)  # only the stance's own advance
-    early = _hybrid([0.3, 0.3, 0.3, 0.3, 0.3, 1.3])  # a loaded foot early in the swing is not a touchdown
-    early.step(DT, constructed(np.zeros(6)))
-    assert early.phases[5] > 1.3
-
-
 def test_a_stumble_lifts_higher_and_retries_without_lowering_the_foot():
     hybrid = _hybrid([0.3, 0.3, 0.3, 0.3, 1.4, 0.3])  # R2 in mid swing
     before = _desired(hybrid)
