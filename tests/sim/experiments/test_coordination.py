@@ -271,16 +271,17 @@ def test_the_block_over_the_liftoff_is_recovered_from_by_the_cpg_within_a_cycle(
 
 @pytest.mark.long
 def test_the_step_heights_of_the_doc():
-    """docs/coordination.md, obstacles: the CPG and the hybrid climb a 4 mm step and not a 6 mm
-    one, the rules 2 mm and not 4 mm, and the hybrid without its stumble and search responses
-    not even 2 mm (each trial is deterministic: these are the table's walks)."""
+    """docs/coordination.md, obstacles: the CPG and the hybrid climb a 4 mm step and the CPG not a
+    6 mm one. Under the one support definition (issue 22: the watchdog counts loaded feet) the
+    rules' 2 mm trial ends in `gait lost support` (before it they climbed it; with
+    gait_support_time = 1 s they still climb it), and the hybrid without its stumble and search
+    responses does not climb 2 mm (each trial is deterministic: these are the table's walks)."""
     base = SimulationConfig.beyond_thesis().replace(body_height_reference="feet")
     variants = {variant.label: variant for variant in coordination.default_variants(["cpg", "rules", "hybrid"])}
     expected = [
         ("cpg", 4e-3, True),
         ("cpg", 6e-3, False),
-        ("rules", 2e-3, True),
-        ("rules", 4e-3, False),
+        ("rules", 2e-3, False),
         ("hybrid", 4e-3, True),
         ("hybrid, no stumble/search", 2e-3, False),
     ]
