@@ -18,6 +18,7 @@ import numpy as np
 
 from stickinsect.control import ControllerConfig
 from stickinsect.control.config import MAX_ROBOT_LENGTH
+from stickinsect.control.gait.sensed import SUPPORT_LOAD_SHARE
 from stickinsect.errors import InvalidInputError, UnknownFieldError
 from stickinsect.insect.parameters import LEG_NAMES
 from stickinsect.schema import Setting, setting, settings, validate
@@ -25,7 +26,7 @@ from stickinsect.sim.physics import CONTACT_MODELS, DYNAMICS_MODES, SCHEMES
 from stickinsect.sim.physics.compliant import DEFAULT_DAMPING, DEFAULT_STIFFNESS
 from stickinsect.sim.physics.terrain_spec import terrain_from_spec
 
-START_POSES = ("thesis", "gait")
+START_POSES = ("thesis", "gait", "random")
 
 #: The backends a run can name (``backend``): the compiled core (:mod:`stickinsect.sim.core`),
 #: or the Python reference.
@@ -88,7 +89,10 @@ class SimulationConfig:
     centre), up to L/2 from where the gait wants it, so the legs lurch at the start;
     ``"gait"`` puts each foot where the foot path puts it at the oscillators' start phases
     (stance feet down on the ground, swing feet in the air), a start
-    without that lurch, which finite friction would turn into skids. A push is a
+    without that lurch, which finite friction would turn into skids; ``"random"`` (the
+    protocol of varied start postures used to test Walknet, Dean 1992 III) puts every foot on
+    the ground at a point of its stroke ``[-L/2, L/2]`` drawn uniformly from ``seed``, each
+    leg in stance at the matching phase (``theta = 1/2 - x/L``). A push is a
     horizontal force of ``push_force`` on the body's centre, ``push_angle`` from the
     walking direction (pi/2: to the left), from ``push_time`` for ``push_duration``.
     """
@@ -150,11 +154,11 @@ class SimulationConfig:
         help="the body counts as fallen when |roll| or |pitch| exceeds this",
     )
     support_load_share: float = setting(
-        0.05,
+        SUPPORT_LOAD_SHARE,
         minimum=0.0,
         maximum=1.0,
         help="a foot carries the body when the ground pushes it up with at least this share of the "
-        "weight (the support metrics, the same for every gait generator)",
+        "weight (the support metrics and the rules' and hybrid's watchdog, the same for every gait generator)",
     )
     contact_model: str = setting(
         "rigid",
@@ -190,7 +194,10 @@ class SimulationConfig:
         "heightfield:path=F.npy,spacing=S",
     )
     start_pose: str = setting(
-        "thesis", choices=START_POSES, help="the thesis's initial condition (4.4), or the feet on their paths (gait)"
+        "thesis",
+        choices=START_POSES,
+        help="the thesis's initial condition (4.4), the feet on their paths (gait), or every foot on the ground "
+        "at a point of its stroke drawn uniformly from seed (random; needs a seed)",
     )
     ramp_r_to: float | None = setting(
         None,

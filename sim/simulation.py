@@ -117,13 +117,23 @@ class Simulation:
     # ------------------------------------------------------------------ Table 4.3
     def reset(self) -> None:
         """RESET: the thesis's initial condition (4.4), oscillators at their start phases."""
-        self.controller = WalkingController(self.robot, self.config.controller, ground_friction=self.config.friction)
+        self.controller = WalkingController(
+            self.robot,
+            self.config.controller,
+            ground_friction=self.config.friction,
+            support_load_share=self.config.support_load_share,
+        )
         self.contact_model = make_contact_model(self.robot, self.config, self.ground)
         theta0 = None
-        if self.config.seed is not None:
+        if self.config.start_pose == "random":
+            if self.config.seed is None:
+                raise InvalidInputError("start_pose='random' draws the feet from seed: give a seed (an integer >= 0)")
+            # Every leg in stance, its foot uniformly on its stroke: x = L (1/2 - theta) (4.1).
+            theta0 = np.random.default_rng(self.config.seed).uniform(0.0, 1.0, self.robot.n_feet)
+        elif self.config.seed is not None:
             theta0 = np.random.default_rng(self.config.seed).uniform(0.0, 2.0, self.robot.n_feet)
         self.controller.reset(theta0)
-        if self.config.start_pose == "gait":
+        if self.config.start_pose in ("gait", "random"):
             theta = self.controller.gait_generator.phases
             path = self.controller.foot_path
             feet, _ = path.desired(theta, np.zeros(self.robot.n_feet))
@@ -194,6 +204,7 @@ class Simulation:
             self.contact_model = make_contact_model(self.robot, new_config, self.ground)
             # The same feet stay down, sticking where they are.
             self.contact = ContactState(self.contact.in_contact.copy(), self.contact.anchors.copy())
+        self.controller.support_load_share = new_config.support_load_share  # the watchdog's and the metrics' share
         self.config = new_config
         self._core_stale = True
 
