@@ -449,7 +449,7 @@ def _walk(config, core_robot, duration):
 
 WALKS = {
     "flat": SimulationConfig(),
-    "flat_euler_thesis": SimulationConfig(scheme="euler", dynamics="thesis"),
+    "flat_euler_thesis": SimulationConfig.thesis(scheme="euler", dynamics="thesis"),
     "slope_friction": SimulationConfig(terrain="slope:angle=0.05", friction=0.5),
     "steps_push": SimulationConfig(
         terrain="steps:height=0.001,depth=0.02,start=0.01", push_force=3e-3, push_time=0.1, push_duration=0.02
@@ -495,13 +495,13 @@ class ShadowContactModel:
 
 WALKS = {
     "flat": SimulationConfig(),
-    "flat_euler_thesis": SimulationConfig(scheme="euler", dynamics="thesis"),
+    "flat_euler_thesis": SimulationConfig.thesis(scheme="euler", dynamics="thesis"),
     "slope_friction": SimulationConfig(terrain="slope:angle=0.05", friction=0.5),
     "steps_push": SimulationConfig(
         terrain="steps:height=0.001,depth=0.02,start=0.01", push_force=3e-3, push_time=0.1, push_duration=0.02
     ),
     "bumps_euler_friction": SimulationConfig(terrain="bumps:amplitude=0.0005", scheme="euler", friction=0.5),
-    "bumps_thesis_push": SimulationConfig(
+    "bumps_thesis_push": SimulationConfig.thesis(  # the walk whose sensitivity the docstring below measured
         terrain="bumps:amplitude=0.0005", dynamics="thesis", push_force=3e-3, push_time=0.05, push_duration=0.02
     ),
 }
