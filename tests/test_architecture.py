@@ -53,11 +53,17 @@ def _module_name(path: Path) -> str:
     return ".".join(["stickinsect", *parts])
 
 
+#: The folder of tools beside the package's code, not shipped (pyproject's wheel.exclude): the
+#: core's C++ unit tests and the script that writes their fixture from a Simulation.
+NOT_PACKAGE = REPOSITORY / "sim" / "core" / "tests"
+
+
 def _sources() -> dict[str, Path]:
     modules = {f"stickinsect.{name}": REPOSITORY / f"{name}.py" for name in ROOT_MODULES}
     for top in SUBPACKAGES:
         for path in sorted((REPOSITORY / top).rglob("*.py")):
-            modules[_module_name(path)] = path
+            if not path.is_relative_to(NOT_PACKAGE):
+                modules[_module_name(path)] = path
     return modules
 
 

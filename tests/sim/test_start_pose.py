@@ -29,12 +29,13 @@ def test_every_foot_is_reached_on_the_ground_within_its_stroke():
         path = controller.foot_path
         terms = simulation.robot.compute_terms(simulation.q, np.zeros(simulation.robot.nv))
         feet = terms.foot_positions_body
-        stroke = feet[:, 0] - path.attachment_points[:, 0]
+        stroke = feet[:, 0] - path.stroke_centres[:, 0]
         assert (np.abs(stroke) <= 0.5 * path.stride_length + 1e-9).all()
-        # Reachable: the legs' inverse kinematics put each foot where it was drawn, on the ground.
+        # Reachable: the legs' inverse kinematics put each foot where it was drawn, on the ground
+        # (not touchdown_depth into it, where the stance path starts).
         theta = controller.gait_generator.phases
         desired, _ = path.desired(theta, np.zeros(6))
-        assert np.allclose(feet, desired, rtol=0, atol=1e-9)
+        assert np.allclose(feet[:, :2], desired[:, :2], rtol=0, atol=1e-9)
         assert np.allclose(simulation.robot.foot_positions(simulation.q)[:, 2], 0.0, atol=1e-9)
         assert simulation.contact.in_contact.all()
 

@@ -34,11 +34,11 @@ def test_a_tick_can_stop_a_run_between_two_samples(backend):
 
 def test_ticks_do_not_change_the_run():
     """A pause at a tick is between two steps: the run is the same, bit for bit."""
-    config = SimulationConfig(duration=0.3, record_interval=0.1)
+    config = SimulationConfig(duration=2.0, record_interval=1.0)
     plain = Simulation(config).run()
     ticked = []
     with_ticks = Simulation(config).run(tick=lambda simulation: ticked.append(simulation.time))
-    assert ticked  # 3000 steps take longer than a tick
+    assert ticked  # 10,000 steps between two samples take longer than a tick (50 ms) even on the core
     for name in ("time", "q", "v", "phases", "contact_forces"):
         np.testing.assert_array_equal(getattr(with_ticks, name), getattr(plain, name), err_msg=name)
 

@@ -261,12 +261,14 @@ def test_the_block_at_three_seconds_meets_the_cpg_in_mid_stance_and_the_rules_su
 def test_the_block_over_the_liftoff_is_recovered_from_by_the_cpg_within_a_cycle():
     """docs/coordination.md: with L2 held from 0.1 s before its lift-off, the open-loop CPG's lags
     are back within 0.05 cycles 0.98 s after the block (bound: 1.5 s, a cycle and a half at
-    r = 1/3), the body tilting by less than 10 deg (measured 5.8); the rules still lose the support
-    (measured at 4.20 s, with issue 22's loaded touchdown and hold at the workspace limit)."""
+    r = 1/3), the body tilting by less than 10 deg (measured 5.8); the rules walk through it too
+    since issue 22's shifted strokes (before them they lost the support at 4.20 s; measured now:
+    pitch excursion 2.0 deg)."""
     cpg, rules = coordination.recovery_rows(SimulationConfig(), ["cpg", "rules"], before_liftoff=0.1)
     assert not cpg.fell and cpg.recovery_s < 1.5 and cpg.off_cycles > 0, cpg
     assert max(cpg.roll_excursion, cpg.pitch_excursion) < math.radians(10.0), cpg
-    assert rules.fell and rules.fall_reason.startswith("gait lost support"), rules
+    assert not rules.fell, rules
+    assert max(rules.roll_excursion, rules.pitch_excursion) < math.radians(5.0), rules
 
 
 @pytest.mark.long
@@ -275,8 +277,12 @@ def test_the_step_heights_of_the_doc():
     6 mm one. Under the one support definition (issue 22: the watchdog counts loaded feet) the
     rules' 2 mm trial ends in `gait lost support` (before it they climbed it; with
     gait_support_time = 1 s they still climb it), and the hybrid without its stumble and search
-    responses does not climb 2 mm (each trial is deterministic: these are the table's walks)."""
-    base = SimulationConfig.beyond_thesis().replace(body_height_reference="feet")
+    responses does not climb 2 mm (each trial is deterministic: these are the table's walks, on
+    the foot path the table was measured with: the thesis's centred strokes; with issue 22's
+    shifted strokes the CPG's L2 reaches a singular pose on the 4 mm step)."""
+    base = SimulationConfig.beyond_thesis(stroke_shift=(0.0, 0.0, 0.0), touchdown_depth=0.0).replace(
+        body_height_reference="feet"
+    )
     variants = {variant.label: variant for variant in coordination.default_variants(["cpg", "rules", "hybrid"])}
     expected = [
         ("cpg", 4e-3, True),

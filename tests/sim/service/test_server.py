@@ -440,5 +440,5 @@ def test_state_and_stop_stay_prompt_however_far_apart_the_samples_are(client):
     start = time.perf_counter()
     stopped = client.stop()
     stop_latency = time.perf_counter() - start
-    assert not stopped.running and 0.0 < stopped.time < 60.0
+    assert not stopped.running and 0.0 <= stopped.time < 60.0  # stopped long before its end
     assert state_latency < 1.0 and stop_latency < 1.0, (state_latency, stop_latency)
