@@ -221,12 +221,13 @@ def test_a_nan_ratio_is_rejected():
 
 
 @pytest.mark.long
-def test_above_one_half_the_walk_leaves_its_support_polygon_yet_does_not_fall(ray_cluster):
-    """Issue 7, measured on 10-s walks: at r = 1/2 the centre of mass stays more than 2 mm
-    inside the support polygon; at r = 1 it is outside it for a large share of the second
-    half (46 % when measured), on one or two feet, and the rigid no-slip feet still carry it."""
+def test_the_centre_of_mass_stays_inside_the_support_polygon_up_to_the_tripod(ray_cluster):
+    """10-s walks: at r = 1/2 the centre of mass stays more than 2 mm inside the support polygon.
+    At r = 1 it was outside it for 46 % of the second half, on one or two feet (issue 7); since
+    issue 22's shifted strokes the tripod keeps three feet down and the centre of mass inside
+    (measured: 2.16 mm at least, 0 % outside)."""
     half, tripod = sweep([0.5, 1.0], methods=("svd",), duration=10.0)
     assert half.walks and half.min_legs_down == 3
     assert half.min_stability_margin > 2e-3 and half.outside_fraction == 0.0
-    assert tripod.walks and tripod.min_legs_down <= 2
-    assert tripod.min_stability_margin < 0.0 and tripod.outside_fraction > 0.2
+    assert tripod.walks and tripod.min_legs_down == 3
+    assert tripod.min_stability_margin > 1e-3 and tripod.outside_fraction == 0.0
