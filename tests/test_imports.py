@@ -182,6 +182,7 @@ def test_nothing_inside_the_package_imports_a_former_path():
         for path in (REPOSITORY / room).rglob("*.py")
         if path.name != "__main__.py"
         and path.relative_to(REPOSITORY).as_posix() not in ("insect/errors.py", "insect/schema.py")
+        and not path.is_relative_to(REPOSITORY / "sim" / "core" / "tests")  # the C++ tests' tools, not shipped
     )
     found = _python(
         f"""

@@ -95,7 +95,10 @@ def test_damper_dissipates(stick_insect):
 
 
 def _walk(contact_model, stiffness=None, duration=0.4):
-    changes = {"r": 0.5, "duration": duration, "contact_model": contact_model}
+    # The feet start on their paths (start_pose="gait"): the thesis's start leaves them up to L/2
+    # from where the gait wants them, and with issue 22's shifted strokes that first lurch (3.5 mm
+    # back) takes the rigid and the compliant walks 1.75 mm apart within 30 ms at every stiffness.
+    changes = {"r": 0.5, "duration": duration, "contact_model": contact_model, "start_pose": "gait"}
     if stiffness is not None:
         # The same damping ratio at every stiffness: c grows as sqrt(k).
         changes.update(contact_stiffness=stiffness, contact_damping=0.5 * np.sqrt(stiffness / 500.0))
