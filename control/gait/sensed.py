@@ -181,7 +181,7 @@ def sense(
     body_height : float
         H_B (m): the stance line lies this far below the attachment points (4.1).
     load_threshold : float
-        The normal load (N) from which a foot carries the body (:attr:`Sensed.load_threshold`).
+        The normal load (N) from which a foot carries the body (``Sensed.load_threshold``).
 
     Raises
     ------
