@@ -10,6 +10,7 @@
 
 #include "bind/arrays.hpp"
 #include "bind/bindings.hpp"
+#include "bind/contact_model.hpp"
 #include "sim/physics/compliant.hpp"
 
 namespace nb = nanobind;
@@ -17,8 +18,9 @@ namespace nb = nanobind;
 namespace stickinsect {
 
 void bind_compliant(nb::module_& m) {
-  nb::class_<CompliantIntegrator>(m, "CompliantIntegrator",
-                                  "The compliant contact model (compliant.CompliantIntegrator).")
+  nb::class_<CompliantIntegrator> binding(m, "CompliantIntegrator",
+                                          "The compliant contact model (compliant.CompliantIntegrator).");
+  binding
       .def(
           "__init__",
           [](CompliantIntegrator* self, const Robot& robot, double stiffness, double damping,
@@ -80,16 +82,8 @@ void bind_compliant(nb::module_& m) {
             out["forces"] = result ? result->forces : FootMatrix::Zero(integrator.robot().n_feet, 3);
             return out;
           },
-          nb::arg("q"), nb::arg("v"), nb::arg("taus"), nb::arg("state"), nb::arg("dt"))
-      .def(
-          "initial_state",
-          [](CompliantIntegrator& integrator, nb::handle q, double tolerance) {
-            ModelTerms terms;
-            const Robot& robot = integrator.robot();
-            integrator.compute_terms(vector_argument(q, "q", robot.nq), Vector::Zero(robot.nv), terms);
-            return integrator.initial_state(terms, tolerance);
-          },
-          nb::arg("q"), nb::arg("tolerance") = 1e-6);
+          nb::arg("q"), nb::arg("v"), nb::arg("taus"), nb::arg("state"), nb::arg("dt"));
+  def_initial_state(binding);
 }
 
 }  // namespace stickinsect

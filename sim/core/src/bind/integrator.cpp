@@ -11,6 +11,7 @@
 
 #include "bind/arrays.hpp"
 #include "bind/bindings.hpp"
+#include "bind/contact_model.hpp"
 #include "common/errors.hpp"
 #include "sim/physics/applied_force.hpp"
 #include "sim/physics/blocks.hpp"
@@ -169,7 +170,8 @@ void bind_integrator(nb::module_& m) {
       nb::arg("robot"), nb::arg("q"), nb::arg("force"), nb::arg("torque") = nb::none(),
       "inputs.body_wrench_force: the generalized force of a wrench (I) on the body at its origin.");
 
-  nb::class_<RigidIntegrator>(m, "RigidIntegrator", "The rigid contact model (integrators.RigidIntegrator).")
+  nb::class_<RigidIntegrator> binding(m, "RigidIntegrator", "The rigid contact model (integrators.RigidIntegrator).");
+  binding
       .def(
           "__init__",
           [](RigidIntegrator* self, const Robot& robot, const std::string& scheme, const std::string& dynamics,
@@ -201,16 +203,8 @@ void bind_integrator(nb::module_& m) {
           "benchmark",
           [](RigidIntegrator& integrator, nb::handle q, nb::handle v, nb::handle tau, const ContactState& state,
              double dt, long n) { return benchmark_steps(integrator, integrator.robot(), q, v, tau, state, dt, n); },
-          nb::arg("q"), nb::arg("v"), nb::arg("tau"), nb::arg("state"), nb::arg("dt"), nb::arg("n"))
-      .def(
-          "initial_state",
-          [](RigidIntegrator& integrator, nb::handle q, double tolerance) {
-            ModelTerms terms;
-            const Robot& robot = integrator.robot();
-            integrator.compute_terms(vector_argument(q, "q", robot.nq), Vector::Zero(robot.nv), terms);
-            return integrator.initial_state(terms, tolerance);
-          },
-          nb::arg("q"), nb::arg("tolerance") = 1e-6);
+          nb::arg("q"), nb::arg("v"), nb::arg("tau"), nb::arg("state"), nb::arg("dt"), nb::arg("n"));
+  def_initial_state(binding);
 }
 
 }  // namespace stickinsect
